@@ -1,2 +1,3 @@
 pub mod description;
 pub mod fmi2;
+pub mod master;

@@ -1,0 +1,359 @@
+//! A system of co-simulation slaves coupled by connections, stepped with a
+//! fixed communication step in a Jacobi scheme.
+//!
+//! Jacobi (all outputs read, then all inputs set, then every slave steps
+//! from t to t + h) rather than Gauss-Seidel because its result does not
+//! depend on the order of the slaves, so another master (fmpy, an SSP
+//! runner) that steps them in a different order reproduces it exactly.
+
+use super::description::{ScalarVariable, VarKind};
+use super::fmu::Slave;
+use super::Error;
+
+/// One end of a connection: `component.variable`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Port {
+    pub component: String,
+    pub variable: String,
+}
+
+impl Port {
+    pub fn new(component: &str, variable: &str) -> Port {
+        Port {
+            component: component.to_string(),
+            variable: variable.to_string(),
+        }
+    }
+
+    /// Parse `component.variable` (the variable may itself contain dots).
+    pub fn parse(s: &str) -> Result<Port, Error> {
+        let s = s.trim();
+        match s.split_once('.') {
+            Some((c, v)) if !c.is_empty() && !v.is_empty() => Ok(Port::new(c, v)),
+            _ => Err(Error::new(format!(
+                "{s:?} is not of the form component.variable"
+            ))),
+        }
+    }
+}
+
+impl std::fmt::Display for Port {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}.{}", self.component, self.variable)
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Resolved {
+    from: usize,
+    from_var: ScalarVariable,
+    to: usize,
+    to_var: ScalarVariable,
+}
+
+/// What the inputs hold during the first communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FirstInputs {
+    /// The connected outputs after initialization (the physical choice).
+    Outputs,
+    /// 0, as fmpy's SSP runner starts every connector; only for comparing
+    /// with it.
+    Zero,
+}
+
+pub struct System {
+    slaves: Vec<Slave>,
+    connections: Vec<(Port, Port)>,
+    resolved: Vec<Resolved>,
+    buffer: Vec<f64>,
+    first_inputs: FirstInputs,
+    steps_done: u64,
+}
+
+impl System {
+    pub fn new(slaves: Vec<Slave>) -> Result<System, Error> {
+        for (i, s) in slaves.iter().enumerate() {
+            if slaves[..i].iter().any(|o| o.name() == s.name()) {
+                return Err(Error::new(format!("two components named {:?}", s.name())));
+            }
+        }
+        Ok(System {
+            slaves,
+            connections: Vec::new(),
+            resolved: Vec::new(),
+            buffer: Vec::new(),
+            first_inputs: FirstInputs::Outputs,
+            steps_done: 0,
+        })
+    }
+
+    pub fn set_first_inputs(&mut self, f: FirstInputs) {
+        self.first_inputs = f;
+    }
+
+    fn index(&self, component: &str) -> Result<usize, Error> {
+        self.slaves
+            .iter()
+            .position(|s| s.name() == component)
+            .ok_or_else(|| Error::new(format!("no component {component:?}")))
+    }
+
+    pub fn slave(&self, component: &str) -> Result<&Slave, Error> {
+        Ok(&self.slaves[self.index(component)?])
+    }
+
+    pub fn slave_mut(&mut self, component: &str) -> Result<&mut Slave, Error> {
+        let i = self.index(component)?;
+        Ok(&mut self.slaves[i])
+    }
+
+    pub fn connections(&self) -> &[(Port, Port)] {
+        &self.connections
+    }
+
+    /// Connect an output to an input. Types must match (Real to Real etc.);
+    /// an input can have only one source.
+    pub fn connect(&mut self, from: &Port, to: &Port) -> Result<(), Error> {
+        let fi = self.index(&from.component)?;
+        let ti = self.index(&to.component)?;
+        let fv = self.slaves[fi].fmu().variable(&from.variable)?.clone();
+        let tv = self.slaves[ti].fmu().variable(&to.variable)?.clone();
+        if fv.causality != "output" {
+            return Err(Error::new(format!(
+                "{from} is not an output (causality {})",
+                fv.causality
+            )));
+        }
+        if tv.causality != "input" {
+            return Err(Error::new(format!(
+                "{to} is not an input (causality {})",
+                tv.causality
+            )));
+        }
+        if fv.kind != tv.kind || fv.kind == VarKind::String {
+            return Err(Error::new(format!(
+                "{from} ({:?}) cannot feed {to} ({:?})",
+                fv.kind, tv.kind
+            )));
+        }
+        if let Some((f, _)) = self.connections.iter().find(|(_, t)| t == to) {
+            return Err(Error::new(format!("{to} is already fed by {f}")));
+        }
+        self.connections.push((from.clone(), to.clone()));
+        self.resolved.push(Resolved {
+            from: fi,
+            from_var: fv,
+            to: ti,
+            to_var: tv,
+        });
+        self.buffer.push(0.0);
+        Ok(())
+    }
+
+    /// Connect every input to the output of the same name of another
+    /// component, skipping inputs already connected. Returns how many
+    /// connections were made. An input whose name is an output of two other
+    /// components is ambiguous and an error.
+    pub fn connect_by_name(&mut self) -> Result<usize, Error> {
+        let mut made = 0;
+        for ti in 0..self.slaves.len() {
+            let inputs: Vec<String> = self.slaves[ti]
+                .fmu()
+                .info
+                .variables
+                .iter()
+                .filter(|v| v.causality == "input")
+                .map(|v| v.name.clone())
+                .collect();
+            for name in inputs {
+                let to = Port::new(self.slaves[ti].name(), &name);
+                if self.connections.iter().any(|(_, t)| *t == to) {
+                    continue;
+                }
+                let sources: Vec<usize> = (0..self.slaves.len())
+                    .filter(|&fi| {
+                        fi != ti
+                            && self.slaves[fi]
+                                .fmu()
+                                .info
+                                .variable(&name)
+                                .map(|v| v.causality == "output")
+                                .unwrap_or(false)
+                    })
+                    .collect();
+                match sources.as_slice() {
+                    [] => {}
+                    [fi] => {
+                        let from = Port::new(self.slaves[*fi].name(), &name);
+                        self.connect(&from, &to)?;
+                        made += 1;
+                    }
+                    _ => {
+                        let names: Vec<&str> =
+                            sources.iter().map(|&i| self.slaves[i].name()).collect();
+                        return Err(Error::new(format!(
+                            "{to}: output {name:?} of several components {names:?}"
+                        )));
+                    }
+                }
+            }
+        }
+        Ok(made)
+    }
+
+    /// Inputs of `component` that no connection feeds (they keep their start
+    /// values); useful to warn about a mapping that forgot one.
+    pub fn unconnected_inputs(&self, component: &str) -> Result<Vec<String>, Error> {
+        let i = self.index(component)?;
+        Ok(self.slaves[i]
+            .fmu()
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.causality == "input")
+            .filter(|v| {
+                !self
+                    .connections
+                    .iter()
+                    .any(|(_, t)| t.component == component && t.variable == v.name)
+            })
+            .map(|v| v.name.clone())
+            .collect())
+    }
+
+    /// setupExperiment, enter and exit initialization mode on every slave.
+    /// Parameters must have been set before (they are fixed).
+    pub fn initialize(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        for s in &mut self.slaves {
+            s.setup_experiment(start, stop)?;
+        }
+        for s in &mut self.slaves {
+            s.enter_initialization_mode()?;
+        }
+        for s in &mut self.slaves {
+            s.exit_initialization_mode()?;
+        }
+        Ok(())
+    }
+
+    /// Copy all connected outputs to their inputs (all reads before any
+    /// write).
+    pub fn exchange(&mut self) -> Result<(), Error> {
+        let zero = self.steps_done == 0 && self.first_inputs == FirstInputs::Zero;
+        for (k, c) in self.resolved.iter().enumerate() {
+            self.buffer[k] = if zero {
+                0.0
+            } else {
+                self.slaves[c.from].get_as_f64(&c.from_var)?
+            };
+        }
+        for (k, c) in self.resolved.iter().enumerate() {
+            self.slaves[c.to].set_from_f64(&c.to_var, self.buffer[k])?;
+        }
+        Ok(())
+    }
+
+    /// One communication step from `t` to `t + h`: exchange, then every
+    /// slave steps.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        self.exchange()?;
+        for s in &mut self.slaves {
+            s.do_step(t, h)?;
+        }
+        self.steps_done += 1;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        for s in &mut self.slaves {
+            s.terminate()?;
+        }
+        Ok(())
+    }
+}
+
+/// A user's coupling file: one connection per line, `from.var -> to.var`,
+/// and parameter settings `set component.var = value`; `#` starts a
+/// comment. Connections listed here replace the equal-name default for the
+/// inputs they feed.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mapping {
+    pub connections: Vec<(Port, Port)>,
+    pub parameters: Vec<(Port, f64)>,
+}
+
+impl Mapping {
+    pub fn parse(text: &str) -> Result<Mapping, Error> {
+        let mut m = Mapping::default();
+        for (n, raw) in text.lines().enumerate() {
+            let line = raw.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
+            }
+            let at = |e: Error| Error::new(format!("mapping line {}: {e}", n + 1));
+            if let Some(rest) = line.strip_prefix("set ") {
+                let (lhs, rhs) = rest.split_once('=').ok_or_else(|| {
+                    at(Error::new(format!(
+                        "{line:?}: expected set component.var = value"
+                    )))
+                })?;
+                let value = match rhs.trim() {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    v => v
+                        .parse::<f64>()
+                        .map_err(|e| at(Error::new(format!("{v:?}: {e}"))))?,
+                };
+                m.parameters.push((Port::parse(lhs).map_err(at)?, value));
+            } else if let Some((lhs, rhs)) = line.split_once("->") {
+                m.connections
+                    .push((Port::parse(lhs).map_err(at)?, Port::parse(rhs).map_err(at)?));
+            } else {
+                return Err(at(Error::new(format!(
+                    "{line:?}: expected a.x -> b.y or set a.x = value"
+                ))));
+            }
+        }
+        Ok(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mapping_parses_connections_parameters_and_comments() {
+        let m = Mapping::parse(
+            "# my controller\nplant.vehicle_speed -> ctrl.v   # speed\n\n set ctrl.gain = 2.5\nset ctrl.on = true\nctrl.T.front -> plant.brake_torque_fR\n",
+        )
+        .unwrap();
+        assert_eq!(
+            m.connections,
+            vec![
+                (Port::new("plant", "vehicle_speed"), Port::new("ctrl", "v")),
+                (
+                    Port::new("ctrl", "T.front"),
+                    Port::new("plant", "brake_torque_fR")
+                ),
+            ]
+        );
+        assert_eq!(
+            m.parameters,
+            vec![
+                (Port::new("ctrl", "gain"), 2.5),
+                (Port::new("ctrl", "on"), 1.0)
+            ]
+        );
+    }
+
+    #[test]
+    fn mapping_rejects_malformed_lines_with_line_number() {
+        let e = Mapping::parse("a.b -> c.d\nnonsense\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 2"), "{e}");
+        assert!(Mapping::parse("a -> c.d").is_err());
+        assert!(Mapping::parse("set a.b = x").is_err());
+    }
+}

@@ -1,0 +1,253 @@
+//! The parts of a modelDescription.xml a co-simulation master needs.
+//!
+//! Parsed with quick-xml's event reader rather than serde structs so that
+//! third-party descriptions with vendor annotations, extra elements or
+//! unusual attribute order load without a schema of our own.
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+use std::collections::HashMap;
+
+/// Type of a scalar variable as the master sees it (Enumeration is
+/// exchanged as Integer, as the standard prescribes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarKind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub kind: VarKind,
+    /// FMI 2.0 causality; "local" when absent.
+    pub causality: String,
+    /// FMI 2.0 variability; "continuous" when absent.
+    pub variability: String,
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelInfo {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    /// Of the CoSimulation element; also the library's file stem.
+    pub model_identifier: String,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_handle_variable_step: bool,
+    pub default_start: Option<f64>,
+    pub default_stop: Option<f64>,
+    pub default_step: Option<f64>,
+    pub variables: Vec<ScalarVariable>,
+    by_name: HashMap<String, usize>,
+}
+
+impl ModelInfo {
+    pub fn parse(xml: &str) -> Result<ModelInfo, String> {
+        let mut reader = Reader::from_str(xml);
+        let mut info = ModelInfo {
+            fmi_version: String::new(),
+            model_name: String::new(),
+            guid: String::new(),
+            model_identifier: String::new(),
+            can_be_instantiated_only_once_per_process: false,
+            can_handle_variable_step: false,
+            default_start: None,
+            default_stop: None,
+            default_step: None,
+            variables: Vec::new(),
+            by_name: HashMap::new(),
+        };
+        let mut current: Option<ScalarVariable> = None;
+        let mut in_model_variables = false;
+        loop {
+            let event = reader
+                .read_event()
+                .map_err(|e| format!("modelDescription.xml: {e}"))?;
+            match event {
+                Event::Start(ref e) | Event::Empty(ref e) => {
+                    let empty = matches!(event, Event::Empty(_));
+                    let attrs = attributes(e)?;
+                    match e.name().as_ref() {
+                        b"fmiModelDescription" => {
+                            info.fmi_version = attrs.get("fmiVersion").cloned().unwrap_or_default();
+                            info.model_name = attrs.get("modelName").cloned().unwrap_or_default();
+                            info.guid = attrs.get("guid").cloned().unwrap_or_default();
+                        }
+                        b"CoSimulation" => {
+                            info.model_identifier =
+                                attrs.get("modelIdentifier").cloned().unwrap_or_default();
+                            info.can_be_instantiated_only_once_per_process = attrs
+                                .get("canBeInstantiatedOnlyOncePerProcess")
+                                .map(|s| s == "true")
+                                .unwrap_or(false);
+                            info.can_handle_variable_step = attrs
+                                .get("canHandleVariableCommunicationStepSize")
+                                .map(|s| s == "true")
+                                .unwrap_or(false);
+                        }
+                        b"DefaultExperiment" => {
+                            info.default_start =
+                                attrs.get("startTime").and_then(|s| s.parse().ok());
+                            info.default_stop = attrs.get("stopTime").and_then(|s| s.parse().ok());
+                            info.default_step = attrs.get("stepSize").and_then(|s| s.parse().ok());
+                        }
+                        b"ModelVariables" => in_model_variables = !empty,
+                        b"ScalarVariable" if in_model_variables => {
+                            let name = attrs
+                                .get("name")
+                                .cloned()
+                                .ok_or("ScalarVariable without name")?;
+                            let vr = attrs
+                                .get("valueReference")
+                                .ok_or_else(|| format!("{name}: no valueReference"))?
+                                .parse::<u32>()
+                                .map_err(|e| format!("{name}: valueReference: {e}"))?;
+                            current = Some(ScalarVariable {
+                                name,
+                                value_reference: vr,
+                                kind: VarKind::Real,
+                                causality: attrs
+                                    .get("causality")
+                                    .cloned()
+                                    .unwrap_or_else(|| "local".into()),
+                                variability: attrs
+                                    .get("variability")
+                                    .cloned()
+                                    .unwrap_or_else(|| "continuous".into()),
+                                start: None,
+                                unit: None,
+                                description: attrs.get("description").cloned(),
+                            });
+                            if empty {
+                                return Err("ScalarVariable without a type element".into());
+                            }
+                        }
+                        tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
+                            if let Some(v) = current.as_mut() {
+                                v.kind = match tag {
+                                    b"Real" => VarKind::Real,
+                                    b"Boolean" => VarKind::Boolean,
+                                    b"String" => VarKind::String,
+                                    _ => VarKind::Integer,
+                                };
+                                v.start = attrs.get("start").cloned();
+                                v.unit = attrs.get("unit").cloned();
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+                Event::End(ref e) => match e.name().as_ref() {
+                    b"ScalarVariable" => {
+                        if let Some(v) = current.take() {
+                            info.variables.push(v);
+                        }
+                    }
+                    b"ModelVariables" => in_model_variables = false,
+                    _ => {}
+                },
+                Event::Eof => break,
+                _ => {}
+            }
+        }
+        if info.fmi_version != "2.0" {
+            return Err(format!(
+                "fmiVersion is {:?}, this master loads FMI 2.0 only",
+                info.fmi_version
+            ));
+        }
+        if info.model_identifier.is_empty() {
+            return Err("no CoSimulation element: not an FMI 2.0 co-simulation FMU".into());
+        }
+        for (i, v) in info.variables.iter().enumerate() {
+            info.by_name.insert(v.name.clone(), i);
+        }
+        Ok(info)
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.by_name.get(name).map(|&i| &self.variables[i])
+    }
+}
+
+fn attributes(e: &BytesStart) -> Result<HashMap<String, String>, String> {
+    let mut map = HashMap::new();
+    for a in e.attributes() {
+        let a = a.map_err(|e| format!("modelDescription.xml attribute: {e}"))?;
+        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+        let value = a
+            .unescape_value()
+            .map_err(|e| format!("modelDescription.xml attribute {key}: {e}"))?;
+        map.insert(key, value.into_owned());
+    }
+    Ok(map)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{abc}" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Mid" canBeInstantiatedOnlyOncePerProcess="true"/>
+  <UnitDefinitions><Unit name="m"><BaseUnit m="1"/></Unit></UnitDefinitions>
+  <VendorAnnotations><Tool name="x"><Real name="not a variable"/></Tool></VendorAnnotations>
+  <DefaultExperiment startTime="0" stopTime="2.5" stepSize="1e-3"/>
+  <ModelVariables>
+    <ScalarVariable name="x &amp; y" valueReference="3" causality="output">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed">
+      <Enumeration declaredType="E" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="on" valueReference="0"><Boolean/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn parses_variables_and_defaults() {
+        let m = ModelInfo::parse(XML).unwrap();
+        assert_eq!(m.guid, "{abc}");
+        assert_eq!(m.model_identifier, "Mid");
+        assert!(m.can_be_instantiated_only_once_per_process);
+        assert_eq!(m.default_stop, Some(2.5));
+        assert_eq!(m.default_step, Some(1e-3));
+        assert_eq!(m.variables.len(), 3, "vendor annotations are not variables");
+        let x = m.variable("x & y").unwrap();
+        assert_eq!(
+            (x.value_reference, x.kind, x.causality.as_str()),
+            (3, VarKind::Real, "output")
+        );
+        assert_eq!(x.unit.as_deref(), Some("m"));
+        let mode = m.variable("mode").unwrap();
+        assert_eq!(
+            (mode.kind, mode.start.as_deref()),
+            (VarKind::Integer, Some("2"))
+        );
+        let on = m.variable("on").unwrap();
+        assert_eq!(
+            (on.kind, on.causality.as_str(), on.variability.as_str()),
+            (VarKind::Boolean, "local", "continuous")
+        );
+    }
+
+    #[test]
+    fn rejects_fmi1_and_model_exchange_only() {
+        assert!(
+            ModelInfo::parse(&XML.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"")).is_err()
+        );
+        let me = XML.replace(
+            "<CoSimulation modelIdentifier=\"Mid\" canBeInstantiatedOnlyOncePerProcess=\"true\"/>",
+            "<ModelExchange modelIdentifier=\"Mid\"/>",
+        );
+        assert!(ModelInfo::parse(&me).unwrap_err().contains("co-simulation"));
+    }
+}

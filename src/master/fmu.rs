@@ -1,0 +1,531 @@
+//! Loading a packed .fmu (unzip, modelDescription.xml, dlopen) and driving
+//! one co-simulation instance of it through the C functions.
+
+use super::description::{ModelInfo, ScalarVariable, VarKind};
+use super::ffi::{self, CallbackFunctions, Component, Functions, LogEnvironment};
+use super::Error;
+use libc::{c_char, c_int, c_void};
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// Distinguishes the unpack folders of several FMUs loaded by one process.
+static UNPACK_COUNTER: AtomicUsize = AtomicUsize::new(0);
+
+/// A loaded FMU: unpacked to a private folder (removed on drop), its
+/// description parsed and its shared library opened. Shared by all the
+/// instances made from it, from any thread.
+pub struct Fmu {
+    pub info: ModelInfo,
+    pub source: PathBuf,
+    unpack_dir: PathBuf,
+    handle: *mut c_void,
+    functions: Functions,
+}
+
+// The library handle and function pointers are process-wide and immutable
+// after loading; instances carry their own state.
+unsafe impl Send for Fmu {}
+unsafe impl Sync for Fmu {}
+
+impl Fmu {
+    /// Unpack `path` and open binaries/linux64/<modelIdentifier>.so.
+    pub fn load(path: &Path) -> Result<Arc<Fmu>, Error> {
+        let file = std::fs::File::open(path)
+            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        let mut archive = zip::ZipArchive::new(file)
+            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("fmu");
+        let unpack_dir = std::env::temp_dir().join(format!(
+            "vdcs_master_{}_{}_{}",
+            std::process::id(),
+            UNPACK_COUNTER.fetch_add(1, Ordering::Relaxed),
+            stem
+        ));
+        if unpack_dir.exists() {
+            std::fs::remove_dir_all(&unpack_dir)
+                .map_err(|e| Error::new(format!("{}: {e}", unpack_dir.display())))?;
+        }
+        archive
+            .extract(&unpack_dir)
+            .map_err(|e| Error::new(format!("unpacking {}: {e}", path.display())))?;
+        // From here on the folder is ours to clean up, also on error.
+        let guard = DirGuard(Some(unpack_dir.clone()));
+        let xml = std::fs::read_to_string(unpack_dir.join("modelDescription.xml"))
+            .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
+        let info =
+            ModelInfo::parse(&xml).map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        let lib = unpack_dir
+            .join("binaries")
+            .join(platform_folder())
+            .join(format!("{}.so", info.model_identifier));
+        if !lib.exists() {
+            return Err(Error::new(format!(
+                "{}: no {}",
+                path.display(),
+                lib.display()
+            )));
+        }
+        let c_lib = CString::new(lib.to_string_lossy().as_bytes())
+            .map_err(|_| Error::new("library path holds NUL"))?;
+        // RTLD_LOCAL: each FMU's symbols stay private, so two FMUs that
+        // export the same fmi2 names (all of them do) never mix.
+        let handle = unsafe { libc::dlopen(c_lib.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        if handle.is_null() {
+            return Err(Error::new(format!(
+                "dlopen {}: {}",
+                lib.display(),
+                dlerror()
+            )));
+        }
+        let functions = match unsafe { Functions::load(handle) } {
+            Ok(f) => f,
+            Err(e) => {
+                unsafe { libc::dlclose(handle) };
+                return Err(Error::new(format!("{}: {e}", lib.display())));
+            }
+        };
+        let version = unsafe { CStr::from_ptr((functions.get_version)()) }
+            .to_string_lossy()
+            .into_owned();
+        if version != "2.0" {
+            unsafe { libc::dlclose(handle) };
+            return Err(Error::new(format!(
+                "{}: fmi2GetVersion returned {version:?}",
+                lib.display()
+            )));
+        }
+        std::mem::forget(guard);
+        Ok(Arc::new(Fmu {
+            info,
+            source: path.to_path_buf(),
+            unpack_dir,
+            handle,
+            functions,
+        }))
+    }
+
+    /// `file:///...` URI of the resources folder, as fmpy passes it.
+    pub fn resource_uri(&self) -> String {
+        let dir = self.unpack_dir.join("resources");
+        let mut uri = String::from("file://");
+        for b in dir.to_string_lossy().bytes() {
+            match b {
+                b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
+                    uri.push(b as char)
+                }
+                _ => uri.push_str(&format!("%{b:02X}")),
+            }
+        }
+        uri
+    }
+
+    pub fn variable(&self, name: &str) -> Result<&ScalarVariable, Error> {
+        self.info.variable(name).ok_or_else(|| {
+            Error::new(format!(
+                "{} has no variable {name:?}",
+                self.info.model_identifier
+            ))
+        })
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { libc::dlclose(self.handle) };
+        let _ = std::fs::remove_dir_all(&self.unpack_dir);
+    }
+}
+
+struct DirGuard(Option<PathBuf>);
+impl Drop for DirGuard {
+    fn drop(&mut self) {
+        if let Some(d) = self.0.take() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+}
+
+fn platform_folder() -> &'static str {
+    if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
+        "linux64"
+    } else if cfg!(target_os = "linux") {
+        "linux32"
+    } else if cfg!(target_os = "macos") {
+        "darwin64"
+    } else {
+        "win64"
+    }
+}
+
+fn dlerror() -> String {
+    let p = unsafe { libc::dlerror() };
+    if p.is_null() {
+        "unknown error".into()
+    } else {
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+/// A message an FMU sent to the logger callback.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LogMessage {
+    pub instance: String,
+    pub status: ffi::Status,
+    pub category: String,
+    pub message: String,
+}
+
+/// Collects one instance's messages; warnings and errors are also echoed to
+/// stderr so a failing run explains itself.
+struct LogSink {
+    messages: Mutex<Vec<LogMessage>>,
+    echo: bool,
+}
+
+unsafe extern "C" fn log_sink(
+    ctx: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // Called from C: must not unwind.
+    let _ = std::panic::catch_unwind(|| {
+        let sink = &*(ctx as *const LogSink);
+        let text = |p: *const c_char| {
+            if p.is_null() {
+                String::new()
+            } else {
+                CStr::from_ptr(p).to_string_lossy().into_owned()
+            }
+        };
+        let m = LogMessage {
+            instance: text(instance),
+            status,
+            category: text(category),
+            message: text(message),
+        };
+        if sink.echo && status >= ffi::WARNING {
+            eprintln!(
+                "[{}] {} {}: {}",
+                m.instance,
+                ffi::status_name(status),
+                m.category,
+                m.message
+            );
+        }
+        if let Ok(mut v) = sink.messages.lock() {
+            v.push(m);
+        }
+    });
+}
+
+unsafe extern "C" fn allocate(n: libc::size_t, size: libc::size_t) -> *mut c_void {
+    libc::calloc(n, size)
+}
+
+unsafe extern "C" fn free(p: *mut c_void) {
+    libc::free(p)
+}
+
+/// The lifecycle state the master has driven an instance to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Instantiated,
+    Initialization,
+    Stepping,
+    Terminated,
+}
+
+/// One co-simulation instance. Every call checks the returned status:
+/// fmi2Warning passes, anything worse becomes an `Error` that carries the
+/// instance's last log messages.
+pub struct Slave {
+    fmu: Arc<Fmu>,
+    component: Component,
+    name: String,
+    phase: Phase,
+    // Kept alive as long as the instance: the FMU may keep these pointers.
+    _callbacks: Box<CallbackFunctions>,
+    _env: Box<LogEnvironment>,
+    sink: Box<LogSink>,
+}
+
+unsafe impl Send for Slave {}
+
+impl Slave {
+    pub fn instantiate(
+        fmu: &Arc<Fmu>,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Result<Slave, Error> {
+        let sink = Box::new(LogSink {
+            messages: Mutex::new(Vec::new()),
+            echo: true,
+        });
+        let env = Box::new(LogEnvironment {
+            sink: log_sink,
+            ctx: &*sink as *const LogSink as *mut c_void,
+        });
+        let callbacks = Box::new(CallbackFunctions {
+            logger: Some(ffi::vdcs_master_logger),
+            allocate_memory: Some(allocate),
+            free_memory: Some(free),
+            step_finished: None,
+            component_environment: &*env as *const LogEnvironment as *mut c_void,
+        });
+        let c_name =
+            CString::new(instance_name).map_err(|_| Error::new("instance name holds NUL"))?;
+        let c_guid =
+            CString::new(fmu.info.guid.as_str()).map_err(|_| Error::new("GUID holds NUL"))?;
+        let c_uri =
+            CString::new(fmu.resource_uri()).map_err(|_| Error::new("resource URI holds NUL"))?;
+        let component = unsafe {
+            (fmu.functions.instantiate)(
+                c_name.as_ptr(),
+                ffi::CO_SIMULATION,
+                c_guid.as_ptr(),
+                c_uri.as_ptr(),
+                &*callbacks,
+                0,
+                logging_on as c_int,
+            )
+        };
+        if component.is_null() {
+            let log = sink.messages.lock().map(|v| v.clone()).unwrap_or_default();
+            let detail: Vec<String> = log.iter().map(|m| m.message.clone()).collect();
+            return Err(Error::new(format!(
+                "fmi2Instantiate of {} ({}) returned NULL: {}",
+                instance_name,
+                fmu.info.model_identifier,
+                detail.join("; ")
+            )));
+        }
+        Ok(Slave {
+            fmu: fmu.clone(),
+            component,
+            name: instance_name.to_string(),
+            phase: Phase::Instantiated,
+            _callbacks: callbacks,
+            _env: env,
+            sink,
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+
+    /// Messages logged so far by this instance.
+    pub fn messages(&self) -> Vec<LogMessage> {
+        self.sink
+            .messages
+            .lock()
+            .map(|v| v.clone())
+            .unwrap_or_default()
+    }
+
+    fn check(&self, what: &str, status: ffi::Status) -> Result<(), Error> {
+        if status == ffi::OK || status == ffi::WARNING {
+            return Ok(());
+        }
+        let log = self.messages();
+        let tail: Vec<String> = log
+            .iter()
+            .rev()
+            .take(3)
+            .rev()
+            .map(|m| m.message.clone())
+            .collect();
+        Err(Error::new(format!(
+            "{}: {what} returned {}: {}",
+            self.name,
+            ffi::status_name(status),
+            tail.join("; ")
+        )))
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        let s = unsafe {
+            (self.fmu.functions.setup_experiment)(
+                self.component,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        let s = unsafe { (self.fmu.functions.enter_initialization_mode)(self.component) };
+        self.check("fmi2EnterInitializationMode", s)?;
+        self.phase = Phase::Initialization;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        let s = unsafe { (self.fmu.functions.exit_initialization_mode)(self.component) };
+        self.check("fmi2ExitInitializationMode", s)?;
+        self.phase = Phase::Stepping;
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        let s = unsafe { (self.fmu.functions.do_step)(self.component, t, h, 1) };
+        self.check(&format!("fmi2DoStep(t = {t}, h = {h})"), s)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        let s = unsafe { (self.fmu.functions.terminate)(self.component) };
+        self.phase = Phase::Terminated;
+        self.check("fmi2Terminate", s)
+    }
+
+    pub fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), out.len());
+        let s = unsafe {
+            (self.fmu.functions.get_real)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        };
+        self.check("fmi2GetReal", s)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        let s = unsafe {
+            (self.fmu.functions.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetReal", s)
+    }
+
+    pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), out.len());
+        let s = unsafe {
+            (self.fmu.functions.get_integer)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetInteger", s)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        let s = unsafe {
+            (self.fmu.functions.set_integer)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+            )
+        };
+        self.check("fmi2SetInteger", s)
+    }
+
+    pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
+        let mut raw = vec![0 as c_int; vrs.len()];
+        let s = unsafe {
+            (self.fmu.functions.get_boolean)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                raw.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetBoolean", s)?;
+        for (o, r) in out.iter_mut().zip(raw) {
+            *o = r != 0;
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+        let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
+        let s = unsafe {
+            (self.fmu.functions.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), raw.as_ptr())
+        };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    /// Read one variable of any numeric type as f64 (Booleans as 0/1).
+    pub fn get_as_f64(&self, var: &ScalarVariable) -> Result<f64, Error> {
+        let vr = [var.value_reference];
+        Ok(match var.kind {
+            VarKind::Real => {
+                let mut x = [0.0];
+                self.get_real(&vr, &mut x)?;
+                x[0]
+            }
+            VarKind::Integer => {
+                let mut x = [0];
+                self.get_integer(&vr, &mut x)?;
+                x[0] as f64
+            }
+            VarKind::Boolean => {
+                let mut x = [false];
+                self.get_boolean(&vr, &mut x)?;
+                x[0] as i32 as f64
+            }
+            VarKind::String => {
+                return Err(Error::new(format!(
+                    "{}: {} is a String",
+                    self.name, var.name
+                )))
+            }
+        })
+    }
+
+    /// Set one variable of any numeric type from f64 (Integers must be
+    /// whole numbers, Booleans 0 or 1).
+    pub fn set_from_f64(&mut self, var: &ScalarVariable, x: f64) -> Result<(), Error> {
+        let vr = [var.value_reference];
+        match var.kind {
+            VarKind::Real => self.set_real(&vr, &[x]),
+            VarKind::Integer => {
+                if x.fract() != 0.0 || !x.is_finite() {
+                    return Err(Error::new(format!(
+                        "{}: {} is an Integer, got {x}",
+                        self.name, var.name
+                    )));
+                }
+                self.set_integer(&vr, &[x as i32])
+            }
+            VarKind::Boolean => self.set_boolean(&vr, &[x != 0.0]),
+            VarKind::String => Err(Error::new(format!(
+                "{}: {} is a String",
+                self.name, var.name
+            ))),
+        }
+    }
+
+    /// Set a variable by name (parameters before initialization, inputs).
+    pub fn set_by_name(&mut self, name: &str, x: f64) -> Result<(), Error> {
+        let fmu = self.fmu.clone();
+        let var = fmu.variable(name)?;
+        self.set_from_f64(var, x)
+    }
+
+    pub fn get_by_name(&self, name: &str) -> Result<f64, Error> {
+        let var = self.fmu.variable(name)?;
+        self.get_as_f64(var)
+    }
+}
+
+impl Drop for Slave {
+    fn drop(&mut self) {
+        if self.phase == Phase::Stepping {
+            unsafe { (self.fmu.functions.terminate)(self.component) };
+        }
+        unsafe { (self.fmu.functions.free_instance)(self.component) };
+    }
+}

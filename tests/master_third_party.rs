@@ -1,0 +1,108 @@
+//! The master against an FMU that has nothing of ours in it: a C fixture
+//! compiled and zipped by the test, loaded through dlopen.
+
+mod common;
+
+use vdcs_crash::master::{Fmu, Port, Slave, System};
+
+#[test]
+fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {
+    let dir = common::scratch("master_c_fmu");
+    let fmu = Fmu::load(&common::build_third_party_fmu(&dir, None)).unwrap();
+    assert_eq!(fmu.info.model_identifier, "ThirdPartyBrake");
+    let a = Slave::instantiate(&fmu, "a", false).unwrap();
+    let b = Slave::instantiate(&fmu, "b", false).unwrap();
+    let mut sys = System::new(vec![a, b]).unwrap();
+    sys.connect(&Port::new("a", "torque_front"), &Port::new("b", "v"))
+        .unwrap();
+    sys.slave_mut("a").unwrap().set_by_name("v", 10.0).unwrap();
+    sys.slave_mut("b")
+        .unwrap()
+        .set_by_name("front_torque", 100.0)
+        .unwrap();
+    sys.initialize(0.0, Some(1.0)).unwrap();
+    let h = 1e-3;
+    let decay: f64 = (-h / 0.01f64).exp();
+    for k in 0..50 {
+        sys.step(k as f64 * h, h).unwrap();
+        let n = (k + 1) as i32;
+        let ta = sys.slave("a").unwrap().get_by_name("torque_front").unwrap();
+        let tb = sys.slave("b").unwrap().get_by_name("torque_front").unwrap();
+        assert!(
+            (ta - 2000.0 * (1.0 - decay.powi(n))).abs() < 1e-9,
+            "step {n}: a = {ta}"
+        );
+        // b sees a's output of the previous communication point: at the
+        // first step that is 0 (below v_off), so b starts one step late.
+        let expect_b = 100.0 * (1.0 - decay.powi(n - 1));
+        assert!(
+            (tb - expect_b).abs() < 1e-9,
+            "step {n}: b = {tb}, expected {expect_b}"
+        );
+    }
+    sys.terminate().unwrap();
+}
+
+#[test]
+fn connections_are_checked_against_the_description() {
+    let dir = common::scratch("master_c_fmu_checks");
+    let fmu = Fmu::load(&common::build_third_party_fmu(&dir, None)).unwrap();
+    let a = Slave::instantiate(&fmu, "a", false).unwrap();
+    let b = Slave::instantiate(&fmu, "b", false).unwrap();
+    let mut sys = System::new(vec![a, b]).unwrap();
+    let e = sys
+        .connect(&Port::new("a", "v"), &Port::new("b", "v"))
+        .unwrap_err();
+    assert!(e.to_string().contains("not an output"), "{e}");
+    let e = sys
+        .connect(&Port::new("a", "torque_rear"), &Port::new("b", "tau"))
+        .unwrap_err();
+    assert!(e.to_string().contains("not an input"), "{e}");
+    let e = sys
+        .connect(&Port::new("a", "nope"), &Port::new("b", "v"))
+        .unwrap_err();
+    assert!(e.to_string().contains("no variable"), "{e}");
+    sys.connect(&Port::new("a", "torque_rear"), &Port::new("b", "v"))
+        .unwrap();
+    let e = sys
+        .connect(&Port::new("a", "torque_front"), &Port::new("b", "v"))
+        .unwrap_err();
+    assert!(e.to_string().contains("already fed"), "{e}");
+    assert_eq!(sys.unconnected_inputs("a").unwrap(), vec!["v".to_string()]);
+}
+
+#[test]
+fn a_failing_instantiate_reports_the_fmus_own_message() {
+    // The description's GUID differs from the binary's: the C FMU refuses
+    // and logs through the variadic logger with a "%s" argument.
+    let dir = common::scratch("master_c_fmu_guid");
+    let fmu = Fmu::load(&common::build_third_party_fmu(&dir, Some("{other}"))).unwrap();
+    let e = Slave::instantiate(&fmu, "x", false)
+        .err()
+        .expect("instantiate must fail");
+    assert!(e.to_string().contains("wrong GUID {other}"), "{e}");
+}
+
+#[test]
+fn a_step_error_carries_the_instance_name() {
+    let dir = common::scratch("master_c_fmu_err");
+    let fmu = Fmu::load(&common::build_third_party_fmu(&dir, None)).unwrap();
+    let mut s = Slave::instantiate(&fmu, "brake", false).unwrap();
+    s.set_by_name("tau", -1.0).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    let e = s.exit_initialization_mode().unwrap_err().to_string();
+    assert!(
+        e.contains("brake") && e.contains("tau must be > 0") && e.contains("fmi2Error"),
+        "{e}"
+    );
+}
+
+#[test]
+fn loading_rejects_what_is_not_an_fmu() {
+    let dir = common::scratch("master_not_fmu");
+    let p = dir.join("junk.fmu");
+    std::fs::write(&p, b"not a zip").unwrap();
+    assert!(Fmu::load(&p).is_err());
+    assert!(Fmu::load(&dir.join("missing.fmu")).is_err());
+}
