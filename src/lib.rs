@@ -1,3 +1,4 @@
 pub mod description;
 pub mod fmi2;
 pub mod master;
+pub mod study;

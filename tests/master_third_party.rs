@@ -25,7 +25,7 @@ fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {
     let decay: f64 = (-h / 0.01f64).exp();
     for k in 0..50 {
         sys.step(k as f64 * h, h).unwrap();
-        let n = (k + 1) as i32;
+        let n = k + 1;
         let ta = sys.slave("a").unwrap().get_by_name("torque_front").unwrap();
         let tb = sys.slave("b").unwrap().get_by_name("torque_front").unwrap();
         assert!(

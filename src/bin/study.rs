@@ -1,0 +1,158 @@
+//! The paper's study through the FMUs (see README): runs every scenario,
+//! case and impact speed as a co-simulation of the packed FMUs and writes
+//! results/ (study.csv, runs.csv, report.md, histories/, figures/, ssp/).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+use vdcs_crash::master::{FirstInputs, Fmu, Mapping};
+use vdcs_crash::study::{
+    self, Case, End, FmuSet, Replacement, RestRule, Role, Scenario, Settings, StudyConfig,
+};
+
+const USAGE: &str = "usage: study [options]
+  --fmus DIR              folder with CrashPlant.fmu, AbsController.fmu, ActiveSuspension.fmu (default fmus)
+  --out DIR               output folder (default results)
+  --scenarios LIST        comma-separated: full,offset (default both)
+  --cases LIST            free_rolling,abs,anti_pitch,under_pitch (default all)
+  --speeds LIST           impact speeds in km/h (default 25,40,55,70,85)
+  --step H                communication step in s (default 0.001)
+  --threads N             parallel runs (default: all cores)
+  --t-end T               end every run at T s instead of when the car is at rest
+  --t-max T               time limit of the at-rest rule (default 6.5 s)
+  --zero-first-inputs     inputs are 0 during the first step, as fmpy's SSP runner does
+  --controller-fmu PATH   a user's FMI 2.0 CS FMU in place of one of our controllers
+  --replaces abs|suspension   which one it replaces (default abs)
+  --mapping FILE          its coupling: lines `from.var -> to.var` and `set comp.var = value`
+                          (components: plant, abs, suspension); unmapped inputs couple by equal names
+  --no-figures, --no-ssp  skip those outputs";
+
+fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
+    s.split(',').map(|x| f(x.trim())).collect()
+}
+
+fn main() -> ExitCode {
+    match real_main() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("study: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn real_main() -> Result<(), String> {
+    let start = Instant::now();
+    let mut fmus_dir = PathBuf::from("fmus");
+    let mut cfg = StudyConfig {
+        scenarios: Scenario::ALL.to_vec(),
+        cases: Case::ALL.to_vec(),
+        speeds_kmh: study::SPEEDS_KMH.to_vec(),
+        settings: Settings::default(),
+        threads: std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1),
+        out: PathBuf::from("results"),
+        figures: true,
+        ssp: true,
+    };
+    let mut rest = RestRule::default();
+    let mut t_end: Option<f64> = None;
+    let mut controller: Option<PathBuf> = None;
+    let mut mapping: Option<PathBuf> = None;
+    let mut role = Role::Abs;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut val = || {
+            args.next()
+                .ok_or_else(|| format!("{a} needs a value\n{USAGE}"))
+        };
+        let num = |s: String| s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"));
+        match a.as_str() {
+            "--fmus" => fmus_dir = PathBuf::from(val()?),
+            "--out" => cfg.out = PathBuf::from(val()?),
+            "--scenarios" => cfg.scenarios = parse_list(&val()?, Scenario::parse)?,
+            "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
+            "--speeds" => {
+                cfg.speeds_kmh = parse_list(&val()?, |s| {
+                    s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))
+                })?
+            }
+            "--step" => cfg.settings.step = num(val()?)?,
+            "--threads" => cfg.threads = val()?.parse().map_err(|e| format!("--threads: {e}"))?,
+            "--t-end" => t_end = Some(num(val()?)?),
+            "--t-max" => rest.t_max = num(val()?)?,
+            "--zero-first-inputs" => cfg.settings.first_inputs = FirstInputs::Zero,
+            "--controller-fmu" => controller = Some(PathBuf::from(val()?)),
+            "--mapping" => mapping = Some(PathBuf::from(val()?)),
+            "--replaces" => {
+                role = match val()?.as_str() {
+                    "abs" => Role::Abs,
+                    "suspension" => Role::Suspension,
+                    other => return Err(format!("--replaces {other:?}: abs or suspension")),
+                }
+            }
+            "--no-figures" => cfg.figures = false,
+            "--no-ssp" => cfg.ssp = false,
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
+        }
+    }
+    if cfg.settings.step.is_nan() || cfg.settings.step <= 0.0 {
+        return Err("--step must be > 0".into());
+    }
+    cfg.settings.end = match t_end {
+        Some(t) => End::At(t),
+        None => End::Rest(rest),
+    };
+    if mapping.is_some() && controller.is_none() {
+        return Err("--mapping goes with --controller-fmu".into());
+    }
+    let mut fmus =
+        FmuSet::load(&fmus_dir).map_err(|e| format!("{e} (build them with scripts/study.sh)"))?;
+    if let Some(path) = controller {
+        let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
+        let mapping = match mapping {
+            Some(m) => {
+                let text =
+                    std::fs::read_to_string(&m).map_err(|e| format!("{}: {e}", m.display()))?;
+                Mapping::parse(&text).map_err(|e| format!("{}: {e}", m.display()))?
+            }
+            None => Mapping::default(),
+        };
+        println!(
+            "using {} ({}) in place of our {}",
+            path.display(),
+            fmu.info.model_name,
+            role.component()
+        );
+        fmus.replacement = Some(Replacement { role, fmu, mapping });
+    }
+    std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
+    let n = cfg.jobs().len();
+    println!(
+        "study: {n} runs, communication step {} ms, {} threads, output in {}",
+        cfg.settings.step * 1e3,
+        cfg.threads,
+        cfg.out.display()
+    );
+    let out =
+        study::run_study(&fmus, &cfg, &|line| println!("{line}")).map_err(|e| e.to_string())?;
+    for f in out
+        .files
+        .iter()
+        .filter(|f| !f.starts_with(cfg.out.join("histories")))
+    {
+        println!("wrote {}", f.display());
+    }
+    println!(
+        "wrote {} time histories under {}",
+        n,
+        cfg.out.join("histories").display()
+    );
+    println!("total time {:.1} s", start.elapsed().as_secs_f64());
+    Ok(())
+}

@@ -1,0 +1,195 @@
+//! The paper's study through the FMUs: 2 scenarios x 4 VDCS cases x 5
+//! impact speeds, each a co-simulation by the project's own master of the
+//! packed FMUs the case needs, from the VDCS trigger (1.5 s before the
+//! impact) until the car is at rest; then the CSV files, the report against
+//! the paper's Table 2, the figures and one SSP file per case.
+
+pub mod cases;
+pub mod figures;
+pub mod report;
+pub mod run;
+pub mod signals;
+pub mod solve;
+pub mod ssp;
+pub mod table;
+
+pub use cases::{Case, Scenario};
+pub use run::{End, FmuSet, Replacement, RestRule, Role, RunResult, Settings};
+
+use crate::master::Error;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Instant;
+
+pub const SPEEDS_KMH: [f64; 5] = [25.0, 40.0, 55.0, 70.0, 85.0];
+
+pub struct StudyConfig {
+    pub scenarios: Vec<Scenario>,
+    pub cases: Vec<Case>,
+    pub speeds_kmh: Vec<f64>,
+    pub settings: Settings,
+    pub threads: usize,
+    pub out: PathBuf,
+    pub figures: bool,
+    pub ssp: bool,
+}
+
+/// One run of the study, in a fixed order (scenario, case, speed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Job {
+    pub scenario: Scenario,
+    pub case: Case,
+    pub speed_kmh: f64,
+}
+
+impl StudyConfig {
+    pub fn jobs(&self) -> Vec<Job> {
+        let mut v = Vec::new();
+        for &scenario in &self.scenarios {
+            for &case in &self.cases {
+                for &speed_kmh in &self.speeds_kmh {
+                    v.push(Job {
+                        scenario,
+                        case,
+                        speed_kmh,
+                    });
+                }
+            }
+        }
+        v
+    }
+}
+
+pub struct StudyOutput {
+    pub runs: Vec<RunResult>,
+    pub files: Vec<PathBuf>,
+    pub wall_time_s: f64,
+}
+
+/// Run every job on `threads` threads (runs are independent: each has its
+/// own instances), printing progress; results come back in job order.
+pub fn run_jobs(
+    fmus: &FmuSet,
+    jobs: &[Job],
+    settings: &Settings,
+    threads: usize,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<Vec<RunResult>, Error> {
+    let threads = if fmus.allows_parallel_instances() {
+        threads.max(1)
+    } else {
+        1
+    };
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<RunResult, Error>>>> =
+        Mutex::new(jobs.iter().map(|_| None).collect());
+    let start = Instant::now();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(jobs.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                let Some(job) = jobs.get(i) else { break };
+                let t0 = Instant::now();
+                let r = run::run(fmus, job.scenario, job.case, job.speed_kmh, settings);
+                let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+                let what = format!("{} {} {} km/h", job.scenario.name(), job.case.name(), job.speed_kmh);
+                match &r {
+                    Ok(r) => progress(&format!(
+                        "[{n:>2}/{}] {what:<28} v0 = {:7.3} m/s, d0 = {:7.3} m, impact {:.4} s at {:.4} m/s, end {:.3} s{} ({:.2} s, total {:.1} s)",
+                        jobs.len(),
+                        r.solution.v0,
+                        r.solution.d0,
+                        r.impact_time,
+                        r.impact_speed,
+                        r.end_time,
+                        if r.came_to_rest { "" } else { " (time limit)" },
+                        t0.elapsed().as_secs_f64(),
+                        start.elapsed().as_secs_f64()
+                    )),
+                    Err(e) => progress(&format!("[{n:>2}/{}] {what}: FAILED: {e}", jobs.len())),
+                }
+                results.lock().expect("a worker panicked")[i] = Some(r);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("a worker panicked")
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect()
+}
+
+/// The whole study: runs, CSV files, report, figures, SSPs.
+pub fn run_study(
+    fmus: &FmuSet,
+    cfg: &StudyConfig,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<StudyOutput, Error> {
+    let start = Instant::now();
+    let io = |p: &Path, e: std::io::Error| Error::new(format!("{}: {e}", p.display()));
+    let history_dir = cfg.out.join("histories");
+    std::fs::create_dir_all(&history_dir).map_err(|e| io(&history_dir, e))?;
+    let jobs = cfg.jobs();
+    let runs = run_jobs(fmus, &jobs, &cfg.settings, cfg.threads, progress)?;
+    let mut files = Vec::new();
+    for r in &runs {
+        let p = history_dir.join(format!(
+            "{}_{}_{}kmh.csv",
+            r.scenario.name(),
+            r.case.name(),
+            r.speed_kmh
+        ));
+        r.history.write_csv(&p).map_err(|e| io(&p, e))?;
+        files.push(p);
+    }
+    let rows: Vec<table::Row> = runs.iter().map(table::Row::from_run).collect();
+    let write = |name: &str, text: &str, files: &mut Vec<PathBuf>| -> Result<(), Error> {
+        let p = cfg.out.join(name);
+        std::fs::write(&p, text).map_err(|e| io(&p, e))?;
+        files.push(p);
+        Ok(())
+    };
+    write("study.csv", &table::study_csv(&rows), &mut files)?;
+    write("runs.csv", &table::runs_csv(&runs), &mut files)?;
+    if cfg.figures {
+        progress("figures ...");
+        files.extend(figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?);
+    }
+    if cfg.ssp {
+        progress("SSP files ...");
+        for &case in &cfg.cases {
+            // Default parameters of the file: the full-frontal run at
+            // 70 km/h if the study made it, else the case's first run.
+            let pick = runs
+                .iter()
+                .find(|r| r.case == case && r.scenario == Scenario::Full && r.speed_kmh == 70.0)
+                .or_else(|| runs.iter().find(|r| r.case == case));
+            let Some(r) = pick else { continue };
+            let text = ssp::ssd(
+                fmus,
+                r.scenario,
+                case,
+                r.solution.v0,
+                r.solution.d0,
+                &cfg.settings,
+                r.end_time,
+            )?;
+            let used: Vec<_> = fmus.components(case).into_iter().map(|(_, f)| f).collect();
+            files.push(ssp::write_ssp(&cfg.out.join("ssp"), case, &text, &used)?);
+        }
+    }
+    let wall_time_s = start.elapsed().as_secs_f64();
+    write(
+        "report.md",
+        &report::markdown(&rows, &runs, cfg.settings.step, wall_time_s),
+        &mut files,
+    )?;
+    Ok(StudyOutput {
+        runs,
+        files,
+        wall_time_s,
+    })
+}

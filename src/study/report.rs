@@ -1,0 +1,190 @@
+//! The markdown report: the full-frontal results side by side with the
+//! paper's Table 2, with the relative error of every cell.
+
+use super::cases::Case;
+use super::run::RunResult;
+use super::table::Row;
+
+pub const TABLE2_SPEEDS: [f64; 5] = [25.0, 40.0, 55.0, 70.0, 85.0];
+
+/// (metric title, index into `Row::values`, rows per case in `Case::ALL`
+/// order) -- the paper's Table 2, copied from the spec, section 8.
+pub const TABLE2: [(&str, usize, [[f64; 5]; 4]); 4] = [
+    (
+        "max deformation (m)",
+        0,
+        [
+            [0.2422, 0.4388, 0.6309, 0.8491, 1.0895],
+            [0.2306, 0.4258, 0.6187, 0.8397, 1.0798],
+            [0.2309, 0.4248, 0.6181, 0.8381, 1.0798],
+            [0.2309, 0.4247, 0.6177, 0.8368, 1.0777],
+        ],
+    ),
+    (
+        "max deceleration (g)",
+        1,
+        [
+            [16.5988, 25.5868, 31.8283, 36.0064, 39.7748],
+            [17.2676, 25.4312, 31.5362, 35.7414, 39.6217],
+            [17.3548, 25.8653, 31.5831, 35.8, 39.6868],
+            [17.3548, 25.9496, 31.6441, 35.8297, 39.7053],
+        ],
+    ),
+    (
+        "max pitch (deg)",
+        2,
+        [
+            [3.562, 6.5493, 9.6528, 12.8438, 16.3658],
+            [5.7222, 10.2092, 15.426, 20.5462, 26.2699],
+            [2.7121, 5.2219, 7.6425, 10.0766, 12.904],
+            [1.0553, 2.147, 2.9148, 3.2913, 3.5714],
+        ],
+    ),
+    (
+        "max pitch acceleration (deg/s^2)",
+        3,
+        [
+            [842.193, 1645.342, 1907.999, 2166.181, 2505.821],
+            [1127.298, 2026.855, 2376.793, 3275.938, 3950.203],
+            [851.602, 1439.692, 1599.415, 1755.704, 2111.722],
+            [417.494, 940.9045, 992.9309, 1002.639, 1009.241],
+        ],
+    ),
+];
+
+/// Relative error of a model value against the paper's, as a signed
+/// percentage with one decimal ("+2.3 %", "-0.4 %").
+pub fn relative_error(model: f64, paper: f64) -> String {
+    let e = (model - paper) / paper * 100.0;
+    // Avoid "-0.0 %" for errors that round to zero.
+    let e = if e.abs() < 0.05 { 0.0 } else { e };
+    format!("{e:+.1} %")
+}
+
+fn find(rows: &[Row], case: Case, speed: f64) -> Option<&Row> {
+    rows.iter()
+        .find(|r| r.scenario == "full" && r.case == case.name() && r.speed_kmh == speed)
+}
+
+/// The report. `rows` are the study's rows (any subset); cells of Table 2
+/// without a run say so.
+pub fn markdown(rows: &[Row], runs: &[RunResult], step: f64, wall_time_s: f64) -> String {
+    let mut s = String::new();
+    s.push_str("# Study results: full frontal impact against the paper's Table 2\n\n");
+    s.push_str(&format!(
+        "Co-simulation of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
+         communication step {} ms); the impact speed is the speed at first contact, the initial \
+         speed solved so that it is met at t = 1.5 s after the VDCS trigger. Each cell: \
+         model / paper (relative error). Wall time of the study: {:.1} s.\n\n",
+        step * 1e3,
+        wall_time_s
+    ));
+    for (title, idx, paper) in TABLE2 {
+        s.push_str(&format!("## {title}\n\n| case |"));
+        for v in TABLE2_SPEEDS {
+            s.push_str(&format!(" {v} km/h |"));
+        }
+        s.push_str("\n| --- |");
+        for _ in TABLE2_SPEEDS {
+            s.push_str(" --- |");
+        }
+        s.push('\n');
+        for (ci, case) in Case::ALL.into_iter().enumerate() {
+            s.push_str(&format!("| {} |", case.label()));
+            for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+                let p = paper[ci][si];
+                match find(rows, case, v) {
+                    Some(r) => {
+                        let m = r.values[idx];
+                        s.push_str(&format!(
+                            " {} / {} ({}) |",
+                            sig4(m),
+                            p,
+                            relative_error(m, p)
+                        ))
+                    }
+                    None => s.push_str(&format!(" not run / {p} |")),
+                }
+            }
+            s.push('\n');
+        }
+        s.push('\n');
+    }
+    s.push_str("## Impact conditions of every run\n\n");
+    s.push_str("| scenario | case | speed (km/h) | v0 (m/s) | d0 (m) | impact time (s) | impact speed error (m/s) | end (s) | at rest |\n");
+    s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for r in runs {
+        s.push_str(&format!(
+            "| {} | {} | {} | {:.4} | {:.4} | {:.4} | {:+.1e} | {:.3} | {} |\n",
+            r.scenario.name(),
+            r.case.name(),
+            r.speed_kmh,
+            r.solution.v0,
+            r.solution.d0,
+            r.impact_time,
+            r.impact_speed - r.speed_kmh / 3.6,
+            r.end_time,
+            if r.came_to_rest {
+                "yes"
+            } else {
+                "no (time limit)"
+            }
+        ));
+    }
+    s
+}
+
+/// Four significant digits, like the paper's table.
+fn sig4(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_error_is_signed_percent_with_one_decimal() {
+        assert_eq!(relative_error(1.023, 1.0), "+2.3 %");
+        assert_eq!(relative_error(0.9, 1.0), "-10.0 %");
+        assert_eq!(relative_error(1.0, 1.0), "+0.0 %");
+        assert_eq!(relative_error(0.99999, 1.0), "+0.0 %");
+        assert_eq!(relative_error(3.2913 * 0.5, 3.2913), "-50.0 %");
+    }
+
+    #[test]
+    fn sig4_matches_the_tables_precision() {
+        assert_eq!(sig4(0.84912), "0.8491");
+        assert_eq!(sig4(36.00641), "36.01");
+        assert_eq!(sig4(2166.181), "2166");
+        assert_eq!(sig4(12345.6), "12346");
+    }
+
+    #[test]
+    fn report_sets_each_cell_beside_the_paper() {
+        let rows = vec![Row {
+            scenario: "full",
+            case: "abs",
+            speed_kmh: 70.0,
+            values: [
+                0.8397 * 1.01,
+                35.7414,
+                20.5462 * 0.9,
+                3275.938,
+                0.0,
+                0.0,
+                0.0,
+            ],
+        }];
+        let md = markdown(&rows, &[], 1e-3, 1.0);
+        assert!(md.contains("| ABS | not run / 0.2306 |"), "{md}");
+        assert!(md.contains(" 0.8481 / 0.8397 (+1.0 %) |"), "{md}");
+        assert!(md.contains(" 18.49 / 20.5462 (-10.0 %) |"), "{md}");
+        assert!(md.contains(" 3276 / 3275.938 (+0.0 %) |"), "{md}");
+        assert_eq!(md.matches("## max").count(), 4);
+    }
+}

@@ -1,0 +1,421 @@
+//! One co-simulation run of a case: building the coupled system from the
+//! FMUs, the pre-impact solve, the crash run and its stop rule.
+
+use super::cases::{Case, Scenario};
+use super::signals as sig;
+use super::solve::{self, PreImpact, Solution};
+use crate::master::{Error, FirstInputs, Fmu, Mapping, Slave, System};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Nominal impact time after the VDCS trigger (t = 0).
+pub const T_IMPACT: f64 = 1.5;
+/// Tolerance of the initial-speed solve on the speed at T_IMPACT; the
+/// requirement is 1e-3 m/s.
+pub const SPEED_TOLERANCE: f64 = 1e-4;
+/// Barrier distance of the pre-impact runs: far enough never to be reached.
+pub const FAR_AWAY: f64 = 1000.0;
+
+/// When a crash run ends. The car has "come to rest" when, after the
+/// contact has begun and ended, pitch rate and yaw rate are below
+/// `rate_limit` and the longitudinal deceleration below `decel_limit`
+/// at every communication point for `hold` seconds (a free-rolling car
+/// that rebounds keeps rolling backwards at constant speed, so the rule is
+/// on accelerations and rotation rates, not on speed). `t_max` caps the run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RestRule {
+    pub rate_limit: f64,
+    pub decel_limit: f64,
+    pub hold: f64,
+    pub t_max: f64,
+}
+
+impl Default for RestRule {
+    fn default() -> Self {
+        RestRule {
+            rate_limit: 1.0 / sig::DEG,
+            decel_limit: 0.02,
+            hold: 0.2,
+            t_max: 6.5,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum End {
+    Rest(RestRule),
+    /// Fixed end time (for comparisons with masters that have no stop rule).
+    At(f64),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Communication step [s].
+    pub step: f64,
+    pub end: End,
+    pub first_inputs: FirstInputs,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            step: 1e-3,
+            end: End::Rest(RestRule::default()),
+            first_inputs: FirstInputs::Outputs,
+        }
+    }
+}
+
+/// Which of our controllers a user's FMU replaces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Abs,
+    Suspension,
+}
+
+impl Role {
+    pub fn component(self) -> &'static str {
+        match self {
+            Role::Abs => sig::ABS,
+            Role::Suspension => sig::SUSPENSION,
+        }
+    }
+}
+
+pub struct Replacement {
+    pub role: Role,
+    pub fmu: Arc<Fmu>,
+    /// Connections and parameters for it; inputs it leaves unconnected fall
+    /// back to coupling by equal names.
+    pub mapping: Mapping,
+}
+
+/// The FMUs of the study, loaded once and shared by all runs.
+pub struct FmuSet {
+    pub plant: Arc<Fmu>,
+    pub abs: Arc<Fmu>,
+    pub suspension: Arc<Fmu>,
+    pub replacement: Option<Replacement>,
+}
+
+impl FmuSet {
+    pub fn load(dir: &Path) -> Result<FmuSet, Error> {
+        Ok(FmuSet {
+            plant: Fmu::load(&dir.join(sig::PLANT_FMU))?,
+            abs: Fmu::load(&dir.join(sig::ABS_FMU))?,
+            suspension: Fmu::load(&dir.join(sig::SUSPENSION_FMU))?,
+            replacement: None,
+        })
+    }
+
+    /// Whether runs may go in parallel threads.
+    pub fn allows_parallel_instances(&self) -> bool {
+        let mut all = vec![&self.plant, &self.abs, &self.suspension];
+        if let Some(r) = &self.replacement {
+            all.push(&r.fmu);
+        }
+        all.iter()
+            .all(|f| !f.info.can_be_instantiated_only_once_per_process)
+    }
+
+    /// Components (name, FMU) of a case.
+    pub fn components(&self, case: Case) -> Vec<(&'static str, Arc<Fmu>)> {
+        let pick = |role: Role, ours: &Arc<Fmu>| match &self.replacement {
+            Some(r) if r.role == role => r.fmu.clone(),
+            _ => ours.clone(),
+        };
+        let mut v = vec![(sig::PLANT, self.plant.clone())];
+        if case.uses_abs() {
+            v.push((sig::ABS, pick(Role::Abs, &self.abs)));
+        }
+        if case.suspension_mode().is_some() {
+            v.push((sig::SUSPENSION, pick(Role::Suspension, &self.suspension)));
+        }
+        v
+    }
+
+    /// Instantiate and connect the case's system and set its parameters
+    /// (not yet initialized).
+    pub fn build(&self, scenario: Scenario, case: Case, v0: f64, d0: f64) -> Result<System, Error> {
+        let mut slaves = Vec::new();
+        for (name, fmu) in self.components(case) {
+            slaves.push(Slave::instantiate(&fmu, name, false)?);
+        }
+        let mut sys = System::new(slaves)?;
+        if let Some(r) = &self.replacement {
+            let present = |c: &str| self.components(case).iter().any(|(n, _)| *n == c);
+            for (from, to) in &r.mapping.connections {
+                if present(&from.component) && present(&to.component) {
+                    sys.connect(from, to)?;
+                }
+            }
+        }
+        sys.connect_by_name()?;
+        for (name, value) in self.parameters(scenario, case, v0, d0) {
+            let (c, v) = name
+                .split_once('.')
+                .expect("parameter names are component.variable");
+            sys.slave_mut(c)?.set_by_name(v, value)?;
+        }
+        Ok(sys)
+    }
+
+    /// Parameters of a case as (component.variable, value), in the order they
+    /// are set; also written into the SSP files.
+    pub fn parameters(
+        &self,
+        scenario: Scenario,
+        case: Case,
+        v0: f64,
+        d0: f64,
+    ) -> Vec<(String, f64)> {
+        let mut p = vec![
+            (
+                format!("{}.{}", sig::PLANT, sig::P_SCENARIO),
+                scenario.plant_code() as f64,
+            ),
+            (format!("{}.{}", sig::PLANT, sig::P_V0), v0),
+            (format!("{}.{}", sig::PLANT, sig::P_D0), d0),
+        ];
+        let replaced = |role: Role| {
+            self.replacement
+                .as_ref()
+                .map(|r| r.role == role)
+                .unwrap_or(false)
+        };
+        if let Some(mode) = case.suspension_mode() {
+            if !replaced(Role::Suspension) {
+                p.push((format!("{}.{}", sig::SUSPENSION, sig::AS_MODE), mode as f64));
+            }
+        }
+        if let Some(r) = &self.replacement {
+            let present = self
+                .components(case)
+                .iter()
+                .any(|(n, _)| *n == r.role.component());
+            for (port, value) in &r.mapping.parameters {
+                if present || port.component == sig::PLANT {
+                    p.push((port.to_string(), *value));
+                }
+            }
+        }
+        p
+    }
+}
+
+/// Number of communication steps to reach `t` (times are k * h, never
+/// accumulated, so every master computes the same communication points).
+pub fn steps_to(t: f64, h: f64) -> u64 {
+    (t / h).round() as u64
+}
+
+/// Co-simulate the case up to the nominal impact time with the barrier far
+/// away: speed and travelled distance then, for the solver.
+pub fn pre_impact(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    v0: f64,
+    settings: &Settings,
+) -> Result<PreImpact, Error> {
+    let mut sys = fmus.build(scenario, case, v0, FAR_AWAY)?;
+    sys.set_first_inputs(settings.first_inputs);
+    let h = settings.step;
+    let n = steps_to(T_IMPACT, h);
+    sys.initialize(0.0, None)?;
+    for k in 0..n {
+        sys.step(k as f64 * h, h)?;
+    }
+    let plant = sys.slave(sig::PLANT)?;
+    let speed = plant.get_by_name(sig::SPEED)?;
+    let travelled = FAR_AWAY - plant.get_by_name(sig::DISTANCE)?;
+    sys.terminate()?;
+    Ok(PreImpact { speed, travelled })
+}
+
+pub fn solve_case(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+) -> Result<Solution, Error> {
+    let v_nominal = speed_kmh / 3.6;
+    solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, |v0| {
+        pre_impact(fmus, scenario, case, v0, settings)
+    })
+    .map_err(|e| {
+        Error::new(format!(
+            "{} {} {speed_kmh} km/h: {e}",
+            scenario.name(),
+            case.name()
+        ))
+    })
+}
+
+/// The maxima of one run (SI units, as the plant reports them).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Maxima {
+    pub crush: f64,
+    pub decel_g: f64,
+    pub pitch: f64,
+    pub pitch_acc: f64,
+    pub yaw: f64,
+    pub yaw_rate: f64,
+    pub yaw_acc: f64,
+}
+
+/// A recorded time history: column names and one row per communication
+/// point (time first).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct History {
+    pub columns: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl History {
+    pub fn column(&self, name: &str) -> Option<Vec<(f64, f64)>> {
+        let i = self.columns.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| (r[0], r[i])).collect())
+    }
+
+    pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
+        use std::io::Write;
+        let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
+        writeln!(w, "{}", self.columns.join(","))?;
+        for r in &self.rows {
+            let cells: Vec<String> = r.iter().map(|x| format!("{x:e}")).collect();
+            writeln!(w, "{}", cells.join(","))?;
+        }
+        w.flush()
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    pub scenario: Scenario,
+    pub case: Case,
+    pub speed_kmh: f64,
+    pub solution: Solution,
+    pub maxima: Maxima,
+    /// First contact as the plant saw it.
+    pub impact_time: f64,
+    pub impact_speed: f64,
+    pub end_time: f64,
+    /// Whether the rest rule ended the run (false: t_max or a fixed end).
+    pub came_to_rest: bool,
+    pub history: History,
+}
+
+/// The crash run: from the trigger until the car is at rest.
+pub fn crash_run(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    solution: Solution,
+    settings: &Settings,
+) -> Result<RunResult, Error> {
+    let mut sys = fmus.build(scenario, case, solution.v0, solution.d0)?;
+    sys.set_first_inputs(settings.first_inputs);
+    let h = settings.step;
+    sys.initialize(0.0, None)?;
+
+    let plant_fmu = fmus.plant.clone();
+    let var = |n: &str| plant_fmu.variable(n).cloned();
+    let recorded: Vec<(&str, crate::master::ScalarVariable, f64)> = sig::HISTORY
+        .iter()
+        .filter_map(|(col, name, f)| plant_fmu.info.variable(name).map(|v| (*col, v.clone(), *f)))
+        .collect();
+    let mut history = History {
+        columns: vec!["time_s".to_string()],
+        rows: Vec::new(),
+    };
+    history
+        .columns
+        .extend(recorded.iter().map(|(c, _, _)| c.to_string()));
+    let record = |sys: &System, t: f64, history: &mut History| -> Result<(), Error> {
+        let plant = sys.slave(sig::PLANT)?;
+        let mut row = Vec::with_capacity(recorded.len() + 1);
+        row.push(t);
+        for (_, v, f) in &recorded {
+            row.push(plant.get_as_f64(v)? * f);
+        }
+        history.rows.push(row);
+        Ok(())
+    };
+
+    let (v_contact, v_pitch_rate, v_yaw_rate, v_decel, v_impact_time) = (
+        var(sig::CONTACT)?,
+        var(sig::PITCH_RATE)?,
+        var(sig::YAW_RATE)?,
+        var(sig::DECEL_G)?,
+        var(sig::IMPACT_TIME)?,
+    );
+    let (n_max, rule) = match settings.end {
+        End::Rest(r) => (steps_to(r.t_max, h), Some(r)),
+        End::At(t) => (steps_to(t, h), None),
+    };
+    let hold_steps = rule.map(|r| steps_to(r.hold, h)).unwrap_or(0);
+    record(&sys, 0.0, &mut history)?;
+    let mut quiet = 0u64;
+    let mut k = 0u64;
+    let mut came_to_rest = false;
+    while k < n_max {
+        sys.step(k as f64 * h, h)?;
+        k += 1;
+        let t = k as f64 * h;
+        record(&sys, t, &mut history)?;
+        if let Some(r) = rule {
+            let p = sys.slave(sig::PLANT)?;
+            let after_contact =
+                p.get_as_f64(&v_impact_time)? >= 0.0 && p.get_as_f64(&v_contact)? < 0.5;
+            let still = p.get_as_f64(&v_pitch_rate)?.abs() < r.rate_limit
+                && p.get_as_f64(&v_yaw_rate)?.abs() < r.rate_limit
+                && p.get_as_f64(&v_decel)?.abs() < r.decel_limit;
+            quiet = if after_contact && still { quiet + 1 } else { 0 };
+            if quiet >= hold_steps {
+                came_to_rest = true;
+                break;
+            }
+        }
+    }
+    let p = sys.slave(sig::PLANT)?;
+    let g = |n: &str| p.get_by_name(n);
+    let maxima = Maxima {
+        crush: g(sig::MAX_CRUSH)?,
+        decel_g: g(sig::MAX_DECEL_G)?,
+        pitch: g(sig::MAX_PITCH)?,
+        pitch_acc: g(sig::MAX_PITCH_ACC)?,
+        yaw: g(sig::MAX_YAW)?,
+        yaw_rate: g(sig::MAX_YAW_RATE)?,
+        yaw_acc: g(sig::MAX_YAW_ACC)?,
+    };
+    let impact_time = g(sig::IMPACT_TIME)?;
+    let impact_speed = g(sig::IMPACT_SPEED)?;
+    sys.terminate()?;
+    Ok(RunResult {
+        scenario,
+        case,
+        speed_kmh,
+        solution,
+        maxima,
+        impact_time,
+        impact_speed,
+        end_time: k as f64 * h,
+        came_to_rest,
+        history,
+    })
+}
+
+/// Solve and run one case at one nominal impact speed.
+pub fn run(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+) -> Result<RunResult, Error> {
+    let solution = solve_case(fmus, scenario, case, speed_kmh, settings)?;
+    crash_run(fmus, scenario, case, speed_kmh, solution, settings)
+}

@@ -1,0 +1,62 @@
+//! Every variable name the study uses, in one place: the FMUs' interface
+//! as the study sees it. Adapting to a renamed FMU variable is one edit
+//! here.
+
+/// Component names in a coupled system (and in mapping files and SSPs).
+pub const PLANT: &str = "plant";
+pub const ABS: &str = "abs";
+pub const SUSPENSION: &str = "suspension";
+
+/// File names of our FMUs in the fmus/ folder.
+pub const PLANT_FMU: &str = "CrashPlant.fmu";
+pub const ABS_FMU: &str = "AbsController.fmu";
+pub const SUSPENSION_FMU: &str = "ActiveSuspension.fmu";
+
+/// Plant parameters the study sets.
+pub const P_SCENARIO: &str = "scenario";
+pub const P_V0: &str = "v0";
+pub const P_D0: &str = "d0";
+
+/// ActiveSuspension parameter selecting the strategy, and its values.
+pub const AS_MODE: &str = "mode";
+pub const AS_MODE_ANTI_PITCH: i32 = 1;
+pub const AS_MODE_UNDER_PITCH: i32 = 2;
+
+/// Plant outputs read by the study's logic.
+pub const SPEED: &str = "vehicle_speed";
+pub const DISTANCE: &str = "distance_to_barrier";
+pub const CONTACT: &str = "contact";
+pub const PITCH_RATE: &str = "pitch_rate";
+pub const YAW_RATE: &str = "yaw_rate";
+pub const DECEL_G: &str = "decel_g";
+pub const IMPACT_TIME: &str = "impact_time";
+pub const IMPACT_SPEED: &str = "impact_speed";
+
+/// Running maxima of magnitudes kept by the plant at every internal step
+/// (so the metrics do not depend on the communication step).
+pub const MAX_CRUSH: &str = "max_crush";
+pub const MAX_DECEL_G: &str = "max_decel_g";
+pub const MAX_PITCH: &str = "max_pitch";
+pub const MAX_PITCH_ACC: &str = "max_pitch_acc";
+pub const MAX_YAW: &str = "max_yaw";
+pub const MAX_YAW_RATE: &str = "max_yaw_rate";
+pub const MAX_YAW_ACC: &str = "max_yaw_acc";
+
+/// Time-history columns: (CSV header, plant output, factor from the
+/// plant's SI unit to the header's unit). Columns whose variable the
+/// plant lacks are left out of the file.
+pub const HISTORY: &[(&str, &str, f64)] = &[
+    ("crush_m", "crush", 1.0),
+    ("decel_g", DECEL_G, 1.0),
+    ("pitch_deg", "pitch", DEG),
+    ("pitch_rate_deg_s", PITCH_RATE, DEG),
+    ("pitch_acc_deg_s2", "pitch_acc", DEG),
+    ("yaw_deg", "yaw", DEG),
+    ("yaw_rate_deg_s", YAW_RATE, DEG),
+    ("yaw_acc_deg_s2", "yaw_acc", DEG),
+    ("vehicle_speed_m_s", SPEED, 1.0),
+    ("distance_to_barrier_m", DISTANCE, 1.0),
+    ("contact", CONTACT, 1.0),
+];
+
+pub const DEG: f64 = 180.0 / std::f64::consts::PI;

@@ -1,0 +1,169 @@
+//! Solving for the initial speed that gives the nominal impact speed.
+//!
+//! v(1.5 s; v0) comes from a co-simulation of the case's FMUs, so the
+//! solver sees only a black box. It is nearly v0 minus the speed lost to
+//! braking, i.e. slope about 1, so the first correction uses slope 1 and
+//! later ones the secant; a slope far from 1 (the car stopped before
+//! 1.5 s, or bang-bang ABS makes v jumpy) falls back to slope 1, and once
+//! the root is bracketed a step leaving the bracket becomes a bisection.
+//! scripts/fmpy_study.py repeats this algorithm operation by operation so
+//! both masters find the same v0 to the last bit.
+
+/// Result of the pre-impact phase for one trial initial speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreImpact {
+    /// Speed at the nominal impact time.
+    pub speed: f64,
+    /// Distance travelled until then.
+    pub travelled: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solution {
+    pub v0: f64,
+    /// Initial distance to the barrier = travelled distance.
+    pub d0: f64,
+    /// Speed reached at the nominal impact time (pre-impact run).
+    pub speed: f64,
+    /// Pre-impact simulations used.
+    pub evaluations: usize,
+}
+
+pub const MAX_EVALUATIONS: usize = 40;
+
+pub fn solve_initial_speed<E>(
+    v_nominal: f64,
+    tolerance: f64,
+    mut pre_impact: impl FnMut(f64) -> Result<PreImpact, E>,
+) -> Result<Solution, SolveError<E>> {
+    let mut x = v_nominal;
+    let mut p = pre_impact(x).map_err(SolveError::Simulation)?;
+    let mut r = p.speed - v_nominal;
+    let mut evaluations = 1;
+    // Bracket: (x, r) with r < 0 and with r > 0.
+    let mut lo: Option<(f64, f64)> = None;
+    let mut hi: Option<(f64, f64)> = None;
+    let mut prev: Option<(f64, f64)> = None;
+    loop {
+        if r.abs() < tolerance {
+            return Ok(Solution {
+                v0: x,
+                d0: p.travelled,
+                speed: p.speed,
+                evaluations,
+            });
+        }
+        if r < 0.0 {
+            lo = Some((x, r));
+        } else {
+            hi = Some((x, r));
+        }
+        if evaluations >= MAX_EVALUATIONS {
+            return Err(SolveError::NoConvergence { v0: x, residual: r });
+        }
+        let mut slope = 1.0;
+        if let Some((xp, rp)) = prev {
+            let s = (r - rp) / (x - xp);
+            if s.is_finite() && (0.2..=5.0).contains(&s) {
+                slope = s;
+            }
+        }
+        let mut next = x - r / slope;
+        if let (Some((xl, _)), Some((xh, _))) = (lo, hi) {
+            let (a, b) = if xl < xh { (xl, xh) } else { (xh, xl) };
+            if !(next > a && next < b) {
+                next = 0.5 * (xl + xh);
+            }
+        }
+        prev = Some((x, r));
+        x = next;
+        p = pre_impact(x).map_err(SolveError::Simulation)?;
+        r = p.speed - v_nominal;
+        evaluations += 1;
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolveError<E> {
+    Simulation(E),
+    NoConvergence { v0: f64, residual: f64 },
+}
+
+impl<E: std::fmt::Display> std::fmt::Display for SolveError<E> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolveError::Simulation(e) => write!(f, "pre-impact simulation: {e}"),
+            SolveError::NoConvergence { v0, residual } => write!(
+                f,
+                "initial speed did not converge in {MAX_EVALUATIONS} simulations (last v0 = {v0} m/s, speed error {residual} m/s)"
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn solve(v_nom: f64, f: impl Fn(f64) -> f64) -> Solution {
+        solve_initial_speed::<()>(v_nom, 1e-4, |v0| {
+            Ok(PreImpact {
+                speed: f(v0),
+                travelled: 2.0 * v0,
+            })
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn constant_speed_needs_one_evaluation() {
+        let s = solve(19.4, |v0| v0);
+        assert_eq!((s.v0, s.evaluations), (19.4, 1));
+        assert_eq!(s.d0, 38.8);
+    }
+
+    #[test]
+    fn uniform_braking_is_found_in_two_evaluations() {
+        // 0.96 g for 1.5 s.
+        let dv = 0.96 * 9.81 * 1.5;
+        let s = solve(6.944, |v0| v0 - dv);
+        assert!((s.speed - 6.944).abs() < 1e-4);
+        assert!((s.v0 - (6.944 + dv)).abs() < 1e-4);
+        assert_eq!(s.evaluations, 2);
+    }
+
+    #[test]
+    fn a_car_that_stops_before_the_barrier_is_recovered() {
+        // Residual flat (speed 0) for small v0: the secant slope is 0 there.
+        let dv = 14.1;
+        let s = solve(6.944, |v0| (v0 - dv).max(0.0));
+        assert!((s.speed - 6.944).abs() < 1e-4, "{s:?}");
+    }
+
+    #[test]
+    fn nonlinear_response_converges_to_the_tolerance() {
+        let s = solve(23.6, |v0| {
+            v0 - 3.0 - 0.002 * v0 * v0 + 0.3 * (v0 * 0.7).sin()
+        });
+        let f = |v0: f64| v0 - 3.0 - 0.002 * v0 * v0 + 0.3 * (v0 * 0.7).sin();
+        assert!((f(s.v0) - 23.6).abs() < 1e-4, "{s:?}");
+    }
+
+    #[test]
+    fn a_jump_across_the_target_is_reported_not_hidden() {
+        // No v0 gives a speed within tolerance: the solver must say so.
+        let r = solve_initial_speed::<()>(10.0, 1e-4, |v0| {
+            Ok(PreImpact {
+                speed: if v0 < 12.0 { 9.0 } else { 11.0 },
+                travelled: 0.0,
+            })
+        });
+        assert!(matches!(r, Err(SolveError::NoConvergence { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn simulation_errors_propagate() {
+        let r = solve_initial_speed(10.0, 1e-4, |_| Err::<PreImpact, _>("boom"));
+        assert_eq!(r, Err(SolveError::Simulation("boom")));
+    }
+}

@@ -1,0 +1,167 @@
+//! System Structure and Parameterization (SSP 1.0) files of the coupled
+//! systems: one .ssp per VDCS case, a zip of SystemStructure.ssd plus the
+//! case's FMUs under resources/.
+//!
+//! The .ssd lists every input and output of every component as a connector
+//! (so an SSP runner records the plant's metrics too), the connections the
+//! master makes, and the parameters it sets, as inline parameter values.
+
+use super::cases::{Case, Scenario};
+use super::run::{FmuSet, Settings};
+use crate::master::{Error, Fmu, VarKind};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn type_element(kind: VarKind) -> &'static str {
+    match kind {
+        VarKind::Real => "<ssc:Real/>",
+        VarKind::Integer => "<ssc:Integer/>",
+        VarKind::Boolean => "<ssc:Boolean/>",
+        VarKind::String => "<ssc:String/>",
+    }
+}
+
+fn value_element(kind: VarKind, x: f64) -> String {
+    match kind {
+        VarKind::Real => format!("<ssv:Real value=\"{x:?}\"/>"),
+        VarKind::Integer => format!("<ssv:Integer value=\"{}\"/>", x as i64),
+        VarKind::Boolean => format!("<ssv:Boolean value=\"{}\"/>", x != 0.0),
+        VarKind::String => String::new(),
+    }
+}
+
+/// The SystemStructure.ssd of a case, with the parameters of one run
+/// (scenario, v0, d0) as its defaults.
+pub fn ssd(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    v0: f64,
+    d0: f64,
+    settings: &Settings,
+    stop_time: f64,
+) -> Result<String, Error> {
+    let components = fmus.components(case);
+    let sys = fmus.build(scenario, case, v0, d0)?;
+    let params = fmus.parameters(scenario, case, v0, d0);
+    let mut s = String::new();
+    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    s.push_str(&format!(
+        "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"vdcs_crash_{}\" \
+         generationTool=\"vdcs_crash study\">\n",
+        case.name()
+    ));
+    s.push_str(&format!(
+        "  <ssd:System name=\"{}\" description=\"Vehicle crash with VDCS: {}; Jacobi coupling at {} s, as the study's master\">\n",
+        case.name(),
+        esc(case.label()),
+        settings.step
+    ));
+    s.push_str("    <ssd:Elements>\n");
+    for (name, fmu) in &components {
+        s.push_str(&format!(
+            "      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n",
+            esc(&fmu.info.model_identifier)
+        ));
+        s.push_str("        <ssd:Connectors>\n");
+        let mine: Vec<(&str, f64)> = params
+            .iter()
+            .filter_map(|(p, v)| {
+                p.split_once('.')
+                    .filter(|(c, _)| c == name)
+                    .map(|(_, var)| (var, *v))
+            })
+            .collect();
+        for v in &fmu.info.variables {
+            let kind = match v.causality.as_str() {
+                "input" | "output" => v.causality.as_str(),
+                "parameter" if mine.iter().any(|(n, _)| *n == v.name) => "parameter",
+                _ => continue,
+            };
+            if v.kind == VarKind::String {
+                continue;
+            }
+            s.push_str(&format!(
+                "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>\n",
+                esc(&v.name),
+                type_element(v.kind)
+            ));
+        }
+        s.push_str("        </ssd:Connectors>\n");
+        if !mine.is_empty() {
+            s.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
+            s.push_str(&format!("              <ssv:ParameterSet version=\"1.0\" name=\"{name}\">\n                <ssv:Parameters>\n"));
+            for (var, value) in &mine {
+                let kind = fmu.variable(var)?.kind;
+                s.push_str(&format!(
+                    "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>\n",
+                    esc(var),
+                    value_element(kind, *value)
+                ));
+            }
+            s.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
+            s.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+        }
+        s.push_str("      </ssd:Component>\n");
+    }
+    s.push_str("    </ssd:Elements>\n");
+    if !sys.connections().is_empty() {
+        s.push_str("    <ssd:Connections>\n");
+        for (from, to) in sys.connections() {
+            s.push_str(&format!(
+                "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+                esc(&from.component),
+                esc(&from.variable),
+                esc(&to.component),
+                esc(&to.variable)
+            ));
+        }
+        s.push_str("    </ssd:Connections>\n");
+    }
+    s.push_str("  </ssd:System>\n");
+    s.push_str(&format!(
+        "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop_time:?}\"/>\n"
+    ));
+    s.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(s)
+}
+
+/// Write `<dir>/<case>.ssp`.
+pub fn write_ssp(
+    dir: &Path,
+    case: Case,
+    ssd_text: &str,
+    fmus: &[Arc<Fmu>],
+) -> Result<PathBuf, Error> {
+    let e =
+        |x: &dyn std::fmt::Display| Error::new(format!("writing the SSP of {}: {x}", case.name()));
+    std::fs::create_dir_all(dir).map_err(|x| e(&x))?;
+    let path = dir.join(format!("{}.ssp", case.name()));
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).map_err(|x| e(&x))?);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    zip.start_file("SystemStructure.ssd", opts)
+        .map_err(|x| e(&x))?;
+    zip.write_all(ssd_text.as_bytes()).map_err(|x| e(&x))?;
+    for f in fmus {
+        // The FMUs are stored as they are (already compressed).
+        let stored = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Stored);
+        zip.start_file(format!("resources/{}.fmu", f.info.model_identifier), stored)
+            .map_err(|x| e(&x))?;
+        zip.write_all(&std::fs::read(&f.source).map_err(|x| e(&x))?)
+            .map_err(|x| e(&x))?;
+    }
+    zip.finish().map_err(|x| e(&x))?;
+    Ok(path)
+}
