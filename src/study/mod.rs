@@ -172,6 +172,7 @@ pub fn run_study(
                 fmus,
                 r.scenario,
                 case,
+                r.speed_kmh,
                 r.solution.v0,
                 r.solution.d0,
                 &cfg.settings,

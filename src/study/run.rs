@@ -136,7 +136,14 @@ impl FmuSet {
 
     /// Instantiate and connect the case's system and set its parameters
     /// (not yet initialized).
-    pub fn build(&self, scenario: Scenario, case: Case, v0: f64, d0: f64) -> Result<System, Error> {
+    pub fn build(
+        &self,
+        scenario: Scenario,
+        case: Case,
+        speed_kmh: f64,
+        v0: f64,
+        d0: f64,
+    ) -> Result<System, Error> {
         let mut slaves = Vec::new();
         for (name, fmu) in self.components(case) {
             slaves.push(Slave::instantiate(&fmu, name, false)?);
@@ -151,7 +158,7 @@ impl FmuSet {
             }
         }
         sys.connect_by_name()?;
-        for (name, value) in self.parameters(scenario, case, v0, d0) {
+        for (name, value) in self.parameters(scenario, case, speed_kmh, v0, d0) {
             let (c, v) = name
                 .split_once('.')
                 .expect("parameter names are component.variable");
@@ -166,6 +173,7 @@ impl FmuSet {
         &self,
         scenario: Scenario,
         case: Case,
+        speed_kmh: f64,
         v0: f64,
         d0: f64,
     ) -> Vec<(String, f64)> {
@@ -186,6 +194,17 @@ impl FmuSet {
         if let Some(mode) = case.suspension_mode() {
             if !replaced(Role::Suspension) {
                 p.push((format!("{}.{}", sig::SUSPENSION, sig::AS_MODE), mode as f64));
+                if self
+                    .suspension
+                    .info
+                    .variable(sig::AS_IMPACT_SPEED)
+                    .is_some()
+                {
+                    p.push((
+                        format!("{}.{}", sig::SUSPENSION, sig::AS_IMPACT_SPEED),
+                        speed_kmh / 3.6,
+                    ));
+                }
             }
         }
         if let Some(r) = &self.replacement {
@@ -215,10 +234,11 @@ pub fn pre_impact(
     fmus: &FmuSet,
     scenario: Scenario,
     case: Case,
+    speed_kmh: f64,
     v0: f64,
     settings: &Settings,
 ) -> Result<PreImpact, Error> {
-    let mut sys = fmus.build(scenario, case, v0, FAR_AWAY)?;
+    let mut sys = fmus.build(scenario, case, speed_kmh, v0, FAR_AWAY)?;
     sys.set_first_inputs(settings.first_inputs);
     let h = settings.step;
     let n = steps_to(T_IMPACT, h);
@@ -242,7 +262,7 @@ pub fn solve_case(
 ) -> Result<Solution, Error> {
     let v_nominal = speed_kmh / 3.6;
     solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, |v0| {
-        pre_impact(fmus, scenario, case, v0, settings)
+        pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
     })
     .map_err(|e| {
         Error::new(format!(
@@ -316,7 +336,7 @@ pub fn crash_run(
     solution: Solution,
     settings: &Settings,
 ) -> Result<RunResult, Error> {
-    let mut sys = fmus.build(scenario, case, solution.v0, solution.d0)?;
+    let mut sys = fmus.build(scenario, case, speed_kmh, solution.v0, solution.d0)?;
     sys.set_first_inputs(settings.first_inputs);
     let h = settings.step;
     sys.initialize(0.0, None)?;

@@ -21,6 +21,10 @@ pub const P_D0: &str = "d0";
 pub const AS_MODE: &str = "mode";
 pub const AS_MODE_ANTI_PITCH: i32 = 1;
 pub const AS_MODE_UNDER_PITCH: i32 = 2;
+/// ActiveSuspension parameter: the coming impact's speed [m/s], known to the
+/// driver-assistance system that triggers the VDCS; the under-pitch target
+/// is scheduled on it. Set to the nominal impact speed when the FMU has it.
+pub const AS_IMPACT_SPEED: &str = "impact_speed";
 
 /// Plant outputs read by the study's logic.
 pub const SPEED: &str = "vehicle_speed";

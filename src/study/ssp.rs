@@ -44,14 +44,15 @@ pub fn ssd(
     fmus: &FmuSet,
     scenario: Scenario,
     case: Case,
+    speed_kmh: f64,
     v0: f64,
     d0: f64,
     settings: &Settings,
     stop_time: f64,
 ) -> Result<String, Error> {
     let components = fmus.components(case);
-    let sys = fmus.build(scenario, case, v0, d0)?;
-    let params = fmus.parameters(scenario, case, v0, d0);
+    let sys = fmus.build(scenario, case, speed_kmh, v0, d0)?;
+    let params = fmus.parameters(scenario, case, speed_kmh, v0, d0);
     let mut s = String::new();
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str(&format!(
