@@ -2,9 +2,10 @@
 //! systems: one .ssp per VDCS case, a zip of SystemStructure.ssd plus the
 //! case's FMUs under resources/.
 //!
-//! The .ssd lists every input and output of every component as a connector
-//! (so an SSP runner records the plant's metrics too), the connections the
-//! master makes, and the parameters it sets, as inline parameter values.
+//! The .ssd lists every output of every component as a connector (so an SSP
+//! runner records the plant's metrics too), every connected input, the
+//! connections the master makes, and the parameters it sets, as inline
+//! parameter values.
 
 use super::cases::{Case, Scenario};
 use super::run::{FmuSet, Settings};
@@ -85,7 +86,12 @@ pub fn ssd(
             .collect();
         for v in &fmu.info.variables {
             let kind = match v.causality.as_str() {
-                "input" | "output" => v.causality.as_str(),
+                "output" => "output",
+                // Only connected inputs: an SSP runner drives every input
+                // connector (fmpy's with 0 when unconnected), which would
+                // override an unconnected input's start value (e.g. the
+                // controllers' `enable`).
+                "input" if sys.connections().iter().any(|(_, to)| to.component == *name && to.variable == v.name) => "input",
                 "parameter" if mine.iter().any(|(n, _)| *n == v.name) => "parameter",
                 _ => continue,
             };

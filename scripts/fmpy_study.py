@@ -1,0 +1,360 @@
+#!/usr/bin/env python3
+"""The study's coupled runs from Python, with fmpy's FMU2Slave.
+
+For users who work in Python: runs any scenario, VDCS case and impact speed
+of the study (README) with the packed FMUs in fmus/, and prints the same
+maxima as the study's own master (src/study, `cargo run --bin study`). It
+repeats that master's algorithm step for step -- the same components,
+connections (equal names, or a mapping file), parameters, initial-speed
+solver, Jacobi coupling at the same communication points t = k*h, and the
+same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
+
+    python scripts/fmpy_study.py --scenario full --case abs --speed 70
+    python scripts/fmpy_study.py --scenario offset --case under_pitch --speed 55 --json out.json
+    python scripts/fmpy_study.py --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
+
+Names of the FMU variables: keep in sync with src/study/signals.rs.
+"""
+
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+# ---- the interface as the study sees it (src/study/signals.rs) ----
+PLANT, ABS, SUSPENSION = "plant", "abs", "suspension"
+PLANT_FMU, ABS_FMU, SUSPENSION_FMU = "CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"
+P_SCENARIO, P_V0, P_D0 = "scenario", "v0", "d0"
+AS_MODE, AS_IMPACT_SPEED = "mode", "impact_speed"
+SPEED, DISTANCE, CONTACT = "vehicle_speed", "distance_to_barrier", "contact"
+PITCH_RATE, YAW_RATE, DECEL_G = "pitch_rate", "yaw_rate", "decel_g"
+IMPACT_TIME, IMPACT_SPEED = "impact_time", "impact_speed"
+MAXIMA = ["max_crush", "max_decel_g", "max_pitch", "max_pitch_acc", "max_yaw", "max_yaw_rate", "max_yaw_acc"]
+DEG = 180.0 / math.pi
+
+SCENARIOS = {"full": 0, "offset": 1}
+CASES = {  # name: (uses ABS, active suspension mode or None)
+    "free_rolling": (False, None),
+    "abs": (True, None),
+    "anti_pitch": (True, 1),
+    "under_pitch": (True, 2),
+}
+STUDY_COLUMNS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "max_pitch_acc_deg_s2",
+                 "max_yaw_deg", "max_yaw_rate_deg_s", "max_yaw_acc_deg_s2"]
+
+# ---- the study's constants (src/study/run.rs) ----
+T_IMPACT = 1.5
+SPEED_TOLERANCE = 1e-4
+FAR_AWAY = 1000.0
+MAX_EVALUATIONS = 40
+REST_RATE_LIMIT = 1.0 / DEG
+REST_DECEL_LIMIT = 0.02
+REST_HOLD = 0.2
+REST_T_MAX = 6.5
+
+
+def steps_to(t, h):
+    """Number of steps to t; Rust's f64::round (half away from zero) for t >= 0."""
+    return int(math.floor(t / h + 0.5))
+
+
+class Unit:
+    """One FMU: unpacked once, its variables by name."""
+
+    def __init__(self, path):
+        self.path = path
+        self.md = read_model_description(path, validate=False)
+        self.unzipdir = extract(path)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+
+    def close(self):
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+def read_mapping(path):
+    """Lines `from.var -> to.var` and `set comp.var = value`; # comments."""
+    conns, params = [], []
+    with open(path) as f:
+        for n, raw in enumerate(f, 1):
+            line = raw.split("#")[0].strip()
+            if not line:
+                continue
+            if line.startswith("set "):
+                lhs, rhs = line[4:].split("=", 1)
+                rhs = rhs.strip()
+                value = 1.0 if rhs == "true" else 0.0 if rhs == "false" else float(rhs)
+                params.append((lhs.strip(), value))
+            elif "->" in line:
+                a, b = line.split("->", 1)
+                conns.append((tuple(a.strip().split(".", 1)), tuple(b.strip().split(".", 1))))
+            else:
+                raise ValueError("mapping line %d: %r" % (n, line))
+    return conns, params
+
+
+class Study:
+    def __init__(self, fmus_dir, controller_fmu=None, replaces="abs", mapping=None):
+        self.units = {
+            PLANT: Unit(os.path.join(fmus_dir, PLANT_FMU)),
+            ABS: Unit(os.path.join(fmus_dir, ABS_FMU)),
+            SUSPENSION: Unit(os.path.join(fmus_dir, SUSPENSION_FMU)),
+        }
+        self.replacement = None
+        if controller_fmu is not None:
+            conns, params = read_mapping(mapping) if mapping else ([], [])
+            self.replacement = (replaces, Unit(controller_fmu), conns, params)
+
+    def close(self):
+        for u in self.units.values():
+            u.close()
+        if self.replacement:
+            self.replacement[1].close()
+
+    def components(self, case):
+        uses_abs, mode = CASES[case]
+        names = [PLANT] + ([ABS] if uses_abs else []) + ([SUSPENSION] if mode is not None else [])
+        out = []
+        for n in names:
+            if self.replacement and self.replacement[0] == n:
+                out.append((n, self.replacement[1]))
+            else:
+                out.append((n, self.units[n]))
+        return out
+
+    def parameters(self, scenario, case, speed_kmh, v0, d0):
+        p = [(PLANT + "." + P_SCENARIO, float(SCENARIOS[scenario])), (PLANT + "." + P_V0, v0), (PLANT + "." + P_D0, d0)]
+        _, mode = CASES[case]
+        replaced = self.replacement[0] if self.replacement else None
+        if mode is not None and replaced != SUSPENSION:
+            p.append((SUSPENSION + "." + AS_MODE, float(mode)))
+            if AS_IMPACT_SPEED in self.units[SUSPENSION].vars:
+                p.append((SUSPENSION + "." + AS_IMPACT_SPEED, speed_kmh / 3.6))
+        if self.replacement:
+            present = any(n == self.replacement[0] for n, _ in self.components(case))
+            for name, value in self.replacement[3]:
+                if present or name.split(".", 1)[0] == PLANT:
+                    p.append((name, value))
+        return p
+
+    def build(self, scenario, case, speed_kmh, v0, d0):
+        return System(self, scenario, case, speed_kmh, v0, d0)
+
+
+def get(slave, var):
+    vr = [var.valueReference]
+    if var.type == "Real":
+        return slave.getReal(vr)[0]
+    if var.type in ("Integer", "Enumeration"):
+        return float(slave.getInteger(vr)[0])
+    if var.type == "Boolean":
+        return 1.0 if slave.getBoolean(vr)[0] else 0.0
+    raise TypeError(var.name)
+
+
+def put(slave, var, x):
+    vr = [var.valueReference]
+    if var.type == "Real":
+        slave.setReal(vr, [x])
+    elif var.type in ("Integer", "Enumeration"):
+        slave.setInteger(vr, [int(x)])
+    elif var.type == "Boolean":
+        slave.setBoolean(vr, [x != 0.0])
+    else:
+        raise TypeError(var.name)
+
+
+class System:
+    """The case's coupled FMUs; Jacobi steps like src/master/coupling.rs."""
+
+    def __init__(self, study, scenario, case, speed_kmh, v0, d0):
+        self.comps = []
+        for name, unit in study.components(case):
+            s = FMU2Slave(guid=unit.md.guid, unzipDirectory=unit.unzipdir,
+                          modelIdentifier=unit.md.coSimulation.modelIdentifier, instanceName=name)
+            s.instantiate()
+            self.comps.append((name, unit, s))
+        self.by_name = {n: (u, s) for n, u, s in self.comps}
+        self.conns = []
+        fed = set()
+
+        def connect(a, b):
+            (ac, av), (bc, bv) = a, b
+            fu, tu = self.by_name[ac][0], self.by_name[bc][0]
+            f, t = fu.vars[av], tu.vars[bv]
+            if f.causality != "output" or t.causality != "input" or (bc, bv) in fed:
+                raise ValueError("bad connection %s.%s -> %s.%s" % (ac, av, bc, bv))
+            fed.add((bc, bv))
+            self.conns.append((self.by_name[ac][1], f, self.by_name[bc][1], t))
+
+        if study.replacement:
+            for a, b in study.replacement[2]:
+                if a[0] in self.by_name and b[0] in self.by_name:
+                    connect(a, b)
+        for tn, tu, _ in self.comps:
+            for v in tu.md.modelVariables:
+                if v.causality != "input" or (tn, v.name) in fed:
+                    continue
+                src = [fn for fn, fu, _ in self.comps if fn != tn and v.name in fu.vars
+                       and fu.vars[v.name].causality == "output"]
+                if len(src) > 1:
+                    raise ValueError("%s.%s: output of several components %s" % (tn, v.name, src))
+                if src:
+                    connect((src[0], v.name), (tn, v.name))
+        for name, value in study.parameters(scenario, case, speed_kmh, v0, d0):
+            c, v = name.split(".", 1)
+            unit, slave = self.by_name[c]
+            put(slave, unit.vars[v], value)
+        self.steps_done = 0
+        self.zero_first = False
+
+    def initialize(self):
+        for _, _, s in self.comps:
+            s.setupExperiment(startTime=0.0)
+        for _, _, s in self.comps:
+            s.enterInitializationMode()
+        for _, _, s in self.comps:
+            s.exitInitializationMode()
+
+    def step(self, t, h):
+        zero = self.steps_done == 0 and self.zero_first
+        values = [0.0 if zero else get(fs, fv) for fs, fv, _, _ in self.conns]
+        for (_, _, ts, tv), x in zip(self.conns, values):
+            put(ts, tv, x)
+        for _, _, s in self.comps:
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.steps_done += 1
+
+    def plant(self, name):
+        unit, slave = self.by_name[PLANT]
+        return get(slave, unit.vars[name])
+
+    def free(self):
+        for _, _, s in self.comps:
+            s.terminate()
+            s.freeInstance()
+
+
+def pre_impact(study, scenario, case, speed_kmh, v0, h, zero_first):
+    sys_ = study.build(scenario, case, speed_kmh, v0, FAR_AWAY)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    for k in range(steps_to(T_IMPACT, h)):
+        sys_.step(k * h, h)
+    speed, travelled = sys_.plant(SPEED), FAR_AWAY - sys_.plant(DISTANCE)
+    sys_.free()
+    return speed, travelled
+
+
+def solve_initial_speed(v_nominal, tolerance, f):
+    """The solver of src/study/solve.rs, operation for operation."""
+    x = v_nominal
+    speed, travelled = f(x)
+    r = speed - v_nominal
+    evaluations = 1
+    lo = hi = prev = None
+    while True:
+        if abs(r) < tolerance:
+            return x, travelled, speed, evaluations
+        if r < 0.0:
+            lo = (x, r)
+        else:
+            hi = (x, r)
+        if evaluations >= MAX_EVALUATIONS:
+            raise RuntimeError("initial speed did not converge (v0 = %r, residual %r)" % (x, r))
+        slope = 1.0
+        if prev is not None:
+            xp, rp = prev
+            try:
+                s = (r - rp) / (x - xp)
+            except ZeroDivisionError:
+                s = math.nan
+            if math.isfinite(s) and 0.2 <= s <= 5.0:
+                slope = s
+        nxt = x - r / slope
+        if lo is not None and hi is not None:
+            a, b = (lo[0], hi[0]) if lo[0] < hi[0] else (hi[0], lo[0])
+            if not (a < nxt < b):
+                nxt = 0.5 * (lo[0] + hi[0])
+        prev = (x, r)
+        x = nxt
+        speed, travelled = f(x)
+        r = speed - v_nominal
+        evaluations += 1
+
+
+def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
+    """Solve (unless v0 and d0 are given) and run one case; returns a dict."""
+    evaluations = 0
+    if v0 is None or d0 is None:
+        v0, d0, _, evaluations = solve_initial_speed(
+            speed_kmh / 3.6, SPEED_TOLERANCE,
+            lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
+    sys_ = study.build(scenario, case, speed_kmh, v0, d0)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    n_max = steps_to(t_end if t_end is not None else t_max, h)
+    hold = steps_to(REST_HOLD, h)
+    quiet, k, rest = 0, 0, False
+    while k < n_max:
+        sys_.step(k * h, h)
+        k += 1
+        if t_end is None:
+            after = sys_.plant(IMPACT_TIME) >= 0.0 and sys_.plant(CONTACT) < 0.5
+            still = (abs(sys_.plant(PITCH_RATE)) < REST_RATE_LIMIT and abs(sys_.plant(YAW_RATE)) < REST_RATE_LIMIT
+                     and abs(sys_.plant(DECEL_G)) < REST_DECEL_LIMIT)
+            quiet = quiet + 1 if (after and still) else 0
+            if quiet >= hold:
+                rest = True
+                break
+    m = [sys_.plant(n) for n in MAXIMA]
+    yaw = scenario == "offset"
+    values = [abs(m[0]), abs(m[1]), abs(m[2]) * DEG, abs(m[3]) * DEG] + \
+             [abs(x) * DEG if yaw else 0.0 for x in m[4:]]
+    out = {
+        "scenario": scenario, "case": case, "speed_kmh": speed_kmh, "v0": v0, "d0": d0,
+        "solver_evaluations": evaluations, "impact_time": sys_.plant(IMPACT_TIME),
+        "impact_speed": sys_.plant(IMPACT_SPEED), "end_time": k * h, "came_to_rest": rest,
+    }
+    out.update(dict(zip(STUDY_COLUMNS, values)))
+    sys_.free()
+    return out
+
+
+def main(argv=None):
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fmus", default=os.path.join(here, "..", "fmus"))
+    ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
+    ap.add_argument("--case", choices=list(CASES), default="abs")
+    ap.add_argument("--speed", type=float, default=70.0, help="nominal impact speed [km/h]")
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
+    ap.add_argument("--t-max", type=float, default=REST_T_MAX)
+    ap.add_argument("--zero-first-inputs", action="store_true")
+    ap.add_argument("--v0", type=float, help="initial speed [m/s] (with --d0: skip the solve)")
+    ap.add_argument("--d0", type=float, help="initial distance to the barrier [m]")
+    ap.add_argument("--controller-fmu")
+    ap.add_argument("--replaces", choices=[ABS, SUSPENSION], default=ABS)
+    ap.add_argument("--mapping")
+    ap.add_argument("--json", help="write the result here as JSON")
+    a = ap.parse_args(argv)
+    study = Study(a.fmus, a.controller_fmu, a.replaces, a.mapping)
+    try:
+        r = run(study, a.scenario, a.case, a.speed, a.step, a.t_end, a.t_max, a.zero_first_inputs, a.v0, a.d0)
+    finally:
+        study.close()
+    for key, value in r.items():
+        print("%-22s %r" % (key, value))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(r, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,35 @@
+"""scripts/fmpy_study.py (fmpy's FMU2Slave) against the study's own master:
+same step, same coupling, same solver and rest rule -> the same maxima to a
+relative 1e-9, one case per scenario."""
+import pytest
+
+import fmpy_study
+from conftest import run_master
+
+COLUMNS = fmpy_study.STUDY_COLUMNS
+
+
+@pytest.mark.parametrize("scenario,case,speed", [("full", "abs", 40.0), ("offset", "under_pitch", 55.0)])
+def test_fmpy_matches_the_master(tmp_path, fmus_dir, study_bin, scenario, case, speed):
+    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--no-ssp", "--scenarios", scenario, "--cases", case,
+                             "--speeds", "%g" % speed)
+    assert len(study) == 1 and len(runs) == 1
+    rust, rust_run = study[0], runs[0]
+    s = fmpy_study.Study(fmus_dir)
+    try:
+        py = fmpy_study.run(s, scenario, case, speed)
+    finally:
+        s.close()
+    # Same solver, same arithmetic: the same initial conditions.
+    assert py["v0"] == pytest.approx(float(rust_run["v0_m_s"]), rel=1e-12)
+    assert py["d0"] == pytest.approx(float(rust_run["d0_m"]), rel=1e-12)
+    assert py["end_time"] == pytest.approx(float(rust_run["end_time_s"]), abs=1e-12)
+    # The run is a real crash at the nominal speed.
+    assert abs(py["impact_speed"] - speed / 3.6) < 1e-3
+    assert float(rust["max_deformation_m"]) > 0.1
+    for c in COLUMNS:
+        assert py[c] == pytest.approx(float(rust[c]), rel=1e-9, abs=1e-12), c
+    if scenario == "full":
+        assert all(float(rust[c]) == 0.0 for c in COLUMNS[4:])
+    else:
+        assert float(rust["max_yaw_deg"]) > 0.0

@@ -1,0 +1,52 @@
+"""The generated SSP files: valid against the SSP 1.0 schema (fmpy reads and
+validates them) and, run by fmpy's SSP runner, equal to the study's master.
+
+fmpy.ssp runs a fixed-step Jacobi loop with time += step, starts every
+connector at 0 and ignores the parameters written in the .ssd. So the
+parameters are passed as a parameter set, and the master is run with
+--zero-first-inputs (its inputs are 0 during the first step too) and a
+fixed end time. What remains is the rounding of fmpy's accumulated time,
+which the FMUs see as the communication point (they integrate over h
+regardless), hence a tolerance of 1e-6 rather than 1e-9."""
+import os
+import zipfile
+
+import pytest
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+from conftest import run_master
+
+T_END = 1.8
+STEP = 1e-3
+MAXIMA = {"max_deformation_m": ("plant.max_crush", 1.0), "max_deceleration_g": ("plant.max_decel_g", 1.0),
+          "max_pitch_deg": ("plant.max_pitch", 57.29577951308232),
+          "max_pitch_acc_deg_s2": ("plant.max_pitch_acc", 57.29577951308232)}
+
+
+def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin):
+    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", "abs", "--speeds", "70",
+                             "--t-end", str(T_END), "--zero-first-inputs")
+    ssp = os.path.join(str(tmp_path), "ssp", "abs.ssp")
+    with zipfile.ZipFile(ssp) as z:
+        names = set(z.namelist())
+    assert {"SystemStructure.ssd", "resources/CrashPlant.fmu", "resources/AbsController.fmu"} <= names
+    ssd = read_ssd(ssp, validate=True)
+    comps = {c.name for c in ssd.system.elements}
+    assert comps == {"plant", "abs"}
+    assert len(ssd.system.connections) >= 9  # 4 wheel speeds + vehicle speed in, 4 torques back
+
+    r = runs[0]
+    params = ParameterSet(name="run", parameters=[
+        Parameter(name="plant.scenario", type="Integer", value="0"),
+        Parameter(name="plant.v0", type="Real", value=r["v0_m_s"]),
+        Parameter(name="plant.d0", type="Real", value=r["d0_m"]),
+    ])
+    # Stop half a step early: fmpy loops while time < stop_time with an
+    # accumulated time, which would otherwise add a step.
+    res = simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=params)
+    assert len(res) == round(T_END / STEP)
+    last = res[-1]
+    for col, (var, factor) in MAXIMA.items():
+        assert abs(last[var]) * factor == pytest.approx(float(study[0][col]), rel=1e-6), col
+    assert float(study[0]["max_deformation_m"]) > 0.5
