@@ -1,2 +1,4 @@
 pub mod description;
 pub mod fmi2;
+pub mod models;
+pub mod packaging;

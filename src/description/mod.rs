@@ -7,4 +7,6 @@
 //! the XML and the binary can never disagree.
 
 mod table;
+pub mod xml;
 pub use table::*;
+pub use xml::{fmt_real, generate, Generated};

@@ -1,0 +1,676 @@
+//! One FMU instance: a generic `Instance<M>` that owns the values, the state
+//! machine and the model's state, seen by the exports through the
+//! object-safe `Component` trait (so one library serves several models).
+//!
+//! A call the standard forbids (wrong state, unknown value reference, a
+//! variable that may not be set now, NaN, out of range) is refused with
+//! fmi2Error and a logged reason and leaves the instance unchanged; a failing
+//! computation (initialization, a step, a panic) puts it in the Error state.
+
+use super::logging::Logger;
+use super::state::State;
+use super::types::{Fmi2Boolean, Fmi2String, Status};
+use super::{Model, StepOutcome, Values};
+use crate::description::{Causality, Initial, ModelDescription, VarType, Variability, Variable};
+use serde::{Deserialize, Serialize};
+use std::any::Any;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+/// Version of the serialized FMU state layout; bump it when `Saved` changes.
+pub const STATE_FORMAT_VERSION: u32 = 1;
+
+/// Relative tolerance for comparing times (communication point against the
+/// instance's time, end of the last step against the stop time). Relative to
+/// max(|t|, 1 s) so that it also works at t = 0.
+pub const TIME_REL_TOL: f64 = 1e-9;
+
+fn times_match(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_REL_TOL * a.abs().max(b.abs()).max(1.0)
+}
+
+/// What an instance is made from.
+pub struct InstanceArgs {
+    pub instance_name: String,
+    pub resource_dir: PathBuf,
+    pub logger: Logger,
+}
+
+/// An FMU state as handed to the master (behind an opaque pointer).
+pub struct FmuState {
+    guid: String,
+    snapshot: Box<dyn Any>,
+}
+
+impl std::fmt::Debug for FmuState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "FmuState({})", self.guid)
+    }
+}
+
+/// The interface the exports see.
+pub trait Component {
+    fn guid(&self) -> &str;
+    fn state(&self) -> State;
+    fn logger(&mut self) -> &mut Logger;
+    /// Enter Error or Fatal after a panic caught by the export.
+    fn fail(&mut self, state: State);
+    fn resource_dir(&self) -> &std::path::Path;
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, String>;
+    fn enter_initialization_mode(&mut self) -> Result<Status, String>;
+    fn exit_initialization_mode(&mut self) -> Result<Status, String>;
+    fn terminate(&mut self) -> Result<Status, String>;
+    fn reset(&mut self) -> Result<Status, String>;
+
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<Status, String>;
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Status, String>;
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [Fmi2Boolean]) -> Result<Status, String>;
+    /// The returned pointers stay valid until the next GetString call.
+    fn get_string(&mut self, vr: &[u32], out: &mut [Fmi2String]) -> Result<Status, String>;
+    fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<Status, String>;
+    fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<Status, String>;
+    fn set_boolean(&mut self, vr: &[u32], v: &[Fmi2Boolean]) -> Result<Status, String>;
+    fn set_string(&mut self, vr: &[u32], v: &[String]) -> Result<Status, String>;
+
+    fn get_fmu_state(&mut self) -> FmuState;
+    fn set_fmu_state(&mut self, s: &FmuState) -> Result<Status, String>;
+    fn serialize_fmu_state(&self, s: &FmuState) -> Result<Vec<u8>, String>;
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, String>;
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String>;
+    fn last_successful_time(&self) -> f64;
+    fn terminated(&self) -> bool;
+}
+
+/// Everything an FMU state holds.
+#[derive(Clone, Serialize, Deserialize)]
+struct Saved<M> {
+    state: State,
+    values: Values,
+    model: Option<M>,
+    /// Outputs in `values` are stale (a value was set since they were written).
+    dirty: bool,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: Option<f64>,
+    last_successful_time: f64,
+    terminated: bool,
+}
+
+impl<M: Model> Saved<M> {
+    fn initial(md: &ModelDescription) -> Self {
+        Saved {
+            state: State::Instantiated,
+            values: Values::from_start(md),
+            model: None,
+            dirty: true,
+            time: md.default_experiment.start_time,
+            start_time: md.default_experiment.start_time,
+            stop_time: None,
+            tolerance: None,
+            last_successful_time: md.default_experiment.start_time,
+            terminated: false,
+        }
+    }
+}
+
+pub struct Instance<M: Model> {
+    md: &'static ModelDescription,
+    guid: String,
+    logger: Logger,
+    resource_dir: PathBuf,
+    /// Per type, value reference -> index in `md.variables`.
+    index: [Vec<usize>; 4],
+    s: Saved<M>,
+    strings_out: Vec<CString>,
+}
+
+fn type_slot(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
+}
+
+/// The `initial` attribute in force (the explicit one or the standard's
+/// default for the causality/variability combination).
+pub fn effective_initial(v: &Variable) -> Option<Initial> {
+    if let Some(i) = v.initial {
+        return Some(i);
+    }
+    match (v.causality, v.variability) {
+        (Causality::Input, _) => None,
+        (Causality::Parameter, _) => Some(Initial::Exact),
+        (_, Variability::Constant) => Some(Initial::Exact),
+        _ => Some(Initial::Calculated),
+    }
+}
+
+/// Whether the variable carries a start value in the XML.
+pub fn has_start(v: &Variable) -> bool {
+    v.causality == Causality::Input || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(guid: String, args: InstanceArgs) -> Self {
+        let md = M::description();
+        let mut index: [Vec<usize>; 4] = Default::default();
+        for (i, v) in md.variables.iter().enumerate() {
+            let slot = &mut index[type_slot(v.var_type())];
+            let vr = v.value_reference as usize;
+            if slot.len() <= vr {
+                slot.resize(vr + 1, usize::MAX);
+            }
+            slot[vr] = i;
+        }
+        let _ = args.instance_name;
+        Instance {
+            md,
+            guid,
+            logger: args.logger,
+            resource_dir: args.resource_dir,
+            index,
+            s: Saved::initial(md),
+            strings_out: Vec::new(),
+        }
+    }
+
+    fn variable(&self, t: VarType, vr: u32) -> Result<&'static Variable, String> {
+        let md = self.md;
+        match self.index[type_slot(t)].get(vr as usize) {
+            Some(&i) if i != usize::MAX => Ok(&md.variables[i]),
+            _ => Err(format!("no {t:?} variable has value reference {vr}")),
+        }
+    }
+
+    fn check_lengths(vr: &[u32], n: usize) -> Result<(), String> {
+        if vr.len() != n {
+            return Err(format!("{} value references but {n} values", vr.len()));
+        }
+        Ok(())
+    }
+
+    /// The standard's rules for what may be set in which state (FMI 2.0,
+    /// section 4.2.4 and the state machine of section 4.2.5).
+    fn check_settable(&self, v: &Variable) -> Result<(), String> {
+        let st = self.s.state;
+        let ok = v.variability != Variability::Constant
+            && match st {
+                State::Instantiated => has_start(v),
+                State::InitializationMode => {
+                    v.causality == Causality::Input || effective_initial(v) == Some(Initial::Exact)
+                }
+                State::StepComplete => {
+                    v.causality == Causality::Input
+                        || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+                }
+                _ => false,
+            };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} ({:?}, {:?}) may not be set in state {st:?}",
+                v.name, v.causality, v.variability
+            ))
+        }
+    }
+
+    fn check_range(v: &Variable, x: f64) -> Result<(), String> {
+        if let Some(min) = v.min {
+            if x < min {
+                return Err(format!("{} = {x} is below its min {min}", v.name));
+            }
+        }
+        if let Some(max) = v.max {
+            if x > max {
+                return Err(format!("{} = {x} is above its max {max}", v.name));
+            }
+        }
+        Ok(())
+    }
+
+    /// Bring outputs up to date after values were set.
+    fn refresh(&mut self) -> Result<(), String> {
+        if !self.s.dirty {
+            return Ok(());
+        }
+        match (&self.s.model, self.s.state) {
+            (Some(m), _) => m.write_outputs(&mut self.s.values),
+            (None, State::InitializationMode) => {
+                // Tentative: what the outputs would be if initialization ended now.
+                let m = M::initialize(&self.s.values, self.s.start_time, &mut self.logger)
+                    .map_err(|e| format!("outputs cannot be computed with the current parameters: {e}"))?;
+                m.write_outputs(&mut self.s.values);
+            }
+            (None, _) => {}
+        }
+        self.s.dirty = false;
+        Ok(())
+    }
+
+    fn get<T: Copy>(
+        &mut self,
+        t: VarType,
+        vr: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Values, usize) -> T,
+    ) -> Result<Status, String> {
+        Self::check_lengths(vr, out.len())?;
+        for &r in vr {
+            self.variable(t, r)?;
+        }
+        self.refresh()?;
+        for (o, &r) in out.iter_mut().zip(vr) {
+            *o = read(&self.s.values, r as usize);
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Check every value first, then store them all: a refused call changes nothing.
+    fn set<T: Clone>(
+        &mut self,
+        t: VarType,
+        vr: &[u32],
+        v: &[T],
+        check: impl Fn(&Variable, &T) -> Result<(), String>,
+        store: impl Fn(&mut Values, usize, T),
+    ) -> Result<Status, String> {
+        Self::check_lengths(vr, v.len())?;
+        for (&r, x) in vr.iter().zip(v) {
+            let var = self.variable(t, r)?;
+            self.check_settable(var)?;
+            check(var, x)?;
+        }
+        for (&r, x) in vr.iter().zip(v) {
+            store(&mut self.s.values, r as usize, x.clone());
+        }
+        if !vr.is_empty() {
+            self.s.dirty = true;
+        }
+        Ok(Status::Ok)
+    }
+
+    fn step(&mut self, t: f64, h: f64) -> Result<Status, String> {
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+            return Err(format!("invalid step: currentCommunicationPoint = {t}, communicationStepSize = {h} (must be > 0)"));
+        }
+        if !times_match(t, self.s.time) {
+            return Err(format!("communication point {t} does not match the instance's time {}", self.s.time));
+        }
+        let end = t + h;
+        if let Some(stop) = self.s.stop_time {
+            if end > stop && !times_match(end, stop) {
+                return Err(format!("step [{t}, {end}] ends past the stop time {stop}"));
+            }
+        }
+        self.refresh()?;
+        self.logger.take_worst();
+        let mut model = self.s.model.take().ok_or("no model state (not initialized)")?;
+        let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
+        model.write_outputs(&mut self.s.values);
+        self.s.model = Some(model);
+        self.s.dirty = false;
+        match outcome {
+            StepOutcome::Ok => {
+                self.s.time = end;
+                self.s.last_successful_time = end;
+                Ok(self.logger.take_worst().min(Status::Warning))
+            }
+            StepOutcome::Discard { reached_time, reason } => {
+                self.s.time = reached_time;
+                self.s.last_successful_time = reached_time;
+                self.s.terminated = true;
+                self.s.state = State::StepFailed;
+                self.logger.status(Status::Discard, &format!("fmi2DoStep: step discarded at t = {reached_time}: {reason}"));
+                Ok(Status::Discard)
+            }
+            StepOutcome::Error(reason) => {
+                self.s.state = State::Error;
+                Err(format!("step from t = {t} failed: {reason}"))
+            }
+        }
+    }
+}
+
+impl<M: Model> Component for Instance<M> {
+    fn guid(&self) -> &str {
+        &self.guid
+    }
+    fn state(&self) -> State {
+        self.s.state
+    }
+    fn logger(&mut self) -> &mut Logger {
+        &mut self.logger
+    }
+    fn fail(&mut self, state: State) {
+        self.s.state = state;
+    }
+    fn resource_dir(&self) -> &std::path::Path {
+        &self.resource_dir
+    }
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, String> {
+        if !start.is_finite() {
+            return Err(format!("start time {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if stop.is_nan() || stop < start {
+                return Err(format!("stop time {stop} is before the start time {start}"));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if tol.is_nan() || tol <= 0.0 {
+                return Err(format!("tolerance {tol} must be > 0"));
+            }
+        }
+        self.s.start_time = start;
+        self.s.time = start;
+        self.s.last_successful_time = start;
+        self.s.stop_time = stop;
+        self.s.tolerance = tolerance;
+        Ok(Status::Ok)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<Status, String> {
+        self.s.state = State::InitializationMode;
+        self.s.dirty = true;
+        Ok(Status::Ok)
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<Status, String> {
+        self.logger.take_worst();
+        match M::initialize(&self.s.values, self.s.start_time, &mut self.logger) {
+            Ok(m) => {
+                m.write_outputs(&mut self.s.values);
+                self.s.model = Some(m);
+                self.s.dirty = false;
+                self.s.time = self.s.start_time;
+                self.s.last_successful_time = self.s.start_time;
+                self.s.state = State::StepComplete;
+                Ok(self.logger.take_worst().min(Status::Warning))
+            }
+            Err(e) => {
+                self.s.state = State::Error;
+                Err(format!("initialization failed: {e}"))
+            }
+        }
+    }
+
+    fn terminate(&mut self) -> Result<Status, String> {
+        self.s.state = State::Terminated;
+        Ok(Status::Ok)
+    }
+
+    fn reset(&mut self) -> Result<Status, String> {
+        self.s = Saved::initial(self.md);
+        self.strings_out.clear();
+        Ok(Status::Ok)
+    }
+
+    fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<Status, String> {
+        self.get(VarType::Real, vr, out, |v, i| v.reals[i])
+    }
+    fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Status, String> {
+        self.get(VarType::Integer, vr, out, |v, i| v.integers[i])
+    }
+    fn get_boolean(&mut self, vr: &[u32], out: &mut [Fmi2Boolean]) -> Result<Status, String> {
+        self.get(VarType::Boolean, vr, out, |v, i| v.booleans[i] as Fmi2Boolean)
+    }
+    fn get_string(&mut self, vr: &[u32], out: &mut [Fmi2String]) -> Result<Status, String> {
+        Self::check_lengths(vr, out.len())?;
+        for &r in vr {
+            self.variable(VarType::String, r)?;
+        }
+        self.refresh()?;
+        self.strings_out =
+            vr.iter().map(|&r| super::logging::to_cstring(&self.s.values.strings[r as usize])).collect();
+        for (o, s) in out.iter_mut().zip(&self.strings_out) {
+            *o = s.as_ptr();
+        }
+        Ok(Status::Ok)
+    }
+
+    fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<Status, String> {
+        self.set(
+            VarType::Real,
+            vr,
+            v,
+            |var, &x| {
+                if !x.is_finite() {
+                    return Err(format!("{} = {x} refused: not a finite number", var.name));
+                }
+                Self::check_range(var, x)
+            },
+            |vals, i, x| vals.reals[i] = x,
+        )
+    }
+    fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<Status, String> {
+        self.set(VarType::Integer, vr, v, |var, &x| Self::check_range(var, x as f64), |vals, i, x| vals.integers[i] = x)
+    }
+    fn set_boolean(&mut self, vr: &[u32], v: &[Fmi2Boolean]) -> Result<Status, String> {
+        self.set(VarType::Boolean, vr, v, |_, _| Ok(()), |vals, i, x| vals.booleans[i] = x != 0)
+    }
+    fn set_string(&mut self, vr: &[u32], v: &[String]) -> Result<Status, String> {
+        self.set(VarType::String, vr, v, |_, _| Ok(()), |vals, i, x| vals.strings[i] = x)
+    }
+
+    fn get_fmu_state(&mut self) -> FmuState {
+        FmuState { guid: self.guid.clone(), snapshot: Box::new(self.s.clone()) }
+    }
+
+    fn set_fmu_state(&mut self, s: &FmuState) -> Result<Status, String> {
+        if s.guid != self.guid {
+            return Err(format!("the FMU state belongs to another model (GUID {})", s.guid));
+        }
+        let saved = s.snapshot.downcast_ref::<Saved<M>>().ok_or("the FMU state has the wrong type")?;
+        self.s = saved.clone();
+        Ok(Status::Ok)
+    }
+
+    fn serialize_fmu_state(&self, s: &FmuState) -> Result<Vec<u8>, String> {
+        if s.guid != self.guid {
+            return Err(format!("the FMU state belongs to another model (GUID {})", s.guid));
+        }
+        let saved = s.snapshot.downcast_ref::<Saved<M>>().ok_or("the FMU state has the wrong type")?;
+        bincode::serialize(&(STATE_FORMAT_VERSION, &self.guid, saved)).map_err(|e| format!("serialization failed: {e}"))
+    }
+
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, String> {
+        let mut cursor = std::io::Cursor::new(bytes);
+        let bad = |e: bincode::Error| format!("not a serialized FMU state of this model: {e}");
+        let version: u32 = bincode::deserialize_from(&mut cursor).map_err(bad)?;
+        if version != STATE_FORMAT_VERSION {
+            return Err(format!("serialized FMU state has format version {version}, expected {STATE_FORMAT_VERSION}"));
+        }
+        let guid: String = bincode::deserialize_from(&mut cursor).map_err(bad)?;
+        if guid != self.guid {
+            return Err(format!("serialized FMU state is of GUID {guid}, this instance is {}", self.guid));
+        }
+        let saved: Saved<M> = bincode::deserialize_from(&mut cursor).map_err(bad)?;
+        if cursor.position() as usize != bytes.len() {
+            return Err(format!("{} trailing bytes after the serialized FMU state", bytes.len() - cursor.position() as usize));
+        }
+        let n = &self.s.values;
+        let v = &saved.values;
+        if (v.reals.len(), v.integers.len(), v.booleans.len(), v.strings.len())
+            != (n.reals.len(), n.integers.len(), n.booleans.len(), n.strings.len())
+        {
+            return Err("serialized FMU state has the wrong number of variables".to_string());
+        }
+        Ok(FmuState { guid, snapshot: Box::new(saved) })
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
+        self.step(t, h)
+    }
+    fn last_successful_time(&self) -> f64 {
+        self.s.last_successful_time
+    }
+    fn terminated(&self) -> bool {
+        self.s.terminated
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::test_model::{vr, Conformance};
+
+    fn instance() -> Instance<Conformance> {
+        let md = Conformance::description();
+        Instance::new(
+            "guid".into(),
+            InstanceArgs { instance_name: "i".into(), resource_dir: PathBuf::new(), logger: Logger::silent(md) },
+        )
+    }
+
+    fn initialized() -> Instance<Conformance> {
+        let mut i = instance();
+        i.setup_experiment(None, 0.0, Some(1.0)).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i
+    }
+
+    #[test]
+    fn set_rules_follow_causality_and_state() {
+        let mut i = instance();
+        assert!(i.set_real(&[vr::K], &[3.0]).is_ok());
+        assert!(i.set_real(&[vr::X], &[1.0]).unwrap_err().contains("may not be set"));
+        i.enter_initialization_mode().unwrap();
+        assert!(i.set_real(&[vr::K], &[3.0]).is_ok());
+        i.exit_initialization_mode().unwrap();
+        // fixed parameter: not after initialization; tunable and input: yes
+        assert!(i.set_real(&[vr::K], &[4.0]).is_err());
+        assert!(i.set_real(&[vr::GAIN, vr::U], &[2.0, 0.5]).is_ok());
+        assert!(i.set_integer(&[vr::STEP_LIMIT], &[3]).is_err());
+        assert!(i.set_string(&[vr::LABEL], &["x".into()]).is_err());
+        assert!(i.set_boolean(&[vr::HOLD], &[1]).is_ok());
+    }
+
+    #[test]
+    fn nan_range_and_unknown_refs_are_refused_and_change_nothing() {
+        let mut i = instance();
+        assert!(i.set_real(&[vr::U], &[f64::NAN]).unwrap_err().contains("finite"));
+        assert!(i.set_real(&[vr::U], &[f64::INFINITY]).is_err());
+        assert!(i.set_real(&[vr::K, vr::U], &[5.0, 2e6]).unwrap_err().contains("max"));
+        assert!(i.set_real(&[99], &[1.0]).unwrap_err().contains("value reference 99"));
+        assert!(i.set_integer(&[vr::STEP_LIMIT], &[-1]).unwrap_err().contains("min"));
+        i.enter_initialization_mode().unwrap();
+        let mut k = [0.0];
+        i.get_real(&[vr::K], &mut k).unwrap();
+        assert_eq!(k[0], 2.0, "the refused call set k");
+        assert!(i.get_real(&[vr::K, vr::U], &mut k).unwrap_err().contains("2 value references"));
+    }
+
+    #[test]
+    fn outputs_are_available_during_initialization() {
+        let mut i = instance();
+        i.set_real(&[vr::X0], &[0.25]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        let mut x = [0.0];
+        i.get_real(&[vr::X], &mut x).unwrap();
+        assert_eq!(x[0], 0.25);
+    }
+
+    #[test]
+    fn communication_point_and_stop_time_are_checked() {
+        let mut i = initialized();
+        assert!(i.do_step(0.1, 0.1).unwrap_err().contains("does not match"));
+        assert_eq!(i.do_step(0.0, 0.3).unwrap(), Status::Ok);
+        assert_eq!(i.do_step(0.3, 0.3).unwrap(), Status::Ok);
+        assert!(i.do_step(0.6, 0.5).unwrap_err().contains("past the stop time"));
+        // variable step, and a last step overshooting by a rounding error
+        assert_eq!(i.do_step(0.6, 0.1).unwrap(), Status::Ok);
+        assert_eq!(i.do_step(0.7, 0.3 + 1e-12).unwrap(), Status::Ok);
+        assert!(i.do_step(1.0, 0.0).is_err());
+    }
+
+    #[test]
+    fn discard_sets_terminated_and_last_successful_time() {
+        let mut i = instance();
+        i.set_integer(&[vr::STEP_LIMIT], &[2]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.do_step(0.0, 0.25).unwrap();
+        i.do_step(0.25, 0.25).unwrap();
+        assert_eq!(i.do_step(0.5, 0.25).unwrap(), Status::Discard);
+        assert_eq!(i.state(), State::StepFailed);
+        assert!(i.terminated());
+        assert_eq!(i.last_successful_time(), 0.5);
+    }
+
+    #[test]
+    fn serialized_state_restores_bit_for_bit() {
+        let mut i = initialized();
+        for n in 0..10 {
+            i.do_step(n as f64 * 0.01, 0.01).unwrap();
+        }
+        let st = i.get_fmu_state();
+        let bytes = i.serialize_fmu_state(&st).unwrap();
+        let run = |i: &mut Instance<Conformance>| {
+            let mut xs = Vec::new();
+            for n in 10..50 {
+                i.set_real(&[vr::U], &[(n as f64).sin()]).unwrap();
+                i.do_step(n as f64 * 0.01, 0.01).unwrap();
+                let mut x = [0.0];
+                i.get_real(&[vr::X], &mut x).unwrap();
+                xs.push(x[0].to_bits());
+            }
+            xs
+        };
+        let first = run(&mut i);
+        let restored = i.deserialize_fmu_state(&bytes).unwrap();
+        i.set_fmu_state(&restored).unwrap();
+        assert_eq!(run(&mut i), first);
+    }
+
+    #[test]
+    fn deserialize_checks_version_guid_and_length() {
+        let mut i = initialized();
+        let st = i.get_fmu_state();
+        let bytes = i.serialize_fmu_state(&st).unwrap();
+        let mut wrong_version = bytes.clone();
+        wrong_version[0] ^= 0x7;
+        assert!(i.deserialize_fmu_state(&wrong_version).unwrap_err().contains("format version"));
+        let other: Instance<Conformance> = Instance::new(
+            "other".into(),
+            InstanceArgs {
+                instance_name: "o".into(),
+                resource_dir: PathBuf::new(),
+                logger: Logger::silent(Conformance::description()),
+            },
+        );
+        assert!(other.deserialize_fmu_state(&bytes).unwrap_err().contains("GUID"));
+        assert!(i.deserialize_fmu_state(&bytes[..bytes.len() - 3]).is_err());
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(i.deserialize_fmu_state(&longer).unwrap_err().contains("trailing"));
+    }
+
+    #[test]
+    fn reset_returns_to_start_values() {
+        let mut i = initialized();
+        i.set_real(&[vr::U], &[7.0]).unwrap();
+        i.do_step(0.0, 0.5).unwrap();
+        i.reset().unwrap();
+        assert_eq!(i.state(), State::Instantiated);
+        i.enter_initialization_mode().unwrap();
+        let mut u = [0.0];
+        i.get_real(&[vr::U], &mut u).unwrap();
+        assert_eq!(u[0], 1.0);
+    }
+
+    #[test]
+    fn failing_step_enters_error_state() {
+        let mut i = initialized();
+        i.set_integer(&[vr::FAULT], &[1]).unwrap();
+        assert!(i.do_step(0.0, 0.1).unwrap_err().contains("injected"));
+        assert_eq!(i.state(), State::Error);
+    }
+}

@@ -1,0 +1,263 @@
+//! Forwarding of messages to the master's logger, filtered by log category.
+//!
+//! Policy (see docs/fmi-layer.md):
+//! - every model declares the layer's standard categories (`LAYER_CATEGORIES`)
+//!   followed by its own;
+//! - messages with status fmi2Error or fmi2Fatal are always forwarded: the
+//!   standard requires a failing call to say why, whatever the debug settings;
+//! - every other message is forwarded only when debug logging is on and its
+//!   category is enabled (or `logAll` is);
+//! - the logger is always called with the format "%s" and the message as its
+//!   argument.
+
+use super::types::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Status};
+use super::{Log, LogLevel};
+use crate::description::ModelDescription;
+use std::ffi::CString;
+
+/// Categories the layer itself logs under, declared in every model's XML.
+pub const LAYER_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    ("logStatusDiscard", "Messages with status fmi2Discard (a step that could not be completed)"),
+    ("logStatusError", "Messages with status fmi2Error (always reported, whatever the settings)"),
+    ("logStatusFatal", "Messages with status fmi2Fatal (always reported, whatever the settings)"),
+    ("logCalls", "Every call of an fmi2 function, with its arguments"),
+    ("logAll", "Enables every category"),
+];
+
+pub const LOG_CALLS: &str = "logCalls";
+pub const LOG_ALL: &str = "logAll";
+
+/// The categories of a model as written to its modelDescription.xml: the
+/// layer's, then the model's own (a model category repeating a layer name is
+/// dropped).
+pub fn categories(md: &ModelDescription) -> Vec<(String, String)> {
+    let mut all: Vec<(String, String)> =
+        LAYER_CATEGORIES.iter().map(|(n, d)| (n.to_string(), d.to_string())).collect();
+    for (n, d) in &md.log_categories {
+        if !all.iter().any(|(m, _)| m == n) {
+            all.push((n.clone(), d.clone()));
+        }
+    }
+    all
+}
+
+/// The category a message of a given status goes to when the caller names none.
+pub fn status_category(status: Status) -> &'static str {
+    match status {
+        Status::Warning => "logStatusWarning",
+        Status::Discard => "logStatusDiscard",
+        Status::Error => "logStatusError",
+        Status::Fatal => "logStatusFatal",
+        Status::Ok | Status::Pending => LOG_ALL,
+    }
+}
+
+/// One instance's connection to the master's logger.
+pub struct Logger {
+    callback: Option<Fmi2CallbackLogger>,
+    env: Fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    names: Vec<String>,
+    enabled: Vec<bool>,
+    /// Worst status of a message forwarded since the last `take_worst`: a
+    /// call that logged a warning returns fmi2Warning, as the standard asks.
+    worst: Status,
+}
+
+impl Logger {
+    pub fn new(
+        callback: Option<Fmi2CallbackLogger>,
+        env: Fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+        md: &ModelDescription,
+    ) -> Self {
+        let names: Vec<String> = categories(md).into_iter().map(|(n, _)| n).collect();
+        let enabled = vec![true; names.len()];
+        Logger {
+            callback,
+            env,
+            instance_name: to_cstring(instance_name),
+            logging_on,
+            names,
+            enabled,
+            worst: Status::Ok,
+        }
+    }
+
+    /// A logger that prints nothing (tests, and masters without a logger).
+    pub fn silent(md: &ModelDescription) -> Self {
+        Logger::new(None, std::ptr::null_mut(), "", false, md)
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("")
+    }
+
+    /// fmi2SetDebugLogging. With no categories, switches all of them; with
+    /// categories, switches only those. `Err` names an undeclared category.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        if let Some(bad) = categories.iter().find(|c| !self.names.contains(c)) {
+            return Err(format!("unknown log category \"{bad}\" (declared: {})", self.names.join(", ")));
+        }
+        if categories.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+        } else {
+            for c in categories {
+                let i = self.names.iter().position(|n| n == c).expect("checked above");
+                self.enabled[i] = on;
+            }
+        }
+        self.logging_on = self.enabled.iter().any(|e| *e);
+        Ok(())
+    }
+
+    /// Whether a message of this status and category would reach the master.
+    pub fn wants(&self, status: Status, category: &str) -> bool {
+        if self.callback.is_none() {
+            return false;
+        }
+        if status >= Status::Error {
+            return true;
+        }
+        self.logging_on && (self.is_enabled(category) || self.is_enabled(LOG_ALL))
+    }
+
+    fn is_enabled(&self, category: &str) -> bool {
+        self.names.iter().position(|n| n == category).is_some_and(|i| self.enabled[i])
+    }
+
+    /// Send one message (if its category is enabled).
+    pub fn log(&mut self, status: Status, category: &str, message: &str) {
+        if !self.wants(status, category) {
+            return;
+        }
+        self.worst = self.worst.max(status);
+        let Some(callback) = self.callback else { return };
+        let category = to_cstring(category);
+        let message = to_cstring(message);
+        // SAFETY: the master gave us this logger and its environment at
+        // instantiation; the format "%s" takes exactly the one C string passed.
+        unsafe {
+            callback(
+                self.env,
+                self.instance_name.as_ptr(),
+                status.into(),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }
+
+    /// Log under the standard category of the status.
+    pub fn status(&mut self, status: Status, message: &str) {
+        self.log(status, status_category(status), message);
+    }
+
+    pub fn error(&mut self, message: &str) {
+        self.status(Status::Error, message);
+    }
+
+    /// Log a call under `logCalls`; the message is only built when wanted.
+    pub fn call(&mut self, message: impl FnOnce() -> String) {
+        if self.wants(Status::Ok, LOG_CALLS) {
+            let m = message();
+            self.log(Status::Ok, LOG_CALLS, &m);
+        }
+    }
+
+    /// Worst status logged since the last call, and start over.
+    pub fn take_worst(&mut self) -> Status {
+        std::mem::replace(&mut self.worst, Status::Ok)
+    }
+}
+
+impl Log for Logger {
+    fn log(&mut self, level: LogLevel, category: &str, message: &str) {
+        let status = match level {
+            LogLevel::Info => Status::Ok,
+            LogLevel::Warning => Status::Warning,
+            LogLevel::Error => Status::Error,
+        };
+        Logger::log(self, status, category, message);
+    }
+}
+
+/// A C string of any Rust string: an interior NUL would end the C string
+/// early, so it is replaced.
+pub fn to_cstring(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{FFFD}")).expect("no NUL left")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::test_model::Conformance;
+    use crate::fmi2::Model;
+    use std::ffi::{c_char, c_int, c_void, CStr};
+    use std::sync::Mutex;
+
+    /// A C-variadic logger cannot be defined in stable Rust; this one reads
+    /// exactly the argument the layer promises to pass ("%s" + one string).
+    unsafe extern "C" fn capture(
+        env: *mut c_void,
+        _name: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        format: *const c_char,
+        message: *const c_char,
+    ) {
+        let sink = &*(env as *const Mutex<Vec<(i32, String, String)>>);
+        assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
+        let cat = CStr::from_ptr(category).to_string_lossy().into_owned();
+        let msg = CStr::from_ptr(message).to_string_lossy().into_owned();
+        sink.lock().unwrap().push((status, cat, msg));
+    }
+
+    fn logger(sink: &Mutex<Vec<(i32, String, String)>>, on: bool) -> Logger {
+        // SAFETY: on x86_64 SysV a variadic callee called with one extra
+        // pointer argument reads it exactly like a fixed sixth parameter.
+        let cb: Fmi2CallbackLogger = unsafe { std::mem::transmute(capture as *const ()) };
+        Logger::new(Some(cb), sink as *const _ as *mut c_void, "inst", on, Conformance::description())
+    }
+
+    #[test]
+    fn errors_always_pass_other_messages_follow_the_categories() {
+        let sink = Mutex::new(Vec::new());
+        let mut l = logger(&sink, false);
+        l.status(Status::Warning, "w1");
+        l.error("e1 100%");
+        l.set_debug_logging(true, &["logStatusWarning".to_string()]).unwrap();
+        l.set_debug_logging(false, &["logCalls".to_string(), "logAll".to_string()]).unwrap();
+        l.status(Status::Warning, "w2");
+        l.call(|| "c1".to_string());
+        let got = sink.lock().unwrap().clone();
+        let msgs: Vec<&str> = got.iter().map(|(_, _, m)| m.as_str()).collect();
+        assert_eq!(msgs, ["e1 100%", "w2"]);
+        assert_eq!(got[0].1, "logStatusError");
+        assert_eq!(got[0].0, 3);
+        assert_eq!(l.take_worst(), Status::Error);
+        assert_eq!(l.take_worst(), Status::Ok);
+    }
+
+    #[test]
+    fn unknown_category_is_refused() {
+        let sink = Mutex::new(Vec::new());
+        let mut l = logger(&sink, true);
+        assert!(l.set_debug_logging(true, &["noSuchCategory".to_string()]).is_err());
+        l.set_debug_logging(false, &[]).unwrap();
+        l.status(Status::Warning, "hidden");
+        assert!(sink.lock().unwrap().is_empty());
+    }
+
+    #[test]
+    fn layer_categories_come_first_and_model_ones_follow() {
+        let c = categories(Conformance::description());
+        assert_eq!(c[0].0, "logStatusWarning");
+        assert!(c.iter().any(|(n, _)| n == "logModel"));
+        assert_eq!(c.iter().filter(|(n, _)| n == "logAll").count(), 1);
+    }
+}

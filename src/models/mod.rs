@@ -1,0 +1,10 @@
+//! The models this library exports as FMUs, one file each.
+//!
+//! Every model listed in `fmi2_export!` can be instantiated through the C ABI
+//! (selected by GUID). The conformance model of the FMI layer is listed too,
+//! so that the tests can pack and exercise it, but the packager does not
+//! write it to fmus/ (see `packaging::project_models`).
+
+crate::fmi2_export!(
+    crate::fmi2::test_model::Conformance,
+);
