@@ -1,1 +1,225 @@
-//! placeholder
+//! Builds .fmu archives from the shared library and the models' tables.
+//!
+//! An FMU is a zip (deflate, forward slashes) holding modelDescription.xml,
+//! binaries/linux64/<modelIdentifier>.so (the one library of the crate,
+//! copied under each model's name) and documentation/index.html.
+
+use crate::description::{fmt_real, Value};
+use crate::fmi2::instance::has_start;
+use crate::fmi2::{test_model, ModelEntry};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The library name cargo gives the cdylib.
+pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
+
+/// The project's FMUs: every exported model except the layer's conformance
+/// model, which is only ever packed into temporary FMUs by the tests.
+pub fn project_models() -> Vec<&'static ModelEntry> {
+    crate::models::registry().iter().filter(|e| e.identifier != test_model::IDENTIFIER).collect()
+}
+
+/// The conformance model's entry.
+pub fn conformance_model() -> &'static ModelEntry {
+    crate::models::registry()
+        .iter()
+        .find(|e| e.identifier == test_model::IDENTIFIER)
+        .expect("the conformance model is registered in src/models/mod.rs")
+}
+
+/// Where cargo writes the release build of the library.
+pub fn release_library(project_root: &Path) -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| project_root.join("target"));
+    target.join("release").join(LIBRARY_FILE)
+}
+
+/// The library, or an error saying how to get it.
+pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
+    let lib = release_library(project_root);
+    if lib.is_file() {
+        Ok(lib)
+    } else {
+        Err(format!("{} not found: run `cargo build --release` first", lib.display()))
+    }
+}
+
+/// Write one FMU.
+pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), String> {
+    let so = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let file = std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let doc = documentation_html(entry);
+    let files: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".to_string(), entry.xml.as_bytes()),
+        (format!("binaries/linux64/{}.so", entry.identifier), &so),
+        ("documentation/index.html".to_string(), doc.as_bytes()),
+    ];
+    for (name, data) in files {
+        zip.start_file(name.as_str(), opts).map_err(|e| format!("{}: {e}", out.display()))?;
+        zip.write_all(data).map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    zip.finish().map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(())
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn value_text(v: &Value) -> String {
+    match v {
+        Value::Real(x) => fmt_real(*x),
+        Value::Integer(x) => x.to_string(),
+        Value::Boolean(x) => x.to_string(),
+        Value::String(x) => format!("\"{x}\""),
+    }
+}
+
+/// documentation/index.html: what the model is and every variable with its
+/// unit and meaning.
+pub fn documentation_html(entry: &ModelEntry) -> String {
+    let md = entry.description;
+    let mut rows = String::new();
+    for v in &md.variables {
+        let start = if has_start(v) { value_text(&v.start) } else { "(calculated)".to_string() };
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (min, max) => format!(
+                "[{}, {}]",
+                min.map(fmt_real).unwrap_or_else(|| "-INF".into()),
+                max.map(fmt_real).unwrap_or_else(|| "INF".into())
+            ),
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.var_type(),
+            v.value_reference,
+            v.causality,
+            v.variability,
+            escape(&start),
+            escape(v.unit.as_deref().unwrap_or("")),
+            escape(&range),
+            escape(&v.description),
+        ));
+    }
+    let de = &md.default_experiment;
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title>\n\
+         <style>body{{font-family:sans-serif}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px}}</style>\n\
+         </head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n{extra}\n\
+         <p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>\n\
+         <p>Default experiment: {start} s to {stop} s, communication step {step} s.</p>\n\
+         <h2>Variables</h2>\n<table>\n<tr><th>name</th><th>type</th><th>value reference</th><th>causality</th>\
+         <th>variability</th><th>start</th><th>unit</th><th>range</th><th>meaning</th></tr>\n{rows}</table>\n\
+         <p>Generated by {tool} from the same variable table as modelDescription.xml.</p>\n</body></html>\n",
+        id = escape(&md.model_identifier),
+        name = escape(&md.model_name),
+        desc = escape(&md.description),
+        extra = md.documentation_html,
+        version = escape(&md.version),
+        guid = entry.guid,
+        start = fmt_real(de.start_time),
+        stop = fmt_real(de.stop_time),
+        step = fmt_real(de.step_size),
+        tool = env!("CARGO_PKG_NAME"),
+    )
+}
+
+/// Compare the XML in `dir` (modelDescription/<modelIdentifier>.xml) with
+/// what the code generates; each difference is one message.
+pub fn check_descriptions(dir: &Path) -> Vec<String> {
+    let mut problems = Vec::new();
+    let registry = crate::models::registry();
+    for e in registry {
+        let path = dir.join(format!("{}.xml", e.identifier));
+        match std::fs::read_to_string(&path) {
+            Ok(s) if s == e.xml => {}
+            Ok(_) => problems.push(format!("{} differs from the generated description", path.display())),
+            Err(_) => problems.push(format!("{} is missing", path.display())),
+        }
+    }
+    if let Ok(rd) = std::fs::read_dir(dir) {
+        for f in rd.flatten() {
+            let name = f.file_name().to_string_lossy().into_owned();
+            if let Some(id) = name.strip_suffix(".xml") {
+                if !registry.iter().any(|e| e.identifier == id) {
+                    problems.push(format!("{} is no exported model", f.path().display()));
+                }
+            }
+        }
+    }
+    problems
+}
+
+/// Rewrite modelDescription/*.xml from the code (and remove stale ones).
+pub fn write_descriptions(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let registry = crate::models::registry();
+    for f in std::fs::read_dir(dir).map_err(|e| e.to_string())?.flatten() {
+        let name = f.file_name().to_string_lossy().into_owned();
+        if let Some(id) = name.strip_suffix(".xml") {
+            if !registry.iter().any(|e| e.identifier == id) {
+                std::fs::remove_file(f.path()).map_err(|e| e.to_string())?;
+            }
+        }
+    }
+    for e in registry {
+        let path = dir.join(format!("{}.xml", e.identifier));
+        std::fs::write(&path, &e.xml).map_err(|err| format!("{}: {err}", path.display()))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Read;
+
+    #[test]
+    fn fmu_layout_and_compression() {
+        let dir = std::env::temp_dir().join(format!("vdcs-pack-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fake_lib = dir.join("lib.so");
+        std::fs::write(&fake_lib, vec![7u8; 5000]).unwrap();
+        let out = dir.join("X.fmu");
+        let e = conformance_model();
+        write_fmu(e, &fake_lib, &out).unwrap();
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+        let names: Vec<String> = zip.file_names().map(|s| s.to_string()).collect();
+        assert_eq!(
+            names,
+            ["modelDescription.xml", "binaries/linux64/Fmi2Conformance.so", "documentation/index.html"]
+        );
+        let mut md = String::new();
+        let mut f = zip.by_name("modelDescription.xml").unwrap();
+        assert_eq!(f.compression(), zip::CompressionMethod::Deflated);
+        f.read_to_string(&mut md).unwrap();
+        assert_eq!(md, e.xml);
+        drop(f);
+        let so = zip.by_name("binaries/linux64/Fmi2Conformance.so").unwrap();
+        assert!(so.compressed_size() < so.size());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn documentation_lists_every_variable_with_unit() {
+        let e = conformance_model();
+        let html = documentation_html(e);
+        for v in &e.description.variables {
+            assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+        }
+        assert!(html.contains("<td>1/s</td>"));
+    }
+
+    #[test]
+    fn conformance_model_is_not_a_project_fmu() {
+        assert!(project_models().iter().all(|e| e.identifier != test_model::IDENTIFIER));
+    }
+}

@@ -1,0 +1,76 @@
+//! `cargo run --release --bin package [-- OPTIONS]`: writes fmus/NAME.fmu
+//! for every project model from target/release/libvdcs_crash.so.
+//!
+//! The binary cannot build the library it packs: run `cargo build --release`
+//! first (scripts/study.sh and scripts/test-all.sh do).
+//!
+//! Options:
+//!   --out DIR                 where to write the FMUs (default: fmus)
+//!   --lib PATH                library to pack (default: target/release/libvdcs_crash.so)
+//!   --conformance DIR         also write the layer's conformance FMU to DIR
+//!   --update-descriptions     rewrite modelDescription/*.xml from the code
+//!   --check-descriptions      fail if modelDescription/*.xml differ from the code
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use vdcs_crash::packaging;
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("package: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut out = root.join("fmus");
+    let mut lib = None;
+    let mut conformance = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut value = || args.next().ok_or(format!("{a} needs a value"));
+        match a.as_str() {
+            "--out" => out = PathBuf::from(value()?),
+            "--lib" => lib = Some(PathBuf::from(value()?)),
+            "--conformance" => conformance = Some(PathBuf::from(value()?)),
+            "--update-descriptions" => {
+                packaging::write_descriptions(&root.join("modelDescription"))?;
+                println!("rewrote {}", root.join("modelDescription").display());
+                return Ok(());
+            }
+            "--check-descriptions" => {
+                let problems = packaging::check_descriptions(&root.join("modelDescription"));
+                if problems.is_empty() {
+                    println!("modelDescription/ is up to date");
+                    return Ok(());
+                }
+                return Err(format!("{}\nrun `cargo run --release --bin package -- --update-descriptions`", problems.join("\n")));
+            }
+            other => return Err(format!("unknown argument {other} (see src/bin/package.rs)")),
+        }
+    }
+    let lib = match lib {
+        Some(l) => l,
+        None => packaging::find_release_library(&root)?,
+    };
+    let models = packaging::project_models();
+    if models.is_empty() {
+        println!("no project models registered in src/models/mod.rs yet");
+    }
+    for e in models {
+        let path = out.join(format!("{}.fmu", e.identifier));
+        packaging::write_fmu(e, &lib, &path)?;
+        println!("wrote {} (GUID {})", path.display(), e.guid);
+    }
+    if let Some(dir) = conformance {
+        let e = packaging::conformance_model();
+        let path = dir.join(format!("{}.fmu", e.identifier));
+        packaging::write_fmu(e, &lib, &path)?;
+        println!("wrote {} (GUID {})", path.display(), e.guid);
+    }
+    Ok(())
+}
