@@ -1,4 +1,6 @@
 pub mod description;
 pub mod fmi2;
 pub mod master;
+pub mod models;
+pub mod packaging;
 pub mod study;
