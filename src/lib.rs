@@ -1,2 +1,3 @@
+pub mod control;
 pub mod description;
 pub mod fmi2;
