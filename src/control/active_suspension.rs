@@ -1,1 +1,693 @@
+//! Fuzzy active suspension: anti-pitch and under-pitch control.
 //!
+//! Both modes are the same controller: one Mamdani engine (see `fuzzy`) on
+//! the pitch error `pitch - target` and the pitch rate, whose crisp output is
+//! a normalised nose-up pitch-moment demand `u` in [-1, 1]. The demand is
+//! shared by the corners as front `+u F_max`, rear `-u F_max`: a pure pitch
+//! couple, so the active forces add no net heave force. The modes differ only
+//! in the target:
+//! - anti-pitch: target 0, the body is held level against the braking dive
+//!   and the crash pitch;
+//! - under-pitch: a nose-up (negative) target, scheduled on the expected
+//!   impact speed, so the body is nose-up at impact; during the crash the
+//!   error is large and positive and the engine saturates at the full nose-up
+//!   moment, i.e. it keeps producing a nose-up moment through the crash.
+//!
+//! Each corner command is limited to the force limit, then cut near the
+//! travel limit in the direction that would go beyond it (the allowed force
+//! falls linearly to zero over the last `travel_margin`, so a corner sitting
+//! at the limit does not chatter), then passed through the actuator's
+//! first-order lag. The same bound is applied again to the lagged force,
+//! because a lagging actuator would otherwise keep pushing for a response
+//! time after the corner reached its limit.
+
+use super::fuzzy::{Mamdani, Universe};
+use super::lag_step;
+use serde::{Deserialize, Serialize};
+
+/// What the active suspension does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// No active force (the passive suspension alone).
+    Passive,
+    /// Keep the body level (target pitch 0).
+    AntiPitch,
+    /// Drive the body nose-up to the scheduled target and hold it.
+    UnderPitch,
+}
+
+impl Mode {
+    /// The FMU's Integer parameter `mode`: 0 passive, 1 anti-pitch,
+    /// 2 under-pitch.
+    pub fn from_code(code: i32) -> Result<Mode, String> {
+        match code {
+            0 => Ok(Mode::Passive),
+            1 => Ok(Mode::AntiPitch),
+            2 => Ok(Mode::UnderPitch),
+            _ => Err(format!(
+                "mode must be 0 (passive), 1 (anti-pitch) or 2 (under-pitch), got {code}"
+            )),
+        }
+    }
+    pub fn code(self) -> i32 {
+        match self {
+            Mode::Passive => 0,
+            Mode::AntiPitch => 1,
+            Mode::UnderPitch => 2,
+        }
+    }
+}
+
+/// Names of the five fuzzy sets of every universe, in index order.
+pub const SET_NAMES: [&str; 5] = ["NB", "NS", "ZE", "PS", "PB"];
+
+/// The default rule table, `DEFAULT_RULES[i][j]` = output set (-2 = NB ..
+/// 2 = PB) for pitch-error set `i` and pitch-rate set `j` (0 = NB .. 4 = PB).
+/// A PD-like diagonal table: the demand is the saturated sum of the error and
+/// rate classes, so the engine behaves like a saturating PD controller near
+/// the target and like full authority far from it.
+pub const DEFAULT_RULES: [[i32; 5]; 5] = [
+    [-2, -2, -2, -1, 0],
+    [-2, -2, -1, 0, 1],
+    [-2, -1, 0, 1, 2],
+    [-1, 0, 1, 2, 2],
+    [0, 1, 2, 2, 2],
+];
+
+/// Design parameters (defaults and their reasoning: docs/controllers.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AsParams {
+    pub mode: Mode,
+    /// Force limit per corner, N.
+    pub force_max: f64,
+    /// Travel limit from static equilibrium, both directions, m.
+    pub travel_limit: f64,
+    /// Width of the band before the travel limit over which a force pushing
+    /// further is faded out, m.
+    pub travel_margin: f64,
+    /// Time constant of the actuator's first-order lag, s.
+    pub response_time: f64,
+    /// The controller acts from this time on (t = 0 is the VDCS trigger), s.
+    pub activation_time: f64,
+    /// Pitch error mapped to the outer sets (NB / PB), rad.
+    pub pitch_error_range: f64,
+    /// Pitch rate mapped to the outer sets, rad/s.
+    pub pitch_rate_range: f64,
+    /// Under-pitch target at or below the offset speed, rad (negative = nose up).
+    pub target_pitch: f64,
+    /// Extra nose-up target per m/s of expected impact speed above
+    /// `target_pitch_offset_speed`, rad/(m/s).
+    pub target_pitch_gain: f64,
+    pub target_pitch_offset_speed: f64,
+    /// Most nose-up target allowed, rad.
+    pub target_pitch_min: f64,
+    /// Expected impact speed (known to the driver-assistance system that
+    /// triggers the VDCS), m/s.
+    pub impact_speed: f64,
+    /// Rule table, see `DEFAULT_RULES`.
+    pub rules: [[i32; 5]; 5],
+}
+
+impl Default for AsParams {
+    fn default() -> Self {
+        AsParams {
+            mode: Mode::AntiPitch,
+            force_max: 2000.0,
+            travel_limit: 0.1,
+            travel_margin: 0.01,
+            response_time: 0.04,
+            activation_time: 0.0,
+            pitch_error_range: 0.25_f64.to_radians(),
+            pitch_rate_range: 5.0_f64.to_radians(),
+            target_pitch: 0.0,
+            // -(v_kmh - 10) / 31 deg: 3.6 / 31 deg per m/s above 10 km/h.
+            target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
+            target_pitch_offset_speed: 10.0 / 3.6,
+            target_pitch_min: -4.0_f64.to_radians(),
+            impact_speed: 55.0 / 3.6,
+            rules: DEFAULT_RULES,
+        }
+    }
+}
+
+impl AsParams {
+    pub fn validate(&self) -> Result<(), String> {
+        let reals = [
+            self.force_max,
+            self.travel_limit,
+            self.travel_margin,
+            self.response_time,
+            self.activation_time,
+            self.pitch_error_range,
+            self.pitch_rate_range,
+            self.target_pitch,
+            self.target_pitch_gain,
+            self.target_pitch_offset_speed,
+            self.target_pitch_min,
+            self.impact_speed,
+        ];
+        if reals.iter().any(|x| !x.is_finite()) {
+            return Err("active suspension parameters must be finite".into());
+        }
+        if self.force_max < 0.0 {
+            return Err("force_max must be >= 0".into());
+        }
+        if self.travel_limit <= 0.0
+            || self.travel_margin <= 0.0
+            || self.travel_margin > self.travel_limit
+        {
+            return Err("need 0 < travel_margin <= travel_limit".into());
+        }
+        if self.response_time < 0.0 {
+            return Err("response_time must be >= 0".into());
+        }
+        if self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0 {
+            return Err("pitch_error_range and pitch_rate_range must be > 0".into());
+        }
+        if self.target_pitch_gain < 0.0 {
+            return Err(
+                "target_pitch_gain must be >= 0 (a faster impact never asks for less nose-up)"
+                    .into(),
+            );
+        }
+        if self.target_pitch_min > 0.0 {
+            return Err("target_pitch_min must be <= 0".into());
+        }
+        if let Some(r) = self.rules.iter().flatten().find(|r| !(-2..=2).contains(*r)) {
+            return Err(format!("rule outputs must be -2 .. 2 (NB .. PB), got {r}"));
+        }
+        Ok(())
+    }
+
+    /// The pitch the controller drives the body to, rad.
+    pub fn target(&self) -> f64 {
+        match self.mode {
+            Mode::Passive | Mode::AntiPitch => 0.0,
+            Mode::UnderPitch => {
+                let excess = (self.impact_speed.abs() - self.target_pitch_offset_speed).max(0.0);
+                (self.target_pitch - self.target_pitch_gain * excess).max(self.target_pitch_min)
+            }
+        }
+    }
+
+    /// The fuzzy engine of these parameters, on normalised universes.
+    pub fn engine(&self) -> Result<Mamdani, String> {
+        let rules = self
+            .rules
+            .iter()
+            .map(|row| row.iter().map(|&r| (r + 2) as usize).collect())
+            .collect();
+        Mamdani::new(
+            Universe::uniform(-1.0, 1.0, 5),
+            Universe::uniform(-1.0, 1.0, 5),
+            Universe::uniform(-1.0, 1.0, 5),
+            rules,
+        )
+    }
+}
+
+/// Measurements at a sampling instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AsInputs {
+    /// Body pitch, rad, positive nose down.
+    pub pitch: f64,
+    /// Pitch rate, rad/s.
+    pub pitch_rate: f64,
+    /// Corner deflection from static equilibrium, m, positive = compressed,
+    /// corners fR, fL, rR, rL.
+    pub susp_defl: [f64; 4],
+    pub enable: bool,
+}
+
+/// Controller state (serialized by the FMI layer).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActiveSuspension {
+    pub params: AsParams,
+    pub engine: Mamdani,
+    /// Actuator forces (lag states), N, positive pushes the body up.
+    pub force: [f64; 4],
+    /// Forces delivered to the plant (travel-gated lag states), N.
+    pub output: [f64; 4],
+    /// Last normalised nose-up moment demand.
+    pub demand: f64,
+    /// Pitch target in use, rad.
+    pub target: f64,
+}
+
+/// Which corners are front (true) or rear.
+const FRONT: [bool; 4] = [true, true, false, false];
+
+impl ActiveSuspension {
+    pub fn new(params: AsParams) -> Result<Self, String> {
+        params.validate()?;
+        let engine = params.engine()?;
+        Ok(ActiveSuspension {
+            params,
+            engine,
+            force: [0.0; 4],
+            output: [0.0; 4],
+            demand: 0.0,
+            target: params.target(),
+        })
+    }
+
+    /// Forces for the plant, N, corners fR, fL, rR, rL.
+    pub fn forces(&self) -> [f64; 4] {
+        self.output
+    }
+
+    /// Largest force (magnitude) allowed in the direction of sign `f` at
+    /// deflection `defl`: a positive force extends the corner (deflection
+    /// decreases), a negative one compresses it. The full limit until the
+    /// corner is within `travel_margin` of the travel limit, then falling
+    /// linearly to zero at the limit.
+    fn allowed(&self, f: f64, defl: f64) -> f64 {
+        let p = &self.params;
+        let room = if f > 0.0 {
+            p.travel_limit + defl
+        } else {
+            p.travel_limit - defl
+        };
+        p.force_max * (room / p.travel_margin).clamp(0.0, 1.0)
+    }
+
+    /// Clamp a force to what the travel at `defl` allows.
+    fn gate(&self, f: f64, defl: f64) -> f64 {
+        let a = self.allowed(f, defl);
+        f.clamp(-a, a)
+    }
+
+    /// The normalised nose-up moment demand for a pitch and pitch rate.
+    pub fn demand_for(&self, pitch: f64, pitch_rate: f64) -> f64 {
+        let p = &self.params;
+        let e = (pitch - self.target) / p.pitch_error_range;
+        let r = pitch_rate / p.pitch_rate_range;
+        self.engine.evaluate(e, r).clamp(-1.0, 1.0)
+    }
+
+    /// Sample the inputs at `time` and advance the actuators over
+    /// `[time, time + h]`.
+    pub fn step(&mut self, time: f64, h: f64, inputs: &AsInputs) {
+        let p = self.params;
+        let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
+        let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
+        self.demand = if active && finite {
+            self.demand_for(inputs.pitch, inputs.pitch_rate)
+        } else {
+            0.0
+        };
+        for k in 0..4 {
+            let defl = if inputs.susp_defl[k].is_finite() {
+                inputs.susp_defl[k]
+            } else {
+                0.0
+            };
+            let sign = if FRONT[k] { 1.0 } else { -1.0 };
+            let cmd = self.gate(sign * self.demand * p.force_max, defl);
+            self.force[k] = lag_step(self.force[k], cmd, p.response_time, h);
+            self.output[k] = self.gate(self.force[k], defl);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn level() -> AsInputs {
+        AsInputs {
+            pitch: 0.0,
+            pitch_rate: 0.0,
+            susp_defl: [0.0; 4],
+            enable: true,
+        }
+    }
+
+    fn settle(c: &mut ActiveSuspension, inputs: &AsInputs, seconds: f64) {
+        let n = (seconds / 1e-3) as usize;
+        for i in 0..n {
+            c.step(i as f64 * 1e-3, 1e-3, inputs);
+        }
+    }
+
+    /// Pitch moment of the corner forces, positive nose down (the plant's
+    /// convention): front forces up lift the nose.
+    fn moment(f: [f64; 4]) -> f64 {
+        -(f[0] + f[1]) * 1.185 + (f[2] + f[3]) * 1.58
+    }
+
+    #[test]
+    fn anti_pitch_opposes_nose_down() {
+        let mut c = ActiveSuspension::new(AsParams::default()).unwrap();
+        settle(
+            &mut c,
+            &AsInputs {
+                pitch: 0.5_f64.to_radians(),
+                ..level()
+            },
+            0.3,
+        );
+        let f = c.forces();
+        assert!(
+            f[0] > 0.0 && f[1] > 0.0 && f[2] < 0.0 && f[3] < 0.0,
+            "{f:?}"
+        );
+        assert!(moment(f) < 0.0);
+        assert!(
+            f.iter().sum::<f64>().abs() < 1e-9,
+            "a pure couple: no heave force"
+        );
+        // ... and nose up is opposed the other way round.
+        settle(
+            &mut c,
+            &AsInputs {
+                pitch: -0.5_f64.to_radians(),
+                ..level()
+            },
+            0.3,
+        );
+        assert!(moment(c.forces()) > 0.0);
+        // Level and still: no force.
+        settle(&mut c, &level(), 0.5);
+        assert!(c.forces().iter().all(|x| x.abs() < 1.0), "{:?}", c.forces());
+    }
+
+    #[test]
+    fn under_pitch_pushes_nose_up_from_level_and_in_the_crash() {
+        let p = AsParams {
+            mode: Mode::UnderPitch,
+            ..AsParams::default()
+        };
+        let mut c = ActiveSuspension::new(p).unwrap();
+        assert!(c.target < 0.0);
+        settle(&mut c, &level(), 0.3);
+        assert!(moment(c.forces()) < 0.0, "nose-up moment from level");
+        // At the target and still: (almost) no demand.
+        let at_target = AsInputs {
+            pitch: c.target,
+            ..level()
+        };
+        settle(&mut c, &at_target, 0.5);
+        assert!(c.demand.abs() < 1e-9);
+        // Crash: large nose-down pitch and rate -> full nose-up moment.
+        let crash = AsInputs {
+            pitch: 8_f64.to_radians(),
+            pitch_rate: 1.5,
+            ..level()
+        };
+        settle(&mut c, &crash, 0.6);
+        let f = c.forces();
+        assert!(
+            (f[0] - p.force_max).abs() < 1.0 && (f[3] + p.force_max).abs() < 1.0,
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn passive_and_disabled_give_no_force() {
+        let crash = AsInputs {
+            pitch: 0.1,
+            pitch_rate: 1.0,
+            susp_defl: [0.0; 4],
+            enable: true,
+        };
+        let mut c = ActiveSuspension::new(AsParams {
+            mode: Mode::Passive,
+            ..AsParams::default()
+        })
+        .unwrap();
+        settle(&mut c, &crash, 0.2);
+        assert_eq!(c.forces(), [0.0; 4]);
+        let mut c = ActiveSuspension::new(AsParams::default()).unwrap();
+        settle(
+            &mut c,
+            &AsInputs {
+                enable: false,
+                ..crash
+            },
+            0.2,
+        );
+        assert_eq!(c.forces(), [0.0; 4]);
+        let mut c = ActiveSuspension::new(AsParams {
+            activation_time: 1.0,
+            ..AsParams::default()
+        })
+        .unwrap();
+        settle(&mut c, &crash, 0.5);
+        assert_eq!(c.forces(), [0.0; 4]);
+    }
+
+    #[test]
+    fn force_saturates_at_the_limit() {
+        let p = AsParams {
+            force_max: 1500.0,
+            ..AsParams::default()
+        };
+        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut peak: f64 = 0.0;
+        for i in 0..4000 {
+            let x = i as f64 * 0.002;
+            let inputs = AsInputs {
+                pitch: 0.3 * x.sin(),
+                pitch_rate: 5.0 * (3.0 * x).cos(),
+                ..level()
+            };
+            c.step(i as f64 * 1e-3, 1e-3, &inputs);
+            for f in c.forces() {
+                assert!(f.abs() <= p.force_max);
+                peak = peak.max(f.abs());
+            }
+        }
+        assert!(peak > 0.99 * p.force_max, "the limit is reached: {peak}");
+    }
+
+    #[test]
+    fn respects_travel_limit() {
+        let p = AsParams::default();
+        let mut c = ActiveSuspension::new(p).unwrap();
+        // Nose down: wants front up (extension) and rear down (compression).
+        let nose_down = AsInputs {
+            pitch: 3_f64.to_radians(),
+            ..level()
+        };
+        settle(&mut c, &nose_down, 0.3);
+        assert!(c.forces()[0] > 0.9 * p.force_max);
+        // Front right fully extended, rear left fully compressed: those two
+        // corners must stop pushing further at once; the others keep going.
+        let at_limit = AsInputs {
+            susp_defl: [-p.travel_limit, 0.0, 0.0, p.travel_limit + 0.02],
+            ..nose_down
+        };
+        c.step(0.3, 1e-3, &at_limit);
+        let f = c.forces();
+        assert_eq!(f[0], 0.0);
+        assert_eq!(f[3], 0.0);
+        assert!(
+            f[1] > 0.9 * p.force_max && f[2] < -0.9 * p.force_max,
+            "{f:?}"
+        );
+        // The opposite direction stays allowed at a limit: front fully
+        // compressed can still push the body up.
+        let compressed = AsInputs {
+            susp_defl: [p.travel_limit + 0.05; 4],
+            ..nose_down
+        };
+        settle(&mut c, &compressed, 0.3);
+        assert!(c.forces()[0] > 0.9 * p.force_max && c.forces()[2] == 0.0);
+        // Half way into the margin, half the force.
+        let mut c = ActiveSuspension::new(AsParams {
+            response_time: 0.0,
+            ..p
+        })
+        .unwrap();
+        let half = AsInputs {
+            susp_defl: [-p.travel_limit + 0.5 * p.travel_margin, 0.0, 0.0, 0.0],
+            ..nose_down
+        };
+        c.step(0.0, 1e-3, &half);
+        let f = c.forces();
+        assert!((f[0] - 0.5 * f[1]).abs() < 1e-9, "{f:?}");
+    }
+
+    #[test]
+    fn actuator_lag_is_first_order() {
+        let p = AsParams {
+            response_time: 0.04,
+            ..AsParams::default()
+        };
+        let mut c = ActiveSuspension::new(p).unwrap();
+        let big = AsInputs {
+            pitch: 10_f64.to_radians(),
+            ..level()
+        };
+        // One response time after a full step: 1 - 1/e of the limit, for
+        // 1 ms and 2 ms sampling alike.
+        for h in [1e-3, 2e-3] {
+            let mut c2 = c.clone();
+            let n = (p.response_time / h).round() as usize;
+            for i in 0..n {
+                c2.step(i as f64 * h, h, &big);
+            }
+            let expected = p.force_max * (1.0 - (-1.0_f64).exp());
+            assert!(
+                (c2.forces()[0] - expected).abs() < 1e-6 * p.force_max,
+                "h {h}: {}",
+                c2.forces()[0]
+            );
+        }
+        c.step(0.0, 1e-3, &big);
+        assert!(c.forces()[0] < 0.05 * p.force_max, "no instant response");
+    }
+
+    #[test]
+    fn target_schedule() {
+        // The documented schedule: -(v - 10) / 31 deg with v in km/h,
+        // floored at target_pitch_min.
+        for (kmh, deg) in [
+            (25.0, -15.0 / 31.0),
+            (55.0, -45.0 / 31.0),
+            (85.0, -75.0 / 31.0),
+            (5.0, 0.0),
+        ] {
+            let p = AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                ..AsParams::default()
+            };
+            assert!(
+                (p.target().to_degrees() - deg).abs() < 1e-9,
+                "{kmh}: {}",
+                p.target().to_degrees()
+            );
+        }
+        let p = AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: 200.0,
+            ..AsParams::default()
+        };
+        assert_eq!(p.target(), p.target_pitch_min);
+        let fixed = AsParams {
+            mode: Mode::UnderPitch,
+            target_pitch_gain: 0.0,
+            target_pitch: -0.03,
+            ..AsParams::default()
+        };
+        assert_eq!(fixed.target(), -0.03);
+        assert_eq!(
+            AsParams {
+                mode: Mode::AntiPitch,
+                ..fixed
+            }
+            .target(),
+            0.0
+        );
+    }
+
+    /// A pitch-plane body on the passive suspension (Table 1 stiffness and
+    /// damping, two corners per axle) under a constant braking dive moment
+    /// from t = 0. Returns the (min, max) pitch over the last 0.5 s of
+    /// `seconds`, rad.
+    fn pitch_plane(params: AsParams, seconds: f64) -> (f64, f64) {
+        let (lf, lr, iyy) = (1.185, 1.58, 1490.0);
+        let (kf, kr, cf, cr) = (18250.0, 13750.0, 500.0, 425.0);
+        let mut c = ActiveSuspension::new(params).unwrap();
+        let (mut th, mut om) = (0.0, 0.0);
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let h = 1e-3;
+        let steps = (seconds / h) as usize;
+        for i in 0..steps {
+            let (df, dr) = (lf * th, -lr * th);
+            let inputs = AsInputs {
+                pitch: th,
+                pitch_rate: om,
+                susp_defl: [df, df, dr, dr],
+                enable: true,
+            };
+            c.step(i as f64 * h, h, &inputs);
+            let f = c.forces();
+            let n = 100;
+            for _ in 0..n {
+                let susp = -2.0 * (kf * lf * th + cf * lf * lf * om)
+                    - 2.0 * (kr * lr * th + cr * lr * lr * om);
+                let act = -(f[0] + f[1]) * lf + (f[2] + f[3]) * lr;
+                om += h / n as f64 * (DIVE + susp + act) / iyy;
+                th += h / n as f64 * om;
+            }
+            if i as f64 * h >= seconds - 0.5 {
+                lo = lo.min(th);
+                hi = hi.max(th);
+            }
+        }
+        (lo, hi)
+    }
+
+    /// m a h of 0.96 g ABS braking of the 1200 kg car, N m.
+    const DIVE: f64 = 1200.0 * 0.96 * 9.81 * 0.452;
+
+    #[test]
+    fn closed_loop_against_braking_dive() {
+        // Static dive on the passive suspension: DIVE / pitch stiffness.
+        let k_pitch = 2.0 * (18250.0 * 1.185f64.powi(2) + 13750.0 * 1.58f64.powi(2));
+        let dive = DIVE / k_pitch;
+        let (lo, hi) = pitch_plane(
+            AsParams {
+                mode: Mode::Passive,
+                ..AsParams::default()
+            },
+            3.0,
+        );
+        assert!(lo > 0.5 * dive && hi < 1.5 * dive, "the dive is real");
+        // Anti-pitch: settled (no limit cycle) and close to level.
+        let (lo, hi) = pitch_plane(AsParams::default(), 2.0);
+        assert!(
+            hi - lo < 0.1_f64.to_radians() && hi.abs().max(lo.abs()) < 0.25 * dive,
+            "anti-pitch {} .. {} deg vs dive {} deg",
+            lo.to_degrees(),
+            hi.to_degrees(),
+            dive.to_degrees()
+        );
+        // Under-pitch: settled, nose-up, near the target.
+        let p = AsParams {
+            mode: Mode::UnderPitch,
+            ..AsParams::default()
+        };
+        let (lo, hi) = pitch_plane(p, 2.0);
+        assert!(
+            hi - lo < 0.1_f64.to_radians() && hi < 0.75 * p.target(),
+            "under-pitch {} .. {} deg vs target {} deg",
+            lo.to_degrees(),
+            hi.to_degrees(),
+            p.target().to_degrees()
+        );
+    }
+
+    /// Not a check: prints the closed-loop pitch for a grid of universe
+    /// ranges (run with --ignored --nocapture when retuning the defaults).
+    #[test]
+    #[ignore]
+    fn scan_ranges() {
+        for er in [0.25, 0.5, 0.75, 1.0] {
+            for rr in [5.0, 10.0, 15.0, 20.0, 30.0] {
+                let base = AsParams {
+                    pitch_error_range: f64::to_radians(er),
+                    pitch_rate_range: f64::to_radians(rr),
+                    ..AsParams::default()
+                };
+                let (alo, ahi) = pitch_plane(base, 2.0);
+                let up = AsParams {
+                    mode: Mode::UnderPitch,
+                    ..base
+                };
+                let (ulo, uhi) = pitch_plane(up, 2.0);
+                eprintln!(
+                    "err {er} rate {rr}: AP {:.3} .. {:.3}  UP {:.3} .. {:.3} (target {:.3}) deg",
+                    alo.to_degrees(),
+                    ahi.to_degrees(),
+                    ulo.to_degrees(),
+                    uhi.to_degrees(),
+                    up.target().to_degrees()
+                );
+            }
+        }
+    }
+}
