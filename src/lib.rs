@@ -1,3 +1,4 @@
 pub mod control;
 pub mod description;
 pub mod fmi2;
+pub mod models;

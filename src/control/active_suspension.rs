@@ -296,13 +296,13 @@ impl ActiveSuspension {
         } else {
             0.0
         };
-        for k in 0..4 {
+        for (k, &front) in FRONT.iter().enumerate() {
             let defl = if inputs.susp_defl[k].is_finite() {
                 inputs.susp_defl[k]
             } else {
                 0.0
             };
-            let sign = if FRONT[k] { 1.0 } else { -1.0 };
+            let sign = if front { 1.0 } else { -1.0 };
             let cmd = self.gate(sign * self.demand * p.force_max, defl);
             self.force[k] = lag_step(self.force[k], cmd, p.response_time, h);
             self.output[k] = self.gate(self.force[k], defl);
