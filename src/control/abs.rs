@@ -349,10 +349,9 @@ pub(crate) mod tests {
     /// Run the ABS (front channel) on the rig from `v0` until |v| < `v_end`;
     /// returns (slip extremes after the first cycle, distance, number of
     /// completed release phases).
-    fn run_abs(params: AbsParams, v0: f64, v_end: f64) -> (f64, f64, f64, usize) {
+    fn run_abs(params: AbsParams, v0: f64, v_end: f64, h: f64) -> (f64, f64, f64, usize) {
         let mut abs = Abs::new(params).unwrap();
         let mut car = QuarterCar::new(v0);
-        let h = 1e-3;
         let mut t = 0.0;
         let mut cycles = 0; // completed release phases
         let mut last = Phase::Off;
@@ -379,21 +378,25 @@ pub(crate) mod tests {
     #[test]
     fn slip_stays_in_band_after_first_cycle() {
         let p = AbsParams::default();
-        // Stop before the standstill hold takes over (2 x min_speed).
-        let (lo, hi, _, cycles) = run_abs(p, 25.0, 2.0 * p.min_speed);
-        // It must really cycle (a wheel left alone in the band would pass
-        // trivially).
-        assert!(cycles >= 3, "only {cycles} ABS cycles");
-        assert!(
-            lo >= p.slip_low && hi <= p.slip_high,
-            "slip left the band: {lo} .. {hi} ({cycles} cycles)"
-        );
+        // The designed communication step and the largest supported one
+        // (docs/interfaces.md).
+        for h in [1e-3, 2e-3] {
+            // Stop before the standstill hold takes over (2 x min_speed).
+            let (lo, hi, _, cycles) = run_abs(p, 25.0, 2.0 * p.min_speed, h);
+            // It must really cycle (a wheel left alone in the band would
+            // pass trivially).
+            assert!(cycles >= 3, "h {h}: only {cycles} ABS cycles");
+            assert!(
+                lo >= p.slip_low && hi <= p.slip_high,
+                "h {h}: slip left the band: {lo} .. {hi} ({cycles} cycles)"
+            );
+        }
     }
 
     #[test]
     fn shorter_stop_than_locked_wheels() {
         let p = AbsParams::default();
-        let (_, _, x_abs, _) = run_abs(p, 25.0, 1.0);
+        let (_, _, x_abs, _) = run_abs(p, 25.0, 1.0, 1e-3);
         let mut car = QuarterCar::new(25.0);
         while car.v > 1.0 {
             car.advance(p.max_torque_front, 1e-3);
