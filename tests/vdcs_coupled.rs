@@ -1,0 +1,268 @@
+//! The crash plant coupled with the controllers in pure Rust (no FMI), the
+//! way a co-simulation master couples the FMUs: Jacobi, 1 ms communication
+//! step, the controllers' outputs held over each step.
+//!
+//! Checks the qualitative orderings of crash-model.md section 7 with the
+//! controllers' default parameters; `table` (ignored, run with
+//! `--ignored --nocapture`) prints the full-frontal Table 2 rows reached,
+//! against the paper.
+
+use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
+use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
+use vdcs_crash::physics::plant::Outputs;
+use vdcs_crash::physics::{Inputs, Plant, VehicleParams};
+
+const H: f64 = 1e-3;
+const PRE_IMPACT: f64 = 1.5;
+const POST_IMPACT: f64 = 1.0;
+const SPEEDS: [f64; 5] = [25.0, 40.0, 55.0, 70.0, 85.0];
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Case {
+    FreeRolling,
+    Abs,
+    AntiPitch,
+    UnderPitch,
+}
+
+const CASES: [Case; 4] = [Case::FreeRolling, Case::Abs, Case::AntiPitch, Case::UnderPitch];
+
+/// The paper's Table 2 (full frontal): per case, per speed,
+/// (crush m, decel g, pitch deg, pitch acc deg/s^2).
+fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
+    match case {
+        Case::FreeRolling => [
+            (0.2422, 16.5988, 3.562, 842.193),
+            (0.4388, 25.5868, 6.5493, 1645.342),
+            (0.6309, 31.8283, 9.6528, 1907.999),
+            (0.8491, 36.0064, 12.8438, 2166.181),
+            (1.0895, 39.7748, 16.3658, 2505.821),
+        ],
+        Case::Abs => [
+            (0.2306, 17.2676, 5.7222, 1127.298),
+            (0.4258, 25.4312, 10.2092, 2026.855),
+            (0.6187, 31.5362, 15.426, 2376.793),
+            (0.8397, 35.7414, 20.5462, 3275.938),
+            (1.0798, 39.6217, 26.2699, 3950.203),
+        ],
+        Case::AntiPitch => [
+            (0.2309, 17.3548, 2.7121, 851.602),
+            (0.4248, 25.8653, 5.2219, 1439.692),
+            (0.6181, 31.5831, 7.6425, 1599.415),
+            (0.8381, 35.8, 10.0766, 1755.704),
+            (1.0798, 39.6868, 12.904, 2111.722),
+        ],
+        Case::UnderPitch => [
+            (0.2309, 17.3548, 1.0553, 417.494),
+            (0.4247, 25.9496, 2.147, 940.9045),
+            (0.6177, 31.6441, 2.9148, 992.9309),
+            (0.8368, 35.8297, 3.2913, 1002.639),
+            (1.0777, 39.7053, 3.5714, 1009.241),
+        ],
+    }
+}
+
+struct Controllers {
+    abs: Option<Abs>,
+    susp: Option<ActiveSuspension>,
+}
+
+impl Controllers {
+    fn new(case: Case, impact_speed: f64) -> Self {
+        let abs = (case != Case::FreeRolling).then(|| Abs::new(AbsParams::default()).unwrap());
+        let mode = match case {
+            Case::AntiPitch => Some(Mode::AntiPitch),
+            Case::UnderPitch => Some(Mode::UnderPitch),
+            _ => None,
+        };
+        let susp = mode.map(|mode| {
+            ActiveSuspension::new(AsParams {
+                mode,
+                impact_speed,
+                ..AsParams::default()
+            })
+            .unwrap()
+        });
+        Controllers { abs, susp }
+    }
+
+    fn outputs(&self) -> Inputs {
+        Inputs {
+            brake_torque: self.abs.as_ref().map_or([0.0; 4], |a| a.torques()),
+            as_force: self.susp.as_ref().map_or([0.0; 4], |s| s.forces()),
+        }
+    }
+
+    fn step(&mut self, t: f64, y: &Outputs) {
+        if let Some(a) = &mut self.abs {
+            let u = AbsInputs {
+                vehicle_speed: y.vehicle_speed,
+                wheel_speed: y.wheel_speed,
+                enable: true,
+            };
+            a.step(t, H, &u);
+        }
+        if let Some(s) = &mut self.susp {
+            let u = AsInputs {
+                pitch: y.pitch,
+                pitch_rate: y.pitch_rate,
+                susp_defl: y.susp_defl,
+                enable: true,
+            };
+            s.step(t, H, &u);
+        }
+    }
+}
+
+/// What one run reports.
+#[derive(Debug, Clone, Copy)]
+struct Row {
+    crush: f64,
+    decel_g: f64,
+    /// Largest nose-down pitch, deg.
+    pitch: f64,
+    /// Largest |pitch acceleration|, deg/s^2.
+    pitch_acc: f64,
+    /// Pitch at the impact, deg.
+    pitch_at_impact: f64,
+    v0_kmh: f64,
+}
+
+/// Run `case` from t = 0 with initial speed `v0` and gap `d0` to `t_end`.
+/// Returns the plant, the largest nose-down pitch and the pitch at 1.5 s.
+fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f64, f64) {
+    let p = VehicleParams {
+        v0,
+        d0,
+        ..VehicleParams::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    let mut c = Controllers::new(case, impact_speed);
+    let n = (t_end / H).round() as usize;
+    let (mut pitch_max, mut pitch_impact) = (f64::NEG_INFINITY, 0.0);
+    for i in 0..n {
+        let t = i as f64 * H;
+        let y = plant.outputs();
+        if i == (PRE_IMPACT / H).round() as usize {
+            pitch_impact = y.pitch;
+        }
+        pitch_max = pitch_max.max(y.pitch);
+        let u = c.outputs();
+        plant.step(u, H).unwrap_or_else(|e| panic!("{case:?} t = {}: {}", e.reached_time, e.reason));
+        c.step(t, &y);
+    }
+    pitch_max = pitch_max.max(plant.outputs().pitch);
+    (plant, pitch_max, pitch_impact)
+}
+
+/// Speed at PRE_IMPACT and distance travelled by then, barrier out of reach.
+fn approach(case: Case, v0: f64, impact_speed: f64) -> (f64, f64) {
+    let far = 1e4;
+    let (plant, _, _) = run(case, v0, far, impact_speed, PRE_IMPACT);
+    let y = plant.outputs();
+    (y.vehicle_speed, far - y.distance)
+}
+
+/// One case at one nominal impact speed (km/h): the initial speed is solved
+/// (secant) so that the car meets the barrier at PRE_IMPACT with the nominal
+/// speed; the gap is the distance it travels by then.
+fn crash(case: Case, kmh: f64) -> Row {
+    let v_imp = kmh / 3.6;
+    let (v0, d0) = if case == Case::FreeRolling {
+        (v_imp, PRE_IMPACT * v_imp)
+    } else {
+        let f = |v0: f64| approach(case, v0, v_imp).0 - v_imp;
+        let (mut a, mut b) = (v_imp + 0.9 * 9.81 * PRE_IMPACT, v_imp + 1.0 * 9.81 * PRE_IMPACT);
+        let (mut fa, mut fb) = (f(a), f(b));
+        for _ in 0..20 {
+            if fb.abs() < 1e-7 {
+                break;
+            }
+            let c = b - fb * (b - a) / (fb - fa);
+            a = b;
+            fa = fb;
+            b = c;
+            fb = f(b);
+        }
+        assert!(fb.abs() < 1e-5, "{case:?} {kmh}: secant did not converge ({fb})");
+        (b, approach(case, b, v_imp).1)
+    };
+    let (plant, pitch_max, pitch_impact) = run(case, v0, d0, v_imp, PRE_IMPACT + POST_IMPACT);
+    let m = plant.maxima();
+    assert!(
+        (m.impact_speed - v_imp).abs() < 1e-3 && (m.impact_time - PRE_IMPACT).abs() < 2e-3,
+        "{case:?} {kmh}: impact at {} s, {} m/s",
+        m.impact_time,
+        m.impact_speed
+    );
+    Row {
+        crush: m.crush,
+        decel_g: m.decel_g,
+        pitch: pitch_max.to_degrees(),
+        pitch_acc: m.pitch_acc.to_degrees(),
+        pitch_at_impact: pitch_impact.to_degrees(),
+        v0_kmh: v0 * 3.6,
+    }
+}
+
+#[test]
+#[ignore]
+fn table() {
+    for case in CASES {
+        let ref_rows = paper(case);
+        println!("{case:?}");
+        println!(
+            "  km/h  v0      crush (paper, err)        decel g (paper, err)       pitch deg (paper, err)     pitch acc deg/s2 (paper, err)  pitch@impact"
+        );
+        for (k, kmh) in SPEEDS.iter().enumerate() {
+            let r = crash(case, *kmh);
+            let (c, d, p, a) = ref_rows[k];
+            let e = |x: f64, y: f64| 100.0 * (x - y) / y;
+            println!(
+                "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2}",
+                r.v0_kmh,
+                r.crush,
+                e(r.crush, c),
+                r.decel_g,
+                e(r.decel_g, d),
+                r.pitch,
+                e(r.pitch, p),
+                r.pitch_acc,
+                e(r.pitch_acc, a),
+                r.pitch_at_impact
+            );
+        }
+    }
+}
+
+/// crash-model.md section 7: max pitch ABS > free rolling > anti-pitch >
+/// under-pitch at every speed; max pitch acceleration highest with ABS and
+/// lowest with under-pitch.
+#[test]
+fn orderings_of_section_7() {
+    for kmh in [25.0, 55.0, 85.0] {
+        let r: Vec<Row> = CASES.iter().map(|&c| crash(c, kmh)).collect();
+        let (fr, abs, ap, up) = (r[0], r[1], r[2], r[3]);
+        assert!(
+            abs.pitch > fr.pitch && fr.pitch > ap.pitch && ap.pitch > up.pitch,
+            "{kmh} km/h max pitch: ABS {} FR {} AP {} UP {}",
+            abs.pitch,
+            fr.pitch,
+            ap.pitch,
+            up.pitch
+        );
+        let accs = [fr.pitch_acc, abs.pitch_acc, ap.pitch_acc, up.pitch_acc];
+        let hi = accs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let lo = accs.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert!(
+            abs.pitch_acc == hi && up.pitch_acc == lo,
+            "{kmh} km/h max pitch acc: FR {} ABS {} AP {} UP {}",
+            fr.pitch_acc,
+            abs.pitch_acc,
+            ap.pitch_acc,
+            up.pitch_acc
+        );
+        // ABS crushes slightly less than free rolling (section 7).
+        assert!(abs.crush < fr.crush, "{kmh} km/h crush ABS {} FR {}", abs.crush, fr.crush);
+    }
+}
