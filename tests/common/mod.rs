@@ -49,3 +49,37 @@ pub fn scratch(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The project's FMUs, packed for the tests from a fresh release build of
+/// the library (`cargo build --release --lib`, run from the test so the
+/// FMUs always match the sources), or the folder named by $VDCS_FMUS.
+pub fn project_fmus() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(pack_project_fmus).clone()
+}
+
+fn pack_project_fmus() -> PathBuf {
+    if let Some(d) = std::env::var_os("VDCS_FMUS") {
+        return PathBuf::from(d);
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--lib", "--quiet"])
+        .current_dir(root)
+        .status()
+        .expect("running cargo build --release --lib");
+    assert!(status.success(), "cargo build --release --lib failed");
+    let lib = vdcs_crash::packaging::find_release_library(root).unwrap();
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("project-fmus");
+    std::fs::create_dir_all(&out).unwrap();
+    for entry in vdcs_crash::packaging::project_models() {
+        vdcs_crash::packaging::write_fmu(
+            entry,
+            &lib,
+            &out.join(format!("{}.fmu", entry.identifier)),
+        )
+        .unwrap();
+    }
+    out
+}

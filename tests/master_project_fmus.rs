@@ -1,0 +1,85 @@
+//! The master on the project's own packed FMUs (built from the sources by
+//! the test), coupled with each other and with the C fixture FMU.
+
+mod common;
+
+use vdcs_crash::master::{Fmu, Port, Slave, System};
+
+#[test]
+fn abs_controller_brakes_a_rolling_wheel_and_releases_a_locked_one() {
+    let dir = common::project_fmus();
+    let fmu = Fmu::load(&dir.join("AbsController.fmu")).unwrap();
+    assert_eq!(fmu.info.model_identifier, "AbsController");
+    let mut abs = Slave::instantiate(&fmu, "abs", false).unwrap();
+    abs.setup_experiment(0.0, None).unwrap();
+    abs.enter_initialization_mode().unwrap();
+    abs.exit_initialization_mode().unwrap();
+    let r = abs.get_by_name("wheel_radius").unwrap();
+    let v = 20.0;
+    abs.set_by_name("vehicle_speed", v).unwrap();
+    // fR, fL roll freely (slip 0): the ABS applies; rR, rL are locked
+    // (slip 1): it releases.
+    for (c, w) in [("fR", v / r), ("fL", v / r), ("rR", 0.0), ("rL", 0.0)] {
+        abs.set_by_name(&format!("wheel_speed_{c}"), w).unwrap();
+    }
+    let h = 1e-3;
+    for k in 0..100 {
+        abs.do_step(k as f64 * h, h).unwrap();
+    }
+    let front = abs.get_by_name("brake_torque_fR").unwrap();
+    let rear = abs.get_by_name("brake_torque_rR").unwrap();
+    let max_front = abs.get_by_name("max_torque_front").unwrap();
+    assert!(
+        front > 0.5 * max_front && front <= max_front * (1.0 + 1e-12),
+        "front {front} of {max_front}"
+    );
+    assert!(rear < 1e-6 * max_front, "rear {rear}");
+    abs.terminate().unwrap();
+}
+
+#[test]
+fn a_c_fmu_feeds_a_rust_fmu() {
+    // Names differ, so the connection is explicit; the signal is
+    // meaningless physically (a torque read as a pitch angle) but large
+    // and of known sign, which is what the check needs.
+    let dir = common::project_fmus();
+    let scratch = common::scratch("master_mixed");
+    let asf = Fmu::load(&dir.join("ActiveSuspension.fmu")).unwrap();
+    let brake = Fmu::load(&common::build_third_party_fmu(&scratch, None)).unwrap();
+    let mut sys = System::new(vec![
+        Slave::instantiate(&asf, "suspension", false).unwrap(),
+        Slave::instantiate(&brake, "brake", false).unwrap(),
+    ])
+    .unwrap();
+    sys.connect(
+        &Port::new("brake", "torque_front"),
+        &Port::new("suspension", "pitch"),
+    )
+    .unwrap();
+    sys.slave_mut("brake")
+        .unwrap()
+        .set_by_name("v", 10.0)
+        .unwrap();
+    sys.slave_mut("suspension")
+        .unwrap()
+        .set_by_name("mode", 1.0)
+        .unwrap();
+    sys.initialize(0.0, None).unwrap();
+    for k in 0..200 {
+        sys.step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    // The brake's torque (~2000) reached the suspension as a huge nose-down
+    // "pitch": anti-pitch pushes the front up at its force limit.
+    let f = sys
+        .slave("suspension")
+        .unwrap()
+        .get_by_name("as_force_fR")
+        .unwrap();
+    let fmax = sys
+        .slave("suspension")
+        .unwrap()
+        .get_by_name("force_max")
+        .unwrap();
+    assert!(f > 0.5 * fmax, "front force {f} of {fmax}");
+    sys.terminate().unwrap();
+}
