@@ -168,16 +168,7 @@ pub fn run_study(
                 .find(|r| r.case == case && r.scenario == Scenario::Full && r.speed_kmh == 70.0)
                 .or_else(|| runs.iter().find(|r| r.case == case));
             let Some(r) = pick else { continue };
-            let text = ssp::ssd(
-                fmus,
-                r.scenario,
-                case,
-                r.speed_kmh,
-                r.solution.v0,
-                r.solution.d0,
-                &cfg.settings,
-                r.end_time,
-            )?;
+            let text = ssp::ssd(fmus, r, &cfg.settings)?;
             let used: Vec<_> = fmus.components(case).into_iter().map(|(_, f)| f).collect();
             files.push(ssp::write_ssp(&cfg.out.join("ssp"), case, &text, &used)?);
         }

@@ -7,8 +7,8 @@
 //! connections the master makes, and the parameters it sets, as inline
 //! parameter values.
 
-use super::cases::{Case, Scenario};
-use super::run::{FmuSet, Settings};
+use super::cases::Case;
+use super::run::{FmuSet, RunResult, Settings};
 use crate::master::{Error, Fmu, VarKind};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -39,18 +39,11 @@ fn value_element(kind: VarKind, x: f64) -> String {
     }
 }
 
-/// The SystemStructure.ssd of a case, with the parameters of one run
-/// (scenario, v0, d0) as its defaults.
-pub fn ssd(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    v0: f64,
-    d0: f64,
-    settings: &Settings,
-    stop_time: f64,
-) -> Result<String, Error> {
+/// The SystemStructure.ssd of a run's case, with that run's parameters
+/// (scenario, v0, d0, ...) and duration as its defaults.
+pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String, Error> {
+    let (scenario, case, speed_kmh) = (run.scenario, run.case, run.speed_kmh);
+    let (v0, d0, stop_time) = (run.solution.v0, run.solution.d0, run.end_time);
     let components = fmus.components(case);
     let sys = fmus.build(scenario, case, speed_kmh, v0, d0)?;
     let params = fmus.parameters(scenario, case, speed_kmh, v0, d0);
