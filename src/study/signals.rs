@@ -50,7 +50,7 @@ pub const MAX_YAW_ACC: &str = "max_yaw_acc";
 /// plant's SI unit to the header's unit). Columns whose variable the
 /// plant lacks are left out of the file.
 pub const HISTORY: &[(&str, &str, f64)] = &[
-    ("crush_m", "crush", 1.0),
+    ("crush_m", "front_crush", 1.0),
     ("decel_g", DECEL_G, 1.0),
     ("pitch_deg", "pitch", DEG),
     ("pitch_rate_deg_s", PITCH_RATE, DEG),
