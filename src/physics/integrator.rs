@@ -1,0 +1,271 @@
+//! Adaptive Dormand-Prince 5(4) integrator with event location.
+//!
+//! Why: the crash is stiff and switching (rail stages, rail release, wheel
+//! lift-off ...), while the approach and the post-crash phase are smooth.
+//! Adaptive steps follow the dynamics; inside a step the right-hand side is
+//! kept smooth by freezing the discrete mode, and a sign change of any
+//! switching function within an accepted step is located by bisection on
+//! the step length (each trial is a fresh 5th-order step from the step's
+//! start), so no switching is ever stepped over and the step ends just past
+//! the switching instant. The system then changes its mode and the
+//! integration restarts there.
+
+/// A hybrid system: smooth dynamics in each mode plus switching functions.
+pub trait Hybrid<const N: usize, const M: usize> {
+    fn deriv(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+    /// Event when g[i] crosses from < 0 to >= 0.
+    fn switching(&self, t: f64, y: &[f64; N], g: &mut [f64; M]);
+    /// Change the mode for the functions that fired (may modify `y`).
+    fn apply_events(&mut self, t: f64, y: &mut [f64; N], fired: &[bool; M]);
+    /// Error weight of component i: atol_i (0 excludes it from the error norm).
+    fn atol(&self, i: usize) -> f64;
+    /// Called after every accepted step with both end points (y0, f0, y1, f1)
+    /// and with `event` = Some(pre) at located events (pre = true: old mode).
+    fn observe_step(&mut self, t0: f64, y0: &[f64; N], f0: &[f64; N], t1: f64, y1: &[f64; N], f1: &[f64; N]);
+    fn observe_point(&mut self, t: f64, y: &[f64; N], f: &[f64; N]);
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    pub rtol: f64,
+    pub h_min: f64,
+    pub h_max: f64,
+    /// Time resolution of event location [s].
+    pub event_tol: f64,
+    /// Safety limit on steps within one call.
+    pub max_steps: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { rtol: 1e-6, h_min: 1e-12, h_max: 5e-3, event_tol: 1e-10, max_steps: 2_000_000 }
+    }
+}
+
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Stats {
+    pub steps: usize,
+    pub rejected: usize,
+    pub events: usize,
+    pub evals: usize,
+}
+
+const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// One Dormand-Prince step; returns (y1, f1, error norm).
+fn dp_step<S: Hybrid<N, M>, const N: usize, const M: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    f0: &[f64; N],
+    h: f64,
+    rtol: f64,
+    stats: &mut Stats,
+) -> ([f64; N], [f64; N], f64) {
+    let mut k = [[0.0; N]; 7];
+    k[0] = *f0;
+    let mut yt = [0.0; N];
+    for s in 1..7 {
+        for i in 0..N {
+            let mut acc = 0.0;
+            for j in 0..s {
+                acc += A[s][j] * k[j][i];
+            }
+            yt[i] = y[i] + h * acc;
+        }
+        let mut kt = [0.0; N];
+        sys.deriv(t + C[s] * h, &yt, &mut kt);
+        k[s] = kt;
+    }
+    stats.evals += 6;
+    // yt is the 5th-order solution (stage 7 is evaluated at it: FSAL)
+    let mut err = 0.0;
+    let mut n = 0usize;
+    for i in 0..N {
+        let at = sys.atol(i);
+        if at <= 0.0 {
+            continue;
+        }
+        let mut e = 0.0;
+        for s in 0..7 {
+            e += E[s] * k[s][i];
+        }
+        let sc = at + rtol * y[i].abs().max(yt[i].abs());
+        err += (h * e / sc).powi(2);
+        n += 1;
+    }
+    let err = (err / n.max(1) as f64).sqrt();
+    let finite = yt.iter().all(|v| v.is_finite()) && k[6].iter().all(|v| v.is_finite());
+    (yt, k[6], if finite { err } else { f64::INFINITY })
+}
+
+fn crossed<const M: usize>(g0: &[f64; M], g1: &[f64; M]) -> [bool; M] {
+    std::array::from_fn(|i| g0[i] < 0.0 && g1[i] >= 0.0)
+}
+
+/// Integrate from `t0` to `t1`. `h` is the step-size guess (updated).
+/// On failure returns the time reached (state valid there) and a reason.
+pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
+    sys: &mut S,
+    t0: f64,
+    y: &mut [f64; N],
+    t1: f64,
+    h: &mut f64,
+    opt: &Options,
+    stats: &mut Stats,
+) -> Result<(), (f64, String)> {
+    let mut t = t0;
+    let mut f0 = [0.0; N];
+    sys.deriv(t, y, &mut f0);
+    stats.evals += 1;
+    let mut g0 = [0.0; M];
+    sys.switching(t, y, &mut g0);
+    let mut steps = 0usize;
+    let span = t1 - t0;
+    let t_eps = 1e-12 * t1.abs().max(1.0);
+    while t1 - t > t_eps {
+        steps += 1;
+        if steps > opt.max_steps {
+            return Err((t, format!("more than {} internal steps in one communication step", opt.max_steps)));
+        }
+        let mut hh = h.min(opt.h_max).max(opt.h_min);
+        if t + hh >= t1 - t_eps || t1 - (t + hh) < 0.01 * hh {
+            hh = t1 - t;
+        }
+        let (y1, f1, err) = dp_step(sys, t, y, &f0, hh, opt.rtol, stats);
+        if err > 1.0 || !err.is_finite() {
+            stats.rejected += 1;
+            let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).max(0.1) } else { 0.1 };
+            *h = hh * fac;
+            if *h < opt.h_min {
+                return Err((t, format!("step size fell below {} s at t = {t} s (error norm {err})", opt.h_min)));
+            }
+            continue;
+        }
+        let mut g1 = [0.0; M];
+        sys.switching(t + hh, &y1, &mut g1);
+        let fired = crossed(&g0, &g1);
+        if fired.iter().any(|&b| b) {
+            // bisection on the step length for the earliest crossing
+            let (mut lo, mut hi) = (0.0, hh);
+            let (mut yhi, mut fhi, mut ghi) = (y1, f1, g1);
+            while hi - lo > opt.event_tol {
+                let mid = 0.5 * (lo + hi);
+                let (ym, fm, em) = dp_step(sys, t, y, &f0, mid, opt.rtol, stats);
+                if !em.is_finite() {
+                    return Err((t, format!("non-finite state while locating an event at t = {t} s")));
+                }
+                let mut gm = [0.0; M];
+                sys.switching(t + mid, &ym, &mut gm);
+                if crossed(&g0, &gm).iter().any(|&b| b) {
+                    hi = mid;
+                    yhi = ym;
+                    fhi = fm;
+                    ghi = gm;
+                } else {
+                    lo = mid;
+                }
+            }
+            let fired = crossed(&g0, &ghi);
+            let te = t + hi;
+            sys.observe_step(t, y, &f0, te, &yhi, &fhi);
+            *y = yhi;
+            sys.observe_point(te, y, &fhi);
+            sys.apply_events(te, y, &fired);
+            stats.events += 1;
+            t = te;
+            sys.deriv(t, y, &mut f0);
+            stats.evals += 1;
+            sys.observe_point(t, y, &f0);
+            sys.switching(t, y, &mut g0);
+            stats.steps += 1;
+            // restart with a modest step: the dynamics just changed
+            *h = (*h).min(hh).max(opt.h_min * 10.0);
+            continue;
+        }
+        sys.observe_step(t, y, &f0, t + hh, &y1, &f1);
+        t += hh;
+        *y = y1;
+        f0 = f1;
+        g0 = g1;
+        stats.steps += 1;
+        let fac = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
+        // keep the guess for the next call independent of a truncated last step
+        if hh < *h * 0.999 && (t1 - t).abs() <= t_eps {
+            // truncated to land on t1: keep the previous guess
+        } else {
+            *h = hh * fac;
+        }
+        let _ = span;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Bouncing ball with a restitution: checks event location accuracy.
+    struct Ball {
+        bounces: usize,
+        max_h: f64,
+    }
+    impl Hybrid<2, 1> for Ball {
+        fn deriv(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+            dy[0] = y[1];
+            dy[1] = -9.81;
+        }
+        fn switching(&self, _t: f64, y: &[f64; 2], g: &mut [f64; 1]) {
+            g[0] = -y[0];
+        }
+        fn apply_events(&mut self, _t: f64, y: &mut [f64; 2], _f: &[bool; 1]) {
+            y[1] = -0.5 * y[1];
+            self.bounces += 1;
+        }
+        fn atol(&self, _i: usize) -> f64 {
+            1e-9
+        }
+        fn observe_step(&mut self, _: f64, _: &[f64; 2], _: &[f64; 2], _: f64, y1: &[f64; 2], _: &[f64; 2]) {
+            self.max_h = self.max_h.max(y1[0]);
+        }
+        fn observe_point(&mut self, _t: f64, _y: &[f64; 2], _f: &[f64; 2]) {}
+    }
+
+    #[test]
+    fn locates_bounces() {
+        let mut b = Ball { bounces: 0, max_h: 0.0 };
+        let mut y = [1.0, 0.0];
+        let mut h = 1e-3;
+        let mut st = Stats::default();
+        let t_fall = (2.0f64 / 9.81).sqrt();
+        // first bounce at t_fall, second at t_fall + 2 * 0.5 v / g
+        let v = 9.81 * t_fall;
+        let t2 = t_fall + 2.0 * 0.5 * v / 9.81;
+        integrate(&mut b, 0.0, &mut y, t2 - 1e-3, &mut h, &Options::default(), &mut st).unwrap();
+        assert_eq!(b.bounces, 1);
+        // height just before the second bounce, analytic
+        let tau = t2 - 1e-3 - t_fall;
+        let expect = 0.5 * v * tau - 0.5 * 9.81 * tau * tau;
+        assert!((y[0] - expect).abs() < 1e-7, "{} vs {}", y[0], expect);
+        integrate(&mut b, t2 - 1e-3, &mut y, t2 + 1e-3, &mut h, &Options::default(), &mut st).unwrap();
+        assert_eq!(b.bounces, 2);
+    }
+}

@@ -1,0 +1,296 @@
+//! Every parameter of the crash plant, with its default and where it comes from.
+//!
+//! Published values are the paper's Table 1 (Elkady & Elmarakbi 2012). The
+//! unpublished ones start from /shared/model/crash-model.md sections 6 and 9
+//! and were then calibrated against the free-rolling row of the paper's
+//! Table 2 (see docs/model.md, "Calibration"); the calibrated values are the
+//! defaults here.
+
+use super::rail::RailCurve;
+use serde::{Deserialize, Serialize};
+
+/// Full frontal (whole front against a rigid wall) or offset frontal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Scenario {
+    Full,
+    Offset,
+}
+
+/// Standard gravity [m/s^2].
+pub const G: f64 = 9.80665;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    // --- Table 1 ---
+    /// Vehicle mass [kg].
+    pub m: f64,
+    /// Pitch inertia about the CG [kg m^2].
+    pub iyy: f64,
+    /// Roll inertia about the CG [kg m^2].
+    pub ixx: f64,
+    /// Yaw inertia about the CG [kg m^2] (Table 1 lists it about the impact
+    /// point, but 1750 kg m^2 is only plausible about the CG; the pivot's
+    /// parallel-axis part m d^2 is added by the equations).
+    pub izz: f64,
+    /// Yaw inertia of the rotating bumper part about the impact point [kg m^2].
+    pub izzb: f64,
+    /// Suspension stiffness per front / rear corner [N/m].
+    pub ks_f: f64,
+    pub ks_r: f64,
+    /// Suspension damping per front / rear corner [N s/m].
+    pub c_f: f64,
+    pub c_r: f64,
+    /// CG to front / rear axle [m].
+    pub lf: f64,
+    pub lr: f64,
+    /// CG height above the ground [m].
+    pub h: f64,
+    /// Rail length [m] (compartment intrusion once the crush exceeds it).
+    pub la: f64,
+    /// Bumper face to front wheel centre [m].
+    pub lb: f64,
+    /// CG to left (bi) / right (bo) wheels [m].
+    pub bi: f64,
+    pub bo: f64,
+    // --- rails (calibration) ---
+    /// Force-deformation curve of ONE upper rail (uR = uL) [N/m, m].
+    pub rail_upper: RailCurve,
+    /// Force-deformation curve of ONE lower rail (lR = lL).
+    pub rail_lower: RailCurve,
+    /// Height of the upper rails' force line above the CG [m].
+    pub e1: f64,
+    /// Depth of the lower rails' force line below the CG [m].
+    pub e2: f64,
+    /// Longitudinal position of the rails' body attachment (centre of
+    /// rotation of the force line) ahead of the CG [m].
+    pub rail_x: f64,
+    /// Extra deformation beyond the previous maximum before an unloaded
+    /// rail takes load again [m].
+    pub rail_reload_gap: f64,
+    // --- tyre / wheel ---
+    pub mu_o: f64,
+    pub lambda_o: f64,
+    /// Lateral (yaw-resisting) friction coefficient.
+    pub mu_lat: f64,
+    /// Lateral sliding speed below which the lateral friction is smoothed [m/s].
+    pub v_lat_eps: f64,
+    /// Wheel radius [m] and spin inertia [kg m^2].
+    pub rw: f64,
+    pub iw: f64,
+    /// Slip denominator floor [m/s].
+    pub slip_v_eps: f64,
+    /// Wheel speed scale of the brake torque's direction smoothing [rad/s].
+    pub brake_omega_eps: f64,
+    // --- suspension stop ---
+    /// Compression at which the hard bump stop engages [m].
+    pub susp_stop: f64,
+    /// Bump stop stiffness [N/m].
+    pub k_stop: f64,
+    // --- offset geometry ---
+    pub scenario: Scenario,
+    /// +1: left side hits the barrier, -1: right side.
+    pub offset_side: i32,
+    /// Impact point to the impacted / outer rail line [m].
+    pub ai: f64,
+    pub ao: f64,
+    /// Arm of the outer rails' load on the rotating bumper part about the impact point [m].
+    pub lo: f64,
+    /// Rotation at which the bumper part stops against the structure [rad].
+    pub bumper_max_rot: f64,
+    // --- run ---
+    /// Initial speed [m/s] and initial gap between bumper and barrier [m].
+    pub v0: f64,
+    pub d0: f64,
+    /// Relative tolerance of the adaptive integrator.
+    pub rtol: f64,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        VehicleParams {
+            m: 1200.0,
+            iyy: 1490.0,
+            ixx: 350.0,
+            izz: 1750.0,
+            izzb: 40.0,
+            ks_f: 18_250.0,
+            ks_r: 13_750.0,
+            c_f: 500.0,
+            c_r: 425.0,
+            lf: 1.185,
+            lr: 1.58,
+            h: 0.452,
+            la: 1.2,
+            lb: 0.85,
+            bi: 0.8,
+            bo: 0.8,
+            // Spec section 9 pair curves (sum of two rails), halved per rail;
+            // the calibration (docs/model.md) adjusts them.
+            rail_upper: RailCurve::new(vec![305.0e3, 125.5e3, 104.0e3, 67.0e3], vec![0.053, 0.159, 0.625]),
+            rail_lower: RailCurve::new(vec![542.5e3, 184.0e3, 70.0e3, 41.5e3], vec![0.046, 0.419, 0.730]),
+            e1: 0.127,
+            e2: 0.291,
+            rail_x: 1.185,
+            rail_reload_gap: 1.0e-3,
+            mu_o: 1.0,
+            lambda_o: 0.22,
+            mu_lat: 1.0,
+            v_lat_eps: 0.05,
+            rw: 0.3,
+            iw: 1.0,
+            slip_v_eps: 0.1,
+            brake_omega_eps: 1.0,
+            susp_stop: 1.0,
+            k_stop: 1.0e6,
+            scenario: Scenario::Full,
+            offset_side: 1,
+            ai: 0.33,
+            ao: 0.67,
+            lo: 0.67,
+            bumper_max_rot: std::f64::consts::FRAC_PI_4,
+            v0: 70.0 / 3.6,
+            d0: 1.5 * 70.0 / 3.6,
+            rtol: 1.0e-6,
+        }
+    }
+}
+
+fn positive(name: &str, x: f64) -> Result<(), String> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} = {x} must be finite and > 0"))
+    }
+}
+
+fn non_negative(name: &str, x: f64) -> Result<(), String> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} = {x} must be finite and >= 0"))
+    }
+}
+
+impl VehicleParams {
+    /// Wheelbase [m].
+    pub fn l(&self) -> f64 {
+        self.lf + self.lr
+    }
+
+    /// CG to bumper face [m].
+    pub fn l_front(&self) -> f64 {
+        self.lf + self.lb
+    }
+
+    /// Lateral half spacing of the rails [m] (the rails lie ai + ao apart).
+    pub fn rail_half(&self) -> f64 {
+        0.5 * (self.ai + self.ao)
+    }
+
+    /// Check every parameter; the reason names the first bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        for (n, x) in [
+            ("m", self.m),
+            ("Iyy", self.iyy),
+            ("Ixx", self.ixx),
+            ("Izz", self.izz),
+            ("Izzb", self.izzb),
+            ("ks_f", self.ks_f),
+            ("ks_r", self.ks_r),
+            ("lf", self.lf),
+            ("lr", self.lr),
+            ("h", self.h),
+            ("la", self.la),
+            ("lb", self.lb),
+            ("bi", self.bi),
+            ("bo", self.bo),
+            ("mu_o", self.mu_o),
+            ("lambda_o", self.lambda_o),
+            ("rw", self.rw),
+            ("Iw", self.iw),
+            ("slip_v_eps", self.slip_v_eps),
+            ("brake_omega_eps", self.brake_omega_eps),
+            ("v_lat_eps", self.v_lat_eps),
+            ("susp_stop", self.susp_stop),
+            ("ai", self.ai),
+            ("ao", self.ao),
+            ("lo", self.lo),
+            ("bumper_max_rot", self.bumper_max_rot),
+            ("rtol", self.rtol),
+        ] {
+            positive(n, x)?;
+        }
+        for (n, x) in [
+            ("c_f", self.c_f),
+            ("c_r", self.c_r),
+            ("e1", self.e1),
+            ("e2", self.e2),
+            ("rail_x", self.rail_x),
+            ("rail_reload_gap", self.rail_reload_gap),
+            ("mu_lat", self.mu_lat),
+            ("k_stop", self.k_stop),
+            ("d0", self.d0),
+        ] {
+            non_negative(n, x)?;
+        }
+        if !self.v0.is_finite() {
+            return Err(format!("v0 = {} must be finite", self.v0));
+        }
+        if self.rw >= self.h + 0.2 {
+            return Err(format!("rw = {} m is implausible for a CG height h = {} m", self.rw, self.h));
+        }
+        if self.lambda_o >= 1.0 {
+            return Err(format!("lambda_o = {} must be < 1", self.lambda_o));
+        }
+        if self.rtol > 1e-2 {
+            return Err(format!("rtol = {} is too loose (max 1e-2)", self.rtol));
+        }
+        if self.offset_side != 1 && self.offset_side != -1 {
+            return Err(format!("offset_side = {} must be +1 (left) or -1 (right)", self.offset_side));
+        }
+        if self.scenario == Scenario::Offset && self.ai >= self.rail_half() {
+            // the impact point must lie between the rails (ai < ao)
+            return Err(format!("offset: ai = {} must be smaller than ao = {}", self.ai, self.ao));
+        }
+        if self.bumper_max_rot >= std::f64::consts::FRAC_PI_2 {
+            return Err(format!("bumper_max_rot = {} must be below pi/2", self.bumper_max_rot));
+        }
+        self.rail_upper.validate("upper rail curve")?;
+        self.rail_lower.validate("lower rail curve")?;
+        if self.rail_upper.force(1.0) + self.rail_lower.force(1.0) <= 0.0 {
+            return Err("the rails carry no force at all (all stiffnesses zero)".into());
+        }
+        if self.d0 > 0.0 && self.v0 <= 0.0 {
+            return Err(format!(
+                "v0 = {} m/s with d0 = {} m: the car never reaches the barrier (no braking or drive can change that)",
+                self.v0, self.d0
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        VehicleParams::default().validate().unwrap();
+        let p = VehicleParams { scenario: Scenario::Offset, ..Default::default() };
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn bad_parameters_fail_with_reason() {
+        let e = VehicleParams { m: -1.0, ..Default::default() }.validate().unwrap_err();
+        assert!(e.contains("m = -1"), "{e}");
+        let mut p = VehicleParams::default();
+        p.rail_upper.d = vec![0.2, 0.1, 0.3];
+        assert!(p.validate().unwrap_err().contains("breakpoint"));
+        let e = VehicleParams { v0: 0.0, d0: 5.0, ..Default::default() }.validate().unwrap_err();
+        assert!(e.contains("never reaches"), "{e}");
+        assert!(VehicleParams { offset_side: 0, ..Default::default() }.validate().is_err());
+        assert!(VehicleParams { h: f64::NAN, ..Default::default() }.validate().is_err());
+    }
+}

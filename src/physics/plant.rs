@@ -1,0 +1,359 @@
+//! The crash plant: the vehicle equations, the integrator and the running
+//! maxima, advanced one communication step at a time.
+
+use super::integrator::{self, Hybrid, Options, Stats};
+use super::params::{VehicleParams, G};
+use super::vehicle::{ix, EventKind, Inputs, State, Vehicle, N, N_SWITCH};
+use serde::{Deserialize, Serialize};
+
+/// Running maxima, updated at every internal step and at located events
+/// (so they do not depend on the communication step).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Maxima {
+    /// Largest deformation of the front end (full) / impacted side (offset) [m].
+    pub crush: f64,
+    /// Largest body deceleration [g].
+    pub decel_g: f64,
+    /// Largest |pitch| [rad], |pitch acceleration| [rad/s^2].
+    pub pitch: f64,
+    pub pitch_acc: f64,
+    pub yaw: f64,
+    pub yaw_rate: f64,
+    pub yaw_acc: f64,
+    /// Time [s] and speed [m/s] at first contact; -1 before contact.
+    pub impact_time: f64,
+    pub impact_speed: f64,
+    /// Time of the largest pitch and of the largest pitch acceleration [s].
+    pub t_pitch: f64,
+    pub t_pitch_acc: f64,
+}
+
+impl Default for Maxima {
+    fn default() -> Self {
+        Maxima {
+            crush: 0.0,
+            decel_g: 0.0,
+            pitch: 0.0,
+            pitch_acc: 0.0,
+            yaw: 0.0,
+            yaw_rate: 0.0,
+            yaw_acc: 0.0,
+            impact_time: -1.0,
+            impact_speed: -1.0,
+            t_pitch: -1.0,
+            t_pitch_acc: -1.0,
+        }
+    }
+}
+
+/// Extremum of a cubic Hermite interpolant over one step, if its derivative
+/// changes sign inside: the value there.
+fn hermite_peak(q0: f64, q1: f64, d0: f64, d1: f64, h: f64) -> Option<(f64, f64)> {
+    if d0 * d1 >= 0.0 {
+        return None;
+    }
+    let a = 6.0 * q0 + 3.0 * h * d0 - 6.0 * q1 + 3.0 * h * d1;
+    let b = -6.0 * q0 - 4.0 * h * d0 + 6.0 * q1 - 2.0 * h * d1;
+    let c = h * d0;
+    let s = if a.abs() < 1e-14 * (b.abs() + c.abs()) {
+        -c / b
+    } else {
+        let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+        let r1 = (-b + disc) / (2.0 * a);
+        let r2 = (-b - disc) / (2.0 * a);
+        if (0.0..=1.0).contains(&r1) {
+            r1
+        } else {
+            r2
+        }
+    };
+    if !(0.0..=1.0).contains(&s) {
+        return None;
+    }
+    let (s2, s3) = (s * s, s * s * s);
+    let q = (2.0 * s3 - 3.0 * s2 + 1.0) * q0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (-2.0 * s3 + 3.0 * s2) * q1
+        + (s3 - s2) * h * d1;
+    Some((q, s))
+}
+
+/// Vehicle + maxima: what the integrator advances.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Core {
+    pub veh: Vehicle,
+    pub max: Maxima,
+    /// Number of events of each kind located so far (contact, unload, breakpoints, ...).
+    pub n_events: usize,
+    pub n_liftoff: usize,
+    pub n_touchdown: usize,
+    #[serde(skip)]
+    pub event_log: Vec<(f64, EventKind)>,
+    #[serde(skip)]
+    pub keep_log: bool,
+}
+
+impl Core {
+    fn track(&mut self, t: f64, y: &State, f: &State) {
+        let m = &mut self.max;
+        let c = self.veh.front_crush(y);
+        if c > m.crush {
+            m.crush = c;
+        }
+        let dec = -f[ix::VX] / G;
+        if dec > m.decel_g {
+            m.decel_g = dec;
+        }
+        if y[ix::TH].abs() > m.pitch {
+            m.pitch = y[ix::TH].abs();
+            m.t_pitch = t;
+        }
+        if f[ix::WTH].abs() > m.pitch_acc {
+            m.pitch_acc = f[ix::WTH].abs();
+            m.t_pitch_acc = t;
+        }
+        m.yaw = m.yaw.max(y[ix::PHI].abs());
+        m.yaw_rate = m.yaw_rate.max(y[ix::WPHI].abs());
+        m.yaw_acc = m.yaw_acc.max(f[ix::WPHI].abs());
+    }
+}
+
+impl Hybrid<N, N_SWITCH> for Core {
+    fn deriv(&self, _t: f64, y: &State, dy: &mut State) {
+        self.veh.deriv(y, dy);
+    }
+    fn switching(&self, _t: f64, y: &State, g: &mut [f64; N_SWITCH]) {
+        self.veh.switching(y, g);
+    }
+    fn apply_events(&mut self, t: f64, y: &mut State, fired: &[bool; N_SWITCH]) {
+        let mut log = Vec::new();
+        self.veh.apply_events(y, fired, &mut log);
+        for e in &log {
+            self.n_events += 1;
+            match e {
+                EventKind::ContactStart => {
+                    self.max.impact_time = t;
+                    self.max.impact_speed = y[ix::VX];
+                }
+                EventKind::LiftOff(_) => self.n_liftoff += 1,
+                EventKind::TouchDown(_) => self.n_touchdown += 1,
+                _ => {}
+            }
+            if self.keep_log {
+                self.event_log.push((t, *e));
+            }
+        }
+    }
+    fn atol(&self, i: usize) -> f64 {
+        match i {
+            ix::X | ix::Z => 1e-7,
+            ix::VX | ix::VZ => 1e-6,
+            ix::TH | ix::PHI | ix::PSI | ix::PHB => 1e-8,
+            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB => 1e-6,
+            i if (ix::OMEGA..ix::OMEGA + 4).contains(&i) => 1e-4,
+            _ => 0.0,
+        }
+    }
+    fn observe_step(&mut self, t0: f64, y0: &State, f0: &State, t1: f64, y1: &State, f1: &State) {
+        let h = t1 - t0;
+        if let Some((q, s)) = hermite_peak(y0[ix::TH], y1[ix::TH], y0[ix::WTH], y1[ix::WTH], h) {
+            if q.abs() > self.max.pitch {
+                self.max.pitch = q.abs();
+                self.max.t_pitch = t0 + s * h;
+            }
+        }
+        if let Some((q, _)) = hermite_peak(y0[ix::PHI], y1[ix::PHI], y0[ix::WPHI], y1[ix::WPHI], h) {
+            self.max.yaw = self.max.yaw.max(q.abs());
+        }
+        if let Some((q, _)) = hermite_peak(y0[ix::WPHI], y1[ix::WPHI], f0[ix::WPHI], f1[ix::WPHI], h) {
+            self.max.yaw_rate = self.max.yaw_rate.max(q.abs());
+        }
+        self.track(t1, y1, f1);
+    }
+    fn observe_point(&mut self, t: f64, y: &State, f: &State) {
+        self.track(t, y, f);
+    }
+}
+
+/// Error from a communication step: the time reached and why it stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepError {
+    pub reached_time: f64,
+    pub reason: String,
+}
+
+/// The plant, advanced by communication steps.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    pub core: Core,
+    pub y: State,
+    pub t: f64,
+    /// Step-size guess carried between communication steps.
+    pub h: f64,
+    pub opts: OptionsSer,
+    #[serde(skip)]
+    pub stats: Stats,
+}
+
+/// Serializable copy of the integrator options.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OptionsSer {
+    pub rtol: f64,
+    pub h_max: f64,
+}
+
+impl Plant {
+    /// Validate the parameters and build the initial state at `t0`.
+    pub fn new(p: VehicleParams, t0: f64) -> Result<Self, String> {
+        p.validate()?;
+        let rtol = p.rtol;
+        let veh = Vehicle::new(p);
+        let y = veh.initial_state();
+        let mut plant = Plant {
+            core: Core {
+                veh,
+                max: Maxima::default(),
+                n_events: 0,
+                n_liftoff: 0,
+                n_touchdown: 0,
+                event_log: Vec::new(),
+                keep_log: false,
+            },
+            y,
+            t: t0,
+            h: 1e-4,
+            opts: OptionsSer { rtol, h_max: 5e-3 },
+            stats: Stats::default(),
+        };
+        // a car that starts already in contact (d0 = 0) begins loaded
+        let mut g = [0.0; N_SWITCH];
+        plant.core.veh.switching(&plant.y, &mut g);
+        let mut f = [0.0; N];
+        plant.core.veh.deriv(&plant.y, &mut f);
+        plant.core.track(t0, &plant.y, &f);
+        Ok(plant)
+    }
+
+    pub fn params(&self) -> &VehicleParams {
+        &self.core.veh.p
+    }
+
+    pub fn maxima(&self) -> &Maxima {
+        &self.core.max
+    }
+
+    /// Advance by `h` with the inputs held constant.
+    pub fn step(&mut self, inputs: Inputs, h: f64) -> Result<(), StepError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(StepError { reached_time: self.t, reason: format!("step size {h} must be > 0") });
+        }
+        for k in 0..4 {
+            if !inputs.brake_torque[k].is_finite() || !inputs.as_force[k].is_finite() {
+                return Err(StepError { reached_time: self.t, reason: format!("non-finite input at corner {k}") });
+            }
+        }
+        self.core.veh.inputs = inputs;
+        let opts = Options { rtol: self.opts.rtol, h_max: self.opts.h_max, ..Options::default() };
+        let t1 = self.t + h;
+        let mut y = self.y;
+        let mut hh = self.h;
+        match integrator::integrate(&mut self.core, self.t, &mut y, t1, &mut hh, &opts, &mut self.stats) {
+            Ok(()) => {
+                self.y = y;
+                self.t = t1;
+                self.h = hh;
+                Ok(())
+            }
+            Err((t, reason)) => {
+                if y.iter().all(|v| v.is_finite()) {
+                    self.y = y;
+                    self.t = t;
+                }
+                Err(StepError { reached_time: self.t, reason })
+            }
+        }
+    }
+
+    /// Forces and accelerations at the current state (for the outputs).
+    pub fn eval(&self) -> super::vehicle::Eval {
+        self.core.veh.eval(&self.y)
+    }
+
+    /// Outputs of the current state.
+    pub fn outputs(&self) -> Outputs {
+        let e = self.eval();
+        let y = &self.y;
+        let v = &self.core.veh;
+        let ax = e.ax;
+        Outputs {
+            vehicle_speed: y[ix::VX],
+            wheel_speed: std::array::from_fn(|k| y[ix::OMEGA + k]),
+            slip: e.slip,
+            tyre_load: e.fz,
+            tyre_force: e.fb,
+            rail_crush: std::array::from_fn(|i| e.rail_defl[i].max(0.0)),
+            rail_force: e.rail_force,
+            front_crush: v.front_crush(y).max(0.0),
+            accel_x: ax,
+            decel_g: -ax / G,
+            pitch: y[ix::TH],
+            pitch_rate: y[ix::WTH],
+            pitch_acc: e.ath,
+            yaw: y[ix::PHI],
+            yaw_rate: y[ix::WPHI],
+            yaw_acc: e.aphi,
+            roll: y[ix::PSI],
+            roll_rate: y[ix::WPSI],
+            bumper_rot: y[ix::PHB],
+            z: y[ix::Z],
+            susp_defl: e.susp_defl,
+            susp_defl_rate: e.susp_rate,
+            contact: e.rail_force.iter().any(|&f| f > 0.0),
+            distance: -v.front_crush(y),
+            max: self.core.max,
+        }
+    }
+}
+
+/// Everything the plant reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    pub vehicle_speed: f64,
+    pub wheel_speed: [f64; 4],
+    pub slip: [f64; 4],
+    pub tyre_load: [f64; 4],
+    pub tyre_force: [f64; 4],
+    pub rail_crush: [f64; 4],
+    pub rail_force: [f64; 4],
+    pub front_crush: f64,
+    pub accel_x: f64,
+    pub decel_g: f64,
+    pub pitch: f64,
+    pub pitch_rate: f64,
+    pub pitch_acc: f64,
+    pub yaw: f64,
+    pub yaw_rate: f64,
+    pub yaw_acc: f64,
+    pub roll: f64,
+    pub roll_rate: f64,
+    pub bumper_rot: f64,
+    pub z: f64,
+    pub susp_defl: [f64; 4],
+    pub susp_defl_rate: [f64; 4],
+    pub contact: bool,
+    pub distance: f64,
+    pub max: Maxima,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hermite_peak_of_parabola() {
+        // q = -(t - 0.3)^2 on [0, 1]
+        let (q, s) = hermite_peak(-0.09, -0.49, 0.6, -1.4, 1.0).unwrap();
+        assert!((s - 0.3).abs() < 1e-12 && q.abs() < 1e-12);
+        assert!(hermite_peak(0.0, 1.0, 1.0, 1.0, 1.0).is_none());
+    }
+}

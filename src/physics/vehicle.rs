@@ -1,0 +1,566 @@
+//! The 6-DOF crash equations: state vector, discrete mode, forces,
+//! derivatives and switching functions.
+//!
+//! Conventions (also docs/model.md): world axes x forward (towards the
+//! barrier), y left, z up; the barrier face is the plane x = 0. Pitch theta
+//! positive nose down (rotation about +y), yaw phi positive nose left (about
+//! +z), roll psi positive right side down (about +x). Wheels and corners are
+//! indexed fR, fL, rR, rL; rails uR, uL, lR, lL.
+
+use super::params::{Scenario, VehicleParams, G};
+use super::rail::RailState;
+use super::tyre;
+use serde::{Deserialize, Serialize};
+
+/// Number of continuous states.
+pub const N: usize = 21;
+pub type State = [f64; N];
+
+/// Indices into the state vector.
+pub mod ix {
+    /// CG longitudinal position (barrier face at 0) and speed.
+    pub const X: usize = 0;
+    pub const VX: usize = 1;
+    /// CG vertical displacement from static equilibrium and its rate.
+    pub const Z: usize = 2;
+    pub const VZ: usize = 3;
+    pub const TH: usize = 4;
+    pub const WTH: usize = 5;
+    pub const PHI: usize = 6;
+    pub const WPHI: usize = 7;
+    pub const PSI: usize = 8;
+    pub const WPSI: usize = 9;
+    pub const PHB: usize = 10;
+    pub const WPHB: usize = 11;
+    /// Wheel spins fR, fL, rR, rL.
+    pub const OMEGA: usize = 12;
+    /// Energy accumulators (not part of the error control): rail work, tyre
+    /// slip dissipation, damper dissipation, brake dissipation, bump-stop work.
+    pub const E_RAIL: usize = 16;
+    pub const E_TYRE: usize = 17;
+    pub const E_DAMP: usize = 18;
+    pub const E_BRAKE: usize = 19;
+    pub const E_STOP: usize = 20;
+}
+
+/// Number of switching functions (see `Vehicle::switching`).
+pub const N_SWITCH: usize = 19;
+
+/// Inputs held over a communication step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Brake torque magnitude per wheel [N m] (>= 0).
+    pub brake_torque: [f64; 4],
+    /// Active suspension force per corner [N], positive pushes the body up.
+    pub as_force: [f64; 4],
+}
+
+/// Discrete part of the state: everything the switching events change.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Mode {
+    pub rails: [RailState; 4],
+    pub airborne: [bool; 4],
+    /// Front wheel reached by the crush: its tyre no longer brakes.
+    pub wheel_blocked: [bool; 2],
+    pub in_stop: [bool; 4],
+    /// First rail contact happened (pivot of the offset yaw active).
+    pub contact_started: bool,
+    pub bumper_stopped: bool,
+}
+
+impl Default for Mode {
+    fn default() -> Self {
+        Mode {
+            rails: [RailState::default(); 4],
+            airborne: [false; 4],
+            wheel_blocked: [false; 2],
+            in_stop: [false; 4],
+            contact_started: false,
+            bumper_stopped: false,
+        }
+    }
+}
+
+/// Every intermediate quantity of one evaluation (used for the derivatives,
+/// the switching functions and the outputs).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Eval {
+    pub rail_defl: [f64; 4],
+    pub rail_rate: [f64; 4],
+    pub rail_force: [f64; 4],
+    pub susp_defl: [f64; 4],
+    pub susp_rate: [f64; 4],
+    /// Unclamped corner support force (negative means the wheel would pull).
+    pub support_raw: [f64; 4],
+    /// Tyre vertical load (= corner support force on the body) [N].
+    pub fz: [f64; 4],
+    pub slip: [f64; 4],
+    /// Tyre longitudinal force, positive = braking (backwards on the car) [N].
+    pub fb: [f64; 4],
+    /// Tyre lateral force on the car along body y [N].
+    pub flat: [f64; 4],
+    pub tb_applied: [f64; 4],
+    pub wheel_v: [f64; 4],
+    pub stop_force: [f64; 4],
+    /// Crush of the front face at the lateral position of each front wheel.
+    pub wheel_line_crush: [f64; 2],
+    /// Accelerations.
+    pub ax: f64,
+    pub az: f64,
+    pub ath: f64,
+    pub aphi: f64,
+    pub apsi: f64,
+    pub aphb: f64,
+    pub domega: [f64; 4],
+    /// CG lateral speed forced by the pivot [m/s].
+    pub vy: f64,
+    /// Powers feeding the energy accumulators.
+    pub p_rail: f64,
+    pub p_tyre: f64,
+    pub p_damp: f64,
+    pub p_brake: f64,
+    pub p_stop: f64,
+}
+
+/// Parameters plus the derived geometry, the inputs and the discrete mode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    pub p: VehicleParams,
+    pub inputs: Inputs,
+    pub mode: Mode,
+    /// Static tyre load per wheel [N].
+    pub w_static: [f64; 4],
+    pub wheel_x: [f64; 4],
+    pub wheel_y: [f64; 4],
+    pub rail_y: [f64; 4],
+    pub rail_z: [f64; 4],
+    /// Rail loaded through the rotating bumper part (offset, outer side).
+    pub rail_via_bumper: [bool; 4],
+    /// Rail line lies in front of the barrier (offset: impacted side only).
+    pub rail_impacted: [bool; 4],
+    /// Front wheel lies behind the barrier (can be reached by the crush).
+    pub wheel_behind_barrier: [bool; 2],
+    /// Lateral position of the impact point (pivot) [m].
+    pub y_pivot: f64,
+}
+
+pub const RAIL_NAMES: [&str; 4] = ["uR", "uL", "lR", "lL"];
+pub const CORNER_NAMES: [&str; 4] = ["fR", "fL", "rR", "rL"];
+
+impl Vehicle {
+    pub fn new(p: VehicleParams) -> Self {
+        let l = p.l();
+        let wf = p.m * G * p.lr / (2.0 * l);
+        let wr = p.m * G * p.lf / (2.0 * l);
+        let half = p.rail_half();
+        let rail_y = [-half, half, -half, half];
+        let rail_z = [p.e1, p.e1, -p.e2, -p.e2];
+        let side = p.offset_side as f64;
+        let offset = p.scenario == Scenario::Offset;
+        let mut rail_via_bumper = [false; 4];
+        let mut rail_impacted = [true; 4];
+        let wheel_y = [-p.bo, p.bi, -p.bo, p.bi];
+        let mut wheel_behind_barrier = [true; 2];
+        let y_pivot = if offset { side * (half - p.ai) } else { 0.0 };
+        if offset {
+            for i in 0..4 {
+                let imp = rail_y[i] * side > 0.0;
+                rail_impacted[i] = imp;
+                rail_via_bumper[i] = !imp;
+            }
+            for k in 0..2 {
+                wheel_behind_barrier[k] = wheel_y[k] * side > 0.0;
+            }
+        }
+        Vehicle {
+            inputs: Inputs::default(),
+            mode: Mode::default(),
+            w_static: [wf, wf, wr, wr],
+            wheel_x: [p.lf, p.lf, -p.lr, -p.lr],
+            wheel_y,
+            rail_y,
+            rail_z,
+            rail_via_bumper,
+            rail_impacted,
+            wheel_behind_barrier,
+            y_pivot,
+            p,
+        }
+    }
+
+    pub fn offset(&self) -> bool {
+        self.p.scenario == Scenario::Offset
+    }
+
+    /// Yaw pivot at the impact point active (offset, after first contact).
+    pub fn pivot(&self) -> bool {
+        self.offset() && self.mode.contact_started
+    }
+
+    /// Initial state: `d0` before the barrier at `v0`, static equilibrium,
+    /// wheels rolling without slip.
+    pub fn initial_state(&self) -> State {
+        let mut y = [0.0; N];
+        y[ix::X] = -(self.p.d0 + self.p.l_front());
+        y[ix::VX] = self.p.v0;
+        for k in 0..4 {
+            y[ix::OMEGA + k] = self.p.v0 / self.p.rw;
+        }
+        y
+    }
+
+    /// Crush of the front face at lateral body position `yl` (positive once
+    /// the face is through the barrier plane); pitch ignored (face = bumper).
+    pub fn face_crush(&self, y: &State, yl: f64) -> f64 {
+        let (s, c) = y[ix::PHI].sin_cos();
+        y[ix::X] + self.p.l_front() * c - yl * s
+    }
+
+    /// Crush reported as the deformation of the front end: the CG line in the
+    /// full case, the impacted rails' line in the offset case.
+    pub fn front_crush(&self, y: &State) -> f64 {
+        if self.offset() {
+            self.face_crush(y, self.p.offset_side as f64 * self.p.rail_half())
+        } else {
+            self.face_crush(y, 0.0)
+        }
+    }
+
+    /// Rail deformation and its rate from rigid-body kinematics (the spring
+    /// stays along the rail, i.e. horizontal and along the yawed body axis;
+    /// its root moves with the body).
+    fn rail_kinematics(&self, y: &State, i: usize) -> (f64, f64) {
+        let p = &self.p;
+        let (st, ct) = y[ix::TH].sin_cos();
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
+        let wth = y[ix::WTH];
+        let wphi = y[ix::WPHI];
+        let a = xa * ct + zi * st;
+        let root_rel = a * cp - yi * sp;
+        let x_root = y[ix::X] + root_rel;
+        let v_root = y[ix::VX] + (-xa * st + zi * ct) * wth * cp - a * sp * wphi - yi * cp * wphi;
+        // length from root to the barrier plane along the rail
+        let gap = -x_root; // barrier at x = 0
+        let mut d = (p.l_front() - xa) - gap / cp;
+        let mut dd = v_root / cp - gap * sp * wphi / (cp * cp);
+        if self.rail_via_bumper[i] {
+            let (sb, cb) = y[ix::PHB].sin_cos();
+            d -= p.lo * sb;
+            dd -= p.lo * cb * y[ix::WPHB];
+        }
+        (d, dd)
+    }
+
+    /// Evaluate forces and accelerations in the current mode.
+    pub fn eval(&self, y: &State) -> Eval {
+        let p = &self.p;
+        let md = &self.mode;
+        let mut e = Eval::default();
+        let (st, ct) = y[ix::TH].sin_cos();
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let (sps, cps) = y[ix::PSI].sin_cos();
+        let z = y[ix::Z];
+        let vx = y[ix::VX];
+        let wth = y[ix::WTH];
+        let wphi = y[ix::WPHI];
+        let wpsi = y[ix::WPSI];
+        let pivot = self.pivot();
+        let dpiv = -y[ix::X]; // CG to barrier plane (world x)
+        let vy = if pivot { -wphi * dpiv } else { 0.0 };
+        e.vy = vy;
+
+        // --- rails ---
+        let mut fx_world = 0.0;
+        let mut fy_world = 0.0;
+        let mut m_pitch = 0.0;
+        let mut m_yaw = 0.0;
+        let mut m_bumper = 0.0;
+        let mut f_imp_sum = 0.0;
+        let mut f_imp_z = 0.0;
+        for i in 0..4 {
+            let (d, dd) = self.rail_kinematics(y, i);
+            e.rail_defl[i] = d;
+            e.rail_rate[i] = dd;
+            let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+            let f = md.rails[i].force(curve, d);
+            e.rail_force[i] = f;
+            e.p_rail += f * dd;
+            fx_world -= f * cp;
+            fy_world -= f * sp;
+            m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
+            m_yaw += self.rail_y[i] * f;
+            if self.rail_via_bumper[i] {
+                m_bumper += p.lo * y[ix::PHB].cos() * f;
+            } else {
+                f_imp_sum += f;
+                f_imp_z += f * self.rail_z[i];
+            }
+        }
+
+        // --- suspension, tyre loads ---
+        let mut fz_sum = 0.0;
+        let mut m_roll = 0.0;
+        for k in 0..4 {
+            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+            let d = -z + xk * st - yk * sps;
+            let dd = -y[ix::VZ] + xk * ct * wth - yk * cps * wpsi;
+            e.susp_defl[k] = d;
+            e.susp_rate[k] = dd;
+            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
+            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            e.stop_force[k] = stop;
+            let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
+            e.support_raw[k] = raw;
+            let s = if md.airborne[k] { 0.0 } else { raw };
+            e.fz[k] = s;
+            if !md.airborne[k] {
+                e.p_damp += c * dd * dd;
+                e.p_stop += stop * dd;
+            }
+            fz_sum += s;
+            m_pitch -= xk * ct * s;
+            m_roll += yk * cps * s;
+        }
+
+        // --- wheels and tyres ---
+        let hz = p.h + z;
+        let mut m_yaw_tyre = 0.0;
+        let mut fy_tyre_body = 0.0;
+        for k in 0..4 {
+            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+            let omega = y[ix::OMEGA + k];
+            // hub speed along the wheel heading: CG velocity, yaw about the CG,
+            // pitch about the CG at the hub height (hz - rw below the CG)
+            let v_hub = vx * cp + vy * sp - wphi * yk - wth * (hz - p.rw);
+            e.wheel_v[k] = v_hub;
+            let lam = tyre::slip(v_hub, omega, p.rw, p.slip_v_eps);
+            e.slip[k] = lam;
+            let blocked = k < 2 && md.wheel_blocked[k];
+            let fb = if blocked { 0.0 } else { tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k] };
+            e.fb[k] = fb;
+            let tb = self.inputs.brake_torque[k].max(0.0) * (omega / p.brake_omega_eps).tanh();
+            e.tb_applied[k] = tb;
+            e.domega[k] = (p.rw * fb - tb) / p.iw;
+            e.p_tyre += fb * (v_hub - omega * p.rw);
+            e.p_brake += tb * (omega - wth);
+            // lateral sliding of the contact patch (body y)
+            let v_lat = -vx * sp + vy * cp + wphi * xk + hz * wpsi;
+            let flat = if self.offset() {
+                -p.mu_lat * e.fz[k] * (v_lat / p.v_lat_eps).tanh()
+            } else {
+                0.0
+            };
+            e.flat[k] = flat;
+            e.p_tyre -= flat * v_lat;
+            fx_world += -fb * cp - flat * sp;
+            fy_world += -fb * sp + flat * cp;
+            fy_tyre_body += flat;
+            // pitch: tyre force through the hub, brake reaction torque on the body
+            m_pitch += (hz - p.rw) * fb + tb;
+            m_yaw_tyre += yk * fb + xk * flat;
+        }
+        m_yaw += m_yaw_tyre;
+        m_roll += hz * fy_tyre_body;
+
+        e.ax = fx_world / p.m;
+        e.az = (fz_sum - p.m * G) / p.m;
+        e.ath = m_pitch / p.iyy;
+        if self.offset() {
+            if pivot {
+                // lateral constraint at the impact point: vy = -phi' d
+                let ieff = p.izz + p.m * dpiv * dpiv;
+                e.aphi = (m_yaw - dpiv * fy_world + p.m * dpiv * wphi * vx) / ieff;
+                // the barrier's lateral reaction, shared by the impacted rails
+                // in proportion to their normal force, acts at their heights
+                let ay = -e.aphi * dpiv + wphi * vx;
+                let ry = p.m * ay - fy_world;
+                if f_imp_sum > 0.0 {
+                    m_roll -= ry * cp * f_imp_z / f_imp_sum;
+                }
+            } else {
+                e.aphi = m_yaw / p.izz;
+            }
+            e.apsi = m_roll / p.ixx;
+            if md.contact_started && !md.bumper_stopped {
+                e.aphb = m_bumper / p.izzb;
+            }
+        }
+        for k in 0..2 {
+            e.wheel_line_crush[k] = self.face_crush(y, self.wheel_y[k]);
+        }
+        e
+    }
+
+    /// Time derivative of the state in the current mode.
+    pub fn deriv(&self, y: &State, dy: &mut State) -> Eval {
+        let e = self.eval(y);
+        dy[ix::X] = y[ix::VX];
+        dy[ix::VX] = e.ax;
+        dy[ix::Z] = y[ix::VZ];
+        dy[ix::VZ] = e.az;
+        dy[ix::TH] = y[ix::WTH];
+        dy[ix::WTH] = e.ath;
+        if self.offset() {
+            dy[ix::PHI] = y[ix::WPHI];
+            dy[ix::WPHI] = e.aphi;
+            dy[ix::PSI] = y[ix::WPSI];
+            dy[ix::WPSI] = e.apsi;
+            let moving = self.mode.contact_started && !self.mode.bumper_stopped;
+            dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
+            dy[ix::WPHB] = e.aphb;
+        } else {
+            for i in ix::PHI..=ix::WPHB {
+                dy[i] = 0.0;
+            }
+        }
+        for k in 0..4 {
+            dy[ix::OMEGA + k] = e.domega[k];
+        }
+        dy[ix::E_RAIL] = e.p_rail;
+        dy[ix::E_TYRE] = e.p_tyre;
+        dy[ix::E_DAMP] = e.p_damp;
+        dy[ix::E_BRAKE] = e.p_brake;
+        dy[ix::E_STOP] = e.p_stop;
+        e
+    }
+
+    /// Switching functions: an event happens when one crosses from < 0 to >= 0.
+    /// 0..4 rail unload (loading) / reload (unloaded); 4..8 stage breakpoints;
+    /// 8..12 lift-off / touch-down; 12..14 crush reaches a front wheel;
+    /// 14..18 bump stop; 18 bumper stop.
+    pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
+        let p = &self.p;
+        let md = &self.mode;
+        let e_rails: [(f64, f64); 4] = std::array::from_fn(|i| self.rail_kinematics(y, i));
+        for i in 0..4 {
+            let (d, dd) = e_rails[i];
+            let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+            let r = &md.rails[i];
+            if r.loading {
+                g[i] = -dd;
+                g[4 + i] = if r.stage < curve.d.len() { d - curve.d[r.stage] } else { -1.0 };
+            } else {
+                g[i] = d - r.reload_threshold(p.rail_reload_gap);
+                g[4 + i] = -1.0;
+            }
+            if self.rail_via_bumper[i] && !md.contact_started {
+                // the bumper part only transmits load once the impact began
+                g[i] = g[i].min(-1e-12);
+            }
+        }
+        let (st, _) = y[ix::TH].sin_cos();
+        let sps = y[ix::PSI].sin();
+        for k in 0..4 {
+            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+            let d = -y[ix::Z] + xk * st - yk * sps;
+            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH] - yk * y[ix::PSI].cos() * y[ix::WPSI];
+            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
+            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
+            g[8 + k] = if md.airborne[k] { raw } else { -raw };
+            g[14 + k] = if md.in_stop[k] { p.susp_stop - d } else { d - p.susp_stop };
+        }
+        for k in 0..2 {
+            g[12 + k] = if md.wheel_blocked[k] || !self.wheel_behind_barrier[k] {
+                -1.0
+            } else {
+                self.face_crush(y, self.wheel_y[k]) - p.lb
+            };
+        }
+        g[18] = if self.offset() && !md.bumper_stopped { y[ix::PHB] - p.bumper_max_rot } else { -1.0 };
+    }
+
+    /// Apply the mode changes of the switching functions that fired; `y` may be
+    /// modified (bumper stop). Returns short descriptions of what happened.
+    pub fn apply_events(&mut self, y: &mut State, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
+        let p = self.p.clone();
+        for i in 0..4 {
+            let (d, _) = self.rail_kinematics(y, i);
+            let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+            let r = &mut self.mode.rails[i];
+            if fired[i] {
+                if r.loading {
+                    r.loading = false;
+                    r.dmax = r.dmax.max(d);
+                    log.push(EventKind::RailUnload(i));
+                } else {
+                    r.loading = true;
+                    r.stage = curve.stage_of(d.max(0.0));
+                    if !self.mode.contact_started {
+                        self.mode.contact_started = true;
+                        log.push(EventKind::ContactStart);
+                    }
+                    log.push(EventKind::RailLoad(i));
+                }
+            } else if fired[4 + i] && r.loading {
+                r.stage = (r.stage + 1).min(curve.d.len());
+                r.dmax = r.dmax.max(d);
+                log.push(EventKind::Breakpoint(i));
+            }
+            if r.loading {
+                r.dmax = r.dmax.max(d);
+            }
+        }
+        for k in 0..4 {
+            if fired[8 + k] {
+                self.mode.airborne[k] = !self.mode.airborne[k];
+                log.push(if self.mode.airborne[k] { EventKind::LiftOff(k) } else { EventKind::TouchDown(k) });
+            }
+            if fired[14 + k] {
+                self.mode.in_stop[k] = !self.mode.in_stop[k];
+                log.push(EventKind::BumpStop(k));
+            }
+        }
+        for k in 0..2 {
+            if fired[12 + k] {
+                self.mode.wheel_blocked[k] = true;
+                log.push(EventKind::WheelReached(k));
+            }
+        }
+        if fired[18] {
+            self.mode.bumper_stopped = true;
+            y[ix::WPHB] = 0.0;
+            log.push(EventKind::BumperStop);
+        }
+    }
+
+    /// Energy of the body, wheels and suspension springs with gravity
+    /// (for the balance tests): kinetic + potential.
+    pub fn mechanical_energy(&self, y: &State) -> f64 {
+        let p = &self.p;
+        let vy = if self.pivot() { -y[ix::WPHI] * (-y[ix::X]) } else { 0.0 };
+        let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
+            + 0.5 * p.iyy * y[ix::WTH].powi(2)
+            + 0.5 * p.izz * y[ix::WPHI].powi(2)
+            + 0.5 * p.ixx * y[ix::WPSI].powi(2)
+            + 0.5 * p.izzb * y[ix::WPHB].powi(2)
+            + p.m * G * y[ix::Z];
+        for k in 0..4 {
+            e += 0.5 * p.iw * y[ix::OMEGA + k].powi(2);
+            if !self.mode.airborne[k] {
+                let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+                let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
+                let ks = if k < 2 { p.ks_f } else { p.ks_r };
+                // potential of the support force W + ks d (the static share
+                // carries the weight; its potential cancels m g z at rest)
+                e += self.w_static[k] * d + 0.5 * ks * d * d;
+            }
+        }
+        e
+    }
+}
+
+/// What a located event was (for logs and tests).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    ContactStart,
+    RailLoad(usize),
+    RailUnload(usize),
+    Breakpoint(usize),
+    LiftOff(usize),
+    TouchDown(usize),
+    WheelReached(usize),
+    BumpStop(usize),
+    BumperStop,
+}
