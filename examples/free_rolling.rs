@@ -5,6 +5,7 @@ use vdcs_crash::physics::scenario::{run_free_rolling, run_offset_free_rolling, T
 use vdcs_crash::physics::VehicleParams;
 
 fn main() {
+    if std::env::args().any(|a| a == "debug") { debug_run(55.0); return; }
     let dt: f64 = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(1e-3);
     let p = VehicleParams::default();
     println!("| v km/h | crush m (paper) | decel g (paper) | pitch deg (paper) | pitch acc deg/s2 (paper) | t_pitch-t_imp | ms/run |");
@@ -42,4 +43,24 @@ fn main() {
             );
         }
     }
+}
+
+#[allow(dead_code)]
+pub fn debug_run(v: f64) {
+    use vdcs_crash::physics::plant::Plant;
+    use vdcs_crash::physics::vehicle::Inputs;
+    let p = VehicleParams { v0: v / 3.6, d0: 1.5 * v / 3.6, ..Default::default() };
+    let mut pl = Plant::new(p, 0.0).unwrap();
+    pl.core.keep_log = true;
+    for i in 0..3500 {
+        pl.step(Inputs::default(), 1e-3).unwrap();
+        let o = pl.outputs();
+        if i % 10 == 0 && (1490..1800).contains(&i) {
+            println!("t {:.3} v {:.3} crush {:.4} dec {:.2} th {:.3} thacc {:.0} fz {:?} w {:?}", pl.t, o.vehicle_speed, o.front_crush, o.decel_g, o.pitch.to_degrees(), o.pitch_acc.to_degrees(), o.tyre_load.map(|x| x.round()), o.wheel_speed.map(|x| (x*10.0).round()/10.0));
+        }
+    }
+    for (t, e) in pl.core.event_log.iter().take(60) {
+        println!("{t:.6} {e:?}");
+    }
+    println!("{:?} stats {:?}", pl.core.max, pl.stats);
 }

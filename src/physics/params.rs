@@ -138,7 +138,7 @@ impl Default for VehicleParams {
             v_lat_eps: 0.05,
             rw: 0.3,
             iw: 1.0,
-            slip_v_eps: 0.1,
+            slip_v_eps: 1.0,
             brake_omega_eps: 1.0,
             susp_stop: 1.0,
             k_stop: 1.0e6,

@@ -7,7 +7,11 @@
 //! can be returned to the body; every joule of rail work is crush energy.
 //! A rail that was unloaded picks up load again only after it is pushed past
 //! its previous maximum deformation plus a small re-contact gap (see
-//! `VehicleParams::rail_reload_gap`), and then continues on its plastic curve.
+//! `VehicleParams::rail_reload_gap`); it then re-loads elastically with its
+//! first-stage stiffness until it meets the plastic curve again (a crushed
+//! structure pushed back against the wall does not jump to its crush force),
+//! and continues on the plastic curve. Unloading from the elastic line is
+//! rigid too, so the elastic energy is never returned either.
 
 use serde::{Deserialize, Serialize};
 
@@ -124,11 +128,14 @@ pub struct RailState {
     pub stage: usize,
     /// Largest deformation reached so far (permanent set) [m].
     pub dmax: f64,
+    /// On the elastic re-loading line that starts at `reload_from`.
+    pub elastic: bool,
+    pub reload_from: f64,
 }
 
 impl Default for RailState {
     fn default() -> Self {
-        RailState { loading: false, stage: 0, dmax: 0.0 }
+        RailState { loading: false, stage: 0, dmax: 0.0, elastic: false, reload_from: 0.0 }
     }
 }
 
@@ -136,10 +143,12 @@ impl RailState {
     /// Force of the rail at deformation `x`: the curve while loading, zero
     /// while unloaded (rigid unloading: no recoil).
     pub fn force(&self, curve: &RailCurve, x: f64) -> f64 {
-        if self.loading {
-            curve.force_on_stage(x, self.stage).max(0.0)
-        } else {
+        if !self.loading {
             0.0
+        } else if self.elastic {
+            (curve.k[0] * (x - self.reload_from)).max(0.0)
+        } else {
+            curve.force_on_stage(x, self.stage).max(0.0)
         }
     }
 
@@ -209,7 +218,7 @@ mod tests {
     #[test]
     fn unloaded_rail_carries_nothing() {
         let c = curve();
-        let s = RailState { loading: false, stage: 1, dmax: 0.2 };
+        let s = RailState { loading: false, stage: 1, dmax: 0.2, ..Default::default() };
         assert_eq!(s.force(&c, 0.2), 0.0);
         assert!((s.reload_threshold(0.001) - 0.201).abs() < 1e-15);
         assert_eq!(RailState::default().reload_threshold(0.001), 0.0);

@@ -439,7 +439,14 @@ impl Vehicle {
             let r = &md.rails[i];
             if r.loading {
                 g[i] = -dd;
-                g[4 + i] = if r.stage < curve.d.len() { d - curve.d[r.stage] } else { -1.0 };
+                g[4 + i] = if r.elastic {
+                    // elastic re-loading line meets the plastic curve
+                    curve.k[0] * (d - r.reload_from) - curve.force(d)
+                } else if r.stage < curve.d.len() {
+                    d - curve.d[r.stage]
+                } else {
+                    -1.0
+                };
             } else {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
                 g[4 + i] = -1.0;
@@ -487,12 +494,19 @@ impl Vehicle {
                 } else {
                     r.loading = true;
                     r.stage = curve.stage_of(d.max(0.0));
+                    // first contact loads on the plastic curve; re-contact elastically
+                    r.elastic = r.dmax > 0.0;
+                    r.reload_from = d;
                     if !self.mode.contact_started {
                         self.mode.contact_started = true;
                         log.push(EventKind::ContactStart);
                     }
                     log.push(EventKind::RailLoad(i));
                 }
+            } else if fired[4 + i] && r.loading && r.elastic {
+                r.elastic = false;
+                r.stage = curve.stage_of(d);
+                log.push(EventKind::Breakpoint(i));
             } else if fired[4 + i] && r.loading {
                 r.stage = (r.stage + 1).min(curve.d.len());
                 r.dmax = r.dmax.max(d);
