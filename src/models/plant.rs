@@ -1,1 +1,523 @@
+//! FMU mapping of the crash plant (model identifier `CrashPlant`).
+//!
+//! One table (`real_params`) lists every Real parameter with its unit,
+//! description and how it maps onto `VehicleParams`; the variable table of
+//! the modelDescription and `initialize` are both generated from it, so a
+//! parameter cannot be exposed without being used or used without being
+//! exposed. Defaults are the calibrated defaults of `VehicleParams`.
 
+use crate::description::{DefaultExperiment, ModelDescription, Unit, Variable};
+use crate::fmi2::{Log, LogLevel, Model, StepOutcome, Values};
+use crate::physics::params::{Scenario, VehicleParams};
+use crate::physics::rail::RailCurve;
+use crate::physics::vehicle::CORNER_NAMES;
+use crate::physics::{Inputs, Plant};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+pub const IDENTIFIER: &str = "CrashPlant";
+/// Stages of a rail curve that the FMU exposes (the physics takes any number).
+pub const MAX_STAGES: usize = 6;
+
+type Get = fn(&VehicleParams) -> f64;
+type Set = fn(&mut VehicleParams, f64);
+
+struct RealParam {
+    name: String,
+    unit: &'static str,
+    description: String,
+    get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync>,
+    set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync>,
+}
+
+fn rp(name: &str, unit: &'static str, description: &str, get: Get, set: Set) -> RealParam {
+    RealParam { name: name.into(), unit, description: description.into(), get: Box::new(get), set: Box::new(set) }
+}
+
+/// Stage values of a curve padded to MAX_STAGES (unused stages repeat the
+/// last stiffness and continue the breakpoints, so the defaults stay valid
+/// when someone raises the stage count).
+fn padded(c: &RailCurve) -> (Vec<f64>, Vec<f64>) {
+    let mut k = c.k.clone();
+    let mut d = c.d.clone();
+    while k.len() < MAX_STAGES {
+        k.push(*k.last().unwrap());
+    }
+    while d.len() < MAX_STAGES - 1 {
+        let last = d.last().copied().unwrap_or(0.0);
+        d.push(last + 0.5);
+    }
+    (k, d)
+}
+
+fn rail_params(upper: bool) -> Vec<RealParam> {
+    let lvl = if upper { "upper" } else { "lower" };
+    let mut v = Vec::new();
+    for j in 0..MAX_STAGES {
+        let name = format!("rail_{lvl}_k{}", j + 1);
+        let desc = format!(
+            "Stiffness of stage {} of ONE {lvl} rail (uR/uL or lR/lL) force-deformation curve (used if rail_{lvl}_stages >= {})",
+            j + 1,
+            j + 1
+        );
+        let get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync> = Box::new(move |p| {
+            let c = if upper { &p.rail_upper } else { &p.rail_lower };
+            padded(c).0[j]
+        });
+        let set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync> = Box::new(move |p, x| {
+            let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+            let (mut k, d) = padded(c);
+            k[j] = x;
+            *c = RailCurve::new(k, d);
+        });
+        v.push(RealParam { name, unit: "N/m", description: desc, get, set });
+    }
+    for j in 0..MAX_STAGES - 1 {
+        let name = format!("rail_{lvl}_d{}", j + 1);
+        let desc = format!("Deformation at the end of stage {} of one {lvl} rail (strictly increasing)", j + 1);
+        let get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync> = Box::new(move |p| {
+            let c = if upper { &p.rail_upper } else { &p.rail_lower };
+            padded(c).1[j]
+        });
+        let set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync> = Box::new(move |p, x| {
+            let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+            let (k, mut d) = padded(c);
+            d[j] = x;
+            *c = RailCurve::new(k, d);
+        });
+        v.push(RealParam { name, unit: "m", description: desc, get, set });
+    }
+    v
+}
+
+fn real_params() -> &'static Vec<RealParam> {
+    static T: OnceLock<Vec<RealParam>> = OnceLock::new();
+    T.get_or_init(|| {
+        let mut v = vec![
+            rp("v0", "m/s", "Initial speed at t = 0 (the VDCS trigger)", |p| p.v0, |p, x| p.v0 = x),
+            rp("d0", "m", "Initial gap between bumper face and barrier at t = 0", |p| p.d0, |p, x| p.d0 = x),
+            rp("m", "kg", "Vehicle mass (Table 1)", |p| p.m, |p, x| p.m = x),
+            rp("Iyy", "kg.m2", "Pitch inertia about the CG (Table 1)", |p| p.iyy, |p, x| p.iyy = x),
+            rp("Ixx", "kg.m2", "Roll inertia about the CG (Table 1)", |p| p.ixx, |p, x| p.ixx = x),
+            rp("Izz", "kg.m2", "Yaw inertia about the CG (Table 1; the pivot adds m d^2)", |p| p.izz, |p, x| p.izz = x),
+            rp("Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)", |p| p.izzb, |p, x| p.izzb = x),
+            rp("ks_f", "N/m", "Suspension stiffness per front corner (Table 1)", |p| p.ks_f, |p, x| p.ks_f = x),
+            rp("ks_r", "N/m", "Suspension stiffness per rear corner (Table 1)", |p| p.ks_r, |p, x| p.ks_r = x),
+            rp("c_f", "N.s/m", "Suspension damping per front corner (Table 1)", |p| p.c_f, |p, x| p.c_f = x),
+            rp("c_r", "N.s/m", "Suspension damping per rear corner (Table 1)", |p| p.c_r, |p, x| p.c_r = x),
+            rp("lf", "m", "CG to front axle (Table 1)", |p| p.lf, |p, x| p.lf = x),
+            rp("lr", "m", "CG to rear axle (Table 1)", |p| p.lr, |p, x| p.lr = x),
+            rp("h", "m", "CG height above the ground (Table 1)", |p| p.h, |p, x| p.h = x),
+            rp("la", "m", "Rail length (Table 1; crush beyond it intrudes the compartment)", |p| p.la, |p, x| p.la = x),
+            rp("lb", "m", "Bumper face to front wheel centre (Table 1); braking of a front wheel ends at this crush", |p| p.lb, |p, x| p.lb = x),
+            rp("bi", "m", "CG to the left wheels (Table 1)", |p| p.bi, |p, x| p.bi = x),
+            rp("bo", "m", "CG to the right wheels (Table 1)", |p| p.bo, |p, x| p.bo = x),
+            rp("e1", "m", "Height of the upper rails' force line above the CG (calibrated)", |p| p.e1, |p, x| p.e1 = x),
+            rp("e2", "m", "Depth of the lower rails' force line below the CG (calibrated)", |p| p.e2, |p, x| p.e2 = x),
+            rp("rail_x", "m", "Rail attachment (centre of rotation of the force line) ahead of the CG", |p| p.rail_x, |p, x| p.rail_x = x),
+            rp("rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads", |p| p.rail_reload_gap, |p, x| p.rail_reload_gap = x),
+            rp("mu_o", "1", "Peak tyre friction coefficient of the mu-slip curve", |p| p.mu_o, |p, x| p.mu_o = x),
+            rp("lambda_o", "1", "Slip at the peak of the mu-slip curve", |p| p.lambda_o, |p, x| p.lambda_o = x),
+            rp("mu_lat", "1", "Lateral tyre friction coefficient resisting yaw (offset)", |p| p.mu_lat, |p, x| p.mu_lat = x),
+            rp("v_lat_eps", "m/s", "Lateral sliding speed of the friction smoothing", |p| p.v_lat_eps, |p, x| p.v_lat_eps = x),
+            rp("rw", "m", "Wheel radius", |p| p.rw, |p, x| p.rw = x),
+            rp("Iw", "kg.m2", "Wheel spin inertia", |p| p.iw, |p, x| p.iw = x),
+            rp("slip_v_eps", "m/s", "Floor of the slip denominator (v -> 0 guard)", |p| p.slip_v_eps, |p, x| p.slip_v_eps = x),
+            rp("brake_omega_eps", "rad/s", "Wheel speed scale of the brake torque reversal smoothing", |p| p.brake_omega_eps, |p, x| p.brake_omega_eps = x),
+            rp("susp_stop", "m", "Suspension compression at which the hard bump stop engages", |p| p.susp_stop, |p, x| p.susp_stop = x),
+            rp("k_stop", "N/m", "Bump stop stiffness", |p| p.k_stop, |p, x| p.k_stop = x),
+            rp("ai", "m", "Offset: impact point to the impacted rails' line", |p| p.ai, |p, x| p.ai = x),
+            rp("ao", "m", "Offset: impact point to the outer rails' line", |p| p.ao, |p, x| p.ao = x),
+            rp("lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part", |p| p.lo, |p, x| p.lo = x),
+            rp("bumper_max_rot", "rad", "Offset: rotation at which the bumper part stops", |p| p.bumper_max_rot, |p, x| p.bumper_max_rot = x),
+            rp("rtol", "1", "Relative tolerance of the internal adaptive integrator", |p| p.rtol, |p, x| p.rtol = x),
+        ];
+        v.extend(rail_params(true));
+        v.extend(rail_params(false));
+        v
+    })
+}
+
+/// Real outputs: (name, unit, description).
+const OUTPUTS: &[(&str, &str, &str)] = &[
+    ("vehicle_speed", "m/s", "Longitudinal speed of the body, forward positive"),
+    ("wheel_speed_fR", "rad/s", "Wheel spin fR, positive rolling forward"),
+    ("wheel_speed_fL", "rad/s", "Wheel spin fL, positive rolling forward"),
+    ("wheel_speed_rR", "rad/s", "Wheel spin rR, positive rolling forward"),
+    ("wheel_speed_rL", "rad/s", "Wheel spin rL, positive rolling forward"),
+    ("slip_fR", "1", "Longitudinal slip fR, (v - omega rw)/max(|v|,|omega rw|,slip_v_eps)"),
+    ("slip_fL", "1", "Longitudinal slip fL"),
+    ("slip_rR", "1", "Longitudinal slip rR"),
+    ("slip_rL", "1", "Longitudinal slip rL"),
+    ("tyre_load_fR", "N", "Tyre vertical load fR (0 when the wheel is in the air)"),
+    ("tyre_load_fL", "N", "Tyre vertical load fL"),
+    ("tyre_load_rR", "N", "Tyre vertical load rR"),
+    ("tyre_load_rL", "N", "Tyre vertical load rL"),
+    ("tyre_force_fR", "N", "Tyre longitudinal force fR, positive braking (backwards on the car)"),
+    ("tyre_force_fL", "N", "Tyre longitudinal force fL"),
+    ("tyre_force_rR", "N", "Tyre longitudinal force rR"),
+    ("tyre_force_rL", "N", "Tyre longitudinal force rL"),
+    ("rail_crush_uR", "m", "Deformation of the upper right rail"),
+    ("rail_crush_uL", "m", "Deformation of the upper left rail"),
+    ("rail_crush_lR", "m", "Deformation of the lower right rail"),
+    ("rail_crush_lL", "m", "Deformation of the lower left rail"),
+    ("rail_force_uR", "N", "Force of the upper right rail"),
+    ("rail_force_uL", "N", "Force of the upper left rail"),
+    ("rail_force_lR", "N", "Force of the lower right rail"),
+    ("rail_force_lL", "N", "Force of the lower left rail"),
+    ("front_crush", "m", "Crush of the front end (full: CG line; offset: impacted rails' line)"),
+    ("accel_x", "m/s2", "Body longitudinal acceleration"),
+    ("decel_g", "1", "Body longitudinal deceleration in g (positive decelerating)"),
+    ("pitch", "rad", "Body pitch, positive nose down"),
+    ("pitch_rate", "rad/s", "d(pitch)/dt"),
+    ("pitch_acc", "rad/s2", "Pitch acceleration"),
+    ("yaw", "rad", "Yaw about the impact point, positive nose left (offset only)"),
+    ("yaw_rate", "rad/s", "d(yaw)/dt"),
+    ("yaw_acc", "rad/s2", "Yaw acceleration"),
+    ("roll", "rad", "Roll, positive right side down (offset only)"),
+    ("roll_rate", "rad/s", "d(roll)/dt"),
+    ("bumper_rotation", "rad", "Rotation of the bumper part beyond the barrier edge (offset only)"),
+    ("vertical_displacement", "m", "CG vertical displacement from static equilibrium, up positive"),
+    ("susp_defl_fR", "m", "Suspension deflection fR from static equilibrium, positive compressed"),
+    ("susp_defl_fL", "m", "Suspension deflection fL, positive compressed"),
+    ("susp_defl_rR", "m", "Suspension deflection rR, positive compressed"),
+    ("susp_defl_rL", "m", "Suspension deflection rL, positive compressed"),
+    ("susp_defl_rate_fR", "m/s", "Rate of susp_defl_fR"),
+    ("susp_defl_rate_fL", "m/s", "Rate of susp_defl_fL"),
+    ("susp_defl_rate_rR", "m/s", "Rate of susp_defl_rR"),
+    ("susp_defl_rate_rL", "m/s", "Rate of susp_defl_rL"),
+    ("distance_to_barrier", "m", "Gap between front face and barrier (negative = crush)"),
+    ("max_crush", "m", "Running maximum of front_crush (internal steps and events)"),
+    ("max_decel_g", "1", "Running maximum of decel_g"),
+    ("max_pitch", "rad", "Running maximum of |pitch|"),
+    ("max_pitch_acc", "rad/s2", "Running maximum of |pitch_acc|"),
+    ("max_yaw", "rad", "Running maximum of |yaw|"),
+    ("max_yaw_rate", "rad/s", "Running maximum of |yaw_rate|"),
+    ("max_yaw_acc", "rad/s2", "Running maximum of |yaw_acc|"),
+    ("impact_time", "s", "Time of first contact; -1 before contact"),
+    ("impact_speed", "m/s", "Vehicle speed at first contact; -1 before contact"),
+    ("energy_rails", "J", "Work absorbed by the rails so far"),
+];
+
+const INPUTS: &[(&str, &str, &str)] = &[
+    ("brake_torque_fR", "N.m", "Brake torque magnitude fR (>= 0, applied against the spin)"),
+    ("brake_torque_fL", "N.m", "Brake torque magnitude fL"),
+    ("brake_torque_rR", "N.m", "Brake torque magnitude rR"),
+    ("brake_torque_rL", "N.m", "Brake torque magnitude rL"),
+    ("as_force_fR", "N", "Active suspension force fR, positive pushes the body up"),
+    ("as_force_fL", "N", "Active suspension force fL"),
+    ("as_force_rR", "N", "Active suspension force rR"),
+    ("as_force_rL", "N", "Active suspension force rL"),
+];
+
+/// Value references: Reals are inputs, then parameters, then outputs.
+mod vr {
+    pub const INPUT0: u32 = 0;
+    pub const PARAM0: u32 = 8;
+    // Integer
+    pub const SCENARIO: u32 = 0;
+    pub const OFFSET_SIDE: u32 = 1;
+    pub const UPPER_STAGES: u32 = 2;
+    pub const LOWER_STAGES: u32 = 3;
+    // Boolean
+    pub const CONTACT: u32 = 0;
+}
+
+fn output0() -> u32 {
+    vr::PARAM0 + real_params().len() as u32
+}
+
+fn out_vr(name: &str) -> u32 {
+    output0() + OUTPUTS.iter().position(|o| o.0 == name).expect("output name") as u32
+}
+
+fn build() -> ModelDescription {
+    let d = VehicleParams::default();
+    let mut variables = Vec::new();
+    for (i, (n, u, desc)) in INPUTS.iter().enumerate() {
+        let mut v = Variable::input(n, vr::INPUT0 + i as u32, 0.0, u, desc);
+        if n.starts_with("brake") {
+            v = v.min(0.0);
+        }
+        variables.push(v);
+    }
+    for (i, p) in real_params().iter().enumerate() {
+        let mut v = Variable::parameter(&p.name, vr::PARAM0 + i as u32, (p.get)(&d), p.unit, &p.description);
+        if p.unit == "rad" {
+            v = v.display_unit("deg");
+        }
+        variables.push(v);
+    }
+    for (i, (n, u, desc)) in OUTPUTS.iter().enumerate() {
+        let mut v = Variable::output(n, output0() + i as u32, u, desc);
+        if *u == "rad" || *u == "rad/s" || *u == "rad/s2" {
+            v = v.display_unit(match *u {
+                "rad" => "deg",
+                "rad/s" => "deg/s",
+                _ => "deg/s2",
+            });
+        }
+        if *u == "m/s" && (n.contains("speed")) {
+            v = v.display_unit("km/h");
+        }
+        variables.push(v);
+    }
+    variables.push(
+        Variable::integer_parameter("scenario", vr::SCENARIO, 0, "0 = full frontal, 1 = offset frontal").range(0.0, 1.0),
+    );
+    variables.push(
+        Variable::integer_parameter("offset_side", vr::OFFSET_SIDE, 1, "Offset: impacted side, +1 left, -1 right")
+            .range(-1.0, 1.0),
+    );
+    variables.push(
+        Variable::integer_parameter("rail_upper_stages", vr::UPPER_STAGES, d.rail_upper.k.len() as i32, "Number of stages of the upper rail curves")
+            .range(1.0, MAX_STAGES as f64),
+    );
+    variables.push(
+        Variable::integer_parameter("rail_lower_stages", vr::LOWER_STAGES, d.rail_lower.k.len() as i32, "Number of stages of the lower rail curves")
+            .range(1.0, MAX_STAGES as f64),
+    );
+    variables.push(Variable::boolean_output("contact", vr::CONTACT, "A rail carries force"));
+    let deg = 180.0 / std::f64::consts::PI;
+    ModelDescription {
+        model_name: IDENTIFIER.to_string(),
+        model_identifier: IDENTIFIER.to_string(),
+        description: "6-DOF vehicle crash plant (Elkady & Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact"
+            .to_string(),
+        author: "vdcs_crash developers".to_string(),
+        version: "1.0".to_string(),
+        variables,
+        units: vec![
+            Unit::new("1", 0, 0, 0, 0),
+            Unit::new("m", 0, 1, 0, 0),
+            Unit::new("m/s", 0, 1, -1, 0).with_display("km/h", 3.6),
+            Unit::new("m/s2", 0, 1, -2, 0),
+            Unit::new("rad", 0, 0, 0, 1).with_display("deg", deg),
+            Unit::new("rad/s", 0, 0, -1, 1).with_display("deg/s", deg),
+            Unit::new("rad/s2", 0, 0, -2, 1).with_display("deg/s2", deg),
+            Unit::new("N", 1, 1, -2, 0),
+            Unit::new("N.m", 1, 2, -2, 0),
+            Unit::new("N/m", 1, 0, -2, 0),
+            Unit::new("N.s/m", 1, 0, -1, 0),
+            Unit::new("kg", 1, 0, 0, 0),
+            Unit::new("kg.m2", 1, 2, 0, 0),
+            Unit::new("s", 0, 0, 1, 0),
+            Unit::new("J", 1, 2, -2, 0),
+        ],
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.5, tolerance: 1e-6, step_size: 1e-3 },
+        log_categories: vec![
+            ("logEvents".to_string(), "Located switching events (contact, rail release, lift-off ...)".to_string()),
+            ("logWarnings".to_string(), "Inputs outside their documented range".to_string()),
+        ],
+        documentation_html: "<p>Crash plant of the vdcs_crash project. Equations, sign conventions and every parameter \
+            with its source: docs/model.md. Signals: docs/interfaces.md. Time 0 is the VDCS trigger; the default run \
+            hits the barrier at t = 1.5 s at 70 km/h.</p>"
+            .to_string(),
+    }
+}
+
+/// Parameters of an FMU instance as physics parameters.
+pub fn params_from_values(values: &Values) -> Result<VehicleParams, String> {
+    let mut p = VehicleParams::default();
+    for (i, rpar) in real_params().iter().enumerate() {
+        (rpar.set)(&mut p, values.real(vr::PARAM0 + i as u32));
+    }
+    p.scenario = match values.integer(vr::SCENARIO) {
+        0 => Scenario::Full,
+        1 => Scenario::Offset,
+        s => return Err(format!("scenario = {s}: must be 0 (full) or 1 (offset)")),
+    };
+    p.offset_side = values.integer(vr::OFFSET_SIDE);
+    for (upper, vrn) in [(true, vr::UPPER_STAGES), (false, vr::LOWER_STAGES)] {
+        let n = values.integer(vrn);
+        if !(1..=MAX_STAGES as i32).contains(&n) {
+            return Err(format!("rail_{}_stages = {n}: must be 1..{MAX_STAGES}", if upper { "upper" } else { "lower" }));
+        }
+        let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+        c.k.truncate(n as usize);
+        c.d.truncate(n as usize - 1);
+    }
+    Ok(p)
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CrashPlant {
+    plant: Plant,
+    negative_brake_warnings: u64,
+    events_logged: usize,
+}
+
+impl Model for CrashPlant {
+    fn description() -> &'static ModelDescription {
+        static MD: OnceLock<ModelDescription> = OnceLock::new();
+        MD.get_or_init(build)
+    }
+
+    fn initialize(values: &Values, start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+        let p = params_from_values(values)?;
+        let plant = Plant::new(p, start_time)?;
+        log.log(
+            LogLevel::Info,
+            "logEvents",
+            &format!(
+                "initialized: {:?}, v0 = {} m/s, d0 = {} m",
+                plant.params().scenario,
+                plant.params().v0,
+                plant.params().d0
+            ),
+        );
+        Ok(CrashPlant { plant, negative_brake_warnings: 0, events_logged: 0 })
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let o = self.plant.outputs();
+        let mut set = |n: &str, x: f64| values.set_real(out_vr(n), if x.is_finite() { x } else { 0.0 });
+        set("vehicle_speed", o.vehicle_speed);
+        for k in 0..4 {
+            let c = CORNER_NAMES[k];
+            set(&format!("wheel_speed_{c}"), o.wheel_speed[k]);
+            set(&format!("slip_{c}"), o.slip[k]);
+            set(&format!("tyre_load_{c}"), o.tyre_load[k]);
+            set(&format!("tyre_force_{c}"), o.tyre_force[k]);
+            set(&format!("susp_defl_{c}"), o.susp_defl[k]);
+            set(&format!("susp_defl_rate_{c}"), o.susp_defl_rate[k]);
+        }
+        for (i, r) in crate::physics::vehicle::RAIL_NAMES.iter().enumerate() {
+            set(&format!("rail_crush_{r}"), o.rail_crush[i]);
+            set(&format!("rail_force_{r}"), o.rail_force[i]);
+        }
+        set("front_crush", o.front_crush);
+        set("accel_x", o.accel_x);
+        set("decel_g", o.decel_g);
+        set("pitch", o.pitch);
+        set("pitch_rate", o.pitch_rate);
+        set("pitch_acc", o.pitch_acc);
+        set("yaw", o.yaw);
+        set("yaw_rate", o.yaw_rate);
+        set("yaw_acc", o.yaw_acc);
+        set("roll", o.roll);
+        set("roll_rate", o.roll_rate);
+        set("bumper_rotation", o.bumper_rot);
+        set("vertical_displacement", o.z);
+        set("distance_to_barrier", o.distance);
+        set("max_crush", o.max.crush);
+        set("max_decel_g", o.max.decel_g);
+        set("max_pitch", o.max.pitch);
+        set("max_pitch_acc", o.max.pitch_acc);
+        set("max_yaw", o.max.yaw);
+        set("max_yaw_rate", o.max.yaw_rate);
+        set("max_yaw_acc", o.max.yaw_acc);
+        set("impact_time", o.max.impact_time);
+        set("impact_speed", o.max.impact_speed);
+        set("energy_rails", self.plant.y[crate::physics::vehicle::ix::E_RAIL]);
+        values.set_boolean(vr::CONTACT, o.contact);
+    }
+
+    fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
+        let mut u = Inputs::default();
+        for k in 0..4 {
+            let tb = values.real(vr::INPUT0 + k as u32);
+            if tb < 0.0 {
+                self.negative_brake_warnings += 1;
+                if self.negative_brake_warnings <= 10 {
+                    log.log(
+                        LogLevel::Warning,
+                        "logWarnings",
+                        &format!("t = {time}: brake_torque_{} = {tb} < 0 taken as 0 (warning {})", CORNER_NAMES[k], self.negative_brake_warnings),
+                    );
+                }
+            }
+            u.brake_torque[k] = tb.max(0.0);
+            u.as_force[k] = values.real(vr::INPUT0 + 4 + k as u32);
+        }
+        if (self.plant.t - time).abs() > 1e-9 * time.abs().max(1.0) {
+            return StepOutcome::Error(format!(
+                "do_step at t = {time} but the plant is at t = {} (the plant cannot jump in time)",
+                self.plant.t
+            ));
+        }
+        self.plant.core.keep_log = true;
+        let r = self.plant.step(u, h);
+        for (t, e) in self.plant.core.event_log.drain(..) {
+            self.events_logged += 1;
+            if self.events_logged <= 200 {
+                log.log(LogLevel::Info, "logEvents", &format!("t = {t:.9} s: {e:?}"));
+            }
+        }
+        match r {
+            Ok(()) => StepOutcome::Ok,
+            Err(e) if e.reached_time > time => StepOutcome::Discard { reached_time: e.reached_time, reason: e.reason },
+            Err(e) => StepOutcome::Error(e.reason),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct NoLog;
+    impl Log for NoLog {
+        fn log(&mut self, _l: LogLevel, _c: &str, _m: &str) {}
+    }
+
+    #[test]
+    fn value_references_dense_and_names_unique() {
+        let md = CrashPlant::description();
+        let mut names = std::collections::HashSet::new();
+        for t in [crate::description::VarType::Real, crate::description::VarType::Integer, crate::description::VarType::Boolean] {
+            let vrs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
+            assert_eq!(vrs, (0..vrs.len() as u32).collect::<Vec<_>>());
+        }
+        for v in &md.variables {
+            assert!(names.insert(v.name.clone()), "duplicate {}", v.name);
+            if let Some(u) = &v.unit {
+                assert!(md.units.iter().any(|x| &x.name == u), "unit {u} of {} not declared", v.name);
+            }
+            assert!(!v.description.is_empty());
+        }
+    }
+
+    #[test]
+    fn defaults_round_trip_through_values() {
+        let values = Values::from_start(CrashPlant::description());
+        let p = params_from_values(&values).unwrap();
+        assert_eq!(p, VehicleParams::default());
+    }
+
+    #[test]
+    fn bad_parameter_fails_initialization() {
+        let md = CrashPlant::description();
+        let mut values = Values::from_start(md);
+        let vr_m = md.variables.iter().find(|v| v.name == "m").unwrap().value_reference;
+        values.set_real(vr_m, -5.0);
+        let e = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err();
+        assert!(e.contains("m = -5"), "{e}");
+        let mut values = Values::from_start(md);
+        let vr_d = md.variables.iter().find(|v| v.name == "rail_upper_d2").unwrap().value_reference;
+        values.set_real(vr_d, 0.01);
+        assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err().contains("breakpoint"));
+    }
+
+    #[test]
+    fn default_experiment_crashes_at_70() {
+        let md = CrashPlant::description();
+        let mut values = Values::from_start(md);
+        let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
+        let mut t = 0.0;
+        for _ in 0..2000 {
+            assert_eq!(m.do_step(&values, t, 1e-3, &mut NoLog), StepOutcome::Ok);
+            t += 1e-3;
+        }
+        m.write_outputs(&mut values);
+        let it = values.real(out_vr("impact_time"));
+        assert!((it - 1.5).abs() < 1e-6, "impact at {it}");
+        assert!((values.real(out_vr("impact_speed")) - 70.0 / 3.6).abs() < 1e-9);
+        assert!(values.real(out_vr("max_crush")) > 0.5);
+        assert!(values.reals.iter().all(|x| x.is_finite()));
+        // serde round trip of the whole state (the layer uses bincode)
+        let bytes = bincode::serialize(&m).unwrap();
+        let m2: CrashPlant = bincode::deserialize(&bytes).unwrap();
+        assert_eq!(m2.plant, m.plant);
+    }
+}
