@@ -6,9 +6,11 @@
 //! write it to fmus/ (see `packaging::project_models`).
 pub mod abs;
 pub mod active_suspension;
+pub mod plant;
 
 crate::fmi2_export!(
     crate::fmi2::test_model::Conformance,
+    plant::CrashPlant,
     abs::AbsController,
     active_suspension::ActiveSuspension,
 );
