@@ -49,10 +49,15 @@ STUDY_COLUMNS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "ma
 
 # ---- the study's constants (src/study/run.rs) ----
 T_IMPACT = 1.5
-SPEED_TOLERANCE = 1e-4
+SPEED_TOLERANCE = 5e-4
+CONTACT_TIME_TOLERANCE = 1e-7
+CONTACT_ITERATIONS = 10
 FAR_AWAY = 1000.0
 MAX_EVALUATIONS = 40
-REST_RATE_LIMIT = 1.0 / DEG
+BRACKET_COLLAPSED = 1e-9
+SCAN_STEP = 1e-4
+SCAN_POINTS = 30
+REST_RATE_LIMIT = 2.0 / DEG
 REST_DECEL_LIMIT = 0.02
 REST_HOLD = 0.2
 REST_T_MAX = 6.5
@@ -250,6 +255,37 @@ def pre_impact(study, scenario, case, speed_kmh, v0, h, zero_first):
     return speed, travelled
 
 
+def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
+    """Time of first contact with the barrier at d0 (the plant's impact_time)."""
+    sys_ = study.build(scenario, case, speed_kmh, v0, d0)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    try:
+        for k in range(steps_to(2.0 * T_IMPACT, h)):
+            sys_.step(k * h, h)
+            t = sys_.plant(IMPACT_TIME)
+            if t >= 0.0:
+                return t
+    finally:
+        sys_.free()
+    raise RuntimeError("no contact within %r s with d0 = %r m" % (2.0 * T_IMPACT, d0))
+
+
+def solve_case(study, scenario, case, speed_kmh, h, zero_first):
+    """Initial speed, then the barrier placed for first contact at T_IMPACT (src/study/run.rs)."""
+    v0, d0, speed, evaluations = solve_initial_speed(
+        speed_kmh / 3.6, SPEED_TOLERANCE,
+        lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
+    for _ in range(CONTACT_ITERATIONS):
+        t = first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first)
+        late = t - T_IMPACT
+        if abs(late) < CONTACT_TIME_TOLERANCE:
+            return v0, d0, evaluations
+        d0 -= speed * late
+        evaluations += 1
+    raise RuntimeError("first contact not placed at %r s" % T_IMPACT)
+
+
 def solve_initial_speed(v_nominal, tolerance, f):
     """The solver of src/study/solve.rs, operation for operation."""
     x = v_nominal
@@ -264,8 +300,9 @@ def solve_initial_speed(v_nominal, tolerance, f):
             lo = (x, r)
         else:
             hi = (x, r)
-        if evaluations >= MAX_EVALUATIONS:
-            raise RuntimeError("initial speed did not converge (v0 = %r, residual %r)" % (x, r))
+        collapsed = lo is not None and hi is not None and abs(hi[0] - lo[0]) < BRACKET_COLLAPSED
+        if collapsed or evaluations >= MAX_EVALUATIONS:
+            return scan(v_nominal, tolerance, x, r, evaluations, f)
         slope = 1.0
         if prev is not None:
             xp, rp = prev
@@ -287,13 +324,27 @@ def solve_initial_speed(v_nominal, tolerance, f):
         evaluations += 1
 
 
+def scan(v_nominal, tolerance, centre, residual, evaluations, f):
+    """The solver's last resort (src/study/solve.rs): centre +- k * SCAN_STEP."""
+    best_x, best_r = centre, residual
+    for k in range(1, SCAN_POINTS + 1):
+        for sign in (1.0, -1.0):
+            x = centre + sign * float(k) * SCAN_STEP
+            speed, travelled = f(x)
+            evaluations += 1
+            r = speed - v_nominal
+            if abs(r) < tolerance:
+                return x, travelled, speed, evaluations
+            if abs(r) < abs(best_r):
+                best_x, best_r = x, r
+    raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best_x, best_r))
+
+
 def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
     """Solve (unless v0 and d0 are given) and run one case; returns a dict."""
     evaluations = 0
     if v0 is None or d0 is None:
-        v0, d0, _, evaluations = solve_initial_speed(
-            speed_kmh / 3.6, SPEED_TOLERANCE,
-            lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
+        v0, d0, evaluations = solve_case(study, scenario, case, speed_kmh, h, zero_first)
     sys_ = study.build(scenario, case, speed_kmh, v0, d0)
     sys_.zero_first = zero_first
     sys_.initialize()

@@ -154,5 +154,11 @@ fn real_main() -> Result<(), String> {
         cfg.out.join("histories").display()
     );
     println!("total time {:.1} s", start.elapsed().as_secs_f64());
+    if !out.failures.is_empty() {
+        return Err(format!(
+            "{} of {n} runs failed (listed in report.md)",
+            out.failures.len()
+        ));
+    }
     Ok(())
 }

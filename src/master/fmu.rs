@@ -177,8 +177,12 @@ pub struct LogMessage {
     pub message: String,
 }
 
-/// Collects one instance's messages; warnings and errors are also echoed to
-/// stderr so a failing run explains itself.
+/// Messages kept per instance: the latest ones explain a failure; a chatty
+/// FMU must not grow the master's memory over a long run.
+const KEPT_MESSAGES: usize = 64;
+
+/// Collects one instance's latest messages; warnings and errors are also
+/// echoed to stderr so a failing run explains itself.
 struct LogSink {
     messages: Mutex<Vec<LogMessage>>,
     echo: bool,
@@ -217,6 +221,9 @@ unsafe extern "C" fn log_sink(
             );
         }
         if let Ok(mut v) = sink.messages.lock() {
+            if v.len() >= KEPT_MESSAGES {
+                v.remove(0);
+            }
             v.push(m);
         }
     });
@@ -322,7 +329,7 @@ impl Slave {
         &self.fmu
     }
 
-    /// Messages logged so far by this instance.
+    /// The latest messages (up to KEPT_MESSAGES) logged by this instance.
     pub fn messages(&self) -> Vec<LogMessage> {
         self.sink
             .messages

@@ -63,6 +63,8 @@ impl StudyConfig {
 
 pub struct StudyOutput {
     pub runs: Vec<RunResult>,
+    /// Runs that failed; the outputs are written for the others.
+    pub failures: Vec<(Job, Error)>,
     pub files: Vec<PathBuf>,
     pub wall_time_s: f64,
 }
@@ -75,7 +77,7 @@ pub fn run_jobs(
     settings: &Settings,
     threads: usize,
     progress: &(dyn Fn(&str) + Sync),
-) -> Result<Vec<RunResult>, Error> {
+) -> Vec<Result<RunResult, Error>> {
     let threads = if fmus.allows_parallel_instances() {
         threads.max(1)
     } else {
@@ -133,7 +135,17 @@ pub fn run_study(
     let history_dir = cfg.out.join("histories");
     std::fs::create_dir_all(&history_dir).map_err(|e| io(&history_dir, e))?;
     let jobs = cfg.jobs();
-    let runs = run_jobs(fmus, &jobs, &cfg.settings, cfg.threads, progress)?;
+    let mut runs = Vec::new();
+    let mut failures = Vec::new();
+    for (job, r) in jobs
+        .iter()
+        .zip(run_jobs(fmus, &jobs, &cfg.settings, cfg.threads, progress))
+    {
+        match r {
+            Ok(r) => runs.push(r),
+            Err(e) => failures.push((*job, e)),
+        }
+    }
     let mut files = Vec::new();
     for r in &runs {
         let p = history_dir.join(format!(
@@ -174,13 +186,25 @@ pub fn run_study(
         }
     }
     let wall_time_s = start.elapsed().as_secs_f64();
+    let failed: Vec<String> = failures
+        .iter()
+        .map(|(j, e)| {
+            format!(
+                "{} {} {} km/h: {e}",
+                j.scenario.name(),
+                j.case.name(),
+                j.speed_kmh
+            )
+        })
+        .collect();
     write(
         "report.md",
-        &report::markdown(&rows, &runs, cfg.settings.step, wall_time_s),
+        &report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s),
         &mut files,
     )?;
     Ok(StudyOutput {
         runs,
+        failures,
         files,
         wall_time_s,
     })

@@ -68,7 +68,13 @@ fn find(rows: &[Row], case: Case, speed: f64) -> Option<&Row> {
 
 /// The report. `rows` are the study's rows (any subset); cells of Table 2
 /// without a run say so.
-pub fn markdown(rows: &[Row], runs: &[RunResult], step: f64, wall_time_s: f64) -> String {
+pub fn markdown(
+    rows: &[Row],
+    runs: &[RunResult],
+    failures: &[String],
+    step: f64,
+    wall_time_s: f64,
+) -> String {
     let mut s = String::new();
     s.push_str("# Study results: full frontal impact against the paper's Table 2\n\n");
     s.push_str(&format!(
@@ -107,6 +113,13 @@ pub fn markdown(rows: &[Row], runs: &[RunResult], step: f64, wall_time_s: f64) -
                 }
             }
             s.push('\n');
+        }
+        s.push('\n');
+    }
+    if !failures.is_empty() {
+        s.push_str("## Failed runs\n\n");
+        for f in failures {
+            s.push_str(&format!("- {f}\n"));
         }
         s.push('\n');
     }
@@ -180,11 +193,21 @@ mod tests {
                 0.0,
             ],
         }];
-        let md = markdown(&rows, &[], 1e-3, 1.0);
+        let md = markdown(
+            &rows,
+            &[],
+            &["offset abs 85 km/h: boom".to_string()],
+            1e-3,
+            1.0,
+        );
         assert!(md.contains("| ABS | not run / 0.2306 |"), "{md}");
         assert!(md.contains(" 0.8481 / 0.8397 (+1.0 %) |"), "{md}");
         assert!(md.contains(" 18.49 / 20.5462 (-10.0 %) |"), "{md}");
         assert!(md.contains(" 3276 / 3275.938 (+0.0 %) |"), "{md}");
         assert_eq!(md.matches("## max").count(), 4);
+        assert!(
+            md.contains("## Failed runs\n\n- offset abs 85 km/h: boom\n"),
+            "{md}"
+        );
     }
 }

@@ -11,14 +11,21 @@ use std::sync::Arc;
 /// Nominal impact time after the VDCS trigger (t = 0).
 pub const T_IMPACT: f64 = 1.5;
 /// Tolerance of the initial-speed solve on the speed at T_IMPACT; the
-/// requirement is 1e-3 m/s.
-pub const SPEED_TOLERANCE: f64 = 1e-4;
+/// requirement is 1e-3 m/s. Not tighter: with the ABS, v(T_IMPACT) jitters
+/// by about 1e-3 m/s between neighbouring initial speeds (see solve.rs).
+pub const SPEED_TOLERANCE: f64 = 5e-4;
+/// Tolerance on the time of first contact [s] when placing the barrier.
+pub const CONTACT_TIME_TOLERANCE: f64 = 1e-7;
+/// Iterations allowed for placing the barrier.
+pub const CONTACT_ITERATIONS: usize = 10;
 /// Barrier distance of the pre-impact runs: far enough never to be reached.
 pub const FAR_AWAY: f64 = 1000.0;
 
 /// When a crash run ends. The car has "come to rest" when, after the
 /// contact has begun and ended, pitch rate and yaw rate are below
-/// `rate_limit` and the longitudinal deceleration below `decel_limit`
+/// `rate_limit` (2 deg/s: the anti-pitch suspension holds the body in a
+/// slow limit cycle of about 1.5 deg/s, level for every purpose of the
+/// study) and the longitudinal deceleration below `decel_limit`
 /// at every communication point for `hold` seconds (a free-rolling car
 /// that rebounds keeps rolling backwards at constant speed, so the rule is
 /// on accelerations and rotation rates, not on speed). `t_max` caps the run.
@@ -33,7 +40,7 @@ pub struct RestRule {
 impl Default for RestRule {
     fn default() -> Self {
         RestRule {
-            rate_limit: 1.0 / sig::DEG,
+            rate_limit: 2.0 / sig::DEG,
             decel_limit: 0.02,
             hold: 0.2,
             t_max: 6.5,
@@ -146,7 +153,7 @@ impl FmuSet {
     ) -> Result<System, Error> {
         let mut slaves = Vec::new();
         for (name, fmu) in self.components(case) {
-            slaves.push(Slave::instantiate(&fmu, name, false)?);
+            slaves.push(Slave::instantiate(&fmu, name, true)?);
         }
         let mut sys = System::new(slaves)?;
         if let Some(r) = &self.replacement {
@@ -253,6 +260,44 @@ pub fn pre_impact(
     Ok(PreImpact { speed, travelled })
 }
 
+/// Time of first contact with the barrier at `d0` (the plant's
+/// `impact_time`, located inside its steps), running no further than
+/// needed.
+pub fn first_contact(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    v0: f64,
+    d0: f64,
+    settings: &Settings,
+) -> Result<f64, Error> {
+    let mut sys = fmus.build(scenario, case, speed_kmh, v0, d0)?;
+    sys.set_first_inputs(settings.first_inputs);
+    let h = settings.step;
+    sys.initialize(0.0, None)?;
+    let limit = steps_to(2.0 * T_IMPACT, h);
+    let var = fmus.plant.variable(sig::IMPACT_TIME)?.clone();
+    for k in 0..limit {
+        sys.step(k as f64 * h, h)?;
+        let t = sys.slave(sig::PLANT)?.get_as_f64(&var)?;
+        if t >= 0.0 {
+            sys.terminate()?;
+            return Ok(t);
+        }
+    }
+    Err(Error::new(format!(
+        "no contact within {} s with d0 = {d0} m",
+        2.0 * T_IMPACT
+    )))
+}
+
+/// Initial speed and barrier distance of a run: the speed at T_IMPACT is
+/// the nominal one (pre-impact runs with the barrier far away), and the
+/// barrier is placed so that the first rail touches it at T_IMPACT. The
+/// travelled distance alone is not enough: a pitched body reaches the
+/// barrier with its upper (nose down) or lower (nose up) rail a few mm
+/// before its centre line does.
 pub fn solve_case(
     fmus: &FmuSet,
     scenario: Scenario,
@@ -260,17 +305,25 @@ pub fn solve_case(
     speed_kmh: f64,
     settings: &Settings,
 ) -> Result<Solution, Error> {
+    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
     let v_nominal = speed_kmh / 3.6;
-    solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, |v0| {
+    let mut s = solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, |v0| {
         pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
     })
-    .map_err(|e| {
-        Error::new(format!(
-            "{} {} {speed_kmh} km/h: {e}",
-            scenario.name(),
-            case.name()
-        ))
-    })
+    .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+    for _ in 0..CONTACT_ITERATIONS {
+        let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+        let late = t - T_IMPACT;
+        if late.abs() < CONTACT_TIME_TOLERANCE {
+            return Ok(s);
+        }
+        s.d0 -= s.speed * late;
+        s.evaluations += 1;
+    }
+    Err(Error::new(format!(
+        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
+        what()
+    )))
 }
 
 /// The maxima of one run (SI units, as the plant reports them).

@@ -6,6 +6,14 @@
 //! later ones the secant; a slope far from 1 (the car stopped before
 //! 1.5 s, or bang-bang ABS makes v jumpy) falls back to slope 1, and once
 //! the root is bracketed a step leaving the bracket becomes a bisection.
+//!
+//! With the ABS the response is not smooth: the bang-bang controller
+//! switches at communication points, so v(1.5 s) jitters by about 1e-3 m/s
+//! around the linear trend and jumps between neighbouring v0. Bisection
+//! then closes in on a jump instead of a root; when the bracket has shrunk
+//! to nothing, the solver scans outward from there in steps of SCAN_STEP
+//! for a v0 on a continuous piece within the tolerance.
+//!
 //! scripts/fmpy_study.py repeats this algorithm operation by operation so
 //! both masters find the same v0 to the last bit.
 
@@ -29,7 +37,13 @@ pub struct Solution {
     pub evaluations: usize,
 }
 
+/// Evaluations of the secant / bisection phase.
 pub const MAX_EVALUATIONS: usize = 40;
+/// Bracket width [m/s] below which the bisection has found a jump.
+pub const BRACKET_COLLAPSED: f64 = 1e-9;
+/// Step [m/s] and number of points each side of the scan.
+pub const SCAN_STEP: f64 = 5e-5;
+pub const SCAN_POINTS: usize = 60;
 
 pub fn solve_initial_speed<E>(
     v_nominal: f64,
@@ -58,8 +72,10 @@ pub fn solve_initial_speed<E>(
         } else {
             hi = Some((x, r));
         }
-        if evaluations >= MAX_EVALUATIONS {
-            return Err(SolveError::NoConvergence { v0: x, residual: r });
+        let collapsed =
+            matches!((lo, hi), (Some((a, _)), Some((b, _))) if (b - a).abs() < BRACKET_COLLAPSED);
+        if collapsed || evaluations >= MAX_EVALUATIONS {
+            return scan(v_nominal, tolerance, x, r, evaluations, &mut pre_impact);
         }
         let mut slope = 1.0;
         if let Some((xp, rp)) = prev {
@@ -83,6 +99,41 @@ pub fn solve_initial_speed<E>(
     }
 }
 
+/// The last resort: v0 = centre +- k * SCAN_STEP, k = 1, 2, ...
+fn scan<E>(
+    v_nominal: f64,
+    tolerance: f64,
+    centre: f64,
+    residual: f64,
+    mut evaluations: usize,
+    pre_impact: &mut impl FnMut(f64) -> Result<PreImpact, E>,
+) -> Result<Solution, SolveError<E>> {
+    let (mut best_x, mut best_r) = (centre, residual);
+    for k in 1..=SCAN_POINTS {
+        for sign in [1.0, -1.0] {
+            let x = centre + sign * (k as f64) * SCAN_STEP;
+            let p = pre_impact(x).map_err(SolveError::Simulation)?;
+            evaluations += 1;
+            let r = p.speed - v_nominal;
+            if r.abs() < tolerance {
+                return Ok(Solution {
+                    v0: x,
+                    d0: p.travelled,
+                    speed: p.speed,
+                    evaluations,
+                });
+            }
+            if r.abs() < best_r.abs() {
+                (best_x, best_r) = (x, r);
+            }
+        }
+    }
+    Err(SolveError::NoConvergence {
+        v0: best_x,
+        residual: best_r,
+    })
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum SolveError<E> {
     Simulation(E),
@@ -95,7 +146,7 @@ impl<E: std::fmt::Display> std::fmt::Display for SolveError<E> {
             SolveError::Simulation(e) => write!(f, "pre-impact simulation: {e}"),
             SolveError::NoConvergence { v0, residual } => write!(
                 f,
-                "initial speed did not converge in {MAX_EVALUATIONS} simulations (last v0 = {v0} m/s, speed error {residual} m/s)"
+                "initial speed not found (closest: v0 = {v0} m/s, speed error {residual} m/s)"
             ),
         }
     }
@@ -147,6 +198,19 @@ mod tests {
         });
         let f = |v0: f64| v0 - 3.0 - 0.002 * v0 * v0 + 0.3 * (v0 * 0.7).sin();
         assert!((f(s.v0) - 23.6).abs() < 1e-4, "{s:?}");
+    }
+
+    #[test]
+    fn a_jittery_response_is_solved_by_the_scan() {
+        // Trend slope 1 plus a sawtooth of 2e-3 m/s that jumps every
+        // 1.3e-3 m/s of v0: the root of the trend sits on a jump.
+        let f = |v0: f64| {
+            let phase = ((v0 - 30.0) / 1.3e-3).rem_euclid(1.0);
+            v0 - 10.0 + 2e-3 * (phase - 0.5)
+        };
+        let s = solve(20.0, f);
+        assert!((f(s.v0) - 20.0).abs() < 1e-4, "{s:?}");
+        assert!((s.speed - 20.0).abs() < 1e-4);
     }
 
     #[test]

@@ -84,7 +84,14 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
                 // connector (fmpy's with 0 when unconnected), which would
                 // override an unconnected input's start value (e.g. the
                 // controllers' `enable`).
-                "input" if sys.connections().iter().any(|(_, to)| to.component == *name && to.variable == v.name) => "input",
+                "input"
+                    if sys
+                        .connections()
+                        .iter()
+                        .any(|(_, to)| to.component == *name && to.variable == v.name) =>
+                {
+                    "input"
+                }
                 "parameter" if mine.iter().any(|(n, _)| *n == v.name) => "parameter",
                 _ => continue,
             };
