@@ -50,13 +50,14 @@ STUDY_COLUMNS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "ma
 # ---- the study's constants (src/study/run.rs) ----
 T_IMPACT = 1.5
 SPEED_TOLERANCE = 5e-4
+SPEED_REQUIRED = 1e-3
 CONTACT_TIME_TOLERANCE = 1e-7
 CONTACT_ITERATIONS = 10
 FAR_AWAY = 1000.0
 MAX_EVALUATIONS = 40
 BRACKET_COLLAPSED = 1e-9
-SCAN_STEP = 1e-4
-SCAN_POINTS = 30
+SCAN_STEP = 2e-5
+SCAN_POINTS = 100
 REST_RATE_LIMIT = 2.0 / DEG
 REST_DECEL_LIMIT = 0.02
 REST_HOLD = 0.2
@@ -274,7 +275,7 @@ def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
 def solve_case(study, scenario, case, speed_kmh, h, zero_first):
     """Initial speed, then the barrier placed for first contact at T_IMPACT (src/study/run.rs)."""
     v0, d0, speed, evaluations = solve_initial_speed(
-        speed_kmh / 3.6, SPEED_TOLERANCE,
+        speed_kmh / 3.6, SPEED_TOLERANCE, SPEED_REQUIRED,
         lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
     for _ in range(CONTACT_ITERATIONS):
         t = first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first)
@@ -286,7 +287,7 @@ def solve_case(study, scenario, case, speed_kmh, h, zero_first):
     raise RuntimeError("first contact not placed at %r s" % T_IMPACT)
 
 
-def solve_initial_speed(v_nominal, tolerance, f):
+def solve_initial_speed(v_nominal, tolerance, acceptable, f):
     """The solver of src/study/solve.rs, operation for operation."""
     x = v_nominal
     speed, travelled = f(x)
@@ -302,7 +303,7 @@ def solve_initial_speed(v_nominal, tolerance, f):
             hi = (x, r)
         collapsed = lo is not None and hi is not None and abs(hi[0] - lo[0]) < BRACKET_COLLAPSED
         if collapsed or evaluations >= MAX_EVALUATIONS:
-            return scan(v_nominal, tolerance, x, r, evaluations, f)
+            return scan(v_nominal, tolerance, acceptable, (x, travelled, speed, evaluations), f)
         slope = 1.0
         if prev is not None:
             xp, rp = prev
@@ -324,20 +325,24 @@ def solve_initial_speed(v_nominal, tolerance, f):
         evaluations += 1
 
 
-def scan(v_nominal, tolerance, centre, residual, evaluations, f):
+def scan(v_nominal, tolerance, acceptable, centre, f):
     """The solver's last resort (src/study/solve.rs): centre +- k * SCAN_STEP."""
-    best_x, best_r = centre, residual
+    best = centre  # (v0, d0, speed, evaluations)
+    evaluations = centre[3]
     for k in range(1, SCAN_POINTS + 1):
         for sign in (1.0, -1.0):
-            x = centre + sign * float(k) * SCAN_STEP
+            x = centre[0] + sign * float(k) * SCAN_STEP
             speed, travelled = f(x)
             evaluations += 1
             r = speed - v_nominal
+            if abs(r) < abs(best[2] - v_nominal):
+                best = (x, travelled, speed, evaluations)
             if abs(r) < tolerance:
-                return x, travelled, speed, evaluations
-            if abs(r) < abs(best_r):
-                best_x, best_r = x, r
-    raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best_x, best_r))
+                return best
+    best = (best[0], best[1], best[2], evaluations)
+    if abs(best[2] - v_nominal) < acceptable:
+        return best
+    raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best[0], best[2] - v_nominal))
 
 
 def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):

@@ -14,6 +14,9 @@ pub const T_IMPACT: f64 = 1.5;
 /// requirement is 1e-3 m/s. Not tighter: with the ABS, v(T_IMPACT) jitters
 /// by about 1e-3 m/s between neighbouring initial speeds (see solve.rs).
 pub const SPEED_TOLERANCE: f64 = 5e-4;
+/// The requirement on the impact speed [m/s]: accepted when the ABS
+/// staircase allows nothing closer to the target than this.
+pub const SPEED_REQUIRED: f64 = 1e-3;
 /// Tolerance on the time of first contact [s] when placing the barrier.
 pub const CONTACT_TIME_TOLERANCE: f64 = 1e-7;
 /// Iterations allowed for placing the barrier.
@@ -307,7 +310,7 @@ pub fn solve_case(
 ) -> Result<Solution, Error> {
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
     let v_nominal = speed_kmh / 3.6;
-    let mut s = solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, |v0| {
+    let mut s = solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_REQUIRED, |v0| {
         pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
     })
     .map_err(|e| Error::new(format!("{}: {e}", what())))?;

@@ -12,7 +12,11 @@
 //! around the linear trend and jumps between neighbouring v0. Bisection
 //! then closes in on a jump instead of a root; when the bracket has shrunk
 //! to nothing, the solver scans outward from there in steps of SCAN_STEP
-//! for a v0 on a continuous piece within the tolerance.
+//! for a v0 on a continuous piece within the tolerance. Worse, the ABS
+//! regulates v(1.5 s) into a staircase: over a few mm/s of v0 it may stay
+//! flat about 1e-3 m/s off the target and then jump by 3e-3 m/s. So the
+//! solver aims at `tolerance` and, failing that, takes the best point of
+//! the scan if it is within `acceptable` (the study's requirement).
 //!
 //! scripts/fmpy_study.py repeats this algorithm operation by operation so
 //! both masters find the same v0 to the last bit.
@@ -42,12 +46,16 @@ pub const MAX_EVALUATIONS: usize = 40;
 /// Bracket width [m/s] below which the bisection has found a jump.
 pub const BRACKET_COLLAPSED: f64 = 1e-9;
 /// Step [m/s] and number of points each side of the scan.
-pub const SCAN_STEP: f64 = 5e-5;
-pub const SCAN_POINTS: usize = 60;
+pub const SCAN_STEP: f64 = 2e-5;
+pub const SCAN_POINTS: usize = 100;
 
+/// Find v0 with |v(1.5 s) - v_nominal| < `tolerance`; if even the scan finds
+/// none, accept the best point seen when it is within `acceptable` (the
+/// requirement), else fail.
 pub fn solve_initial_speed<E>(
     v_nominal: f64,
     tolerance: f64,
+    acceptable: f64,
     mut pre_impact: impl FnMut(f64) -> Result<PreImpact, E>,
 ) -> Result<Solution, SolveError<E>> {
     let mut x = v_nominal;
@@ -75,7 +83,13 @@ pub fn solve_initial_speed<E>(
         let collapsed =
             matches!((lo, hi), (Some((a, _)), Some((b, _))) if (b - a).abs() < BRACKET_COLLAPSED);
         if collapsed || evaluations >= MAX_EVALUATIONS {
-            return scan(v_nominal, tolerance, x, r, evaluations, &mut pre_impact);
+            let centre = Solution {
+                v0: x,
+                d0: p.travelled,
+                speed: p.speed,
+                evaluations,
+            };
+            return scan(v_nominal, tolerance, acceptable, centre, &mut pre_impact);
         }
         let mut slope = 1.0;
         if let Some((xp, rp)) = prev {
@@ -103,34 +117,38 @@ pub fn solve_initial_speed<E>(
 fn scan<E>(
     v_nominal: f64,
     tolerance: f64,
-    centre: f64,
-    residual: f64,
-    mut evaluations: usize,
+    acceptable: f64,
+    centre: Solution,
     pre_impact: &mut impl FnMut(f64) -> Result<PreImpact, E>,
 ) -> Result<Solution, SolveError<E>> {
-    let (mut best_x, mut best_r) = (centre, residual);
+    let mut best = centre;
+    let mut evaluations = centre.evaluations;
     for k in 1..=SCAN_POINTS {
         for sign in [1.0, -1.0] {
-            let x = centre + sign * (k as f64) * SCAN_STEP;
+            let x = centre.v0 + sign * (k as f64) * SCAN_STEP;
             let p = pre_impact(x).map_err(SolveError::Simulation)?;
             evaluations += 1;
             let r = p.speed - v_nominal;
-            if r.abs() < tolerance {
-                return Ok(Solution {
+            if r.abs() < (best.speed - v_nominal).abs() {
+                best = Solution {
                     v0: x,
                     d0: p.travelled,
                     speed: p.speed,
                     evaluations,
-                });
+                };
             }
-            if r.abs() < best_r.abs() {
-                (best_x, best_r) = (x, r);
+            if r.abs() < tolerance {
+                return Ok(best);
             }
         }
     }
+    best.evaluations = evaluations;
+    if (best.speed - v_nominal).abs() < acceptable {
+        return Ok(best);
+    }
     Err(SolveError::NoConvergence {
-        v0: best_x,
-        residual: best_r,
+        v0: best.v0,
+        residual: best.speed - v_nominal,
     })
 }
 
@@ -157,7 +175,7 @@ mod tests {
     use super::*;
 
     fn solve(v_nom: f64, f: impl Fn(f64) -> f64) -> Solution {
-        solve_initial_speed::<()>(v_nom, 1e-4, |v0| {
+        solve_initial_speed::<()>(v_nom, 1e-4, 1e-4, |v0| {
             Ok(PreImpact {
                 speed: f(v0),
                 travelled: 2.0 * v0,
@@ -214,9 +232,32 @@ mod tests {
     }
 
     #[test]
+    fn a_staircase_gives_the_best_point_within_the_acceptable_error() {
+        // Flat 6e-4 below the target, then 2e-3 above: nothing within 1e-4,
+        // the best point within 1e-3 is taken.
+        let r = solve_initial_speed::<()>(10.0, 1e-4, 1e-3, |v0| {
+            let speed = if v0 < 10.0 + 5e-3 {
+                10.0 - 6e-4
+            } else {
+                10.0 + 2e-3
+            };
+            Ok(PreImpact {
+                speed,
+                travelled: v0,
+            })
+        })
+        .unwrap();
+        assert!((r.speed - (10.0 - 6e-4)).abs() < 1e-12, "{r:?}");
+        assert!(
+            r.evaluations > 2 * SCAN_POINTS,
+            "the scan ran to its end: {r:?}"
+        );
+    }
+
+    #[test]
     fn a_jump_across_the_target_is_reported_not_hidden() {
         // No v0 gives a speed within tolerance: the solver must say so.
-        let r = solve_initial_speed::<()>(10.0, 1e-4, |v0| {
+        let r = solve_initial_speed::<()>(10.0, 1e-4, 1e-3, |v0| {
             Ok(PreImpact {
                 speed: if v0 < 12.0 { 9.0 } else { 11.0 },
                 travelled: 0.0,
@@ -227,7 +268,7 @@ mod tests {
 
     #[test]
     fn simulation_errors_propagate() {
-        let r = solve_initial_speed(10.0, 1e-4, |_| Err::<PreImpact, _>("boom"));
+        let r = solve_initial_speed(10.0, 1e-4, 1e-3, |_| Err::<PreImpact, _>("boom"));
         assert_eq!(r, Err(SolveError::Simulation("boom")));
     }
 }

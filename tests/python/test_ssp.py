@@ -5,9 +5,9 @@ fmpy.ssp runs a fixed-step Jacobi loop with time += step, starts every
 connector at 0 and ignores the parameters written in the .ssd. So the
 parameters are passed as a parameter set, and the master is run with
 --zero-first-inputs (its inputs are 0 during the first step too) and a
-fixed end time. What remains is the rounding of fmpy's accumulated time,
-which the FMUs see as the communication point (they integrate over h
-regardless), hence a tolerance of 1e-6 rather than 1e-9."""
+fixed end time. What remains is fmpy's accumulated time (time += step),
+which the FMUs see only as the communication point: they integrate over
+the step size, so the results agree to rounding (checked to 1e-9)."""
 import os
 import zipfile
 
@@ -36,17 +36,24 @@ def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin):
     assert comps == {"plant", "abs"}
     assert len(ssd.system.connections) >= 9  # 4 wheel speeds + vehicle speed in, 4 torques back
 
+    # The parameters written in the file, which fmpy would ignore, given to
+    # it as a parameter set: this checks that the file records the run.
     r = runs[0]
-    params = ParameterSet(name="run", parameters=[
-        Parameter(name="plant.scenario", type="Integer", value="0"),
-        Parameter(name="plant.v0", type="Real", value=r["v0_m_s"]),
-        Parameter(name="plant.d0", type="Real", value=r["d0_m"]),
-    ])
+    written = []
+    for c in ssd.system.elements:
+        for b in c.parameterBindings:
+            for ps in b.parameterValues:
+                written += [Parameter(name=c.name + "." + p.name, type=p.type, value=p.value) for p in ps.parameters]
+    values = {p.name: p.value for p in written}
+    assert values["plant.scenario"] == "0"
+    assert float(values["plant.v0"]) == float(r["v0_m_s"])
+    assert float(values["plant.d0"]) == float(r["d0_m"])
+    params = ParameterSet(name="run", parameters=written)
     # Stop half a step early: fmpy loops while time < stop_time with an
     # accumulated time, which would otherwise add a step.
     res = simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=params)
     assert len(res) == round(T_END / STEP)
     last = res[-1]
     for col, (var, factor) in MAXIMA.items():
-        assert abs(last[var]) * factor == pytest.approx(float(study[0][col]), rel=1e-6), col
+        assert abs(last[var]) * factor == pytest.approx(float(study[0][col]), rel=1e-9), col
     assert float(study[0]["max_deformation_m"]) > 0.5
