@@ -167,7 +167,7 @@ const TIME_LABEL: &str = "time after VDCS trigger [s] (impact at 1.5 s)";
 fn window(runs: &[&RunResult], crash_only: bool) -> (f64, f64) {
     let end = runs.iter().map(|r| r.end_time).fold(0.0, f64::max);
     if crash_only {
-        (1.45, end.min(2.0))
+        (1.45, end.min(1.8))
     } else {
         (0.0, end)
     }

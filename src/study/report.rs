@@ -128,7 +128,7 @@ pub fn markdown(
     s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for r in runs {
         s.push_str(&format!(
-            "| {} | {} | {} | {:.4} | {:.4} | {:.4} | {:+.1e} | {:.3} | {} |\n",
+            "| {} | {} | {} | {:.4} | {:.4} | {:.6} | {:+.1e} | {:.3} | {} |\n",
             r.scenario.name(),
             r.case.name(),
             r.speed_kmh,

@@ -1,0 +1,122 @@
+//! The study's runs through the master on the project's packed FMUs, and
+//! the same run with a third-party controller FMU in place of our ABS.
+
+mod common;
+
+use vdcs_crash::master::{Fmu, Mapping};
+use vdcs_crash::study::run::{self, SPEED_REQUIRED, T_IMPACT};
+use vdcs_crash::study::{Case, End, FmuSet, Replacement, Role, Scenario, Settings};
+
+fn settings(end: End) -> Settings {
+    Settings {
+        end,
+        ..Settings::default()
+    }
+}
+
+#[test]
+fn free_rolling_full_frontal_meets_the_barrier_at_the_nominal_speed_and_comes_to_rest() {
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let r = run::run(
+        &fmus,
+        Scenario::Full,
+        Case::FreeRolling,
+        40.0,
+        &Settings::default(),
+    )
+    .unwrap();
+    assert!(
+        (r.impact_time - T_IMPACT).abs() < 1e-6,
+        "impact at {}",
+        r.impact_time
+    );
+    assert!(
+        (r.impact_speed - 40.0 / 3.6).abs() < SPEED_REQUIRED,
+        "impact at {} m/s",
+        r.impact_speed
+    );
+    assert!(
+        r.came_to_rest,
+        "ended at {} s without coming to rest",
+        r.end_time
+    );
+    assert!(r.end_time > T_IMPACT + 0.3);
+    // A 40 km/h crash crushes the front by decimetres; there is no yaw.
+    assert!(
+        r.maxima.crush > 0.2 && r.maxima.crush < 1.0,
+        "{:?}",
+        r.maxima
+    );
+    assert!(r.maxima.decel_g > 5.0, "{:?}", r.maxima);
+    assert_eq!(r.maxima.yaw, 0.0);
+    // The history covers the run at every communication point.
+    assert_eq!(
+        r.history.rows.len() as u64,
+        run::steps_to(r.end_time, 1e-3) + 1
+    );
+    let crush = r.history.column("crush_m").unwrap();
+    let peak = crush.iter().map(|p| p.1).fold(0.0, f64::max);
+    assert!(peak <= r.maxima.crush + 1e-12 && peak > 0.95 * r.maxima.crush);
+}
+
+#[test]
+fn abs_braking_needs_a_higher_initial_speed_for_the_same_impact_speed() {
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let s = settings(End::At(T_IMPACT + 0.2));
+    let free = run::solve_case(&fmus, Scenario::Full, Case::FreeRolling, 55.0, &s).unwrap();
+    let abs = run::solve_case(&fmus, Scenario::Full, Case::Abs, 55.0, &s).unwrap();
+    assert!(
+        (free.v0 - 55.0 / 3.6).abs() < 1e-3,
+        "no rolling resistance: v0 = v"
+    );
+    // About 0.8-1 g for 1.5 s.
+    let dv = abs.v0 - 55.0 / 3.6;
+    assert!(
+        dv > 0.6 * 9.81 * 1.5 && dv < 1.1 * 9.81 * 1.5,
+        "ABS speed loss {dv} m/s"
+    );
+    assert!(abs.d0 < abs.v0 * T_IMPACT && abs.d0 > 55.0 / 3.6 * T_IMPACT);
+}
+
+#[test]
+fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
+    let scratch = common::scratch("study_third_party");
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let brake = Fmu::load(&common::build_third_party_fmu(&scratch, None)).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/third_party_brake.map"
+    ))
+    .unwrap();
+    fmus.replacement = Some(Replacement {
+        role: Role::Abs,
+        fmu: brake,
+        mapping: Mapping::parse(&text).unwrap(),
+    });
+    let s = settings(End::At(T_IMPACT + 0.2));
+    let sys = fmus
+        .build(Scenario::Full, Case::Abs, 55.0, 20.0, 1000.0)
+        .unwrap();
+    let mut conns: Vec<String> = sys
+        .connections()
+        .iter()
+        .map(|(a, b)| format!("{a} -> {b}"))
+        .collect();
+    conns.sort();
+    assert_eq!(
+        conns,
+        vec![
+            "abs.torque_front -> plant.brake_torque_fL",
+            "abs.torque_front -> plant.brake_torque_fR",
+            "abs.torque_rear -> plant.brake_torque_rL",
+            "abs.torque_rear -> plant.brake_torque_rR",
+            "plant.vehicle_speed -> abs.v",
+        ]
+    );
+    drop(sys);
+    let r = run::run(&fmus, Scenario::Full, Case::Abs, 55.0, &s).unwrap();
+    assert!((r.impact_speed - 55.0 / 3.6).abs() < SPEED_REQUIRED);
+    // Its fixed torques (1500 / 600 N m per wheel) brake the car before the
+    // impact: the solver needed a higher initial speed than free rolling.
+    assert!(r.solution.v0 > 55.0 / 3.6 + 2.0, "v0 = {}", r.solution.v0);
+}
