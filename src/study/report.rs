@@ -116,6 +116,7 @@ pub fn markdown(
         }
         s.push('\n');
     }
+    s.push_str(&offset_table(rows));
     if !failures.is_empty() {
         s.push_str("## Failed runs\n\n");
         for f in failures {
@@ -144,6 +145,34 @@ pub fn markdown(
             }
         ));
     }
+    s
+}
+
+/// The offset results, predicted from the physics (spec section 8: no
+/// published table to compare with).
+fn offset_table(rows: &[Row]) -> String {
+    let offset: Vec<&Row> = rows.iter().filter(|r| r.scenario == "offset").collect();
+    if offset.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "## Offset frontal impact (no published table)\n\n\
+         | case | speed (km/h) | deformation (m) | deceleration (g) | pitch (deg) | pitch acc. (deg/s^2) | yaw (deg) | yaw rate (deg/s) | yaw acc. (deg/s^2) |\n\
+         | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+    );
+    for r in offset {
+        let label = Case::ALL
+            .iter()
+            .find(|c| c.name() == r.case)
+            .map(|c| c.label())
+            .unwrap_or(r.case);
+        s.push_str(&format!("| {label} | {} |", r.speed_kmh));
+        for v in r.values {
+            s.push_str(&format!(" {} |", sig4(v)));
+        }
+        s.push('\n');
+    }
+    s.push('\n');
     s
 }
 
