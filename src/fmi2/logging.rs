@@ -75,7 +75,9 @@ impl Logger {
         md: &ModelDescription,
     ) -> Self {
         let names: Vec<String> = categories(md).into_iter().map(|(n, _)| n).collect();
-        let enabled = vec![true; names.len()];
+        // loggingOn at instantiation switches every category, as
+        // fmi2SetDebugLogging with no categories does.
+        let enabled = vec![logging_on; names.len()];
         Logger {
             callback,
             env,
@@ -229,6 +231,7 @@ mod tests {
         let sink = Mutex::new(Vec::new());
         let mut l = logger(&sink, false);
         l.status(Status::Warning, "w1");
+        l.call(|| "c0".to_string());
         l.error("e1 100%");
         l.set_debug_logging(true, &["logStatusWarning".to_string()]).unwrap();
         l.set_debug_logging(false, &["logCalls".to_string(), "logAll".to_string()]).unwrap();
