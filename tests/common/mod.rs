@@ -10,10 +10,18 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The release library, refused when missing or older than the sources
-/// (`cargo test` does not build the cdylib: `cargo build --release` must).
+/// The library to pack, refused when missing or older than the sources.
+///
+/// `cargo test` does build the cdylib for the integration tests, but leaves
+/// it in the deps/ folder beside the test executable (only `cargo build`
+/// copies it to target/<profile>/): take that one, built by this very test
+/// run with the same profile, else target/release/libvdcs_crash.so.
 pub fn release_library() -> PathBuf {
-    let lib = packaging::find_release_library(&root()).unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)"));
+    let beside = std::env::current_exe().ok().and_then(|e| e.parent().map(|d| d.join(packaging::LIBRARY_FILE)));
+    let lib = match beside.filter(|p| p.is_file()) {
+        Some(p) => p,
+        None => packaging::find_release_library(&root()).unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)")),
+    };
     let built = std::fs::metadata(&lib).and_then(|m| m.modified()).expect("library mtime");
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
     visit(&root().join("src"), &mut |p| {
