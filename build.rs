@@ -13,12 +13,21 @@ fn main() {
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("c_master");
     let compiler = cc::Build::new().opt_level(1).get_compiler();
     let mut cmd: Command = compiler.to_command();
-    cmd.args(["-std=c99", "-D_POSIX_C_SOURCE=200809L", "-Wall", "-Wextra", "-Itests/c_master/include"])
-        .arg("tests/c_master/c_master.c")
-        .arg("-o")
-        .arg(&out)
-        .args(["-ldl", "-lm"]);
+    cmd.args([
+        "-std=c99",
+        "-D_POSIX_C_SOURCE=200809L",
+        "-Wall",
+        "-Wextra",
+        "-Itests/c_master/include",
+    ])
+    .arg("tests/c_master/c_master.c")
+    .arg("-o")
+    .arg(&out)
+    .args(["-ldl", "-lm"]);
     let status = cmd.status().expect("the C compiler runs");
-    assert!(status.success(), "compiling tests/c_master/c_master.c failed");
+    assert!(
+        status.success(),
+        "compiling tests/c_master/c_master.c failed"
+    );
     println!("cargo:rustc-env=C_MASTER_EXE={}", out.display());
 }

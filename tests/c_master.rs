@@ -36,7 +36,10 @@ fn count(e: &ModelEntry, t: VarType) -> usize {
 }
 
 fn first_real(e: &ModelEntry, c: Causality) -> Option<u32> {
-    e.description.variables_of(VarType::Real).find(|v| v.causality == c).map(|v| v.value_reference)
+    e.description
+        .variables_of(VarType::Real)
+        .find(|v| v.causality == c)
+        .map(|v| v.value_reference)
 }
 
 /// The same run as the C master's first pass, in-process.
@@ -48,7 +51,8 @@ fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
         logger: Logger::silent(md),
     });
     let de = &md.default_experiment;
-    c.setup_experiment(Some(1e-6), de.start_time, Some(de.stop_time)).unwrap();
+    c.setup_experiment(Some(1e-6), de.start_time, Some(de.stop_time))
+        .unwrap();
     for (t, r, v) in settings(e) {
         match t {
             'r' => c.set_real(&[r], &[v.parse().unwrap()]),
@@ -88,7 +92,9 @@ fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
     for v in md.variables_of(VarType::String) {
         let mut p = [std::ptr::null()];
         c.get_string(&[v.value_reference], &mut p).unwrap();
-        let s = unsafe { std::ffi::CStr::from_ptr(p[0]) }.to_string_lossy().into_owned();
+        let s = unsafe { std::ffi::CStr::from_ptr(p[0]) }
+            .to_string_lossy()
+            .into_owned();
         out.insert(format!("string {}", v.value_reference), s);
     }
     out
@@ -103,7 +109,12 @@ fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     for x in [de.start_time, de.stop_time, de.step_size] {
         cmd.arg(format!("{x:e}"));
     }
-    for t in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+    for t in [
+        VarType::Real,
+        VarType::Integer,
+        VarType::Boolean,
+        VarType::String,
+    ] {
         cmd.arg(count(e, t).to_string());
     }
     for (t, r, v) in settings(e) {
@@ -130,8 +141,16 @@ fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     for line in stdout.lines() {
         if let Some(rest) = line.strip_prefix("final ") {
             let mut it = rest.splitn(3, ' ');
-            let (t, k, v) = (it.next().unwrap(), it.next().unwrap(), it.next().unwrap_or(""));
-            let v = if t == "real" { format!("{:016x}", v.parse::<f64>().unwrap().to_bits()) } else { v.to_string() };
+            let (t, k, v) = (
+                it.next().unwrap(),
+                it.next().unwrap(),
+                it.next().unwrap_or(""),
+            );
+            let v = if t == "real" {
+                format!("{:016x}", v.parse::<f64>().unwrap().to_bits())
+            } else {
+                v.to_string()
+            };
             finals.insert(format!("{t} {k}"), v);
         }
     }
@@ -139,12 +158,24 @@ fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
 }
 
 fn check(e: &ModelEntry, fmu: &Path, tag: &str) {
-    let dir = common::root().join("target").join("test-fmus").join(format!("{tag}-unpacked")).join(e.identifier);
+    let dir = common::root()
+        .join("target")
+        .join("test-fmus")
+        .join(format!("{tag}-unpacked"))
+        .join(e.identifier);
     common::unpack(fmu, &dir);
     let c = run_c_master(e, &dir);
     let rust = reference_run(e);
-    assert_eq!(c, rust, "{}: C master and in-process run differ", e.identifier);
-    println!("{}: C master passed, {} values identical to the in-process run", fmu.display(), c.len());
+    assert_eq!(
+        c, rust,
+        "{}: C master and in-process run differ",
+        e.identifier
+    );
+    println!(
+        "{}: C master passed, {} values identical to the in-process run",
+        fmu.display(),
+        c.len()
+    );
 }
 
 #[test]
@@ -157,14 +188,24 @@ fn c_master_on_freshly_packed_fmus() {
 #[test]
 fn c_master_conformance_values_match_the_closed_form() {
     let e = packaging::conformance_model();
-    let fmu = common::pack_all("c-master-closed-form").into_iter().find(|(x, _)| x.identifier == e.identifier).unwrap().1;
-    let dir = common::root().join("target").join("test-fmus").join("closed-form-unpacked");
+    let fmu = common::pack_all("c-master-closed-form")
+        .into_iter()
+        .find(|(x, _)| x.identifier == e.identifier)
+        .unwrap()
+        .1;
+    let dir = common::root()
+        .join("target")
+        .join("test-fmus")
+        .join("closed-form-unpacked");
     common::unpack(&fmu, &dir);
     let c = run_c_master(e, &dir);
     let x = f64::from_bits(u64::from_str_radix(&c["real 0"], 16).unwrap());
     let (k, u, t) = (3.5, 1.0, e.description.default_experiment.stop_time);
     let exact = u / k * (1.0 - f64::exp(-k * t));
-    assert!((x - exact).abs() < 1e-12, "x({t}) = {x}, closed form {exact}");
+    assert!(
+        (x - exact).abs() < 1e-12,
+        "x({t}) = {x}, closed form {exact}"
+    );
     assert_eq!(c["integer 1"], "200");
     assert_eq!(c["string 0"], "100% lag");
     let _ = Value::Real(0.0);
@@ -177,9 +218,14 @@ fn c_master_on_shipped_fmus() {
         println!("no project models registered yet: nothing in fmus/ to test");
     }
     for e in models {
-        let fmu = common::root().join("fmus").join(format!("{}.fmu", e.identifier));
+        let fmu = common::root()
+            .join("fmus")
+            .join(format!("{}.fmu", e.identifier));
         if !fmu.is_file() {
-            println!("SKIP {}: not built (cargo run --release --bin package)", fmu.display());
+            println!(
+                "SKIP {}: not built (cargo run --release --bin package)",
+                fmu.display()
+            );
             continue;
         }
         check(e, &fmu, "shipped");

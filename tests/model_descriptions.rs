@@ -35,7 +35,9 @@ fn guids_differ_between_models_and_are_in_the_xml() {
     let reg = vdcs_crash::models::registry();
     for (i, a) in reg.iter().enumerate() {
         assert!(a.xml.contains(&format!("guid=\"{}\"", a.guid)));
-        assert!(a.xml.contains(&format!("modelIdentifier=\"{}\"", a.identifier)));
+        assert!(a
+            .xml
+            .contains(&format!("modelIdentifier=\"{}\"", a.identifier)));
         for b in &reg[i + 1..] {
             assert_ne!(a.guid, b.guid, "{} and {}", a.identifier, b.identifier);
         }

@@ -18,7 +18,8 @@ type Instantiate = unsafe extern "C" fn(
     Fmi2Boolean,
     Fmi2Boolean,
 ) -> Fmi2Component;
-type Setup = unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
+type Setup =
+    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
 type Plain = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
 type SetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
 type GetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
@@ -73,7 +74,15 @@ fn run(api: Api, guid: &str, k: f64, n: usize, h: f64) -> f64 {
         component_environment: std::ptr::null_mut(),
     };
     unsafe {
-        let c = (api.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), res.as_ptr(), &cb, 0, 0);
+        let c = (api.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            res.as_ptr(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         assert_eq!((api.setup)(c, 0, 0.0, 0.0, 1, n as f64 * h), 0);
         assert_eq!((api.set_real)(c, &vr::K, 1, &k), 0);
@@ -92,14 +101,25 @@ fn run(api: Api, guid: &str, k: f64, n: usize, h: f64) -> f64 {
 #[test]
 fn instances_step_concurrently_on_threads() {
     let e = packaging::conformance_model();
-    let (_, fmu) = common::pack_all("threads").into_iter().find(|(x, _)| x.identifier == e.identifier).unwrap();
-    let base = common::root().join("target").join("test-fmus").join("threads-unpacked");
+    let (_, fmu) = common::pack_all("threads")
+        .into_iter()
+        .find(|(x, _)| x.identifier == e.identifier)
+        .unwrap();
+    let base = common::root()
+        .join("target")
+        .join("test-fmus")
+        .join("threads-unpacked");
     let a = common::unpack(&fmu, &base.join("a"));
     let b = common::unpack(&fmu, &base.join("b"));
-    let so = |d: &std::path::Path| d.join("binaries/linux64").join(format!("{}.so", e.identifier));
+    let so = |d: &std::path::Path| {
+        d.join("binaries/linux64")
+            .join(format!("{}.so", e.identifier))
+    };
     let apis = unsafe { [load(&so(&a)), load(&so(&b))] };
     let (n, h) = (20_000, 1e-4);
-    let alone: Vec<f64> = (0..4).map(|i| run(apis[0], &e.guid, 1.0 + i as f64, n, h)).collect();
+    let alone: Vec<f64> = (0..4)
+        .map(|i| run(apis[0], &e.guid, 1.0 + i as f64, n, h))
+        .collect();
     let together: Vec<f64> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..4)
             .map(|i| {
@@ -110,7 +130,10 @@ fn instances_step_concurrently_on_threads() {
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
-    assert_eq!(alone.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), together.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        alone.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        together.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
     for (i, x) in together.iter().enumerate() {
         let k = 1.0 + i as f64;
         let exact = (1.0 - f64::exp(-k * n as f64 * h)) / k;

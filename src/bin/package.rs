@@ -48,7 +48,10 @@ fn run() -> Result<(), String> {
                     println!("modelDescription/ is up to date");
                     return Ok(());
                 }
-                return Err(format!("{}\nrun `cargo run --release --bin package -- --update-descriptions`", problems.join("\n")));
+                return Err(format!(
+                    "{}\nrun `cargo run --release --bin package -- --update-descriptions`",
+                    problems.join("\n")
+                ));
             }
             other => return Err(format!("unknown argument {other} (see src/bin/package.rs)")),
         }

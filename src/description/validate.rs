@@ -33,10 +33,14 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             p.push(format!("{n}: duplicate name"));
         }
         match legal_initials(v) {
-            None => p.push(format!("{n}: causality {:?} with variability {:?} is illegal", v.causality, v.variability)),
-            Some(ok) if !ok.contains(&v.initial) => {
-                p.push(format!("{n}: initial {:?} is illegal for {:?}/{:?}", v.initial, v.causality, v.variability))
-            }
+            None => p.push(format!(
+                "{n}: causality {:?} with variability {:?} is illegal",
+                v.causality, v.variability
+            )),
+            Some(ok) if !ok.contains(&v.initial) => p.push(format!(
+                "{n}: initial {:?} is illegal for {:?}/{:?}",
+                v.initial, v.causality, v.variability
+            )),
             _ => {}
         }
         if v.variability == Variability::Continuous && v.var_type() != VarType::Real {
@@ -66,16 +70,26 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             }
         }
     }
-    for t in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+    for t in [
+        VarType::Real,
+        VarType::Integer,
+        VarType::Boolean,
+        VarType::String,
+    ] {
         let mut vrs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
         vrs.sort_unstable();
         if vrs.iter().enumerate().any(|(i, &r)| r != i as u32) {
-            p.push(format!("{t:?} value references are not 0..{} without gaps or repeats: {vrs:?}", vrs.len()));
+            p.push(format!(
+                "{t:?} value references are not 0..{} without gaps or repeats: {vrs:?}",
+                vrs.len()
+            ));
         }
     }
     let de = &md.default_experiment;
     if !(de.step_size > 0.0 && de.stop_time > de.start_time && de.tolerance > 0.0) {
-        p.push(format!("default experiment {de:?} is not a valid experiment"));
+        p.push(format!(
+            "default experiment {de:?} is not a valid experiment"
+        ));
     }
     p
 }

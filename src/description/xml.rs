@@ -32,13 +32,23 @@ pub struct Generated {
 
 pub fn generate(md: &ModelDescription) -> Generated {
     let guid = guid_of(&to_xml(md, ""));
-    Generated { xml: to_xml(md, &guid), guid }
+    Generated {
+        xml: to_xml(md, &guid),
+        guid,
+    }
 }
 
 fn guid_of(xml: &str) -> String {
     let h = Sha256::digest(xml.as_bytes());
     let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
 }
 
 #[derive(Serialize)]
@@ -270,14 +280,21 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
         Value::Boolean(x) => x.to_string(),
         Value::String(x) => x.clone(),
     });
-    let mut el = TypeEl { start, ..Default::default() };
+    let mut el = TypeEl {
+        start,
+        ..Default::default()
+    };
     let mut sv = ScalarVariable {
         name: v.name.clone(),
         value_reference: v.value_reference,
         description: v.description.clone(),
         causality: causality(v.causality),
         variability: variability(v.variability),
-        initial: if v.causality == Causality::Input { None } else { v.initial.map(initial) },
+        initial: if v.causality == Causality::Input {
+            None
+        } else {
+            v.initial.map(initial)
+        },
         real: None,
         integer: None,
         boolean: None,
@@ -304,8 +321,13 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
 }
 
 fn unknowns(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> Option<Unknowns> {
-    let unknowns: Vec<Unknown> =
-        md.variables.iter().enumerate().filter(|(_, v)| keep(v)).map(|(i, _)| Unknown { index: i + 1 }).collect();
+    let unknowns: Vec<Unknown> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| keep(v))
+        .map(|(i, _)| Unknown { index: i + 1 })
+        .collect();
     (!unknowns.is_empty()).then_some(Unknowns { unknowns })
 }
 
@@ -350,7 +372,10 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
                     display: u
                         .display_units
                         .iter()
-                        .map(|(n, f)| DisplayUnit { name: n.clone(), factor: fmt_real(*f) })
+                        .map(|(n, f)| DisplayUnit {
+                            name: n.clone(),
+                            factor: fmt_real(*f),
+                        })
                         .collect(),
                 })
                 .collect(),
@@ -367,12 +392,17 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
             tolerance: fmt_real(de.tolerance),
             step: fmt_real(de.step_size),
         },
-        model_variables: ModelVariables { variables: md.variables.iter().map(scalar_variable).collect() },
+        model_variables: ModelVariables {
+            variables: md.variables.iter().map(scalar_variable).collect(),
+        },
         model_structure: ModelStructure {
             outputs: unknowns(md, |v| v.causality == Causality::Output),
             initial_unknowns: unknowns(md, |v| {
                 (v.causality == Causality::Output
-                    && matches!(effective_initial(v), Some(Initial::Approx | Initial::Calculated)))
+                    && matches!(
+                        effective_initial(v),
+                        Some(Initial::Approx | Initial::Calculated)
+                    ))
                     || v.causality == Causality::CalculatedParameter
             }),
         },

@@ -5,6 +5,13 @@
 //! call into the plain functions below, which do the work shared by all of
 //! them: check pointers, check the state table, catch panics, log why a call
 //! failed. Only fmi2Instantiate needs the list of models.
+//!
+//! # Safety
+//! Every `unsafe fn` here takes the arguments of the fmi2 function of the
+//! same name, as the master passed them: the contract is the standard's
+//! (valid or NULL pointers, arrays of the stated lengths, an fmi2Component
+//! returned by fmi2Instantiate and not yet freed). NULL pointers are checked.
+#![allow(clippy::missing_safety_doc)]
 
 use super::instance::{Component, FmuState, InstanceArgs};
 use super::logging::{to_cstring, Logger};
@@ -72,7 +79,8 @@ unsafe fn call(
     };
     let comp: &mut dyn Component = handle.as_mut();
     guard(Status::Fatal.into(), || {
-        comp.logger().call(|| format!("{}({})", which.name(), args()));
+        comp.logger()
+            .call(|| format!("{}({})", which.name(), args()));
         if let Err(e) = which.check(comp.state()) {
             comp.logger().error(&e);
             return Status::Error.into();
@@ -85,12 +93,19 @@ unsafe fn call(
             }
             Err(p) => {
                 // A panic in Reset leaves nothing to go back to.
-                let (state, status) =
-                    if which == Call::Reset { (State::Fatal, Status::Fatal) } else { (State::Error, Status::Error) };
+                let (state, status) = if which == Call::Reset {
+                    (State::Fatal, Status::Fatal)
+                } else {
+                    (State::Error, Status::Error)
+                };
                 comp.fail(state);
                 comp.logger().status(
                     status,
-                    &format!("{}: internal error (panic): {}; instance is now in state {state:?}", which.name(), panic_message(&*p)),
+                    &format!(
+                        "{}: internal error (panic): {}; instance is now in state {state:?}",
+                        which.name(),
+                        panic_message(&*p)
+                    ),
                 );
                 status.into()
             }
@@ -99,7 +114,9 @@ unsafe fn call(
 }
 
 fn unsupported(what: &str, flag: &str) -> Result<Status, String> {
-    Err(format!("{what} is not supported ({flag} = false in modelDescription.xml)"))
+    Err(format!(
+        "{what} is not supported ({flag} = false in modelDescription.xml)"
+    ))
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -120,7 +137,9 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
     let path = if let Some(auth) = rest.strip_prefix("//") {
         let (host, path) = auth.split_at(auth.find('/').unwrap_or(auth.len()));
         if !(host.is_empty() || host == "localhost") {
-            return Err(format!("resource location \"{uri}\" names a remote host \"{host}\""));
+            return Err(format!(
+                "resource location \"{uri}\" names a remote host \"{host}\""
+            ));
         }
         path
     } else {
@@ -134,7 +153,9 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+            let hex = bytes
+                .get(i + 1..i + 3)
+                .and_then(|h| std::str::from_utf8(h).ok());
             let b = hex
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
                 .ok_or_else(|| format!("resource location \"{uri}\" has a bad percent escape"))?;
@@ -181,16 +202,24 @@ pub unsafe fn instantiate(
             }
             std::ptr::null_mut()
         };
-        let Some(name) = name.clone() else { return refuse("instanceName is NULL") };
+        let Some(name) = name.clone() else {
+            return refuse("instanceName is NULL");
+        };
         if fmu_type != FMI2_CO_SIMULATION {
-            return refuse(&format!("only Co-Simulation is supported (fmuType = {fmu_type}, fmi2CoSimulation = 1)"));
+            return refuse(&format!(
+                "only Co-Simulation is supported (fmuType = {fmu_type}, fmi2CoSimulation = 1)"
+            ));
         }
-        let Some(guid) = string(guid) else { return refuse("fmuGUID is NULL") };
+        let Some(guid) = string(guid) else {
+            return refuse("fmuGUID is NULL");
+        };
         let entry = match select(registry, &guid, own_library_stem().as_deref()) {
             Ok(e) => e,
             Err(e) => return refuse(&e),
         };
-        let Some(location) = string(resource_location) else { return refuse("fmuResourceLocation is NULL") };
+        let Some(location) = string(resource_location) else {
+            return refuse("fmuResourceLocation is NULL");
+        };
         let resource_dir = match parse_resource_location(&location) {
             Ok(p) => p,
             Err(e) => return refuse(&e),
@@ -202,7 +231,11 @@ pub unsafe fn instantiate(
             logging_on != 0,
             entry.description,
         );
-        let handle: Handle = entry.instantiate(InstanceArgs { instance_name: name, resource_dir, logger });
+        let handle: Handle = entry.instantiate(InstanceArgs {
+            instance_name: name,
+            resource_dir,
+            logger,
+        });
         Box::into_raw(Box::new(handle)) as Fmi2Component
     })
 }
@@ -217,15 +250,25 @@ pub unsafe fn free_instance(c: Fmi2Component) {
     })
 }
 
-pub unsafe fn set_debug_logging(c: Fmi2Component, on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
-    call(c, Call::SetDebugLogging, || format!("loggingOn={on}, nCategories={n}"), |comp| {
-        let cats = slice(categories, n, "categories")?
-            .iter()
-            .map(|&p| string(p).ok_or("a category is NULL".to_string()))
-            .collect::<Result<Vec<_>, _>>()?;
-        comp.logger().set_debug_logging(on != 0, &cats)?;
-        Ok(Status::Ok)
-    })
+pub unsafe fn set_debug_logging(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::SetDebugLogging,
+        || format!("loggingOn={on}, nCategories={n}"),
+        |comp| {
+            let cats = slice(categories, n, "categories")?
+                .iter()
+                .map(|&p| string(p).ok_or("a category is NULL".to_string()))
+                .collect::<Result<Vec<_>, _>>()?;
+            comp.logger().set_debug_logging(on != 0, &cats)?;
+            Ok(Status::Ok)
+        },
+    )
 }
 
 pub unsafe fn setup_experiment(
@@ -239,19 +282,29 @@ pub unsafe fn setup_experiment(
     call(
         c,
         Call::SetupExperiment,
-        || format!("tolerance={tolerance} ({tolerance_defined}), start={start}, stop={stop} ({stop_defined})"),
+        || {
+            format!("tolerance={tolerance} ({tolerance_defined}), start={start}, stop={stop} ({stop_defined})")
+        },
         |comp| {
-            comp.setup_experiment((tolerance_defined != 0).then_some(tolerance), start, (stop_defined != 0).then_some(stop))
+            comp.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start,
+                (stop_defined != 0).then_some(stop),
+            )
         },
     )
 }
 
 pub unsafe fn enter_initialization_mode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::EnterInitializationMode, String::new, |comp| comp.enter_initialization_mode())
+    call(c, Call::EnterInitializationMode, String::new, |comp| {
+        comp.enter_initialization_mode()
+    })
 }
 
 pub unsafe fn exit_initialization_mode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::ExitInitializationMode, String::new, |comp| comp.exit_initialization_mode())
+    call(c, Call::ExitInitializationMode, String::new, |comp| {
+        comp.exit_initialization_mode()
+    })
 }
 
 pub unsafe fn terminate(c: Fmi2Component) -> Fmi2Status {
@@ -264,48 +317,106 @@ pub unsafe fn reset(c: Fmi2Component) -> Fmi2Status {
 
 macro_rules! get_set {
     ($get:ident, $set:ident, $t:ty, $getc:ident, $setc:ident, $gm:ident, $sm:ident) => {
-        pub unsafe fn $get(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut $t) -> Fmi2Status {
-            call(c, Call::$getc, || format!("nvr={n}"), |comp| {
-                let vr = slice(vr, n, "vr[]")?;
-                let value = slice_mut(value, n, "value[]")?;
-                comp.$gm(vr, value)
-            })
+        pub unsafe fn $get(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: *mut $t,
+        ) -> Fmi2Status {
+            call(
+                c,
+                Call::$getc,
+                || format!("nvr={n}"),
+                |comp| {
+                    let vr = slice(vr, n, "vr[]")?;
+                    let value = slice_mut(value, n, "value[]")?;
+                    comp.$gm(vr, value)
+                },
+            )
         }
-        pub unsafe fn $set(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const $t) -> Fmi2Status {
-            call(c, Call::$setc, || format!("nvr={n}"), |comp| {
-                let vr = slice(vr, n, "vr[]")?;
-                let value = slice(value, n, "value[]")?;
-                comp.$sm(vr, value)
-            })
+        pub unsafe fn $set(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: *const $t,
+        ) -> Fmi2Status {
+            call(
+                c,
+                Call::$setc,
+                || format!("nvr={n}"),
+                |comp| {
+                    let vr = slice(vr, n, "vr[]")?;
+                    let value = slice(value, n, "value[]")?;
+                    comp.$sm(vr, value)
+                },
+            )
         }
     };
 }
 
 get_set!(get_real, set_real, Fmi2Real, GetReal, SetReal, get_real, set_real);
-get_set!(get_integer, set_integer, Fmi2Integer, GetInteger, SetInteger, get_integer, set_integer);
-get_set!(get_boolean, set_boolean, Fmi2Boolean, GetBoolean, SetBoolean, get_boolean, set_boolean);
+get_set!(
+    get_integer,
+    set_integer,
+    Fmi2Integer,
+    GetInteger,
+    SetInteger,
+    get_integer,
+    set_integer
+);
+get_set!(
+    get_boolean,
+    set_boolean,
+    Fmi2Boolean,
+    GetBoolean,
+    SetBoolean,
+    get_boolean,
+    set_boolean
+);
 
-pub unsafe fn get_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2String) -> Fmi2Status {
-    call(c, Call::GetString, || format!("nvr={n}"), |comp| {
-        let vr = slice(vr, n, "vr[]")?;
-        let value = slice_mut(value, n, "value[]")?;
-        comp.get_string(vr, value)
-    })
+pub unsafe fn get_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetString,
+        || format!("nvr={n}"),
+        |comp| {
+            let vr = slice(vr, n, "vr[]")?;
+            let value = slice_mut(value, n, "value[]")?;
+            comp.get_string(vr, value)
+        },
+    )
 }
 
-pub unsafe fn set_string(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2String) -> Fmi2Status {
-    call(c, Call::SetString, || format!("nvr={n}"), |comp| {
-        let vr = slice(vr, n, "vr[]")?;
-        let strings = slice(value, n, "value[]")?
-            .iter()
-            .map(|&p| string(p).ok_or("a string value is NULL".to_string()))
-            .collect::<Result<Vec<_>, _>>()?;
-        comp.set_string(vr, &strings)
-    })
+pub unsafe fn set_string(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::SetString,
+        || format!("nvr={n}"),
+        |comp| {
+            let vr = slice(vr, n, "vr[]")?;
+            let strings = slice(value, n, "value[]")?
+                .iter()
+                .map(|&p| string(p).ok_or("a string value is NULL".to_string()))
+                .collect::<Result<Vec<_>, _>>()?;
+            comp.set_string(vr, &strings)
+        },
+    )
 }
 
 unsafe fn fmu_state<'a>(s: Fmi2FmuState) -> Result<&'a FmuState, String> {
-    (s as *const FmuState).as_ref().ok_or_else(|| "FMUstate is NULL".to_string())
+    (s as *const FmuState)
+        .as_ref()
+        .ok_or_else(|| "FMUstate is NULL".to_string())
 }
 
 /// Store a state where the master asked: over the one it passed, or new.
@@ -326,7 +437,9 @@ pub unsafe fn get_fmu_state(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Statu
 }
 
 pub unsafe fn set_fmu_state(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2Status {
-    call(c, Call::SetFMUstate, String::new, |comp| comp.set_fmu_state(fmu_state(s)?))
+    call(c, Call::SetFMUstate, String::new, |comp| {
+        comp.set_fmu_state(fmu_state(s)?)
+    })
 }
 
 pub unsafe fn free_fmu_state(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
@@ -340,7 +453,11 @@ pub unsafe fn free_fmu_state(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Stat
     })
 }
 
-pub unsafe fn serialized_fmu_state_size(c: Fmi2Component, s: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe fn serialized_fmu_state_size(
+    c: Fmi2Component,
+    s: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     call(c, Call::SerializedFMUstateSize, String::new, |comp| {
         let size = out(size, "size")?;
         *size = comp.serialize_fmu_state(fmu_state(s)?)?.len();
@@ -348,16 +465,29 @@ pub unsafe fn serialized_fmu_state_size(c: Fmi2Component, s: Fmi2FmuState, size:
     })
 }
 
-pub unsafe fn serialize_fmu_state(c: Fmi2Component, s: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
-    call(c, Call::SerializeFMUstate, || format!("size={size}"), |comp| {
-        let data = comp.serialize_fmu_state(fmu_state(s)?)?;
-        if size < data.len() {
-            return Err(format!("buffer of {size} bytes is too small for {} bytes", data.len()));
-        }
-        let buf = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
-        buf.copy_from_slice(&data);
-        Ok(Status::Ok)
-    })
+pub unsafe fn serialize_fmu_state(
+    c: Fmi2Component,
+    s: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::SerializeFMUstate,
+        || format!("size={size}"),
+        |comp| {
+            let data = comp.serialize_fmu_state(fmu_state(s)?)?;
+            if size < data.len() {
+                return Err(format!(
+                    "buffer of {size} bytes is too small for {} bytes",
+                    data.len()
+                ));
+            }
+            let buf = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
+            buf.copy_from_slice(&data);
+            Ok(Status::Ok)
+        },
+    )
 }
 
 pub unsafe fn deserialize_fmu_state(
@@ -366,17 +496,25 @@ pub unsafe fn deserialize_fmu_state(
     size: usize,
     s: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    call(c, Call::DeSerializeFMUstate, || format!("size={size}"), |comp| {
-        let slot = out(s, "FMUstate")?;
-        let data = slice(bytes as *const u8, size, "serializedState")?;
-        put_state(slot, comp.deserialize_fmu_state(data)?);
-        Ok(Status::Ok)
-    })
+    call(
+        c,
+        Call::DeSerializeFMUstate,
+        || format!("size={size}"),
+        |comp| {
+            let slot = out(s, "FMUstate")?;
+            let data = slice(bytes as *const u8, size, "serializedState")?;
+            put_state(slot, comp.deserialize_fmu_state(data)?);
+            Ok(Status::Ok)
+        },
+    )
 }
 
 pub unsafe fn get_directional_derivative(c: Fmi2Component) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, String::new, |_| {
-        unsupported("fmi2GetDirectionalDerivative", "providesDirectionalDerivative")
+        unsupported(
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative",
+        )
     })
 }
 
@@ -393,12 +531,20 @@ pub unsafe fn get_real_output_derivatives(c: Fmi2Component) -> Fmi2Status {
 }
 
 pub unsafe fn do_step(c: Fmi2Component, t: f64, h: f64, _no_set_prior: Fmi2Boolean) -> Fmi2Status {
-    call(c, Call::DoStep, || format!("t={t}, h={h}"), |comp| comp.do_step(t, h))
+    call(
+        c,
+        Call::DoStep,
+        || format!("t={t}, h={h}"),
+        |comp| comp.do_step(t, h),
+    )
 }
 
 pub unsafe fn cancel_step(c: Fmi2Component) -> Fmi2Status {
     call(c, Call::CancelStep, String::new, |_| {
-        unsupported("fmi2CancelStep (stepping is synchronous, no step is ever pending)", "canRunAsynchronuously")
+        unsupported(
+            "fmi2CancelStep (stepping is synchronous, no step is ever pending)",
+            "canRunAsynchronuously",
+        )
     })
 }
 
@@ -409,36 +555,81 @@ fn no_status(f: &str, kind: Fmi2StatusKind) -> Result<Status, String> {
     ))
 }
 
-pub unsafe fn get_status(c: Fmi2Component, kind: Fmi2StatusKind, _value: *mut Fmi2Status) -> Fmi2Status {
-    call(c, Call::GetStatus, || format!("kind={kind}"), |_| no_status("fmi2GetStatus", kind))
+pub unsafe fn get_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2Status,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetStatus,
+        || format!("kind={kind}"),
+        |_| no_status("fmi2GetStatus", kind),
+    )
 }
 
-pub unsafe fn get_real_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Real) -> Fmi2Status {
-    call(c, Call::GetRealStatus, || format!("kind={kind}"), |comp| {
-        if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return no_status("fmi2GetRealStatus", kind);
-        }
-        *out(value, "value")? = comp.last_successful_time();
-        Ok(Status::Ok)
-    })
+pub unsafe fn get_real_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetRealStatus,
+        || format!("kind={kind}"),
+        |comp| {
+            if kind != FMI2_LAST_SUCCESSFUL_TIME {
+                return no_status("fmi2GetRealStatus", kind);
+            }
+            *out(value, "value")? = comp.last_successful_time();
+            Ok(Status::Ok)
+        },
+    )
 }
 
-pub unsafe fn get_integer_status(c: Fmi2Component, kind: Fmi2StatusKind, _value: *mut Fmi2Integer) -> Fmi2Status {
-    call(c, Call::GetIntegerStatus, || format!("kind={kind}"), |_| no_status("fmi2GetIntegerStatus", kind))
+pub unsafe fn get_integer_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetIntegerStatus,
+        || format!("kind={kind}"),
+        |_| no_status("fmi2GetIntegerStatus", kind),
+    )
 }
 
-pub unsafe fn get_boolean_status(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Boolean) -> Fmi2Status {
-    call(c, Call::GetBooleanStatus, || format!("kind={kind}"), |comp| {
-        if kind != FMI2_TERMINATED {
-            return no_status("fmi2GetBooleanStatus", kind);
-        }
-        *out(value, "value")? = comp.terminated() as Fmi2Boolean;
-        Ok(Status::Ok)
-    })
+pub unsafe fn get_boolean_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetBooleanStatus,
+        || format!("kind={kind}"),
+        |comp| {
+            if kind != FMI2_TERMINATED {
+                return no_status("fmi2GetBooleanStatus", kind);
+            }
+            *out(value, "value")? = comp.terminated() as Fmi2Boolean;
+            Ok(Status::Ok)
+        },
+    )
 }
 
-pub unsafe fn get_string_status(c: Fmi2Component, kind: Fmi2StatusKind, _value: *mut Fmi2String) -> Fmi2Status {
-    call(c, Call::GetStringStatus, || format!("kind={kind}"), |_| no_status("fmi2GetStringStatus", kind))
+pub unsafe fn get_string_status(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(
+        c,
+        Call::GetStringStatus,
+        || format!("kind={kind}"),
+        |_| no_status("fmi2GetStringStatus", kind),
+    )
 }
 
 /// Generates the 34 exported functions of fmi2Functions.h and `registry()`,
@@ -503,9 +694,18 @@ mod tests {
 
     #[test]
     fn resource_locations() {
-        assert_eq!(parse_resource_location("file:///tmp/a%20b/res").unwrap(), PathBuf::from("/tmp/a b/res"));
-        assert_eq!(parse_resource_location("file:/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
-        assert_eq!(parse_resource_location("file://localhost/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
+        assert_eq!(
+            parse_resource_location("file:///tmp/a%20b/res").unwrap(),
+            PathBuf::from("/tmp/a b/res")
+        );
+        assert_eq!(
+            parse_resource_location("file:/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            parse_resource_location("file://localhost/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
         assert!(parse_resource_location("http://example.org/x").is_err());
         assert!(parse_resource_location("file://server/share").is_err());
         assert!(parse_resource_location("file:///bad%2").is_err());

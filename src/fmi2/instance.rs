@@ -57,7 +57,12 @@ pub trait Component {
     fn fail(&mut self, state: State);
     fn resource_dir(&self) -> &std::path::Path;
 
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, String>;
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, String>;
     fn enter_initialization_mode(&mut self) -> Result<Status, String>;
     fn exit_initialization_mode(&mut self) -> Result<Status, String>;
     fn terminate(&mut self) -> Result<Status, String>;
@@ -152,7 +157,8 @@ pub fn effective_initial(v: &Variable) -> Option<Initial> {
 
 /// Whether the variable carries a start value in the XML.
 pub fn has_start(v: &Variable) -> bool {
-    v.causality == Causality::Input || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
+    v.causality == Causality::Input
+        || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
 }
 
 impl<M: Model> Instance<M> {
@@ -206,7 +212,8 @@ impl<M: Model> Instance<M> {
                 }
                 State::StepComplete => {
                     v.causality == Causality::Input
-                        || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+                        || (v.causality == Causality::Parameter
+                            && v.variability == Variability::Tunable)
                 }
                 _ => false,
             };
@@ -244,7 +251,9 @@ impl<M: Model> Instance<M> {
             (None, State::InitializationMode) => {
                 // Tentative: what the outputs would be if initialization ended now.
                 let m = M::initialize(&self.s.values, self.s.start_time, &mut self.logger)
-                    .map_err(|e| format!("outputs cannot be computed with the current parameters: {e}"))?;
+                    .map_err(|e| {
+                        format!("outputs cannot be computed with the current parameters: {e}")
+                    })?;
                 m.write_outputs(&mut self.s.values);
             }
             (None, _) => {}
@@ -300,7 +309,10 @@ impl<M: Model> Instance<M> {
             return Err(format!("invalid step: currentCommunicationPoint = {t}, communicationStepSize = {h} (must be > 0)"));
         }
         if !times_match(t, self.s.time) {
-            return Err(format!("communication point {t} does not match the instance's time {}", self.s.time));
+            return Err(format!(
+                "communication point {t} does not match the instance's time {}",
+                self.s.time
+            ));
         }
         let end = t + h;
         if let Some(stop) = self.s.stop_time {
@@ -310,7 +322,11 @@ impl<M: Model> Instance<M> {
         }
         self.refresh()?;
         self.logger.take_worst();
-        let mut model = self.s.model.take().ok_or("no model state (not initialized)")?;
+        let mut model = self
+            .s
+            .model
+            .take()
+            .ok_or("no model state (not initialized)")?;
         let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
         model.write_outputs(&mut self.s.values);
         self.s.model = Some(model);
@@ -321,12 +337,18 @@ impl<M: Model> Instance<M> {
                 self.s.last_successful_time = end;
                 Ok(self.logger.take_worst().min(Status::Warning))
             }
-            StepOutcome::Discard { reached_time, reason } => {
+            StepOutcome::Discard {
+                reached_time,
+                reason,
+            } => {
                 self.s.time = reached_time;
                 self.s.last_successful_time = reached_time;
                 self.s.terminated = true;
                 self.s.state = State::StepFailed;
-                self.logger.status(Status::Discard, &format!("fmi2DoStep: step discarded at t = {reached_time}: {reason}"));
+                self.logger.status(
+                    Status::Discard,
+                    &format!("fmi2DoStep: step discarded at t = {reached_time}: {reason}"),
+                );
                 Ok(Status::Discard)
             }
             StepOutcome::Error(reason) => {
@@ -354,7 +376,12 @@ impl<M: Model> Component for Instance<M> {
         &self.resource_dir
     }
 
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<Status, String> {
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Status, String> {
         if !start.is_finite() {
             return Err(format!("start time {start} is not finite"));
         }
@@ -419,7 +446,9 @@ impl<M: Model> Component for Instance<M> {
         self.get(VarType::Integer, vr, out, |v, i| v.integers[i])
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [Fmi2Boolean]) -> Result<Status, String> {
-        self.get(VarType::Boolean, vr, out, |v, i| v.booleans[i] as Fmi2Boolean)
+        self.get(VarType::Boolean, vr, out, |v, i| {
+            v.booleans[i] as Fmi2Boolean
+        })
     }
     fn get_string(&mut self, vr: &[u32], out: &mut [Fmi2String]) -> Result<Status, String> {
         Self::check_lengths(vr, out.len())?;
@@ -427,8 +456,10 @@ impl<M: Model> Component for Instance<M> {
             self.variable(VarType::String, r)?;
         }
         self.refresh()?;
-        self.strings_out =
-            vr.iter().map(|&r| super::logging::to_cstring(&self.s.values.strings[r as usize])).collect();
+        self.strings_out = vr
+            .iter()
+            .map(|&r| super::logging::to_cstring(&self.s.values.strings[r as usize]))
+            .collect();
         for (o, s) in out.iter_mut().zip(&self.strings_out) {
             *o = s.as_ptr();
         }
@@ -450,34 +481,68 @@ impl<M: Model> Component for Instance<M> {
         )
     }
     fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<Status, String> {
-        self.set(VarType::Integer, vr, v, |var, &x| Self::check_range(var, x as f64), |vals, i, x| vals.integers[i] = x)
+        self.set(
+            VarType::Integer,
+            vr,
+            v,
+            |var, &x| Self::check_range(var, x as f64),
+            |vals, i, x| vals.integers[i] = x,
+        )
     }
     fn set_boolean(&mut self, vr: &[u32], v: &[Fmi2Boolean]) -> Result<Status, String> {
-        self.set(VarType::Boolean, vr, v, |_, _| Ok(()), |vals, i, x| vals.booleans[i] = x != 0)
+        self.set(
+            VarType::Boolean,
+            vr,
+            v,
+            |_, _| Ok(()),
+            |vals, i, x| vals.booleans[i] = x != 0,
+        )
     }
     fn set_string(&mut self, vr: &[u32], v: &[String]) -> Result<Status, String> {
-        self.set(VarType::String, vr, v, |_, _| Ok(()), |vals, i, x| vals.strings[i] = x)
+        self.set(
+            VarType::String,
+            vr,
+            v,
+            |_, _| Ok(()),
+            |vals, i, x| vals.strings[i] = x,
+        )
     }
 
     fn get_fmu_state(&mut self) -> FmuState {
-        FmuState { guid: self.guid.clone(), snapshot: Box::new(self.s.clone()) }
+        FmuState {
+            guid: self.guid.clone(),
+            snapshot: Box::new(self.s.clone()),
+        }
     }
 
     fn set_fmu_state(&mut self, s: &FmuState) -> Result<Status, String> {
         if s.guid != self.guid {
-            return Err(format!("the FMU state belongs to another model (GUID {})", s.guid));
+            return Err(format!(
+                "the FMU state belongs to another model (GUID {})",
+                s.guid
+            ));
         }
-        let saved = s.snapshot.downcast_ref::<Saved<M>>().ok_or("the FMU state has the wrong type")?;
+        let saved = s
+            .snapshot
+            .downcast_ref::<Saved<M>>()
+            .ok_or("the FMU state has the wrong type")?;
         self.s = saved.clone();
         Ok(Status::Ok)
     }
 
     fn serialize_fmu_state(&self, s: &FmuState) -> Result<Vec<u8>, String> {
         if s.guid != self.guid {
-            return Err(format!("the FMU state belongs to another model (GUID {})", s.guid));
+            return Err(format!(
+                "the FMU state belongs to another model (GUID {})",
+                s.guid
+            ));
         }
-        let saved = s.snapshot.downcast_ref::<Saved<M>>().ok_or("the FMU state has the wrong type")?;
-        bincode::serialize(&(STATE_FORMAT_VERSION, &self.guid, saved)).map_err(|e| format!("serialization failed: {e}"))
+        let saved = s
+            .snapshot
+            .downcast_ref::<Saved<M>>()
+            .ok_or("the FMU state has the wrong type")?;
+        bincode::serialize(&(STATE_FORMAT_VERSION, &self.guid, saved))
+            .map_err(|e| format!("serialization failed: {e}"))
     }
 
     fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, String> {
@@ -489,20 +554,37 @@ impl<M: Model> Component for Instance<M> {
         }
         let guid: String = bincode::deserialize_from(&mut cursor).map_err(bad)?;
         if guid != self.guid {
-            return Err(format!("serialized FMU state is of GUID {guid}, this instance is {}", self.guid));
+            return Err(format!(
+                "serialized FMU state is of GUID {guid}, this instance is {}",
+                self.guid
+            ));
         }
         let saved: Saved<M> = bincode::deserialize_from(&mut cursor).map_err(bad)?;
         if cursor.position() as usize != bytes.len() {
-            return Err(format!("{} trailing bytes after the serialized FMU state", bytes.len() - cursor.position() as usize));
+            return Err(format!(
+                "{} trailing bytes after the serialized FMU state",
+                bytes.len() - cursor.position() as usize
+            ));
         }
         let n = &self.s.values;
         let v = &saved.values;
-        if (v.reals.len(), v.integers.len(), v.booleans.len(), v.strings.len())
-            != (n.reals.len(), n.integers.len(), n.booleans.len(), n.strings.len())
-        {
+        if (
+            v.reals.len(),
+            v.integers.len(),
+            v.booleans.len(),
+            v.strings.len(),
+        ) != (
+            n.reals.len(),
+            n.integers.len(),
+            n.booleans.len(),
+            n.strings.len(),
+        ) {
             return Err("serialized FMU state has the wrong number of variables".to_string());
         }
-        Ok(FmuState { guid, snapshot: Box::new(saved) })
+        Ok(FmuState {
+            guid,
+            snapshot: Box::new(saved),
+        })
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
@@ -525,7 +607,11 @@ mod tests {
         let md = Conformance::description();
         Instance::new(
             "guid".into(),
-            InstanceArgs { instance_name: "i".into(), resource_dir: PathBuf::new(), logger: Logger::silent(md) },
+            InstanceArgs {
+                instance_name: "i".into(),
+                resource_dir: PathBuf::new(),
+                logger: Logger::silent(md),
+            },
         )
     }
 
@@ -541,7 +627,10 @@ mod tests {
     fn set_rules_follow_causality_and_state() {
         let mut i = instance();
         assert!(i.set_real(&[vr::K], &[3.0]).is_ok());
-        assert!(i.set_real(&[vr::X], &[1.0]).unwrap_err().contains("may not be set"));
+        assert!(i
+            .set_real(&[vr::X], &[1.0])
+            .unwrap_err()
+            .contains("may not be set"));
         i.enter_initialization_mode().unwrap();
         assert!(i.set_real(&[vr::K], &[3.0]).is_ok());
         i.exit_initialization_mode().unwrap();
@@ -556,16 +645,31 @@ mod tests {
     #[test]
     fn nan_range_and_unknown_refs_are_refused_and_change_nothing() {
         let mut i = instance();
-        assert!(i.set_real(&[vr::U], &[f64::NAN]).unwrap_err().contains("finite"));
+        assert!(i
+            .set_real(&[vr::U], &[f64::NAN])
+            .unwrap_err()
+            .contains("finite"));
         assert!(i.set_real(&[vr::U], &[f64::INFINITY]).is_err());
-        assert!(i.set_real(&[vr::K, vr::U], &[5.0, 2e6]).unwrap_err().contains("max"));
-        assert!(i.set_real(&[99], &[1.0]).unwrap_err().contains("value reference 99"));
-        assert!(i.set_integer(&[vr::STEP_LIMIT], &[-1]).unwrap_err().contains("min"));
+        assert!(i
+            .set_real(&[vr::K, vr::U], &[5.0, 2e6])
+            .unwrap_err()
+            .contains("max"));
+        assert!(i
+            .set_real(&[99], &[1.0])
+            .unwrap_err()
+            .contains("value reference 99"));
+        assert!(i
+            .set_integer(&[vr::STEP_LIMIT], &[-1])
+            .unwrap_err()
+            .contains("min"));
         i.enter_initialization_mode().unwrap();
         let mut k = [0.0];
         i.get_real(&[vr::K], &mut k).unwrap();
         assert_eq!(k[0], 2.0, "the refused call set k");
-        assert!(i.get_real(&[vr::K, vr::U], &mut k).unwrap_err().contains("2 value references"));
+        assert!(i
+            .get_real(&[vr::K, vr::U], &mut k)
+            .unwrap_err()
+            .contains("2 value references"));
     }
 
     #[test]
@@ -584,7 +688,10 @@ mod tests {
         assert!(i.do_step(0.1, 0.1).unwrap_err().contains("does not match"));
         assert_eq!(i.do_step(0.0, 0.3).unwrap(), Status::Ok);
         assert_eq!(i.do_step(0.3, 0.3).unwrap(), Status::Ok);
-        assert!(i.do_step(0.6, 0.5).unwrap_err().contains("past the stop time"));
+        assert!(i
+            .do_step(0.6, 0.5)
+            .unwrap_err()
+            .contains("past the stop time"));
         // variable step, and a last step overshooting by a rounding error
         assert_eq!(i.do_step(0.6, 0.1).unwrap(), Status::Ok);
         assert_eq!(i.do_step(0.7, 0.3 + 1e-12).unwrap(), Status::Ok);
@@ -637,7 +744,10 @@ mod tests {
         let bytes = i.serialize_fmu_state(&st).unwrap();
         let mut wrong_version = bytes.clone();
         wrong_version[0] ^= 0x7;
-        assert!(i.deserialize_fmu_state(&wrong_version).unwrap_err().contains("format version"));
+        assert!(i
+            .deserialize_fmu_state(&wrong_version)
+            .unwrap_err()
+            .contains("format version"));
         let other: Instance<Conformance> = Instance::new(
             "other".into(),
             InstanceArgs {
@@ -646,11 +756,17 @@ mod tests {
                 logger: Logger::silent(Conformance::description()),
             },
         );
-        assert!(other.deserialize_fmu_state(&bytes).unwrap_err().contains("GUID"));
+        assert!(other
+            .deserialize_fmu_state(&bytes)
+            .unwrap_err()
+            .contains("GUID"));
         assert!(i.deserialize_fmu_state(&bytes[..bytes.len() - 3]).is_err());
         let mut longer = bytes.clone();
         longer.push(0);
-        assert!(i.deserialize_fmu_state(&longer).unwrap_err().contains("trailing"));
+        assert!(i
+            .deserialize_fmu_state(&longer)
+            .unwrap_err()
+            .contains("trailing"));
     }
 
     #[test]

@@ -18,10 +18,22 @@ use std::ffi::CString;
 /// Categories the layer itself logs under, declared in every model's XML.
 pub const LAYER_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Messages with status fmi2Warning"),
-    ("logStatusDiscard", "Messages with status fmi2Discard (a step that could not be completed)"),
-    ("logStatusError", "Messages with status fmi2Error (always reported, whatever the settings)"),
-    ("logStatusFatal", "Messages with status fmi2Fatal (always reported, whatever the settings)"),
-    ("logCalls", "Every call of an fmi2 function, with its arguments"),
+    (
+        "logStatusDiscard",
+        "Messages with status fmi2Discard (a step that could not be completed)",
+    ),
+    (
+        "logStatusError",
+        "Messages with status fmi2Error (always reported, whatever the settings)",
+    ),
+    (
+        "logStatusFatal",
+        "Messages with status fmi2Fatal (always reported, whatever the settings)",
+    ),
+    (
+        "logCalls",
+        "Every call of an fmi2 function, with its arguments",
+    ),
     ("logAll", "Enables every category"),
 ];
 
@@ -32,8 +44,10 @@ pub const LOG_ALL: &str = "logAll";
 /// layer's, then the model's own (a model category repeating a layer name is
 /// dropped).
 pub fn categories(md: &ModelDescription) -> Vec<(String, String)> {
-    let mut all: Vec<(String, String)> =
-        LAYER_CATEGORIES.iter().map(|(n, d)| (n.to_string(), d.to_string())).collect();
+    let mut all: Vec<(String, String)> = LAYER_CATEGORIES
+        .iter()
+        .map(|(n, d)| (n.to_string(), d.to_string()))
+        .collect();
     for (n, d) in &md.log_categories {
         if !all.iter().any(|(m, _)| m == n) {
             all.push((n.clone(), d.clone()));
@@ -102,13 +116,20 @@ impl Logger {
     /// categories, switches only those. `Err` names an undeclared category.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if let Some(bad) = categories.iter().find(|c| !self.names.contains(c)) {
-            return Err(format!("unknown log category \"{bad}\" (declared: {})", self.names.join(", ")));
+            return Err(format!(
+                "unknown log category \"{bad}\" (declared: {})",
+                self.names.join(", ")
+            ));
         }
         if categories.is_empty() {
             self.enabled.iter_mut().for_each(|e| *e = on);
         } else {
             for c in categories {
-                let i = self.names.iter().position(|n| n == c).expect("checked above");
+                let i = self
+                    .names
+                    .iter()
+                    .position(|n| n == c)
+                    .expect("checked above");
                 self.enabled[i] = on;
             }
         }
@@ -128,7 +149,10 @@ impl Logger {
     }
 
     fn is_enabled(&self, category: &str) -> bool {
-        self.names.iter().position(|n| n == category).is_some_and(|i| self.enabled[i])
+        self.names
+            .iter()
+            .position(|n| n == category)
+            .is_some_and(|i| self.enabled[i])
     }
 
     /// Send one message (if its category is enabled).
@@ -137,7 +161,9 @@ impl Logger {
             return;
         }
         self.worst = self.worst.max(status);
-        let Some(callback) = self.callback else { return };
+        let Some(callback) = self.callback else {
+            return;
+        };
         let category = to_cstring(category);
         let message = to_cstring(message);
         // SAFETY: the master gave us this logger and its environment at
@@ -223,7 +249,13 @@ mod tests {
         // SAFETY: on x86_64 SysV a variadic callee called with one extra
         // pointer argument reads it exactly like a fixed sixth parameter.
         let cb: Fmi2CallbackLogger = unsafe { std::mem::transmute(capture as *const ()) };
-        Logger::new(Some(cb), sink as *const _ as *mut c_void, "inst", on, Conformance::description())
+        Logger::new(
+            Some(cb),
+            sink as *const _ as *mut c_void,
+            "inst",
+            on,
+            Conformance::description(),
+        )
     }
 
     #[test]
@@ -233,8 +265,10 @@ mod tests {
         l.status(Status::Warning, "w1");
         l.call(|| "c0".to_string());
         l.error("e1 100%");
-        l.set_debug_logging(true, &["logStatusWarning".to_string()]).unwrap();
-        l.set_debug_logging(false, &["logCalls".to_string(), "logAll".to_string()]).unwrap();
+        l.set_debug_logging(true, &["logStatusWarning".to_string()])
+            .unwrap();
+        l.set_debug_logging(false, &["logCalls".to_string(), "logAll".to_string()])
+            .unwrap();
         l.status(Status::Warning, "w2");
         l.call(|| "c1".to_string());
         let got = sink.lock().unwrap().clone();
@@ -250,7 +284,9 @@ mod tests {
     fn unknown_category_is_refused() {
         let sink = Mutex::new(Vec::new());
         let mut l = logger(&sink, true);
-        assert!(l.set_debug_logging(true, &["noSuchCategory".to_string()]).is_err());
+        assert!(l
+            .set_debug_logging(true, &["noSuchCategory".to_string()])
+            .is_err());
         l.set_debug_logging(false, &[]).unwrap();
         l.status(Status::Warning, "hidden");
         assert!(sink.lock().unwrap().is_empty());

@@ -51,8 +51,18 @@ impl ModelEntry {
 /// the models, only that model's GUID is accepted (an FMU of one model must
 /// not silently run another); under its build name (libvdcs_crash.so) any
 /// exported model is.
-pub fn select<'a>(registry: &'a [ModelEntry], guid: &str, library_stem: Option<&str>) -> Result<&'a ModelEntry, String> {
-    let known = || registry.iter().map(|e| format!("{} {}", e.identifier, e.guid)).collect::<Vec<_>>().join(", ");
+pub fn select<'a>(
+    registry: &'a [ModelEntry],
+    guid: &str,
+    library_stem: Option<&str>,
+) -> Result<&'a ModelEntry, String> {
+    let known = || {
+        registry
+            .iter()
+            .map(|e| format!("{} {}", e.identifier, e.guid))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let entry = registry
         .iter()
         .find(|e| e.guid == guid)
@@ -77,8 +87,12 @@ pub fn own_library_stem() -> Option<String> {
         return None;
     }
     // SAFETY: dli_fname is a NUL-terminated path owned by the loader.
-    let path = unsafe { CStr::from_ptr(info.dli_fname) }.to_string_lossy().into_owned();
-    Path::new(&path).file_stem().map(|s| s.to_string_lossy().into_owned())
+    let path = unsafe { CStr::from_ptr(info.dli_fname) }
+        .to_string_lossy()
+        .into_owned();
+    Path::new(&path)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
 }
 
 #[cfg(test)]
@@ -93,7 +107,9 @@ mod tests {
         assert!(select(&reg, &g, None).is_ok());
         assert!(select(&reg, &g, Some("libvdcs_crash")).is_ok());
         assert!(select(&reg, &g, Some("Fmi2Conformance")).is_ok());
-        assert!(select(&reg, "{00000000-0000-0000-0000-000000000000}", None).unwrap_err().contains("none of"));
+        assert!(select(&reg, "{00000000-0000-0000-0000-000000000000}", None)
+            .unwrap_err()
+            .contains("none of"));
     }
 
     #[test]

@@ -104,7 +104,9 @@ impl Call {
             DoStep => STEP_COMPLETE,
             // Never pending (stepping is synchronous): the export says so.
             CancelStep => STATUS,
-            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => STATUS,
+            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
+                STATUS
+            }
         }
     }
 
@@ -117,7 +119,10 @@ impl Call {
         if self.allowed() & state.bit() != 0 {
             Ok(())
         } else {
-            Err(format!("{}: illegal call sequence: not allowed in state {state:?}", self.name()))
+            Err(format!(
+                "{}: illegal call sequence: not allowed in state {state:?}",
+                self.name()
+            ))
         }
     }
 }
@@ -129,9 +134,18 @@ mod tests {
     #[test]
     fn stepping_only_between_steps() {
         assert!(Call::DoStep.check(State::StepComplete).is_ok());
-        for s in [State::Instantiated, State::InitializationMode, State::StepFailed, State::Terminated, State::Error] {
+        for s in [
+            State::Instantiated,
+            State::InitializationMode,
+            State::StepFailed,
+            State::Terminated,
+            State::Error,
+        ] {
             let e = Call::DoStep.check(s).unwrap_err();
-            assert!(e.contains("fmi2DoStep") && e.contains(&format!("{s:?}")), "{e}");
+            assert!(
+                e.contains("fmi2DoStep") && e.contains(&format!("{s:?}")),
+                "{e}"
+            );
         }
     }
 
@@ -146,7 +160,9 @@ mod tests {
     #[test]
     fn setup_before_initialization_only() {
         assert!(Call::SetupExperiment.check(State::Instantiated).is_ok());
-        assert!(Call::SetupExperiment.check(State::InitializationMode).is_err());
+        assert!(Call::SetupExperiment
+            .check(State::InitializationMode)
+            .is_err());
         assert!(Call::GetReal.check(State::Instantiated).is_err());
         assert!(Call::SetReal.check(State::Terminated).is_err());
         assert!(Call::Terminate.check(State::StepFailed).is_ok());

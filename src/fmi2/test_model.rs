@@ -50,10 +50,22 @@ fn build() -> ModelDescription {
         Variable::input("u", vr::U, 1.0, "1", "Input, held constant over a step").range(-1e6, 1e6),
         Variable::parameter("k", vr::K, 2.0, "1/s", "Rate constant").range(1e-6, 1e6),
         Variable::parameter("x0", vr::X0, 0.0, "1", "Initial state"),
-        Variable::parameter("gain", vr::GAIN, 1.0, "1", "Output gain, tunable between steps").tunable(),
+        Variable::parameter(
+            "gain",
+            vr::GAIN,
+            1.0,
+            "1",
+            "Output gain, tunable between steps",
+        )
+        .tunable(),
         Variable::output("y", vr::Y, "1", "gain * x"),
-        Variable::integer_parameter("step_limit", vr::STEP_LIMIT, 0, "Steps after which do_step discards; 0 = never")
-            .range(0.0, 1e9),
+        Variable::integer_parameter(
+            "step_limit",
+            vr::STEP_LIMIT,
+            0,
+            "Steps after which do_step discards; 0 = never",
+        )
+        .range(0.0, 1e9),
         Variable::integer_output("step_count", vr::STEP_COUNT, "Number of completed steps"),
         Variable::integer_parameter(
             "fault",
@@ -65,19 +77,34 @@ fn build() -> ModelDescription {
         .tunable(),
         Variable::boolean_input("hold", vr::HOLD, false, "Freeze the state while true"),
         Variable::boolean_output("positive", vr::POSITIVE, "x > 0"),
-        string_parameter("label", vr::LABEL, "lag", "Free text, logged at initialization"),
+        string_parameter(
+            "label",
+            vr::LABEL,
+            "lag",
+            "Free text, logged at initialization",
+        ),
     ];
     ModelDescription {
         model_name: IDENTIFIER.to_string(),
         model_identifier: IDENTIFIER.to_string(),
-        description: "Conformance model of the FMI 2.0 layer: first-order lag x' = -k x + u".to_string(),
+        description: "Conformance model of the FMI 2.0 layer: first-order lag x' = -k x + u"
+            .to_string(),
         author: "vdcs_crash developers".to_string(),
         version: "1.0".to_string(),
         variables,
         units: vec![Unit::new("1", 0, 0, 0, 0), Unit::new("1/s", 0, 0, -1, 0)],
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 2.0, tolerance: 1e-6, step_size: 0.01 },
-        log_categories: vec![("logModel".to_string(), "Messages of the lag model".to_string())],
-        documentation_html: "<p>First-order lag used to test the FMI 2.0 export layer.</p>".to_string(),
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 2.0,
+            tolerance: 1e-6,
+            step_size: 0.01,
+        },
+        log_categories: vec![(
+            "logModel".to_string(),
+            "Messages of the lag model".to_string(),
+        )],
+        documentation_html: "<p>First-order lag used to test the FMI 2.0 export layer.</p>"
+            .to_string(),
     }
 }
 
@@ -98,8 +125,20 @@ impl Model for Conformance {
         if k <= 0.0 {
             return Err(format!("k must be > 0, got {k}"));
         }
-        log.log(LogLevel::Info, "logModel", &format!("initialized '{}' with k = {k}", values.strings[vr::LABEL as usize]));
-        Ok(Conformance { x: values.real(vr::X0), k, steps: 0, step_limit: values.integer(vr::STEP_LIMIT) })
+        log.log(
+            LogLevel::Info,
+            "logModel",
+            &format!(
+                "initialized '{}' with k = {k}",
+                values.strings[vr::LABEL as usize]
+            ),
+        );
+        Ok(Conformance {
+            x: values.real(vr::X0),
+            k,
+            steps: 0,
+            step_limit: values.integer(vr::STEP_LIMIT),
+        })
     }
 
     fn write_outputs(&self, values: &mut Values) {
@@ -153,7 +192,11 @@ mod tests {
         m.write_outputs(&mut values);
         // x0 = 0, u = 1, k = 2: x(t) = (1 - e^{-2t}) / 2
         let exact = (1.0 - (-2.0f64).exp()) / 2.0;
-        assert!((values.real(vr::X) - exact).abs() < 1e-12, "{} vs {exact}", values.real(vr::X));
+        assert!(
+            (values.real(vr::X) - exact).abs() < 1e-12,
+            "{} vs {exact}",
+            values.real(vr::X)
+        );
         assert_eq!(values.integer(vr::STEP_COUNT), 100);
         assert!(values.boolean(vr::POSITIVE));
     }

@@ -109,8 +109,14 @@ mod tests {
     fn callback_struct_has_the_standard_layout() {
         assert_eq!(std::mem::size_of::<Fmi2CallbackFunctions>(), 40);
         assert_eq!(std::mem::offset_of!(Fmi2CallbackFunctions, logger), 0);
-        assert_eq!(std::mem::offset_of!(Fmi2CallbackFunctions, step_finished), 24);
-        assert_eq!(std::mem::offset_of!(Fmi2CallbackFunctions, component_environment), 32);
+        assert_eq!(
+            std::mem::offset_of!(Fmi2CallbackFunctions, step_finished),
+            24
+        );
+        assert_eq!(
+            std::mem::offset_of!(Fmi2CallbackFunctions, component_environment),
+            32
+        );
         assert_eq!(std::mem::size_of::<Fmi2Boolean>(), 4);
     }
 

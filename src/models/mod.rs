@@ -5,6 +5,4 @@
 //! so that the tests can pack and exercise it, but the packager does not
 //! write it to fmus/ (see `packaging::project_models`).
 
-crate::fmi2_export!(
-    crate::fmi2::test_model::Conformance,
-);
+crate::fmi2_export!(crate::fmi2::test_model::Conformance,);

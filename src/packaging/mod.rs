@@ -16,7 +16,10 @@ pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
 /// The project's FMUs: every exported model except the layer's conformance
 /// model, which is only ever packed into temporary FMUs by the tests.
 pub fn project_models() -> Vec<&'static ModelEntry> {
-    crate::models::registry().iter().filter(|e| e.identifier != test_model::IDENTIFIER).collect()
+    crate::models::registry()
+        .iter()
+        .filter(|e| e.identifier != test_model::IDENTIFIER)
+        .collect()
 }
 
 /// The conformance model's entry.
@@ -29,7 +32,9 @@ pub fn conformance_model() -> &'static ModelEntry {
 
 /// Where cargo writes the release build of the library.
 pub fn release_library(project_root: &Path) -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| project_root.join("target"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| project_root.join("target"));
     target.join("release").join(LIBRARY_FILE)
 }
 
@@ -39,17 +44,23 @@ pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
     if lib.is_file() {
         Ok(lib)
     } else {
-        Err(format!("{} not found: run `cargo build --release` first", lib.display()))
+        Err(format!(
+            "{} not found: run `cargo build --release` first",
+            lib.display()
+        ))
     }
 }
 
 /// Write one FMU.
 pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), String> {
-    let so = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let so =
+        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file = std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let file =
+        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -61,15 +72,21 @@ pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), S
         ("documentation/index.html".to_string(), doc.as_bytes()),
     ];
     for (name, data) in files {
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("{}: {e}", out.display()))?;
-        zip.write_all(data).map_err(|e| format!("{}: {e}", out.display()))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("{}: {e}", out.display()))?;
+        zip.write_all(data)
+            .map_err(|e| format!("{}: {e}", out.display()))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", out.display()))?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", out.display()))?;
     Ok(())
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn value_text(v: &Value) -> String {
@@ -87,7 +104,11 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
     let md = entry.description;
     let mut rows = String::new();
     for v in &md.variables {
-        let start = if has_start(v) { value_text(&v.start) } else { "(calculated)".to_string() };
+        let start = if has_start(v) {
+            value_text(&v.start)
+        } else {
+            "(calculated)".to_string()
+        };
         let range = match (v.min, v.max) {
             (None, None) => String::new(),
             (min, max) => format!(
@@ -141,7 +162,10 @@ pub fn check_descriptions(dir: &Path) -> Vec<String> {
         let path = dir.join(format!("{}.xml", e.identifier));
         match std::fs::read_to_string(&path) {
             Ok(s) if s == e.xml => {}
-            Ok(_) => problems.push(format!("{} differs from the generated description", path.display())),
+            Ok(_) => problems.push(format!(
+                "{} differs from the generated description",
+                path.display()
+            )),
             Err(_) => problems.push(format!("{} is missing", path.display())),
         }
     }
@@ -195,7 +219,11 @@ mod tests {
         let names: Vec<String> = zip.file_names().map(|s| s.to_string()).collect();
         assert_eq!(
             names,
-            ["modelDescription.xml", "binaries/linux64/Fmi2Conformance.so", "documentation/index.html"]
+            [
+                "modelDescription.xml",
+                "binaries/linux64/Fmi2Conformance.so",
+                "documentation/index.html"
+            ]
         );
         let mut md = String::new();
         let mut f = zip.by_name("modelDescription.xml").unwrap();
@@ -213,13 +241,19 @@ mod tests {
         let e = conformance_model();
         let html = documentation_html(e);
         for v in &e.description.variables {
-            assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+            assert!(
+                html.contains(&format!("<code>{}</code>", v.name)),
+                "{}",
+                v.name
+            );
         }
         assert!(html.contains("<td>1/s</td>"));
     }
 
     #[test]
     fn conformance_model_is_not_a_project_fmu() {
-        assert!(project_models().iter().all(|e| e.identifier != test_model::IDENTIFIER));
+        assert!(project_models()
+            .iter()
+            .all(|e| e.identifier != test_model::IDENTIFIER));
     }
 }

@@ -17,15 +17,22 @@ pub fn root() -> PathBuf {
 /// copies it to target/<profile>/): take that one, built by this very test
 /// run with the same profile, else target/release/libvdcs_crash.so.
 pub fn release_library() -> PathBuf {
-    let beside = std::env::current_exe().ok().and_then(|e| e.parent().map(|d| d.join(packaging::LIBRARY_FILE)));
+    let beside = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent().map(|d| d.join(packaging::LIBRARY_FILE)));
     let lib = match beside.filter(|p| p.is_file()) {
         Some(p) => p,
-        None => packaging::find_release_library(&root()).unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)")),
+        None => packaging::find_release_library(&root())
+            .unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)")),
     };
-    let built = std::fs::metadata(&lib).and_then(|m| m.modified()).expect("library mtime");
+    let built = std::fs::metadata(&lib)
+        .and_then(|m| m.modified())
+        .expect("library mtime");
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
     visit(&root().join("src"), &mut |p| {
-        let t = std::fs::metadata(p).and_then(|m| m.modified()).expect("source mtime");
+        let t = std::fs::metadata(p)
+            .and_then(|m| m.modified())
+            .expect("source mtime");
         if newest.as_ref().is_none_or(|(n, _)| t > *n) {
             newest = Some((t, p.to_path_buf()));
         }

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# THE test command of the project (README, .ci/run): builds the library,
+# packs the FMUs, runs every Rust test and the fmpy round-trip tests.
+#
+# Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
+# pytest, lxml and numpy from PyPI, created on first use.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+VENV="${VDCS_VENV:-.venv}"
+if [ ! -x "$VENV/bin/python" ]; then
+    echo "== creating the Python venv $VENV"
+    python3 -m venv "$VENV"
+fi
+if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy" 2>/dev/null; then
+    echo "== installing fmpy pytest lxml numpy into $VENV"
+    "$VENV/bin/pip" install --quiet --upgrade pip
+    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy
+fi
+
+echo "== cargo build --release (the cdylib packed into every FMU)"
+cargo build --release
+
+echo "== packing fmus/*.fmu and the conformance FMU of the FMI layer"
+cargo run --release --bin package -- --conformance target/conformance
+
+echo "== cargo test --release"
+cargo test --release
+
+echo "== pytest tests/python"
+set +e
+"$VENV/bin/python" -m pytest -q tests/python
+rc=$?
+set -e
+if [ "$rc" -eq 5 ]; then
+    echo "pytest collected no tests"
+    rc=0
+fi
+if [ "$rc" -ne 0 ]; then
+    echo "pytest failed (exit $rc)"
+    exit "$rc"
+fi
+echo "== all tests passed"
