@@ -59,6 +59,14 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             }
             _ => {}
         }
+        if let (Some(d), Some(u)) = (&v.display_unit, &v.unit) {
+            let unit = md.units.iter().find(|x| &x.name == u);
+            if !unit.is_some_and(|x| x.display_units.iter().any(|(n, _)| n == d)) {
+                p.push(format!(
+                    "{n}: display unit {d} is not a display unit of {u}"
+                ));
+            }
+        }
         let start = match v.start {
             Value::Real(x) => Some(x),
             Value::Integer(x) => Some(x as f64),

@@ -691,6 +691,135 @@ macro_rules! fmi2_export {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::test_model::vr;
+    use std::ptr::{null, null_mut};
+
+    fn callbacks() -> Fmi2CallbackFunctions {
+        Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: null_mut(),
+        }
+    }
+
+    unsafe fn new_instance(cb: &Fmi2CallbackFunctions) -> Fmi2Component {
+        let reg = crate::models::registry();
+        let guid = to_cstring(&crate::packaging::conformance_model().guid);
+        instantiate(
+            reg,
+            c"t".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            c"file:///tmp".as_ptr(),
+            cb,
+            0,
+            0,
+        )
+    }
+
+    const ERR: Fmi2Status = Status::Error as Fmi2Status;
+
+    #[test]
+    fn null_instance_is_refused_everywhere() {
+        let c = null_mut();
+        let mut x = 0.0;
+        unsafe {
+            assert_eq!(set_debug_logging(c, 1, 0, null()), ERR);
+            assert_eq!(setup_experiment(c, 0, 0.0, 0.0, 0, 1.0), ERR);
+            assert_eq!(enter_initialization_mode(c), ERR);
+            assert_eq!(exit_initialization_mode(c), ERR);
+            assert_eq!(terminate(c), ERR);
+            assert_eq!(reset(c), ERR);
+            assert_eq!(get_real(c, &0, 1, &mut x), ERR);
+            assert_eq!(set_real(c, &0, 1, &x), ERR);
+            assert_eq!(get_fmu_state(c, null_mut()), ERR);
+            assert_eq!(set_fmu_state(c, null_mut()), ERR);
+            assert_eq!(do_step(c, 0.0, 1.0, 0), ERR);
+            assert_eq!(get_real_status(c, FMI2_LAST_SUCCESSFUL_TIME, &mut x), ERR);
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn null_arrays_and_out_pointers_are_refused() {
+        let cb = callbacks();
+        unsafe {
+            assert!(instantiate(
+                crate::models::registry(),
+                null(),
+                1,
+                null(),
+                null(),
+                &cb,
+                0,
+                0
+            )
+            .is_null());
+            assert!(instantiate(
+                crate::models::registry(),
+                c"x".as_ptr(),
+                1,
+                null(),
+                null(),
+                null(),
+                0,
+                0
+            )
+            .is_null());
+            let c = new_instance(&cb);
+            assert!(!c.is_null());
+            assert_eq!(set_real(c, null(), 1, &1.0), ERR);
+            assert_eq!(set_real(c, &vr::K, 1, null()), ERR);
+            assert_eq!(
+                set_real(c, null(), 0, null()),
+                0,
+                "empty arrays may be NULL"
+            );
+            assert_eq!(set_string(c, &vr::LABEL, 1, &null()), ERR);
+            assert_eq!(set_debug_logging(c, 1, 1, null()), ERR);
+            assert_eq!(get_fmu_state(c, null_mut()), ERR);
+            assert_eq!(set_fmu_state(c, null_mut()), ERR);
+            assert_eq!(serialized_fmu_state_size(c, null_mut(), null_mut()), ERR);
+            assert_eq!(enter_initialization_mode(c), 0);
+            assert_eq!(exit_initialization_mode(c), 0);
+            assert_eq!(get_real(c, &vr::X, 1, null_mut()), ERR);
+            assert_eq!(get_boolean_status(c, FMI2_TERMINATED, null_mut()), ERR);
+            assert_eq!(get_status(c, FMI2_DO_STEP_STATUS, null_mut()), ERR);
+            let mut st: Fmi2FmuState = null_mut();
+            assert_eq!(get_fmu_state(c, &mut st), 0);
+            assert_eq!(deserialize_fmu_state(c, null(), 10, &mut st), ERR);
+            assert_eq!(free_fmu_state(c, &mut st), 0);
+            assert!(st.is_null());
+            assert_eq!(free_fmu_state(c, &mut st), 0, "freeing NULL is fine");
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn panic_in_a_step_becomes_an_error_and_reset_recovers() {
+        let cb = callbacks();
+        unsafe {
+            let c = new_instance(&cb);
+            assert_eq!(enter_initialization_mode(c), 0);
+            assert_eq!(exit_initialization_mode(c), 0);
+            assert_eq!(set_integer(c, &vr::FAULT, 1, &2), 0);
+            let hook = std::panic::take_hook();
+            std::panic::set_hook(Box::new(|_| {}));
+            let s = do_step(c, 0.0, 0.1, 0);
+            std::panic::set_hook(hook);
+            assert_eq!(s, ERR);
+            assert_eq!(do_step(c, 0.0, 0.1, 0), ERR, "Error state: no more steps");
+            let mut x = -1.0;
+            assert_eq!(get_real(c, &vr::X, 1, &mut x), 0, "values stay readable");
+            assert_eq!(reset(c), 0);
+            assert_eq!(enter_initialization_mode(c), 0);
+            assert_eq!(exit_initialization_mode(c), 0);
+            assert_eq!(do_step(c, 0.0, 0.1, 0), 0);
+            free_instance(c);
+        }
+    }
 
     #[test]
     fn resource_locations() {

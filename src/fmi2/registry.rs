@@ -113,6 +113,23 @@ mod tests {
     }
 
     #[test]
+    fn a_library_named_after_a_model_accepts_only_that_model() {
+        let mut other = ModelEntry::of::<Conformance>();
+        other.identifier = "Other";
+        other.guid = "{other}".to_string();
+        let reg = vec![ModelEntry::of::<Conformance>(), other];
+        let mine = reg[0].guid.clone();
+        assert!(select(&reg, "{other}", Some("libvdcs_crash")).is_ok());
+        assert!(select(&reg, "{other}", Some("Other")).is_ok());
+        let e = select(&reg, "{other}", Some("Fmi2Conformance")).unwrap_err();
+        assert!(
+            e.contains("this binary is Fmi2Conformance") && e.contains("belongs to Other"),
+            "{e}"
+        );
+        assert!(select(&reg, &mine, Some("Other")).is_err());
+    }
+
+    #[test]
     fn own_library_is_found() {
         // In a test binary the code lives in the executable itself.
         assert!(own_library_stem().is_some());

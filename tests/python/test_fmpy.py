@@ -3,8 +3,10 @@ hand-written FMU2Slave master on the conformance FMU of the FMI layer."""
 
 import ctypes
 import math
+import pathlib
 import shutil
-import tempfile
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -28,8 +30,12 @@ from conftest import all_fmu_params, require
 
 @pytest.mark.parametrize("path", all_fmu_params())
 def test_validate_finds_no_problem(path):
-    problems = validate_fmu(require(path))
-    assert problems == []
+    fmu = require(path)
+    assert validate_fmu(fmu) == []
+    # the command line too: it exits with the number of problems
+    cli = pathlib.Path(sys.executable).with_name("fmpy")
+    done = subprocess.run([str(cli), "validate", fmu], capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
 
 
 @pytest.mark.parametrize("path", all_fmu_params())
