@@ -130,6 +130,7 @@ fn real_params() -> &'static Vec<RealParam> {
             rp("ao", "m", "Offset: impact point to the outer rails' line", |p| p.ao, |p, x| p.ao = x),
             rp("lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part", |p| p.lo, |p, x| p.lo = x),
             rp("bumper_max_rot", "rad", "Offset: rotation at which the bumper part stops", |p| p.bumper_max_rot, |p, x| p.bumper_max_rot = x),
+            rp("bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge", |p| p.bumper_hinge_moment, |p, x| p.bumper_hinge_moment = x),
             rp("rtol", "1", "Relative tolerance of the internal adaptive integrator", |p| p.rtol, |p, x| p.rtol = x),
         ];
         v.extend(rail_params(true));

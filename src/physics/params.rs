@@ -95,8 +95,11 @@ pub struct VehicleParams {
     pub ao: f64,
     /// Arm of the outer rails' load on the rotating bumper part about the impact point [m].
     pub lo: f64,
-    /// Rotation at which the bumper part stops against the structure [rad].
+    /// Rotation (relative to the body) at which the bumper part stops
+    /// against the structure [rad].
     pub bumper_max_rot: f64,
+    /// Plastic bending moment of the bumper beam at the barrier edge [N m].
+    pub bumper_hinge_moment: f64,
     // --- run ---
     /// Initial speed [m/s] and initial gap between bumper and barrier [m].
     pub v0: f64,
@@ -149,7 +152,8 @@ impl Default for VehicleParams {
             ai: 0.33,
             ao: 0.67,
             lo: 0.67,
-            bumper_max_rot: std::f64::consts::FRAC_PI_4,
+            bumper_max_rot: 1.2,
+            bumper_hinge_moment: 10.0e3,
             v0: 70.0 / 3.6,
             d0: 1.5 * 70.0 / 3.6,
             rtol: 1.0e-6,
@@ -231,6 +235,7 @@ impl VehicleParams {
             ("rail_reload_gap", self.rail_reload_gap),
             ("mu_lat", self.mu_lat),
             ("k_stop", self.k_stop),
+            ("bumper_hinge_moment", self.bumper_hinge_moment),
             ("d0", self.d0),
         ] {
             non_negative(n, x)?;

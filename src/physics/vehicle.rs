@@ -120,6 +120,7 @@ pub struct Eval {
     pub p_damp: f64,
     pub p_brake: f64,
     pub p_stop: f64,
+    pub p_bumper: f64,
 }
 
 /// Parameters plus the derived geometry, the inputs and the discrete mode.
@@ -233,6 +234,9 @@ impl Vehicle {
         let p = &self.p;
         let (st, ct) = y[ix::TH].sin_cos();
         let (sp, cp) = y[ix::PHI].sin_cos();
+        // beyond ~84 deg of yaw the rail geometry is meaningless (the rails
+        // are long unloaded then); the floor only keeps the numbers finite
+        let cp = cp.max(0.1);
         let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
@@ -383,7 +387,10 @@ impl Vehicle {
             }
             e.apsi = m_roll / p.ixx;
             if md.contact_started && !md.bumper_stopped {
-                e.aphb = m_bumper / p.izzb;
+                // plastic hinge of the bumper beam at the barrier edge
+                let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
+                e.aphb = (m_bumper - hinge) / p.izzb;
+                e.p_bumper = hinge * y[ix::WPHB];
             }
         }
         for k in 0..2 {
@@ -406,9 +413,11 @@ impl Vehicle {
             dy[ix::WPHI] = e.aphi;
             dy[ix::PSI] = y[ix::WPSI];
             dy[ix::WPSI] = e.apsi;
-            let moving = self.mode.contact_started && !self.mode.bumper_stopped;
+            // the stopped bumper part turns with the body
+            let moving = self.mode.contact_started;
             dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
-            dy[ix::WPHB] = e.aphb;
+            let side = self.p.offset_side as f64;
+            dy[ix::WPHB] = if self.mode.bumper_stopped { side * e.aphi } else { e.aphb };
         } else {
             for i in ix::PHI..=ix::WPHB {
                 dy[i] = 0.0;
@@ -451,10 +460,6 @@ impl Vehicle {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
                 g[4 + i] = -1.0;
             }
-            if self.rail_via_bumper[i] && !md.contact_started {
-                // the bumper part only transmits load once the impact began
-                g[i] = g[i].min(-1e-12);
-            }
         }
         let (st, _) = y[ix::TH].sin_cos();
         let sps = y[ix::PSI].sin();
@@ -475,7 +480,14 @@ impl Vehicle {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
             };
         }
-        g[18] = if self.offset() && !md.bumper_stopped { y[ix::PHB] - p.bumper_max_rot } else { -1.0 };
+        // stop relative to the body: the part folds against the structure
+        // (the outer side of the face turns forward by side * yaw)
+        let side = p.offset_side as f64;
+        g[18] = if self.offset() && !md.bumper_stopped {
+            y[ix::PHB] - side * y[ix::PHI] - p.bumper_max_rot
+        } else {
+            -1.0
+        };
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
@@ -534,7 +546,8 @@ impl Vehicle {
         }
         if fired[18] {
             self.mode.bumper_stopped = true;
-            y[ix::WPHB] = 0.0;
+            // plastic stop: from now on the part turns with the body
+            y[ix::WPHB] = self.p.offset_side as f64 * y[ix::WPHI];
             log.push(EventKind::BumperStop);
         }
     }
