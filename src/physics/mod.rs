@@ -16,3 +16,5 @@ pub mod vehicle;
 pub use params::{Scenario, VehicleParams, G};
 pub use plant::{Maxima, Outputs, Plant, StepError};
 pub use vehicle::Inputs;
+#[cfg(test)]
+mod tests;

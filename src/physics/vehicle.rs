@@ -565,14 +565,14 @@ impl Vehicle {
             + p.m * G * y[ix::Z];
         for k in 0..4 {
             e += 0.5 * p.iw * y[ix::OMEGA + k].powi(2);
-            if !self.mode.airborne[k] {
-                let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-                let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
-                let ks = if k < 2 { p.ks_f } else { p.ks_r };
-                // potential of the support force W + ks d (the static share
-                // carries the weight; its potential cancels m g z at rest)
-                e += self.w_static[k] * d + 0.5 * ks * d * d;
-            }
+            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+            let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
+            let ks = if k < 2 { p.ks_f } else { p.ks_r };
+            let w = self.w_static[k];
+            // potential of the clamped support force max(0, W + ks d): the
+            // static share carries the weight (its potential cancels m g z
+            // at rest); a wheel in the air sits at the minimum -W^2 / (2 ks)
+            e += if w + ks * d > 0.0 { w * d + 0.5 * ks * d * d } else { -w * w / (2.0 * ks) };
         }
         e
     }
