@@ -59,13 +59,19 @@ fn cost(p: &VehicleParams) -> f64 {
         return 1e9;
     }
     match errors(p) {
-        Some(e) => e.iter().map(|v| v * v + 50.0 * (v.abs() - 0.6).max(0.0).powi(2)).sum(),
+        Some(e) => e
+            .iter()
+            .map(|v| v * v + 50.0 * (v.abs() - 0.6).max(0.0).powi(2))
+            .sum(),
         None => 1e9,
     }
 }
 
 fn main() {
-    let iters: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(300);
+    let iters: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(300);
     let base = VehicleParams::default();
     let x0 = to_x(&base);
     let n = x0.len();
@@ -85,8 +91,11 @@ fn main() {
         if it % 20 == 0 {
             println!("it {it} best {:.4} worst {:.4}", f[0], f[n]);
         }
-        let c: Vec<f64> = (0..n).map(|j| simplex[..n].iter().map(|x| x[j]).sum::<f64>() / n as f64).collect();
-        let pt = |a: f64| -> Vec<f64> { (0..n).map(|j| c[j] + a * (simplex[n][j] - c[j])).collect() };
+        let c: Vec<f64> = (0..n)
+            .map(|j| simplex[..n].iter().map(|x| x[j]).sum::<f64>() / n as f64)
+            .collect();
+        let pt =
+            |a: f64| -> Vec<f64> { (0..n).map(|j| c[j] + a * (simplex[n][j] - c[j])).collect() };
         let xr = pt(-1.0);
         let fr = cost(&from_x(&base, &xr));
         if fr < f[0] {
@@ -110,7 +119,9 @@ fn main() {
                 f[n] = fc;
             } else {
                 for i in 1..=n {
-                    simplex[i] = (0..n).map(|j| simplex[0][j] + 0.5 * (simplex[i][j] - simplex[0][j])).collect();
+                    simplex[i] = (0..n)
+                        .map(|j| simplex[0][j] + 0.5 * (simplex[i][j] - simplex[0][j]))
+                        .collect();
                     f[i] = cost(&from_x(&base, &simplex[i]));
                 }
             }
@@ -124,8 +135,31 @@ fn main() {
     }
     let p = from_x(&base, &simplex[best]);
     println!("best cost {:.4}", f[best]);
-    println!("upper k {:?} d {:?}", p.rail_upper.k.iter().map(|v| v.round()).collect::<Vec<_>>(), p.rail_upper.d.iter().map(|v| (v * 1e4).round() / 1e4).collect::<Vec<_>>());
-    println!("lower k {:?} d {:?}", p.rail_lower.k.iter().map(|v| v.round()).collect::<Vec<_>>(), p.rail_lower.d.iter().map(|v| (v * 1e4).round() / 1e4).collect::<Vec<_>>());
+    println!(
+        "upper k {:?} d {:?}",
+        p.rail_upper.k.iter().map(|v| v.round()).collect::<Vec<_>>(),
+        p.rail_upper
+            .d
+            .iter()
+            .map(|v| (v * 1e4).round() / 1e4)
+            .collect::<Vec<_>>()
+    );
+    println!(
+        "lower k {:?} d {:?}",
+        p.rail_lower.k.iter().map(|v| v.round()).collect::<Vec<_>>(),
+        p.rail_lower
+            .d
+            .iter()
+            .map(|v| (v * 1e4).round() / 1e4)
+            .collect::<Vec<_>>()
+    );
     println!("e1 {:.4} e2 {:.4}", p.e1, p.e2);
-    println!("errors/tol {:?}", errors(&p).unwrap().iter().map(|v| (v * 100.0).round() / 100.0).collect::<Vec<_>>());
+    println!(
+        "errors/tol {:?}",
+        errors(&p)
+            .unwrap()
+            .iter()
+            .map(|v| (v * 100.0).round() / 100.0)
+            .collect::<Vec<_>>()
+    );
 }

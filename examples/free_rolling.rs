@@ -1,16 +1,31 @@
 //! Free-rolling full-frontal runs at the paper's five speeds against Table 2.
 //! `cargo run --release --example free_rolling [comm_step]`
 use std::time::Instant;
-use vdcs_crash::physics::scenario::{run_free_rolling, run_offset_free_rolling, TABLE2_FREE_ROLLING};
+use vdcs_crash::physics::scenario::{
+    run_free_rolling, run_offset_free_rolling, TABLE2_FREE_ROLLING,
+};
 use vdcs_crash::physics::VehicleParams;
 
 fn main() {
-    if std::env::args().any(|a| a == "debug") { debug_run(55.0); return; }
-    if std::env::args().any(|a| a == "doff") { debug_offset(55.0); return; }
-    let dt: f64 = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(1e-3);
+    if std::env::args().any(|a| a == "debug") {
+        debug_run(55.0);
+        return;
+    }
+    if std::env::args().any(|a| a == "doff") {
+        debug_offset(55.0);
+        return;
+    }
+    let dt: f64 = std::env::args()
+        .nth(1)
+        .map(|s| s.parse().unwrap())
+        .unwrap_or(1e-3);
     let mut p = VehicleParams::default();
-    if let Ok(b) = std::env::var("BMAX") { p.bumper_max_rot = b.parse().unwrap(); }
-    if let Ok(b) = std::env::var("BHM") { p.bumper_hinge_moment = b.parse().unwrap(); }
+    if let Ok(b) = std::env::var("BMAX") {
+        p.bumper_max_rot = b.parse().unwrap();
+    }
+    if let Ok(b) = std::env::var("BHM") {
+        p.bumper_hinge_moment = b.parse().unwrap();
+    }
     println!("| v km/h | crush m (paper) | decel g (paper) | pitch deg (paper) | pitch acc deg/s2 (paper) | t_pitch-t_imp | ms/run |");
     for (v, c, d, th, tha) in TABLE2_FREE_ROLLING {
         let t0 = Instant::now();
@@ -52,14 +67,28 @@ fn main() {
 pub fn debug_run(v: f64) {
     use vdcs_crash::physics::plant::Plant;
     use vdcs_crash::physics::vehicle::Inputs;
-    let p = VehicleParams { v0: v / 3.6, d0: 1.5 * v / 3.6, ..Default::default() };
+    let p = VehicleParams {
+        v0: v / 3.6,
+        d0: 1.5 * v / 3.6,
+        ..Default::default()
+    };
     let mut pl = Plant::new(p, 0.0).unwrap();
     pl.core.keep_log = true;
     for i in 0..3500 {
         pl.step(Inputs::default(), 1e-3).unwrap();
         let o = pl.outputs();
         if i % 10 == 0 && (1490..1800).contains(&i) {
-            println!("t {:.3} v {:.3} crush {:.4} dec {:.2} th {:.3} thacc {:.0} fz {:?} w {:?}", pl.t, o.vehicle_speed, o.front_crush, o.decel_g, o.pitch.to_degrees(), o.pitch_acc.to_degrees(), o.tyre_load.map(|x| x.round()), o.wheel_speed.map(|x| (x*10.0).round()/10.0));
+            println!(
+                "t {:.3} v {:.3} crush {:.4} dec {:.2} th {:.3} thacc {:.0} fz {:?} w {:?}",
+                pl.t,
+                o.vehicle_speed,
+                o.front_crush,
+                o.decel_g,
+                o.pitch.to_degrees(),
+                o.pitch_acc.to_degrees(),
+                o.tyre_load.map(|x| x.round()),
+                o.wheel_speed.map(|x| (x * 10.0).round() / 10.0)
+            );
         }
     }
     for (t, e) in pl.core.event_log.iter().take(60) {
@@ -72,11 +101,19 @@ pub fn debug_run(v: f64) {
 pub fn debug_offset(v: f64) {
     use vdcs_crash::physics::plant::Plant;
     use vdcs_crash::physics::vehicle::Inputs;
-    let p = VehicleParams { v0: v / 3.6, d0: 1.5 * v / 3.6, scenario: vdcs_crash::physics::Scenario::Offset, ..Default::default() };
+    let p = VehicleParams {
+        v0: v / 3.6,
+        d0: 1.5 * v / 3.6,
+        scenario: vdcs_crash::physics::Scenario::Offset,
+        ..Default::default()
+    };
     let mut pl = Plant::new(p, 0.0).unwrap();
     pl.core.keep_log = true;
     for i in 0..3500 {
-        if pl.step(Inputs::default(), 1e-3).is_err() { println!("fail at {}", pl.t); break; }
+        if pl.step(Inputs::default(), 1e-3).is_err() {
+            println!("fail at {}", pl.t);
+            break;
+        }
         let o = pl.outputs();
         if i % 20 == 0 && (1490..3500).contains(&i) {
             println!("t {:.3} v {:.3} crush {:.4} dec {:.2} th {:.2} yaw {:.2} yr {:.3} ya {:.1} roll {:.2} phb {:.2} fz {:?} rails {:?}", pl.t, o.vehicle_speed, o.front_crush, o.decel_g, o.pitch.to_degrees(), o.yaw.to_degrees(), o.yaw_rate, o.yaw_acc, o.roll.to_degrees(), o.bumper_rot.to_degrees(), o.tyre_load.map(|x| x.round()), o.rail_force.map(|x| (x/1000.0).round()));

@@ -1,4 +1,4 @@
 pub mod description;
+pub mod fmi2;
 pub mod models;
 pub mod physics;
-pub mod fmi2;

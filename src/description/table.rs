@@ -85,7 +85,13 @@ pub struct Variable {
 }
 
 impl Variable {
-    fn new(name: &str, vr: u32, causality: Causality, variability: Variability, start: Value) -> Self {
+    fn new(
+        name: &str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        start: Value,
+    ) -> Self {
         Variable {
             name: name.to_string(),
             value_reference: vr,
@@ -103,55 +109,102 @@ impl Variable {
 
     /// A Real parameter (fixed: set before initialization only).
     pub fn parameter(name: &str, vr: u32, start: f64, unit: &str, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Parameter, Variability::Fixed, Value::Real(start))
-            .unit(unit)
-            .describe(description)
-            .initial(Initial::Exact)
+        Variable::new(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Fixed,
+            Value::Real(start),
+        )
+        .unit(unit)
+        .describe(description)
+        .initial(Initial::Exact)
     }
 
     /// A Real continuous input.
     pub fn input(name: &str, vr: u32, start: f64, unit: &str, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Input, Variability::Continuous, Value::Real(start))
-            .unit(unit)
-            .describe(description)
+        Variable::new(
+            name,
+            vr,
+            Causality::Input,
+            Variability::Continuous,
+            Value::Real(start),
+        )
+        .unit(unit)
+        .describe(description)
     }
 
     /// A Real continuous output (initial = calculated).
     pub fn output(name: &str, vr: u32, unit: &str, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Output, Variability::Continuous, Value::Real(0.0))
-            .unit(unit)
-            .describe(description)
-            .initial(Initial::Calculated)
+        Variable::new(
+            name,
+            vr,
+            Causality::Output,
+            Variability::Continuous,
+            Value::Real(0.0),
+        )
+        .unit(unit)
+        .describe(description)
+        .initial(Initial::Calculated)
     }
 
     /// An Integer parameter (fixed).
     pub fn integer_parameter(name: &str, vr: u32, start: i32, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Parameter, Variability::Fixed, Value::Integer(start))
-            .describe(description)
-            .initial(Initial::Exact)
+        Variable::new(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Fixed,
+            Value::Integer(start),
+        )
+        .describe(description)
+        .initial(Initial::Exact)
     }
 
     /// A Boolean discrete input.
     pub fn boolean_input(name: &str, vr: u32, start: bool, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Input, Variability::Discrete, Value::Boolean(start)).describe(description)
+        Variable::new(
+            name,
+            vr,
+            Causality::Input,
+            Variability::Discrete,
+            Value::Boolean(start),
+        )
+        .describe(description)
     }
 
     /// A Boolean discrete output (initial = calculated).
     pub fn boolean_output(name: &str, vr: u32, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Output, Variability::Discrete, Value::Boolean(false))
-            .describe(description)
-            .initial(Initial::Calculated)
+        Variable::new(
+            name,
+            vr,
+            Causality::Output,
+            Variability::Discrete,
+            Value::Boolean(false),
+        )
+        .describe(description)
+        .initial(Initial::Calculated)
     }
 
     /// An Integer discrete output (initial = calculated).
     pub fn integer_output(name: &str, vr: u32, description: &str) -> Self {
-        Variable::new(name, vr, Causality::Output, Variability::Discrete, Value::Integer(0))
-            .describe(description)
-            .initial(Initial::Calculated)
+        Variable::new(
+            name,
+            vr,
+            Causality::Output,
+            Variability::Discrete,
+            Value::Integer(0),
+        )
+        .describe(description)
+        .initial(Initial::Calculated)
     }
 
     pub fn unit(mut self, unit: &str) -> Self {
-        self.unit = if unit.is_empty() { None } else { Some(unit.to_string()) };
+        self.unit = if unit.is_empty() {
+            None
+        } else {
+            Some(unit.to_string())
+        };
         self
     }
     pub fn display_unit(mut self, unit: &str) -> Self {
@@ -205,7 +258,15 @@ pub struct Unit {
 
 impl Unit {
     pub fn new(name: &str, kg: i32, m: i32, s: i32, rad: i32) -> Self {
-        Unit { name: name.to_string(), kg, m, s, rad, factor: 1.0, display_units: Vec::new() }
+        Unit {
+            name: name.to_string(),
+            kg,
+            m,
+            s,
+            rad,
+            factor: 1.0,
+            display_units: Vec::new(),
+        }
     }
     pub fn with_display(mut self, name: &str, factor: f64) -> Self {
         self.display_units.push((name.to_string(), factor));

@@ -21,8 +21,18 @@ pub struct Values {
 impl Values {
     /// The start values of a description.
     pub fn from_start(md: &ModelDescription) -> Self {
-        let mut v = Values { reals: Vec::new(), integers: Vec::new(), booleans: Vec::new(), strings: Vec::new() };
-        for t in [VarType::Real, VarType::Integer, VarType::Boolean, VarType::String] {
+        let mut v = Values {
+            reals: Vec::new(),
+            integers: Vec::new(),
+            booleans: Vec::new(),
+            strings: Vec::new(),
+        };
+        for t in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
             for var in md.variables_of(t) {
                 let i = var.value_reference as usize;
                 match &var.start {

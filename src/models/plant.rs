@@ -21,17 +21,25 @@ pub const MAX_STAGES: usize = 6;
 
 type Get = fn(&VehicleParams) -> f64;
 type Set = fn(&mut VehicleParams, f64);
+type GetBox = Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync>;
+type SetBox = Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync>;
 
 struct RealParam {
     name: String,
     unit: &'static str,
     description: String,
-    get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync>,
-    set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync>,
+    get: GetBox,
+    set: SetBox,
 }
 
 fn rp(name: &str, unit: &'static str, description: &str, get: Get, set: Set) -> RealParam {
-    RealParam { name: name.into(), unit, description: description.into(), get: Box::new(get), set: Box::new(set) }
+    RealParam {
+        name: name.into(),
+        unit,
+        description: description.into(),
+        get: Box::new(get),
+        set: Box::new(set),
+    }
 }
 
 /// Stage values of a curve padded to MAX_STAGES (unused stages repeat the
@@ -60,32 +68,55 @@ fn rail_params(upper: bool) -> Vec<RealParam> {
             j + 1,
             j + 1
         );
-        let get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync> = Box::new(move |p| {
+        let get: GetBox = Box::new(move |p| {
             let c = if upper { &p.rail_upper } else { &p.rail_lower };
             padded(c).0[j]
         });
-        let set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync> = Box::new(move |p, x| {
-            let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+        let set: SetBox = Box::new(move |p, x| {
+            let c = if upper {
+                &mut p.rail_upper
+            } else {
+                &mut p.rail_lower
+            };
             let (mut k, d) = padded(c);
             k[j] = x;
             *c = RailCurve::new(k, d);
         });
-        v.push(RealParam { name, unit: "N/m", description: desc, get, set });
+        v.push(RealParam {
+            name,
+            unit: "N/m",
+            description: desc,
+            get,
+            set,
+        });
     }
     for j in 0..MAX_STAGES - 1 {
         let name = format!("rail_{lvl}_d{}", j + 1);
-        let desc = format!("Deformation at the end of stage {} of one {lvl} rail (strictly increasing)", j + 1);
-        let get: Box<dyn Fn(&VehicleParams) -> f64 + Send + Sync> = Box::new(move |p| {
+        let desc = format!(
+            "Deformation at the end of stage {} of one {lvl} rail (strictly increasing)",
+            j + 1
+        );
+        let get: GetBox = Box::new(move |p| {
             let c = if upper { &p.rail_upper } else { &p.rail_lower };
             padded(c).1[j]
         });
-        let set: Box<dyn Fn(&mut VehicleParams, f64) + Send + Sync> = Box::new(move |p, x| {
-            let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+        let set: SetBox = Box::new(move |p, x| {
+            let c = if upper {
+                &mut p.rail_upper
+            } else {
+                &mut p.rail_lower
+            };
             let (k, mut d) = padded(c);
             d[j] = x;
             *c = RailCurve::new(k, d);
         });
-        v.push(RealParam { name, unit: "m", description: desc, get, set });
+        v.push(RealParam {
+            name,
+            unit: "m",
+            description: desc,
+            get,
+            set,
+        });
     }
     v
 }
@@ -141,20 +172,52 @@ fn real_params() -> &'static Vec<RealParam> {
 
 /// Real outputs: (name, unit, description).
 const OUTPUTS: &[(&str, &str, &str)] = &[
-    ("vehicle_speed", "m/s", "Longitudinal speed of the body, forward positive"),
-    ("wheel_speed_fR", "rad/s", "Wheel spin fR, positive rolling forward"),
-    ("wheel_speed_fL", "rad/s", "Wheel spin fL, positive rolling forward"),
-    ("wheel_speed_rR", "rad/s", "Wheel spin rR, positive rolling forward"),
-    ("wheel_speed_rL", "rad/s", "Wheel spin rL, positive rolling forward"),
-    ("slip_fR", "1", "Longitudinal slip fR, (v - omega rw)/max(|v|,|omega rw|,slip_v_eps)"),
+    (
+        "vehicle_speed",
+        "m/s",
+        "Longitudinal speed of the body, forward positive",
+    ),
+    (
+        "wheel_speed_fR",
+        "rad/s",
+        "Wheel spin fR, positive rolling forward",
+    ),
+    (
+        "wheel_speed_fL",
+        "rad/s",
+        "Wheel spin fL, positive rolling forward",
+    ),
+    (
+        "wheel_speed_rR",
+        "rad/s",
+        "Wheel spin rR, positive rolling forward",
+    ),
+    (
+        "wheel_speed_rL",
+        "rad/s",
+        "Wheel spin rL, positive rolling forward",
+    ),
+    (
+        "slip_fR",
+        "1",
+        "Longitudinal slip fR, (v - omega rw)/max(|v|,|omega rw|,slip_v_eps)",
+    ),
     ("slip_fL", "1", "Longitudinal slip fL"),
     ("slip_rR", "1", "Longitudinal slip rR"),
     ("slip_rL", "1", "Longitudinal slip rL"),
-    ("tyre_load_fR", "N", "Tyre vertical load fR (0 when the wheel is in the air)"),
+    (
+        "tyre_load_fR",
+        "N",
+        "Tyre vertical load fR (0 when the wheel is in the air)",
+    ),
     ("tyre_load_fL", "N", "Tyre vertical load fL"),
     ("tyre_load_rR", "N", "Tyre vertical load rR"),
     ("tyre_load_rL", "N", "Tyre vertical load rL"),
-    ("tyre_force_fR", "N", "Tyre longitudinal force fR, positive braking (backwards on the car)"),
+    (
+        "tyre_force_fR",
+        "N",
+        "Tyre longitudinal force fR, positive braking (backwards on the car)",
+    ),
     ("tyre_force_fL", "N", "Tyre longitudinal force fL"),
     ("tyre_force_rR", "N", "Tyre longitudinal force rR"),
     ("tyre_force_rL", "N", "Tyre longitudinal force rL"),
@@ -166,46 +229,110 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     ("rail_force_uL", "N", "Force of the upper left rail"),
     ("rail_force_lR", "N", "Force of the lower right rail"),
     ("rail_force_lL", "N", "Force of the lower left rail"),
-    ("front_crush", "m", "Crush of the front end (full: CG line; offset: impacted rails' line)"),
+    (
+        "front_crush",
+        "m",
+        "Crush of the front end (full: CG line; offset: impacted rails' line)",
+    ),
     ("accel_x", "m/s2", "Body longitudinal acceleration"),
-    ("decel_g", "1", "Body longitudinal deceleration in g (positive decelerating)"),
+    (
+        "decel_g",
+        "1",
+        "Body longitudinal deceleration in g (positive decelerating)",
+    ),
     ("pitch", "rad", "Body pitch, positive nose down"),
     ("pitch_rate", "rad/s", "d(pitch)/dt"),
     ("pitch_acc", "rad/s2", "Pitch acceleration"),
-    ("yaw", "rad", "Yaw about the impact point, positive nose left (offset only)"),
+    (
+        "yaw",
+        "rad",
+        "Yaw about the impact point, positive nose left (offset only)",
+    ),
     ("yaw_rate", "rad/s", "d(yaw)/dt"),
     ("yaw_acc", "rad/s2", "Yaw acceleration"),
-    ("roll", "rad", "Roll, positive right side down (offset only)"),
+    (
+        "roll",
+        "rad",
+        "Roll, positive right side down (offset only)",
+    ),
     ("roll_rate", "rad/s", "d(roll)/dt"),
-    ("bumper_rotation", "rad", "Rotation of the bumper part beyond the barrier edge (offset only)"),
-    ("vertical_displacement", "m", "CG vertical displacement from static equilibrium, up positive"),
-    ("susp_defl_fR", "m", "Suspension deflection fR from static equilibrium, positive compressed"),
-    ("susp_defl_fL", "m", "Suspension deflection fL, positive compressed"),
-    ("susp_defl_rR", "m", "Suspension deflection rR, positive compressed"),
-    ("susp_defl_rL", "m", "Suspension deflection rL, positive compressed"),
+    (
+        "bumper_rotation",
+        "rad",
+        "Rotation of the bumper part beyond the barrier edge (offset only)",
+    ),
+    (
+        "vertical_displacement",
+        "m",
+        "CG vertical displacement from static equilibrium, up positive",
+    ),
+    (
+        "susp_defl_fR",
+        "m",
+        "Suspension deflection fR from static equilibrium, positive compressed",
+    ),
+    (
+        "susp_defl_fL",
+        "m",
+        "Suspension deflection fL, positive compressed",
+    ),
+    (
+        "susp_defl_rR",
+        "m",
+        "Suspension deflection rR, positive compressed",
+    ),
+    (
+        "susp_defl_rL",
+        "m",
+        "Suspension deflection rL, positive compressed",
+    ),
     ("susp_defl_rate_fR", "m/s", "Rate of susp_defl_fR"),
     ("susp_defl_rate_fL", "m/s", "Rate of susp_defl_fL"),
     ("susp_defl_rate_rR", "m/s", "Rate of susp_defl_rR"),
     ("susp_defl_rate_rL", "m/s", "Rate of susp_defl_rL"),
-    ("distance_to_barrier", "m", "Gap between front face and barrier (negative = crush)"),
-    ("max_crush", "m", "Running maximum of front_crush (internal steps and events)"),
+    (
+        "distance_to_barrier",
+        "m",
+        "Gap between front face and barrier (negative = crush)",
+    ),
+    (
+        "max_crush",
+        "m",
+        "Running maximum of front_crush (internal steps and events)",
+    ),
     ("max_decel_g", "1", "Running maximum of decel_g"),
     ("max_pitch", "rad", "Running maximum of |pitch|"),
     ("max_pitch_acc", "rad/s2", "Running maximum of |pitch_acc|"),
     ("max_yaw", "rad", "Running maximum of |yaw|"),
     ("max_yaw_rate", "rad/s", "Running maximum of |yaw_rate|"),
     ("max_yaw_acc", "rad/s2", "Running maximum of |yaw_acc|"),
-    ("impact_time", "s", "Time of first contact; -1 before contact"),
-    ("impact_speed", "m/s", "Vehicle speed at first contact; -1 before contact"),
+    (
+        "impact_time",
+        "s",
+        "Time of first contact; -1 before contact",
+    ),
+    (
+        "impact_speed",
+        "m/s",
+        "Vehicle speed at first contact; -1 before contact",
+    ),
     ("energy_rails", "J", "Work absorbed by the rails so far"),
 ];
 
 const INPUTS: &[(&str, &str, &str)] = &[
-    ("brake_torque_fR", "N.m", "Brake torque magnitude fR (>= 0, applied against the spin)"),
+    (
+        "brake_torque_fR",
+        "N.m",
+        "Brake torque magnitude fR (>= 0, applied against the spin)",
+    ),
     ("brake_torque_fL", "N.m", "Brake torque magnitude fL"),
     ("brake_torque_rR", "N.m", "Brake torque magnitude rR"),
     ("brake_torque_rL", "N.m", "Brake torque magnitude rL"),
-    ("as_force_fR", "N", "Active suspension force fR, positive pushes the body up"),
+    (
+        "as_force_fR",
+        "N",
+        "Active suspension force fR, positive pushes the body up",
+    ),
     ("as_force_fL", "N", "Active suspension force fL"),
     ("as_force_rR", "N", "Active suspension force rR"),
     ("as_force_rL", "N", "Active suspension force rL"),
@@ -229,7 +356,11 @@ fn output0() -> u32 {
 }
 
 fn out_vr(name: &str) -> u32 {
-    output0() + OUTPUTS.iter().position(|o| o.0 == name).expect("output name") as u32
+    output0()
+        + OUTPUTS
+            .iter()
+            .position(|o| o.0 == name)
+            .expect("output name") as u32
 }
 
 fn build() -> ModelDescription {
@@ -243,7 +374,13 @@ fn build() -> ModelDescription {
         variables.push(v);
     }
     for (i, p) in real_params().iter().enumerate() {
-        let mut v = Variable::parameter(&p.name, vr::PARAM0 + i as u32, (p.get)(&d), p.unit, &p.description);
+        let mut v = Variable::parameter(
+            &p.name,
+            vr::PARAM0 + i as u32,
+            (p.get)(&d),
+            p.unit,
+            &p.description,
+        );
         if p.unit == "rad" {
             v = v.display_unit("deg");
         }
@@ -264,21 +401,46 @@ fn build() -> ModelDescription {
         variables.push(v);
     }
     variables.push(
-        Variable::integer_parameter("scenario", vr::SCENARIO, 0, "0 = full frontal, 1 = offset frontal").range(0.0, 1.0),
+        Variable::integer_parameter(
+            "scenario",
+            vr::SCENARIO,
+            0,
+            "0 = full frontal, 1 = offset frontal",
+        )
+        .range(0.0, 1.0),
     );
     variables.push(
-        Variable::integer_parameter("offset_side", vr::OFFSET_SIDE, 1, "Offset: impacted side, +1 left, -1 right")
-            .range(-1.0, 1.0),
+        Variable::integer_parameter(
+            "offset_side",
+            vr::OFFSET_SIDE,
+            1,
+            "Offset: impacted side, +1 left, -1 right",
+        )
+        .range(-1.0, 1.0),
     );
     variables.push(
-        Variable::integer_parameter("rail_upper_stages", vr::UPPER_STAGES, d.rail_upper.k.len() as i32, "Number of stages of the upper rail curves")
-            .range(1.0, MAX_STAGES as f64),
+        Variable::integer_parameter(
+            "rail_upper_stages",
+            vr::UPPER_STAGES,
+            d.rail_upper.k.len() as i32,
+            "Number of stages of the upper rail curves",
+        )
+        .range(1.0, MAX_STAGES as f64),
     );
     variables.push(
-        Variable::integer_parameter("rail_lower_stages", vr::LOWER_STAGES, d.rail_lower.k.len() as i32, "Number of stages of the lower rail curves")
-            .range(1.0, MAX_STAGES as f64),
+        Variable::integer_parameter(
+            "rail_lower_stages",
+            vr::LOWER_STAGES,
+            d.rail_lower.k.len() as i32,
+            "Number of stages of the lower rail curves",
+        )
+        .range(1.0, MAX_STAGES as f64),
     );
-    variables.push(Variable::boolean_output("contact", vr::CONTACT, "A rail carries force"));
+    variables.push(Variable::boolean_output(
+        "contact",
+        vr::CONTACT,
+        "A rail carries force",
+    ));
     let deg = 180.0 / std::f64::consts::PI;
     ModelDescription {
         model_name: IDENTIFIER.to_string(),
@@ -332,9 +494,16 @@ pub fn params_from_values(values: &Values) -> Result<VehicleParams, String> {
     for (upper, vrn) in [(true, vr::UPPER_STAGES), (false, vr::LOWER_STAGES)] {
         let n = values.integer(vrn);
         if !(1..=MAX_STAGES as i32).contains(&n) {
-            return Err(format!("rail_{}_stages = {n}: must be 1..{MAX_STAGES}", if upper { "upper" } else { "lower" }));
+            return Err(format!(
+                "rail_{}_stages = {n}: must be 1..{MAX_STAGES}",
+                if upper { "upper" } else { "lower" }
+            ));
         }
-        let c = if upper { &mut p.rail_upper } else { &mut p.rail_lower };
+        let c = if upper {
+            &mut p.rail_upper
+        } else {
+            &mut p.rail_lower
+        };
         c.k.truncate(n as usize);
         c.d.truncate(n as usize - 1);
     }
@@ -367,15 +536,19 @@ impl Model for CrashPlant {
                 plant.params().d0
             ),
         );
-        Ok(CrashPlant { plant, negative_brake_warnings: 0, events_logged: 0 })
+        Ok(CrashPlant {
+            plant,
+            negative_brake_warnings: 0,
+            events_logged: 0,
+        })
     }
 
     fn write_outputs(&self, values: &mut Values) {
         let o = self.plant.outputs();
-        let mut set = |n: &str, x: f64| values.set_real(out_vr(n), if x.is_finite() { x } else { 0.0 });
+        let mut set =
+            |n: &str, x: f64| values.set_real(out_vr(n), if x.is_finite() { x } else { 0.0 });
         set("vehicle_speed", o.vehicle_speed);
-        for k in 0..4 {
-            let c = CORNER_NAMES[k];
+        for (k, c) in CORNER_NAMES.iter().enumerate() {
             set(&format!("wheel_speed_{c}"), o.wheel_speed[k]);
             set(&format!("slip_{c}"), o.slip[k]);
             set(&format!("tyre_load_{c}"), o.tyre_load[k]);
@@ -410,13 +583,16 @@ impl Model for CrashPlant {
         set("max_yaw_acc", o.max.yaw_acc);
         set("impact_time", o.max.impact_time);
         set("impact_speed", o.max.impact_speed);
-        set("energy_rails", self.plant.y[crate::physics::vehicle::ix::E_RAIL]);
+        set(
+            "energy_rails",
+            self.plant.y[crate::physics::vehicle::ix::E_RAIL],
+        );
         values.set_boolean(vr::CONTACT, o.contact);
     }
 
     fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
         let mut u = Inputs::default();
-        for k in 0..4 {
+        for (k, corner) in CORNER_NAMES.iter().enumerate() {
             let tb = values.real(vr::INPUT0 + k as u32);
             if tb < 0.0 {
                 self.negative_brake_warnings += 1;
@@ -424,7 +600,10 @@ impl Model for CrashPlant {
                     log.log(
                         LogLevel::Warning,
                         "logWarnings",
-                        &format!("t = {time}: brake_torque_{} = {tb} < 0 taken as 0 (warning {})", CORNER_NAMES[k], self.negative_brake_warnings),
+                        &format!(
+                            "t = {time}: brake_torque_{corner} = {tb} < 0 taken as 0 (warning {})",
+                            self.negative_brake_warnings
+                        ),
                     );
                 }
             }
@@ -447,7 +626,10 @@ impl Model for CrashPlant {
         }
         match r {
             Ok(()) => StepOutcome::Ok,
-            Err(e) if e.reached_time > time => StepOutcome::Discard { reached_time: e.reached_time, reason: e.reason },
+            Err(e) if e.reached_time > time => StepOutcome::Discard {
+                reached_time: e.reached_time,
+                reason: e.reason,
+            },
             Err(e) => StepOutcome::Error(e.reason),
         }
     }
@@ -466,14 +648,22 @@ mod tests {
     fn value_references_dense_and_names_unique() {
         let md = CrashPlant::description();
         let mut names = std::collections::HashSet::new();
-        for t in [crate::description::VarType::Real, crate::description::VarType::Integer, crate::description::VarType::Boolean] {
+        for t in [
+            crate::description::VarType::Real,
+            crate::description::VarType::Integer,
+            crate::description::VarType::Boolean,
+        ] {
             let vrs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
             assert_eq!(vrs, (0..vrs.len() as u32).collect::<Vec<_>>());
         }
         for v in &md.variables {
             assert!(names.insert(v.name.clone()), "duplicate {}", v.name);
             if let Some(u) = &v.unit {
-                assert!(md.units.iter().any(|x| &x.name == u), "unit {u} of {} not declared", v.name);
+                assert!(
+                    md.units.iter().any(|x| &x.name == u),
+                    "unit {u} of {} not declared",
+                    v.name
+                );
             }
             assert!(!v.description.is_empty());
         }
@@ -490,14 +680,26 @@ mod tests {
     fn bad_parameter_fails_initialization() {
         let md = CrashPlant::description();
         let mut values = Values::from_start(md);
-        let vr_m = md.variables.iter().find(|v| v.name == "m").unwrap().value_reference;
+        let vr_m = md
+            .variables
+            .iter()
+            .find(|v| v.name == "m")
+            .unwrap()
+            .value_reference;
         values.set_real(vr_m, -5.0);
         let e = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err();
         assert!(e.contains("m = -5"), "{e}");
         let mut values = Values::from_start(md);
-        let vr_d = md.variables.iter().find(|v| v.name == "rail_upper_d2").unwrap().value_reference;
+        let vr_d = md
+            .variables
+            .iter()
+            .find(|v| v.name == "rail_upper_d2")
+            .unwrap()
+            .value_reference;
         values.set_real(vr_d, 0.01);
-        assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err().contains("breakpoint"));
+        assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
+            .unwrap_err()
+            .contains("breakpoint"));
     }
 
     #[test]
@@ -519,6 +721,8 @@ mod tests {
         // serde round trip of the whole state (the layer uses bincode)
         let bytes = bincode::serialize(&m).unwrap();
         let m2: CrashPlant = bincode::deserialize(&bytes).unwrap();
-        assert_eq!(m2.plant, m.plant);
+        assert_eq!(m2.plant.y, m.plant.y);
+        assert_eq!(m2.plant.core.veh, m.plant.core.veh);
+        assert_eq!(m2.plant.core.max, m.plant.core.max);
     }
 }

@@ -21,7 +21,15 @@ pub trait Hybrid<const N: usize, const M: usize> {
     fn atol(&self, i: usize) -> f64;
     /// Called after every accepted step with both end points (y0, f0, y1, f1)
     /// and with `event` = Some(pre) at located events (pre = true: old mode).
-    fn observe_step(&mut self, t0: f64, y0: &[f64; N], f0: &[f64; N], t1: f64, y1: &[f64; N], f1: &[f64; N]);
+    fn observe_step(
+        &mut self,
+        t0: f64,
+        y0: &[f64; N],
+        f0: &[f64; N],
+        t1: f64,
+        y1: &[f64; N],
+        f1: &[f64; N],
+    );
     fn observe_point(&mut self, t: f64, y: &[f64; N], f: &[f64; N]);
 }
 
@@ -38,7 +46,13 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { rtol: 1e-6, h_min: 1e-12, h_max: 5e-3, event_tol: 1e-10, max_steps: 2_000_000 }
+        Options {
+            rtol: 1e-6,
+            h_min: 1e-12,
+            h_max: 5e-3,
+            event_tol: 1e-10,
+            max_steps: 2_000_000,
+        }
     }
 }
 
@@ -56,9 +70,30 @@ const A: [[f64; 6]; 7] = [
     [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 const E: [f64; 7] = [
     71.0 / 57600.0,
@@ -144,7 +179,13 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
     while t1 - t > t_eps {
         steps += 1;
         if steps > opt.max_steps {
-            return Err((t, format!("more than {} internal steps in one communication step", opt.max_steps)));
+            return Err((
+                t,
+                format!(
+                    "more than {} internal steps in one communication step",
+                    opt.max_steps
+                ),
+            ));
         }
         let mut hh = h.min(opt.h_max).max(opt.h_min);
         if t + hh >= t1 - t_eps || t1 - (t + hh) < 0.01 * hh {
@@ -153,10 +194,20 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
         let (y1, f1, err) = dp_step(sys, t, y, &f0, hh, opt.rtol, stats);
         if err > 1.0 || !err.is_finite() {
             stats.rejected += 1;
-            let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).max(0.1) } else { 0.1 };
+            let fac = if err.is_finite() {
+                (0.9 * err.powf(-0.2)).max(0.1)
+            } else {
+                0.1
+            };
             *h = hh * fac;
             if *h < opt.h_min {
-                return Err((t, format!("step size fell below {} s at t = {t} s (error norm {err})", opt.h_min)));
+                return Err((
+                    t,
+                    format!(
+                        "step size fell below {} s at t = {t} s (error norm {err})",
+                        opt.h_min
+                    ),
+                ));
             }
             continue;
         }
@@ -171,7 +222,10 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
                 let mid = 0.5 * (lo + hi);
                 let (ym, fm, em) = dp_step(sys, t, y, &f0, mid, opt.rtol, stats);
                 if !em.is_finite() {
-                    return Err((t, format!("non-finite state while locating an event at t = {t} s")));
+                    return Err((
+                        t,
+                        format!("non-finite state while locating an event at t = {t} s"),
+                    ));
                 }
                 let mut gm = [0.0; M];
                 sys.switching(t + mid, &ym, &mut gm);
@@ -207,7 +261,11 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
         f0 = f1;
         g0 = g1;
         stats.steps += 1;
-        let fac = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
+        let fac = if err > 0.0 {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+        } else {
+            5.0
+        };
         // keep the guess for the next call independent of a truncated last step
         if hh < *h * 0.999 && (t1 - t).abs() <= t_eps {
             // truncated to land on t1: keep the previous guess
@@ -237,13 +295,21 @@ mod tests {
             g[0] = -y[0];
         }
         fn apply_events(&mut self, _t: f64, y: &mut [f64; 2], _f: &[bool; 1]) {
-            y[1] = -0.5 * y[1];
+            y[1] *= -0.5;
             self.bounces += 1;
         }
         fn atol(&self, _i: usize) -> f64 {
             1e-9
         }
-        fn observe_step(&mut self, _: f64, _: &[f64; 2], _: &[f64; 2], _: f64, y1: &[f64; 2], _: &[f64; 2]) {
+        fn observe_step(
+            &mut self,
+            _: f64,
+            _: &[f64; 2],
+            _: &[f64; 2],
+            _: f64,
+            y1: &[f64; 2],
+            _: &[f64; 2],
+        ) {
             self.max_h = self.max_h.max(y1[0]);
         }
         fn observe_point(&mut self, _t: f64, _y: &[f64; 2], _f: &[f64; 2]) {}
@@ -251,7 +317,10 @@ mod tests {
 
     #[test]
     fn locates_bounces() {
-        let mut b = Ball { bounces: 0, max_h: 0.0 };
+        let mut b = Ball {
+            bounces: 0,
+            max_h: 0.0,
+        };
         let mut y = [1.0, 0.0];
         let mut h = 1e-3;
         let mut st = Stats::default();
@@ -259,13 +328,31 @@ mod tests {
         // first bounce at t_fall, second at t_fall + 2 * 0.5 v / g
         let v = 9.81 * t_fall;
         let t2 = t_fall + 2.0 * 0.5 * v / 9.81;
-        integrate(&mut b, 0.0, &mut y, t2 - 1e-3, &mut h, &Options::default(), &mut st).unwrap();
+        integrate(
+            &mut b,
+            0.0,
+            &mut y,
+            t2 - 1e-3,
+            &mut h,
+            &Options::default(),
+            &mut st,
+        )
+        .unwrap();
         assert_eq!(b.bounces, 1);
         // height just before the second bounce, analytic
         let tau = t2 - 1e-3 - t_fall;
         let expect = 0.5 * v * tau - 0.5 * 9.81 * tau * tau;
         assert!((y[0] - expect).abs() < 1e-7, "{} vs {}", y[0], expect);
-        integrate(&mut b, t2 - 1e-3, &mut y, t2 + 1e-3, &mut h, &Options::default(), &mut st).unwrap();
+        integrate(
+            &mut b,
+            t2 - 1e-3,
+            &mut y,
+            t2 + 1e-3,
+            &mut h,
+            &Options::default(),
+            &mut st,
+        )
+        .unwrap();
         assert_eq!(b.bounces, 2);
     }
 }

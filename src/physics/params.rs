@@ -131,8 +131,14 @@ impl Default for VehicleParams {
             // from the spec section 9 pair curves halved per rail:
             // upper 305/125.5/104/67 kN/m to 0.053/0.159/0.625 m,
             // lower 542.5/184/70/41.5 kN/m to 0.046/0.419/0.730 m, e1 0.127, e2 0.291.
-            rail_upper: RailCurve::new(vec![283.8e3, 147.9e3, 99.6e3, 63.2e3], vec![0.0611, 0.2013, 0.7812]),
-            rail_lower: RailCurve::new(vec![499.8e3, 178.6e3, 62.9e3, 25.7e3], vec![0.0463, 0.4619, 0.6995]),
+            rail_upper: RailCurve::new(
+                vec![283.8e3, 147.9e3, 99.6e3, 63.2e3],
+                vec![0.0611, 0.2013, 0.7812],
+            ),
+            rail_lower: RailCurve::new(
+                vec![499.8e3, 178.6e3, 62.9e3, 25.7e3],
+                vec![0.0463, 0.4619, 0.6995],
+            ),
             e1: 0.136,
             e2: 0.3139,
             rail_x: 1.185,
@@ -244,7 +250,10 @@ impl VehicleParams {
             return Err(format!("v0 = {} must be finite", self.v0));
         }
         if self.rw >= self.h + 0.2 {
-            return Err(format!("rw = {} m is implausible for a CG height h = {} m", self.rw, self.h));
+            return Err(format!(
+                "rw = {} m is implausible for a CG height h = {} m",
+                self.rw, self.h
+            ));
         }
         if self.lambda_o >= 1.0 {
             return Err(format!("lambda_o = {} must be < 1", self.lambda_o));
@@ -253,14 +262,23 @@ impl VehicleParams {
             return Err(format!("rtol = {} is too loose (max 1e-2)", self.rtol));
         }
         if self.offset_side != 1 && self.offset_side != -1 {
-            return Err(format!("offset_side = {} must be +1 (left) or -1 (right)", self.offset_side));
+            return Err(format!(
+                "offset_side = {} must be +1 (left) or -1 (right)",
+                self.offset_side
+            ));
         }
         if self.scenario == Scenario::Offset && self.ai >= self.rail_half() {
             // the impact point must lie between the rails (ai < ao)
-            return Err(format!("offset: ai = {} must be smaller than ao = {}", self.ai, self.ao));
+            return Err(format!(
+                "offset: ai = {} must be smaller than ao = {}",
+                self.ai, self.ao
+            ));
         }
         if self.bumper_max_rot >= std::f64::consts::FRAC_PI_2 {
-            return Err(format!("bumper_max_rot = {} must be below pi/2", self.bumper_max_rot));
+            return Err(format!(
+                "bumper_max_rot = {} must be below pi/2",
+                self.bumper_max_rot
+            ));
         }
         self.rail_upper.validate("upper rail curve")?;
         self.rail_lower.validate("lower rail curve")?;
@@ -284,20 +302,44 @@ mod tests {
     #[test]
     fn defaults_are_valid() {
         VehicleParams::default().validate().unwrap();
-        let p = VehicleParams { scenario: Scenario::Offset, ..Default::default() };
+        let p = VehicleParams {
+            scenario: Scenario::Offset,
+            ..Default::default()
+        };
         p.validate().unwrap();
     }
 
     #[test]
     fn bad_parameters_fail_with_reason() {
-        let e = VehicleParams { m: -1.0, ..Default::default() }.validate().unwrap_err();
+        let e = VehicleParams {
+            m: -1.0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
         assert!(e.contains("m = -1"), "{e}");
         let mut p = VehicleParams::default();
         p.rail_upper.d = vec![0.2, 0.1, 0.3];
         assert!(p.validate().unwrap_err().contains("breakpoint"));
-        let e = VehicleParams { v0: 0.0, d0: 5.0, ..Default::default() }.validate().unwrap_err();
+        let e = VehicleParams {
+            v0: 0.0,
+            d0: 5.0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
         assert!(e.contains("never reaches"), "{e}");
-        assert!(VehicleParams { offset_side: 0, ..Default::default() }.validate().is_err());
-        assert!(VehicleParams { h: f64::NAN, ..Default::default() }.validate().is_err());
+        assert!(VehicleParams {
+            offset_side: 0,
+            ..Default::default()
+        }
+        .validate()
+        .is_err());
+        assert!(VehicleParams {
+            h: f64::NAN,
+            ..Default::default()
+        }
+        .validate()
+        .is_err());
     }
 }

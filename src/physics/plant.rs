@@ -162,10 +162,13 @@ impl Hybrid<N, N_SWITCH> for Core {
                 self.max.t_pitch = t0 + s * h;
             }
         }
-        if let Some((q, _)) = hermite_peak(y0[ix::PHI], y1[ix::PHI], y0[ix::WPHI], y1[ix::WPHI], h) {
+        if let Some((q, _)) = hermite_peak(y0[ix::PHI], y1[ix::PHI], y0[ix::WPHI], y1[ix::WPHI], h)
+        {
             self.max.yaw = self.max.yaw.max(q.abs());
         }
-        if let Some((q, _)) = hermite_peak(y0[ix::WPHI], y1[ix::WPHI], f0[ix::WPHI], f1[ix::WPHI], h) {
+        if let Some((q, _)) =
+            hermite_peak(y0[ix::WPHI], y1[ix::WPHI], f0[ix::WPHI], f1[ix::WPHI], h)
+        {
             self.max.yaw_rate = self.max.yaw_rate.max(q.abs());
         }
         self.track(t1, y1, f1);
@@ -245,19 +248,37 @@ impl Plant {
     /// Advance by `h` with the inputs held constant.
     pub fn step(&mut self, inputs: Inputs, h: f64) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(StepError { reached_time: self.t, reason: format!("step size {h} must be > 0") });
+            return Err(StepError {
+                reached_time: self.t,
+                reason: format!("step size {h} must be > 0"),
+            });
         }
         for k in 0..4 {
             if !inputs.brake_torque[k].is_finite() || !inputs.as_force[k].is_finite() {
-                return Err(StepError { reached_time: self.t, reason: format!("non-finite input at corner {k}") });
+                return Err(StepError {
+                    reached_time: self.t,
+                    reason: format!("non-finite input at corner {k}"),
+                });
             }
         }
         self.core.veh.inputs = inputs;
-        let opts = Options { rtol: self.opts.rtol, h_max: self.opts.h_max, ..Options::default() };
+        let opts = Options {
+            rtol: self.opts.rtol,
+            h_max: self.opts.h_max,
+            ..Options::default()
+        };
         let t1 = self.t + h;
         let mut y = self.y;
         let mut hh = self.h;
-        match integrator::integrate(&mut self.core, self.t, &mut y, t1, &mut hh, &opts, &mut self.stats) {
+        match integrator::integrate(
+            &mut self.core,
+            self.t,
+            &mut y,
+            t1,
+            &mut hh,
+            &opts,
+            &mut self.stats,
+        ) {
             Ok(()) => {
                 self.y = y;
                 self.t = t1;
@@ -269,7 +290,10 @@ impl Plant {
                     self.y = y;
                     self.t = t;
                 }
-                Err(StepError { reached_time: self.t, reason })
+                Err(StepError {
+                    reached_time: self.t,
+                    reason,
+                })
             }
         }
     }

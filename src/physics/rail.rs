@@ -32,7 +32,10 @@ impl RailCurve {
 
     /// Multiply every stiffness by `f` (used to split a pair curve in two).
     pub fn scaled(&self, f: f64) -> Self {
-        RailCurve { k: self.k.iter().map(|k| k * f).collect(), d: self.d.clone() }
+        RailCurve {
+            k: self.k.iter().map(|k| k * f).collect(),
+            d: self.d.clone(),
+        }
     }
 
     pub fn validate(&self, name: &str) -> Result<(), String> {
@@ -49,7 +52,10 @@ impl RailCurve {
         }
         for (j, k) in self.k.iter().enumerate() {
             if !(k.is_finite() && *k >= 0.0) {
-                return Err(format!("{name}: stage {} stiffness {k} must be finite and >= 0", j + 1));
+                return Err(format!(
+                    "{name}: stage {} stiffness {k} must be finite and >= 0",
+                    j + 1
+                ));
             }
         }
         let mut prev = 0.0;
@@ -104,7 +110,11 @@ impl RailCurve {
         let mut start = 0.0;
         let mut f0 = 0.0;
         for j in 0..self.k.len() {
-            let end = if j < self.d.len() { self.d[j].min(x) } else { x };
+            let end = if j < self.d.len() {
+                self.d[j].min(x)
+            } else {
+                x
+            };
             if end > start {
                 let f1 = f0 + self.k[j] * (end - start);
                 e += 0.5 * (f0 + f1) * (end - start);
@@ -135,7 +145,13 @@ pub struct RailState {
 
 impl Default for RailState {
     fn default() -> Self {
-        RailState { loading: false, stage: 0, dmax: 0.0, elastic: false, reload_from: 0.0 }
+        RailState {
+            loading: false,
+            stage: 0,
+            dmax: 0.0,
+            elastic: false,
+            reload_from: 0.0,
+        }
     }
 }
 
@@ -201,15 +217,23 @@ mod tests {
         let c = curve();
         let n = 100_000;
         let x = 0.42;
-        let num: f64 = (0..n).map(|i| c.force((i as f64 + 0.5) * x / n as f64) * x / n as f64).sum();
+        let num: f64 = (0..n)
+            .map(|i| c.force((i as f64 + 0.5) * x / n as f64) * x / n as f64)
+            .sum();
         assert!((c.energy(x) - num).abs() < 1e-6 * num);
     }
 
     #[test]
     fn validation_rejects_bad_curves() {
-        assert!(RailCurve::new(vec![1.0, 2.0], vec![0.2, 0.1]).validate("x").is_err());
-        assert!(RailCurve::new(vec![1.0, 2.0, 3.0], vec![0.2, 0.2]).validate("x").is_err());
-        assert!(RailCurve::new(vec![1.0, 2.0], vec![]).validate("x").is_err());
+        assert!(RailCurve::new(vec![1.0, 2.0], vec![0.2, 0.1])
+            .validate("x")
+            .is_err());
+        assert!(RailCurve::new(vec![1.0, 2.0, 3.0], vec![0.2, 0.2])
+            .validate("x")
+            .is_err());
+        assert!(RailCurve::new(vec![1.0, 2.0], vec![])
+            .validate("x")
+            .is_err());
         assert!(RailCurve::new(vec![-1.0], vec![]).validate("x").is_err());
         assert!(RailCurve::new(vec![], vec![]).validate("x").is_err());
         assert!(curve().validate("x").is_ok());
@@ -218,7 +242,12 @@ mod tests {
     #[test]
     fn unloaded_rail_carries_nothing() {
         let c = curve();
-        let s = RailState { loading: false, stage: 1, dmax: 0.2, ..Default::default() };
+        let s = RailState {
+            loading: false,
+            stage: 1,
+            dmax: 0.2,
+            ..Default::default()
+        };
         assert_eq!(s.force(&c, 0.2), 0.0);
         assert!((s.reload_threshold(0.001) - 0.201).abs() < 1e-15);
         assert_eq!(RailState::default().reload_threshold(0.001), 0.0);

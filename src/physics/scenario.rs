@@ -21,7 +21,9 @@ where
     for i in 0..n {
         let t = i as f64 * comm_step;
         let u = control(t, &plant.outputs());
-        plant.step(u, comm_step).map_err(|e| format!("t = {}: {}", e.reached_time, e.reason))?;
+        plant
+            .step(u, comm_step)
+            .map_err(|e| format!("t = {}: {}", e.reached_time, e.reason))?;
     }
     Ok(plant)
 }
@@ -29,16 +31,35 @@ where
 /// Free rolling (no braking, no active suspension) at an impact speed in
 /// km/h: no rolling resistance is modelled, so the speed is constant before
 /// the impact and the run starts `PRE_IMPACT` s earlier at d0 = 1.5 v.
-pub fn run_free_rolling(p: &VehicleParams, impact_speed_kmh: f64, comm_step: f64) -> Result<Maxima, String> {
+pub fn run_free_rolling(
+    p: &VehicleParams,
+    impact_speed_kmh: f64,
+    comm_step: f64,
+) -> Result<Maxima, String> {
     let v = impact_speed_kmh / 3.6;
-    let p = VehicleParams { v0: v, d0: PRE_IMPACT * v, ..p.clone() };
-    let plant = run(p, comm_step, PRE_IMPACT + POST_IMPACT, |_, _| Inputs::default())?;
+    let p = VehicleParams {
+        v0: v,
+        d0: PRE_IMPACT * v,
+        ..p.clone()
+    };
+    let plant = run(p, comm_step, PRE_IMPACT + POST_IMPACT, |_, _| {
+        Inputs::default()
+    })?;
     Ok(*plant.maxima())
 }
 
 /// Offset free-rolling run (side +1 left, -1 right).
-pub fn run_offset_free_rolling(p: &VehicleParams, impact_speed_kmh: f64, side: i32, comm_step: f64) -> Result<Maxima, String> {
-    let p = VehicleParams { scenario: Scenario::Offset, offset_side: side, ..p.clone() };
+pub fn run_offset_free_rolling(
+    p: &VehicleParams,
+    impact_speed_kmh: f64,
+    side: i32,
+    comm_step: f64,
+) -> Result<Maxima, String> {
+    let p = VehicleParams {
+        scenario: Scenario::Offset,
+        offset_side: side,
+        ..p.clone()
+    };
     run_free_rolling(&p, impact_speed_kmh, comm_step)
 }
 

@@ -17,10 +17,16 @@ fn dissipated(p: &Plant) -> f64 {
 #[test]
 fn energy_balance_free_rolling() {
     for v in [25.0, 85.0] {
-        let p = VehicleParams { v0: v / 3.6, d0: 0.2, ..Default::default() };
+        let p = VehicleParams {
+            v0: v / 3.6,
+            d0: 0.2,
+            ..Default::default()
+        };
         let mut plant = Plant::new(p, 0.0).unwrap();
         let e0 = plant.core.veh.mechanical_energy(&plant.y);
-        let ke0 = 0.5 * 1200.0 * (v / 3.6f64).powi(2);
+        // translational plus wheel-spin kinetic energy
+        let ke0 =
+            0.5 * 1200.0 * (v / 3.6f64).powi(2) + 4.0 * 0.5 * 1.0 * (v / 3.6 / 0.3f64).powi(2);
         let mut worst: f64 = 0.0;
         for _ in 0..1500 {
             plant.step(Inputs::default(), 1e-3).unwrap();
@@ -30,27 +36,48 @@ fn energy_balance_free_rolling() {
         // the rails took most of the kinetic energy, the rest went into
         // tyre slip and the dampers; the balance closes to 0.1 %
         let rails = plant.y[ix::E_RAIL];
-        assert!(rails > 0.8 * ke0 && rails < ke0, "rail work {rails} of {ke0}");
-        assert!(worst < 1e-3 * ke0, "{v} km/h: energy balance off by {worst} J of {ke0} J");
+        assert!(
+            rails > 0.8 * ke0 && rails < ke0,
+            "rail work {rails} of {ke0}"
+        );
+        assert!(
+            worst < 1e-3 * ke0,
+            "{v} km/h: energy balance off by {worst} J of {ke0} J"
+        );
         // the rail work equals the area under each rail's curve up to its
         // largest deformation (rigid unloading: nothing returned)
         let veh = &plant.core.veh;
         let area: f64 = (0..4)
             .map(|i| {
-                let c = if i < 2 { &veh.p.rail_upper } else { &veh.p.rail_lower };
+                let c = if i < 2 {
+                    &veh.p.rail_upper
+                } else {
+                    &veh.p.rail_lower
+                };
                 c.energy(veh.mode.rails[i].dmax)
             })
             .sum();
-        assert!((area - rails).abs() < 0.02 * rails, "area {area} vs work {rails}");
+        assert!(
+            (area - rails).abs() < 0.02 * rails,
+            "area {area} vs work {rails}"
+        );
     }
 }
 
 #[test]
 fn static_equilibrium_stays_at_rest() {
-    let p = VehicleParams { v0: 0.0, d0: 0.0, ..Default::default() };
+    let p = VehicleParams {
+        v0: 0.0,
+        d0: 0.0,
+        ..Default::default()
+    };
     let plant = run(p, 1e-3, 2.0, free()).unwrap();
     for i in 0..ix::E_RAIL {
-        assert!(plant.y[i].abs() < 1e-9 || i == ix::X, "state {i} = {}", plant.y[i]);
+        assert!(
+            plant.y[i].abs() < 1e-9 || i == ix::X,
+            "state {i} = {}",
+            plant.y[i]
+        );
     }
     assert!((plant.y[ix::X] + VehicleParams::default().l_front()).abs() < 1e-12);
     assert_eq!(plant.maxima().impact_time, -1.0);
@@ -58,7 +85,11 @@ fn static_equilibrium_stays_at_rest() {
 
 #[test]
 fn full_frontal_is_symmetric() {
-    let p = VehicleParams { v0: 70.0 / 3.6, d0: 1.0, ..Default::default() };
+    let p = VehicleParams {
+        v0: 70.0 / 3.6,
+        d0: 1.0,
+        ..Default::default()
+    };
     // symmetric braking and active forces, to exercise every term
     let plant = run(p, 1e-3, 1.0, |t, _| Inputs {
         brake_torque: [800.0, 800.0, 300.0, 300.0],
@@ -79,7 +110,11 @@ fn full_frontal_is_symmetric() {
 
 #[test]
 fn no_recoil() {
-    let p = VehicleParams { v0: 55.0 / 3.6, d0: 0.1, ..Default::default() };
+    let p = VehicleParams {
+        v0: 55.0 / 3.6,
+        d0: 0.1,
+        ..Default::default()
+    };
     let mut plant = Plant::new(p, 0.0).unwrap();
     let mut last = 0.0;
     let mut min_v = f64::INFINITY;
@@ -89,7 +124,10 @@ fn no_recoil() {
         for r in 0..4 {
             // a rail only pushes while it is being compressed
             assert!(e.rail_force[r] >= 0.0);
-            assert!(e.rail_force[r] == 0.0 || e.rail_rate[r] > -1e-6, "rail {r} pushes while extending");
+            assert!(
+                e.rail_force[r] == 0.0 || e.rail_rate[r] > -1e-6,
+                "rail {r} pushes while extending"
+            );
         }
         let w = plant.y[ix::E_RAIL];
         assert!(w >= last - 1e-9, "rail work decreased at step {i}");
@@ -113,7 +151,10 @@ fn heave_pitch_frequencies(p: &VehicleParams) -> (f64, f64) {
     let b = -(k * p.iyy + kxx * p.m);
     let c = k * kxx - kx * kx;
     let disc = (b * b - 4.0 * a * c).sqrt();
-    (((-b - disc) / (2.0 * a)).sqrt(), ((-b + disc) / (2.0 * a)).sqrt())
+    (
+        ((-b - disc) / (2.0 * a)).sqrt(),
+        ((-b + disc) / (2.0 * a)).sqrt(),
+    )
 }
 
 fn measured_frequency(start: usize, p: &VehicleParams) -> f64 {
@@ -138,35 +179,66 @@ fn measured_frequency(start: usize, p: &VehicleParams) -> f64 {
 #[test]
 fn suspension_natural_frequencies() {
     // undamped, far from the barrier, creeping forward
-    let p = VehicleParams { c_f: 0.0, c_r: 0.0, v0: 1e-3, d0: 50.0, ..Default::default() };
+    let p = VehicleParams {
+        c_f: 0.0,
+        c_r: 0.0,
+        v0: 1e-3,
+        d0: 50.0,
+        ..Default::default()
+    };
     let (w1, w2) = heave_pitch_frequencies(&p);
     let heave = measured_frequency(ix::Z, &p);
     let pitch = measured_frequency(ix::TH, &p);
     // the pitch-heave coupling of Table 1 is weak: z excites mode 1, pitch mode 2
-    assert!((heave / w1 - 1.0).abs() < 0.01, "heave {heave} vs {w1} rad/s");
-    assert!((pitch / w2 - 1.0).abs() < 0.01, "pitch {pitch} vs {w2} rad/s");
+    assert!(
+        (heave / w1 - 1.0).abs() < 0.01,
+        "heave {heave} vs {w1} rad/s"
+    );
+    assert!(
+        (pitch / w2 - 1.0).abs() < 0.01,
+        "pitch {pitch} vs {w2} rad/s"
+    );
     assert!((w1 / (2.0 * std::f64::consts::PI) - 1.16).abs() < 0.02);
 }
 
 #[test]
 fn wheels_lock_under_large_brake_torque() {
-    let p = VehicleParams { v0: 20.0, d0: 100.0, ..Default::default() };
-    let plant = run(p, 1e-3, 0.5, |_, _| Inputs { brake_torque: [3000.0; 4], as_force: [0.0; 4] }).unwrap();
+    let p = VehicleParams {
+        v0: 20.0,
+        d0: 100.0,
+        ..Default::default()
+    };
+    let plant = run(p, 1e-3, 0.5, |_, _| Inputs {
+        brake_torque: [3000.0; 4],
+        as_force: [0.0; 4],
+    })
+    .unwrap();
     let o = plant.outputs();
     for k in 0..4 {
         assert!(o.slip[k] > 0.95, "wheel {k} slip {}", o.slip[k]);
-        assert!(o.wheel_speed[k].abs() < 1.0, "wheel {k} spins at {}", o.wheel_speed[k]);
+        assert!(
+            o.wheel_speed[k].abs() < 1.0,
+            "wheel {k} spins at {}",
+            o.wheel_speed[k]
+        );
     }
     // a locked wheel works far past the peak: mu(1) = 2 mu_o lambda_o / (lambda_o^2 + 1)
     let mu1 = 2.0 * 0.22 / (0.22f64.powi(2) + 1.0);
     let dec = -o.accel_x / G;
-    assert!((dec / mu1 - 1.0).abs() < 0.05, "deceleration {dec} g vs {mu1}");
+    assert!(
+        (dec / mu1 - 1.0).abs() < 0.05,
+        "deceleration {dec} g vs {mu1}"
+    );
     assert!(o.pitch > 0.0, "braking pitches the nose down");
 }
 
 #[test]
 fn rear_wheels_leave_the_ground_at_high_speed() {
-    let p = VehicleParams { v0: 85.0 / 3.6, d0: 0.2, ..Default::default() };
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.2,
+        ..Default::default()
+    };
     let mut plant = Plant::new(p, 0.0).unwrap();
     plant.core.keep_log = true;
     let mut airborne_seen = false;
@@ -184,19 +256,50 @@ fn rear_wheels_leave_the_ground_at_high_speed() {
     let log = &plant.core.event_log;
     assert!(log.iter().any(|(_, e)| *e == EventKind::LiftOff(2)));
     assert!(log.iter().any(|(_, e)| *e == EventKind::TouchDown(2)));
-    assert!(log.iter().any(|(_, e)| *e == EventKind::WheelReached(0)), "crush > lb at 85 km/h");
+    assert!(
+        log.iter().any(|(_, e)| *e == EventKind::WheelReached(0)),
+        "crush > lb at 85 km/h"
+    );
 }
 
 #[test]
 fn mirrored_offset_mirrors_yaw() {
-    let base = VehicleParams { v0: 55.0 / 3.6, d0: 0.2, scenario: Scenario::Offset, ..Default::default() };
-    let l = run(VehicleParams { offset_side: 1, ..base.clone() }, 1e-3, 1.5, free()).unwrap();
-    let r = run(VehicleParams { offset_side: -1, ..base }, 1e-3, 1.5, free()).unwrap();
+    let base = VehicleParams {
+        v0: 55.0 / 3.6,
+        d0: 0.2,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let l = run(
+        VehicleParams {
+            offset_side: 1,
+            ..base.clone()
+        },
+        1e-3,
+        1.5,
+        free(),
+    )
+    .unwrap();
+    let r = run(
+        VehicleParams {
+            offset_side: -1,
+            ..base
+        },
+        1e-3,
+        1.5,
+        free(),
+    )
+    .unwrap();
     let (ol, or) = (l.outputs(), r.outputs());
     assert!(ol.max.yaw > 0.05);
     // left impact yaws the nose left (positive)
     assert!(ol.yaw > 0.0);
-    for (a, b) in [(ol.yaw, -or.yaw), (ol.yaw_rate, -or.yaw_rate), (ol.roll, -or.roll), (ol.pitch, or.pitch)] {
+    for (a, b) in [
+        (ol.yaw, -or.yaw),
+        (ol.yaw_rate, -or.yaw_rate),
+        (ol.roll, -or.roll),
+        (ol.pitch, or.pitch),
+    ] {
         assert!((a - b).abs() < 1e-6 * (a.abs() + 1e-3), "{a} vs {b}");
     }
     assert!((ol.wheel_speed[0] - or.wheel_speed[1]).abs() < 1e-6);
@@ -213,10 +316,18 @@ fn free_rolling_matches_table2() {
             (m.crush / crush - 1.0, 0.03, "crush"),
             (m.decel_g / dec - 1.0, 0.03, "deceleration"),
             (m.pitch.to_degrees() / pitch - 1.0, 0.10, "pitch"),
-            (m.pitch_acc.to_degrees() / pacc - 1.0, 0.10, "pitch acceleration"),
+            (
+                m.pitch_acc.to_degrees() / pacc - 1.0,
+                0.10,
+                "pitch acceleration",
+            ),
         ];
         for (err, tol, what) in e {
-            assert!(err.abs() < tol, "{v} km/h: {what} off by {:.1} %", 100.0 * err);
+            assert!(
+                err.abs() < tol,
+                "{v} km/h: {what} off by {:.1} %",
+                100.0 * err
+            );
         }
         assert!((m.impact_time - 1.5).abs() < 1e-6 && (m.impact_speed - v / 3.6).abs() < 1e-9);
         // maximum pitch after the end of the crash
@@ -229,9 +340,15 @@ fn halving_the_communication_step_moves_maxima_below_half_percent() {
     let p = VehicleParams::default();
     for (v, side) in [(25.0, 0), (85.0, 0), (55.0, 1)] {
         let (a, b) = if side == 0 {
-            (run_free_rolling(&p, v, 1e-3).unwrap(), run_free_rolling(&p, v, 5e-4).unwrap())
+            (
+                run_free_rolling(&p, v, 1e-3).unwrap(),
+                run_free_rolling(&p, v, 5e-4).unwrap(),
+            )
         } else {
-            (run_offset_free_rolling(&p, v, side, 1e-3).unwrap(), run_offset_free_rolling(&p, v, side, 5e-4).unwrap())
+            (
+                run_offset_free_rolling(&p, v, side, 1e-3).unwrap(),
+                run_offset_free_rolling(&p, v, side, 5e-4).unwrap(),
+            )
         };
         for (x, y, n) in [
             (a.crush, b.crush, "crush"),
@@ -243,7 +360,10 @@ fn halving_the_communication_step_moves_maxima_below_half_percent() {
             (a.yaw_acc, b.yaw_acc, "yaw acc"),
         ] {
             if x.abs() + y.abs() > 0.0 {
-                assert!((x / y - 1.0).abs() < 0.005, "{v} km/h side {side}: {n} {x} vs {y}");
+                assert!(
+                    (x / y - 1.0).abs() < 0.005,
+                    "{v} km/h side {side}: {n} {x} vs {y}"
+                );
             }
         }
     }
@@ -255,18 +375,36 @@ fn offset_crushes_more_and_decelerates_less_than_full() {
     for v in [25.0, 55.0, 85.0] {
         let f = run_free_rolling(&p, v, 1e-3).unwrap();
         let o = run_offset_free_rolling(&p, v, 1, 1e-3).unwrap();
-        assert!(o.crush > f.crush, "{v}: offset crush {} vs full {}", o.crush, f.crush);
-        assert!(o.decel_g < f.decel_g, "{v}: offset decel {} vs full {}", o.decel_g, f.decel_g);
+        assert!(
+            o.crush > f.crush,
+            "{v}: offset crush {} vs full {}",
+            o.crush,
+            f.crush
+        );
+        assert!(
+            o.decel_g < f.decel_g,
+            "{v}: offset decel {} vs full {}",
+            o.decel_g,
+            f.decel_g
+        );
         assert!(o.yaw > 0.0);
     }
     let o85 = run_offset_free_rolling(&p, 85.0, 1, 1e-3).unwrap();
-    assert!(o85.crush > p.la, "85 km/h offset crush {} should intrude past the rail length", o85.crush);
+    assert!(
+        o85.crush > p.la,
+        "85 km/h offset crush {} should intrude past the rail length",
+        o85.crush
+    );
 }
 
 #[test]
 fn bad_run_fails_without_nan() {
     // an absurdly stiff rail makes the integrator work hard but never NaN
-    let mut p = VehicleParams { v0: 30.0, d0: 0.05, ..Default::default() };
+    let mut p = VehicleParams {
+        v0: 30.0,
+        d0: 0.05,
+        ..Default::default()
+    };
     p.rail_lower.k[0] = 1e12;
     match run(p, 1e-3, 0.2, free()) {
         Ok(pl) => assert!(pl.y.iter().all(|v| v.is_finite())),

@@ -56,7 +56,7 @@ pub struct Inputs {
 }
 
 /// Discrete part of the state: everything the switching events change.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Mode {
     pub rails: [RailState; 4],
     pub airborne: [bool; 4],
@@ -66,19 +66,6 @@ pub struct Mode {
     /// First rail contact happened (pivot of the offset yaw active).
     pub contact_started: bool,
     pub bumper_stopped: bool,
-}
-
-impl Default for Mode {
-    fn default() -> Self {
-        Mode {
-            rails: [RailState::default(); 4],
-            airborne: [false; 4],
-            wheel_blocked: [false; 2],
-            in_stop: [false; 4],
-            contact_started: false,
-            bumper_stopped: false,
-        }
-    }
 }
 
 /// Every intermediate quantity of one evaluation (used for the derivatives,
@@ -311,8 +298,16 @@ impl Vehicle {
             let dd = -y[ix::VZ] + xk * ct * wth - yk * cps * wpsi;
             e.susp_defl[k] = d;
             e.susp_rate[k] = dd;
-            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
-            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            let (ks, c) = if k < 2 {
+                (p.ks_f, p.c_f)
+            } else {
+                (p.ks_r, p.c_r)
+            };
+            let stop = if md.in_stop[k] {
+                p.k_stop * (d - p.susp_stop)
+            } else {
+                0.0
+            };
             e.stop_force[k] = stop;
             let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
             e.support_raw[k] = raw;
@@ -341,7 +336,11 @@ impl Vehicle {
             let lam = tyre::slip(v_hub, omega, p.rw, p.slip_v_eps);
             e.slip[k] = lam;
             let blocked = k < 2 && md.wheel_blocked[k];
-            let fb = if blocked { 0.0 } else { tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k] };
+            let fb = if blocked {
+                0.0
+            } else {
+                tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k]
+            };
             e.fb[k] = fb;
             let tb = self.inputs.brake_torque[k].max(0.0) * (omega / p.brake_omega_eps).tanh();
             e.tb_applied[k] = tb;
@@ -417,15 +416,15 @@ impl Vehicle {
             let moving = self.mode.contact_started;
             dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
             let side = self.p.offset_side as f64;
-            dy[ix::WPHB] = if self.mode.bumper_stopped { side * e.aphi } else { e.aphb };
+            dy[ix::WPHB] = if self.mode.bumper_stopped {
+                side * e.aphi
+            } else {
+                e.aphb
+            };
         } else {
-            for i in ix::PHI..=ix::WPHB {
-                dy[i] = 0.0;
-            }
+            dy[ix::PHI..=ix::WPHB].fill(0.0);
         }
-        for k in 0..4 {
-            dy[ix::OMEGA + k] = e.domega[k];
-        }
+        dy[ix::OMEGA..ix::OMEGA + 4].copy_from_slice(&e.domega);
         dy[ix::E_RAIL] = e.p_rail;
         dy[ix::E_TYRE] = e.p_tyre;
         dy[ix::E_DAMP] = e.p_damp;
@@ -466,12 +465,25 @@ impl Vehicle {
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
             let d = -y[ix::Z] + xk * st - yk * sps;
-            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH] - yk * y[ix::PSI].cos() * y[ix::WPSI];
-            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
-            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH]
+                - yk * y[ix::PSI].cos() * y[ix::WPSI];
+            let (ks, c) = if k < 2 {
+                (p.ks_f, p.c_f)
+            } else {
+                (p.ks_r, p.c_r)
+            };
+            let stop = if md.in_stop[k] {
+                p.k_stop * (d - p.susp_stop)
+            } else {
+                0.0
+            };
             let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
             g[8 + k] = if md.airborne[k] { raw } else { -raw };
-            g[14 + k] = if md.in_stop[k] { p.susp_stop - d } else { d - p.susp_stop };
+            g[14 + k] = if md.in_stop[k] {
+                p.susp_stop - d
+            } else {
+                d - p.susp_stop
+            };
         }
         for k in 0..2 {
             g[12 + k] = if md.wheel_blocked[k] || !self.wheel_behind_barrier[k] {
@@ -492,7 +504,12 @@ impl Vehicle {
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
     /// modified (bumper stop). Returns short descriptions of what happened.
-    pub fn apply_events(&mut self, y: &mut State, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
+    pub fn apply_events(
+        &mut self,
+        y: &mut State,
+        fired: &[bool; N_SWITCH],
+        log: &mut Vec<EventKind>,
+    ) {
         let p = self.p.clone();
         for i in 0..4 {
             let (d, _) = self.rail_kinematics(y, i);
@@ -531,7 +548,11 @@ impl Vehicle {
         for k in 0..4 {
             if fired[8 + k] {
                 self.mode.airborne[k] = !self.mode.airborne[k];
-                log.push(if self.mode.airborne[k] { EventKind::LiftOff(k) } else { EventKind::TouchDown(k) });
+                log.push(if self.mode.airborne[k] {
+                    EventKind::LiftOff(k)
+                } else {
+                    EventKind::TouchDown(k)
+                });
             }
             if fired[14 + k] {
                 self.mode.in_stop[k] = !self.mode.in_stop[k];
@@ -556,7 +577,11 @@ impl Vehicle {
     /// (for the balance tests): kinetic + potential.
     pub fn mechanical_energy(&self, y: &State) -> f64 {
         let p = &self.p;
-        let vy = if self.pivot() { -y[ix::WPHI] * (-y[ix::X]) } else { 0.0 };
+        let vy = if self.pivot() {
+            -y[ix::WPHI] * (-y[ix::X])
+        } else {
+            0.0
+        };
         let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
             + 0.5 * p.iyy * y[ix::WTH].powi(2)
             + 0.5 * p.izz * y[ix::WPHI].powi(2)
@@ -572,7 +597,11 @@ impl Vehicle {
             // potential of the clamped support force max(0, W + ks d): the
             // static share carries the weight (its potential cancels m g z
             // at rest); a wheel in the air sits at the minimum -W^2 / (2 ks)
-            e += if w + ks * d > 0.0 { w * d + 0.5 * ks * d * d } else { -w * w / (2.0 * ks) };
+            e += if w + ks * d > 0.0 {
+                w * d + 0.5 * ks * d * d
+            } else {
+                -w * w / (2.0 * ks)
+            };
         }
         e
     }
