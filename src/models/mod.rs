@@ -4,5 +4,6 @@
 //! (selected by GUID). The conformance model of the FMI layer is listed too,
 //! so that the tests can pack and exercise it, but the packager does not
 //! write it to fmus/ (see `packaging::project_models`).
+pub mod plant;
 
-crate::fmi2_export!(crate::fmi2::test_model::Conformance,);
+crate::fmi2_export!(crate::fmi2::test_model::Conformance, plant::CrashPlant,);
