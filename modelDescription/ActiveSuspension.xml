@@ -1,0 +1,216 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{d50d9b64-08a8-2932-d073-23ad50a649cd}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad.s/m">
+      <BaseUnit m="-1" s="1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (a step that could not be completed)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always reported, whatever the settings)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always reported, whatever the settings)"/>
+    <Category name="logCalls" description="Every call of an fmi2 function, with its arguments"/>
+    <Category name="logAll" description="Enables every category"/>
+    <Category name="logEvents" description="Activation and target changes"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="force_max" valueReference="0" description="Force limit of each corner's actuator" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="2000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="travel_limit" valueReference="1" description="Suspension travel limit from static equilibrium (both directions): no force pushes a corner beyond it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="travel_margin" valueReference="2" description="Band before the travel limit over which a force pushing further is faded out (avoids chatter at the limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="response_time" valueReference="3" description="Time constant of the actuators' first-order lag (0 = ideal actuator)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.04" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="activation_time" valueReference="4" description="Time from which the active suspension acts (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_error_range" valueReference="5" description="Pitch error (pitch - target) at the peak of the outer fuzzy sets NB / PB (default 0.25 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.004363323129985824" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate_range" valueReference="6" description="Pitch rate at the peak of the outer fuzzy sets NB / PB (default 5.0 deg/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.08726646259971647" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch" valueReference="7" description="Under-pitch: target pitch at or below target_pitch_offset_speed (negative = nose up); with target_pitch_gain = 0 a fixed target" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch_gain" valueReference="8" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default 3.6/31 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.002026833970057931" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch_offset_speed" valueReference="9" description="Under-pitch: impact speed below which only target_pitch applies (default 10 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="2.7777777777777777"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impact_speed" valueReference="11" description="Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="15.277777777777777" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="12" description="Body pitch, positive nose down" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate" valueReference="13" description="Body pitch rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_fR" valueReference="14" description="Suspension deflection of corner fR from static equilibrium, positive = compressed" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_fL" valueReference="15" description="Suspension deflection of corner fL from static equilibrium, positive = compressed" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_rR" valueReference="16" description="Suspension deflection of corner rR from static equilibrium, positive = compressed" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_rL" valueReference="17" description="Suspension deflection of corner rL from static equilibrium, positive = compressed" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle_speed" valueReference="18" description="Vehicle speed, forward positive; used only when impact_speed = 0" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="as_force_fR" valueReference="19" description="Active suspension force at corner fR, positive pushes the body up (and the wheel down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="as_force_fL" valueReference="20" description="Active suspension force at corner fL, positive pushes the body up (and the wheel down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="as_force_rR" valueReference="21" description="Active suspension force at corner rR, positive pushes the body up (and the wheel down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="as_force_rL" valueReference="22" description="Active suspension force at corner rL, positive pushes the body up (and the wheel down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_target" valueReference="23" description="Pitch target in use (0 in anti-pitch and passive modes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_moment_demand" valueReference="24" description="Fuzzy output: nose-up pitch moment demand as a fraction of full authority (-1 .. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" description="0 passive (no force), 1 anti-pitch (keep level), 2 under-pitch (nose-up target)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNB_rNB" valueReference="1" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is NB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNB_rNS" valueReference="2" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNB_rZE" valueReference="3" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNB_rPS" valueReference="4" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNB_rPB" valueReference="5" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNS_rNB" valueReference="6" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NS and pitch rate is NB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNS_rNS" valueReference="7" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NS and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNS_rZE" valueReference="8" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NS and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNS_rPS" valueReference="9" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NS and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eNS_rPB" valueReference="10" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NS and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eZE_rNB" valueReference="11" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is ZE and pitch rate is NB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eZE_rNS" valueReference="12" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is ZE and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eZE_rZE" valueReference="13" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is ZE and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eZE_rPS" valueReference="14" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is ZE and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_eZE_rPB" valueReference="15" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is ZE and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePS_rNB" valueReference="16" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PS and pitch rate is NB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="-1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePS_rNS" valueReference="17" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PS and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePS_rZE" valueReference="18" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PS and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePS_rPS" valueReference="19" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PS and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePS_rPB" valueReference="20" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PS and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePB_rNB" valueReference="21" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is NB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePB_rNS" valueReference="22" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePB_rZE" valueReference="23" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePB_rPS" valueReference="24" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rule_ePB_rPB" valueReference="25" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="enable" valueReference="0" description="Active suspension enabled (and activation_time reached); false gives zero force" causality="input" variability="discrete">
+      <Boolean start="true"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
