@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{0b32500f-0d3c-7385-1036-cc500a1aa6aa}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{8c525826-fe91-ca6d-36a0-c02686bf9cc3}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AbsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
@@ -32,10 +35,10 @@
   <DefaultExperiment startTime="0" stopTime="3" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="slip_low" valueReference="0" description="Lower edge of the desired slip band: below it the brake torque builds up" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.18" min="0" max="1"/>
+      <Real unit="1" start="0.18" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="slip_high" valueReference="1" description="Upper edge of the desired slip band: above it the brake torque is released" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" min="0" max="1"/>
+      <Real unit="1" start="0.3" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_radius" valueReference="2" description="Rolling radius used to estimate the slip from the wheel spin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.3" min="0"/>
@@ -89,16 +92,16 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="slip_fR" valueReference="19" description="Estimated longitudinal slip (v - omega rw) / v of corner fR (0 when not estimated)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="slip_fL" valueReference="20" description="Estimated longitudinal slip (v - omega rw) / v of corner fL (0 when not estimated)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="slip_rR" valueReference="21" description="Estimated longitudinal slip (v - omega rw) / v of corner rR (0 when not estimated)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="slip_rL" valueReference="22" description="Estimated longitudinal slip (v - omega rw) / v of corner rL (0 when not estimated)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="abs_phase_fR" valueReference="0" description="ABS phase of corner fR: 0 off, 1 apply, 2 hold, 3 release, 4 standstill hold" causality="output" variability="discrete" initial="calculated">
       <Integer/>

@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{d50d9b64-08a8-2932-d073-23ad50a649cd}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{ce470d72-58fc-5837-ebb9-c8a4e6250fd4}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
@@ -111,7 +114,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="pitch_moment_demand" valueReference="24" description="Fuzzy output: nose-up pitch moment demand as a fraction of full authority (-1 .. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="0" description="0 passive (no force), 1 anti-pitch (keep level), 2 under-pitch (nose-up target)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="2"/>

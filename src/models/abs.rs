@@ -47,9 +47,9 @@ pub struct AbsController {
 fn build_description() -> ModelDescription {
     let d = AbsParams::default();
     let mut v = vec![
-        Variable::parameter("slip_low", vr::SLIP_LOW, d.slip_low, "", "Lower edge of the desired slip band: below it the brake torque builds up")
+        Variable::parameter("slip_low", vr::SLIP_LOW, d.slip_low, "1", "Lower edge of the desired slip band: below it the brake torque builds up")
             .range(0.0, 1.0),
-        Variable::parameter("slip_high", vr::SLIP_HIGH, d.slip_high, "", "Upper edge of the desired slip band: above it the brake torque is released")
+        Variable::parameter("slip_high", vr::SLIP_HIGH, d.slip_high, "1", "Upper edge of the desired slip band: above it the brake torque is released")
             .range(0.0, 1.0),
         Variable::parameter("wheel_radius", vr::WHEEL_RADIUS, d.wheel_radius, "m", "Rolling radius used to estimate the slip from the wheel spin").min(0.0),
         Variable::parameter("max_torque_front", vr::MAX_TORQUE_FRONT, d.max_torque_front, "N.m", "Maximum brake torque of one front wheel").min(0.0),
@@ -124,7 +124,7 @@ fn build_description() -> ModelDescription {
         v.push(Variable::output(
             &format!("slip_{c}"),
             vr::SLIP + k as u32,
-            "",
+            "1",
             &format!("Estimated longitudinal slip (v - omega rw) / v of corner {c} (0 when not estimated)"),
         ));
     }
@@ -157,6 +157,7 @@ fn build_description() -> ModelDescription {
         version: env!("CARGO_PKG_VERSION").into(),
         variables: v,
         units: vec![
+            Unit::new("1", 0, 0, 0, 0),
             Unit::new("m", 0, 1, 0, 0),
             Unit::new("s", 0, 0, 1, 0),
             Unit::new("m/s", 0, 1, -1, 0).with_display("km/h", 3.6),

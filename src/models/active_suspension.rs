@@ -188,7 +188,7 @@ fn build_description() -> ModelDescription {
     v.push(Variable::output(
         "pitch_moment_demand",
         vr::DEMAND,
-        "",
+        "1",
         "Fuzzy output: nose-up pitch moment demand as a fraction of full authority (-1 .. 1)",
     ));
     v.push(
@@ -230,6 +230,7 @@ fn build_description() -> ModelDescription {
         version: env!("CARGO_PKG_VERSION").into(),
         variables: v,
         units: vec![
+            Unit::new("1", 0, 0, 0, 0),
             Unit::new("m", 0, 1, 0, 0),
             Unit::new("s", 0, 0, 1, 0),
             Unit::new("N", 1, 1, -2, 0),
