@@ -157,31 +157,45 @@ fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     finals
 }
 
-fn check(e: &ModelEntry, fmu: &Path, tag: &str) {
+/// Run the C master on one FMU. For a freshly packed FMU its values must
+/// also equal the in-process run's (a shipped FMU may hold a library built
+/// with another profile: its XML must be current, its values are not compared).
+fn check(e: &ModelEntry, fmu: &Path, tag: &str, compare_values: bool) {
     let dir = common::root()
         .join("target")
         .join("test-fmus")
         .join(format!("{tag}-unpacked"))
         .join(e.identifier);
     common::unpack(fmu, &dir);
+    let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
+    assert!(
+        xml == e.xml,
+        "{} is stale (its modelDescription.xml is not what the code generates): \
+         run `cargo build --release && cargo run --release --bin package`",
+        fmu.display()
+    );
     let c = run_c_master(e, &dir);
-    let rust = reference_run(e);
-    assert_eq!(
-        c, rust,
-        "{}: C master and in-process run differ",
-        e.identifier
-    );
-    println!(
-        "{}: C master passed, {} values identical to the in-process run",
-        fmu.display(),
-        c.len()
-    );
+    if compare_values {
+        let rust = reference_run(e);
+        assert_eq!(
+            c, rust,
+            "{}: C master and in-process run differ",
+            e.identifier
+        );
+        println!(
+            "{}: C master passed, {} values identical to the in-process run",
+            fmu.display(),
+            c.len()
+        );
+    } else {
+        println!("{}: C master passed", fmu.display());
+    }
 }
 
 #[test]
 fn c_master_on_freshly_packed_fmus() {
     for (e, fmu) in common::pack_all("c-master") {
-        check(e, &fmu, "c-master");
+        check(e, &fmu, "c-master", true);
     }
 }
 
@@ -228,6 +242,6 @@ fn c_master_on_shipped_fmus() {
             );
             continue;
         }
-        check(e, &fmu, "shipped");
+        check(e, &fmu, "shipped", false);
     }
 }
