@@ -46,7 +46,6 @@ fn first_real(e: &ModelEntry, c: Causality) -> Option<u32> {
 fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
     let md = e.description;
     let mut c = e.instantiate(InstanceArgs {
-        instance_name: "reference".into(),
         resource_dir: PathBuf::new(),
         logger: Logger::silent(md),
     });

@@ -232,7 +232,6 @@ pub unsafe fn instantiate(
             entry.description,
         );
         let handle: Handle = entry.instantiate(InstanceArgs {
-            instance_name: name,
             resource_dir,
             logger,
         });

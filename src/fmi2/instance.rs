@@ -29,9 +29,9 @@ fn times_match(a: f64, b: f64) -> bool {
     (a - b).abs() <= TIME_REL_TOL * a.abs().max(b.abs()).max(1.0)
 }
 
-/// What an instance is made from.
+/// What an instance is made from (the instance name lives in the logger,
+/// the only place that uses it).
 pub struct InstanceArgs {
-    pub instance_name: String,
     pub resource_dir: PathBuf,
     pub logger: Logger,
 }
@@ -173,7 +173,6 @@ impl<M: Model> Instance<M> {
             }
             slot[vr] = i;
         }
-        let _ = args.instance_name;
         Instance {
             md,
             guid,
@@ -320,7 +319,6 @@ impl<M: Model> Instance<M> {
                 return Err(format!("step [{t}, {end}] ends past the stop time {stop}"));
             }
         }
-        self.refresh()?;
         self.logger.take_worst();
         let mut model = self
             .s
@@ -608,7 +606,6 @@ mod tests {
         Instance::new(
             "guid".into(),
             InstanceArgs {
-                instance_name: "i".into(),
                 resource_dir: PathBuf::new(),
                 logger: Logger::silent(md),
             },
@@ -751,7 +748,6 @@ mod tests {
         let other: Instance<Conformance> = Instance::new(
             "other".into(),
             InstanceArgs {
-                instance_name: "o".into(),
                 resource_dir: PathBuf::new(),
                 logger: Logger::silent(Conformance::description()),
             },
