@@ -56,7 +56,7 @@ pub struct Inputs {
 }
 
 /// Discrete part of the state: everything the switching events change.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Mode {
     pub rails: [RailState; 4],
     pub airborne: [bool; 4],
@@ -66,19 +66,6 @@ pub struct Mode {
     /// First rail contact happened (pivot of the offset yaw active).
     pub contact_started: bool,
     pub bumper_stopped: bool,
-}
-
-impl Default for Mode {
-    fn default() -> Self {
-        Mode {
-            rails: [RailState::default(); 4],
-            airborne: [false; 4],
-            wheel_blocked: [false; 2],
-            in_stop: [false; 4],
-            contact_started: false,
-            bumper_stopped: false,
-        }
-    }
 }
 
 /// Every intermediate quantity of one evaluation (used for the derivatives,
@@ -120,6 +107,7 @@ pub struct Eval {
     pub p_damp: f64,
     pub p_brake: f64,
     pub p_stop: f64,
+    pub p_bumper: f64,
 }
 
 /// Parameters plus the derived geometry, the inputs and the discrete mode.
@@ -233,6 +221,9 @@ impl Vehicle {
         let p = &self.p;
         let (st, ct) = y[ix::TH].sin_cos();
         let (sp, cp) = y[ix::PHI].sin_cos();
+        // beyond ~84 deg of yaw the rail geometry is meaningless (the rails
+        // are long unloaded then); the floor only keeps the numbers finite
+        let cp = cp.max(0.1);
         let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
@@ -307,8 +298,16 @@ impl Vehicle {
             let dd = -y[ix::VZ] + xk * ct * wth - yk * cps * wpsi;
             e.susp_defl[k] = d;
             e.susp_rate[k] = dd;
-            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
-            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            let (ks, c) = if k < 2 {
+                (p.ks_f, p.c_f)
+            } else {
+                (p.ks_r, p.c_r)
+            };
+            let stop = if md.in_stop[k] {
+                p.k_stop * (d - p.susp_stop)
+            } else {
+                0.0
+            };
             e.stop_force[k] = stop;
             let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
             e.support_raw[k] = raw;
@@ -337,7 +336,11 @@ impl Vehicle {
             let lam = tyre::slip(v_hub, omega, p.rw, p.slip_v_eps);
             e.slip[k] = lam;
             let blocked = k < 2 && md.wheel_blocked[k];
-            let fb = if blocked { 0.0 } else { tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k] };
+            let fb = if blocked {
+                0.0
+            } else {
+                tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k]
+            };
             e.fb[k] = fb;
             let tb = self.inputs.brake_torque[k].max(0.0) * (omega / p.brake_omega_eps).tanh();
             e.tb_applied[k] = tb;
@@ -383,7 +386,10 @@ impl Vehicle {
             }
             e.apsi = m_roll / p.ixx;
             if md.contact_started && !md.bumper_stopped {
-                e.aphb = m_bumper / p.izzb;
+                // plastic hinge of the bumper beam at the barrier edge
+                let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
+                e.aphb = (m_bumper - hinge) / p.izzb;
+                e.p_bumper = hinge * y[ix::WPHB];
             }
         }
         for k in 0..2 {
@@ -406,17 +412,19 @@ impl Vehicle {
             dy[ix::WPHI] = e.aphi;
             dy[ix::PSI] = y[ix::WPSI];
             dy[ix::WPSI] = e.apsi;
-            let moving = self.mode.contact_started && !self.mode.bumper_stopped;
+            // the stopped bumper part turns with the body
+            let moving = self.mode.contact_started;
             dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
-            dy[ix::WPHB] = e.aphb;
+            let side = self.p.offset_side as f64;
+            dy[ix::WPHB] = if self.mode.bumper_stopped {
+                side * e.aphi
+            } else {
+                e.aphb
+            };
         } else {
-            for i in ix::PHI..=ix::WPHB {
-                dy[i] = 0.0;
-            }
+            dy[ix::PHI..=ix::WPHB].fill(0.0);
         }
-        for k in 0..4 {
-            dy[ix::OMEGA + k] = e.domega[k];
-        }
+        dy[ix::OMEGA..ix::OMEGA + 4].copy_from_slice(&e.domega);
         dy[ix::E_RAIL] = e.p_rail;
         dy[ix::E_TYRE] = e.p_tyre;
         dy[ix::E_DAMP] = e.p_damp;
@@ -451,22 +459,31 @@ impl Vehicle {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
                 g[4 + i] = -1.0;
             }
-            if self.rail_via_bumper[i] && !md.contact_started {
-                // the bumper part only transmits load once the impact began
-                g[i] = g[i].min(-1e-12);
-            }
         }
         let (st, _) = y[ix::TH].sin_cos();
         let sps = y[ix::PSI].sin();
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
             let d = -y[ix::Z] + xk * st - yk * sps;
-            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH] - yk * y[ix::PSI].cos() * y[ix::WPSI];
-            let (ks, c) = if k < 2 { (p.ks_f, p.c_f) } else { (p.ks_r, p.c_r) };
-            let stop = if md.in_stop[k] { p.k_stop * (d - p.susp_stop) } else { 0.0 };
+            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH]
+                - yk * y[ix::PSI].cos() * y[ix::WPSI];
+            let (ks, c) = if k < 2 {
+                (p.ks_f, p.c_f)
+            } else {
+                (p.ks_r, p.c_r)
+            };
+            let stop = if md.in_stop[k] {
+                p.k_stop * (d - p.susp_stop)
+            } else {
+                0.0
+            };
             let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
             g[8 + k] = if md.airborne[k] { raw } else { -raw };
-            g[14 + k] = if md.in_stop[k] { p.susp_stop - d } else { d - p.susp_stop };
+            g[14 + k] = if md.in_stop[k] {
+                p.susp_stop - d
+            } else {
+                d - p.susp_stop
+            };
         }
         for k in 0..2 {
             g[12 + k] = if md.wheel_blocked[k] || !self.wheel_behind_barrier[k] {
@@ -475,12 +492,24 @@ impl Vehicle {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
             };
         }
-        g[18] = if self.offset() && !md.bumper_stopped { y[ix::PHB] - p.bumper_max_rot } else { -1.0 };
+        // stop relative to the body: the part folds against the structure
+        // (the outer side of the face turns forward by side * yaw)
+        let side = p.offset_side as f64;
+        g[18] = if self.offset() && !md.bumper_stopped {
+            y[ix::PHB] - side * y[ix::PHI] - p.bumper_max_rot
+        } else {
+            -1.0
+        };
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
     /// modified (bumper stop). Returns short descriptions of what happened.
-    pub fn apply_events(&mut self, y: &mut State, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
+    pub fn apply_events(
+        &mut self,
+        y: &mut State,
+        fired: &[bool; N_SWITCH],
+        log: &mut Vec<EventKind>,
+    ) {
         let p = self.p.clone();
         for i in 0..4 {
             let (d, _) = self.rail_kinematics(y, i);
@@ -519,7 +548,11 @@ impl Vehicle {
         for k in 0..4 {
             if fired[8 + k] {
                 self.mode.airborne[k] = !self.mode.airborne[k];
-                log.push(if self.mode.airborne[k] { EventKind::LiftOff(k) } else { EventKind::TouchDown(k) });
+                log.push(if self.mode.airborne[k] {
+                    EventKind::LiftOff(k)
+                } else {
+                    EventKind::TouchDown(k)
+                });
             }
             if fired[14 + k] {
                 self.mode.in_stop[k] = !self.mode.in_stop[k];
@@ -534,7 +567,8 @@ impl Vehicle {
         }
         if fired[18] {
             self.mode.bumper_stopped = true;
-            y[ix::WPHB] = 0.0;
+            // plastic stop: from now on the part turns with the body
+            y[ix::WPHB] = self.p.offset_side as f64 * y[ix::WPHI];
             log.push(EventKind::BumperStop);
         }
     }
@@ -543,7 +577,11 @@ impl Vehicle {
     /// (for the balance tests): kinetic + potential.
     pub fn mechanical_energy(&self, y: &State) -> f64 {
         let p = &self.p;
-        let vy = if self.pivot() { -y[ix::WPHI] * (-y[ix::X]) } else { 0.0 };
+        let vy = if self.pivot() {
+            -y[ix::WPHI] * (-y[ix::X])
+        } else {
+            0.0
+        };
         let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
             + 0.5 * p.iyy * y[ix::WTH].powi(2)
             + 0.5 * p.izz * y[ix::WPHI].powi(2)
@@ -552,14 +590,18 @@ impl Vehicle {
             + p.m * G * y[ix::Z];
         for k in 0..4 {
             e += 0.5 * p.iw * y[ix::OMEGA + k].powi(2);
-            if !self.mode.airborne[k] {
-                let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-                let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
-                let ks = if k < 2 { p.ks_f } else { p.ks_r };
-                // potential of the support force W + ks d (the static share
-                // carries the weight; its potential cancels m g z at rest)
-                e += self.w_static[k] * d + 0.5 * ks * d * d;
-            }
+            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+            let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
+            let ks = if k < 2 { p.ks_f } else { p.ks_r };
+            let w = self.w_static[k];
+            // potential of the clamped support force max(0, W + ks d): the
+            // static share carries the weight (its potential cancels m g z
+            // at rest); a wheel in the air sits at the minimum -W^2 / (2 ks)
+            e += if w + ks * d > 0.0 {
+                w * d + 0.5 * ks * d * d
+            } else {
+                -w * w / (2.0 * ks)
+            };
         }
         e
     }

@@ -1,20 +1,61 @@
-"""Shared fixtures: the FMUs and the study binary, built from the sources.
+"""Where the FMUs under test are.
 
-The FMUs are packed into target/pytest-fmus (not fmus/) so a test never runs
-on a stale build; set VDCS_FMUS to use a folder of already built FMUs.
+The conformance FMU of the FMI layer is written by
+`cargo run --release --bin package -- --conformance target/conformance`
+(scripts/test-all.sh does it); the project FMUs are fmus/<id>.fmu for every
+modelDescription/<id>.xml. A missing conformance FMU is an error, a missing
+project FMU is skipped with a message.
 """
+
 import os
-import subprocess
-import sys
+import pathlib
 
 import pytest
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CONFORMANCE_ID = "Fmi2Conformance"
+CONFORMANCE_FMU = pathlib.Path(
+    os.environ.get("VDCS_CONFORMANCE_FMU", ROOT / "target" / "conformance" / f"{CONFORMANCE_ID}.fmu")
+)
+
+
+def project_ids():
+    return sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml") if p.stem != CONFORMANCE_ID)
+
+
+def all_fmu_params():
+    params = [pytest.param(CONFORMANCE_FMU, id=CONFORMANCE_ID)]
+    params += [pytest.param(ROOT / "fmus" / f"{i}.fmu", id=i) for i in project_ids()]
+    return params
+
+
+def require(path):
+    """Fail for the conformance FMU, skip for a project FMU not built yet."""
+    path = pathlib.Path(path)
+    if path.is_file():
+        return str(path)
+    if path == CONFORMANCE_FMU:
+        pytest.fail(f"{path} missing: run scripts/test-all.sh "
+                    "(or cargo run --release --bin package -- --conformance target/conformance)")
+    pytest.skip(f"{path} not built (cargo build --release && cargo run --release --bin package)")
+
+
+@pytest.fixture
+def conformance_fmu():
+    return require(CONFORMANCE_FMU)
+
+
+# ---- the study's fixtures (test_fmpy_study.py, test_ssp.py, test_third_party.py) ----
+# Its FMUs are packed into target/pytest-fmus (not fmus/) so these tests
+# never run on a stale build; set VDCS_FMUS to use a folder of built FMUs.
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "scripts"))
 
 
 def cargo(*args):
-    subprocess.run(["cargo", *args], cwd=ROOT, check=True)
+    subprocess.run(["cargo", *args], cwd=str(ROOT), check=True)
 
 
 @pytest.fixture(scope="session")
@@ -22,7 +63,7 @@ def fmus_dir():
     given = os.environ.get("VDCS_FMUS")
     if given:
         return given
-    out = os.path.join(ROOT, "target", "pytest-fmus")
+    out = str(ROOT / "target" / "pytest-fmus")
     cargo("build", "--release", "--lib")
     cargo("run", "--release", "--quiet", "--bin", "package", "--", "--out", out)
     return out
@@ -31,7 +72,7 @@ def fmus_dir():
 @pytest.fixture(scope="session")
 def study_bin():
     cargo("build", "--release", "--quiet", "--bin", "study")
-    return os.path.join(ROOT, "target", "release", "study")
+    return str(ROOT / "target" / "release" / "study")
 
 
 def run_master(study_bin, fmus_dir, out_dir, *args):

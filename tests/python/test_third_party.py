@@ -13,7 +13,7 @@ from conftest import ROOT, run_master
 
 
 def build_fmu(tmp_path):
-    fixtures = os.path.join(ROOT, "tests", "fixtures")
+    fixtures = os.path.join(str(ROOT), "tests", "fixtures")
     so = os.path.join(str(tmp_path), "ThirdPartyBrake.so")
     subprocess.run([os.environ.get("CC", "cc"), "-shared", "-fPIC", "-O2", "-o", so,
                     os.path.join(fixtures, "ThirdPartyBrake.c"), "-lm"], check=True)
@@ -26,7 +26,7 @@ def build_fmu(tmp_path):
 
 def test_both_masters_couple_a_third_party_controller(tmp_path, fmus_dir, study_bin):
     fmu = build_fmu(tmp_path)
-    mapping = os.path.join(ROOT, "examples", "third_party_brake.map")
+    mapping = os.path.join(str(ROOT), "examples", "third_party_brake.map")
     out = tmp_path / "out"
     study, runs = run_master(study_bin, fmus_dir, out, "--no-ssp", "--scenarios", "full", "--cases", "abs",
                              "--speeds", "55", "--controller-fmu", fmu, "--mapping", mapping)
