@@ -36,6 +36,9 @@ fn main() {
     // stable, so it is compiled from C into a static library linked into
     // the rlib (the study binary and the tests use the master through it).
     println!("cargo:rerun-if-changed=src/master/logger.c");
-    cc::Build::new().file("src/master/logger.c").warnings(true).compile("vdcs_master_logger");
+    cc::Build::new()
+        .file("src/master/logger.c")
+        .warnings(true)
+        .compile("vdcs_master_logger");
     // ---- end of study section ----
 }

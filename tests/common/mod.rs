@@ -139,7 +139,11 @@ pub fn project_fmus() -> PathBuf {
         Some(d) => PathBuf::from(d),
         None => {
             let packed = pack_all("study");
-            packed[0].1.parent().expect("packed into a folder").to_path_buf()
+            packed[0]
+                .1
+                .parent()
+                .expect("packed into a folder")
+                .to_path_buf()
         }
     })
     .clone()
