@@ -83,3 +83,47 @@ fn a_c_fmu_feeds_a_rust_fmu() {
     assert!(f > 0.5 * fmax, "front force {f} of {fmax}");
     sys.terminate().unwrap();
 }
+
+#[test]
+fn first_inputs_are_the_outputs_after_initialization_or_zero_on_request() {
+    use vdcs_crash::master::FirstInputs;
+    let dir = common::project_fmus();
+    let scratch = common::scratch("master_first_inputs");
+    let plant = Fmu::load(&dir.join("CrashPlant.fmu")).unwrap();
+    let brake = Fmu::load(&common::build_third_party_fmu(&scratch, None)).unwrap();
+    let decay: f64 = (-1e-3 / 0.01f64).exp();
+    for (mode, late_steps) in [(FirstInputs::Outputs, 0), (FirstInputs::Zero, 1)] {
+        let mut sys = System::new(vec![
+            Slave::instantiate(&plant, "plant", false).unwrap(),
+            Slave::instantiate(&brake, "brake", false).unwrap(),
+        ])
+        .unwrap();
+        sys.set_first_inputs(mode);
+        sys.connect(
+            &Port::new("plant", "vehicle_speed"),
+            &Port::new("brake", "v"),
+        )
+        .unwrap();
+        sys.slave_mut("plant")
+            .unwrap()
+            .set_by_name("v0", 20.0)
+            .unwrap();
+        sys.slave_mut("plant")
+            .unwrap()
+            .set_by_name("d0", 1000.0)
+            .unwrap();
+        sys.initialize(0.0, None).unwrap();
+        for k in 0..10 {
+            sys.step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        // The brake sees 20 m/s (> v_off) from the first step, or from the
+        // second when the first inputs are zero.
+        let t = sys
+            .slave("brake")
+            .unwrap()
+            .get_by_name("torque_front")
+            .unwrap();
+        let expect = 2000.0 * (1.0 - decay.powi(10 - late_steps));
+        assert!((t - expect).abs() < 1e-9, "{mode:?}: {t} vs {expect}");
+    }
+}
