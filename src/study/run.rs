@@ -493,5 +493,83 @@ pub fn run(
     settings: &Settings,
 ) -> Result<RunResult, Error> {
     let solution = solve_case(fmus, scenario, case, speed_kmh, settings)?;
-    crash_run(fmus, scenario, case, speed_kmh, solution, settings)
+    let r = crash_run(fmus, scenario, case, speed_kmh, solution, settings)?;
+    check_impact(&r)?;
+    Ok(r)
+}
+
+/// The crash run itself must show the impact the solve aimed at: first
+/// contact at T_IMPACT and the nominal speed then, as the plant saw them.
+pub fn check_impact(r: &RunResult) -> Result<(), Error> {
+    let what = format!(
+        "{} {} {} km/h",
+        r.scenario.name(),
+        r.case.name(),
+        r.speed_kmh
+    );
+    let dv = r.impact_speed - r.speed_kmh / 3.6;
+    if dv.is_nan() || dv.abs() >= SPEED_REQUIRED {
+        return Err(Error::new(format!(
+            "{what}: impact speed {} m/s is {dv:e} m/s off the nominal",
+            r.impact_speed
+        )));
+    }
+    // The barrier is placed to CONTACT_TIME_TOLERANCE; allow for the
+    // plant's event location.
+    let dt = r.impact_time - T_IMPACT;
+    if dt.is_nan() || dt.abs() >= 1e-6 {
+        return Err(Error::new(format!(
+            "{what}: first contact at {} s, not {T_IMPACT} s",
+            r.impact_time
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(impact_time: f64, impact_speed: f64) -> RunResult {
+        RunResult {
+            scenario: Scenario::Full,
+            case: Case::Abs,
+            speed_kmh: 36.0,
+            solution: Solution {
+                v0: 20.0,
+                d0: 20.0,
+                speed: 10.0,
+                evaluations: 2,
+            },
+            maxima: Maxima::default(),
+            impact_time,
+            impact_speed,
+            end_time: 3.0,
+            came_to_rest: true,
+            history: History::default(),
+        }
+    }
+
+    #[test]
+    fn the_impact_check_holds_the_run_to_the_requirement() {
+        assert!(check_impact(&result(1.5, 10.0009)).is_ok());
+        assert!(check_impact(&result(1.5 + 5e-7, 9.9991)).is_ok());
+        let e = check_impact(&result(1.5, 10.0011)).unwrap_err().to_string();
+        assert!(e.contains("off the nominal"), "{e}");
+        assert!(check_impact(&result(1.4994, 10.0))
+            .unwrap_err()
+            .to_string()
+            .contains("first contact"));
+        // No contact at all: the plant reports -1.
+        assert!(check_impact(&result(-1.0, -1.0)).is_err());
+        assert!(check_impact(&result(f64::NAN, 10.0)).is_err());
+    }
+
+    #[test]
+    fn communication_points_are_counted_not_accumulated() {
+        assert_eq!(steps_to(1.5, 1e-3), 1500);
+        assert_eq!(steps_to(6.5, 1e-3), 6500);
+        assert_eq!(steps_to(0.2, 1e-3), 200);
+        assert_eq!(steps_to(1.5, 2e-3), 750);
+    }
 }
