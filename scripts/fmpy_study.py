@@ -378,6 +378,13 @@ def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, 
     }
     out.update(dict(zip(STUDY_COLUMNS, values)))
     sys_.free()
+    # As the master (src/study/run.rs check_impact): the run must show the
+    # impact the solve aimed at.
+    dv = out["impact_speed"] - speed_kmh / 3.6
+    if not abs(dv) < SPEED_REQUIRED:
+        raise RuntimeError("impact speed %r m/s is %r m/s off the nominal" % (out["impact_speed"], dv))
+    if not abs(out["impact_time"] - T_IMPACT) < 1e-6:
+        raise RuntimeError("first contact at %r s, not %r s" % (out["impact_time"], T_IMPACT))
     return out
 
 
