@@ -24,17 +24,26 @@ MAXIMA = {"max_deformation_m": ("plant.max_crush", 1.0), "max_deceleration_g": (
           "max_pitch_acc_deg_s2": ("plant.max_pitch_acc", 57.29577951308232)}
 
 
-def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin):
-    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", "abs", "--speeds", "70",
+CASES = {
+    # case: (components, connections: ABS 4 wheel speeds + speed in, 4 torques
+    # back; AS pitch, pitch rate, 4 deflections, speed in, 4 forces back)
+    "abs": ({"plant", "abs"}, 9),
+    "anti_pitch": ({"plant", "abs", "suspension"}, 9 + 11),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
+    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", case, "--speeds", "70",
                              "--t-end", str(T_END), "--zero-first-inputs")
-    ssp = os.path.join(str(tmp_path), "ssp", "abs.ssp")
+    ssp = os.path.join(str(tmp_path), "ssp", case + ".ssp")
+    components, n_connections = CASES[case]
     with zipfile.ZipFile(ssp) as z:
         names = set(z.namelist())
     assert {"SystemStructure.ssd", "resources/CrashPlant.fmu", "resources/AbsController.fmu"} <= names
     ssd = read_ssd(ssp, validate=True)
-    comps = {c.name for c in ssd.system.elements}
-    assert comps == {"plant", "abs"}
-    assert len(ssd.system.connections) >= 9  # 4 wheel speeds + vehicle speed in, 4 torques back
+    assert {c.name for c in ssd.system.elements} == components
+    assert len(ssd.system.connections) == n_connections
 
     # The parameters written in the file, which fmpy would ignore, given to
     # it as a parameter set: this checks that the file records the run.
@@ -46,6 +55,8 @@ def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin):
                 written += [Parameter(name=c.name + "." + p.name, type=p.type, value=p.value) for p in ps.parameters]
     values = {p.name: p.value for p in written}
     assert values["plant.scenario"] == "0"
+    if case == "anti_pitch":
+        assert values["suspension.mode"] == "1"
     assert float(values["plant.v0"]) == float(r["v0_m_s"])
     assert float(values["plant.d0"]) == float(r["d0_m"])
     params = ParameterSet(name="run", parameters=written)
