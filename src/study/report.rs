@@ -116,6 +116,7 @@ pub fn markdown(
         }
         s.push('\n');
     }
+    s.push_str(&headline(rows));
     s.push_str(&offset_table(rows));
     if !failures.is_empty() {
         s.push_str("## Failed runs\n\n");
@@ -146,6 +147,41 @@ pub fn markdown(
         ));
     }
     s
+}
+
+/// The paper's headline: how much ABS + under-pitch lowers maximum pitch
+/// and pitch acceleration against free rolling, model beside paper.
+fn headline(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "## Reduction by ABS + under-pitch against free rolling (full frontal)\n\n\
+         | speed (km/h) | max pitch: model | paper | max pitch acc.: model | paper |\n\
+         | --- | --- | --- | --- | --- |\n",
+    );
+    let mut any = false;
+    for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+        let (Some(fr), Some(up)) = (
+            find(rows, Case::FreeRolling, v),
+            find(rows, Case::UnderPitch, v),
+        ) else {
+            continue;
+        };
+        any = true;
+        let cut = |m: f64, r: f64| format!("{:.0} %", (1.0 - m / r) * 100.0);
+        let p = |metric: usize, case: usize| TABLE2[metric].2[case][si];
+        s.push_str(&format!(
+            "| {v} | {} | {} | {} | {} |\n",
+            cut(up.values[2], fr.values[2]),
+            cut(p(2, 3), p(2, 0)),
+            cut(up.values[3], fr.values[3]),
+            cut(p(3, 3), p(3, 0)),
+        ));
+    }
+    s.push('\n');
+    if any {
+        s
+    } else {
+        String::new()
+    }
 }
 
 /// The offset results, predicted from the physics (spec section 8: no
