@@ -67,11 +67,11 @@ pub const SET_NAMES: [&str; 5] = ["NB", "NS", "ZE", "PS", "PB"];
 /// rate classes, so the engine behaves like a saturating PD controller near
 /// the target and like full authority far from it.
 pub const DEFAULT_RULES: [[i32; 5]; 5] = [
-    [-2, -2, -2, -1, 0],
+    [-2, -2, -2, -2, 0],
     [-2, -2, -1, 0, 1],
     [-2, -1, 0, 1, 2],
     [-1, 0, 1, 2, 2],
-    [0, 1, 2, 2, 2],
+    [0, 2, 2, 2, 2],
 ];
 
 /// Design parameters (defaults and their reasoning: docs/controllers.md).
@@ -117,12 +117,13 @@ impl Default for AsParams {
             travel_margin: 0.01,
             response_time: 0.04,
             activation_time: 0.0,
-            pitch_error_range: 0.25_f64.to_radians(),
+            pitch_error_range: 0.5_f64.to_radians(),
             pitch_rate_range: 5.0_f64.to_radians(),
             target_pitch: 0.0,
-            // -(v_kmh - 10) / 31 deg: 3.6 / 31 deg per m/s above 10 km/h.
-            target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
-            target_pitch_offset_speed: 10.0 / 3.6,
+            // -(v_kmh - 8) / 21.2 deg: 0.17 deg per m/s above 8 km/h,
+            // tuned on the coupled plant (docs/controllers.md).
+            target_pitch_gain: 0.17_f64.to_radians(),
+            target_pitch_offset_speed: 8.0 / 3.6,
             target_pitch_min: -4.0_f64.to_radians(),
             impact_speed: 55.0 / 3.6,
             rules: DEFAULT_RULES,
@@ -541,8 +542,9 @@ mod tests {
 
     #[test]
     fn target_schedule() {
-        // The documented schedule: -(v - 10) / 31 deg with v in km/h,
-        // floored at target_pitch_min.
+        // The schedule of crash-model.md section 9, -(v - 10) / 31 deg with
+        // v in km/h, expressed in the parameters; floored at
+        // target_pitch_min.
         for (kmh, deg) in [
             (25.0, -15.0 / 31.0),
             (55.0, -45.0 / 31.0),
@@ -552,6 +554,8 @@ mod tests {
             let p = AsParams {
                 mode: Mode::UnderPitch,
                 impact_speed: kmh / 3.6,
+                target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
+                target_pitch_offset_speed: 10.0 / 3.6,
                 ..AsParams::default()
             };
             assert!(

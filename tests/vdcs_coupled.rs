@@ -25,7 +25,12 @@ enum Case {
     UnderPitch,
 }
 
-const CASES: [Case; 4] = [Case::FreeRolling, Case::Abs, Case::AntiPitch, Case::UnderPitch];
+const CASES: [Case; 4] = [
+    Case::FreeRolling,
+    Case::Abs,
+    Case::AntiPitch,
+    Case::UnderPitch,
+];
 
 /// The paper's Table 2 (full frontal): per case, per speed,
 /// (crush m, decel g, pitch deg, pitch acc deg/s^2).
@@ -62,6 +67,27 @@ fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
     }
 }
 
+/// Exploration only (retuning the defaults): VDCS_AS="name=value,..."
+/// overrides active suspension parameters (angles in deg).
+fn explore_overrides(p: &mut AsParams) {
+    let Ok(spec) = std::env::var("VDCS_AS") else {
+        return;
+    };
+    for kv in spec.split(',') {
+        let (k, v) = kv.split_once('=').unwrap();
+        let v: f64 = v.parse().unwrap();
+        match k {
+            "err" => p.pitch_error_range = v.to_radians(),
+            "rate" => p.pitch_rate_range = v.to_radians(),
+            "resp" => p.response_time = v,
+            "gain" => p.target_pitch_gain = v.to_radians(),
+            "off" => p.target_pitch_offset_speed = v / 3.6,
+            "t0" => p.target_pitch = v.to_radians(),
+            _ => panic!("unknown override {k}"),
+        }
+    }
+}
+
 struct Controllers {
     abs: Option<Abs>,
     susp: Option<ActiveSuspension>,
@@ -76,12 +102,13 @@ impl Controllers {
             _ => None,
         };
         let susp = mode.map(|mode| {
-            ActiveSuspension::new(AsParams {
+            let mut p = AsParams {
                 mode,
                 impact_speed,
                 ..AsParams::default()
-            })
-            .unwrap()
+            };
+            explore_overrides(&mut p);
+            ActiveSuspension::new(p).unwrap()
         });
         Controllers { abs, susp }
     }
@@ -123,14 +150,18 @@ struct Row {
     pitch: f64,
     /// Largest |pitch acceleration|, deg/s^2.
     pitch_acc: f64,
-    /// Pitch at the impact, deg.
+    /// Pitch (deg), pitch rate (deg/s) and front active force (N) at the
+    /// impact.
     pitch_at_impact: f64,
+    rate_at_impact: f64,
+    force_at_impact: f64,
     v0_kmh: f64,
 }
 
 /// Run `case` from t = 0 with initial speed `v0` and gap `d0` to `t_end`.
-/// Returns the plant, the largest nose-down pitch and the pitch at 1.5 s.
-fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f64, f64) {
+/// Returns the plant, the largest nose-down pitch and (pitch, pitch rate,
+/// front active force) at 1.5 s.
+fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f64, [f64; 3]) {
     let p = VehicleParams {
         v0,
         d0,
@@ -139,28 +170,52 @@ fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f
     let mut plant = Plant::new(p, 0.0).unwrap();
     let mut c = Controllers::new(case, impact_speed);
     let n = (t_end / H).round() as usize;
-    let (mut pitch_max, mut pitch_impact) = (f64::NEG_INFINITY, 0.0);
+    let (mut pitch_max, mut at_impact) = (f64::NEG_INFINITY, [0.0; 3]);
     for i in 0..n {
         let t = i as f64 * H;
         let y = plant.outputs();
         if i == (PRE_IMPACT / H).round() as usize {
-            pitch_impact = y.pitch;
+            at_impact = [y.pitch, y.pitch_rate, c.outputs().as_force[0]];
         }
         pitch_max = pitch_max.max(y.pitch);
         let u = c.outputs();
-        plant.step(u, H).unwrap_or_else(|e| panic!("{case:?} t = {}: {}", e.reached_time, e.reason));
+        if trace() && t > trace_from() && d0 < 1e3 && i % 2 == 0 {
+            let ph: Vec<i32> = c.abs.as_ref().map_or(vec![], |a| {
+                a.wheels.iter().map(|w| w.phase.code()).collect()
+            });
+            println!(
+                "{t:.3} v {:7.3} ax {:6.2}g crush {:.3} pitch {:6.2} as {:?} defl {:?} tb {:?} fb {:?} fz {:?} slip {:?} ph {:?}",
+                y.vehicle_speed,
+                y.decel_g,
+                y.front_crush,
+                y.pitch.to_degrees(),
+                u.as_force.map(|x| x.round()),
+                y.susp_defl.map(|x| (x * 1000.0).round()),
+                u.brake_torque.map(|x| x.round()),
+                y.tyre_force.map(|x| x.round()),
+                y.tyre_load.map(|x| x.round()),
+                y.slip.map(|x| (x * 100.0).round() / 100.0),
+                ph,
+            );
+        }
+        plant
+            .step(u, H)
+            .unwrap_or_else(|e| panic!("{case:?} t = {}: {}", e.reached_time, e.reason));
         c.step(t, &y);
     }
     pitch_max = pitch_max.max(plant.outputs().pitch);
-    (plant, pitch_max, pitch_impact)
+    (plant, pitch_max, at_impact)
 }
 
-/// Speed at PRE_IMPACT and distance travelled by then, barrier out of reach.
+/// Speed at PRE_IMPACT and the gap that makes the first rail touch the
+/// barrier then (the rail ends move with the pitch, so this is not just the
+/// body's travel), barrier out of reach.
 fn approach(case: Case, v0: f64, impact_speed: f64) -> (f64, f64) {
     let far = 1e4;
     let (plant, _, _) = run(case, v0, far, impact_speed, PRE_IMPACT);
-    let y = plant.outputs();
-    (y.vehicle_speed, far - y.distance)
+    let defl = plant.eval().rail_defl;
+    let closest = defl.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    (plant.outputs().vehicle_speed, far + closest)
 }
 
 /// One case at one nominal impact speed (km/h): the initial speed is solved
@@ -171,26 +226,57 @@ fn crash(case: Case, kmh: f64) -> Row {
     let (v0, d0) = if case == Case::FreeRolling {
         (v_imp, PRE_IMPACT * v_imp)
     } else {
+        // Bracketed secant (Illinois): the ABS switching makes the final
+        // speed a slightly discontinuous function of v0, which can throw a
+        // plain secant off.
         let f = |v0: f64| approach(case, v0, v_imp).0 - v_imp;
-        let (mut a, mut b) = (v_imp + 0.9 * 9.81 * PRE_IMPACT, v_imp + 1.0 * 9.81 * PRE_IMPACT);
+        let (mut a, mut b) = (
+            v_imp + 0.7 * 9.81 * PRE_IMPACT,
+            v_imp + 1.1 * 9.81 * PRE_IMPACT,
+        );
         let (mut fa, mut fb) = (f(a), f(b));
-        for _ in 0..20 {
-            if fb.abs() < 1e-7 {
+        assert!(
+            fa < 0.0 && fb > 0.0,
+            "{case:?} {kmh}: no bracket ({fa}, {fb})"
+        );
+        let mut side = 0;
+        for _ in 0..60 {
+            if fb.abs() < 1e-3 || (b - a).abs() < 1e-9 {
                 break;
             }
             let c = b - fb * (b - a) / (fb - fa);
-            a = b;
-            fa = fb;
-            b = c;
-            fb = f(b);
+            let fc = f(c);
+            if fc > 0.0 {
+                b = c;
+                fb = fc;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            } else {
+                a = c;
+                fa = fc;
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            }
+            if fa.abs() < fb.abs() && fa.abs() < 1e-3 {
+                std::mem::swap(&mut a, &mut b);
+                std::mem::swap(&mut fa, &mut fb);
+                break;
+            }
         }
-        assert!(fb.abs() < 1e-5, "{case:?} {kmh}: secant did not converge ({fb})");
+        assert!(
+            fb.abs() < 1e-2,
+            "{case:?} {kmh}: impact speed not reached ({fb} m/s off)"
+        );
         (b, approach(case, b, v_imp).1)
     };
-    let (plant, pitch_max, pitch_impact) = run(case, v0, d0, v_imp, PRE_IMPACT + POST_IMPACT);
+    let (plant, pitch_max, at_impact) = run(case, v0, d0, v_imp, PRE_IMPACT + POST_IMPACT);
     let m = plant.maxima();
     assert!(
-        (m.impact_speed - v_imp).abs() < 1e-3 && (m.impact_time - PRE_IMPACT).abs() < 2e-3,
+        (m.impact_speed - v_imp).abs() < 5e-2 && (m.impact_time - PRE_IMPACT).abs() < 1e-3,
         "{case:?} {kmh}: impact at {} s, {} m/s",
         m.impact_time,
         m.impact_speed
@@ -200,26 +286,54 @@ fn crash(case: Case, kmh: f64) -> Row {
         decel_g: m.decel_g,
         pitch: pitch_max.to_degrees(),
         pitch_acc: m.pitch_acc.to_degrees(),
-        pitch_at_impact: pitch_impact.to_degrees(),
+        pitch_at_impact: at_impact[0].to_degrees(),
+        rate_at_impact: at_impact[1].to_degrees(),
+        force_at_impact: at_impact[2],
         v0_kmh: v0 * 3.6,
     }
+}
+
+fn trace_from() -> f64 {
+    std::env::var("VDCS_TRACE_FROM").map_or(PRE_IMPACT - 0.05, |v| v.parse().unwrap())
+}
+
+fn trace() -> bool {
+    std::env::var("VDCS_TRACE").is_ok()
+}
+
+/// Not a check: prints a time history around the impact, for the case and
+/// speed in VDCS_TRACE (e.g. `AntiPitch:40`).
+#[test]
+#[ignore]
+fn trace_one() {
+    let Ok(spec) = std::env::var("VDCS_TRACE") else {
+        return;
+    };
+    let (name, kmh) = spec.split_once(':').unwrap();
+    let case = *CASES.iter().find(|c| format!("{c:?}") == name).unwrap();
+    let r = crash(case, kmh.parse().unwrap());
+    println!("{r:?}");
 }
 
 #[test]
 #[ignore]
 fn table() {
+    let only = std::env::var("VDCS_CASES").unwrap_or_default();
     for case in CASES {
+        if !only.is_empty() && !only.split(',').any(|c| c == format!("{case:?}")) {
+            continue;
+        }
         let ref_rows = paper(case);
         println!("{case:?}");
         println!(
-            "  km/h  v0      crush (paper, err)        decel g (paper, err)       pitch deg (paper, err)     pitch acc deg/s2 (paper, err)  pitch@impact"
+            "  km/h  v0      crush (paper, err)        decel g (paper, err)       pitch deg (paper, err)     pitch acc deg/s2 (paper, err)  at impact: pitch, rate, AS force"
         );
         for (k, kmh) in SPEEDS.iter().enumerate() {
             let r = crash(case, *kmh);
             let (c, d, p, a) = ref_rows[k];
             let e = |x: f64, y: f64| 100.0 * (x - y) / y;
             println!(
-                "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2}",
+                "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2} {:+6.2} {:5.0}",
                 r.v0_kmh,
                 r.crush,
                 e(r.crush, c),
@@ -229,7 +343,9 @@ fn table() {
                 e(r.pitch, p),
                 r.pitch_acc,
                 e(r.pitch_acc, a),
-                r.pitch_at_impact
+                r.pitch_at_impact,
+                r.rate_at_impact,
+                r.force_at_impact
             );
         }
     }
@@ -263,6 +379,11 @@ fn orderings_of_section_7() {
             up.pitch_acc
         );
         // ABS crushes slightly less than free rolling (section 7).
-        assert!(abs.crush < fr.crush, "{kmh} km/h crush ABS {} FR {}", abs.crush, fr.crush);
+        assert!(
+            abs.crush < fr.crush,
+            "{kmh} km/h crush ABS {} FR {}",
+            abs.crush,
+            fr.crush
+        );
     }
 }
