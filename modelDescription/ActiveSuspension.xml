@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{ce470d72-58fc-5837-ebb9-c8a4e6250fd4}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{826e39ab-34aa-27f6-136b-47f213abff3c}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -56,8 +56,8 @@
     <ScalarVariable name="activation_time" valueReference="4" description="Time from which the active suspension acts (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_error_range" valueReference="5" description="Pitch error (pitch - target) at the peak of the outer fuzzy sets NB / PB (default 0.25 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.004363323129985824" min="0"/>
+    <ScalarVariable name="pitch_error_range" valueReference="5" description="Pitch error (pitch - target) at the peak of the outer fuzzy sets NB / PB (default 0.50 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.008726646259971648" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch_rate_range" valueReference="6" description="Pitch rate at the peak of the outer fuzzy sets NB / PB (default 5.0 deg/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.08726646259971647" min="0"/>
@@ -66,10 +66,10 @@
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_gain" valueReference="8" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default 3.6/31 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s/m" start="0.002026833970057931" min="0"/>
+      <Real unit="rad.s/m" start="0.0029670597283903604" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_offset_speed" valueReference="9" description="Under-pitch: impact speed below which only target_pitch applies (default 10 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="2.7777777777777777"/>
+      <Real unit="m/s" start="2.2222222222222223"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
@@ -129,7 +129,7 @@
       <Integer start="-2" min="-2" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="rule_eNB_rPS" valueReference="4" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is PS" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1" min="-2" max="2"/>
+      <Integer start="-2" min="-2" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="rule_eNB_rPB" valueReference="5" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is NB and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="-2" max="2"/>
@@ -183,7 +183,7 @@
       <Integer start="0" min="-2" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="rule_ePB_rNS" valueReference="22" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is NS" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="-2" max="2"/>
+      <Integer start="2" min="-2" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="rule_ePB_rZE" valueReference="23" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is ZE" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2" min="-2" max="2"/>
