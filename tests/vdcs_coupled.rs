@@ -88,6 +88,26 @@ fn explore_overrides(p: &mut AsParams) {
     }
 }
 
+/// Exploration only: VDCS_ABS="name=value,..." overrides ABS parameters.
+fn explore_abs_overrides(p: &mut AbsParams) {
+    let Ok(spec) = std::env::var("VDCS_ABS") else {
+        return;
+    };
+    for kv in spec.split(',') {
+        let (k, v) = kv.split_once('=').unwrap();
+        let v: f64 = v.parse().unwrap();
+        match k {
+            "tf" => p.max_torque_front = v,
+            "tr" => p.max_torque_rear = v,
+            "tau" => p.torque_time_constant = v,
+            "lead" => p.slip_lead_time = v,
+            "vmin" => p.min_speed = v,
+            "hold" => p.standstill_torque = v,
+            _ => panic!("unknown override {k}"),
+        }
+    }
+}
+
 struct Controllers {
     abs: Option<Abs>,
     susp: Option<ActiveSuspension>,
@@ -95,7 +115,11 @@ struct Controllers {
 
 impl Controllers {
     fn new(case: Case, impact_speed: f64) -> Self {
-        let abs = (case != Case::FreeRolling).then(|| Abs::new(AbsParams::default()).unwrap());
+        let abs = (case != Case::FreeRolling).then(|| {
+            let mut p = AbsParams::default();
+            explore_abs_overrides(&mut p);
+            Abs::new(p).unwrap()
+        });
         let mode = match case {
             Case::AntiPitch => Some(Mode::AntiPitch),
             Case::UnderPitch => Some(Mode::UnderPitch),
