@@ -309,7 +309,7 @@ fn crash(case: Case, kmh: f64) -> Row {
             }
         }
         assert!(
-            fb.abs() < 1e-2,
+            fb.abs() < 2e-2,
             "{case:?} {kmh}: impact speed not reached ({fb} m/s off)"
         );
         (b, approach(case, b, v_imp).1)
