@@ -350,8 +350,16 @@ pub(crate) mod tests {
     /// returns (slip extremes after the first cycle, distance, number of
     /// completed release phases).
     fn run_abs(params: AbsParams, v0: f64, v_end: f64, h: f64) -> (f64, f64, f64, usize) {
+        run_abs_on(params, QuarterCar::new(v0), v_end, h)
+    }
+
+    fn run_abs_on(
+        params: AbsParams,
+        mut car: QuarterCar,
+        v_end: f64,
+        h: f64,
+    ) -> (f64, f64, f64, usize) {
         let mut abs = Abs::new(params).unwrap();
-        let mut car = QuarterCar::new(v0);
         let mut t = 0.0;
         let mut cycles = 0; // completed release phases
         let mut last = Phase::Off;
@@ -391,6 +399,23 @@ pub(crate) mod tests {
                 "h {h}: slip left the band: {lo} .. {hi} ({cycles} cycles)"
             );
         }
+    }
+
+    #[test]
+    fn slip_band_on_a_wet_road() {
+        // Same controller, half the friction (mu_o 0.5): the band is a
+        // property of the controller, not of the road it was tuned on.
+        let p = AbsParams::default();
+        let car = QuarterCar {
+            mu_o: 0.5,
+            ..QuarterCar::new(25.0)
+        };
+        let (lo, hi, _, cycles) = run_abs_on(p, car, 2.0 * p.min_speed, 1e-3);
+        assert!(cycles >= 3, "only {cycles} ABS cycles");
+        assert!(
+            lo >= p.slip_low && hi <= p.slip_high,
+            "slip left the band: {lo} .. {hi} ({cycles} cycles)"
+        );
     }
 
     #[test]
