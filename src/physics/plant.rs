@@ -228,9 +228,26 @@ impl Plant {
             opts: OptionsSer { rtol, h_max: 5e-3 },
             stats: Stats::default(),
         };
-        // a car that starts already in contact (d0 = 0) begins loaded
-        let mut g = [0.0; N_SWITCH];
-        plant.core.veh.switching(&plant.y, &mut g);
+        // a car that starts touching the barrier (d0 = 0) and moving into it
+        // begins loaded: there is no sign change left to detect
+        let e = plant.core.veh.eval(&plant.y);
+        for i in 0..4 {
+            if e.rail_defl[i] >= 0.0 && e.rail_rate[i] > 0.0 {
+                let curve = if i < 2 {
+                    &plant.core.veh.p.rail_upper
+                } else {
+                    &plant.core.veh.p.rail_lower
+                };
+                let r = &mut plant.core.veh.mode.rails[i];
+                r.loading = true;
+                r.stage = curve.stage_of(e.rail_defl[i]);
+                if !plant.core.veh.mode.contact_started {
+                    plant.core.veh.mode.contact_started = true;
+                    plant.core.max.impact_time = t0;
+                    plant.core.max.impact_speed = plant.y[ix::VX];
+                }
+            }
+        }
         let mut f = [0.0; N];
         plant.core.veh.deriv(&plant.y, &mut f);
         plant.core.track(t0, &plant.y, &f);

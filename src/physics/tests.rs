@@ -411,3 +411,131 @@ fn bad_run_fails_without_nan() {
         Err(e) => assert!(!e.is_empty()),
     }
 }
+
+#[test]
+fn every_breakpoint_is_located_not_stepped_over() {
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.3,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut seen = [0usize; 4];
+    for _ in 0..200 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        // the log holds the events of this step; the mode records the stage
+        for (_, e) in plant.core.event_log.drain(..) {
+            if let EventKind::Breakpoint(i) = e {
+                seen[i] += 1;
+            }
+        }
+    }
+    // 85 km/h crushes every rail through all its breakpoints, in order
+    assert_eq!(seen, [3, 3, 3, 3]);
+    // and each breakpoint event happened at the breakpoint: the stage of the
+    // final mode matches the largest deformation
+    for i in 0..4 {
+        let c = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+        let r = plant.core.veh.mode.rails[i];
+        assert_eq!(r.stage, c.stage_of(r.dmax));
+    }
+}
+
+#[test]
+fn event_location_is_exact_at_a_breakpoint() {
+    // stop the integration right after the first breakpoint event and check
+    // the deformation there
+    let p = VehicleParams {
+        v0: 15.0,
+        d0: 0.0,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    plant.step(Inputs::default(), 1e-4).unwrap(); // contact at t = 0
+    let first_bp = p.rail_lower.d[0];
+    let mut t_hit = None;
+    for _ in 0..100 {
+        let before = plant.clone();
+        plant.step(Inputs::default(), 1e-4).unwrap();
+        if let Some((t, _)) = plant
+            .core
+            .event_log
+            .iter()
+            .find(|(_, e)| *e == EventKind::Breakpoint(2))
+        {
+            // integrate again from `before` to exactly the event time
+            let mut b = before;
+            b.step(Inputs::default(), *t - b.t).unwrap();
+            let d = b.eval().rail_defl[2];
+            assert!(
+                (d - first_bp).abs() < 1e-7,
+                "deformation {d} at the event vs breakpoint {first_bp}"
+            );
+            t_hit = Some(*t);
+            break;
+        }
+    }
+    assert!(t_hit.is_some());
+}
+
+#[test]
+fn braking_force_reverses_with_the_velocity() {
+    // rolling backwards away from the barrier, brakes on: the tyre force
+    // pushes the car forward and slows it down
+    let p = VehicleParams {
+        v0: -5.0,
+        d0: 0.0,
+        ..Default::default()
+    };
+    let plant = run(p, 1e-3, 0.3, |_, _| Inputs {
+        brake_torque: [600.0; 4],
+        as_force: [0.0; 4],
+    })
+    .unwrap();
+    let o = plant.outputs();
+    assert!(
+        o.vehicle_speed > -5.0 && o.vehicle_speed < 0.0,
+        "speed {}",
+        o.vehicle_speed
+    );
+    assert!(o.accel_x > 0.0);
+    for k in 0..4 {
+        assert!(o.tyre_force[k] < 0.0, "wheel {k} force {}", o.tyre_force[k]);
+        assert!(o.wheel_speed[k] < 0.0);
+    }
+}
+
+#[test]
+fn front_braking_ends_when_the_crush_reaches_the_wheel() {
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.1,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let brakes = Inputs {
+        brake_torque: [1500.0, 1500.0, 600.0, 600.0],
+        as_force: [0.0; 4],
+    };
+    let mut reached = false;
+    for _ in 0..200 {
+        plant.step(brakes, 1e-3).unwrap();
+        reached |= plant
+            .core
+            .event_log
+            .iter()
+            .any(|(_, e)| *e == EventKind::WheelReached(0));
+        let o = plant.outputs();
+        if reached {
+            assert_eq!(o.tyre_force[0], 0.0);
+            assert_eq!(o.tyre_force[1], 0.0);
+            assert!(o.front_crush >= p.lb - 0.01);
+        } else {
+            assert!(o.front_crush < p.lb + 1e-6);
+        }
+    }
+    assert!(reached);
+}
