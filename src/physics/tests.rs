@@ -539,3 +539,43 @@ fn front_braking_ends_when_the_crush_reaches_the_wheel() {
     }
     assert!(reached);
 }
+
+#[test]
+fn bump_stop_limits_the_suspension_travel() {
+    let stop = 0.06;
+    let p = VehicleParams {
+        v0: 55.0 / 3.6,
+        d0: 0.1,
+        susp_stop: stop,
+        ..Default::default()
+    };
+    let free_run = run(
+        VehicleParams {
+            susp_stop: 1.0,
+            ..p.clone()
+        },
+        1e-3,
+        0.6,
+        free(),
+    )
+    .unwrap();
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut max_defl: f64 = 0.0;
+    for _ in 0..600 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        max_defl = max_defl.max(plant.outputs().susp_defl[0]);
+    }
+    assert!(plant
+        .core
+        .event_log
+        .iter()
+        .any(|(_, e)| *e == EventKind::BumpStop(0)));
+    // the stop's compression stays a few centimetres at most (its force
+    // carries the pitching body), while without it the front compresses far more
+    assert!(
+        max_defl > stop && max_defl < stop + 0.03,
+        "front deflection {max_defl}"
+    );
+    assert!(free_run.maxima().pitch > plant.maxima().pitch);
+}
