@@ -19,8 +19,7 @@ pub trait Hybrid<const N: usize, const M: usize> {
     fn apply_events(&mut self, t: f64, y: &mut [f64; N], fired: &[bool; M]);
     /// Error weight of component i: atol_i (0 excludes it from the error norm).
     fn atol(&self, i: usize) -> f64;
-    /// Called after every accepted step with both end points (y0, f0, y1, f1)
-    /// and with `event` = Some(pre) at located events (pre = true: old mode).
+    /// Called after every accepted step with both end points (y, f at each).
     fn observe_step(
         &mut self,
         t0: f64,
@@ -30,6 +29,8 @@ pub trait Hybrid<const N: usize, const M: usize> {
         y1: &[f64; N],
         f1: &[f64; N],
     );
+    /// Called at a located event twice: with the derivative of the old mode
+    /// and, after the switch, of the new one.
     fn observe_point(&mut self, t: f64, y: &[f64; N], f: &[f64; N]);
 }
 
@@ -174,7 +175,6 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
     let mut g0 = [0.0; M];
     sys.switching(t, y, &mut g0);
     let mut steps = 0usize;
-    let span = t1 - t0;
     let t_eps = 1e-12 * t1.abs().max(1.0);
     while t1 - t > t_eps {
         steps += 1;
@@ -266,13 +266,12 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
         } else {
             5.0
         };
-        // keep the guess for the next call independent of a truncated last step
-        if hh < *h * 0.999 && (t1 - t).abs() <= t_eps {
-            // truncated to land on t1: keep the previous guess
-        } else {
+        // a last step shortened to land on t1 says nothing about the step
+        // size the dynamics allow: keep the previous guess then
+        let truncated = hh < *h * 0.999 && (t1 - t).abs() <= t_eps;
+        if !truncated {
             *h = hh * fac;
         }
-        let _ = span;
     }
     Ok(())
 }

@@ -107,7 +107,6 @@ pub struct Eval {
     pub p_damp: f64,
     pub p_brake: f64,
     pub p_stop: f64,
-    pub p_bumper: f64,
 }
 
 /// Parameters plus the derived geometry, the inputs and the discrete mode.
@@ -124,8 +123,6 @@ pub struct Vehicle {
     pub rail_z: [f64; 4],
     /// Rail loaded through the rotating bumper part (offset, outer side).
     pub rail_via_bumper: [bool; 4],
-    /// Rail line lies in front of the barrier (offset: impacted side only).
-    pub rail_impacted: [bool; 4],
     /// Front wheel lies behind the barrier (can be reached by the crush).
     pub wheel_behind_barrier: [bool; 2],
     /// Lateral position of the impact point (pivot) [m].
@@ -146,14 +143,12 @@ impl Vehicle {
         let side = p.offset_side as f64;
         let offset = p.scenario == Scenario::Offset;
         let mut rail_via_bumper = [false; 4];
-        let mut rail_impacted = [true; 4];
         let wheel_y = [-p.bo, p.bi, -p.bo, p.bi];
         let mut wheel_behind_barrier = [true; 2];
         let y_pivot = if offset { side * (half - p.ai) } else { 0.0 };
         if offset {
             for i in 0..4 {
                 let imp = rail_y[i] * side > 0.0;
-                rail_impacted[i] = imp;
                 rail_via_bumper[i] = !imp;
             }
             for k in 0..2 {
@@ -169,7 +164,6 @@ impl Vehicle {
             rail_y,
             rail_z,
             rail_via_bumper,
-            rail_impacted,
             wheel_behind_barrier,
             y_pivot,
             p,
@@ -389,7 +383,6 @@ impl Vehicle {
                 // plastic hinge of the bumper beam at the barrier edge
                 let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
                 e.aphb = (m_bumper - hinge) / p.izzb;
-                e.p_bumper = hinge * y[ix::WPHB];
             }
         }
         for k in 0..2 {
@@ -503,7 +496,7 @@ impl Vehicle {
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
-    /// modified (bumper stop). Returns short descriptions of what happened.
+    /// modified (bumper stop). What happened is appended to `log`.
     pub fn apply_events(
         &mut self,
         y: &mut State,
