@@ -11,7 +11,7 @@ fn free() -> impl FnMut(f64, &super::plant::Outputs) -> Inputs {
 
 fn dissipated(p: &Plant) -> f64 {
     let y = &p.y;
-    y[ix::E_RAIL] + y[ix::E_TYRE] + y[ix::E_DAMP] + y[ix::E_BRAKE] + y[ix::E_STOP]
+    y[ix::E_RAIL] + y[ix::E_TYRE] + y[ix::E_DAMP] + y[ix::E_BRAKE] + y[ix::E_STOP] + y[ix::E_BUMPER]
 }
 
 #[test]
@@ -578,4 +578,34 @@ fn bump_stop_limits_the_suspension_travel() {
         "front deflection {max_defl}"
     );
     assert!(free_run.maxima().pitch > plant.maxima().pitch);
+}
+
+#[test]
+fn energy_balance_offset() {
+    // the yaw pivot's reaction does no work, so the balance closes here too,
+    // up to < 1 % that is not booked anywhere: most likely the work of the
+    // tangential barrier force that keeps a yawed rail's force along the rail
+    // while its tip slides along the face (removing the roll share of the
+    // pivot reaction does not change the residual)
+    for v in [40.0, 55.0] {
+        let p = VehicleParams {
+            v0: v / 3.6,
+            d0: 0.1,
+            scenario: Scenario::Offset,
+            ..Default::default()
+        };
+        let mut plant = Plant::new(p, 0.0).unwrap();
+        let e0 = plant.core.veh.mechanical_energy(&plant.y);
+        let mut worst: f64 = 0.0;
+        for _ in 0..1500 {
+            plant.step(Inputs::default(), 1e-3).unwrap();
+            let bal = plant.core.veh.mechanical_energy(&plant.y) + dissipated(&plant) - e0;
+            worst = worst.max(bal.abs());
+        }
+        assert!(plant.maxima().yaw > 0.1);
+        assert!(
+            worst < 0.01 * e0,
+            "{v} km/h: offset energy balance off by {worst} J of {e0} J"
+        );
+    }
 }

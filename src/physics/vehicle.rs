@@ -13,7 +13,7 @@ use super::tyre;
 use serde::{Deserialize, Serialize};
 
 /// Number of continuous states.
-pub const N: usize = 21;
+pub const N: usize = 22;
 pub type State = [f64; N];
 
 /// Indices into the state vector.
@@ -41,6 +41,9 @@ pub mod ix {
     pub const E_DAMP: usize = 18;
     pub const E_BRAKE: usize = 19;
     pub const E_STOP: usize = 20;
+    /// Work of the bumper part's plastic hinge plus its kinetic energy lost
+    /// when it stops against the structure.
+    pub const E_BUMPER: usize = 21;
 }
 
 /// Number of switching functions (see `Vehicle::switching`).
@@ -107,6 +110,7 @@ pub struct Eval {
     pub p_damp: f64,
     pub p_brake: f64,
     pub p_stop: f64,
+    pub p_bumper: f64,
 }
 
 /// Parameters plus the derived geometry, the inputs and the discrete mode.
@@ -383,6 +387,7 @@ impl Vehicle {
                 // plastic hinge of the bumper beam at the barrier edge
                 let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
                 e.aphb = (m_bumper - hinge) / p.izzb;
+                e.p_bumper = hinge * y[ix::WPHB];
             }
         }
         for k in 0..2 {
@@ -423,6 +428,7 @@ impl Vehicle {
         dy[ix::E_DAMP] = e.p_damp;
         dy[ix::E_BRAKE] = e.p_brake;
         dy[ix::E_STOP] = e.p_stop;
+        dy[ix::E_BUMPER] = e.p_bumper;
         e
     }
 
@@ -561,7 +567,9 @@ impl Vehicle {
         if fired[18] {
             self.mode.bumper_stopped = true;
             // plastic stop: from now on the part turns with the body
-            y[ix::WPHB] = self.p.offset_side as f64 * y[ix::WPHI];
+            let w_new = self.p.offset_side as f64 * y[ix::WPHI];
+            y[ix::E_BUMPER] += 0.5 * self.p.izzb * (y[ix::WPHB].powi(2) - w_new.powi(2));
+            y[ix::WPHB] = w_new;
             log.push(EventKind::BumperStop);
         }
     }
