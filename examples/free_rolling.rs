@@ -23,6 +23,9 @@ fn main() {
     if let Ok(b) = std::env::var("BMAX") {
         p.bumper_max_rot = b.parse().unwrap();
     }
+    if let Ok(b) = std::env::var("RTOL") {
+        p.rtol = b.parse().unwrap();
+    }
     if let Ok(b) = std::env::var("SLIP") {
         p.slip_v_eps = b.parse().unwrap();
     }

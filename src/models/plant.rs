@@ -234,6 +234,11 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
         "m",
         "Crush of the front end (full: CG line; offset: impacted rails' line)",
     ),
+    (
+        "intrusion",
+        "m",
+        "Crush beyond the rail length la (compartment intrusion)",
+    ),
     ("accel_x", "m/s2", "Body longitudinal acceleration"),
     (
         "decel_g",
@@ -561,6 +566,7 @@ impl Model for CrashPlant {
             set(&format!("rail_force_{r}"), o.rail_force[i]);
         }
         set("front_crush", o.front_crush);
+        set("intrusion", o.intrusion);
         set("accel_x", o.accel_x);
         set("decel_g", o.decel_g);
         set("pitch", o.pitch);

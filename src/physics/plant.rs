@@ -335,6 +335,7 @@ impl Plant {
             rail_crush: std::array::from_fn(|i| e.rail_defl[i].max(0.0)),
             rail_force: e.rail_force,
             front_crush: v.front_crush(y).max(0.0),
+            intrusion: (v.front_crush(y) - v.p.la).max(0.0),
             accel_x: ax,
             decel_g: -ax / G,
             pitch: y[ix::TH],
@@ -367,6 +368,8 @@ pub struct Outputs {
     pub rail_crush: [f64; 4],
     pub rail_force: [f64; 4],
     pub front_crush: f64,
+    /// Crush beyond the rail length la: intrusion into the compartment [m].
+    pub intrusion: f64,
     pub accel_x: f64,
     pub decel_g: f64,
     pub pitch: f64,
