@@ -614,8 +614,16 @@ fn energy_balance_offset() {
 fn active_suspension_forces_settle_to_the_static_solution() {
     // anti-pitch direction: front pushed up, rear pulled down -> nose up
     let u = [2000.0, 2000.0, -2000.0, -2000.0];
-    let p = VehicleParams { v0: 1e-3, d0: 50.0, ..Default::default() };
-    let plant = run(p.clone(), 1e-3, 6.0, |_, _| Inputs { brake_torque: [0.0; 4], as_force: u }).unwrap();
+    let p = VehicleParams {
+        v0: 1e-3,
+        d0: 50.0,
+        ..Default::default()
+    };
+    let plant = run(p.clone(), 1e-3, 6.0, |_, _| Inputs {
+        brake_torque: [0.0; 4],
+        as_force: u,
+    })
+    .unwrap();
     // equilibrium: sum_k (ks d_k + u_k) = 0 and sum_k x_k (ks d_k + u_k) = 0
     // with d_k = -z + x_k theta (small angles, 2x2 linear solve)
     let xs = [p.lf, p.lf, -p.lr, -p.lr];
@@ -634,7 +642,11 @@ fn active_suspension_forces_settle_to_the_static_solution() {
     let th = (a11 * b2 + a12 * b1) / det;
     let o = plant.outputs();
     assert!(th < 0.0, "front up / rear down must pitch the nose up");
-    assert!((o.pitch / th - 1.0).abs() < 0.01, "pitch {} vs static {th}", o.pitch);
+    assert!(
+        (o.pitch / th - 1.0).abs() < 0.01,
+        "pitch {} vs static {th}",
+        o.pitch
+    );
     assert!((o.z - z).abs() < 1e-3, "z {} vs static {z}", o.z);
     assert!(o.susp_defl[0] < 0.0 && o.susp_defl[2] > 0.0);
 }
