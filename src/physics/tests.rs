@@ -650,3 +650,59 @@ fn active_suspension_forces_settle_to_the_static_solution() {
     assert!((o.z - z).abs() < 1e-3, "z {} vs static {z}", o.z);
     assert!(o.susp_defl[0] < 0.0 && o.susp_defl[2] > 0.0);
 }
+
+/// Mean yaw-rate decay [rad/s^2] while the rear wheels are in the air and in
+/// the 0.1 s after they land; None if they never leave the ground.
+fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
+    let p = VehicleParams {
+        v0: v / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut hist = Vec::new();
+    for _ in 0..1500 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        hist.push((plant.t, plant.y[ix::WPHI]));
+    }
+    let log = &plant.core.event_log;
+    let lift = log
+        .iter()
+        .find(|(_, e)| matches!(e, EventKind::LiftOff(2) | EventKind::LiftOff(3)))?
+        .0;
+    let down = log
+        .iter()
+        .find(|(t, e)| *t > lift && matches!(e, EventKind::TouchDown(2) | EventKind::TouchDown(3)))?
+        .0;
+    let crush_end = log
+        .iter()
+        .filter(|(t, e)| matches!(e, EventKind::RailUnload(_)) && *t < lift + 0.1)
+        .map(|x| x.0)
+        .fold(0.0, f64::max);
+    let at = |t: f64| {
+        hist.iter()
+            .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
+            .unwrap()
+            .1
+    };
+    let t0 = crush_end.max(lift);
+    Some((
+        (at(t0) - at(down)) / (down - t0),
+        (at(down) - at(down + 0.1)) / 0.1,
+    ))
+}
+
+#[test]
+fn offset_yaw_decays_in_three_stages() {
+    // low speed: the rear wheels stay down, no middle stage
+    assert!(offset_yaw_stages(25.0).is_none());
+    for v in [55.0, 85.0] {
+        let (air, ground) = offset_yaw_stages(v).expect("rear wheels leave the ground");
+        assert!(
+            air >= 0.0 && ground > 1.5 * air,
+            "{v} km/h: decay {air} in the air vs {ground} on the ground"
+        );
+    }
+}
