@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{5b56c549-3394-cb31-9a9b-fba1929435f9}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{2761a8dd-2d09-11e0-2887-ffff0f99b6f8}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -346,97 +346,100 @@
     <ScalarVariable name="front_crush" valueReference="93" description="Crush of the front end (full: CG line; offset: impacted rails' line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_x" valueReference="94" description="Body longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intrusion" valueReference="94" description="Crush beyond the rail length la (compartment intrusion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="accel_x" valueReference="95" description="Body longitudinal acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="decel_g" valueReference="95" description="Body longitudinal deceleration in g (positive decelerating)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="decel_g" valueReference="96" description="Body longitudinal deceleration in g (positive decelerating)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch" valueReference="96" description="Body pitch, positive nose down" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch" valueReference="97" description="Body pitch, positive nose down" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_rate" valueReference="97" description="d(pitch)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_rate" valueReference="98" description="d(pitch)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_acc" valueReference="98" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_acc" valueReference="99" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="yaw" valueReference="99" description="Yaw about the impact point, positive nose left (offset only)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="yaw" valueReference="100" description="Yaw about the impact point, positive nose left (offset only)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="yaw_rate" valueReference="100" description="d(yaw)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="yaw_rate" valueReference="101" description="d(yaw)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="yaw_acc" valueReference="101" description="Yaw acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="yaw_acc" valueReference="102" description="Yaw acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="roll" valueReference="102" description="Roll, positive right side down (offset only)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll" valueReference="103" description="Roll, positive right side down (offset only)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_rate" valueReference="103" description="d(roll)/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll_rate" valueReference="104" description="d(roll)/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bumper_rotation" valueReference="104" description="Rotation of the bumper part beyond the barrier edge (offset only)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bumper_rotation" valueReference="105" description="Rotation of the bumper part beyond the barrier edge (offset only)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vertical_displacement" valueReference="105" description="CG vertical displacement from static equilibrium, up positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vertical_displacement" valueReference="106" description="CG vertical displacement from static equilibrium, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_fR" valueReference="106" description="Suspension deflection fR from static equilibrium, positive compressed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_fR" valueReference="107" description="Suspension deflection fR from static equilibrium, positive compressed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_fL" valueReference="107" description="Suspension deflection fL, positive compressed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_fL" valueReference="108" description="Suspension deflection fL, positive compressed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rR" valueReference="108" description="Suspension deflection rR, positive compressed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rR" valueReference="109" description="Suspension deflection rR, positive compressed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rL" valueReference="109" description="Suspension deflection rL, positive compressed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rL" valueReference="110" description="Suspension deflection rL, positive compressed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rate_fR" valueReference="110" description="Rate of susp_defl_fR" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rate_fR" valueReference="111" description="Rate of susp_defl_fR" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rate_fL" valueReference="111" description="Rate of susp_defl_fL" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rate_fL" valueReference="112" description="Rate of susp_defl_fL" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rate_rR" valueReference="112" description="Rate of susp_defl_rR" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rate_rR" valueReference="113" description="Rate of susp_defl_rR" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rate_rL" valueReference="113" description="Rate of susp_defl_rL" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rate_rL" valueReference="114" description="Rate of susp_defl_rL" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="distance_to_barrier" valueReference="114" description="Gap between front face and barrier (negative = crush)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="distance_to_barrier" valueReference="115" description="Gap between front face and barrier (negative = crush)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="max_crush" valueReference="115" description="Running maximum of front_crush (internal steps and events)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_crush" valueReference="116" description="Running maximum of front_crush (internal steps and events)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="max_decel_g" valueReference="116" description="Running maximum of decel_g" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_decel_g" valueReference="117" description="Running maximum of decel_g" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_pitch" valueReference="117" description="Running maximum of |pitch|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch" valueReference="118" description="Running maximum of |pitch|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_pitch_acc" valueReference="118" description="Running maximum of |pitch_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch_acc" valueReference="119" description="Running maximum of |pitch_acc|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw" valueReference="119" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw" valueReference="120" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_rate" valueReference="120" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_rate" valueReference="121" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_acc" valueReference="121" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_acc" valueReference="122" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_time" valueReference="122" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_time" valueReference="123" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_speed" valueReference="123" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_speed" valueReference="124" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="energy_rails" valueReference="124" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy_rails" valueReference="125" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
@@ -514,7 +517,8 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
-      <Unknown index="130"/>
+      <Unknown index="126"/>
+      <Unknown index="131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -574,7 +578,8 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
-      <Unknown index="130"/>
+      <Unknown index="126"/>
+      <Unknown index="131"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
