@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{2761a8dd-2d09-11e0-2887-ffff0f99b6f8}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{714bfefd-0b8e-ef9c-9b10-f2cfd21a9ff7}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -409,7 +409,7 @@
     <ScalarVariable name="susp_defl_rate_rL" valueReference="114" description="Rate of susp_defl_rL" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="distance_to_barrier" valueReference="115" description="Gap between front face and barrier (negative = crush)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="distance_to_barrier" valueReference="115" description="Gap between the barrier and the nearest rail front, pitch included (contact when it reaches 0); after contact minus the largest rail deformation" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="max_crush" valueReference="116" description="Running maximum of front_crush (internal steps and events)" causality="output" variability="continuous" initial="calculated">

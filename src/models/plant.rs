@@ -298,7 +298,7 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     (
         "distance_to_barrier",
         "m",
-        "Gap between front face and barrier (negative = crush)",
+        "Gap between the barrier and the nearest rail front, pitch included (contact when it reaches 0); after contact minus the largest rail deformation",
     ),
     (
         "max_crush",

@@ -351,7 +351,13 @@ impl Plant {
             susp_defl: e.susp_defl,
             susp_defl_rate: e.susp_rate,
             contact: e.rail_force.iter().any(|&f| f > 0.0),
-            distance: -v.front_crush(y),
+            // the rail front that touches first (pitch included): contact
+            // happens exactly when this reaches 0
+            distance: -e
+                .rail_defl
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max),
             max: self.core.max,
         }
     }
@@ -385,6 +391,8 @@ pub struct Outputs {
     pub susp_defl: [f64; 4],
     pub susp_defl_rate: [f64; 4],
     pub contact: bool,
+    /// Gap between the barrier and the nearest rail front [m] (negative
+    /// once crushed: minus the largest rail deformation).
     pub distance: f64,
     pub max: Maxima,
 }

@@ -706,3 +706,36 @@ fn offset_yaw_decays_in_three_stages() {
         );
     }
 }
+
+#[test]
+fn distance_to_barrier_predicts_the_contact_with_a_pitched_body() {
+    // the study's way to place the barrier: run with it out of reach, read
+    // the distance travelled at 1.5 s, then start that far away; braking
+    // pitches the body, so the upper rails touch first
+    let brakes = |_: f64, _: &super::plant::Outputs| Inputs {
+        brake_torque: [1200.0, 1200.0, 500.0, 500.0],
+        as_force: [0.0; 4],
+    };
+    let far = 1e3;
+    let p = VehicleParams {
+        v0: 25.0,
+        d0: far,
+        ..Default::default()
+    };
+    let approach = run(p.clone(), 1e-3, 1.5, brakes).unwrap();
+    let o = approach.outputs();
+    assert!(
+        o.pitch > 0.005,
+        "braking pitches the nose down: {}",
+        o.pitch
+    );
+    let d0 = far - o.distance;
+    let crash = run(VehicleParams { d0, ..p }, 1e-3, 1.6, brakes).unwrap();
+    let m = crash.maxima();
+    assert!(
+        (m.impact_time - 1.5).abs() < 1e-6,
+        "impact at {}",
+        m.impact_time
+    );
+    assert!((m.impact_speed - o.vehicle_speed).abs() < 1e-6);
+}
