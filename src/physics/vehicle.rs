@@ -216,12 +216,16 @@ impl Vehicle {
     /// stays along the rail, i.e. horizontal and along the yawed body axis;
     /// its root moves with the body).
     fn rail_kinematics(&self, y: &State, i: usize) -> (f64, f64) {
+        self.rail_kinematics_with(y, i, &Trig::of(y))
+    }
+
+    fn rail_kinematics_with(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64) {
         let p = &self.p;
-        let (st, ct) = y[ix::TH].sin_cos();
-        let (sp, cp) = y[ix::PHI].sin_cos();
+        let (st, ct) = (tr.st, tr.ct);
+        let sp = tr.sp;
         // beyond ~84 deg of yaw the rail geometry is meaningless (the rails
         // are long unloaded then); the floor only keeps the numbers finite
-        let cp = cp.max(0.1);
+        let cp = tr.cp.max(0.1);
         let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
@@ -234,9 +238,8 @@ impl Vehicle {
         let mut d = (p.l_front() - xa) - gap / cp;
         let mut dd = v_root / cp - gap * sp * wphi / (cp * cp);
         if self.rail_via_bumper[i] {
-            let (sb, cb) = y[ix::PHB].sin_cos();
-            d -= p.lo * sb;
-            dd -= p.lo * cb * y[ix::WPHB];
+            d -= p.lo * tr.sb;
+            dd -= p.lo * tr.cb * y[ix::WPHB];
         }
         (d, dd)
     }
@@ -246,9 +249,8 @@ impl Vehicle {
         let p = &self.p;
         let md = &self.mode;
         let mut e = Eval::default();
-        let (st, ct) = y[ix::TH].sin_cos();
-        let (sp, cp) = y[ix::PHI].sin_cos();
-        let (sps, cps) = y[ix::PSI].sin_cos();
+        let tr = Trig::of(y);
+        let (st, ct, sp, cp, sps, cps) = (tr.st, tr.ct, tr.sp, tr.cp, tr.sps, tr.cps);
         let z = y[ix::Z];
         let vx = y[ix::VX];
         let wth = y[ix::WTH];
@@ -268,7 +270,7 @@ impl Vehicle {
         let mut f_imp_sum = 0.0;
         let mut f_imp_z = 0.0;
         for i in 0..4 {
-            let (d, dd) = self.rail_kinematics(y, i);
+            let (d, dd) = self.rail_kinematics_with(y, i, &tr);
             e.rail_defl[i] = d;
             e.rail_rate[i] = dd;
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
@@ -280,7 +282,7 @@ impl Vehicle {
             m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
             m_yaw += self.rail_y[i] * f;
             if self.rail_via_bumper[i] {
-                m_bumper += p.lo * y[ix::PHB].cos() * f;
+                m_bumper += p.lo * tr.cb * f;
             } else {
                 f_imp_sum += f;
                 f_imp_z += f * self.rail_z[i];
@@ -391,7 +393,7 @@ impl Vehicle {
             }
         }
         for k in 0..2 {
-            e.wheel_line_crush[k] = self.face_crush(y, self.wheel_y[k]);
+            e.wheel_line_crush[k] = y[ix::X] + p.l_front() * cp - self.wheel_y[k] * sp;
         }
         e
     }
@@ -439,7 +441,9 @@ impl Vehicle {
     pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
         let p = &self.p;
         let md = &self.mode;
-        let e_rails: [(f64, f64); 4] = std::array::from_fn(|i| self.rail_kinematics(y, i));
+        let tr = Trig::of(y);
+        let e_rails: [(f64, f64); 4] =
+            std::array::from_fn(|i| self.rail_kinematics_with(y, i, &tr));
         for i in 0..4 {
             let (d, dd) = e_rails[i];
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
@@ -459,13 +463,10 @@ impl Vehicle {
                 g[4 + i] = -1.0;
             }
         }
-        let (st, _) = y[ix::TH].sin_cos();
-        let sps = y[ix::PSI].sin();
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-            let d = -y[ix::Z] + xk * st - yk * sps;
-            let dd = -y[ix::VZ] + xk * y[ix::TH].cos() * y[ix::WTH]
-                - yk * y[ix::PSI].cos() * y[ix::WPSI];
+            let d = -y[ix::Z] + xk * tr.st - yk * tr.sps;
+            let dd = -y[ix::VZ] + xk * tr.ct * y[ix::WTH] - yk * tr.cps * y[ix::WPSI];
             let (ks, c) = if k < 2 {
                 (p.ks_f, p.c_f)
             } else {
@@ -605,6 +606,37 @@ impl Vehicle {
             };
         }
         e
+    }
+}
+
+/// Sines and cosines of the state's angles, computed once per evaluation.
+struct Trig {
+    st: f64,
+    ct: f64,
+    sp: f64,
+    cp: f64,
+    sps: f64,
+    cps: f64,
+    sb: f64,
+    cb: f64,
+}
+
+impl Trig {
+    fn of(y: &State) -> Self {
+        let (st, ct) = y[ix::TH].sin_cos();
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let (sps, cps) = y[ix::PSI].sin_cos();
+        let (sb, cb) = y[ix::PHB].sin_cos();
+        Trig {
+            st,
+            ct,
+            sp,
+            cp,
+            sps,
+            cps,
+            sb,
+            cb,
+        }
     }
 }
 
