@@ -228,9 +228,26 @@ impl Plant {
             opts: OptionsSer { rtol, h_max: 5e-3 },
             stats: Stats::default(),
         };
-        // a car that starts already in contact (d0 = 0) begins loaded
-        let mut g = [0.0; N_SWITCH];
-        plant.core.veh.switching(&plant.y, &mut g);
+        // a car that starts touching the barrier (d0 = 0) and moving into it
+        // begins loaded: there is no sign change left to detect
+        let e = plant.core.veh.eval(&plant.y);
+        for i in 0..4 {
+            if e.rail_defl[i] >= 0.0 && e.rail_rate[i] > 0.0 {
+                let curve = if i < 2 {
+                    &plant.core.veh.p.rail_upper
+                } else {
+                    &plant.core.veh.p.rail_lower
+                };
+                let r = &mut plant.core.veh.mode.rails[i];
+                r.loading = true;
+                r.stage = curve.stage_of(e.rail_defl[i]);
+                if !plant.core.veh.mode.contact_started {
+                    plant.core.veh.mode.contact_started = true;
+                    plant.core.max.impact_time = t0;
+                    plant.core.max.impact_speed = plant.y[ix::VX];
+                }
+            }
+        }
         let mut f = [0.0; N];
         plant.core.veh.deriv(&plant.y, &mut f);
         plant.core.track(t0, &plant.y, &f);
@@ -262,6 +279,21 @@ impl Plant {
             }
         }
         self.core.veh.inputs = inputs;
+        // The active forces change at communication points, so a tyre's
+        // support can change sign exactly there, where no step sees the
+        // crossing: bring the lift-off / touch-down modes (switching functions
+        // 8..12) in line with the new inputs before integrating.
+        {
+            let mut g = [0.0; N_SWITCH];
+            self.core.veh.switching(&self.y, &mut g);
+            let fired: [bool; N_SWITCH] =
+                std::array::from_fn(|i| (8..12).contains(&i) && g[i] >= 0.0);
+            if fired.iter().any(|&b| b) {
+                let mut y = self.y;
+                <Core as Hybrid<N, N_SWITCH>>::apply_events(&mut self.core, self.t, &mut y, &fired);
+                self.y = y;
+            }
+        }
         let opts = Options {
             rtol: self.opts.rtol,
             h_max: self.opts.h_max,
@@ -318,6 +350,7 @@ impl Plant {
             rail_crush: std::array::from_fn(|i| e.rail_defl[i].max(0.0)),
             rail_force: e.rail_force,
             front_crush: v.front_crush(y).max(0.0),
+            intrusion: (v.front_crush(y) - v.p.la).max(0.0),
             accel_x: ax,
             decel_g: -ax / G,
             pitch: y[ix::TH],
@@ -333,7 +366,13 @@ impl Plant {
             susp_defl: e.susp_defl,
             susp_defl_rate: e.susp_rate,
             contact: e.rail_force.iter().any(|&f| f > 0.0),
-            distance: -v.front_crush(y),
+            // the rail front that touches first (pitch included): contact
+            // happens exactly when this reaches 0
+            distance: -e
+                .rail_defl
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max),
             max: self.core.max,
         }
     }
@@ -350,6 +389,8 @@ pub struct Outputs {
     pub rail_crush: [f64; 4],
     pub rail_force: [f64; 4],
     pub front_crush: f64,
+    /// Crush beyond the rail length la: intrusion into the compartment [m].
+    pub intrusion: f64,
     pub accel_x: f64,
     pub decel_g: f64,
     pub pitch: f64,
@@ -365,6 +406,8 @@ pub struct Outputs {
     pub susp_defl: [f64; 4],
     pub susp_defl_rate: [f64; 4],
     pub contact: bool,
+    /// Gap between the barrier and the nearest rail front [m] (negative
+    /// once crushed: minus the largest rail deformation).
     pub distance: f64,
     pub max: Maxima,
 }
