@@ -16,7 +16,10 @@
 //! regulates v(1.5 s) into a staircase: over a few mm/s of v0 it may stay
 //! flat about 1e-3 m/s off the target and then jump by 3e-3 m/s. So the
 //! solver aims at `tolerance` and, failing that, takes the best point of
-//! the scan if it is within `acceptable` (the study's requirement).
+//! the scan if it is within `acceptable` (the study's requirement). The
+//! teeth of the sawtooth can be 1e-2 m/s high, hence a scan as wide as
+//! +-1e-2 m/s; its step, 1e-4 m/s, is below the width of the pieces
+//! between the sawtooth's micro-steps (a few 1e-4 m/s of v0).
 //!
 //! scripts/fmpy_study.py repeats this algorithm operation by operation so
 //! both masters find the same v0 to the last bit.
@@ -46,7 +49,7 @@ pub const MAX_EVALUATIONS: usize = 40;
 /// Bracket width [m/s] below which the bisection has found a jump.
 pub const BRACKET_COLLAPSED: f64 = 1e-9;
 /// Step [m/s] and number of points each side of the scan.
-pub const SCAN_STEP: f64 = 2e-5;
+pub const SCAN_STEP: f64 = 1e-4;
 pub const SCAN_POINTS: usize = 100;
 
 /// Find v0 with |v(1.5 s) - v_nominal| < `tolerance`; if even the scan finds
