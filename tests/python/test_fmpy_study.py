@@ -33,3 +33,16 @@ def test_fmpy_matches_the_master(tmp_path, fmus_dir, study_bin, scenario, case, 
         assert all(float(rust[c]) == 0.0 for c in COLUMNS[4:])
     else:
         assert float(rust["max_yaw_deg"]) > 0.0
+
+
+def test_command_line_writes_the_run_as_json(tmp_path, fmus_dir):
+    out = tmp_path / "run.json"
+    assert fmpy_study.main(["--fmus", fmus_dir, "--scenario", "full", "--case", "free_rolling", "--speed", "25",
+                            "--json", str(out)]) == 0
+    import json
+    r = json.loads(out.read_text())
+    assert r["case"] == "free_rolling" and r["came_to_rest"]
+    # Free rolling, no rolling resistance: the initial speed is the impact speed.
+    assert r["v0"] == pytest.approx(25 / 3.6, abs=1e-9)
+    assert r["d0"] == pytest.approx(1.5 * 25 / 3.6, rel=1e-6)
+    assert 0.1 < r["max_deformation_m"] < 0.5 and r["max_yaw_deg"] == 0.0
