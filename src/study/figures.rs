@@ -108,11 +108,51 @@ pub fn line_plot(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(series, x_range, (lo - pad, hi + pad)))
         .draw()
         .map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
     Ok(())
+}
+
+/// The corner of the plot area where the legend hides the fewest data
+/// points (its box taken as a third of the width and height).
+fn legend_corner(series: &[Series], x: (f64, f64), y: (f64, f64)) -> SeriesLabelPosition {
+    let (w, h) = ((x.1 - x.0) / 3.0, (y.1 - y.0) / 3.0);
+    let corners = [
+        (
+            SeriesLabelPosition::UpperRight,
+            (x.1 - w, x.1),
+            (y.1 - h, y.1),
+        ),
+        (
+            SeriesLabelPosition::LowerRight,
+            (x.1 - w, x.1),
+            (y.0, y.0 + h),
+        ),
+        (
+            SeriesLabelPosition::UpperLeft,
+            (x.0, x.0 + w),
+            (y.1 - h, y.1),
+        ),
+        (
+            SeriesLabelPosition::LowerLeft,
+            (x.0, x.0 + w),
+            (y.0, y.0 + h),
+        ),
+    ];
+    let hidden = |bx: (f64, f64), by: (f64, f64)| {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| p.0 >= bx.0 && p.0 <= bx.1 && p.1 >= by.0 && p.1 <= by.1)
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|(_, bx, by)| hidden(*bx, *by))
+        .map(|(pos, _, _)| pos)
+        .unwrap_or(SeriesLabelPosition::UpperRight)
 }
 
 /// (file stem, title, y label, history column, time window: crash only?)
@@ -283,6 +323,28 @@ fn scenario_label(s: Scenario) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_legend_goes_where_the_curves_are_not() {
+        let rising = vec![Series {
+            label: "x".into(),
+            points: (0..=100).map(|i| (i as f64, i as f64)).collect(),
+        }];
+        // A diagonal from lower left to upper right leaves the other two
+        // corners free; the first free one in the order tried wins.
+        assert!(matches!(
+            legend_corner(&rising, (0.0, 100.0), (0.0, 100.0)),
+            SeriesLabelPosition::LowerRight
+        ));
+        let high_right = vec![Series {
+            label: "x".into(),
+            points: vec![(90.0, 90.0), (95.0, 95.0), (90.0, 5.0)],
+        }];
+        assert!(matches!(
+            legend_corner(&high_right, (0.0, 100.0), (0.0, 100.0)),
+            SeriesLabelPosition::UpperLeft
+        ));
+    }
 
     #[test]
     fn writes_a_png_with_the_data_and_refuses_an_empty_window() {
