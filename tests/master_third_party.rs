@@ -106,3 +106,29 @@ fn loading_rejects_what_is_not_an_fmu() {
     assert!(Fmu::load(&p).is_err());
     assert!(Fmu::load(&dir.join("missing.fmu")).is_err());
 }
+
+#[test]
+fn every_load_unpacks_into_its_own_folder_removed_on_drop() {
+    let dir = common::scratch("master_unpack_dirs");
+    let path = common::build_third_party_fmu(&dir, None);
+    let loads: Vec<_> = std::thread::scope(|s| {
+        let hs: Vec<_> = (0..4)
+            .map(|_| s.spawn(|| Fmu::load(&path).unwrap()))
+            .collect();
+        hs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let folders: std::collections::HashSet<String> =
+        loads.iter().map(|f| f.resource_uri()).collect();
+    assert_eq!(folders.len(), 4, "{folders:?}");
+    let one = loads[0].resource_uri();
+    let local = one
+        .trim_start_matches("file://")
+        .trim_end_matches("/resources")
+        .to_string();
+    assert!(std::path::Path::new(&local).exists(), "{local}");
+    drop(loads);
+    assert!(
+        !std::path::Path::new(&local).exists(),
+        "{local} left behind"
+    );
+}

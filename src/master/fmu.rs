@@ -7,11 +7,7 @@ use super::Error;
 use libc::{c_char, c_int, c_void};
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
-
-/// Distinguishes the unpack folders of several FMUs loaded by one process.
-static UNPACK_COUNTER: AtomicUsize = AtomicUsize::new(0);
 
 /// A loaded FMU: unpacked to a private folder (removed on drop), its
 /// description parsed and its shared library opened. Shared by all the
@@ -37,21 +33,12 @@ impl Fmu {
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("fmu");
-        let unpack_dir = std::env::temp_dir().join(format!(
-            "vdcs_master_{}_{}_{}",
-            std::process::id(),
-            UNPACK_COUNTER.fetch_add(1, Ordering::Relaxed),
-            stem
-        ));
-        if unpack_dir.exists() {
-            std::fs::remove_dir_all(&unpack_dir)
-                .map_err(|e| Error::new(format!("{}: {e}", unpack_dir.display())))?;
-        }
+        let unpack_dir = fresh_dir(stem)?;
+        // From here on the folder is ours to clean up, also on error.
+        let guard = DirGuard(Some(unpack_dir.clone()));
         archive
             .extract(&unpack_dir)
             .map_err(|e| Error::new(format!("unpacking {}: {e}", path.display())))?;
-        // From here on the folder is ours to clean up, also on error.
-        let guard = DirGuard(Some(unpack_dir.clone()));
         let xml = std::fs::read_to_string(unpack_dir.join("modelDescription.xml"))
             .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
         let info =
@@ -136,6 +123,32 @@ impl Drop for Fmu {
         unsafe { libc::dlclose(self.handle) };
         let _ = std::fs::remove_dir_all(&self.unpack_dir);
     }
+}
+
+/// A new, empty folder under the temp dir for one loaded FMU. create_dir is
+/// atomic, so FMUs loaded at the same time (threads, processes) never share
+/// one; no counter (global state) needed.
+fn fresh_dir(stem: &str) -> Result<PathBuf, Error> {
+    let base = std::env::temp_dir();
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0);
+    for attempt in 0..1000 {
+        let d = base.join(format!(
+            "vdcs_master_{}_{nanos}_{attempt}_{stem}",
+            std::process::id()
+        ));
+        match std::fs::create_dir(&d) {
+            Ok(()) => return Ok(d),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(Error::new(format!("{}: {e}", d.display()))),
+        }
+    }
+    Err(Error::new(format!(
+        "no free folder for unpacking {stem} in {}",
+        base.display()
+    )))
 }
 
 struct DirGuard(Option<PathBuf>);
