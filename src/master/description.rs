@@ -45,6 +45,8 @@ pub struct ModelInfo {
     pub default_stop: Option<f64>,
     pub default_step: Option<f64>,
     pub variables: Vec<ScalarVariable>,
+    /// Names of the LogCategories the FMU declares.
+    pub log_categories: Vec<String>,
     by_name: HashMap<String, usize>,
 }
 
@@ -62,6 +64,7 @@ impl ModelInfo {
             default_stop: None,
             default_step: None,
             variables: Vec::new(),
+            log_categories: Vec::new(),
             by_name: HashMap::new(),
         };
         let mut current: Option<ScalarVariable> = None;
@@ -79,6 +82,11 @@ impl ModelInfo {
                             info.fmi_version = attrs.get("fmiVersion").cloned().unwrap_or_default();
                             info.model_name = attrs.get("modelName").cloned().unwrap_or_default();
                             info.guid = attrs.get("guid").cloned().unwrap_or_default();
+                        }
+                        b"Category" => {
+                            if let Some(n) = attrs.get("name") {
+                                info.log_categories.push(n.clone());
+                            }
                         }
                         b"CoSimulation" => {
                             info.model_identifier =

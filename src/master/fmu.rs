@@ -401,7 +401,54 @@ impl Slave {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         let s = unsafe { (self.fmu.functions.do_step)(self.component, t, h, 1) };
+        // The call's description is only formatted on failure: this runs at
+        // every communication step.
+        if s == ffi::OK {
+            return Ok(());
+        }
         self.check(&format!("fmi2DoStep(t = {t}, h = {h})"), s)
+    }
+
+    /// fmi2SetDebugLogging: `on` for the given categories (all when empty).
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
+        let c: Vec<CString> = categories
+            .iter()
+            .map(|s| CString::new(*s).map_err(|_| Error::new("category holds NUL")))
+            .collect::<Result<_, _>>()?;
+        let ptrs: Vec<*const std::os::raw::c_char> = c.iter().map(|s| s.as_ptr()).collect();
+        let s = unsafe {
+            (self.fmu.functions.set_debug_logging)(
+                self.component,
+                on as c_int,
+                ptrs.len(),
+                ptrs.as_ptr(),
+            )
+        };
+        self.check("fmi2SetDebugLogging", s)
+    }
+
+    /// Log every declared category except the per-call trace (`logCalls`,
+    /// and `logAll` which includes it): a master that keeps an FMU's
+    /// messages for diagnosis should not pay for formatting and passing a
+    /// message at every fmi2GetReal / fmi2SetReal / fmi2DoStep.
+    pub fn log_all_but_calls(&mut self) -> Result<(), Error> {
+        let fmu = self.fmu.clone();
+        let keep: Vec<&str> = fmu
+            .info
+            .log_categories
+            .iter()
+            .map(|s| s.as_str())
+            .filter(|n| *n != "logCalls" && *n != "logAll")
+            .collect();
+        if keep.len() == fmu.info.log_categories.len() {
+            // Nothing to switch off (no categories declared, or no call trace).
+            return Ok(());
+        }
+        self.set_debug_logging(false, &[])?;
+        if keep.is_empty() {
+            return Ok(());
+        }
+        self.set_debug_logging(true, &keep)
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {

@@ -156,7 +156,9 @@ impl FmuSet {
     ) -> Result<System, Error> {
         let mut slaves = Vec::new();
         for (name, fmu) in self.components(case) {
-            slaves.push(Slave::instantiate(&fmu, name, true)?);
+            let mut slave = Slave::instantiate(&fmu, name, true)?;
+            slave.log_all_but_calls()?;
+            slaves.push(slave);
         }
         let mut sys = System::new(slaves)?;
         if let Some(r) = &self.replacement {
