@@ -6,7 +6,7 @@
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-use vdcs_crash::master::{Fmu, Slave, System};
+use vdcs_crash::master::Slave;
 use vdcs_crash::study::cases::{Case, Scenario};
 use vdcs_crash::study::run::{self, FmuSet, Settings};
 
@@ -56,6 +56,11 @@ fn real_main() -> Result<(), String> {
     for w in &what {
         match w.as_str() {
             "scan" => scan(&fmus, &scan_args)?,
+            "plant" => bench_plant(&fmus, &cfg)?,
+            "layer" => bench_layer(&fmus, &cfg)?,
+            "coupled" => bench_coupled(&fmus, &cfg)?,
+            "study" => bench_study(&fmus, &cfg)?,
+            "memory" => bench_memory(&fmus, &cfg)?,
             other => return Err(format!("unknown benchmark {other:?}")),
         }
     }
@@ -94,6 +99,323 @@ fn scan(fmus: &FmuSet, a: &[String]) -> Result<(), String> {
         let p = run::pre_impact(fmus, Scenario::Full, case, kmh, v0, &settings)
             .map_err(|e| e.to_string())?;
         println!("{v0:.7},{:.9}", p.speed);
+    }
+    Ok(())
+}
+
+/// Wall time per communication step in the three phases of a run.
+#[derive(Default, Clone, Copy)]
+struct PhaseTimes {
+    time: [Duration; 3],
+    steps: [u64; 3],
+}
+
+impl PhaseTimes {
+    fn us_per_step(&self, i: usize) -> f64 {
+        self.time[i].as_secs_f64() * 1e6 / self.steps[i].max(1) as f64
+    }
+    fn total(&self) -> Duration {
+        self.time.iter().sum()
+    }
+}
+
+/// Phase of a step from the plant's state at its start: before the first
+/// contact; crash while the rails decelerate the car (> 0.1 g; free
+/// rolling has no other deceleration); after.
+fn phase_of(impact_time: f64, decel_g: f64) -> usize {
+    if impact_time < 0.0 {
+        0
+    } else if decel_g.abs() > 0.1 {
+        1
+    } else {
+        2
+    }
+}
+
+/// The plant benchmark's run: 70 km/h free rolling, impact at 1.5 s, to 3.5 s.
+const V0: f64 = 70.0 / 3.6;
+const T_END: f64 = 3.5;
+
+/// Plant through the C ABI: per step set the 8 coupled inputs, doStep, get
+/// the outputs the controllers read. Phase by the plant's impact_time and
+/// decel_g outputs before the step.
+fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
+    let fmu = &fmus.plant;
+    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let info = &fmu.info;
+    let vr = |n: &str| {
+        info.variable(n)
+            .map(|v| v.value_reference)
+            .ok_or(format!("no {n}"))
+    };
+    let inputs: Vec<u32> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == "input" && v.kind == vdcs_crash::master::VarKind::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    // The plant outputs some controller reads.
+    let outputs: Vec<u32> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output" && v.kind == vdcs_crash::master::VarKind::Real)
+        .filter(|v| {
+            [&fmus.abs, &fmus.suspension].iter().any(|c| {
+                c.info
+                    .variable(&v.name)
+                    .is_some_and(|w| w.causality == "input")
+            })
+        })
+        .map(|v| v.value_reference)
+        .collect();
+    let (v_decel, v_impact) = (vr("decel_g")?, vr("impact_time")?);
+    let mut times = PhaseTimes::default();
+    let n = run::steps_to(T_END, h);
+    for _ in 0..reps {
+        let mut s = Slave::instantiate(fmu, "plant", false).map_err(e)?;
+        s.set_by_name("scenario", scenario as f64).map_err(e)?;
+        s.set_by_name("v0", V0).map_err(e)?;
+        s.set_by_name("d0", 1.5 * V0).map_err(e)?;
+        s.setup_experiment(0.0, None).map_err(e)?;
+        s.enter_initialization_mode().map_err(e)?;
+        s.exit_initialization_mode().map_err(e)?;
+        let u = vec![0.0; inputs.len()];
+        let mut y = vec![0.0; outputs.len()];
+        let mut flags = [0.0; 2];
+        for k in 0..n {
+            s.get_real(&[v_impact, v_decel], &mut flags).map_err(e)?;
+            let phase = phase_of(flags[0], flags[1]);
+            let t0 = Instant::now();
+            s.set_real(&inputs, &u).map_err(e)?;
+            s.do_step(k as f64 * h, h).map_err(e)?;
+            s.get_real(&outputs, &mut y).map_err(e)?;
+            times.time[phase] += t0.elapsed();
+            times.steps[phase] += 1;
+        }
+        s.terminate().map_err(e)?;
+    }
+    Ok(times)
+}
+
+/// The same run calling the physics directly.
+fn plant_direct(scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
+    use vdcs_crash::physics::{params, plant::Plant, vehicle::Inputs};
+    let mut times = PhaseTimes::default();
+    let n = run::steps_to(T_END, h);
+    for _ in 0..reps {
+        let p = params::VehicleParams {
+            v0: V0,
+            d0: 1.5 * V0,
+            scenario: if scenario == 0 {
+                params::Scenario::Full
+            } else {
+                params::Scenario::Offset
+            },
+            ..Default::default()
+        };
+        let mut plant = Plant::new(p, 0.0)?;
+        for _ in 0..n {
+            let o = plant.outputs();
+            let phase = phase_of(o.max.impact_time, o.decel_g);
+            let t0 = Instant::now();
+            plant.step(Inputs::default(), h).map_err(|e| e.reason)?;
+            std::hint::black_box(plant.outputs());
+            times.time[phase] += t0.elapsed();
+            times.steps[phase] += 1;
+        }
+    }
+    Ok(times)
+}
+
+fn scenario_name(s: i32) -> &'static str {
+    if s == 0 {
+        "full"
+    } else {
+        "offset"
+    }
+}
+
+/// Cost per communication step of the plant through the C ABI.
+fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!("== plant through the C ABI: set 8 inputs + fmi2DoStep + get the coupled outputs, per communication step");
+    println!("   (70 km/h free rolling, impact at 1.5 s, run to {T_END} s; us per step)");
+    for scenario in [0, 1] {
+        for h in [1e-4, 1e-3, 1e-2] {
+            let reps = if cfg.quick {
+                1
+            } else if h < 1e-3 {
+                3
+            } else {
+                20
+            };
+            let t = plant_abi(fmus, scenario, h, reps)?;
+            println!(
+                "plant {:<6} h = {h:<6} pre-crash {:8.2} us  crash {:8.2} us  post-crash {:8.2} us  ({} / {} / {} steps per run)",
+                scenario_name(scenario),
+                t.us_per_step(0),
+                t.us_per_step(1),
+                t.us_per_step(2),
+                t.steps[0] / reps as u64,
+                t.steps[1] / reps as u64,
+                t.steps[2] / reps as u64
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The FMI layer's overhead: the plant run through the C ABI vs calling
+/// the physics directly, interleaved so both see the same machine load.
+fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!(
+        "== FMI layer overhead: the plant run through the C ABI / direct Rust calls (h = 1 ms)"
+    );
+    let rounds = if cfg.quick { 1 } else { 10 };
+    for scenario in [0, 1] {
+        let (mut abi, mut direct) = (PhaseTimes::default(), PhaseTimes::default());
+        for _ in 0..rounds {
+            let a = plant_abi(fmus, scenario, 1e-3, 2)?;
+            let d = plant_direct(scenario, 1e-3, 2)?;
+            for i in 0..3 {
+                abi.time[i] += a.time[i];
+                abi.steps[i] += a.steps[i];
+                direct.time[i] += d.time[i];
+                direct.steps[i] += d.steps[i];
+            }
+        }
+        let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
+        println!(
+            "layer {:<6} C ABI {:7.2} us/step, direct {:7.2} us/step, ratio {:.3} (pre-crash {:.3}, crash {:.3}, post-crash {:.3})",
+            scenario_name(scenario),
+            abi.total().as_secs_f64() * 1e6 / abi.steps.iter().sum::<u64>() as f64,
+            direct.total().as_secs_f64() * 1e6 / direct.steps.iter().sum::<u64>() as f64,
+            abi.total().as_secs_f64() / direct.total().as_secs_f64(),
+            ratio(0),
+            ratio(1),
+            ratio(2)
+        );
+    }
+    Ok(())
+}
+
+/// A whole coupled run (plant + ABS + active suspension, under-pitch) per
+/// scenario at 70 km/h, from the trigger until at rest: real-time factor
+/// of the crash run alone, and the cost of solving its initial speed.
+fn bench_coupled(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!("== coupled run (plant + ABS + active suspension, under-pitch, 70 km/h) through the project's master");
+    let settings = Settings::default();
+    let reps = if cfg.quick { 1 } else { 5 };
+    for scenario in Scenario::ALL {
+        let t0 = Instant::now();
+        let sol = run::solve_case(fmus, scenario, Case::UnderPitch, 70.0, &settings)
+            .map_err(|e| e.to_string())?;
+        let solve = t0.elapsed();
+        let mut best = Duration::MAX;
+        let mut simulated = 0.0;
+        for _ in 0..reps {
+            let t0 = Instant::now();
+            let r = run::crash_run(fmus, scenario, Case::UnderPitch, 70.0, sol, &settings)
+                .map_err(|e| e.to_string())?;
+            best = best.min(t0.elapsed());
+            simulated = r.end_time;
+        }
+        println!(
+            "coupled {:<6} crash run {simulated:.3} s simulated in {:.1} ms: real-time factor {:.0}; solve (v0, d0) {:.1} ms in {} co-simulations",
+            scenario.name(),
+            best.as_secs_f64() * 1e3,
+            simulated / best.as_secs_f64(),
+            solve.as_secs_f64() * 1e3,
+            sol.evaluations
+        );
+    }
+    Ok(())
+}
+
+/// The full 40-run study through the master (no files written).
+fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!("== the study's 40 runs (solve + crash run each) through the project's master, no output files");
+    let settings = Settings::default();
+    let mut jobs = Vec::new();
+    for scenario in Scenario::ALL {
+        for case in Case::ALL {
+            for speed_kmh in vdcs_crash::study::SPEEDS_KMH {
+                jobs.push(vdcs_crash::study::Job {
+                    scenario,
+                    case,
+                    speed_kmh,
+                });
+            }
+        }
+    }
+    if cfg.quick {
+        jobs.retain(|j| j.speed_kmh == 70.0 && j.scenario == Scenario::Full);
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut threads = vec![1];
+    if cores > 1 {
+        threads.push(cores);
+    }
+    for t in threads {
+        let t0 = Instant::now();
+        let r = vdcs_crash::study::run_jobs(fmus, &jobs, &settings, t, &|_| {});
+        let wall = t0.elapsed();
+        let failed = r.iter().filter(|r| r.is_err()).count();
+        let evaluations: usize = r
+            .iter()
+            .filter_map(|r| r.as_ref().ok())
+            .map(|r| r.solution.evaluations)
+            .sum();
+        println!(
+            "study {} runs on {t} thread(s): {:.2} s wall ({failed} failed, {evaluations} solver co-simulations)",
+            jobs.len(),
+            wall.as_secs_f64()
+        );
+    }
+    Ok(())
+}
+
+fn rss_kib() -> f64 {
+    std::fs::read_to_string("/proc/self/statm")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .nth(1)
+                .and_then(|x| x.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |pages| pages * 4.0)
+}
+
+/// Memory per instance (resident set growth over many initialized
+/// instances) and the size of a serialized FMU state.
+fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!("== memory per instance (RSS growth over N initialized instances) and serialized state size");
+    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let n = if cfg.quick { 20 } else { 500 };
+    for (name, fmu) in [
+        ("CrashPlant", &fmus.plant),
+        ("AbsController", &fmus.abs),
+        ("ActiveSuspension", &fmus.suspension),
+    ] {
+        let before = rss_kib();
+        let mut all = Vec::with_capacity(n);
+        for _ in 0..n {
+            let mut s = Slave::instantiate(fmu, name, false).map_err(e)?;
+            s.setup_experiment(0.0, None).map_err(e)?;
+            s.enter_initialization_mode().map_err(e)?;
+            s.exit_initialization_mode().map_err(e)?;
+            all.push(s);
+        }
+        let after = rss_kib();
+        // A state after some stepping (the plant's event log and maxima in use).
+        let s = &mut all[0];
+        for k in 0..100 {
+            s.do_step(k as f64 * 1e-3, 1e-3).map_err(e)?;
+        }
+        let size = s.serialized_state_size().map_err(e)?;
+        println!(
+            "memory {name:<17} {:6.1} KiB per instance, serialized state {size} bytes",
+            (after - before) / n as f64
+        );
     }
     Ok(())
 }

@@ -409,6 +409,22 @@ impl Slave {
         self.check(&format!("fmi2DoStep(t = {t}, h = {h})"), s)
     }
 
+    /// Bytes of this instance's state serialized now (fmi2GetFMUstate +
+    /// fmi2SerializedFMUstateSize), for sizing snapshots.
+    pub fn serialized_state_size(&mut self) -> Result<usize, Error> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        let s = unsafe { (self.fmu.functions.get_fmu_state)(self.component, &mut state) };
+        self.check("fmi2GetFMUstate", s)?;
+        let mut size: libc::size_t = 0;
+        let s = unsafe {
+            (self.fmu.functions.serialized_fmu_state_size)(self.component, state, &mut size)
+        };
+        let freed = unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut state) };
+        self.check("fmi2SerializedFMUstateSize", s)?;
+        self.check("fmi2FreeFMUstate", freed)?;
+        Ok(size)
+    }
+
     /// fmi2SetDebugLogging: `on` for the given categories (all when empty).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
         let c: Vec<CString> = categories

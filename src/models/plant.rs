@@ -522,6 +522,68 @@ pub struct CrashPlant {
     events_logged: usize,
 }
 
+/// Name of a Real output: a plain name or a prefix and a corner / rail.
+enum Name<'a> {
+    Plain(&'static str),
+    Of(&'static str, &'a str),
+}
+
+impl std::fmt::Display for Name<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Name::Plain(n) => f.write_str(n),
+            Name::Of(p, c) => write!(f, "{p}{c}"),
+        }
+    }
+}
+
+impl CrashPlant {
+    /// Every Real output with its value, always in the same order.
+    fn output_values(&self, o: &crate::physics::plant::Outputs, mut set: impl FnMut(Name, f64)) {
+        set(Name::Plain("vehicle_speed"), o.vehicle_speed);
+        for (k, c) in CORNER_NAMES.iter().enumerate() {
+            set(Name::Of("wheel_speed_", c), o.wheel_speed[k]);
+            set(Name::Of("slip_", c), o.slip[k]);
+            set(Name::Of("tyre_load_", c), o.tyre_load[k]);
+            set(Name::Of("tyre_force_", c), o.tyre_force[k]);
+            set(Name::Of("susp_defl_", c), o.susp_defl[k]);
+            set(Name::Of("susp_defl_rate_", c), o.susp_defl_rate[k]);
+        }
+        for (i, r) in crate::physics::vehicle::RAIL_NAMES.iter().enumerate() {
+            set(Name::Of("rail_crush_", r), o.rail_crush[i]);
+            set(Name::Of("rail_force_", r), o.rail_force[i]);
+        }
+        set(Name::Plain("front_crush"), o.front_crush);
+        set(Name::Plain("intrusion"), o.intrusion);
+        set(Name::Plain("accel_x"), o.accel_x);
+        set(Name::Plain("decel_g"), o.decel_g);
+        set(Name::Plain("pitch"), o.pitch);
+        set(Name::Plain("pitch_rate"), o.pitch_rate);
+        set(Name::Plain("pitch_acc"), o.pitch_acc);
+        set(Name::Plain("yaw"), o.yaw);
+        set(Name::Plain("yaw_rate"), o.yaw_rate);
+        set(Name::Plain("yaw_acc"), o.yaw_acc);
+        set(Name::Plain("roll"), o.roll);
+        set(Name::Plain("roll_rate"), o.roll_rate);
+        set(Name::Plain("bumper_rotation"), o.bumper_rot);
+        set(Name::Plain("vertical_displacement"), o.z);
+        set(Name::Plain("distance_to_barrier"), o.distance);
+        set(Name::Plain("max_crush"), o.max.crush);
+        set(Name::Plain("max_decel_g"), o.max.decel_g);
+        set(Name::Plain("max_pitch"), o.max.pitch);
+        set(Name::Plain("max_pitch_acc"), o.max.pitch_acc);
+        set(Name::Plain("max_yaw"), o.max.yaw);
+        set(Name::Plain("max_yaw_rate"), o.max.yaw_rate);
+        set(Name::Plain("max_yaw_acc"), o.max.yaw_acc);
+        set(Name::Plain("impact_time"), o.max.impact_time);
+        set(Name::Plain("impact_speed"), o.max.impact_speed);
+        set(
+            Name::Plain("energy_rails"),
+            self.plant.y[crate::physics::vehicle::ix::E_RAIL],
+        );
+    }
+}
+
 impl Model for CrashPlant {
     fn description() -> &'static ModelDescription {
         static MD: OnceLock<ModelDescription> = OnceLock::new();
@@ -549,50 +611,20 @@ impl Model for CrashPlant {
     }
 
     fn write_outputs(&self, values: &mut Values) {
+        // This runs after every step: the value references are looked up by
+        // name once, in the order `output_values` produces the values.
+        static VRS: OnceLock<Vec<u32>> = OnceLock::new();
         let o = self.plant.outputs();
-        let mut set =
-            |n: &str, x: f64| values.set_real(out_vr(n), if x.is_finite() { x } else { 0.0 });
-        set("vehicle_speed", o.vehicle_speed);
-        for (k, c) in CORNER_NAMES.iter().enumerate() {
-            set(&format!("wheel_speed_{c}"), o.wheel_speed[k]);
-            set(&format!("slip_{c}"), o.slip[k]);
-            set(&format!("tyre_load_{c}"), o.tyre_load[k]);
-            set(&format!("tyre_force_{c}"), o.tyre_force[k]);
-            set(&format!("susp_defl_{c}"), o.susp_defl[k]);
-            set(&format!("susp_defl_rate_{c}"), o.susp_defl_rate[k]);
-        }
-        for (i, r) in crate::physics::vehicle::RAIL_NAMES.iter().enumerate() {
-            set(&format!("rail_crush_{r}"), o.rail_crush[i]);
-            set(&format!("rail_force_{r}"), o.rail_force[i]);
-        }
-        set("front_crush", o.front_crush);
-        set("intrusion", o.intrusion);
-        set("accel_x", o.accel_x);
-        set("decel_g", o.decel_g);
-        set("pitch", o.pitch);
-        set("pitch_rate", o.pitch_rate);
-        set("pitch_acc", o.pitch_acc);
-        set("yaw", o.yaw);
-        set("yaw_rate", o.yaw_rate);
-        set("yaw_acc", o.yaw_acc);
-        set("roll", o.roll);
-        set("roll_rate", o.roll_rate);
-        set("bumper_rotation", o.bumper_rot);
-        set("vertical_displacement", o.z);
-        set("distance_to_barrier", o.distance);
-        set("max_crush", o.max.crush);
-        set("max_decel_g", o.max.decel_g);
-        set("max_pitch", o.max.pitch);
-        set("max_pitch_acc", o.max.pitch_acc);
-        set("max_yaw", o.max.yaw);
-        set("max_yaw_rate", o.max.yaw_rate);
-        set("max_yaw_acc", o.max.yaw_acc);
-        set("impact_time", o.max.impact_time);
-        set("impact_speed", o.max.impact_speed);
-        set(
-            "energy_rails",
-            self.plant.y[crate::physics::vehicle::ix::E_RAIL],
-        );
+        let vrs = VRS.get_or_init(|| {
+            let mut v = Vec::new();
+            self.output_values(&o, |n, _| v.push(out_vr(&n.to_string())));
+            v
+        });
+        let mut i = 0;
+        self.output_values(&o, |_, x| {
+            values.set_real(vrs[i], if x.is_finite() { x } else { 0.0 });
+            i += 1;
+        });
         values.set_boolean(vr::CONTACT, o.contact);
     }
 
