@@ -103,7 +103,19 @@ fn scan(fmus: &FmuSet, a: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// Wall time per communication step in the three phases of a run.
+/// CPU time of this thread: the machine is shared, and time the thread
+/// spends preempted is not the FMU's cost.
+fn cpu_now() -> Duration {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid timespec pointer and a clock every Linux has.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+}
+
+/// CPU time per communication step in the three phases of a run.
 #[derive(Default, Clone, Copy)]
 struct PhaseTimes {
     time: [Duration; 3],
@@ -185,11 +197,11 @@ fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseT
         for k in 0..n {
             s.get_real(&[v_impact, v_decel], &mut flags).map_err(e)?;
             let phase = phase_of(flags[0], flags[1]);
-            let t0 = Instant::now();
+            let t0 = cpu_now();
             s.set_real(&inputs, &u).map_err(e)?;
             s.do_step(k as f64 * h, h).map_err(e)?;
             s.get_real(&outputs, &mut y).map_err(e)?;
-            times.time[phase] += t0.elapsed();
+            times.time[phase] += cpu_now() - t0;
             times.steps[phase] += 1;
         }
         s.terminate().map_err(e)?;
@@ -217,10 +229,10 @@ fn plant_direct(scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String
         for _ in 0..n {
             let o = plant.outputs();
             let phase = phase_of(o.max.impact_time, o.decel_g);
-            let t0 = Instant::now();
+            let t0 = cpu_now();
             plant.step(Inputs::default(), h).map_err(|e| e.reason)?;
             std::hint::black_box(plant.outputs());
-            times.time[phase] += t0.elapsed();
+            times.time[phase] += cpu_now() - t0;
             times.steps[phase] += 1;
         }
     }
@@ -237,7 +249,7 @@ fn scenario_name(s: i32) -> &'static str {
 
 /// Cost per communication step of the plant through the C ABI.
 fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
-    println!("== plant through the C ABI: set 8 inputs + fmi2DoStep + get the coupled outputs, per communication step");
+    println!("== plant through the C ABI: set 8 inputs + fmi2DoStep + get the coupled outputs, thread CPU time per communication step (fastest of several runs)");
     println!("   (70 km/h free rolling, impact at 1.5 s, run to {T_END} s; us per step)");
     for scenario in [0, 1] {
         for h in [1e-4, 1e-3, 1e-2] {
@@ -255,9 +267,9 @@ fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
                 t.us_per_step(0),
                 t.us_per_step(1),
                 t.us_per_step(2),
-                t.steps[0] / reps as u64,
-                t.steps[1] / reps as u64,
-                t.steps[2] / reps as u64
+                t.steps[0],
+                t.steps[1],
+                t.steps[2]
             );
         }
     }
@@ -270,18 +282,23 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!(
         "== FMI layer overhead: the plant run through the C ABI / direct Rust calls (h = 1 ms)"
     );
-    let rounds = if cfg.quick { 1 } else { 10 };
+    let rounds = if cfg.quick { 1 } else { 30 };
     for scenario in [0, 1] {
+        // Fastest of several rounds for each: the least disturbed by other
+        // processes on the machine.
         let (mut abi, mut direct) = (PhaseTimes::default(), PhaseTimes::default());
-        for _ in 0..rounds {
-            let a = plant_abi(fmus, scenario, 1e-3, 2)?;
-            let d = plant_direct(scenario, 1e-3, 2)?;
-            for i in 0..3 {
-                abi.time[i] += a.time[i];
-                abi.steps[i] += a.steps[i];
-                direct.time[i] += d.time[i];
-                direct.steps[i] += d.steps[i];
+        let faster = |best: &mut PhaseTimes, t: PhaseTimes| {
+            if best.steps[0] == 0 {
+                *best = t;
+            } else {
+                for i in 0..3 {
+                    best.time[i] = best.time[i].min(t.time[i]);
+                }
             }
+        };
+        for _ in 0..rounds {
+            faster(&mut abi, plant_abi(fmus, scenario, 1e-3, 1)?);
+            faster(&mut direct, plant_direct(scenario, 1e-3, 1)?);
         }
         let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
         println!(

@@ -238,11 +238,25 @@ impl Mamdani {
         }
         let n = self.resolution.max(3);
         let dy = (hi - lo) / (n - 1) as f64;
+        // Only the sets that fire take part: min(grade, 0) adds nothing to
+        // the max, so the sum is the same to the last bit, at a fraction of
+        // the cost (this runs at every communication step).
+        let firing: Vec<(&Membership, f64)> = self
+            .output
+            .sets
+            .iter()
+            .zip(&strengths)
+            .filter(|(_, &w)| w > 0.0)
+            .map(|(set, &w)| (set, w))
+            .collect();
         let (mut area, mut moment) = (0.0, 0.0);
         for k in 0..n {
             let y = lo + dy * k as f64;
             let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 };
-            let mu = self.aggregate(&strengths, y);
+            let mu = firing
+                .iter()
+                .map(|(set, w)| set.grade(y).min(*w))
+                .fold(0.0, f64::max);
             area += w * mu;
             moment += w * mu * y;
         }

@@ -320,14 +320,14 @@ impl<M: Model> Instance<M> {
             }
         }
         self.logger.take_worst();
-        let mut model = self
+        // In place: moving a large model out and back costs two copies per step.
+        let model = self
             .s
             .model
-            .take()
+            .as_mut()
             .ok_or("no model state (not initialized)")?;
         let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
         model.write_outputs(&mut self.s.values);
-        self.s.model = Some(model);
         self.s.dirty = false;
         match outcome {
             StepOutcome::Ok => {

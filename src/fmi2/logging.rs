@@ -75,6 +75,9 @@ pub struct Logger {
     logging_on: bool,
     names: Vec<String>,
     enabled: Vec<bool>,
+    /// `wants(Ok, logCalls)`, kept up to date by `set_debug_logging`:
+    /// `call` runs in every fmi2 function, so it must not compare strings.
+    calls_on: bool,
     /// Worst status of a message forwarded since the last `take_worst`: a
     /// call that logged a warning returns fmi2Warning, as the standard asks.
     worst: Status,
@@ -99,8 +102,15 @@ impl Logger {
             logging_on,
             names,
             enabled,
+            calls_on: false,
             worst: Status::Ok,
         }
+        .with_calls_flag()
+    }
+
+    fn with_calls_flag(mut self) -> Self {
+        self.calls_on = self.wants(Status::Ok, LOG_CALLS);
+        self
     }
 
     /// A logger that prints nothing (tests, and masters without a logger).
@@ -134,6 +144,7 @@ impl Logger {
             }
         }
         self.logging_on = self.enabled.iter().any(|e| *e);
+        self.calls_on = self.wants(Status::Ok, LOG_CALLS);
         Ok(())
     }
 
@@ -191,7 +202,7 @@ impl Logger {
 
     /// Log a call under `logCalls`; the message is only built when wanted.
     pub fn call(&mut self, message: impl FnOnce() -> String) {
-        if self.wants(Status::Ok, LOG_CALLS) {
+        if self.calls_on {
             let m = message();
             self.log(Status::Ok, LOG_CALLS, &m);
         }
