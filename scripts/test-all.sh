@@ -40,4 +40,8 @@ if [ "$rc" -ne 0 ]; then
     echo "pytest failed (exit $rc)"
     exit "$rc"
 fi
+echo "== benchmarks, quick mode (checks they run; no timing is asserted)"
+cargo run --release --quiet --bin bench -- --quick
+"$VENV/bin/python" scripts/bench_fmpy.py --quick --trivial target/conformance/Fmi2Conformance.fmu
+
 echo "== all tests passed"

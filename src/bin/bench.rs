@@ -6,7 +6,7 @@
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-use vdcs_crash::master::Slave;
+use vdcs_crash::master::{Fmu, Slave};
 use vdcs_crash::study::cases::{Case, Scenario};
 use vdcs_crash::study::run::{self, FmuSet, Settings};
 
@@ -56,7 +56,10 @@ fn real_main() -> Result<(), String> {
     for w in &what {
         match w.as_str() {
             "scan" => scan(&fmus, &scan_args)?,
-            "plant" => bench_plant(&fmus, &cfg)?,
+            "plant" => {
+                bench_plant(&fmus, &cfg)?;
+                bench_controllers(&fmus, &cfg)?;
+            }
             "layer" => bench_layer(&fmus, &cfg)?,
             "coupled" => bench_coupled(&fmus, &cfg)?,
             "study" => bench_study(&fmus, &cfg)?,
@@ -433,6 +436,79 @@ fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             "memory {name:<17} {:6.1} KiB per instance, serialized state {size} bytes",
             (after - before) / n as f64
         );
+    }
+    Ok(())
+}
+
+/// The controllers through the C ABI: set inputs + fmi2DoStep + get
+/// outputs, with inputs that keep them working (ABS wheels slipping, a
+/// pitched body for the suspension).
+fn bench_controllers(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    println!("== controllers through the C ABI: set inputs + fmi2DoStep + get outputs, thread CPU time per step");
+    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let n = if cfg.quick { 200 } else { 20_000 };
+    let cases: [(&str, &std::sync::Arc<Fmu>, Vec<(&str, f64)>); 3] = [
+        ("AbsController", &fmus.abs, vec![]),
+        (
+            "ActiveSuspension anti-pitch",
+            &fmus.suspension,
+            vec![("mode", 1.0)],
+        ),
+        (
+            "ActiveSuspension under-pitch",
+            &fmus.suspension,
+            vec![("mode", 2.0), ("impact_speed", 70.0 / 3.6)],
+        ),
+    ];
+    for (label, fmu, params) in cases {
+        let info = &fmu.info;
+        let real = |c: &str| -> Vec<(String, u32)> {
+            info.variables
+                .iter()
+                .filter(|v| v.causality == c && v.kind == vdcs_crash::master::VarKind::Real)
+                .map(|v| (v.name.clone(), v.value_reference))
+                .collect()
+        };
+        let inputs = real("input");
+        let outputs: Vec<u32> = real("output").iter().map(|(_, r)| *r).collect();
+        // Vehicle at 20 m/s, wheels at 20 % slip (inside the ABS band's
+        // reach, it cycles), body pitched 1 deg nose down at 5 deg/s.
+        let value = |name: &str| match name {
+            "vehicle_speed" => 20.0,
+            n if n.starts_with("wheel_speed") => 0.8 * 20.0 / 0.3,
+            "pitch" => 1f64.to_radians(),
+            "pitch_rate" => 5f64.to_radians(),
+            _ => 0.0,
+        };
+        let vrs: Vec<u32> = inputs.iter().map(|(_, r)| *r).collect();
+        let mut u: Vec<f64> = inputs.iter().map(|(n, _)| value(n)).collect();
+        let mut y = vec![0.0; outputs.len()];
+        let mut s = Slave::instantiate(fmu, "bench", false).map_err(e)?;
+        for (n, v) in &params {
+            s.set_by_name(n, *v).map_err(e)?;
+        }
+        s.setup_experiment(0.0, None).map_err(e)?;
+        s.enter_initialization_mode().map_err(e)?;
+        s.exit_initialization_mode().map_err(e)?;
+        let h = 1e-3;
+        let t0 = cpu_now();
+        for k in 0..n {
+            // A slowly varying slip and pitch: the controllers switch.
+            let wobble = (k as f64 * 0.05).sin();
+            for (x, (name, _)) in u.iter_mut().zip(&inputs) {
+                *x = value(name) * (1.0 + 0.1 * wobble);
+            }
+            s.set_real(&vrs, &u).map_err(e)?;
+            s.do_step(k as f64 * h, h).map_err(e)?;
+            s.get_real(&outputs, &mut y).map_err(e)?;
+        }
+        let us = (cpu_now() - t0).as_secs_f64() * 1e6 / n as f64;
+        println!(
+            "controller {label:<29} {us:7.2} us per step ({} inputs, {} outputs)",
+            vrs.len(),
+            outputs.len()
+        );
+        s.terminate().map_err(e)?;
     }
     Ok(())
 }
