@@ -252,7 +252,7 @@ fn scenario_name(s: i32) -> &'static str {
 
 /// Cost per communication step of the plant through the C ABI.
 fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
-    println!("== plant through the C ABI: set 8 inputs + fmi2DoStep + get the coupled outputs, thread CPU time per communication step (fastest of several runs)");
+    println!("== plant through the C ABI: set 8 inputs + fmi2DoStep + get the coupled outputs, mean thread CPU time per communication step");
     println!("   (70 km/h free rolling, impact at 1.5 s, run to {T_END} s; us per step)");
     for scenario in [0, 1] {
         for h in [1e-4, 1e-3, 1e-2] {
@@ -270,9 +270,9 @@ fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
                 t.us_per_step(0),
                 t.us_per_step(1),
                 t.us_per_step(2),
-                t.steps[0],
-                t.steps[1],
-                t.steps[2]
+                t.steps[0] / reps as u64,
+                t.steps[1] / reps as u64,
+                t.steps[2] / reps as u64
             );
         }
     }
@@ -394,21 +394,18 @@ fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     Ok(())
 }
 
-fn rss_kib() -> f64 {
-    std::fs::read_to_string("/proc/self/statm")
-        .ok()
-        .and_then(|s| {
-            s.split_whitespace()
-                .nth(1)
-                .and_then(|x| x.parse::<f64>().ok())
-        })
-        .map_or(f64::NAN, |pages| pages * 4.0)
+/// Bytes the process has allocated with malloc (the FMUs' Rust code
+/// allocates through it too), from glibc's mallinfo2.
+fn heap_bytes() -> f64 {
+    // SAFETY: mallinfo2 only reads the allocator's statistics.
+    let m = unsafe { libc::mallinfo2() };
+    (m.uordblks + m.hblkhd) as f64
 }
 
 /// Memory per instance (resident set growth over many initialized
 /// instances) and the size of a serialized FMU state.
 fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
-    println!("== memory per instance (RSS growth over N initialized instances) and serialized state size");
+    println!("== memory per instance (heap growth over N initialized instances, the master's Slave included) and serialized state size");
     let e = |e: vdcs_crash::master::Error| e.to_string();
     let n = if cfg.quick { 20 } else { 500 };
     for (name, fmu) in [
@@ -416,7 +413,7 @@ fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
         ("AbsController", &fmus.abs),
         ("ActiveSuspension", &fmus.suspension),
     ] {
-        let before = rss_kib();
+        let before = heap_bytes();
         let mut all = Vec::with_capacity(n);
         for _ in 0..n {
             let mut s = Slave::instantiate(fmu, name, false).map_err(e)?;
@@ -425,7 +422,7 @@ fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             s.exit_initialization_mode().map_err(e)?;
             all.push(s);
         }
-        let after = rss_kib();
+        let after = heap_bytes();
         // A state after some stepping (the plant's event log and maxima in use).
         let s = &mut all[0];
         for k in 0..100 {
@@ -434,7 +431,7 @@ fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
         let size = s.serialized_state_size().map_err(e)?;
         println!(
             "memory {name:<17} {:6.1} KiB per instance, serialized state {size} bytes",
-            (after - before) / n as f64
+            (after - before) / n as f64 / 1024.0
         );
     }
     Ok(())
@@ -447,7 +444,8 @@ fn bench_controllers(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!("== controllers through the C ABI: set inputs + fmi2DoStep + get outputs, thread CPU time per step");
     let e = |e: vdcs_crash::master::Error| e.to_string();
     let n = if cfg.quick { 200 } else { 20_000 };
-    let cases: [(&str, &std::sync::Arc<Fmu>, Vec<(&str, f64)>); 3] = [
+    type Case<'a> = (&'a str, &'a std::sync::Arc<Fmu>, Vec<(&'a str, f64)>);
+    let cases: [Case; 3] = [
         ("AbsController", &fmus.abs, vec![]),
         (
             "ActiveSuspension anti-pitch",
