@@ -83,6 +83,7 @@ pub fn run_jobs(
     } else {
         1
     };
+    let solved: Mutex<Vec<(Case, f64, f64)>> = Mutex::new(Vec::new());
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<RunResult, Error>>>> =
@@ -94,7 +95,21 @@ pub fn run_jobs(
                 let i = next.fetch_add(1, Ordering::SeqCst);
                 let Some(job) = jobs.get(i) else { break };
                 let t0 = Instant::now();
-                let r = run::run(fmus, job.scenario, job.case, job.speed_kmh, settings);
+                // The initial speed another scenario found for this case
+                // and speed, if one has finished (see solve_case_with_hint).
+                let hint = solved
+                    .lock()
+                    .expect("a worker panicked")
+                    .iter()
+                    .find(|(c, v, _)| *c == job.case && *v == job.speed_kmh)
+                    .map(|(_, _, v0)| *v0);
+                let r = run::run_with_hint(fmus, job.scenario, job.case, job.speed_kmh, settings, hint);
+                if let Ok(r) = &r {
+                    solved
+                        .lock()
+                        .expect("a worker panicked")
+                        .push((job.case, job.speed_kmh, r.solution.v0));
+                }
                 let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                 let what = format!("{} {} {} km/h", job.scenario.name(), job.case.name(), job.speed_kmh);
                 match &r {

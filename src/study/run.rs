@@ -310,12 +310,50 @@ pub fn solve_case(
     speed_kmh: f64,
     settings: &Settings,
 ) -> Result<Solution, Error> {
+    solve_case_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+}
+
+/// `solve_case`, trying `hint` first: the initial speed solved for the same
+/// case and speed in another scenario. Before the contact the scenario
+/// plays no part, so one pre-impact run at the hint normally shows it
+/// meets the tolerance; if not, the solver starts from scratch as without
+/// a hint (the hint's run is counted, nothing else of it is used).
+pub fn solve_case_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<Solution, Error> {
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
     let v_nominal = speed_kmh / 3.6;
-    let mut s = solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_REQUIRED, |v0| {
-        pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
-    })
-    .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+    let mut hinted = None;
+    let mut spent = 0;
+    if let Some(v0) = hint {
+        let p = pre_impact(fmus, scenario, case, speed_kmh, v0, settings)?;
+        spent = 1;
+        if (p.speed - v_nominal).abs() < SPEED_TOLERANCE {
+            hinted = Some(Solution {
+                v0,
+                d0: p.travelled,
+                speed: p.speed,
+                evaluations: 1,
+            });
+        }
+    }
+    let mut s = match hinted {
+        Some(s) => s,
+        None => {
+            let mut s =
+                solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_REQUIRED, |v0| {
+                    pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
+                })
+                .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+            s.evaluations += spent;
+            s
+        }
+    };
     for _ in 0..CONTACT_ITERATIONS {
         let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
         let late = t - T_IMPACT;
@@ -494,7 +532,19 @@ pub fn run(
     speed_kmh: f64,
     settings: &Settings,
 ) -> Result<RunResult, Error> {
-    let solution = solve_case(fmus, scenario, case, speed_kmh, settings)?;
+    run_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+}
+
+/// `run` with a hint for the initial speed (see `solve_case_with_hint`).
+pub fn run_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<RunResult, Error> {
+    let solution = solve_case_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
     let r = crash_run(fmus, scenario, case, speed_kmh, solution, settings)?;
     check_impact(&r)?;
     Ok(r)
