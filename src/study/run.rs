@@ -327,6 +327,32 @@ pub fn solve_case_with_hint(
     hint: Option<f64>,
 ) -> Result<Solution, Error> {
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
+    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
+    for _ in 0..CONTACT_ITERATIONS {
+        let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+        let late = t - T_IMPACT;
+        if late.abs() < CONTACT_TIME_TOLERANCE {
+            return Ok(s);
+        }
+        s.d0 -= s.speed * late;
+        s.evaluations += 1;
+    }
+    Err(Error::new(format!(
+        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
+        what()
+    )))
+}
+
+/// The initial-speed part of `solve_case_with_hint` (d0 = travelled distance).
+pub fn solve_speed_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<Solution, Error> {
+    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
     let v_nominal = speed_kmh / 3.6;
     let mut hinted = None;
     let mut spent = 0;
@@ -342,7 +368,7 @@ pub fn solve_case_with_hint(
             });
         }
     }
-    let mut s = match hinted {
+    let s = match hinted {
         Some(s) => s,
         None => {
             let mut s =
@@ -354,19 +380,7 @@ pub fn solve_case_with_hint(
             s
         }
     };
-    for _ in 0..CONTACT_ITERATIONS {
-        let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
-        let late = t - T_IMPACT;
-        if late.abs() < CONTACT_TIME_TOLERANCE {
-            return Ok(s);
-        }
-        s.d0 -= s.speed * late;
-        s.evaluations += 1;
-    }
-    Err(Error::new(format!(
-        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
-        what()
-    )))
+    Ok(s)
 }
 
 /// The maxima of one run (SI units, as the plant reports them).
@@ -544,10 +558,43 @@ pub fn run_with_hint(
     settings: &Settings,
     hint: Option<f64>,
 ) -> Result<RunResult, Error> {
-    let solution = solve_case_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
-    let r = crash_run(fmus, scenario, case, speed_kmh, solution, settings)?;
-    check_impact(&r)?;
-    Ok(r)
+    // As solve_case_with_hint, except that once the barrier distance has
+    // been corrected the crash run itself checks the contact time: up to
+    // the contact it is the same co-simulation as `first_contact`, so a
+    // separate check run would only repeat it.
+    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
+    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
+    for i in 0..CONTACT_ITERATIONS {
+        let (t, run) = if i == 0 {
+            let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+            (t, None)
+        } else {
+            let r = crash_run(fmus, scenario, case, speed_kmh, s, settings)?;
+            if r.impact_time < 0.0 {
+                return Err(Error::new(format!(
+                    "{}: no contact with d0 = {} m",
+                    what(),
+                    s.d0
+                )));
+            }
+            (r.impact_time, Some(r))
+        };
+        let late = t - T_IMPACT;
+        if late.abs() < CONTACT_TIME_TOLERANCE {
+            let r = match run {
+                Some(r) => r,
+                None => crash_run(fmus, scenario, case, speed_kmh, s, settings)?,
+            };
+            check_impact(&r)?;
+            return Ok(r);
+        }
+        s.d0 -= s.speed * late;
+        s.evaluations += 1;
+    }
+    Err(Error::new(format!(
+        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
+        what()
+    )))
 }
 
 /// The crash run itself must show the impact the solve aimed at: first
