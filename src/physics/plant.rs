@@ -149,7 +149,7 @@ impl Hybrid<N, N_SWITCH> for Core {
             ix::X | ix::Z => 1e-7,
             ix::VX | ix::VZ => 1e-6,
             ix::TH | ix::PHI | ix::PSI | ix::PHB => 1e-8,
-            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB => 1e-6,
+            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB | ix::VY => 1e-6,
             i if (ix::OMEGA..ix::OMEGA + 4).contains(&i) => 1e-4,
             _ => 0.0,
         }
@@ -245,6 +245,10 @@ impl Plant {
                     plant.core.veh.mode.contact_started = true;
                     plant.core.max.impact_time = t0;
                     plant.core.max.impact_speed = plant.y[ix::VX];
+                }
+                // nothing moves sideways yet: the edge holds without an impulse
+                if plant.core.veh.offset() && !plant.core.veh.rail_via_bumper[i] {
+                    plant.core.veh.mode.pivot_engaged = true;
                 }
             }
         }

@@ -13,7 +13,7 @@ use super::tyre;
 use serde::{Deserialize, Serialize};
 
 /// Number of continuous states.
-pub const N: usize = 22;
+pub const N: usize = 24;
 pub type State = [f64; N];
 
 /// Indices into the state vector.
@@ -44,6 +44,13 @@ pub mod ix {
     /// Work of the bumper part's plastic hinge plus its kinetic energy lost
     /// when it stops against the structure.
     pub const E_BUMPER: usize = 21;
+    /// CG lateral (world y) speed. While the barrier edge holds the car it
+    /// follows from the constraint (see `Vehicle::lateral_speed`); once the
+    /// contact ends the body moves freely in the ground plane.
+    pub const VY: usize = 22;
+    /// Kinetic energy lost in the plastic lateral impulse when the barrier
+    /// edge catches a car that slides along it (re-contact).
+    pub const E_LAT: usize = 23;
 }
 
 /// Number of switching functions (see `Vehicle::switching`).
@@ -66,9 +73,14 @@ pub struct Mode {
     /// Front wheel reached by the crush: its tyre no longer brakes.
     pub wheel_blocked: [bool; 2],
     pub in_stop: [bool; 4],
-    /// First rail contact happened (pivot of the offset yaw active).
+    /// First rail contact happened.
     pub contact_started: bool,
-    pub bumper_stopped: bool,
+    /// Offset: the barrier edge holds the car laterally (an impacted rail
+    /// is pressed against the barrier).
+    pub pivot_engaged: bool,
+    /// Offset: the bumper part no longer transmits load to the outer rails
+    /// (torn off at `bumper_max_rot`, or the car left the barrier).
+    pub bumper_off: bool,
 }
 
 /// Every intermediate quantity of one evaluation (used for the derivatives,
@@ -102,8 +114,11 @@ pub struct Eval {
     pub apsi: f64,
     pub aphb: f64,
     pub domega: [f64; 4],
-    /// CG lateral speed forced by the pivot [m/s].
+    /// CG lateral (world y) speed [m/s] and acceleration [m/s^2].
     pub vy: f64,
+    pub ay: f64,
+    /// Lateral reaction of the barrier edge on the car (world y) [N].
+    pub r_lat: f64,
     /// Powers feeding the energy accumulators.
     pub p_rail: f64,
     pub p_tyre: f64,
@@ -131,6 +146,9 @@ pub struct Vehicle {
     pub wheel_behind_barrier: [bool; 2],
     /// Lateral position of the impact point (pivot) [m].
     pub y_pivot: f64,
+    /// Height of the barrier edge's lateral hold relative to the CG [m]
+    /// (midway between the upper and lower rails).
+    pub z_pivot: f64,
 }
 
 pub const RAIL_NAMES: [&str; 4] = ["uR", "uL", "lR", "lL"];
@@ -170,6 +188,7 @@ impl Vehicle {
             rail_via_bumper,
             wheel_behind_barrier,
             y_pivot,
+            z_pivot: 0.5 * (p.e1 - p.e2),
             p,
         }
     }
@@ -178,9 +197,46 @@ impl Vehicle {
         self.p.scenario == Scenario::Offset
     }
 
-    /// Yaw pivot at the impact point active (offset, after first contact).
+    /// The barrier edge holds the car laterally (offset, while an impacted
+    /// rail presses on the barrier).
     pub fn pivot(&self) -> bool {
-        self.offset() && self.mode.contact_started
+        self.offset() && self.mode.pivot_engaged
+    }
+
+    /// World lateral speed of the CG: from the edge constraint while it
+    /// holds (the body point at the barrier plane, at the hold's height, has
+    /// no lateral speed), else the free state.
+    pub fn lateral_speed(&self, y: &State) -> f64 {
+        if self.pivot() {
+            let c = self.z_pivot * y[ix::PHI].cos();
+            -y[ix::WPHI] * (-y[ix::X]) + c * y[ix::WPSI]
+        } else {
+            y[ix::VY]
+        }
+    }
+
+    /// Velocity-level constraint residual of the edge hold: lateral speed of
+    /// the body point at the barrier plane and the hold's height.
+    fn hold_residual(&self, y: &State) -> f64 {
+        let c = self.z_pivot * y[ix::PHI].cos();
+        y[ix::VY] + y[ix::WPHI] * (-y[ix::X]) - c * y[ix::WPSI]
+    }
+
+    /// The edge catches the car: plastic lateral impulse J at the edge that
+    /// brings the constraint residual to zero (lateral speed, yaw and roll
+    /// rates jump); the kinetic energy lost is booked in `E_LAT`.
+    fn engage_pivot(&mut self, y: &mut State) {
+        let p = &self.p;
+        let d = -y[ix::X];
+        let c = self.z_pivot * y[ix::PHI].cos();
+        let g = self.hold_residual(y);
+        let e0 = self.mechanical_energy(y);
+        let j = -g / (1.0 / p.m + d * d / p.izz + c * c / p.ixx);
+        y[ix::VY] += j / p.m;
+        y[ix::WPHI] += d * j / p.izz;
+        y[ix::WPSI] -= c * j / p.ixx;
+        self.mode.pivot_engaged = true;
+        y[ix::E_LAT] += e0 - self.mechanical_energy(y);
     }
 
     /// Initial state: `d0` before the barrier at `v0`, static equilibrium,
@@ -220,6 +276,14 @@ impl Vehicle {
     }
 
     fn rail_kinematics_with(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64) {
+        let (d, dd, _, _) = self.rail_geometry(y, i, tr);
+        (d, dd)
+    }
+
+    /// Deformation, its rate, and the partial derivatives of the
+    /// deformation with respect to X and phi (the generalized forces of a
+    /// rail are -Fs times these, so its power is exactly -Fs delta').
+    fn rail_geometry(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64, f64, f64) {
         let p = &self.p;
         let (st, ct) = (tr.st, tr.ct);
         let sp = tr.sp;
@@ -241,7 +305,10 @@ impl Vehicle {
             d -= p.lo * tr.sb;
             dd -= p.lo * tr.cb * y[ix::WPHB];
         }
-        (d, dd)
+        let tp = sp / cp;
+        let d_dx = 1.0 / cp;
+        let d_dphi = -(a * tp + yi) - gap * tp / cp;
+        (d, dd, d_dx, d_dphi)
     }
 
     /// Evaluate forces and accelerations in the current mode.
@@ -258,7 +325,7 @@ impl Vehicle {
         let wpsi = y[ix::WPSI];
         let pivot = self.pivot();
         let dpiv = -y[ix::X]; // CG to barrier plane (world x)
-        let vy = if pivot { -wphi * dpiv } else { 0.0 };
+        let vy = self.lateral_speed(y);
         e.vy = vy;
 
         // --- rails ---
@@ -267,25 +334,26 @@ impl Vehicle {
         let mut m_pitch = 0.0;
         let mut m_yaw = 0.0;
         let mut m_bumper = 0.0;
-        let mut f_imp_sum = 0.0;
-        let mut f_imp_z = 0.0;
         for i in 0..4 {
-            let (d, dd) = self.rail_kinematics_with(y, i, &tr);
+            let (d, dd, d_dx, d_dphi) = self.rail_geometry(y, i, &tr);
             e.rail_defl[i] = d;
             e.rail_rate[i] = dd;
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
-            let f = md.rails[i].force(curve, d);
+            let f = if self.rail_via_bumper[i] && md.bumper_off {
+                0.0
+            } else {
+                md.rails[i].force(curve, d)
+            };
             e.rail_force[i] = f;
             e.p_rail += f * dd;
-            fx_world -= f * cp;
-            fy_world -= f * sp;
+            // generalized forces of the crush: the barrier pushes normal to
+            // its face (world -x) with Fs / cos(phi) at the rail's tip; no
+            // tangential force (the edge's lateral hold is the constraint)
+            fx_world -= f * d_dx;
             m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
-            m_yaw += self.rail_y[i] * f;
+            m_yaw -= f * d_dphi;
             if self.rail_via_bumper[i] {
                 m_bumper += p.lo * tr.cb * f;
-            } else {
-                f_imp_sum += f;
-                f_imp_z += f * self.rail_z[i];
             }
         }
 
@@ -371,21 +439,26 @@ impl Vehicle {
         e.ath = m_pitch / p.iyy;
         if self.offset() {
             if pivot {
-                // lateral constraint at the impact point: vy = -phi' d
-                let ieff = p.izz + p.m * dpiv * dpiv;
-                e.aphi = (m_yaw - dpiv * fy_world + p.m * dpiv * wphi * vx) / ieff;
-                // the barrier's lateral reaction, shared by the impacted rails
-                // in proportion to their normal force, acts at their heights
-                let ay = -e.aphi * dpiv + wphi * vx;
-                let ry = p.m * ay - fy_world;
-                if f_imp_sum > 0.0 {
-                    m_roll -= ry * cp * f_imp_z / f_imp_sum;
-                }
+                // lateral hold at the barrier edge, at height z_pivot:
+                // Y' + D phi' - c psi' = 0 with c = z_pivot cos(phi), D = -X.
+                // Its derivative with Newton-Euler for Y, phi, psi and the
+                // reaction R (world y, at the edge) gives R in closed form.
+                let c = self.z_pivot * cp;
+                let rhs = vx * wphi - self.z_pivot * sp * wphi * wpsi
+                    - fy_world / p.m
+                    - dpiv * m_yaw / p.izz
+                    + c * m_roll / p.ixx;
+                let r = rhs / (1.0 / p.m + dpiv * dpiv / p.izz + c * c / p.ixx);
+                e.r_lat = r;
+                e.ay = (fy_world + r) / p.m;
+                e.aphi = (m_yaw + dpiv * r) / p.izz;
+                e.apsi = (m_roll - c * r) / p.ixx;
             } else {
+                e.ay = fy_world / p.m;
                 e.aphi = m_yaw / p.izz;
+                e.apsi = m_roll / p.ixx;
             }
-            e.apsi = m_roll / p.ixx;
-            if md.contact_started && !md.bumper_stopped {
+            if md.contact_started && !md.bumper_off {
                 // plastic hinge of the bumper beam at the barrier edge
                 let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
                 e.aphb = (m_bumper - hinge) / p.izzb;
@@ -413,17 +486,17 @@ impl Vehicle {
             dy[ix::PSI] = y[ix::WPSI];
             dy[ix::WPSI] = e.apsi;
             // the stopped bumper part turns with the body
-            let moving = self.mode.contact_started;
+            // the part turns about the edge while it carries load; torn off
+            // (or left behind) it is frozen: its angle is only an output
+            let moving = self.mode.contact_started && !self.mode.bumper_off;
             dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
-            let side = self.p.offset_side as f64;
-            dy[ix::WPHB] = if self.mode.bumper_stopped {
-                side * e.aphi
-            } else {
-                e.aphb
-            };
+            dy[ix::WPHB] = if moving { e.aphb } else { 0.0 };
+            dy[ix::VY] = e.ay;
         } else {
             dy[ix::PHI..=ix::WPHB].fill(0.0);
+            dy[ix::VY] = 0.0;
         }
+        dy[ix::E_LAT] = 0.0;
         dy[ix::OMEGA..ix::OMEGA + 4].copy_from_slice(&e.domega);
         dy[ix::E_RAIL] = e.p_rail;
         dy[ix::E_TYRE] = e.p_tyre;
@@ -448,7 +521,11 @@ impl Vehicle {
             let (d, dd) = e_rails[i];
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
             let r = &md.rails[i];
-            if r.loading {
+            if self.rail_via_bumper[i] && md.bumper_off {
+                // nothing left in front of an outer rail
+                g[i] = -1.0;
+                g[4 + i] = -1.0;
+            } else if r.loading {
                 g[i] = -dd;
                 g[4 + i] = if r.elastic {
                     // elastic re-loading line meets the plastic curve
@@ -492,10 +569,10 @@ impl Vehicle {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
             };
         }
-        // stop relative to the body: the part folds against the structure
-        // (the outer side of the face turns forward by side * yaw)
+        // the part tears off at bumper_max_rot relative to the body (the
+        // outer side of the face turns forward by side * yaw)
         let side = p.offset_side as f64;
-        g[18] = if self.offset() && !md.bumper_stopped {
+        g[18] = if self.offset() && md.contact_started && !md.bumper_off {
             y[ix::PHB] - side * y[ix::PHI] - p.bumper_max_rot
         } else {
             -1.0
@@ -566,12 +643,41 @@ impl Vehicle {
             }
         }
         if fired[18] {
-            self.mode.bumper_stopped = true;
-            // plastic stop: from now on the part turns with the body
-            let w_new = self.p.offset_side as f64 * y[ix::WPHI];
-            y[ix::E_BUMPER] += 0.5 * self.p.izzb * (y[ix::WPHB].powi(2) - w_new.powi(2));
-            y[ix::WPHB] = w_new;
-            log.push(EventKind::BumperStop);
+            self.bumper_off(y);
+            log.push(EventKind::BumperTorn);
+        }
+        if self.offset() && self.mode.contact_started {
+            let imp_loading =
+                (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
+            if self.mode.pivot_engaged && !imp_loading {
+                // the car leaves the barrier: the edge lets go, the body
+                // keeps its lateral speed; the bumper part stays behind
+                y[ix::VY] = self.lateral_speed(y);
+                self.mode.pivot_engaged = false;
+                if !self.mode.bumper_off {
+                    self.bumper_off(y);
+                }
+                log.push(EventKind::PivotRelease);
+            } else if !self.mode.pivot_engaged && imp_loading {
+                self.engage_pivot(y);
+                log.push(EventKind::PivotEngage);
+            }
+        }
+    }
+
+    /// The bumper part stops carrying load: its outer rails unload for good
+    /// and its kinetic energy is booked as lost (it is debris now).
+    fn bumper_off(&mut self, y: &mut State) {
+        self.mode.bumper_off = true;
+        y[ix::E_BUMPER] += 0.5 * self.p.izzb * y[ix::WPHB].powi(2);
+        y[ix::WPHB] = 0.0;
+        for i in 0..4 {
+            if self.rail_via_bumper[i] && self.mode.rails[i].loading {
+                let (d, _) = self.rail_kinematics(y, i);
+                let r = &mut self.mode.rails[i];
+                r.loading = false;
+                r.dmax = r.dmax.max(d);
+            }
         }
     }
 
@@ -579,11 +685,7 @@ impl Vehicle {
     /// (for the balance tests): kinetic + potential.
     pub fn mechanical_energy(&self, y: &State) -> f64 {
         let p = &self.p;
-        let vy = if self.pivot() {
-            -y[ix::WPHI] * (-y[ix::X])
-        } else {
-            0.0
-        };
+        let vy = self.lateral_speed(y);
         let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
             + 0.5 * p.iyy * y[ix::WTH].powi(2)
             + 0.5 * p.izz * y[ix::WPHI].powi(2)
@@ -651,5 +753,7 @@ pub enum EventKind {
     TouchDown(usize),
     WheelReached(usize),
     BumpStop(usize),
-    BumperStop,
+    BumperTorn,
+    PivotEngage,
+    PivotRelease,
 }
