@@ -5,8 +5,18 @@ use vdcs_crash::physics::vehicle::Inputs;
 use vdcs_crash::physics::VehicleParams;
 fn main() {
     let f = |v0: f64| {
-        let p = VehicleParams { v0, d0: 1e4, ..Default::default() };
-        run(p, 1e-3, 1.5, |_, _| Inputs { brake_torque: [1500.0, 1500.0, 600.0, 600.0], as_force: [0.0; 4] }).unwrap().outputs().vehicle_speed
+        let p = VehicleParams {
+            v0,
+            d0: 1e4,
+            ..Default::default()
+        };
+        run(p, 1e-3, 1.5, |_, _| Inputs {
+            brake_torque: [1500.0, 1500.0, 600.0, 600.0],
+            as_force: [0.0; 4],
+        })
+        .unwrap()
+        .outputs()
+        .vehicle_speed
     };
     let h = 1e-3;
     let mut worst: f64 = 0.0;

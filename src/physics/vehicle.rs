@@ -286,29 +286,25 @@ impl Vehicle {
     fn rail_geometry(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64, f64, f64) {
         let p = &self.p;
         let (st, ct) = (tr.st, tr.ct);
-        let sp = tr.sp;
-        // beyond ~84 deg of yaw the rail geometry is meaningless (the rails
-        // are long unloaded then); the floor only keeps the numbers finite
-        let cp = tr.cp.max(0.1);
+        let (sp, cp) = (tr.sp, tr.cp);
         let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
+        // root position ahead of the CG along world x after pitch, then yaw
         let a = xa * ct + zi * st;
         let root_rel = a * cp - yi * sp;
         let x_root = y[ix::X] + root_rel;
         let v_root = y[ix::VX] + (-xa * st + zi * ct) * wth * cp - a * sp * wphi - yi * cp * wphi;
-        // length from root to the barrier plane along the rail
-        let gap = -x_root; // barrier at x = 0
-        let mut d = (p.l_front() - xa) - gap / cp;
-        let mut dd = v_root / cp - gap * sp * wphi / (cp * cp);
+        // crush = how far the root has advanced towards the barrier plane
+        // (normal to the face) beyond first contact; regular at any yaw
+        let mut d = (p.l_front() - xa) + x_root;
+        let mut dd = v_root;
         if self.rail_via_bumper[i] {
             d -= p.lo * tr.sb;
             dd -= p.lo * tr.cb * y[ix::WPHB];
         }
-        let tp = sp / cp;
-        let d_dx = 1.0 / cp;
-        let d_dphi = -(a * tp + yi) - gap * tp / cp;
-        (d, dd, d_dx, d_dphi)
+        let d_dphi = -(a * sp + yi * cp);
+        (d, dd, 1.0, d_dphi)
     }
 
     /// Evaluate forces and accelerations in the current mode.
@@ -347,8 +343,9 @@ impl Vehicle {
             e.rail_force[i] = f;
             e.p_rail += f * dd;
             // generalized forces of the crush: the barrier pushes normal to
-            // its face (world -x) with Fs / cos(phi) at the rail's tip; no
-            // tangential force (the edge's lateral hold is the constraint)
+            // its face (world -x) with Fs on the rail's line through its
+            // root; no tangential force (the edge's lateral hold is the
+            // constraint), so the rail's power is exactly -Fs delta'
             fx_world -= f * d_dx;
             m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
             m_yaw -= f * d_dphi;
@@ -418,7 +415,9 @@ impl Vehicle {
             // lateral sliding of the contact patch (body y)
             let v_lat = -vx * sp + vy * cp + wphi * xk + hz * wpsi;
             let flat = if self.offset() {
-                -p.mu_lat * e.fz[k] * (v_lat / p.v_lat_eps).tanh()
+                // friction circle: what the longitudinal force leaves
+                let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
+                -cap * (v_lat / p.v_lat_eps).tanh()
             } else {
                 0.0
             };
@@ -444,7 +443,8 @@ impl Vehicle {
                 // Its derivative with Newton-Euler for Y, phi, psi and the
                 // reaction R (world y, at the edge) gives R in closed form.
                 let c = self.z_pivot * cp;
-                let rhs = vx * wphi - self.z_pivot * sp * wphi * wpsi
+                let rhs = vx * wphi
+                    - self.z_pivot * sp * wphi * wpsi
                     - fy_world / p.m
                     - dpiv * m_yaw / p.izz
                     + c * m_roll / p.ixx;
