@@ -175,11 +175,11 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
     let mut g0 = [0.0; M];
     sys.switching(t, y, &mut g0);
     // an input that jumped at the communication point (e.g. an active
-    // suspension force) can leave a switching function already >= 0: the
+    // suspension force) can leave a switching function already > 0: the
     // mode no longer matches the state (a grounded wheel pulling on the
     // ground, an airborne one inside it) and no crossing would ever be seen.
     // Switch those modes now.
-    let pending: [bool; M] = std::array::from_fn(|i| g0[i] >= 0.0);
+    let pending: [bool; M] = std::array::from_fn(|i| g0[i] > 0.0);
     if pending.iter().any(|&b| b) {
         sys.apply_events(t, y, &pending);
         stats.events += 1;

@@ -54,7 +54,7 @@ pub mod ix {
 }
 
 /// Number of switching functions (see `Vehicle::switching`).
-pub const N_SWITCH: usize = 19;
+pub const N_SWITCH: usize = 21;
 
 /// Inputs held over a communication step.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -577,6 +577,22 @@ impl Vehicle {
         } else {
             -1.0
         };
+        // the barrier edge's lateral hold is unilateral: its side face can
+        // only push the car towards the open side (side * R < 0). It lets go
+        // when it would have to pull (19) or once the body has backed off
+        // the barrier plane at the edge (20); it catches the car again when
+        // the body point at the edge starts moving into the side face.
+        let edge_depth = self.face_crush(y, self.y_pivot);
+        if self.offset() && md.pivot_engaged {
+            g[19] = side * self.eval(y).r_lat;
+            g[20] = -edge_depth;
+        } else if self.offset() && md.contact_started && edge_depth > 0.0 {
+            g[19] = side * self.hold_residual(y);
+            g[20] = -1.0;
+        } else {
+            g[19] = -1.0;
+            g[20] = -1.0;
+        }
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
@@ -649,16 +665,16 @@ impl Vehicle {
         if self.offset() && self.mode.contact_started {
             let imp_loading =
                 (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
-            if self.mode.pivot_engaged && !imp_loading {
-                // the car leaves the barrier: the edge lets go, the body
-                // keeps its lateral speed; the bumper part stays behind
+            if self.mode.pivot_engaged && (fired[19] || fired[20]) {
+                // the edge lets go: the body keeps its lateral speed; the
+                // bumper part, hinged at the edge, stays behind
                 y[ix::VY] = self.lateral_speed(y);
                 self.mode.pivot_engaged = false;
                 if !self.mode.bumper_off {
                     self.bumper_off(y);
                 }
                 log.push(EventKind::PivotRelease);
-            } else if !self.mode.pivot_engaged && imp_loading {
+            } else if !self.mode.pivot_engaged && (imp_loading || fired[19]) {
                 self.engage_pivot(y);
                 log.push(EventKind::PivotEngage);
             }
