@@ -5,7 +5,7 @@ use vdcs_crash::physics::vehicle::{ix, Inputs};
 use vdcs_crash::physics::{Scenario, VehicleParams};
 
 fn main() {
-    for (v, hinge) in [(40.0, 0.0), (55.0, 0.0), (55.0, 10e3)] {
+    for (v, hinge) in [(40.0, 0.0), (55.0, 0.0), (55.0, 10e3), (85.0, 10e3)] {
         let p = VehicleParams {
             v0: v / 3.6,
             d0: 0.1,
@@ -27,7 +27,7 @@ fn main() {
                 + y[ix::E_BUMPER];
             let bal = pl.core.veh.mechanical_energy(y) + diss - e0;
             worst = worst.max(bal.abs());
-            if i % 25 == 0 && i < 400 && v == 55.0 && hinge == 0.0 {
+            if i % 50 == 0 && i > 380 && v == 85.0 {
                 let o = pl.outputs();
                 println!("t {:.3} bal {:+.0} yaw {:.1} yr {:.2} roll {:.2} vx {:.2} rails {:?} phb {:.2}", pl.t, bal, o.yaw.to_degrees(), o.yaw_rate, o.roll.to_degrees(), o.vehicle_speed, o.rail_force.map(|f| (f / 1e3).round()), o.bumper_rot);
             }

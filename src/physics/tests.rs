@@ -11,7 +11,13 @@ fn free() -> impl FnMut(f64, &super::plant::Outputs) -> Inputs {
 
 fn dissipated(p: &Plant) -> f64 {
     let y = &p.y;
-    y[ix::E_RAIL] + y[ix::E_TYRE] + y[ix::E_DAMP] + y[ix::E_BRAKE] + y[ix::E_STOP] + y[ix::E_BUMPER]
+    y[ix::E_RAIL]
+        + y[ix::E_TYRE]
+        + y[ix::E_DAMP]
+        + y[ix::E_BRAKE]
+        + y[ix::E_STOP]
+        + y[ix::E_BUMPER]
+        + y[ix::E_LAT]
 }
 
 #[test]
@@ -582,12 +588,12 @@ fn bump_stop_limits_the_suspension_travel() {
 
 #[test]
 fn energy_balance_offset() {
-    // the yaw pivot's reaction does no work, so the balance closes here too,
-    // up to < 1 % that is not booked anywhere: most likely the work of the
-    // tangential barrier force that keeps a yawed rail's force along the rail
-    // while its tip slides along the face (removing the roll share of the
-    // pivot reaction does not change the residual)
-    for v in [40.0, 55.0] {
+    // the rails' forces are the generalized forces of their crush (power
+    // exactly -Fs delta'), the edge's lateral reaction acts where the body
+    // has no lateral speed (roll included) and does no work, the re-catch
+    // impulse and the bumper part's losses are booked: the balance closes to
+    // 0.1 % as in the full case
+    for v in [40.0, 55.0, 85.0] {
         let p = VehicleParams {
             v0: v / 3.6,
             d0: 0.1,
@@ -604,7 +610,7 @@ fn energy_balance_offset() {
         }
         assert!(plant.maxima().yaw > 0.1);
         assert!(
-            worst < 0.01 * e0,
+            worst < 1e-3 * e0,
             "{v} km/h: offset energy balance off by {worst} J of {e0} J"
         );
     }
@@ -698,13 +704,142 @@ fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
 fn offset_yaw_decays_in_three_stages() {
     // low speed: the rear wheels stay down, no middle stage
     assert!(offset_yaw_stages(25.0).is_none());
-    for v in [55.0, 85.0] {
+    // on the front tyres alone the yaw rate hardly changes (they sit near
+    // the instantaneous centre); it decays once the rear tyres land. 85 km/h
+    // is left out: the car has turned by more than 60 deg when the rears
+    // land, beyond what the model describes (docs/model.md 9.2)
+    for v in [40.0, 55.0, 70.0] {
         let (air, ground) = offset_yaw_stages(v).expect("rear wheels leave the ground");
         assert!(
-            air >= 0.0 && ground > 1.5 * air,
+            ground > 0.0 && ground > 1.5 * air.abs(),
             "{v} km/h: decay {air} in the air vs {ground} on the ground"
         );
     }
+}
+
+#[test]
+fn max_yaw_grows_faster_than_linearly_with_speed() {
+    // free rolling, left side: max yaw / impact speed rises from speed to speed
+    let p = VehicleParams::default();
+    let mut prev: Option<(f64, f64)> = None;
+    for (v, ..) in TABLE2_FREE_ROLLING {
+        let yaw = run_offset_free_rolling(&p, v, 1, 1e-3).unwrap().yaw;
+        if let Some((v0, y0)) = prev {
+            assert!(
+                yaw / v > y0 / v0,
+                "max yaw {:.2} deg at {v} km/h vs {:.2} deg at {v0} km/h: not faster than linear",
+                yaw.to_degrees(),
+                y0.to_degrees()
+            );
+        }
+        prev = Some((v, yaw));
+    }
+}
+
+#[test]
+fn barrier_edge_only_pushes_and_lets_go_after_the_crash() {
+    for side in [1, -1] {
+        let p = VehicleParams {
+            v0: 55.0 / 3.6,
+            d0: 0.05,
+            scenario: Scenario::Offset,
+            offset_side: side,
+            ..Default::default()
+        };
+        let mut plant = Plant::new(p, 0.0).unwrap();
+        plant.core.keep_log = true;
+        let mut released_at = None;
+        for _ in 0..600 {
+            plant.step(Inputs::default(), 1e-3).unwrap();
+            let e = plant.eval();
+            if plant.core.veh.mode.pivot_engaged {
+                // the side face of the edge pushes the car to the open side
+                assert!(side as f64 * e.r_lat <= 1e-6, "edge pulls: R = {}", e.r_lat);
+            } else {
+                assert_eq!(e.r_lat, 0.0);
+            }
+            if released_at.is_none() {
+                released_at = plant
+                    .core
+                    .event_log
+                    .iter()
+                    .find(|(_, k)| *k == EventKind::PivotRelease)
+                    .map(|x| x.0);
+            }
+        }
+        let tr = released_at.expect("the edge lets go");
+        let m = plant.maxima();
+        // after the crush (all rails unloaded), within 0.1 s
+        let crush_end = plant
+            .core
+            .event_log
+            .iter()
+            .filter(|(t, k)| matches!(k, EventKind::RailUnload(_)) && *t <= tr)
+            .map(|x| x.0)
+            .fold(0.0, f64::max);
+        assert!(
+            tr >= crush_end && tr - m.impact_time < 0.2,
+            "release at {tr}"
+        );
+        // the freed body keeps drifting towards the open side
+        assert!(side as f64 * plant.y[ix::VY] < 0.0);
+    }
+}
+
+#[test]
+fn tyre_forces_stay_inside_the_friction_circle() {
+    let p = VehicleParams {
+        v0: 70.0 / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let mu_max = p.mu_o.max(p.mu_lat);
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    let brakes = Inputs {
+        brake_torque: [2500.0, 2500.0, 1100.0, 1100.0],
+        as_force: [0.0; 4],
+    };
+    let mut worst_lat: f64 = 0.0;
+    for _ in 0..800 {
+        plant.step(brakes, 1e-3).unwrap();
+        let e = plant.eval();
+        for k in 0..4 {
+            let f = e.fb[k].hypot(e.flat[k]);
+            assert!(
+                f <= mu_max * e.fz[k] * (1.0 + 1e-9) + 1e-9,
+                "wheel {k}: {f} N of {} N",
+                e.fz[k]
+            );
+            worst_lat = worst_lat.max(e.flat[k].abs());
+        }
+    }
+    assert!(worst_lat > 1000.0, "the yawing car slides sideways");
+}
+
+#[test]
+fn an_input_jump_switches_the_wheel_mode_at_once() {
+    // pulling the rear corners down hard lifts the rear wheels at the very
+    // start of the step (no crossing inside the step would show it); letting
+    // go puts them back on the ground
+    let p = VehicleParams {
+        v0: 1e-3,
+        d0: 10.0,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    plant.core.keep_log = true;
+    let pull = Inputs {
+        brake_torque: [0.0; 4],
+        as_force: [0.0, 0.0, -4000.0, -4000.0],
+    };
+    plant.step(pull, 1e-3).unwrap();
+    assert!(plant.core.veh.mode.airborne[2] && plant.core.veh.mode.airborne[3]);
+    let e = plant.eval();
+    assert!(e.fz.iter().all(|&f| f >= 0.0), "{:?}", e.fz);
+    plant.step(Inputs::default(), 1e-3).unwrap();
+    assert!(!plant.core.veh.mode.airborne[2] && !plant.core.veh.mode.airborne[3]);
+    assert!(plant.eval().fz[2] > 0.0);
 }
 
 #[test]

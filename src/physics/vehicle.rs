@@ -53,6 +53,11 @@ pub mod ix {
     pub const E_LAT: usize = 23;
 }
 
+/// A rail takes load only while the car faces the barrier, |yaw| < 45 deg:
+/// beyond that the yawed car's corner and side, which the model does not
+/// have, would meet the barrier, and the rails' crush geometry means nothing.
+const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
 /// Number of switching functions (see `Vehicle::switching`).
 pub const N_SWITCH: usize = 21;
 
@@ -262,6 +267,10 @@ impl Vehicle {
     /// full case, the impacted rails' line in the offset case.
     pub fn front_crush(&self, y: &State) -> f64 {
         if self.offset() {
+            if y[ix::PHI].cos() < FACING_COS {
+                // turned away from the barrier: nothing is being crushed
+                return 0.0;
+            }
             self.face_crush(y, self.p.offset_side as f64 * self.p.rail_half())
         } else {
             self.face_crush(y, 0.0)
@@ -526,7 +535,11 @@ impl Vehicle {
                 g[i] = -1.0;
                 g[4 + i] = -1.0;
             } else if r.loading {
-                g[i] = -dd;
+                g[i] = if self.offset() {
+                    (-dd).max(FACING_COS - tr.cp)
+                } else {
+                    -dd
+                };
                 g[4 + i] = if r.elastic {
                     // elastic re-loading line meets the plastic curve
                     curve.k[0] * (d - r.reload_from) - curve.force(d)
@@ -537,6 +550,9 @@ impl Vehicle {
                 };
             } else {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
+                if self.offset() {
+                    g[i] = g[i].min(tr.cp - FACING_COS);
+                }
                 g[4 + i] = -1.0;
             }
         }
