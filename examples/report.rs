@@ -40,9 +40,11 @@ fn main() {
         let mut pl = Plant::new(pp, 0.0).unwrap();
         pl.core.keep_log = true;
         let mut hist = Vec::new();
+        let mut yaw_hist = Vec::new();
         for _ in 0..3500 {
             pl.step(Inputs::default(), 1e-3).unwrap();
             hist.push((pl.t, pl.outputs().yaw_rate));
+            yaw_hist.push(pl.outputs().yaw);
         }
         let m = *pl.maxima();
         let ti = m.impact_time;
@@ -81,6 +83,19 @@ fn main() {
                 format!("- / {:.3}", s2)
             }
         };
+        let release = log
+            .iter()
+            .find(|(_, e)| *e == EventKind::PivotRelease)
+            .map(|x| x.0)
+            .unwrap_or(f64::NAN);
+        let yaw_at = |t: f64| yaw_hist[((t / 1e-3).round() as usize).saturating_sub(1)];
+        println!(
+            "yaw at the edge's release ({:.3} s after impact): {:.2} deg, 0.15 s after impact: {:.2} deg, 0.2 s: {:.2} deg",
+            release - ti,
+            yaw_at(release).to_degrees(),
+            yaw_at(ti + 0.15).to_degrees(),
+            yaw_at(ti + 0.2).to_degrees()
+        );
         println!(
             "| {v} | {:.3} ({:.3}) | {:.1} ({:.1}) | {:.2} | {:.2} | {:.3} | {:.1} | {} | {} |",
             m.crush,

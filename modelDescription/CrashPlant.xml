@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{714bfefd-0b8e-ef9c-9b10-f2cfd21a9ff7}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{b42a90e3-5e65-09d9-3f78-b4b2392aa8a6}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -160,7 +160,7 @@
     <ScalarVariable name="lambda_o" valueReference="31" description="Slip at the peak of the mu-slip curve" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="mu_lat" valueReference="32" description="Lateral tyre friction coefficient resisting yaw (offset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_lat" valueReference="32" description="Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="v_lat_eps" valueReference="33" description="Lateral sliding speed of the friction smoothing" causality="parameter" variability="fixed" initial="exact">
@@ -193,7 +193,7 @@
     <ScalarVariable name="lo" valueReference="42" description="Offset: arm of the outer rails' load on the rotating bumper part" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.67"/>
     </ScalarVariable>
-    <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation at which the bumper part stops" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="fixed" initial="exact">

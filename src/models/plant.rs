@@ -149,7 +149,7 @@ fn real_params() -> &'static Vec<RealParam> {
             rp("rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads", |p| p.rail_reload_gap, |p, x| p.rail_reload_gap = x),
             rp("mu_o", "1", "Peak tyre friction coefficient of the mu-slip curve", |p| p.mu_o, |p, x| p.mu_o = x),
             rp("lambda_o", "1", "Slip at the peak of the mu-slip curve", |p| p.lambda_o, |p, x| p.lambda_o = x),
-            rp("mu_lat", "1", "Lateral tyre friction coefficient resisting yaw (offset)", |p| p.mu_lat, |p, x| p.mu_lat = x),
+            rp("mu_lat", "1", "Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force", |p| p.mu_lat, |p, x| p.mu_lat = x),
             rp("v_lat_eps", "m/s", "Lateral sliding speed of the friction smoothing", |p| p.v_lat_eps, |p, x| p.v_lat_eps = x),
             rp("rw", "m", "Wheel radius", |p| p.rw, |p, x| p.rw = x),
             rp("Iw", "kg.m2", "Wheel spin inertia", |p| p.iw, |p, x| p.iw = x),
@@ -160,7 +160,7 @@ fn real_params() -> &'static Vec<RealParam> {
             rp("ai", "m", "Offset: impact point to the impacted rails' line", |p| p.ai, |p, x| p.ai = x),
             rp("ao", "m", "Offset: impact point to the outer rails' line", |p| p.ao, |p, x| p.ao = x),
             rp("lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part", |p| p.lo, |p, x| p.lo = x),
-            rp("bumper_max_rot", "rad", "Offset: rotation at which the bumper part stops", |p| p.bumper_max_rot, |p, x| p.bumper_max_rot = x),
+            rp("bumper_max_rot", "rad", "Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)", |p| p.bumper_max_rot, |p, x| p.bumper_max_rot = x),
             rp("bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge", |p| p.bumper_hinge_moment, |p, x| p.bumper_hinge_moment = x),
             rp("rtol", "1", "Relative tolerance of the internal adaptive integrator", |p| p.rtol, |p, x| p.rtol = x),
         ];

@@ -70,7 +70,8 @@ pub struct VehicleParams {
     // --- tyre / wheel ---
     pub mu_o: f64,
     pub lambda_o: f64,
-    /// Lateral (yaw-resisting) friction coefficient.
+    /// Lateral (yaw-resisting) friction coefficient; the lateral force is
+    /// limited to what the friction circle leaves after the longitudinal force.
     pub mu_lat: f64,
     /// Lateral sliding speed below which the lateral friction is smoothed [m/s].
     pub v_lat_eps: f64,
@@ -95,8 +96,8 @@ pub struct VehicleParams {
     pub ao: f64,
     /// Arm of the outer rails' load on the rotating bumper part about the impact point [m].
     pub lo: f64,
-    /// Rotation (relative to the body) at which the bumper part stops
-    /// against the structure [rad].
+    /// Rotation (relative to the body) at which the bumper part tears off
+    /// at the barrier edge: the outer rails lose their only load path [rad].
     pub bumper_max_rot: f64,
     /// Plastic bending moment of the bumper beam at the barrier edge [N m].
     pub bumper_hinge_moment: f64,
