@@ -37,6 +37,7 @@ fn run(
         ..p.clone()
     };
     let mut pl = Plant::new(p, 0.0).unwrap();
+    pl.core.keep_log = std::env::var("TRACE").is_ok();
     let mut abs = Abs::new(AbsParams::default()).unwrap();
     let mode = match case {
         Case::AntiPitch => Mode::AntiPitch,
@@ -86,7 +87,7 @@ fn run(
         if std::env::var("TRACE").is_ok() && d0 < 1e3 && i % 10 == 0 && i >= 1490 {
             let e = pl.eval();
             println!(
-                "t {:.3} x' {:.2} pitch {:.2} yaw {:.2} roll {:.2} yr {:.2} z {:.3} fz {:?} u {:?} pivot {} R {:.0}",
+                "t {:.3} x' {:.2} pitch {:.2} yaw {:.2} roll {:.2} yr {:.2} z {:.3} fz {:?} u {:?} pivot {} R {:.0} crush {:.3} rails {:?} bumper_off {}",
                 pl.t,
                 o.vehicle_speed,
                 o.pitch.to_degrees(),
@@ -97,8 +98,16 @@ fn run(
                 e.fz.map(|f| f.round()),
                 u.as_force.map(|f| f.round()),
                 pl.core.veh.mode.pivot_engaged,
-                e.r_lat
+                e.r_lat,
+                o.front_crush,
+                e.rail_force.map(|f| (f / 1e3).round()),
+                pl.core.veh.mode.bumper_off
             );
+        }
+    }
+    if std::env::var("TRACE").is_ok() && d0 < 1e3 {
+        for (t, e) in &pl.core.event_log {
+            println!("# {t:.4} {e:?}");
         }
     }
     (pl, dist, v15)
@@ -149,7 +158,13 @@ fn main() {
         if full { "full" } else { "offset" }
     );
     if let Ok(v) = std::env::var("TRACE") {
-        case_maxima(&p, Case::UnderPitch, v.parse().unwrap());
+        let case = match std::env::var("CASE").as_deref() {
+            Ok("abs") => Case::Abs,
+            Ok("ap") => Case::AntiPitch,
+            Ok("free") => Case::Free,
+            _ => Case::UnderPitch,
+        };
+        case_maxima(&p, case, v.parse().unwrap());
         return;
     }
     for v in [25.0, 40.0, 55.0, 70.0, 85.0] {

@@ -598,7 +598,13 @@ impl Vehicle {
         // when it would have to pull (19) or once the body has backed off
         // the barrier plane at the edge (20); it catches the car again when
         // the body point at the edge starts moving into the side face.
-        let edge_depth = self.face_crush(y, self.y_pivot);
+        // penetration at the edge's line: the impacted rails' crush carried
+        // over to the edge's lateral position (pitch included, as for the
+        // contact itself)
+        let edge_depth = (0..4)
+            .filter(|&i| !self.rail_via_bumper[i])
+            .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sp)
+            .fold(f64::NEG_INFINITY, f64::max);
         if self.offset() && md.pivot_engaged {
             g[19] = side * self.eval(y).r_lat;
             g[20] = -edge_depth;
@@ -682,11 +688,14 @@ impl Vehicle {
             let imp_loading =
                 (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
             if self.mode.pivot_engaged && (fired[19] || fired[20]) {
-                // the edge lets go: the body keeps its lateral speed; the
-                // bumper part, hinged at the edge, stays behind
+                // the edge lets go: the body keeps its lateral speed. Once
+                // the body has backed off the plane at the edge, the bumper
+                // part, hinged there, stays behind; while the face is still
+                // on the barrier (the edge would only have to pull) it keeps
+                // bearing on the edge
                 y[ix::VY] = self.lateral_speed(y);
                 self.mode.pivot_engaged = false;
-                if !self.mode.bumper_off {
+                if fired[20] && !self.mode.bumper_off {
                     self.bumper_off(y);
                 }
                 log.push(EventKind::PivotRelease);
