@@ -277,9 +277,9 @@ impl Vehicle {
         }
     }
 
-    /// Rail deformation and its rate from rigid-body kinematics (the spring
-    /// stays along the rail, i.e. horizontal and along the yawed body axis;
-    /// its root moves with the body).
+    /// Rail deformation and its rate from rigid-body kinematics: how far the
+    /// rail's root (moving with the body) has advanced towards the barrier,
+    /// normal to its face.
     fn rail_kinematics(&self, y: &State, i: usize) -> (f64, f64) {
         self.rail_kinematics_with(y, i, &Trig::of(y))
     }
@@ -519,7 +519,9 @@ impl Vehicle {
     /// Switching functions: an event happens when one crosses from < 0 to >= 0.
     /// 0..4 rail unload (loading) / reload (unloaded); 4..8 stage breakpoints;
     /// 8..12 lift-off / touch-down; 12..14 crush reaches a front wheel;
-    /// 14..18 bump stop; 18 bumper stop.
+    /// 14..18 bump stop; 18 bumper part tears off; 19 barrier edge lets go
+    /// (the edge would pull) / catches the car; 20 the body backs off the
+    /// barrier plane at the edge.
     pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
         let p = &self.p;
         let md = &self.mode;
@@ -618,7 +620,8 @@ impl Vehicle {
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
-    /// modified (bumper stop). What happened is appended to `log`.
+    /// modified (bumper part torn off, barrier edge letting go or catching
+    /// the car). What happened is appended to `log`.
     pub fn apply_events(
         &mut self,
         y: &mut State,
