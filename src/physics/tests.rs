@@ -593,7 +593,8 @@ fn energy_balance_offset() {
     // has no lateral speed (roll included) and does no work, the re-catch
     // impulse and the bumper part's losses are booked: the balance closes to
     // 0.1 % as in the full case
-    for v in [40.0, 55.0, 85.0] {
+    // (the braked run also checks the brake and friction-circle bookkeeping)
+    for (v, tb) in [(40.0, 0.0), (55.0, 0.0), (85.0, 0.0), (55.0, 1500.0)] {
         let p = VehicleParams {
             v0: v / 3.6,
             d0: 0.1,
@@ -603,8 +604,12 @@ fn energy_balance_offset() {
         let mut plant = Plant::new(p, 0.0).unwrap();
         let e0 = plant.core.veh.mechanical_energy(&plant.y);
         let mut worst: f64 = 0.0;
+        let brakes = Inputs {
+            brake_torque: [tb, tb, 0.4 * tb, 0.4 * tb],
+            as_force: [0.0; 4],
+        };
         for _ in 0..1500 {
-            plant.step(Inputs::default(), 1e-3).unwrap();
+            plant.step(brakes, 1e-3).unwrap();
             let bal = plant.core.veh.mechanical_energy(&plant.y) + dissipated(&plant) - e0;
             worst = worst.max(bal.abs());
         }
