@@ -283,21 +283,6 @@ impl Plant {
             }
         }
         self.core.veh.inputs = inputs;
-        // The active forces change at communication points, so a tyre's
-        // support can change sign exactly there, where no step sees the
-        // crossing: bring the lift-off / touch-down modes (switching functions
-        // 8..12) in line with the new inputs before integrating.
-        {
-            let mut g = [0.0; N_SWITCH];
-            self.core.veh.switching(&self.y, &mut g);
-            let fired: [bool; N_SWITCH] =
-                std::array::from_fn(|i| (8..12).contains(&i) && g[i] >= 0.0);
-            if fired.iter().any(|&b| b) {
-                let mut y = self.y;
-                <Core as Hybrid<N, N_SWITCH>>::apply_events(&mut self.core, self.t, &mut y, &fired);
-                self.y = y;
-            }
-        }
         let opts = Options {
             rtol: self.opts.rtol,
             h_max: self.opts.h_max,
