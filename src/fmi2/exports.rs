@@ -22,8 +22,36 @@ use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
-/// The opaque fmi2Component is a thin pointer to this.
-type Handle = Box<dyn Component>;
+/// The opaque fmi2Component is a thin pointer to this. The tag comes first
+/// so that a pointer which is not one of our live instances (a pointer to
+/// other memory of the master, an fmi2FMUstate passed as a component, an
+/// instance freed with fmi2FreeInstance while its memory is still mapped) is
+/// recognised and refused before anything else of it is used. This guards
+/// the mistakes a master can make with pointers it got from us; a random
+/// address can still fault when its first 8 bytes are read, and nothing in
+/// C can guard that.
+#[repr(C)]
+struct Handle {
+    tag: u64,
+    comp: Box<dyn Component>,
+}
+
+/// "VDCSINST" in ASCII: the tag of a live instance.
+const INSTANCE_TAG: u64 = u64::from_be_bytes(*b"VDCSINST");
+/// Written over the tag by fmi2FreeInstance.
+const FREED_TAG: u64 = u64::from_be_bytes(*b"freedIns");
+
+/// The live instance behind a component pointer, or why there is none.
+unsafe fn handle<'a>(c: Fmi2Component) -> Option<&'a mut Handle> {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Handle>()) {
+        return None;
+    }
+    let h = c as *mut Handle;
+    if std::ptr::addr_of!((*h).tag).read() != INSTANCE_TAG {
+        return None;
+    }
+    Some(&mut *h)
+}
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
@@ -74,10 +102,11 @@ unsafe fn call(
     args: impl FnOnce() -> String,
     f: impl FnOnce(&mut dyn Component) -> Result<Status, String>,
 ) -> Fmi2Status {
-    let Some(handle) = (c as *mut Handle).as_mut() else {
+    // Not one of our instances: there is no logger to say why.
+    let Some(handle) = handle(c) else {
         return Status::Error.into();
     };
-    let comp: &mut dyn Component = handle.as_mut();
+    let comp: &mut dyn Component = handle.comp.as_mut();
     guard(Status::Fatal.into(), || {
         comp.logger()
             .call(|| format!("{}({})", which.name(), args()));
@@ -231,20 +260,25 @@ pub unsafe fn instantiate(
             logging_on != 0,
             entry.description,
         );
-        let handle: Handle = entry.instantiate(InstanceArgs {
+        let comp = entry.instantiate(InstanceArgs {
             resource_dir,
             logger,
         });
-        Box::into_raw(Box::new(handle)) as Fmi2Component
+        Box::into_raw(Box::new(Handle {
+            tag: INSTANCE_TAG,
+            comp,
+        })) as Fmi2Component
     })
 }
 
 pub unsafe fn free_instance(c: Fmi2Component) {
     guard((), || {
-        if !c.is_null() {
-            let mut handle = Box::from_raw(c as *mut Handle);
-            handle.logger().call(|| "fmi2FreeInstance()".to_string());
-            drop(handle);
+        // NULL and pointers that are not a live instance are ignored (the
+        // function has no status to refuse them with).
+        if let Some(h) = handle(c) {
+            h.comp.logger().call(|| "fmi2FreeInstance()".to_string());
+            h.tag = FREED_TAG;
+            drop(Box::from_raw(h as *mut Handle));
         }
     })
 }
@@ -412,25 +446,62 @@ pub unsafe fn set_string(
     )
 }
 
+/// An fmi2FMUstate is a thin pointer to this; tagged like `Handle`.
+#[repr(C)]
+struct StateBox {
+    tag: u64,
+    state: FmuState,
+}
+
+/// "VDCSSTAT": the tag of a live FMU state.
+const STATE_TAG: u64 = u64::from_be_bytes(*b"VDCSSTAT");
+const FREED_STATE_TAG: u64 = u64::from_be_bytes(*b"freedSta");
+
+/// The state behind a non-NULL fmi2FMUstate, if it is one of ours.
+unsafe fn state_box<'a>(s: Fmi2FmuState) -> Result<&'a mut StateBox, String> {
+    if s.is_null() {
+        return Err("FMUstate is NULL".to_string());
+    }
+    let b = s as *mut StateBox;
+    if !(s as usize).is_multiple_of(std::mem::align_of::<StateBox>())
+        || std::ptr::addr_of!((*b).tag).read() != STATE_TAG
+    {
+        return Err(format!(
+            "FMUstate {s:p} is not an FMU state of this FMU (freed, or never returned by fmi2GetFMUstate / fmi2DeSerializeFMUstate)"
+        ));
+    }
+    Ok(&mut *b)
+}
+
 unsafe fn fmu_state<'a>(s: Fmi2FmuState) -> Result<&'a FmuState, String> {
-    (s as *const FmuState)
-        .as_ref()
-        .ok_or_else(|| "FMUstate is NULL".to_string())
+    state_box(s).map(|b| &b.state)
 }
 
 /// Store a state where the master asked: over the one it passed, or new.
-unsafe fn put_state(slot: &mut Fmi2FmuState, state: FmuState) {
+/// The slot is checked before the state is computed (`make`), so that a
+/// refused call changes nothing.
+unsafe fn put_state(
+    slot: &mut Fmi2FmuState,
+    make: impl FnOnce() -> Result<FmuState, String>,
+) -> Result<(), String> {
     if slot.is_null() {
-        *slot = Box::into_raw(Box::new(state)) as Fmi2FmuState;
+        let state = make()?;
+        *slot = Box::into_raw(Box::new(StateBox {
+            tag: STATE_TAG,
+            state,
+        })) as Fmi2FmuState;
     } else {
-        *(*slot as *mut FmuState) = state;
+        let b = state_box(*slot)
+            .map_err(|e| format!("{e}; to get a new state, pass a pointer to NULL"))?;
+        b.state = make()?;
     }
+    Ok(())
 }
 
 pub unsafe fn get_fmu_state(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
     call(c, Call::GetFMUstate, String::new, |comp| {
         let slot = out(s, "FMUstate")?;
-        put_state(slot, comp.get_fmu_state());
+        put_state(slot, || Ok(comp.get_fmu_state()))?;
         Ok(Status::Ok)
     })
 }
@@ -445,7 +516,9 @@ pub unsafe fn free_fmu_state(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Stat
     call(c, Call::FreeFMUstate, String::new, |_| {
         let slot = out(s, "FMUstate")?;
         if !slot.is_null() {
-            drop(Box::from_raw(*slot as *mut FmuState));
+            let b = state_box(*slot)?;
+            b.tag = FREED_STATE_TAG;
+            drop(Box::from_raw(b as *mut StateBox));
             *slot = std::ptr::null_mut();
         }
         Ok(Status::Ok)
@@ -502,7 +575,7 @@ pub unsafe fn deserialize_fmu_state(
         |comp| {
             let slot = out(s, "FMUstate")?;
             let data = slice(bytes as *const u8, size, "serializedState")?;
-            put_state(slot, comp.deserialize_fmu_state(data)?);
+            put_state(slot, || comp.deserialize_fmu_state(data))?;
             Ok(Status::Ok)
         },
     )
@@ -816,6 +889,66 @@ mod tests {
             assert_eq!(enter_initialization_mode(c), 0);
             assert_eq!(exit_initialization_mode(c), 0);
             assert_eq!(do_step(c, 0.0, 0.1, 0), 0);
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn pointers_that_are_not_our_instances_or_states_are_refused() {
+        let cb = callbacks();
+        unsafe {
+            let c = new_instance(&cb);
+            let mut zeros = [0u64; 8];
+            let mut junk = [0xdead_beef_dead_beefu64; 8];
+            let mut st: Fmi2FmuState = null_mut();
+            assert_eq!(get_fmu_state(c, &mut st), 0);
+            for fake in [
+                zeros.as_mut_ptr() as Fmi2Component,
+                junk.as_mut_ptr() as Fmi2Component,
+                st as Fmi2Component,
+                (junk.as_mut_ptr() as *mut u8).add(1) as Fmi2Component,
+            ] {
+                assert_eq!(enter_initialization_mode(fake), ERR);
+                assert_eq!(do_step(fake, 0.0, 0.1, 0), ERR);
+                free_instance(fake); // ignored
+            }
+            // an instance, zeros or junk where a state is expected
+            for fake in [
+                c,
+                zeros.as_mut_ptr() as Fmi2FmuState,
+                junk.as_mut_ptr() as Fmi2FmuState,
+            ] {
+                assert_eq!(set_fmu_state(c, fake), ERR);
+                let mut size = 0;
+                assert_eq!(serialized_fmu_state_size(c, fake, &mut size), ERR);
+                let mut slot = fake;
+                assert_eq!(free_fmu_state(c, &mut slot), ERR);
+                assert_eq!(get_fmu_state(c, &mut slot), ERR, "not overwritten");
+                assert_eq!(slot, fake);
+            }
+            assert_eq!(free_fmu_state(c, &mut st), 0);
+            assert!(st.is_null());
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn a_non_finite_computed_output_is_an_error_not_a_value() {
+        let cb = callbacks();
+        unsafe {
+            let c = new_instance(&cb);
+            assert_eq!(
+                set_real(c, [vr::K, vr::U].as_ptr(), 2, [1e-6, 1e6].as_ptr()),
+                0
+            );
+            assert_eq!(enter_initialization_mode(c), 0);
+            assert_eq!(exit_initialization_mode(c), 0);
+            assert_eq!(set_real(c, &vr::GAIN, 1, &1e308), 0);
+            // y = gain * x overflows once x > 1.8
+            assert_eq!(do_step(c, 0.0, 1.0, 0), ERR);
+            let mut y = 0.0;
+            assert_eq!(get_real(c, &vr::Y, 1, &mut y), 0);
+            assert_eq!(do_step(c, 1.0, 1.0, 0), ERR, "Error state");
             free_instance(c);
         }
     }

@@ -17,8 +17,34 @@ use std::any::Any;
 use std::ffi::CString;
 use std::path::PathBuf;
 
-/// Version of the serialized FMU state layout; bump it when `Saved` changes.
-pub const STATE_FORMAT_VERSION: u32 = 1;
+/// Version of the serialized FMU state layout; bump it when `Saved` or the
+/// framing below changes. 2: framed and checksummed (1 was bare bincode).
+pub const STATE_FORMAT_VERSION: u32 = 2;
+
+/// Leading bytes of every serialized FMU state of this layer.
+pub const STATE_MAGIC: [u8; 8] = *b"VDCSFMU\0";
+
+/// Framing of a serialized FMU state: magic (8 bytes), format version (u32
+/// LE), payload length (u64 LE), SHA-256 of the payload (32 bytes), payload
+/// (bincode of (GUID, snapshot)). Bytes that are not exactly what
+/// fmi2SerializeFMUstate wrote (another file, a truncated or corrupted copy)
+/// are refused before anything is decoded; the payload is then decoded with
+/// a size limit, so that no length field can make the decoder allocate more
+/// than the bytes it was given.
+pub const STATE_HEADER_LEN: usize = 8 + 4 + 8 + 32;
+
+fn state_codec(limit: usize) -> impl bincode::Options {
+    use bincode::Options;
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_little_endian()
+        .with_limit(limit as u64)
+}
+
+fn sha256(data: &[u8]) -> [u8; 32] {
+    use sha2::Digest;
+    sha2::Sha256::digest(data).into()
+}
 
 /// Relative tolerance for comparing times (communication point against the
 /// instance's time, end of the last step against the stop time). Relative to
@@ -128,6 +154,9 @@ pub struct Instance<M: Model> {
     resource_dir: PathBuf,
     /// Per type, value reference -> index in `md.variables`.
     index: [Vec<usize>; 4],
+    /// Reals the model computes (not set by the master): checked to be
+    /// finite after every computation.
+    computed: Vec<u32>,
     s: Saved<M>,
     strings_out: Vec<CString>,
 }
@@ -173,12 +202,18 @@ impl<M: Model> Instance<M> {
             }
             slot[vr] = i;
         }
+        let computed = md
+            .variables_of(VarType::Real)
+            .filter(|v| !matches!(v.causality, Causality::Input | Causality::Parameter))
+            .map(|v| v.value_reference)
+            .collect();
         Instance {
             md,
             guid,
             logger: args.logger,
             resource_dir: args.resource_dir,
             index,
+            computed,
             s: Saved::initial(md),
             strings_out: Vec::new(),
         }
@@ -240,6 +275,22 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// A NaN or an infinity a model computed never reaches the master as a
+    /// value: the computation fails with the variable's name instead.
+    fn check_finite(&self, values: &Values, when: &str) -> Result<(), String> {
+        match self.computed.iter().find(|&&r| !values.real(r).is_finite()) {
+            None => Ok(()),
+            Some(&r) => Err(format!(
+                "{when}: the model computed {} = {} (not a finite number)",
+                self.md
+                    .variables_of(VarType::Real)
+                    .find(|v| v.value_reference == r)
+                    .map_or("?", |v| v.name.as_str()),
+                values.real(r)
+            )),
+        }
+    }
+
     /// Bring outputs up to date after values were set.
     fn refresh(&mut self) -> Result<(), String> {
         if !self.s.dirty {
@@ -253,7 +304,10 @@ impl<M: Model> Instance<M> {
                     .map_err(|e| {
                         format!("outputs cannot be computed with the current parameters: {e}")
                     })?;
-                m.write_outputs(&mut self.s.values);
+                let mut tentative = self.s.values.clone();
+                m.write_outputs(&mut tentative);
+                self.check_finite(&tentative, "outputs during initialization")?;
+                self.s.values = tentative;
             }
             (None, _) => {}
         }
@@ -314,6 +368,9 @@ impl<M: Model> Instance<M> {
             ));
         }
         let end = t + h;
+        if !end.is_finite() {
+            return Err(format!("step [{t}, {t} + {h}] ends at {end}"));
+        }
         if let Some(stop) = self.s.stop_time {
             if end > stop && !times_match(end, stop) {
                 return Err(format!("step [{t}, {end}] ends past the stop time {stop}"));
@@ -329,6 +386,10 @@ impl<M: Model> Instance<M> {
         model.write_outputs(&mut self.s.values);
         self.s.model = Some(model);
         self.s.dirty = false;
+        let outcome = match self.check_finite(&self.s.values, "fmi2DoStep") {
+            Ok(()) => outcome,
+            Err(e) => StepOutcome::Error(e),
+        };
         match outcome {
             StepOutcome::Ok => {
                 self.s.time = end;
@@ -412,6 +473,10 @@ impl<M: Model> Component for Instance<M> {
         match M::initialize(&self.s.values, self.s.start_time, &mut self.logger) {
             Ok(m) => {
                 m.write_outputs(&mut self.s.values);
+                if let Err(e) = self.check_finite(&self.s.values, "initialization") {
+                    self.s.state = State::Error;
+                    return Err(e);
+                }
                 self.s.model = Some(m);
                 self.s.dirty = false;
                 self.s.time = self.s.start_time;
@@ -539,31 +604,63 @@ impl<M: Model> Component for Instance<M> {
             .snapshot
             .downcast_ref::<Saved<M>>()
             .ok_or("the FMU state has the wrong type")?;
-        bincode::serialize(&(STATE_FORMAT_VERSION, &self.guid, saved))
-            .map_err(|e| format!("serialization failed: {e}"))
+        use bincode::Options;
+        let payload = state_codec(usize::MAX)
+            .serialize(&(&self.guid, saved))
+            .map_err(|e| format!("serialization failed: {e}"))?;
+        let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
+        out.extend_from_slice(&STATE_MAGIC);
+        out.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&sha256(&payload));
+        out.extend_from_slice(&payload);
+        Ok(out)
     }
 
     fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, String> {
-        let mut cursor = std::io::Cursor::new(bytes);
-        let bad = |e: bincode::Error| format!("not a serialized FMU state of this model: {e}");
-        let version: u32 = bincode::deserialize_from(&mut cursor).map_err(bad)?;
-        if version != STATE_FORMAT_VERSION {
-            return Err(format!("serialized FMU state has format version {version}, expected {STATE_FORMAT_VERSION}"));
+        use bincode::Options;
+        if bytes.len() < STATE_HEADER_LEN || bytes[..8] != STATE_MAGIC {
+            return Err(format!(
+                "{} bytes that are not a serialized FMU state of this FMU (no {STATE_HEADER_LEN}-byte header starting with {:?})",
+                bytes.len(),
+                String::from_utf8_lossy(&STATE_MAGIC[..7])
+            ));
         }
-        let guid: String = bincode::deserialize_from(&mut cursor).map_err(bad)?;
+        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+        if version != STATE_FORMAT_VERSION {
+            return Err(format!(
+                "serialized FMU state has format version {version}, this FMU reads version {STATE_FORMAT_VERSION}"
+            ));
+        }
+        let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+        let payload = &bytes[STATE_HEADER_LEN..];
+        if len != payload.len() as u64 {
+            return Err(format!(
+                "serialized FMU state is truncated or extended: {} payload bytes, the header says {len}",
+                payload.len()
+            ));
+        }
+        if sha256(payload)[..] != bytes[20..52] {
+            return Err(
+                "serialized FMU state is corrupted: its SHA-256 checksum does not match"
+                    .to_string(),
+            );
+        }
+        let bad = |e: bincode::Error| format!("not a serialized FMU state of this model: {e}");
+        let guid: String = state_codec(payload.len())
+            .allow_trailing_bytes()
+            .deserialize(payload)
+            .map_err(bad)?;
         if guid != self.guid {
             return Err(format!(
                 "serialized FMU state is of GUID {guid}, this instance is {}",
                 self.guid
             ));
         }
-        let saved: Saved<M> = bincode::deserialize_from(&mut cursor).map_err(bad)?;
-        if cursor.position() as usize != bytes.len() {
-            return Err(format!(
-                "{} trailing bytes after the serialized FMU state",
-                bytes.len() - cursor.position() as usize
-            ));
-        }
+        let (_, saved): (String, Saved<M>) = state_codec(payload.len())
+            .reject_trailing_bytes()
+            .deserialize(payload)
+            .map_err(bad)?;
         let n = &self.s.values;
         let v = &saved.values;
         if (
@@ -734,17 +831,34 @@ mod tests {
         assert_eq!(run(&mut i), first);
     }
 
+    /// Frame a payload exactly as `serialize_fmu_state` does.
+    fn framed(payload: &[u8]) -> Vec<u8> {
+        let mut b = STATE_MAGIC.to_vec();
+        b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+        b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        b.extend_from_slice(&sha256(payload));
+        b.extend_from_slice(payload);
+        b
+    }
+
     #[test]
-    fn deserialize_checks_version_guid_and_length() {
+    fn deserialize_checks_header_version_checksum_guid_and_length() {
         let mut i = initialized();
         let st = i.get_fmu_state();
         let bytes = i.serialize_fmu_state(&st).unwrap();
+        assert!(i.deserialize_fmu_state(&bytes).is_ok());
         let mut wrong_version = bytes.clone();
-        wrong_version[0] ^= 0x7;
+        wrong_version[8] ^= 0x7;
         assert!(i
             .deserialize_fmu_state(&wrong_version)
             .unwrap_err()
             .contains("format version"));
+        let mut not_ours = bytes.clone();
+        not_ours[0] ^= 0x55;
+        assert!(i
+            .deserialize_fmu_state(&not_ours)
+            .unwrap_err()
+            .contains("not a serialized FMU state"));
         let other: Instance<Conformance> = Instance::new(
             "other".into(),
             InstanceArgs {
@@ -756,13 +870,63 @@ mod tests {
             .deserialize_fmu_state(&bytes)
             .unwrap_err()
             .contains("GUID"));
-        assert!(i.deserialize_fmu_state(&bytes[..bytes.len() - 3]).is_err());
+        for cut in [
+            0,
+            1,
+            STATE_HEADER_LEN - 1,
+            STATE_HEADER_LEN,
+            bytes.len() - 3,
+        ] {
+            assert!(i.deserialize_fmu_state(&bytes[..cut]).is_err(), "cut {cut}");
+        }
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(i
             .deserialize_fmu_state(&longer)
             .unwrap_err()
-            .contains("trailing"));
+            .contains("truncated or extended"));
+        // every single-bit corruption of the payload is caught
+        for at in (STATE_HEADER_LEN..bytes.len()).step_by(7) {
+            let mut b = bytes.clone();
+            b[at] ^= 0x10;
+            assert!(i
+                .deserialize_fmu_state(&b)
+                .unwrap_err()
+                .contains("checksum"));
+        }
+    }
+
+    #[test]
+    fn crafted_lengths_behind_a_valid_checksum_allocate_nothing() {
+        // Before the framing, bincode read a string length of 2^40 from such
+        // bytes and tried to allocate it: the process aborted.
+        let i = initialized();
+        for len in [u64::MAX, 1 << 40, 1 << 33, 1 << 20] {
+            let mut payload = len.to_le_bytes().to_vec();
+            payload.extend_from_slice(&[b'{'; 40]);
+            let e = i.deserialize_fmu_state(&framed(&payload)).unwrap_err();
+            assert!(
+                e.contains("not a serialized FMU state of this model"),
+                "{e}"
+            );
+        }
+        // the right GUID followed by a snapshot claiming 2^40 reals
+        use bincode::Options;
+        let mut payload = state_codec(usize::MAX).serialize(&i.guid).unwrap();
+        payload.extend_from_slice(&[0u8; 4]);
+        payload.extend_from_slice(&(1u64 << 40).to_le_bytes());
+        assert!(i.deserialize_fmu_state(&framed(&payload)).is_err());
+    }
+
+    #[test]
+    fn a_step_must_end_at_a_finite_time() {
+        let mut i = instance();
+        i.setup_experiment(None, 1e300, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let e = i.do_step(1e300, f64::MAX).unwrap_err();
+        assert!(e.contains("ends at inf"), "{e}");
+        assert_eq!(i.state(), State::StepComplete, "refused, not failed");
     }
 
     #[test]

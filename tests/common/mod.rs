@@ -2,6 +2,8 @@
 
 #![allow(dead_code)]
 
+pub mod fmi;
+
 use std::path::{Path, PathBuf};
 use vdcs_crash::fmi2::ModelEntry;
 use vdcs_crash::packaging;

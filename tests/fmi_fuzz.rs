@@ -1,0 +1,1589 @@
+//! Call-sequence fuzzing of every FMU through its C ABI (dlopen of the
+//! packed .so, the 34 functions resolved by name), with a deterministic PRNG:
+//! random sequences of FMI calls in random states with random arguments --
+//! NULL pointers, fake and foreign instance handles, NaN and infinities,
+//! unknown value references, zero and huge array lengths, negative, reversed
+//! and huge step sizes, FMU states of other models, bytes that are not a
+//! serialized state.
+//!
+//! The oracle is independent of the layer's code: the calling-sequence table
+//! of the FMI 2.0 standard (section 4.2.4, Co-Simulation) is written out
+//! below. Checked on every call:
+//! - the status is one the standard allows for that function (no
+//!   fmi2Pending, fmi2Discard only from fmi2DoStep, never fmi2Fatal);
+//! - a call the table forbids in the current state, and a call with an
+//!   argument that is wrong by the standard alone, returns fmi2Error;
+//! - every fmi2Error of an instance comes with a logged reason;
+//! - values read are finite, strings are readable C strings, the time stays
+//!   finite;
+//! - nothing crashes or hangs (AddressSanitizer checks out-of-bounds access
+//!   in the long run: scripts/fuzz-asan.sh).
+//!
+//! Short deterministic form in `cargo test`; the long run takes
+//! FMI_FUZZ_SEQUENCES (default 240), FMI_FUZZ_SEED (default 1) and
+//! FMI_FUZZ_ONLY (re-run one failing sequence).
+
+mod common;
+
+use common::fmi::*;
+use std::collections::BTreeMap;
+use std::ffi::{c_char, c_int, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::time::{Duration, Instant};
+use vdcs_crash::description::{Causality, ModelDescription, Value, VarType};
+use vdcs_crash::fmi2::types::*;
+
+const OK: c_int = 0;
+const WARNING: c_int = 1;
+const DISCARD: c_int = 2;
+const ERROR: c_int = 3;
+
+/// splitmix64: small, fast, deterministic.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
+        &xs[self.below(xs.len())]
+    }
+}
+
+/// States of the standard's Co-Simulation state machine that a synchronous
+/// FMU can be in (no stepInProgress / stepCanceled), for the harness' mirror.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    Init,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+use St::*;
+
+/// The functions with an instance argument.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum F {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+    // without a (live) instance argument
+    Instantiate,
+    FreeInstance,
+    GetTypesPlatform,
+    GetVersion,
+}
+
+const ALL: [F; 34] = [
+    F::SetDebugLogging,
+    F::SetupExperiment,
+    F::EnterInitializationMode,
+    F::ExitInitializationMode,
+    F::Terminate,
+    F::Reset,
+    F::GetReal,
+    F::GetInteger,
+    F::GetBoolean,
+    F::GetString,
+    F::SetReal,
+    F::SetInteger,
+    F::SetBoolean,
+    F::SetString,
+    F::GetFMUstate,
+    F::SetFMUstate,
+    F::FreeFMUstate,
+    F::SerializedFMUstateSize,
+    F::SerializeFMUstate,
+    F::DeSerializeFMUstate,
+    F::GetDirectionalDerivative,
+    F::SetRealInputDerivatives,
+    F::GetRealOutputDerivatives,
+    F::DoStep,
+    F::CancelStep,
+    F::GetStatus,
+    F::GetRealStatus,
+    F::GetIntegerStatus,
+    F::GetBooleanStatus,
+    F::GetStringStatus,
+    F::Instantiate,
+    F::FreeInstance,
+    F::GetTypesPlatform,
+    F::GetVersion,
+];
+
+/// FMI 2.0 standard, section 4.2.4, table of the Co-Simulation calling
+/// sequence (written from the standard, not from the layer).
+fn allowed(f: F, s: St) -> bool {
+    let any_but_fatal = true;
+    match f {
+        F::SetDebugLogging | F::Reset => any_but_fatal,
+        F::GetFMUstate | F::SetFMUstate | F::FreeFMUstate => any_but_fatal,
+        F::SerializedFMUstateSize | F::SerializeFMUstate | F::DeSerializeFMUstate => any_but_fatal,
+        F::SetupExperiment | F::EnterInitializationMode => s == Instantiated,
+        F::ExitInitializationMode => s == Init,
+        F::Terminate => matches!(s, StepComplete | StepFailed),
+        F::GetReal | F::GetInteger | F::GetBoolean | F::GetString => {
+            matches!(s, Init | StepComplete | StepFailed | Terminated | Error)
+        }
+        F::GetDirectionalDerivative => {
+            matches!(s, Init | StepComplete | StepFailed | Terminated | Error)
+        }
+        F::SetReal | F::SetInteger | F::SetBoolean | F::SetString | F::SetRealInputDerivatives => {
+            matches!(s, Instantiated | Init | StepComplete)
+        }
+        F::GetRealOutputDerivatives => matches!(s, StepComplete | StepFailed | Terminated | Error),
+        F::DoStep => s == StepComplete,
+        // only in stepInProgress, which a synchronous FMU never enters
+        F::CancelStep => false,
+        F::GetStatus
+        | F::GetRealStatus
+        | F::GetIntegerStatus
+        | F::GetBooleanStatus
+        | F::GetStringStatus => matches!(s, StepComplete | StepFailed | Terminated),
+        F::Instantiate | F::FreeInstance | F::GetTypesPlatform | F::GetVersion => true,
+    }
+}
+
+/// Calls that advance a sequence from each state (the fuzzer prefers them
+/// half of the time, so that deep states are reached).
+fn progress(s: St) -> &'static [F] {
+    match s {
+        Instantiated => &[
+            F::SetupExperiment,
+            F::SetReal,
+            F::SetInteger,
+            F::EnterInitializationMode,
+            F::EnterInitializationMode,
+        ],
+        Init => &[
+            F::SetReal,
+            F::GetReal,
+            F::ExitInitializationMode,
+            F::ExitInitializationMode,
+        ],
+        StepComplete => &[
+            F::DoStep,
+            F::DoStep,
+            F::DoStep,
+            F::DoStep,
+            F::GetReal,
+            F::SetReal,
+            F::GetFMUstate,
+            F::SetFMUstate,
+            F::SerializeFMUstate,
+            F::DeSerializeFMUstate,
+            F::GetInteger,
+            F::GetBoolean,
+            F::GetString,
+            F::Terminate,
+        ],
+        StepFailed => &[
+            F::GetRealStatus,
+            F::GetBooleanStatus,
+            F::Reset,
+            F::Terminate,
+        ],
+        Terminated => &[F::GetReal, F::Reset, F::SetFMUstate],
+        Error => &[F::Reset, F::SetFMUstate, F::GetReal],
+    }
+}
+
+/// One model as the fuzzer sees it.
+struct Model {
+    id: &'static str,
+    guid: CString,
+    res: CString,
+    md: &'static ModelDescription,
+    counts: [usize; 4],
+    step: f64,
+    categories: Vec<CString>,
+}
+
+impl Model {
+    fn new(u: &Unpacked) -> Model {
+        let md = u.entry.description;
+        let count = |t| md.variables_of(t).count();
+        Model {
+            id: u.identifier,
+            guid: CString::new(u.guid.as_str()).unwrap(),
+            res: u.resource_uri(),
+            md,
+            counts: [
+                count(VarType::Real),
+                count(VarType::Integer),
+                count(VarType::Boolean),
+                count(VarType::String),
+            ],
+            step: md.default_experiment.step_size,
+            categories: vdcs_crash::fmi2::logging::categories(md)
+                .into_iter()
+                .map(|(n, _)| CString::new(n).unwrap())
+                .collect(),
+        }
+    }
+    fn var(&self, t: VarType, vr: u32) -> Option<&'static vdcs_crash::description::Variable> {
+        self.md.variables_of(t).find(|v| v.value_reference == vr)
+    }
+}
+
+fn slot(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
+}
+
+/// A live instance and the harness' mirror of it.
+struct Live {
+    c: Fmi2Component,
+    lib: usize,
+    model: usize,
+    sink: Box<LogSink>,
+    has_logger: bool,
+    st: St,
+    time: f64,
+    stop: Option<f64>,
+}
+
+/// An FMU state in the pool: which model, library and mirrored situation.
+struct Saved {
+    ptr: Fmi2FmuState,
+    lib: usize,
+    model: usize,
+    st: St,
+    time: f64,
+    stop: Option<f64>,
+}
+
+struct Blob {
+    bytes: Vec<u8>,
+    model: usize,
+    st: St,
+    time: f64,
+    stop: Option<f64>,
+}
+
+/// A library: its functions and the models it may instantiate.
+struct Lib {
+    api: Api,
+    models: Vec<usize>,
+}
+
+#[derive(Default)]
+struct Figures {
+    sequences: usize,
+    calls: usize,
+    by_function: BTreeMap<F, usize>,
+    statuses: [usize; 6],
+    illegal_in_state: usize,
+    illegal_args: usize,
+    fake_handles: usize,
+    null_handles: usize,
+    foreign_states: usize,
+    bad_bytes: usize,
+    errors_logged: usize,
+    slowest: Duration,
+    slowest_call: String,
+}
+
+struct Fuzz<'a> {
+    rng: Rng,
+    libs: &'a [Lib],
+    models: &'a [Model],
+    live: Vec<Live>,
+    pool: Vec<Saved>,
+    blobs: Vec<Blob>,
+    fig: &'a mut Figures,
+    seq: u64,
+    /// Buffers that look like handles but are not (zeros, random bytes).
+    fakes: Vec<[u64; 16]>,
+}
+
+/// What the harness knows about a call before making it.
+#[derive(Default, Clone, Copy)]
+struct Expect {
+    /// Wrong by the standard alone: must return fmi2Error.
+    must_fail: bool,
+}
+
+impl Fuzz<'_> {
+    fn ctx(&self, what: &str) -> String {
+        format!("sequence {} (FMI_FUZZ_ONLY={}): {what}", self.seq, self.seq)
+    }
+
+    fn new_instance(&mut self, lib: usize, model: usize, logging: bool) -> Option<usize> {
+        let sink = Box::<LogSink>::default();
+        let cb = callbacks(&sink);
+        let m = &self.models[model];
+        let name = CString::new(format!("fuzz{}", self.live.len())).unwrap();
+        let c = unsafe {
+            (self.libs[lib].api.instantiate)(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                m.guid.as_ptr(),
+                m.res.as_ptr(),
+                &cb,
+                1,
+                logging as c_int,
+            )
+        };
+        assert!(!c.is_null(), "{}", self.ctx(&format!("{} refused", m.id)));
+        let start = m.md.default_experiment.start_time;
+        self.live.push(Live {
+            c,
+            lib,
+            model,
+            sink,
+            has_logger: true,
+            st: Instantiated,
+            time: start,
+            stop: None,
+        });
+        Some(self.live.len() - 1)
+    }
+
+    fn api(&self, i: usize) -> Api {
+        self.libs[self.live[i].lib].api
+    }
+
+    /// Record and check one status of an instance call.
+    #[allow(clippy::too_many_arguments)]
+    fn check(&mut self, i: usize, f: F, what: &str, s: c_int, e0: usize, exp: Expect, t0: Instant) {
+        let dt = t0.elapsed();
+        self.fig.calls += 1;
+        *self.fig.by_function.entry(f).or_default() += 1;
+        if dt > self.fig.slowest {
+            self.fig.slowest = dt;
+            self.fig.slowest_call = format!("{} {what}", self.models[self.live[i].model].id);
+        }
+        let ctx = self.ctx(&format!(
+            "{} {f:?}{what} in {:?}",
+            self.models[self.live[i].model].id, self.live[i].st
+        ));
+        let ctx = || ctx.clone();
+        assert!(
+            (0..=4).contains(&s),
+            "{}: status {s} is not an fmi2Status",
+            ctx()
+        );
+        self.fig.statuses[s as usize] += 1;
+        assert!(s != 4, "{}: fmi2Fatal", ctx());
+        assert!(
+            s != DISCARD || f == F::DoStep,
+            "{}: fmi2Discard from a function that cannot discard",
+            ctx()
+        );
+        let legal = allowed(f, self.live[i].st);
+        if !legal {
+            self.fig.illegal_in_state += 1;
+        }
+        if exp.must_fail {
+            self.fig.illegal_args += 1;
+        }
+        if !legal || exp.must_fail {
+            assert_eq!(
+                s,
+                ERROR,
+                "{}: an illegal call did not return fmi2Error",
+                ctx()
+            );
+        }
+        if s >= ERROR && self.live[i].has_logger {
+            let e1 = self.live[i].sink.errors();
+            assert!(e1 > e0, "{}: fmi2Error without a logged reason", ctx());
+            self.fig.errors_logged += 1;
+        }
+    }
+
+    fn probe_after_step_error(&mut self, i: usize) {
+        // fmi2GetRealStatus is allowed in stepComplete, not in error.
+        let mut t = 0.0;
+        let s = unsafe {
+            (self.api(i).get_real_status)(self.live[i].c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
+        };
+        self.live[i].st = if s == OK { StepComplete } else { Error };
+    }
+
+    fn real_value(&mut self, m: usize, vr: u32) -> (f64, bool) {
+        let var = self.models[m].var(VarType::Real, vr);
+        let r = self.rng.below(20);
+        match r {
+            0 => (f64::NAN, true),
+            1 => (f64::INFINITY, true),
+            2 => (f64::NEG_INFINITY, true),
+            3 => (
+                *self.rng.pick(&[1e308, -1e308, 5e-324, -0.0, 1e-300]),
+                false,
+            ),
+            4 => {
+                // outside [min, max] when the variable has one
+                match var.and_then(|v| v.max.map(|x| (x, true)).or(v.min.map(|x| (x, false)))) {
+                    Some((x, above)) => {
+                        let y = if above {
+                            x + 1.0 + x.abs()
+                        } else {
+                            x - 1.0 - x.abs()
+                        };
+                        (y, y.is_finite())
+                    }
+                    None => (self.rng.unit() * 1e6 - 5e5, false),
+                }
+            }
+            5..=7 => (self.rng.unit() * 200.0 - 100.0, false),
+            _ => {
+                // near the start value (or inside the range)
+                let start = match var.map(|v| &v.start) {
+                    Some(Value::Real(x)) => *x,
+                    _ => 0.0,
+                };
+                let mut x = start * (0.5 + self.rng.unit())
+                    + if start == 0.0 { self.rng.unit() } else { 0.0 };
+                if let Some(v) = var {
+                    if let Some(lo) = v.min {
+                        x = x.max(lo);
+                    }
+                    if let Some(hi) = v.max {
+                        x = x.min(hi);
+                    }
+                }
+                (x, false)
+            }
+        }
+    }
+
+    /// Value references for a Get/Set of type t: (vrs, n passed, must fail).
+    fn vrs(&mut self, m: usize, t: VarType) -> (Vec<u32>, usize, bool) {
+        let count = self.models[m].counts[slot(t)];
+        let r = self.rng.below(20);
+        let n = match r {
+            0 => 0,
+            1 => count,
+            2 => 100_000,
+            3..=10 => 1,
+            _ => 1 + self.rng.below(6),
+        };
+        let mut bad = false;
+        let vrs = (0..n)
+            .map(|_| {
+                if count == 0 || self.rng.chance(0.03) {
+                    bad = true;
+                    *self
+                        .rng
+                        .pick(&[count as u32, count as u32 + 7, u32::MAX, 1 << 31])
+                } else {
+                    self.rng.below(count) as u32
+                }
+            })
+            .collect();
+        (vrs, n, bad)
+    }
+
+    /// An instance handle for a call: the live one, or a wrong one.
+    fn handle(&mut self, i: usize) -> (Fmi2Component, bool) {
+        let r = self.rng.below(100);
+        match r {
+            0..=1 => {
+                self.fig.null_handles += 1;
+                (null_mut(), true)
+            }
+            2..=3 => {
+                self.fig.fake_handles += 1;
+                let k = self.rng.below(self.fakes.len());
+                (self.fakes[k].as_mut_ptr() as Fmi2Component, true)
+            }
+            4 if !self.pool.is_empty() => {
+                // an FMU state is a pointer of the library, not an instance
+                self.fig.fake_handles += 1;
+                let k = self.rng.below(self.pool.len());
+                (self.pool[k].ptr as Fmi2Component, true)
+            }
+            _ => (self.live[i].c, false),
+        }
+    }
+
+    fn one_call(&mut self) {
+        let i = self.rng.below(self.live.len());
+        let st = self.live[i].st;
+        let f = if self.rng.chance(0.5) {
+            *self.rng.pick(progress(st))
+        } else {
+            *self.rng.pick(&ALL)
+        };
+        let api = self.api(i);
+        let m = self.live[i].model;
+        let e0 = self.live[i].sink.errors();
+        let (c, wrong_handle) = if matches!(
+            f,
+            F::Instantiate | F::FreeInstance | F::GetTypesPlatform | F::GetVersion
+        ) {
+            (self.live[i].c, false)
+        } else {
+            self.handle(i)
+        };
+        let mut exp = Expect {
+            must_fail: wrong_handle,
+        };
+        let t0 = Instant::now();
+        let mut what = String::new();
+        let s: c_int = unsafe {
+            match f {
+                F::GetTypesPlatform => {
+                    let p = (api.get_types_platform)();
+                    assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "default");
+                    self.fig.calls += 1;
+                    *self.fig.by_function.entry(f).or_default() += 1;
+                    return;
+                }
+                F::GetVersion => {
+                    let p = (api.get_version)();
+                    assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "2.0");
+                    self.fig.calls += 1;
+                    *self.fig.by_function.entry(f).or_default() += 1;
+                    return;
+                }
+                F::Instantiate => {
+                    self.random_instantiate(self.live[i].lib);
+                    return;
+                }
+                F::FreeInstance => {
+                    self.free_instance(i);
+                    return;
+                }
+                F::SetDebugLogging => {
+                    let mo = &self.models[m];
+                    let n = *self.rng.pick(&[0usize, 1, 2, 3]);
+                    let mut cats: Vec<*const c_char> = (0..n)
+                        .map(|_| self.rng.pick(&mo.categories).as_ptr())
+                        .collect();
+                    let r = self.rng.below(10);
+                    if r == 0 && n > 0 {
+                        cats[0] = c"noSuchCategory".as_ptr();
+                        exp.must_fail = true;
+                    } else if r == 1 && n > 0 {
+                        cats[n - 1] = null();
+                        exp.must_fail = true;
+                    }
+                    let arr = if r == 2 && n > 0 {
+                        exp.must_fail = true;
+                        null()
+                    } else {
+                        cats.as_ptr()
+                    };
+                    let on = *self.rng.pick(&[0, 1, 1, 7]);
+                    what = format!("(on={on}, n={n})");
+                    (api.set_debug_logging)(c, on, n, arr)
+                }
+                F::SetupExperiment => {
+                    let tol_def = self.rng.below(2) as c_int;
+                    let tol = *self
+                        .rng
+                        .pick(&[1e-6, 1e-4, 0.0, -1.0, f64::NAN, f64::INFINITY]);
+                    let start = *self.rng.pick(&[
+                        0.0,
+                        0.0,
+                        0.0,
+                        1.0,
+                        -2.5,
+                        1e9,
+                        f64::NAN,
+                        f64::INFINITY,
+                        -1e300,
+                    ]);
+                    let stop_def = self.rng.below(2) as c_int;
+                    let stop = start
+                        + *self
+                            .rng
+                            .pick(&[0.5, 2.0, 10.0, 0.0, -1.0, f64::NAN, f64::INFINITY]);
+                    let mut bad = !start.is_finite();
+                    if stop_def != 0 && (stop.is_nan() || stop < start) {
+                        bad = true;
+                    }
+                    if tol_def != 0 && (tol.is_nan() || tol <= 0.0) {
+                        bad = true;
+                    }
+                    exp.must_fail |= bad;
+                    what =
+                        format!("(tol {tol} ({tol_def}), start {start}, stop {stop} ({stop_def}))");
+                    let s = (api.setup_experiment)(c, tol_def, tol, start, stop_def, stop);
+                    if s <= WARNING && !wrong_handle {
+                        self.live[i].time = start;
+                        self.live[i].stop = (stop_def != 0).then_some(stop);
+                    }
+                    s
+                }
+                F::EnterInitializationMode => (api.enter_initialization_mode)(c),
+                F::ExitInitializationMode => (api.exit_initialization_mode)(c),
+                F::Terminate => (api.terminate)(c),
+                F::Reset => (api.reset)(c),
+                F::GetReal | F::GetInteger | F::GetBoolean | F::GetString => {
+                    let t = match f {
+                        F::GetReal => VarType::Real,
+                        F::GetInteger => VarType::Integer,
+                        F::GetBoolean => VarType::Boolean,
+                        _ => VarType::String,
+                    };
+                    let (vrs, n, bad) = self.vrs(m, t);
+                    exp.must_fail |= bad;
+                    let null_vr = n > 0 && self.rng.chance(0.03);
+                    let null_out = n > 0 && self.rng.chance(0.03);
+                    exp.must_fail |= null_vr || null_out;
+                    let vp = if null_vr { null() } else { vrs.as_ptr() };
+                    what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+                    match t {
+                        VarType::Real => {
+                            let mut out = vec![0.0f64; n];
+                            let op = if null_out {
+                                null_mut()
+                            } else {
+                                out.as_mut_ptr()
+                            };
+                            let s = (api.get_real)(c, vp, n, op);
+                            if s <= WARNING {
+                                for (k, x) in out.iter().enumerate() {
+                                    assert!(
+                                        x.is_finite(),
+                                        "{}",
+                                        self.ctx(&format!(
+                                            "{} real vr {} = {x}",
+                                            self.models[m].id, vrs[k]
+                                        ))
+                                    );
+                                }
+                            }
+                            s
+                        }
+                        VarType::Integer => {
+                            let mut out = vec![0i32; n];
+                            let op = if null_out {
+                                null_mut()
+                            } else {
+                                out.as_mut_ptr()
+                            };
+                            (api.get_integer)(c, vp, n, op)
+                        }
+                        VarType::Boolean => {
+                            let mut out = vec![-5i32; n];
+                            let op = if null_out {
+                                null_mut()
+                            } else {
+                                out.as_mut_ptr()
+                            };
+                            let s = (api.get_boolean)(c, vp, n, op);
+                            if s <= WARNING {
+                                assert!(
+                                    out.iter().all(|&b| b == 0 || b == 1),
+                                    "{}",
+                                    self.ctx("fmi2Boolean not 0/1")
+                                );
+                            }
+                            s
+                        }
+                        VarType::String => {
+                            let mut out = vec![null(); n];
+                            let op = if null_out {
+                                null_mut()
+                            } else {
+                                out.as_mut_ptr()
+                            };
+                            let s = (api.get_string)(c, vp, n, op);
+                            if s <= WARNING {
+                                for p in &out {
+                                    assert!(!p.is_null(), "{}", self.ctx("NULL string"));
+                                    let _ = CStr::from_ptr(*p).to_bytes().len();
+                                }
+                            }
+                            s
+                        }
+                    }
+                }
+                F::SetReal | F::SetInteger | F::SetBoolean | F::SetString => {
+                    let t = match f {
+                        F::SetReal => VarType::Real,
+                        F::SetInteger => VarType::Integer,
+                        F::SetBoolean => VarType::Boolean,
+                        _ => VarType::String,
+                    };
+                    let (vrs, n, bad) = self.vrs(m, t);
+                    exp.must_fail |= bad;
+                    // outputs have no start value: never settable
+                    let mo = &self.models[m];
+                    if vrs.iter().any(|&r| {
+                        mo.var(t, r)
+                            .is_some_and(|v| v.causality == Causality::Output)
+                    }) {
+                        exp.must_fail = true;
+                    }
+                    let null_vr = n > 0 && self.rng.chance(0.03);
+                    let null_val = n > 0 && self.rng.chance(0.03);
+                    exp.must_fail |= null_vr || null_val;
+                    let vp = if null_vr { null() } else { vrs.as_ptr() };
+                    what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+                    match t {
+                        VarType::Real => {
+                            let mut vals = Vec::with_capacity(n);
+                            for &r in &vrs {
+                                let (x, b) = self.real_value(m, r);
+                                exp.must_fail |= b;
+                                vals.push(x);
+                            }
+                            let p = if null_val { null() } else { vals.as_ptr() };
+                            (api.set_real)(c, vp, n, p)
+                        }
+                        VarType::Integer => {
+                            let vals: Vec<i32> = (0..n)
+                                .map(|_| match self.rng.below(8) {
+                                    0 => i32::MIN,
+                                    1 => i32::MAX,
+                                    2 => -1,
+                                    3 => self.rng.next() as i32,
+                                    _ => self.rng.below(4) as i32,
+                                })
+                                .collect();
+                            let mo = &self.models[m];
+                            for (&r, &x) in vrs.iter().zip(&vals) {
+                                if let Some(v) = mo.var(t, r) {
+                                    if v.min.is_some_and(|lo| (x as f64) < lo)
+                                        || v.max.is_some_and(|hi| (x as f64) > hi)
+                                    {
+                                        exp.must_fail = true;
+                                    }
+                                }
+                            }
+                            let p = if null_val { null() } else { vals.as_ptr() };
+                            (api.set_integer)(c, vp, n, p)
+                        }
+                        VarType::Boolean => {
+                            let vals: Vec<i32> = (0..n)
+                                .map(|_| *self.rng.pick(&[0, 1, 1, 0, 7, -1]))
+                                .collect();
+                            let p = if null_val { null() } else { vals.as_ptr() };
+                            (api.set_boolean)(c, vp, n, p)
+                        }
+                        VarType::String => {
+                            let strings: Vec<CString> = (0..n)
+                                .map(|_| match self.rng.below(5) {
+                                    0 => CString::new("%s%n%x%%").unwrap(),
+                                    1 => CString::new(vec![b'x'; 10_000]).unwrap(),
+                                    2 => CString::new(vec![0xff, 0xfe, b'a']).unwrap(),
+                                    3 => CString::new("").unwrap(),
+                                    _ => {
+                                        CString::new(format!("label {}", self.rng.next())).unwrap()
+                                    }
+                                })
+                                .collect();
+                            let mut ptrs: Vec<*const c_char> =
+                                strings.iter().map(|s| s.as_ptr()).collect();
+                            if n > 0 && self.rng.chance(0.05) {
+                                ptrs[self.rng.below(n)] = null();
+                                exp.must_fail = true;
+                            }
+                            let p = if null_val { null() } else { ptrs.as_ptr() };
+                            (api.set_string)(c, vp, n, p)
+                        }
+                    }
+                }
+                F::GetFMUstate => {
+                    let r = self.rng.below(10);
+                    if r == 0 {
+                        exp.must_fail = true;
+                        (api.get_fmu_state)(c, null_mut())
+                    } else if r <= 2 && !self.pool.is_empty() {
+                        // overwrite a state of this library
+                        let lib = self.live[i].lib;
+                        match self.pool.iter().position(|p| p.lib == lib) {
+                            Some(k) => {
+                                let mut p = self.pool[k].ptr;
+                                let s = (api.get_fmu_state)(c, &mut p);
+                                if s <= WARNING && !wrong_handle {
+                                    assert_eq!(
+                                        p,
+                                        self.pool[k].ptr,
+                                        "{}",
+                                        self.ctx("overwritten state moved")
+                                    );
+                                    let l = &self.live[i];
+                                    self.pool[k] = Saved {
+                                        ptr: p,
+                                        lib,
+                                        model: m,
+                                        st: l.st,
+                                        time: l.time,
+                                        stop: l.stop,
+                                    };
+                                }
+                                s
+                            }
+                            None => OK,
+                        }
+                    } else {
+                        let mut p: Fmi2FmuState = null_mut();
+                        let s = (api.get_fmu_state)(c, &mut p);
+                        if s <= WARNING && !wrong_handle {
+                            assert!(!p.is_null());
+                            let l = &self.live[i];
+                            self.pool.push(Saved {
+                                ptr: p,
+                                lib: l.lib,
+                                model: m,
+                                st: l.st,
+                                time: l.time,
+                                stop: l.stop,
+                            });
+                        } else {
+                            assert!(
+                                p.is_null(),
+                                "{}",
+                                self.ctx("failed GetFMUstate returned a state")
+                            );
+                        }
+                        s
+                    }
+                }
+                F::SetFMUstate => {
+                    let (p, k) = self.some_state(i, &mut exp);
+                    let s = (api.set_fmu_state)(c, p);
+                    if s <= WARNING && !wrong_handle {
+                        let k = k.expect("only pool states can be accepted");
+                        let sv = &self.pool[k];
+                        let (st, time, stop) = (sv.st, sv.time, sv.stop);
+                        let l = &mut self.live[i];
+                        l.st = st;
+                        l.time = time;
+                        l.stop = stop;
+                    }
+                    s
+                }
+                F::FreeFMUstate => {
+                    let r = self.rng.below(10);
+                    if r == 0 {
+                        exp.must_fail = true;
+                        (api.free_fmu_state)(c, null_mut())
+                    } else if r == 1 {
+                        let mut p: Fmi2FmuState = null_mut();
+                        (api.free_fmu_state)(c, &mut p)
+                    } else if r == 2 {
+                        exp.must_fail = true;
+                        self.fig.fake_handles += 1;
+                        let k = self.rng.below(self.fakes.len());
+                        let mut p = self.fakes[k].as_mut_ptr() as Fmi2FmuState;
+                        (api.free_fmu_state)(c, &mut p)
+                    } else {
+                        let lib = self.live[i].lib;
+                        match self.pool.iter().position(|p| p.lib == lib) {
+                            Some(k) if !wrong_handle => {
+                                let mut p = self.pool[k].ptr;
+                                let s = (api.free_fmu_state)(c, &mut p);
+                                if s <= WARNING {
+                                    assert!(
+                                        p.is_null(),
+                                        "{}",
+                                        self.ctx("FreeFMUstate left the pointer")
+                                    );
+                                    self.pool.swap_remove(k);
+                                }
+                                s
+                            }
+                            _ => {
+                                let mut p: Fmi2FmuState = null_mut();
+                                (api.free_fmu_state)(c, &mut p)
+                            }
+                        }
+                    }
+                }
+                F::SerializedFMUstateSize => {
+                    let (p, _) = self.some_state(i, &mut exp);
+                    let mut size = 0usize;
+                    let null_size = self.rng.chance(0.05);
+                    exp.must_fail |= null_size;
+                    (api.serialized_fmu_state_size)(
+                        c,
+                        p,
+                        if null_size { null_mut() } else { &mut size },
+                    )
+                }
+                F::SerializeFMUstate => {
+                    let (p, k) = self.some_state(i, &mut exp);
+                    let mut size = 0usize;
+                    let s0 = if wrong_handle {
+                        ERROR
+                    } else {
+                        (api.serialized_fmu_state_size)(c, p, &mut size)
+                    };
+                    if s0 <= WARNING {
+                        let r = self.rng.below(10);
+                        let (len, buf_len) = match r {
+                            0 => (size - 1, size),
+                            1 => (0, 0),
+                            2 => (size + 100_000, size + 100_000),
+                            _ => (size, size),
+                        };
+                        if len < size {
+                            exp.must_fail = true;
+                        }
+                        let mut buf = vec![0u8; buf_len];
+                        let s =
+                            (api.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut Fmi2Byte, len);
+                        if s <= WARNING {
+                            let k = k.expect("pool state");
+                            let sv = &self.pool[k];
+                            buf.truncate(size);
+                            self.blobs.push(Blob {
+                                bytes: buf,
+                                model: sv.model,
+                                st: sv.st,
+                                time: sv.time,
+                                stop: sv.stop,
+                            });
+                            if self.blobs.len() > 8 {
+                                self.blobs.remove(0);
+                            }
+                        }
+                        s
+                    } else {
+                        (api.serialize_fmu_state)(c, p, null_mut(), 0)
+                    }
+                }
+                F::DeSerializeFMUstate => self.deserialize(i, c, &mut exp, &mut what),
+                F::GetDirectionalDerivative => {
+                    let vr = [0u32; 2];
+                    let dv = [1.0; 2];
+                    let mut out = [0.0; 2];
+                    exp.must_fail = true;
+                    if self.rng.chance(0.5) {
+                        (api.get_directional_derivative)(
+                            c,
+                            vr.as_ptr(),
+                            2,
+                            vr.as_ptr(),
+                            2,
+                            dv.as_ptr(),
+                            out.as_mut_ptr(),
+                        )
+                    } else {
+                        (api.get_directional_derivative)(
+                            c,
+                            null(),
+                            1_000_000,
+                            null(),
+                            7,
+                            null(),
+                            null_mut(),
+                        )
+                    }
+                }
+                F::SetRealInputDerivatives => {
+                    exp.must_fail = true;
+                    let order = [1];
+                    let v = [f64::NAN];
+                    (api.set_real_input_derivatives)(
+                        c,
+                        [0u32].as_ptr(),
+                        1,
+                        order.as_ptr(),
+                        v.as_ptr(),
+                    )
+                }
+                F::GetRealOutputDerivatives => {
+                    exp.must_fail = true;
+                    (api.get_real_output_derivatives)(c, null(), 5, null(), null_mut())
+                }
+                F::DoStep => {
+                    let l = &self.live[i];
+                    let hstep = self.models[m].step;
+                    let now = l.time;
+                    let r = self.rng.below(40);
+                    let (t, h) = match r {
+                        0 => (now, 0.0),
+                        1 => (now, -hstep),
+                        2 => (now, f64::NAN),
+                        3 => (now, f64::INFINITY),
+                        4 => (f64::NAN, hstep),
+                        5 => (now + 0.5 * hstep + 1.0, hstep),
+                        6 => (now - hstep - 1.0, hstep),
+                        7 => (now, 1e-300),
+                        8 => (now, *self.rng.pick(&[1e300, 1.7e308, 1e30])),
+                        9 => (now, 1.0 + 5.0 * self.rng.unit()),
+                        _ => (now, hstep * (0.25 + 2.0 * self.rng.unit())),
+                    };
+                    let end = t + h;
+                    let mut bad = !(t.is_finite() && h.is_finite() && h > 0.0)
+                        || (t - now).abs() > 1e-6 * now.abs().max(1.0);
+                    bad |= !end.is_finite();
+                    if let Some(stop) = l.stop {
+                        if end > stop + 1e-6 * stop.abs().max(1.0) {
+                            bad = true;
+                        }
+                    }
+                    // An unbounded huge step without a stop time would keep the
+                    // plant integrating for its whole internal step budget:
+                    // legal but slow, skipped (a stop time bounds it).
+                    if !bad && h > 20.0 {
+                        return;
+                    }
+                    exp.must_fail |= bad;
+                    what = format!("(t={t}, h={h}) at {now}");
+                    let s = (api.do_step)(c, t, h, self.rng.below(2) as c_int);
+                    if !wrong_handle && allowed(F::DoStep, self.live[i].st) {
+                        match s {
+                            OK | WARNING => self.live[i].time = end,
+                            DISCARD => {
+                                let mut lt = f64::NAN;
+                                assert_eq!(
+                                    (api.get_real_status)(c, FMI2_LAST_SUCCESSFUL_TIME, &mut lt),
+                                    OK
+                                );
+                                assert!(
+                                    lt.is_finite() && lt >= now && lt <= end,
+                                    "{}",
+                                    self.ctx(&format!("last successful time {lt}"))
+                                );
+                                self.live[i].time = lt;
+                            }
+                            _ => {}
+                        }
+                    }
+                    s
+                }
+                F::CancelStep => (api.cancel_step)(c),
+                F::GetStatus => {
+                    exp.must_fail = true;
+                    let mut v = 0;
+                    (api.get_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99, -1]), &mut v)
+                }
+                F::GetIntegerStatus => {
+                    exp.must_fail = true;
+                    let mut v = 0;
+                    (api.get_integer_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
+                }
+                F::GetStringStatus => {
+                    exp.must_fail = true;
+                    let mut v = null();
+                    (api.get_string_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
+                }
+                F::GetRealStatus => {
+                    let kind = *self.rng.pick(&[2, 2, 2, 0, 1, 3, 77]);
+                    let null_out = self.rng.chance(0.1);
+                    exp.must_fail |= kind != FMI2_LAST_SUCCESSFUL_TIME || null_out;
+                    let mut v = f64::NAN;
+                    let s =
+                        (api.get_real_status)(c, kind, if null_out { null_mut() } else { &mut v });
+                    if s <= WARNING {
+                        assert!(
+                            v.is_finite(),
+                            "{}",
+                            self.ctx("last successful time not finite")
+                        );
+                    }
+                    s
+                }
+                F::GetBooleanStatus => {
+                    let kind = *self.rng.pick(&[3, 3, 3, 0, 1, 2, -7]);
+                    let null_out = self.rng.chance(0.1);
+                    exp.must_fail |= kind != FMI2_TERMINATED || null_out;
+                    let mut v = -1;
+                    let s = (api.get_boolean_status)(
+                        c,
+                        kind,
+                        if null_out { null_mut() } else { &mut v },
+                    );
+                    if s <= WARNING {
+                        assert!(v == 0 || v == 1);
+                        assert_eq!(
+                            v == 1,
+                            self.live[i].st == StepFailed
+                                || (v == 1 && self.live[i].st == Terminated),
+                            "{}",
+                            self.ctx("fmi2Terminated does not match the state")
+                        );
+                    }
+                    s
+                }
+            }
+        };
+        if wrong_handle {
+            assert_eq!(
+                s,
+                ERROR,
+                "{}",
+                self.ctx(&format!("{f:?} on a wrong handle returned {s}"))
+            );
+            self.fig.calls += 1;
+            *self.fig.by_function.entry(f).or_default() += 1;
+            self.fig.statuses[s as usize] += 1;
+            return;
+        }
+        let legal = allowed(f, self.live[i].st);
+        self.check(i, f, &what, s, e0, exp, t0);
+        // mirror the transitions
+        if legal {
+            let l = &mut self.live[i];
+            match (f, s) {
+                (F::EnterInitializationMode, OK | WARNING) => l.st = Init,
+                (F::ExitInitializationMode, OK | WARNING) => l.st = StepComplete,
+                (F::ExitInitializationMode, _) => l.st = Error,
+                (F::Terminate, OK | WARNING) => l.st = Terminated,
+                (F::Reset, OK | WARNING) => {
+                    l.st = Instantiated;
+                    l.time = self.models[m].md.default_experiment.start_time;
+                    l.stop = None;
+                }
+                (F::DoStep, DISCARD) => l.st = StepFailed,
+                (F::DoStep, ERROR) => self.probe_after_step_error(i),
+                _ => {}
+            }
+        }
+    }
+
+    /// A state argument: from the pool (maybe of another model), NULL or fake.
+    fn some_state(&mut self, i: usize, exp: &mut Expect) -> (Fmi2FmuState, Option<usize>) {
+        let r = self.rng.below(20);
+        if r == 0 {
+            exp.must_fail = true;
+            return (null_mut(), None);
+        }
+        if r == 1 {
+            exp.must_fail = true;
+            self.fig.fake_handles += 1;
+            let k = self.rng.below(self.fakes.len());
+            return (self.fakes[k].as_mut_ptr() as Fmi2FmuState, None);
+        }
+        if r == 2 {
+            // an instance is not a state
+            exp.must_fail = true;
+            self.fig.fake_handles += 1;
+            let k = self.rng.below(self.live.len());
+            return (self.live[k].c as Fmi2FmuState, None);
+        }
+        let lib = self.live[i].lib;
+        let m = self.live[i].model;
+        let same: Vec<usize> = (0..self.pool.len())
+            .filter(|&k| self.pool[k].lib == lib)
+            .collect();
+        if same.is_empty() {
+            exp.must_fail = true;
+            return (null_mut(), None);
+        }
+        let k = *self.rng.pick(&same);
+        if self.pool[k].model != m {
+            exp.must_fail = true;
+            self.fig.foreign_states += 1;
+        }
+        (self.pool[k].ptr, Some(k))
+    }
+
+    unsafe fn deserialize(
+        &mut self,
+        i: usize,
+        c: Fmi2Component,
+        exp: &mut Expect,
+        what: &mut String,
+    ) -> c_int {
+        let api = self.api(i);
+        let m = self.live[i].model;
+        let r = self.rng.below(12);
+        let own: Vec<usize> = (0..self.blobs.len())
+            .filter(|&k| self.blobs[k].model == m)
+            .collect();
+        let (bytes, origin): (Vec<u8>, Option<usize>) = if own.is_empty() || r >= 9 {
+            // not a serialized state of this model
+            exp.must_fail = true;
+            self.fig.bad_bytes += 1;
+            let b = match self.rng.below(5) {
+                0 => Vec::new(),
+                1 => (0..self.rng.below(4096))
+                    .map(|_| self.rng.next() as u8)
+                    .collect(),
+                2 if self.blobs.iter().any(|b| b.model != m) => {
+                    let other: Vec<usize> = (0..self.blobs.len())
+                        .filter(|&k| self.blobs[k].model != m)
+                        .collect();
+                    self.blobs[*self.rng.pick(&other)].bytes.clone()
+                }
+                3 => {
+                    // a huge length prefix after a plausible header
+                    // a huge length prefix behind a valid header and
+                    // checksum: the decoder must not believe it
+                    let len: u64 = *self.rng.pick(&[u64::MAX, 1 << 40, 1 << 33, 1 << 20]);
+                    let mut payload = len.to_le_bytes().to_vec();
+                    payload.extend_from_slice(&[b'{'; 56]);
+                    framed(&payload)
+                }
+                _ => vec![0u8; 1 + self.rng.below(200)],
+            };
+            (b, None)
+        } else {
+            let k = *self.rng.pick(&own);
+            let mut b = self.blobs[k].bytes.clone();
+            match r {
+                0 => {
+                    // truncated
+                    exp.must_fail = true;
+                    self.fig.bad_bytes += 1;
+                    b.truncate(self.rng.below(b.len()));
+                }
+                1 => {
+                    // one bit flipped anywhere
+                    exp.must_fail = true;
+                    self.fig.bad_bytes += 1;
+                    let at = self.rng.below(b.len());
+                    b[at] ^= 1 << self.rng.below(8);
+                }
+                2 => {
+                    exp.must_fail = true;
+                    self.fig.bad_bytes += 1;
+                    b.extend_from_slice(&[0, 1, 2]);
+                }
+                _ => {}
+            }
+            (b, (!exp.must_fail).then_some(k))
+        };
+        *what = format!("({} bytes)", bytes.len());
+        let mut p: Fmi2FmuState = null_mut();
+        let s = if self.rng.chance(0.03) {
+            exp.must_fail = true;
+            (api.deserialize_fmu_state)(c, null(), 1 << 40, &mut p)
+        } else {
+            (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const Fmi2Byte, bytes.len(), &mut p)
+        };
+        if s <= WARNING && !p.is_null() && c == self.live[i].c {
+            match origin {
+                Some(k) => {
+                    let b = &self.blobs[k];
+                    self.pool.push(Saved {
+                        ptr: p,
+                        lib: self.live[i].lib,
+                        model: m,
+                        st: b.st,
+                        time: b.time,
+                        stop: b.stop,
+                    });
+                }
+                None => {
+                    // accepted bytes that are not a state: still tracked so
+                    // that it is freed, and the check reports the failure
+                    self.pool.push(Saved {
+                        ptr: p,
+                        lib: self.live[i].lib,
+                        model: m,
+                        st: Error,
+                        time: 0.0,
+                        stop: None,
+                    });
+                }
+            }
+        } else {
+            assert!(
+                p.is_null(),
+                "{}",
+                self.ctx("failed deserialization returned a state")
+            );
+        }
+        s
+    }
+
+    fn random_instantiate(&mut self, lib: usize) {
+        let api = self.libs[lib].api;
+        let sink = Box::<LogSink>::default();
+        let mut cb = callbacks(&sink);
+        let mut must_fail = false;
+        let r = self.rng.below(12);
+        let model = *self.rng.pick(&self.libs[lib].models);
+        let m = &self.models[model];
+        let foreign: Vec<usize> = (0..self.models.len())
+            .filter(|k| !self.libs[lib].models.contains(k))
+            .collect();
+        let guid = match r {
+            0 => {
+                must_fail = true;
+                CString::new("{00000000-0000-0000-0000-000000000000}").unwrap()
+            }
+            1 if !foreign.is_empty() => {
+                must_fail = true;
+                self.models[*self.rng.pick(&foreign)].guid.clone()
+            }
+            _ => m.guid.clone(),
+        };
+        let fmu_type = if r == 2 {
+            must_fail = true;
+            *self.rng.pick(&[0, 2, -1, 1000])
+        } else {
+            FMI2_CO_SIMULATION
+        };
+        let res = match r {
+            3 => {
+                must_fail = true;
+                CString::new("http://example.org/resources").unwrap()
+            }
+            4 => {
+                must_fail = true;
+                CString::new("file:relative/path").unwrap()
+            }
+            5 => {
+                must_fail = true;
+                CString::new("file:///bad%zz").unwrap()
+            }
+            _ => m.res.clone(),
+        };
+        let name = CString::new("inst %s %n").unwrap();
+        let nulls = self.rng.below(16);
+        if nulls <= 3 {
+            must_fail = true;
+        }
+        if nulls == 4 {
+            cb.logger = None;
+        }
+        let t0 = Instant::now();
+        let e0 = sink.errors();
+        let c = unsafe {
+            (api.instantiate)(
+                if nulls == 0 { null() } else { name.as_ptr() },
+                fmu_type,
+                if nulls == 1 { null() } else { guid.as_ptr() },
+                if nulls == 2 { null() } else { res.as_ptr() },
+                if nulls == 3 { null() } else { &cb },
+                self.rng.below(2) as c_int,
+                *self.rng.pick(&[0, 1, 3]),
+            )
+        };
+        self.fig.calls += 1;
+        *self.fig.by_function.entry(F::Instantiate).or_default() += 1;
+        let _ = t0;
+        if must_fail {
+            self.fig.illegal_args += 1;
+            assert!(
+                c.is_null(),
+                "{}",
+                self.ctx(&format!(
+                    "illegal instantiation accepted (case {r}, nulls {nulls})"
+                ))
+            );
+            if nulls != 3 && nulls != 4 {
+                assert!(
+                    sink.errors() > e0,
+                    "{}",
+                    self.ctx("refused instantiation without a logged reason")
+                );
+                self.fig.errors_logged += 1;
+            }
+            return;
+        }
+        assert!(
+            !c.is_null(),
+            "{}",
+            self.ctx(&format!(
+                "legal instantiation of {} refused: {}",
+                m.id,
+                sink.last_error()
+            ))
+        );
+        if self.live.len() >= 4 {
+            let k = self.rng.below(self.live.len());
+            self.free_instance(k);
+        }
+        self.live.push(Live {
+            c,
+            lib,
+            model,
+            sink,
+            has_logger: nulls != 4,
+            st: Instantiated,
+            time: m.md.default_experiment.start_time,
+            stop: None,
+        });
+    }
+
+    /// Free an instance; keep at least one instance per library alive (the
+    /// pool's states of that library are freed through it at the end).
+    fn free_instance(&mut self, k: usize) {
+        let lib = self.live[k].lib;
+        if !self
+            .live
+            .iter()
+            .enumerate()
+            .any(|(j, l)| j != k && l.lib == lib)
+        {
+            let model = *self.rng.pick(&self.libs[lib].models);
+            self.new_instance(lib, model, false);
+        }
+        let l = self.live.swap_remove(k);
+        unsafe { (self.libs[l.lib].api.free_instance)(l.c) };
+        self.fig.calls += 1;
+        *self.fig.by_function.entry(F::FreeInstance).or_default() += 1;
+    }
+
+    fn finish(&mut self) {
+        for s in std::mem::take(&mut self.pool) {
+            let l = self
+                .live
+                .iter()
+                .find(|l| l.lib == s.lib)
+                .expect("an instance of the library");
+            let mut p = s.ptr;
+            let st = unsafe { (self.libs[l.lib].api.free_fmu_state)(l.c, &mut p) };
+            assert_eq!(st, OK, "{}", self.ctx("freeing a pool state"));
+        }
+        for l in std::mem::take(&mut self.live) {
+            unsafe { (self.libs[l.lib].api.free_instance)(l.c) };
+        }
+        unsafe {
+            // NULL and fake handles: ignored
+            (self.libs[0].api.free_instance)(null_mut());
+            for f in &mut self.fakes {
+                (self.libs[0].api.free_instance)(f.as_mut_ptr() as Fmi2Component);
+            }
+        }
+    }
+}
+
+/// Bytes framed like a serialized state of the layer (valid header and
+/// checksum) around an arbitrary payload.
+fn framed(payload: &[u8]) -> Vec<u8> {
+    use sha2::Digest;
+    use vdcs_crash::fmi2::instance::{STATE_FORMAT_VERSION, STATE_MAGIC};
+    let mut b = STATE_MAGIC.to_vec();
+    b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    b.extend_from_slice(&sha2::Sha256::digest(payload));
+    b.extend_from_slice(payload);
+    b
+}
+
+fn env_usize(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+#[test]
+fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
+    let fmus = unpack_all("fuzz");
+    let models: Vec<Model> = fmus.iter().map(Model::new).collect();
+    let mut libs: Vec<Lib> = fmus
+        .iter()
+        .enumerate()
+        .map(|(k, u)| Lib {
+            api: unsafe { load(&u.so) },
+            models: vec![k],
+        })
+        .collect();
+    // The cdylib itself (not named after a model): every model in one
+    // library, so instances and states of different models meet.
+    let all = common::release_library();
+    libs.push(Lib {
+        api: unsafe { load(&all) },
+        models: (0..models.len()).collect(),
+    });
+
+    let sequences = env_usize("FMI_FUZZ_SEQUENCES", 240);
+    let seed = env_usize("FMI_FUZZ_SEED", 1) as u64;
+    let only = std::env::var("FMI_FUZZ_ONLY")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok());
+    let mut fig = Figures::default();
+    let started = Instant::now();
+    for seq in 0..sequences as u64 {
+        let id = seed.wrapping_mul(1_000_003).wrapping_add(seq);
+        if only.is_some_and(|o| o != id) {
+            continue;
+        }
+        let mut rng = Rng(id);
+        let lib = rng.below(libs.len());
+        let calls = 20 + rng.below(300);
+        let fakes = vec![
+            [0u64; 16],
+            std::array::from_fn(|_| rng.next()),
+            [u64::MAX; 16],
+        ];
+        let mut fz = Fuzz {
+            rng,
+            libs: &libs,
+            models: &models,
+            live: Vec::new(),
+            pool: Vec::new(),
+            blobs: Vec::new(),
+            fig: &mut fig,
+            seq: id,
+            fakes,
+        };
+        let n0 = 1 + fz.rng.below(3);
+        for _ in 0..n0 {
+            let model = *fz.rng.pick(&libs[lib].models);
+            let logging = fz.rng.chance(0.2);
+            fz.new_instance(lib, model, logging);
+        }
+        for _ in 0..calls {
+            fz.one_call();
+        }
+        fz.finish();
+        fig.sequences += 1;
+    }
+    let secs = started.elapsed().as_secs_f64();
+    let st = &fig.statuses;
+    println!(
+        "fuzz: {} sequences, {} calls in {secs:.1} s (seed {seed}); statuses OK {} Warning {} Discard {} Error {} Fatal {}",
+        fig.sequences, fig.calls, st[0], st[1], st[2], st[3], st[4]
+    );
+    println!(
+        "fuzz: {} calls illegal in their state, {} with illegal arguments, {} on NULL and {} on fake handles, \
+         {} foreign-model states, {} non-state byte strings: all refused; {} errors with a logged reason",
+        fig.illegal_in_state, fig.illegal_args, fig.null_handles, fig.fake_handles, fig.foreign_states, fig.bad_bytes, fig.errors_logged
+    );
+    println!(
+        "fuzz: slowest call {:.3} s, argument generation included ({})",
+        fig.slowest.as_secs_f64(),
+        fig.slowest_call
+    );
+    println!("fuzz: calls per function {:?}", fig.by_function);
+    for f in ALL {
+        assert!(
+            only.is_some() || fig.by_function.get(&f).copied().unwrap_or(0) > 0,
+            "{f:?} was never called"
+        );
+    }
+}
