@@ -1502,7 +1502,8 @@ fn env_usize(name: &str, default: usize) -> usize {
 
 #[test]
 fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
-    let fmus = unpack_all("fuzz");
+    let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
+    let fmus = unpack_all(&tag);
     let models: Vec<Model> = fmus.iter().map(Model::new).collect();
     let mut libs: Vec<Lib> = fmus
         .iter()

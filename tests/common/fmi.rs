@@ -114,7 +114,12 @@ unsafe fn sym<T: Copy>(lib: *mut c_void, name: &str) -> T {
 pub unsafe fn load(so: &Path) -> Api {
     let path = CString::new(so.to_str().unwrap()).unwrap();
     let lib = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-    assert!(!lib.is_null(), "dlopen {}", so.display());
+    assert!(
+        !lib.is_null(),
+        "dlopen {}: {}",
+        so.display(),
+        CStr::from_ptr(libc::dlerror()).to_string_lossy()
+    );
     Api {
         get_types_platform: sym(lib, "fmi2GetTypesPlatform"),
         get_version: sym(lib, "fmi2GetVersion"),

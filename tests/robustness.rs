@@ -1,0 +1,819 @@
+//! Robustness of the project FMUs driven through their C ABI (dlopen of the
+//! packed .so files): the plant coupled with both controllers by signal name
+//! (docs/interfaces.md), as a master would run them.
+//!
+//! - threads: N coupled systems stepping on N threads at once give the same
+//!   bits as the same runs one after another;
+//! - FMU state: saved at random points (fmi2GetFMUstate/SetFMUstate and
+//!   serialize/deserialize into fresh instances), continued, restored,
+//!   continued again: identical bits; states of another model, of another
+//!   version, truncated or corrupted are refused with a reason;
+//! - reset: run, reset, run again equals a fresh instance;
+//! - hostile but legal physics: 200 km/h, zero / tiny / very high friction,
+//!   brake torque far over the limit, active forces at and far over the
+//!   limit from the first step, a barrier never reached, stop times of
+//!   100 s: a physically sensible result or a clear error, never a NaN or an
+//!   infinite output.
+
+mod common;
+
+use common::fmi::*;
+use std::ffi::{c_int, CStr, CString};
+use std::ptr::null_mut;
+use vdcs_crash::description::{Causality, ModelDescription, VarType};
+use vdcs_crash::fmi2::types::*;
+
+const OK: c_int = 0;
+
+struct Fmus {
+    units: Vec<Unpacked>,
+    apis: Vec<Api>,
+}
+
+impl Fmus {
+    fn load(tag: &str) -> Fmus {
+        let units = unpack_all(tag);
+        let apis = units.iter().map(|u| unsafe { load(&u.so) }).collect();
+        Fmus { units, apis }
+    }
+    fn index(&self, id: &str) -> usize {
+        self.units.iter().position(|u| u.identifier == id).unwrap()
+    }
+    fn inst(&self, id: &str, name: &str) -> Fmu {
+        let k = self.index(id);
+        Fmu {
+            inst: Inst::new(self.apis[k], &self.units[k], name),
+            md: self.units[k].entry.description,
+        }
+    }
+}
+
+/// One instance and its model description.
+struct Fmu {
+    inst: Inst,
+    md: &'static ModelDescription,
+}
+
+impl Fmu {
+    fn api(&self) -> Api {
+        self.inst.api
+    }
+    fn c(&self) -> Fmi2Component {
+        self.inst.c
+    }
+    fn vr(&self, name: &str) -> u32 {
+        self.md
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.md.model_identifier))
+            .value_reference
+    }
+    fn has(&self, name: &str) -> bool {
+        self.md.variables.iter().any(|v| v.name == name)
+    }
+    fn ok(&self, what: &str, s: Fmi2Status) {
+        self.inst
+            .check(&format!("{} {what}", self.md.model_identifier), s);
+    }
+    fn set(&self, name: &str, x: f64) -> Fmi2Status {
+        unsafe { (self.api().set_real)(self.c(), &self.vr(name), 1, &x) }
+    }
+    fn set_int(&self, name: &str, x: i32) -> Fmi2Status {
+        unsafe { (self.api().set_integer)(self.c(), &self.vr(name), 1, &x) }
+    }
+    #[allow(dead_code)]
+    fn get(&self, name: &str) -> f64 {
+        let mut x = f64::NAN;
+        self.ok(name, unsafe {
+            (self.api().get_real)(self.c(), &self.vr(name), 1, &mut x)
+        });
+        x
+    }
+    fn all_reals(&self) -> Vec<f64> {
+        let n = self.md.variables_of(VarType::Real).count();
+        let vrs: Vec<u32> = (0..n as u32).collect();
+        let mut x = vec![f64::NAN; n];
+        self.ok("GetReal(all)", unsafe {
+            (self.api().get_real)(self.c(), vrs.as_ptr(), n, x.as_mut_ptr())
+        });
+        x
+    }
+    fn setup(&self, stop: f64) {
+        self.ok("setup", unsafe {
+            (self.api().setup_experiment)(self.c(), 0, 0.0, 0.0, 1, stop)
+        });
+    }
+    fn init(&self) -> Fmi2Status {
+        unsafe {
+            let s = (self.api().enter_initialization_mode)(self.c());
+            self.ok("enter", s);
+            (self.api().exit_initialization_mode)(self.c())
+        }
+    }
+    fn step(&self, t: f64, h: f64) -> Fmi2Status {
+        unsafe { (self.api().do_step)(self.c(), t, h, 1) }
+    }
+    fn save(&self) -> (Fmi2FmuState, Vec<u8>) {
+        unsafe {
+            let mut st: Fmi2FmuState = null_mut();
+            self.ok("GetFMUstate", (self.api().get_fmu_state)(self.c(), &mut st));
+            let mut size = 0;
+            self.ok(
+                "size",
+                (self.api().serialized_fmu_state_size)(self.c(), st, &mut size),
+            );
+            let mut b = vec![0u8; size];
+            self.ok(
+                "serialize",
+                (self.api().serialize_fmu_state)(
+                    self.c(),
+                    st,
+                    b.as_mut_ptr() as *mut Fmi2Byte,
+                    size,
+                ),
+            );
+            (st, b)
+        }
+    }
+    fn restore(&self, st: Fmi2FmuState) {
+        self.ok("SetFMUstate", unsafe {
+            (self.api().set_fmu_state)(self.c(), st)
+        });
+    }
+    fn deserialize(&self, b: &[u8]) -> Result<Fmi2FmuState, String> {
+        let mut st: Fmi2FmuState = null_mut();
+        let e0 = self.inst.sink.errors();
+        let s = unsafe {
+            (self.api().deserialize_fmu_state)(
+                self.c(),
+                b.as_ptr() as *const Fmi2Byte,
+                b.len(),
+                &mut st,
+            )
+        };
+        if s == OK {
+            Ok(st)
+        } else {
+            assert!(self.inst.sink.errors() > e0, "refused without a reason");
+            assert!(st.is_null());
+            Err(self.inst.sink.last_error())
+        }
+    }
+    fn free_state(&self, mut st: Fmi2FmuState) {
+        self.ok("FreeFMUstate", unsafe {
+            (self.api().free_fmu_state)(self.c(), &mut st)
+        });
+    }
+}
+
+/// Connections by name: (from, output vr, to, input vr).
+type Link = (usize, u32, usize, u32);
+
+/// The plant with both controllers, coupled by signal name.
+struct System {
+    fmus: Vec<Fmu>,
+    links: Vec<Link>,
+    h: f64,
+    stop: f64,
+    t: f64,
+}
+
+#[derive(Clone, Copy)]
+struct Setup {
+    v0: f64,
+    mode: i32,
+    stop: f64,
+    h: f64,
+}
+
+impl Setup {
+    fn nominal(v0_kmh: f64) -> Setup {
+        Setup {
+            v0: v0_kmh / 3.6,
+            mode: 2,
+            stop: 2.5,
+            h: 1e-3,
+        }
+    }
+}
+
+impl System {
+    fn new(f: &Fmus, name: &str) -> System {
+        let fmus = vec![
+            f.inst("CrashPlant", &format!("{name}.plant")),
+            f.inst("AbsController", &format!("{name}.abs")),
+            f.inst("ActiveSuspension", &format!("{name}.as")),
+        ];
+        let mut links = Vec::new();
+        for (to, dst) in fmus.iter().enumerate() {
+            for v in dst
+                .md
+                .variables_of(VarType::Real)
+                .filter(|v| v.causality == Causality::Input)
+            {
+                for (from, src) in fmus.iter().enumerate() {
+                    if from != to && src.has(&v.name) {
+                        let sv = src.md.variables.iter().find(|x| x.name == v.name).unwrap();
+                        if sv.causality == Causality::Output {
+                            links.push((from, sv.value_reference, to, v.value_reference));
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            links.len() >= 8 + 4 + 3,
+            "coupled by name: {} links",
+            links.len()
+        );
+        System {
+            fmus,
+            links,
+            h: 1e-3,
+            stop: 0.0,
+            t: 0.0,
+        }
+    }
+
+    fn start(&mut self, s: Setup) {
+        self.h = s.h;
+        self.stop = s.stop;
+        self.t = 0.0;
+        for f in &self.fmus {
+            f.setup(s.stop);
+        }
+        self.fmus[0].ok("v0", self.fmus[0].set("v0", s.v0));
+        self.fmus[2].ok("mode", self.fmus[2].set_int("mode", s.mode));
+        for f in &self.fmus {
+            f.ok("init", f.init());
+        }
+    }
+
+    /// One communication step (Gauss-Seidel: plant outputs feed the
+    /// controllers, whose outputs feed the plant); hashes every Real.
+    fn step(&mut self, hash: &mut u64) {
+        for &(from, ovr, to, ivr) in &self.links {
+            let (a, b) = (&self.fmus[from], &self.fmus[to]);
+            let mut x = 0.0;
+            a.ok("link get", unsafe {
+                (a.api().get_real)(a.c(), &ovr, 1, &mut x)
+            });
+            b.ok("link set", unsafe {
+                (b.api().set_real)(b.c(), &ivr, 1, &x)
+            });
+        }
+        for f in &self.fmus {
+            f.ok("DoStep", f.step(self.t, self.h));
+        }
+        self.t += self.h;
+        for f in &self.fmus {
+            for x in f.all_reals() {
+                assert!(x.is_finite(), "{} output not finite", f.md.model_identifier);
+                *hash = (*hash ^ x.to_bits()).wrapping_mul(0x0000_0100_0000_01B3);
+            }
+        }
+    }
+
+    fn steps(&self) -> usize {
+        (self.stop / self.h).round() as usize
+    }
+
+    fn run_from(&mut self, k0: usize) -> u64 {
+        let mut hash = 0xcbf2_9ce4_8422_2325;
+        for _ in k0..self.steps() {
+            self.step(&mut hash);
+        }
+        hash
+    }
+
+    fn run(f: &Fmus, name: &str, s: Setup) -> u64 {
+        let mut sys = System::new(f, name);
+        sys.start(s);
+        sys.run_from(0)
+    }
+}
+
+#[test]
+fn coupled_systems_on_threads_match_sequential_runs_bit_for_bit() {
+    let f = Fmus::load("robust-threads");
+    let setups: Vec<Setup> = [50.0, 64.0, 70.0, 80.0]
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| Setup {
+            mode: (k % 3) as i32,
+            ..Setup::nominal(v)
+        })
+        .collect();
+    let alone: Vec<u64> = setups
+        .iter()
+        .enumerate()
+        .map(|(k, &s)| System::run(&f, &format!("seq{k}"), s))
+        .collect();
+    let together: Vec<u64> = std::thread::scope(|sc| {
+        let hs: Vec<_> = setups
+            .iter()
+            .enumerate()
+            .map(|(k, &s)| {
+                let f = &f;
+                sc.spawn(move || System::run(f, &format!("thr{k}"), s))
+            })
+            .collect();
+        hs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(alone, together);
+    let distinct: std::collections::HashSet<_> = alone.iter().collect();
+    assert_eq!(
+        distinct.len(),
+        setups.len(),
+        "different setups give different runs"
+    );
+    println!(
+        "threads: {} coupled systems ({} instances), {} steps each, identical on {} threads",
+        setups.len(),
+        3 * setups.len(),
+        (setups[0].stop / setups[0].h).round(),
+        setups.len()
+    );
+}
+
+#[test]
+fn restored_states_continue_bit_for_bit() {
+    let f = Fmus::load("robust-state");
+    let s = Setup::nominal(70.0);
+    let mut rng = 0x5eed_u64;
+    let mut next = |n: usize| {
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (rng >> 33) as usize % n
+    };
+    let n = (s.stop / s.h).round() as usize;
+    // before, during and after the impact at 1.5 s, plus random points
+    let mut points = vec![1400, 1530, 1800];
+    points.extend((0..3).map(|_| next(n - 1)));
+    for &k in &points {
+        let mut sys = System::new(&f, "orig");
+        sys.start(s);
+        let mut h = 0;
+        for _ in 0..k {
+            sys.step(&mut h);
+        }
+        let saved: Vec<(Fmi2FmuState, Vec<u8>)> = sys.fmus.iter().map(|x| x.save()).collect();
+        let t_saved = sys.t;
+        let a = sys.run_from(k);
+        // get/set in the same instances
+        for (x, (st, _)) in sys.fmus.iter().zip(&saved) {
+            x.restore(*st);
+        }
+        sys.t = t_saved;
+        let b = sys.run_from(k);
+        assert_eq!(a, b, "fmi2SetFMUstate at step {k}");
+        // deserialized into fresh instances (in state Instantiated)
+        let mut fresh = System::new(&f, "fresh");
+        for (x, (_, bytes)) in fresh.fmus.iter().zip(&saved) {
+            let st = x.deserialize(bytes).unwrap();
+            x.restore(st);
+            x.free_state(st);
+        }
+        fresh.h = s.h;
+        fresh.stop = s.stop;
+        fresh.t = t_saved;
+        let c = fresh.run_from(k);
+        assert_eq!(a, c, "fmi2DeSerializeFMUstate at step {k}");
+        for (x, (st, _)) in sys.fmus.iter().zip(saved) {
+            x.free_state(st);
+        }
+    }
+    println!(
+        "state: {} save points x 3 FMUs: get/set and serialize/deserialize continue bit for bit",
+        points.len()
+    );
+}
+
+#[test]
+fn foreign_truncated_and_corrupted_states_are_refused() {
+    let f = Fmus::load("robust-refuse");
+    let mut sys = System::new(&f, "r");
+    sys.start(Setup::nominal(70.0));
+    let mut h = 0;
+    for _ in 0..1600 {
+        sys.step(&mut h);
+    }
+    let saved: Vec<(Fmi2FmuState, Vec<u8>)> = sys.fmus.iter().map(|x| x.save()).collect();
+    let mut refused = 0;
+    for (i, x) in sys.fmus.iter().enumerate() {
+        for (j, (st, bytes)) in saved.iter().enumerate() {
+            if i == j {
+                continue;
+            }
+            // another model's state, serialized: the GUID says so
+            let e = x.deserialize(bytes).unwrap_err();
+            assert!(e.contains("GUID"), "{e}");
+            refused += 1;
+            // another model's FMUstate pointer (the libraries are separate
+            // copies: each refuses what it did not allocate or another GUID)
+            let e0 = x.inst.sink.errors();
+            assert_eq!(unsafe { (x.api().set_fmu_state)(x.c(), *st) }, 3);
+            assert!(x.inst.sink.errors() > e0);
+            refused += 1;
+        }
+        let bytes = &saved[i].1;
+        // truncated at every length of the header and at many of the payload
+        for cut in (0..bytes.len()).filter(|c| *c < 64 || c % 97 == 0) {
+            assert!(x.deserialize(&bytes[..cut]).is_err(), "cut at {cut}");
+            refused += 1;
+        }
+        // another version of the layer's format
+        let mut v = bytes.clone();
+        v[8] = v[8].wrapping_add(1);
+        assert!(x.deserialize(&v).unwrap_err().contains("format version"));
+        // another version of the model: same layout, other GUID (the GUID is
+        // the hash of the modelDescription, which carries the version)
+        let guid = x.md_guid();
+        let pos = bytes
+            .windows(guid.len())
+            .position(|w| w == guid.as_bytes())
+            .expect("GUID in the payload");
+        let mut payload = bytes[52..].to_vec();
+        payload[pos - 52 + 1] = if payload[pos - 52 + 1] == b'0' {
+            b'1'
+        } else {
+            b'0'
+        };
+        let e = x.deserialize(&reframe(&payload)).unwrap_err();
+        assert!(e.contains("GUID"), "{e}");
+        // corrupted anywhere
+        for at in (0..bytes.len()).step_by(13) {
+            let mut b = bytes.clone();
+            b[at] ^= 0x01;
+            assert!(x.deserialize(&b).is_err(), "bit flip at {at}");
+            refused += 1;
+        }
+        refused += 2;
+        // the genuine bytes still work
+        let st = x.deserialize(bytes).unwrap();
+        x.free_state(st);
+    }
+    for (x, (st, _)) in sys.fmus.iter().zip(saved) {
+        x.free_state(st);
+    }
+    println!("state: {refused} foreign, truncated, other-version and corrupted states refused with a reason");
+}
+
+trait Guid {
+    fn md_guid(&self) -> String;
+}
+impl Guid for Fmu {
+    fn md_guid(&self) -> String {
+        vdcs_crash::models::registry()
+            .iter()
+            .find(|e| e.identifier == self.md.model_identifier)
+            .unwrap()
+            .guid
+            .clone()
+    }
+}
+
+fn reframe(payload: &[u8]) -> Vec<u8> {
+    use sha2::Digest;
+    use vdcs_crash::fmi2::instance::{STATE_FORMAT_VERSION, STATE_MAGIC};
+    let mut b = STATE_MAGIC.to_vec();
+    b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    b.extend_from_slice(&sha2::Sha256::digest(payload));
+    b.extend_from_slice(payload);
+    b
+}
+
+#[test]
+fn reset_then_run_equals_a_fresh_instance() {
+    let f = Fmus::load("robust-reset");
+    let s = Setup::nominal(64.0);
+    let fresh = System::run(&f, "fresh", s);
+    let mut sys = System::new(&f, "reused");
+    // a different first run, so that reset has something to undo
+    sys.start(Setup {
+        v0: 90.0 / 3.6,
+        mode: 1,
+        ..s
+    });
+    let first = sys.run_from(0);
+    assert_ne!(first, fresh);
+    for x in &sys.fmus {
+        unsafe {
+            x.ok("terminate", (x.api().terminate)(x.c()));
+            x.ok("reset", (x.api().reset)(x.c()));
+        }
+    }
+    sys.start(s);
+    assert_eq!(sys.run_from(0), fresh, "after fmi2Reset");
+    // reset from the middle of a run, without terminating
+    for x in &sys.fmus {
+        x.ok("reset", unsafe { (x.api().reset)(x.c()) });
+    }
+    sys.start(s);
+    assert_eq!(sys.run_from(0), fresh, "after fmi2Reset mid-run");
+    println!("reset: 2 resets of the coupled system reproduce a fresh run bit for bit");
+}
+
+/// One hostile case on the plant alone: parameters, constant inputs.
+struct Case {
+    name: &'static str,
+    reals: Vec<(&'static str, f64)>,
+    ints: Vec<(&'static str, i32)>,
+    inputs: Vec<(&'static str, f64)>,
+    stop: f64,
+    h: f64,
+    /// Initialization must be refused, with this in the reason.
+    refused: Option<&'static str>,
+}
+
+fn case(name: &'static str) -> Case {
+    Case {
+        name,
+        reals: vec![],
+        ints: vec![],
+        inputs: vec![],
+        stop: 3.5,
+        h: 1e-3,
+        refused: None,
+    }
+}
+
+/// Run a case; returns (reached time, final reals by name) or the reason of
+/// a refusal/failure. Checks every output after every step.
+fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
+    let p = f.inst("CrashPlant", c.name);
+    p.setup(c.stop);
+    for (n, x) in &c.reals {
+        p.ok(n, p.set(n, *x));
+    }
+    for (n, x) in &c.ints {
+        p.ok(n, p.set_int(n, *x));
+    }
+    for (n, x) in &c.inputs {
+        p.ok(n, p.set(n, *x));
+    }
+    let s = p.init();
+    if s != OK && s != 1 {
+        assert_eq!(s, 3);
+        return Err(p.inst.sink.last_error());
+    }
+    let n = (c.stop / c.h).round() as usize;
+    let mut t = 0.0;
+    let names: Vec<String> =
+        p.md.variables_of(VarType::Real)
+            .map(|v| v.name.clone())
+            .collect();
+    for k in 0..n {
+        let s = p.step(t, c.h);
+        for (i, x) in p.all_reals().iter().enumerate() {
+            assert!(x.is_finite(), "{}: {} = {x} at step {k}", c.name, names[i]);
+        }
+        match s {
+            0 | 1 => t = c.h * (k + 1) as f64,
+            2 => {
+                let mut lt = 0.0;
+                unsafe { (p.api().get_real_status)(p.c(), FMI2_LAST_SUCCESSFUL_TIME, &mut lt) };
+                return Err(format!("discarded at {lt}: {}", p.inst.sink.last_error()));
+            }
+            _ => {
+                let e = p.inst.sink.last_error();
+                assert!(!e.is_empty(), "{}: error without a reason", c.name);
+                return Err(format!("step error at {t}: {e}"));
+            }
+        }
+    }
+    let vals = p.all_reals();
+    Ok((t, names.into_iter().zip(vals).collect()))
+}
+
+#[test]
+fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
+    let f = Fmus::load("robust-hostile");
+    let d = vdcs_crash::physics::params::VehicleParams::default();
+    let mut cases = Vec::new();
+    for (scen, tag) in [(0, "full"), (1, "offset")] {
+        let mut c = case(if scen == 0 {
+            "200 km/h full"
+        } else {
+            "200 km/h offset"
+        });
+        let _ = tag;
+        c.reals = vec![("v0", 200.0 / 3.6)];
+        c.ints = vec![("scenario", scen)];
+        cases.push(c);
+    }
+    let mut c = case("zero friction");
+    c.reals = vec![("mu_o", 0.0)];
+    c.refused = Some("mu_o");
+    cases.push(c);
+    let mut c = case("near-zero friction, full braking");
+    c.reals = vec![("mu_o", 1e-4)];
+    c.inputs = ["fR", "fL", "rR", "rL"]
+        .iter()
+        .map(|k| (corner("brake_torque_", k), 3000.0))
+        .collect();
+    cases.push(c);
+    for mu in [3.0, 10.0] {
+        let mut c = case(if mu == 3.0 {
+            "friction 3, full braking"
+        } else {
+            "friction 10, full braking"
+        });
+        c.reals = vec![("mu_o", mu)];
+        c.inputs = ["fR", "fL", "rR", "rL"]
+            .iter()
+            .map(|k| (corner("brake_torque_", k), 1e4))
+            .collect();
+        cases.push(c);
+    }
+    let mut c = case("brake torque 1e6 N.m from t = 0");
+    c.inputs = ["fR", "fL", "rR", "rL"]
+        .iter()
+        .map(|k| (corner("brake_torque_", k), 1e6))
+        .collect();
+    cases.push(c);
+    for fa in [2000.0, -2000.0, 1e5] {
+        let mut c = case(match fa as i64 {
+            2000 => "active force +2000 N from t = 0",
+            -2000 => "active force -2000 N from t = 0",
+            _ => "active force 1e5 N from t = 0",
+        });
+        c.inputs = ["fR", "fL", "rR", "rL"]
+            .iter()
+            .map(|k| (corner("as_force_", k), fa))
+            .collect();
+        cases.push(c);
+    }
+    let mut c = case("barrier never reached, 100 s");
+    c.reals = vec![("d0", 1e4)];
+    c.stop = 100.0;
+    c.h = 1e-2;
+    cases.push(c);
+    let mut c = case("standing still, 100 s");
+    c.reals = vec![("v0", 0.0)];
+    c.stop = 100.0;
+    c.h = 1e-2;
+    cases.push(c);
+    let mut c = case("driving away, 100 s");
+    c.reals = vec![("v0", -10.0)];
+    c.stop = 100.0;
+    c.h = 1e-2;
+    cases.push(c);
+    let mut c = case("default crash, stop time 100 s");
+    c.stop = 100.0;
+    c.h = 1e-2;
+    cases.push(c);
+    let mut c = case("200 km/h, braking 1e6, forces 1e5, long");
+    c.reals = vec![("v0", 200.0 / 3.6)];
+    c.inputs = ["fR", "fL", "rR", "rL"]
+        .iter()
+        .flat_map(|k| {
+            [
+                (corner("brake_torque_", k), 1e6),
+                (corner("as_force_", k), 1e5),
+            ]
+        })
+        .collect();
+    // 100 s of locked wheels under 1e6 N.m takes the plant ~1 s of CPU per
+    // simulated second (the brake reversal smoothing keeps its internal
+    // steps short): 10 s here, 100 s with ROBUST_LONG=1 (docs/robustness.md)
+    c.stop = if std::env::var("ROBUST_LONG").is_ok() {
+        100.0
+    } else {
+        10.0
+    };
+    c.h = 1e-2;
+    cases.push(c);
+
+    let mut report = Vec::new();
+    for c in &cases {
+        let t0 = std::time::Instant::now();
+        let r = run_case(&f, c);
+        let secs = t0.elapsed().as_secs_f64();
+        match (&r, c.refused) {
+            (Err(e), Some(word)) => {
+                assert!(
+                    e.contains(word),
+                    "{}: refused, but the reason does not name {word}: {e}",
+                    c.name
+                );
+                report.push(format!("{} ({secs:.1} s CPU): refused: {e}", c.name));
+            }
+            (Ok(_), Some(_)) => panic!("{}: should have been refused", c.name),
+            (Err(e), None) => {
+                // a clear error is acceptable: it names the culprit
+                let named = c.reals.iter().chain(&c.inputs).any(|(n, _)| e.contains(n));
+                assert!(
+                    named,
+                    "{}: the error names none of the case's settings: {e}",
+                    c.name
+                );
+                report.push(format!("{} ({secs:.1} s CPU): clear error: {e}", c.name));
+            }
+            (Ok((t, vals)), None) => {
+                let g = |n: &str| vals.iter().find(|(m, _)| m == n).unwrap().1;
+                let v0 = c
+                    .reals
+                    .iter()
+                    .find(|(n, _)| *n == "v0")
+                    .map_or(d.v0, |x| x.1);
+                let mass = d.m;
+                // wheel spin energy bound: omega = v / rw at the start
+                let e0 = 0.5 * mass * v0 * v0 + 4.0 * 0.5 * d.iw * (v0 / d.rw).powi(2);
+                let absorbed = g("energy_rails");
+                assert!(
+                    absorbed >= 0.0 && absorbed <= 1.02 * e0 + 1.0,
+                    "{}: rails absorbed {absorbed} J of {e0} J",
+                    c.name
+                );
+                assert!(
+                    g("vehicle_speed").abs() <= v0.abs() + 0.5,
+                    "{}: speed grew to {}",
+                    c.name,
+                    g("vehicle_speed")
+                );
+                let hit = g("impact_time") >= 0.0;
+                // the front cannot crush more than the car travelled since
+                // the contact, at no more than its initial speed (when
+                // active forces push on the ground, the tyres carry more
+                // than the weight and friction more than mu m g)
+                let travel = if hit {
+                    v0.abs() * (t - g("impact_time"))
+                } else {
+                    0.0
+                };
+                assert!(
+                    g("max_crush") <= travel + 1e-9,
+                    "{}: crush {} m after {travel} m of travel",
+                    c.name,
+                    g("max_crush")
+                );
+                // no brake can decelerate the car harder than the friction
+                // allows before the impact (the tyres carry the weight)
+                if hit && !c.inputs.iter().any(|(n, _)| n.starts_with("as_force")) {
+                    let mu = c
+                        .reals
+                        .iter()
+                        .find(|(n, _)| *n == "mu_o")
+                        .map_or(d.mu_o, |x| x.1);
+                    let floor = v0 - 1.01 * mu * 9.81 * g("impact_time");
+                    assert!(
+                        g("impact_speed") >= floor,
+                        "{}: impact at {} m/s, friction allows no less than {floor}",
+                        c.name,
+                        g("impact_speed")
+                    );
+                }
+                if c.name.contains("never") || c.name.contains("still") || c.name.contains("away") {
+                    assert!(!hit, "{}: hit the barrier", c.name);
+                    assert_eq!(absorbed, 0.0);
+                }
+                if c.name.contains("200 km/h") && !c.name.contains("braking") {
+                    assert!(
+                        hit && (g("impact_speed") - v0).abs() < 0.05 * v0,
+                        "{}: impact at {}",
+                        c.name,
+                        g("impact_speed")
+                    );
+                }
+                report.push(format!(
+                    "{} ({secs:.1} s CPU): ran to t = {t:.1} s; impact {:.2} m/s, max crush {:.3} m (rail length la = {} m), max decel {:.1} g, max pitch {:.2} deg, rails {:.0} kJ of {:.0} kJ",
+                    c.name,
+                    g("impact_speed"),
+                    g("max_crush"),
+                    d.la,
+                    g("max_decel_g"),
+                    g("max_pitch").to_degrees(),
+                    absorbed / 1e3,
+                    e0 / 1e3
+                ));
+            }
+        }
+    }
+    for r in &report {
+        println!("hostile: {r}");
+    }
+}
+
+fn corner(prefix: &str, k: &str) -> &'static str {
+    Box::leak(format!("{prefix}{k}").into_boxed_str())
+}
+
+#[test]
+fn get_string_pointers_are_valid_c_strings() {
+    // the conformance model has the only String variable
+    let f = Fmus::load("robust-strings");
+    let k = f.index(vdcs_crash::fmi2::test_model::IDENTIFIER);
+    let i = Inst::new(f.apis[k], &f.units[k], "s");
+    let label = CString::new("100% %s %n").unwrap();
+    unsafe {
+        assert_eq!((i.api.set_string)(i.c, &0, 1, &label.as_ptr()), OK);
+        assert_eq!((i.api.enter_initialization_mode)(i.c), OK);
+        let mut p = std::ptr::null();
+        assert_eq!((i.api.get_string)(i.c, &0, 1, &mut p), OK);
+        assert_eq!(CStr::from_ptr(p), label.as_c_str());
+    }
+}
