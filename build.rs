@@ -30,4 +30,28 @@ fn main() {
         "compiling tests/c_master/c_master.c failed"
     );
     println!("cargo:rustc-env=C_MASTER_EXE={}", out.display());
+
+    // The instantiate/step/free cycler run under valgrind (tests/valgrind.rs).
+    let cycles = out.with_file_name("c_cycles");
+    let status = compiler
+        .to_command()
+        .args([
+            "-std=c99",
+            "-D_POSIX_C_SOURCE=200809L",
+            "-Wall",
+            "-Wextra",
+            "-g",
+            "-Itests/c_master/include",
+        ])
+        .arg("tests/c_master/c_cycles.c")
+        .arg("-o")
+        .arg(&cycles)
+        .arg("-ldl")
+        .status()
+        .expect("the C compiler runs");
+    assert!(
+        status.success(),
+        "compiling tests/c_master/c_cycles.c failed"
+    );
+    println!("cargo:rustc-env=C_CYCLES_EXE={}", cycles.display());
 }
