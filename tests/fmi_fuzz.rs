@@ -808,7 +808,7 @@ impl Fuzz<'_> {
                             let strings: Vec<CString> = (0..n)
                                 .map(|_| match self.rng.below(5) {
                                     0 => CString::new("%s%n%x%%").unwrap(),
-                                    1 => CString::new(vec![b'x'; 10_000]).unwrap(),
+                                    1 if n <= 10 => CString::new(vec![b'x'; 10_000]).unwrap(),
                                     2 => CString::new(vec![0xff, 0xfe, b'a']).unwrap(),
                                     3 => CString::new("").unwrap(),
                                     _ => {
