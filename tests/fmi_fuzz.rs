@@ -327,6 +327,7 @@ struct Figures {
     foreign_states: usize,
     bad_bytes: usize,
     errors_logged: usize,
+    unchanged_checked: usize,
     slowest: Duration,
     slowest_call: String,
 }
@@ -438,6 +439,32 @@ impl Fuzz<'_> {
             assert!(e1 > e0, "{}: fmi2Error without a logged reason", ctx());
             self.fig.errors_logged += 1;
         }
+    }
+
+    /// Bits of every Real and of the last successful time, where readable.
+    fn snapshot(&self, i: usize) -> Option<Vec<u64>> {
+        let l = &self.live[i];
+        if !allowed(F::GetReal, l.st) {
+            return None;
+        }
+        let api = self.api(i);
+        let n = self.models[l.model].counts[0];
+        let vrs: Vec<u32> = (0..n as u32).collect();
+        let mut x = vec![0.0f64; n];
+        let mut t = 0.0;
+        unsafe {
+            if (api.get_real)(l.c, vrs.as_ptr(), n, x.as_mut_ptr()) != OK {
+                return None;
+            }
+            if allowed(F::GetRealStatus, l.st) {
+                assert_eq!(
+                    (api.get_real_status)(l.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t),
+                    OK
+                );
+            }
+        }
+        x.push(t);
+        Some(x.iter().map(|v| v.to_bits()).collect())
     }
 
     fn probe_after_step_error(&mut self, i: usize) {
@@ -567,6 +594,17 @@ impl Fuzz<'_> {
         };
         let mut exp = Expect {
             must_fail: wrong_handle,
+        };
+        // Sometimes take a snapshot of every Real and of the time, to check
+        // that a refused call changed nothing.
+        let before = if self.rng.chance(0.15)
+            && !matches!(
+                f,
+                F::DoStep | F::ExitInitializationMode | F::Instantiate | F::FreeInstance
+            ) {
+            self.snapshot(i)
+        } else {
+            None
         };
         let t0 = Instant::now();
         let mut what = String::new();
@@ -1159,6 +1197,17 @@ impl Fuzz<'_> {
         }
         let legal = allowed(f, self.live[i].st);
         self.check(i, f, &what, s, e0, exp, t0);
+        if s == ERROR {
+            if let Some(b) = before {
+                let after = self.snapshot(i);
+                assert!(
+                    after.as_ref() == Some(&b),
+                    "{}",
+                    self.ctx(&format!("refused {f:?}{what} changed the instance"))
+                );
+                self.fig.unchanged_checked += 1;
+            }
+        }
         // mirror the transitions
         if legal {
             let l = &mut self.live[i];
@@ -1572,8 +1621,10 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
     );
     println!(
         "fuzz: {} calls illegal in their state, {} with illegal arguments, {} on NULL and {} on fake handles, \
-         {} foreign-model states, {} non-state byte strings: all refused; {} errors with a logged reason",
-        fig.illegal_in_state, fig.illegal_args, fig.null_handles, fig.fake_handles, fig.foreign_states, fig.bad_bytes, fig.errors_logged
+         {} foreign-model states, {} non-state byte strings: all refused; {} errors with a logged reason; \
+         {} refusals checked to leave every Real and the time unchanged",
+        fig.illegal_in_state, fig.illegal_args, fig.null_handles, fig.fake_handles, fig.foreign_states, fig.bad_bytes, fig.errors_logged,
+        fig.unchanged_checked
     );
     println!(
         "fuzz: slowest call {:.3} s, argument generation included ({})",
