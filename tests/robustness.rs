@@ -677,13 +677,13 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
             ]
         })
         .collect();
-    // 100 s of locked wheels under 1e6 N.m takes the plant ~1 s of CPU per
-    // simulated second (the brake reversal smoothing keeps its internal
-    // steps short): 10 s here, 100 s with ROBUST_LONG=1 (docs/robustness.md)
+    // Wheels locked by 1e6 N.m cost the plant about 1 s of CPU per
+    // simulated second (measured, docs/robustness.md): 3.5 s here, 100 s
+    // with ROBUST_LONG=1
     c.stop = if std::env::var("ROBUST_LONG").is_ok() {
         100.0
     } else {
-        10.0
+        3.5
     };
     c.h = 1e-2;
     cases.push(c);
