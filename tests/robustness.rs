@@ -589,6 +589,65 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
     Ok((t, names.into_iter().zip(vals).collect()))
 }
 
+/// The same case on the pure-Rust physics, under the FMU mapping: the
+/// CrashPlant FMU writes 0 for a non-finite physics output, so the raw
+/// state and outputs are checked here. Returns the number of steps run.
+fn physics_case(c: &Case) -> usize {
+    use vdcs_crash::fmi2::{Model, Values};
+    use vdcs_crash::models::plant::{params_from_values, CrashPlant};
+    let md = CrashPlant::description();
+    let mut values = Values::from_start(md);
+    let find = |n: &str| {
+        md.variables
+            .iter()
+            .find(|v| v.name == n)
+            .unwrap()
+            .value_reference
+    };
+    for (n, x) in &c.reals {
+        values.set_real(find(n), *x);
+    }
+    for (n, x) in &c.ints {
+        values.set_integer(find(n), *x);
+    }
+    let Ok(p) = params_from_values(&values) else {
+        return 0;
+    };
+    let Ok(mut plant) = vdcs_crash::physics::Plant::new(p, 0.0) else {
+        return 0;
+    };
+    let mut u = vdcs_crash::physics::Inputs::default();
+    for (n, x) in &c.inputs {
+        let k = ["fR", "fL", "rR", "rL"]
+            .iter()
+            .position(|k| n.ends_with(k))
+            .unwrap();
+        if n.starts_with("brake") {
+            u.brake_torque[k] = *x;
+        } else {
+            u.as_force[k] = *x;
+        }
+    }
+    let n = (c.stop / c.h).round() as usize;
+    for k in 0..n {
+        if plant.step(u, c.h).is_err() {
+            return k;
+        }
+        assert!(
+            plant.y.iter().all(|x| x.is_finite()),
+            "{}: physics state not finite at step {k}",
+            c.name
+        );
+        let o = format!("{:?}", plant.outputs());
+        assert!(
+            !o.contains("NaN") && !o.contains("inf"),
+            "{}: physics outputs at step {k}: {o}",
+            c.name
+        );
+    }
+    n
+}
+
 #[test]
 fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
     let f = Fmus::load("robust-hostile");
@@ -689,10 +748,16 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
     cases.push(c);
 
     let mut report = Vec::new();
+    let mut physics_checked = 0;
     for c in &cases {
         let t0 = std::time::Instant::now();
         let r = run_case(&f, c);
         let secs = t0.elapsed().as_secs_f64();
+        // the expensive locked-wheel cases only in the long form
+        if secs < 2.0 || std::env::var("ROBUST_LONG").is_ok() {
+            physics_case(c);
+            physics_checked += 1;
+        }
         match (&r, c.refused) {
             (Err(e), Some(word)) => {
                 assert!(
@@ -796,6 +861,10 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
     for r in &report {
         println!("hostile: {r}");
     }
+    println!(
+        "hostile: {} cases through the FMU, {physics_checked} also on the raw physics state and outputs",
+        cases.len()
+    );
 }
 
 fn corner(prefix: &str, k: &str) -> &'static str {
