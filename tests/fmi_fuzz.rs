@@ -1612,6 +1612,14 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         }
         fz.finish();
         fig.sequences += 1;
+        if fig.sequences % 500 == 0 {
+            eprintln!(
+                "fuzz: {} sequences, {} calls, {:.0} s",
+                fig.sequences,
+                fig.calls,
+                started.elapsed().as_secs_f64()
+            );
+        }
     }
     let secs = started.elapsed().as_secs_f64();
     let st = &fig.statuses;
