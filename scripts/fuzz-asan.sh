@@ -14,6 +14,8 @@ export FMI_FUZZ_TAG=fuzz-asan
 # libraries it dlopens resolve their __asan_* symbols against it
 export RUSTFLAGS="-Zsanitizer=address -Clink-arg=-rdynamic"
 export CARGO_TARGET_DIR=target/asan
+# the conformance FMU panics on purpose (fault = 2): no backtraces to symbolize
+export RUST_BACKTRACE=0
 # abort at the first report; leaks are reported when the process exits
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 # --target keeps the sanitizer out of build scripts and proc macros
