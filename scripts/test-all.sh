@@ -12,10 +12,10 @@ if [ ! -x "$VENV/bin/python" ]; then
     echo "== creating the Python venv $VENV"
     python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy" 2>/dev/null; then
-    echo "== installing fmpy pytest lxml numpy into $VENV"
+if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed" 2>/dev/null; then
+    echo "== installing fmpy pytest lxml numpy distributed into $VENV"
     "$VENV/bin/pip" install --quiet --upgrade pip
-    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy
+    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed
 fi
 
 echo "== cargo build --release (the cdylib packed into every FMU)"

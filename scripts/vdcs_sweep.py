@@ -554,7 +554,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     table = Table(out, columns(points))
     done = {r[KEY] for r in table.rows if retry_failed is False or not r.get(ERROR)}
     todo = [p for p, k in zip(points, keys) if k not in done]
-    where = ("Dask cluster %s" % getattr(scheduler, "scheduler", scheduler)) if scheduler is not None else \
+    where = ("Dask cluster %s" % getattr(getattr(scheduler, "scheduler", None), "address", scheduler)) if scheduler is not None else \
         "%d local process%s" % (workers or default_workers(), "" if (workers or default_workers()) == 1 else "es")
     log("sweep: %d points, %d already in %s, %d to run on %s" % (len(points), len(points) - len(todo), out,
                                                                len(todo), where))

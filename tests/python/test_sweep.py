@@ -1,0 +1,206 @@
+"""scripts/vdcs_sweep.py: points, parameter mapping, the local process pool, resume after an
+interruption, and the same points on a Dask LocalCluster giving the same metrics exactly."""
+import csv
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import fmpy_study as fs
+import vdcs_sweep as vs
+from conftest import ROOT
+
+SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
+
+# Cheap but real points: the under-pitch case (all three FMUs) at the default rails and with
+# stiffer rails, an offset ABS point with another tyre friction, and a point that must fail
+# (the suspension rejects a negative gain when it is set).
+POINTS = [
+    {"scenario": "full", "case": "under_pitch", "speed_kmh": 55, "rail_scale": 1.0},
+    {"scenario": "full", "case": "under_pitch", "speed_kmh": 55, "rail_scale": 1.3},
+    {"scenario": "offset", "case": "abs", "speed_kmh": 40, "CrashPlant.mu_o": 0.9},
+    {"scenario": "full", "case": "under_pitch", "speed_kmh": 55, "ActiveSuspension.target_pitch_gain": -1.0},
+]
+
+
+@pytest.fixture(scope="module")
+def study(fmus_dir):
+    s = fs.Study(fmus_dir)
+    yield s
+    s.close()
+
+
+@pytest.fixture(scope="module")
+def local(fmus_dir, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("local") / "sweep.csv")
+    rows = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False)
+    return out, rows
+
+
+def test_grid_is_the_product_and_70_is_70_0():
+    pts = vs.grid({"scenario": ["full", "offset"], "rail_scale": [0.8, 1, 1.25]}, base={"case": "abs"})
+    assert len(pts) == 6
+    assert pts[0] == {"scenario": "full", "case": "abs", "speed_kmh": 70.0, "rail_scale": 0.8}
+    assert [p["rail_scale"] for p in pts[:3]] == [0.8, 1.0, 1.25]
+    s = vs.run_settings()
+    assert vs.point_key({"speed_kmh": 70}, s) == vs.point_key({"speed_kmh": 70.0, "case": "under_pitch"}, s)
+    assert vs.point_key({"speed_kmh": 70}, s) != vs.point_key({"speed_kmh": 70.5}, s)
+    assert vs.point_key({}, s) != vs.point_key({}, vs.run_settings(step=5e-4))
+
+
+def test_latin_hypercube_fills_every_stratum_once():
+    n = 17
+    pts = vs.latin_hypercube({"CrashPlant.mu_o": (0.5, 1.0), "speed_kmh": (25, 85)}, n, seed=3)
+    assert len(pts) == n
+    for name, (lo, hi) in {"CrashPlant.mu_o": (0.5, 1.0), "speed_kmh": (25, 85)}.items():
+        strata = sorted(int((p[name] - lo) / (hi - lo) * n) for p in pts)
+        assert strata == list(range(n)), name
+    assert pts == vs.latin_hypercube({"CrashPlant.mu_o": (0.5, 1.0), "speed_kmh": (25, 85)}, n, seed=3)
+    assert pts != vs.latin_hypercube({"CrashPlant.mu_o": (0.5, 1.0), "speed_kmh": (25, 85)}, n, seed=4)
+
+
+def test_conveniences_map_onto_the_fmus_parameters(study):
+    plant = study.units[fs.PLANT].vars
+    o = dict(vs.overrides(study, {"rail_scale": 1.5, "under_pitch_target_deg": 6.0, "CrashPlant.mu_o": 0.7}))
+    ks = [n for n in plant if n.startswith(("rail_upper_k", "rail_lower_k"))]
+    assert len(ks) >= 8
+    for n in ks:
+        assert o["plant." + n] == pytest.approx(1.5 * float(plant[n].start), rel=1e-15)
+    assert not any(k.startswith("plant.rail_upper_d") for k in o)  # breakpoints stay
+    assert o["suspension.target_pitch"] == pytest.approx(-math.radians(6.0))
+    assert o["suspension.target_pitch_gain"] == 0.0
+    # 6 deg is beyond the default most nose-up target (4 deg), so that floor moves with it.
+    assert o["suspension.target_pitch_min"] == o["suspension.target_pitch"]
+    assert "suspension.target_pitch_min" not in dict(vs.overrides(study, {"under_pitch_target_deg": 1.0}))
+    assert o["plant.mu_o"] == 0.7
+    # An explicit parameter wins over the convenience that also sets it.
+    o = dict(vs.overrides(study, {"rail_scale": 2.0, "plant.rail_upper_k1": 5.0}))
+    assert o["plant.rail_upper_k1"] == 5.0
+    assert o["plant.rail_upper_k2"] == 2.0 * float(plant["rail_upper_k2"].start)
+
+
+@pytest.mark.parametrize("name,why", [("CrashPlant.no_such", "no parameter"), ("CrashPlant.vehicle_speed",
+                                      "no parameter"), ("CrashPlant.v0", "set by the study"),
+                                      ("ActiveSuspension.mode", "set by the study"), ("Brakes.x", "Component"),
+                                      ("mu_o", "Component")])
+def test_bad_names_are_refused_before_anything_runs(study, fmus_dir, tmp_path, name, why):
+    with pytest.raises(ValueError, match=why):
+        vs.overrides(study, {name: 1.0})
+    out = tmp_path / "s.csv"
+    with pytest.raises(ValueError):
+        vs.run_sweep([{name: 1.0}], fmus_dir, str(out), workers=1, progress=False)
+    assert not out.exists()
+
+
+def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
+    out, rows = local
+    assert [r["key"] for r in rows] == [vs.point_key(p, vs.run_settings()) for p in POINTS]
+    ok, failed = rows[:3], rows[3]
+    assert all(r["error"] == "" for r in ok), [r["error"] for r in ok]
+    assert "FMICallException" in failed["error"] and failed["max_pitch_deg"] is None
+    # rail_scale 1 sets every rail stiffness to its start value: the plain study run, exactly.
+    plain = fs.run(study, "full", "under_pitch", 55.0)
+    for c in vs.RESULT_COLUMNS:
+        assert rows[0][c] == plain[c], c
+    # Stiffer rails: less crush, more deceleration.
+    assert rows[1]["max_deformation_m"] < rows[0]["max_deformation_m"]
+    assert rows[1]["max_deceleration_g"] > rows[0]["max_deceleration_g"]
+    assert rows[2]["max_yaw_deg"] > 0.0 and rows[0]["max_yaw_deg"] == 0.0
+    # The CSV is the same table, every digit kept; Parquet beside it when pyarrow is there.
+    header, back = vs.read_table(out)
+    assert header[:6] == ["key", "scenario", "case", "speed_kmh", "rail_scale", "CrashPlant.mu_o"]
+    assert back == rows
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        return
+    t = pq.read_table(out[:-4] + ".parquet").to_pylist()
+    assert [r["max_pitch_deg"] for r in t] == [r["max_pitch_deg"] for r in rows]
+
+
+def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
+    out, rows = local
+    log = []
+    again = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append)
+    assert "4 already in" in log[0] and "0 to run" in log[0]
+    assert again == rows  # the same rows, `seconds` and `worker` included: nothing reran
+    log = []
+    vs.run_sweep(POINTS, fmus_dir, out, workers=1, progress=False, log=log.append, retry_failed=True)
+    assert "3 already in" in log[0] and "1 to run" in log[0]
+    assert len(vs.read_table(out)[1]) == 4  # the retried point replaced its row
+
+
+def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
+    out = tmp_path / "s.csv"
+    cmd = [sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress",
+           "--cases", "free_rolling", "--speeds", "25,30,35,40"]
+    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.time() + 300
+        while time.time() < deadline and p.poll() is None:
+            if out.exists() and len(out.read_text().splitlines()) >= 2:
+                break
+            time.sleep(0.05)
+        assert p.poll() is None, "the sweep ended before it could be interrupted"
+        p.send_signal(signal.SIGKILL)  # no chance to clean up
+        p.wait()
+    finally:
+        if p.poll() is None:
+            p.kill()
+    first = vs.read_table(str(out))[1]
+    assert 1 <= len(first) < 4
+    # A torn last line, as a kill in the middle of a write leaves it, is dropped too.
+    with open(out, "a") as f:
+        f.write("deadbeef,full,free_rol")
+    r = subprocess.run(cmd, stderr=subprocess.PIPE, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "%d already in" % len(first) in r.stderr
+    rows = vs.read_table(str(out))[1]
+    assert [x["speed_kmh"] for x in rows] == [25.0, 30.0, 35.0, 40.0]
+    assert rows[:len(first)] == first  # finished points kept, not recomputed
+    assert all(x["error"] == "" and x["came_to_rest"] for x in rows)
+
+
+def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    out, rows = local
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        remote = vs.run_sweep(POINTS, fmus_dir, str(tmp_path / "d.csv"), scheduler=client, progress=False)
+
+        def origin():
+            return sys.modules["vdcs_sweep"].__file__, sys.modules["fmpy_study"].__file__
+
+        files = client.run(origin)
+    # The workers ran the uploaded copies of the code (their own directories), not the repository's.
+    for path in (x for pair in files.values() for x in pair):
+        assert os.path.dirname(path) != str(ROOT / "scripts"), path
+    assert [r["key"] for r in remote] == [r["key"] for r in rows]
+    for a, b in zip(rows, remote):
+        for c in vs.RESULT_COLUMNS:
+            assert a[c] == b[c], (a["key"], c)
+        assert bool(a["error"]) == bool(b["error"])
+    assert remote[0]["fmus"] == rows[0]["fmus"]  # the scattered FMUs are the local ones
+    assert remote[0]["worker"] != rows[0]["worker"]
+
+
+def test_command_line_grid_and_lhs(fmus_dir, tmp_path, capsys):
+    assert vs.main(["--dry-run", "--scenarios", "full,offset", "--grid", "rail_scale=0.8,1.2",
+                    "--set", "CrashPlant.mu_o=0.9"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 4 and all('"CrashPlant.mu_o": 0.9' in x for x in lines)
+    assert vs.main(["--dry-run", "--cases", "abs", "--lhs", "speed_kmh=25:85", "--lhs", "CrashPlant.mu_o=0.5:1",
+                    "--samples", "5", "--scenarios", "full,offset"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 10
+    # The failing point makes the command's status 1; its row is still written.
+    out = tmp_path / "c.csv"
+    assert vs.main(["--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress", "--cases",
+                    "under_pitch", "--grid", "ActiveSuspension.target_pitch_gain=-1"]) == 1
+    with open(out) as f:
+        (row,) = list(csv.DictReader(f))
+    assert row["error"]
