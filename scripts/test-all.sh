@@ -3,7 +3,8 @@
 # packs the FMUs, runs every Rust test and the fmpy round-trip tests.
 #
 # Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
-# pytest, lxml and numpy from PyPI, created on first use.
+# pytest, lxml, numpy and dask distributed (the sweep test's LocalCluster) from
+# PyPI, created on first use.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

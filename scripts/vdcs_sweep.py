@@ -653,6 +653,8 @@ def main(argv=None):
     ap.add_argument("--set", action="append", metavar="NAME=VALUE", help="a parameter of every point")
     ap.add_argument("--workers", type=int, help="local processes (default: all cores)")
     ap.add_argument("--scheduler", help="Dask scheduler address (e.g. tcp://host:8786): run on that cluster")
+    ap.add_argument("--local-cluster", type=int, metavar="N",
+                    help="start a Dask LocalCluster of N one-thread worker processes here and run on it")
     ap.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=fs.REST_T_MAX)
@@ -666,8 +668,22 @@ def main(argv=None):
             print(json.dumps(p))
         return 0
     settings = run_settings(a.step, a.t_end, a.t_max)
-    rows = run_sweep(points, a.fmus, a.out, workers=a.workers, scheduler=a.scheduler, settings=settings,
-                     retry_failed=a.retry_failed, progress=not a.no_progress)
+    if a.scheduler and a.local_cluster:
+        raise SystemExit("--scheduler or --local-cluster, not both")
+    cluster = client = None
+    scheduler = a.scheduler
+    if a.local_cluster:
+        from distributed import Client, LocalCluster
+        cluster = LocalCluster(n_workers=a.local_cluster, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        scheduler = client = Client(cluster)
+    try:
+        rows = run_sweep(points, a.fmus, a.out, workers=a.workers, scheduler=scheduler, settings=settings,
+                         retry_failed=a.retry_failed, progress=not a.no_progress)
+    finally:
+        if client is not None:
+            client.close()
+            cluster.close()
     return 1 if any(r.get(ERROR) for r in rows) else 0
 
 
