@@ -28,6 +28,11 @@ An explicit `Component.variable` wins over a convenience key that sets the
 same variable. Parameters of an FMU the case does not use are recorded but
 have no effect (e.g. ActiveSuspension.* in the `abs` case).
 
+Points that differ only in the rails' force-deformation curves (rail_scale, rail_upper_*,
+rail_lower_*) share one initial-speed solve -- the rails act only after first contact -- and
+the cluster or pool runs their crash runs once the solve is done; every crash run still checks
+its impact speed and time as the study does.
+
 Local runs use every core (a process pool, one study per process); given a
 Dask scheduler address the points run on that cluster's workers: this
 module and fmpy_study.py are uploaded to them, the .fmu files are scattered
@@ -68,6 +73,7 @@ import itertools
 import json
 import math
 import os
+import re
 import shutil
 import socket
 import sys
@@ -225,16 +231,47 @@ class Variant:
         return fs.System(self, scenario, case, speed_kmh, v0, d0)
 
 
-def evaluate(study, point, settings):
-    """One point: its row (parameters, metrics, error). Never raises for a failing run."""
+# Parameters that act only once the car touches the barrier: the rails' force-deformation curves.
+# Points that differ only in these share the initial-speed solve (its pre-impact runs never reach
+# the barrier, and first contact is the bumper's, before any rail force). fmpy_study.run checks
+# the impact speed and time of every crash run, so a wrong sharing could not pass unnoticed.
+CRASH_ONLY = re.compile(r"^plant\.rail_(upper|lower)_(k\d+|d\d+|stages)$")
+
+
+def solve_key(point, params, settings):
+    """What the initial-speed solve of a point depends on."""
+    shared = [(n, v) for n, v in params if not CRASH_ONLY.match(n)]
+    return json.dumps([point[SCENARIO], point[CASE], point[SPEED], shared, settings["step"],
+                       settings["zero_first"]])
+
+
+def solve_point(study, point, settings):
+    """The initial conditions of a point: {v0, d0, solver_evaluations, error}."""
+    point = normalise(point)
+    try:
+        v0, d0, n = fs.solve_case(Variant(study, overrides(study, point)), point[SCENARIO], point[CASE],
+                                  point[SPEED], settings["step"], settings["zero_first"])
+        return {"v0": v0, "d0": d0, "solver_evaluations": n, ERROR: ""}
+    except Exception as e:
+        return {ERROR: "%s: %s" % (type(e).__name__, e)}
+
+
+def evaluate(study, point, settings, solution=None):
+    """One point: its row (parameters, metrics, error). Never raises for a failing run.
+    `solution`: the point's initial conditions from solve_point (else solved here)."""
     point = normalise(point)
     row = dict(point)
     row[KEY] = point_key(point, settings)
     t0 = time.perf_counter()
     try:
+        if solution is not None and solution[ERROR]:
+            raise RuntimeError("initial-speed solve: " + solution[ERROR])
+        given = {} if solution is None else {"v0": solution["v0"], "d0": solution["d0"]}
         r = fs.run(Variant(study, overrides(study, point)), point[SCENARIO], point[CASE], point[SPEED],
                    h=settings["step"], t_end=settings["t_end"], t_max=settings["t_max"],
-                   zero_first=settings["zero_first"])
+                   zero_first=settings["zero_first"], **given)
+        if solution is not None:
+            r["solver_evaluations"] = solution["solver_evaluations"]
         row.update({c: r[c] for c in RESULT_COLUMNS})
         row[ERROR] = ""
     except Exception as e:  # the point's failure goes into its row, the sweep goes on
@@ -296,9 +333,14 @@ class _Cache:
 _CACHE = _Cache()
 
 
-def remote_point(point, settings, fmus):
-    """The task a Dask worker runs: `fmus` is the scattered bundle."""
-    row = evaluate(_CACHE.get(fmus), point, settings)
+def remote_solve(point, settings, fmus):
+    """A Dask task: `fmus` is the scattered bundle."""
+    return solve_point(_CACHE.get(fmus), point, settings)
+
+
+def remote_point(point, settings, fmus, solution=None):
+    """A Dask task: `fmus` is the scattered bundle, `solution` the result of remote_solve."""
+    row = evaluate(_CACHE.get(fmus), point, settings, solution)
     row["fmus"] = fmus["digest"]
     return row
 
@@ -312,8 +354,12 @@ def _local_init(fmus_dir):
     atexit.register(_LOCAL["study"].close)
 
 
-def local_point(point, settings):
-    row = evaluate(_LOCAL["study"], point, settings)
+def local_solve(point, settings):
+    return solve_point(_LOCAL["study"], point, settings)
+
+
+def local_point(point, settings, solution=None):
+    row = evaluate(_LOCAL["study"], point, settings, solution)
     row["fmus"] = _LOCAL["digest"]
     return row
 
@@ -474,36 +520,49 @@ def default_workers():
         return os.cpu_count() or 1
 
 
-def _inline(todo, settings, fmus_dir):
+def _inline(groups, settings, fmus_dir):
     study = fs.Study(fmus_dir)
     digest = bundle(fmus_dir)["digest"]
     try:
-        for p in todo:
-            row = evaluate(study, p, settings)
-            row["fmus"] = digest
-            yield row
+        for rep, pts in groups:
+            sol = solve_point(study, rep, settings)
+            for p in pts:
+                row = evaluate(study, p, settings, sol)
+                row["fmus"] = digest
+                yield row
     finally:
         study.close()
 
 
-def _processes(todo, settings, fmus_dir, workers):
+def _processes(groups, settings, fmus_dir, workers):
     import concurrent.futures as cf
     import multiprocessing as mp
     # spawn: no fork of a process that may hold threads (tqdm's monitor, a Dask client).
     ex = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
                                 initializer=_local_init, initargs=(fmus_dir,))
-    futures = {ex.submit(local_point, p, settings): p for p in todo}
+    pending = {ex.submit(local_solve, rep, settings): (None, pts) for rep, pts in groups}
     try:
-        for fut in cf.as_completed(futures):
-            try:
-                yield fut.result()
-            except Exception as e:  # a worker process died: the point records it
-                yield _failed(futures[fut], settings, e)
+        while pending:
+            done, _ = cf.wait(pending, return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                point, pts = pending.pop(fut)
+                if point is None:  # a solve: its points can run now
+                    try:
+                        sol = fut.result()
+                    except Exception as e:  # a worker process died
+                        sol = {ERROR: "%s: %s" % (type(e).__name__, e)}
+                    for p in pts:
+                        pending[ex.submit(local_point, p, settings, sol)] = (p, None)
+                else:
+                    try:
+                        yield fut.result()
+                    except Exception as e:
+                        yield _failed(point, settings, e)
     finally:
         ex.shutdown(wait=True, cancel_futures=True)
 
 
-def _dask(todo, settings, fmus_dir, scheduler):
+def _dask(groups, settings, fmus_dir, scheduler):
     from distributed import Client, as_completed
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     try:
@@ -511,8 +570,14 @@ def _dask(todo, settings, fmus_dir, scheduler):
         client.upload_file(os.path.join(HERE, "fmpy_study.py"))
         client.upload_file(os.path.abspath(__file__))
         fmus = client.scatter(bundle(fmus_dir), broadcast=True)
-        futures = client.map(remote_point, todo, settings=settings, fmus=fmus, pure=False)
-        points = dict(zip((f.key for f in futures), todo))
+        futures, points = [], {}
+        for rep, pts in groups:
+            # The cluster's own dependency tracking: a point's run waits for its group's solve.
+            sol = client.submit(remote_solve, rep, settings, fmus, pure=False)
+            for p in pts:
+                f = client.submit(remote_point, p, settings, fmus, sol, pure=False)
+                futures.append(f)
+                points[f.key] = p
         try:
             for fut in as_completed(futures):
                 try:
@@ -546,6 +611,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     try:
         for p in points:
             check_point(study, p)
+        solve_keys = {point_key(p, settings): solve_key(p, overrides(study, p), settings) for p in points}
     finally:
         study.close()
     keys = [point_key(p, settings) for p in points]
@@ -554,21 +620,25 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     table = Table(out, columns(points))
     done = {r[KEY] for r in table.rows if retry_failed is False or not r.get(ERROR)}
     todo = [p for p, k in zip(points, keys) if k not in done]
+    groups = {}
+    for p in todo:
+        groups.setdefault(solve_keys[point_key(p, settings)], (p, []))[1].append(p)
+    groups = list(groups.values())
     where = ("Dask cluster %s" % getattr(getattr(scheduler, "scheduler", None), "address", scheduler)) if scheduler is not None else \
         "%d local process%s" % (workers or default_workers(), "" if (workers or default_workers()) == 1 else "es")
-    log("sweep: %d points, %d already in %s, %d to run on %s" % (len(points), len(points) - len(todo), out,
-                                                               len(todo), where))
+    log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s"
+        % (len(points), len(points) - len(todo), out, len(todo), len(groups), where))
     bar = Progress(len(todo), progress)
     t0 = time.perf_counter()
     try:
         if not todo:
             rows = iter(())
         elif scheduler is not None:
-            rows = _dask(todo, settings, fmus_dir, scheduler)
+            rows = _dask(groups, settings, fmus_dir, scheduler)
         elif (workers or default_workers()) == 1:
-            rows = _inline(todo, settings, fmus_dir)
+            rows = _inline(groups, settings, fmus_dir)
         else:
-            rows = _processes(todo, settings, fmus_dir, min(workers or default_workers(), len(todo)))
+            rows = _processes(groups, settings, fmus_dir, min(workers or default_workers(), len(todo)))
         for row in rows:
             table.append(row)
             bar.update(row)

@@ -37,8 +37,9 @@ def study(fmus_dir):
 @pytest.fixture(scope="module")
 def local(fmus_dir, tmp_path_factory):
     out = str(tmp_path_factory.mktemp("local") / "sweep.csv")
-    rows = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False)
-    return out, rows
+    log = []
+    rows = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append)
+    return out, rows, log
 
 
 def test_grid_is_the_product_and_70_is_70_0():
@@ -97,7 +98,7 @@ def test_bad_names_are_refused_before_anything_runs(study, fmus_dir, tmp_path, n
 
 
 def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
-    out, rows = local
+    out, rows, _ = local
     assert [r["key"] for r in rows] == [vs.point_key(p, vs.run_settings()) for p in POINTS]
     ok, failed = rows[:3], rows[3]
     assert all(r["error"] == "" for r in ok), [r["error"] for r in ok]
@@ -122,8 +123,17 @@ def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
     assert [r["max_pitch_deg"] for r in t] == [r["max_pitch_deg"] for r in rows]
 
 
+def test_points_differing_only_in_the_rails_share_the_solve(local):
+    _, rows, log = local
+    assert "4 to run (3 initial-speed solves)" in log[0]
+    # The same pre-impact motion, so the same initial conditions; the rails still act in the crash.
+    assert (rows[0]["v0"], rows[0]["d0"]) == (rows[1]["v0"], rows[1]["d0"])
+    assert rows[0]["solver_evaluations"] == rows[1]["solver_evaluations"] >= 1
+    assert rows[0]["max_deformation_m"] != rows[1]["max_deformation_m"]
+
+
 def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
-    out, rows = local
+    out, rows, _ = local
     log = []
     again = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append)
     assert "4 already in" in log[0] and "0 to run" in log[0]
@@ -167,7 +177,7 @@ def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
 
 def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
     distributed = pytest.importorskip("distributed")
-    out, rows = local
+    out, rows, _ = local
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         remote = vs.run_sweep(POINTS, fmus_dir, str(tmp_path / "d.csv"), scheduler=client, progress=False)
