@@ -102,7 +102,7 @@ RESERVED = {(fs.PLANT, fs.P_SCENARIO), (fs.PLANT, fs.P_V0), (fs.PLANT, fs.P_D0),
 KEY, ERROR = "key", "error"
 RESULT_COLUMNS = fs.STUDY_COLUMNS + ["v0", "d0", "solver_evaluations", "impact_time", "impact_speed",
                                      "end_time", "came_to_rest"]
-INFO_COLUMNS = [ERROR, "seconds", "worker", "fmus"]
+INFO_COLUMNS = [ERROR, "seconds", "cpu_seconds", "solve_seconds", "worker", "fmus"]
 
 
 def _normal(key, value):
@@ -248,10 +248,11 @@ def solve_key(point, params, settings):
 def solve_point(study, point, settings):
     """The initial conditions of a point: {v0, d0, solver_evaluations, error}."""
     point = normalise(point)
+    t0 = time.perf_counter()
     try:
         v0, d0, n = fs.solve_case(Variant(study, overrides(study, point)), point[SCENARIO], point[CASE],
                                   point[SPEED], settings["step"], settings["zero_first"])
-        return {"v0": v0, "d0": d0, "solver_evaluations": n, ERROR: ""}
+        return {"v0": v0, "d0": d0, "solver_evaluations": n, ERROR: "", "seconds": time.perf_counter() - t0}
     except Exception as e:
         return {ERROR: "%s: %s" % (type(e).__name__, e)}
 
@@ -262,7 +263,7 @@ def evaluate(study, point, settings, solution=None):
     point = normalise(point)
     row = dict(point)
     row[KEY] = point_key(point, settings)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         if solution is not None and solution[ERROR]:
             raise RuntimeError("initial-speed solve: " + solution[ERROR])
@@ -272,11 +273,14 @@ def evaluate(study, point, settings, solution=None):
                    zero_first=settings["zero_first"], **given)
         if solution is not None:
             r["solver_evaluations"] = solution["solver_evaluations"]
+            row["solve_seconds"] = solution["seconds"]  # shared by the points of its group
         row.update({c: r[c] for c in RESULT_COLUMNS})
         row[ERROR] = ""
     except Exception as e:  # the point's failure goes into its row, the sweep goes on
         row[ERROR] = "%s: %s" % (type(e).__name__, e)
+    # The crash run's wall and CPU time (the solve is timed apart: it may serve several points).
     row["seconds"] = time.perf_counter() - t0
+    row["cpu_seconds"] = time.process_time() - c0
     row["worker"] = "%s:%d" % (socket.gethostname(), os.getpid())
     return row
 
