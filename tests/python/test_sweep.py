@@ -176,7 +176,7 @@ def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
 
 
 def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    import distributed  # scripts/test-all.sh installs it: CI runs this test, never skips it
     out, rows, _ = local
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
