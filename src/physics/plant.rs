@@ -149,7 +149,7 @@ impl Hybrid<N, N_SWITCH> for Core {
             ix::X | ix::Z => 1e-7,
             ix::VX | ix::VZ => 1e-6,
             ix::TH | ix::PHI | ix::PSI | ix::PHB => 1e-8,
-            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB => 1e-6,
+            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB | ix::VY => 1e-6,
             i if (ix::OMEGA..ix::OMEGA + 4).contains(&i) => 1e-4,
             _ => 0.0,
         }
@@ -246,6 +246,10 @@ impl Plant {
                     plant.core.max.impact_time = t0;
                     plant.core.max.impact_speed = plant.y[ix::VX];
                 }
+                // nothing moves sideways yet: the edge holds without an impulse
+                if plant.core.veh.offset() && !plant.core.veh.rail_via_bumper[i] {
+                    plant.core.veh.mode.pivot_engaged = true;
+                }
             }
         }
         let mut f = [0.0; N];
@@ -279,21 +283,6 @@ impl Plant {
             }
         }
         self.core.veh.inputs = inputs;
-        // The active forces change at communication points, so a tyre's
-        // support can change sign exactly there, where no step sees the
-        // crossing: bring the lift-off / touch-down modes (switching functions
-        // 8..12) in line with the new inputs before integrating.
-        {
-            let mut g = [0.0; N_SWITCH];
-            self.core.veh.switching(&self.y, &mut g);
-            let fired: [bool; N_SWITCH] =
-                std::array::from_fn(|i| (8..12).contains(&i) && g[i] >= 0.0);
-            if fired.iter().any(|&b| b) {
-                let mut y = self.y;
-                <Core as Hybrid<N, N_SWITCH>>::apply_events(&mut self.core, self.t, &mut y, &fired);
-                self.y = y;
-            }
-        }
         let opts = Options {
             rtol: self.opts.rtol,
             h_max: self.opts.h_max,

@@ -13,7 +13,7 @@ use super::tyre;
 use serde::{Deserialize, Serialize};
 
 /// Number of continuous states.
-pub const N: usize = 22;
+pub const N: usize = 24;
 pub type State = [f64; N];
 
 /// Indices into the state vector.
@@ -44,10 +44,22 @@ pub mod ix {
     /// Work of the bumper part's plastic hinge plus its kinetic energy lost
     /// when it stops against the structure.
     pub const E_BUMPER: usize = 21;
+    /// CG lateral (world y) speed. While the barrier edge holds the car it
+    /// follows from the constraint (see `Vehicle::lateral_speed`); once the
+    /// contact ends the body moves freely in the ground plane.
+    pub const VY: usize = 22;
+    /// Kinetic energy lost in the plastic lateral impulse when the barrier
+    /// edge catches a car that slides along it (re-contact).
+    pub const E_LAT: usize = 23;
 }
 
+/// A rail takes load only while the car faces the barrier, |yaw| < 45 deg:
+/// beyond that the yawed car's corner and side, which the model does not
+/// have, would meet the barrier, and the rails' crush geometry means nothing.
+const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
 /// Number of switching functions (see `Vehicle::switching`).
-pub const N_SWITCH: usize = 19;
+pub const N_SWITCH: usize = 21;
 
 /// Inputs held over a communication step.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -66,9 +78,14 @@ pub struct Mode {
     /// Front wheel reached by the crush: its tyre no longer brakes.
     pub wheel_blocked: [bool; 2],
     pub in_stop: [bool; 4],
-    /// First rail contact happened (pivot of the offset yaw active).
+    /// First rail contact happened.
     pub contact_started: bool,
-    pub bumper_stopped: bool,
+    /// Offset: the barrier edge holds the car laterally (an impacted rail
+    /// is pressed against the barrier).
+    pub pivot_engaged: bool,
+    /// Offset: the bumper part no longer transmits load to the outer rails
+    /// (torn off at `bumper_max_rot`, or the car left the barrier).
+    pub bumper_off: bool,
 }
 
 /// Every intermediate quantity of one evaluation (used for the derivatives,
@@ -102,8 +119,11 @@ pub struct Eval {
     pub apsi: f64,
     pub aphb: f64,
     pub domega: [f64; 4],
-    /// CG lateral speed forced by the pivot [m/s].
+    /// CG lateral (world y) speed [m/s] and acceleration [m/s^2].
     pub vy: f64,
+    pub ay: f64,
+    /// Lateral reaction of the barrier edge on the car (world y) [N].
+    pub r_lat: f64,
     /// Powers feeding the energy accumulators.
     pub p_rail: f64,
     pub p_tyre: f64,
@@ -131,6 +151,9 @@ pub struct Vehicle {
     pub wheel_behind_barrier: [bool; 2],
     /// Lateral position of the impact point (pivot) [m].
     pub y_pivot: f64,
+    /// Height of the barrier edge's lateral hold relative to the CG [m]
+    /// (midway between the upper and lower rails).
+    pub z_pivot: f64,
 }
 
 pub const RAIL_NAMES: [&str; 4] = ["uR", "uL", "lR", "lL"];
@@ -170,6 +193,7 @@ impl Vehicle {
             rail_via_bumper,
             wheel_behind_barrier,
             y_pivot,
+            z_pivot: 0.5 * (p.e1 - p.e2),
             p,
         }
     }
@@ -178,9 +202,46 @@ impl Vehicle {
         self.p.scenario == Scenario::Offset
     }
 
-    /// Yaw pivot at the impact point active (offset, after first contact).
+    /// The barrier edge holds the car laterally (offset, while an impacted
+    /// rail presses on the barrier).
     pub fn pivot(&self) -> bool {
-        self.offset() && self.mode.contact_started
+        self.offset() && self.mode.pivot_engaged
+    }
+
+    /// World lateral speed of the CG: from the edge constraint while it
+    /// holds (the body point at the barrier plane, at the hold's height, has
+    /// no lateral speed), else the free state.
+    pub fn lateral_speed(&self, y: &State) -> f64 {
+        if self.pivot() {
+            let c = self.z_pivot * y[ix::PHI].cos();
+            -y[ix::WPHI] * (-y[ix::X]) + c * y[ix::WPSI]
+        } else {
+            y[ix::VY]
+        }
+    }
+
+    /// Velocity-level constraint residual of the edge hold: lateral speed of
+    /// the body point at the barrier plane and the hold's height.
+    fn hold_residual(&self, y: &State) -> f64 {
+        let c = self.z_pivot * y[ix::PHI].cos();
+        y[ix::VY] + y[ix::WPHI] * (-y[ix::X]) - c * y[ix::WPSI]
+    }
+
+    /// The edge catches the car: plastic lateral impulse J at the edge that
+    /// brings the constraint residual to zero (lateral speed, yaw and roll
+    /// rates jump); the kinetic energy lost is booked in `E_LAT`.
+    fn engage_pivot(&mut self, y: &mut State) {
+        let p = &self.p;
+        let d = -y[ix::X];
+        let c = self.z_pivot * y[ix::PHI].cos();
+        let g = self.hold_residual(y);
+        let e0 = self.mechanical_energy(y);
+        let j = -g / (1.0 / p.m + d * d / p.izz + c * c / p.ixx);
+        y[ix::VY] += j / p.m;
+        y[ix::WPHI] += d * j / p.izz;
+        y[ix::WPSI] -= c * j / p.ixx;
+        self.mode.pivot_engaged = true;
+        y[ix::E_LAT] += e0 - self.mechanical_energy(y);
     }
 
     /// Initial state: `d0` before the barrier at `v0`, static equilibrium,
@@ -206,42 +267,53 @@ impl Vehicle {
     /// full case, the impacted rails' line in the offset case.
     pub fn front_crush(&self, y: &State) -> f64 {
         if self.offset() {
+            if y[ix::PHI].cos() < FACING_COS {
+                // turned away from the barrier: nothing is being crushed
+                return 0.0;
+            }
             self.face_crush(y, self.p.offset_side as f64 * self.p.rail_half())
         } else {
             self.face_crush(y, 0.0)
         }
     }
 
-    /// Rail deformation and its rate from rigid-body kinematics (the spring
-    /// stays along the rail, i.e. horizontal and along the yawed body axis;
-    /// its root moves with the body).
+    /// Rail deformation and its rate from rigid-body kinematics: how far the
+    /// rail's root (moving with the body) has advanced towards the barrier,
+    /// normal to its face.
     fn rail_kinematics(&self, y: &State, i: usize) -> (f64, f64) {
         self.rail_kinematics_with(y, i, &Trig::of(y))
     }
 
     fn rail_kinematics_with(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64) {
+        let (d, dd, _, _) = self.rail_geometry(y, i, tr);
+        (d, dd)
+    }
+
+    /// Deformation, its rate, and the partial derivatives of the
+    /// deformation with respect to X and phi (the generalized forces of a
+    /// rail are -Fs times these, so its power is exactly -Fs delta').
+    fn rail_geometry(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64, f64, f64) {
         let p = &self.p;
         let (st, ct) = (tr.st, tr.ct);
-        let sp = tr.sp;
-        // beyond ~84 deg of yaw the rail geometry is meaningless (the rails
-        // are long unloaded then); the floor only keeps the numbers finite
-        let cp = tr.cp.max(0.1);
+        let (sp, cp) = (tr.sp, tr.cp);
         let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
+        // root position ahead of the CG along world x after pitch, then yaw
         let a = xa * ct + zi * st;
         let root_rel = a * cp - yi * sp;
         let x_root = y[ix::X] + root_rel;
         let v_root = y[ix::VX] + (-xa * st + zi * ct) * wth * cp - a * sp * wphi - yi * cp * wphi;
-        // length from root to the barrier plane along the rail
-        let gap = -x_root; // barrier at x = 0
-        let mut d = (p.l_front() - xa) - gap / cp;
-        let mut dd = v_root / cp - gap * sp * wphi / (cp * cp);
+        // crush = how far the root has advanced towards the barrier plane
+        // (normal to the face) beyond first contact; regular at any yaw
+        let mut d = (p.l_front() - xa) + x_root;
+        let mut dd = v_root;
         if self.rail_via_bumper[i] {
             d -= p.lo * tr.sb;
             dd -= p.lo * tr.cb * y[ix::WPHB];
         }
-        (d, dd)
+        let d_dphi = -(a * sp + yi * cp);
+        (d, dd, 1.0, d_dphi)
     }
 
     /// Evaluate forces and accelerations in the current mode.
@@ -258,7 +330,7 @@ impl Vehicle {
         let wpsi = y[ix::WPSI];
         let pivot = self.pivot();
         let dpiv = -y[ix::X]; // CG to barrier plane (world x)
-        let vy = if pivot { -wphi * dpiv } else { 0.0 };
+        let vy = self.lateral_speed(y);
         e.vy = vy;
 
         // --- rails ---
@@ -267,25 +339,27 @@ impl Vehicle {
         let mut m_pitch = 0.0;
         let mut m_yaw = 0.0;
         let mut m_bumper = 0.0;
-        let mut f_imp_sum = 0.0;
-        let mut f_imp_z = 0.0;
         for i in 0..4 {
-            let (d, dd) = self.rail_kinematics_with(y, i, &tr);
+            let (d, dd, d_dx, d_dphi) = self.rail_geometry(y, i, &tr);
             e.rail_defl[i] = d;
             e.rail_rate[i] = dd;
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
-            let f = md.rails[i].force(curve, d);
+            let f = if self.rail_via_bumper[i] && md.bumper_off {
+                0.0
+            } else {
+                md.rails[i].force(curve, d)
+            };
             e.rail_force[i] = f;
             e.p_rail += f * dd;
-            fx_world -= f * cp;
-            fy_world -= f * sp;
+            // generalized forces of the crush: the barrier pushes normal to
+            // its face (world -x) with Fs on the rail's line through its
+            // root; no tangential force (the edge's lateral hold is the
+            // constraint), so the rail's power is exactly -Fs delta'
+            fx_world -= f * d_dx;
             m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
-            m_yaw += self.rail_y[i] * f;
+            m_yaw -= f * d_dphi;
             if self.rail_via_bumper[i] {
                 m_bumper += p.lo * tr.cb * f;
-            } else {
-                f_imp_sum += f;
-                f_imp_z += f * self.rail_z[i];
             }
         }
 
@@ -350,7 +424,9 @@ impl Vehicle {
             // lateral sliding of the contact patch (body y)
             let v_lat = -vx * sp + vy * cp + wphi * xk + hz * wpsi;
             let flat = if self.offset() {
-                -p.mu_lat * e.fz[k] * (v_lat / p.v_lat_eps).tanh()
+                // friction circle: what the longitudinal force leaves
+                let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
+                -cap * (v_lat / p.v_lat_eps).tanh()
             } else {
                 0.0
             };
@@ -371,21 +447,27 @@ impl Vehicle {
         e.ath = m_pitch / p.iyy;
         if self.offset() {
             if pivot {
-                // lateral constraint at the impact point: vy = -phi' d
-                let ieff = p.izz + p.m * dpiv * dpiv;
-                e.aphi = (m_yaw - dpiv * fy_world + p.m * dpiv * wphi * vx) / ieff;
-                // the barrier's lateral reaction, shared by the impacted rails
-                // in proportion to their normal force, acts at their heights
-                let ay = -e.aphi * dpiv + wphi * vx;
-                let ry = p.m * ay - fy_world;
-                if f_imp_sum > 0.0 {
-                    m_roll -= ry * cp * f_imp_z / f_imp_sum;
-                }
+                // lateral hold at the barrier edge, at height z_pivot:
+                // Y' + D phi' - c psi' = 0 with c = z_pivot cos(phi), D = -X.
+                // Its derivative with Newton-Euler for Y, phi, psi and the
+                // reaction R (world y, at the edge) gives R in closed form.
+                let c = self.z_pivot * cp;
+                let rhs = vx * wphi
+                    - self.z_pivot * sp * wphi * wpsi
+                    - fy_world / p.m
+                    - dpiv * m_yaw / p.izz
+                    + c * m_roll / p.ixx;
+                let r = rhs / (1.0 / p.m + dpiv * dpiv / p.izz + c * c / p.ixx);
+                e.r_lat = r;
+                e.ay = (fy_world + r) / p.m;
+                e.aphi = (m_yaw + dpiv * r) / p.izz;
+                e.apsi = (m_roll - c * r) / p.ixx;
             } else {
+                e.ay = fy_world / p.m;
                 e.aphi = m_yaw / p.izz;
+                e.apsi = m_roll / p.ixx;
             }
-            e.apsi = m_roll / p.ixx;
-            if md.contact_started && !md.bumper_stopped {
+            if md.contact_started && !md.bumper_off {
                 // plastic hinge of the bumper beam at the barrier edge
                 let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
                 e.aphb = (m_bumper - hinge) / p.izzb;
@@ -413,17 +495,17 @@ impl Vehicle {
             dy[ix::PSI] = y[ix::WPSI];
             dy[ix::WPSI] = e.apsi;
             // the stopped bumper part turns with the body
-            let moving = self.mode.contact_started;
+            // the part turns about the edge while it carries load; torn off
+            // (or left behind) it is frozen: its angle is only an output
+            let moving = self.mode.contact_started && !self.mode.bumper_off;
             dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
-            let side = self.p.offset_side as f64;
-            dy[ix::WPHB] = if self.mode.bumper_stopped {
-                side * e.aphi
-            } else {
-                e.aphb
-            };
+            dy[ix::WPHB] = if moving { e.aphb } else { 0.0 };
+            dy[ix::VY] = e.ay;
         } else {
             dy[ix::PHI..=ix::WPHB].fill(0.0);
+            dy[ix::VY] = 0.0;
         }
+        dy[ix::E_LAT] = 0.0;
         dy[ix::OMEGA..ix::OMEGA + 4].copy_from_slice(&e.domega);
         dy[ix::E_RAIL] = e.p_rail;
         dy[ix::E_TYRE] = e.p_tyre;
@@ -437,7 +519,9 @@ impl Vehicle {
     /// Switching functions: an event happens when one crosses from < 0 to >= 0.
     /// 0..4 rail unload (loading) / reload (unloaded); 4..8 stage breakpoints;
     /// 8..12 lift-off / touch-down; 12..14 crush reaches a front wheel;
-    /// 14..18 bump stop; 18 bumper stop.
+    /// 14..18 bump stop; 18 bumper part tears off; 19 barrier edge lets go
+    /// (the edge would pull) / catches the car; 20 the body backs off the
+    /// barrier plane at the edge.
     pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
         let p = &self.p;
         let md = &self.mode;
@@ -448,8 +532,16 @@ impl Vehicle {
             let (d, dd) = e_rails[i];
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
             let r = &md.rails[i];
-            if r.loading {
-                g[i] = -dd;
+            if self.rail_via_bumper[i] && md.bumper_off {
+                // nothing left in front of an outer rail
+                g[i] = -1.0;
+                g[4 + i] = -1.0;
+            } else if r.loading {
+                g[i] = if self.offset() {
+                    (-dd).max(FACING_COS - tr.cp)
+                } else {
+                    -dd
+                };
                 g[4 + i] = if r.elastic {
                     // elastic re-loading line meets the plastic curve
                     curve.k[0] * (d - r.reload_from) - curve.force(d)
@@ -460,6 +552,9 @@ impl Vehicle {
                 };
             } else {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
+                if self.offset() {
+                    g[i] = g[i].min(tr.cp - FACING_COS);
+                }
                 g[4 + i] = -1.0;
             }
         }
@@ -492,18 +587,41 @@ impl Vehicle {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
             };
         }
-        // stop relative to the body: the part folds against the structure
-        // (the outer side of the face turns forward by side * yaw)
+        // the part tears off at bumper_max_rot relative to the body (the
+        // outer side of the face turns forward by side * yaw)
         let side = p.offset_side as f64;
-        g[18] = if self.offset() && !md.bumper_stopped {
+        g[18] = if self.offset() && md.contact_started && !md.bumper_off {
             y[ix::PHB] - side * y[ix::PHI] - p.bumper_max_rot
         } else {
             -1.0
         };
+        // the barrier edge's lateral hold is unilateral: its side face can
+        // only push the car towards the open side (side * R < 0). It lets go
+        // when it would have to pull (19) or once the body has backed off
+        // the barrier plane at the edge (20); it catches the car again when
+        // the body point at the edge starts moving into the side face.
+        // penetration at the edge's line: the impacted rails' crush carried
+        // over to the edge's lateral position (pitch included, as for the
+        // contact itself)
+        let edge_depth = (0..4)
+            .filter(|&i| !self.rail_via_bumper[i])
+            .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sp)
+            .fold(f64::NEG_INFINITY, f64::max);
+        if self.offset() && md.pivot_engaged {
+            g[19] = side * self.eval(y).r_lat;
+            g[20] = -edge_depth;
+        } else if self.offset() && md.contact_started && edge_depth > 0.0 {
+            g[19] = side * self.hold_residual(y);
+            g[20] = -1.0;
+        } else {
+            g[19] = -1.0;
+            g[20] = -1.0;
+        }
     }
 
     /// Apply the mode changes of the switching functions that fired; `y` may be
-    /// modified (bumper stop). What happened is appended to `log`.
+    /// modified (bumper part torn off, barrier edge letting go or catching
+    /// the car). What happened is appended to `log`.
     pub fn apply_events(
         &mut self,
         y: &mut State,
@@ -566,12 +684,44 @@ impl Vehicle {
             }
         }
         if fired[18] {
-            self.mode.bumper_stopped = true;
-            // plastic stop: from now on the part turns with the body
-            let w_new = self.p.offset_side as f64 * y[ix::WPHI];
-            y[ix::E_BUMPER] += 0.5 * self.p.izzb * (y[ix::WPHB].powi(2) - w_new.powi(2));
-            y[ix::WPHB] = w_new;
-            log.push(EventKind::BumperStop);
+            self.bumper_off(y);
+            log.push(EventKind::BumperTorn);
+        }
+        if self.offset() && self.mode.contact_started {
+            let imp_loading =
+                (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
+            if self.mode.pivot_engaged && (fired[19] || fired[20]) {
+                // the edge lets go: the body keeps its lateral speed. Once
+                // the body has backed off the plane at the edge, the bumper
+                // part, hinged there, stays behind; while the face is still
+                // on the barrier (the edge would only have to pull) it keeps
+                // bearing on the edge
+                y[ix::VY] = self.lateral_speed(y);
+                self.mode.pivot_engaged = false;
+                if fired[20] && !self.mode.bumper_off {
+                    self.bumper_off(y);
+                }
+                log.push(EventKind::PivotRelease);
+            } else if !self.mode.pivot_engaged && (imp_loading || fired[19]) {
+                self.engage_pivot(y);
+                log.push(EventKind::PivotEngage);
+            }
+        }
+    }
+
+    /// The bumper part stops carrying load: its outer rails unload for good
+    /// and its kinetic energy is booked as lost (it is debris now).
+    fn bumper_off(&mut self, y: &mut State) {
+        self.mode.bumper_off = true;
+        y[ix::E_BUMPER] += 0.5 * self.p.izzb * y[ix::WPHB].powi(2);
+        y[ix::WPHB] = 0.0;
+        for i in 0..4 {
+            if self.rail_via_bumper[i] && self.mode.rails[i].loading {
+                let (d, _) = self.rail_kinematics(y, i);
+                let r = &mut self.mode.rails[i];
+                r.loading = false;
+                r.dmax = r.dmax.max(d);
+            }
         }
     }
 
@@ -579,11 +729,7 @@ impl Vehicle {
     /// (for the balance tests): kinetic + potential.
     pub fn mechanical_energy(&self, y: &State) -> f64 {
         let p = &self.p;
-        let vy = if self.pivot() {
-            -y[ix::WPHI] * (-y[ix::X])
-        } else {
-            0.0
-        };
+        let vy = self.lateral_speed(y);
         let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
             + 0.5 * p.iyy * y[ix::WTH].powi(2)
             + 0.5 * p.izz * y[ix::WPHI].powi(2)
@@ -651,5 +797,7 @@ pub enum EventKind {
     TouchDown(usize),
     WheelReached(usize),
     BumpStop(usize),
-    BumperStop,
+    BumperTorn,
+    PivotEngage,
+    PivotRelease,
 }
