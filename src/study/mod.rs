@@ -84,7 +84,28 @@ pub fn run_jobs(
         1
     };
     let solved: Mutex<Vec<(Case, f64, f64)>> = Mutex::new(Vec::new());
-    let next = AtomicUsize::new(0);
+    // 0 waiting, 1 running, 2 done. A worker takes the first waiting job
+    // whose twin (same case and speed, other scenario) is not running: the
+    // twin's initial speed is then available as a hint, or the twin will
+    // take this one's.
+    let state: Mutex<Vec<u8>> = Mutex::new(vec![0; jobs.len()]);
+    let take = || -> Option<usize> {
+        let mut st = state.lock().expect("a worker panicked");
+        let twin_running = |i: usize| {
+            jobs.iter().enumerate().any(|(k, o)| {
+                st[k] == 1 && o.case == jobs[i].case && o.speed_kmh == jobs[i].speed_kmh
+            })
+        };
+        let waiting: Vec<usize> = (0..jobs.len()).filter(|&i| st[i] == 0).collect();
+        let i = waiting
+            .iter()
+            .copied()
+            .find(|&i| !twin_running(i))
+            .or_else(|| waiting.first().copied())?;
+        st[i] = 1;
+        Some(i)
+    };
+    let finish = |i: usize| state.lock().expect("a worker panicked")[i] = 2;
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<RunResult, Error>>>> =
         Mutex::new(jobs.iter().map(|_| None).collect());
@@ -92,8 +113,8 @@ pub fn run_jobs(
     std::thread::scope(|scope| {
         for _ in 0..threads.min(jobs.len()) {
             scope.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                let Some(job) = jobs.get(i) else { break };
+                let Some(i) = take() else { break };
+                let job = &jobs[i];
                 let t0 = Instant::now();
                 // The initial speed another scenario found for this case
                 // and speed, if one has finished (see solve_case_with_hint).
@@ -128,6 +149,7 @@ pub fn run_jobs(
                     Err(e) => progress(&format!("[{n:>2}/{}] {what}: FAILED: {e}", jobs.len())),
                 }
                 results.lock().expect("a worker panicked")[i] = Some(r);
+                finish(i);
             });
         }
     });
