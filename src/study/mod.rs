@@ -112,8 +112,8 @@ pub fn run_jobs(
     let start = Instant::now();
     std::thread::scope(|scope| {
         for _ in 0..threads.min(jobs.len()) {
-            scope.spawn(|| loop {
-                let Some(i) = take() else { break };
+            scope.spawn(|| {
+                while let Some(i) = take() {
                 let job = &jobs[i];
                 let t0 = Instant::now();
                 // The initial speed another scenario found for this case
@@ -150,6 +150,7 @@ pub fn run_jobs(
                 }
                 results.lock().expect("a worker panicked")[i] = Some(r);
                 finish(i);
+                }
             });
         }
     });
