@@ -622,7 +622,13 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     if len(set(keys)) != len(keys):
         raise ValueError("the sweep holds the same point twice")
     table = Table(out, columns(points))
-    done = {r[KEY] for r in table.rows if retry_failed is False or not r.get(ERROR)}
+    # A row counts only if it was computed with these very FMU files: after a rebuild with other
+    # physics the points run again (and their new rows replace the old ones).
+    digest = bundle(fmus_dir)["digest"]
+    done = {r[KEY] for r in table.rows if r.get("fmus") == digest and (not retry_failed or not r.get(ERROR))}
+    stale = len({r[KEY] for r in table.rows if r.get("fmus") != digest} & set(keys))
+    if stale:
+        log("sweep: %d rows of %s were computed with other FMUs; those points run again" % (stale, out))
     todo = [p for p, k in zip(points, keys) if k not in done]
     groups = {}
     for p in todo:
@@ -644,6 +650,8 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
         else:
             rows = _processes(groups, settings, fmus_dir, min(workers or default_workers(), len(todo)))
         for row in rows:
+            if not row.get("fmus"):  # a task the cluster lost: no worker said which FMUs it had
+                row["fmus"] = digest
             table.append(row)
             bar.update(row)
     except KeyboardInterrupt:

@@ -142,6 +142,19 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
     vs.run_sweep(POINTS, fmus_dir, out, workers=1, progress=False, log=log.append, retry_failed=True)
     assert "3 already in" in log[0] and "1 to run" in log[0]
     assert len(vs.read_table(out)[1]) == 4  # the retried point replaced its row
+    # A row computed with other FMU files does not count: that point runs again.
+    header, table = vs.read_table(out)
+    table[2]["fmus"] = "0" * 16
+    with open(out, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in table:
+            w.writerow([vs._cell(r[c]) for c in header])
+    log = []
+    again = vs.run_sweep(POINTS, fmus_dir, out, workers=1, progress=False, log=log.append)
+    assert "1 rows of" in log[0] and "3 already in" in log[1] and "1 to run" in log[1]
+    assert again[2]["fmus"] == again[0]["fmus"] != "0" * 16
+    assert again[2]["max_yaw_deg"] == rows[2]["max_yaw_deg"]
 
 
 def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
