@@ -139,7 +139,10 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
     assert "4 already in" in log[0] and "0 to run" in log[0]
     assert again == rows  # the same rows, `seconds` and `worker` included: nothing reran
     log = []
-    vs.run_sweep(POINTS, fmus_dir, out, workers=1, progress=False, log=log.append, retry_failed=True)
+    # The failing point runs in a worker process, never in pytest's: its FMU logs an error through
+    # fmpy's default callbacks, whose native logger proxy is process-global and may point at a
+    # callback another test (test_fmpy.py's Master) has since freed.
+    vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append, retry_failed=True)
     assert "3 already in" in log[0] and "1 to run" in log[0]
     assert len(vs.read_table(out)[1]) == 4  # the retried point replaced its row
     # A row computed with other FMU files does not count: that point runs again.
@@ -222,7 +225,7 @@ def test_command_line_grid_and_lhs(fmus_dir, tmp_path, capsys):
     assert len(lines) == 10
     # The failing point makes the command's status 1; its row is still written.
     out = tmp_path / "c.csv"
-    assert vs.main(["--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress", "--cases",
+    assert vs.main(["--fmus", fmus_dir, "--out", str(out), "--workers", "2", "--no-progress", "--cases",
                     "under_pitch", "--grid", "ActiveSuspension.target_pitch_gain=-1"]) == 1
     with open(out) as f:
         (row,) = list(csv.DictReader(f))
