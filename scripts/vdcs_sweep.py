@@ -218,6 +218,7 @@ class Variant:
     def __init__(self, study, params):
         self.study, self.params = study, params
         self.units, self.replacement = study.units, study.replacement
+        self.built = []
 
     def components(self, case):
         return self.study.components(case)
@@ -228,7 +229,37 @@ class Variant:
         return self.study.parameters(scenario, case, speed_kmh, v0, d0) + extra
 
     def build(self, scenario, case, speed_kmh, v0, d0):
-        return fs.System(self, scenario, case, speed_kmh, v0, d0)
+        sys_ = _System(self, scenario, case, speed_kmh, v0, d0)
+        self.built.append(sys_)
+        return sys_
+
+    def cleanup(self):
+        """Free the instances of runs that stopped on an error (fmpy_study frees only the runs
+        that end normally): a worker that sees many failing points must not pile them up."""
+        for sys_ in self.built:
+            sys_.free()
+        self.built = []
+
+
+class _System(fs.System):
+    def __init__(self, *args):
+        self.comps, self.freed = [], False
+        try:
+            super().__init__(*args)
+        except Exception:
+            self.free()
+            raise
+
+    def free(self):
+        if self.freed:
+            return
+        self.freed = True
+        for _, _, s in self.comps:
+            for call in (s.terminate, s.freeInstance):
+                try:
+                    call()
+                except Exception:  # an instance in the error state refuses terminate; free it anyway
+                    pass
 
 
 # Parameters that act only once the car touches the barrier: the rails' force-deformation curves.
@@ -249,12 +280,17 @@ def solve_point(study, point, settings):
     """The initial conditions of a point: {v0, d0, solver_evaluations, error}."""
     point = normalise(point)
     t0 = time.perf_counter()
+    variant = None
     try:
-        v0, d0, n = fs.solve_case(Variant(study, overrides(study, point)), point[SCENARIO], point[CASE],
-                                  point[SPEED], settings["step"], settings["zero_first"])
+        variant = Variant(study, overrides(study, point))
+        v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
+                                  settings["zero_first"])
         return {"v0": v0, "d0": d0, "solver_evaluations": n, ERROR: "", "seconds": time.perf_counter() - t0}
     except Exception as e:
         return {ERROR: "%s: %s" % (type(e).__name__, e)}
+    finally:
+        if variant is not None:
+            variant.cleanup()
 
 
 def evaluate(study, point, settings, solution=None):
@@ -268,9 +304,13 @@ def evaluate(study, point, settings, solution=None):
         if solution is not None and solution[ERROR]:
             raise RuntimeError("initial-speed solve: " + solution[ERROR])
         given = {} if solution is None else {"v0": solution["v0"], "d0": solution["d0"]}
-        r = fs.run(Variant(study, overrides(study, point)), point[SCENARIO], point[CASE], point[SPEED],
-                   h=settings["step"], t_end=settings["t_end"], t_max=settings["t_max"],
-                   zero_first=settings["zero_first"], **given)
+        variant = Variant(study, overrides(study, point))
+        try:
+            r = fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
+                       t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
+                       **given)
+        finally:
+            variant.cleanup()
         if solution is not None:
             r["solver_evaluations"] = solution["solver_evaluations"]
             row["solve_seconds"] = solution["seconds"]  # shared by the points of its group
