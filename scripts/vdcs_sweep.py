@@ -802,6 +802,8 @@ def main(argv=None):
     try:
         rows = run_sweep(points, a.fmus, a.out, workers=a.workers, scheduler=scheduler, settings=settings,
                          retry_failed=a.retry_failed, progress=not a.no_progress)
+    except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
+        return 130
     finally:
         if client is not None:
             client.close()
