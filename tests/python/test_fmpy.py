@@ -61,6 +61,14 @@ def test_simulation_matches_the_closed_form(conformance_fmu):
     assert r["step_count"][-1] == 200
 
 
+# fmpy's addLoggerProxy keeps the Python logger it wraps in ONE process-wide
+# global of fmpy/logging/*.so, also used by every later FMU2Slave that runs with
+# fmpy's default callbacks. If the logger were garbage-collected with its Master,
+# the next message logged through the default callbacks (in any later test) would
+# jump to a freed ctypes thunk and crash the process. Keep them alive.
+_LOGGERS_KEPT_ALIVE = []
+
+
 class Master:
     """A hand-written master around fmpy's FMU2Slave."""
 
@@ -84,6 +92,7 @@ class Master:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(ctypes.CDLL(None).free)
         from fmpy.logging import addLoggerProxy  # formats with vsnprintf, as a C master does
         addLoggerProxy(ctypes.byref(cb))
+        _LOGGERS_KEPT_ALIVE.append((cb, cb.logger, log))
         return cb
 
     def start(self, stop=2.0, **params):
