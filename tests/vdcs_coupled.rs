@@ -10,7 +10,7 @@
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
 use vdcs_crash::physics::plant::Outputs;
-use vdcs_crash::physics::{Inputs, Plant, VehicleParams};
+use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
 
 const H: f64 = 1e-3;
 const PRE_IMPACT: f64 = 1.5;
@@ -83,6 +83,12 @@ fn explore_overrides(p: &mut AsParams) {
             "gain" => p.target_pitch_gain = v.to_radians(),
             "off" => p.target_pitch_offset_speed = v / 3.6,
             "t0" => p.target_pitch = v.to_radians(),
+            "tmin" => p.target_pitch_min = v.to_radians(),
+            "margin" => p.travel_margin = v,
+            _ if k.len() == 3 && k.starts_with('r') => {
+                let b = k.as_bytes();
+                p.rules[(b[1] - b'0') as usize][(b[2] - b'0') as usize] = v as i32;
+            }
             _ => panic!("unknown override {k}"),
         }
     }
@@ -180,6 +186,9 @@ struct Row {
     rate_at_impact: f64,
     force_at_impact: f64,
     v0_kmh: f64,
+    /// Times of the largest pitch and pitch acceleration after the impact, ms.
+    t_pitch_ms: f64,
+    t_acc_ms: f64,
 }
 
 /// Run `case` from t = 0 with initial speed `v0` and gap `d0` to `t_end`.
@@ -193,9 +202,15 @@ struct Row {
 /// across zero there (seen: a rear wheel left airborne with the suspension
 /// compressed by a metre, the car then flips over).
 fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f64, [f64; 3]) {
+    let scenario = if std::env::var("VDCS_OFFSET").is_ok() {
+        Scenario::Offset
+    } else {
+        Scenario::Full
+    };
     let p = VehicleParams {
         v0,
         d0,
+        scenario,
         ..VehicleParams::default()
     };
     let mut plant = Plant::new(p, 0.0).unwrap();
@@ -225,11 +240,12 @@ fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f
                 a.wheels.iter().map(|w| w.phase.code()).collect()
             });
             println!(
-                "{t:.3} v {:7.3} ax {:6.2}g crush {:.3} pitch {:6.2} as {:?} defl {:?} tb {:?} fb {:?} fz {:?} slip {:?} ph {:?}",
+                "{t:.3} v {:7.3} ax {:6.2}g crush {:.3} pitch {:6.2} acc {:7.1} as {:?} defl {:?} tb {:?} fb {:?} fz {:?} slip {:?} ph {:?}",
                 y.vehicle_speed,
                 y.decel_g,
                 y.front_crush,
                 y.pitch.to_degrees(),
+                y.pitch_acc.to_degrees(),
                 u.as_force.map(|x| x.round()),
                 y.susp_defl.map(|x| (x * 1000.0).round()),
                 u.brake_torque.map(|x| x.round()),
@@ -331,6 +347,8 @@ fn crash(case: Case, kmh: f64) -> Row {
         rate_at_impact: at_impact[1].to_degrees(),
         force_at_impact: at_impact[2],
         v0_kmh: v0 * 3.6,
+        t_pitch_ms: 1e3 * (m.t_pitch - m.impact_time),
+        t_acc_ms: 1e3 * (m.t_pitch_acc - m.impact_time),
     }
 }
 
@@ -374,7 +392,7 @@ fn table() {
             let (c, d, p, a) = ref_rows[k];
             let e = |x: f64, y: f64| 100.0 * (x - y) / y;
             println!(
-                "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2} {:+6.2} {:5.0}",
+                "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2} {:+6.2} {:5.0}  t {:4.0} {:4.0} ms",
                 r.v0_kmh,
                 r.crush,
                 e(r.crush, c),
@@ -386,7 +404,9 @@ fn table() {
                 e(r.pitch_acc, a),
                 r.pitch_at_impact,
                 r.rate_at_impact,
-                r.force_at_impact
+                r.force_at_impact,
+                r.t_pitch_ms,
+                r.t_acc_ms
             );
         }
     }
