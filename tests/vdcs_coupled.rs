@@ -85,6 +85,9 @@ fn explore_overrides(p: &mut AsParams) {
             "t0" => p.target_pitch = v.to_radians(),
             "tmin" => p.target_pitch_min = v.to_radians(),
             "margin" => p.travel_margin = v,
+            "fmax" => p.force_max = v,
+            "eslope" => p.error_range_slope = v.to_radians(),
+            "espeed" => p.error_range_speed = v / 3.6,
             _ if k.len() == 3 && k.starts_with('r') => {
                 let b = k.as_bytes();
                 p.rules[(b[1] - b'0') as usize][(b[2] - b'0') as usize] = v as i32;

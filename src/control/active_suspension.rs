@@ -93,6 +93,13 @@ pub struct AsParams {
     pub pitch_error_range: f64,
     /// Pitch rate mapped to the outer sets, rad/s.
     pub pitch_rate_range: f64,
+    /// Anti-pitch only: extra pitch error range per m/s of expected impact
+    /// speed below `error_range_speed`, rad/(m/s). Softens the hold for a
+    /// mild crash (docs/controllers.md: why).
+    pub error_range_slope: f64,
+    /// Anti-pitch only: impact speed from which `pitch_error_range` applies
+    /// unchanged, m/s.
+    pub error_range_speed: f64,
     /// Under-pitch target at or below the offset speed, rad (negative = nose up).
     pub target_pitch: f64,
     /// Extra nose-up target per m/s of expected impact speed above
@@ -119,6 +126,10 @@ impl Default for AsParams {
             activation_time: 0.0,
             pitch_error_range: 0.5_f64.to_radians(),
             pitch_rate_range: 5.0_f64.to_radians(),
+            // 0.5 deg + 0.33 deg per m/s below 55 km/h: 3.25 deg at 25 km/h,
+            // 1.9 deg at 40, tuned on the coupled plant (docs/controllers.md).
+            error_range_slope: 0.33_f64.to_radians(),
+            error_range_speed: 55.0 / 3.6,
             target_pitch: 0.0,
             // -(v_kmh - 8) / 21.2 deg: 0.17 deg per m/s above 8 km/h,
             // tuned on the coupled plant (docs/controllers.md).
@@ -141,6 +152,8 @@ impl AsParams {
             self.activation_time,
             self.pitch_error_range,
             self.pitch_rate_range,
+            self.error_range_slope,
+            self.error_range_speed,
             self.target_pitch,
             self.target_pitch_gain,
             self.target_pitch_offset_speed,
@@ -165,6 +178,9 @@ impl AsParams {
         if self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0 {
             return Err("pitch_error_range and pitch_rate_range must be > 0".into());
         }
+        if self.error_range_slope < 0.0 {
+            return Err("error_range_slope must be >= 0".into());
+        }
         if self.target_pitch_gain < 0.0 {
             return Err(
                 "target_pitch_gain must be >= 0 (a faster impact never asks for less nose-up)"
@@ -188,6 +204,18 @@ impl AsParams {
                 let excess = (self.impact_speed.abs() - self.target_pitch_offset_speed).max(0.0);
                 (self.target_pitch - self.target_pitch_gain * excess).max(self.target_pitch_min)
             }
+        }
+    }
+
+    /// The pitch error at the peak of the outer sets, rad: in anti-pitch mode
+    /// with a known impact speed (`impact_speed` > 0) widened linearly below
+    /// `error_range_speed`, otherwise `pitch_error_range`.
+    pub fn error_range(&self) -> f64 {
+        let v = self.impact_speed.abs();
+        if self.mode == Mode::AntiPitch && v > 0.0 {
+            self.pitch_error_range + self.error_range_slope * (self.error_range_speed - v).max(0.0)
+        } else {
+            self.pitch_error_range
         }
     }
 
@@ -281,7 +309,7 @@ impl ActiveSuspension {
     /// The normalised nose-up moment demand for a pitch and pitch rate.
     pub fn demand_for(&self, pitch: f64, pitch_rate: f64) -> f64 {
         let p = &self.params;
-        let e = (pitch - self.target) / p.pitch_error_range;
+        let e = (pitch - self.target) / p.error_range();
         let r = pitch_rate / p.pitch_rate_range;
         self.engine.evaluate(e, r).clamp(-1.0, 1.0)
     }

@@ -39,6 +39,9 @@ mod vr {
     pub const AS_FORCE: u32 = 19; // .. 22
     pub const PITCH_TARGET: u32 = 23;
     pub const DEMAND: u32 = 24;
+    // Real parameters added later (appended: the references above stay).
+    pub const ERROR_RANGE_SLOPE: u32 = 25;
+    pub const ERROR_RANGE_SPEED: u32 = 26;
     // Integer parameters.
     pub const MODE: u32 = 0;
     pub const RULE: u32 = 1; // .. 25, row-major (error set, rate set)
@@ -149,6 +152,24 @@ fn build_description() -> ModelDescription {
             "Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead",
         )
         .min(0.0),
+        Variable::parameter(
+            "error_range_slope",
+            vr::ERROR_RANGE_SLOPE,
+            d.error_range_slope,
+            "rad.s/m",
+            &format!(
+                "Anti-pitch with impact_speed > 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default {:.2} deg per m/s)",
+                deg(d.error_range_slope)
+            ),
+        )
+        .min(0.0),
+        Variable::parameter(
+            "error_range_speed",
+            vr::ERROR_RANGE_SPEED,
+            d.error_range_speed,
+            "m/s",
+            "Anti-pitch: impact speed from which pitch_error_range applies unchanged",
+        ),
         Variable::input("pitch", vr::PITCH, 0.0, "rad", "Body pitch, positive nose down").display_unit("deg"),
         Variable::input("pitch_rate", vr::PITCH_RATE, 0.0, "rad/s", "Body pitch rate").display_unit("deg/s"),
     ];
@@ -268,6 +289,8 @@ fn params(values: &Values) -> Result<AsParams, String> {
         activation_time: values.real(vr::ACTIVATION_TIME),
         pitch_error_range: values.real(vr::PITCH_ERROR_RANGE),
         pitch_rate_range: values.real(vr::PITCH_RATE_RANGE),
+        error_range_slope: values.real(vr::ERROR_RANGE_SLOPE),
+        error_range_speed: values.real(vr::ERROR_RANGE_SPEED),
         target_pitch: values.real(vr::TARGET_PITCH),
         target_pitch_gain: values.real(vr::TARGET_PITCH_GAIN),
         target_pitch_offset_speed: values.real(vr::TARGET_PITCH_OFFSET_SPEED),
