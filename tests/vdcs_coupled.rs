@@ -86,6 +86,9 @@ fn explore_overrides(p: &mut AsParams) {
             "tmin" => p.target_pitch_min = v.to_radians(),
             "margin" => p.travel_margin = v,
             "fmax" => p.force_max = v,
+            "lead" => p.crash_lead = v,
+            "hold" => p.crash_hold = v,
+            "cmodes" => p.crash_modes = v as i32,
             "eslope" => p.error_range_slope = v.to_radians(),
             "espeed" => p.error_range_speed = v / 3.6,
             _ if k.len() == 3 && k.starts_with('r') => {

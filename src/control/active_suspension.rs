@@ -111,6 +111,20 @@ pub struct AsParams {
     /// Expected impact speed (known to the driver-assistance system that
     /// triggers the VDCS), m/s.
     pub impact_speed: f64,
+    /// Expected time of the impact after the VDCS trigger, s (the paper's
+    /// VDCS acts 1.5 s before the impact; the driver-assistance system that
+    /// triggers it knows the time to collision). 0 = unknown.
+    pub impact_time: f64,
+    /// Modes that hold a nose-up moment in the crash (`crash_modes`): full
+    /// nose-up demand from this long before `impact_time`, s, so that the
+    /// lagging actuator is at full force when the rails load.
+    pub crash_lead: f64,
+    /// ... until this long after `impact_time`, s (the crash lasts 60-80 ms;
+    /// afterwards the fuzzy engine decides again).
+    pub crash_hold: f64,
+    /// Which modes use the crash window, a bit set: 1 anti-pitch,
+    /// 2 under-pitch (3 both, 0 none).
+    pub crash_modes: i32,
     /// Rule table, see `DEFAULT_RULES`.
     pub rules: [[i32; 5]; 5],
 }
@@ -126,10 +140,11 @@ impl Default for AsParams {
             activation_time: 0.0,
             pitch_error_range: 0.5_f64.to_radians(),
             pitch_rate_range: 5.0_f64.to_radians(),
-            // 0.5 deg + 0.33 deg per m/s below 55 km/h: 3.25 deg at 25 km/h,
-            // 1.9 deg at 40, tuned on the coupled plant (docs/controllers.md).
-            error_range_slope: 0.33_f64.to_radians(),
-            error_range_speed: 55.0 / 3.6,
+            // 0.5 deg + 0.6 deg per m/s below 60 km/h: 6.3 deg at 25 km/h,
+            // 4.2 at 40, 1.2 at 55, tuned on the coupled plant
+            // (docs/controllers.md).
+            error_range_slope: 0.6_f64.to_radians(),
+            error_range_speed: 60.0 / 3.6,
             target_pitch: 0.0,
             // -(v_kmh - 8) / 21.2 deg: 0.17 deg per m/s above 8 km/h,
             // tuned on the coupled plant (docs/controllers.md).
@@ -137,6 +152,12 @@ impl Default for AsParams {
             target_pitch_offset_speed: 8.0 / 3.6,
             target_pitch_min: -4.0_f64.to_radians(),
             impact_speed: 55.0 / 3.6,
+            impact_time: 1.5,
+            // Anti-pitch only, from 10 ms before the impact to 100 ms after
+            // (docs/controllers.md: why, and why not under-pitch).
+            crash_lead: 0.01,
+            crash_hold: 0.1,
+            crash_modes: 1,
             rules: DEFAULT_RULES,
         }
     }
@@ -159,6 +180,9 @@ impl AsParams {
             self.target_pitch_offset_speed,
             self.target_pitch_min,
             self.impact_speed,
+            self.impact_time,
+            self.crash_lead,
+            self.crash_hold,
         ];
         if reals.iter().any(|x| !x.is_finite()) {
             return Err("active suspension parameters must be finite".into());
@@ -177,6 +201,15 @@ impl AsParams {
         }
         if self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0 {
             return Err("pitch_error_range and pitch_rate_range must be > 0".into());
+        }
+        if self.impact_time < 0.0 || self.crash_lead < 0.0 || self.crash_hold < 0.0 {
+            return Err("impact_time, crash_lead and crash_hold must be >= 0".into());
+        }
+        if !(0..=3).contains(&self.crash_modes) {
+            return Err(format!(
+                "crash_modes must be 0 (none), 1 (anti-pitch), 2 (under-pitch) or 3 (both), got {}",
+                self.crash_modes
+            ));
         }
         if self.error_range_slope < 0.0 {
             return Err("error_range_slope must be >= 0".into());
@@ -217,6 +250,20 @@ impl AsParams {
         } else {
             self.pitch_error_range
         }
+    }
+
+    /// Whether `time` is in the crash window, where the demand is held at full
+    /// nose-up moment.
+    pub fn in_crash_window(&self, time: f64) -> bool {
+        let mode_uses = match self.mode {
+            Mode::Passive => false,
+            Mode::AntiPitch => self.crash_modes & 1 != 0,
+            Mode::UnderPitch => self.crash_modes & 2 != 0,
+        };
+        mode_uses
+            && self.impact_time > 0.0
+            && time >= self.impact_time - self.crash_lead - 1e-12
+            && time < self.impact_time + self.crash_hold - 1e-12
     }
 
     /// The fuzzy engine of these parameters, on normalised universes.
@@ -320,7 +367,9 @@ impl ActiveSuspension {
         let p = self.params;
         let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
         let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
-        self.demand = if active && finite {
+        self.demand = if active && p.in_crash_window(time) {
+            1.0
+        } else if active && finite {
             self.demand_for(inputs.pitch, inputs.pitch_rate)
         } else {
             0.0

@@ -42,6 +42,11 @@ mod vr {
     // Real parameters added later (appended: the references above stay).
     pub const ERROR_RANGE_SLOPE: u32 = 25;
     pub const ERROR_RANGE_SPEED: u32 = 26;
+    pub const IMPACT_TIME: u32 = 27;
+    pub const CRASH_LEAD: u32 = 28;
+    pub const CRASH_HOLD: u32 = 29;
+    // Integer parameters added later.
+    pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
     pub const MODE: u32 = 0;
     pub const RULE: u32 = 1; // .. 25, row-major (error set, rate set)
@@ -170,6 +175,30 @@ fn build_description() -> ModelDescription {
             "m/s",
             "Anti-pitch: impact speed from which pitch_error_range applies unchanged",
         ),
+        Variable::parameter(
+            "impact_time",
+            vr::IMPACT_TIME,
+            d.impact_time,
+            "s",
+            "Expected time of the impact after the VDCS trigger (known to the driver-assistance system; the paper: 1.5 s); 0 = unknown, no crash window",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "crash_lead",
+            vr::CRASH_LEAD,
+            d.crash_lead,
+            "s",
+            "Crash window: full nose-up demand from this long before impact_time (the actuator lag is then at full force when the rails load)",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "crash_hold",
+            vr::CRASH_HOLD,
+            d.crash_hold,
+            "s",
+            "Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again",
+        )
+        .min(0.0),
         Variable::input("pitch", vr::PITCH, 0.0, "rad", "Body pitch, positive nose down").display_unit("deg"),
         Variable::input("pitch_rate", vr::PITCH_RATE, 0.0, "rad/s", "Body pitch rate").display_unit("deg/s"),
     ];
@@ -236,6 +265,15 @@ fn build_description() -> ModelDescription {
             );
         }
     }
+    v.push(
+        Variable::integer_parameter(
+            "crash_modes",
+            vr::CRASH_MODES,
+            d.crash_modes,
+            "Modes that hold full nose-up moment in the crash window (bit set): 0 none, 1 anti-pitch, 2 under-pitch, 3 both",
+        )
+        .range(0.0, 3.0),
+    );
     v.push(Variable::boolean_input(
         "enable",
         vr::ENABLE,
@@ -291,6 +329,10 @@ fn params(values: &Values) -> Result<AsParams, String> {
         pitch_rate_range: values.real(vr::PITCH_RATE_RANGE),
         error_range_slope: values.real(vr::ERROR_RANGE_SLOPE),
         error_range_speed: values.real(vr::ERROR_RANGE_SPEED),
+        impact_time: values.real(vr::IMPACT_TIME),
+        crash_lead: values.real(vr::CRASH_LEAD),
+        crash_hold: values.real(vr::CRASH_HOLD),
+        crash_modes: values.integer(vr::CRASH_MODES),
         target_pitch: values.real(vr::TARGET_PITCH),
         target_pitch_gain: values.real(vr::TARGET_PITCH_GAIN),
         target_pitch_offset_speed: values.real(vr::TARGET_PITCH_OFFSET_SPEED),
