@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{826e39ab-34aa-27f6-136b-47f213abff3c}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{e54f5619-7e6c-b908-8c42-7b16fd6da387}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -76,6 +76,21 @@
     </ScalarVariable>
     <ScalarVariable name="impact_speed" valueReference="11" description="Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="15.277777777777777" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="error_range_slope" valueReference="25" description="Anti-pitch with impact_speed &gt; 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default 0.60 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.010471975511965976" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="error_range_speed" valueReference="26" description="Anti-pitch: impact speed from which pitch_error_range applies unchanged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="16.666666666666668"/>
+    </ScalarVariable>
+    <ScalarVariable name="impact_time" valueReference="27" description="Expected time of the impact after the VDCS trigger (known to the driver-assistance system; the paper: 1.5 s); 0 = unknown, no crash window" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="crash_lead" valueReference="28" description="Crash window: full nose-up demand from this long before impact_time (the actuator lag is then at full force when the rails load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="crash_hold" valueReference="29" description="Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch" valueReference="12" description="Body pitch, positive nose down" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -194,26 +209,29 @@
     <ScalarVariable name="rule_ePB_rPB" valueReference="25" description="Output set (-2 NB .. 2 PB, nose-up moment positive) of the rule: pitch error is PB and pitch rate is PB" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2" min="-2" max="2"/>
     </ScalarVariable>
+    <ScalarVariable name="crash_modes" valueReference="26" description="Modes that hold full nose-up moment in the crash window (bit set): 0 none, 1 anti-pitch, 2 under-pitch, 3 both" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="3"/>
+    </ScalarVariable>
     <ScalarVariable name="enable" valueReference="0" description="Active suspension enabled (and activation_time reached); false gives zero force" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
