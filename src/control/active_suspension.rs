@@ -664,6 +664,110 @@ mod tests {
         );
     }
 
+    #[test]
+    fn anti_pitch_error_range_schedule() {
+        let base = AsParams::default();
+        let range = |mode, kmh: f64| {
+            AsParams {
+                mode,
+                impact_speed: kmh / 3.6,
+                ..base
+            }
+            .error_range()
+        };
+        // Widened linearly below error_range_speed, unchanged above it.
+        let expected =
+            base.pitch_error_range + base.error_range_slope * (base.error_range_speed - 25.0 / 3.6);
+        assert!((range(Mode::AntiPitch, 25.0) - expected).abs() < 1e-15);
+        assert!(range(Mode::AntiPitch, 25.0) > range(Mode::AntiPitch, 40.0));
+        let top = base.error_range_speed * 3.6;
+        assert_eq!(range(Mode::AntiPitch, top), base.pitch_error_range);
+        assert_eq!(range(Mode::AntiPitch, top + 30.0), base.pitch_error_range);
+        // Not in under-pitch, and not without a known impact speed.
+        assert_eq!(range(Mode::UnderPitch, 25.0), base.pitch_error_range);
+        assert_eq!(range(Mode::AntiPitch, 0.0), base.pitch_error_range);
+        // The same error asks for less moment in a milder crash.
+        let demand = |kmh: f64| {
+            ActiveSuspension::new(AsParams {
+                impact_speed: kmh / 3.6,
+                ..base
+            })
+            .unwrap()
+            .demand_for(0.4_f64.to_radians(), 0.0)
+        };
+        assert!(
+            demand(25.0) < 0.5 * demand(70.0),
+            "{} {}",
+            demand(25.0),
+            demand(70.0)
+        );
+        assert!(AsParams {
+            error_range_slope: -1e-3,
+            ..base
+        }
+        .validate()
+        .is_err());
+    }
+
+    #[test]
+    fn crash_window_holds_full_nose_up_around_the_impact() {
+        let p = AsParams::default();
+        assert!(p.crash_modes & 1 != 0 && p.crash_modes & 2 == 0);
+        let mut c = ActiveSuspension::new(p).unwrap();
+        // Level and still: no demand before the window ...
+        let before = ((p.impact_time - p.crash_lead) / 1e-3).round() as usize - 1;
+        for i in 0..before {
+            c.step(i as f64 * 1e-3, 1e-3, &level());
+        }
+        assert!(c.demand.abs() < 1e-9);
+        assert!(c.forces().iter().all(|f| f.abs() < 1.0));
+        // ... full nose-up demand inside it, whatever the measurements ...
+        let crash_end = ((p.impact_time + p.crash_hold) / 1e-3).round() as usize;
+        for i in before + 1..crash_end {
+            c.step(i as f64 * 1e-3, 1e-3, &level());
+            assert_eq!(c.demand, 1.0, "t = {}", i as f64 * 1e-3);
+        }
+        let f = c.forces();
+        assert!(
+            f[0] > 0.9 * p.force_max && f[2] < -0.9 * p.force_max,
+            "{f:?}"
+        );
+        // ... and the fuzzy engine again afterwards.
+        c.step(crash_end as f64 * 1e-3, 1e-3, &level());
+        assert!(c.demand.abs() < 1e-9);
+        // Not in under-pitch with the default modes; with bit 2 it is.
+        for (modes, expect) in [(1, false), (2, true), (3, true), (0, false)] {
+            let up = AsParams {
+                mode: Mode::UnderPitch,
+                crash_modes: modes,
+                ..p
+            };
+            assert_eq!(up.in_crash_window(p.impact_time), expect, "{modes}");
+        }
+        // Unknown impact time: no window; bad settings rejected.
+        let unknown = AsParams {
+            impact_time: 0.0,
+            ..p
+        };
+        assert!(!unknown.in_crash_window(0.0) && !unknown.in_crash_window(1.5));
+        for bad in [
+            AsParams {
+                crash_modes: 4,
+                ..p
+            },
+            AsParams {
+                crash_lead: -0.1,
+                ..p
+            },
+            AsParams {
+                impact_time: f64::NAN,
+                ..p
+            },
+        ] {
+            assert!(bad.validate().is_err());
+        }
+    }
+
     /// A pitch-plane body on the passive suspension (Table 1 stiffness and
     /// damping, two corners per axle) under a constant braking dive moment
     /// from t = 0. Returns the (min, max) pitch over the last 0.5 s of
@@ -718,14 +822,35 @@ mod tests {
             3.0,
         );
         assert!(lo > 0.5 * dive && hi < 1.5 * dive, "the dive is real");
-        // Anti-pitch: settled (no limit cycle) and close to level.
-        let (lo, hi) = pitch_plane(AsParams::default(), 2.0);
+        // Anti-pitch for a severe crash (base error range): settled (no
+        // limit cycle) and close to level. No crash here, so no crash window.
+        let severe = AsParams {
+            impact_speed: 70.0 / 3.6,
+            impact_time: 0.0,
+            ..AsParams::default()
+        };
+        let (lo, hi) = pitch_plane(severe, 2.0);
         assert!(
             hi - lo < 0.1_f64.to_radians() && hi.abs().max(lo.abs()) < 0.25 * dive,
             "anti-pitch {} .. {} deg vs dive {} deg",
             lo.to_degrees(),
             hi.to_degrees(),
             dive.to_degrees()
+        );
+        // For a mild crash the hold is softer: settled too, nose-down by
+        // more, but still well below the passive dive (slower: 3 s to settle).
+        let (mlo, mhi) = pitch_plane(
+            AsParams {
+                impact_speed: 25.0 / 3.6,
+                ..severe
+            },
+            3.0,
+        );
+        assert!(
+            mhi - mlo < 0.1_f64.to_radians() && mlo > hi && mhi < 0.75 * dive,
+            "mild anti-pitch {} .. {} deg",
+            mlo.to_degrees(),
+            mhi.to_degrees()
         );
         // Under-pitch: settled, nose-up, near the target.
         let p = AsParams {

@@ -500,6 +500,32 @@ mod tests {
     }
 
     #[test]
+    fn crash_window_and_error_range_parameters_reach_the_controller() {
+        let md = ActiveSuspension::description();
+        let mut values = Values::from_start(md);
+        values.set_integer(vr::MODE, 1);
+        values.set_real(vr::IMPACT_SPEED, 25.0 / 3.6);
+        values.set_real(vr::ERROR_RANGE_SLOPE, 0.0);
+        let m = ActiveSuspension::initialize(&values, 0.0, &mut NoLog).unwrap();
+        assert_eq!(m.ctrl.params.error_range(), m.ctrl.params.pitch_error_range);
+        // Level and still at the expected impact: full nose-up by default,
+        // nothing with the window switched off.
+        let at_impact = |modes: i32| {
+            let mut v = values.clone();
+            v.set_integer(vr::CRASH_MODES, modes);
+            let mut m = ActiveSuspension::initialize(&v, 0.0, &mut NoLog).unwrap();
+            let t = v.real(vr::IMPACT_TIME);
+            assert_eq!(m.do_step(&v, t, 1e-3, &mut NoLog), StepOutcome::Ok);
+            m.write_outputs(&mut v);
+            v.real(vr::DEMAND)
+        };
+        assert_eq!(at_impact(1), 1.0);
+        assert!(at_impact(0).abs() < 1e-9);
+        values.set_integer(vr::CRASH_MODES, 5);
+        assert!(ActiveSuspension::initialize(&values, 0.0, &mut NoLog).is_err());
+    }
+
+    #[test]
     fn mode_selects_the_case() {
         let md = ActiveSuspension::description();
         let mut values = Values::from_start(md);
