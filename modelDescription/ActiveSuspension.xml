@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{e54f5619-7e6c-b908-8c42-7b16fd6da387}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{7b7df199-56cc-d78f-52b5-30094f513c06}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -74,7 +74,7 @@
     <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_speed" valueReference="11" description="Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="impact_speed" valueReference="11" description="Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 = under-pitch schedules on the measured vehicle_speed instead, anti-pitch uses pitch_error_range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="15.277777777777777" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="error_range_slope" valueReference="25" description="Anti-pitch with impact_speed &gt; 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default 0.60 deg per m/s)" causality="parameter" variability="fixed" initial="exact">

@@ -13,6 +13,12 @@
 //!   error is large and positive and the engine saturates at the full nose-up
 //!   moment, i.e. it keeps producing a nose-up moment through the crash.
 //!
+//! Both use what the driver-assistance system that triggers the VDCS knows
+//! about the coming impact: its speed (the under-pitch target and the
+//! anti-pitch error range are scheduled on it) and its time (a short crash
+//! window of full nose-up demand, by default for anti-pitch, lets the
+//! lagging actuator meet the crash at full force).
+//!
 //! Each corner command is limited to the force limit, then cut near the
 //! travel limit in the direction that would go beyond it (the allowed force
 //! falls linearly to zero over the last `travel_margin`, so a corner sitting

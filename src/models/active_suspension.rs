@@ -154,7 +154,7 @@ fn build_description() -> ModelDescription {
             vr::IMPACT_SPEED,
             d.impact_speed,
             "m/s",
-            "Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead",
+            "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 = under-pitch schedules on the measured vehicle_speed instead, anti-pitch uses pitch_error_range",
         )
         .min(0.0),
         Variable::parameter(
