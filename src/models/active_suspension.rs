@@ -39,6 +39,14 @@ mod vr {
     pub const AS_FORCE: u32 = 19; // .. 22
     pub const PITCH_TARGET: u32 = 23;
     pub const DEMAND: u32 = 24;
+    // Real parameters added later (appended: the references above stay).
+    pub const ERROR_RANGE_SLOPE: u32 = 25;
+    pub const ERROR_RANGE_SPEED: u32 = 26;
+    pub const IMPACT_TIME: u32 = 27;
+    pub const CRASH_LEAD: u32 = 28;
+    pub const CRASH_HOLD: u32 = 29;
+    // Integer parameters added later.
+    pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
     pub const MODE: u32 = 0;
     pub const RULE: u32 = 1; // .. 25, row-major (error set, rate set)
@@ -146,7 +154,49 @@ fn build_description() -> ModelDescription {
             vr::IMPACT_SPEED,
             d.impact_speed,
             "m/s",
-            "Under-pitch: expected impact speed (known to the driver-assistance system that triggers the VDCS); 0 = schedule on the measured vehicle_speed instead",
+            "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 = under-pitch schedules on the measured vehicle_speed instead, anti-pitch uses pitch_error_range",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "error_range_slope",
+            vr::ERROR_RANGE_SLOPE,
+            d.error_range_slope,
+            "rad.s/m",
+            &format!(
+                "Anti-pitch with impact_speed > 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default {:.2} deg per m/s)",
+                deg(d.error_range_slope)
+            ),
+        )
+        .min(0.0),
+        Variable::parameter(
+            "error_range_speed",
+            vr::ERROR_RANGE_SPEED,
+            d.error_range_speed,
+            "m/s",
+            "Anti-pitch: impact speed from which pitch_error_range applies unchanged",
+        ),
+        Variable::parameter(
+            "impact_time",
+            vr::IMPACT_TIME,
+            d.impact_time,
+            "s",
+            "Expected time of the impact after the VDCS trigger (known to the driver-assistance system; the paper: 1.5 s); 0 = unknown, no crash window",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "crash_lead",
+            vr::CRASH_LEAD,
+            d.crash_lead,
+            "s",
+            "Crash window: full nose-up demand from this long before impact_time (the actuator lag is then at full force when the rails load)",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "crash_hold",
+            vr::CRASH_HOLD,
+            d.crash_hold,
+            "s",
+            "Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again",
         )
         .min(0.0),
         Variable::input("pitch", vr::PITCH, 0.0, "rad", "Body pitch, positive nose down").display_unit("deg"),
@@ -215,6 +265,15 @@ fn build_description() -> ModelDescription {
             );
         }
     }
+    v.push(
+        Variable::integer_parameter(
+            "crash_modes",
+            vr::CRASH_MODES,
+            d.crash_modes,
+            "Modes that hold full nose-up moment in the crash window (bit set): 0 none, 1 anti-pitch, 2 under-pitch, 3 both",
+        )
+        .range(0.0, 3.0),
+    );
     v.push(Variable::boolean_input(
         "enable",
         vr::ENABLE,
@@ -268,6 +327,12 @@ fn params(values: &Values) -> Result<AsParams, String> {
         activation_time: values.real(vr::ACTIVATION_TIME),
         pitch_error_range: values.real(vr::PITCH_ERROR_RANGE),
         pitch_rate_range: values.real(vr::PITCH_RATE_RANGE),
+        error_range_slope: values.real(vr::ERROR_RANGE_SLOPE),
+        error_range_speed: values.real(vr::ERROR_RANGE_SPEED),
+        impact_time: values.real(vr::IMPACT_TIME),
+        crash_lead: values.real(vr::CRASH_LEAD),
+        crash_hold: values.real(vr::CRASH_HOLD),
+        crash_modes: values.integer(vr::CRASH_MODES),
         target_pitch: values.real(vr::TARGET_PITCH),
         target_pitch_gain: values.real(vr::TARGET_PITCH_GAIN),
         target_pitch_offset_speed: values.real(vr::TARGET_PITCH_OFFSET_SPEED),
@@ -432,6 +497,32 @@ mod tests {
             m.write_outputs(&mut values);
         }
         (m, values)
+    }
+
+    #[test]
+    fn crash_window_and_error_range_parameters_reach_the_controller() {
+        let md = ActiveSuspension::description();
+        let mut values = Values::from_start(md);
+        values.set_integer(vr::MODE, 1);
+        values.set_real(vr::IMPACT_SPEED, 25.0 / 3.6);
+        values.set_real(vr::ERROR_RANGE_SLOPE, 0.0);
+        let m = ActiveSuspension::initialize(&values, 0.0, &mut NoLog).unwrap();
+        assert_eq!(m.ctrl.params.error_range(), m.ctrl.params.pitch_error_range);
+        // Level and still at the expected impact: full nose-up by default,
+        // nothing with the window switched off.
+        let at_impact = |modes: i32| {
+            let mut v = values.clone();
+            v.set_integer(vr::CRASH_MODES, modes);
+            let mut m = ActiveSuspension::initialize(&v, 0.0, &mut NoLog).unwrap();
+            let t = v.real(vr::IMPACT_TIME);
+            assert_eq!(m.do_step(&v, t, 1e-3, &mut NoLog), StepOutcome::Ok);
+            m.write_outputs(&mut v);
+            v.real(vr::DEMAND)
+        };
+        assert_eq!(at_impact(1), 1.0);
+        assert!(at_impact(0).abs() < 1e-9);
+        values.set_integer(vr::CRASH_MODES, 5);
+        assert!(ActiveSuspension::initialize(&values, 0.0, &mut NoLog).is_err());
     }
 
     #[test]
