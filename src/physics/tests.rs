@@ -11,7 +11,13 @@ fn free() -> impl FnMut(f64, &super::plant::Outputs) -> Inputs {
 
 fn dissipated(p: &Plant) -> f64 {
     let y = &p.y;
-    y[ix::E_RAIL] + y[ix::E_TYRE] + y[ix::E_DAMP] + y[ix::E_BRAKE] + y[ix::E_STOP]
+    y[ix::E_RAIL]
+        + y[ix::E_TYRE]
+        + y[ix::E_DAMP]
+        + y[ix::E_BRAKE]
+        + y[ix::E_STOP]
+        + y[ix::E_BUMPER]
+        + y[ix::E_LAT]
 }
 
 #[test]
@@ -410,4 +416,466 @@ fn bad_run_fails_without_nan() {
         Ok(pl) => assert!(pl.y.iter().all(|v| v.is_finite())),
         Err(e) => assert!(!e.is_empty()),
     }
+}
+
+#[test]
+fn every_breakpoint_is_located_not_stepped_over() {
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.3,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut seen = [0usize; 4];
+    for _ in 0..200 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        // the log holds the events of this step; the mode records the stage
+        for (_, e) in plant.core.event_log.drain(..) {
+            if let EventKind::Breakpoint(i) = e {
+                seen[i] += 1;
+            }
+        }
+    }
+    // 85 km/h crushes every rail through all its breakpoints, in order
+    assert_eq!(seen, [3, 3, 3, 3]);
+    // and each breakpoint event happened at the breakpoint: the stage of the
+    // final mode matches the largest deformation
+    for i in 0..4 {
+        let c = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+        let r = plant.core.veh.mode.rails[i];
+        assert_eq!(r.stage, c.stage_of(r.dmax));
+    }
+}
+
+#[test]
+fn event_location_is_exact_at_a_breakpoint() {
+    // stop the integration right after the first breakpoint event and check
+    // the deformation there
+    let p = VehicleParams {
+        v0: 15.0,
+        d0: 0.0,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    plant.step(Inputs::default(), 1e-4).unwrap(); // contact at t = 0
+    let first_bp = p.rail_lower.d[0];
+    let mut t_hit = None;
+    for _ in 0..100 {
+        let before = plant.clone();
+        plant.step(Inputs::default(), 1e-4).unwrap();
+        if let Some((t, _)) = plant
+            .core
+            .event_log
+            .iter()
+            .find(|(_, e)| *e == EventKind::Breakpoint(2))
+        {
+            // integrate again from `before` to exactly the event time
+            let mut b = before;
+            b.step(Inputs::default(), *t - b.t).unwrap();
+            let d = b.eval().rail_defl[2];
+            assert!(
+                (d - first_bp).abs() < 1e-7,
+                "deformation {d} at the event vs breakpoint {first_bp}"
+            );
+            t_hit = Some(*t);
+            break;
+        }
+    }
+    assert!(t_hit.is_some());
+}
+
+#[test]
+fn braking_force_reverses_with_the_velocity() {
+    // rolling backwards away from the barrier, brakes on: the tyre force
+    // pushes the car forward and slows it down
+    let p = VehicleParams {
+        v0: -5.0,
+        d0: 0.0,
+        ..Default::default()
+    };
+    let plant = run(p, 1e-3, 0.3, |_, _| Inputs {
+        brake_torque: [600.0; 4],
+        as_force: [0.0; 4],
+    })
+    .unwrap();
+    let o = plant.outputs();
+    assert!(
+        o.vehicle_speed > -5.0 && o.vehicle_speed < 0.0,
+        "speed {}",
+        o.vehicle_speed
+    );
+    assert!(o.accel_x > 0.0);
+    for k in 0..4 {
+        assert!(o.tyre_force[k] < 0.0, "wheel {k} force {}", o.tyre_force[k]);
+        assert!(o.wheel_speed[k] < 0.0);
+    }
+}
+
+#[test]
+fn front_braking_ends_when_the_crush_reaches_the_wheel() {
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.1,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let brakes = Inputs {
+        brake_torque: [1500.0, 1500.0, 600.0, 600.0],
+        as_force: [0.0; 4],
+    };
+    let mut reached = false;
+    for _ in 0..200 {
+        plant.step(brakes, 1e-3).unwrap();
+        reached |= plant
+            .core
+            .event_log
+            .iter()
+            .any(|(_, e)| *e == EventKind::WheelReached(0));
+        let o = plant.outputs();
+        if reached {
+            assert_eq!(o.tyre_force[0], 0.0);
+            assert_eq!(o.tyre_force[1], 0.0);
+            assert!(o.front_crush >= p.lb - 0.01);
+        } else {
+            assert!(o.front_crush < p.lb + 1e-6);
+        }
+    }
+    assert!(reached);
+}
+
+#[test]
+fn bump_stop_limits_the_suspension_travel() {
+    let stop = 0.06;
+    let p = VehicleParams {
+        v0: 55.0 / 3.6,
+        d0: 0.1,
+        susp_stop: stop,
+        ..Default::default()
+    };
+    let free_run = run(
+        VehicleParams {
+            susp_stop: 1.0,
+            ..p.clone()
+        },
+        1e-3,
+        0.6,
+        free(),
+    )
+    .unwrap();
+    let mut plant = Plant::new(p.clone(), 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut max_defl: f64 = 0.0;
+    for _ in 0..600 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        max_defl = max_defl.max(plant.outputs().susp_defl[0]);
+    }
+    assert!(plant
+        .core
+        .event_log
+        .iter()
+        .any(|(_, e)| *e == EventKind::BumpStop(0)));
+    // the stop's compression stays a few centimetres at most (its force
+    // carries the pitching body), while without it the front compresses far more
+    assert!(
+        max_defl > stop && max_defl < stop + 0.03,
+        "front deflection {max_defl}"
+    );
+    assert!(free_run.maxima().pitch > plant.maxima().pitch);
+}
+
+#[test]
+fn energy_balance_offset() {
+    // the rails' forces are the generalized forces of their crush (power
+    // exactly -Fs delta'), the edge's lateral reaction acts where the body
+    // has no lateral speed (roll included) and does no work, the re-catch
+    // impulse and the bumper part's losses are booked: the balance closes to
+    // 0.1 % as in the full case
+    // (the braked run also checks the brake and friction-circle bookkeeping)
+    for (v, tb) in [(40.0, 0.0), (55.0, 0.0), (85.0, 0.0), (55.0, 1500.0)] {
+        let p = VehicleParams {
+            v0: v / 3.6,
+            d0: 0.1,
+            scenario: Scenario::Offset,
+            ..Default::default()
+        };
+        let mut plant = Plant::new(p, 0.0).unwrap();
+        let e0 = plant.core.veh.mechanical_energy(&plant.y);
+        let mut worst: f64 = 0.0;
+        let brakes = Inputs {
+            brake_torque: [tb, tb, 0.4 * tb, 0.4 * tb],
+            as_force: [0.0; 4],
+        };
+        for _ in 0..1500 {
+            plant.step(brakes, 1e-3).unwrap();
+            let bal = plant.core.veh.mechanical_energy(&plant.y) + dissipated(&plant) - e0;
+            worst = worst.max(bal.abs());
+        }
+        assert!(plant.maxima().yaw > 0.1);
+        assert!(
+            worst < 1e-3 * e0,
+            "{v} km/h: offset energy balance off by {worst} J of {e0} J"
+        );
+    }
+}
+
+#[test]
+fn active_suspension_forces_settle_to_the_static_solution() {
+    // anti-pitch direction: front pushed up, rear pulled down -> nose up
+    let u = [2000.0, 2000.0, -2000.0, -2000.0];
+    let p = VehicleParams {
+        v0: 1e-3,
+        d0: 50.0,
+        ..Default::default()
+    };
+    let plant = run(p.clone(), 1e-3, 6.0, |_, _| Inputs {
+        brake_torque: [0.0; 4],
+        as_force: u,
+    })
+    .unwrap();
+    // equilibrium: sum_k (ks d_k + u_k) = 0 and sum_k x_k (ks d_k + u_k) = 0
+    // with d_k = -z + x_k theta (small angles, 2x2 linear solve)
+    let xs = [p.lf, p.lf, -p.lr, -p.lr];
+    let ks = [p.ks_f, p.ks_f, p.ks_r, p.ks_r];
+    let (mut a11, mut a12, mut a22, mut b1, mut b2) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for k in 0..4 {
+        a11 -= ks[k];
+        a12 += ks[k] * xs[k];
+        a22 += ks[k] * xs[k] * xs[k];
+        b1 -= u[k];
+        b2 -= xs[k] * u[k];
+    }
+    // [a11 a12; -a12 a22] [z; theta] = [b1; b2]
+    let det = a11 * a22 + a12 * a12;
+    let z = (b1 * a22 - a12 * b2) / det;
+    let th = (a11 * b2 + a12 * b1) / det;
+    let o = plant.outputs();
+    assert!(th < 0.0, "front up / rear down must pitch the nose up");
+    assert!(
+        (o.pitch / th - 1.0).abs() < 0.01,
+        "pitch {} vs static {th}",
+        o.pitch
+    );
+    assert!((o.z - z).abs() < 1e-3, "z {} vs static {z}", o.z);
+    assert!(o.susp_defl[0] < 0.0 && o.susp_defl[2] > 0.0);
+}
+
+/// Mean yaw-rate decay [rad/s^2] while the rear wheels are in the air and in
+/// the 0.1 s after they land; None if they never leave the ground.
+fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
+    let p = VehicleParams {
+        v0: v / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut hist = Vec::new();
+    for _ in 0..1500 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        hist.push((plant.t, plant.y[ix::WPHI]));
+    }
+    let log = &plant.core.event_log;
+    let lift = log
+        .iter()
+        .find(|(_, e)| matches!(e, EventKind::LiftOff(2) | EventKind::LiftOff(3)))?
+        .0;
+    let down = log
+        .iter()
+        .find(|(t, e)| *t > lift && matches!(e, EventKind::TouchDown(2) | EventKind::TouchDown(3)))?
+        .0;
+    let crush_end = log
+        .iter()
+        .filter(|(t, e)| matches!(e, EventKind::RailUnload(_)) && *t < lift + 0.1)
+        .map(|x| x.0)
+        .fold(0.0, f64::max);
+    let at = |t: f64| {
+        hist.iter()
+            .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
+            .unwrap()
+            .1
+    };
+    let t0 = crush_end.max(lift);
+    Some((
+        (at(t0) - at(down)) / (down - t0),
+        (at(down) - at(down + 0.1)) / 0.1,
+    ))
+}
+
+#[test]
+fn offset_yaw_decays_in_three_stages() {
+    // low speed: the rear wheels stay down, no middle stage
+    assert!(offset_yaw_stages(25.0).is_none());
+    // on the front tyres alone the yaw rate hardly changes (they sit near
+    // the instantaneous centre); it decays once the rear tyres land. 85 km/h
+    // is left out: the car has turned by more than 60 deg when the rears
+    // land, beyond what the model describes (docs/model.md 9.2)
+    for v in [40.0, 55.0, 70.0] {
+        let (air, ground) = offset_yaw_stages(v).expect("rear wheels leave the ground");
+        assert!(
+            ground > 0.0 && ground > 1.5 * air.abs(),
+            "{v} km/h: decay {air} in the air vs {ground} on the ground"
+        );
+    }
+}
+
+#[test]
+fn max_yaw_grows_faster_than_linearly_with_speed() {
+    // free rolling, left side: max yaw / impact speed rises from speed to speed
+    let p = VehicleParams::default();
+    let mut prev: Option<(f64, f64)> = None;
+    for (v, ..) in TABLE2_FREE_ROLLING {
+        let yaw = run_offset_free_rolling(&p, v, 1, 1e-3).unwrap().yaw;
+        if let Some((v0, y0)) = prev {
+            assert!(
+                yaw / v > y0 / v0,
+                "max yaw {:.2} deg at {v} km/h vs {:.2} deg at {v0} km/h: not faster than linear",
+                yaw.to_degrees(),
+                y0.to_degrees()
+            );
+        }
+        prev = Some((v, yaw));
+    }
+}
+
+#[test]
+fn barrier_edge_only_pushes_and_lets_go_after_the_crash() {
+    for side in [1, -1] {
+        let p = VehicleParams {
+            v0: 55.0 / 3.6,
+            d0: 0.05,
+            scenario: Scenario::Offset,
+            offset_side: side,
+            ..Default::default()
+        };
+        let mut plant = Plant::new(p, 0.0).unwrap();
+        plant.core.keep_log = true;
+        let mut released_at = None;
+        for _ in 0..600 {
+            plant.step(Inputs::default(), 1e-3).unwrap();
+            let e = plant.eval();
+            if plant.core.veh.mode.pivot_engaged {
+                // the side face of the edge pushes the car to the open side
+                assert!(side as f64 * e.r_lat <= 1e-6, "edge pulls: R = {}", e.r_lat);
+            } else {
+                assert_eq!(e.r_lat, 0.0);
+            }
+            if released_at.is_none() {
+                released_at = plant
+                    .core
+                    .event_log
+                    .iter()
+                    .find(|(_, k)| *k == EventKind::PivotRelease)
+                    .map(|x| x.0);
+            }
+        }
+        let tr = released_at.expect("the edge lets go");
+        let m = plant.maxima();
+        // after the crush (all rails unloaded), within 0.1 s
+        let crush_end = plant
+            .core
+            .event_log
+            .iter()
+            .filter(|(t, k)| matches!(k, EventKind::RailUnload(_)) && *t <= tr)
+            .map(|x| x.0)
+            .fold(0.0, f64::max);
+        assert!(
+            tr >= crush_end && tr - m.impact_time < 0.2,
+            "release at {tr}"
+        );
+        // the freed body keeps drifting towards the open side
+        assert!(side as f64 * plant.y[ix::VY] < 0.0);
+    }
+}
+
+#[test]
+fn tyre_forces_stay_inside_the_friction_circle() {
+    let p = VehicleParams {
+        v0: 70.0 / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let mu_max = p.mu_o.max(p.mu_lat);
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    let brakes = Inputs {
+        brake_torque: [2500.0, 2500.0, 1100.0, 1100.0],
+        as_force: [0.0; 4],
+    };
+    let mut worst_lat: f64 = 0.0;
+    for _ in 0..800 {
+        plant.step(brakes, 1e-3).unwrap();
+        let e = plant.eval();
+        for k in 0..4 {
+            let f = e.fb[k].hypot(e.flat[k]);
+            assert!(
+                f <= mu_max * e.fz[k] * (1.0 + 1e-9) + 1e-9,
+                "wheel {k}: {f} N of {} N",
+                e.fz[k]
+            );
+            worst_lat = worst_lat.max(e.flat[k].abs());
+        }
+    }
+    assert!(worst_lat > 1000.0, "the yawing car slides sideways");
+}
+
+#[test]
+fn an_input_jump_switches_the_wheel_mode_at_once() {
+    // pulling the rear corners down hard lifts the rear wheels at the very
+    // start of the step (no crossing inside the step would show it); letting
+    // go puts them back on the ground
+    let p = VehicleParams {
+        v0: 1e-3,
+        d0: 10.0,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    plant.core.keep_log = true;
+    let pull = Inputs {
+        brake_torque: [0.0; 4],
+        as_force: [0.0, 0.0, -4000.0, -4000.0],
+    };
+    plant.step(pull, 1e-3).unwrap();
+    assert!(plant.core.veh.mode.airborne[2] && plant.core.veh.mode.airborne[3]);
+    let e = plant.eval();
+    assert!(e.fz.iter().all(|&f| f >= 0.0), "{:?}", e.fz);
+    plant.step(Inputs::default(), 1e-3).unwrap();
+    assert!(!plant.core.veh.mode.airborne[2] && !plant.core.veh.mode.airborne[3]);
+    assert!(plant.eval().fz[2] > 0.0);
+}
+
+#[test]
+fn distance_to_barrier_predicts_the_contact_with_a_pitched_body() {
+    // the study's way to place the barrier: run with it out of reach, read
+    // the distance travelled at 1.5 s, then start that far away; braking
+    // pitches the body, so the upper rails touch first
+    let brakes = |_: f64, _: &super::plant::Outputs| Inputs {
+        brake_torque: [1200.0, 1200.0, 500.0, 500.0],
+        as_force: [0.0; 4],
+    };
+    let far = 1e3;
+    let p = VehicleParams {
+        v0: 25.0,
+        d0: far,
+        ..Default::default()
+    };
+    let approach = run(p.clone(), 1e-3, 1.5, brakes).unwrap();
+    let o = approach.outputs();
+    assert!(
+        o.pitch > 0.005,
+        "braking pitches the nose down: {}",
+        o.pitch
+    );
+    let d0 = far - o.distance;
+    let crash = run(VehicleParams { d0, ..p }, 1e-3, 1.6, brakes).unwrap();
+    let m = crash.maxima();
+    assert!(
+        (m.impact_time - 1.5).abs() < 1e-6,
+        "impact at {}",
+        m.impact_time
+    );
+    assert!((m.impact_speed - o.vehicle_speed).abs() < 1e-6);
 }

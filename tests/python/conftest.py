@@ -43,3 +43,44 @@ def require(path):
 @pytest.fixture
 def conformance_fmu():
     return require(CONFORMANCE_FMU)
+
+
+# ---- the study's fixtures (test_fmpy_study.py, test_ssp.py, test_third_party.py) ----
+# Its FMUs are packed into target/pytest-fmus (not fmus/) so these tests
+# never run on a stale build; set VDCS_FMUS to use a folder of built FMUs.
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "scripts"))
+
+
+def cargo(*args):
+    subprocess.run(["cargo", *args], cwd=str(ROOT), check=True)
+
+
+@pytest.fixture(scope="session")
+def fmus_dir():
+    given = os.environ.get("VDCS_FMUS")
+    if given:
+        return given
+    out = str(ROOT / "target" / "pytest-fmus")
+    cargo("build", "--release", "--lib")
+    cargo("run", "--release", "--quiet", "--bin", "package", "--", "--out", out)
+    return out
+
+
+@pytest.fixture(scope="session")
+def study_bin():
+    cargo("build", "--release", "--quiet", "--bin", "study")
+    return str(ROOT / "target" / "release" / "study")
+
+
+def run_master(study_bin, fmus_dir, out_dir, *args):
+    """Run the Rust master; returns (study.csv rows, runs.csv rows) as dicts."""
+    import csv
+    subprocess.run([study_bin, "--fmus", fmus_dir, "--out", str(out_dir), "--no-figures", *args], check=True)
+    with open(os.path.join(str(out_dir), "study.csv")) as f:
+        study = list(csv.DictReader(f))
+    with open(os.path.join(str(out_dir), "runs.csv")) as f:
+        runs = list(csv.DictReader(f))
+    return study, runs
