@@ -400,13 +400,19 @@ impl Fuzz<'_> {
         *self.fig.by_function.entry(f).or_default() += 1;
         if dt > self.fig.slowest {
             self.fig.slowest = dt;
-            self.fig.slowest_call = format!("{} {what}", self.models[self.live[i].model].id);
+            self.fig.slowest_call = format!(
+                "{} {f:?}{what}, FMI_FUZZ_ONLY={}",
+                self.models[self.live[i].model].id, self.seq
+            );
         }
         let ctx = self.ctx(&format!(
             "{} {f:?}{what} in {:?}",
             self.models[self.live[i].model].id, self.live[i].st
         ));
         let ctx = || ctx.clone();
+        if std::env::var_os("FMI_FUZZ_TRACE").is_some() {
+            eprintln!("{} -> {s} ({:.3} s)", ctx(), dt.as_secs_f64());
+        }
         assert!(
             (0..=4).contains(&s),
             "{}: status {s} is not an fmi2Status",
