@@ -156,7 +156,9 @@ impl FmuSet {
     ) -> Result<System, Error> {
         let mut slaves = Vec::new();
         for (name, fmu) in self.components(case) {
-            slaves.push(Slave::instantiate(&fmu, name, true)?);
+            let mut slave = Slave::instantiate(&fmu, name, true)?;
+            slave.log_all_but_calls()?;
+            slaves.push(slave);
         }
         let mut sys = System::new(slaves)?;
         if let Some(r) = &self.replacement {
@@ -308,12 +310,24 @@ pub fn solve_case(
     speed_kmh: f64,
     settings: &Settings,
 ) -> Result<Solution, Error> {
+    solve_case_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+}
+
+/// `solve_case`, trying `hint` first: the initial speed solved for the same
+/// case and speed in another scenario. Before the contact the scenario
+/// plays no part, so one pre-impact run at the hint normally shows it
+/// meets the tolerance; if not, the solver starts from scratch as without
+/// a hint (the hint's run is counted, nothing else of it is used).
+pub fn solve_case_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<Solution, Error> {
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let v_nominal = speed_kmh / 3.6;
-    let mut s = solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_REQUIRED, |v0| {
-        pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
-    })
-    .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
     for _ in 0..CONTACT_ITERATIONS {
         let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
         let late = t - T_IMPACT;
@@ -327,6 +341,46 @@ pub fn solve_case(
         "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
         what()
     )))
+}
+
+/// The initial-speed part of `solve_case_with_hint` (d0 = travelled distance).
+pub fn solve_speed_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<Solution, Error> {
+    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
+    let v_nominal = speed_kmh / 3.6;
+    let mut hinted = None;
+    let mut spent = 0;
+    if let Some(v0) = hint {
+        let p = pre_impact(fmus, scenario, case, speed_kmh, v0, settings)?;
+        spent = 1;
+        if (p.speed - v_nominal).abs() < SPEED_TOLERANCE {
+            hinted = Some(Solution {
+                v0,
+                d0: p.travelled,
+                speed: p.speed,
+                evaluations: 1,
+            });
+        }
+    }
+    let s = match hinted {
+        Some(s) => s,
+        None => {
+            let mut s =
+                solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_REQUIRED, |v0| {
+                    pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
+                })
+                .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+            s.evaluations += spent;
+            s
+        }
+    };
+    Ok(s)
 }
 
 /// The maxima of one run (SI units, as the plant reports them).
@@ -492,10 +546,55 @@ pub fn run(
     speed_kmh: f64,
     settings: &Settings,
 ) -> Result<RunResult, Error> {
-    let solution = solve_case(fmus, scenario, case, speed_kmh, settings)?;
-    let r = crash_run(fmus, scenario, case, speed_kmh, solution, settings)?;
-    check_impact(&r)?;
-    Ok(r)
+    run_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+}
+
+/// `run` with a hint for the initial speed (see `solve_case_with_hint`).
+pub fn run_with_hint(
+    fmus: &FmuSet,
+    scenario: Scenario,
+    case: Case,
+    speed_kmh: f64,
+    settings: &Settings,
+    hint: Option<f64>,
+) -> Result<RunResult, Error> {
+    // As solve_case_with_hint, except that once the barrier distance has
+    // been corrected the crash run itself checks the contact time: up to
+    // the contact it is the same co-simulation as `first_contact`, so a
+    // separate check run would only repeat it.
+    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
+    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
+    for i in 0..CONTACT_ITERATIONS {
+        let (t, run) = if i == 0 {
+            let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+            (t, None)
+        } else {
+            let r = crash_run(fmus, scenario, case, speed_kmh, s, settings)?;
+            if r.impact_time < 0.0 {
+                return Err(Error::new(format!(
+                    "{}: no contact with d0 = {} m",
+                    what(),
+                    s.d0
+                )));
+            }
+            (r.impact_time, Some(r))
+        };
+        let late = t - T_IMPACT;
+        if late.abs() < CONTACT_TIME_TOLERANCE {
+            let r = match run {
+                Some(r) => r,
+                None => crash_run(fmus, scenario, case, speed_kmh, s, settings)?,
+            };
+            check_impact(&r)?;
+            return Ok(r);
+        }
+        s.d0 -= s.speed * late;
+        s.evaluations += 1;
+    }
+    Err(Error::new(format!(
+        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
+        what()
+    )))
 }
 
 /// The crash run itself must show the impact the solve aimed at: first

@@ -2,9 +2,9 @@
 
 #![allow(dead_code)]
 
-use std::io::Write;
 pub mod fmi;
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vdcs_crash::fmi2::ModelEntry;
