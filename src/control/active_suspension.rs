@@ -13,6 +13,12 @@
 //!   error is large and positive and the engine saturates at the full nose-up
 //!   moment, i.e. it keeps producing a nose-up moment through the crash.
 //!
+//! Both use what the driver-assistance system that triggers the VDCS knows
+//! about the coming impact: its speed (the under-pitch target and the
+//! anti-pitch error range are scheduled on it) and its time (a short crash
+//! window of full nose-up demand, by default for anti-pitch, lets the
+//! lagging actuator meet the crash at full force).
+//!
 //! Each corner command is limited to the force limit, then cut near the
 //! travel limit in the direction that would go beyond it (the allowed force
 //! falls linearly to zero over the last `travel_margin`, so a corner sitting
@@ -93,6 +99,13 @@ pub struct AsParams {
     pub pitch_error_range: f64,
     /// Pitch rate mapped to the outer sets, rad/s.
     pub pitch_rate_range: f64,
+    /// Anti-pitch only: extra pitch error range per m/s of expected impact
+    /// speed below `error_range_speed`, rad/(m/s). Softens the hold for a
+    /// mild crash (docs/controllers.md: why).
+    pub error_range_slope: f64,
+    /// Anti-pitch only: impact speed from which `pitch_error_range` applies
+    /// unchanged, m/s.
+    pub error_range_speed: f64,
     /// Under-pitch target at or below the offset speed, rad (negative = nose up).
     pub target_pitch: f64,
     /// Extra nose-up target per m/s of expected impact speed above
@@ -104,6 +117,20 @@ pub struct AsParams {
     /// Expected impact speed (known to the driver-assistance system that
     /// triggers the VDCS), m/s.
     pub impact_speed: f64,
+    /// Expected time of the impact after the VDCS trigger, s (the paper's
+    /// VDCS acts 1.5 s before the impact; the driver-assistance system that
+    /// triggers it knows the time to collision). 0 = unknown.
+    pub impact_time: f64,
+    /// Modes that hold a nose-up moment in the crash (`crash_modes`): full
+    /// nose-up demand from this long before `impact_time`, s, so that the
+    /// lagging actuator is at full force when the rails load.
+    pub crash_lead: f64,
+    /// ... until this long after `impact_time`, s (the crash lasts 60-80 ms;
+    /// afterwards the fuzzy engine decides again).
+    pub crash_hold: f64,
+    /// Which modes use the crash window, a bit set: 1 anti-pitch,
+    /// 2 under-pitch (3 both, 0 none).
+    pub crash_modes: i32,
     /// Rule table, see `DEFAULT_RULES`.
     pub rules: [[i32; 5]; 5],
 }
@@ -119,6 +146,11 @@ impl Default for AsParams {
             activation_time: 0.0,
             pitch_error_range: 0.5_f64.to_radians(),
             pitch_rate_range: 5.0_f64.to_radians(),
+            // 0.5 deg + 0.6 deg per m/s below 60 km/h: 6.3 deg at 25 km/h,
+            // 4.2 at 40, 1.2 at 55, tuned on the coupled plant
+            // (docs/controllers.md).
+            error_range_slope: 0.6_f64.to_radians(),
+            error_range_speed: 60.0 / 3.6,
             target_pitch: 0.0,
             // -(v_kmh - 8) / 21.2 deg: 0.17 deg per m/s above 8 km/h,
             // tuned on the coupled plant (docs/controllers.md).
@@ -126,6 +158,12 @@ impl Default for AsParams {
             target_pitch_offset_speed: 8.0 / 3.6,
             target_pitch_min: -4.0_f64.to_radians(),
             impact_speed: 55.0 / 3.6,
+            impact_time: 1.5,
+            // Anti-pitch only, from 10 ms before the impact to 100 ms after
+            // (docs/controllers.md: why, and why not under-pitch).
+            crash_lead: 0.01,
+            crash_hold: 0.1,
+            crash_modes: 1,
             rules: DEFAULT_RULES,
         }
     }
@@ -141,11 +179,16 @@ impl AsParams {
             self.activation_time,
             self.pitch_error_range,
             self.pitch_rate_range,
+            self.error_range_slope,
+            self.error_range_speed,
             self.target_pitch,
             self.target_pitch_gain,
             self.target_pitch_offset_speed,
             self.target_pitch_min,
             self.impact_speed,
+            self.impact_time,
+            self.crash_lead,
+            self.crash_hold,
         ];
         if reals.iter().any(|x| !x.is_finite()) {
             return Err("active suspension parameters must be finite".into());
@@ -164,6 +207,18 @@ impl AsParams {
         }
         if self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0 {
             return Err("pitch_error_range and pitch_rate_range must be > 0".into());
+        }
+        if self.impact_time < 0.0 || self.crash_lead < 0.0 || self.crash_hold < 0.0 {
+            return Err("impact_time, crash_lead and crash_hold must be >= 0".into());
+        }
+        if !(0..=3).contains(&self.crash_modes) {
+            return Err(format!(
+                "crash_modes must be 0 (none), 1 (anti-pitch), 2 (under-pitch) or 3 (both), got {}",
+                self.crash_modes
+            ));
+        }
+        if self.error_range_slope < 0.0 {
+            return Err("error_range_slope must be >= 0".into());
         }
         if self.target_pitch_gain < 0.0 {
             return Err(
@@ -189,6 +244,32 @@ impl AsParams {
                 (self.target_pitch - self.target_pitch_gain * excess).max(self.target_pitch_min)
             }
         }
+    }
+
+    /// The pitch error at the peak of the outer sets, rad: in anti-pitch mode
+    /// with a known impact speed (`impact_speed` > 0) widened linearly below
+    /// `error_range_speed`, otherwise `pitch_error_range`.
+    pub fn error_range(&self) -> f64 {
+        let v = self.impact_speed.abs();
+        if self.mode == Mode::AntiPitch && v > 0.0 {
+            self.pitch_error_range + self.error_range_slope * (self.error_range_speed - v).max(0.0)
+        } else {
+            self.pitch_error_range
+        }
+    }
+
+    /// Whether `time` is in the crash window, where the demand is held at full
+    /// nose-up moment.
+    pub fn in_crash_window(&self, time: f64) -> bool {
+        let mode_uses = match self.mode {
+            Mode::Passive => false,
+            Mode::AntiPitch => self.crash_modes & 1 != 0,
+            Mode::UnderPitch => self.crash_modes & 2 != 0,
+        };
+        mode_uses
+            && self.impact_time > 0.0
+            && time >= self.impact_time - self.crash_lead - 1e-12
+            && time < self.impact_time + self.crash_hold - 1e-12
     }
 
     /// The fuzzy engine of these parameters, on normalised universes.
@@ -281,7 +362,7 @@ impl ActiveSuspension {
     /// The normalised nose-up moment demand for a pitch and pitch rate.
     pub fn demand_for(&self, pitch: f64, pitch_rate: f64) -> f64 {
         let p = &self.params;
-        let e = (pitch - self.target) / p.pitch_error_range;
+        let e = (pitch - self.target) / p.error_range();
         let r = pitch_rate / p.pitch_rate_range;
         self.engine.evaluate(e, r).clamp(-1.0, 1.0)
     }
@@ -292,7 +373,9 @@ impl ActiveSuspension {
         let p = self.params;
         let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
         let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
-        self.demand = if active && finite {
+        self.demand = if active && p.in_crash_window(time) {
+            1.0
+        } else if active && finite {
             self.demand_for(inputs.pitch, inputs.pitch_rate)
         } else {
             0.0
@@ -587,6 +670,110 @@ mod tests {
         );
     }
 
+    #[test]
+    fn anti_pitch_error_range_schedule() {
+        let base = AsParams::default();
+        let range = |mode, kmh: f64| {
+            AsParams {
+                mode,
+                impact_speed: kmh / 3.6,
+                ..base
+            }
+            .error_range()
+        };
+        // Widened linearly below error_range_speed, unchanged above it.
+        let expected =
+            base.pitch_error_range + base.error_range_slope * (base.error_range_speed - 25.0 / 3.6);
+        assert!((range(Mode::AntiPitch, 25.0) - expected).abs() < 1e-15);
+        assert!(range(Mode::AntiPitch, 25.0) > range(Mode::AntiPitch, 40.0));
+        let top = base.error_range_speed * 3.6;
+        assert_eq!(range(Mode::AntiPitch, top), base.pitch_error_range);
+        assert_eq!(range(Mode::AntiPitch, top + 30.0), base.pitch_error_range);
+        // Not in under-pitch, and not without a known impact speed.
+        assert_eq!(range(Mode::UnderPitch, 25.0), base.pitch_error_range);
+        assert_eq!(range(Mode::AntiPitch, 0.0), base.pitch_error_range);
+        // The same error asks for less moment in a milder crash.
+        let demand = |kmh: f64| {
+            ActiveSuspension::new(AsParams {
+                impact_speed: kmh / 3.6,
+                ..base
+            })
+            .unwrap()
+            .demand_for(0.4_f64.to_radians(), 0.0)
+        };
+        assert!(
+            demand(25.0) < 0.5 * demand(70.0),
+            "{} {}",
+            demand(25.0),
+            demand(70.0)
+        );
+        assert!(AsParams {
+            error_range_slope: -1e-3,
+            ..base
+        }
+        .validate()
+        .is_err());
+    }
+
+    #[test]
+    fn crash_window_holds_full_nose_up_around_the_impact() {
+        let p = AsParams::default();
+        assert!(p.crash_modes & 1 != 0 && p.crash_modes & 2 == 0);
+        let mut c = ActiveSuspension::new(p).unwrap();
+        // Level and still: no demand before the window ...
+        let before = ((p.impact_time - p.crash_lead) / 1e-3).round() as usize - 1;
+        for i in 0..before {
+            c.step(i as f64 * 1e-3, 1e-3, &level());
+        }
+        assert!(c.demand.abs() < 1e-9);
+        assert!(c.forces().iter().all(|f| f.abs() < 1.0));
+        // ... full nose-up demand inside it, whatever the measurements ...
+        let crash_end = ((p.impact_time + p.crash_hold) / 1e-3).round() as usize;
+        for i in before + 1..crash_end {
+            c.step(i as f64 * 1e-3, 1e-3, &level());
+            assert_eq!(c.demand, 1.0, "t = {}", i as f64 * 1e-3);
+        }
+        let f = c.forces();
+        assert!(
+            f[0] > 0.9 * p.force_max && f[2] < -0.9 * p.force_max,
+            "{f:?}"
+        );
+        // ... and the fuzzy engine again afterwards.
+        c.step(crash_end as f64 * 1e-3, 1e-3, &level());
+        assert!(c.demand.abs() < 1e-9);
+        // Not in under-pitch with the default modes; with bit 2 it is.
+        for (modes, expect) in [(1, false), (2, true), (3, true), (0, false)] {
+            let up = AsParams {
+                mode: Mode::UnderPitch,
+                crash_modes: modes,
+                ..p
+            };
+            assert_eq!(up.in_crash_window(p.impact_time), expect, "{modes}");
+        }
+        // Unknown impact time: no window; bad settings rejected.
+        let unknown = AsParams {
+            impact_time: 0.0,
+            ..p
+        };
+        assert!(!unknown.in_crash_window(0.0) && !unknown.in_crash_window(1.5));
+        for bad in [
+            AsParams {
+                crash_modes: 4,
+                ..p
+            },
+            AsParams {
+                crash_lead: -0.1,
+                ..p
+            },
+            AsParams {
+                impact_time: f64::NAN,
+                ..p
+            },
+        ] {
+            assert!(bad.validate().is_err());
+        }
+    }
+
     /// A pitch-plane body on the passive suspension (Table 1 stiffness and
     /// damping, two corners per axle) under a constant braking dive moment
     /// from t = 0. Returns the (min, max) pitch over the last 0.5 s of
@@ -641,14 +828,35 @@ mod tests {
             3.0,
         );
         assert!(lo > 0.5 * dive && hi < 1.5 * dive, "the dive is real");
-        // Anti-pitch: settled (no limit cycle) and close to level.
-        let (lo, hi) = pitch_plane(AsParams::default(), 2.0);
+        // Anti-pitch for a severe crash (base error range): settled (no
+        // limit cycle) and close to level. No crash here, so no crash window.
+        let severe = AsParams {
+            impact_speed: 70.0 / 3.6,
+            impact_time: 0.0,
+            ..AsParams::default()
+        };
+        let (lo, hi) = pitch_plane(severe, 2.0);
         assert!(
             hi - lo < 0.1_f64.to_radians() && hi.abs().max(lo.abs()) < 0.25 * dive,
             "anti-pitch {} .. {} deg vs dive {} deg",
             lo.to_degrees(),
             hi.to_degrees(),
             dive.to_degrees()
+        );
+        // For a mild crash the hold is softer: settled too, nose-down by
+        // more, but still well below the passive dive (slower: 3 s to settle).
+        let (mlo, mhi) = pitch_plane(
+            AsParams {
+                impact_speed: 25.0 / 3.6,
+                ..severe
+            },
+            3.0,
+        );
+        assert!(
+            mhi - mlo < 0.1_f64.to_radians() && mlo > hi && mhi < 0.75 * dive,
+            "mild anti-pitch {} .. {} deg",
+            mlo.to_degrees(),
+            mhi.to_degrees()
         );
         // Under-pitch: settled, nose-up, near the target.
         let p = AsParams {
