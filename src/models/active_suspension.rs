@@ -410,7 +410,7 @@ impl Model for ActiveSuspension {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::description::{Causality, VarType};
+    use crate::description::Causality;
 
     struct NoLog;
     impl Log for NoLog {
@@ -426,43 +426,14 @@ mod tests {
     }
 
     #[test]
-    fn value_references_are_dense_and_names_unique() {
-        let md = ActiveSuspension::description();
-        for t in [
-            VarType::Real,
-            VarType::Integer,
-            VarType::Boolean,
-            VarType::String,
-        ] {
-            let mut refs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
-            refs.sort();
-            assert!(
-                refs.iter().enumerate().all(|(i, &r)| r == i as u32),
-                "{t:?}: {refs:?}"
-            );
-        }
-        let mut names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
-        names.sort();
-        names.dedup();
-        assert_eq!(names.len(), md.variables.len());
-        for v in &md.variables {
-            assert!(!v.description.is_empty(), "{}", v.name);
-            if let Some(u) = &v.unit {
-                assert!(md.units.iter().any(|x| &x.name == u), "{}: {u}", v.name);
-            }
-            if let Some(du) = &v.display_unit {
-                let u = md
-                    .units
-                    .iter()
-                    .find(|x| Some(&x.name) == v.unit.as_ref())
-                    .unwrap();
-                assert!(
-                    u.display_units.iter().any(|(n, _)| n == du),
-                    "{}: {du}",
-                    v.name
-                );
-            }
-        }
+    fn description_follows_the_standard_and_project_rules() {
+        // Dense value references, unique names, units declared, every
+        // variable described, display units of their unit, ...: the same
+        // validator the packager's test runs on every model.
+        assert_eq!(
+            crate::description::validate::validate(ActiveSuspension::description()),
+            Vec::<String>::new()
+        );
     }
 
     #[test]
