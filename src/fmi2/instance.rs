@@ -292,6 +292,19 @@ impl<M: Model> Instance<M> {
     }
 
     /// Bring outputs up to date after values were set.
+    /// The snapshot inside an FMU state taken from an instance of this model.
+    fn own_snapshot<'a>(&self, s: &'a FmuState) -> Result<&'a Saved<M>, String> {
+        if s.guid != self.guid {
+            return Err(format!(
+                "the FMU state belongs to another model (GUID {})",
+                s.guid
+            ));
+        }
+        s.snapshot
+            .downcast_ref::<Saved<M>>()
+            .ok_or_else(|| "the FMU state has the wrong type".to_string())
+    }
+
     fn refresh(&mut self) -> Result<(), String> {
         if !self.s.dirty {
             return Ok(());
@@ -579,31 +592,13 @@ impl<M: Model> Component for Instance<M> {
     }
 
     fn set_fmu_state(&mut self, s: &FmuState) -> Result<Status, String> {
-        if s.guid != self.guid {
-            return Err(format!(
-                "the FMU state belongs to another model (GUID {})",
-                s.guid
-            ));
-        }
-        let saved = s
-            .snapshot
-            .downcast_ref::<Saved<M>>()
-            .ok_or("the FMU state has the wrong type")?;
+        let saved = self.own_snapshot(s)?;
         self.s = saved.clone();
         Ok(Status::Ok)
     }
 
     fn serialize_fmu_state(&self, s: &FmuState) -> Result<Vec<u8>, String> {
-        if s.guid != self.guid {
-            return Err(format!(
-                "the FMU state belongs to another model (GUID {})",
-                s.guid
-            ));
-        }
-        let saved = s
-            .snapshot
-            .downcast_ref::<Saved<M>>()
-            .ok_or("the FMU state has the wrong type")?;
+        let saved = self.own_snapshot(s)?;
         use bincode::Options;
         let payload = state_codec(usize::MAX)
             .serialize(&(&self.guid, saved))
