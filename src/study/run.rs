@@ -327,12 +327,28 @@ pub fn solve_case_with_hint(
     hint: Option<f64>,
 ) -> Result<Solution, Error> {
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
-    for _ in 0..CONTACT_ITERATIONS {
+    let s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
+    let (s, ()) = place_barrier(s, &what, |s, _| {
         let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+        Ok((t, ()))
+    })?;
+    Ok(s)
+}
+
+/// Correct the barrier distance until first contact is at T_IMPACT.
+/// `contact(s, i)` runs iteration i with the solution `s` and returns the
+/// first-contact time with whatever else that run produced, which is handed
+/// back with the solution that met the tolerance.
+fn place_barrier<T>(
+    mut s: Solution,
+    what: &dyn Fn() -> String,
+    mut contact: impl FnMut(&Solution, usize) -> Result<(f64, T), Error>,
+) -> Result<(Solution, T), Error> {
+    for i in 0..CONTACT_ITERATIONS {
+        let (t, produced) = contact(&s, i)?;
         let late = t - T_IMPACT;
         if late.abs() < CONTACT_TIME_TOLERANCE {
-            return Ok(s);
+            return Ok((s, produced));
         }
         s.d0 -= s.speed * late;
         s.evaluations += 1;
@@ -563,38 +579,28 @@ pub fn run_with_hint(
     // the contact it is the same co-simulation as `first_contact`, so a
     // separate check run would only repeat it.
     let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let mut s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
-    for i in 0..CONTACT_ITERATIONS {
-        let (t, run) = if i == 0 {
+    let s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
+    let (s, run) = place_barrier(s, &what, |s, i| {
+        if i == 0 {
             let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
-            (t, None)
-        } else {
-            let r = crash_run(fmus, scenario, case, speed_kmh, s, settings)?;
-            if r.impact_time < 0.0 {
-                return Err(Error::new(format!(
-                    "{}: no contact with d0 = {} m",
-                    what(),
-                    s.d0
-                )));
-            }
-            (r.impact_time, Some(r))
-        };
-        let late = t - T_IMPACT;
-        if late.abs() < CONTACT_TIME_TOLERANCE {
-            let r = match run {
-                Some(r) => r,
-                None => crash_run(fmus, scenario, case, speed_kmh, s, settings)?,
-            };
-            check_impact(&r)?;
-            return Ok(r);
+            return Ok((t, None));
         }
-        s.d0 -= s.speed * late;
-        s.evaluations += 1;
-    }
-    Err(Error::new(format!(
-        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
-        what()
-    )))
+        let r = crash_run(fmus, scenario, case, speed_kmh, *s, settings)?;
+        if r.impact_time < 0.0 {
+            return Err(Error::new(format!(
+                "{}: no contact with d0 = {} m",
+                what(),
+                s.d0
+            )));
+        }
+        Ok((r.impact_time, Some(r)))
+    })?;
+    let r = match run {
+        Some(r) => r,
+        None => crash_run(fmus, scenario, case, speed_kmh, s, settings)?,
+    };
+    check_impact(&r)?;
+    Ok(r)
 }
 
 /// The crash run itself must show the impact the solve aimed at: first
