@@ -11,6 +11,7 @@ use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
 use vdcs_crash::physics::plant::Outputs;
 use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
+use vdcs_crash::study::report::TABLE2;
 
 const H: f64 = 1e-3;
 const PRE_IMPACT: f64 = 1.5;
@@ -32,39 +33,12 @@ const CASES: [Case; 4] = [
     Case::UnderPitch,
 ];
 
-/// The paper's Table 2 (full frontal): per case, per speed,
-/// (crush m, decel g, pitch deg, pitch acc deg/s^2).
+/// The paper's Table 2 (full frontal), as the study's report holds it: per
+/// case, per speed, (crush m, decel g, pitch deg, pitch acc deg/s^2).
 fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
-    match case {
-        Case::FreeRolling => [
-            (0.2422, 16.5988, 3.562, 842.193),
-            (0.4388, 25.5868, 6.5493, 1645.342),
-            (0.6309, 31.8283, 9.6528, 1907.999),
-            (0.8491, 36.0064, 12.8438, 2166.181),
-            (1.0895, 39.7748, 16.3658, 2505.821),
-        ],
-        Case::Abs => [
-            (0.2306, 17.2676, 5.7222, 1127.298),
-            (0.4258, 25.4312, 10.2092, 2026.855),
-            (0.6187, 31.5362, 15.426, 2376.793),
-            (0.8397, 35.7414, 20.5462, 3275.938),
-            (1.0798, 39.6217, 26.2699, 3950.203),
-        ],
-        Case::AntiPitch => [
-            (0.2309, 17.3548, 2.7121, 851.602),
-            (0.4248, 25.8653, 5.2219, 1439.692),
-            (0.6181, 31.5831, 7.6425, 1599.415),
-            (0.8381, 35.8, 10.0766, 1755.704),
-            (1.0798, 39.6868, 12.904, 2111.722),
-        ],
-        Case::UnderPitch => [
-            (0.2309, 17.3548, 1.0553, 417.494),
-            (0.4247, 25.9496, 2.147, 940.9045),
-            (0.6177, 31.6441, 2.9148, 992.9309),
-            (0.8368, 35.8297, 3.2913, 1002.639),
-            (1.0777, 39.7053, 3.5714, 1009.241),
-        ],
-    }
+    let c = CASES.iter().position(|&x| x == case).unwrap();
+    let cell = |metric: usize, speed: usize| TABLE2[metric].2[c][speed];
+    std::array::from_fn(|k| (cell(0, k), cell(1, k), cell(2, k), cell(3, k)))
 }
 
 /// Exploration only (retuning the defaults): VDCS_AS="name=value,..."
