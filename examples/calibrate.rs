@@ -42,20 +42,43 @@ fn from_x(base: &VehicleParams, x: &[f64]) -> VehicleParams {
     p
 }
 
+/// Relative tolerance the crush error is scaled by (the 3 %, or
+/// tighter: `CALIBRATE_CRUSH_TOL=0.012` centres the free-rolling crush, which
+/// the braked cases inherit with their own offsets).
+fn crush_tolerance() -> f64 {
+    std::env::var("CALIBRATE_CRUSH_TOL").map_or(0.03, |v| v.parse().unwrap())
+}
+
+/// Same for the deceleration (`CALIBRATE_DECEL_TOL`, default 3 %).
+fn decel_tolerance() -> f64 {
+    std::env::var("CALIBRATE_DECEL_TOL").map_or(0.03, |v| v.parse().unwrap())
+}
+
 fn errors(p: &VehicleParams) -> Option<Vec<f64>> {
     let mut e = Vec::new();
     for (v, c, d, th, tha) in TABLE2_FREE_ROLLING {
         let m = run_free_rolling(p, v, 1e-3).ok()?;
-        e.push((m.crush / c - 1.0) / 0.03);
-        e.push((m.decel_g / d - 1.0) / 0.03);
+        e.push((m.crush / c - 1.0) / crush_tolerance());
+        e.push((m.decel_g / d - 1.0) / decel_tolerance());
         e.push((m.pitch.to_degrees() / th - 1.0) / 0.10);
         e.push((m.pitch_acc.to_degrees() / tha - 1.0) / 0.10);
     }
     Some(e)
 }
 
+/// A curve whose stiffness rises from one stage to the next has a bump: a
+/// peak deceleration that jumps with the crush (a braked car that stops just
+/// short of the bump decelerates 4 % less). Rejected unless
+/// CALIBRATE_ALLOW_BUMPS is set.
+fn softening(p: &VehicleParams) -> bool {
+    std::env::var("CALIBRATE_ALLOW_BUMPS").is_ok()
+        || [&p.rail_upper, &p.rail_lower]
+            .iter()
+            .all(|c| c.k.windows(2).all(|w| w[1] <= w[0]))
+}
+
 fn cost(p: &VehicleParams) -> f64 {
-    if p.e1 < 0.0 || p.e2 < 0.0 || p.validate().is_err() {
+    if p.e1 < 0.0 || p.e2 < 0.0 || p.validate().is_err() || !softening(p) {
         return 1e9;
     }
     match errors(p) {
@@ -72,7 +95,17 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(300);
-    let base = VehicleParams::default();
+    let mut base = VehicleParams::default();
+    // CALIBRATE_SPLIT=j splits stage j of both curves in two at its middle
+    // (same curve, one more stage for the fit to use).
+    if let Ok(j) = std::env::var("CALIBRATE_SPLIT") {
+        let j: usize = j.parse().unwrap();
+        for c in [&mut base.rail_upper, &mut base.rail_lower] {
+            let lo = if j == 0 { 0.0 } else { c.d[j - 1] };
+            c.d.insert(j, 0.5 * (lo + c.d[j]));
+            c.k.insert(j, c.k[j]);
+        }
+    }
     let x0 = to_x(&base);
     let n = x0.len();
     let mut simplex: Vec<Vec<f64>> = vec![x0.clone()];

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{b42a90e3-5e65-09d9-3f78-b4b2392aa8a6}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{06e405b2-11cd-5d5f-a91d-40fcbbd87297}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -343,7 +343,7 @@
     <ScalarVariable name="rail_force_lL" valueReference="92" description="Force of the lower left rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="front_crush" valueReference="93" description="Crush of the front end (full: CG line; offset: impacted rails' line)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="front_crush" valueReference="93" description="Crush of the front end: travel into the barrier since the first contact (full: CG line; offset: impacted rails' line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="intrusion" valueReference="94" description="Crush beyond the rail length la (compartment intrusion)" causality="output" variability="continuous" initial="calculated">
@@ -412,34 +412,37 @@
     <ScalarVariable name="distance_to_barrier" valueReference="115" description="Gap between the barrier and the nearest rail front, pitch included (contact when it reaches 0); after contact minus the largest rail deformation" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="max_crush" valueReference="116" description="Running maximum of front_crush (internal steps and events)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_crush" valueReference="116" description="Running maximum of front_crush while a rail is loaded (internal steps and events)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="max_decel_g" valueReference="117" description="Running maximum of decel_g" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_pitch" valueReference="118" description="Running maximum of |pitch|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch" valueReference="118" description="Running maximum of pitch (nose-down, the paper's maximum pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_pitch_acc" valueReference="119" description="Running maximum of |pitch_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch_up" valueReference="119" description="Running maximum of -pitch (nose-up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_pitch_acc" valueReference="120" description="Running maximum of |pitch_acc|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw" valueReference="120" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw" valueReference="121" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_rate" valueReference="121" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_rate" valueReference="122" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_acc" valueReference="122" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_acc" valueReference="123" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_time" valueReference="123" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_time" valueReference="124" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_speed" valueReference="124" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_speed" valueReference="125" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="energy_rails" valueReference="125" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy_rails" valueReference="126" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
@@ -518,7 +521,8 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
-      <Unknown index="131"/>
+      <Unknown index="127"/>
+      <Unknown index="132"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -579,7 +583,8 @@
       <Unknown index="124"/>
       <Unknown index="125"/>
       <Unknown index="126"/>
-      <Unknown index="131"/>
+      <Unknown index="127"/>
+      <Unknown index="132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -97,6 +97,14 @@ fn explore_abs_overrides(p: &mut AbsParams) {
 struct Controllers {
     abs: Option<Abs>,
     susp: Option<ActiveSuspension>,
+    /// Time of the last controller step (for the exploration switch below).
+    t: f64,
+}
+
+/// Exploration only: VDCS_AS_OFF_AFTER=t zeroes the active suspension's
+/// forces after t (to separate what it does during the crash).
+fn as_off_after() -> f64 {
+    std::env::var("VDCS_AS_OFF_AFTER").map_or(f64::INFINITY, |v| v.parse().unwrap())
 }
 
 impl Controllers {
@@ -120,17 +128,21 @@ impl Controllers {
             explore_overrides(&mut p);
             ActiveSuspension::new(p).unwrap()
         });
-        Controllers { abs, susp }
+        Controllers { abs, susp, t: 0.0 }
     }
 
     fn outputs(&self) -> Inputs {
         Inputs {
             brake_torque: self.abs.as_ref().map_or([0.0; 4], |a| a.torques()),
-            as_force: self.susp.as_ref().map_or([0.0; 4], |s| s.forces()),
+            as_force: match &self.susp {
+                Some(s) if self.t < as_off_after() => s.forces(),
+                _ => [0.0; 4],
+            },
         }
     }
 
     fn step(&mut self, t: f64, y: &Outputs) {
+        self.t = t + H;
         if let Some(a) = &mut self.abs {
             let u = AbsInputs {
                 vehicle_speed: y.vehicle_speed,
@@ -220,7 +232,7 @@ fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f
                 a.wheels.iter().map(|w| w.phase.code()).collect()
             });
             println!(
-                "{t:.3} v {:7.3} ax {:6.2}g crush {:.3} pitch {:6.2} acc {:7.1} as {:?} defl {:?} tb {:?} fb {:?} fz {:?} slip {:?} ph {:?}",
+                "{t:.3} v {:7.3} ax {:6.2}g crush {:.3} pitch {:6.2} acc {:7.1} as {:?} defl {:?} tb {:?} fb {:?} fz {:?} slip {:?} ph {:?} rails {:?}",
                 y.vehicle_speed,
                 y.decel_g,
                 y.front_crush,
@@ -233,6 +245,7 @@ fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f
                 y.tyre_load.map(|x| x.round()),
                 y.slip.map(|x| (x * 100.0).round() / 100.0),
                 ph,
+                y.rail_force.map(|x| (x / 1000.0).round()),
             );
         }
         plant

@@ -25,10 +25,28 @@ const USAGE: &str = "usage: study [options]
   --replaces abs|suspension   which one it replaces (default abs)
   --mapping FILE          its coupling: lines `from.var -> to.var` and `set comp.var = value`
                           (components: plant, abs, suspension); unmapped inputs couple by equal names
+  --set COMP.VAR=VALUE    set a parameter of one of the FMUs on every run that has it, last
+                          (components: plant, abs, suspension), e.g. --set abs.standstill_torque=2500
   --no-figures, --no-ssp  skip those outputs";
 
 fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
     s.split(',').map(|x| f(x.trim())).collect()
+}
+
+/// `comp.var=value` of `--set`.
+fn parse_override(s: &str) -> Result<(String, f64), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--set {s:?}: expected COMP.VAR=VALUE"))?;
+    let name = name.trim();
+    if !name.contains('.') {
+        return Err(format!("--set {s:?}: the name is component.variable"));
+    }
+    let value = value
+        .trim()
+        .parse::<f64>()
+        .map_err(|e| format!("--set {s:?}: {e}"))?;
+    Ok((name.to_string(), value))
 }
 
 fn main() -> ExitCode {
@@ -61,6 +79,7 @@ fn real_main() -> Result<(), String> {
     let mut controller: Option<PathBuf> = None;
     let mut mapping: Option<PathBuf> = None;
     let mut role = Role::Abs;
+    let mut overrides = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || {
@@ -92,6 +111,7 @@ fn real_main() -> Result<(), String> {
                     other => return Err(format!("--replaces {other:?}: abs or suspension")),
                 }
             }
+            "--set" => overrides.push(parse_override(&val()?)?),
             "--no-figures" => cfg.figures = false,
             "--no-ssp" => cfg.ssp = false,
             "-h" | "--help" => {
@@ -131,6 +151,26 @@ fn real_main() -> Result<(), String> {
         );
         fmus.replacement = Some(Replacement { role, fmu, mapping });
     }
+    for (name, _) in &overrides {
+        let (component, variable) = name.split_once('.').unwrap_or((name, ""));
+        let fmu = match component {
+            "plant" => &fmus.plant,
+            "abs" => &fmus.abs,
+            "suspension" => &fmus.suspension,
+            _ => {
+                return Err(format!(
+                    "--set {name}: components are plant, abs, suspension"
+                ))
+            }
+        };
+        if fmu.info.variable(variable).is_none() {
+            return Err(format!(
+                "--set {name}: {} has no variable {variable:?}",
+                fmu.info.model_name
+            ));
+        }
+    }
+    fmus.overrides = overrides;
     std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
     let n = cfg.jobs().len();
     println!(

@@ -232,7 +232,7 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     (
         "front_crush",
         "m",
-        "Crush of the front end (full: CG line; offset: impacted rails' line)",
+        "Crush of the front end: travel into the barrier since the first contact (full: CG line; offset: impacted rails' line)",
     ),
     (
         "intrusion",
@@ -303,10 +303,11 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     (
         "max_crush",
         "m",
-        "Running maximum of front_crush (internal steps and events)",
+        "Running maximum of front_crush while a rail is loaded (internal steps and events)",
     ),
     ("max_decel_g", "1", "Running maximum of decel_g"),
-    ("max_pitch", "rad", "Running maximum of |pitch|"),
+    ("max_pitch", "rad", "Running maximum of pitch (nose-down, the paper's maximum pitch)"),
+    ("max_pitch_up", "rad", "Running maximum of -pitch (nose-up)"),
     ("max_pitch_acc", "rad/s2", "Running maximum of |pitch_acc|"),
     ("max_yaw", "rad", "Running maximum of |yaw|"),
     ("max_yaw_rate", "rad/s", "Running maximum of |yaw_rate|"),
@@ -571,6 +572,7 @@ impl CrashPlant {
         set(Name::Plain("max_crush"), o.max.crush);
         set(Name::Plain("max_decel_g"), o.max.decel_g);
         set(Name::Plain("max_pitch"), o.max.pitch);
+        set(Name::Plain("max_pitch_up"), o.max.pitch_up);
         set(Name::Plain("max_pitch_acc"), o.max.pitch_acc);
         set(Name::Plain("max_yaw"), o.max.yaw);
         set(Name::Plain("max_yaw_rate"), o.max.yaw_rate);

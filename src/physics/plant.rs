@@ -10,12 +10,18 @@ use serde::{Deserialize, Serialize};
 /// (so they do not depend on the communication step).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Maxima {
-    /// Largest deformation of the front end (full) / impacted side (offset) [m].
+    /// Largest crush of the front end (full) / impacted side (offset) [m]:
+    /// the body's travel since the first contact, counted only while a rail
+    /// is loaded (see `Core::track`).
     pub crush: f64,
     /// Largest body deceleration [g].
     pub decel_g: f64,
-    /// Largest |pitch| [rad], |pitch acceleration| [rad/s^2].
+    /// Largest nose-down (positive) pitch [rad]: the paper's "maximum pitch".
     pub pitch: f64,
+    /// Largest nose-up pitch, as a positive number [rad] (the under-pitch
+    /// case's pre-impact attitude and every case's rebound).
+    pub pitch_up: f64,
+    /// Largest |pitch acceleration| [rad/s^2].
     pub pitch_acc: f64,
     pub yaw: f64,
     pub yaw_rate: f64,
@@ -23,6 +29,10 @@ pub struct Maxima {
     /// Time [s] and speed [m/s] at first contact; -1 before contact.
     pub impact_time: f64,
     pub impact_speed: f64,
+    /// `Vehicle::front_crush` at first contact [m]: the origin of `crush`.
+    /// Zero for a level body; a pitched body touches with its upper or lower
+    /// rails before its CG line reaches the barrier plane.
+    pub crush_origin: f64,
     /// Time of the largest pitch and of the largest pitch acceleration [s].
     pub t_pitch: f64,
     pub t_pitch_acc: f64,
@@ -34,12 +44,14 @@ impl Default for Maxima {
             crush: 0.0,
             decel_g: 0.0,
             pitch: 0.0,
+            pitch_up: 0.0,
             pitch_acc: 0.0,
             yaw: 0.0,
             yaw_rate: 0.0,
             yaw_acc: 0.0,
             impact_time: -1.0,
             impact_speed: -1.0,
+            crush_origin: 0.0,
             t_pitch: -1.0,
             t_pitch_acc: -1.0,
         }
@@ -94,20 +106,49 @@ pub struct Core {
 }
 
 impl Core {
-    fn track(&mut self, t: f64, y: &State, f: &State) {
-        let m = &mut self.max;
-        let c = self.veh.front_crush(y);
-        if c > m.crush {
-            m.crush = c;
+    /// Crush of the front end: how far the body has travelled into the
+    /// barrier since the first contact.
+    fn crush(&self, y: &State) -> f64 {
+        if self.veh.mode.contact_started {
+            self.veh.front_crush(y) - self.max.crush_origin
+        } else {
+            0.0
         }
+    }
+
+    /// First contact at state `y`: it fixes the origin of the crush.
+    fn start_contact(&mut self, t: f64, y: &State) {
+        self.max.impact_time = t;
+        self.max.impact_speed = y[ix::VX];
+        self.max.crush_origin = self.veh.front_crush(y);
+    }
+
+    /// Running maxima. The crush only counts while a rail is being crushed
+    /// (loading on its plastic curve): once every rail has unloaded (no
+    /// recoil) the structure no longer deforms, and what the body's CG line
+    /// still travels is rigid-body motion. A body pitching over its crushed
+    /// nose moves its CG forward while the rail roots move back (at 85 km/h
+    /// with the ABS: 59 mm of CG travel at 27 deg of pitch, every rail
+    /// unloaded or touching the wall again only elastically, with < 1 kN).
+    /// A rail pushed back onto its plastic curve crushes again, and the
+    /// crush counts again.
+    fn track(&mut self, t: f64, y: &State, f: &State) {
+        if self.veh.mode.rails.iter().any(|r| r.loading && !r.elastic) {
+            let c = self.crush(y);
+            if c > self.max.crush {
+                self.max.crush = c;
+            }
+        }
+        let m = &mut self.max;
         let dec = -f[ix::VX] / G;
         if dec > m.decel_g {
             m.decel_g = dec;
         }
-        if y[ix::TH].abs() > m.pitch {
-            m.pitch = y[ix::TH].abs();
+        if y[ix::TH] > m.pitch {
+            m.pitch = y[ix::TH];
             m.t_pitch = t;
         }
+        m.pitch_up = m.pitch_up.max(-y[ix::TH]);
         if f[ix::WTH].abs() > m.pitch_acc {
             m.pitch_acc = f[ix::WTH].abs();
             m.t_pitch_acc = t;
@@ -131,10 +172,7 @@ impl Hybrid<N, N_SWITCH> for Core {
         for e in &log {
             self.n_events += 1;
             match e {
-                EventKind::ContactStart => {
-                    self.max.impact_time = t;
-                    self.max.impact_speed = y[ix::VX];
-                }
+                EventKind::ContactStart => self.start_contact(t, y),
                 EventKind::LiftOff(_) => self.n_liftoff += 1,
                 EventKind::TouchDown(_) => self.n_touchdown += 1,
                 _ => {}
@@ -157,10 +195,11 @@ impl Hybrid<N, N_SWITCH> for Core {
     fn observe_step(&mut self, t0: f64, y0: &State, f0: &State, t1: f64, y1: &State, f1: &State) {
         let h = t1 - t0;
         if let Some((q, s)) = hermite_peak(y0[ix::TH], y1[ix::TH], y0[ix::WTH], y1[ix::WTH], h) {
-            if q.abs() > self.max.pitch {
-                self.max.pitch = q.abs();
+            if q > self.max.pitch {
+                self.max.pitch = q;
                 self.max.t_pitch = t0 + s * h;
             }
+            self.max.pitch_up = self.max.pitch_up.max(-q);
         }
         if let Some((q, _)) = hermite_peak(y0[ix::PHI], y1[ix::PHI], y0[ix::WPHI], y1[ix::WPHI], h)
         {
@@ -243,8 +282,8 @@ impl Plant {
                 r.stage = curve.stage_of(e.rail_defl[i]);
                 if !plant.core.veh.mode.contact_started {
                     plant.core.veh.mode.contact_started = true;
-                    plant.core.max.impact_time = t0;
-                    plant.core.max.impact_speed = plant.y[ix::VX];
+                    let y = plant.y;
+                    plant.core.start_contact(t0, &y);
                 }
                 // nothing moves sideways yet: the edge holds without an impulse
                 if plant.core.veh.offset() && !plant.core.veh.rail_via_bumper[i] {
@@ -338,8 +377,8 @@ impl Plant {
             tyre_force: e.fb,
             rail_crush: std::array::from_fn(|i| e.rail_defl[i].max(0.0)),
             rail_force: e.rail_force,
-            front_crush: v.front_crush(y).max(0.0),
-            intrusion: (v.front_crush(y) - v.p.la).max(0.0),
+            front_crush: self.core.crush(y).max(0.0),
+            intrusion: (self.core.crush(y) - v.p.la).max(0.0),
             accel_x: ax,
             decel_g: -ax / G,
             pitch: y[ix::TH],

@@ -879,3 +879,83 @@ fn distance_to_barrier_predicts_the_contact_with_a_pitched_body() {
     );
     assert!((m.impact_speed - o.vehicle_speed).abs() < 1e-6);
 }
+
+/// The crush is the body's travel since the first contact: a body held
+/// nose-up by its suspension touches with its lower rails before its CG line
+/// reaches the barrier plane, and the crush starts from 0 there.
+#[test]
+fn crush_counts_from_the_first_contact() {
+    let p = VehicleParams {
+        v0: 40.0 / 3.6,
+        d0: 0.6,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    // nose-up couple: front corners pushed up, rear pulled down
+    let up = Inputs {
+        brake_torque: [0.0; 4],
+        as_force: [2000.0, 2000.0, -2000.0, -2000.0],
+    };
+    let mut x_contact = None;
+    for _ in 0..300 {
+        plant.step(up, 1e-3).unwrap();
+        let m = *plant.maxima();
+        if m.impact_time < 0.0 {
+            assert_eq!(plant.outputs().front_crush, 0.0);
+            continue;
+        }
+        // the lower rails touched first: the CG line was short of the plane
+        assert!(m.crush_origin < -1e-3, "origin {}", m.crush_origin);
+        let x0 = *x_contact.get_or_insert_with(|| plant.y[ix::X] - plant.outputs().front_crush);
+        let travel = plant.y[ix::X] - x0;
+        if travel > 0.0 {
+            assert!((plant.outputs().front_crush - travel).abs() < 1e-9);
+        }
+    }
+    assert!(x_contact.is_some(), "no contact");
+}
+
+/// After the crash the CG line may still move towards the barrier while
+/// nothing is being crushed (the body pitching over its crushed nose with
+/// the front wheels at the barrier and the rears in the air): the maximum
+/// crush does not count that travel; it only advances while a rail loads on
+/// its plastic curve.
+#[test]
+fn crush_does_not_grow_after_the_rails_unload() {
+    // braked for about 1.5 s before an 85 km/h impact, as with the ABS:
+    // torques below the wheels' lock-up, the body dived nose-down
+    let p = VehicleParams {
+        v0: 137.0 / 3.6,
+        d0: 46.0,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    let brakes = Inputs {
+        brake_torque: [1150.0, 1150.0, 450.0, 450.0],
+        as_force: [0.0; 4],
+    };
+    let (mut coast, mut end_of_crush) = (0.0f64, None);
+    for _ in 0..2500 {
+        plant.step(brakes, 1e-3).unwrap();
+        let crushing = plant
+            .core
+            .veh
+            .mode
+            .rails
+            .iter()
+            .any(|r| r.loading && !r.elastic);
+        let m = *plant.maxima();
+        if m.impact_time < 0.0 || crushing {
+            continue;
+        }
+        let at_end = *end_of_crush.get_or_insert(m.crush);
+        assert_eq!(
+            m.crush, at_end,
+            "the maximum moved while nothing was crushed"
+        );
+        coast = coast.max(plant.outputs().front_crush - at_end);
+    }
+    assert!(end_of_crush.is_some(), "the crash did not end");
+    // the scenario does show the coast the rule is for
+    assert!(coast > 0.01, "CG line travel after the crush: {coast} m");
+}

@@ -106,6 +106,9 @@ pub struct FmuSet {
     pub abs: Arc<Fmu>,
     pub suspension: Arc<Fmu>,
     pub replacement: Option<Replacement>,
+    /// Parameter values the user sets on every run, as
+    /// (component.variable, value); set last, so they win over the case's.
+    pub overrides: Vec<(String, f64)>,
 }
 
 impl FmuSet {
@@ -115,6 +118,7 @@ impl FmuSet {
             abs: Fmu::load(&dir.join(sig::ABS_FMU))?,
             suspension: Fmu::load(&dir.join(sig::SUSPENSION_FMU))?,
             replacement: None,
+            overrides: Vec::new(),
         })
     }
 
@@ -228,6 +232,13 @@ impl FmuSet {
                 if present || port.component == sig::PLANT {
                     p.push((port.to_string(), *value));
                 }
+            }
+        }
+        let present = self.components(case);
+        for (name, value) in &self.overrides {
+            let component = name.split_once('.').map(|(c, _)| c).unwrap_or("");
+            if present.iter().any(|(n, _)| *n == component) {
+                p.push((name.clone(), *value));
             }
         }
         p
