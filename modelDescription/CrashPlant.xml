@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{06e405b2-11cd-5d5f-a91d-40fcbbd87297}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{72a0c704-4b43-d0af-20ab-df05424a765f}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -424,25 +424,28 @@
     <ScalarVariable name="max_pitch_up" valueReference="119" description="Running maximum of -pitch (nose-up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_pitch_acc" valueReference="120" description="Running maximum of |pitch_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch_acc" valueReference="120" description="Running maximum of pitch_acc (nose-down, the paper's maximum pitch acceleration)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw" valueReference="121" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_pitch_acc_up" valueReference="121" description="Running maximum of -pitch_acc (nose-up, at the release of the rails)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_yaw" valueReference="122" description="Running maximum of |yaw|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_rate" valueReference="122" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_rate" valueReference="123" description="Running maximum of |yaw_rate|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="max_yaw_acc" valueReference="123" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_yaw_acc" valueReference="124" description="Running maximum of |yaw_acc|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_time" valueReference="124" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_time" valueReference="125" description="Time of first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_speed" valueReference="125" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impact_speed" valueReference="126" description="Vehicle speed at first contact; -1 before contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="energy_rails" valueReference="126" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy_rails" valueReference="127" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
@@ -522,7 +525,8 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
-      <Unknown index="132"/>
+      <Unknown index="128"/>
+      <Unknown index="133"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -584,7 +588,8 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
-      <Unknown index="132"/>
+      <Unknown index="128"/>
+      <Unknown index="133"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -193,12 +193,24 @@ struct Row {
 /// active force that changes at a step boundary can move the tyre support
 /// across zero there (seen: a rear wheel left airborne with the suspension
 /// compressed by a metre, the car then flips over).
-fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f64, [f64; 3]) {
-    let scenario = if std::env::var("VDCS_OFFSET").is_ok() {
+/// The scenario of the exploration entry points (`table`, `trace_one`):
+/// VDCS_OFFSET set for the offset impact.
+fn env_scenario() -> Scenario {
+    if std::env::var("VDCS_OFFSET").is_ok() {
         Scenario::Offset
     } else {
         Scenario::Full
-    };
+    }
+}
+
+fn run(
+    scenario: Scenario,
+    case: Case,
+    v0: f64,
+    d0: f64,
+    impact_speed: f64,
+    t_end: f64,
+) -> (Plant, f64, [f64; 3]) {
     let p = VehicleParams {
         v0,
         d0,
@@ -262,7 +274,8 @@ fn run(case: Case, v0: f64, d0: f64, impact_speed: f64, t_end: f64) -> (Plant, f
 /// body's travel), barrier out of reach.
 fn approach(case: Case, v0: f64, impact_speed: f64) -> (f64, f64) {
     let far = 1e4;
-    let (plant, _, _) = run(case, v0, far, impact_speed, PRE_IMPACT);
+    // before the contact the scenario plays no part
+    let (plant, _, _) = run(Scenario::Full, case, v0, far, impact_speed, PRE_IMPACT);
     let defl = plant.eval().rail_defl;
     let closest = defl.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     (plant.outputs().vehicle_speed, far + closest)
@@ -271,7 +284,7 @@ fn approach(case: Case, v0: f64, impact_speed: f64) -> (f64, f64) {
 /// One case at one nominal impact speed (km/h): the initial speed is solved
 /// (secant) so that the car meets the barrier at PRE_IMPACT with the nominal
 /// speed; the gap is the distance it travels by then.
-fn crash(case: Case, kmh: f64) -> Row {
+fn crash(scenario: Scenario, case: Case, kmh: f64) -> Row {
     let v_imp = kmh / 3.6;
     let (v0, d0) = if case == Case::FreeRolling {
         (v_imp, PRE_IMPACT * v_imp)
@@ -323,7 +336,8 @@ fn crash(case: Case, kmh: f64) -> Row {
         );
         (b, approach(case, b, v_imp).1)
     };
-    let (plant, pitch_max, at_impact) = run(case, v0, d0, v_imp, PRE_IMPACT + POST_IMPACT);
+    let (plant, pitch_max, at_impact) =
+        run(scenario, case, v0, d0, v_imp, PRE_IMPACT + POST_IMPACT);
     let m = plant.maxima();
     assert!(
         (m.impact_speed - v_imp).abs() < 5e-2 && (m.impact_time - PRE_IMPACT).abs() < 1e-3,
@@ -363,7 +377,7 @@ fn trace_one() {
     };
     let (name, kmh) = spec.split_once(':').unwrap();
     let case = *CASES.iter().find(|c| format!("{c:?}") == name).unwrap();
-    let r = crash(case, kmh.parse().unwrap());
+    let r = crash(env_scenario(), case, kmh.parse().unwrap());
     println!("{r:?}");
 }
 
@@ -381,7 +395,7 @@ fn table() {
             "  km/h  v0      crush (paper, err)        decel g (paper, err)       pitch deg (paper, err)     pitch acc deg/s2 (paper, err)  at impact: pitch, rate, AS force"
         );
         for (k, kmh) in SPEEDS.iter().enumerate() {
-            let r = crash(case, *kmh);
+            let r = crash(env_scenario(), case, *kmh);
             let (c, d, p, a) = ref_rows[k];
             let e = |x: f64, y: f64| 100.0 * (x - y) / y;
             println!(
@@ -406,20 +420,21 @@ fn table() {
 }
 
 /// crash-model.md section 7: max pitch ABS > free rolling > anti-pitch >
-/// under-pitch at every speed; max pitch acceleration highest with ABS and
-/// lowest with under-pitch. Known deviation (docs/controllers.md): at
-/// 25 km/h the under-pitch pitch acceleration is a few per cent above free
-/// rolling, so "lowest" is checked from 40 km/h on. Heavy: release builds
-/// only.
+/// under-pitch at every speed and in both scenarios; max (nose-down) pitch
+/// acceleration highest with ABS and lowest with under-pitch. Heavy:
+/// release builds only.
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn orderings_of_section_7() {
-    for kmh in SPEEDS {
-        let r: Vec<Row> = CASES.iter().map(|&c| crash(c, kmh)).collect();
+    for (scenario, kmh) in [Scenario::Full, Scenario::Offset]
+        .into_iter()
+        .flat_map(|s| SPEEDS.map(|v| (s, v)))
+    {
+        let r: Vec<Row> = CASES.iter().map(|&c| crash(scenario, c, kmh)).collect();
         let (fr, abs, ap, up) = (r[0], r[1], r[2], r[3]);
         assert!(
             abs.pitch > fr.pitch && fr.pitch > ap.pitch && ap.pitch > up.pitch,
-            "{kmh} km/h max pitch: ABS {} FR {} AP {} UP {}",
+            "{scenario:?} {kmh} km/h max pitch: ABS {} FR {} AP {} UP {}",
             abs.pitch,
             fr.pitch,
             ap.pitch,
@@ -429,8 +444,8 @@ fn orderings_of_section_7() {
         let hi = accs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         let lo = accs.iter().cloned().fold(f64::INFINITY, f64::min);
         assert!(
-            abs.pitch_acc == hi && (kmh < 40.0 || up.pitch_acc == lo),
-            "{kmh} km/h max pitch acc: FR {} ABS {} AP {} UP {}",
+            abs.pitch_acc == hi && up.pitch_acc == lo,
+            "{scenario:?} {kmh} km/h max pitch acc: FR {} ABS {} AP {} UP {}",
             fr.pitch_acc,
             abs.pitch_acc,
             ap.pitch_acc,
@@ -438,7 +453,7 @@ fn orderings_of_section_7() {
         );
         // The controlled cases crush less than free rolling up to 55 km/h
         // (section 7: braking adds about 1 g while the front wheels brake).
-        if kmh <= 55.0 {
+        if scenario == Scenario::Full && kmh <= 55.0 {
             assert!(
                 abs.crush < fr.crush,
                 "{kmh} km/h crush ABS {} FR {}",

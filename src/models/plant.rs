@@ -308,7 +308,8 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     ("max_decel_g", "1", "Running maximum of decel_g"),
     ("max_pitch", "rad", "Running maximum of pitch (nose-down, the paper's maximum pitch)"),
     ("max_pitch_up", "rad", "Running maximum of -pitch (nose-up)"),
-    ("max_pitch_acc", "rad/s2", "Running maximum of |pitch_acc|"),
+    ("max_pitch_acc", "rad/s2", "Running maximum of pitch_acc (nose-down, the paper's maximum pitch acceleration)"),
+    ("max_pitch_acc_up", "rad/s2", "Running maximum of -pitch_acc (nose-up, at the release of the rails)"),
     ("max_yaw", "rad", "Running maximum of |yaw|"),
     ("max_yaw_rate", "rad/s", "Running maximum of |yaw_rate|"),
     ("max_yaw_acc", "rad/s2", "Running maximum of |yaw_acc|"),
@@ -574,6 +575,7 @@ impl CrashPlant {
         set(Name::Plain("max_pitch"), o.max.pitch);
         set(Name::Plain("max_pitch_up"), o.max.pitch_up);
         set(Name::Plain("max_pitch_acc"), o.max.pitch_acc);
+        set(Name::Plain("max_pitch_acc_up"), o.max.pitch_acc_up);
         set(Name::Plain("max_yaw"), o.max.yaw);
         set(Name::Plain("max_yaw_rate"), o.max.yaw_rate);
         set(Name::Plain("max_yaw_acc"), o.max.yaw_acc);

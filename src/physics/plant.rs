@@ -21,8 +21,14 @@ pub struct Maxima {
     /// Largest nose-up pitch, as a positive number [rad] (the under-pitch
     /// case's pre-impact attitude and every case's rebound).
     pub pitch_up: f64,
-    /// Largest |pitch acceleration| [rad/s^2].
+    /// Largest nose-down pitch acceleration [rad/s^2]: the crash's pitching
+    /// moment, peaking just before the rails release (the paper's "maximum
+    /// pitch acceleration ... at the end of the collision").
     pub pitch_acc: f64,
+    /// Largest nose-up pitch acceleration, as a positive number [rad/s^2]:
+    /// at the release, when the rails' moment vanishes and the suspension
+    /// (and, in the controlled cases, the actuators) pull the nose back up.
+    pub pitch_acc_up: f64,
     pub yaw: f64,
     pub yaw_rate: f64,
     pub yaw_acc: f64,
@@ -46,6 +52,7 @@ impl Default for Maxima {
             pitch: 0.0,
             pitch_up: 0.0,
             pitch_acc: 0.0,
+            pitch_acc_up: 0.0,
             yaw: 0.0,
             yaw_rate: 0.0,
             yaw_acc: 0.0,
@@ -149,8 +156,9 @@ impl Core {
             m.t_pitch = t;
         }
         m.pitch_up = m.pitch_up.max(-y[ix::TH]);
-        if f[ix::WTH].abs() > m.pitch_acc {
-            m.pitch_acc = f[ix::WTH].abs();
+        m.pitch_acc_up = m.pitch_acc_up.max(-f[ix::WTH]);
+        if f[ix::WTH] > m.pitch_acc {
+            m.pitch_acc = f[ix::WTH];
             m.t_pitch_acc = t;
         }
         m.yaw = m.yaw.max(y[ix::PHI].abs());
