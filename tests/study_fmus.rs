@@ -120,3 +120,67 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
     // impact: the solver needed a higher initial speed than free rolling.
     assert!(r.solution.v0 > 55.0 / 3.6 + 2.0, "v0 = {}", r.solution.v0);
 }
+
+/// The whole study (2 scenarios x 4 cases x 5 speeds) through the packed
+/// FMUs and the master, as `scripts/study.sh` runs it: the orderings of
+/// crash-model.md section 7 hold at every speed in both scenarios, and the
+/// free-rolling row of Table 2 is met through the C ABI (the physics test
+/// checks the same cells without the FMI layer). The controlled rows'
+/// cells outside the tolerances are printed, not asserted
+/// (docs/controllers.md, section 3).
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
+    use vdcs_crash::study::{checks, report::TABLE2, table::Row, Job, SPEEDS_KMH};
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let mut jobs = Vec::new();
+    for scenario in Scenario::ALL {
+        for case in Case::ALL {
+            for speed_kmh in SPEEDS_KMH {
+                jobs.push(Job {
+                    scenario,
+                    case,
+                    speed_kmh,
+                });
+            }
+        }
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let rows: Vec<Row> =
+        vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
+            .into_iter()
+            .map(|r| Row::from_run(&r.expect("every run completes")))
+            .collect();
+    let orderings = checks::orderings(&rows);
+    assert_eq!(orderings.len(), 2 * 2 * SPEEDS_KMH.len());
+    let failed: Vec<_> = orderings.iter().filter(|o| !o.holds).collect();
+    assert!(failed.is_empty(), "orderings that fail: {failed:#?}");
+    // free rolling: crush and deceleration within 3 %, pitch and pitch
+    // acceleration within 10 % (all 20 cells)
+    for (title, metric, paper) in TABLE2 {
+        let tol = if metric < 2 { 0.03 } else { 0.10 };
+        for (si, v) in SPEEDS_KMH.into_iter().enumerate() {
+            let r = rows
+                .iter()
+                .find(|r| r.scenario == "full" && r.case == "free_rolling" && r.speed_kmh == v)
+                .unwrap();
+            let e = r.values[metric] / paper[0][si] - 1.0;
+            assert!(
+                e.abs() < tol,
+                "free rolling {title} at {v} km/h: {} against {} ({:+.1} %)",
+                r.values[metric],
+                paper[0][si],
+                100.0 * e
+            );
+        }
+    }
+    let (misses, checked) =
+        checks::table2_misses(&rows, &[Case::Abs, Case::AntiPitch, Case::UnderPitch]);
+    println!(
+        "controlled rows: {} of {checked} cells inside the tolerances",
+        checked - misses.len()
+    );
+    for m in misses {
+        println!("  outside: {m:?}");
+    }
+}

@@ -5,6 +5,7 @@
 //! the paper's Table 2, the figures and one SSP file per case.
 
 pub mod cases;
+pub mod checks;
 pub mod figures;
 pub mod report;
 pub mod run;

@@ -117,6 +117,7 @@ pub fn markdown(
         s.push('\n');
     }
     s.push_str(&headline(rows));
+    s.push_str(&super::checks::markdown(rows));
     s.push_str(&offset_table(rows));
     if !failures.is_empty() {
         s.push_str("## Failed runs\n\n");
