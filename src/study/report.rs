@@ -126,6 +126,29 @@ pub fn markdown(
         }
         s.push('\n');
     }
+    let off: Vec<&RunResult> = runs
+        .iter()
+        .filter(|r| (r.impact_speed - r.speed_kmh / 3.6).abs() >= super::run::SPEED_REQUIRED)
+        .collect();
+    if !off.is_empty() {
+        s.push_str(&format!(
+            "## Runs outside the impact-speed requirement ({} m/s)\n\n\
+             The ABS staircase of v(1.5 s; v0) had no initial speed closer to the nominal; \
+             these runs are kept (limit {} m/s):\n\n",
+            super::run::SPEED_REQUIRED,
+            super::run::SPEED_USABLE
+        ));
+        for r in off {
+            s.push_str(&format!(
+                "- {} {} {} km/h: impact speed {:+.2e} m/s off\n",
+                r.scenario.name(),
+                r.case.name(),
+                r.speed_kmh,
+                r.impact_speed - r.speed_kmh / 3.6
+            ));
+        }
+        s.push('\n');
+    }
     s.push_str("## Impact conditions of every run\n\n");
     s.push_str("| scenario | case | speed (km/h) | v0 (m/s) | d0 (m) | impact time (s) | impact speed error (m/s) | end (s) | at rest |\n");
     s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
