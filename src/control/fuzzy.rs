@@ -238,27 +238,34 @@ impl Mamdani {
         }
         let n = self.resolution.max(3);
         let dy = (hi - lo) / (n - 1) as f64;
-        // Only the sets that fire take part: min(grade, 0) adds nothing to
-        // the max, so the sum is the same to the last bit, at a fraction of
-        // the cost (this runs at every communication step).
-        let firing: Vec<(&Membership, f64)> = self
-            .output
-            .sets
-            .iter()
-            .zip(&strengths)
-            .filter(|(_, &w)| w > 0.0)
-            .map(|(set, &w)| (set, w))
-            .collect();
+        // Aggregated membership on the grid. Only the sets that fire take
+        // part, each only over the grid points of its support (a set adds
+        // min(grade, w) = 0 to the max elsewhere), so every point gets the
+        // same value as the max over all sets, and the sums below are the
+        // same to the last bit, at a fraction of the cost (this runs at
+        // every communication step).
+        let mut mu = vec![0.0; n];
+        for (set, &w) in self.output.sets.iter().zip(&strengths) {
+            if w <= 0.0 {
+                continue;
+            }
+            let (a, b) = set.support();
+            // one point of margin on each side: the grade is 0 there anyway
+            let k0 = (((a - lo) / dy).floor() - 1.0).max(0.0) as usize;
+            let k1 = ((((b - lo) / dy).ceil() + 1.0).max(0.0) as usize).min(n - 1);
+            for (k, m) in mu.iter_mut().enumerate().take(k1 + 1).skip(k0) {
+                let g = set.grade(lo + dy * k as f64).min(w);
+                if g > *m {
+                    *m = g;
+                }
+            }
+        }
         let (mut area, mut moment) = (0.0, 0.0);
-        for k in 0..n {
+        for (k, &m) in mu.iter().enumerate() {
             let y = lo + dy * k as f64;
             let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 };
-            let mu = firing
-                .iter()
-                .map(|(set, w)| set.grade(y).min(*w))
-                .fold(0.0, f64::max);
-            area += w * mu;
-            moment += w * mu * y;
+            area += w * m;
+            moment += w * m * y;
         }
         if area <= 0.0 {
             0.5 * (self.output.min + self.output.max)
