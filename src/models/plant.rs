@@ -626,7 +626,10 @@ impl Model for CrashPlant {
         });
         let mut i = 0;
         self.output_values(&o, |_, x| {
-            values.set_real(vrs[i], if x.is_finite() { x } else { 0.0 });
+            // Written as computed: a non-finite value (a plant bug) is caught
+            // by the layer's check after every computation, which fails the
+            // call with the variable's name instead of handing it over.
+            values.set_real(vrs[i], x);
             i += 1;
         });
         values.set_boolean(vr::CONTACT, o.contact);
