@@ -522,7 +522,14 @@ pub struct CrashPlant {
     plant: Plant,
     negative_brake_warnings: u64,
     events_logged: usize,
+    /// The impact speed has been compared with the calibrated range.
+    impact_checked: bool,
 }
+
+/// Highest impact speed of the calibration (the paper's Table 2), km/h.
+/// Above it the rail curves run past the crush they were fitted to
+/// (1.09 m at 85 km/h, full frontal) on their last, extrapolated stage.
+pub const CALIBRATED_IMPACT_KMH: f64 = 85.0;
 
 /// Name of a Real output: a plain name or a prefix and a corner / rail.
 enum Name<'a> {
@@ -611,6 +618,7 @@ impl Model for CrashPlant {
             plant,
             negative_brake_warnings: 0,
             events_logged: 0,
+            impact_checked: false,
         })
     }
 
@@ -667,6 +675,24 @@ impl Model for CrashPlant {
             self.events_logged += 1;
             if self.events_logged <= 200 {
                 log.log(LogLevel::Info, "logEvents", &format!("t = {t:.9} s: {e:?}"));
+            }
+        }
+        let m = self.plant.maxima();
+        if !self.impact_checked && m.impact_time >= 0.0 {
+            self.impact_checked = true;
+            let kmh = m.impact_speed * 3.6;
+            // 2 % of slack: a study's nominal 85 km/h is met to 1e-3 m/s
+            if kmh > 1.02 * CALIBRATED_IMPACT_KMH {
+                log.log(
+                    LogLevel::Warning,
+                    "logWarnings",
+                    &format!(
+                        "t = {:.6} s: impact at {kmh:.1} km/h, above the {CALIBRATED_IMPACT_KMH} km/h the \
+                         rail curves were calibrated to (paper's Table 2): the crush runs on the \
+                         last, extrapolated stage of the rails; results are outside the validated range",
+                        m.impact_time
+                    ),
+                );
             }
         }
         match r {
@@ -745,6 +771,44 @@ mod tests {
         assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
             .unwrap_err()
             .contains("breakpoint"));
+    }
+
+    #[derive(Default)]
+    struct Keep(Vec<(LogLevel, String)>);
+    impl Log for Keep {
+        fn log(&mut self, l: LogLevel, _c: &str, m: &str) {
+            self.0.push((l, m.to_string()));
+        }
+    }
+
+    #[test]
+    fn an_impact_above_the_calibrated_range_is_warned_once() {
+        let md = CrashPlant::description();
+        for (kmh, warned) in [(70.0, 0), (85.0, 0), (120.0, 1)] {
+            let mut values = Values::from_start(md);
+            let v = kmh / 3.6;
+            let vr = |name: &str| {
+                md.variables
+                    .iter()
+                    .find(|x| x.name == name)
+                    .unwrap()
+                    .value_reference
+            };
+            values.set_real(vr("v0"), v);
+            values.set_real(vr("d0"), 0.05 * v);
+            let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
+            let mut log = Keep::default();
+            for k in 0..200 {
+                let t = k as f64 * 1e-3;
+                assert_eq!(m.do_step(&values, t, 1e-3, &mut log), StepOutcome::Ok);
+            }
+            let w: Vec<_> = log
+                .0
+                .iter()
+                .filter(|(l, s)| *l == LogLevel::Warning && s.contains("calibrated"))
+                .collect();
+            assert_eq!(w.len(), warned, "{kmh} km/h: {w:?}");
+        }
     }
 
     #[test]
