@@ -212,6 +212,84 @@ fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseT
     Ok(times)
 }
 
+/// Whole-run thread CPU time of the plant through the C ABI with one clock
+/// read per run (the per-step reads of `plant_abi` cost a system call each,
+/// about as much as the layer, and are the same in both paths; this removes
+/// them from the ratio): per step the same set / doStep / get as
+/// `plant_abi`, nothing else.
+fn plant_abi_whole(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, String> {
+    let fmu = &fmus.plant;
+    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let info = &fmu.info;
+    let real = |causality: &str| -> Vec<u32> {
+        info.variables
+            .iter()
+            .filter(|v| v.causality == causality && v.kind == vdcs_crash::master::VarKind::Real)
+            .map(|v| v.value_reference)
+            .collect()
+    };
+    let inputs = real("input");
+    let outputs: Vec<u32> = real("output")
+        .into_iter()
+        .filter(|&r| {
+            let name = &info
+                .variables
+                .iter()
+                .find(|v| v.value_reference == r && v.causality == "output")
+                .unwrap()
+                .name;
+            [&fmus.abs, &fmus.suspension].iter().any(|c| {
+                c.info
+                    .variable(name)
+                    .is_some_and(|w| w.causality == "input")
+            })
+        })
+        .collect();
+    let n = run::steps_to(T_END, h);
+    let mut s = Slave::instantiate(fmu, "plant", false).map_err(e)?;
+    s.set_by_name("scenario", scenario as f64).map_err(e)?;
+    s.set_by_name("v0", V0).map_err(e)?;
+    s.set_by_name("d0", 1.5 * V0).map_err(e)?;
+    s.setup_experiment(0.0, None).map_err(e)?;
+    s.enter_initialization_mode().map_err(e)?;
+    s.exit_initialization_mode().map_err(e)?;
+    let u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    let t0 = cpu_now();
+    for k in 0..n {
+        s.set_real(&inputs, &u).map_err(e)?;
+        s.do_step(k as f64 * h, h).map_err(e)?;
+        s.get_real(&outputs, &mut y).map_err(e)?;
+    }
+    let t = cpu_now() - t0;
+    std::hint::black_box(&y);
+    s.terminate().map_err(e)?;
+    Ok(t)
+}
+
+/// The direct counterpart of `plant_abi_whole`.
+fn plant_direct_whole(scenario: i32, h: f64) -> Result<Duration, String> {
+    use vdcs_crash::physics::{params, plant::Plant, vehicle::Inputs};
+    let n = run::steps_to(T_END, h);
+    let p = params::VehicleParams {
+        v0: V0,
+        d0: 1.5 * V0,
+        scenario: if scenario == 0 {
+            params::Scenario::Full
+        } else {
+            params::Scenario::Offset
+        },
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0)?;
+    let t0 = cpu_now();
+    for _ in 0..n {
+        plant.step(Inputs::default(), h).map_err(|e| e.reason)?;
+        std::hint::black_box(plant.outputs());
+    }
+    Ok(cpu_now() - t0)
+}
+
 /// The same run calling the physics directly.
 fn plant_direct(scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
     use vdcs_crash::physics::{params, plant::Plant, vehicle::Inputs};
@@ -299,9 +377,12 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
                 }
             }
         };
+        let (mut abi_whole, mut direct_whole) = (Duration::MAX, Duration::MAX);
         for _ in 0..rounds {
             faster(&mut abi, plant_abi(fmus, scenario, 1e-3, 1)?);
             faster(&mut direct, plant_direct(scenario, 1e-3, 1)?);
+            abi_whole = abi_whole.min(plant_abi_whole(fmus, scenario, 1e-3)?);
+            direct_whole = direct_whole.min(plant_direct_whole(scenario, 1e-3)?);
         }
         let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
         println!(
@@ -313,6 +394,14 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             ratio(0),
             ratio(1),
             ratio(2)
+        );
+        let steps = run::steps_to(T_END, 1e-3) as f64;
+        println!(
+            "layer {:<6} whole run, one clock read: C ABI {:7.2} us/step, direct {:7.2} us/step, ratio {:.3}",
+            scenario_name(scenario),
+            abi_whole.as_secs_f64() * 1e6 / steps,
+            direct_whole.as_secs_f64() * 1e6 / steps,
+            abi_whole.as_secs_f64() / direct_whole.as_secs_f64()
         );
     }
     Ok(())
