@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 pub struct Maxima {
     /// Largest crush of the front end (full) / impacted side (offset) [m]:
     /// the body's travel since the first contact, counted only while a rail
-    /// is loaded (see `Core::track`).
+    /// is being crushed (see `Core::track`).
     pub crush: f64,
     /// Largest body deceleration [g].
     pub decel_g: f64,
