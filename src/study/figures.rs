@@ -161,7 +161,7 @@ const PER_CASE: [(&str, &str, &str, &str, bool); 7] = [
         "deformation",
         "Front-end deformation",
         "deformation [m]",
-        "crush_m",
+        "deformation_m",
         true,
     ),
     (

@@ -49,8 +49,16 @@ pub const MAX_YAW_ACC: &str = "max_yaw_acc";
 /// Time-history columns: (CSV header, plant output, factor from the
 /// plant's SI unit to the header's unit). Columns whose variable the
 /// plant lacks are left out of the file.
+///
+/// `crush_m` is the body's travel since the first contact (it falls when
+/// the car rebounds and can rise after the crash while the body pitches
+/// over its crushed nose); `deformation_m` is the front end's deformation,
+/// the running maximum of that travel while a rail is crushed: the rails
+/// do not recoil, so it never decreases, and its end value is the table's
+/// maximum deformation.
 pub const HISTORY: &[(&str, &str, f64)] = &[
     ("crush_m", "front_crush", 1.0),
+    ("deformation_m", MAX_CRUSH, 1.0),
     ("decel_g", DECEL_G, 1.0),
     ("pitch_deg", "pitch", DEG),
     ("pitch_rate_deg_s", PITCH_RATE, DEG),
