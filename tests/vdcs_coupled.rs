@@ -381,6 +381,9 @@ fn trace_one() {
     println!("{r:?}");
 }
 
+/// Not a check: prints the Table 2 rows reached (VDCS_CASES to pick cases,
+/// VDCS_SPEEDS="60,62,..." for other impact speeds, printed without the
+/// paper's value).
 #[test]
 #[ignore]
 fn table() {
@@ -394,9 +397,13 @@ fn table() {
         println!(
             "  km/h  v0      crush (paper, err)        decel g (paper, err)       pitch deg (paper, err)     pitch acc deg/s2 (paper, err)  at impact: pitch, rate, AS force"
         );
-        for (k, kmh) in SPEEDS.iter().enumerate() {
+        let speeds: Vec<f64> = std::env::var("VDCS_SPEEDS").map_or(SPEEDS.to_vec(), |s| {
+            s.split(',').map(|x| x.parse().unwrap()).collect()
+        });
+        for kmh in &speeds {
+            let k = SPEEDS.iter().position(|v| v == kmh);
             let r = crash(env_scenario(), case, *kmh);
-            let (c, d, p, a) = ref_rows[k];
+            let (c, d, p, a) = k.map_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN), |k| ref_rows[k]);
             let e = |x: f64, y: f64| 100.0 * (x - y) / y;
             println!(
                 "  {kmh:4}  {:6.1}  {:.4} ({c:.4}, {:+5.1}%)  {:6.2} ({d:6.2}, {:+5.1}%)  {:6.2} ({p:6.2}, {:+5.1}%)  {:7.0} ({a:7.0}, {:+5.1}%)  {:+.2} {:+6.2} {:5.0}  t {:4.0} {:4.0} ms",
