@@ -184,3 +184,30 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
         println!("  outside: {m:?}");
     }
 }
+
+/// `FmuSet::overrides` (the study's `--set`) reach the FMUs: with half the
+/// tyre friction the ABS loses about half the speed before the impact.
+#[test]
+fn parameter_overrides_reach_every_run() {
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let s = settings(End::At(T_IMPACT + 0.2));
+    let dv = |fmus: &FmuSet| {
+        run::solve_case(fmus, Scenario::Full, Case::Abs, 55.0, &s)
+            .unwrap()
+            .v0
+            - 55.0 / 3.6
+    };
+    let full = dv(&fmus);
+    fmus.overrides = vec![("plant.mu_o".to_string(), 0.5)];
+    let half = dv(&fmus);
+    assert!(
+        half > 0.35 * full && half < 0.65 * full,
+        "speed lost with mu_o = 0.5: {half} m/s, with the default {full} m/s"
+    );
+    // written where the case has the component, not elsewhere
+    let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
+    assert!(p.iter().any(|(n, v)| n == "plant.mu_o" && *v == 0.5));
+    fmus.overrides = vec![("abs.slip_high".to_string(), 0.25)];
+    let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
+    assert!(!p.iter().any(|(n, _)| n == "abs.slip_high"));
+}
