@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{7b7df199-56cc-d78f-52b5-30094f513c06}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{f47d65a6-7bf6-c3b6-53b3-b294510d0d0c}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -65,11 +65,17 @@
     <ScalarVariable name="target_pitch" valueReference="7" description="Under-pitch: target pitch at or below target_pitch_offset_speed (negative = nose up); with target_pitch_gain = 0 a fixed target" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="target_pitch_gain" valueReference="8" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default 3.6/31 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="target_pitch_gain" valueReference="8" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default 0.170 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad.s/m" start="0.0029670597283903604" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="target_pitch_offset_speed" valueReference="9" description="Under-pitch: impact speed below which only target_pitch applies (default 10 km/h)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="target_pitch_offset_speed" valueReference="9" description="Under-pitch: impact speed below which only target_pitch applies (default 8 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2.2222222222222223"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch_knee_speed" valueReference="30" description="Under-pitch: knee of the target schedule (default 60 km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="16.666666666666668" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="target_pitch_gain_high" valueReference="31" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_knee_speed (default 1.00 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.017453292519943295" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
@@ -218,20 +224,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

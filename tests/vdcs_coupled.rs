@@ -58,6 +58,8 @@ fn explore_overrides(p: &mut AsParams) {
             "off" => p.target_pitch_offset_speed = v / 3.6,
             "t0" => p.target_pitch = v.to_radians(),
             "tmin" => p.target_pitch_min = v.to_radians(),
+            "knee" => p.target_pitch_knee_speed = v / 3.6,
+            "ghigh" => p.target_pitch_gain_high = v.to_radians(),
             "margin" => p.travel_margin = v,
             "fmax" => p.force_max = v,
             "lead" => p.crash_lead = v,

@@ -114,6 +114,12 @@ pub struct AsParams {
     pub target_pitch_offset_speed: f64,
     /// Most nose-up target allowed, rad.
     pub target_pitch_min: f64,
+    /// Under-pitch: knee of the target schedule, m/s; above it the target
+    /// becomes more nose-up by `target_pitch_gain_high` per m/s in addition
+    /// (docs/controllers.md: why).
+    pub target_pitch_knee_speed: f64,
+    /// Under-pitch: extra nose-up target per m/s above the knee, rad/(m/s).
+    pub target_pitch_gain_high: f64,
     /// Expected impact speed (known to the driver-assistance system that
     /// triggers the VDCS), m/s.
     pub impact_speed: f64,
@@ -157,6 +163,10 @@ impl Default for AsParams {
             target_pitch_gain: 0.17_f64.to_radians(),
             target_pitch_offset_speed: 8.0 / 3.6,
             target_pitch_min: -4.0_f64.to_radians(),
+            // Above 60 km/h the target runs beyond reach (-4 deg from
+            // 65 km/h): full authority, deterministic (docs/controllers.md).
+            target_pitch_knee_speed: 60.0 / 3.6,
+            target_pitch_gain_high: 1.0_f64.to_radians(),
             impact_speed: 55.0 / 3.6,
             impact_time: 1.5,
             // Anti-pitch only, from 10 ms before the impact to 100 ms after
@@ -185,6 +195,8 @@ impl AsParams {
             self.target_pitch_gain,
             self.target_pitch_offset_speed,
             self.target_pitch_min,
+            self.target_pitch_knee_speed,
+            self.target_pitch_gain_high,
             self.impact_speed,
             self.impact_time,
             self.crash_lead,
@@ -220,11 +232,14 @@ impl AsParams {
         if self.error_range_slope < 0.0 {
             return Err("error_range_slope must be >= 0".into());
         }
-        if self.target_pitch_gain < 0.0 {
+        if self.target_pitch_gain < 0.0 || self.target_pitch_gain_high < 0.0 {
             return Err(
-                "target_pitch_gain must be >= 0 (a faster impact never asks for less nose-up)"
+                "target_pitch_gain and target_pitch_gain_high must be >= 0 (a faster impact never asks for less nose-up)"
                     .into(),
             );
+        }
+        if self.target_pitch_knee_speed < 0.0 {
+            return Err("target_pitch_knee_speed must be >= 0 (0: no knee)".into());
         }
         if self.target_pitch_min > 0.0 {
             return Err("target_pitch_min must be <= 0".into());
@@ -240,8 +255,17 @@ impl AsParams {
         match self.mode {
             Mode::Passive | Mode::AntiPitch => 0.0,
             Mode::UnderPitch => {
-                let excess = (self.impact_speed.abs() - self.target_pitch_offset_speed).max(0.0);
-                (self.target_pitch - self.target_pitch_gain * excess).max(self.target_pitch_min)
+                let v = self.impact_speed.abs();
+                let excess = (v - self.target_pitch_offset_speed).max(0.0);
+                let above_knee = if self.target_pitch_knee_speed > 0.0 {
+                    (v - self.target_pitch_knee_speed).max(0.0)
+                } else {
+                    0.0
+                };
+                (self.target_pitch
+                    - self.target_pitch_gain * excess
+                    - self.target_pitch_gain_high * above_knee)
+                    .max(self.target_pitch_min)
             }
         }
     }
@@ -639,6 +663,7 @@ mod tests {
                 impact_speed: kmh / 3.6,
                 target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
                 target_pitch_offset_speed: 10.0 / 3.6,
+                target_pitch_knee_speed: 0.0,
                 ..AsParams::default()
             };
             assert!(
@@ -653,6 +678,22 @@ mod tests {
             ..AsParams::default()
         };
         assert_eq!(p.target(), p.target_pitch_min);
+        // the knee: by hand, -(v - 8) / 21.2 deg below 60 km/h (the default
+        // 0.17 deg per m/s above 8 km/h), 1 deg per m/s more above it
+        let at = |kmh: f64| {
+            AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                ..AsParams::default()
+            }
+            .target()
+            .to_degrees()
+        };
+        let below = |kmh: f64| -0.17 * (kmh - 8.0) / 3.6;
+        assert!((at(55.0) - below(55.0)).abs() < 1e-9);
+        assert!((at(60.0) - below(60.0)).abs() < 1e-9);
+        assert!((at(62.0) - (below(62.0) - 2.0 / 3.6)).abs() < 1e-9);
+        assert_eq!(at(70.0), -4.0);
         let fixed = AsParams {
             mode: Mode::UnderPitch,
             target_pitch_gain: 0.0,

@@ -45,6 +45,8 @@ mod vr {
     pub const IMPACT_TIME: u32 = 27;
     pub const CRASH_LEAD: u32 = 28;
     pub const CRASH_HOLD: u32 = 29;
+    pub const TARGET_PITCH_KNEE_SPEED: u32 = 30;
+    pub const TARGET_PITCH_GAIN_HIGH: u32 = 31;
     // Integer parameters added later.
     pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
@@ -130,7 +132,10 @@ fn build_description() -> ModelDescription {
             vr::TARGET_PITCH_GAIN,
             d.target_pitch_gain,
             "rad.s/m",
-            "Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default 3.6/31 deg per m/s)",
+            &format!(
+                "Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default {:.3} deg per m/s)",
+                deg(d.target_pitch_gain)
+            ),
         )
         .min(0.0),
         Variable::parameter(
@@ -138,8 +143,33 @@ fn build_description() -> ModelDescription {
             vr::TARGET_PITCH_OFFSET_SPEED,
             d.target_pitch_offset_speed,
             "m/s",
-            "Under-pitch: impact speed below which only target_pitch applies (default 10 km/h)",
+            &format!(
+                "Under-pitch: impact speed below which only target_pitch applies (default {:.0} km/h)",
+                d.target_pitch_offset_speed * 3.6
+            ),
         ),
+        Variable::parameter(
+            "target_pitch_knee_speed",
+            vr::TARGET_PITCH_KNEE_SPEED,
+            d.target_pitch_knee_speed,
+            "m/s",
+            &format!(
+                "Under-pitch: knee of the target schedule (default {:.0} km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee",
+                d.target_pitch_knee_speed * 3.6
+            ),
+        )
+        .min(0.0),
+        Variable::parameter(
+            "target_pitch_gain_high",
+            vr::TARGET_PITCH_GAIN_HIGH,
+            d.target_pitch_gain_high,
+            "rad.s/m",
+            &format!(
+                "Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_knee_speed (default {:.2} deg per m/s)",
+                deg(d.target_pitch_gain_high)
+            ),
+        )
+        .min(0.0),
         Variable::parameter(
             "target_pitch_min",
             vr::TARGET_PITCH_MIN,
@@ -337,6 +367,8 @@ fn params(values: &Values) -> Result<AsParams, String> {
         target_pitch_gain: values.real(vr::TARGET_PITCH_GAIN),
         target_pitch_offset_speed: values.real(vr::TARGET_PITCH_OFFSET_SPEED),
         target_pitch_min: values.real(vr::TARGET_PITCH_MIN),
+        target_pitch_knee_speed: values.real(vr::TARGET_PITCH_KNEE_SPEED),
+        target_pitch_gain_high: values.real(vr::TARGET_PITCH_GAIN_HIGH),
         impact_speed: values.real(vr::IMPACT_SPEED),
         rules,
     })

@@ -150,13 +150,16 @@ pub fn markdown(rows: &[Row]) -> String {
             ord.len() - failed.len(),
             ord.len()
         ));
+        let listed = !failed.is_empty();
         for o in failed {
             s.push_str(&format!(
                 "- fails: {} {} km/h, {} ({:.4}, {:.4}, {:.4}, {:.4})\n",
                 o.scenario, o.speed_kmh, o.rule, o.values[0], o.values[1], o.values[2], o.values[3]
             ));
         }
-        s.push('\n');
+        if listed {
+            s.push('\n');
+        }
     }
     if checked > 0 {
         s.push_str(&format!(
@@ -174,7 +177,9 @@ pub fn markdown(rows: &[Row]) -> String {
                 100.0 * m.error()
             ));
         }
-        s.push('\n');
+        if !misses.is_empty() {
+            s.push('\n');
+        }
     }
     s
 }
