@@ -303,7 +303,7 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
     (
         "max_crush",
         "m",
-        "Running maximum of front_crush while a rail is loaded (internal steps and events)",
+        "Front-end deformation: running maximum of front_crush while a rail is being crushed (internal steps and events); the rails do not recoil, so it never decreases",
     ),
     ("max_decel_g", "1", "Running maximum of decel_g"),
     ("max_pitch", "rad", "Running maximum of pitch (nose-down, the paper's maximum pitch)"),
