@@ -211,3 +211,34 @@ fn parameter_overrides_reach_every_run() {
     let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
     assert!(!p.iter().any(|(n, _)| n == "abs.slip_high"));
 }
+
+/// Above the under-pitch schedule's knee (60 km/h) the actuators work at
+/// full authority and the maximum pitch no longer depends on the phase of
+/// the ABS-driven pitch swing at the impact: it rises with the impact speed
+/// (before the knee, 64 -> 76 km/h went 4.06, 3.38, 3.20, 3.68, 4.23, 3.76,
+/// 2.82 deg; docs/controllers.md, section 3).
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
+    use vdcs_crash::study::Job;
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let speeds = [64.0, 68.0, 72.0, 76.0];
+    let jobs: Vec<Job> = speeds
+        .iter()
+        .map(|&speed_kmh| Job {
+            scenario: Scenario::Full,
+            case: Case::UnderPitch,
+            speed_kmh,
+        })
+        .collect();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let pitch: Vec<f64> =
+        vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
+            .into_iter()
+            .map(|r| r.expect("run").maxima.pitch.to_degrees())
+            .collect();
+    assert!(
+        pitch.windows(2).all(|w| w[1] > w[0]),
+        "max pitch at {speeds:?} km/h: {pitch:?}"
+    );
+}
