@@ -6,10 +6,11 @@
 //! of input sets), AND = min, implication = min (clipping), aggregation = max,
 //! and centroid defuzzification.
 //!
-//! The centroid is integrated numerically (trapezoidal rule on a uniform grid
-//! over the union of the output sets' supports); the aggregated membership is
-//! piecewise linear, so the error falls with the square of the grid spacing
-//! and is below 1e-4 of the output range at the default resolution.
+//! The centroid is exact: the aggregated membership is piecewise linear, with
+//! kinks only at the corners of the clipped output sets and where two of
+//! their edges cross, so it is integrated piece by piece in closed form (an
+//! earlier version summed it on an 801-point grid: 10 times the cost, and
+//! off by up to 1e-4 of the output range).
 
 use serde::{Deserialize, Serialize};
 
@@ -141,12 +142,7 @@ pub struct Mamdani {
     /// `rules[i][j]` is the output set fired by input-1 set `i` AND input-2
     /// set `j`.
     pub rules: Vec<Vec<usize>>,
-    /// Number of grid points of the centroid integration.
-    pub resolution: usize,
 }
-
-/// Default number of centroid grid points.
-pub const DEFAULT_RESOLUTION: usize = 801;
 
 impl Mamdani {
     pub fn new(
@@ -160,15 +156,9 @@ impl Mamdani {
             input2,
             output,
             rules,
-            resolution: DEFAULT_RESOLUTION,
         };
         m.validate()?;
         Ok(m)
-    }
-
-    pub fn with_resolution(mut self, resolution: usize) -> Self {
-        self.resolution = resolution.max(3);
-        self
     }
 
     fn validate(&self) -> Result<(), String> {
@@ -236,36 +226,68 @@ impl Mamdani {
         if lo >= hi {
             return 0.5 * (self.output.min + self.output.max);
         }
-        let n = self.resolution.max(3);
-        let dy = (hi - lo) / (n - 1) as f64;
-        // Aggregated membership on the grid. Only the sets that fire take
-        // part, each only over the grid points of its support (a set adds
-        // min(grade, w) = 0 to the max elsewhere), so every point gets the
-        // same value as the max over all sets, and the sums below are the
-        // same to the last bit, at a fraction of the cost (this runs at
-        // every communication step).
-        let mut mu = vec![0.0; n];
+        // Exact centroid of the aggregate (module doc): the corners of the
+        // clipped sets and the crossings of their edges cut it into straight
+        // pieces, each integrated in closed form.
+        let mut segs: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(15);
+        let mut xs: Vec<f64> = Vec::with_capacity(64);
         for (set, &w) in self.output.sets.iter().zip(&strengths) {
             if w <= 0.0 {
                 continue;
             }
-            let (a, b) = set.support();
-            // one point of margin on each side: the grade is 0 there anyway
-            let k0 = (((a - lo) / dy).floor() - 1.0).max(0.0) as usize;
-            let k1 = ((((b - lo) / dy).ceil() + 1.0).max(0.0) as usize).min(n - 1);
-            for (k, m) in mu.iter_mut().enumerate().take(k1 + 1).skip(k0) {
-                let g = set.grade(lo + dy * k as f64).min(w);
-                if g > *m {
-                    *m = g;
+            let (a, b, c, d) = match *set {
+                Membership::Triangle { a, b, c } => (a, b, b, c),
+                Membership::Trapezoid { a, b, c, d } => (a, b, c, d),
+            };
+            let w = w.min(1.0);
+            let b1 = a + w * (b - a);
+            let c1 = d - w * (d - c);
+            xs.extend([a, b1, c1, d]);
+            segs.push((a, 0.0, b1, w));
+            segs.push((b1, w, c1, w));
+            segs.push((c1, w, d, 0.0));
+        }
+        for i in 0..segs.len() {
+            for j in i + 1..segs.len() {
+                let (x1, y1, x2, y2) = segs[i];
+                let (x3, y3, x4, y4) = segs[j];
+                let (l, r) = (x1.max(x3), x2.min(x4));
+                if r <= l || x2 <= x1 || x4 <= x3 {
+                    continue;
+                }
+                let s1 = (y2 - y1) / (x2 - x1);
+                let s2 = (y4 - y3) / (x4 - x3);
+                if (s1 - s2).abs() < 1e-15 {
+                    continue;
+                }
+                let x = (y3 - y1 + s1 * x1 - s2 * x3) / (s1 - s2);
+                if x > l && x < r {
+                    xs.push(x);
                 }
             }
         }
+        xs.retain(|x| *x >= lo && *x <= hi);
+        xs.sort_by(f64::total_cmp);
+        xs.dedup();
+        let mu = |y: f64| {
+            self.output
+                .sets
+                .iter()
+                .zip(&strengths)
+                .filter(|(_, &w)| w > 0.0)
+                .map(|(set, &w)| set.grade(y).min(w))
+                .fold(0.0, f64::max)
+        };
         let (mut area, mut moment) = (0.0, 0.0);
-        for (k, &m) in mu.iter().enumerate() {
-            let y = lo + dy * k as f64;
-            let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 };
-            area += w * m;
-            moment += w * m * y;
+        let mut prev: Option<(f64, f64)> = None;
+        for &x in &xs {
+            let m = mu(x);
+            if let Some((xa, ma)) = prev {
+                let dx = x - xa;
+                area += 0.5 * (ma + m) * dx;
+                moment += dx * (ma * (2.0 * xa + x) + m * (xa + 2.0 * x)) / 6.0;
+            }
+            prev = Some((x, m));
         }
         if area <= 0.0 {
             0.5 * (self.output.min + self.output.max)
@@ -299,7 +321,6 @@ mod tests {
             pd_table(),
         )
         .unwrap()
-        .with_resolution(4001)
     }
 
     #[test]
@@ -351,7 +372,81 @@ mod tests {
         // 0.25: rising -0.5 .. -0.25, flat to 0.75, falling to 1.0.
         let m = engine();
         let y = m.evaluate(0.0, 0.25);
-        assert!((y - 0.25).abs() < 1e-6, "{y}");
+        // exact: closed-form integration of the straight pieces
+        assert!((y - 0.25).abs() < 1e-12, "{y}");
+    }
+
+    /// The closed-form centroid against a brute-force one (trapezoidal rule
+    /// on 200001 points) over inputs that fire one to four rules with
+    /// unequal strengths, trapezoidal output sets included.
+    #[test]
+    fn exact_centroid_matches_a_fine_grid() {
+        let out = Universe {
+            min: -1.0,
+            max: 1.0,
+            sets: vec![
+                Membership::Trapezoid {
+                    a: -1.5,
+                    b: -1.2,
+                    c: -0.9,
+                    d: -0.4,
+                },
+                Membership::Triangle {
+                    a: -0.8,
+                    b: -0.3,
+                    c: 0.1,
+                },
+                Membership::Triangle {
+                    a: -0.2,
+                    b: 0.0,
+                    c: 0.35,
+                },
+                Membership::Trapezoid {
+                    a: 0.1,
+                    b: 0.4,
+                    c: 0.6,
+                    d: 0.9,
+                },
+                Membership::Triangle {
+                    a: 0.5,
+                    b: 1.0,
+                    c: 1.5,
+                },
+            ],
+        };
+        let m = Mamdani::new(
+            Universe::uniform(-1.0, 1.0, 5),
+            Universe::uniform(-1.0, 1.0, 5),
+            out,
+            pd_table(),
+        )
+        .unwrap();
+        let mut k = 0;
+        for i in 0..=20 {
+            for j in 0..=20 {
+                let (x1, x2) = (-1.0 + 0.1 * i as f64 + 0.013, -1.0 + 0.1 * j as f64 - 0.007);
+                let s = m.output_strengths(x1, x2);
+                let (lo, hi) = (-1.5, 1.5);
+                let n = 200_001;
+                let dy = (hi - lo) / (n - 1) as f64;
+                let (mut area, mut moment) = (0.0, 0.0);
+                for q in 0..n {
+                    let y = lo + dy * q as f64;
+                    let w = if q == 0 || q == n - 1 { 0.5 } else { 1.0 };
+                    let mu = m.aggregate(&s, y);
+                    area += w * mu;
+                    moment += w * mu * y;
+                }
+                let brute = moment / area;
+                let exact = m.evaluate(x1, x2);
+                assert!(
+                    (exact - brute).abs() < 1e-7,
+                    "inputs ({x1}, {x2}): exact {exact}, grid {brute}"
+                );
+                k += 1;
+            }
+        }
+        assert_eq!(k, 441);
     }
 
     #[test]
@@ -367,7 +462,7 @@ mod tests {
         // area 19/32, moment 11/128, centroid 11/76.
         let m = engine();
         let y = m.evaluate(0.0, 0.125);
-        assert!((y - 11.0 / 76.0).abs() < 1e-5, "{y} vs {}", 11.0 / 76.0);
+        assert!((y - 11.0 / 76.0).abs() < 1e-12, "{y} vs {}", 11.0 / 76.0);
     }
 
     #[test]
