@@ -66,8 +66,63 @@ pub struct System {
     connections: Vec<(Port, Port)>,
     resolved: Vec<Resolved>,
     buffer: Vec<f64>,
+    /// The Real connections grouped by slave, built on the first exchange
+    /// after a change of the connections.
+    plan: Option<Plan>,
     first_inputs: FirstInputs,
     steps_done: u64,
+}
+
+/// The exchange grouped by slave: one fmi2GetReal per source and one
+/// fmi2SetReal per destination for all Real connections (the 3-FMU study
+/// makes 6 calls per step instead of 40); Integer and Boolean connections
+/// go one by one. The same values reach the same inputs either way: every
+/// read comes before every write.
+struct Plan {
+    /// (slave, value references, buffer slot of each).
+    gets: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    sets: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    /// Connections that are not Real: indices into `resolved`.
+    others: Vec<usize>,
+    scratch: Vec<f64>,
+}
+
+impl Plan {
+    fn of(resolved: &[Resolved]) -> Plan {
+        let mut gets: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
+        let mut sets: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
+        let mut others = Vec::new();
+        let group = |groups: &mut Vec<(usize, Vec<u32>, Vec<usize>)>, slave, vr, k| match groups
+            .iter_mut()
+            .find(|g| g.0 == slave)
+        {
+            Some(g) => {
+                g.1.push(vr);
+                g.2.push(k);
+            }
+            None => groups.push((slave, vec![vr], vec![k])),
+        };
+        for (k, c) in resolved.iter().enumerate() {
+            if c.from_var.kind == VarKind::Real {
+                group(&mut gets, c.from, c.from_var.value_reference, k);
+                group(&mut sets, c.to, c.to_var.value_reference, k);
+            } else {
+                others.push(k);
+            }
+        }
+        let widest = gets
+            .iter()
+            .chain(&sets)
+            .map(|g| g.1.len())
+            .max()
+            .unwrap_or(0);
+        Plan {
+            gets,
+            sets,
+            others,
+            scratch: vec![0.0; widest],
+        }
+    }
 }
 
 impl System {
@@ -82,6 +137,7 @@ impl System {
             connections: Vec::new(),
             resolved: Vec::new(),
             buffer: Vec::new(),
+            plan: None,
             first_inputs: FirstInputs::Outputs,
             steps_done: 0,
         })
@@ -147,6 +203,7 @@ impl System {
             to_var: tv,
         });
         self.buffer.push(0.0);
+        self.plan = None;
         Ok(())
     }
 
@@ -240,14 +297,31 @@ impl System {
     /// write).
     pub fn exchange(&mut self) -> Result<(), Error> {
         let zero = self.steps_done == 0 && self.first_inputs == FirstInputs::Zero;
-        for (k, c) in self.resolved.iter().enumerate() {
-            self.buffer[k] = if zero {
-                0.0
-            } else {
-                self.slaves[c.from].get_as_f64(&c.from_var)?
-            };
+        let plan = self.plan.get_or_insert_with(|| Plan::of(&self.resolved));
+        if zero {
+            self.buffer.fill(0.0);
+        } else {
+            for (slave, vrs, slots) in &plan.gets {
+                let out = &mut plan.scratch[..vrs.len()];
+                self.slaves[*slave].get_real(vrs, out)?;
+                for (x, &k) in out.iter().zip(slots) {
+                    self.buffer[k] = *x;
+                }
+            }
+            for &k in &plan.others {
+                let c = &self.resolved[k];
+                self.buffer[k] = self.slaves[c.from].get_as_f64(&c.from_var)?;
+            }
         }
-        for (k, c) in self.resolved.iter().enumerate() {
+        for (slave, vrs, slots) in &plan.sets {
+            let values = &mut plan.scratch[..vrs.len()];
+            for (x, &k) in values.iter_mut().zip(slots) {
+                *x = self.buffer[k];
+            }
+            self.slaves[*slave].set_real(vrs, values)?;
+        }
+        for &k in &plan.others {
+            let c = &self.resolved[k];
             self.slaves[c.to].set_from_f64(&c.to_var, self.buffer[k])?;
         }
         Ok(())

@@ -259,7 +259,7 @@ impl Vehicle {
     /// Crush of the front face at lateral body position `yl` (positive once
     /// the face is through the barrier plane); pitch ignored (face = bumper).
     pub fn face_crush(&self, y: &State, yl: f64) -> f64 {
-        let (s, c) = y[ix::PHI].sin_cos();
+        let (s, c) = sin_cos(y[ix::PHI]);
         y[ix::X] + self.p.l_front() * c - yl * s
     }
 
@@ -416,7 +416,7 @@ impl Vehicle {
                 tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k]
             };
             e.fb[k] = fb;
-            let tb = self.inputs.brake_torque[k].max(0.0) * (omega / p.brake_omega_eps).tanh();
+            let tb = self.inputs.brake_torque[k].max(0.0) * tanh(omega / p.brake_omega_eps);
             e.tb_applied[k] = tb;
             e.domega[k] = (p.rw * fb - tb) / p.iw;
             e.p_tyre += fb * (v_hub - omega * p.rw);
@@ -426,7 +426,7 @@ impl Vehicle {
             let flat = if self.offset() {
                 // friction circle: what the longitudinal force leaves
                 let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
-                -cap * (v_lat / p.v_lat_eps).tanh()
+                -cap * tanh(v_lat / p.v_lat_eps)
             } else {
                 0.0
             };
@@ -469,7 +469,7 @@ impl Vehicle {
             }
             if md.contact_started && !md.bumper_off {
                 // plastic hinge of the bumper beam at the barrier edge
-                let hinge = p.bumper_hinge_moment * (y[ix::WPHB] / 0.1).tanh();
+                let hinge = p.bumper_hinge_moment * tanh(y[ix::WPHB] / 0.1);
                 e.aphb = (m_bumper - hinge) / p.izzb;
                 e.p_bumper = hinge * y[ix::WPHB];
             }
@@ -767,12 +767,35 @@ struct Trig {
     cb: f64,
 }
 
+/// `x.sin_cos()`, skipping the library call at exactly 0, where it returns
+/// (x, 1) (the sign of a zero kept): yaw, roll and bumper rotation are
+/// exactly 0 throughout a full-frontal run, and these calls were a tenth
+/// of the study's time.
+fn sin_cos(x: f64) -> (f64, f64) {
+    if x == 0.0 {
+        (x, 1.0)
+    } else {
+        x.sin_cos()
+    }
+}
+
+/// `x.tanh()`, skipping the library call where it is exactly +-1: glibc
+/// returns +-1 for |x| >= 22 (1 - 2 exp(-44) rounds to 1), and a braked
+/// wheel's spin over `brake_omega_eps` is far beyond that.
+pub(crate) fn tanh(x: f64) -> f64 {
+    if x.abs() >= 22.0 {
+        1.0f64.copysign(x)
+    } else {
+        x.tanh()
+    }
+}
+
 impl Trig {
     fn of(y: &State) -> Self {
-        let (st, ct) = y[ix::TH].sin_cos();
-        let (sp, cp) = y[ix::PHI].sin_cos();
-        let (sps, cps) = y[ix::PSI].sin_cos();
-        let (sb, cb) = y[ix::PHB].sin_cos();
+        let (st, ct) = sin_cos(y[ix::TH]);
+        let (sp, cp) = sin_cos(y[ix::PHI]);
+        let (sps, cps) = sin_cos(y[ix::PSI]);
+        let (sb, cb) = sin_cos(y[ix::PHB]);
         Trig {
             st,
             ct,
@@ -800,4 +823,43 @@ pub enum EventKind {
     BumperTorn,
     PivotEngage,
     PivotRelease,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{sin_cos, tanh};
+
+    /// The fast paths give the library's values to the bit (the study's
+    /// outputs must not move because of them).
+    #[test]
+    fn fast_paths_match_the_library_bit_for_bit() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            21.999,
+            22.0,
+            1e300,
+        ];
+        let mut x = 1e-9;
+        while x < 1e4 {
+            xs.push(x);
+            xs.push(-x);
+            x *= 1.37;
+        }
+        for x in xs {
+            let (s, c) = sin_cos(x);
+            let (ls, lc) = x.sin_cos();
+            if x.is_finite() {
+                assert_eq!(
+                    (s.to_bits(), c.to_bits()),
+                    (ls.to_bits(), lc.to_bits()),
+                    "sin_cos({x})"
+                );
+            }
+            assert_eq!(tanh(x).to_bits(), x.tanh().to_bits(), "tanh({x})");
+        }
+        assert!(tanh(f64::NAN).is_nan());
+    }
 }

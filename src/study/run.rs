@@ -497,12 +497,28 @@ pub fn crash_run(
     history
         .columns
         .extend(recorded.iter().map(|(c, _, _)| c.to_string()));
-    let record = |sys: &System, t: f64, history: &mut History| -> Result<(), Error> {
+    // One fmi2GetReal per step for the Real columns (the rest one by one):
+    // the history costs the plant 2 calls per step instead of 12.
+    let real_cols: Vec<usize> = (0..recorded.len())
+        .filter(|&i| recorded[i].1.kind == crate::master::VarKind::Real)
+        .collect();
+    let real_vrs: Vec<u32> = real_cols
+        .iter()
+        .map(|&i| recorded[i].1.value_reference)
+        .collect();
+    let mut real_values = vec![0.0; real_vrs.len()];
+    let mut record = |sys: &System, t: f64, history: &mut History| -> Result<(), Error> {
         let plant = sys.slave(sig::PLANT)?;
-        let mut row = Vec::with_capacity(recorded.len() + 1);
-        row.push(t);
-        for (_, v, f) in &recorded {
-            row.push(plant.get_as_f64(v)? * f);
+        plant.get_real(&real_vrs, &mut real_values)?;
+        let mut row = vec![0.0; recorded.len() + 1];
+        row[0] = t;
+        for (&i, &x) in real_cols.iter().zip(&real_values) {
+            row[i + 1] = x * recorded[i].2;
+        }
+        for (i, (_, v, f)) in recorded.iter().enumerate() {
+            if v.kind != crate::master::VarKind::Real {
+                row[i + 1] = plant.get_as_f64(v)? * f;
+            }
         }
         history.rows.push(row);
         Ok(())
@@ -515,6 +531,12 @@ pub fn crash_run(
         var(sig::DECEL_G)?,
         var(sig::IMPACT_TIME)?,
     );
+    let rest_vrs = [
+        v_impact_time.value_reference,
+        v_pitch_rate.value_reference,
+        v_yaw_rate.value_reference,
+        v_decel.value_reference,
+    ];
     let (n_max, rule) = match settings.end {
         End::Rest(r) => (steps_to(r.t_max, h), Some(r)),
         End::At(t) => (steps_to(t, h), None),
@@ -531,11 +553,13 @@ pub fn crash_run(
         record(&sys, t, &mut history)?;
         if let Some(r) = rule {
             let p = sys.slave(sig::PLANT)?;
-            let after_contact =
-                p.get_as_f64(&v_impact_time)? >= 0.0 && p.get_as_f64(&v_contact)? < 0.5;
-            let still = p.get_as_f64(&v_pitch_rate)?.abs() < r.rate_limit
-                && p.get_as_f64(&v_yaw_rate)?.abs() < r.rate_limit
-                && p.get_as_f64(&v_decel)?.abs() < r.decel_limit;
+            let mut x = [0.0; 4];
+            p.get_real(&rest_vrs, &mut x)?;
+            let [impact_time, pitch_rate, yaw_rate, decel] = x;
+            let after_contact = impact_time >= 0.0 && p.get_as_f64(&v_contact)? < 0.5;
+            let still = pitch_rate.abs() < r.rate_limit
+                && yaw_rate.abs() < r.rate_limit
+                && decel.abs() < r.decel_limit;
             quiet = if after_contact && still { quiet + 1 } else { 0 };
             if quiet >= hold_steps {
                 came_to_rest = true;
