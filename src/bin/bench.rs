@@ -151,29 +151,26 @@ fn phase_of(impact_time: f64, decel_g: f64) -> usize {
 const V0: f64 = 70.0 / 3.6;
 const T_END: f64 = 3.5;
 
-/// Plant through the C ABI: per step set the 8 coupled inputs, doStep, get
-/// the outputs the controllers read. Phase by the plant's impact_time and
-/// decel_g outputs before the step.
-fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
-    let fmu = &fmus.plant;
-    let e = |e: vdcs_crash::master::Error| e.to_string();
-    let info = &fmu.info;
-    let vr = |n: &str| {
-        info.variable(n)
-            .map(|v| v.value_reference)
-            .ok_or(format!("no {n}"))
+fn err(e: vdcs_crash::master::Error) -> String {
+    e.to_string()
+}
+
+/// The plant's Real inputs, and the Real outputs some controller reads.
+fn plant_io(fmus: &FmuSet) -> (Vec<u32>, Vec<u32>) {
+    let real = |v: &&vdcs_crash::master::ScalarVariable, causality: &str| {
+        v.causality == causality && v.kind == vdcs_crash::master::VarKind::Real
     };
-    let inputs: Vec<u32> = info
+    let info = &fmus.plant.info;
+    let inputs = info
         .variables
         .iter()
-        .filter(|v| v.causality == "input" && v.kind == vdcs_crash::master::VarKind::Real)
+        .filter(|v| real(v, "input"))
         .map(|v| v.value_reference)
         .collect();
-    // The plant outputs some controller reads.
-    let outputs: Vec<u32> = info
+    let outputs = info
         .variables
         .iter()
-        .filter(|v| v.causality == "output" && v.kind == vdcs_crash::master::VarKind::Real)
+        .filter(|v| real(v, "output"))
         .filter(|v| {
             [&fmus.abs, &fmus.suspension].iter().any(|c| {
                 c.info
@@ -183,17 +180,53 @@ fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseT
         })
         .map(|v| v.value_reference)
         .collect();
+    (inputs, outputs)
+}
+
+/// An initialized plant instance of the benchmark's run.
+fn plant_slave(fmus: &FmuSet, scenario: i32) -> Result<Slave, String> {
+    let mut s = Slave::instantiate(&fmus.plant, "plant", false).map_err(err)?;
+    s.set_by_name("scenario", scenario as f64).map_err(err)?;
+    s.set_by_name("v0", V0).map_err(err)?;
+    s.set_by_name("d0", 1.5 * V0).map_err(err)?;
+    s.setup_experiment(0.0, None).map_err(err)?;
+    s.enter_initialization_mode().map_err(err)?;
+    s.exit_initialization_mode().map_err(err)?;
+    Ok(s)
+}
+
+/// The benchmark's run as physics parameters (the direct path).
+fn plant_params(scenario: i32) -> vdcs_crash::physics::params::VehicleParams {
+    use vdcs_crash::physics::params;
+    params::VehicleParams {
+        v0: V0,
+        d0: 1.5 * V0,
+        scenario: if scenario == 0 {
+            params::Scenario::Full
+        } else {
+            params::Scenario::Offset
+        },
+        ..Default::default()
+    }
+}
+
+/// Plant through the C ABI: per step set the 8 coupled inputs, doStep, get
+/// the outputs the controllers read. Phase by the plant's impact_time and
+/// decel_g outputs before the step.
+fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
+    let e = err;
+    let info = &fmus.plant.info;
+    let vr = |n: &str| {
+        info.variable(n)
+            .map(|v| v.value_reference)
+            .ok_or(format!("no {n}"))
+    };
+    let (inputs, outputs) = plant_io(fmus);
     let (v_decel, v_impact) = (vr("decel_g")?, vr("impact_time")?);
     let mut times = PhaseTimes::default();
     let n = run::steps_to(T_END, h);
     for _ in 0..reps {
-        let mut s = Slave::instantiate(fmu, "plant", false).map_err(e)?;
-        s.set_by_name("scenario", scenario as f64).map_err(e)?;
-        s.set_by_name("v0", V0).map_err(e)?;
-        s.set_by_name("d0", 1.5 * V0).map_err(e)?;
-        s.setup_experiment(0.0, None).map_err(e)?;
-        s.enter_initialization_mode().map_err(e)?;
-        s.exit_initialization_mode().map_err(e)?;
+        let mut s = plant_slave(fmus, scenario)?;
         let u = vec![0.0; inputs.len()];
         let mut y = vec![0.0; outputs.len()];
         let mut flags = [0.0; 2];
@@ -218,41 +251,10 @@ fn plant_abi(fmus: &FmuSet, scenario: i32, h: f64, reps: usize) -> Result<PhaseT
 /// them from the ratio): per step the same set / doStep / get as
 /// `plant_abi`, nothing else.
 fn plant_abi_whole(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, String> {
-    let fmu = &fmus.plant;
-    let e = |e: vdcs_crash::master::Error| e.to_string();
-    let info = &fmu.info;
-    let real = |causality: &str| -> Vec<u32> {
-        info.variables
-            .iter()
-            .filter(|v| v.causality == causality && v.kind == vdcs_crash::master::VarKind::Real)
-            .map(|v| v.value_reference)
-            .collect()
-    };
-    let inputs = real("input");
-    let outputs: Vec<u32> = real("output")
-        .into_iter()
-        .filter(|&r| {
-            let name = &info
-                .variables
-                .iter()
-                .find(|v| v.value_reference == r && v.causality == "output")
-                .unwrap()
-                .name;
-            [&fmus.abs, &fmus.suspension].iter().any(|c| {
-                c.info
-                    .variable(name)
-                    .is_some_and(|w| w.causality == "input")
-            })
-        })
-        .collect();
+    let e = err;
+    let (inputs, outputs) = plant_io(fmus);
     let n = run::steps_to(T_END, h);
-    let mut s = Slave::instantiate(fmu, "plant", false).map_err(e)?;
-    s.set_by_name("scenario", scenario as f64).map_err(e)?;
-    s.set_by_name("v0", V0).map_err(e)?;
-    s.set_by_name("d0", 1.5 * V0).map_err(e)?;
-    s.setup_experiment(0.0, None).map_err(e)?;
-    s.enter_initialization_mode().map_err(e)?;
-    s.exit_initialization_mode().map_err(e)?;
+    let mut s = plant_slave(fmus, scenario)?;
     let u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];
     let t0 = cpu_now();
@@ -269,19 +271,9 @@ fn plant_abi_whole(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, Str
 
 /// The direct counterpart of `plant_abi_whole`.
 fn plant_direct_whole(scenario: i32, h: f64) -> Result<Duration, String> {
-    use vdcs_crash::physics::{params, plant::Plant, vehicle::Inputs};
+    use vdcs_crash::physics::{plant::Plant, vehicle::Inputs};
     let n = run::steps_to(T_END, h);
-    let p = params::VehicleParams {
-        v0: V0,
-        d0: 1.5 * V0,
-        scenario: if scenario == 0 {
-            params::Scenario::Full
-        } else {
-            params::Scenario::Offset
-        },
-        ..Default::default()
-    };
-    let mut plant = Plant::new(p, 0.0)?;
+    let mut plant = Plant::new(plant_params(scenario), 0.0)?;
     let t0 = cpu_now();
     for _ in 0..n {
         plant.step(Inputs::default(), h).map_err(|e| e.reason)?;
@@ -292,21 +284,11 @@ fn plant_direct_whole(scenario: i32, h: f64) -> Result<Duration, String> {
 
 /// The same run calling the physics directly.
 fn plant_direct(scenario: i32, h: f64, reps: usize) -> Result<PhaseTimes, String> {
-    use vdcs_crash::physics::{params, plant::Plant, vehicle::Inputs};
+    use vdcs_crash::physics::{plant::Plant, vehicle::Inputs};
     let mut times = PhaseTimes::default();
     let n = run::steps_to(T_END, h);
     for _ in 0..reps {
-        let p = params::VehicleParams {
-            v0: V0,
-            d0: 1.5 * V0,
-            scenario: if scenario == 0 {
-                params::Scenario::Full
-            } else {
-                params::Scenario::Offset
-            },
-            ..Default::default()
-        };
-        let mut plant = Plant::new(p, 0.0)?;
+        let mut plant = Plant::new(plant_params(scenario), 0.0)?;
         for _ in 0..n {
             let o = plant.outputs();
             let phase = phase_of(o.max.impact_time, o.decel_g);
