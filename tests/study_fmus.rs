@@ -131,7 +131,7 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
-    use vdcs_crash::study::{checks, report::TABLE2, table::Row, Job, SPEEDS_KMH};
+    use vdcs_crash::study::{checks, table::Row, Job, SPEEDS_KMH};
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let mut jobs = Vec::new();
     for scenario in Scenario::ALL {
@@ -157,23 +157,9 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
     assert!(failed.is_empty(), "orderings that fail: {failed:#?}");
     // free rolling: crush and deceleration within 3 %, pitch and pitch
     // acceleration within 10 % (all 20 cells)
-    for (title, metric, paper) in TABLE2 {
-        let tol = if metric < 2 { 0.03 } else { 0.10 };
-        for (si, v) in SPEEDS_KMH.into_iter().enumerate() {
-            let r = rows
-                .iter()
-                .find(|r| r.scenario == "full" && r.case == "free_rolling" && r.speed_kmh == v)
-                .unwrap();
-            let e = r.values[metric] / paper[0][si] - 1.0;
-            assert!(
-                e.abs() < tol,
-                "free rolling {title} at {v} km/h: {} against {} ({:+.1} %)",
-                r.values[metric],
-                paper[0][si],
-                100.0 * e
-            );
-        }
-    }
+    let (free, checked) = checks::table2_misses(&rows, &[Case::FreeRolling]);
+    assert_eq!(checked, 20);
+    assert!(free.is_empty(), "free-rolling cells outside: {free:#?}");
     let (misses, checked) =
         checks::table2_misses(&rows, &[Case::Abs, Case::AntiPitch, Case::UnderPitch]);
     println!(

@@ -74,13 +74,15 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
     out
 }
 
-/// Relative tolerance of a Table 2 metric for the controlled rows (the
-/// issue's evidence): crush and deceleration 3 %, maximum pitch 10 %; the
-/// pitch acceleration has none.
-pub fn tolerance(metric: usize) -> Option<f64> {
+/// Relative tolerance of a Table 2 cell: crush and deceleration 3 %,
+/// maximum pitch 10 %, and for free rolling (the plant's calibration) the
+/// pitch acceleration 10 % too; the controlled rows' pitch acceleration has
+/// none (the issues' evidence).
+pub fn tolerance(case: Case, metric: usize) -> Option<f64> {
     match metric {
         0 | 1 => Some(0.03),
         PITCH => Some(0.10),
+        PITCH_ACC if case == Case::FreeRolling => Some(0.10),
         _ => None,
     }
 }
@@ -106,10 +108,10 @@ impl Miss {
 pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
     let (mut misses, mut checked) = (Vec::new(), 0);
     for (title, metric, paper) in TABLE2 {
-        let Some(tol) = tolerance(metric) else {
-            continue;
-        };
         for &case in cases {
+            let Some(tol) = tolerance(case, metric) else {
+                continue;
+            };
             let ci = Case::ALL.iter().position(|&c| c == case).unwrap();
             for (si, speed_kmh) in TABLE2_SPEEDS.into_iter().enumerate() {
                 let Some(r) = rows.iter().find(|r| {
@@ -138,8 +140,9 @@ pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
 pub fn markdown(rows: &[Row]) -> String {
     let ord = orderings(rows);
     let controlled = [Case::Abs, Case::AntiPitch, Case::UnderPitch];
+    let (free_misses, free_checked) = table2_misses(rows, &[Case::FreeRolling]);
     let (misses, checked) = table2_misses(rows, &controlled);
-    if ord.is_empty() && checked == 0 {
+    if ord.is_empty() && checked == 0 && free_checked == 0 {
         return String::new();
     }
     let mut s = String::from("## Checks\n\n");
@@ -158,6 +161,25 @@ pub fn markdown(rows: &[Row]) -> String {
             ));
         }
         if listed {
+            s.push('\n');
+        }
+    }
+    if free_checked > 0 {
+        s.push_str(&format!(
+            "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %): {} of {free_checked} cells inside.\n\n",
+            free_checked - free_misses.len()
+        ));
+        for m in &free_misses {
+            s.push_str(&format!(
+                "- outside: {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
+                m.metric,
+                m.speed_kmh,
+                m.model,
+                m.paper,
+                100.0 * m.error()
+            ));
+        }
+        if !free_misses.is_empty() {
             s.push('\n');
         }
     }
@@ -243,10 +265,20 @@ mod tests {
                 0.0,
             ],
         };
-        let (m, checked) = table2_misses(&[r], &[Case::Abs]);
+        let (m, checked) = table2_misses(std::slice::from_ref(&r), &[Case::Abs]);
         assert_eq!(checked, 3);
         assert_eq!(m.len(), 1);
         assert_eq!(m[0].metric, "max deceleration (g)");
         assert!((m[0].error() + 0.031).abs() < 1e-12);
+        // free rolling: the pitch acceleration is held to 10 % as well
+        let fr = Row {
+            case: Case::FreeRolling.name(),
+            values: [0.2422, 16.5988, 3.562, 842.193 * 1.11, 0.0, 0.0, 0.0],
+            ..r
+        };
+        let (m, checked) = table2_misses(&[fr], &[Case::FreeRolling]);
+        assert_eq!(checked, 4);
+        assert_eq!(m.len(), 1);
+        assert_eq!(m[0].metric, "max pitch acceleration (deg/s^2)");
     }
 }
