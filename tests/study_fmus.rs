@@ -209,22 +209,24 @@ fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
     use vdcs_crash::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let speeds = [64.0, 68.0, 72.0, 76.0];
-    let jobs: Vec<Job> = speeds
-        .iter()
-        .map(|&speed_kmh| Job {
-            scenario: Scenario::Full,
-            case: Case::UnderPitch,
-            speed_kmh,
-        })
-        .collect();
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let pitch: Vec<f64> =
-        vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
-            .into_iter()
-            .map(|r| r.expect("run").maxima.pitch.to_degrees())
+    for scenario in Scenario::ALL {
+        let jobs: Vec<Job> = speeds
+            .iter()
+            .map(|&speed_kmh| Job {
+                scenario,
+                case: Case::UnderPitch,
+                speed_kmh,
+            })
             .collect();
-    assert!(
-        pitch.windows(2).all(|w| w[1] > w[0]),
-        "max pitch at {speeds:?} km/h: {pitch:?}"
-    );
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let pitch: Vec<f64> =
+            vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
+                .into_iter()
+                .map(|r| r.expect("run").maxima.pitch.to_degrees())
+                .collect();
+        assert!(
+            pitch.windows(2).all(|w| w[1] > w[0]),
+            "{scenario:?}: max pitch at {speeds:?} km/h: {pitch:?}"
+        );
+    }
 }
