@@ -266,22 +266,13 @@ impl Mamdani {
                 }
             }
         }
-        xs.retain(|x| *x >= lo && *x <= hi);
+        // every corner and crossing lies within the fired sets' supports
         xs.sort_by(f64::total_cmp);
         xs.dedup();
-        let mu = |y: f64| {
-            self.output
-                .sets
-                .iter()
-                .zip(&strengths)
-                .filter(|(_, &w)| w > 0.0)
-                .map(|(set, &w)| set.grade(y).min(w))
-                .fold(0.0, f64::max)
-        };
         let (mut area, mut moment) = (0.0, 0.0);
         let mut prev: Option<(f64, f64)> = None;
         for &x in &xs {
-            let m = mu(x);
+            let m = self.aggregate(&strengths, x);
             if let Some((xa, ma)) = prev {
                 let dx = x - xa;
                 area += 0.5 * (ma + m) * dx;
