@@ -63,14 +63,12 @@ impl Fmu {
     }
     fn vr(&self, name: &str) -> u32 {
         self.md
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+            .variable(name)
             .unwrap_or_else(|| panic!("{} has no variable {name}", self.md.model_identifier))
             .value_reference
     }
     fn has(&self, name: &str) -> bool {
-        self.md.variables.iter().any(|v| v.name == name)
+        self.md.variable(name).is_some()
     }
     fn ok(&self, what: &str, s: Fmi2Status) {
         self.inst
@@ -214,7 +212,7 @@ impl System {
             {
                 for (from, src) in fmus.iter().enumerate() {
                     if from != to && src.has(&v.name) {
-                        let sv = src.md.variables.iter().find(|x| x.name == v.name).unwrap();
+                        let sv = src.md.variable(&v.name).unwrap();
                         if sv.causality == Causality::Output {
                             links.push((from, sv.value_reference, to, v.value_reference));
                         }
@@ -597,13 +595,7 @@ fn physics_case(c: &Case) -> usize {
     use vdcs_crash::models::plant::{params_from_values, CrashPlant};
     let md = CrashPlant::description();
     let mut values = Values::from_start(md);
-    let find = |n: &str| {
-        md.variables
-            .iter()
-            .find(|v| v.name == n)
-            .unwrap()
-            .value_reference
-    };
+    let find = |n: &str| md.variable(n).unwrap().value_reference;
     for (n, x) in &c.reals {
         values.set_real(find(n), *x);
     }

@@ -303,6 +303,11 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
+    /// The variable of this name.
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
     /// All variables of one type, in value-reference order.
     pub fn variables_of(&self, t: VarType) -> impl Iterator<Item = &Variable> {
         self.variables.iter().filter(move |v| v.var_type() == t)

@@ -15,5 +15,5 @@ pub mod registry;
 pub mod state;
 pub mod test_model;
 pub mod types;
-pub use model::{Log, LogLevel, Model, StepOutcome, Values};
+pub use model::{Log, LogLevel, Model, NoLog, StepOutcome, Values};
 pub use registry::ModelEntry;

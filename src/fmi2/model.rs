@@ -86,6 +86,14 @@ pub trait Log {
     fn log(&mut self, level: LogLevel, category: &str, message: &str);
 }
 
+/// A `Log` that drops every message: for running a model from Rust without
+/// a master (the models' own tests).
+pub struct NoLog;
+
+impl Log for NoLog {
+    fn log(&mut self, _: LogLevel, _: &str, _: &str) {}
+}
+
 /// Result of one communication step.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StepOutcome {

@@ -256,17 +256,11 @@ impl Model for AbsController {
 mod tests {
     use super::*;
     use crate::description::Causality;
-
-    struct NoLog;
-    impl Log for NoLog {
-        fn log(&mut self, _: LogLevel, _: &str, _: &str) {}
-    }
+    use crate::fmi2::NoLog;
 
     fn find(name: &str) -> &'static Variable {
         AbsController::description()
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+            .variable(name)
             .unwrap_or_else(|| panic!("{name}"))
     }
 

@@ -709,11 +709,7 @@ impl Model for CrashPlant {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    struct NoLog;
-    impl Log for NoLog {
-        fn log(&mut self, _l: LogLevel, _c: &str, _m: &str) {}
-    }
+    use crate::fmi2::NoLog;
 
     #[test]
     fn value_references_dense_and_names_unique() {
@@ -751,22 +747,12 @@ mod tests {
     fn bad_parameter_fails_initialization() {
         let md = CrashPlant::description();
         let mut values = Values::from_start(md);
-        let vr_m = md
-            .variables
-            .iter()
-            .find(|v| v.name == "m")
-            .unwrap()
-            .value_reference;
+        let vr_m = md.variable("m").unwrap().value_reference;
         values.set_real(vr_m, -5.0);
         let e = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err();
         assert!(e.contains("m = -5"), "{e}");
         let mut values = Values::from_start(md);
-        let vr_d = md
-            .variables
-            .iter()
-            .find(|v| v.name == "rail_upper_d2")
-            .unwrap()
-            .value_reference;
+        let vr_d = md.variable("rail_upper_d2").unwrap().value_reference;
         values.set_real(vr_d, 0.01);
         assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
             .unwrap_err()
@@ -787,13 +773,7 @@ mod tests {
         for (kmh, warned) in [(70.0, 0), (85.0, 0), (120.0, 1)] {
             let mut values = Values::from_start(md);
             let v = kmh / 3.6;
-            let vr = |name: &str| {
-                md.variables
-                    .iter()
-                    .find(|x| x.name == name)
-                    .unwrap()
-                    .value_reference
-            };
+            let vr = |name: &str| md.variable(name).unwrap().value_reference;
             values.set_real(vr("v0"), v);
             values.set_real(vr("d0"), 0.05 * v);
             let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
