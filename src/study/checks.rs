@@ -136,6 +136,32 @@ pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
     (misses, checked)
 }
 
+/// One Table 2 check of the report: how many cells are inside, then the
+/// ones outside.
+fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
+    if checked == 0 {
+        return;
+    }
+    s.push_str(&format!(
+        "{title}: {} of {checked} cells inside.\n\n",
+        checked - misses.len()
+    ));
+    for m in misses {
+        s.push_str(&format!(
+            "- outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
+            m.case.label(),
+            m.metric,
+            m.speed_kmh,
+            m.model,
+            m.paper,
+            100.0 * m.error()
+        ));
+    }
+    if !misses.is_empty() {
+        s.push('\n');
+    }
+}
+
 /// The checks as a markdown section of the report.
 pub fn markdown(rows: &[Row]) -> String {
     let ord = orderings(rows);
@@ -164,45 +190,18 @@ pub fn markdown(rows: &[Row]) -> String {
             s.push('\n');
         }
     }
-    if free_checked > 0 {
-        s.push_str(&format!(
-            "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %): {} of {free_checked} cells inside.\n\n",
-            free_checked - free_misses.len()
-        ));
-        for m in &free_misses {
-            s.push_str(&format!(
-                "- outside: {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
-                m.metric,
-                m.speed_kmh,
-                m.model,
-                m.paper,
-                100.0 * m.error()
-            ));
-        }
-        if !free_misses.is_empty() {
-            s.push('\n');
-        }
-    }
-    if checked > 0 {
-        s.push_str(&format!(
-            "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %: {} of {checked} cells inside.\n\n",
-            checked - misses.len()
-        ));
-        for m in &misses {
-            s.push_str(&format!(
-                "- outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
-                m.case.label(),
-                m.metric,
-                m.speed_kmh,
-                m.model,
-                m.paper,
-                100.0 * m.error()
-            ));
-        }
-        if !misses.is_empty() {
-            s.push('\n');
-        }
-    }
+    cells(
+        &mut s,
+        "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %)",
+        &free_misses,
+        free_checked,
+    );
+    cells(
+        &mut s,
+        "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %",
+        &misses,
+        checked,
+    );
     s
 }
 
