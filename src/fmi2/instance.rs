@@ -278,12 +278,6 @@ impl<M: Model> Instance<M> {
     /// A NaN or an infinity a model computed never reaches the master as a
     /// value: the computation fails with the variable's name instead.
     fn check_finite(&self, values: &Values, when: &str) -> Result<(), String> {
-        // Fast path, run after every step: every Real is finite (start
-        // values are, and set values were checked), folded without early
-        // exit so that it vectorizes. Only a failure looks for the culprit.
-        if values.reals.iter().fold(true, |all, x| all & x.is_finite()) {
-            return Ok(());
-        }
         match self.computed.iter().find(|&&r| !values.real(r).is_finite()) {
             None => Ok(()),
             Some(&r) => Err(format!(

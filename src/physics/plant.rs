@@ -377,6 +377,7 @@ impl Plant {
         let y = &self.y;
         let v = &self.core.veh;
         let ax = e.ax;
+        let crush = self.core.crush(y);
         Outputs {
             vehicle_speed: y[ix::VX],
             wheel_speed: std::array::from_fn(|k| y[ix::OMEGA + k]),
@@ -385,8 +386,8 @@ impl Plant {
             tyre_force: e.fb,
             rail_crush: std::array::from_fn(|i| e.rail_defl[i].max(0.0)),
             rail_force: e.rail_force,
-            front_crush: self.core.crush(y).max(0.0),
-            intrusion: (self.core.crush(y) - v.p.la).max(0.0),
+            front_crush: crush.max(0.0),
+            intrusion: (crush - v.p.la).max(0.0),
             accel_x: ax,
             decel_g: -ax / G,
             pitch: y[ix::TH],

@@ -782,7 +782,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 /// `x.tanh()`, skipping the library call where it is exactly +-1: glibc
 /// returns +-1 for |x| >= 22 (1 - 2 exp(-44) rounds to 1), and a braked
 /// wheel's spin over `brake_omega_eps` is far beyond that.
-pub(crate) fn tanh(x: f64) -> f64 {
+fn tanh(x: f64) -> f64 {
     if x.abs() >= 22.0 {
         1.0f64.copysign(x)
     } else {
