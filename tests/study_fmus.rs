@@ -184,7 +184,8 @@ fn parameter_overrides_reach_every_run() {
             - 55.0 / 3.6
     };
     let full = dv(&fmus);
-    fmus.overrides = vec![("plant.mu_o".to_string(), 0.5)];
+    fmus.set_overrides(vec![("plant.mu_o".to_string(), 0.5)])
+        .unwrap();
     let half = dv(&fmus);
     assert!(
         half > 0.35 * full && half < 0.65 * full,
@@ -193,7 +194,14 @@ fn parameter_overrides_reach_every_run() {
     // written where the case has the component, not elsewhere
     let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
     assert!(p.iter().any(|(n, v)| n == "plant.mu_o" && *v == 0.5));
-    fmus.overrides = vec![("abs.slip_high".to_string(), 0.25)];
+    fmus.set_overrides(vec![("abs.slip_high".to_string(), 0.25)])
+        .unwrap();
+    assert!(fmus
+        .set_overrides(vec![("abs.nope".to_string(), 1.0)])
+        .is_err());
+    assert!(fmus
+        .set_overrides(vec![("wheel.mu".to_string(), 1.0)])
+        .is_err());
     let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
     assert!(!p.iter().any(|(n, _)| n == "abs.slip_high"));
 }

@@ -151,26 +151,8 @@ fn real_main() -> Result<(), String> {
         );
         fmus.replacement = Some(Replacement { role, fmu, mapping });
     }
-    for (name, _) in &overrides {
-        let (component, variable) = name.split_once('.').unwrap_or((name, ""));
-        let fmu = match component {
-            "plant" => &fmus.plant,
-            "abs" => &fmus.abs,
-            "suspension" => &fmus.suspension,
-            _ => {
-                return Err(format!(
-                    "--set {name}: components are plant, abs, suspension"
-                ))
-            }
-        };
-        if fmu.info.variable(variable).is_none() {
-            return Err(format!(
-                "--set {name}: {} has no variable {variable:?}",
-                fmu.info.model_name
-            ));
-        }
-    }
-    fmus.overrides = overrides;
+    fmus.set_overrides(overrides)
+        .map_err(|e| format!("--set {e}"))?;
     std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
     let n = cfg.jobs().len();
     println!(

@@ -128,6 +128,35 @@ impl FmuSet {
         })
     }
 
+    /// Set `overrides` after checking that each names a parameter or
+    /// variable of one of our three FMUs (component.variable).
+    pub fn set_overrides(&mut self, overrides: Vec<(String, f64)>) -> Result<(), Error> {
+        for (name, _) in &overrides {
+            let (component, variable) = name.split_once('.').unwrap_or((name, ""));
+            let fmu = match component {
+                sig::PLANT => &self.plant,
+                sig::ABS => &self.abs,
+                sig::SUSPENSION => &self.suspension,
+                _ => {
+                    return Err(Error::new(format!(
+                        "{name}: components are {}, {}, {}",
+                        sig::PLANT,
+                        sig::ABS,
+                        sig::SUSPENSION
+                    )))
+                }
+            };
+            if fmu.info.variable(variable).is_none() {
+                return Err(Error::new(format!(
+                    "{name}: {} has no variable {variable:?}",
+                    fmu.info.model_name
+                )));
+            }
+        }
+        self.overrides = overrides;
+        Ok(())
+    }
+
     /// Whether runs may go in parallel threads.
     pub fn allows_parallel_instances(&self) -> bool {
         let mut all = vec![&self.plant, &self.abs, &self.suspension];
