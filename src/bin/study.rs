@@ -27,7 +27,9 @@ const USAGE: &str = "usage: study [options]
                           (components: plant, abs, suspension); unmapped inputs couple by equal names
   --set COMP.VAR=VALUE    set a parameter of one of the FMUs on every run that has it, last
                           (components: plant, abs, suspension), e.g. --set abs.standstill_torque=2500
-  --no-figures, --no-ssp  skip those outputs";
+  --no-figures, --no-ssp  skip those outputs
+  --batch                 serve runs for sweeps instead: one request a line on stdin, one JSON
+                          answer a line on stdout (src/study/batch.rs; scripts/vdcs_sweep.py)";
 
 fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
     s.split(',').map(|x| f(x.trim())).collect()
@@ -80,6 +82,7 @@ fn real_main() -> Result<(), String> {
     let mut mapping: Option<PathBuf> = None;
     let mut role = Role::Abs;
     let mut overrides = Vec::new();
+    let mut batch = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || {
@@ -114,6 +117,7 @@ fn real_main() -> Result<(), String> {
             "--set" => overrides.push(parse_override(&val()?)?),
             "--no-figures" => cfg.figures = false,
             "--no-ssp" => cfg.ssp = false,
+            "--batch" => batch = true,
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -143,13 +147,27 @@ fn real_main() -> Result<(), String> {
             }
             None => Mapping::default(),
         };
-        println!(
+        // stdout is the answers' channel in batch mode
+        let using = format!(
             "using {} ({}) in place of our {}",
             path.display(),
             fmu.info.model_name,
             role.component()
         );
+        if batch {
+            eprintln!("{using}");
+        } else {
+            println!("{using}");
+        }
         fmus.replacement = Some(Replacement { role, fmu, mapping });
+    }
+    if batch {
+        if !overrides.is_empty() {
+            return Err("with --batch the parameters go in the requests, not --set".into());
+        }
+        let stdin = std::io::stdin();
+        return study::batch::serve(&mut fmus, stdin.lock(), std::io::stdout().lock())
+            .map_err(|e| format!("--batch: {e}"));
     }
     fmus.set_overrides(overrides)
         .map_err(|e| format!("--set {e}"))?;

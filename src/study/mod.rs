@@ -4,6 +4,7 @@
 //! impact) until the car is at rest; then the CSV files, the report against
 //! the paper's Table 2, the figures and one SSP file per case.
 
+pub mod batch;
 pub mod cases;
 pub mod checks;
 pub mod figures;

@@ -1,0 +1,358 @@
+//! The study's runs as a long-lived engine for sweeps (`study --batch`):
+//! one request per line on stdin, one JSON object per line on stdout.
+//!
+//! A sweep point costs tens of milliseconds in this master; starting a
+//! process and unpacking three FMUs costs about as much again, so the
+//! sweep (scripts/vdcs_sweep.py) keeps one engine per worker process and
+//! feeds it points. A request is an operation and `key=value` tokens
+//! separated by spaces; a key with a dot is a parameter override
+//! (`plant.mu_o=0.9`, set last on every run of the point, as `--set`):
+//!
+//! ```text
+//! solve scenario=full case=abs speed_kmh=70 step=0.001 zero_first=0 plant.mu_o=0.9
+//! run scenario=full case=abs speed_kmh=70 step=0.001 t_max=6.5 v0=19.9 d0=29.1 evaluations=5
+//! ```
+//!
+//! `solve` answers the initial conditions (`v0`, `d0`, `solver_evaluations`,
+//! `speed`), `run` the crash run from given ones (`t_end=T` instead of
+//! `t_max` ends it at a fixed time) with the study.csv metrics and the
+//! impact check; `run` without `v0`/`d0` solves first. Every answer has
+//! `ok`; a failed one has `error` instead of values, and the engine goes on
+//! with the next line. Floats are written in the shortest form that
+//! round-trips, so the sweep's table holds the very bits computed here.
+
+use super::cases::{Case, Scenario};
+use super::run::{self, End, FmuSet, RestRule, Settings};
+use super::solve::Solution;
+use super::table::{Row, STUDY_COLUMNS};
+use crate::master::FirstInputs;
+use std::io::{BufRead, Write};
+
+/// One parsed request line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Request {
+    pub op: Op,
+    pub scenario: Scenario,
+    pub case: Case,
+    pub speed_kmh: f64,
+    pub settings: Settings,
+    /// Initial conditions of a `run` (both or neither), with the solve's
+    /// evaluation count to report with them.
+    pub given: Option<Solution>,
+    pub overrides: Vec<(String, f64)>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    Solve,
+    Run,
+}
+
+fn number(key: &str, value: &str) -> Result<f64, String> {
+    value
+        .parse::<f64>()
+        .map_err(|e| format!("{key}={value:?}: {e}"))
+}
+
+impl Request {
+    pub fn parse(line: &str) -> Result<Request, String> {
+        let mut tokens = line.split_whitespace();
+        let op = match tokens.next() {
+            Some("solve") => Op::Solve,
+            Some("run") => Op::Run,
+            other => {
+                let op = other.unwrap_or("");
+                return Err(format!("unknown operation {op:?}: solve or run"));
+            }
+        };
+        let mut r = Request {
+            op,
+            scenario: Scenario::Full,
+            case: Case::Abs,
+            speed_kmh: f64::NAN,
+            settings: Settings::default(),
+            given: None,
+            overrides: Vec::new(),
+        };
+        let mut rest = RestRule::default();
+        let (mut t_end, mut v0, mut d0, mut evaluations) = (None, None, None, 0);
+        for token in tokens {
+            let (key, value) = token
+                .split_once('=')
+                .ok_or_else(|| format!("{token:?}: expected key=value"))?;
+            match key {
+                "scenario" => r.scenario = Scenario::parse(value)?,
+                "case" => r.case = Case::parse(value)?,
+                "speed_kmh" => r.speed_kmh = number(key, value)?,
+                "step" => r.settings.step = number(key, value)?,
+                "t_max" => rest.t_max = number(key, value)?,
+                "t_end" => t_end = Some(number(key, value)?),
+                "zero_first" => {
+                    r.settings.first_inputs = match value {
+                        "0" => FirstInputs::Outputs,
+                        "1" => FirstInputs::Zero,
+                        _ => return Err(format!("zero_first={value:?}: 0 or 1")),
+                    }
+                }
+                "v0" => v0 = Some(number(key, value)?),
+                "d0" => d0 = Some(number(key, value)?),
+                "evaluations" => {
+                    evaluations = value
+                        .parse()
+                        .map_err(|e| format!("evaluations={value:?}: {e}"))?
+                }
+                _ if key.contains('.') => r.overrides.push((key.to_string(), number(key, value)?)),
+                _ => return Err(format!("unknown key {key:?}")),
+            }
+        }
+        r.settings.end = t_end.map_or(End::Rest(rest), End::At);
+        if r.speed_kmh.is_nan() || r.speed_kmh <= 0.0 {
+            return Err("speed_kmh must be given and > 0".into());
+        }
+        if r.settings.step.is_nan() || r.settings.step <= 0.0 {
+            return Err("step must be > 0".into());
+        }
+        r.given = match (v0, d0) {
+            (Some(v0), Some(d0)) => Some(Solution {
+                v0,
+                d0,
+                speed: f64::NAN,
+                evaluations,
+            }),
+            (None, None) => None,
+            _ => return Err("v0 and d0 go together".into()),
+        };
+        Ok(r)
+    }
+}
+
+/// A flat JSON object written field by field.
+struct Json(String);
+
+impl Json {
+    fn new() -> Json {
+        Json(String::from("{"))
+    }
+
+    fn key(&mut self, k: &str) {
+        if self.0.len() > 1 {
+            self.0.push(',');
+        }
+        self.0.push_str(&quote(k));
+        self.0.push(':');
+    }
+
+    fn num(mut self, k: &str, x: f64) -> Json {
+        self.key(k);
+        // Python's json reads NaN and Infinity; `{:e}` is the shortest
+        // round-tripping form and always reads back as a float.
+        let text = match x {
+            _ if x.is_nan() => "NaN".to_string(),
+            _ if x == f64::INFINITY => "Infinity".to_string(),
+            _ if x == f64::NEG_INFINITY => "-Infinity".to_string(),
+            _ => format!("{x:e}"),
+        };
+        self.0.push_str(&text);
+        self
+    }
+
+    fn int(mut self, k: &str, n: usize) -> Json {
+        self.key(k);
+        self.0.push_str(&n.to_string());
+        self
+    }
+
+    fn bool(mut self, k: &str, b: bool) -> Json {
+        self.key(k);
+        self.0.push_str(if b { "true" } else { "false" });
+        self
+    }
+
+    fn str(mut self, k: &str, s: &str) -> Json {
+        self.key(k);
+        self.0.push_str(&quote(s));
+        self
+    }
+
+    fn end(mut self) -> String {
+        self.0.push('}');
+        self.0
+    }
+}
+
+fn quote(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn solution_json(s: &Solution) -> Json {
+    Json::new()
+        .bool("ok", true)
+        .num("v0", s.v0)
+        .num("d0", s.d0)
+        .int("solver_evaluations", s.evaluations)
+        .num("speed", s.speed)
+}
+
+/// The answer to one request (never a panic: a run that panics is a
+/// failed request).
+pub fn answer(fmus: &mut FmuSet, line: &str) -> String {
+    let r = match Request::parse(line) {
+        Ok(r) => r,
+        Err(e) => return error_json(&e),
+    };
+    if let Err(e) = fmus.set_overrides(r.overrides.clone()) {
+        return error_json(&e.to_string());
+    }
+    let fmus = &*fmus;
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| execute(fmus, &r)));
+    match result {
+        Ok(Ok(json)) => json,
+        Ok(Err(e)) => error_json(&e),
+        Err(_) => error_json("the engine panicked on this request"),
+    }
+}
+
+fn execute(fmus: &FmuSet, r: &Request) -> Result<String, String> {
+    let e = |e: crate::master::Error| e.to_string();
+    let (scenario, case, speed, settings) = (r.scenario, r.case, r.speed_kmh, &r.settings);
+    if r.op == Op::Solve {
+        let s = run::solve_case(fmus, scenario, case, speed, settings).map_err(e)?;
+        return Ok(solution_json(&s).end());
+    }
+    let run = match r.given {
+        Some(s) => {
+            let run = run::crash_run(fmus, scenario, case, speed, s, settings).map_err(e)?;
+            run::check_impact(&run).map_err(e)?;
+            run
+        }
+        None => run::run(fmus, scenario, case, speed, settings).map_err(e)?,
+    };
+    let row = Row::from_run(&run);
+    let mut json = solution_json(&run.solution);
+    for (name, value) in STUDY_COLUMNS[3..].iter().zip(row.values) {
+        json = json.num(name, value);
+    }
+    Ok(json
+        .num("impact_time", run.impact_time)
+        .num("impact_speed", run.impact_speed)
+        .num("end_time", run.end_time)
+        .bool("came_to_rest", run.came_to_rest)
+        .end())
+}
+
+fn error_json(e: &str) -> String {
+    Json::new().bool("ok", false).str("error", e).end()
+}
+
+/// Serve requests until stdin closes. The first line out says the FMUs
+/// are loaded (with this process's id, so a client can tell that one
+/// engine served all its points); each answer is flushed at once.
+pub fn serve(
+    fmus: &mut FmuSet,
+    input: impl BufRead,
+    mut output: impl Write,
+) -> std::io::Result<()> {
+    let ready = Json::new()
+        .bool("ok", true)
+        .bool("ready", true)
+        .int("pid", std::process::id() as usize)
+        .end();
+    writeln!(output, "{ready}")?;
+    output.flush()?;
+    for line in input.lines() {
+        let line = line?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        writeln!(output, "{}", answer(fmus, &line))?;
+        output.flush()?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_run_request_with_overrides_and_given_conditions() {
+        let r = Request::parse(
+            "run scenario=offset case=under_pitch speed_kmh=55 step=5e-4 t_max=4 v0=16.5 d0=24.25 \
+             evaluations=7 plant.mu_o=0.9 suspension.target_pitch=-0.05",
+        )
+        .unwrap();
+        assert_eq!(r.op, Op::Run);
+        assert_eq!(
+            (r.scenario, r.case, r.speed_kmh),
+            (Scenario::Offset, Case::UnderPitch, 55.0)
+        );
+        assert_eq!(r.settings.step, 5e-4);
+        match r.settings.end {
+            End::Rest(rule) => assert_eq!(rule.t_max, 4.0),
+            End::At(_) => panic!("the rest rule was asked for"),
+        }
+        let s = r.given.unwrap();
+        assert_eq!((s.v0, s.d0, s.evaluations), (16.5, 24.25, 7));
+        assert_eq!(
+            r.overrides,
+            vec![
+                ("plant.mu_o".to_string(), 0.9),
+                ("suspension.target_pitch".to_string(), -0.05)
+            ]
+        );
+    }
+
+    #[test]
+    fn a_solve_request_with_a_fixed_end_and_zero_first_inputs() {
+        let r = Request::parse("solve case=abs speed_kmh=70 t_end=3 zero_first=1").unwrap();
+        assert_eq!(r.op, Op::Solve);
+        assert_eq!(r.settings.end, End::At(3.0));
+        assert_eq!(r.settings.first_inputs, FirstInputs::Zero);
+        assert_eq!(r.settings.step, 1e-3);
+        assert!(r.given.is_none());
+    }
+
+    #[test]
+    fn bad_requests_say_what_is_wrong() {
+        let err = |line: &str| Request::parse(line).unwrap_err();
+        assert!(err("fly speed_kmh=70").contains("unknown operation"));
+        assert!(err("").contains("unknown operation"));
+        assert!(err("run case=abs").contains("speed_kmh"));
+        assert!(err("run speed_kmh=-3").contains("speed_kmh"));
+        assert!(err("run speed_kmh=70 step=0").contains("step"));
+        assert!(err("run speed_kmh=70 v0=20").contains("together"));
+        assert!(err("run speed_kmh=70 colour=red").contains("unknown key"));
+        assert!(err("run speed_kmh=70 plant.mu_o=abc").contains("plant.mu_o"));
+        assert!(err("run speed_kmh=70 case=flying").contains("flying"));
+        assert!(err("run speed_kmh 70").contains("key=value"));
+        assert!(err("run speed_kmh=70 zero_first=yes").contains("zero_first"));
+    }
+
+    #[test]
+    fn json_floats_round_trip_and_strings_are_escaped() {
+        let x = 0.1 + 0.2;
+        let text = Json::new()
+            .num("x", x)
+            .num("n", f64::NAN)
+            .num("i", f64::NEG_INFINITY)
+            .int("k", 3)
+            .str("e", "a \"b\"\\\n")
+            .end();
+        assert_eq!(
+            text,
+            "{\"x\":3.0000000000000004e-1,\"n\":NaN,\"i\":-Infinity,\"k\":3,\"e\":\"a \\\"b\\\"\\\\\\u000a\"}"
+        );
+        let back: f64 = "3.0000000000000004e-1".parse().unwrap();
+        assert_eq!(back.to_bits(), x.to_bits());
+    }
+}
