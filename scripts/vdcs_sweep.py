@@ -103,7 +103,9 @@ RESERVED = {(fs.PLANT, fs.P_SCENARIO), (fs.PLANT, fs.P_V0), (fs.PLANT, fs.P_D0),
 KEY, ERROR = "key", "error"
 RESULT_COLUMNS = fs.STUDY_COLUMNS + ["v0", "d0", "solver_evaluations", "impact_time", "impact_speed",
                                      "end_time", "came_to_rest"]
-INFO_COLUMNS = [ERROR, "seconds", "cpu_seconds", "solve_seconds", "worker", "fmus"]
+INFO_COLUMNS = [ERROR, "seconds", "cpu_seconds", "solve_seconds", "worker", "fmus", "engine"]
+# Columns a results file of an older version may lack: it resumes, without them.
+LATER_COLUMNS = {"engine"}
 
 
 def _normal(key, value):
@@ -267,8 +269,9 @@ class _System(fs.System):
 
 # Parameters that act only once the car touches the barrier: the rails' force-deformation curves.
 # Points that differ only in these share the initial-speed solve (its pre-impact runs never reach
-# the barrier, and first contact is the bumper's, before any rail force). fmpy_study.run checks
-# the impact speed and time of every crash run, so a wrong sharing could not pass unnoticed.
+# the barrier, and first contact is the bumper's, before any rail force). Every crash run checks
+# the impact speed and time (fmpy_study.run, the engine's check_impact), so a wrong sharing could
+# not pass unnoticed.
 CRASH_ONLY = re.compile(r"^plant\.rail_(upper|lower)_(k\d+|d\d+|stages)$")
 
 
@@ -279,115 +282,327 @@ def solve_key(point, params, settings):
                        settings["zero_first"]])
 
 
-def solve_point(study, point, settings):
-    """The initial conditions of a point: {v0, d0, solver_evaluations, error}."""
-    point = normalise(point)
-    t0 = time.perf_counter()
-    variant = None
-    try:
-        variant = Variant(study, overrides(study, point))
-        v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
-                                  settings["zero_first"])
-        return {"v0": v0, "d0": d0, "solver_evaluations": n, ERROR: "", "seconds": time.perf_counter() - t0}
-    except Exception as e:
-        return {ERROR: "%s: %s" % (type(e).__name__, e)}
-    finally:
-        if variant is not None:
+# ---- engines: what runs a point ----
+ENGINES = ("rust", "fmpy")
+DEFAULT_ENGINE = "rust"
+# The study binary of this repository; its `--batch` mode is the Rust engine (src/study/batch.rs).
+# A Dask scheduler in this process (a LocalCluster) reloads this module from its uploaded copy,
+# elsewhere: a reload keeps the module's globals, so the first value (the repository's) stays.
+DEFAULT_FMUS = globals().get("DEFAULT_FMUS") or os.path.normpath(os.path.join(HERE, "..", "fmus"))
+ENGINE_BIN = globals().get("ENGINE_BIN") or os.path.normpath(os.path.join(HERE, "..", "target", "release",
+                                                                          "study"))
+
+
+class EngineError(RuntimeError):
+    """A point the engine answered with an error, or an engine process that died."""
+
+
+class Controller:
+    """A user's controller FMU in place of one of ours (as the study's --controller-fmu,
+    --replaces, --mapping)."""
+
+    def __init__(self, fmu, replaces="abs", mapping=None):
+        if replaces not in (fs.ABS, fs.SUSPENSION):
+            raise ValueError("replaces %r: %s or %s" % (replaces, fs.ABS, fs.SUSPENSION))
+        if not os.path.isfile(fmu):
+            raise ValueError("controller FMU %s: no such file" % fmu)
+        if mapping is not None and not os.path.isfile(mapping):
+            raise ValueError("mapping %s: no such file" % mapping)
+        self.fmu, self.replaces, self.mapping = os.path.abspath(fmu), replaces, mapping
+
+    def study_args(self):
+        """fmpy_study.Study's arguments after the FMU folder."""
+        return self.fmu, self.replaces, self.mapping
+
+
+class FmpyEngine:
+    """Points through fmpy's FMU2Slave in this Python process (scripts/fmpy_study.py)."""
+
+    name = "fmpy"
+
+    def __init__(self, fmus_dir, controller=None):
+        self.study = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
+        self.label = "fmpy"
+
+    def solve(self, point, params, settings):
+        variant = Variant(self.study, params)
+        try:
+            v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
+                                      settings["zero_first"])
+        finally:
+            variant.cleanup()
+        return {"v0": v0, "d0": d0, "solver_evaluations": n}
+
+    def run(self, point, params, settings, given):
+        variant = Variant(self.study, params)
+        try:
+            return fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
+                          t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
+                          **given)
+        finally:
             variant.cleanup()
 
+    def cpu_seconds(self):
+        return 0.0  # the runs are this process's own CPU time
 
-def evaluate(study, point, settings, solution=None):
+    def close(self):
+        self.study.close()
+
+
+def _proc_cpu(pid):
+    """CPU seconds (user + system) of a child process so far, from /proc; 0 where there is none."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _token(name, value):
+    if re.search(r"[\s=]", name):
+        raise ValueError("parameter name %r: no spaces or '=' in the Rust engine's requests" % name)
+    return "%s=%r" % (name, float(value))
+
+
+class RustEngine:
+    """Points through the project's Rust master: one `study --batch` process, started once and
+    fed one point per request line (src/study/batch.rs); it loads (unpacks) the FMUs once.
+    A process that dies (a crashing FMU) fails its point and is started again for the next."""
+
+    name = "rust"
+
+    def __init__(self, binary, fmus_dir, controller=None):
+        if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
+            raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
+                             "--engine fmpy)" % binary)
+        self.cmd = [binary, "--batch", "--fmus", fmus_dir]
+        if controller is not None:
+            self.cmd += ["--controller-fmu", controller.fmu, "--replaces", controller.replaces]
+            if controller.mapping:
+                self.cmd += ["--mapping", controller.mapping]
+        self.proc = None
+        self.pid = None
+        self._start()
+
+    @property
+    def label(self):
+        return "rust:%d" % self.pid
+
+    def _start(self):
+        import subprocess
+        # stderr stays the worker's: the FMUs' log messages (why a value was refused) go there.
+        self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                                     bufsize=1)
+        ready = self._read()
+        if not ready.get("ready"):
+            raise EngineError("the Rust engine did not start: %s" % ready.get("error", ready))
+        self.pid = ready["pid"]
+
+    def _read(self):
+        line = self.proc.stdout.readline()
+        if not line:
+            status = self.proc.wait()
+            self.proc = None
+            raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
+        return json.loads(line)
+
+    def request(self, line):
+        if self.proc is None:
+            self._start()
+        try:
+            self.proc.stdin.write(line + "\n")
+            self.proc.stdin.flush()
+        except OSError:
+            pass  # it died; _read says how
+        answer = self._read()
+        if not answer.get("ok"):
+            raise EngineError(answer.get("error", "no answer"))
+        return answer
+
+    @staticmethod
+    def _head(op, point, params, settings):
+        words = [op, "scenario=" + point[SCENARIO], "case=" + point[CASE], _token("speed_kmh", point[SPEED]),
+                 _token("step", settings["step"]), "zero_first=%d" % bool(settings["zero_first"])]
+        return words + [_token(n, v) for n, v in params]
+
+    def solve(self, point, params, settings):
+        a = self.request(" ".join(self._head("solve", point, params, settings)))
+        return {"v0": a["v0"], "d0": a["d0"], "solver_evaluations": a["solver_evaluations"]}
+
+    def run(self, point, params, settings, given):
+        words = self._head("run", point, params, settings)
+        if settings["t_end"] is not None:
+            words.append(_token("t_end", settings["t_end"]))
+        else:
+            words.append(_token("t_max", settings["t_max"]))
+        if given:
+            words += [_token("v0", given["v0"]), _token("d0", given["d0"])]
+        a = self.request(" ".join(words))
+        return {c: a[c] for c in RESULT_COLUMNS}
+
+    def cpu_seconds(self):
+        return _proc_cpu(self.pid) if self.proc is not None else 0.0
+
+    def close(self):
+        if self.proc is not None:
+            self.proc.stdin.close()
+            self.proc.wait()
+            self.proc.stdout.close()
+            self.proc = None
+
+
+def make_engine(engine, fmus_dir, controller=None, binary=None):
+    if engine == "rust":
+        return RustEngine(binary or ENGINE_BIN, fmus_dir, controller)
+    if engine == "fmpy":
+        return FmpyEngine(fmus_dir, controller)
+    raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
+
+
+def _error(e):
+    return "%s: %s" % (type(e).__name__, e)
+
+
+def solve_point(engine, point, params, settings):
+    """The initial conditions of a point: {v0, d0, solver_evaluations, error, seconds}."""
+    point = normalise(point)
+    t0 = time.perf_counter()
+    try:
+        out = engine.solve(point, params, settings)
+        out.update({ERROR: "", "seconds": time.perf_counter() - t0})
+        return out
+    except Exception as e:
+        return {ERROR: _error(e)}
+
+
+def evaluate(engine, point, params, settings, solution=None):
     """One point: its row (parameters, metrics, error). Never raises for a failing run.
-    `solution`: the point's initial conditions from solve_point (else solved here)."""
+    `params`: overrides(point); `solution`: the point's initial conditions from solve_point
+    (else solved here)."""
     point = normalise(point)
     row = dict(point)
     row[KEY] = point_key(point, settings)
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0, e0 = time.perf_counter(), time.process_time(), engine.cpu_seconds()
     try:
         if solution is not None and solution[ERROR]:
             raise RuntimeError("initial-speed solve: " + solution[ERROR])
         given = {} if solution is None else {"v0": solution["v0"], "d0": solution["d0"]}
-        variant = Variant(study, overrides(study, point))
-        try:
-            r = fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
-                       t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
-                       **given)
-        finally:
-            variant.cleanup()
+        r = engine.run(point, params, settings, given)
         if solution is not None:
             r["solver_evaluations"] = solution["solver_evaluations"]
             row["solve_seconds"] = solution["seconds"]  # shared by the points of its group
         row.update({c: r[c] for c in RESULT_COLUMNS})
         row[ERROR] = ""
     except Exception as e:  # the point's failure goes into its row, the sweep goes on
-        row[ERROR] = "%s: %s" % (type(e).__name__, e)
-    # The crash run's wall and CPU time (the solve is timed apart: it may serve several points).
+        row[ERROR] = _error(e)
+    # The crash run's wall and CPU time (the solve is timed apart: it may serve several points);
+    # the CPU time includes the engine process's.
     row["seconds"] = time.perf_counter() - t0
-    row["cpu_seconds"] = time.process_time() - c0
+    row["cpu_seconds"] = time.process_time() - c0 + engine.cpu_seconds() - e0
     row["worker"] = "%s:%d" % (socket.gethostname(), os.getpid())
+    row["engine"] = engine.label
     return row
 
 
-# ---- the FMUs, per process ----
+# ---- what a worker gets: the FMUs and the engine, as bytes named by their digest ----
 FMU_NAMES = (fs.PLANT_FMU, fs.ABS_FMU, fs.SUSPENSION_FMU)
+CONTROLLER_FMU, MAPPING_FILE = "controller.fmu", "controller.map"
 
 
-def bundle(fmus_dir):
-    """The three .fmu files as bytes, with a digest naming them: what a remote worker gets."""
-    blobs = {}
-    for name in FMU_NAMES:
-        with open(os.path.join(fmus_dir, name), "rb") as f:
-            blobs[name] = f.read()
-    return {"digest": fmus_digest(blobs), "files": blobs}
+def _read(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
-def fmus_digest(blobs):
+def bundle(fmus_dir, controller=None):
+    """The three .fmu files (and a user's controller FMU with its mapping) as bytes, with a
+    digest naming them: what a remote worker gets, and what the table's `fmus` column says."""
+    blobs = {name: _read(os.path.join(fmus_dir, name)) for name in FMU_NAMES}
+    replaces = None
+    if controller is not None:
+        blobs[CONTROLLER_FMU] = _read(controller.fmu)
+        if controller.mapping:
+            blobs[MAPPING_FILE] = _read(controller.mapping)
+        replaces = controller.replaces
+    return {"digest": fmus_digest(blobs, replaces), "files": blobs, "replaces": replaces}
+
+
+def fmus_digest(blobs, replaces=None):
     h = hashlib.sha256()
     for name in sorted(blobs):
         h.update(name.encode() + b"\0" + hashlib.sha256(blobs[name]).digest())
+    if replaces:
+        h.update(b"replaces\0" + replaces.encode())
     return h.hexdigest()[:16]
 
 
+def engine_bundle(engine, binary=None):
+    """The Rust engine's binary as bytes with its digest (None for fmpy: the workers have it)."""
+    if engine != "rust":
+        return None
+    path = binary or ENGINE_BIN
+    if not os.path.isfile(path):
+        raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
+                         "--engine fmpy)" % path)
+    data = _read(path)
+    return {"digest": hashlib.sha256(data).hexdigest()[:16], "data": data}
+
+
 class _Cache:
-    """This process's studies by FMU digest: the FMUs are unpacked once per worker process,
-    not once per point. Lives in the worker process only (a task's state is its arguments)."""
+    """This process's engines by the digests of their FMUs and binary: the FMUs are unpacked,
+    and an engine process started, once per worker process, not once per point. Lives in the
+    worker process only (a task's state is its arguments)."""
 
     def __init__(self):
-        self.studies = {}
+        self.engines = {}
         self.dirs = []
         atexit.register(self.close)
 
-    def get(self, fmus):
-        digest = fmus["digest"]
-        s = self.studies.get(digest)
-        if s is None:
-            d = tempfile.mkdtemp(prefix="vdcs_sweep_%s_" % digest)
-            self.dirs.append(d)
-            for name, data in fmus["files"].items():
-                with open(os.path.join(d, name), "wb") as f:
-                    f.write(data)
-            s = self.studies[digest] = fs.Study(d)
-        return s
+    def _folder(self, digest, files):
+        d = tempfile.mkdtemp(prefix="vdcs_sweep_%s_" % digest)
+        self.dirs.append(d)
+        for name, data in files.items():
+            with open(os.path.join(d, name), "wb") as f:
+                f.write(data)
+        return d
+
+    def get(self, engine, fmus, binary=None):
+        key = (engine, fmus["digest"], binary["digest"] if binary else None)
+        e = self.engines.get(key)
+        if e is None:
+            d = self._folder(fmus["digest"], fmus["files"])
+            controller = None
+            if fmus.get("replaces"):
+                m = os.path.join(d, MAPPING_FILE)
+                controller = Controller(os.path.join(d, CONTROLLER_FMU), fmus["replaces"],
+                                        m if MAPPING_FILE in fmus["files"] else None)
+            path = None
+            if binary is not None:
+                path = os.path.join(self._folder(binary["digest"], {"study": binary["data"]}), "study")
+                os.chmod(path, 0o755)
+            e = self.engines[key] = make_engine(engine, d, controller, path)
+        return e
 
     def close(self):
-        for s in self.studies.values():
-            s.close()
+        for e in self.engines.values():
+            e.close()
         for d in self.dirs:
             shutil.rmtree(d, ignore_errors=True)
-        self.studies, self.dirs = {}, []
+        self.engines, self.dirs = {}, []
 
 
 _CACHE = _Cache()
 
 
-def remote_solve(point, settings, fmus):
-    """A Dask task: `fmus` is the scattered bundle."""
-    return solve_point(_CACHE.get(fmus), point, settings)
+def remote_solve(point, params, settings, engine, fmus, binary):
+    """A Dask task: `fmus` and `binary` are the scattered bundles."""
+    return solve_point(_CACHE.get(engine, fmus, binary), point, params, settings)
 
 
-def remote_point(point, settings, fmus, solution=None):
-    """A Dask task: `fmus` is the scattered bundle, `solution` the result of remote_solve."""
-    row = evaluate(_CACHE.get(fmus), point, settings, solution)
+def remote_point(point, params, settings, engine, fmus, binary, solution=None):
+    """A Dask task: `fmus`, `binary` the scattered bundles, `solution` the result of remote_solve."""
+    row = evaluate(_CACHE.get(engine, fmus, binary), point, params, settings, solution)
     row["fmus"] = fmus["digest"]
     return row
 
@@ -395,18 +610,18 @@ def remote_point(point, settings, fmus, solution=None):
 _LOCAL = {}
 
 
-def _local_init(fmus_dir):
-    _LOCAL["study"] = fs.Study(fmus_dir)
-    _LOCAL["digest"] = fmus_digest({n: open(os.path.join(fmus_dir, n), "rb").read() for n in FMU_NAMES})
-    atexit.register(_LOCAL["study"].close)
+def _local_init(engine, fmus_dir, controller, binary, digest):
+    _LOCAL["engine"] = make_engine(engine, fmus_dir, controller, binary)
+    _LOCAL["digest"] = digest
+    atexit.register(_LOCAL["engine"].close)
 
 
-def local_solve(point, settings):
-    return solve_point(_LOCAL["study"], point, settings)
+def local_solve(point, params, settings):
+    return solve_point(_LOCAL["engine"], point, params, settings)
 
 
-def local_point(point, settings, solution=None):
-    row = evaluate(_LOCAL["study"], point, settings, solution)
+def local_point(point, params, settings, solution=None):
+    row = evaluate(_LOCAL["engine"], point, params, settings, solution)
     row["fmus"] = _LOCAL["digest"]
     return row
 
@@ -430,7 +645,7 @@ def _cell(x):
 
 
 def _typed(col, text):
-    if col in (KEY, ERROR, SCENARIO, CASE, "worker", "fmus"):
+    if col in (KEY, ERROR, SCENARIO, CASE, "worker", "fmus", "engine"):
         return text
     if text == "":
         return None
@@ -470,7 +685,7 @@ class Table:
         self.path, self.cols = path, cols
         header, self.rows = read_table(path)
         if header is not None and header != cols:
-            if set(header) != set(cols):
+            if not set(header) <= set(cols) <= set(header) | LATER_COLUMNS:
                 raise ValueError("%s holds another sweep (columns %s); choose another --out"
                                  % (path, ",".join(header)))
             self.cols = header
@@ -567,27 +782,42 @@ def default_workers():
         return os.cpu_count() or 1
 
 
-def _inline(groups, settings, fmus_dir):
-    study = fs.Study(fmus_dir)
-    digest = bundle(fmus_dir)["digest"]
+class Job:
+    """How and where the points run: the engine, the FMUs (and a user's controller), the binary."""
+
+    def __init__(self, fmus_dir, engine=DEFAULT_ENGINE, controller=None, binary=None):
+        if engine not in ENGINES:
+            raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
+        self.fmus_dir, self.engine, self.controller = fmus_dir, engine, controller
+        self.binary = binary or (ENGINE_BIN if engine == "rust" else None)
+        self.fmus = bundle(fmus_dir, controller)
+        self.digest = self.fmus["digest"]
+
+    def make(self):
+        return make_engine(self.engine, self.fmus_dir, self.controller, self.binary)
+
+
+def _inline(groups, settings, job):
+    engine = job.make()
     try:
-        for rep, pts in groups:
-            sol = solve_point(study, rep, settings)
-            for p in pts:
-                row = evaluate(study, p, settings, sol)
-                row["fmus"] = digest
+        for (rep, rep_params), pts in groups:
+            sol = solve_point(engine, rep, rep_params, settings)
+            for p, params in pts:
+                row = evaluate(engine, p, params, settings, sol)
+                row["fmus"] = job.digest
                 yield row
     finally:
-        study.close()
+        engine.close()
 
 
-def _processes(groups, settings, fmus_dir, workers):
+def _processes(groups, settings, job, workers):
     import concurrent.futures as cf
     import multiprocessing as mp
     # spawn: no fork of a process that may hold threads (tqdm's monitor, a Dask client).
     ex = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                initializer=_local_init, initargs=(fmus_dir,))
-    pending = {ex.submit(local_solve, rep, settings): (None, pts) for rep, pts in groups}
+                                initializer=_local_init,
+                                initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest))
+    pending = {ex.submit(local_solve, rep, rep_params, settings): (None, pts) for (rep, rep_params), pts in groups}
     try:
         while pending:
             done, _ = cf.wait(pending, return_when=cf.FIRST_COMPLETED)
@@ -597,9 +827,9 @@ def _processes(groups, settings, fmus_dir, workers):
                     try:
                         sol = fut.result()
                     except Exception as e:  # a worker process died
-                        sol = {ERROR: "%s: %s" % (type(e).__name__, e)}
-                    for p in pts:
-                        pending[ex.submit(local_point, p, settings, sol)] = (p, None)
+                        sol = {ERROR: _error(e)}
+                    for p, params in pts:
+                        pending[ex.submit(local_point, p, params, settings, sol)] = (p, None)
                 else:
                     try:
                         yield fut.result()
@@ -609,20 +839,24 @@ def _processes(groups, settings, fmus_dir, workers):
         ex.shutdown(wait=True, cancel_futures=True)
 
 
-def _dask(groups, settings, fmus_dir, scheduler):
+def _dask(groups, settings, job, scheduler):
     from distributed import Client, as_completed
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     try:
-        # The workers import this code from the uploaded files, not from a repository.
+        # The workers import this code from the uploaded files, not from a repository; they get
+        # the FMUs and the engine's binary as scattered bytes (unpacked once per worker process,
+        # by digest).
         client.upload_file(os.path.join(HERE, "fmpy_study.py"))
         client.upload_file(os.path.abspath(__file__))
-        fmus = client.scatter(bundle(fmus_dir), broadcast=True)
+        fmus = client.scatter(job.fmus, broadcast=True)
+        binary = engine_bundle(job.engine, job.binary)
+        binary = client.scatter(binary, broadcast=True) if binary is not None else None
         futures, points = [], {}
-        for rep, pts in groups:
+        for (rep, rep_params), pts in groups:
             # The cluster's own dependency tracking: a point's run waits for its group's solve.
-            sol = client.submit(remote_solve, rep, settings, fmus, pure=False)
-            for p in pts:
-                f = client.submit(remote_point, p, settings, fmus, sol, pure=False)
+            sol = client.submit(remote_solve, rep, rep_params, settings, job.engine, fmus, binary, pure=False)
+            for p, params in pts:
+                f = client.submit(remote_point, p, params, settings, job.engine, fmus, binary, sol, pure=False)
                 futures.append(f)
                 points[f.key] = p
         try:
@@ -642,65 +876,83 @@ def _dask(groups, settings, fmus_dir, scheduler):
 def _failed(point, settings, e):
     row = dict(normalise(point))
     row[KEY] = point_key(point, settings)
-    row[ERROR] = "%s: %s" % (type(e).__name__, e)
+    row[ERROR] = _error(e)
     return row
 
 
-def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None, retry_failed=False,
-              progress=True, log=None):
-    """Run every point not yet in `out` and return the table (one typed dict per point, in the
-    points' order). workers: local processes (default: every core; 1 = in this process);
-    scheduler: a Dask scheduler address or distributed.Client (then `workers` is ignored)."""
-    log = log or (lambda s: print(s, file=sys.stderr))
-    settings = settings or run_settings()
+def prepare(points, job, settings):
+    """The points normalised, each with its FMU parameters (checked against the FMUs'
+    modelDescription before anything runs), and their keys."""
     points = [normalise(p) for p in points]
-    study = fs.Study(fmus_dir)  # validates every point before anything runs
+    study = fs.Study(job.fmus_dir, *(job.controller.study_args() if job.controller else ()))
     try:
         for p in points:
             check_point(study, p)
-        solve_keys = {point_key(p, settings): solve_key(p, overrides(study, p), settings) for p in points}
+        params = [overrides(study, p) for p in points]
     finally:
         study.close()
     keys = [point_key(p, settings) for p in points]
     if len(set(keys)) != len(keys):
         raise ValueError("the sweep holds the same point twice")
+    return points, params, keys
+
+
+def _where(scheduler, workers):
+    if scheduler is not None:
+        return "Dask cluster %s" % getattr(getattr(scheduler, "scheduler", None), "address", scheduler)
+    n = workers or default_workers()
+    return "%d local process%s" % (n, "" if n == 1 else "es")
+
+
+def _rows(groups, settings, job, workers, scheduler):
+    if scheduler is not None:
+        return _dask(groups, settings, job, scheduler)
+    if (workers or default_workers()) == 1:
+        return _inline(groups, settings, job)
+    n = min(workers or default_workers(), sum(len(pts) for _, pts in groups))
+    return _processes(groups, settings, job, n)
+
+
+def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None, retry_failed=False,
+              progress=True, log=None, engine=DEFAULT_ENGINE, controller=None, binary=None):
+    """Run every point not yet in `out` and return the table (one typed dict per point, in the
+    points' order). workers: local processes (default: every core; 1 = in this process);
+    scheduler: a Dask scheduler address or distributed.Client (then `workers` is ignored);
+    engine: "rust" (the study binary's batch mode, `binary`, default target/release/study) or
+    "fmpy"; controller: a Controller (a user's FMU in place of one of ours)."""
+    log = log or (lambda s: print(s, file=sys.stderr))
+    settings = settings or run_settings()
+    job = Job(fmus_dir, engine, controller, binary)
+    if engine == "rust":
+        engine_bundle(engine, job.binary)  # a missing binary is an error before anything runs
+    points, params, keys = prepare(points, job, settings)
     table = Table(out, columns(points))
     # A row counts only if it was computed with these very FMU files: after a rebuild with other
     # physics the points run again (and their new rows replace the old ones).
-    digest = bundle(fmus_dir)["digest"]
-    done = {r[KEY] for r in table.rows if r.get("fmus") == digest and (not retry_failed or not r.get(ERROR))}
-    stale = len({r[KEY] for r in table.rows if r.get("fmus") != digest} & set(keys))
+    done = {r[KEY] for r in table.rows if r.get("fmus") == job.digest and (not retry_failed or not r.get(ERROR))}
+    stale = len({r[KEY] for r in table.rows if r.get("fmus") != job.digest} & set(keys))
     if stale:
         log("sweep: %d rows of %s were computed with other FMUs; those points run again" % (stale, out))
-    todo = [p for p, k in zip(points, keys) if k not in done]
     groups = {}
-    for p in todo:
-        groups.setdefault(solve_keys[point_key(p, settings)], (p, []))[1].append(p)
+    for p, ps, k in zip(points, params, keys):
+        if k not in done:
+            groups.setdefault(solve_key(p, ps, settings), ((p, ps), []))[1].append((p, ps))
     groups = list(groups.values())
-    where = ("Dask cluster %s" % getattr(getattr(scheduler, "scheduler", None), "address", scheduler)) if scheduler is not None else \
-        "%d local process%s" % (workers or default_workers(), "" if (workers or default_workers()) == 1 else "es")
-    log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s"
-        % (len(points), len(points) - len(todo), out, len(todo), len(groups), where))
-    bar = Progress(len(todo), progress)
+    todo = sum(len(pts) for _, pts in groups)
+    log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s, %s engine"
+        % (len(points), len(points) - todo, out, todo, len(groups), _where(scheduler, workers), engine))
+    bar = Progress(todo, progress)
     t0 = time.perf_counter()
     try:
-        if not todo:
-            rows = iter(())
-        elif scheduler is not None:
-            rows = _dask(groups, settings, fmus_dir, scheduler)
-        elif (workers or default_workers()) == 1:
-            rows = _inline(groups, settings, fmus_dir)
-        else:
-            rows = _processes(groups, settings, fmus_dir, min(workers or default_workers(), len(todo)))
-        for row in rows:
+        for row in (_rows(groups, settings, job, workers, scheduler) if todo else ()):
             if not row.get("fmus"):  # a task the cluster lost: no worker said which FMUs it had
-                row["fmus"] = digest
+                row["fmus"] = job.digest
             table.append(row)
             bar.update(row)
     except KeyboardInterrupt:
         bar.close()
         table.close()
-        log("interrupted after %d of %d points; run the same sweep again to resume" % (bar.n, len(todo)))
+        log("interrupted after %d of %d points; run the same sweep again to resume" % (bar.n, todo))
         raise
     bar.close()
     wall = time.perf_counter() - t0
@@ -709,7 +961,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     pq = write_parquet(out, final, table.cols)
     failed = sum(1 for r in final if r.get(ERROR))
     if todo:
-        log("ran %d points in %.1f s: %.3f points/s, %d failed" % (len(todo), wall, len(todo) / wall, bar.failed))
+        log("ran %d points in %.1f s: %.3f points/s, %d failed" % (todo, wall, todo / wall, bar.failed))
     log("wrote %s%s (%d rows, %d with an error)" % (out, " and " + pq if pq else "", len(final), failed))
     want = set(keys)
     return [r for r in final if r[KEY] in want]
@@ -765,7 +1017,7 @@ def main(argv=None):
                                  epilog="Point keys: scenario, case, speed_kmh, Component.variable "
                                         "(CrashPlant, AbsController, ActiveSuspension), rail_scale, "
                                         "under_pitch_target_deg. Details: docs/sweeps.md")
-    ap.add_argument("--fmus", default=os.path.join(HERE, "..", "fmus"), help="folder of the three .fmu files")
+    ap.add_argument("--fmus", default=DEFAULT_FMUS, help="folder of the three .fmu files")
     ap.add_argument("--out", default="sweep.csv", help="results table (CSV; .parquet beside it with pyarrow)")
     ap.add_argument("--scenarios", default="full", help="comma-separated: full,offset (default full)")
     ap.add_argument("--cases", default="under_pitch", help="free_rolling,abs,anti_pitch,under_pitch")
@@ -780,6 +1032,13 @@ def main(argv=None):
     ap.add_argument("--scheduler", help="Dask scheduler address (e.g. tcp://host:8786): run on that cluster")
     ap.add_argument("--local-cluster", type=int, metavar="N",
                     help="start a Dask LocalCluster of N one-thread worker processes here and run on it")
+    ap.add_argument("--engine", choices=ENGINES, default=DEFAULT_ENGINE,
+                    help="rust: the study binary's batch mode (default); fmpy: fmpy in Python")
+    ap.add_argument("--engine-bin", help="the study binary of the rust engine (default target/release/study)")
+    ap.add_argument("--controller-fmu", help="a user's FMI 2.0 CS FMU in place of one of our controllers")
+    ap.add_argument("--replaces", choices=[fs.ABS, fs.SUSPENSION], default=fs.ABS,
+                    help="which controller it replaces (default abs)")
+    ap.add_argument("--mapping", help="its coupling: lines `from.var -> to.var`, `set comp.var = value`")
     ap.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=fs.REST_T_MAX)
@@ -793,6 +1052,12 @@ def main(argv=None):
             print(json.dumps(p))
         return 0
     settings = run_settings(a.step, a.t_end, a.t_max)
+    if a.mapping and not a.controller_fmu:
+        raise SystemExit("--mapping goes with --controller-fmu")
+    try:
+        controller = Controller(a.controller_fmu, a.replaces, a.mapping) if a.controller_fmu else None
+    except ValueError as e:
+        raise SystemExit(str(e))
     if a.scheduler and a.local_cluster:
         raise SystemExit("--scheduler or --local-cluster, not both")
     cluster = client = None
@@ -804,7 +1069,8 @@ def main(argv=None):
         scheduler = client = Client(cluster)
     try:
         rows = run_sweep(points, a.fmus, a.out, workers=a.workers, scheduler=scheduler, settings=settings,
-                         retry_failed=a.retry_failed, progress=not a.no_progress)
+                         retry_failed=a.retry_failed, progress=not a.no_progress, engine=a.engine,
+                         controller=controller, binary=a.engine_bin)
     except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
         return 130
     finally:

@@ -1,5 +1,7 @@
 """scripts/vdcs_sweep.py: points, parameter mapping, the local process pool, resume after an
-interruption, and the same points on a Dask LocalCluster giving the same metrics exactly."""
+interruption, the Rust and fmpy engines giving the same metrics, one engine process per worker,
+a user's controller FMU, and the same points on a Dask LocalCluster giving the same metrics
+exactly, the engine and FMUs sent from the client."""
 import csv
 import math
 import os
@@ -34,12 +36,38 @@ def study(fmus_dir):
     s.close()
 
 
+@pytest.fixture(scope="session")
+def engine_bin():
+    """The study binary of this checkout, built now (the Rust engine of the sweeps)."""
+    from conftest import cargo
+    cargo("build", "--release", "--quiet", "--bin", "study")
+    return vs.ENGINE_BIN
+
+
 @pytest.fixture(scope="module")
-def local(fmus_dir, tmp_path_factory):
+def local(fmus_dir, engine_bin, tmp_path_factory):
+    """POINTS on 2 local processes with the Rust engine (the default)."""
     out = str(tmp_path_factory.mktemp("local") / "sweep.csv")
     log = []
     rows = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append)
     return out, rows, log
+
+
+@pytest.fixture(scope="module")
+def local_fmpy(fmus_dir, tmp_path_factory):
+    """POINTS on 2 local processes with the fmpy engine."""
+    out = str(tmp_path_factory.mktemp("local_fmpy") / "sweep.csv")
+    return vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=lambda s: None, engine="fmpy")
+
+
+def same_metrics(a, b, rel=1e-9):
+    """Every metric column of two rows agrees to `rel` (relative, absolute near 0)."""
+    for c in vs.RESULT_COLUMNS:
+        x, y = a[c], b[c]
+        if isinstance(x, float) and isinstance(y, float):
+            assert y == pytest.approx(x, rel=rel, abs=rel * 1e-3), (a["key"], c)
+        else:
+            assert x == y, (a["key"], c)
 
 
 def test_grid_is_the_product_and_70_is_70_0():
@@ -102,11 +130,12 @@ def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
     assert [r["key"] for r in rows] == [vs.point_key(p, vs.run_settings()) for p in POINTS]
     ok, failed = rows[:3], rows[3]
     assert all(r["error"] == "" for r in ok), [r["error"] for r in ok]
-    assert "FMICallException" in failed["error"] and failed["max_pitch_deg"] is None
-    # rail_scale 1 sets every rail stiffness to its start value: the plain study run, exactly.
+    # The engine's error names the refused value and why (the FMU's own message).
+    assert "EngineError" in failed["error"] and "target_pitch_gain = -1 is below its min 0" in failed["error"]
+    assert failed["max_pitch_deg"] is None
+    # rail_scale 1 sets every rail stiffness to its start value: the plain study run (fmpy here).
     plain = fs.run(study, "full", "under_pitch", 55.0)
-    for c in vs.RESULT_COLUMNS:
-        assert rows[0][c] == plain[c], c
+    same_metrics(plain, dict(rows[0], key="rail_scale 1"))
     # Stiffer rails: less crush, more deceleration.
     assert rows[1]["max_deformation_m"] < rows[0]["max_deformation_m"]
     assert rows[1]["max_deceleration_g"] > rows[0]["max_deceleration_g"]
@@ -121,6 +150,59 @@ def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
         return
     t = pq.read_table(out[:-4] + ".parquet").to_pylist()
     assert [r["max_pitch_deg"] for r in t] == [r["max_pitch_deg"] for r in rows]
+
+
+def test_the_rust_and_fmpy_engines_give_the_same_metrics(local, local_fmpy):
+    _, rows, _ = local
+    assert [r["key"] for r in rows] == [r["key"] for r in local_fmpy]
+    for a, b in zip(rows, local_fmpy):
+        assert bool(a["error"]) == bool(b["error"]), (a["error"], b["error"])
+        if not a["error"]:
+            same_metrics(a, b)
+    assert "FMICallException" in local_fmpy[3]["error"]
+    assert {r["engine"] for r in local_fmpy} == {"fmpy"}
+    assert local_fmpy[0]["fmus"] == rows[0]["fmus"]
+
+
+def test_each_worker_process_keeps_one_engine_process(local):
+    """No process start per point: every point of a worker process went to the same engine."""
+    _, rows, _ = local
+    engines = {}
+    for r in rows:
+        name, _, pid = r["engine"].partition(":")
+        assert name == "rust" and int(pid) > 0, r["engine"]
+        engines.setdefault(r["worker"], set()).add(pid)
+    assert 1 <= len(engines) <= 2
+    assert all(len(pids) == 1 for pids in engines.values()), engines
+
+
+def test_a_missing_engine_binary_is_refused_before_anything_runs(fmus_dir, tmp_path):
+    out = tmp_path / "s.csv"
+    with pytest.raises(ValueError, match="cargo build --release"):
+        vs.run_sweep(POINTS[:1], fmus_dir, str(out), workers=1, progress=False,
+                     binary=str(tmp_path / "no_such_study"))
+    assert not out.exists()
+    with pytest.raises(ValueError, match="engine"):
+        vs.run_sweep(POINTS[:1], fmus_dir, str(out), workers=1, progress=False, engine="matlab")
+
+
+def test_a_user_controller_in_place_of_the_abs(fmus_dir, engine_bin, tmp_path):
+    """The third-party C brake of tests/fixtures through its mapping, in both engines."""
+    from test_third_party import build_fmu
+    ctl = vs.Controller(build_fmu(tmp_path), "abs", str(ROOT / "examples" / "third_party_brake.map"))
+    pts = [{"scenario": "full", "case": "abs", "speed_kmh": 55.0, "CrashPlant.mu_o": mu} for mu in (0.7, 0.9)]
+    rust = vs.run_sweep(pts, fmus_dir, str(tmp_path / "r.csv"), workers=1, progress=False, controller=ctl,
+                        log=lambda s: None)
+    py = vs.run_sweep(pts, fmus_dir, str(tmp_path / "f.csv"), workers=2, progress=False, controller=ctl,
+                      engine="fmpy", log=lambda s: None)
+    ours = vs.bundle(fmus_dir)["digest"]
+    for a, b in zip(rust, py):
+        assert a["error"] == "" and b["error"] == "", (a["error"], b["error"])
+        same_metrics(a, b)
+        assert a["fmus"] == b["fmus"] != ours  # the controller and its mapping are part of the digest
+        # The C brake's fixed torques slow the car before the impact: a higher initial speed.
+        assert a["v0"] > 55.0 / 3.6 + 2.0
+    assert rust[0]["max_deformation_m"] != rust[1]["max_deformation_m"]
 
 
 def test_points_differing_only_in_the_rails_share_the_solve(local):
@@ -162,8 +244,9 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
 
 def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
     out = tmp_path / "s.csv"
+    # fmpy: slow enough to be killed between two points
     cmd = [sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress",
-           "--cases", "free_rolling", "--speeds", "25,30,35,40"]
+           "--engine", "fmpy", "--cases", "free_rolling", "--speeds", "25,30,35,40"]
     p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.time() + 300
@@ -199,12 +282,17 @@ def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
         remote = vs.run_sweep(POINTS, fmus_dir, str(tmp_path / "d.csv"), scheduler=client, progress=False)
 
         def origin():
-            return sys.modules["vdcs_sweep"].__file__, sys.modules["fmpy_study"].__file__
+            engines = [e.cmd[0] for e in sys.modules["vdcs_sweep"]._CACHE.engines.values()]
+            return [sys.modules["vdcs_sweep"].__file__, sys.modules["fmpy_study"].__file__] + engines
 
         files = client.run(origin)
-    # The workers ran the uploaded copies of the code (their own directories), not the repository's.
-    for path in (x for pair in files.values() for x in pair):
-        assert os.path.dirname(path) != str(ROOT / "scripts"), path
+    # The workers ran the uploaded copies of the code and the scattered engine binary (their own
+    # directories), not the repository's.
+    engines = [x for paths in files.values() for x in paths[2:]]
+    assert engines and all(os.path.basename(x) == "study" for x in engines)
+    for path in (x for paths in files.values() for x in paths):
+        assert not path.startswith(str(ROOT)), path
+    assert {r["engine"].partition(":")[0] for r in remote} == {"rust"}
     assert [r["key"] for r in remote] == [r["key"] for r in rows]
     for a, b in zip(rows, remote):
         for c in vs.RESULT_COLUMNS:
