@@ -843,14 +843,7 @@ def _dask(groups, settings, job, scheduler):
     from distributed import Client, as_completed
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     try:
-        # The workers import this code from the uploaded files, not from a repository; they get
-        # the FMUs and the engine's binary as scattered bytes (unpacked once per worker process,
-        # by digest).
-        client.upload_file(os.path.join(HERE, "fmpy_study.py"))
-        client.upload_file(os.path.abspath(__file__))
-        fmus = client.scatter(job.fmus, broadcast=True)
-        binary = engine_bundle(job.engine, job.binary)
-        binary = client.scatter(binary, broadcast=True) if binary is not None else None
+        fmus, binary = _send(client, job)
         futures, points = [], {}
         for (rep, rep_params), pts in groups:
             # The cluster's own dependency tracking: a point's run waits for its group's solve.
@@ -871,6 +864,25 @@ def _dask(groups, settings, job, scheduler):
     finally:
         if client is not scheduler:
             client.close()
+
+
+# What this client already sent to a cluster: (client id, digests) -> the scattered futures.
+# Kept alive here so that a series of sweeps on one client (optimize) sends them once.
+_SENT = {}
+
+
+def _send(client, job):
+    """The workers import this code from the uploaded files, not from a repository; they get the
+    FMUs and the engine's binary as scattered bytes (unpacked once per worker process, by digest)."""
+    binary = engine_bundle(job.engine, job.binary)
+    key = (client.id, job.digest, binary["digest"] if binary else None)
+    if key not in _SENT:
+        if not any(k[0] == client.id for k in _SENT):
+            client.upload_file(os.path.join(HERE, "fmpy_study.py"))
+            client.upload_file(os.path.abspath(__file__))
+        fmus = client.scatter(job.fmus, broadcast=True)
+        _SENT[key] = (fmus, client.scatter(binary, broadcast=True) if binary is not None else None)
+    return _SENT[key]
 
 
 def _failed(point, settings, e):
@@ -1013,6 +1025,10 @@ def points_from_args(a):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["optimize"]:
+        import vdcs_optimize
+        return vdcs_optimize.main(argv[1:])
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  epilog="Point keys: scenario, case, speed_kmh, Component.variable "
                                         "(CrashPlant, AbsController, ActiveSuspension), rail_scale, "
