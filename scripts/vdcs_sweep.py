@@ -206,6 +206,24 @@ def overrides(study, point):
     return sorted(out.items())
 
 
+class Described:
+    """Our three FMUs' modelDescriptions, read without unpacking the FMUs: all that checking
+    points and mapping them onto parameters needs (`units[component].vars`, as fmpy_study's)."""
+
+    class _Unit:
+        def __init__(self, path):
+            from fmpy import read_model_description
+            self.vars = {v.name: v for v in read_model_description(path, validate=False).modelVariables}
+
+    def __init__(self, fmus_dir):
+        self.units = {fs.PLANT: self._Unit(os.path.join(fmus_dir, fs.PLANT_FMU)),
+                      fs.ABS: self._Unit(os.path.join(fmus_dir, fs.ABS_FMU)),
+                      fs.SUSPENSION: self._Unit(os.path.join(fmus_dir, fs.SUSPENSION_FMU))}
+
+    def close(self):
+        pass
+
+
 def check_point(study, point):
     if point[SCENARIO] not in fs.SCENARIOS:
         raise ValueError("scenario %r: one of %s" % (point[SCENARIO], ", ".join(fs.SCENARIOS)))
@@ -592,7 +610,7 @@ class _Cache:
         self.engines, self.dirs = {}, []
 
 
-_CACHE = _Cache()
+_CACHE = globals().get("_CACHE") or _Cache()  # a reload by upload_file keeps the engines
 
 
 def remote_solve(point, params, settings, engine, fmus, binary):
@@ -796,9 +814,38 @@ class Job:
     def make(self):
         return make_engine(self.engine, self.fmus_dir, self.controller, self.binary)
 
+    def key(self):
+        """What an engine kept from an earlier sweep must match to serve this one."""
+        ctl = self.controller.study_args() if self.controller else None
+        return (self.engine, os.path.abspath(self.fmus_dir), self.digest, ctl, self.binary)
+
+
+# Engines and process pools of this process, kept from one sweep to the next (a series of sweeps,
+# as optimize runs them, starts them once); closed at exit.
+_KEPT = globals().get("_KEPT", {})  # (a reload by a Dask scheduler here keeps it, see ENGINE_BIN)
+
+
+def _kept(key, make, close):
+    if key not in _KEPT:
+        _KEPT[key] = (make(), close)
+    return _KEPT[key][0]
+
+
+def _drop(key):
+    if key in _KEPT:
+        obj, close = _KEPT.pop(key)
+        close(obj)
+
+
+@atexit.register
+def _close_kept():
+    for key in list(_KEPT):
+        _drop(key)
+
 
 def _inline(groups, settings, job):
-    engine = job.make()
+    key = ("inline",) + job.key()
+    engine = _kept(key, job.make, lambda e: e.close())
     try:
         for (rep, rep_params), pts in groups:
             sol = solve_point(engine, rep, rep_params, settings)
@@ -806,17 +853,21 @@ def _inline(groups, settings, job):
                 row = evaluate(engine, p, params, settings, sol)
                 row["fmus"] = job.digest
                 yield row
-    finally:
-        engine.close()
+    except BaseException:  # an interrupted engine may be mid-answer: start afresh next time
+        _drop(key)
+        raise
 
 
 def _processes(groups, settings, job, workers):
     import concurrent.futures as cf
     import multiprocessing as mp
     # spawn: no fork of a process that may hold threads (tqdm's monitor, a Dask client).
-    ex = cf.ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                initializer=_local_init,
-                                initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest))
+    key = ("pool", workers) + job.key()
+    ex = _kept(key, lambda: cf.ProcessPoolExecutor(
+        max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_local_init,
+        initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest)),
+        lambda ex: ex.shutdown(wait=True, cancel_futures=True))
+    ok = False
     pending = {ex.submit(local_solve, rep, rep_params, settings): (None, pts) for (rep, rep_params), pts in groups}
     try:
         while pending:
@@ -835,8 +886,10 @@ def _processes(groups, settings, job, workers):
                         yield fut.result()
                     except Exception as e:
                         yield _failed(point, settings, e)
+        ok = True
     finally:
-        ex.shutdown(wait=True, cancel_futures=True)
+        if not ok:  # interrupted, or a worker process died (a broken pool): start afresh next time
+            _drop(key)
 
 
 def _dask(groups, settings, job, scheduler):
@@ -868,7 +921,7 @@ def _dask(groups, settings, job, scheduler):
 
 # What this client already sent to a cluster: (client id, digests) -> the scattered futures.
 # Kept alive here so that a series of sweeps on one client (optimize) sends them once.
-_SENT = {}
+_SENT = globals().get("_SENT", {})
 
 
 def _send(client, job):
@@ -896,7 +949,7 @@ def prepare(points, job, settings):
     """The points normalised, each with its FMU parameters (checked against the FMUs'
     modelDescription before anything runs), and their keys."""
     points = [normalise(p) for p in points]
-    study = fs.Study(job.fmus_dir, *(job.controller.study_args() if job.controller else ()))
+    study = Described(job.fmus_dir)
     try:
         for p in points:
             check_point(study, p)
@@ -935,8 +988,9 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
     job = Job(fmus_dir, engine, controller, binary)
-    if engine == "rust":
-        engine_bundle(engine, job.binary)  # a missing binary is an error before anything runs
+    if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
+        raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
+                         "--engine fmpy)" % job.binary)
     points, params, keys = prepare(points, job, settings)
     table = Table(out, columns(points))
     # A row counts only if it was computed with these very FMU files: after a rebuild with other

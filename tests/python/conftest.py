@@ -75,6 +75,12 @@ def study_bin():
     return str(ROOT / "target" / "release" / "study")
 
 
+@pytest.fixture(scope="session")
+def engine_bin(study_bin):
+    """The Rust engine of the sweeps: the study binary of this checkout, built now."""
+    return study_bin
+
+
 def run_master(study_bin, fmus_dir, out_dir, *args):
     """Run the Rust master; returns (study.csv rows, runs.csv rows) as dicts."""
     import csv

@@ -36,14 +36,6 @@ def study(fmus_dir):
     s.close()
 
 
-@pytest.fixture(scope="session")
-def engine_bin():
-    """The study binary of this checkout, built now (the Rust engine of the sweeps)."""
-    from conftest import cargo
-    cargo("build", "--release", "--quiet", "--bin", "study")
-    return vs.ENGINE_BIN
-
-
 @pytest.fixture(scope="module")
 def local(fmus_dir, engine_bin, tmp_path_factory):
     """POINTS on 2 local processes with the Rust engine (the default)."""
