@@ -1,33 +1,85 @@
 #!/usr/bin/env bash
-# Throughput of a sweep (docs/sweeps.md): the same 8 points on 1 and 2 local
-# processes and on a Dask LocalCluster of 2 worker processes, ROUNDS times
-# interleaved; prints points/s per run and checks that every configuration
-# gave the same metrics. Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]
+# Sweep engines side by side (docs/sweeps.md, docs/performance.md): the same points through the
+# study binary (one run per point, as `study --threads 1`), the Rust engine and the fmpy engine
+# of scripts/vdcs_sweep.py on one local process each, ROUNDS times interleaved; prints wall and
+# CPU time, points per second per core (points / CPU seconds: the machine may be shared) and the
+# ratios, and checks that all of them gave the same metrics (to 1e-9; says whether bit for bit).
+# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with fmpy)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROUNDS="${1:-2}"
+ROUNDS="${1:-1}"
 OUT="${2:-results/sweep_bench}"
 PY="${VDCS_PYTHON:-python3}"
 mkdir -p "$OUT"
-A=(--no-progress --scenarios full,offset --cases under_pitch --speeds 70
-   --grid rail_scale=0.8,1.25 --grid under_pitch_target_deg=1,3)
-for r in $(seq "$ROUNDS"); do
-    for cfg in "1p --workers 1" "2p --workers 2" "lc2 --local-cluster 2"; do
-        set -- $cfg
-        name=$1; shift
-        rm -f "$OUT/${name}_$r".*
-        echo "== $name round $r, load $(cut -d' ' -f1-3 /proc/loadavg)"
-        "$PY" scripts/vdcs_sweep.py "${A[@]}" --out "$OUT/${name}_$r.csv" "$@" 2>&1 | grep "^ran"
-    done
-done
-"$PY" - "$OUT" <<'PYEOF'
-import glob, os, sys
+cargo build --release --quiet
+[ -f fmus/CrashPlant.fmu ] || cargo run --release --quiet --bin package
+"$PY" - "$ROUNDS" "$OUT" <<'PYEOF'
+import os, resource, subprocess, sys, time
 sys.path.insert(0, "scripts")
 import vdcs_sweep as vs
-files = sorted(glob.glob(os.path.join(sys.argv[1], "*.csv")))
-ref = {r["key"]: r for r in vs.read_table(files[0])[1]}
-same = all(ref[r["key"]][c] == r[c] for f in files for r in vs.read_table(f)[1] for c in vs.RESULT_COLUMNS)
-cpu = [r["cpu_seconds"] for f in files for r in vs.read_table(f)[1]]
-print("identical metrics in all %d runs: %s; crash-run CPU time per point %.2f s (mean)" % (len(files), same, sum(cpu) / len(cpu)))
-sys.exit(0 if same else 1)
+rounds, out = int(sys.argv[1]), sys.argv[2]
+# The study's 40 points (both scenarios, the four cases, 25-85 km/h), no parameter changed, so
+# that the study binary runs exactly the same co-simulations.
+AXES = ["--scenarios", "full,offset", "--cases", "free_rolling,abs,anti_pitch,under_pitch",
+        "--speeds", "25,40,55,70,85"]
+N = 40
+
+def timed(cmd):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+configs = {
+    "study binary": lambda d: ["target/release/study", "--out", d, "--threads", "1", "--no-figures", "--no-ssp"]
+                              + AXES,
+    "rust engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--workers", "1",
+                              "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
+    "fmpy engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "fmpy", "--workers", "1",
+                              "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
+}
+times = {name: [] for name in configs}
+for r in range(1, rounds + 1):
+    for name, cmd in configs.items():
+        d = os.path.join(out, "%s_%d" % (name.split()[0], r))
+        subprocess.run(["rm", "-rf", d])
+        os.makedirs(d)
+        load = open("/proc/loadavg").read().split()[:3]
+        wall, cpu = timed(cmd(d))
+        times[name].append((wall, cpu))
+        print("round %d %-13s %6.2f s wall %6.2f s CPU  (load %s)" % (r, name, wall, cpu, " ".join(load)))
+print()
+print("%-13s %9s %9s %14s %16s" % ("", "wall s", "CPU s", "points/s/core", "CPU s per point"))
+best = {}
+for name, ts in times.items():
+    wall, cpu = min(w for w, _ in ts), min(c for _, c in ts)
+    best[name] = cpu
+    print("%-13s %9.2f %9.2f %14.2f %16.4f" % (name, wall, cpu, N / cpu, cpu / N))
+# The sweep's fixed cost (Python, its imports, reading the modelDescriptions and the table): the
+# same command again, with every point already in its table.
+fixed = min(timed(configs["rust engine"](os.path.join(out, "rust_%d" % r)))[1] for r in range(1, rounds + 1))
+print("rust engine / fmpy engine, points per CPU second: %.1fx" % (best["fmpy engine"] / best["rust engine"]))
+print("rust engine cost per point / study binary cost per run: %.2f (%.2f without the sweep's fixed %.2f s "
+      "of CPU: a rerun with nothing to do)" % (best["rust engine"] / best["study binary"],
+                                               (best["rust engine"] - fixed) / best["study binary"], fixed))
+# The same metrics: both engines' tables and the study binary's study.csv.
+import csv
+rust = {(x["scenario"], x["case"], x["speed_kmh"]): x for x in vs.read_table(os.path.join(out, "rust_1", "sweep.csv"))[1]}
+fmpy = {(x["scenario"], x["case"], x["speed_kmh"]): x for x in vs.read_table(os.path.join(out, "fmpy_1", "sweep.csv"))[1]}
+with open(os.path.join(out, "study_1", "study.csv")) as f:
+    study = {(x["scenario"], x["case"], float(x["speed_kmh"])): x for x in csv.DictReader(f)}
+worst, exact = 0.0, True
+for k, a in rust.items():
+    for c in vs.RESULT_COLUMNS:
+        if isinstance(a[c], float):
+            worst = max(worst, abs(a[c] - fmpy[k][c]) / max(abs(a[c]), 1e-12))
+        exact &= a[c] == fmpy[k][c]
+    for c in vs.fs.STUDY_COLUMNS:
+        worst = max(worst, abs(a[c] - float(study[k][c])) / max(abs(a[c]), 1e-12))
+        exact &= a[c] == float(study[k][c])
+print("same metrics (study binary, rust, fmpy; %d points): largest relative difference %.1e, bit for bit: %s"
+      % (len(rust), worst, exact))
+sys.exit(0 if worst <= 1e-9 and len(rust) == N else 1)
 PYEOF

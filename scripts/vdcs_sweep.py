@@ -760,6 +760,9 @@ def write_parquet(csv_path, rows, cols):
 
 # ---- progress ----
 class Progress:
+    """Points done, points per second and the time left: tqdm's bar when it is installed, else a
+    one-line counter. It counts rows as they come back, so it is the same on a cluster."""
+
     def __init__(self, total, enabled=True):
         self.total, self.n, self.failed, self.t0 = total, 0, 0, time.perf_counter()
         self.bar = None
@@ -783,8 +786,9 @@ class Progress:
         else:
             rate = self.n / max(time.perf_counter() - self.t0, 1e-9)
             end = "\n" if self.n == self.total else ""
-            sys.stderr.write("\r%d/%d points, %.2f points/s, %d failed" % (self.n, self.total, rate, self.failed)
-                             + end)
+            left = (self.total - self.n) / rate
+            sys.stderr.write("\r%d/%d points, %.2f points/s, %.0f s left, %d failed"
+                             % (self.n, self.total, rate, left, self.failed) + end)
             sys.stderr.flush()
 
     def close(self):
