@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Parameter sweeps of the coupled crash co-simulation, on all local cores or a Dask cluster.
 
-Every point of a sweep is one full run of the study (scripts/fmpy_study.py:
-the case's FMUs coupled with fmpy's FMU2Slave, the initial speed solved for
-the nominal impact speed at t = 1.5 s, run until the car is at rest) with
-some FMU parameters changed. Points come from a grid, a Latin hypercube
+Every point of a sweep is one full run of the study (the case's FMUs in a
+Jacobi loop, the initial speed solved for the nominal impact speed at
+t = 1.5 s, run until the car is at rest) with some FMU parameters changed,
+by one of two engines with the same metrics: `rust` (default), the
+project's master in the study binary's batch mode (`study --batch`,
+src/study/batch.rs), one process kept per worker; or `fmpy`, fmpy's
+FMU2Slave in Python (scripts/fmpy_study.py). Points come from a grid, a Latin hypercube
 sample, or any list of dicts:
 
     {"scenario": "offset", "case": "under_pitch", "speed_kmh": 70.0,
@@ -34,12 +37,14 @@ rail_lower_*) share one initial-speed solve -- the rails act only after first co
 the cluster or pool runs their crash runs once the solve is done; every crash run still checks
 its impact speed and time as the study does.
 
-Local runs use every core (a process pool, one study per process); given a
+Local runs use every core (a process pool, one engine per process); given a
 Dask scheduler address the points run on that cluster's workers: this
-module and fmpy_study.py are uploaded to them, the .fmu files are scattered
-to them once as bytes (each worker process unpacks them into its own temp
-dir), and fmpy drives each point there. Nothing relies on the repository
-being present on the workers, but they need fmpy (and numpy) installed.
+module and fmpy_study.py are uploaded to them, the .fmu files and the Rust
+engine's binary are scattered to them once as bytes (each worker process
+writes them into its own temp dir, by digest, and starts its engine there).
+Nothing relies on the repository being present on the workers, but they
+need fmpy (and numpy) installed. `vdcs_sweep.py optimize` (vdcs_optimize.py)
+tunes parameters with Optuna on the same engines and clusters.
 
 The results file (CSV) gets one row per point as soon as it is done: the
 point's key (hash of its parameters and the run settings), its parameters,
