@@ -30,6 +30,7 @@ import math
 import os
 import sys
 import time
+from typing import Callable, Optional
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 if HERE not in sys.path:
@@ -46,7 +47,7 @@ NUMERIC = [c for c in vs.RESULT_COLUMNS if c != "came_to_rest"]
 class Expression:
     """An arithmetic expression of a point's metrics, checked when given, not when first used."""
 
-    def __init__(self, text, names):
+    def __init__(self, text: str, names: list) -> None:
         self.text = text
         try:
             tree = ast.parse(text, mode="eval")
@@ -64,11 +65,11 @@ class Expression:
         self.code = compile(tree, "<%s>" % text, "eval")
         self.names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
 
-    def __call__(self, values):
+    def __call__(self, values: dict) -> float:
         return float(eval(self.code, {"__builtins__": {}}, dict(FUNCTIONS, **values)))
 
 
-def parse_param(text):
+def parse_param(text: str) -> tuple:
     """NAME=LOW:HIGH or NAME=LOW:HIGH:log -> (name, low, high, log)."""
     name, sep, rng = text.partition("=")
     parts = rng.split(":")
@@ -85,7 +86,8 @@ def parse_param(text):
 class Problem:
     """What a trial runs and how it is scored."""
 
-    def __init__(self, scenarios, cases, speeds, space, objective, constraints=(), aggregate="mean", fixed=None):
+    def __init__(self, scenarios: list, cases: list, speeds: list, space: list, objective: str,
+                 constraints: tuple = (), aggregate: str = "mean", fixed: Optional[dict] = None) -> None:
         if aggregate not in ("mean", "max"):
             raise ValueError("aggregate %r: mean or max" % aggregate)
         if not space:
@@ -97,16 +99,16 @@ class Problem:
         self.constraints = [Expression(c, names) for c in constraints]
         self.needs_baseline = any(n.startswith(FREE) for e in [self.objective] + self.constraints for n in e.names)
 
-    def points(self, params):
+    def points(self, params: dict) -> list:
         base = dict(self.fixed, **params)
         return vs.grid({vs.SCENARIO: self.scenarios, vs.CASE: self.cases, vs.SPEED: self.speeds}, base)
 
-    def baseline_points(self):
+    def baseline_points(self) -> list:
         if not self.needs_baseline:
             return []
         return vs.grid({vs.SCENARIO: self.scenarios, vs.SPEED: self.speeds}, dict(self.fixed, case="free_rolling"))
 
-    def score(self, rows, baseline):
+    def score(self, rows: list, baseline: dict) -> tuple:
         """(objective, [constraints], error) of one trial's rows."""
         failed = [r for r in rows if r[vs.ERROR]]
         if failed:
@@ -131,12 +133,12 @@ def _constraints(trial):
     return trial.user_attrs.get("constraints", [])
 
 
-def _NEW_CONSTRAINTS():
+def _NEW_CONSTRAINTS() -> bool:
     import optuna
     return hasattr(optuna.trial.Trial, "set_constraint")
 
 
-def open_study(storage, name, seed, startup=10):
+def open_study(storage: str, name: str, seed: int, startup: int = 10) -> "optuna.Study":
     """The Optuna study in its SQLite file, created or continued. Trials a killed run left
     RUNNING are marked failed and queued again with the same parameters."""
     import optuna
@@ -169,19 +171,20 @@ def _exists(url, name):
         return False
 
 
-def complete(study):
+def complete(study) -> list:
     from optuna.trial import TrialState
     return [t for t in study.get_trials(deepcopy=False) if t.state == TrialState.COMPLETE]
 
 
-def best_feasible(study):
+def best_feasible(study) -> Optional["optuna.trial.FrozenTrial"]:
     """The complete trial of least objective whose constraints are all <= 0 (Optuna's own
     best_trial ignores the constraints)."""
     ok = [t for t in complete(study) if all(c <= 0.0 for c in t.user_attrs.get("constraints", []))]
     return min(ok, key=lambda t: (t.value, t.number)) if ok else None
 
 
-def run_trials(study, problem, fmus_dir, out, trials, batch=1, sweep=None, log=None, progress=True):
+def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
+               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True):
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
     vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary)."""
@@ -256,7 +259,7 @@ def _bar(total, enabled):
     return _Counter(total, enabled)
 
 
-def defaults(fmus_dir, names):
+def defaults(fmus_dir: str, names: list) -> dict:
     """The FMUs' start values of Component.variable parameters."""
     s = fs.Study(fmus_dir)
     try:
@@ -273,7 +276,7 @@ def defaults(fmus_dir, names):
         s.close()
 
 
-def study_flags(fmus_dir, params, controller=None):
+def study_flags(fmus_dir: str, params: dict, controller: Optional[vs.Controller] = None) -> list:
     """The `--set comp.var=value` flags that give the study binary these parameters."""
     s = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
     try:
@@ -282,7 +285,7 @@ def study_flags(fmus_dir, params, controller=None):
         s.close()
 
 
-def convergence_plot(study, path, title=""):
+def convergence_plot(study, path: str, title: str = "") -> str:
     """Objective of every complete trial (crosses: infeasible) and the best feasible so far."""
     import matplotlib
     matplotlib.use("Agg")
@@ -312,7 +315,7 @@ def convergence_plot(study, path, title=""):
     return path
 
 
-def main(argv=None):
+def main(argv: Optional[list] = None) -> int:
     ap = argparse.ArgumentParser(prog="vdcs_sweep.py optimize", description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmus", default=vs.DEFAULT_FMUS, help="folder of the three .fmu files")
     ap.add_argument("--storage", default="optimize.db", help="Optuna storage: a SQLite file or an RDB URL")

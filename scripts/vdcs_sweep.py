@@ -85,6 +85,7 @@ import socket
 import sys
 import tempfile
 import time
+from typing import Optional
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 if HERE not in sys.path:
@@ -324,7 +325,7 @@ class Controller:
     """A user's controller FMU in place of one of ours (as the study's --controller-fmu,
     --replaces, --mapping)."""
 
-    def __init__(self, fmu, replaces="abs", mapping=None):
+    def __init__(self, fmu: str, replaces: str = "abs", mapping: Optional[str] = None) -> None:
         if replaces not in (fs.ABS, fs.SUSPENSION):
             raise ValueError("replaces %r: %s or %s" % (replaces, fs.ABS, fs.SUSPENSION))
         if not os.path.isfile(fmu):
@@ -333,7 +334,7 @@ class Controller:
             raise ValueError("mapping %s: no such file" % mapping)
         self.fmu, self.replaces, self.mapping = os.path.abspath(fmu), replaces, mapping
 
-    def study_args(self):
+    def study_args(self) -> tuple:
         """fmpy_study.Study's arguments after the FMU folder."""
         return self.fmu, self.replaces, self.mapping
 
@@ -343,7 +344,7 @@ class FmpyEngine:
 
     name = "fmpy"
 
-    def __init__(self, fmus_dir, controller=None):
+    def __init__(self, fmus_dir: str, controller: Optional[Controller] = None) -> None:
         self.study = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
         self.label = "fmpy"
 
@@ -372,7 +373,7 @@ class FmpyEngine:
         self.study.close()
 
 
-def _proc_cpu(pid):
+def _proc_cpu(pid: int) -> float:
     """CPU seconds (user + system) of a child process so far, from /proc; 0 where there is none."""
     try:
         with open("/proc/%d/stat" % pid) as f:
@@ -395,7 +396,7 @@ class RustEngine:
 
     name = "rust"
 
-    def __init__(self, binary, fmus_dir, controller=None):
+    def __init__(self, binary: str, fmus_dir: str, controller: Optional[Controller] = None) -> None:
         if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
             raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
                              "--engine fmpy)" % binary)
@@ -430,7 +431,7 @@ class RustEngine:
             raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
         return json.loads(line)
 
-    def request(self, line):
+    def request(self, line: str) -> dict:
         if self.proc is None:
             self._start()
         try:
@@ -475,7 +476,7 @@ class RustEngine:
             self.proc = None
 
 
-def make_engine(engine, fmus_dir, controller=None, binary=None):
+def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = None, binary: Optional[str] = None):
     if engine == "rust":
         return RustEngine(binary or ENGINE_BIN, fmus_dir, controller)
     if engine == "fmpy":
@@ -487,7 +488,7 @@ def _error(e):
     return "%s: %s" % (type(e).__name__, e)
 
 
-def solve_point(engine, point, params, settings):
+def solve_point(engine, point: dict, params: list, settings: dict) -> dict:
     """The initial conditions of a point: {v0, d0, solver_evaluations, error, seconds}."""
     point = normalise(point)
     t0 = time.perf_counter()
@@ -499,7 +500,7 @@ def solve_point(engine, point, params, settings):
         return {ERROR: _error(e)}
 
 
-def evaluate(engine, point, params, settings, solution=None):
+def evaluate(engine, point: dict, params: list, settings: dict, solution: Optional[dict] = None) -> dict:
     """One point: its row (parameters, metrics, error). Never raises for a failing run.
     `params`: overrides(point); `solution`: the point's initial conditions from solve_point
     (else solved here)."""
@@ -538,7 +539,7 @@ def _read(path):
         return f.read()
 
 
-def bundle(fmus_dir, controller=None):
+def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict:
     """The three .fmu files (and a user's controller FMU with its mapping) as bytes, with a
     digest naming them: what a remote worker gets, and what the table's `fmus` column says."""
     blobs = {name: _read(os.path.join(fmus_dir, name)) for name in FMU_NAMES}
@@ -560,7 +561,7 @@ def fmus_digest(blobs, replaces=None):
     return h.hexdigest()[:16]
 
 
-def engine_bundle(engine, binary=None):
+def engine_bundle(engine: str, binary: Optional[str] = None) -> Optional[dict]:
     """The Rust engine's binary as bytes with its digest (None for fmpy: the workers have it)."""
     if engine != "rust":
         return None
@@ -812,7 +813,8 @@ def default_workers():
 class Job:
     """How and where the points run: the engine, the FMUs (and a user's controller), the binary."""
 
-    def __init__(self, fmus_dir, engine=DEFAULT_ENGINE, controller=None, binary=None):
+    def __init__(self, fmus_dir: str, engine: str = DEFAULT_ENGINE, controller: Optional[Controller] = None,
+                 binary: Optional[str] = None) -> None:
         if engine not in ENGINES:
             raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
         self.fmus_dir, self.engine, self.controller = fmus_dir, engine, controller
@@ -954,7 +956,7 @@ def _failed(point, settings, e):
     return row
 
 
-def prepare(points, job, settings):
+def prepare(points: list, job: Job, settings: dict) -> tuple:
     """The points normalised, each with its FMU parameters (checked against the FMUs'
     modelDescription before anything runs), and their keys."""
     points = [normalise(p) for p in points]
