@@ -168,6 +168,25 @@ def test_each_worker_process_keeps_one_engine_process(local):
     assert all(len(pids) == 1 for pids in engines.values()), engines
 
 
+def test_an_engine_that_dies_fails_its_point_and_is_started_again(fmus_dir, engine_bin):
+    """A crashing FMU kills the engine process, not the worker: that request fails with the
+    engine's exit status, the next one starts a new engine."""
+    engine = vs.make_engine("rust", fmus_dir)
+    point = vs.normalise({"case": "free_rolling", "speed_kmh": 40})
+    try:
+        first = engine.pid
+        os.kill(first, signal.SIGKILL)
+        with pytest.raises(vs.EngineError, match="ended with status -9"):
+            engine.solve(point, [], vs.run_settings())
+        sol = engine.solve(point, [], vs.run_settings())
+        assert engine.pid != first and sol["v0"] == pytest.approx(40 / 3.6, rel=1e-3)  # rolls freely
+        with pytest.raises(vs.EngineError, match="has no variable"):
+            engine.solve(point, [("plant.no_such", 1.0)], vs.run_settings())
+        assert engine.solve(point, [], vs.run_settings()) == sol  # and it goes on after a refusal
+    finally:
+        engine.close()
+
+
 def test_a_missing_engine_binary_is_refused_before_anything_runs(fmus_dir, tmp_path):
     out = tmp_path / "s.csv"
     with pytest.raises(ValueError, match="cargo build --release"):
