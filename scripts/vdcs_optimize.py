@@ -384,11 +384,16 @@ def _run(a):
         study.enqueue_trial(start)
     cluster = client = None
     scheduler = a.scheduler
+    if a.local_cluster and a.scheduler:
+        raise ValueError("--scheduler or --local-cluster, not both")
     if a.local_cluster:
         from distributed import Client, LocalCluster
         cluster = LocalCluster(n_workers=a.local_cluster, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         scheduler = client = Client(cluster)
+    elif a.scheduler:  # one client for all trials: the code, FMUs and engine are sent once
+        from distributed import Client
+        scheduler = client = Client(a.scheduler)
     batch = a.batch or (a.local_cluster or a.workers or (1 if scheduler else vs.default_workers()))
     sweep = {"engine": a.engine, "binary": a.engine_bin, "workers": a.workers, "scheduler": scheduler,
              "settings": vs.run_settings(a.step), "controller": controller}
@@ -398,6 +403,7 @@ def _run(a):
     finally:
         if client is not None:
             client.close()
+        if cluster is not None:
             cluster.close()
     print("%d complete trials in %s (%.1f s this run); points in %s"
           % (len(complete(study)), a.storage, time.perf_counter() - t0, out))
