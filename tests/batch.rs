@@ -1,0 +1,109 @@
+//! The sweep engine (`study --batch`, src/study/batch.rs) answers with the
+//! study's own numbers: a `solve` then a `run` from its initial conditions
+//! give bit for bit the run of `run::run`, with and without a parameter
+//! override; a bad request or a refused value is an answer, not the end.
+
+mod common;
+
+use vdcs_crash::study::batch::{answer, serve};
+use vdcs_crash::study::run;
+use vdcs_crash::study::table::Row;
+use vdcs_crash::study::{Case, FmuSet, Scenario, Settings};
+
+/// The value of `"key":` in a flat JSON answer.
+fn field(json: &str, key: &str) -> String {
+    let at = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("{key} not in {json}"));
+    let rest = &json[at + key.len() + 3..];
+    let end = rest.find([',', '}']).unwrap_or(rest.len());
+    rest[..end].to_string()
+}
+
+fn num(json: &str, key: &str) -> f64 {
+    field(json, key).parse().unwrap()
+}
+
+fn solve_then_run(fmus: &mut FmuSet, head: &str, extra: &str) -> String {
+    let solved = answer(fmus, &format!("solve {head} {extra}"));
+    assert_eq!(field(&solved, "ok"), "true", "{solved}");
+    let (v0, d0) = (field(&solved, "v0"), field(&solved, "d0"));
+    let n = field(&solved, "solver_evaluations");
+    answer(
+        fmus,
+        &format!("run {head} v0={v0} d0={d0} evaluations={n} {extra}"),
+    )
+}
+
+#[test]
+fn solve_and_run_answers_are_the_study_runs_bit_for_bit() {
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let reference = run::run(
+        &fmus,
+        Scenario::Offset,
+        Case::UnderPitch,
+        55.0,
+        &Settings::default(),
+    )
+    .unwrap();
+    let got = solve_then_run(
+        &mut fmus,
+        "scenario=offset case=under_pitch speed_kmh=55 step=0.001 t_max=6.5",
+        "",
+    );
+    let row = Row::from_run(&reference);
+    let names = [
+        "max_deformation_m",
+        "max_deceleration_g",
+        "max_pitch_deg",
+        "max_pitch_acc_deg_s2",
+        "max_yaw_deg",
+        "max_yaw_rate_deg_s",
+        "max_yaw_acc_deg_s2",
+    ];
+    for (name, value) in names.iter().zip(row.values) {
+        assert_eq!(num(&got, name).to_bits(), value.to_bits(), "{name}: {got}");
+    }
+    assert_eq!(num(&got, "v0").to_bits(), reference.solution.v0.to_bits());
+    assert_eq!(num(&got, "end_time"), reference.end_time);
+    assert_eq!(field(&got, "came_to_rest"), "true");
+
+    // An override set on every run of the point, the solve's included: the
+    // study with it set by --set.
+    let mut with = FmuSet::load(&common::project_fmus()).unwrap();
+    with.set_overrides(vec![("plant.mu_o".into(), 0.6)])
+        .unwrap();
+    let reference = run::run(&with, Scenario::Full, Case::Abs, 40.0, &Settings::default()).unwrap();
+    let got = solve_then_run(
+        &mut fmus,
+        "scenario=full case=abs speed_kmh=40",
+        "plant.mu_o=0.6",
+    );
+    assert_eq!(
+        num(&got, "max_pitch_deg").to_bits(),
+        Row::from_run(&reference).values[2].to_bits()
+    );
+    assert_eq!(num(&got, "v0").to_bits(), reference.solution.v0.to_bits());
+}
+
+#[test]
+fn the_engine_goes_on_after_bad_requests_and_refused_values() {
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let input = "run speed_kmh=70 colour=red\n\
+                 \n\
+                 solve case=under_pitch speed_kmh=55 suspension.target_pitch_gain=-1\n\
+                 solve case=free_rolling speed_kmh=40\n";
+    let mut out = Vec::new();
+    serve(&mut fmus, input.as_bytes(), &mut out).unwrap();
+    let lines: Vec<&str> = std::str::from_utf8(&out).unwrap().lines().collect();
+    assert_eq!(lines.len(), 4, "{lines:?}");
+    assert_eq!(field(lines[0], "ready"), "true");
+    assert!(lines[1].contains("unknown key"), "{}", lines[1]);
+    assert!(
+        lines[2].contains("\"ok\":false") && lines[2].contains("target_pitch_gain"),
+        "{}",
+        lines[2]
+    );
+    assert_eq!(field(lines[3], "ok"), "true", "{}", lines[3]);
+    assert!((num(lines[3], "v0") - 40.0 / 3.6).abs() < 1e-2);
+}
