@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{02b194c7-3052-9b0e-c33c-374c7a52ff17}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{703c6e2c-ed47-e1c1-f0e2-6baf74af7e34}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -197,7 +197,7 @@
       <Real unit="rad" displayUnit="deg" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="10000"/>
+      <Real unit="N.m" start="7000"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="45" description="Relative tolerance of the internal adaptive integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6"/>
@@ -448,6 +448,18 @@
     <ScalarVariable name="energy_rails" valueReference="127" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="edge_k" valueReference="128" description="Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="400000" min="0" max="5000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="edge_force_max" valueReference="129" description="Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="27000" min="0" max="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="edge_depth" valueReference="130" description="Offset: depth of the barrier-edge load path's force line below the CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.17" min="-0.4" max="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="edge_gap" valueReference="131" description="Offset: crush at the barrier edge's line before the edge load path meets the edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.075" min="0" max="0.6"/>
+    </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
@@ -526,7 +538,7 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="133"/>
+      <Unknown index="137"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -589,7 +601,7 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="133"/>
+      <Unknown index="137"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -30,6 +30,8 @@ struct RealParam {
     description: String,
     get: GetBox,
     set: SetBox,
+    /// Allowed range [min, max] in the modelDescription, if any.
+    range: Option<(f64, f64)>,
 }
 
 fn rp(name: &str, unit: &'static str, description: &str, get: Get, set: Set) -> RealParam {
@@ -39,6 +41,22 @@ fn rp(name: &str, unit: &'static str, description: &str, get: Get, set: Set) -> 
         description: description.into(),
         get: Box::new(get),
         set: Box::new(set),
+        range: None,
+    }
+}
+
+/// A parameter with a range (the offset load path's, added after the outputs).
+fn rp_range(
+    name: &str,
+    unit: &'static str,
+    description: &str,
+    range: (f64, f64),
+    get: Get,
+    set: Set,
+) -> RealParam {
+    RealParam {
+        range: Some(range),
+        ..rp(name, unit, description, get, set)
     }
 }
 
@@ -88,6 +106,7 @@ fn rail_params(upper: bool) -> Vec<RealParam> {
             description: desc,
             get,
             set,
+            range: None,
         });
     }
     for j in 0..MAX_STAGES - 1 {
@@ -116,6 +135,7 @@ fn rail_params(upper: bool) -> Vec<RealParam> {
             description: desc,
             get,
             set,
+            range: None,
         });
     }
     v
@@ -168,6 +188,37 @@ fn real_params() -> &'static Vec<RealParam> {
         v.extend(rail_params(false));
         v
     })
+}
+
+/// Real parameters added after the outputs (value references are
+/// append-only): the offset scenario's barrier-edge load path.
+fn late_params() -> &'static Vec<RealParam> {
+    static T: OnceLock<Vec<RealParam>> = OnceLock::new();
+    T.get_or_init(|| {
+        vec![
+            rp_range("edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it", (0.0, 5.0e6), |p| p.edge_k, |p, x| p.edge_k = x),
+            rp_range("edge_force_max", "N", "Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)", (0.0, 3.0e5), |p| p.edge_force_max, |p, x| p.edge_force_max = x),
+            rp_range("edge_depth", "m", "Offset: depth of the barrier-edge load path's force line below the CG", (-0.4, 0.4), |p| p.edge_depth, |p, x| p.edge_depth = x),
+            rp_range("edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge", (0.0, 0.6), |p| p.edge_gap, |p, x| p.edge_gap = x),
+        ]
+    })
+}
+
+fn late0() -> u32 {
+    output0() + OUTPUTS.len() as u32
+}
+
+/// Every Real parameter with its value reference.
+fn all_params() -> impl Iterator<Item = (u32, &'static RealParam)> {
+    let early = real_params()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (vr::PARAM0 + i as u32, p));
+    let late = late_params()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (late0() + i as u32, p));
+    early.chain(late)
 }
 
 /// Real outputs: (name, unit, description).
@@ -380,18 +431,18 @@ fn build() -> ModelDescription {
         }
         variables.push(v);
     }
-    for (i, p) in real_params().iter().enumerate() {
-        let mut v = Variable::parameter(
-            &p.name,
-            vr::PARAM0 + i as u32,
-            (p.get)(&d),
-            p.unit,
-            &p.description,
-        );
+    let param_var = |vr: u32, p: &RealParam| {
+        let mut v = Variable::parameter(&p.name, vr, (p.get)(&d), p.unit, &p.description);
         if p.unit == "rad" {
             v = v.display_unit("deg");
         }
-        variables.push(v);
+        if let Some((lo, hi)) = p.range {
+            v = v.range(lo, hi);
+        }
+        v
+    };
+    for (vr, p) in all_params().filter(|(vr, _)| *vr < late0()) {
+        variables.push(param_var(vr, p));
     }
     for (i, (n, u, desc)) in OUTPUTS.iter().enumerate() {
         let mut v = Variable::output(n, output0() + i as u32, u, desc);
@@ -406,6 +457,9 @@ fn build() -> ModelDescription {
             v = v.display_unit("km/h");
         }
         variables.push(v);
+    }
+    for (vr, p) in all_params().filter(|(vr, _)| *vr >= late0()) {
+        variables.push(param_var(vr, p));
     }
     variables.push(
         Variable::integer_parameter(
@@ -489,8 +543,8 @@ fn build() -> ModelDescription {
 /// Parameters of an FMU instance as physics parameters.
 pub fn params_from_values(values: &Values) -> Result<VehicleParams, String> {
     let mut p = VehicleParams::default();
-    for (i, rpar) in real_params().iter().enumerate() {
-        (rpar.set)(&mut p, values.real(vr::PARAM0 + i as u32));
+    for (vr, rpar) in all_params() {
+        (rpar.set)(&mut p, values.real(vr));
     }
     p.scenario = match values.integer(vr::SCENARIO) {
         0 => Scenario::Full,

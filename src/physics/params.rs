@@ -101,6 +101,19 @@ pub struct VehicleParams {
     pub bumper_max_rot: f64,
     /// Plastic bending moment of the bumper beam at the barrier edge [N m].
     pub bumper_hinge_moment: f64,
+    /// Offset: stiffness of the load path on the barrier edge's line (bumper
+    /// beam and cross member bearing on the edge), both levels together [N/m];
+    /// 0 removes the path.
+    pub edge_k: f64,
+    /// Offset: crush force at which that path collapses (it then carries this
+    /// force at any further crush; no recoil) [N].
+    pub edge_force_max: f64,
+    /// Offset: depth of that path's force line below the CG [m].
+    pub edge_depth: f64,
+    /// Offset: crush of the impacted side's face at the edge's line before
+    /// that path meets the barrier edge (the bumper beam's depth in front
+    /// of the cross member) [m].
+    pub edge_gap: f64,
     // --- run ---
     /// Initial speed [m/s] and initial gap between bumper and barrier [m].
     pub v0: f64,
@@ -160,7 +173,11 @@ impl Default for VehicleParams {
             ao: 0.67,
             lo: 0.67,
             bumper_max_rot: 1.2,
-            bumper_hinge_moment: 10.0e3,
+            bumper_hinge_moment: 7.0e3,
+            edge_k: 400.0e3,
+            edge_force_max: 27.0e3,
+            edge_depth: 0.17,
+            edge_gap: 0.075,
             v0: 70.0 / 3.6,
             d0: 1.5 * 70.0 / 3.6,
             rtol: 1.0e-6,
@@ -198,6 +215,23 @@ impl VehicleParams {
     /// Lateral half spacing of the rails [m] (the rails lie ai + ao apart).
     pub fn rail_half(&self) -> f64 {
         0.5 * (self.ai + self.ao)
+    }
+
+    /// Force law of the barrier-edge load path (offset): nothing over the
+    /// gap, then linear up to its collapse force, then flat; `None` when the
+    /// path is absent.
+    pub fn edge_curve(&self) -> Option<RailCurve> {
+        let reach = self.edge_force_max / self.edge_k;
+        if self.edge_k > 0.0 && self.edge_force_max > 0.0 && self.edge_gap > 0.0 {
+            Some(RailCurve::new(
+                vec![0.0, self.edge_k, 0.0],
+                vec![self.edge_gap, self.edge_gap + reach],
+            ))
+        } else if self.edge_k > 0.0 && self.edge_force_max > 0.0 {
+            Some(RailCurve::new(vec![self.edge_k, 0.0], vec![reach]))
+        } else {
+            None
+        }
     }
 
     /// Check every parameter; the reason names the first bad one.
@@ -243,9 +277,18 @@ impl VehicleParams {
             ("mu_lat", self.mu_lat),
             ("k_stop", self.k_stop),
             ("bumper_hinge_moment", self.bumper_hinge_moment),
+            ("edge_k", self.edge_k),
+            ("edge_force_max", self.edge_force_max),
+            ("edge_gap", self.edge_gap),
             ("d0", self.d0),
         ] {
             non_negative(n, x)?;
+        }
+        if !(self.edge_depth.is_finite() && self.edge_depth.abs() < self.h) {
+            return Err(format!(
+                "edge_depth = {} m must be finite and within the CG height h = {} m",
+                self.edge_depth, self.h
+            ));
         }
         if !self.v0.is_finite() {
             return Err(format!("v0 = {} must be finite", self.v0));

@@ -71,3 +71,14 @@ pub const TABLE2_FREE_ROLLING: [(f64, f64, f64, f64, f64); 5] = [
     (70.0, 0.8491, 36.0064, 12.8438, 2166.181),
     (85.0, 1.0895, 39.7748, 16.3658, 2505.821),
 ];
+
+/// The paper's Table 3 free-rolling offset row (left side impacted), as in
+/// crash-model.md section 10: (speed km/h, impacted-side crush m, decel g,
+/// pitch deg, pitch acc deg/s^2, yaw deg, yaw acc deg/s^2).
+pub const TABLE3_OFFSET_FREE_ROLLING: [(f64, f64, f64, f64, f64, f64, f64); 5] = [
+    (25.0, 0.2920, 14.0494, 3.4484, 639.98, 2.5547, 320.77),
+    (40.0, 0.5264, 20.8693, 6.3885, 1156.75, 16.2817, 949.03),
+    (55.0, 0.7780, 24.0283, 8.9448, 1293.90, 46.2297, 1590.85),
+    (70.0, 1.0588, 25.9726, 12.2006, 1412.79, 106.3904, 2514.02),
+    (85.0, 1.3846, 26.8992, 15.7990, 1403.89, 258.4531, 3909.89),
+];

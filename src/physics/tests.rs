@@ -687,6 +687,16 @@ fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
         .iter()
         .find(|(t, e)| *t > lift && matches!(e, EventKind::TouchDown(2) | EventKind::TouchDown(3)))?
         .0;
+    // the third stage starts once both rear wheels carry load again (the
+    // second one lands 20-50 ms after the first, the load builds meanwhile)
+    let both_down = [2, 3]
+        .iter()
+        .map(|&k| {
+            log.iter()
+                .find(|(t, e)| *t > lift && *e == EventKind::TouchDown(k))
+                .map_or(down, |x| x.0)
+        })
+        .fold(down, f64::max);
     let crush_end = log
         .iter()
         .filter(|(t, e)| matches!(e, EventKind::RailUnload(_)) && *t < lift + 0.1)
@@ -701,7 +711,7 @@ fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
     let t0 = crush_end.max(lift);
     Some((
         (at(t0) - at(down)) / (down - t0),
-        (at(down) - at(down + 0.1)) / 0.1,
+        (at(both_down) - at(both_down + 0.1)) / 0.1,
     ))
 }
 
@@ -710,7 +720,7 @@ fn offset_yaw_decays_in_three_stages() {
     // low speed: the rear wheels stay down, no middle stage
     assert!(offset_yaw_stages(25.0).is_none());
     // on the front tyres alone the yaw rate hardly changes (they sit near
-    // the instantaneous centre); it decays once the rear tyres land. 85 km/h
+    // the instantaneous centre); it decays once both rear tyres have landed. 85 km/h
     // is left out: the car has turned by more than 60 deg when the rears
     // land, beyond what the model describes (docs/model.md 9.2)
     for v in [40.0, 55.0, 70.0] {

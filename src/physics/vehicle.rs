@@ -8,7 +8,7 @@
 //! indexed fR, fL, rR, rL; rails uR, uL, lR, lL.
 
 use super::params::{Scenario, VehicleParams, G};
-use super::rail::RailState;
+use super::rail::{RailCurve, RailState};
 use super::tyre;
 use serde::{Deserialize, Serialize};
 
@@ -59,7 +59,7 @@ pub mod ix {
 const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
 /// Number of switching functions (see `Vehicle::switching`).
-pub const N_SWITCH: usize = 21;
+pub const N_SWITCH: usize = 23;
 
 /// Inputs held over a communication step.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -74,6 +74,8 @@ pub struct Inputs {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Mode {
     pub rails: [RailState; 4],
+    /// Offset: the load path on the barrier edge's line (no recoil, like a rail).
+    pub edge: RailState,
     pub airborne: [bool; 4],
     /// Front wheel reached by the crush: its tyre no longer brakes.
     pub wheel_blocked: [bool; 2],
@@ -95,6 +97,9 @@ pub struct Eval {
     pub rail_defl: [f64; 4],
     pub rail_rate: [f64; 4],
     pub rail_force: [f64; 4],
+    /// Offset: deformation and force of the barrier-edge load path.
+    pub edge_defl: f64,
+    pub edge_force: f64,
     pub susp_defl: [f64; 4],
     pub susp_rate: [f64; 4],
     /// Unclamped corner support force (negative means the wheel would pull).
@@ -154,6 +159,9 @@ pub struct Vehicle {
     /// Height of the barrier edge's lateral hold relative to the CG [m]
     /// (midway between the upper and lower rails).
     pub z_pivot: f64,
+    /// Offset: force law of the barrier-edge load path (None: no such path,
+    /// always in the full frontal scenario).
+    pub edge_curve: Option<RailCurve>,
 }
 
 pub const RAIL_NAMES: [&str; 4] = ["uR", "uL", "lR", "lL"];
@@ -194,6 +202,7 @@ impl Vehicle {
             wheel_behind_barrier,
             y_pivot,
             z_pivot: 0.5 * (p.e1 - p.e2),
+            edge_curve: if offset { p.edge_curve() } else { None },
             p,
         }
     }
@@ -294,9 +303,22 @@ impl Vehicle {
     /// rail are -Fs times these, so its power is exactly -Fs delta').
     fn rail_geometry(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64, f64, f64) {
         let p = &self.p;
+        let (mut d, mut dd, d_dphi) = self.root_geometry(y, self.rail_y[i], self.rail_z[i], tr);
+        if self.rail_via_bumper[i] {
+            d -= p.lo * tr.sb;
+            dd -= p.lo * tr.cb * y[ix::WPHB];
+        }
+        (d, dd, 1.0, d_dphi)
+    }
+
+    /// Crush, its rate and its yaw derivative for a structure whose root
+    /// sits on the body at (rail_x, yi, zi) and meets the barrier with the
+    /// front face (the rails, and the barrier-edge path at yi = y_pivot).
+    fn root_geometry(&self, y: &State, yi: f64, zi: f64, tr: &Trig) -> (f64, f64, f64) {
+        let p = &self.p;
         let (st, ct) = (tr.st, tr.ct);
         let (sp, cp) = (tr.sp, tr.cp);
-        let (xa, zi, yi) = (p.rail_x, self.rail_z[i], self.rail_y[i]);
+        let xa = p.rail_x;
         let wth = y[ix::WTH];
         let wphi = y[ix::WPHI];
         // root position ahead of the CG along world x after pitch, then yaw
@@ -306,14 +328,19 @@ impl Vehicle {
         let v_root = y[ix::VX] + (-xa * st + zi * ct) * wth * cp - a * sp * wphi - yi * cp * wphi;
         // crush = how far the root has advanced towards the barrier plane
         // (normal to the face) beyond first contact; regular at any yaw
-        let mut d = (p.l_front() - xa) + x_root;
-        let mut dd = v_root;
-        if self.rail_via_bumper[i] {
-            d -= p.lo * tr.sb;
-            dd -= p.lo * tr.cb * y[ix::WPHB];
-        }
+        let d = (p.l_front() - xa) + x_root;
         let d_dphi = -(a * sp + yi * cp);
-        (d, dd, 1.0, d_dphi)
+        (d, v_root, d_dphi)
+    }
+
+    /// Height of the barrier-edge path's root relative to the CG [m].
+    fn edge_z(&self) -> f64 {
+        -self.p.edge_depth
+    }
+
+    /// Deformation and rate of the barrier-edge load path (offset).
+    fn edge_kinematics(&self, y: &State, tr: &Trig) -> (f64, f64, f64) {
+        self.root_geometry(y, self.y_pivot, self.edge_z(), tr)
     }
 
     /// Evaluate forces and accelerations in the current mode.
@@ -361,6 +388,18 @@ impl Vehicle {
             if self.rail_via_bumper[i] {
                 m_bumper += p.lo * tr.cb * f;
             }
+        }
+        if let Some(curve) = &self.edge_curve {
+            // the barrier-edge path: a normal force on the barrier at the
+            // edge's line, generalized forces of its crush as for a rail
+            let (d, dd, d_dphi) = self.edge_kinematics(y, &tr);
+            let f = md.edge.force(curve, d);
+            e.edge_defl = d;
+            e.edge_force = f;
+            e.p_rail += f * dd;
+            fx_world -= f;
+            m_pitch += f * (p.rail_x * st - self.edge_z() * ct);
+            m_yaw -= f * d_dphi;
         }
 
         // --- suspension, tyre loads ---
@@ -423,7 +462,9 @@ impl Vehicle {
             e.p_brake += tb * (omega - wth);
             // lateral sliding of the contact patch (body y)
             let v_lat = -vx * sp + vy * cp + wphi * xk + hz * wpsi;
-            let flat = if self.offset() {
+            // a front wheel reached by the crush no longer grips sideways
+            // either: the paper's arm (lb - x) of its friction in [4] vanishes
+            let flat = if self.offset() && !blocked {
                 // friction circle: what the longitudinal force leaves
                 let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
                 -cap * tanh(v_lat / p.v_lat_eps)
@@ -603,19 +644,78 @@ impl Vehicle {
         // penetration at the edge's line: the impacted rails' crush carried
         // over to the edge's lateral position (pitch included, as for the
         // contact itself)
-        let edge_depth = (0..4)
+        let edge_pen = (0..4)
             .filter(|&i| !self.rail_via_bumper[i])
             .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sp)
             .fold(f64::NEG_INFINITY, f64::max);
         if self.offset() && md.pivot_engaged {
             g[19] = side * self.eval(y).r_lat;
-            g[20] = -edge_depth;
-        } else if self.offset() && md.contact_started && edge_depth > 0.0 {
+            g[20] = -edge_pen;
+        } else if self.offset() && md.contact_started && edge_pen > 0.0 {
             g[19] = side * self.hold_residual(y);
             g[20] = -1.0;
         } else {
             g[19] = -1.0;
             g[20] = -1.0;
+        }
+        self.edge_switching(y, &tr, g);
+    }
+
+    /// Switching functions 21 (edge path first load / unload) and 22 (its
+    /// stage breakpoints): the rails' rules with the facing condition of the
+    /// offset, but no re-loading.
+    fn edge_switching(&self, y: &State, tr: &Trig, g: &mut [f64; N_SWITCH]) {
+        g[21] = -1.0;
+        g[22] = -1.0;
+        let Some(curve) = &self.edge_curve else {
+            return;
+        };
+        let (d, dd, _) = self.edge_kinematics(y, tr);
+        let r = &self.mode.edge;
+        if r.loading {
+            g[21] = (-dd).max(FACING_COS - tr.cp);
+            g[22] = if r.stage < curve.d.len() {
+                d - curve.d[r.stage]
+            } else {
+                -1.0
+            };
+        } else if r.dmax <= 0.0 {
+            // first contact of the face at the edge's line
+            g[21] = d.min(tr.cp - FACING_COS);
+        }
+        // once released the collapsed path carries nothing more: the cross
+        // member has been pushed past the edge (g[21] stays -1)
+    }
+
+    /// Mode change of the barrier-edge path (events 21, 22).
+    fn apply_edge_events(&mut self, y: &State, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
+        let Some(curve) = self.edge_curve.clone() else {
+            return;
+        };
+        let (d, _, _) = self.edge_kinematics(y, &Trig::of(y));
+        let r = &mut self.mode.edge;
+        if fired[21] {
+            if r.loading {
+                r.loading = false;
+                r.dmax = r.dmax.max(d);
+                log.push(EventKind::EdgeUnload);
+            } else {
+                r.loading = true;
+                r.stage = curve.stage_of(d.max(0.0));
+                r.elastic = false;
+                if !self.mode.contact_started {
+                    self.mode.contact_started = true;
+                    log.push(EventKind::ContactStart);
+                }
+                log.push(EventKind::EdgeLoad);
+            }
+        } else if fired[22] && r.loading {
+            r.stage = (r.stage + 1).min(curve.d.len());
+            log.push(EventKind::EdgeCollapse);
+        }
+        let r = &mut self.mode.edge;
+        if r.loading {
+            r.dmax = r.dmax.max(d);
         }
     }
 
@@ -687,9 +787,10 @@ impl Vehicle {
             self.bumper_off(y);
             log.push(EventKind::BumperTorn);
         }
+        self.apply_edge_events(y, fired, log);
         if self.offset() && self.mode.contact_started {
-            let imp_loading =
-                (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
+            let imp_loading = self.mode.edge.loading
+                || (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
             if self.mode.pivot_engaged && (fired[19] || fired[20]) {
                 // the edge lets go: the body keeps its lateral speed. Once
                 // the body has backed off the plane at the edge, the bumper
@@ -823,6 +924,10 @@ pub enum EventKind {
     BumperTorn,
     PivotEngage,
     PivotRelease,
+    /// Offset: the barrier-edge load path starts / stops carrying load, collapses.
+    EdgeLoad,
+    EdgeUnload,
+    EdgeCollapse,
 }
 
 #[cfg(test)]
