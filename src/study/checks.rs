@@ -1,16 +1,22 @@
 //! The study's acceptance checks, evaluated on its rows: the qualitative
-//! orderings of crash-model.md section 7 (both scenarios, every speed) and
-//! the Table 2 tolerances of the controllers' issue (crush and deceleration
-//! within 3 %, maximum pitch within 10 %). The report prints them and the
-//! FMU-level test asserts the orderings, so both read the same rules.
+//! orderings of crash-model.md sections 7 and 10 (both scenarios, every
+//! speed; the yaw rules in the offset), the Table 2 tolerances of the
+//! controllers' issue (crush and deceleration within 3 %, maximum pitch
+//! within 10 %) and the Table 3 tolerances of the offset free-rolling row
+//! (crush and deceleration 3 %, pitch, pitch acceleration, yaw and yaw
+//! acceleration 10 %). The report prints them and the FMU-level test
+//! asserts them, so both read the same rules.
 
 use super::cases::Case;
-use super::report::{TABLE2, TABLE2_SPEEDS};
+use super::report::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::table::Row;
 
 /// Indices into `Row::values`.
 const PITCH: usize = 2;
 const PITCH_ACC: usize = 3;
+const YAW: usize = 4;
+const YAW_RATE: usize = 5;
+const YAW_ACC: usize = 6;
 
 /// One ordering at one scenario and speed.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +32,18 @@ pub struct Ordering {
 
 pub const PITCH_RULE: &str = "max pitch: ABS > free rolling > anti-pitch > under-pitch";
 pub const PITCH_ACC_RULE: &str = "max pitch acceleration: ABS highest, under-pitch lowest";
+pub const YAW_RULE: &str = "max yaw: under-pitch lowest";
+pub const YAW_RATE_RULE: &str = "max yaw rate: free rolling highest (from 40 km/h)";
+pub const YAW_ACC_RULE: &str = "max yaw acceleration: free rolling highest (from 40 km/h)";
+pub const YAW_GROWTH_RULE: &str = "max yaw / speed rises from the previous speed (every case)";
+pub const YAW_RATE_GROWTH_RULE: &str =
+    "max yaw rate / speed rises from the previous speed (every case)";
+pub const YAW_ACC_GROWTH_RULE: &str =
+    "max yaw acceleration / speed rises from the previous speed (every case)";
+
+/// Speed from which the paper's free-rolling case has the highest yaw rate
+/// and yaw acceleration (crash-model.md section 10) [km/h].
+const FREE_ROLLING_YAW_FROM: f64 = 40.0;
 
 fn four(rows: &[Row], scenario: &str, speed: f64, metric: usize) -> Option<[f64; 4]> {
     let mut v = [0.0; 4];
@@ -50,7 +68,7 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
             .collect();
         speeds.sort_by(f64::total_cmp);
         speeds.dedup();
-        for speed_kmh in speeds {
+        for &speed_kmh in &speeds {
             if let Some(v @ [fr, abs, ap, up]) = four(rows, scenario, speed_kmh, PITCH) {
                 out.push(Ordering {
                     scenario,
@@ -69,6 +87,56 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
                     values: v,
                 });
             }
+        }
+        if scenario == "offset" {
+            out.extend(yaw_orderings(rows, &speeds));
+        }
+    }
+    out
+}
+
+/// The offset's yaw rules of crash-model.md section 10 at every speed where
+/// all four cases ran (the growth rules at every speed after the first).
+fn yaw_orderings(rows: &[Row], speeds: &[f64]) -> Vec<Ordering> {
+    let mut out = Vec::new();
+    let mut push = |speed_kmh: f64, rule: &'static str, holds: bool, values: [f64; 4]| {
+        out.push(Ordering {
+            scenario: "offset",
+            speed_kmh,
+            rule,
+            holds,
+            values,
+        })
+    };
+    for &v in speeds {
+        if let Some(y @ [fr, abs, ap, up]) = four(rows, "offset", v, YAW) {
+            push(v, YAW_RULE, up < fr.min(abs).min(ap), y);
+        }
+        if v < FREE_ROLLING_YAW_FROM {
+            continue;
+        }
+        for (metric, rule) in [(YAW_RATE, YAW_RATE_RULE), (YAW_ACC, YAW_ACC_RULE)] {
+            if let Some(y @ [fr, abs, ap, up]) = four(rows, "offset", v, metric) {
+                push(v, rule, fr > abs.max(ap).max(up), y);
+            }
+        }
+    }
+    for pair in speeds.windows(2) {
+        let (v0, v1) = (pair[0], pair[1]);
+        for (metric, rule) in [
+            (YAW, YAW_GROWTH_RULE),
+            (YAW_RATE, YAW_RATE_GROWTH_RULE),
+            (YAW_ACC, YAW_ACC_GROWTH_RULE),
+        ] {
+            let (Some(a), Some(b)) = (
+                four(rows, "offset", v0, metric),
+                four(rows, "offset", v1, metric),
+            ) else {
+                continue;
+            };
+            let ratio: [f64; 4] = std::array::from_fn(|k| b[k] / v1);
+            let holds = (0..4).all(|k| ratio[k] > a[k] / v0);
+            push(v1, rule, holds, ratio);
         }
     }
     out
@@ -136,6 +204,45 @@ pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
     (misses, checked)
 }
 
+/// Tolerance of a cell of the offset free-rolling row (Table 3): crush and
+/// deceleration 3 %, every angle and angular acceleration 10 %.
+pub fn table3_tolerance(metric: usize) -> f64 {
+    if metric <= 1 {
+        0.03
+    } else {
+        0.10
+    }
+}
+
+/// Cells of the offset free-rolling row that ran and miss their tolerance,
+/// and how many cells were checked.
+pub fn table3_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
+    let (mut misses, mut checked) = (Vec::new(), 0);
+    for (title, metric, paper) in TABLE3_FREE_ROLLING {
+        for (si, speed_kmh) in TABLE2_SPEEDS.into_iter().enumerate() {
+            let Some(r) = rows.iter().find(|r| {
+                r.scenario == "offset"
+                    && r.case == Case::FreeRolling.name()
+                    && r.speed_kmh == speed_kmh
+            }) else {
+                continue;
+            };
+            checked += 1;
+            let (model, paper) = (r.values[metric], paper[si]);
+            if (model / paper - 1.0).abs() > table3_tolerance(metric) {
+                misses.push(Miss {
+                    case: Case::FreeRolling,
+                    metric: title,
+                    speed_kmh,
+                    model,
+                    paper,
+                });
+            }
+        }
+    }
+    (misses, checked)
+}
+
 /// One Table 2 check of the report: how many cells are inside, then the
 /// ones outside.
 fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
@@ -168,14 +275,15 @@ pub fn markdown(rows: &[Row]) -> String {
     let controlled = [Case::Abs, Case::AntiPitch, Case::UnderPitch];
     let (free_misses, free_checked) = table2_misses(rows, &[Case::FreeRolling]);
     let (misses, checked) = table2_misses(rows, &controlled);
-    if ord.is_empty() && checked == 0 && free_checked == 0 {
+    let (offset_misses, offset_checked) = table3_misses(rows);
+    if ord.is_empty() && checked == 0 && free_checked == 0 && offset_checked == 0 {
         return String::new();
     }
     let mut s = String::from("## Checks\n\n");
     if !ord.is_empty() {
         let failed: Vec<&Ordering> = ord.iter().filter(|o| !o.holds).collect();
         s.push_str(&format!(
-            "Orderings of crash-model.md section 7 (values: free rolling, ABS, anti-pitch, under-pitch): {} of {} hold.\n\n",
+            "Orderings of crash-model.md sections 7 and 10 (values: free rolling, ABS, anti-pitch, under-pitch; for the growth rules the values divided by the speed): {} of {} hold.\n\n",
             ord.len() - failed.len(),
             ord.len()
         ));
@@ -201,6 +309,12 @@ pub fn markdown(rows: &[Row]) -> String {
         "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %",
         &misses,
         checked,
+    );
+    cells(
+        &mut s,
+        "Table 3, offset free rolling (crush and deceleration within 3 %, maximum pitch, pitch acceleration, yaw and yaw acceleration within 10 %)",
+        &offset_misses,
+        offset_checked,
     );
     s
 }
@@ -237,13 +351,101 @@ mod tests {
         // an incomplete speed is not judged
         rows.push(row("full", Case::Abs, 40.0, 9.0, 2000.0));
         let o = orderings(&rows);
-        assert_eq!(o.len(), 4);
+        // the offset adds its yaw rule (all yaws 0 here: under-pitch is not lowest)
+        assert_eq!(o.len(), 5);
+        assert_eq!(o[4].rule, YAW_RULE);
+        assert!(!o[4].holds);
         assert!(o[0].holds && o[1].holds);
         assert_eq!(o[2].rule, PITCH_RULE);
         assert!(!o[2].holds && !o[3].holds);
         assert_eq!(o[3].values, [500.0, 700.0, 600.0, 550.0]);
         let md = markdown(&rows);
-        assert!(md.contains("2 of 4 hold"), "{md}");
+        assert!(md.contains("2 of 5 hold"), "{md}");
+    }
+
+    fn offset_row(case: Case, speed_kmh: f64, yaw: [f64; 3]) -> Row {
+        Row {
+            scenario: "offset",
+            case: case.name(),
+            speed_kmh,
+            values: [0.0, 0.0, 0.0, 0.0, yaw[0], yaw[1], yaw[2]],
+        }
+    }
+
+    #[test]
+    fn offset_yaw_rules() {
+        let mut rows = Vec::new();
+        for (v, f) in [(25.0, 1.0), (40.0, 2.0)] {
+            // free rolling highest yaw rate and acceleration, under-pitch least yaw
+            rows.push(offset_row(
+                Case::FreeRolling,
+                v,
+                [3.0 * f, 30.0 * f, 600.0 * f],
+            ));
+            rows.push(offset_row(Case::Abs, v, [3.5 * f, 29.0 * f, 590.0 * f]));
+            rows.push(offset_row(
+                Case::AntiPitch,
+                v,
+                [2.5 * f, 28.0 * f, 580.0 * f],
+            ));
+            rows.push(offset_row(
+                Case::UnderPitch,
+                v,
+                [2.0 * f, 28.0 * f, 570.0 * f],
+            ));
+        }
+        let o = orderings(&rows);
+        let rules: Vec<&str> = o.iter().filter(|o| o.holds).map(|o| o.rule).collect();
+        // 25: yaw; 40: yaw, yaw rate, yaw acc; 40 against 25: all three
+        // grow with twice the values at 1.6 times the speed
+        for r in [
+            YAW_RULE,
+            YAW_RATE_RULE,
+            YAW_ACC_RULE,
+            YAW_GROWTH_RULE,
+            YAW_ACC_GROWTH_RULE,
+        ] {
+            assert!(rules.contains(&r), "{r}: {o:?}");
+        }
+        assert_eq!(
+            o.iter().filter(|o| o.rule == YAW_RATE_RULE).count(),
+            1,
+            "not judged at 25 km/h"
+        );
+        // ABS turns faster than free rolling at 40: the rule fails
+        rows[5].values[5] = 61.0;
+        let o = orderings(&rows);
+        assert!(o.iter().any(|o| o.rule == YAW_RATE_RULE && !o.holds));
+        // under-pitch's yaw acceleration grows only linearly: the growth rule fails
+        rows[7].values[6] = 570.0 * 1.6;
+        let o = orderings(&rows);
+        assert!(o.iter().any(|o| o.rule == YAW_ACC_GROWTH_RULE && !o.holds));
+    }
+
+    #[test]
+    fn table3_misses_use_the_offset_tolerances() {
+        let paper = |m: usize| TABLE3_FREE_ROLLING.iter().find(|t| t.1 == m).unwrap().2[3];
+        // 70 km/h: crush +2.9 % inside, deceleration -3.1 % outside, pitch
+        // +9.9 % inside, pitch acc inside, yaw -11 % outside, yaw acc inside
+        let r = Row {
+            scenario: "offset",
+            case: Case::FreeRolling.name(),
+            speed_kmh: 70.0,
+            values: [
+                paper(0) * 1.029,
+                paper(1) * 0.969,
+                paper(2) * 1.099,
+                paper(3),
+                paper(4) * 0.89,
+                1.0,
+                paper(6) * 0.95,
+            ],
+        };
+        let (m, checked) = table3_misses(&[r]);
+        assert_eq!(checked, 6);
+        let names: Vec<&str> = m.iter().map(|m| m.metric).collect();
+        assert_eq!(names, ["max deceleration (g)", "max yaw (deg)"]);
+        assert!(markdown(&[]).is_empty());
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! The markdown report: the full-frontal results side by side with the
-//! paper's Table 2, with the relative error of every cell.
+//! paper's Table 2 and the offset free-rolling row beside the paper's
+//! Table 3, with the relative error of every cell.
 
 use super::cases::Case;
 use super::run::RunResult;
@@ -49,6 +50,43 @@ pub const TABLE2: [(&str, usize, [[f64; 5]; 4]); 4] = [
             [851.602, 1439.692, 1599.415, 1755.704, 2111.722],
             [417.494, 940.9045, 992.9309, 1002.639, 1009.241],
         ],
+    ),
+];
+
+/// (metric title, index into `Row::values`, the paper's free-rolling row) --
+/// the paper's Table 3, offset impact, left side hit, the crush being the
+/// impacted side's; copied from the spec, section 10. The controlled rows
+/// are deliberately not given (they test how plant and controllers generalize).
+pub const TABLE3_FREE_ROLLING: [(&str, usize, [f64; 5]); 6] = [
+    (
+        "max deformation, impacted side (m)",
+        0,
+        [0.2920, 0.5264, 0.7780, 1.0588, 1.3846],
+    ),
+    (
+        "max deceleration (g)",
+        1,
+        [14.0494, 20.8693, 24.0283, 25.9726, 26.8992],
+    ),
+    (
+        "max pitch (deg)",
+        2,
+        [3.4484, 6.3885, 8.9448, 12.2006, 15.7990],
+    ),
+    (
+        "max pitch acceleration (deg/s^2)",
+        3,
+        [639.98, 1156.75, 1293.90, 1412.79, 1403.89],
+    ),
+    (
+        "max yaw (deg)",
+        4,
+        [2.5547, 16.2817, 46.2297, 106.3904, 258.4531],
+    ),
+    (
+        "max yaw acceleration (deg/s^2)",
+        6,
+        [320.77, 949.03, 1590.85, 2514.02, 3909.89],
     ),
 ];
 
@@ -117,6 +155,7 @@ pub fn markdown(
         s.push('\n');
     }
     s.push_str(&headline(rows));
+    s.push_str(&table3(rows));
     s.push_str(&super::checks::markdown(rows));
     s.push_str(&offset_table(rows));
     if !failures.is_empty() {
@@ -208,15 +247,56 @@ fn headline(rows: &[Row]) -> String {
     }
 }
 
-/// The offset results, predicted from the physics (spec section 8: no
-/// published table to compare with).
+/// The offset free-rolling row beside the paper's Table 3 (left side hit):
+/// one line per metric, model / paper (relative error) per speed.
+fn table3(rows: &[Row]) -> String {
+    let row_at = |v: f64| {
+        rows.iter().find(|r| {
+            r.scenario == "offset" && r.case == Case::FreeRolling.name() && r.speed_kmh == v
+        })
+    };
+    if TABLE2_SPEEDS.iter().all(|&v| row_at(v).is_none()) {
+        return String::new();
+    }
+    let mut s = String::from(
+        "## Offset frontal impact, free rolling, against the paper's Table 3\n\n| metric |",
+    );
+    for v in TABLE2_SPEEDS {
+        s.push_str(&format!(" {v} km/h |"));
+    }
+    s.push_str("\n| --- |");
+    for _ in TABLE2_SPEEDS {
+        s.push_str(" --- |");
+    }
+    s.push('\n');
+    for (title, idx, paper) in TABLE3_FREE_ROLLING {
+        s.push_str(&format!("| {title} |"));
+        for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+            let p = paper[si];
+            match row_at(v) {
+                Some(r) => s.push_str(&format!(
+                    " {} / {} ({}) |",
+                    sig4(r.values[idx]),
+                    p,
+                    relative_error(r.values[idx], p)
+                )),
+                None => s.push_str(&format!(" not run / {p} |")),
+            }
+        }
+        s.push('\n');
+    }
+    s.push('\n');
+    s
+}
+
+/// Every offset row (the controlled ones have no published values here).
 fn offset_table(rows: &[Row]) -> String {
     let offset: Vec<&Row> = rows.iter().filter(|r| r.scenario == "offset").collect();
     if offset.is_empty() {
         return String::new();
     }
     let mut s = String::from(
-        "## Offset frontal impact (no published table)\n\n\
+        "## Offset frontal impact, every case\n\n\
          | case | speed (km/h) | deformation (m) | deceleration (g) | pitch (deg) | pitch acc. (deg/s^2) | yaw (deg) | yaw rate (deg/s) | yaw acc. (deg/s^2) |\n\
          | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
     );
@@ -259,6 +339,33 @@ mod tests {
     }
 
     #[test]
+    fn table3_sets_the_offset_free_rolling_row_beside_the_paper() {
+        let rows = vec![Row {
+            scenario: "offset",
+            case: "free_rolling",
+            speed_kmh: 40.0,
+            values: [
+                0.5264 * 1.02,
+                20.8693,
+                6.3885,
+                1156.75,
+                16.2817 * 0.8,
+                60.0,
+                949.03,
+            ],
+        }];
+        let md = table3(&rows);
+        assert!(md.contains("| max deformation, impacted side (m) | not run / 0.292 | 0.5369 / 0.5264 (+2.0 %) |"), "{md}");
+        assert!(md.contains(" 13.03 / 16.2817 (-20.0 %) |"), "{md}");
+        assert!(
+            md.contains(
+                "| max yaw acceleration (deg/s^2) | not run / 320.77 | 949.0 / 949.03 (+0.0 %) |"
+            ),
+            "{md}"
+        );
+    }
+
+    #[test]
     fn sig4_matches_the_tables_precision() {
         assert_eq!(sig4(0.84912), "0.8491");
         assert_eq!(sig4(36.00641), "36.01");
@@ -294,6 +401,8 @@ mod tests {
         assert!(md.contains(" 18.49 / 20.5462 (-10.0 %) |"), "{md}");
         assert!(md.contains(" 3276 / 3275.938 (+0.0 %) |"), "{md}");
         assert_eq!(md.matches("## max").count(), 4);
+        // no offset free-rolling row ran: no Table 3 section
+        assert!(!md.contains("Table 3"), "{md}");
         assert!(
             md.contains("## Failed runs\n\n- offset abs 85 km/h: boom\n"),
             "{md}"
