@@ -22,12 +22,13 @@ const CELLS: [(&str, f64); 6] = [
 ];
 
 /// Parameters the fit moves, with the physical range each is held in.
-const FIT_RANGES: [(&str, f64, f64); 5] = [
+const FIT_RANGES: [(&str, f64, f64); 6] = [
     ("edge_k", 50e3, 2e6),
     ("edge_force_max", 10e3, 120e3),
     ("edge_gap", 0.0, 0.4),
     ("edge_depth", -0.2, 0.35),
     ("bumper_hinge_moment", 0.0, 40e3),
+    ("mu_lat", 0.6, 1.0),
 ];
 
 /// Set one offset-relevant parameter by its FMU name.
@@ -166,6 +167,7 @@ fn get(p: &VehicleParams, name: &str) -> f64 {
         "edge_force_max" => p.edge_force_max,
         "edge_gap" => p.edge_gap,
         "edge_depth" => p.edge_depth,
+        "mu_lat" => p.mu_lat,
         _ => p.bumper_hinge_moment,
     }
 }

@@ -5,7 +5,7 @@ mod common;
 
 use vdcs_crash::master::{Fmu, Mapping};
 use vdcs_crash::study::run::{self, SPEED_REQUIRED, T_IMPACT};
-use vdcs_crash::study::{Case, End, FmuSet, Replacement, Role, Scenario, Settings};
+use vdcs_crash::study::{checks, Case, End, FmuSet, Replacement, Role, Scenario, Settings};
 
 fn settings(end: End) -> Settings {
     Settings {
@@ -121,17 +121,52 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
     assert!(r.solution.v0 > 55.0 / 3.6 + 2.0, "v0 = {}", r.solution.v0);
 }
 
+/// Offset orderings of crash-model.md section 10 that the calibrated plant
+/// does not meet (docs/model.md 9.2): (speed km/h, rule).
+const OFFSET_ORDERINGS_KNOWN_TO_FAIL: &[(f64, &str)] = &[(25.0, checks::YAW_RULE)];
+
+/// Cells of the offset free-rolling row (Table 3) outside their tolerance
+/// with the calibrated offset parameters (docs/model.md 9.2, the fit's
+/// residuals): (metric, speed km/h). Every other cell must stay inside.
+const TABLE3_CELLS_KNOWN_OUTSIDE: &[(&str, f64)] = &[
+    ("max deformation, impacted side (m)", 85.0),
+    ("max deceleration (g)", 25.0),
+    ("max deceleration (g)", 40.0),
+    ("max deceleration (g)", 55.0),
+    ("max deceleration (g)", 70.0),
+    ("max pitch acceleration (deg/s^2)", 40.0),
+    ("max pitch acceleration (deg/s^2)", 85.0),
+    ("max yaw (deg)", 70.0),
+    ("max yaw (deg)", 85.0),
+    ("max yaw acceleration (deg/s^2)", 25.0),
+    ("max yaw acceleration (deg/s^2)", 40.0),
+    ("max yaw acceleration (deg/s^2)", 55.0),
+    ("max yaw acceleration (deg/s^2)", 70.0),
+    ("max yaw acceleration (deg/s^2)", 85.0),
+];
+
+/// Controlled full-frontal cells of Table 2 outside the tolerances
+/// before the offset calibration (which does not touch the full frontal
+/// scenario): (case, metric, speed km/h). No other cell may leave.
+const TABLE2_CONTROLLED_KNOWN_OUTSIDE: &[(Case, &str, f64)] = &[
+    (Case::Abs, "max deformation (m)", 25.0),
+    (Case::AntiPitch, "max deformation (m)", 40.0),
+    (Case::AntiPitch, "max deformation (m)", 70.0),
+    (Case::UnderPitch, "max deformation (m)", 40.0),
+];
+
 /// The whole study (2 scenarios x 4 cases x 5 speeds) through the packed
 /// FMUs and the master, as `scripts/study.sh` runs it: the orderings of
-/// crash-model.md section 7 hold at every speed in both scenarios, and the
-/// free-rolling row of Table 2 is met through the C ABI (the physics test
-/// checks the same cells without the FMI layer). The controlled rows'
-/// cells outside the tolerances are printed, not asserted
-/// (docs/controllers.md, section 3).
+/// crash-model.md sections 7 and 10 hold at every speed in both scenarios
+/// (but the offset ones listed as known to fail), the free-rolling row of
+/// Table 2 is met through the C ABI (the physics test checks the same
+/// cells without the FMI layer), no controlled Table 2 cell inside today
+/// leaves its tolerance, and of the offset free-rolling row (Table 3) every
+/// cell outside the known list is inside.
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
-fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
-    use vdcs_crash::study::{checks, table::Row, Job, SPEEDS_KMH};
+fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_rows() {
+    use vdcs_crash::study::{table::Row, Job, SPEEDS_KMH};
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let mut jobs = Vec::new();
     for scenario in Scenario::ALL {
@@ -152,8 +187,19 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
             .map(|r| Row::from_run(&r.expect("every run completes")))
             .collect();
     let orderings = checks::orderings(&rows);
-    assert_eq!(orderings.len(), 2 * 2 * SPEEDS_KMH.len());
-    let failed: Vec<_> = orderings.iter().filter(|o| !o.holds).collect();
+    // pitch and pitch acceleration in both scenarios; offset: yaw at every
+    // speed, yaw rate and yaw acceleration from 40 km/h, three growth rules
+    // between consecutive speeds
+    let n = SPEEDS_KMH.len();
+    assert_eq!(orderings.len(), 2 * 2 * n + n + 2 * (n - 1) + 3 * (n - 1));
+    let failed: Vec<_> = orderings
+        .iter()
+        .filter(|o| {
+            let known = o.scenario == "offset"
+                && OFFSET_ORDERINGS_KNOWN_TO_FAIL.contains(&(o.speed_kmh, o.rule));
+            !(o.holds || known)
+        })
+        .collect();
     assert!(failed.is_empty(), "orderings that fail: {failed:#?}");
     // free rolling: crush and deceleration within 3 %, pitch and pitch
     // acceleration within 10 % (all 20 cells)
@@ -162,13 +208,30 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_row() {
     assert!(free.is_empty(), "free-rolling cells outside: {free:#?}");
     let (misses, checked) =
         checks::table2_misses(&rows, &[Case::Abs, Case::AntiPitch, Case::UnderPitch]);
-    println!(
-        "controlled rows: {} of {checked} cells inside the tolerances",
-        checked - misses.len()
+    assert_eq!(checked, 45);
+    let left: Vec<_> = misses
+        .iter()
+        .filter(|m| !TABLE2_CONTROLLED_KNOWN_OUTSIDE.contains(&(m.case, m.metric, m.speed_kmh)))
+        .collect();
+    assert!(
+        left.is_empty(),
+        "controlled cells that left their tolerance: {left:#?}"
     );
-    for m in misses {
-        println!("  outside: {m:?}");
-    }
+    let (offset, checked) = checks::table3_misses(&rows);
+    assert_eq!(checked, 30);
+    let left: Vec<_> = offset
+        .iter()
+        .filter(|m| !TABLE3_CELLS_KNOWN_OUTSIDE.contains(&(m.metric, m.speed_kmh)))
+        .collect();
+    assert!(
+        left.is_empty(),
+        "offset free-rolling cells outside: {left:#?}"
+    );
+    println!(
+        "offset free rolling: {} of 30 cells inside; controlled full frontal: {} of 45",
+        30 - offset.len(),
+        45 - misses.len()
+    );
 }
 
 /// `FmuSet::overrides` (the study's `--set`) reach the FMUs: with half the

@@ -969,3 +969,101 @@ fn crush_does_not_grow_after_the_rails_unload() {
     // the scenario does show the coast the rule is for
     assert!(coast > 0.01, "CG line travel after the crush: {coast} m");
 }
+
+/// The barrier-edge path's law from its parameters: nothing over the gap,
+/// edge_k beyond it, flat at edge_force_max (hand-computed points).
+#[test]
+fn edge_path_force_law() {
+    let p = VehicleParams {
+        edge_k: 400e3,
+        edge_force_max: 27e3,
+        edge_gap: 0.075,
+        ..Default::default()
+    };
+    let c = p.edge_curve().unwrap();
+    c.validate("edge").unwrap();
+    assert_eq!(c.force(0.05), 0.0);
+    // 400 kN/m * 0.025 m = 10 kN
+    assert!((c.force(0.1) - 10e3).abs() < 1e-6);
+    // collapse at 0.075 + 27 / 400 = 0.1425 m, flat beyond
+    assert!((c.force(0.1425) - 27e3).abs() < 1e-6);
+    assert!((c.force(0.9) - 27e3).abs() < 1e-6);
+    assert!(VehicleParams {
+        edge_k: 0.0,
+        ..p.clone()
+    }
+    .edge_curve()
+    .is_none());
+    let no_gap = VehicleParams { edge_gap: 0.0, ..p }.edge_curve().unwrap();
+    assert!((no_gap.force(0.05) - 20e3).abs() < 1e-6);
+}
+
+/// In the offset run the edge path carries at most its collapse force, only
+/// after its gap, never while extending (no recoil, no re-loading), and the
+/// full frontal scenario has none.
+#[test]
+fn edge_path_loads_once_and_only_in_the_offset() {
+    let full = Plant::new(VehicleParams::default(), 0.0).unwrap();
+    assert!(full.core.veh.edge_curve.is_none());
+    let p = VehicleParams {
+        v0: 55.0 / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let (fmax, gap) = (p.edge_force_max, p.edge_gap);
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    plant.core.keep_log = true;
+    let mut peak: f64 = 0.0;
+    for _ in 0..1000 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        let e = plant.eval();
+        assert!(e.edge_force <= fmax * (1.0 + 1e-12), "{}", e.edge_force);
+        if e.edge_defl < gap {
+            assert_eq!(e.edge_force, 0.0);
+        }
+        if e.edge_force > 0.0 {
+            assert!(plant.core.veh.mode.edge.loading, "force while unloaded");
+        }
+        peak = peak.max(e.edge_force);
+    }
+    assert!((peak - fmax).abs() < 1e-6 * fmax, "peak {peak}");
+    let log = &plant.core.event_log;
+    let loads = log
+        .iter()
+        .filter(|(_, k)| *k == EventKind::EdgeLoad)
+        .count();
+    let unloads = log
+        .iter()
+        .filter(|(_, k)| *k == EventKind::EdgeUnload)
+        .count();
+    assert_eq!((loads, unloads), (1, 1), "{log:?}");
+}
+
+/// A front wheel reached by the crush (offset, 85 km/h) loses its lateral
+/// grip with its braking: the arm (lb - x) of its friction has vanished.
+#[test]
+fn a_front_wheel_reached_by_the_crush_has_no_lateral_force() {
+    let p = VehicleParams {
+        v0: 85.0 / 3.6,
+        d0: 0.05,
+        scenario: Scenario::Offset,
+        ..Default::default()
+    };
+    let mut plant = Plant::new(p, 0.0).unwrap();
+    let mut reached = false;
+    for _ in 0..400 {
+        plant.step(Inputs::default(), 1e-3).unwrap();
+        let e = plant.eval();
+        for k in 0..2 {
+            if plant.core.veh.mode.wheel_blocked[k] {
+                reached = true;
+                assert_eq!((e.fb[k], e.flat[k]), (0.0, 0.0));
+            }
+        }
+    }
+    assert!(
+        reached,
+        "the crush reaches the impacted front wheel at 85 km/h"
+    );
+}
