@@ -5,9 +5,9 @@
 //! 30 cells (model, paper, error against tolerance) for the defaults with
 //! the given overrides; `sweep name v1,v2,...` prints the cells' errors for
 //! each value of one parameter (the sensitivity table of docs/model.md 9.2);
-//! `fit [iterations]` runs Nelder-Mead over the barrier-edge path and the
-//! bumper hinge inside their physical ranges (`FIT_RANGES`) and prints the
-//! best set and its table.
+//! `fit [iterations]` runs Nelder-Mead over the barrier-edge path, the
+//! bumper hinge, the lateral tyre friction and the impact point inside
+//! their physical ranges (`FIT_RANGES`) and prints the best set and its table.
 use vdcs_crash::physics::scenario::{run_offset_free_rolling, TABLE3_OFFSET_FREE_ROLLING};
 use vdcs_crash::physics::VehicleParams;
 
@@ -22,13 +22,14 @@ const CELLS: [(&str, f64); 6] = [
 ];
 
 /// Parameters the fit moves, with the physical range each is held in.
-const FIT_RANGES: [(&str, f64, f64); 6] = [
+const FIT_RANGES: [(&str, f64, f64); 7] = [
     ("edge_k", 50e3, 2e6),
     ("edge_force_max", 10e3, 120e3),
     ("edge_gap", 0.0, 0.4),
     ("edge_depth", -0.2, 0.35),
     ("bumper_hinge_moment", 0.0, 40e3),
     ("mu_lat", 0.6, 1.0),
+    ("overlap_ai", 0.22, 0.42),
 ];
 
 /// Set one offset-relevant parameter by its FMU name.
@@ -44,6 +45,12 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
         "Izz" => p.izz = x,
         "Izzb" => p.izzb = x,
         "ai" => p.ai = x,
+        // impact point moved along the beam with the rails 1.0 m apart
+        "overlap_ai" => {
+            p.ai = x;
+            p.ao = 1.0 - x;
+            p.lo = 1.0 - x;
+        }
         "ao" => p.ao = x,
         "lo" => p.lo = x,
         _ => return Err(format!("unknown parameter {name}")),
@@ -168,6 +175,7 @@ fn get(p: &VehicleParams, name: &str) -> f64 {
         "edge_gap" => p.edge_gap,
         "edge_depth" => p.edge_depth,
         "mu_lat" => p.mu_lat,
+        "overlap_ai" => p.ai,
         _ => p.bumper_hinge_moment,
     }
 }
