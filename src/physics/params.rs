@@ -3,8 +3,10 @@
 //! Published values are the paper's Table 1 (Elkady & Elmarakbi 2012). The
 //! unpublished ones start from /shared/model/crash-model.md sections 6 and 9
 //! and were then calibrated against the free-rolling row of the paper's
-//! Table 2 (see docs/model.md, "Calibration"); the calibrated values are the
-//! defaults here.
+//! Table 2 (see docs/model.md, "Calibration"); the offset-only ones (the
+//! barrier-edge load path, the bumper hinge) against the free-rolling
+//! offset row of its Table 3 (docs/model.md 9.2, examples/offset_fit.rs).
+//! The calibrated values are the defaults here.
 
 use super::rail::RailCurve;
 use serde::{Deserialize, Serialize};
@@ -173,6 +175,8 @@ impl Default for VehicleParams {
             ao: 0.67,
             lo: 0.67,
             bumper_max_rot: 1.2,
+            // offset-only, calibrated against the free-rolling offset row of
+            // Table 3 (examples/offset_fit.rs; reasoning in docs/model.md 8, 9.2)
             bumper_hinge_moment: 7.0e3,
             edge_k: 400.0e3,
             edge_force_max: 27.0e3,
