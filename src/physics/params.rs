@@ -389,5 +389,19 @@ mod tests {
         }
         .validate()
         .is_err());
+        let e = VehicleParams {
+            edge_k: -1.0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(e.contains("edge_k"), "{e}");
+        let e = VehicleParams {
+            edge_depth: 0.5,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(e.contains("edge_depth"), "{e}");
     }
 }
