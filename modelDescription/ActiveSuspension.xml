@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{f47d65a6-7bf6-c3b6-53b3-b294510d0d0c}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{a54cb155-2ffb-998a-d1c4-0efd110affc6}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -80,8 +80,8 @@
     <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
     </ScalarVariable>
-    <ScalarVariable name="impact_speed" valueReference="11" description="Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 = under-pitch schedules on the measured vehicle_speed instead, anti-pitch uses pitch_error_range" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="15.277777777777777" min="0"/>
+    <ScalarVariable name="impact_speed" valueReference="11" description="Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 (default) = under-pitch schedules on the measured vehicle_speed instead (ratcheted nose-up), anti-pitch uses pitch_error_range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="error_range_slope" valueReference="25" description="Anti-pitch with impact_speed &gt; 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default 0.60 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad.s/m" start="0.010471975511965976" min="0"/>

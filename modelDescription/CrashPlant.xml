@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{02b194c7-3052-9b0e-c33c-374c7a52ff17}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{877359d1-b9a3-8361-802c-9345a452256c}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -89,184 +89,184 @@
       <Real unit="N" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v0" valueReference="8" description="Initial speed at t = 0 (the VDCS trigger)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="19.444444444444443"/>
+      <Real unit="m/s" start="19.444444444444443" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="d0" valueReference="9" description="Initial gap between bumper face and barrier at t = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="29.166666666666664"/>
+      <Real unit="m" start="29.166666666666664" min="0" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="10" description="Vehicle mass (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1200"/>
+      <Real unit="kg" start="1200" min="1" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="Iyy" valueReference="11" description="Pitch inertia about the CG (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1490"/>
+      <Real unit="kg.m2" start="1490" min="0.001" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="Ixx" valueReference="12" description="Roll inertia about the CG (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="350"/>
+      <Real unit="kg.m2" start="350" min="0.001" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="Izz" valueReference="13" description="Yaw inertia about the CG (Table 1; the pivot adds m d^2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1750"/>
+      <Real unit="kg.m2" start="1750" min="0.001" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="Izzb" valueReference="14" description="Yaw inertia of the rotating bumper part about the impact point (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="40"/>
+      <Real unit="kg.m2" start="40" min="1e-6" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="ks_f" valueReference="15" description="Suspension stiffness per front corner (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="18250"/>
+      <Real unit="N/m" start="18250" min="1" max="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="ks_r" valueReference="16" description="Suspension stiffness per rear corner (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="13750"/>
+      <Real unit="N/m" start="13750" min="1" max="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="c_f" valueReference="17" description="Suspension damping per front corner (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="500"/>
+      <Real unit="N.s/m" start="500" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="c_r" valueReference="18" description="Suspension damping per rear corner (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="425"/>
+      <Real unit="N.s/m" start="425" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="lf" valueReference="19" description="CG to front axle (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.185"/>
+      <Real unit="m" start="1.185" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="lr" valueReference="20" description="CG to rear axle (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.58"/>
+      <Real unit="m" start="1.58" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="21" description="CG height above the ground (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.452"/>
+      <Real unit="m" start="0.452" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="la" valueReference="22" description="Rail length (Table 1; crush beyond it intrudes the compartment)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.2"/>
+      <Real unit="m" start="1.2" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="lb" valueReference="23" description="Bumper face to front wheel centre (Table 1); braking of a front wheel ends at this crush" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="bi" valueReference="24" description="CG to the left wheels (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="bo" valueReference="25" description="CG to the right wheels (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="e1" valueReference="26" description="Height of the upper rails' force line above the CG (calibrated)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.136"/>
+      <Real unit="m" start="0.136" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="e2" valueReference="27" description="Depth of the lower rails' force line below the CG (calibrated)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3139"/>
+      <Real unit="m" start="0.3139" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="rail_x" valueReference="28" description="Rail attachment (centre of rotation of the force line) ahead of the CG" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.185"/>
+      <Real unit="m" start="1.185" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="rail_reload_gap" valueReference="29" description="Extra deformation beyond the previous maximum before an unloaded rail reloads" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.001"/>
+      <Real unit="m" start="0.001" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="mu_o" valueReference="30" description="Peak tyre friction coefficient of the mu-slip curve" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" start="1" min="1e-6" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="lambda_o" valueReference="31" description="Slip at the peak of the mu-slip curve" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.22"/>
+      <Real unit="1" start="0.22" min="1e-6" max="0.99"/>
     </ScalarVariable>
     <ScalarVariable name="mu_lat" valueReference="32" description="Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" start="1" min="0" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="v_lat_eps" valueReference="33" description="Lateral sliding speed of the friction smoothing" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.05"/>
+      <Real unit="m/s" start="0.05" min="1e-9" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rw" valueReference="34" description="Wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" start="0.3" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="Iw" valueReference="35" description="Wheel spin inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1"/>
+      <Real unit="kg.m2" start="1" min="1e-6" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="slip_v_eps" valueReference="36" description="Floor of the slip denominator (v -&gt; 0 guard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="1"/>
+      <Real unit="m/s" start="1" min="1e-9" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="brake_omega_eps" valueReference="37" description="Wheel speed scale of the brake torque reversal smoothing" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1"/>
+      <Real unit="rad/s" start="1" min="1e-9" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="susp_stop" valueReference="38" description="Suspension compression at which the hard bump stop engages" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1"/>
+      <Real unit="m" start="1" min="0.0001" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="k_stop" valueReference="39" description="Bump stop stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1000000"/>
+      <Real unit="N/m" start="1000000" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="ai" valueReference="40" description="Offset: impact point to the impacted rails' line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.33"/>
+      <Real unit="m" start="0.33" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="ao" valueReference="41" description="Offset: impact point to the outer rails' line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.67"/>
+      <Real unit="m" start="0.67" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="lo" valueReference="42" description="Offset: arm of the outer rails' load on the rotating bumper part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.67"/>
+      <Real unit="m" start="0.67" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.2"/>
+      <Real unit="rad" displayUnit="deg" start="1.2" min="1e-6" max="1.57"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="10000"/>
+      <Real unit="N.m" start="10000" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="45" description="Relative tolerance of the internal adaptive integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1e-6"/>
+      <Real unit="1" start="1e-6" min="1e-14" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k1" valueReference="46" description="Stiffness of stage 1 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="283800"/>
+      <Real unit="N/m" start="283800" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k2" valueReference="47" description="Stiffness of stage 2 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="147900"/>
+      <Real unit="N/m" start="147900" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k3" valueReference="48" description="Stiffness of stage 3 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="99600"/>
+      <Real unit="N/m" start="99600" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k4" valueReference="49" description="Stiffness of stage 4 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="63200"/>
+      <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k5" valueReference="50" description="Stiffness of stage 5 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="63200"/>
+      <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k6" valueReference="51" description="Stiffness of stage 6 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="63200"/>
+      <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_d1" valueReference="52" description="Deformation at the end of stage 1 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0611"/>
+      <Real unit="m" start="0.0611" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_d2" valueReference="53" description="Deformation at the end of stage 2 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.2013"/>
+      <Real unit="m" start="0.2013" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_d3" valueReference="54" description="Deformation at the end of stage 3 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.7812"/>
+      <Real unit="m" start="0.7812" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_d4" valueReference="55" description="Deformation at the end of stage 4 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.2812000000000001"/>
+      <Real unit="m" start="1.2812000000000001" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_d5" valueReference="56" description="Deformation at the end of stage 5 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7812000000000001"/>
+      <Real unit="m" start="1.7812000000000001" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k1" valueReference="57" description="Stiffness of stage 1 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="499800"/>
+      <Real unit="N/m" start="499800" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k2" valueReference="58" description="Stiffness of stage 2 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="178600"/>
+      <Real unit="N/m" start="178600" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k3" valueReference="59" description="Stiffness of stage 3 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="62900"/>
+      <Real unit="N/m" start="62900" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k4" valueReference="60" description="Stiffness of stage 4 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700"/>
+      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k5" valueReference="61" description="Stiffness of stage 5 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700"/>
+      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k6" valueReference="62" description="Stiffness of stage 6 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700"/>
+      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d1" valueReference="63" description="Deformation at the end of stage 1 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0463"/>
+      <Real unit="m" start="0.0463" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d2" valueReference="64" description="Deformation at the end of stage 2 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.4619"/>
+      <Real unit="m" start="0.4619" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d3" valueReference="65" description="Deformation at the end of stage 3 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6995"/>
+      <Real unit="m" start="0.6995" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d4" valueReference="66" description="Deformation at the end of stage 4 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.1995"/>
+      <Real unit="m" start="1.1995" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d5" valueReference="67" description="Deformation at the end of stage 5 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.6995"/>
+      <Real unit="m" start="1.6995" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle_speed" valueReference="68" description="Longitudinal speed of the body, forward positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>

@@ -523,7 +523,8 @@ struct Case {
     inputs: Vec<(&'static str, f64)>,
     stop: f64,
     h: f64,
-    /// Initialization must be refused, with this in the reason.
+    /// Setting a parameter or initialization must be refused, with this in
+    /// the reason.
     refused: Option<&'static str>,
 }
 
@@ -545,7 +546,13 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
     let p = f.inst("CrashPlant", c.name);
     p.setup(c.stop);
     for (n, x) in &c.reals {
-        p.ok(n, p.set(n, *x));
+        // a value outside the parameter's range is refused by fmi2SetReal
+        // already (modelDescription min/max), before initialization
+        let s = p.set(n, *x);
+        if s == 3 && c.refused.is_some() {
+            return Err(p.inst.sink.last_error());
+        }
+        p.ok(n, s);
     }
     for (n, x) in &c.ints {
         p.ok(n, p.set_int(n, *x));

@@ -122,8 +122,12 @@ impl Logger {
         self.instance_name.to_str().unwrap_or("")
     }
 
-    /// fmi2SetDebugLogging. With no categories, switches all of them; with
-    /// categories, switches only those. `Err` names an undeclared category.
+    /// fmi2SetDebugLogging. With no categories, switches all of them. With
+    /// categories and `on`, exactly those are logged from now on (the
+    /// standard: "only debug messages according to the categories"), even
+    /// after loggingOn = true at instantiation enabled all; with categories
+    /// and not `on`, those are switched off and the others kept. `Err` names
+    /// an undeclared category.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if let Some(bad) = categories.iter().find(|c| !self.names.contains(c)) {
             return Err(format!(
@@ -131,9 +135,10 @@ impl Logger {
                 self.names.join(", ")
             ));
         }
-        if categories.is_empty() {
-            self.enabled.iter_mut().for_each(|e| *e = on);
-        } else {
+        if categories.is_empty() || on {
+            self.enabled.iter_mut().for_each(|e| *e = on && categories.is_empty());
+        }
+        if !categories.is_empty() {
             for c in categories {
                 let i = self
                     .names
@@ -289,6 +294,23 @@ mod tests {
         assert_eq!(got[0].0, 3);
         assert_eq!(l.take_worst(), Status::Error);
         assert_eq!(l.take_worst(), Status::Ok);
+    }
+
+    #[test]
+    fn categories_narrow_what_logging_on_at_instantiation_enabled() {
+        let sink = Mutex::new(Vec::new());
+        let mut l = logger(&sink, true);
+        l.set_debug_logging(true, &["logStatusWarning".to_string()])
+            .unwrap();
+        l.call(|| "c0".to_string());
+        l.log(Status::Ok, "logModel", "m0");
+        l.status(Status::Warning, "w0");
+        l.set_debug_logging(true, &["logCalls".to_string()]).unwrap();
+        l.status(Status::Warning, "w1");
+        l.call(|| "c1".to_string());
+        let got = sink.lock().unwrap().clone();
+        let msgs: Vec<&str> = got.iter().map(|(_, _, m)| m.as_str()).collect();
+        assert_eq!(msgs, ["w0", "c1"]);
     }
 
     #[test]

@@ -179,12 +179,15 @@ fn build_description() -> ModelDescription {
         )
         .display_unit("deg")
         .max(0.0),
+        // Start 0, not the controller's tuned 55 km/h: an FMU user who leaves
+        // it alone gets a target from the measured speed, not silently the
+        // target of another impact speed (the study sets it on every run).
         Variable::parameter(
             "impact_speed",
             vr::IMPACT_SPEED,
-            d.impact_speed,
+            0.0,
             "m/s",
-            "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 = under-pitch schedules on the measured vehicle_speed instead, anti-pitch uses pitch_error_range",
+            "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 (default) = under-pitch schedules on the measured vehicle_speed instead (ratcheted nose-up), anti-pitch uses pitch_error_range",
         )
         .min(0.0),
         Variable::parameter(
@@ -374,6 +377,38 @@ fn params(values: &Values) -> Result<AsParams, String> {
     })
 }
 
+impl ActiveSuspension {
+    /// What the instance will do, logged at initialization as the plant logs
+    /// its scenario and v0: the mode, what the schedule runs on, the target.
+    fn setup_message(&self) -> String {
+        let p = &self.ctrl.params;
+        let speed = if self.measured_schedule {
+            "impact_speed = 0: scheduled on the measured vehicle_speed".to_string()
+        } else {
+            format!(
+                "impact_speed = {} m/s ({:.1} km/h)",
+                p.impact_speed,
+                p.impact_speed * 3.6
+            )
+        };
+        match p.mode {
+            Mode::Passive => "initialized: mode 0 passive (no force)".to_string(),
+            Mode::AntiPitch => format!(
+                "initialized: mode 1 anti-pitch, target 0 deg, pitch error range {:.3} deg ({speed})",
+                p.error_range().to_degrees()
+            ),
+            Mode::UnderPitch if self.measured_schedule => format!(
+                "initialized: mode 2 under-pitch, target {:.3} deg at rest, made more nose-up as the measured speed requires ({speed}; set impact_speed to the expected impact speed for the paper's schedule)",
+                self.ctrl.target.to_degrees()
+            ),
+            Mode::UnderPitch => format!(
+                "initialized: mode 2 under-pitch, target {:.3} deg ({speed})",
+                self.ctrl.target.to_degrees()
+            ),
+        }
+    }
+}
+
 fn inputs(values: &Values) -> AsInputs {
     AsInputs {
         pitch: values.real(vr::PITCH),
@@ -389,13 +424,15 @@ impl Model for ActiveSuspension {
         MD.get_or_init(build_description)
     }
 
-    fn initialize(values: &Values, _start_time: f64, _log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(values: &Values, _start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
         let p = params(values)?;
         let measured_schedule = p.impact_speed == 0.0;
-        Ok(ActiveSuspension {
+        let m = ActiveSuspension {
             ctrl: asc::ActiveSuspension::new(p)?,
             measured_schedule,
-        })
+        };
+        log.log(LogLevel::Info, "logEvents", &m.setup_message());
+        Ok(m)
     }
 
     fn write_outputs(&self, values: &mut Values) {
@@ -531,8 +568,10 @@ mod tests {
         let (_, out) = run(&values, 0.0, 200);
         assert!(out.real(vr::AS_FORCE).abs() < 1.0);
         assert_eq!(out.real(vr::PITCH_TARGET), 0.0);
-        // Under-pitch, level: nose-up couple (front up, rear down).
+        // Under-pitch at a known 55 km/h, level: nose-up couple (front up,
+        // rear down).
         values.set_integer(vr::MODE, 2);
+        values.set_real(vr::IMPACT_SPEED, 55.0 / 3.6);
         let (_, out) = run(&values, 0.0, 200);
         assert!(out.real(vr::PITCH_TARGET) < 0.0);
         assert!(out.real(vr::AS_FORCE) > 0.0 && out.real(vr::AS_FORCE + 3) < 0.0);
@@ -546,6 +585,39 @@ mod tests {
         values.set_integer(vr::MODE, 1);
         values.set_integer(vr::RULE + 7, 3);
         assert!(ActiveSuspension::initialize(&values, 0.0, &mut NoLog).is_err());
+    }
+
+    #[derive(Default)]
+    struct Keep(Vec<String>);
+    impl Log for Keep {
+        fn log(&mut self, _l: LogLevel, _c: &str, m: &str) {
+            self.0.push(m.to_string());
+        }
+    }
+
+    #[test]
+    fn initialization_says_mode_schedule_and_target() {
+        let md = ActiveSuspension::description();
+        let mut values = Values::from_start(md);
+        assert_eq!(values.real(vr::IMPACT_SPEED), 0.0);
+        values.set_integer(vr::MODE, 2);
+        let mut log = Keep::default();
+        ActiveSuspension::initialize(&values, 0.0, &mut log).unwrap();
+        let at_rest = AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: 0.0,
+            ..AsParams::default()
+        }
+        .target();
+        assert_eq!(log.0.len(), 1);
+        assert!(log.0[0].contains("mode 2 under-pitch"), "{}", log.0[0]);
+        assert!(log.0[0].contains("measured vehicle_speed"), "{}", log.0[0]);
+        assert!(log.0[0].contains(&format!("{:.3} deg", at_rest.to_degrees())));
+        values.set_real(vr::IMPACT_SPEED, 70.0 / 3.6);
+        let mut log = Keep::default();
+        let m = ActiveSuspension::initialize(&values, 0.0, &mut log).unwrap();
+        assert!(log.0[0].contains("70.0 km/h"), "{}", log.0[0]);
+        assert!(log.0[0].contains(&format!("target {:.3} deg", m.ctrl.target.to_degrees())));
     }
 
     #[test]

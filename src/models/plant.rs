@@ -345,6 +345,46 @@ const INPUTS: &[(&str, &str, &str)] = &[
     ("as_force_rL", "N", "Active suspension force rL"),
 ];
 
+/// The range written to the XML for a Real parameter, so that fmi2SetReal
+/// refuses a value the physics cannot take at once (as the controllers do)
+/// instead of exitInitializationMode failing later. Lower bounds of the
+/// quantities `VehicleParams::validate` needs strictly positive are small
+/// positive values; the upper bounds are far beyond any road vehicle but
+/// keep the integrator's scales finite. Cross-parameter rules (lambda_o < 1,
+/// ai < ao, rail breakpoints increasing, rw against h) stay in `validate`.
+fn param_range(name: &str) -> Option<(f64, f64)> {
+    if name.starts_with("rail_upper_k") || name.starts_with("rail_lower_k") {
+        return Some((0.0, 1e10));
+    }
+    if name.starts_with("rail_upper_d") || name.starts_with("rail_lower_d") {
+        return Some((1e-6, 100.0));
+    }
+    Some(match name {
+        "v0" => (-100.0, 100.0),
+        "d0" => (0.0, 1e5),
+        "m" => (1.0, 1e5),
+        "Iyy" | "Ixx" | "Izz" => (1e-3, 1e7),
+        "Izzb" | "Iw" => (1e-6, 1e5),
+        "ks_f" | "ks_r" => (1.0, 1e9),
+        "c_f" | "c_r" => (0.0, 1e8),
+        "lf" | "lr" | "bi" | "bo" | "h" | "la" | "lb" | "rw" => (1e-3, 20.0),
+        "e1" | "e2" | "rail_x" => (0.0, 20.0),
+        "ai" | "ao" | "lo" => (1e-3, 20.0),
+        "rail_reload_gap" => (0.0, 1.0),
+        "susp_stop" => (1e-4, 10.0),
+        "k_stop" => (0.0, 1e10),
+        "mu_o" => (1e-6, 10.0),
+        "lambda_o" => (1e-6, 0.99),
+        "mu_lat" => (0.0, 10.0),
+        "v_lat_eps" | "slip_v_eps" => (1e-9, 100.0),
+        "brake_omega_eps" => (1e-9, 1e3),
+        "bumper_max_rot" => (1e-6, 1.57),
+        "bumper_hinge_moment" => (0.0, 1e8),
+        "rtol" => (1e-14, 1e-2),
+        _ => return None,
+    })
+}
+
 /// Value references: Reals are inputs, then parameters, then outputs.
 mod vr {
     pub const INPUT0: u32 = 0;
@@ -390,6 +430,9 @@ fn build() -> ModelDescription {
         );
         if p.unit == "rad" {
             v = v.display_unit("deg");
+        }
+        if let Some((min, max)) = param_range(&p.name) {
+            v = v.range(min, max);
         }
         variables.push(v);
     }
@@ -757,6 +800,40 @@ mod tests {
         assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
             .unwrap_err()
             .contains("breakpoint"));
+    }
+
+    /// Every value -1 or 0 that the physics refuses for a parameter alone is
+    /// below that parameter's XML min, so fmi2SetReal refuses it first. v0
+    /// is the exception: v0 <= 0 is refused only together with d0 > 0.
+    #[test]
+    fn the_xml_range_covers_what_the_physics_refuses() {
+        let md = CrashPlant::description();
+        for p in real_params().iter().filter(|p| p.name != "v0") {
+            let v = md.variable(&p.name).unwrap();
+            for x in [-1.0, 0.0] {
+                let mut values = Values::from_start(md);
+                values.set_real(v.value_reference, x);
+                let refused = params_from_values(&values)
+                    .and_then(|q| q.validate())
+                    .is_err();
+                if refused {
+                    assert!(
+                        v.min.is_some_and(|min| min > x),
+                        "{} = {x} fails initialization but its min is {:?}",
+                        p.name,
+                        v.min
+                    );
+                }
+            }
+            if let (Some(min), Some(max)) = (v.min, v.max) {
+                let start = values_start(md, &p.name);
+                assert!(min <= start && start <= max, "{}: start {start} outside [{min}, {max}]", p.name);
+            }
+        }
+    }
+
+    fn values_start(md: &ModelDescription, name: &str) -> f64 {
+        Values::from_start(md).real(md.variable(name).unwrap().value_reference)
     }
 
     #[derive(Default)]
