@@ -136,7 +136,9 @@ impl Logger {
             ));
         }
         if categories.is_empty() || on {
-            self.enabled.iter_mut().for_each(|e| *e = on && categories.is_empty());
+            self.enabled
+                .iter_mut()
+                .for_each(|e| *e = on && categories.is_empty());
         }
         if !categories.is_empty() {
             for c in categories {
@@ -305,7 +307,8 @@ mod tests {
         l.call(|| "c0".to_string());
         l.log(Status::Ok, "logModel", "m0");
         l.status(Status::Warning, "w0");
-        l.set_debug_logging(true, &["logCalls".to_string()]).unwrap();
+        l.set_debug_logging(true, &["logCalls".to_string()])
+            .unwrap();
         l.status(Status::Warning, "w1");
         l.call(|| "c1".to_string());
         let got = sink.lock().unwrap().clone();

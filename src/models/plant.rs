@@ -827,7 +827,11 @@ mod tests {
             }
             if let (Some(min), Some(max)) = (v.min, v.max) {
                 let start = values_start(md, &p.name);
-                assert!(min <= start && start <= max, "{}: start {start} outside [{min}, {max}]", p.name);
+                assert!(
+                    min <= start && start <= max,
+                    "{}: start {start} outside [{min}, {max}]",
+                    p.name
+                );
             }
         }
     }

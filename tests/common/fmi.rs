@@ -166,6 +166,8 @@ pub struct LogSink {
     pub last_error: Mutex<String>,
     /// Print every message to stderr.
     pub echo: bool,
+    /// Every message as (status, category, text).
+    pub lines: Mutex<Vec<(c_int, String, String)>>,
 }
 
 impl LogSink {
@@ -212,6 +214,10 @@ unsafe extern "C" fn counting_logger(
     if sink.echo {
         eprintln!("[{}] {status} {}: {msg}", text(name), text(category));
     }
+    sink.lines
+        .lock()
+        .unwrap()
+        .push((status, text(category), msg));
 }
 
 /// The counting logger as the standard's callback type.
@@ -294,6 +300,11 @@ pub struct Inst {
 impl Inst {
     /// Instantiate (Co-Simulation, logging off), panicking on refusal.
     pub fn new(api: Api, fmu: &Unpacked, name: &str) -> Inst {
+        Inst::with_logging(api, fmu, name, false)
+    }
+
+    /// Instantiate with the given loggingOn, panicking on refusal.
+    pub fn with_logging(api: Api, fmu: &Unpacked, name: &str, logging_on: bool) -> Inst {
         let sink = Box::<LogSink>::default();
         let cb = callbacks(&sink);
         let n = CString::new(name).unwrap();
@@ -307,7 +318,7 @@ impl Inst {
                 r.as_ptr(),
                 &cb,
                 0,
-                0,
+                logging_on as Fmi2Boolean,
             )
         };
         assert!(!c.is_null(), "{}: instantiation refused", fmu.identifier);

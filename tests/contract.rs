@@ -1,0 +1,233 @@
+//! What a newcomer relies on, through the C ABI of the packed FMUs (dlopen
+//! of the .so files a master gets): the refusals docs/interfaces.md
+//! promises (negative, NaN and infinite brake torques, the previous value
+//! kept), the plant parameters' min/max refused at fmi2SetReal, log
+//! categories that narrow what loggingOn enabled, and ActiveSuspension's
+//! start values and initialization message.
+
+mod common;
+
+use common::fmi::*;
+use std::ffi::{c_int, CString};
+use vdcs_crash::description::{Causality, ModelDescription, VarType};
+
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+/// The packed project FMUs, unpacked once per test binary.
+fn fmus() -> &'static Vec<(Unpacked, Api)> {
+    static F: std::sync::OnceLock<Vec<(Unpacked, Api)>> = std::sync::OnceLock::new();
+    F.get_or_init(|| {
+        unpack_all("contract")
+            .into_iter()
+            .map(|u| {
+                let api = unsafe { load(&u.so) };
+                (u, api)
+            })
+            .collect()
+    })
+}
+
+/// One instance with name lookups.
+struct Fmu {
+    inst: Inst,
+    md: &'static ModelDescription,
+}
+
+fn instance(id: &str, logging_on: bool) -> Fmu {
+    let (u, api) = fmus()
+        .iter()
+        .find(|(u, _)| u.identifier == id)
+        .unwrap_or_else(|| panic!("{id} packed"));
+    Fmu {
+        inst: Inst::with_logging(*api, u, id, logging_on),
+        md: u.entry.description,
+    }
+}
+
+impl Fmu {
+    fn vr(&self, name: &str) -> u32 {
+        self.md.variable(name).unwrap().value_reference
+    }
+    fn set(&self, name: &str, x: f64) -> c_int {
+        unsafe { (self.inst.api.set_real)(self.inst.c, &self.vr(name), 1, &x) }
+    }
+    fn set_int(&self, name: &str, x: i32) -> c_int {
+        unsafe { (self.inst.api.set_integer)(self.inst.c, &self.vr(name), 1, &x) }
+    }
+    fn get(&self, name: &str) -> f64 {
+        let mut x = f64::NAN;
+        let s = unsafe { (self.inst.api.get_real)(self.inst.c, &self.vr(name), 1, &mut x) };
+        self.inst.check(name, s);
+        x
+    }
+    fn enter(&self, stop: f64) {
+        let api = self.inst.api;
+        unsafe {
+            self.inst.check(
+                "setup",
+                (api.setup_experiment)(self.inst.c, 0, 0.0, 0.0, 1, stop),
+            );
+            self.inst
+                .check("enter", (api.enter_initialization_mode)(self.inst.c));
+        }
+    }
+    fn exit(&self) -> c_int {
+        unsafe { (self.inst.api.exit_initialization_mode)(self.inst.c) }
+    }
+    fn init(&self, stop: f64) -> c_int {
+        self.enter(stop);
+        self.exit()
+    }
+    fn step(&self, t: f64, h: f64) -> c_int {
+        unsafe { (self.inst.api.do_step)(self.inst.c, t, h, 1) }
+    }
+    fn debug_logging(&self, on: bool, categories: &[&str]) -> c_int {
+        let c: Vec<CString> = categories
+            .iter()
+            .map(|s| CString::new(*s).unwrap())
+            .collect();
+        let p: Vec<*const std::ffi::c_char> = c.iter().map(|s| s.as_ptr()).collect();
+        unsafe { (self.inst.api.set_debug_logging)(self.inst.c, on as i32, p.len(), p.as_ptr()) }
+    }
+    fn lines(&self) -> Vec<(c_int, String, String)> {
+        self.inst.sink.lines.lock().unwrap().clone()
+    }
+}
+
+#[test]
+fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
+    let p = instance("CrashPlant", false);
+    let mut checked = 0;
+    for v in p.md.variables_of(VarType::Real) {
+        if v.causality != Causality::Parameter {
+            continue;
+        }
+        let (min, max) = (v.min, v.max);
+        assert!(
+            min.is_some() && max.is_some(),
+            "{} has no range in the XML",
+            v.name
+        );
+        let (min, max) = (min.unwrap(), max.unwrap());
+        let before = match v.start {
+            vdcs_crash::description::Value::Real(x) => x,
+            _ => unreachable!("a Real"),
+        };
+        for bad in [min - 1e-3 * min.abs().max(1e-9), max * 1.5 + 1.0] {
+            let errors = p.inst.sink.errors();
+            assert_eq!(p.set(&v.name, bad), ERROR, "{} = {bad} accepted", v.name);
+            assert!(
+                p.inst.sink.errors() > errors,
+                "{}: no reason logged",
+                v.name
+            );
+            let e = p.inst.sink.last_error();
+            assert!(
+                e.contains(&v.name) && (e.contains("below its min") || e.contains("above its max")),
+                "{}: {e}",
+                v.name
+            );
+        }
+        assert_eq!(p.set(&v.name, min), OK, "{} = min {min} refused", v.name);
+        assert_eq!(p.set(&v.name, max), OK, "{} = max {max} refused", v.name);
+        assert_eq!(p.set(&v.name, before), OK);
+        checked += 1;
+    }
+    assert!(checked >= 60, "only {checked} parameters");
+    // the refused values left the start values in place, and the instance
+    // initializes with them
+    p.enter(3.5);
+    for v in p.md.variables_of(VarType::Real) {
+        if let (Causality::Parameter, vdcs_crash::description::Value::Real(x)) =
+            (v.causality, &v.start)
+        {
+            assert_eq!(p.get(&v.name), *x, "{}: a refused value was kept", v.name);
+        }
+    }
+    assert_eq!(p.exit(), OK, "{}", p.inst.sink.last_error());
+}
+
+#[test]
+fn a_refused_brake_torque_keeps_the_previous_one() {
+    let p = instance("CrashPlant", false);
+    assert_eq!(p.init(3.5), OK);
+    assert_eq!(p.set("brake_torque_fR", 100.0), OK);
+    for bad in [-100.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(p.set("brake_torque_fR", bad), ERROR, "{bad} accepted");
+        let e = p.inst.sink.last_error();
+        assert!(e.contains("brake_torque_fR"), "{e}");
+        assert_eq!(p.get("brake_torque_fR"), 100.0);
+    }
+    assert_eq!(p.step(0.0, 1e-3), OK);
+    assert_eq!(p.get("brake_torque_fR"), 100.0);
+}
+
+#[test]
+fn categories_narrow_what_logging_on_at_instantiation_enabled() {
+    let p = instance("CrashPlant", true);
+    let v0 = 90.0 / 3.6;
+    // before narrowing: every call is logged
+    assert_eq!(p.set("v0", v0), OK);
+    assert!(p.lines().iter().any(|(_, c, _)| c == "logCalls"));
+    assert_eq!(p.debug_logging(true, &["logWarnings"]), OK);
+    let from = p.lines().len();
+    assert_eq!(p.set("d0", 1.5 * v0), OK);
+    assert_eq!(p.init(2.0), OK);
+    let h = 1e-3;
+    for k in 0..1600 {
+        assert!(p.step(k as f64 * h, h) <= 1, "{}", p.inst.sink.last_error());
+    }
+    let after: Vec<_> = p.lines()[from..].to_vec();
+    // the impact above 85 km/h is warned under logWarnings; the calls and
+    // the plant's events (logEvents) are not logged any more
+    assert!(
+        after
+            .iter()
+            .any(|(s, c, m)| *s == 1 && c == "logWarnings" && m.contains("km/h")),
+        "{after:?}"
+    );
+    assert!(
+        after.iter().all(|(_, c, _)| c == "logWarnings"),
+        "{:?}",
+        after.iter().map(|(_, c, _)| c).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn active_suspension_starts_on_the_measured_speed_and_says_so() {
+    let s = instance("ActiveSuspension", true);
+    assert_eq!(s.set_int("mode", 2), OK);
+    s.enter(3.0);
+    assert_eq!(s.get("impact_speed"), 0.0);
+    assert_eq!(s.exit(), OK);
+    let init: Vec<String> = s
+        .lines()
+        .into_iter()
+        .filter(|(_, c, _)| c == "logEvents")
+        .map(|(_, _, m)| m)
+        .collect();
+    assert!(
+        init.iter()
+            .any(|m| m.contains("mode 2 under-pitch") && m.contains("measured vehicle_speed")),
+        "{init:?}"
+    );
+    // the measured speed schedules the target (70 km/h: the schedule's knee
+    // asks more than the actuators hold, the most nose-up target applies)
+    let vr = s.vr("vehicle_speed");
+    let v = 70.0 / 3.6;
+    unsafe { (s.inst.api.set_real)(s.inst.c, &vr, 1, &v) };
+    assert_eq!(s.step(0.0, 1e-3), OK);
+    assert!(s.get("pitch_target") < 0.0);
+
+    let a = instance("ActiveSuspension", true);
+    assert_eq!(a.set("impact_speed", 55.0 / 3.6), OK);
+    assert_eq!(a.init(3.0), OK);
+    assert!(
+        a.lines()
+            .iter()
+            .any(|(_, _, m)| m.contains("mode 1 anti-pitch") && m.contains("55.0 km/h")),
+        "{:?}",
+        a.lines()
+    );
+}
