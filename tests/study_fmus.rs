@@ -238,3 +238,77 @@ fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
         );
     }
 }
+
+/// A study's outputs say how they were made (command line, overrides, a
+/// user's controller, every FMU with GUID and sha256, commit, date), and
+/// nothing of an earlier study in the same folder survives to look fresh.
+#[test]
+fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
+    use vdcs_crash::study::{provenance, StudyConfig};
+    let out = common::scratch("study_provenance");
+    std::fs::create_dir_all(out.join("figures")).unwrap();
+    std::fs::write(out.join("figures/max_pitch_old.png"), b"old").unwrap();
+    std::fs::write(out.join("report.md"), b"an old report").unwrap();
+    std::fs::write(out.join("notes.txt"), b"the user's").unwrap();
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let brake_fmu = common::build_third_party_fmu(&out.join("brake"), None);
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/third_party_brake.map"
+    ))
+    .unwrap();
+    fmus.replacement = Some(Replacement {
+        role: Role::Abs,
+        fmu: Fmu::load(&brake_fmu).unwrap(),
+        mapping: Mapping::parse(&text).unwrap(),
+    });
+    fmus.set_overrides(vec![("plant.mu_o".to_string(), 0.9)])
+        .unwrap();
+    let cfg = StudyConfig {
+        scenarios: vec![Scenario::Full],
+        cases: vec![Case::Abs],
+        speeds_kmh: vec![55.0],
+        settings: settings(End::At(T_IMPACT + 0.05)),
+        threads: 1,
+        out: out.clone(),
+        figures: false,
+        ssp: false,
+    };
+    vdcs_crash::study::run_study(&fmus, &cfg, &|_| {}).unwrap();
+    assert!(!out.join("figures").exists(), "stale figures left");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let csv = std::fs::read_to_string(out.join("provenance.csv")).unwrap();
+    assert!(report.contains("## Provenance"), "{report}");
+    assert!(report.contains("`plant.mu_o=0.9`"));
+    assert!(csv.contains("override,plant.mu_o=0.9\n"));
+    assert!(report.contains("in place of our abs"));
+    assert!(report.contains("`abs.torque_front -> plant.brake_torque_fL`"));
+    assert!(
+        report.contains("not written by this run: brake, notes.txt"),
+        "{report}"
+    );
+    let brake = Fmu::load(&brake_fmu).unwrap();
+    for (fmu, path) in [
+        (&fmus.plant, fmus.plant.source.clone()),
+        (&fmus.abs, fmus.abs.source.clone()),
+        (&fmus.suspension, fmus.suspension.source.clone()),
+        (&brake, brake_fmu.clone()),
+    ] {
+        let sha = provenance::sha256_file(&path);
+        assert_eq!(sha.len(), 64);
+        for text in [&report, &csv] {
+            assert!(text.contains(&fmu.info.guid), "{}", fmu.info.model_name);
+            assert!(text.contains(&sha), "{}", fmu.info.model_name);
+        }
+    }
+    let commit = provenance::source_commit(std::path::Path::new(env!("CARGO_MANIFEST_DIR")));
+    assert!(csv.contains(&format!("commit,{commit}\n")), "{csv}");
+    let date = csv
+        .lines()
+        .find_map(|l| l.strip_prefix("date_utc,"))
+        .unwrap();
+    assert!(
+        date.len() == 20 && date.ends_with('Z') && date.starts_with("20"),
+        "{date}"
+    );
+}

@@ -7,6 +7,7 @@
 pub mod cases;
 pub mod checks;
 pub mod figures;
+pub mod provenance;
 pub mod report;
 pub mod run;
 pub mod signals;
@@ -171,6 +172,8 @@ pub fn run_study(
 ) -> Result<StudyOutput, Error> {
     let start = Instant::now();
     let io = |p: &Path, e: std::io::Error| Error::new(format!("{}: {e}", p.display()));
+    let provenance = provenance::Provenance::collect(fmus);
+    provenance::clear_outputs(&cfg.out).map_err(|e| io(&cfg.out, e))?;
     let history_dir = cfg.out.join("histories");
     std::fs::create_dir_all(&history_dir).map_err(|e| io(&history_dir, e))?;
     let jobs = cfg.jobs();
@@ -205,6 +208,7 @@ pub fn run_study(
     };
     write("study.csv", &table::study_csv(&rows), &mut files)?;
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
+    write("provenance.csv", &provenance.csv(), &mut files)?;
     if cfg.figures {
         progress("figures ...");
         files.extend(figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?);
@@ -236,11 +240,17 @@ pub fn run_study(
             )
         })
         .collect();
-    write(
-        "report.md",
-        &report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s),
-        &mut files,
-    )?;
+    let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
+    report.push('\n');
+    report.push_str(&provenance.markdown());
+    let foreign = provenance::foreign_files(&cfg.out);
+    if !foreign.is_empty() {
+        report.push_str(&format!(
+            "\nIn the output folder but not written by this run: {}\n",
+            foreign.join(", ")
+        ));
+    }
+    write("report.md", &report, &mut files)?;
     Ok(StudyOutput {
         runs,
         failures,
