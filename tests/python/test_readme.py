@@ -1,0 +1,48 @@
+"""The README's "Quick start with fmpy" runs as written: each python block,
+run from a folder where fmus/ holds freshly packed FMUs, prints exactly the
+text block that follows it."""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+from conftest import ROOT
+
+SECTION = "## Quick start with fmpy"
+
+
+def snippets() -> list[tuple[str, str]]:
+    """(python code, expected output) pairs of the quick start, in order."""
+    text = (ROOT / "README.md").read_text()
+    assert SECTION in text, "README.md has no quick start"
+    section = text.split(SECTION, 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```(\w+)\n(.*?)```", section, re.S)
+    pairs = []
+    for (lang, code), (next_lang, out) in zip(blocks, blocks[1:]):
+        if lang == "python":
+            assert next_lang == "text", "a python block of the quick start without its output"
+            pairs.append((code, out))
+    return pairs
+
+
+def test_the_quick_start_has_the_plant_alone_and_the_coupling() -> None:
+    codes = [c for c, _ in snippets()]
+    assert len(codes) == 2
+    assert "simulate_fmu" in codes[0] and all(p in codes[0] for p in ('"v0"', '"d0"', '"scenario"'))
+    assert all(f"{n}" in codes[1] for n in ("CrashPlant", "AbsController", "ActiveSuspension"))
+    assert len(codes[1].strip().splitlines()) <= 40
+
+
+def test_every_snippet_prints_what_the_readme_says(fmus_dir: str, tmp_path: pathlib.Path) -> None:
+    os.symlink(fmus_dir, tmp_path / "fmus")
+    for i, (code, expected) in enumerate(snippets()):
+        script = tmp_path / f"snippet{i}.py"
+        script.write_text(code)
+        r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True,
+                           text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        assert r.stdout == expected, f"snippet {i} printed {r.stdout!r}, README says {expected!r}"
