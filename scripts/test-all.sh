@@ -22,6 +22,9 @@ fi
 echo "== cargo build --release (the cdylib packed into every FMU)"
 cargo build --release
 
+echo "== cargo build --release --example fmi2_conformance (the FMI layer's test model, in a library of its own)"
+cargo build --release --example fmi2_conformance
+
 echo "== packing fmus/*.fmu and the conformance FMU of the FMI layer"
 cargo run --release --bin package -- --conformance target/conformance
 

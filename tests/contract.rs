@@ -231,3 +231,56 @@ fn active_suspension_starts_on_the_measured_speed_and_says_so() {
         a.lines()
     );
 }
+
+/// The FMUs users get hold the project's models only: the layer's
+/// conformance model is neither selectable nor named by their library, and
+/// none of its code is in it (it has a library of its own).
+#[test]
+fn the_shipped_library_holds_no_test_model() {
+    use vdcs_crash::packaging;
+    let conformance = packaging::conformance_model();
+    let lib = common::release_library();
+    let bytes = std::fs::read(&lib).unwrap();
+    let marker = b"Fault injection for conformance tests";
+    assert!(
+        !bytes.windows(marker.len()).any(|w| w == marker),
+        "{} holds the conformance model",
+        lib.display()
+    );
+    let own = std::fs::read(common::conformance_library()).unwrap();
+    assert!(own.windows(marker.len()).any(|w| w == marker));
+    assert!(packaging::project_models()
+        .iter()
+        .all(|e| e.identifier != conformance.identifier));
+    for (u, api) in fmus()
+        .iter()
+        .filter(|(u, _)| u.identifier != conformance.identifier)
+    {
+        let sink = Box::<LogSink>::default();
+        let cb = callbacks(&sink);
+        let g = CString::new(conformance.guid.as_str()).unwrap();
+        let resources = u.resource_uri();
+        let c = unsafe {
+            (api.instantiate)(
+                c"x".as_ptr(),
+                vdcs_crash::fmi2::types::FMI2_CO_SIMULATION,
+                g.as_ptr(),
+                resources.as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(
+            c.is_null(),
+            "{} instantiated the conformance model",
+            u.identifier
+        );
+        let e = sink.last_error();
+        assert!(e.contains("none of this binary's models"), "{e}");
+        assert!(!e.contains(conformance.identifier), "{}: {e}", u.identifier);
+        for m in packaging::project_models() {
+            assert!(e.contains(m.identifier), "{e}");
+        }
+    }
+}

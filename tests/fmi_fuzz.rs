@@ -1568,12 +1568,15 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
             models: vec![k],
         })
         .collect();
-    // The cdylib itself (not named after a model): every model in one
-    // library, so instances and states of different models meet.
+    // The cdylib itself (not named after a model): every project model in
+    // one library, so instances and states of different models meet (the
+    // conformance model has a library of its own).
     let all = common::release_library();
     libs.push(Lib {
         api: unsafe { load(&all) },
-        models: (0..models.len()).collect(),
+        models: (0..models.len())
+            .filter(|&k| fmus[k].identifier != vdcs_crash::fmi2::test_model::IDENTIFIER)
+            .collect(),
     });
 
     let sequences = env_usize("FMI_FUZZ_SEQUENCES", 240);

@@ -24,7 +24,7 @@ fn repository_descriptions_match_the_code() {
 
 #[test]
 fn every_model_table_follows_the_standard() {
-    for e in vdcs_crash::models::registry() {
+    for e in vdcs_crash::packaging::described_models() {
         let p = validate(e.description);
         assert!(p.is_empty(), "{}:\n{}", e.identifier, p.join("\n"));
     }
@@ -32,7 +32,7 @@ fn every_model_table_follows_the_standard() {
 
 #[test]
 fn guids_differ_between_models_and_are_in_the_xml() {
-    let reg = vdcs_crash::models::registry();
+    let reg = vdcs_crash::packaging::described_models();
     for (i, a) in reg.iter().enumerate() {
         assert!(a.xml.contains(&format!("guid=\"{}\"", a.guid)));
         assert!(a

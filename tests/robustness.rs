@@ -464,8 +464,8 @@ trait Guid {
 }
 impl Guid for Fmu {
     fn md_guid(&self) -> String {
-        vdcs_crash::models::registry()
-            .iter()
+        vdcs_crash::packaging::described_models()
+            .into_iter()
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()
             .guid

@@ -72,6 +72,13 @@ fn run() -> Result<(), String> {
     if let Some(dir) = conformance {
         let e = packaging::conformance_model();
         let path = dir.join(format!("{}.fmu", e.identifier));
+        let lib = packaging::conformance_library(&root);
+        if !lib.is_file() {
+            return Err(format!(
+                "{} not found: run `cargo build --release --example fmi2_conformance` first",
+                lib.display()
+            ));
+        }
         packaging::write_fmu(e, &lib, &path)?;
         println!("wrote {} (GUID {})", path.display(), e.guid);
     }

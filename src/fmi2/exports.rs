@@ -776,9 +776,15 @@ mod tests {
         }
     }
 
+    /// The conformance model alone, as its own library exports it.
+    fn test_registry() -> &'static [ModelEntry] {
+        static R: std::sync::OnceLock<Vec<ModelEntry>> = std::sync::OnceLock::new();
+        R.get_or_init(|| vec![ModelEntry::of::<crate::fmi2::test_model::Conformance>()])
+    }
+
     unsafe fn new_instance(cb: &Fmi2CallbackFunctions) -> Fmi2Component {
-        let reg = crate::models::registry();
-        let guid = to_cstring(&crate::packaging::conformance_model().guid);
+        let reg = test_registry();
+        let guid = to_cstring(&test_registry()[0].guid);
         instantiate(
             reg,
             c"t".as_ptr(),
@@ -818,19 +824,9 @@ mod tests {
     fn null_arrays_and_out_pointers_are_refused() {
         let cb = callbacks();
         unsafe {
+            assert!(instantiate(test_registry(), null(), 1, null(), null(), &cb, 0, 0).is_null());
             assert!(instantiate(
-                crate::models::registry(),
-                null(),
-                1,
-                null(),
-                null(),
-                &cb,
-                0,
-                0
-            )
-            .is_null());
-            assert!(instantiate(
-                crate::models::registry(),
+                test_registry(),
                 c"x".as_ptr(),
                 1,
                 null(),

@@ -1,15 +1,14 @@
 //! The models this library exports as FMUs, one file each.
 //!
 //! Every model listed in `fmi2_export!` can be instantiated through the C ABI
-//! (selected by GUID). The conformance model of the FMI layer is listed too,
-//! so that the tests can pack and exercise it, but the packager does not
-//! write it to fmus/ (see `packaging::project_models`).
+//! (selected by GUID). The conformance model of the FMI layer is not listed:
+//! it is exported by a library of its own (examples/fmi2_conformance.rs), so
+//! that the FMUs users get hold only the project's models.
 pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
 crate::fmi2_export!(
-    crate::fmi2::test_model::Conformance,
     plant::CrashPlant,
     abs::AbsController,
     active_suspension::ActiveSuspension,

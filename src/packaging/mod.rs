@@ -13,21 +13,36 @@ use std::path::{Path, PathBuf};
 /// The library name cargo gives the cdylib.
 pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
 
-/// The project's FMUs: every exported model except the layer's conformance
-/// model, which is only ever packed into temporary FMUs by the tests.
+/// The file cargo gives the conformance model's own library
+/// (examples/fmi2_conformance.rs), under target/<profile>/examples/.
+pub const CONFORMANCE_LIBRARY_FILE: &str = "libfmi2_conformance.so";
+
+/// The project's FMUs: every model the crate's library exports (the layer's
+/// conformance model is not one of them).
 pub fn project_models() -> Vec<&'static ModelEntry> {
-    crate::models::registry()
-        .iter()
-        .filter(|e| e.identifier != test_model::IDENTIFIER)
-        .collect()
+    crate::models::registry().iter().collect()
 }
 
-/// The conformance model's entry.
+/// The conformance model's entry: the same table and GUID as the model
+/// exported by the conformance library.
 pub fn conformance_model() -> &'static ModelEntry {
-    crate::models::registry()
-        .iter()
-        .find(|e| e.identifier == test_model::IDENTIFIER)
-        .expect("the conformance model is registered in src/models/mod.rs")
+    static E: std::sync::OnceLock<ModelEntry> = std::sync::OnceLock::new();
+    E.get_or_init(ModelEntry::of::<test_model::Conformance>)
+}
+
+/// Every model with a golden modelDescription/<id>.xml: the project's and
+/// the conformance model.
+pub fn described_models() -> Vec<&'static ModelEntry> {
+    let mut v = project_models();
+    v.push(conformance_model());
+    v
+}
+
+/// Where cargo writes the release build of the conformance library.
+pub fn conformance_library(project_root: &Path) -> PathBuf {
+    release_library(project_root)
+        .with_file_name("examples")
+        .join(CONFORMANCE_LIBRARY_FILE)
 }
 
 /// Where cargo writes the release build of the library.
@@ -157,8 +172,8 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
 /// what the code generates; each difference is one message.
 pub fn check_descriptions(dir: &Path) -> Vec<String> {
     let mut problems = Vec::new();
-    let registry = crate::models::registry();
-    for e in registry {
+    let registry = described_models();
+    for e in &registry {
         let path = dir.join(format!("{}.xml", e.identifier));
         match std::fs::read_to_string(&path) {
             Ok(s) if s == e.xml => {}
@@ -185,7 +200,7 @@ pub fn check_descriptions(dir: &Path) -> Vec<String> {
 /// Rewrite modelDescription/*.xml from the code (and remove stale ones).
 pub fn write_descriptions(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let registry = crate::models::registry();
+    let registry = described_models();
     for f in std::fs::read_dir(dir).map_err(|e| e.to_string())?.flatten() {
         let name = f.file_name().to_string_lossy().into_owned();
         if let Some(id) = name.strip_suffix(".xml") {
@@ -194,7 +209,7 @@ pub fn write_descriptions(dir: &Path) -> Result<(), String> {
             }
         }
     }
-    for e in registry {
+    for e in &registry {
         let path = dir.join(format!("{}.xml", e.identifier));
         std::fs::write(&path, &e.xml).map_err(|err| format!("{}: {err}", path.display()))?;
     }

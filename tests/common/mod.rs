@@ -32,16 +32,7 @@ pub fn release_library() -> PathBuf {
     let built = std::fs::metadata(&lib)
         .and_then(|m| m.modified())
         .expect("library mtime");
-    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    visit(&root().join("src"), &mut |p| {
-        let t = std::fs::metadata(p)
-            .and_then(|m| m.modified())
-            .expect("source mtime");
-        if newest.as_ref().is_none_or(|(n, _)| t > *n) {
-            newest = Some((t, p.to_path_buf()));
-        }
-    });
-    if let Some((t, p)) = newest {
+    if let Some((t, p)) = newest_source(&["src"]) {
         assert!(
             t <= built,
             "{} is older than {}: run `cargo build --release` first (scripts/test-all.sh does)",
@@ -63,19 +54,80 @@ fn visit(dir: &Path, f: &mut dyn FnMut(&Path)) {
     }
 }
 
-/// Pack every exported model (the conformance model included) into
-/// target/test-fmus/<tag>/ from the release library.
+/// Pack every project model from the release library and the conformance
+/// model from its own library into target/test-fmus/<tag>/.
 pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
     let lib = release_library();
+    let conformance = conformance_library();
     let dir = root().join("target").join("test-fmus").join(tag);
-    vdcs_crash::models::registry()
-        .iter()
+    packaging::described_models()
+        .into_iter()
         .map(|e| {
             let path = dir.join(format!("{}.fmu", e.identifier));
-            packaging::write_fmu(e, &lib, &path).expect("packing works");
+            let so = if std::ptr::eq(e, packaging::conformance_model()) {
+                &conformance
+            } else {
+                &lib
+            };
+            packaging::write_fmu(e, so, &path).expect("packing works");
             (e, path)
         })
         .collect()
+}
+
+/// The conformance model's library (examples/fmi2_conformance.rs) of this
+/// test run's profile. `cargo test` builds it with the other examples; a
+/// run of selected test targets does not, so it is built here then.
+pub fn conformance_library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable");
+    // target/<profile>/deps/<test> -> target/<profile>/examples/
+    let profile_dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("test executable under target/<profile>/deps");
+    let lib = profile_dir
+        .join("examples")
+        .join(packaging::CONFORMANCE_LIBRARY_FILE);
+    let fresh = |lib: &Path| {
+        std::fs::metadata(lib)
+            .and_then(|m| m.modified())
+            .is_ok_and(|built| {
+                newest_source(&["src/fmi2", "src/description"]).is_none_or(|(t, _)| t <= built)
+            })
+    };
+    static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    if !fresh(&lib) {
+        let mut cmd = Command::new(env!("CARGO"));
+        cmd.args(["build", "--quiet", "--example", "fmi2_conformance"])
+            .current_dir(root());
+        if profile_dir.file_name().is_some_and(|n| n == "release") {
+            cmd.arg("--release");
+        }
+        let status = cmd.status().expect("running cargo");
+        assert!(
+            status.success() && fresh(&lib),
+            "cargo build --example fmi2_conformance did not make {}",
+            lib.display()
+        );
+    }
+    lib
+}
+
+/// The most recently modified file under the given folders of the crate.
+fn newest_source(dirs: &[&str]) -> Option<(std::time::SystemTime, PathBuf)> {
+    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
+    for d in dirs {
+        visit(&root().join(d), &mut |p| {
+            let t = std::fs::metadata(p)
+                .and_then(|m| m.modified())
+                .expect("source mtime");
+            if newest.as_ref().is_none_or(|(n, _)| t > *n) {
+                newest = Some((t, p.to_path_buf()));
+            }
+        });
+    }
+    newest
 }
 
 /// Unzip an FMU into a fresh folder (no `unzip` needed on the machine).
