@@ -3,8 +3,9 @@
 # packs the FMUs, runs every Rust test and the fmpy round-trip tests.
 #
 # Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
-# pytest, lxml, numpy and dask distributed (the sweep test's LocalCluster) from
-# PyPI, created on first use.
+# pytest, lxml, numpy, dask distributed (the sweep test's LocalCluster) and
+# pythonfmu (a third-party controller FMU made with it) from PyPI, created
+# on first use.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,10 +14,10 @@ if [ ! -x "$VENV/bin/python" ]; then
     echo "== creating the Python venv $VENV"
     python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed" 2>/dev/null; then
-    echo "== installing fmpy pytest lxml numpy distributed into $VENV"
+if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed, pythonfmu" 2>/dev/null; then
+    echo "== installing fmpy pytest lxml numpy distributed pythonfmu into $VENV"
     "$VENV/bin/pip" install --quiet --upgrade pip
-    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed
+    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed pythonfmu
 fi
 
 echo "== cargo build --release (the cdylib packed into every FMU)"
