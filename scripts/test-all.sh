@@ -4,8 +4,8 @@
 #
 # Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
 # pytest, lxml, numpy, dask distributed (the sweep test's LocalCluster), tqdm
-# (the sweeps' progress bar) and optuna (vdcs_sweep.py optimize) from PyPI,
-# created on first use.
+# (the sweeps' progress bar), optuna (vdcs_sweep.py optimize) and pythonfmu
+# (a third-party controller FMU made with it) from PyPI, created on first use.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,14 +14,17 @@ if [ ! -x "$VENV/bin/python" ]; then
     echo "== creating the Python venv $VENV"
     python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed, tqdm, optuna" 2>/dev/null; then
-    echo "== installing fmpy pytest lxml numpy distributed tqdm optuna into $VENV"
+if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed, tqdm, optuna, pythonfmu" 2>/dev/null; then
+    echo "== installing fmpy pytest lxml numpy distributed tqdm optuna pythonfmu into $VENV"
     "$VENV/bin/pip" install --quiet --upgrade pip
-    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed tqdm optuna
+    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed tqdm optuna pythonfmu
 fi
 
 echo "== cargo build --release (the cdylib packed into every FMU)"
 cargo build --release
+
+echo "== cargo build --release --example fmi2_conformance (the FMI layer's test model, in a library of its own)"
+cargo build --release --example fmi2_conformance
 
 echo "== packing fmus/*.fmu and the conformance FMU of the FMI layer"
 cargo run --release --bin package -- --conformance target/conformance

@@ -41,22 +41,7 @@ fn rp(name: &str, unit: &'static str, description: &str, get: Get, set: Set) -> 
         description: description.into(),
         get: Box::new(get),
         set: Box::new(set),
-        range: None,
-    }
-}
-
-/// A parameter with a range (the offset load path's, added after the outputs).
-fn rp_range(
-    name: &str,
-    unit: &'static str,
-    description: &str,
-    range: (f64, f64),
-    get: Get,
-    set: Set,
-) -> RealParam {
-    RealParam {
-        range: Some(range),
-        ..rp(name, unit, description, get, set)
+        range: param_range(name),
     }
 }
 
@@ -101,12 +86,12 @@ fn rail_params(upper: bool) -> Vec<RealParam> {
             *c = RailCurve::new(k, d);
         });
         v.push(RealParam {
+            range: param_range(&name),
             name,
             unit: "N/m",
             description: desc,
             get,
             set,
-            range: None,
         });
     }
     for j in 0..MAX_STAGES - 1 {
@@ -130,12 +115,12 @@ fn rail_params(upper: bool) -> Vec<RealParam> {
             *c = RailCurve::new(k, d);
         });
         v.push(RealParam {
+            range: param_range(&name),
             name,
             unit: "m",
             description: desc,
             get,
             set,
-            range: None,
         });
     }
     v
@@ -196,10 +181,10 @@ fn late_params() -> &'static Vec<RealParam> {
     static T: OnceLock<Vec<RealParam>> = OnceLock::new();
     T.get_or_init(|| {
         vec![
-            rp_range("edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it", (0.0, 5.0e6), |p| p.edge_k, |p, x| p.edge_k = x),
-            rp_range("edge_force_max", "N", "Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)", (0.0, 3.0e5), |p| p.edge_force_max, |p, x| p.edge_force_max = x),
-            rp_range("edge_depth", "m", "Offset: depth of the barrier-edge load path's force line below the CG", (-0.4, 0.4), |p| p.edge_depth, |p, x| p.edge_depth = x),
-            rp_range("edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge", (0.0, 0.6), |p| p.edge_gap, |p, x| p.edge_gap = x),
+            rp("edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it", |p| p.edge_k, |p, x| p.edge_k = x),
+            rp("edge_force_max", "N", "Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)", |p| p.edge_force_max, |p, x| p.edge_force_max = x),
+            rp("edge_depth", "m", "Offset: depth of the barrier-edge load path's force line below the CG", |p| p.edge_depth, |p, x| p.edge_depth = x),
+            rp("edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge", |p| p.edge_gap, |p, x| p.edge_gap = x),
         ]
     })
 }
@@ -395,6 +380,50 @@ const INPUTS: &[(&str, &str, &str)] = &[
     ("as_force_rR", "N", "Active suspension force rR"),
     ("as_force_rL", "N", "Active suspension force rL"),
 ];
+
+/// The range written to the XML for a Real parameter, so that fmi2SetReal
+/// refuses a value the physics cannot take at once (as the controllers do)
+/// instead of exitInitializationMode failing later. Lower bounds of the
+/// quantities `VehicleParams::validate` needs strictly positive are small
+/// positive values; the upper bounds are far beyond any road vehicle but
+/// keep the integrator's scales finite. Cross-parameter rules (lambda_o < 1,
+/// ai < ao, rail breakpoints increasing, rw against h) stay in `validate`.
+fn param_range(name: &str) -> Option<(f64, f64)> {
+    if name.starts_with("rail_upper_k") || name.starts_with("rail_lower_k") {
+        return Some((0.0, 1e10));
+    }
+    if name.starts_with("rail_upper_d") || name.starts_with("rail_lower_d") {
+        return Some((1e-6, 100.0));
+    }
+    Some(match name {
+        "v0" => (-100.0, 100.0),
+        "d0" => (0.0, 1e5),
+        "m" => (1.0, 1e5),
+        "Iyy" | "Ixx" | "Izz" => (1e-3, 1e7),
+        "Izzb" | "Iw" => (1e-6, 1e5),
+        "ks_f" | "ks_r" => (1.0, 1e9),
+        "c_f" | "c_r" => (0.0, 1e8),
+        "lf" | "lr" | "bi" | "bo" | "h" | "la" | "lb" | "rw" => (1e-3, 20.0),
+        "e1" | "e2" | "rail_x" => (0.0, 20.0),
+        "ai" | "ao" | "lo" => (1e-3, 20.0),
+        "rail_reload_gap" => (0.0, 1.0),
+        "susp_stop" => (1e-4, 10.0),
+        "k_stop" => (0.0, 1e10),
+        "mu_o" => (1e-6, 10.0),
+        "lambda_o" => (1e-6, 0.99),
+        "mu_lat" => (0.0, 10.0),
+        "v_lat_eps" | "slip_v_eps" => (1e-9, 100.0),
+        "brake_omega_eps" => (1e-9, 1e3),
+        "bumper_max_rot" => (1e-6, 1.57),
+        "bumper_hinge_moment" => (0.0, 1e8),
+        "rtol" => (1e-14, 1e-2),
+        "edge_k" => (0.0, 5.0e6),
+        "edge_force_max" => (0.0, 3.0e5),
+        "edge_depth" => (-0.4, 0.4),
+        "edge_gap" => (0.0, 0.6),
+        _ => return None,
+    })
+}
 
 /// Value references: Reals are inputs, then parameters, then outputs.
 mod vr {
@@ -811,6 +840,44 @@ mod tests {
         assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
             .unwrap_err()
             .contains("breakpoint"));
+    }
+
+    /// Every value -1 or 0 that the physics refuses for a parameter alone is
+    /// below that parameter's XML min, so fmi2SetReal refuses it first. v0
+    /// is the exception: v0 <= 0 is refused only together with d0 > 0.
+    #[test]
+    fn the_xml_range_covers_what_the_physics_refuses() {
+        let md = CrashPlant::description();
+        for p in real_params().iter().filter(|p| p.name != "v0") {
+            let v = md.variable(&p.name).unwrap();
+            for x in [-1.0, 0.0] {
+                let mut values = Values::from_start(md);
+                values.set_real(v.value_reference, x);
+                let refused = params_from_values(&values)
+                    .and_then(|q| q.validate())
+                    .is_err();
+                if refused {
+                    assert!(
+                        v.min.is_some_and(|min| min > x),
+                        "{} = {x} fails initialization but its min is {:?}",
+                        p.name,
+                        v.min
+                    );
+                }
+            }
+            if let (Some(min), Some(max)) = (v.min, v.max) {
+                let start = values_start(md, &p.name);
+                assert!(
+                    min <= start && start <= max,
+                    "{}: start {start} outside [{min}, {max}]",
+                    p.name
+                );
+            }
+        }
+    }
+
+    fn values_start(md: &ModelDescription, name: &str) -> f64 {
+        Values::from_start(md).real(md.variable(name).unwrap().value_reference)
     }
 
     #[derive(Default)]
