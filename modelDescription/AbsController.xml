@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{8c525826-fe91-ca6d-36a0-c02686bf9cc3}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{c34e6509-760a-2096-4341-07690787d203}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AbsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -64,6 +64,12 @@
     <ScalarVariable name="standstill_torque" valueReference="9" description="Brake torque per wheel held near standstill (clipped to the axle maximum)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="300" min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="23" description="The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="computation_delay" valueReference="24" description="From a sample to its command reaching the brakes (0 .. sample_period)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
     <ScalarVariable name="vehicle_speed" valueReference="10" description="Vehicle speed reference, forward positive (negative when the car rebounds)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
@@ -124,8 +130,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -136,11 +140,11 @@
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="31"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -151,7 +155,9 @@
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="31"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{f47d65a6-7bf6-c3b6-53b3-b294510d0d0c}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{aa009db8-63a9-3296-9d12-76f511b12c80}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -97,6 +97,12 @@
     </ScalarVariable>
     <ScalarVariable name="crash_hold" valueReference="29" description="Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="32" description="The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="computation_delay" valueReference="33" description="From a sample to its command reaching the actuators (0 .. sample_period)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch" valueReference="12" description="Body pitch, positive nose down" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
@@ -224,20 +230,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

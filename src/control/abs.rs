@@ -5,8 +5,10 @@
 //! `lambda = (v - omega rw) / v` and switches the brake torque command between
 //! three phases: *apply* (build up toward the axle's maximum torque) while the
 //! slip is below the desired band, *release* (toward zero) above it, *hold*
-//! inside it. The brake itself is a first-order lag, integrated exactly over
-//! the sampling step.
+//! inside it. The ECU samples at its own `sample_period` (docs/controllers.md:
+//! why not at the master's step) and writes its decision
+//! `computation_delay` later; the brake itself is a first-order lag,
+//! integrated exactly between those instants.
 //!
 //! A pure threshold switch only reacts once the slip has already left the
 //! band, and with a 10 ms brake lag the slip then overshoots by several
@@ -23,6 +25,7 @@
 //! formula is the same when the car rolls backward (v < 0, omega < 0).
 
 use super::lag_step;
+use super::sampling::{Sampled, Schedule};
 use serde::{Deserialize, Serialize};
 
 /// The vehicle leaves the standstill hold only above this multiple of
@@ -54,6 +57,11 @@ pub struct AbsParams {
     /// Brake torque per wheel held below `min_speed` (clipped to the axle's
     /// maximum), N m.
     pub standstill_torque: f64,
+    /// The ECU's sampling period, s (independent of the communication step).
+    pub sample_period: f64,
+    /// From a sample to its command reaching the brakes, s (0 ..
+    /// `sample_period`).
+    pub computation_delay: f64,
 }
 
 impl Default for AbsParams {
@@ -69,6 +77,8 @@ impl Default for AbsParams {
             activation_time: 0.0,
             min_speed: 1.0,
             standstill_torque: 300.0,
+            sample_period: 1e-3,
+            computation_delay: 0.0,
         }
     }
 }
@@ -87,6 +97,8 @@ impl AbsParams {
             self.activation_time,
             self.min_speed,
             self.standstill_torque,
+            self.sample_period,
+            self.computation_delay,
         ];
         if finite.iter().any(|x| !x.is_finite()) {
             return Err("ABS parameters must be finite".into());
@@ -110,6 +122,7 @@ impl AbsParams {
         if self.min_speed <= 0.0 {
             return Err("min_speed must be > 0 (it guards the slip division)".into());
         }
+        Schedule::<[Phase; 4]>::new(self.sample_period, self.computation_delay)?;
         Ok(())
     }
 
@@ -167,6 +180,11 @@ pub struct AbsInputs {
 pub struct WheelChannel {
     /// Brake torque now applied (the lagged actuator state), N m, >= 0.
     pub torque: f64,
+    /// Brake torque reported to the plant: `torque` at the last sample
+    /// instant (the ECU's clock, `sampling`), N m.
+    pub output: f64,
+    /// Torque the brake is heading to (the command in force), N m.
+    pub target: f64,
     /// Last estimated slip (0 when not estimated).
     pub slip: f64,
     /// Whether `slip` is a valid previous sample for the rate estimate.
@@ -181,6 +199,7 @@ pub struct Abs {
     pub wheels: [WheelChannel; 4],
     /// Vehicle-level standstill latch (with hysteresis).
     pub standstill: bool,
+    pub schedule: Schedule<[Phase; 4]>,
 }
 
 impl Abs {
@@ -188,6 +207,8 @@ impl Abs {
         params.validate()?;
         let wheel = WheelChannel {
             torque: 0.0,
+            output: 0.0,
+            target: 0.0,
             slip: 0.0,
             slip_valid: false,
             phase: Phase::Off,
@@ -196,12 +217,14 @@ impl Abs {
             params,
             wheels: [wheel; 4],
             standstill: false,
+            schedule: Schedule::new(params.sample_period, params.computation_delay)?,
         })
     }
 
-    /// Brake torques now applied, N m, corners fR, fL, rR, rL.
+    /// Brake torques for the plant (the brakes' state at the last sample
+    /// instant), N m, corners fR, fL, rR, rL.
     pub fn torques(&self) -> [f64; 4] {
-        self.wheels.map(|w| w.torque)
+        self.wheels.map(|w| w.output)
     }
 
     /// Last slip estimates.
@@ -209,9 +232,17 @@ impl Abs {
         self.wheels.map(|w| w.slip)
     }
 
-    /// Sample the inputs at `time`, decide each wheel's phase and advance the
-    /// brakes over `[time, time + h]`.
+    /// Hold the inputs over `[time, time + h)`: the ECU samples that fall
+    /// inside decide each wheel's phase, the brakes advance between them.
     pub fn step(&mut self, time: f64, h: f64, inputs: &AbsInputs) {
+        let mut schedule = self.schedule;
+        schedule.run(&mut Ecu { abs: self, inputs }, time, h);
+        self.schedule = schedule;
+    }
+
+    /// One sample: update the standstill latch, estimate the slips and pick
+    /// each wheel's phase.
+    fn sample(&mut self, time: f64, inputs: &AbsInputs) -> [Phase; 4] {
         let p = self.params;
         let v = if inputs.vehicle_speed.is_finite() {
             inputs.vehicle_speed
@@ -227,44 +258,97 @@ impl Abs {
             self.standstill = true;
         }
         let active = inputs.enable && time >= p.activation_time - 1e-12;
+        let standstill = self.standstill;
         for (k, w) in self.wheels.iter_mut().enumerate() {
-            let t_max = p.max_torque(k);
-            let (phase, target) = if !active {
+            w.phase = if !active || standstill {
                 w.slip_valid = false;
                 w.slip = 0.0;
-                (Phase::Off, 0.0)
-            } else if self.standstill {
-                w.slip_valid = false;
-                w.slip = 0.0;
-                (Phase::Standstill, p.standstill_torque.min(t_max))
+                if active {
+                    Phase::Standstill
+                } else {
+                    Phase::Off
+                }
             } else {
                 let omega = if inputs.wheel_speed[k].is_finite() {
                     inputs.wheel_speed[k]
                 } else {
                     0.0
                 };
-                // |v| >= min_speed > 0 here: no division by zero.
-                let slip = (v - omega * p.wheel_radius) / v;
-                let rate = if w.slip_valid && h > 0.0 {
-                    (slip - w.slip) / h
-                } else {
-                    0.0
-                };
-                w.slip = slip;
-                w.slip_valid = true;
-                let predicted = slip + rate * p.slip_lead_time;
-                if predicted < p.slip_low {
-                    (Phase::Apply, t_max)
-                } else if predicted > p.slip_high {
-                    (Phase::Release, 0.0)
-                } else {
-                    (Phase::Hold, w.torque)
-                }
+                w.switch(&p, v, omega)
             };
-            w.phase = phase;
+        }
+        self.wheels.map(|w| w.phase)
+    }
+
+    /// The command of a sample reaches the brakes: each wheel's target.
+    fn apply(&mut self, phases: [Phase; 4]) {
+        let p = self.params;
+        for (k, (w, phase)) in self.wheels.iter_mut().zip(phases).enumerate() {
+            let t_max = p.max_torque(k);
+            w.target = match phase {
+                Phase::Off | Phase::Release => 0.0,
+                Phase::Apply => t_max,
+                Phase::Hold => w.torque,
+                Phase::Standstill => p.standstill_torque.min(t_max),
+            };
+        }
+    }
+
+    fn advance(&mut self, dt: f64) {
+        let p = self.params;
+        for (k, w) in self.wheels.iter_mut().enumerate() {
             // The lag output is a convex combination of the old torque and a
             // target in [0, t_max]; the clamp only removes rounding.
-            w.torque = lag_step(w.torque, target, p.torque_time_constant, h).clamp(0.0, t_max);
+            w.torque = lag_step(w.torque, w.target, p.torque_time_constant, dt)
+                .clamp(0.0, p.max_torque(k));
+        }
+    }
+}
+
+impl WheelChannel {
+    /// Slip control of one wheel at a sample (|v| >= min_speed > 0): the
+    /// phase from the slip predicted `slip_lead_time` ahead with the rate
+    /// over the last sample period.
+    fn switch(&mut self, p: &AbsParams, v: f64, omega: f64) -> Phase {
+        let slip = (v - omega * p.wheel_radius) / v;
+        let rate = if self.slip_valid {
+            (slip - self.slip) / p.sample_period
+        } else {
+            0.0
+        };
+        self.slip = slip;
+        self.slip_valid = true;
+        let predicted = slip + rate * p.slip_lead_time;
+        if predicted < p.slip_low {
+            Phase::Apply
+        } else if predicted > p.slip_high {
+            Phase::Release
+        } else {
+            Phase::Hold
+        }
+    }
+}
+
+/// The ABS with the inputs held over one communication step.
+struct Ecu<'a> {
+    abs: &'a mut Abs,
+    inputs: &'a AbsInputs,
+}
+
+impl Sampled for Ecu<'_> {
+    type Command = [Phase; 4];
+    fn advance(&mut self, dt: f64) {
+        self.abs.advance(dt);
+    }
+    fn sample(&mut self, time: f64) -> [Phase; 4] {
+        self.abs.sample(time, self.inputs)
+    }
+    fn apply(&mut self, phases: [Phase; 4]) {
+        self.abs.apply(phases);
+    }
+    fn refresh(&mut self) {
+        for w in &mut self.abs.wheels {
+            w.output = w.torque;
         }
     }
 }
@@ -275,7 +359,7 @@ pub(crate) mod tests {
 
     /// Self-contained quarter-car test rig: one wheel with the Ting & Lin
     /// mu-slip curve, a quarter of a 1200 kg car, I_w = 1 kg m^2, rw = 0.3 m.
-    /// Integrated with 10 us explicit steps inside each 1 ms controller step
+    /// Integrated with 10 us explicit steps inside each communication step
     /// (brake torque held, as a co-simulation master would).
     pub struct QuarterCar {
         pub v: f64,
@@ -350,7 +434,17 @@ pub(crate) mod tests {
     /// returns (slip extremes after the first cycle, distance, number of
     /// completed release phases).
     fn run_abs(params: AbsParams, v0: f64, v_end: f64, h: f64) -> (f64, f64, f64, usize) {
-        run_abs_on(params, QuarterCar::new(v0), v_end, h)
+        run_abs_on(params, QuarterCar::new(v0), v_end, h, Coupling::SameStep)
+    }
+
+    /// How the rig feeds the ABS's torque to the wheel.
+    #[derive(Clone, Copy, PartialEq)]
+    enum Coupling {
+        /// The torque after the ABS's step, over that step: the control law
+        /// without the master's one-step delay.
+        SameStep,
+        /// The torque of the step's start, as the study's Jacobi master does.
+        Jacobi,
     }
 
     fn run_abs_on(
@@ -358,6 +452,7 @@ pub(crate) mod tests {
         mut car: QuarterCar,
         v_end: f64,
         h: f64,
+        coupling: Coupling,
     ) -> (f64, f64, f64, usize) {
         let mut abs = Abs::new(params).unwrap();
         let mut t = 0.0;
@@ -365,13 +460,18 @@ pub(crate) mod tests {
         let mut last = Phase::Off;
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         while car.v > v_end && t < 10.0 {
+            let start = abs.torques()[0];
             abs.step(t, h, &inputs(car.v, car.omega));
+            let tb = match coupling {
+                Coupling::SameStep => abs.torques()[0],
+                Coupling::Jacobi => start,
+            };
             let ph = abs.wheels[0].phase;
             if last == Phase::Release && ph != Phase::Release {
                 cycles += 1;
             }
             last = ph;
-            let (l, u) = car.advance(abs.torques()[0], h);
+            let (l, u) = car.advance(tb, h);
             // The first cycle is the initial build-up, overshoot and release;
             // from the second apply on the slip must stay in the band.
             if cycles >= 1 {
@@ -385,18 +485,67 @@ pub(crate) mod tests {
 
     #[test]
     fn slip_stays_in_band_after_first_cycle() {
-        let p = AbsParams::default();
-        // The designed communication step and the largest supported one
-        // (docs/interfaces.md).
-        for h in [1e-3, 2e-3] {
+        // The control law at its designed 1 ms and at 2 ms sampling.
+        for period in [1e-3, 2e-3] {
+            let p = AbsParams {
+                sample_period: period,
+                ..AbsParams::default()
+            };
             // Stop before the standstill hold takes over (2 x min_speed).
-            let (lo, hi, _, cycles) = run_abs(p, 25.0, 2.0 * p.min_speed, h);
+            let (lo, hi, _, cycles) = run_abs(p, 25.0, 2.0 * p.min_speed, period);
             // It must really cycle (a wheel left alone in the band would
             // pass trivially).
+            assert!(cycles >= 3, "period {period}: only {cycles} ABS cycles");
+            assert!(
+                lo >= p.slip_low && hi <= p.slip_high,
+                "period {period}: slip left the band: {lo} .. {hi} ({cycles} cycles)"
+            );
+        }
+    }
+
+    #[test]
+    fn slip_stays_in_band_under_a_jacobi_master_at_steps_dividing_the_period() {
+        // The master's one-step delay on top (dry road; on the wet one the
+        // default lead is too short for it: docs/controllers.md).
+        let p = AbsParams::default();
+        for h in [1e-3, 5e-4, 2.5e-4] {
+            let car = QuarterCar::new(25.0);
+            let (lo, hi, _, cycles) = run_abs_on(p, car, 2.0 * p.min_speed, h, Coupling::Jacobi);
             assert!(cycles >= 3, "h {h}: only {cycles} ABS cycles");
             assert!(
                 lo >= p.slip_low && hi <= p.slip_high,
                 "h {h}: slip left the band: {lo} .. {hi} ({cycles} cycles)"
+            );
+        }
+    }
+
+    #[test]
+    fn the_wheel_sees_the_same_torques_for_steps_that_divide_the_period() {
+        // The ECU samples on its own 1 ms clock and refreshes its outputs
+        // there: the rig's trajectory is the same for 1, 1/2 and 1/4 ms
+        // communication steps (up to the rig's own integration, whose 10 us
+        // steps divide all three).
+        let p = AbsParams::default();
+        let run = |h: f64| {
+            let mut car = QuarterCar::new(25.0);
+            let mut abs = Abs::new(p).unwrap();
+            let n = (0.5 / h).round() as usize;
+            for i in 0..n {
+                let tb = abs.torques()[0];
+                abs.step(i as f64 * h, h, &inputs(car.v, car.omega));
+                car.advance(tb, h);
+            }
+            (car.v, car.omega, car.x)
+        };
+        let reference = run(1e-3);
+        for h in [5e-4, 2.5e-4] {
+            let (v, omega, x) = run(h);
+            assert!(
+                (v - reference.0).abs() < 1e-9
+                    && (omega - reference.1).abs() < 1e-8
+                    && (x - reference.2).abs() < 1e-9,
+                "h {h}: {:?} vs {reference:?}",
+                (v, omega, x)
             );
         }
     }
@@ -410,7 +559,7 @@ pub(crate) mod tests {
             mu_o: 0.5,
             ..QuarterCar::new(25.0)
         };
-        let (lo, hi, _, cycles) = run_abs_on(p, car, 2.0 * p.min_speed, 1e-3);
+        let (lo, hi, _, cycles) = run_abs_on(p, car, 2.0 * p.min_speed, 1e-3, Coupling::SameStep);
         assert!(cycles >= 3, "only {cycles} ABS cycles");
         assert!(
             lo >= p.slip_low && hi <= p.slip_high,

@@ -26,9 +26,15 @@
 //! first-order lag. The same bound is applied again to the lagged force,
 //! because a lagging actuator would otherwise keep pushing for a response
 //! time after the corner reached its limit.
+//!
+//! Like an ECU, the controller samples at its own `sample_period` and
+//! writes each decision `computation_delay` later, whatever the master's
+//! communication step (`sampling`); the actuator lag runs exactly between
+//! those instants.
 
 use super::fuzzy::{Mamdani, Universe};
 use super::lag_step;
+use super::sampling::{Sampled, Schedule};
 use serde::{Deserialize, Serialize};
 
 /// What the active suspension does.
@@ -139,6 +145,11 @@ pub struct AsParams {
     pub crash_modes: i32,
     /// Rule table, see `DEFAULT_RULES`.
     pub rules: [[i32; 5]; 5],
+    /// The ECU's sampling period, s (independent of the communication step).
+    pub sample_period: f64,
+    /// From a sample to its command reaching the actuators, s (0 ..
+    /// `sample_period`).
+    pub computation_delay: f64,
 }
 
 impl Default for AsParams {
@@ -175,6 +186,8 @@ impl Default for AsParams {
             crash_hold: 0.1,
             crash_modes: 1,
             rules: DEFAULT_RULES,
+            sample_period: 1e-3,
+            computation_delay: 0.0,
         }
     }
 }
@@ -201,6 +214,8 @@ impl AsParams {
             self.impact_time,
             self.crash_lead,
             self.crash_hold,
+            self.sample_period,
+            self.computation_delay,
         ];
         if reals.iter().any(|x| !x.is_finite()) {
             return Err("active suspension parameters must be finite".into());
@@ -247,6 +262,7 @@ impl AsParams {
         if let Some(r) = self.rules.iter().flatten().find(|r| !(-2..=2).contains(*r)) {
             return Err(format!("rule outputs must be -2 .. 2 (NB .. PB), got {r}"));
         }
+        Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
         Ok(())
     }
 
@@ -332,12 +348,27 @@ pub struct ActiveSuspension {
     pub engine: Mamdani,
     /// Actuator forces (lag states), N, positive pushes the body up.
     pub force: [f64; 4],
-    /// Forces delivered to the plant (travel-gated lag states), N.
+    /// Forces delivered to the plant: the lag states at the last sample
+    /// instant (the ECU's clock, `sampling`), travel-gated with the
+    /// deflections of the last sample, N.
     pub output: [f64; 4],
     /// Last normalised nose-up moment demand.
     pub demand: f64,
     /// Pitch target in use, rad.
     pub target: f64,
+    /// Corner commands in force (force-limited and travel-gated at their
+    /// sample), N.
+    pub command: [f64; 4],
+    /// Deflections at the last sample (NaN read as 0), m.
+    pub defl: [f64; 4],
+    pub schedule: Schedule<Command>,
+}
+
+/// A sample's decision: the moment demand and the corner commands.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Command {
+    pub demand: f64,
+    pub forces: [f64; 4],
 }
 
 /// Which corners are front (true) or rear.
@@ -354,6 +385,9 @@ impl ActiveSuspension {
             output: [0.0; 4],
             demand: 0.0,
             target: params.target(),
+            command: [0.0; 4],
+            defl: [0.0; 4],
+            schedule: Schedule::new(params.sample_period, params.computation_delay)?,
         })
     }
 
@@ -391,29 +425,66 @@ impl ActiveSuspension {
         self.engine.evaluate(e, r).clamp(-1.0, 1.0)
     }
 
-    /// Sample the inputs at `time` and advance the actuators over
-    /// `[time, time + h]`.
+    /// Hold the inputs over `[time, time + h)`: the samples that fall inside
+    /// decide, the actuators advance between them.
     pub fn step(&mut self, time: f64, h: f64, inputs: &AsInputs) {
+        let mut schedule = self.schedule;
+        schedule.run(&mut Ecu { ctrl: self, inputs }, time, h);
+        self.schedule = schedule;
+    }
+
+    /// One sample: the demand and the corner commands it gives.
+    fn sample(&mut self, time: f64, inputs: &AsInputs) -> Command {
         let p = self.params;
         let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
         let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
-        self.demand = if active && p.in_crash_window(time) {
+        let demand = if active && p.in_crash_window(time) {
             1.0
         } else if active && finite {
             self.demand_for(inputs.pitch, inputs.pitch_rate)
         } else {
             0.0
         };
+        self.demand = demand;
+        let mut forces = [0.0; 4];
         for (k, &front) in FRONT.iter().enumerate() {
-            let defl = if inputs.susp_defl[k].is_finite() {
-                inputs.susp_defl[k]
-            } else {
-                0.0
-            };
+            let d = inputs.susp_defl[k];
+            self.defl[k] = if d.is_finite() { d } else { 0.0 };
             let sign = if front { 1.0 } else { -1.0 };
-            let cmd = self.gate(sign * self.demand * p.force_max, defl);
-            self.force[k] = lag_step(self.force[k], cmd, p.response_time, h);
-            self.output[k] = self.gate(self.force[k], defl);
+            forces[k] = self.gate(sign * demand * p.force_max, self.defl[k]);
+        }
+        Command { demand, forces }
+    }
+
+    fn advance(&mut self, dt: f64) {
+        let tau = self.params.response_time;
+        for (f, &cmd) in self.force.iter_mut().zip(&self.command) {
+            *f = lag_step(*f, cmd, tau, dt);
+        }
+    }
+}
+
+/// The active suspension with the inputs held over one communication step.
+struct Ecu<'a> {
+    ctrl: &'a mut ActiveSuspension,
+    inputs: &'a AsInputs,
+}
+
+impl Sampled for Ecu<'_> {
+    type Command = Command;
+    fn advance(&mut self, dt: f64) {
+        self.ctrl.advance(dt);
+    }
+    fn sample(&mut self, time: f64) -> Command {
+        self.ctrl.sample(time, self.inputs)
+    }
+    fn apply(&mut self, c: Command) {
+        self.ctrl.command = c.forces;
+    }
+    fn refresh(&mut self) {
+        let c = &mut *self.ctrl;
+        for k in 0..4 {
+            c.output[k] = c.gate(c.force[k], c.defl[k]);
         }
     }
 }

@@ -3,13 +3,15 @@
 //! uses it for anti-pitch and under-pitch control.
 //!
 //! Nothing here knows about FMI: `src/models/` maps these controllers to FMU
-//! variables. All controllers are sampled systems: they are advanced by
-//! `step(time, h, inputs)` with the inputs held over the step, which is
-//! exactly how a co-simulation master drives them.
+//! variables. All controllers are sampled systems with a clock of their own
+//! (`sampling`): `step(time, h, inputs)` holds the inputs over `[time, time +
+//! h)`, as a co-simulation master does, runs the samples that fall inside it
+//! and the actuators between them.
 
 pub mod abs;
 pub mod active_suspension;
 pub mod fuzzy;
+pub mod sampling;
 
 /// Advance a first-order lag `tau y' = target - y` over `h` with the target
 /// held constant: the exact (exponential) solution, so the actuator response

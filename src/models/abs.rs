@@ -31,7 +31,10 @@ mod vr {
                                      // Real outputs.
     pub const BRAKE_TORQUE: u32 = 15; // .. 18
     pub const SLIP: u32 = 19; // .. 22
-                              // Integer outputs.
+                              // Real parameters added later (appended).
+    pub const SAMPLE_PERIOD: u32 = 23;
+    pub const COMPUTATION_DELAY: u32 = 24;
+    // Integer outputs.
     pub const PHASE: u32 = 0; // .. 3
                               // Booleans.
     pub const ENABLE: u32 = 0;
@@ -91,6 +94,22 @@ fn build_description() -> ModelDescription {
             d.standstill_torque,
             "N.m",
             "Brake torque per wheel held near standstill (clipped to the axle maximum)",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "sample_period",
+            vr::SAMPLE_PERIOD,
+            d.sample_period,
+            "s",
+            "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "computation_delay",
+            vr::COMPUTATION_DELAY,
+            d.computation_delay,
+            "s",
+            "From a sample to its command reaching the brakes (0 .. sample_period)",
         )
         .min(0.0),
         Variable::input(
@@ -188,6 +207,8 @@ fn params(values: &Values) -> AbsParams {
         activation_time: values.real(vr::ACTIVATION_TIME),
         min_speed: values.real(vr::MIN_SPEED),
         standstill_torque: values.real(vr::STANDSTILL_TORQUE),
+        sample_period: values.real(vr::SAMPLE_PERIOD),
+        computation_delay: values.real(vr::COMPUTATION_DELAY),
     }
 }
 
@@ -213,7 +234,7 @@ impl Model for AbsController {
 
     fn write_outputs(&self, values: &mut Values) {
         for (k, w) in self.abs.wheels.iter().enumerate() {
-            values.set_real(vr::BRAKE_TORQUE + k as u32, w.torque);
+            values.set_real(vr::BRAKE_TORQUE + k as u32, w.output);
             values.set_real(vr::SLIP + k as u32, w.slip);
             values.set_integer(vr::PHASE + k as u32, w.phase.code());
         }

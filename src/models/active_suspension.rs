@@ -47,6 +47,8 @@ mod vr {
     pub const CRASH_HOLD: u32 = 29;
     pub const TARGET_PITCH_KNEE_SPEED: u32 = 30;
     pub const TARGET_PITCH_GAIN_HIGH: u32 = 31;
+    pub const SAMPLE_PERIOD: u32 = 32;
+    pub const COMPUTATION_DELAY: u32 = 33;
     // Integer parameters added later.
     pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
@@ -229,6 +231,22 @@ fn build_description() -> ModelDescription {
             "Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again",
         )
         .min(0.0),
+        Variable::parameter(
+            "sample_period",
+            vr::SAMPLE_PERIOD,
+            d.sample_period,
+            "s",
+            "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "computation_delay",
+            vr::COMPUTATION_DELAY,
+            d.computation_delay,
+            "s",
+            "From a sample to its command reaching the actuators (0 .. sample_period)",
+        )
+        .min(0.0),
         Variable::input("pitch", vr::PITCH, 0.0, "rad", "Body pitch, positive nose down").display_unit("deg"),
         Variable::input("pitch_rate", vr::PITCH_RATE, 0.0, "rad/s", "Body pitch rate").display_unit("deg/s"),
     ];
@@ -371,6 +389,8 @@ fn params(values: &Values) -> Result<AsParams, String> {
         target_pitch_gain_high: values.real(vr::TARGET_PITCH_GAIN_HIGH),
         impact_speed: values.real(vr::IMPACT_SPEED),
         rules,
+        sample_period: values.real(vr::SAMPLE_PERIOD),
+        computation_delay: values.real(vr::COMPUTATION_DELAY),
     })
 }
 
