@@ -238,3 +238,75 @@ fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
         );
     }
 }
+
+/// The controllers sample on their own 1 ms clock, so a master's step that
+/// divides it does not change what the plant sees: every maximum of these
+/// runs at 0.5 ms lies within 1 % of its 1 ms value. The cells are those
+/// that moved most before the controllers had their own clock (full-frontal
+/// under-pitch at 70 and 85 km/h: 3.18 -> 3.03 and 3.79 -> 3.63 deg of
+/// maximum pitch, offset under-pitch at 85 km/h: 3.27 -> 3.13 deg), and one
+/// of each other controlled case (docs/controllers.md, section 4).
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
+    use vdcs_crash::study::Job;
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let jobs = [
+        (Scenario::Full, Case::UnderPitch, 70.0),
+        (Scenario::Full, Case::UnderPitch, 85.0),
+        (Scenario::Offset, Case::UnderPitch, 85.0),
+        (Scenario::Full, Case::AntiPitch, 70.0),
+        (Scenario::Full, Case::Abs, 55.0),
+    ]
+    .map(|(scenario, case, speed_kmh)| Job {
+        scenario,
+        case,
+        speed_kmh,
+    });
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let maxima = |step: f64| -> Vec<[f64; 7]> {
+        let s = Settings {
+            step,
+            ..Settings::default()
+        };
+        vdcs_crash::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
+            .into_iter()
+            .map(|r| {
+                let m = r.expect("every run completes").maxima;
+                [
+                    m.crush,
+                    m.decel_g,
+                    m.pitch,
+                    m.pitch_acc,
+                    m.yaw,
+                    m.yaw_rate,
+                    m.yaw_acc,
+                ]
+            })
+            .collect()
+    };
+    let (fine, coarse) = (maxima(5e-4), maxima(1e-3));
+    let names = [
+        "crush",
+        "decel",
+        "pitch",
+        "pitch acc",
+        "yaw",
+        "yaw rate",
+        "yaw acc",
+    ];
+    let mut off = Vec::new();
+    for ((job, f), c) in jobs.iter().zip(&fine).zip(&coarse) {
+        for ((name, a), b) in names.iter().zip(f).zip(c) {
+            let dev = if *a == 0.0 && *b == 0.0 {
+                0.0
+            } else {
+                (b - a).abs() / a.abs()
+            };
+            if dev > 0.01 {
+                off.push(format!("{job:?} {name}: {a} at 0.5 ms, {b} at 1 ms"));
+            }
+        }
+    }
+    assert!(off.is_empty(), "maxima more than 1 % apart: {off:#?}");
+}
