@@ -245,7 +245,7 @@ fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
 /// that moved most before the controllers had their own clock (full-frontal
 /// under-pitch at 70 and 85 km/h: 3.18 -> 3.03 and 3.79 -> 3.63 deg of
 /// maximum pitch, offset under-pitch at 85 km/h: 3.27 -> 3.13 deg), and one
-/// of each other controlled case (docs/controllers.md, section 4).
+/// of each other controlled case (docs/controllers.md, section 6).
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
