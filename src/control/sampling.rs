@@ -24,6 +24,10 @@ use serde::{Deserialize, Serialize};
 /// multiplication, so they agree to rounding).
 const SAME_INSTANT: f64 = 1e-9;
 
+/// Most samples one communication step may run (1000 s at 1 ms): a longer
+/// step is rejected by `check_step` instead of computing for minutes.
+pub const MAX_SAMPLES_PER_STEP: f64 = 1e6;
+
 /// What a sampled controller does at its events (see `Schedule::run`).
 pub trait Sampled {
     /// The decision of one sample, written to the actuators when due.
@@ -79,6 +83,18 @@ impl<C: Copy> Schedule<C> {
         self.period
     }
 
+    /// Reject a communication step that would run more than
+    /// `MAX_SAMPLES_PER_STEP` samples.
+    pub fn check_step(&self, h: f64) -> Result<(), String> {
+        if h / self.period > MAX_SAMPLES_PER_STEP {
+            return Err(format!(
+                "communication step {h} s would run more than {MAX_SAMPLES_PER_STEP:e} samples of sample_period = {} s",
+                self.period
+            ));
+        }
+        Ok(())
+    }
+
     fn sample_time(&self, origin: f64) -> f64 {
         origin + self.next as f64 * self.period
     }
@@ -121,7 +137,14 @@ impl<C: Copy> Schedule<C> {
             }
         };
         let mut pos = 0.0;
+        // Far from t = 0 the grid's instants may not be representable one
+        // period apart; the count bounds the loop whatever the times.
+        let most = (h / self.period).ceil().min(MAX_SAMPLES_PER_STEP) as u64 + 1;
+        let mut taken = 0;
         loop {
+            if taken > most {
+                break;
+            }
             let sample = Some(self.sample_time(origin)).filter(|&t| rel(t) < h);
             let command = self.pending.filter(|&(t, _)| rel(t) <= h);
             let at = match (sample, command) {
@@ -141,6 +164,7 @@ impl<C: Copy> Schedule<C> {
             }
             if let Some(s) = sample.filter(|_| at_sample) {
                 self.next += 1;
+                taken += 1;
                 let cmd = sys.sample(s);
                 if self.delay <= eps {
                     sys.apply(cmd);
@@ -329,6 +353,19 @@ mod tests {
         // Backward (a master that repeats a step): again on the grid.
         s.run(&mut p, 6e-3, 1e-3);
         assert!((p.samples[2] - 6e-3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn huge_steps_and_times_end() {
+        let mut s = Schedule::new(1e-3, 0.0).unwrap();
+        assert!(s.check_step(10.0).is_ok());
+        assert!(s.check_step(1e30).is_err());
+        let mut p = Probe::default();
+        // Far out in time the next sample instant rounds to the same
+        // number: the step still ends, with at most h / period + 2 samples.
+        s.run(&mut p, 1e20, 1e-3);
+        s.run(&mut p, 1e20, 10.0);
+        assert!(p.samples.len() <= 3 + 10_002, "{}", p.samples.len());
     }
 
     #[test]

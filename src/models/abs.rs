@@ -245,6 +245,9 @@ impl Model for AbsController {
         if !(h.is_finite() && h >= 0.0) {
             return StepOutcome::Error(format!("invalid communication step {h}"));
         }
+        if let Err(e) = self.abs.schedule.check_step(h) {
+            return StepOutcome::Error(e);
+        }
         let was_active = self.abs.wheels[0].phase != Phase::Off;
         let was_standstill = self.abs.standstill;
         self.abs.step(time, h, &inputs(values));

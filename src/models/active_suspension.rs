@@ -430,6 +430,9 @@ impl Model for ActiveSuspension {
         if !(h.is_finite() && h >= 0.0) {
             return StepOutcome::Error(format!("invalid communication step {h}"));
         }
+        if let Err(e) = self.ctrl.schedule.check_step(h) {
+            return StepOutcome::Error(e);
+        }
         if self.measured_schedule && self.ctrl.params.mode == Mode::UnderPitch {
             // Without a known impact speed the measured speed stands in for
             // it. The target only ever becomes more nose-up: the speed
