@@ -924,6 +924,61 @@ mod tests {
         (lo, hi)
     }
 
+    /// The pitch-plane body of `pitch_plane` under a Jacobi master with
+    /// communication step `h` (the forces of the step's start held over
+    /// it, 10 us integration steps): pitch and pitch rate after `seconds`.
+    fn pitch_plane_jacobi(params: AsParams, h: f64, seconds: f64) -> (f64, f64) {
+        let (lf, lr, iyy) = (1.185, 1.58, 1490.0);
+        let (kf, kr, cf, cr) = (18250.0, 13750.0, 500.0, 425.0);
+        let mut c = ActiveSuspension::new(params).unwrap();
+        let (mut th, mut om) = (0.0, 0.0);
+        let dt = 1e-5;
+        let per_step = (h / dt).round() as usize;
+        for i in 0..(seconds / h).round() as usize {
+            let f = c.forces();
+            let (df, dr) = (lf * th, -lr * th);
+            let inputs = AsInputs {
+                pitch: th,
+                pitch_rate: om,
+                susp_defl: [df, df, dr, dr],
+                enable: true,
+            };
+            c.step(i as f64 * h, h, &inputs);
+            for _ in 0..per_step {
+                let susp = -2.0 * (kf * lf * th + cf * lf * lf * om)
+                    - 2.0 * (kr * lr * th + cr * lr * lr * om);
+                let act = -(f[0] + f[1]) * lf + (f[2] + f[3]) * lr;
+                om += dt * (DIVE + susp + act) / iyy;
+                th += dt * om;
+            }
+        }
+        (th, om)
+    }
+
+    #[test]
+    fn the_body_sees_the_same_forces_for_steps_that_divide_the_period() {
+        // The controller's own 1 ms clock: under-pitch and anti-pitch through
+        // the crash window, 1, 1/2 and 1/4 ms communication steps, the same
+        // trajectory (up to the rounding of the body's own integration).
+        for mode in [Mode::AntiPitch, Mode::UnderPitch] {
+            let p = AsParams {
+                mode,
+                impact_time: 0.3,
+                ..AsParams::default()
+            };
+            let reference = pitch_plane_jacobi(p, 1e-3, 0.6);
+            assert!(reference.0.abs() > 1e-4, "{mode:?}: the body moves");
+            for h in [5e-4, 2.5e-4] {
+                let (th, om) = pitch_plane_jacobi(p, h, 0.6);
+                assert!(
+                    (th - reference.0).abs() < 1e-10 && (om - reference.1).abs() < 1e-8,
+                    "{mode:?}, h {h}: {:?} vs {reference:?}",
+                    (th, om)
+                );
+            }
+        }
+    }
+
     /// m a h of 0.96 g ABS braking of the 1200 kg car, N m.
     const DIVE: f64 = 1200.0 * 0.96 * 9.81 * 0.452;
 
