@@ -374,6 +374,7 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
         date.len() == 20 && date.ends_with('Z') && date.starts_with("20"),
         "{date}"
     );
+}
 
 /// The controllers sample on their own 1 ms clock, so a master's step that
 /// divides it does not change what the plant sees: every maximum of these
