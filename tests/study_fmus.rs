@@ -265,6 +265,20 @@ fn parameter_overrides_reach_every_run() {
     assert!(fmus
         .set_overrides(vec![("wheel.mu".to_string(), 1.0)])
         .is_err());
+    // what the study sets itself is refused before any run, with the option named
+    for (name, option) in [
+        ("plant.v0", "--speeds"),
+        ("plant.d0", "--speeds"),
+        ("plant.scenario", "--scenarios"),
+        ("suspension.mode", "--cases"),
+        ("suspension.impact_speed", "--speeds"),
+    ] {
+        let err = fmus
+            .set_overrides(vec![(name.to_string(), 30.0)])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(name) && err.contains(option), "{err}");
+    }
     let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
     assert!(!p.iter().any(|(n, _)| n == "abs.slip_high"));
 }

@@ -152,6 +152,12 @@ impl FmuSet {
                     fmu.info.model_name
                 )));
             }
+            if let Some(option) = set_by_the_study(component, variable) {
+                return Err(Error::new(format!(
+                    "{name}: the study sets {variable} itself on every run ({option}); \
+                     an override would break what it solves for"
+                )));
+            }
         }
         self.overrides = overrides;
         Ok(())
@@ -699,6 +705,19 @@ pub fn check_impact(r: &RunResult) -> Result<(), Error> {
         )));
     }
     Ok(())
+}
+
+/// The option that sets a parameter the study owns (the impact-speed solve's
+/// v0 and d0, the scenario, the suspension's mode and schedule), if it is one:
+/// `--set` must not fight the study over it.
+fn set_by_the_study(component: &str, variable: &str) -> Option<&'static str> {
+    match (component, variable) {
+        (sig::PLANT, sig::P_V0 | sig::P_D0) => Some("solved from --speeds"),
+        (sig::PLANT, sig::P_SCENARIO) => Some("--scenarios"),
+        (sig::SUSPENSION, sig::AS_MODE) => Some("--cases"),
+        (sig::SUSPENSION, sig::AS_IMPACT_SPEED) => Some("--speeds"),
+        _ => None,
+    }
 }
 
 #[cfg(test)]
