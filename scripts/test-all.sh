@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # THE test command of the project (README, .ci/run): builds the library,
-# packs the FMUs, runs every Rust test and the fmpy round-trip tests.
+# packs the FMUs, runs every Rust test and the fmpy round-trip tests; fails
+# on unformatted code or a clippy warning.
 #
 # Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
 # pytest, lxml, numpy, dask distributed (the sweep test's LocalCluster), tqdm
@@ -19,6 +20,13 @@ if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed, tqdm,
     "$VENV/bin/pip" install --quiet --upgrade pip
     "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed tqdm optuna pythonfmu
 fi
+
+echo "== cargo fmt --check and cargo clippy -D warnings (the code stays clean)"
+if ! cargo fmt --version >/dev/null 2>&1 || ! cargo clippy --version >/dev/null 2>&1; then
+    rustup component add rustfmt clippy
+fi
+cargo fmt --all -- --check
+cargo clippy --release --all-targets --quiet -- -D warnings
 
 echo "== cargo build --release (the cdylib packed into every FMU)"
 cargo build --release
