@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{02b194c7-3052-9b0e-c33c-374c7a52ff17}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{fa929d17-c105-053a-7d93-a5bd71850b8c}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -448,6 +448,12 @@
     <ScalarVariable name="energy_rails" valueReference="127" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="cg_x" valueReference="128" description="World longitudinal position of the CG, barrier face at 0 (negative before it); for drawing the run" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg_lateral_speed" valueReference="129" description="World lateral (y, left positive) speed of the CG (offset; 0 in the full case); integrated, it places the body in a top view" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
@@ -526,7 +532,9 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="133"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="135"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -589,7 +597,9 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="133"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="135"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

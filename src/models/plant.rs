@@ -324,6 +324,16 @@ const OUTPUTS: &[(&str, &str, &str)] = &[
         "Vehicle speed at first contact; -1 before contact",
     ),
     ("energy_rails", "J", "Work absorbed by the rails so far"),
+    (
+        "cg_x",
+        "m",
+        "World longitudinal position of the CG, barrier face at 0 (negative before it); for drawing the run",
+    ),
+    (
+        "cg_lateral_speed",
+        "m/s",
+        "World lateral (y, left positive) speed of the CG (offset; 0 in the full case); integrated, it places the body in a top view",
+    ),
 ];
 
 const INPUTS: &[(&str, &str, &str)] = &[
@@ -592,6 +602,8 @@ impl CrashPlant {
             Name::Plain("energy_rails"),
             self.plant.y[crate::physics::vehicle::ix::E_RAIL],
         );
+        set(Name::Plain("cg_x"), o.cg_x);
+        set(Name::Plain("cg_lateral_speed"), o.lateral_speed);
     }
 }
 

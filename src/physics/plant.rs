@@ -411,6 +411,8 @@ impl Plant {
                 .copied()
                 .fold(f64::NEG_INFINITY, f64::max),
             max: self.core.max,
+            cg_x: y[ix::X],
+            lateral_speed: e.vy,
         }
     }
 }
@@ -447,6 +449,11 @@ pub struct Outputs {
     /// once crushed: minus the largest rail deformation).
     pub distance: f64,
     pub max: Maxima,
+    /// World position of the CG along x (barrier face at 0) [m].
+    pub cg_x: f64,
+    /// World lateral speed of the CG [m/s]: with `cg_x` and the angles it
+    /// places the body in a drawing (the lateral position is not a state).
+    pub lateral_speed: f64,
 }
 
 #[cfg(test)]

@@ -463,6 +463,8 @@ pub struct Maxima {
 pub struct History {
     pub columns: Vec<String>,
     pub rows: Vec<Vec<f64>>,
+    /// Trailing columns left out of the CSV file (`signals::DRAWN`).
+    pub in_memory_only: usize,
 }
 
 impl History {
@@ -474,9 +476,10 @@ impl History {
     pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
         use std::io::Write;
         let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
-        writeln!(w, "{}", self.columns.join(","))?;
+        let n = self.columns.len().saturating_sub(self.in_memory_only);
+        writeln!(w, "{}", self.columns[..n].join(","))?;
         for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|x| format!("{x:e}")).collect();
+            let cells: Vec<String> = r[..n].iter().map(|x| format!("{x:e}")).collect();
             writeln!(w, "{}", cells.join(","))?;
         }
         w.flush()
@@ -515,14 +518,21 @@ pub fn crash_run(
 
     let plant_fmu = fmus.plant.clone();
     let var = |n: &str| plant_fmu.variable(n).cloned();
-    let recorded: Vec<(&str, crate::master::ScalarVariable, f64)> = sig::HISTORY
-        .iter()
-        .filter_map(|(col, name, f)| plant_fmu.info.variable(name).map(|v| (*col, v.clone(), *f)))
-        .collect();
+    let present = |list: &'static [(&'static str, &'static str, f64)]| {
+        list.iter()
+            .filter_map(|(col, name, f)| {
+                plant_fmu.info.variable(name).map(|v| (*col, v.clone(), *f))
+            })
+            .collect::<Vec<_>>()
+    };
+    let drawn = present(sig::DRAWN);
+    let mut recorded: Vec<(&str, crate::master::ScalarVariable, f64)> = present(sig::HISTORY);
     let mut history = History {
         columns: vec!["time_s".to_string()],
         rows: Vec::new(),
+        in_memory_only: drawn.len(),
     };
+    recorded.extend(drawn);
     history
         .columns
         .extend(recorded.iter().map(|(c, _, _)| c.to_string()));

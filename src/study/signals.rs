@@ -71,4 +71,33 @@ pub const HISTORY: &[(&str, &str, f64)] = &[
     ("contact", CONTACT, 1.0),
 ];
 
+/// Columns recorded for the animation (src/study/animation.rs) after the
+/// `HISTORY` ones and kept in memory only: writing them would triple the
+/// histories' size (33 -> 87 MB) and add 1.1 s to the study.
+pub const DRAWN: &[(&str, &str, f64)] = &[
+    ("cg_x_m", CG_X, 1.0),
+    ("cg_lateral_speed_m_s", CG_LATERAL_SPEED, 1.0),
+    ("vertical_displacement_m", "vertical_displacement", 1.0),
+    ("roll_deg", "roll", DEG),
+    ("bumper_rotation_deg", "bumper_rotation", DEG),
+    ("rail_crush_uR_m", "rail_crush_uR", 1.0),
+    ("rail_crush_uL_m", "rail_crush_uL", 1.0),
+    ("rail_crush_lR_m", "rail_crush_lR", 1.0),
+    ("rail_crush_lL_m", "rail_crush_lL", 1.0),
+    ("susp_defl_fR_m", "susp_defl_fR", 1.0),
+    ("susp_defl_fL_m", "susp_defl_fL", 1.0),
+    ("susp_defl_rR_m", "susp_defl_rR", 1.0),
+    ("susp_defl_rL_m", "susp_defl_rL", 1.0),
+    ("tyre_load_fR_N", "tyre_load_fR", 1.0),
+    ("tyre_load_fL_N", "tyre_load_fL", 1.0),
+    ("tyre_load_rR_N", "tyre_load_rR", 1.0),
+    ("tyre_load_rL_N", "tyre_load_rL", 1.0),
+    ("wheel_speed_fR_rad_s", "wheel_speed_fR", 1.0),
+    ("wheel_speed_rR_rad_s", "wheel_speed_rR", 1.0),
+];
+
+/// Plant outputs that place the body in the animation's world frame.
+pub const CG_X: &str = "cg_x";
+pub const CG_LATERAL_SPEED: &str = "cg_lateral_speed";
+
 pub const DEG: f64 = 180.0 / std::f64::consts::PI;
