@@ -73,6 +73,7 @@ fn real_main() -> Result<(), String> {
         out: PathBuf::from("results"),
         figures: true,
         ssp: true,
+        animations: true,
     };
     let mut rest = RestRule::default();
     let mut t_end: Option<f64> = None;

@@ -217,8 +217,11 @@ fn window(runs: &[&RunResult], crash_only: bool) -> (f64, f64) {
 pub fn study_figures(dir: &Path, runs: &[RunResult]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut written = Vec::new();
-    let focus = 70.0;
-    for scenario in Scenario::ALL {
+    // one set per impact speed the study ran (the HTML page shows each)
+    let mut speeds: Vec<f64> = runs.iter().map(|r| r.speed_kmh).collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    for (focus, scenario) in speeds.iter().flat_map(|&v| Scenario::ALL.map(|s| (v, s))) {
         let at: Vec<&RunResult> = Case::ALL
             .iter()
             .filter_map(|c| {
@@ -246,7 +249,7 @@ pub fn study_figures(dir: &Path, runs: &[RunResult]) -> Result<Vec<PathBuf>, Str
             if series.is_empty() {
                 continue;
             }
-            let path = dir.join(format!("{}_{stem}_70kmh.png", scenario.name()));
+            let path = dir.join(format!("{}_{stem}_{focus}kmh.png", scenario.name()));
             let t = format!(
                 "{title}, {} impact at {focus} km/h",
                 scenario_label(scenario)

@@ -4,9 +4,11 @@
 //! impact) until the car is at rest; then the CSV files, the report against
 //! the paper's Table 2, the figures and one SSP file per case.
 
+pub mod animation;
 pub mod cases;
 pub mod checks;
 pub mod figures;
+pub mod html;
 pub mod report;
 pub mod run;
 pub mod signals;
@@ -34,6 +36,8 @@ pub struct StudyConfig {
     pub out: PathBuf,
     pub figures: bool,
     pub ssp: bool,
+    /// An animated SVG of every run (animations/) and the HTML page.
+    pub animations: bool,
 }
 
 /// One run of the study, in a fixed order (scenario, case, speed).
@@ -205,9 +209,19 @@ pub fn run_study(
     };
     write("study.csv", &table::study_csv(&rows), &mut files)?;
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
+    let mut figure_files = Vec::new();
     if cfg.figures {
         progress("figures ...");
-        files.extend(figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?);
+        figure_files =
+            figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?;
+        files.extend(figure_files.iter().cloned());
+    }
+    let mut animations = Vec::new();
+    if cfg.animations {
+        progress("animations ...");
+        animations = animation::write_animations(&cfg.out.join("animations"), fmus, &runs)
+            .map_err(Error::new)?;
+        files.extend(animations.iter().cloned());
     }
     if cfg.ssp {
         progress("SSP files ...");
@@ -241,6 +255,25 @@ pub fn run_study(
         &report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s),
         &mut files,
     )?;
+    if cfg.animations {
+        let relative = |v: &[PathBuf]| -> Vec<String> {
+            v.iter()
+                .filter_map(|p| p.strip_prefix(&cfg.out).ok())
+                .map(|p| p.to_string_lossy().replace('\\', "/"))
+                .collect()
+        };
+        let (figures, animations) = (relative(&figure_files), relative(&animations));
+        let page = html::Page {
+            rows: &rows,
+            runs: &runs,
+            failures: &failed,
+            figures: &figures,
+            animations: &animations,
+            step: cfg.settings.step,
+            wall_time_s,
+        };
+        write("index.html", &html::page(&page, None), &mut files)?;
+    }
     Ok(StudyOutput {
         runs,
         failures,

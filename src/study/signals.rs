@@ -92,8 +92,6 @@ pub const DRAWN: &[(&str, &str, f64)] = &[
     ("tyre_load_fL_N", "tyre_load_fL", 1.0),
     ("tyre_load_rR_N", "tyre_load_rR", 1.0),
     ("tyre_load_rL_N", "tyre_load_rL", 1.0),
-    ("wheel_speed_fR_rad_s", "wheel_speed_fR", 1.0),
-    ("wheel_speed_rR_rad_s", "wheel_speed_rR", 1.0),
 ];
 
 /// Plant outputs that place the body in the animation's world frame.

@@ -1,0 +1,445 @@
+//! results/index.html: one static page (no server, no network, no script)
+//! with the model-against-paper tables coloured by tolerance, the checks,
+//! the impact conditions, every figure per impact speed and the animation
+//! of every run. Built from the same rows, runs and checks as report.md.
+
+use super::cases::{Case, Scenario};
+use super::checks::{self, Miss};
+use super::report::{relative_error, TABLE2, TABLE2_SPEEDS};
+use super::run::{RunResult, SPEED_REQUIRED};
+use super::table::Row;
+
+/// The paper's Table 3, free-rolling row (crash-model.md section 10; left
+/// side impacted, the impacted side's crush): (title, index into
+/// `Row::values`, values at `TABLE2_SPEEDS`, tolerance).
+pub const OFFSET_FREE_ROLLING: [(&str, usize, [f64; 5], f64); 6] = [
+    (
+        "max deformation, impacted side (m)",
+        0,
+        [0.2920, 0.5264, 0.7780, 1.0588, 1.3846],
+        0.03,
+    ),
+    (
+        "max deceleration (g)",
+        1,
+        [14.0494, 20.8693, 24.0283, 25.9726, 26.8992],
+        0.03,
+    ),
+    (
+        "max pitch (deg)",
+        2,
+        [3.4484, 6.3885, 8.9448, 12.2006, 15.7990],
+        0.10,
+    ),
+    (
+        "max pitch acceleration (deg/s^2)",
+        3,
+        [639.98, 1156.75, 1293.90, 1412.79, 1403.89],
+        0.10,
+    ),
+    (
+        "max yaw (deg)",
+        4,
+        [2.5547, 16.2817, 46.2297, 106.3904, 258.4531],
+        0.10,
+    ),
+    (
+        "max yaw acceleration (deg/s^2)",
+        6,
+        [320.77, 949.03, 1590.85, 2514.02, 3909.89],
+        0.10,
+    ),
+];
+
+/// What the page shows; paths are relative to the page.
+pub struct Page<'a> {
+    pub rows: &'a [Row],
+    pub runs: &'a [RunResult],
+    pub failures: &'a [String],
+    pub figures: &'a [String],
+    pub animations: &'a [String],
+    pub step: f64,
+    pub wall_time_s: f64,
+}
+
+/// Text for HTML element content and attribute values.
+pub fn escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            _ => o.push(c),
+        }
+    }
+    o
+}
+
+const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1000px;color:#222;line-height:1.4}\
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.85em}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
+th:first-child,td:first-child{text-align:left}th{background:#eee}td.in{background:#d9f0d3}td.out{background:#f8c9c4}\
+td.free{background:#f4f4f4}td.none{color:#888}img{max-width:100%;border:1px solid #ddd;margin:.3em 0}\
+details{margin:.4em 0}summary{cursor:pointer;font-weight:bold}.legend span{padding:0 .5em;margin-right:.5em}\
+li.fail{color:#a50f15}.figs{display:grid;grid-template-columns:1fr 1fr;gap:.5em}";
+
+fn row_of<'a>(rows: &'a [Row], scenario: &str, case: Case, speed: f64) -> Option<&'a Row> {
+    rows.iter()
+        .find(|r| r.scenario == scenario && r.case == case.name() && r.speed_kmh == speed)
+}
+
+/// A model-against-paper cell, coloured by its tolerance.
+fn cell(model: Option<f64>, paper: f64, tolerance: Option<f64>) -> String {
+    let Some(m) = model else {
+        return format!("<td class=\"none\">not run / {paper}</td>");
+    };
+    let class = match tolerance {
+        Some(t) if (m / paper - 1.0).abs() <= t => "in",
+        Some(_) => "out",
+        None => "free",
+    };
+    format!(
+        "<td class=\"{class}\">{} / {paper} ({})</td>",
+        sig4(m),
+        relative_error(m, paper).replace(' ', "&nbsp;")
+    )
+}
+
+fn speed_header(first: &str) -> String {
+    let mut s = format!("<tr><th>{first}</th>");
+    for v in TABLE2_SPEEDS {
+        s.push_str(&format!("<th>{v} km/h</th>"));
+    }
+    s.push_str("</tr>");
+    s
+}
+
+fn table2(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "<h2>Full frontal impact against the paper's Table 2</h2>\
+         <p class=\"legend\">Each cell: model / paper (relative error). \
+         <span class=\"in\" style=\"background:#d9f0d3\">inside its tolerance</span>\
+         <span style=\"background:#f8c9c4\">outside</span>\
+         <span style=\"background:#f4f4f4\">no tolerance</span> \
+         (deformation and deceleration 3 %, maximum pitch 10 %, pitch acceleration 10 % for free rolling).</p>",
+    );
+    for (title, idx, paper) in TABLE2 {
+        s.push_str(&format!(
+            "<h3>{}</h3><table>{}",
+            escape(title),
+            speed_header("case")
+        ));
+        for (ci, case) in Case::ALL.into_iter().enumerate() {
+            s.push_str(&format!("<tr><td>{}</td>", escape(case.label())));
+            for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+                let m = row_of(rows, "full", case, v).map(|r| r.values[idx]);
+                s.push_str(&cell(m, paper[ci][si], checks::tolerance(case, idx)));
+            }
+            s.push_str("</tr>");
+        }
+        s.push_str("</table>");
+    }
+    s
+}
+
+fn offset_row(rows: &[Row]) -> String {
+    if !rows
+        .iter()
+        .any(|r| r.scenario == "offset" && r.case == Case::FreeRolling.name())
+    {
+        return String::new();
+    }
+    let mut s = String::from(
+        "<h2>Offset frontal impact, free rolling, against the paper's Table 3</h2>\
+         <p>Left side impacted; the deformation is the impacted side's (crash-model.md section 10). \
+         Tolerances: deformation and deceleration 3 %, the others 10 %.</p><table>",
+    );
+    s.push_str(&speed_header("metric"));
+    for (title, idx, paper, tol) in OFFSET_FREE_ROLLING {
+        s.push_str(&format!("<tr><td>{}</td>", escape(title)));
+        for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+            let m = row_of(rows, "offset", Case::FreeRolling, v).map(|r| r.values[idx]);
+            s.push_str(&cell(m, paper[si], Some(tol)));
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</table>");
+    s
+}
+
+fn misses(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
+    if checked == 0 {
+        return;
+    }
+    s.push_str(&format!(
+        "<p>{}: <b>{} of {checked} cells inside</b>.</p>",
+        escape(title),
+        checked - misses.len()
+    ));
+    if misses.is_empty() {
+        return;
+    }
+    s.push_str("<ul>");
+    for m in misses {
+        s.push_str(&format!(
+            "<li class=\"fail\">outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)</li>",
+            escape(m.case.label()),
+            escape(m.metric),
+            m.speed_kmh,
+            m.model,
+            m.paper,
+            100.0 * m.error()
+        ));
+    }
+    s.push_str("</ul>");
+}
+
+fn ordering_items(s: &mut String, list: &[checks::Ordering]) {
+    for o in list {
+        s.push_str(&format!(
+            "<li{}>{} {} {} km/h, {} ({:.4}, {:.4}, {:.4}, {:.4})</li>",
+            if o.holds { "" } else { " class=\"fail\"" },
+            if o.holds { "holds:" } else { "fails:" },
+            o.scenario,
+            o.speed_kmh,
+            escape(o.rule),
+            o.values[0],
+            o.values[1],
+            o.values[2],
+            o.values[3]
+        ));
+    }
+}
+
+fn checks_section(rows: &[Row]) -> String {
+    let ord = checks::orderings(rows);
+    let mut s = String::from("<h2>Checks</h2>");
+    if !ord.is_empty() {
+        let held = ord.iter().filter(|o| o.holds).count();
+        s.push_str(&format!(
+            "<p>Orderings of crash-model.md section 7 (values: free rolling, ABS, anti-pitch, under-pitch): \
+             <b>{held} of {} hold</b>.</p>",
+            ord.len()
+        ));
+        // the failing ones in view, all of them one click away
+        let failing: Vec<_> = ord.iter().filter(|o| !o.holds).cloned().collect();
+        for (list, title) in [
+            (&failing, None),
+            (&ord, Some("every ordering with its values")),
+        ] {
+            if list.is_empty() {
+                continue;
+            }
+            if let Some(t) = title {
+                s.push_str(&format!("<details><summary>{t}</summary>"));
+            }
+            s.push_str("<ul>");
+            ordering_items(&mut s, list);
+            s.push_str("</ul>");
+            if title.is_some() {
+                s.push_str("</details>");
+            }
+        }
+    }
+    let (m, n) = checks::table2_misses(rows, &[Case::FreeRolling]);
+    misses(&mut s, "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %)", &m, n);
+    let (m, n) = checks::table2_misses(rows, &[Case::Abs, Case::AntiPitch, Case::UnderPitch]);
+    misses(&mut s, "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %", &m, n);
+    s
+}
+
+fn problems(failures: &[String], runs: &[RunResult]) -> String {
+    let mut s = String::new();
+    if !failures.is_empty() {
+        s.push_str("<h2>Failed runs</h2><ul>");
+        for f in failures {
+            s.push_str(&format!("<li class=\"fail\">{}</li>", escape(f)));
+        }
+        s.push_str("</ul>");
+    }
+    let off: Vec<&RunResult> = runs
+        .iter()
+        .filter(|r| (r.impact_speed - r.speed_kmh / 3.6).abs() >= SPEED_REQUIRED)
+        .collect();
+    if !off.is_empty() {
+        s.push_str(&format!(
+            "<h2>Runs outside the impact-speed requirement ({SPEED_REQUIRED} m/s)</h2><ul>"
+        ));
+        for r in off {
+            s.push_str(&format!(
+                "<li>{} {} {} km/h: impact speed {:+.2e} m/s off</li>",
+                r.scenario.name(),
+                r.case.name(),
+                r.speed_kmh,
+                r.impact_speed - r.speed_kmh / 3.6
+            ));
+        }
+        s.push_str("</ul>");
+    }
+    s
+}
+
+fn impact_conditions(runs: &[RunResult]) -> String {
+    let mut s = String::from(
+        "<h2>Impact conditions of every run</h2><table><tr><th>scenario</th><th>case</th><th>speed (km/h)</th>\
+         <th>v0 (m/s)</th><th>d0 (m)</th><th>impact time (s)</th><th>impact speed error (m/s)</th><th>end (s)</th><th>at rest</th></tr>",
+    );
+    for r in runs {
+        s.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.6}</td><td>{:+.1e}</td><td>{:.3}</td><td>{}</td></tr>",
+            r.scenario.name(),
+            r.case.name(),
+            r.speed_kmh,
+            r.solution.v0,
+            r.solution.d0,
+            r.impact_time,
+            r.impact_speed - r.speed_kmh / 3.6,
+            r.end_time,
+            if r.came_to_rest { "yes" } else { "no (time limit)" }
+        ));
+    }
+    s.push_str("</table>");
+    s
+}
+
+/// Speeds the study ran, ascending.
+fn speeds(runs: &[RunResult]) -> Vec<f64> {
+    let mut v: Vec<f64> = runs.iter().map(|r| r.speed_kmh).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// One collapsible section per speed (70 km/h, the paper's figures, or
+/// the first speed open), then the figures over the speeds.
+fn figures_section(figures: &[String], runs: &[RunResult]) -> String {
+    if figures.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("<h2>Figures</h2>");
+    let speeds = speeds(runs);
+    let open = if speeds.contains(&70.0) {
+        70.0
+    } else {
+        speeds.first().copied().unwrap_or(0.0)
+    };
+    for v in &speeds {
+        let suffix = format!("_{v}kmh.png");
+        let at: Vec<&String> = figures.iter().filter(|f| f.ends_with(&suffix)).collect();
+        if at.is_empty() {
+            continue;
+        }
+        s.push_str(&format!(
+            "<details{}><summary>{v} km/h: the four cases ({} figures)</summary><div class=\"figs\">",
+            if *v == open { " open" } else { "" },
+            at.len()
+        ));
+        for f in at {
+            s.push_str(&format!(
+                "<img src=\"{0}\" alt=\"{0}\" loading=\"lazy\">",
+                escape(f)
+            ));
+        }
+        s.push_str("</div></details>");
+    }
+    let sweeps: Vec<&String> = figures
+        .iter()
+        .filter(|f| f.ends_with("_speeds.png"))
+        .collect();
+    if !sweeps.is_empty() {
+        s.push_str(
+            "<details open><summary>ABS + under-pitch at every speed</summary><div class=\"figs\">",
+        );
+        for f in sweeps {
+            s.push_str(&format!(
+                "<img src=\"{0}\" alt=\"{0}\" loading=\"lazy\">",
+                escape(f)
+            ));
+        }
+        s.push_str("</div></details>");
+    }
+    s
+}
+
+/// The animation of every run; the ABS + under-pitch run at 70 km/h (else
+/// the first) of each scenario open.
+fn animations_section(animations: &[String]) -> String {
+    if animations.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "<h2>Animations</h2><p>Each run from the VDCS trigger until it is at rest, drawn from its history at the \
+         plant's geometry; the crash window (20 ms before to 300 ms after the impact) plays 20 times slower. \
+         One animation alone: <code>study --animate full,under_pitch,70</code>.</p>",
+    );
+    for scenario in Scenario::ALL {
+        let prefix = format!("animations/{}_", scenario.name());
+        let of: Vec<&String> = animations
+            .iter()
+            .filter(|a| a.starts_with(&prefix))
+            .collect();
+        let open = of
+            .iter()
+            .position(|a| a.ends_with("under_pitch_70kmh.svg"))
+            .unwrap_or(0);
+        for (i, a) in of.iter().enumerate() {
+            let name = a
+                .trim_start_matches("animations/")
+                .trim_end_matches(".svg")
+                .replace('_', " ");
+            s.push_str(&format!(
+                "<details{}><summary>{}</summary><img src=\"{}\" alt=\"animation {1}\" loading=\"lazy\"></details>",
+                if i == open { " open" } else { "" },
+                escape(&name),
+                escape(a),
+            ));
+        }
+    }
+    s
+}
+
+/// Where the study's provenance (command line, overrides, FMUs with GUID
+/// and hash, commit, date) goes: `provenance` is that block already
+/// rendered as HTML; without it the page says it was not recorded.
+pub fn provenance_section(provenance: Option<&str>) -> String {
+    match provenance {
+        Some(block) => format!("<h2>Provenance</h2>{block}"),
+        None => "<h2>Provenance</h2><p>Not recorded by this version of the study.</p>".to_string(),
+    }
+}
+
+/// The page.
+pub fn page(p: &Page, provenance: Option<&str>) -> String {
+    let mut s = format!(
+        "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Study results: vdcs_crash</title>\
+         <style>{STYLE}</style></head><body><h1>Study results</h1>\
+         <p>{} runs, co-simulations of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
+         communication step {} ms); the impact speed is the speed at first contact at t = 1.5 s after the VDCS \
+         trigger. Wall time of the study: {:.1} s. The same results as <a href=\"report.md\">report.md</a>, \
+         <a href=\"study.csv\">study.csv</a> and <a href=\"runs.csv\">runs.csv</a>.</p>",
+        p.runs.len(),
+        p.step * 1e3,
+        p.wall_time_s
+    );
+    s.push_str(&provenance_section(provenance));
+    s.push_str(&table2(p.rows));
+    s.push_str(&offset_row(p.rows));
+    s.push_str(&checks_section(p.rows));
+    s.push_str(&problems(p.failures, p.runs));
+    s.push_str(&animations_section(p.animations));
+    s.push_str(&figures_section(p.figures, p.runs));
+    s.push_str(&impact_conditions(p.runs));
+    s.push_str("</body></html>\n");
+    s
+}
+
+/// Four significant digits, like the paper's tables.
+fn sig4(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}
