@@ -1,6 +1,7 @@
 //! The paper's study through the FMUs (see README): runs every scenario,
 //! case and impact speed as a co-simulation of the packed FMUs and writes
-//! results/ (study.csv, runs.csv, report.md, histories/, figures/, ssp/).
+//! results/ (study.csv, runs.csv, report.md, index.html, histories/,
+//! figures/, animations/, ssp/).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -27,10 +28,47 @@ const USAGE: &str = "usage: study [options]
                           (components: plant, abs, suspension); unmapped inputs couple by equal names
   --set COMP.VAR=VALUE    set a parameter of one of the FMUs on every run that has it, last
                           (components: plant, abs, suspension), e.g. --set abs.standstill_torque=2500
-  --no-figures, --no-ssp  skip those outputs";
+  --no-figures, --no-ssp, --no-animations   skip those outputs (index.html is always written)
+  --animate SCENARIO,CASE,SPEED   run only this run and write only its animation,
+                          OUT/animations/<scenario>_<case>_<speed>kmh.svg (repeatable),
+                          e.g. --animate full,under_pitch,70";
 
 fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
     s.split(',').map(|x| f(x.trim())).collect()
+}
+
+/// `scenario,case,speed` of `--animate`.
+fn parse_job(s: &str) -> Result<study::Job, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [scenario, case, speed] = parts[..] else {
+        return Err(format!(
+            "--animate {s:?}: expected SCENARIO,CASE,SPEED (e.g. full,under_pitch,70)"
+        ));
+    };
+    let speed_kmh = speed
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .ok_or_else(|| {
+            format!("--animate {s:?}: the speed {speed:?} is not a positive number of km/h")
+        })?;
+    Ok(study::Job {
+        scenario: Scenario::parse(scenario)?,
+        case: Case::parse(case)?,
+        speed_kmh,
+    })
+}
+
+/// `--animate`: the selected runs and their animations only.
+fn animate_only(fmus: &FmuSet, cfg: &StudyConfig, jobs: &[study::Job]) -> Result<(), String> {
+    let mut runs = Vec::new();
+    for r in study::run_jobs(fmus, jobs, &cfg.settings, cfg.threads, &|l| println!("{l}")) {
+        runs.push(r.map_err(|e| e.to_string())?);
+    }
+    for f in study::animation::write_animations(&cfg.out.join("animations"), fmus, &runs)? {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
 }
 
 /// `comp.var=value` of `--set`.
@@ -81,6 +119,7 @@ fn real_main() -> Result<(), String> {
     let mut mapping: Option<PathBuf> = None;
     let mut role = Role::Abs;
     let mut overrides = Vec::new();
+    let mut animate = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || {
@@ -115,6 +154,8 @@ fn real_main() -> Result<(), String> {
             "--set" => overrides.push(parse_override(&val()?)?),
             "--no-figures" => cfg.figures = false,
             "--no-ssp" => cfg.ssp = false,
+            "--no-animations" => cfg.animations = false,
+            "--animate" => animate.push(parse_job(&val()?)?),
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -155,6 +196,9 @@ fn real_main() -> Result<(), String> {
     fmus.set_overrides(overrides)
         .map_err(|e| format!("--set {e}"))?;
     std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
+    if !animate.is_empty() {
+        return animate_only(&fmus, &cfg, &animate);
+    }
     let n = cfg.jobs().len();
     println!(
         "study: {n} runs, communication step {} ms, {} threads, output in {}",

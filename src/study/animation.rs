@@ -295,7 +295,7 @@ pub fn frame_times(impact: f64, end: f64) -> Vec<f64> {
         out.push(end);
     }
     let last = *out.last().unwrap_or(&end);
-    out.extend(std::iter::repeat(last).take((HOLD / FRAME).round() as usize));
+    out.extend(std::iter::repeat_n(last, (HOLD / FRAME).round() as usize));
     out
 }
 
@@ -411,14 +411,22 @@ impl Frames<'_> {
     }
 }
 
+/// World x of the front end of rail `i` (uR, uL, lR, lL) as drawn: on
+/// the barrier plane (or, for a rail loaded through the bumper part, at
+/// that part's end) while the rail is being crushed.
+pub fn rail_front(p: &Pose, g: &Geometry, i: usize) -> f64 {
+    let (xr, _) = world_side(p, g, g.rail_x, g.rail_y()[i], g.rail_z()[i]);
+    xr + (g.l_front() - g.rail_x) - p.rail[i]
+}
+
 /// Rails: horizontal (the springs stay horizontal, as in the paper) from
 /// their back end, fixed in the body la behind the face, to the front,
 /// which lies on the barrier while the rail is crushed.
 fn side_rail(out: &mut String, fr: &Frames, g: &Geometry, i: usize, near: bool) {
     let (ry, rz) = (g.rail_y()[i], g.rail_z()[i]);
     let ends = |p: &Pose| {
-        let (xr, zr) = world_side(p, g, g.rail_x, ry, rz);
-        let front = xr + (g.l_front() - g.rail_x) - p.rail[i];
+        let (_, zr) = world_side(p, g, g.rail_x, ry, rz);
+        let front = rail_front(p, g, i);
         let len = (g.la - p.rail[i]).max(0.02);
         (front - len, len, zr)
     };
@@ -439,7 +447,7 @@ fn side_rail(out: &mut String, fr: &Frames, g: &Geometry, i: usize, near: bool) 
 
 fn side_wheel(out: &mut String, fr: &Frames, g: &Geometry, k: usize, near: bool) {
     let bx = if k < 2 { g.lf } else { -g.lr };
-    let by = if k % 2 == 0 { -g.bo } else { g.bi };
+    let by = if k.is_multiple_of(2) { -g.bo } else { g.bi };
     let centre = |p: &Pose| {
         let (x, _) = world_side(p, g, bx, by, g.rw - g.h);
         format!("{},{}", f1(x * S), f1(GROUND - (g.rw + p.lift[k]) * S))
@@ -772,9 +780,9 @@ pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
         top_view(&mut s, &fr, g, r.impact_time);
     }
     caption(&mut s, &fr, SIDE_H + top_h, r.impact_time, g.offset, g.la);
-    let _ = write!(
+    let _ = writeln!(
         s,
-        "<text x=\"8\" y=\"{}\" fill=\"#555\" font-size=\"11\">{} {} {} km/h; geometry from the plant: lf {} m, lr {} m, lb {} m, la {} m, h {} m, e1 {} m, e2 {} m, rw {} m{}</text></svg>\n",
+        "<text x=\"8\" y=\"{}\" fill=\"#555\" font-size=\"11\">{} {} {} km/h; geometry from the plant: lf {} m, lr {} m, lb {} m, la {} m, h {} m, e1 {} m, e2 {} m, rw {} m{}</text></svg>",
         height - 8.0,
         r.scenario.name(),
         r.case.name(),
@@ -826,4 +834,140 @@ pub fn write_animations(
         files.push(p);
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn geometry(offset: bool) -> Geometry {
+        let d = crate::physics::params::VehicleParams::default();
+        let get = |n: &str| -> Option<f64> {
+            Some(match n {
+                "lf" => d.lf,
+                "lr" => d.lr,
+                "lb" => d.lb,
+                "la" => d.la,
+                "h" => d.h,
+                "e1" => d.e1,
+                "e2" => d.e2,
+                "rail_x" => d.rail_x,
+                "rw" => d.rw,
+                "bi" => d.bi,
+                "bo" => d.bo,
+                "ai" => d.ai,
+                "ao" => d.ao,
+                "lo" => d.lo,
+                "m" => d.m,
+                "ks_f" => d.ks_f,
+                "ks_r" => d.ks_r,
+                "offset_side" => 1.0,
+                _ => return None,
+            })
+        };
+        Geometry::from_lookup(&get, offset).unwrap()
+    }
+
+    /// A history with every column `poses` reads, from a function of time.
+    fn history(n: usize, h: f64, f: impl Fn(&str, f64) -> f64) -> History {
+        let mut columns = vec!["time_s".to_string()];
+        for (c, _, _) in sig::HISTORY.iter().chain(sig::DRAWN) {
+            columns.push(c.to_string());
+        }
+        let rows = (0..n)
+            .map(|k| {
+                let t = k as f64 * h;
+                let mut r = vec![t];
+                r.extend(columns[1..].iter().map(|c| f(c, t)));
+                r
+            })
+            .collect();
+        History {
+            columns,
+            rows,
+            in_memory_only: sig::DRAWN.len(),
+        }
+    }
+
+    #[test]
+    fn frames_are_equally_spaced_in_playback_with_the_crash_slowed_down() {
+        let t = frame_times(1.5, 3.0);
+        let hold = (HOLD / FRAME).round() as usize;
+        let moving = &t[..t.len() - hold];
+        assert_eq!(moving[0], 0.0);
+        assert_eq!(*moving.last().unwrap(), 3.0);
+        assert!(moving.windows(2).all(|w| w[1] > w[0]));
+        // real time before and after, 20x slower in the crash window
+        let dt = |at: f64| {
+            let i = moving.partition_point(|&x| x < at);
+            moving[i + 1] - moving[i]
+        };
+        assert!((dt(0.5) - FRAME).abs() < 1e-12);
+        assert!((dt(1.6) - FRAME / SLOW_MOTION).abs() < 1e-12);
+        assert!((dt(2.5) - FRAME).abs() < 1e-12);
+        // playback: 1.48 s + 0.32 s * 20 + 1.2 s, then the hold
+        let playback = 1.48 + 0.32 * SLOW_MOTION + 1.2;
+        assert_eq!(moving.len(), (playback / FRAME).floor() as usize + 2);
+        assert!(t[t.len() - hold..].iter().all(|&x| x == 3.0));
+        // no impact: real time throughout
+        let t = frame_times(-1.0, 1.0);
+        assert!((t[1] - t[0] - FRAME).abs() < 1e-12);
+    }
+
+    #[test]
+    fn poses_integrate_the_lateral_speed_and_keep_the_rails_deformed() {
+        let g = geometry(true);
+        // lateral speed 2 m/s from t = 1 s; the uR rail crushes to 0.3 m at
+        // t = 1.5 s and springs back (the current crush falls to 0)
+        let h = history(3001, 1e-3, |c, t| match c {
+            "cg_lateral_speed_m_s" if t >= 1.0 => 2.0,
+            "rail_crush_uR_m" => (0.3 - (t - 1.5).abs()).max(0.0),
+            "tyre_load_rR_N" => 0.0,
+            "tyre_load_fR_N" | "tyre_load_fL_N" | "tyre_load_rL_N" => 3000.0,
+            "susp_defl_rR_m" => -0.5,
+            _ => 0.0,
+        });
+        let p = poses(&h, &g).unwrap();
+        let last = p.last().unwrap();
+        assert!((last.y - 2.0 * 2.0).abs() < 2e-3, "{}", last.y);
+        assert!((p[1500].rail[0] - 0.3).abs() < 1e-12);
+        assert_eq!(last.rail[0], p[1500].rail[0]);
+        assert_eq!(last.rail[1], 0.0);
+        // the unloaded rear wheel hangs at the free length of its spring
+        let l = g.lf + g.lr;
+        let free = g.m * G * g.lf / (2.0 * l) / g.ks_r;
+        assert!((last.lift[2] - (0.5 - free)).abs() < 1e-12);
+        assert_eq!(last.lift[0], 0.0);
+    }
+
+    #[test]
+    fn a_missing_column_or_parameter_is_named() {
+        let mut h = history(3, 1e-3, |_, _| 0.0);
+        let i = h.columns.iter().position(|c| c == "cg_x_m").unwrap();
+        h.columns[i] = "other".into();
+        let e = poses(&h, &geometry(false)).unwrap_err();
+        assert!(e.contains("no column cg_x_m"), "{e}");
+        let e = Geometry::from_lookup(&|n: &str| (n != "lb").then_some(1.0), false).unwrap_err();
+        assert!(e.contains("\"lb\""), "{e}");
+        let e = Geometry::from_lookup(&|n: &str| Some(if n == "h" { -1.0 } else { 1.0 }), false)
+            .unwrap_err();
+        assert!(e.contains("h = -1"), "{e}");
+    }
+
+    #[test]
+    fn the_outline_and_the_barrier_edge_follow_the_parameters() {
+        let g = geometry(true);
+        let o = side_outline(&g);
+        let front = o.iter().map(|p| p.0).fold(f64::MIN, f64::max);
+        let rear = o.iter().map(|p| p.0).fold(f64::MAX, f64::min);
+        assert_eq!(front, g.lf + g.lb);
+        assert_eq!(rear, -(g.lr + REAR_OVERHANG));
+        // the edge lies ai inside the impacted (left) rails
+        assert!((g.y_pivot() - (0.5 * (g.ai + g.ao) - g.ai)).abs() < 1e-12);
+        let right = Geometry {
+            side: -1.0,
+            ..g.clone()
+        };
+        assert_eq!(right.y_pivot(), -g.y_pivot());
+    }
 }

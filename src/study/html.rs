@@ -443,3 +443,98 @@ fn sig4(x: f64) -> String {
     let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
     format!("{x:.digits$}")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(scenario: &'static str, case: Case, speed_kmh: f64, values: [f64; 7]) -> Row {
+        Row {
+            scenario,
+            case: case.name(),
+            speed_kmh,
+            values,
+        }
+    }
+
+    #[test]
+    fn cells_are_coloured_by_their_tolerance() {
+        assert!(cell(Some(1.029), 1.0, Some(0.03)).starts_with("<td class=\"in\">"));
+        assert!(cell(Some(0.969), 1.0, Some(0.03)).starts_with("<td class=\"out\">"));
+        assert!(cell(Some(2.0), 1.0, None).starts_with("<td class=\"free\">"));
+        assert_eq!(
+            cell(None, 0.25, Some(0.03)),
+            "<td class=\"none\">not run / 0.25</td>"
+        );
+        assert!(cell(Some(0.8481), 0.8397, Some(0.03)).contains("0.8481 / 0.8397 (+1.0&nbsp;%)"));
+    }
+
+    #[test]
+    fn the_page_shows_the_tables_checks_figures_and_animations_of_the_runs() {
+        // ABS 70 km/h: deformation inside, deceleration outside (-5 %),
+        // pitch acceleration without tolerance
+        let rows = vec![
+            row(
+                "full",
+                Case::Abs,
+                70.0,
+                [0.8397, 35.7414 * 0.95, 20.5462, 9999.0, 0.0, 0.0, 0.0],
+            ),
+            row(
+                "offset",
+                Case::FreeRolling,
+                70.0,
+                [
+                    1.0588,
+                    25.9726,
+                    12.2006,
+                    1412.79,
+                    106.3904 * 1.2,
+                    0.0,
+                    2514.02,
+                ],
+            ),
+        ];
+        let figures = vec![
+            "figures/full_pitch_70kmh.png".to_string(),
+            "figures/full_pitch_25kmh.png".to_string(),
+            "figures/full_pitch_under_pitch_speeds.png".to_string(),
+        ];
+        let animations = vec!["animations/full_abs_70kmh.svg".to_string()];
+        let failures = vec!["offset abs 85 km/h: <boom>".to_string()];
+        let p = Page {
+            rows: &rows,
+            runs: &[],
+            failures: &failures,
+            figures: &figures,
+            animations: &animations,
+            step: 1e-3,
+            wall_time_s: 2.0,
+        };
+        let html = page(&p, None);
+        assert!(html.contains("<td class=\"in\">0.8397 / 0.8397"), "{html}");
+        assert!(html.contains("<td class=\"out\">33.95 / 35.7414 (-5.0&nbsp;%)"));
+        assert!(html.contains("<td class=\"free\">9999 / 3275.938"));
+        assert!(html.contains("<td class=\"out\">127.7 / 106.3904 (+20.0&nbsp;%)"));
+        assert!(html.contains("outside: ABS max deceleration (g), 70 km/h"));
+        assert!(html.contains("<li class=\"fail\">offset abs 85 km/h: &lt;boom&gt;</li>"));
+        assert!(html.contains("<h2>Provenance</h2><p>Not recorded"));
+        assert!(
+            page(&p, Some("<p>commit abc</p>")).contains("<h2>Provenance</h2><p>commit abc</p>")
+        );
+        // no run at 25 km/h: its figure is not listed in a speed section
+        // (there is none), the speed sweep is
+        assert!(html.contains("src=\"figures/full_pitch_under_pitch_speeds.png\""));
+        assert!(html.contains("src=\"animations/full_abs_70kmh.svg\""));
+        assert_eq!(html.matches("<img ").count(), 2);
+        assert!(!html.contains("<script"));
+    }
+
+    #[test]
+    fn text_is_escaped() {
+        assert_eq!(
+            escape("a<b & \"c\" 'd'>"),
+            "a&lt;b &amp; &quot;c&quot; &#39;d&#39;&gt;"
+        );
+    }
+}

@@ -36,7 +36,7 @@ pub struct StudyConfig {
     pub out: PathBuf,
     pub figures: bool,
     pub ssp: bool,
-    /// An animated SVG of every run (animations/) and the HTML page.
+    /// An animated SVG of every run (animations/), shown in index.html.
     pub animations: bool,
 }
 
@@ -255,7 +255,7 @@ pub fn run_study(
         &report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s),
         &mut files,
     )?;
-    if cfg.animations {
+    {
         let relative = |v: &[PathBuf]| -> Vec<String> {
             v.iter()
                 .filter_map(|p| p.strip_prefix(&cfg.out).ok())
