@@ -78,12 +78,14 @@ pub fn escape(s: &str) -> String {
     o
 }
 
-const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1000px;color:#222;line-height:1.4}\
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.85em}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
+const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1060px;padding:0 1em;color:#222;line-height:1.4}\
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.74em}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
 th:first-child,td:first-child{text-align:left}th{background:#eee}td.in{background:#d9f0d3}td.out{background:#f8c9c4}\
 td.free{background:#f4f4f4}td.none{color:#888}img{max-width:100%;border:1px solid #ddd;margin:.3em 0}\
 details{margin:.4em 0}summary{cursor:pointer;font-weight:bold}.legend span{padding:0 .5em;margin-right:.5em}\
-li.fail{color:#a50f15}.figs{display:grid;grid-template-columns:1fr 1fr;gap:.5em}";
+li.fail{color:#a50f15}.figs{display:grid;grid-template-columns:1fr 1fr;gap:.5em}\
+.anims input{display:none}.anims label{cursor:pointer;padding:0 .4em;text-decoration:underline}\
+.panels figure{display:none;margin:0}figcaption{font-size:.75em;color:#666}";
 
 fn row_of<'a>(rows: &'a [Row], scenario: &str, case: Case, speed: f64) -> Option<&'a Row> {
     rows.iter()
@@ -363,8 +365,10 @@ fn figures_section(figures: &[String], runs: &[RunResult]) -> String {
     s
 }
 
-/// The animation of every run; the ABS + under-pitch run at 70 km/h (else
-/// the first) of each scenario open.
+/// The animation of every run: per scenario a table of cases and speeds
+/// whose cells pick the one animation shown (radio buttons and CSS, no
+/// script; the hidden ones are lazy and not loaded); the ABS + under-pitch
+/// run at 70 km/h, else the first, shown to begin with.
 fn animations_section(animations: &[String]) -> String {
     if animations.is_empty() {
         return String::new();
@@ -372,32 +376,96 @@ fn animations_section(animations: &[String]) -> String {
     let mut s = String::from(
         "<h2>Animations</h2><p>Each run from the VDCS trigger until it is at rest, drawn from its history at the \
          plant's geometry; the crash window (20 ms before to 300 ms after the impact) plays 20 times slower. \
-         One animation alone: <code>study --animate full,under_pitch,70</code>.</p>",
+         Pick a run in the table. One animation alone: <code>study --animate full,under_pitch,70</code>.</p>",
     );
+    let mut css = String::new();
     for scenario in Scenario::ALL {
-        let prefix = format!("animations/{}_", scenario.name());
-        let of: Vec<&String> = animations
+        let of: Vec<(usize, &String)> = animations
             .iter()
-            .filter(|a| a.starts_with(&prefix))
+            .enumerate()
+            .filter(|(_, a)| a.starts_with(&format!("animations/{}_", scenario.name())))
             .collect();
-        let open = of
+        if of.is_empty() {
+            continue;
+        }
+        let shown = of
             .iter()
-            .position(|a| a.ends_with("under_pitch_70kmh.svg"))
+            .position(|(_, a)| a.ends_with("under_pitch_70kmh.svg"))
             .unwrap_or(0);
-        for (i, a) in of.iter().enumerate() {
-            let name = a
-                .trim_start_matches("animations/")
-                .trim_end_matches(".svg")
-                .replace('_', " ");
+        let group = scenario.name();
+        s.push_str(&format!(
+            "<div class=\"anims\"><h3>{} impact</h3>",
+            escape(scenario_title(scenario))
+        ));
+        for (k, (i, _)) in of.iter().enumerate() {
             s.push_str(&format!(
-                "<details{}><summary>{}</summary><img src=\"{}\" alt=\"animation {1}\" loading=\"lazy\"></details>",
-                if i == open { " open" } else { "" },
-                escape(&name),
-                escape(a),
+                "<input type=\"radio\" name=\"{group}\" id=\"anim-{i}\"{}>",
+                if k == shown { " checked" } else { "" }
+            ));
+            css.push_str(&format!(
+                "#anim-{i}:checked~.panels .p-{i}{{display:block}}#anim-{i}:checked~table label[for=anim-{i}]{{background:#08519c;color:#fff}}"
             ));
         }
+        s.push_str(&pick_table(&of, scenario));
+        s.push_str("<div class=\"panels\">");
+        for (i, a) in &of {
+            s.push_str(&format!(
+                "<figure class=\"p-{i}\"><img src=\"{0}\" alt=\"animation {0}\" loading=\"lazy\"><figcaption>{0}</figcaption></figure>",
+                escape(a)
+            ));
+        }
+        s.push_str("</div></div>");
     }
+    format!("<style>{css}</style>{s}")
+}
+
+/// Rows: cases; columns: speeds; a cell is the label of its run's button.
+fn pick_table(of: &[(usize, &String)], scenario: Scenario) -> String {
+    let mut speeds: Vec<f64> = Vec::new();
+    let mut cells: Vec<(Case, f64, usize)> = Vec::new();
+    for (i, a) in of {
+        let stem = a.trim_start_matches(&format!("animations/{}_", scenario.name()));
+        let Some((case, speed)) = stem.trim_end_matches("kmh.svg").rsplit_once('_') else {
+            continue;
+        };
+        let (Ok(case), Ok(speed)) = (Case::parse(case), speed.parse::<f64>()) else {
+            continue;
+        };
+        if !speeds.contains(&speed) {
+            speeds.push(speed);
+        }
+        cells.push((case, speed, *i));
+    }
+    speeds.sort_by(f64::total_cmp);
+    let mut s = String::from("<table><tr><th>case</th>");
+    for v in &speeds {
+        s.push_str(&format!("<th>{v} km/h</th>"));
+    }
+    s.push_str("</tr>");
+    for case in Case::ALL {
+        if !cells.iter().any(|c| c.0 == case) {
+            continue;
+        }
+        s.push_str(&format!("<tr><td>{}</td>", escape(case.label())));
+        for v in &speeds {
+            match cells.iter().find(|c| c.0 == case && c.1 == *v) {
+                Some((_, _, i)) => {
+                    s.push_str(&format!("<td><label for=\"anim-{i}\">{v}</label></td>"))
+                }
+                None => s.push_str("<td></td>"),
+            }
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</table>");
     s
+}
+
+fn scenario_title(s: Scenario) -> &'static str {
+    match s {
+        Scenario::Full => "Full frontal",
+        Scenario::Offset => "Offset frontal",
+    }
 }
 
 /// Where the study's provenance (command line, overrides, FMUs with GUID
@@ -423,14 +491,15 @@ pub fn page(p: &Page, provenance: Option<&str>) -> String {
         p.step * 1e3,
         p.wall_time_s
     );
-    s.push_str(&provenance_section(provenance));
+    // look before reading: the animations first
+    s.push_str(&problems(p.failures, p.runs));
+    s.push_str(&animations_section(p.animations));
     s.push_str(&table2(p.rows));
     s.push_str(&offset_row(p.rows));
     s.push_str(&checks_section(p.rows));
-    s.push_str(&problems(p.failures, p.runs));
-    s.push_str(&animations_section(p.animations));
     s.push_str(&figures_section(p.figures, p.runs));
     s.push_str(&impact_conditions(p.runs));
+    s.push_str(&provenance_section(provenance));
     s.push_str("</body></html>\n");
     s
 }
@@ -500,7 +569,10 @@ mod tests {
             "figures/full_pitch_25kmh.png".to_string(),
             "figures/full_pitch_under_pitch_speeds.png".to_string(),
         ];
-        let animations = vec!["animations/full_abs_70kmh.svg".to_string()];
+        let animations = vec![
+            "animations/full_abs_70kmh.svg".to_string(),
+            "animations/full_under_pitch_70kmh.svg".to_string(),
+        ];
         let failures = vec!["offset abs 85 km/h: <boom>".to_string()];
         let p = Page {
             rows: &rows,
@@ -526,7 +598,10 @@ mod tests {
         // (there is none), the speed sweep is
         assert!(html.contains("src=\"figures/full_pitch_under_pitch_speeds.png\""));
         assert!(html.contains("src=\"animations/full_abs_70kmh.svg\""));
-        assert_eq!(html.matches("<img ").count(), 2);
+        assert_eq!(html.matches("<img ").count(), 3);
+        // under-pitch at 70 km/h is the one shown first; each run has its cell
+        assert!(html.contains("id=\"anim-1\" checked>"));
+        assert!(html.contains("<tr><td>ABS</td><td><label for=\"anim-0\">70</label></td></tr>"));
         assert!(!html.contains("<script"));
     }
 
