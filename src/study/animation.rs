@@ -339,6 +339,16 @@ fn f1(x: f64) -> String {
     }
 }
 
+/// One decimal, without a sign on what rounds to zero.
+fn d1(x: f64) -> String {
+    let s = format!("{x:.1}");
+    if s == "-0.0" {
+        "0.0".into()
+    } else {
+        s
+    }
+}
+
 /// A SMIL animation of one attribute over the frames, looping.
 fn animate(attr: &str, values: &[String], dur: f64) -> String {
     format!(
@@ -724,14 +734,14 @@ fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool,
         };
         let _ = write!(
             out,
-            "<text x=\"8\" y=\"{}\">t = {:.3} s{rel}{}: {:.1} km/h, deformation {:.3} m, {:.1} g, pitch {:.1} deg{yaw}</text>",
+            "<text x=\"8\" y=\"{}\">t = {:.3} s{rel}{}: {} km/h, deformation {:.3} m, {} g, pitch {} deg{yaw}</text>",
             f1(21.0 + i as f64 * line_h),
             p.t,
             if slow { format!(", slow motion {SLOW_MOTION}x") } else { String::new() },
-            p.speed * 3.6,
+            d1(p.speed * 3.6),
             p.deformation,
-            p.decel_g,
-            p.pitch * DEG,
+            d1(p.decel_g),
+            d1(p.pitch * DEG),
         );
     }
     out.push_str("</g></g>");
@@ -751,7 +761,7 @@ fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool,
     }
     let _ = write!(
         out,
-        "<text x=\"780\" y=\"43\" fill=\"#555\" font-size=\"11\">rail deformation (bar = la = {la} m)</text></g>",
+        "<text x=\"780\" y=\"43\" fill=\"#555\" font-size=\"11\">rail deformation (bar: la = {la} m)</text></g>",
     );
 }
 

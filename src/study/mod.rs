@@ -211,16 +211,26 @@ pub fn run_study(
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
     let mut figure_files = Vec::new();
     if cfg.figures {
-        progress("figures ...");
+        let t0 = Instant::now();
         figure_files =
             figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?;
+        progress(&format!(
+            "figures: {} files in {:.2} s",
+            figure_files.len(),
+            t0.elapsed().as_secs_f64()
+        ));
         files.extend(figure_files.iter().cloned());
     }
     let mut animations = Vec::new();
     if cfg.animations {
-        progress("animations ...");
+        let t0 = Instant::now();
         animations = animation::write_animations(&cfg.out.join("animations"), fmus, &runs)
             .map_err(Error::new)?;
+        progress(&format!(
+            "animations: {} files in {:.2} s",
+            animations.len(),
+            t0.elapsed().as_secs_f64()
+        ));
         files.extend(animations.iter().cloned());
     }
     if cfg.ssp {
