@@ -85,7 +85,7 @@ fn the_offset_animation_is_drawn_where_the_plant_crushed_the_rails() {
     assert!(counts.len() > 20, "{} animations", counts.len());
     assert!(counts.iter().all(|&n| n == counts[0]), "{counts:?}");
     assert!(svg.contains("top view"));
-    assert!(svg.contains("lf 1.185 m"));
+    assert!(svg.contains("lf 1.185, lr 1.58,"));
 }
 
 #[test]
@@ -105,9 +105,15 @@ fn a_parameter_override_changes_the_drawing() {
     assert_eq!((g.lf, g.la, g.lr), (1.4, 1.0, 1.58));
     let svg = animation::svg(&r, &g).unwrap();
     assert!(
-        svg.contains("lf 1.4 m") && svg.contains("la 1 m"),
+        svg.contains("lf 1.4, lr 1.58, lb 0.85, la 1,"),
         "{}",
         &svg[svg.len() - 400..]
+    );
+    // the side outline starts at the bumper face, lf + lb = 2.25 m ahead of
+    // the CG (100 px/m)
+    assert!(
+        svg.contains("<path d=\"M225,"),
+        "the outline does not start at 2.25 m"
     );
     assert!(!svg.contains("top view"));
     parse(&svg);

@@ -746,9 +746,9 @@ fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool,
     }
     out.push_str("</g></g>");
     // gauges of the four rails' deformation, full scale = the rail length
-    let gw = 150.0;
+    let gw = 140.0;
     for (i, name) in ["uR", "uL", "lR", "lL"].iter().enumerate() {
-        let (gx, y) = (36.0 + i as f64 * 190.0, 32.0);
+        let (gx, y) = (36.0 + i as f64 * 180.0, 32.0);
         let color = if i < 2 { "#d62728" } else { "#1f77b4" };
         let _ = write!(
             out,
@@ -761,7 +761,7 @@ fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool,
     }
     let _ = write!(
         out,
-        "<text x=\"780\" y=\"43\" fill=\"#555\" font-size=\"11\">rail deformation (bar: la = {la} m)</text></g>",
+        "<text x=\"735\" y=\"43\" fill=\"#555\" font-size=\"11\">rail deformation (bar: la = {la} m)</text></g>",
     );
 }
 
@@ -792,7 +792,7 @@ pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
     caption(&mut s, &fr, SIDE_H + top_h, r.impact_time, g.offset, g.la);
     let _ = writeln!(
         s,
-        "<text x=\"8\" y=\"{}\" fill=\"#555\" font-size=\"11\">{} {} {} km/h; geometry from the plant: lf {} m, lr {} m, lb {} m, la {} m, h {} m, e1 {} m, e2 {} m, rw {} m{}</text></svg>",
+        "<text x=\"8\" y=\"{}\" fill=\"#555\" font-size=\"11\">{} {} {} km/h; geometry from the plant [m]: lf {}, lr {}, lb {}, la {}, h {}, e1 {}, e2 {}, rw {}{}</text></svg>",
         height - 8.0,
         r.scenario.name(),
         r.case.name(),
@@ -805,7 +805,7 @@ pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
         g.e1,
         g.e2,
         g.rw,
-        if g.offset { format!(", ai {} m, ao {} m, lo {} m", g.ai, g.ao, g.lo) } else { String::new() }
+        if g.offset { format!(", ai {}, ao {}, lo {}", g.ai, g.ao, g.lo) } else { String::new() }
     );
     Ok(s)
 }

@@ -79,7 +79,7 @@ pub fn escape(s: &str) -> String {
 }
 
 const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1060px;padding:0 1em;color:#222;line-height:1.4}\
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.74em}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.74em;display:block;overflow-x:auto;max-width:100%}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
 th:first-child,td:first-child{text-align:left}th{background:#eee}td.in{background:#d9f0d3}td.out{background:#f8c9c4}\
 td.free{background:#f4f4f4}td.none{color:#888}img{max-width:100%;border:1px solid #ddd;margin:.3em 0}\
 details{margin:.4em 0}summary{cursor:pointer;font-weight:bold}.legend span{padding:0 .5em;margin-right:.5em}\
