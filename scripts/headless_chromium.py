@@ -65,6 +65,7 @@ class Browser:
         self.session: str | None = None
 
     def _read(self, timeout: float) -> None:
+        """Append what the browser wrote within `timeout` seconds."""
         ready, _, _ = select.select([self._recv], [], [], timeout)
         if not ready:
             return
@@ -98,6 +99,7 @@ class Browser:
         raise TimeoutError(f"{method}: no answer in {timeout} s")
 
     def wait_event(self, method: str, timeout: float = 60.0) -> dict:
+        """The first event `method` seen or arriving within `timeout` seconds."""
         for e in self.events:
             if e.get("method") == method:
                 return e
@@ -108,10 +110,12 @@ class Browser:
         raise TimeoutError(f"no {method} in {timeout} s")
 
     def settle(self, seconds: float) -> None:
+        """Collect events for `seconds`."""
         for m in self._messages(seconds):
             self.events.append(m)
 
     def open(self, url: str) -> None:
+        """A new tab, attached, with the event domains on, showing `url` loaded."""
         target = self.call("Target.createTarget", {"url": "about:blank"}, session=False)["targetId"]
         self.session = self.call(
             "Target.attachToTarget", {"targetId": target, "flatten": True}, session=False
@@ -125,6 +129,7 @@ class Browser:
         self.wait_event("Page.loadEventFired")
 
     def close(self) -> None:
+        """End the browser started by this object."""
         self.proc.kill()
         self.proc.wait()
         os.close(self._send)

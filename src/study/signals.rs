@@ -78,7 +78,6 @@ pub const DRAWN: &[(&str, &str, f64)] = &[
     ("cg_x_m", CG_X, 1.0),
     ("cg_lateral_speed_m_s", CG_LATERAL_SPEED, 1.0),
     ("vertical_displacement_m", "vertical_displacement", 1.0),
-    ("roll_deg", "roll", DEG),
     ("bumper_rotation_deg", "bumper_rotation", DEG),
     ("rail_crush_uR_m", "rail_crush_uR", 1.0),
     ("rail_crush_uL_m", "rail_crush_uL", 1.0),
