@@ -54,6 +54,9 @@ class Browser:
             [exe, *FLAGS, f"--user-data-dir={profile}", "about:blank"],
             preexec_fn=place,
             close_fds=False,
+            # its own process group: the renderer and helper processes end
+            # with it (see close)
+            start_new_session=True,
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
         )
@@ -129,9 +132,26 @@ class Browser:
         self.wait_event("Page.loadEventFired")
 
     def close(self) -> None:
-        """End the browser started by this object."""
-        self.proc.kill()
+        """End the browser started by this object and its helper processes.
+
+        Asked to close first; the helpers (renderer, zygote, crash handler)
+        still writing into the profile would otherwise make its removal
+        fail. Then the process group this object started is ended.
+        """
+        try:
+            self.call("Browser.close", session=False, timeout=10.0)
+        except (RuntimeError, TimeoutError, OSError):
+            pass
+        try:
+            self.proc.wait(timeout=10.0)
+        except subprocess.TimeoutExpired:
+            pass
+        try:
+            os.killpg(self.proc.pid, 9)
+        except ProcessLookupError:
+            pass
         self.proc.wait()
+        time.sleep(0.2)
         os.close(self._send)
         os.close(self._recv)
 

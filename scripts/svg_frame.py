@@ -36,7 +36,7 @@ def frame(svg: pathlib.Path, at: float, out: pathlib.Path, scale: float) -> None
     exe = chromium()
     if exe is None:
         sys.exit("svg_frame: chromium not installed (apt-get install chromium)")
-    with tempfile.TemporaryDirectory(prefix="vdcs-frame-") as profile:
+    with tempfile.TemporaryDirectory(prefix="vdcs-frame-", ignore_cleanup_errors=True) as profile:
         b = Browser(exe, profile)
         try:
             b.open(svg.resolve().as_uri())

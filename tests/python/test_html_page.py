@@ -69,7 +69,7 @@ def inspect(page: pathlib.Path, screenshot: pathlib.Path | None = None) -> tuple
         if os.environ.get("VDCS_REQUIRE_CHROMIUM"):
             pytest.fail("chromium is required (VDCS_REQUIRE_CHROMIUM) but not installed")
         pytest.skip("chromium not installed (apt-get install chromium)")
-    with tempfile.TemporaryDirectory(prefix="vdcs-chromium-") as profile:
+    with tempfile.TemporaryDirectory(prefix="vdcs-chromium-", ignore_cleanup_errors=True) as profile:
         b = Browser(exe, profile)
         try:
             b.open(page.resolve().as_uri())
