@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{ba981f2c-b834-8b4f-958a-25821ab2d023}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{6fa6b2c8-6743-7104-f934-bec4f980d89f}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -448,16 +448,22 @@
     <ScalarVariable name="energy_rails" valueReference="127" description="Work absorbed by the rails so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="edge_k" valueReference="128" description="Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cg_x" valueReference="128" description="World longitudinal position of the CG, barrier face at 0 (negative before it); for drawing the run" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg_lateral_speed" valueReference="129" description="World lateral (y, left positive) speed of the CG (offset; 0 in the full case); integrated, it places the body in a top view" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="edge_k" valueReference="130" description="Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="400000" min="0" max="5000000"/>
     </ScalarVariable>
-    <ScalarVariable name="edge_force_max" valueReference="129" description="Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="edge_force_max" valueReference="131" description="Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="27000" min="0" max="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="edge_depth" valueReference="130" description="Offset: depth of the barrier-edge load path's force line below the CG" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="edge_depth" valueReference="132" description="Offset: depth of the barrier-edge load path's force line below the CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.17" min="-0.4" max="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="edge_gap" valueReference="131" description="Offset: crush at the barrier edge's line before the edge load path meets the edge" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="edge_gap" valueReference="133" description="Offset: crush at the barrier edge's line before the edge load path meets the edge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.075" min="0" max="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
@@ -538,7 +544,9 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="137"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="139"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -601,7 +609,9 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="137"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="139"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -350,6 +350,7 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
         out: out.clone(),
         figures: false,
         ssp: false,
+        animations: false,
     };
     vdcs_crash::study::run_study(&fmus, &cfg, &|_| {}).unwrap();
     assert!(!out.join("figures").exists(), "stale figures left");

@@ -4,10 +4,12 @@
 //! impact) until the car is at rest; then the CSV files, the report against
 //! the paper's Table 2, the figures and one SSP file per case.
 
+pub mod animation;
 pub mod batch;
 pub mod cases;
 pub mod checks;
 pub mod figures;
+pub mod html;
 pub mod provenance;
 pub mod report;
 pub mod run;
@@ -36,6 +38,8 @@ pub struct StudyConfig {
     pub out: PathBuf,
     pub figures: bool,
     pub ssp: bool,
+    /// An animated SVG of every run (animations/), shown in index.html.
+    pub animations: bool,
 }
 
 /// One run of the study, in a fixed order (scenario, case, speed).
@@ -210,9 +214,29 @@ pub fn run_study(
     write("study.csv", &table::study_csv(&rows), &mut files)?;
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
     write("provenance.csv", &provenance.csv(), &mut files)?;
+    let mut figure_files = Vec::new();
     if cfg.figures {
-        progress("figures ...");
-        files.extend(figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?);
+        let t0 = Instant::now();
+        figure_files =
+            figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?;
+        progress(&format!(
+            "figures: {} files in {:.2} s",
+            figure_files.len(),
+            t0.elapsed().as_secs_f64()
+        ));
+        files.extend(figure_files.iter().cloned());
+    }
+    let mut animations = Vec::new();
+    if cfg.animations {
+        let t0 = Instant::now();
+        animations = animation::write_animations(&cfg.out.join("animations"), fmus, &runs)
+            .map_err(Error::new)?;
+        progress(&format!(
+            "animations: {} files in {:.2} s",
+            animations.len(),
+            t0.elapsed().as_secs_f64()
+        ));
+        files.extend(animations.iter().cloned());
     }
     if cfg.ssp {
         progress("SSP files ...");
@@ -252,6 +276,32 @@ pub fn run_study(
         ));
     }
     write("report.md", &report, &mut files)?;
+    {
+        let relative = |v: &[PathBuf]| -> Vec<String> {
+            v.iter()
+                .filter_map(|p| p.strip_prefix(&cfg.out).ok())
+                .map(|p| p.to_string_lossy().replace('\\', "/"))
+                .collect()
+        };
+        let (figures, animations) = (relative(&figure_files), relative(&animations));
+        let page = html::Page {
+            rows: &rows,
+            runs: &runs,
+            failures: &failed,
+            figures: &figures,
+            animations: &animations,
+            step: cfg.settings.step,
+            wall_time_s,
+        };
+        write(
+            "index.html",
+            &html::page(
+                &page,
+                Some(&html::provenance_table(&provenance.rows(), &foreign)),
+            ),
+            &mut files,
+        )?;
+    }
     Ok(StudyOutput {
         runs,
         failures,

@@ -157,9 +157,9 @@ impl Provenance {
         s
     }
 
-    /// provenance.csv: `key,value` rows (values quoted as CSV needs), one
-    /// `fmu` row per FMU as `role;model;GUID;sha256;path`.
-    pub fn csv(&self) -> String {
+    /// The record as `(key, value)` rows, one `fmu` row per FMU as
+    /// `role;model;GUID;sha256;path`: what provenance.csv and the HTML page show.
+    pub fn rows(&self) -> Vec<(String, String)> {
         let mut rows: Vec<(String, String)> = vec![
             ("date_utc".into(), self.date_utc.clone()),
             ("command".into(), self.command()),
@@ -191,8 +191,13 @@ impl Provenance {
                 ),
             ));
         }
+        rows
+    }
+
+    /// provenance.csv: `key,value` rows (values quoted as CSV needs).
+    pub fn csv(&self) -> String {
         let mut s = String::from("key,value\n");
-        for (k, v) in rows {
+        for (k, v) in self.rows() {
             s.push_str(&format!("{k},{}\n", csv_field(&v)));
         }
         s
@@ -294,8 +299,10 @@ pub const STUDY_OUTPUTS: &[&str] = &[
     "runs.csv",
     "provenance.csv",
     "report.md",
+    "index.html",
     "histories",
     "figures",
+    "animations",
     "ssp",
 ];
 
