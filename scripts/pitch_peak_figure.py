@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Figure of docs/controllers.md section 7: pitch acceleration over the crash for the four VDCS
+cases at one speed (left), beside the upper and lower rails' forces and the pitch moments of the
+rails and of the active suspension (right).
+
+    cargo run --release --quiet --bin study -- --out /tmp/pp --scenarios full --speeds 25,70 \\
+        --threads 1 --no-figures --no-ssp
+    cargo run --release --example pitch_peak -- /tmp/pp/runs.csv /tmp/pp/peak.csv
+    python scripts/pitch_peak_figure.py /tmp/pp/peak.csv docs/img/pitch_acc_70kmh.png --speed 70
+
+Needs matplotlib (not installed by scripts/test-all.sh: the figure is a documentation step).
+"""
+
+import argparse
+import csv
+from collections import defaultdict
+
+CASES = ["free_rolling", "abs", "anti_pitch", "under_pitch"]
+LABELS = {"free_rolling": "free rolling", "abs": "ABS", "anti_pitch": "ABS + anti-pitch",
+          "under_pitch": "ABS + under-pitch"}
+
+
+def read(path: str, speed: float) -> dict[str, dict[str, list[float]]]:
+    """The history CSV of examples/pitch_peak.rs, one speed, as columns per case."""
+    out: dict[str, dict[str, list[float]]] = defaultdict(lambda: defaultdict(list))
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            if float(row["speed_kmh"]) != speed:
+                continue
+            for k, v in row.items():
+                if k not in ("case", "speed_kmh"):
+                    out[row["case"]][k].append(float(v))
+    if not out:
+        raise SystemExit(f"{path}: no rows at {speed} km/h")
+    return out
+
+
+def figure(data: dict[str, dict[str, list[float]]], png: str, speed: float) -> None:
+    """Draw the two panels and write the PNG."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2), sharex=True)
+    for case in CASES:
+        if case not in data:
+            continue
+        d = data[case]
+        line, = a.plot(d["t_ms"], d["pitch_acc_deg_s2"], label=LABELS[case])
+        b.plot(d["t_ms"], d["rail_upper_kN"], color=line.get_color(), lw=1.0)
+        b.plot(d["t_ms"], d["rail_lower_kN"], color=line.get_color(), lw=1.0, ls="--")
+        b.plot(d["t_ms"], d["m_rail_kNm"], color=line.get_color(), lw=2.0, ls=":")
+    a.axhline(0, color="k", lw=0.5)
+    a.set_xlabel("time after first contact (ms)")
+    a.set_ylabel("pitch acceleration (deg/s$^2$, + nose down)")
+    a.set_title(f"full frontal, {speed:g} km/h")
+    a.legend(fontsize=8)
+    b.set_xlabel("time after first contact (ms)")
+    b.set_ylabel("kN (rails' force), kN m (rails' pitch moment)")
+    b.set_title("upper rails (solid), lower rails (dashed), rails' moment (dotted)")
+    b.title.set_fontsize(9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def main() -> None:
+    """Command line: history CSV, output PNG, speed."""
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("history")
+    ap.add_argument("png")
+    ap.add_argument("--speed", type=float, default=70.0)
+    a = ap.parse_args()
+    figure(read(a.history, a.speed), a.png, a.speed)
+    print("wrote", a.png)
+
+
+if __name__ == "__main__":
+    main()
