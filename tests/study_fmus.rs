@@ -155,6 +155,23 @@ const TABLE2_CONTROLLED_KNOWN_OUTSIDE: &[(Case, &str, f64)] = &[
     (Case::UnderPitch, "max deformation (m)", 40.0),
 ];
 
+/// Controlled full-frontal pitch-acceleration cells of Table 2 outside 10 %
+/// (docs/controllers.md section 7: the lowest reachable values). The five
+/// others (ABS at 25, 40, 70, 85 km/h, anti-pitch at 25) are inside and may
+/// not leave.
+const TABLE2_PITCH_ACC_KNOWN_OUTSIDE: &[(Case, f64)] = &[
+    (Case::Abs, 55.0),
+    (Case::AntiPitch, 40.0),
+    (Case::AntiPitch, 55.0),
+    (Case::AntiPitch, 70.0),
+    (Case::AntiPitch, 85.0),
+    (Case::UnderPitch, 25.0),
+    (Case::UnderPitch, 40.0),
+    (Case::UnderPitch, 55.0),
+    (Case::UnderPitch, 70.0),
+    (Case::UnderPitch, 85.0),
+];
+
 /// The whole study (2 scenarios x 4 cases x 5 speeds) through the packed
 /// FMUs and the master, as `scripts/study.sh` runs it: the orderings of
 /// crash-model.md sections 7 and 10 hold at every speed in both scenarios
@@ -216,6 +233,16 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_rows() {
     assert!(
         left.is_empty(),
         "controlled cells that left their tolerance: {left:#?}"
+    );
+    let (acc, checked) = checks::table2_pitch_acc_misses(&rows);
+    assert_eq!(checked, 15);
+    let left: Vec<_> = acc
+        .iter()
+        .filter(|m| !TABLE2_PITCH_ACC_KNOWN_OUTSIDE.contains(&(m.case, m.speed_kmh)))
+        .collect();
+    assert!(
+        left.is_empty(),
+        "controlled pitch-acceleration cells that left 10 %: {left:#?}"
     );
     let (offset, checked) = checks::table3_misses(&rows);
     assert_eq!(checked, 30);

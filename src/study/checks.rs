@@ -174,6 +174,29 @@ impl Miss {
 /// Cells of the full-frontal Table 2 rows of `cases` that ran and miss
 /// their tolerance, and how many cells were checked.
 pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
+    misses_with(rows, cases, tolerance)
+}
+
+/// Tolerance of the controlled rows' pitch acceleration (10 %, the issue's
+/// target): reported and counted apart from [`tolerance`]'s cells, because
+/// the controlled pitch acceleration is not reached (docs/controllers.md
+/// section 7 gives the lowest reachable value per cell).
+pub fn controlled_pitch_acc_tolerance(case: Case, metric: usize) -> Option<f64> {
+    (metric == PITCH_ACC && case != Case::FreeRolling).then_some(0.10)
+}
+
+/// The controlled rows' pitch-acceleration cells (ABS, anti-pitch,
+/// under-pitch) that ran and miss 10 %, and how many were checked.
+pub fn table2_pitch_acc_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
+    let controlled = [Case::Abs, Case::AntiPitch, Case::UnderPitch];
+    misses_with(rows, &controlled, controlled_pitch_acc_tolerance)
+}
+
+fn misses_with(
+    rows: &[Row],
+    cases: &[Case],
+    tolerance: fn(Case, usize) -> Option<f64>,
+) -> (Vec<Miss>, usize) {
     let (mut misses, mut checked) = (Vec::new(), 0);
     for (title, metric, paper) in TABLE2 {
         for &case in cases {
@@ -275,6 +298,7 @@ pub fn markdown(rows: &[Row]) -> String {
     let controlled = [Case::Abs, Case::AntiPitch, Case::UnderPitch];
     let (free_misses, free_checked) = table2_misses(rows, &[Case::FreeRolling]);
     let (misses, checked) = table2_misses(rows, &controlled);
+    let (acc_misses, acc_checked) = table2_pitch_acc_misses(rows);
     let (offset_misses, offset_checked) = table3_misses(rows);
     if ord.is_empty() && checked == 0 && free_checked == 0 && offset_checked == 0 {
         return String::new();
@@ -309,6 +333,12 @@ pub fn markdown(rows: &[Row]) -> String {
         "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %",
         &misses,
         checked,
+    );
+    cells(
+        &mut s,
+        "Table 2, controlled rows, maximum pitch acceleration within 10 % (not reached; docs/controllers.md section 7)",
+        &acc_misses,
+        acc_checked,
     );
     cells(
         &mut s,
@@ -477,9 +507,20 @@ mod tests {
             values: [0.2422, 16.5988, 3.562, 842.193 * 1.11, 0.0, 0.0, 0.0],
             ..r
         };
-        let (m, checked) = table2_misses(&[fr], &[Case::FreeRolling]);
+        let (m, checked) = table2_misses(std::slice::from_ref(&fr), &[Case::FreeRolling]);
         assert_eq!(checked, 4);
         assert_eq!(m.len(), 1);
         assert_eq!(m[0].metric, "max pitch acceleration (deg/s^2)");
+        // the controlled rows' pitch acceleration is counted apart: the ABS
+        // row above at 1e6 deg/s^2 misses, just inside 10 % does not
+        let (m, checked) = table2_pitch_acc_misses(std::slice::from_ref(&r));
+        assert_eq!((m.len(), checked), (1, 1));
+        assert_eq!(m[0].case, Case::Abs);
+        let inside = Row {
+            values: [0.0, 0.0, 0.0, 1127.298 * 1.099, 0.0, 0.0, 0.0],
+            ..r
+        };
+        assert!(table2_pitch_acc_misses(&[inside]).0.is_empty());
+        assert_eq!(table2_pitch_acc_misses(&[fr]).1, 0);
     }
 }
