@@ -35,6 +35,7 @@ struct Row {
     m_active: f64,
     m_tyre: f64,
     force: [f64; 4],
+    brake: [f64; 4],
 }
 
 fn params(mode: Mode, impact_speed: f64, sets: &[(String, f64)]) -> AsParams {
@@ -78,6 +79,7 @@ fn row(plant: &Plant, t: f64, force: [f64; 4]) -> Row {
         m_active,
         m_tyre,
         force,
+        brake: e.tb_applied,
     }
 }
 
@@ -157,8 +159,8 @@ fn main() {
     if let Some(f) = out.as_mut() {
         writeln!(f, "case,speed_kmh,t_ms,pitch_acc_deg_s2,rail_upper_kN,rail_lower_kN,m_rail_kNm,m_susp_kNm,m_active_kNm,m_tyre_kNm").unwrap();
     }
-    println!("| case | km/h | peak deg/s^2 | t after impact ms | actuators fR fL rR rL (/2000 N, + pushes up) | active nose-up kN m | rails kN m | passive susp kN m | tyres+brakes kN m |");
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| case | km/h | peak deg/s^2 | t after impact ms | actuators fR fL rR rL (/2000 N, + pushes up) | active nose-up kN m | rails kN m | passive susp kN m | tyres+brakes kN m | brake torques fR fL rR rL kN m |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for line in std::fs::read_to_string(runs).unwrap().lines().skip(1) {
         let c: Vec<&str> = line.split(',').collect();
         if c[0] != "full" {
@@ -174,14 +176,15 @@ fn main() {
             .unwrap();
         let f = peak.force.map(|x| format!("{:+.2}", x / 2000.0));
         println!(
-            "| {case} | {kmh} | {:.0} | {:.0} | {} | {:.1} | {:.1} | {:.1} | {:.1} |",
+            "| {case} | {kmh} | {:.0} | {:.0} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} |",
             peak.pitch_acc,
             peak.t * 1e3,
             f.join(" "),
             -peak.m_active / 1e3,
             peak.m_rail / 1e3,
             peak.m_susp / 1e3,
-            peak.m_tyre / 1e3
+            peak.m_tyre / 1e3,
+            peak.brake.map(|b| format!("{:.2}", b / 1e3)).join(" ")
         );
         if let Some(f) = out.as_mut() {
             for r in &rows {
