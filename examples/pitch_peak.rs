@@ -15,6 +15,9 @@
 //! impact (docs/img/pitch_acc_70kmh.png is drawn from it by
 //! scripts/pitch_peak_figure.py). `--set` changes an active-suspension
 //! parameter (crash_lead, crash_hold, crash_modes) for both controlled cases.
+//! `--no-brakes-after-contact` is a diagnostic, not a controller: the plant
+//! gets no brake torque from the first contact on (what the brakes' reaction
+//! costs at the peak, docs/controllers.md section 7).
 use std::io::Write;
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
@@ -27,6 +30,7 @@ const G_DEG: f64 = 180.0 / std::f64::consts::PI;
 /// One communication point of the crash.
 struct Row {
     t: f64,
+    pitch: f64,
     pitch_acc: f64,
     rail_upper: f64,
     rail_lower: f64,
@@ -71,6 +75,7 @@ fn row(plant: &Plant, t: f64, force: [f64; 4]) -> Row {
     let m_total = p.iyy * e.ath;
     Row {
         t,
+        pitch: o.pitch * G_DEG,
         pitch_acc: e.ath * G_DEG,
         rail_upper: e.rail_force[0] + e.rail_force[1],
         rail_lower: e.rail_force[2] + e.rail_force[3],
@@ -85,7 +90,14 @@ fn row(plant: &Plant, t: f64, force: [f64; 4]) -> Row {
 
 /// Run one case from the trigger to 0.2 s after the impact; the rows from
 /// 20 ms before the impact on, times from the impact.
-fn run(case: &str, v0: f64, d0: f64, kmh: f64, sets: &[(String, f64)]) -> Vec<Row> {
+fn run(
+    case: &str,
+    v0: f64,
+    d0: f64,
+    kmh: f64,
+    sets: &[(String, f64)],
+    release: bool,
+) -> (Vec<Row>, f64) {
     let vp = VehicleParams {
         v0,
         d0,
@@ -121,8 +133,9 @@ fn run(case: &str, v0: f64, d0: f64, kmh: f64, sets: &[(String, f64)]) -> Vec<Ro
             enable: true,
         };
         // Jacobi: the plant gets what the controllers output at t
+        let brakes_on = braking && !(release && impact.is_some());
         let u = Inputs {
-            brake_torque: if braking { abs.torques() } else { [0.0; 4] },
+            brake_torque: if brakes_on { abs.torques() } else { [0.0; 4] },
             as_force: susp.forces(),
         };
         abs.step(t, H, &ai);
@@ -133,10 +146,16 @@ fn run(case: &str, v0: f64, d0: f64, kmh: f64, sets: &[(String, f64)]) -> Vec<Ro
         plant.step(u, H).unwrap();
     }
     let t0 = impact.expect("no impact");
-    rows.into_iter()
+    let max_pitch = rows
+        .iter()
+        .map(|r| r.pitch)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let rows = rows
+        .into_iter()
         .filter(|r| r.t >= t0 - 0.0205 && r.t <= t0 + 0.1505)
         .map(|r| Row { t: r.t - t0, ..r })
-        .collect()
+        .collect();
+    (rows, max_pitch)
 }
 
 fn main() {
@@ -146,9 +165,12 @@ fn main() {
         .expect("usage: pitch_peak runs.csv [history.csv] [--set N=V]");
     let mut out = None;
     let mut sets = Vec::new();
+    let mut release = false;
     let mut it = args[1..].iter();
     while let Some(a) = it.next() {
-        if a == "--set" {
+        if a == "--no-brakes-after-contact" {
+            release = true;
+        } else if a == "--set" {
             let kv = it.next().expect("--set NAME=VALUE");
             let (k, v) = kv.split_once('=').expect("--set NAME=VALUE");
             sets.push((k.to_string(), v.parse::<f64>().expect("a number")));
@@ -159,8 +181,8 @@ fn main() {
     if let Some(f) = out.as_mut() {
         writeln!(f, "case,speed_kmh,t_ms,pitch_acc_deg_s2,rail_upper_kN,rail_lower_kN,m_rail_kNm,m_susp_kNm,m_active_kNm,m_tyre_kNm").unwrap();
     }
-    println!("| case | km/h | peak deg/s^2 | t after impact ms | actuators fR fL rR rL (/2000 N, + pushes up) | active nose-up kN m | rails kN m | passive susp kN m | tyres+brakes kN m | brake torques fR fL rR rL kN m |");
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| case | km/h | peak deg/s^2 | t after impact ms | actuators fR fL rR rL (/2000 N, + pushes up) | active nose-up kN m | rails kN m | passive susp kN m | tyres+brakes kN m | brake torques fR fL rR rL kN m | max pitch deg (to 0.3 s after contact) |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for line in std::fs::read_to_string(runs).unwrap().lines().skip(1) {
         let c: Vec<&str> = line.split(',').collect();
         if c[0] != "full" {
@@ -168,7 +190,7 @@ fn main() {
         }
         let (case, kmh) = (c[1], c[2].parse::<f64>().unwrap());
         let (v0, d0) = (c[3].parse::<f64>().unwrap(), c[4].parse::<f64>().unwrap());
-        let rows = run(case, v0, d0, kmh, &sets);
+        let (rows, max_pitch) = run(case, v0, d0, kmh, &sets, release);
         let peak = rows
             .iter()
             .filter(|r| r.t >= 0.0)
@@ -176,7 +198,7 @@ fn main() {
             .unwrap();
         let f = peak.force.map(|x| format!("{:+.2}", x / 2000.0));
         println!(
-            "| {case} | {kmh} | {:.0} | {:.0} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} |",
+            "| {case} | {kmh} | {:.0} | {:.0} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {:.2} |",
             peak.pitch_acc,
             peak.t * 1e3,
             f.join(" "),
@@ -184,7 +206,8 @@ fn main() {
             peak.m_rail / 1e3,
             peak.m_susp / 1e3,
             peak.m_tyre / 1e3,
-            peak.brake.map(|b| format!("{:.2}", b / 1e3)).join(" ")
+            peak.brake.map(|b| format!("{:.2}", b / 1e3)).join(" "),
+            max_pitch
         );
         if let Some(f) = out.as_mut() {
             for r in &rows {
