@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{9a9d561b-c528-326b-1927-0017efab0ebb}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{372b90e3-9daa-6527-df8c-ba9220687ad7}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -28,6 +28,9 @@
     </Unit>
     <Unit name="rad.s/m">
       <BaseUnit m="-1" s="1" rad="1"/>
+    </Unit>
+    <Unit name="s2/m">
+      <BaseUnit m="-1" s="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -97,6 +100,18 @@
     </ScalarVariable>
     <ScalarVariable name="crash_hold" valueReference="29" description="Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="approach_speed" valueReference="34" description="Under-pitch with impact_speed and impact_time &gt; 0: impact speed above which the approach phase is used (default 0 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="approach_time_gain" valueReference="35" description="Under-pitch: length of the approach phase before impact_time per m/s of impact speed above approach_speed; in the approach phase the target is approach_target" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="approach_target" valueReference="36" description="Under-pitch: target in the approach phase, beyond what the actuators hold against braking (full nose-up demand, the fuzzy rate action still damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="approach_rate" valueReference="37" description="Under-pitch: rate at which the target moves from the schedule's to approach_target in the approach phase (0: at once)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="sample_period" valueReference="32" description="The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0"/>
@@ -230,20 +245,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -126,6 +126,19 @@ pub struct AsParams {
     pub target_pitch_knee_speed: f64,
     /// Under-pitch: extra nose-up target per m/s above the knee, rad/(m/s).
     pub target_pitch_gain_high: f64,
+    /// Under-pitch: impact speed above which the approach phase is used, m/s
+    /// (docs/controllers.md: why an approach instead of a knee).
+    pub approach_speed: f64,
+    /// Under-pitch: length of the approach phase before `impact_time` per
+    /// m/s of impact speed above `approach_speed`, s/(m/s).
+    pub approach_time_gain: f64,
+    /// Under-pitch: the target during the approach phase, rad; beyond what
+    /// the actuators can hold against braking, so the demand is at full
+    /// nose-up with the fuzzy rate action still damping.
+    pub approach_target: f64,
+    /// Under-pitch: how fast the target moves from the schedule's to
+    /// `approach_target` in the approach phase, rad/s (0: at once).
+    pub approach_rate: f64,
     /// Expected impact speed (known to the driver-assistance system that
     /// triggers the VDCS), m/s.
     pub impact_speed: f64,
@@ -178,6 +191,10 @@ impl Default for AsParams {
             // 65 km/h): full authority, deterministic (docs/controllers.md).
             target_pitch_knee_speed: 60.0 / 3.6,
             target_pitch_gain_high: 1.0_f64.to_radians(),
+            approach_speed: 0.0,
+            approach_time_gain: 0.0,
+            approach_target: -4.0_f64.to_radians(),
+            approach_rate: 0.0,
             impact_speed: 55.0 / 3.6,
             impact_time: 1.5,
             // Anti-pitch only, from 10 ms before the impact to 100 ms after
@@ -210,6 +227,10 @@ impl AsParams {
             self.target_pitch_min,
             self.target_pitch_knee_speed,
             self.target_pitch_gain_high,
+            self.approach_speed,
+            self.approach_time_gain,
+            self.approach_target,
+            self.approach_rate,
             self.impact_speed,
             self.impact_time,
             self.crash_lead,
@@ -256,6 +277,12 @@ impl AsParams {
         if self.target_pitch_knee_speed < 0.0 {
             return Err("target_pitch_knee_speed must be >= 0 (0: no knee)".into());
         }
+        if self.approach_speed < 0.0 || self.approach_time_gain < 0.0 || self.approach_rate < 0.0 {
+            return Err("approach_speed, approach_time_gain and approach_rate must be >= 0".into());
+        }
+        if self.approach_target > 0.0 {
+            return Err("approach_target must be <= 0 (nose-up)".into());
+        }
         if self.target_pitch_min > 0.0 {
             return Err("target_pitch_min must be <= 0".into());
         }
@@ -296,6 +323,44 @@ impl AsParams {
         } else {
             self.pitch_error_range
         }
+    }
+
+    /// Length of the under-pitch approach phase before `impact_time`, s: 0
+    /// up to `approach_speed`, then growing linearly with the impact speed.
+    pub fn approach_time(&self) -> f64 {
+        let excess = (self.impact_speed.abs() - self.approach_speed).max(0.0);
+        if self.mode == Mode::UnderPitch && self.impact_time > 0.0 && self.impact_speed != 0.0 {
+            self.approach_time_gain * excess
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether `time` is in the under-pitch approach phase, where the target
+    /// is `approach_target`: from `approach_time` before the expected impact
+    /// on, through the crash (a target that fell back to the schedule's at
+    /// the impact would meet a body more nose-up than it and push it down).
+    pub fn in_approach(&self, time: f64) -> bool {
+        self.approach_elapsed(time).is_some()
+    }
+
+    /// Time since the approach phase began, s, if it has.
+    fn approach_elapsed(&self, time: f64) -> Option<f64> {
+        let lead = self.approach_time();
+        let start = self.impact_time - lead;
+        (lead > 0.0 && time >= start - 1e-12).then(|| (time - start).max(0.0))
+    }
+
+    /// The approach phase's target at `time` for a schedule's `target`, rad:
+    /// moving from it toward `approach_target` at `approach_rate`.
+    pub fn approach_target_at(&self, time: f64, target: f64) -> Option<f64> {
+        let elapsed = self.approach_elapsed(time)?;
+        let goal = target.min(self.approach_target);
+        Some(if self.approach_rate > 0.0 {
+            (target - self.approach_rate * elapsed).max(goal)
+        } else {
+            goal
+        })
     }
 
     /// Whether `time` is in the crash window, where the demand is held at full
@@ -354,8 +419,11 @@ pub struct ActiveSuspension {
     pub output: [f64; 4],
     /// Last normalised nose-up moment demand.
     pub demand: f64,
-    /// Pitch target in use, rad.
+    /// Pitch target of the schedule, rad.
     pub target: f64,
+    /// Pitch target the last sample drove toward (the approach phase's, in
+    /// it), rad.
+    pub target_in_use: f64,
     /// Corner commands in force (force-limited and travel-gated at their
     /// sample), N.
     pub command: [f64; 4],
@@ -385,6 +453,7 @@ impl ActiveSuspension {
             output: [0.0; 4],
             demand: 0.0,
             target: params.target(),
+            target_in_use: params.target(),
             command: [0.0; 4],
             defl: [0.0; 4],
             schedule: Schedule::new(params.sample_period, params.computation_delay)?,
@@ -419,8 +488,20 @@ impl ActiveSuspension {
 
     /// The normalised nose-up moment demand for a pitch and pitch rate.
     pub fn demand_for(&self, pitch: f64, pitch_rate: f64) -> f64 {
+        self.demand_toward(self.target, pitch, pitch_rate)
+    }
+
+    /// The pitch the controller drives the body to at `time`: the scheduled
+    /// target, or in the approach phase `approach_target` if more nose-up.
+    pub fn target_at(&self, time: f64) -> f64 {
+        self.params
+            .approach_target_at(time, self.target)
+            .unwrap_or(self.target)
+    }
+
+    fn demand_toward(&self, target: f64, pitch: f64, pitch_rate: f64) -> f64 {
         let p = &self.params;
-        let e = (pitch - self.target) / p.error_range();
+        let e = (pitch - target) / p.error_range();
         let r = pitch_rate / p.pitch_rate_range;
         self.engine.evaluate(e, r).clamp(-1.0, 1.0)
     }
@@ -438,10 +519,11 @@ impl ActiveSuspension {
         let p = self.params;
         let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
         let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
+        self.target_in_use = self.target_at(time);
         let demand = if active && p.in_crash_window(time) {
             1.0
         } else if active && finite {
-            self.demand_for(inputs.pitch, inputs.pitch_rate)
+            self.demand_toward(self.target_in_use, inputs.pitch, inputs.pitch_rate)
         } else {
             0.0
         };
@@ -1068,5 +1150,112 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Under-pitch with an approach phase: 40 km/h, 0.05 s per m/s, so
+    /// 0.625 s before the impact at 85 km/h (by hand: 0.05 x (85 - 40) / 3.6).
+    fn approaching(kmh: f64, rate: f64) -> ActiveSuspension {
+        ActiveSuspension::new(AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: kmh / 3.6,
+            approach_speed: 40.0 / 3.6,
+            approach_time_gain: 0.05,
+            approach_rate: rate,
+            ..AsParams::default()
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn approach_phase_is_off_by_default_and_below_its_speed() {
+        let p = AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: 85.0 / 3.6,
+            ..AsParams::default()
+        };
+        assert_eq!(p.approach_time(), 0.0);
+        assert!(!p.in_approach(1.49));
+        let c = approaching(39.0, 0.0);
+        assert_eq!(c.params.approach_time(), 0.0);
+        assert_eq!(c.target_at(1.6), c.target);
+        // anti-pitch never approaches
+        let mut a = approaching(85.0, 0.0);
+        a.params.mode = Mode::AntiPitch;
+        assert_eq!(a.params.approach_time(), 0.0);
+    }
+
+    #[test]
+    fn approach_phase_steps_to_its_target_and_holds_it_through_the_crash() {
+        let c = approaching(85.0, 0.0);
+        let lead = c.params.approach_time();
+        assert!((lead - 0.625).abs() < 1e-12, "{lead}");
+        let start = c.params.impact_time - lead;
+        assert_eq!(c.target_at(start - 1e-3), c.target);
+        assert_eq!(c.target_at(start), c.params.approach_target);
+        assert_eq!(
+            c.target_at(c.params.impact_time + 0.05),
+            c.params.approach_target
+        );
+        // a schedule already beyond approach_target keeps its own
+        let mut deep = approaching(85.0, 0.0);
+        deep.target = -5.0_f64.to_radians();
+        assert_eq!(deep.target_at(1.5), deep.target);
+    }
+
+    #[test]
+    fn approach_phase_ramps_at_its_rate() {
+        let rate = 2.0_f64.to_radians();
+        let mut c = approaching(85.0, rate);
+        c.target = -1.5_f64.to_radians();
+        let start = c.params.impact_time - c.params.approach_time();
+        let after = c.target_at(start + 0.25);
+        assert!((after - (c.target - 0.25 * rate)).abs() < 1e-12);
+        assert_eq!(c.target_at(start + 100.0), c.params.approach_target);
+    }
+
+    #[test]
+    fn approach_parameters_are_checked() {
+        for p in [
+            AsParams {
+                approach_speed: -1.0,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_time_gain: -0.1,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_rate: -0.1,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_target: 0.01,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_rate: f64::NAN,
+                ..AsParams::default()
+            },
+        ] {
+            assert!(p.validate().is_err(), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn approach_target_drives_the_demand_to_full_nose_up() {
+        // the body held at the schedule's -1.5 deg: no demand before the
+        // approach (error 0, rate 0), full nose-up in it (error 2.5 deg >
+        // the 0.5 deg range)
+        let mut c = approaching(85.0, 0.0);
+        c.target = -1.5_f64.to_radians();
+        let held = AsInputs {
+            pitch: c.target,
+            ..level()
+        };
+        c.step(0.0, 1e-3, &held);
+        assert!(c.demand.abs() < 1e-9, "{}", c.demand);
+        c.step(1.0, 1e-3, &held);
+        assert!((c.demand - 1.0).abs() < 1e-9, "{}", c.demand);
+        assert_eq!(c.target_in_use, c.params.approach_target);
     }
 }

@@ -49,6 +49,10 @@ mod vr {
     pub const TARGET_PITCH_GAIN_HIGH: u32 = 31;
     pub const SAMPLE_PERIOD: u32 = 32;
     pub const COMPUTATION_DELAY: u32 = 33;
+    pub const APPROACH_SPEED: u32 = 34;
+    pub const APPROACH_TIME_GAIN: u32 = 35;
+    pub const APPROACH_TARGET: u32 = 36;
+    pub const APPROACH_RATE: u32 = 37;
     // Integer parameters added later.
     pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
@@ -235,6 +239,43 @@ fn build_description() -> ModelDescription {
         )
         .min(0.0),
         Variable::parameter(
+            "approach_speed",
+            vr::APPROACH_SPEED,
+            d.approach_speed,
+            "m/s",
+            &format!(
+                "Under-pitch with impact_speed and impact_time > 0: impact speed above which the approach phase is used (default {:.0} km/h)",
+                d.approach_speed * 3.6
+            ),
+        )
+        .min(0.0),
+        Variable::parameter(
+            "approach_time_gain",
+            vr::APPROACH_TIME_GAIN,
+            d.approach_time_gain,
+            "s2/m",
+            "Under-pitch: length of the approach phase before impact_time per m/s of impact speed above approach_speed; in the approach phase the target is approach_target",
+        )
+        .min(0.0),
+        Variable::parameter(
+            "approach_target",
+            vr::APPROACH_TARGET,
+            d.approach_target,
+            "rad",
+            "Under-pitch: target in the approach phase, beyond what the actuators hold against braking (full nose-up demand, the fuzzy rate action still damping)",
+        )
+        .display_unit("deg")
+        .max(0.0),
+        Variable::parameter(
+            "approach_rate",
+            vr::APPROACH_RATE,
+            d.approach_rate,
+            "rad/s",
+            "Under-pitch: rate at which the target moves from the schedule's to approach_target in the approach phase (0: at once)",
+        )
+        .display_unit("deg/s")
+        .min(0.0),
+        Variable::parameter(
             "sample_period",
             vr::SAMPLE_PERIOD,
             d.sample_period,
@@ -348,6 +389,7 @@ fn build_description() -> ModelDescription {
             Unit::new("rad", 0, 0, 0, 1).with_display("deg", rad_deg),
             Unit::new("rad/s", 0, 0, -1, 1).with_display("deg/s", rad_deg),
             Unit::new("rad.s/m", 0, -1, 1, 1),
+            Unit::new("s2/m", 0, -1, 2, 0),
         ],
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.0, tolerance: 1e-6, step_size: 1e-3 },
         log_categories: vec![
@@ -390,6 +432,10 @@ fn params(values: &Values) -> Result<AsParams, String> {
         target_pitch_min: values.real(vr::TARGET_PITCH_MIN),
         target_pitch_knee_speed: values.real(vr::TARGET_PITCH_KNEE_SPEED),
         target_pitch_gain_high: values.real(vr::TARGET_PITCH_GAIN_HIGH),
+        approach_speed: values.real(vr::APPROACH_SPEED),
+        approach_time_gain: values.real(vr::APPROACH_TIME_GAIN),
+        approach_target: values.real(vr::APPROACH_TARGET),
+        approach_rate: values.real(vr::APPROACH_RATE),
         impact_speed: values.real(vr::IMPACT_SPEED),
         rules,
         sample_period: values.real(vr::SAMPLE_PERIOD),
@@ -459,7 +505,7 @@ impl Model for ActiveSuspension {
         for (k, f) in self.ctrl.forces().iter().enumerate() {
             values.set_real(vr::AS_FORCE + k as u32, *f);
         }
-        values.set_real(vr::PITCH_TARGET, self.ctrl.target);
+        values.set_real(vr::PITCH_TARGET, self.ctrl.target_in_use);
         values.set_real(vr::DEMAND, self.ctrl.demand);
     }
 
