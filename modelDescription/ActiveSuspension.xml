@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{372b90e3-9daa-6527-df8c-ba9220687ad7}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveSuspension" guid="{96eeaebf-7a4d-455d-ecd5-678112eabdee}" description="Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -74,14 +74,14 @@
     <ScalarVariable name="target_pitch_offset_speed" valueReference="9" description="Under-pitch: impact speed below which only target_pitch applies (default 8 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2.2222222222222223"/>
     </ScalarVariable>
-    <ScalarVariable name="target_pitch_knee_speed" valueReference="30" description="Under-pitch: knee of the target schedule (default 60 km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="16.666666666666668" min="0"/>
+    <ScalarVariable name="target_pitch_knee_speed" valueReference="30" description="Under-pitch: knee of the target schedule (default 0 km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_gain_high" valueReference="31" description="Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_knee_speed (default 1.00 deg per m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad.s/m" start="0.017453292519943295" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="target_pitch_min" valueReference="10" description="Under-pitch: most nose-up target allowed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
+      <Real unit="rad" displayUnit="deg" start="-0.026179938779914945" max="0"/>
     </ScalarVariable>
     <ScalarVariable name="impact_speed" valueReference="11" description="Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 (default) = under-pitch schedules on the measured vehicle_speed instead (ratcheted nose-up), anti-pitch uses pitch_error_range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0" min="0"/>
@@ -101,11 +101,14 @@
     <ScalarVariable name="crash_hold" valueReference="29" description="Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="approach_speed" valueReference="34" description="Under-pitch with impact_speed and impact_time &gt; 0: impact speed above which the approach phase is used (default 0 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0" min="0"/>
+    <ScalarVariable name="approach_speed" valueReference="34" description="Under-pitch with impact_speed and impact_time &gt; 0: impact speed above which the approach phase is used (default 40 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="11.11111111111111" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="approach_time_gain" valueReference="35" description="Under-pitch: length of the approach phase before impact_time per m/s of impact speed above approach_speed; in the approach phase the target is approach_target" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="0" min="0"/>
+      <Real unit="s2/m" start="0.055" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="approach_time_max" valueReference="38" description="Under-pitch: longest approach phase" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.6" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="approach_target" valueReference="36" description="Under-pitch: target in the approach phase, beyond what the actuators hold against braking (full nose-up demand, the fuzzy rate action still damping)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.06981317007977318" max="0"/>
@@ -245,20 +248,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -269,17 +269,18 @@ fn parameter_overrides_reach_every_run() {
     assert!(!p.iter().any(|(n, _)| n == "abs.slip_high"));
 }
 
-/// Above the under-pitch schedule's knee (60 km/h) the actuators work at
-/// full authority and the maximum pitch no longer depends on the phase of
-/// the ABS-driven pitch swing at the impact: it rises with the impact speed
-/// (before the knee, 64 -> 76 km/h went 4.06, 3.38, 3.20, 3.68, 4.23, 3.76,
-/// 2.82 deg; docs/controllers.md, section 3).
+/// The under-pitch maximum pitch is smooth in the impact speed through the
+/// old transition band (50-60 km/h), where it followed the phase of the
+/// ABS-driven pitch swing at the impact while the loop worked near its
+/// authority limit: before the approach phase, full frontal 3.28, 3.56,
+/// 2.73, 3.47, 3.97, 3.22 deg at 50, 52, ..., 60 km/h (second differences
+/// up to 1.6 deg; docs/controllers.md, section 6).
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
-fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
+fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
     use vdcs_crash::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
-    let speeds = [64.0, 68.0, 72.0, 76.0];
+    let speeds = [50.0, 52.0, 54.0, 56.0, 58.0, 60.0];
     for scenario in Scenario::ALL {
         let jobs: Vec<Job> = speeds
             .iter()
@@ -295,9 +296,13 @@ fn under_pitch_above_the_knee_rises_with_the_impact_speed() {
                 .into_iter()
                 .map(|r| r.expect("run").maxima.pitch.to_degrees())
                 .collect();
+        let worst = pitch
+            .windows(3)
+            .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
+            .fold(0.0, f64::max);
         assert!(
-            pitch.windows(2).all(|w| w[1] > w[0]),
-            "{scenario:?}: max pitch at {speeds:?} km/h: {pitch:?}"
+            worst < 0.3,
+            "{scenario:?}: max pitch at {speeds:?} km/h: {pitch:?} (second difference {worst:.3} deg)"
         );
     }
 }

@@ -132,6 +132,8 @@ pub struct AsParams {
     /// Under-pitch: length of the approach phase before `impact_time` per
     /// m/s of impact speed above `approach_speed`, s/(m/s).
     pub approach_time_gain: f64,
+    /// Under-pitch: longest approach phase, s.
+    pub approach_time_max: f64,
     /// Under-pitch: the target during the approach phase, rad; beyond what
     /// the actuators can hold against braking, so the demand is at full
     /// nose-up with the fuzzy rate action still damping.
@@ -186,13 +188,19 @@ impl Default for AsParams {
             // tuned on the coupled plant (docs/controllers.md).
             target_pitch_gain: 0.17_f64.to_radians(),
             target_pitch_offset_speed: 8.0 / 3.6,
-            target_pitch_min: -4.0_f64.to_radians(),
-            // Above 60 km/h the target runs beyond reach (-4 deg from
-            // 65 km/h): full authority, deterministic (docs/controllers.md).
-            target_pitch_knee_speed: 60.0 / 3.6,
+            // Capped at -1.5 deg (the 40 km/h target), where the loop still
+            // has authority left to damp the ABS-driven swing; more nose-up
+            // comes from the approach phase (docs/controllers.md, section 6).
+            target_pitch_min: -1.5_f64.to_radians(),
+            // No knee: the approach phase replaces it.
+            target_pitch_knee_speed: 0.0,
             target_pitch_gain_high: 1.0_f64.to_radians(),
-            approach_speed: 0.0,
-            approach_time_gain: 0.0,
+            // From 40 km/h on, 0.055 s per m/s, at most 0.6 s: 0.23 s
+            // before a 55 km/h impact, 0.46 s before 70 km/h, 0.6 s before
+            // 85 km/h, tuned on the coupled plant (docs/controllers.md).
+            approach_speed: 40.0 / 3.6,
+            approach_time_gain: 0.055,
+            approach_time_max: 0.6,
             approach_target: -4.0_f64.to_radians(),
             approach_rate: 0.0,
             impact_speed: 55.0 / 3.6,
@@ -229,6 +237,7 @@ impl AsParams {
             self.target_pitch_gain_high,
             self.approach_speed,
             self.approach_time_gain,
+            self.approach_time_max,
             self.approach_target,
             self.approach_rate,
             self.impact_speed,
@@ -277,8 +286,15 @@ impl AsParams {
         if self.target_pitch_knee_speed < 0.0 {
             return Err("target_pitch_knee_speed must be >= 0 (0: no knee)".into());
         }
-        if self.approach_speed < 0.0 || self.approach_time_gain < 0.0 || self.approach_rate < 0.0 {
-            return Err("approach_speed, approach_time_gain and approach_rate must be >= 0".into());
+        if self.approach_speed < 0.0
+            || self.approach_time_gain < 0.0
+            || self.approach_rate < 0.0
+            || self.approach_time_max < 0.0
+        {
+            return Err(
+                "approach_speed, approach_time_gain, approach_time_max and approach_rate must be >= 0"
+                    .into(),
+            );
         }
         if self.approach_target > 0.0 {
             return Err("approach_target must be <= 0 (nose-up)".into());
@@ -326,11 +342,12 @@ impl AsParams {
     }
 
     /// Length of the under-pitch approach phase before `impact_time`, s: 0
-    /// up to `approach_speed`, then growing linearly with the impact speed.
+    /// up to `approach_speed`, then growing linearly with the impact speed
+    /// up to `approach_time_max`.
     pub fn approach_time(&self) -> f64 {
         let excess = (self.impact_speed.abs() - self.approach_speed).max(0.0);
         if self.mode == Mode::UnderPitch && self.impact_time > 0.0 && self.impact_speed != 0.0 {
-            self.approach_time_gain * excess
+            (self.approach_time_gain * excess).min(self.approach_time_max)
         } else {
             0.0
         }
@@ -817,6 +834,7 @@ mod tests {
                 target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
                 target_pitch_offset_speed: 10.0 / 3.6,
                 target_pitch_knee_speed: 0.0,
+                target_pitch_min: -4.0_f64.to_radians(),
                 ..AsParams::default()
             };
             assert!(
@@ -831,12 +849,14 @@ mod tests {
             ..AsParams::default()
         };
         assert_eq!(p.target(), p.target_pitch_min);
-        // the knee: by hand, -(v - 8) / 21.2 deg below 60 km/h (the default
-        // 0.17 deg per m/s above 8 km/h), 1 deg per m/s more above it
+        // a knee at 60 km/h: by hand, -(v - 8) / 21.2 deg below it (the
+        // default 0.17 deg per m/s above 8 km/h), 1 deg per m/s more above it
         let at = |kmh: f64| {
             AsParams {
                 mode: Mode::UnderPitch,
                 impact_speed: kmh / 3.6,
+                target_pitch_knee_speed: 60.0 / 3.6,
+                target_pitch_min: -4.0_f64.to_radians(),
                 ..AsParams::default()
             }
             .target()
@@ -847,13 +867,25 @@ mod tests {
         assert!((at(60.0) - below(60.0)).abs() < 1e-9);
         assert!((at(62.0) - (below(62.0) - 2.0 / 3.6)).abs() < 1e-9);
         assert_eq!(at(70.0), -4.0);
+        // the defaults: no knee, capped at -1.5 deg (from 40 km/h on)
+        let default_at = |kmh: f64| {
+            AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                ..AsParams::default()
+            }
+            .target()
+            .to_degrees()
+        };
+        assert!((default_at(25.0) - below(25.0)).abs() < 1e-9);
+        assert!((default_at(70.0) + 1.5).abs() < 1e-9);
         let fixed = AsParams {
             mode: Mode::UnderPitch,
             target_pitch_gain: 0.0,
-            target_pitch: -0.03,
+            target_pitch: -0.02,
             ..AsParams::default()
         };
-        assert_eq!(fixed.target(), -0.03);
+        assert_eq!(fixed.target(), -0.02);
         assert_eq!(
             AsParams {
                 mode: Mode::AntiPitch,
@@ -1107,9 +1139,11 @@ mod tests {
             mlo.to_degrees(),
             mhi.to_degrees()
         );
-        // Under-pitch: settled, nose-up, near the target.
+        // Under-pitch: settled, nose-up, near the target (no impact time, so
+        // no approach phase).
         let p = AsParams {
             mode: Mode::UnderPitch,
+            impact_time: 0.0,
             ..AsParams::default()
         };
         let (lo, hi) = pitch_plane(p, 2.0);
@@ -1160,6 +1194,7 @@ mod tests {
             impact_speed: kmh / 3.6,
             approach_speed: 40.0 / 3.6,
             approach_time_gain: 0.05,
+            approach_time_max: 1.5,
             approach_rate: rate,
             ..AsParams::default()
         })
@@ -1167,14 +1202,30 @@ mod tests {
     }
 
     #[test]
-    fn approach_phase_is_off_by_default_and_below_its_speed() {
-        let p = AsParams {
+    fn approach_phase_length_below_and_above_its_speed_and_without_an_impact() {
+        // the defaults, by hand: 0.055 s per m/s above 40 km/h, at most 0.6 s
+        let at = |kmh: f64, impact_time: f64| {
+            AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                impact_time,
+                ..AsParams::default()
+            }
+            .approach_time()
+        };
+        assert!((at(55.0, 1.5) - 0.055 * 15.0 / 3.6).abs() < 1e-12);
+        assert_eq!(at(85.0, 1.5), 0.6);
+        assert_eq!(at(40.0, 1.5), 0.0);
+        assert_eq!(at(85.0, 0.0), 0.0, "no impact time, no approach");
+        assert_eq!(at(0.0, 1.5), 0.0, "measured schedule, no approach");
+        let off = AsParams {
             mode: Mode::UnderPitch,
             impact_speed: 85.0 / 3.6,
+            approach_time_gain: 0.0,
             ..AsParams::default()
         };
-        assert_eq!(p.approach_time(), 0.0);
-        assert!(!p.in_approach(1.49));
+        assert_eq!(off.approach_time(), 0.0);
+        assert!(!off.in_approach(1.49));
         let c = approaching(39.0, 0.0);
         assert_eq!(c.params.approach_time(), 0.0);
         assert_eq!(c.target_at(1.6), c.target);

@@ -53,6 +53,7 @@ mod vr {
     pub const APPROACH_TIME_GAIN: u32 = 35;
     pub const APPROACH_TARGET: u32 = 36;
     pub const APPROACH_RATE: u32 = 37;
+    pub const APPROACH_TIME_MAX: u32 = 38;
     // Integer parameters added later.
     pub const CRASH_MODES: u32 = 26;
     // Integer parameters.
@@ -258,6 +259,14 @@ fn build_description() -> ModelDescription {
         )
         .min(0.0),
         Variable::parameter(
+            "approach_time_max",
+            vr::APPROACH_TIME_MAX,
+            d.approach_time_max,
+            "s",
+            "Under-pitch: longest approach phase",
+        )
+        .min(0.0),
+        Variable::parameter(
             "approach_target",
             vr::APPROACH_TARGET,
             d.approach_target,
@@ -435,6 +444,7 @@ fn params(values: &Values) -> Result<AsParams, String> {
         approach_speed: values.real(vr::APPROACH_SPEED),
         approach_time_gain: values.real(vr::APPROACH_TIME_GAIN),
         approach_target: values.real(vr::APPROACH_TARGET),
+        approach_time_max: values.real(vr::APPROACH_TIME_MAX),
         approach_rate: values.real(vr::APPROACH_RATE),
         impact_speed: values.real(vr::IMPACT_SPEED),
         rules,
@@ -530,6 +540,10 @@ impl Model for ActiveSuspension {
                 if t < self.ctrl.target {
                     self.ctrl.target = t;
                 }
+                // The approach phase's length too, from the fastest speed
+                // measured (ratcheted the same way).
+                let fastest = &mut self.ctrl.params.impact_speed;
+                *fastest = fastest.max(v.abs());
             }
         }
         let was = self.ctrl.demand != 0.0;
