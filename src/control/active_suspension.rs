@@ -126,6 +126,21 @@ pub struct AsParams {
     pub target_pitch_knee_speed: f64,
     /// Under-pitch: extra nose-up target per m/s above the knee, rad/(m/s).
     pub target_pitch_gain_high: f64,
+    /// Under-pitch: impact speed above which the approach phase is used, m/s
+    /// (docs/controllers.md: why an approach instead of a knee).
+    pub approach_speed: f64,
+    /// Under-pitch: length of the approach phase before `impact_time` per
+    /// m/s of impact speed above `approach_speed`, s/(m/s).
+    pub approach_time_gain: f64,
+    /// Under-pitch: longest approach phase, s.
+    pub approach_time_max: f64,
+    /// Under-pitch: the target during the approach phase, rad; beyond what
+    /// the actuators can hold against braking, so the demand is at full
+    /// nose-up with the fuzzy rate action still damping.
+    pub approach_target: f64,
+    /// Under-pitch: how fast the target moves from the schedule's to
+    /// `approach_target` in the approach phase, rad/s (0: at once).
+    pub approach_rate: f64,
     /// Expected impact speed (known to the driver-assistance system that
     /// triggers the VDCS), m/s.
     pub impact_speed: f64,
@@ -173,11 +188,21 @@ impl Default for AsParams {
             // tuned on the coupled plant (docs/controllers.md).
             target_pitch_gain: 0.17_f64.to_radians(),
             target_pitch_offset_speed: 8.0 / 3.6,
-            target_pitch_min: -4.0_f64.to_radians(),
-            // Above 60 km/h the target runs beyond reach (-4 deg from
-            // 65 km/h): full authority, deterministic (docs/controllers.md).
-            target_pitch_knee_speed: 60.0 / 3.6,
+            // Capped at -1.5 deg (the 40 km/h target), where the loop still
+            // has authority left to damp the ABS-driven swing; more nose-up
+            // comes from the approach phase (docs/controllers.md, section 6).
+            target_pitch_min: -1.5_f64.to_radians(),
+            // No knee: the approach phase replaces it.
+            target_pitch_knee_speed: 0.0,
             target_pitch_gain_high: 1.0_f64.to_radians(),
+            // From 40 km/h on, 0.055 s per m/s, at most 0.6 s: 0.23 s
+            // before a 55 km/h impact, 0.46 s before 70 km/h, 0.6 s before
+            // 85 km/h, tuned on the coupled plant (docs/controllers.md).
+            approach_speed: 40.0 / 3.6,
+            approach_time_gain: 0.055,
+            approach_time_max: 0.6,
+            approach_target: -4.0_f64.to_radians(),
+            approach_rate: 0.0,
             impact_speed: 55.0 / 3.6,
             impact_time: 1.5,
             // Anti-pitch only, from 10 ms before the impact to 100 ms after
@@ -210,6 +235,11 @@ impl AsParams {
             self.target_pitch_min,
             self.target_pitch_knee_speed,
             self.target_pitch_gain_high,
+            self.approach_speed,
+            self.approach_time_gain,
+            self.approach_time_max,
+            self.approach_target,
+            self.approach_rate,
             self.impact_speed,
             self.impact_time,
             self.crash_lead,
@@ -256,6 +286,19 @@ impl AsParams {
         if self.target_pitch_knee_speed < 0.0 {
             return Err("target_pitch_knee_speed must be >= 0 (0: no knee)".into());
         }
+        if self.approach_speed < 0.0
+            || self.approach_time_gain < 0.0
+            || self.approach_rate < 0.0
+            || self.approach_time_max < 0.0
+        {
+            return Err(
+                "approach_speed, approach_time_gain, approach_time_max and approach_rate must be >= 0"
+                    .into(),
+            );
+        }
+        if self.approach_target > 0.0 {
+            return Err("approach_target must be <= 0 (nose-up)".into());
+        }
         if self.target_pitch_min > 0.0 {
             return Err("target_pitch_min must be <= 0".into());
         }
@@ -296,6 +339,45 @@ impl AsParams {
         } else {
             self.pitch_error_range
         }
+    }
+
+    /// Length of the under-pitch approach phase before `impact_time`, s: 0
+    /// up to `approach_speed`, then growing linearly with the impact speed
+    /// up to `approach_time_max`.
+    pub fn approach_time(&self) -> f64 {
+        let excess = (self.impact_speed.abs() - self.approach_speed).max(0.0);
+        if self.mode == Mode::UnderPitch && self.impact_time > 0.0 && self.impact_speed != 0.0 {
+            (self.approach_time_gain * excess).min(self.approach_time_max)
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether `time` is in the under-pitch approach phase, where the target
+    /// is `approach_target`: from `approach_time` before the expected impact
+    /// on, through the crash (a target that fell back to the schedule's at
+    /// the impact would meet a body more nose-up than it and push it down).
+    pub fn in_approach(&self, time: f64) -> bool {
+        self.approach_elapsed(time).is_some()
+    }
+
+    /// Time since the approach phase began, s, if it has.
+    fn approach_elapsed(&self, time: f64) -> Option<f64> {
+        let lead = self.approach_time();
+        let start = self.impact_time - lead;
+        (lead > 0.0 && time >= start - 1e-12).then(|| (time - start).max(0.0))
+    }
+
+    /// The approach phase's target at `time` for a schedule's `target`, rad:
+    /// moving from it toward `approach_target` at `approach_rate`.
+    pub fn approach_target_at(&self, time: f64, target: f64) -> Option<f64> {
+        let elapsed = self.approach_elapsed(time)?;
+        let goal = target.min(self.approach_target);
+        Some(if self.approach_rate > 0.0 {
+            (target - self.approach_rate * elapsed).max(goal)
+        } else {
+            goal
+        })
     }
 
     /// Whether `time` is in the crash window, where the demand is held at full
@@ -354,8 +436,11 @@ pub struct ActiveSuspension {
     pub output: [f64; 4],
     /// Last normalised nose-up moment demand.
     pub demand: f64,
-    /// Pitch target in use, rad.
+    /// Pitch target of the schedule, rad.
     pub target: f64,
+    /// Pitch target the last sample drove toward (the approach phase's, in
+    /// it), rad.
+    pub target_in_use: f64,
     /// Corner commands in force (force-limited and travel-gated at their
     /// sample), N.
     pub command: [f64; 4],
@@ -385,6 +470,7 @@ impl ActiveSuspension {
             output: [0.0; 4],
             demand: 0.0,
             target: params.target(),
+            target_in_use: params.target(),
             command: [0.0; 4],
             defl: [0.0; 4],
             schedule: Schedule::new(params.sample_period, params.computation_delay)?,
@@ -419,8 +505,20 @@ impl ActiveSuspension {
 
     /// The normalised nose-up moment demand for a pitch and pitch rate.
     pub fn demand_for(&self, pitch: f64, pitch_rate: f64) -> f64 {
+        self.demand_toward(self.target, pitch, pitch_rate)
+    }
+
+    /// The pitch the controller drives the body to at `time`: the scheduled
+    /// target, or in the approach phase `approach_target` if more nose-up.
+    pub fn target_at(&self, time: f64) -> f64 {
+        self.params
+            .approach_target_at(time, self.target)
+            .unwrap_or(self.target)
+    }
+
+    fn demand_toward(&self, target: f64, pitch: f64, pitch_rate: f64) -> f64 {
         let p = &self.params;
-        let e = (pitch - self.target) / p.error_range();
+        let e = (pitch - target) / p.error_range();
         let r = pitch_rate / p.pitch_rate_range;
         self.engine.evaluate(e, r).clamp(-1.0, 1.0)
     }
@@ -438,10 +536,11 @@ impl ActiveSuspension {
         let p = self.params;
         let active = p.mode != Mode::Passive && inputs.enable && time >= p.activation_time - 1e-12;
         let finite = inputs.pitch.is_finite() && inputs.pitch_rate.is_finite();
+        self.target_in_use = self.target_at(time);
         let demand = if active && p.in_crash_window(time) {
             1.0
         } else if active && finite {
-            self.demand_for(inputs.pitch, inputs.pitch_rate)
+            self.demand_toward(self.target_in_use, inputs.pitch, inputs.pitch_rate)
         } else {
             0.0
         };
@@ -735,6 +834,7 @@ mod tests {
                 target_pitch_gain: (3.6_f64 / 31.0).to_radians(),
                 target_pitch_offset_speed: 10.0 / 3.6,
                 target_pitch_knee_speed: 0.0,
+                target_pitch_min: -4.0_f64.to_radians(),
                 ..AsParams::default()
             };
             assert!(
@@ -749,12 +849,14 @@ mod tests {
             ..AsParams::default()
         };
         assert_eq!(p.target(), p.target_pitch_min);
-        // the knee: by hand, -(v - 8) / 21.2 deg below 60 km/h (the default
-        // 0.17 deg per m/s above 8 km/h), 1 deg per m/s more above it
+        // a knee at 60 km/h: by hand, -(v - 8) / 21.2 deg below it (the
+        // default 0.17 deg per m/s above 8 km/h), 1 deg per m/s more above it
         let at = |kmh: f64| {
             AsParams {
                 mode: Mode::UnderPitch,
                 impact_speed: kmh / 3.6,
+                target_pitch_knee_speed: 60.0 / 3.6,
+                target_pitch_min: -4.0_f64.to_radians(),
                 ..AsParams::default()
             }
             .target()
@@ -765,13 +867,25 @@ mod tests {
         assert!((at(60.0) - below(60.0)).abs() < 1e-9);
         assert!((at(62.0) - (below(62.0) - 2.0 / 3.6)).abs() < 1e-9);
         assert_eq!(at(70.0), -4.0);
+        // the defaults: no knee, capped at -1.5 deg (from 40 km/h on)
+        let default_at = |kmh: f64| {
+            AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                ..AsParams::default()
+            }
+            .target()
+            .to_degrees()
+        };
+        assert!((default_at(25.0) - below(25.0)).abs() < 1e-9);
+        assert!((default_at(70.0) + 1.5).abs() < 1e-9);
         let fixed = AsParams {
             mode: Mode::UnderPitch,
             target_pitch_gain: 0.0,
-            target_pitch: -0.03,
+            target_pitch: -0.02,
             ..AsParams::default()
         };
-        assert_eq!(fixed.target(), -0.03);
+        assert_eq!(fixed.target(), -0.02);
         assert_eq!(
             AsParams {
                 mode: Mode::AntiPitch,
@@ -1025,9 +1139,11 @@ mod tests {
             mlo.to_degrees(),
             mhi.to_degrees()
         );
-        // Under-pitch: settled, nose-up, near the target.
+        // Under-pitch: settled, nose-up, near the target (no impact time, so
+        // no approach phase).
         let p = AsParams {
             mode: Mode::UnderPitch,
+            impact_time: 0.0,
             ..AsParams::default()
         };
         let (lo, hi) = pitch_plane(p, 2.0);
@@ -1068,5 +1184,129 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Under-pitch with an approach phase: 40 km/h, 0.05 s per m/s, so
+    /// 0.625 s before the impact at 85 km/h (by hand: 0.05 x (85 - 40) / 3.6).
+    fn approaching(kmh: f64, rate: f64) -> ActiveSuspension {
+        ActiveSuspension::new(AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: kmh / 3.6,
+            approach_speed: 40.0 / 3.6,
+            approach_time_gain: 0.05,
+            approach_time_max: 1.5,
+            approach_rate: rate,
+            ..AsParams::default()
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn approach_phase_length_below_and_above_its_speed_and_without_an_impact() {
+        // the defaults, by hand: 0.055 s per m/s above 40 km/h, at most 0.6 s
+        let at = |kmh: f64, impact_time: f64| {
+            AsParams {
+                mode: Mode::UnderPitch,
+                impact_speed: kmh / 3.6,
+                impact_time,
+                ..AsParams::default()
+            }
+            .approach_time()
+        };
+        assert!((at(55.0, 1.5) - 0.055 * 15.0 / 3.6).abs() < 1e-12);
+        assert_eq!(at(85.0, 1.5), 0.6);
+        assert_eq!(at(40.0, 1.5), 0.0);
+        assert_eq!(at(85.0, 0.0), 0.0, "no impact time, no approach");
+        assert_eq!(at(0.0, 1.5), 0.0, "measured schedule, no approach");
+        let off = AsParams {
+            mode: Mode::UnderPitch,
+            impact_speed: 85.0 / 3.6,
+            approach_time_gain: 0.0,
+            ..AsParams::default()
+        };
+        assert_eq!(off.approach_time(), 0.0);
+        assert!(!off.in_approach(1.49));
+        let c = approaching(39.0, 0.0);
+        assert_eq!(c.params.approach_time(), 0.0);
+        assert_eq!(c.target_at(1.6), c.target);
+        // anti-pitch never approaches
+        let mut a = approaching(85.0, 0.0);
+        a.params.mode = Mode::AntiPitch;
+        assert_eq!(a.params.approach_time(), 0.0);
+    }
+
+    #[test]
+    fn approach_phase_steps_to_its_target_and_holds_it_through_the_crash() {
+        let c = approaching(85.0, 0.0);
+        let lead = c.params.approach_time();
+        assert!((lead - 0.625).abs() < 1e-12, "{lead}");
+        let start = c.params.impact_time - lead;
+        assert_eq!(c.target_at(start - 1e-3), c.target);
+        assert_eq!(c.target_at(start), c.params.approach_target);
+        assert_eq!(
+            c.target_at(c.params.impact_time + 0.05),
+            c.params.approach_target
+        );
+        // a schedule already beyond approach_target keeps its own
+        let mut deep = approaching(85.0, 0.0);
+        deep.target = -5.0_f64.to_radians();
+        assert_eq!(deep.target_at(1.5), deep.target);
+    }
+
+    #[test]
+    fn approach_phase_ramps_at_its_rate() {
+        let rate = 2.0_f64.to_radians();
+        let mut c = approaching(85.0, rate);
+        c.target = -1.5_f64.to_radians();
+        let start = c.params.impact_time - c.params.approach_time();
+        let after = c.target_at(start + 0.25);
+        assert!((after - (c.target - 0.25 * rate)).abs() < 1e-12);
+        assert_eq!(c.target_at(start + 100.0), c.params.approach_target);
+    }
+
+    #[test]
+    fn approach_parameters_are_checked() {
+        for p in [
+            AsParams {
+                approach_speed: -1.0,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_time_gain: -0.1,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_rate: -0.1,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_target: 0.01,
+                ..AsParams::default()
+            },
+            AsParams {
+                approach_rate: f64::NAN,
+                ..AsParams::default()
+            },
+        ] {
+            assert!(p.validate().is_err(), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn approach_target_drives_the_demand_to_full_nose_up() {
+        // the body held at the schedule's -1.5 deg: no demand before the
+        // approach (error 0, rate 0), full nose-up in it (error 2.5 deg >
+        // the 0.5 deg range)
+        let mut c = approaching(85.0, 0.0);
+        c.target = -1.5_f64.to_radians();
+        let held = AsInputs {
+            pitch: c.target,
+            ..level()
+        };
+        c.step(0.0, 1e-3, &held);
+        assert!(c.demand.abs() < 1e-9, "{}", c.demand);
+        c.step(1.0, 1e-3, &held);
+        assert!((c.demand - 1.0).abs() < 1e-9, "{}", c.demand);
+        assert_eq!(c.target_in_use, c.params.approach_target);
     }
 }
