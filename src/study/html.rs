@@ -5,7 +5,7 @@
 
 use super::cases::{Case, Scenario};
 use super::checks::{self, Miss};
-use super::report::{relative_error, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
+use super::report::{relative_error, sig4, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::run::{RunResult, SPEED_REQUIRED};
 use super::table::Row;
 
@@ -486,15 +486,6 @@ pub fn page(p: &Page, provenance: Option<&str>) -> String {
     s.push_str(&provenance_section(provenance));
     s.push_str("</body></html>\n");
     s
-}
-
-/// Four significant digits, like the paper's tables.
-fn sig4(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.digits$}")
 }
 
 #[cfg(test)]

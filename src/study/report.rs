@@ -316,8 +316,8 @@ fn offset_table(rows: &[Row]) -> String {
     s
 }
 
-/// Four significant digits, like the paper's table.
-fn sig4(x: f64) -> String {
+/// Four significant digits, like the paper's tables (report.md and index.html).
+pub fn sig4(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");
     }
