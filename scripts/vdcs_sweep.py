@@ -24,9 +24,10 @@ conveniences that map onto real FMU parameters:
   lower rail curves (CrashPlant.rail_upper_k*, rail_lower_k*) -- the whole
   force-deformation curve scales by it, the stage breakpoints stay;
 - `under_pitch_target_deg`: a fixed under-pitch target, degrees nose up:
-  ActiveSuspension.target_pitch = -x deg, target_pitch_gain = 0 and
-  target_pitch_gain_high = 0 (no speed schedule, no knee) and
-  target_pitch_min lowered to -x deg if x is beyond it.
+  ActiveSuspension.target_pitch = -x deg, target_pitch_gain = 0,
+  target_pitch_gain_high = 0 and approach_time_gain = 0 (no speed
+  schedule, no knee, no approach phase) and target_pitch_min lowered to
+  -x deg if x is beyond it.
 
 An explicit `Component.variable` wins over a convenience key that sets the
 same variable. Parameters of an FMU the case does not use are recorded but
@@ -192,6 +193,8 @@ def overrides(study, point):
         out[fs.SUSPENSION + ".target_pitch_gain"] = 0.0
         if "target_pitch_gain_high" in susp:
             out[fs.SUSPENSION + ".target_pitch_gain_high"] = 0.0
+        if "approach_time_gain" in susp:
+            out[fs.SUSPENSION + ".approach_time_gain"] = 0.0
         floor = float(susp["target_pitch_min"].start)
         if target < floor:
             out[fs.SUSPENSION + ".target_pitch_min"] = target

@@ -94,7 +94,10 @@ def test_conveniences_map_onto_the_fmus_parameters(study):
     assert not any(k.startswith("plant.rail_upper_d") for k in o)  # breakpoints stay
     assert o["suspension.target_pitch"] == pytest.approx(-math.radians(6.0))
     assert o["suspension.target_pitch_gain"] == 0.0
-    # 6 deg is beyond the default most nose-up target (4 deg), so that floor moves with it.
+    # a fixed target: no speed schedule, no knee, no approach phase
+    assert o["suspension.target_pitch_gain_high"] == 0.0
+    assert o["suspension.approach_time_gain"] == 0.0
+    # 6 deg is beyond the default most nose-up target (1.5 deg), so that floor moves with it.
     assert o["suspension.target_pitch_min"] == o["suspension.target_pitch"]
     assert "suspension.target_pitch_min" not in dict(vs.overrides(study, {"under_pitch_target_deg": 1.0}))
     assert o["plant.mu_o"] == 0.7
