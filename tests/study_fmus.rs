@@ -4,6 +4,7 @@
 mod common;
 
 use vdcs_crash::master::{Fmu, Mapping};
+use vdcs_crash::study::paper::Metric;
 use vdcs_crash::study::run::{self, SPEED_REQUIRED, T_IMPACT};
 use vdcs_crash::study::{checks, Case, End, FmuSet, Replacement, Role, Scenario, Settings};
 
@@ -128,31 +129,31 @@ const OFFSET_ORDERINGS_KNOWN_TO_FAIL: &[(f64, &str)] = &[(25.0, checks::YAW_RULE
 /// Cells of the offset free-rolling row (Table 3) outside their tolerance
 /// with the calibrated offset parameters (docs/model.md 9.2, the fit's
 /// residuals): (metric, speed km/h). Every other cell must stay inside.
-const TABLE3_CELLS_KNOWN_OUTSIDE: &[(&str, f64)] = &[
-    ("max deformation, impacted side (m)", 85.0),
-    ("max deceleration (g)", 25.0),
-    ("max deceleration (g)", 40.0),
-    ("max deceleration (g)", 55.0),
-    ("max deceleration (g)", 70.0),
-    ("max pitch acceleration (deg/s^2)", 40.0),
-    ("max pitch acceleration (deg/s^2)", 85.0),
-    ("max yaw (deg)", 70.0),
-    ("max yaw (deg)", 85.0),
-    ("max yaw acceleration (deg/s^2)", 25.0),
-    ("max yaw acceleration (deg/s^2)", 40.0),
-    ("max yaw acceleration (deg/s^2)", 55.0),
-    ("max yaw acceleration (deg/s^2)", 70.0),
-    ("max yaw acceleration (deg/s^2)", 85.0),
+const TABLE3_CELLS_KNOWN_OUTSIDE: &[(Metric, f64)] = &[
+    (Metric::Crush, 85.0),
+    (Metric::Deceleration, 25.0),
+    (Metric::Deceleration, 40.0),
+    (Metric::Deceleration, 55.0),
+    (Metric::Deceleration, 70.0),
+    (Metric::PitchAcc, 40.0),
+    (Metric::PitchAcc, 85.0),
+    (Metric::Yaw, 70.0),
+    (Metric::Yaw, 85.0),
+    (Metric::YawAcc, 25.0),
+    (Metric::YawAcc, 40.0),
+    (Metric::YawAcc, 55.0),
+    (Metric::YawAcc, 70.0),
+    (Metric::YawAcc, 85.0),
 ];
 
 /// Controlled full-frontal cells of Table 2 outside the tolerances
 /// before the offset calibration (which does not touch the full frontal
 /// scenario): (case, metric, speed km/h). No other cell may leave.
-const TABLE2_CONTROLLED_KNOWN_OUTSIDE: &[(Case, &str, f64)] = &[
-    (Case::Abs, "max deformation (m)", 25.0),
-    (Case::AntiPitch, "max deformation (m)", 40.0),
-    (Case::AntiPitch, "max deformation (m)", 70.0),
-    (Case::UnderPitch, "max deformation (m)", 40.0),
+const TABLE2_CONTROLLED_KNOWN_OUTSIDE: &[(Case, Metric, f64)] = &[
+    (Case::Abs, Metric::Crush, 25.0),
+    (Case::AntiPitch, Metric::Crush, 40.0),
+    (Case::AntiPitch, Metric::Crush, 70.0),
+    (Case::UnderPitch, Metric::Crush, 40.0),
 ];
 
 /// Controlled full-frontal pitch-acceleration cells of Table 2 outside 10 %

@@ -11,7 +11,7 @@ use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
 use vdcs_crash::physics::plant::Outputs;
 use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
-use vdcs_crash::study::report::TABLE2;
+use vdcs_crash::study::paper::{table2, Metric};
 
 const H: f64 = 1e-3;
 const PRE_IMPACT: f64 = 1.5;
@@ -36,9 +36,21 @@ const CASES: [Case; 4] = [
 /// The paper's Table 2 (full frontal), as the study's report holds it: per
 /// case, per speed, (crush m, decel g, pitch deg, pitch acc deg/s^2).
 fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
-    let c = CASES.iter().position(|&x| x == case).unwrap();
-    let cell = |metric: usize, speed: usize| TABLE2[metric].2[c][speed];
-    std::array::from_fn(|k| (cell(0, k), cell(1, k), cell(2, k), cell(3, k)))
+    let case = match case {
+        Case::FreeRolling => vdcs_crash::study::Case::FreeRolling,
+        Case::Abs => vdcs_crash::study::Case::Abs,
+        Case::AntiPitch => vdcs_crash::study::Case::AntiPitch,
+        Case::UnderPitch => vdcs_crash::study::Case::UnderPitch,
+    };
+    let cell = |metric: Metric, speed: usize| table2(metric, case, speed).unwrap();
+    std::array::from_fn(|k| {
+        (
+            cell(Metric::Crush, k),
+            cell(Metric::Deceleration, k),
+            cell(Metric::Pitch, k),
+            cell(Metric::PitchAcc, k),
+        )
+    })
 }
 
 /// Exploration only (retuning the defaults): VDCS_AS="name=value,..."

@@ -8,15 +8,8 @@
 //! asserts them, so both read the same rules.
 
 use super::cases::Case;
-use super::report::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
+use super::paper::{Metric, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::table::Row;
-
-/// Indices into `Row::values`.
-const PITCH: usize = 2;
-const PITCH_ACC: usize = 3;
-const YAW: usize = 4;
-const YAW_RATE: usize = 5;
-const YAW_ACC: usize = 6;
 
 /// One ordering at one scenario and speed.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,13 +38,13 @@ pub const YAW_ACC_GROWTH_RULE: &str =
 /// and yaw acceleration (crash-model.md section 10) [km/h].
 const FREE_ROLLING_YAW_FROM: f64 = 40.0;
 
-fn four(rows: &[Row], scenario: &str, speed: f64, metric: usize) -> Option<[f64; 4]> {
+fn four(rows: &[Row], scenario: &str, speed: f64, metric: Metric) -> Option<[f64; 4]> {
     let mut v = [0.0; 4];
     for (k, case) in Case::ALL.iter().enumerate() {
         v[k] = rows
             .iter()
             .find(|r| r.scenario == scenario && r.case == case.name() && r.speed_kmh == speed)?
-            .values[metric];
+            .value(metric);
     }
     Some(v)
 }
@@ -69,7 +62,7 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
         speeds.sort_by(f64::total_cmp);
         speeds.dedup();
         for &speed_kmh in &speeds {
-            if let Some(v @ [fr, abs, ap, up]) = four(rows, scenario, speed_kmh, PITCH) {
+            if let Some(v @ [fr, abs, ap, up]) = four(rows, scenario, speed_kmh, Metric::Pitch) {
                 out.push(Ordering {
                     scenario,
                     speed_kmh,
@@ -78,7 +71,7 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
                     values: v,
                 });
             }
-            if let Some(v @ [fr, abs, ap, up]) = four(rows, scenario, speed_kmh, PITCH_ACC) {
+            if let Some(v @ [fr, abs, ap, up]) = four(rows, scenario, speed_kmh, Metric::PitchAcc) {
                 out.push(Ordering {
                     scenario,
                     speed_kmh,
@@ -109,13 +102,16 @@ fn yaw_orderings(rows: &[Row], speeds: &[f64]) -> Vec<Ordering> {
         })
     };
     for &v in speeds {
-        if let Some(y @ [fr, abs, ap, up]) = four(rows, "offset", v, YAW) {
+        if let Some(y @ [fr, abs, ap, up]) = four(rows, "offset", v, Metric::Yaw) {
             push(v, YAW_RULE, up < fr.min(abs).min(ap), y);
         }
         if v < FREE_ROLLING_YAW_FROM {
             continue;
         }
-        for (metric, rule) in [(YAW_RATE, YAW_RATE_RULE), (YAW_ACC, YAW_ACC_RULE)] {
+        for (metric, rule) in [
+            (Metric::YawRate, YAW_RATE_RULE),
+            (Metric::YawAcc, YAW_ACC_RULE),
+        ] {
             if let Some(y @ [fr, abs, ap, up]) = four(rows, "offset", v, metric) {
                 push(v, rule, fr > abs.max(ap).max(up), y);
             }
@@ -124,9 +120,9 @@ fn yaw_orderings(rows: &[Row], speeds: &[f64]) -> Vec<Ordering> {
     for pair in speeds.windows(2) {
         let (v0, v1) = (pair[0], pair[1]);
         for (metric, rule) in [
-            (YAW, YAW_GROWTH_RULE),
-            (YAW_RATE, YAW_RATE_GROWTH_RULE),
-            (YAW_ACC, YAW_ACC_GROWTH_RULE),
+            (Metric::Yaw, YAW_GROWTH_RULE),
+            (Metric::YawRate, YAW_RATE_GROWTH_RULE),
+            (Metric::YawAcc, YAW_ACC_GROWTH_RULE),
         ] {
             let (Some(a), Some(b)) = (
                 four(rows, "offset", v0, metric),
@@ -146,20 +142,22 @@ fn yaw_orderings(rows: &[Row], speeds: &[f64]) -> Vec<Ordering> {
 /// maximum pitch 10 %, and for free rolling (the plant's calibration) the
 /// pitch acceleration 10 % too; the controlled rows' pitch acceleration has
 /// none (the issues' evidence).
-pub fn tolerance(case: Case, metric: usize) -> Option<f64> {
+pub fn tolerance(case: Case, metric: Metric) -> Option<f64> {
     match metric {
-        0 | 1 => Some(0.03),
-        PITCH => Some(0.10),
-        PITCH_ACC if case == Case::FreeRolling => Some(0.10),
+        Metric::Crush | Metric::Deceleration => Some(0.03),
+        Metric::Pitch => Some(0.10),
+        Metric::PitchAcc if case == Case::FreeRolling => Some(0.10),
         _ => None,
     }
 }
 
-/// A full-frontal Table 2 cell outside its tolerance.
+/// A cell of the paper's Table 2 ("full") or Table 3 ("offset") outside
+/// its tolerance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Miss {
+    pub scenario: &'static str,
     pub case: Case,
-    pub metric: &'static str,
+    pub metric: Metric,
     pub speed_kmh: f64,
     pub model: f64,
     pub paper: f64,
@@ -168,6 +166,15 @@ pub struct Miss {
 impl Miss {
     pub fn error(&self) -> f64 {
         self.model / self.paper - 1.0
+    }
+
+    /// The metric's title as the cell's table prints it.
+    pub fn title(&self) -> &'static str {
+        if self.scenario == "offset" {
+            self.metric.offset_title()
+        } else {
+            self.metric.title()
+        }
     }
 }
 
@@ -181,8 +188,8 @@ pub fn table2_misses(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
 /// target): reported and counted apart from [`tolerance`]'s cells, because
 /// the controlled pitch acceleration is not reached (docs/controllers.md
 /// section 7 gives the lowest reachable value per cell).
-pub fn controlled_pitch_acc_tolerance(case: Case, metric: usize) -> Option<f64> {
-    (metric == PITCH_ACC && case != Case::FreeRolling).then_some(0.10)
+pub fn controlled_pitch_acc_tolerance(case: Case, metric: Metric) -> Option<f64> {
+    (metric == Metric::PitchAcc && case != Case::FreeRolling).then_some(0.10)
 }
 
 /// The controlled rows' pitch-acceleration cells (ABS, anti-pitch,
@@ -195,10 +202,10 @@ pub fn table2_pitch_acc_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
 fn misses_with(
     rows: &[Row],
     cases: &[Case],
-    tolerance: fn(Case, usize) -> Option<f64>,
+    tolerance: fn(Case, Metric) -> Option<f64>,
 ) -> (Vec<Miss>, usize) {
     let (mut misses, mut checked) = (Vec::new(), 0);
-    for (title, metric, paper) in TABLE2 {
+    for (metric, paper) in TABLE2 {
         for &case in cases {
             let Some(tol) = tolerance(case, metric) else {
                 continue;
@@ -211,11 +218,12 @@ fn misses_with(
                     continue;
                 };
                 checked += 1;
-                let (model, paper) = (r.values[metric], paper[ci][si]);
+                let (model, paper) = (r.value(metric), paper[ci][si]);
                 if (model / paper - 1.0).abs() > tol {
                     misses.push(Miss {
+                        scenario: "full",
                         case,
-                        metric: title,
+                        metric,
                         speed_kmh,
                         model,
                         paper,
@@ -229,11 +237,10 @@ fn misses_with(
 
 /// Tolerance of a cell of the offset free-rolling row (Table 3): crush and
 /// deceleration 3 %, every angle and angular acceleration 10 %.
-pub fn table3_tolerance(metric: usize) -> f64 {
-    if metric <= 1 {
-        0.03
-    } else {
-        0.10
+pub fn table3_tolerance(metric: Metric) -> f64 {
+    match metric {
+        Metric::Crush | Metric::Deceleration => 0.03,
+        _ => 0.10,
     }
 }
 
@@ -241,7 +248,7 @@ pub fn table3_tolerance(metric: usize) -> f64 {
 /// and how many cells were checked.
 pub fn table3_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
     let (mut misses, mut checked) = (Vec::new(), 0);
-    for (title, metric, paper) in TABLE3_FREE_ROLLING {
+    for (metric, paper) in TABLE3_FREE_ROLLING {
         for (si, speed_kmh) in TABLE2_SPEEDS.into_iter().enumerate() {
             let Some(r) = rows.iter().find(|r| {
                 r.scenario == "offset"
@@ -251,11 +258,12 @@ pub fn table3_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
                 continue;
             };
             checked += 1;
-            let (model, paper) = (r.values[metric], paper[si]);
+            let (model, paper) = (r.value(metric), paper[si]);
             if (model / paper - 1.0).abs() > table3_tolerance(metric) {
                 misses.push(Miss {
+                    scenario: "offset",
                     case: Case::FreeRolling,
-                    metric: title,
+                    metric,
                     speed_kmh,
                     model,
                     paper,
@@ -280,7 +288,7 @@ fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
         s.push_str(&format!(
             "- outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
             m.case.label(),
-            m.metric,
+            m.title(),
             m.speed_kmh,
             m.model,
             m.paper,
@@ -443,18 +451,18 @@ mod tests {
             "not judged at 25 km/h"
         );
         // ABS turns faster than free rolling at 40: the rule fails
-        rows[5].values[5] = 61.0;
+        rows[5].values[Metric::YawRate.index()] = 61.0;
         let o = orderings(&rows);
         assert!(o.iter().any(|o| o.rule == YAW_RATE_RULE && !o.holds));
         // under-pitch's yaw acceleration grows only linearly: the growth rule fails
-        rows[7].values[6] = 570.0 * 1.6;
+        rows[7].values[Metric::YawAcc.index()] = 570.0 * 1.6;
         let o = orderings(&rows);
         assert!(o.iter().any(|o| o.rule == YAW_ACC_GROWTH_RULE && !o.holds));
     }
 
     #[test]
     fn table3_misses_use_the_offset_tolerances() {
-        let paper = |m: usize| TABLE3_FREE_ROLLING.iter().find(|t| t.1 == m).unwrap().2[3];
+        let paper = |m: Metric| TABLE3_FREE_ROLLING.iter().find(|t| t.0 == m).unwrap().1[3];
         // 70 km/h: crush +2.9 % inside, deceleration -3.1 % outside, pitch
         // +9.9 % inside, pitch acc inside, yaw -11 % outside, yaw acc inside
         let r = Row {
@@ -462,19 +470,20 @@ mod tests {
             case: Case::FreeRolling.name(),
             speed_kmh: 70.0,
             values: [
-                paper(0) * 1.029,
-                paper(1) * 0.969,
-                paper(2) * 1.099,
-                paper(3),
-                paper(4) * 0.89,
+                paper(Metric::Crush) * 1.029,
+                paper(Metric::Deceleration) * 0.969,
+                paper(Metric::Pitch) * 1.099,
+                paper(Metric::PitchAcc),
+                paper(Metric::Yaw) * 0.89,
                 1.0,
-                paper(6) * 0.95,
+                paper(Metric::YawAcc) * 0.95,
             ],
         };
         let (m, checked) = table3_misses(&[r]);
         assert_eq!(checked, 6);
-        let names: Vec<&str> = m.iter().map(|m| m.metric).collect();
-        assert_eq!(names, ["max deceleration (g)", "max yaw (deg)"]);
+        let metrics: Vec<Metric> = m.iter().map(|m| m.metric).collect();
+        assert_eq!(metrics, [Metric::Deceleration, Metric::Yaw]);
+        assert_eq!(m[1].title(), "max yaw (deg)");
         assert!(markdown(&[]).is_empty());
     }
 
@@ -499,7 +508,7 @@ mod tests {
         let (m, checked) = table2_misses(std::slice::from_ref(&r), &[Case::Abs]);
         assert_eq!(checked, 3);
         assert_eq!(m.len(), 1);
-        assert_eq!(m[0].metric, "max deceleration (g)");
+        assert_eq!(m[0].metric, Metric::Deceleration);
         assert!((m[0].error() + 0.031).abs() < 1e-12);
         // free rolling: the pitch acceleration is held to 10 % as well
         let fr = Row {
@@ -510,7 +519,8 @@ mod tests {
         let (m, checked) = table2_misses(std::slice::from_ref(&fr), &[Case::FreeRolling]);
         assert_eq!(checked, 4);
         assert_eq!(m.len(), 1);
-        assert_eq!(m[0].metric, "max pitch acceleration (deg/s^2)");
+        assert_eq!(m[0].metric, Metric::PitchAcc);
+        assert_eq!(m[0].title(), "max pitch acceleration (deg/s^2)");
         // the controlled rows' pitch acceleration is counted apart: the ABS
         // row above at 1e6 deg/s^2 misses, just inside 10 % does not
         let (m, checked) = table2_pitch_acc_misses(std::slice::from_ref(&r));

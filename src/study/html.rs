@@ -5,7 +5,8 @@
 
 use super::cases::{Case, Scenario};
 use super::checks::{self, Miss};
-use super::report::{relative_error, sig4, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
+use super::paper::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
+use super::report::{relative_error, sig4};
 use super::run::{RunResult, SPEED_REQUIRED};
 use super::table::Row;
 
@@ -85,17 +86,17 @@ fn table2(rows: &[Row]) -> String {
          <span style=\"background:#f4f4f4\">no tolerance</span> \
          (deformation and deceleration 3 %, maximum pitch 10 %, pitch acceleration 10 % for free rolling).</p>",
     );
-    for (title, idx, paper) in TABLE2 {
+    for (metric, paper) in TABLE2 {
         s.push_str(&format!(
             "<h3>{}</h3><table>{}",
-            escape(title),
+            escape(metric.title()),
             speed_header("case")
         ));
         for (ci, case) in Case::ALL.into_iter().enumerate() {
             s.push_str(&format!("<tr><td>{}</td>", escape(case.label())));
             for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
-                let m = row_of(rows, "full", case, v).map(|r| r.values[idx]);
-                s.push_str(&cell(m, paper[ci][si], checks::tolerance(case, idx)));
+                let m = row_of(rows, "full", case, v).map(|r| r.value(metric));
+                s.push_str(&cell(m, paper[ci][si], checks::tolerance(case, metric)));
             }
             s.push_str("</tr>");
         }
@@ -117,11 +118,11 @@ fn offset_row(rows: &[Row]) -> String {
          Tolerances: deformation and deceleration 3 %, the others 10 %.</p><table>",
     );
     s.push_str(&speed_header("metric"));
-    for (title, idx, paper) in TABLE3_FREE_ROLLING {
-        let tol = checks::table3_tolerance(idx);
-        s.push_str(&format!("<tr><td>{}</td>", escape(title)));
+    for (metric, paper) in TABLE3_FREE_ROLLING {
+        let tol = checks::table3_tolerance(metric);
+        s.push_str(&format!("<tr><td>{}</td>", escape(metric.offset_title())));
         for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
-            let m = row_of(rows, "offset", Case::FreeRolling, v).map(|r| r.values[idx]);
+            let m = row_of(rows, "offset", Case::FreeRolling, v).map(|r| r.value(metric));
             s.push_str(&cell(m, paper[si], Some(tol)));
         }
         s.push_str("</tr>");
@@ -147,7 +148,7 @@ fn misses(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
         s.push_str(&format!(
             "<li class=\"fail\">outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)</li>",
             escape(m.case.label()),
-            escape(m.metric),
+            escape(m.title()),
             m.speed_kmh,
             m.model,
             m.paper,

@@ -10,6 +10,7 @@ pub mod cases;
 pub mod checks;
 pub mod figures;
 pub mod html;
+pub mod paper;
 pub mod provenance;
 pub mod report;
 pub mod run;

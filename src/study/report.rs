@@ -3,92 +3,9 @@
 //! Table 3, with the relative error of every cell.
 
 use super::cases::Case;
+use super::paper::{self, Metric, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::run::RunResult;
 use super::table::Row;
-
-pub const TABLE2_SPEEDS: [f64; 5] = [25.0, 40.0, 55.0, 70.0, 85.0];
-
-/// (metric title, index into `Row::values`, rows per case in `Case::ALL`
-/// order) -- the paper's Table 2, copied from the spec, section 8.
-pub const TABLE2: [(&str, usize, [[f64; 5]; 4]); 4] = [
-    (
-        "max deformation (m)",
-        0,
-        [
-            [0.2422, 0.4388, 0.6309, 0.8491, 1.0895],
-            [0.2306, 0.4258, 0.6187, 0.8397, 1.0798],
-            [0.2309, 0.4248, 0.6181, 0.8381, 1.0798],
-            [0.2309, 0.4247, 0.6177, 0.8368, 1.0777],
-        ],
-    ),
-    (
-        "max deceleration (g)",
-        1,
-        [
-            [16.5988, 25.5868, 31.8283, 36.0064, 39.7748],
-            [17.2676, 25.4312, 31.5362, 35.7414, 39.6217],
-            [17.3548, 25.8653, 31.5831, 35.8, 39.6868],
-            [17.3548, 25.9496, 31.6441, 35.8297, 39.7053],
-        ],
-    ),
-    (
-        "max pitch (deg)",
-        2,
-        [
-            [3.562, 6.5493, 9.6528, 12.8438, 16.3658],
-            [5.7222, 10.2092, 15.426, 20.5462, 26.2699],
-            [2.7121, 5.2219, 7.6425, 10.0766, 12.904],
-            [1.0553, 2.147, 2.9148, 3.2913, 3.5714],
-        ],
-    ),
-    (
-        "max pitch acceleration (deg/s^2)",
-        3,
-        [
-            [842.193, 1645.342, 1907.999, 2166.181, 2505.821],
-            [1127.298, 2026.855, 2376.793, 3275.938, 3950.203],
-            [851.602, 1439.692, 1599.415, 1755.704, 2111.722],
-            [417.494, 940.9045, 992.9309, 1002.639, 1009.241],
-        ],
-    ),
-];
-
-/// (metric title, index into `Row::values`, the paper's free-rolling row) --
-/// the paper's Table 3, offset impact, left side hit, the crush being the
-/// impacted side's; copied from the spec, section 10. The controlled rows
-/// are deliberately not given (they test how plant and controllers generalize).
-pub const TABLE3_FREE_ROLLING: [(&str, usize, [f64; 5]); 6] = [
-    (
-        "max deformation, impacted side (m)",
-        0,
-        [0.2920, 0.5264, 0.7780, 1.0588, 1.3846],
-    ),
-    (
-        "max deceleration (g)",
-        1,
-        [14.0494, 20.8693, 24.0283, 25.9726, 26.8992],
-    ),
-    (
-        "max pitch (deg)",
-        2,
-        [3.4484, 6.3885, 8.9448, 12.2006, 15.7990],
-    ),
-    (
-        "max pitch acceleration (deg/s^2)",
-        3,
-        [639.98, 1156.75, 1293.90, 1412.79, 1403.89],
-    ),
-    (
-        "max yaw (deg)",
-        4,
-        [2.5547, 16.2817, 46.2297, 106.3904, 258.4531],
-    ),
-    (
-        "max yaw acceleration (deg/s^2)",
-        6,
-        [320.77, 949.03, 1590.85, 2514.02, 3909.89],
-    ),
-];
 
 /// Relative error of a model value against the paper's, as a signed
 /// percentage with one decimal ("+2.3 %", "-0.4 %").
@@ -123,8 +40,8 @@ pub fn markdown(
         step * 1e3,
         wall_time_s
     ));
-    for (title, idx, paper) in TABLE2 {
-        s.push_str(&format!("## {title}\n\n| case |"));
+    for (metric, paper) in TABLE2 {
+        s.push_str(&format!("## {}\n\n| case |", metric.title()));
         for v in TABLE2_SPEEDS {
             s.push_str(&format!(" {v} km/h |"));
         }
@@ -139,7 +56,7 @@ pub fn markdown(
                 let p = paper[ci][si];
                 match find(rows, case, v) {
                     Some(r) => {
-                        let m = r.values[idx];
+                        let m = r.value(metric);
                         s.push_str(&format!(
                             " {} / {} ({}) |",
                             sig4(m),
@@ -230,13 +147,16 @@ fn headline(rows: &[Row]) -> String {
         };
         any = true;
         let cut = |m: f64, r: f64| format!("{:.0} %", (1.0 - m / r) * 100.0);
-        let p = |metric: usize, case: usize| TABLE2[metric].2[case][si];
+        let p = |metric: Metric, case: Case| paper::table2(metric, case, si).unwrap();
+        let model = |metric: Metric| cut(up.value(metric), fr.value(metric));
+        let published =
+            |metric: Metric| cut(p(metric, Case::UnderPitch), p(metric, Case::FreeRolling));
         s.push_str(&format!(
             "| {v} | {} | {} | {} | {} |\n",
-            cut(up.values[2], fr.values[2]),
-            cut(p(2, 3), p(2, 0)),
-            cut(up.values[3], fr.values[3]),
-            cut(p(3, 3), p(3, 0)),
+            model(Metric::Pitch),
+            published(Metric::Pitch),
+            model(Metric::PitchAcc),
+            published(Metric::PitchAcc),
         ));
     }
     s.push('\n');
@@ -269,16 +189,16 @@ fn table3(rows: &[Row]) -> String {
         s.push_str(" --- |");
     }
     s.push('\n');
-    for (title, idx, paper) in TABLE3_FREE_ROLLING {
-        s.push_str(&format!("| {title} |"));
+    for (metric, paper) in TABLE3_FREE_ROLLING {
+        s.push_str(&format!("| {} |", metric.offset_title()));
         for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
             let p = paper[si];
             match row_at(v) {
                 Some(r) => s.push_str(&format!(
                     " {} / {} ({}) |",
-                    sig4(r.values[idx]),
+                    sig4(r.value(metric)),
                     p,
-                    relative_error(r.values[idx], p)
+                    relative_error(r.value(metric), p)
                 )),
                 None => s.push_str(&format!(" not run / {p} |")),
             }

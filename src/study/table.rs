@@ -1,6 +1,7 @@
 //! The study's result rows and the CSV files written from them.
 
 use super::cases::Scenario;
+use super::paper::Metric;
 use super::run::RunResult;
 use super::signals::DEG;
 
@@ -48,6 +49,10 @@ impl Row {
                 y(m.yaw_acc),
             ],
         }
+    }
+
+    pub fn value(&self, metric: Metric) -> f64 {
+        self.values[metric.index()]
     }
 
     pub fn csv_line(&self) -> String {
