@@ -33,7 +33,7 @@ const CASES: [Case; 4] = [
     Case::UnderPitch,
 ];
 
-/// The paper's Table 2 (full frontal), as the study's report holds it: per
+/// The paper's Table 2 (full frontal), as `study::paper` holds it: per
 /// case, per speed, (crush m, decel g, pitch deg, pitch acc deg/s^2).
 fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
     let case = match case {
