@@ -6,7 +6,7 @@
 use super::cases::{Case, Scenario};
 use super::checks::{self, Miss};
 use super::paper::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
-use super::report::{relative_error, sig4};
+use super::report::{impact_cells, relative_error, sig4, IMPACT_COLUMNS};
 use super::run::{RunResult, SPEED_REQUIRED};
 use super::table::Row;
 
@@ -246,23 +246,17 @@ fn problems(failures: &[String], runs: &[RunResult]) -> String {
 }
 
 fn impact_conditions(runs: &[RunResult]) -> String {
-    let mut s = String::from(
-        "<h2>Impact conditions of every run</h2><table><tr><th>scenario</th><th>case</th><th>speed (km/h)</th>\
-         <th>v0 (m/s)</th><th>d0 (m)</th><th>impact time (s)</th><th>impact speed error (m/s)</th><th>end (s)</th><th>at rest</th></tr>",
-    );
+    let mut s = String::from("<h2>Impact conditions of every run</h2><table><tr>");
+    for c in IMPACT_COLUMNS {
+        s.push_str(&format!("<th>{c}</th>"));
+    }
+    s.push_str("</tr>");
     for r in runs {
-        s.push_str(&format!(
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.4}</td><td>{:.4}</td><td>{:.6}</td><td>{:+.1e}</td><td>{:.3}</td><td>{}</td></tr>",
-            r.scenario.name(),
-            r.case.name(),
-            r.speed_kmh,
-            r.solution.v0,
-            r.solution.d0,
-            r.impact_time,
-            r.impact_speed - r.speed_kmh / 3.6,
-            r.end_time,
-            if r.came_to_rest { "yes" } else { "no (time limit)" }
-        ));
+        s.push_str("<tr>");
+        for c in impact_cells(r) {
+            s.push_str(&format!("<td>{c}</td>"));
+        }
+        s.push_str("</tr>");
     }
     s.push_str("</table>");
     s

@@ -106,27 +106,45 @@ pub fn markdown(
         s.push('\n');
     }
     s.push_str("## Impact conditions of every run\n\n");
-    s.push_str("| scenario | case | speed (km/h) | v0 (m/s) | d0 (m) | impact time (s) | impact speed error (m/s) | end (s) | at rest |\n");
-    s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    s.push_str(&format!("| {} |\n", IMPACT_COLUMNS.join(" | ")));
+    s.push_str(&format!("|{}\n", " --- |".repeat(IMPACT_COLUMNS.len())));
     for r in runs {
-        s.push_str(&format!(
-            "| {} | {} | {} | {:.4} | {:.4} | {:.6} | {:+.1e} | {:.3} | {} |\n",
-            r.scenario.name(),
-            r.case.name(),
-            r.speed_kmh,
-            r.solution.v0,
-            r.solution.d0,
-            r.impact_time,
-            r.impact_speed - r.speed_kmh / 3.6,
-            r.end_time,
-            if r.came_to_rest {
-                "yes"
-            } else {
-                "no (time limit)"
-            }
-        ));
+        s.push_str(&format!("| {} |\n", impact_cells(r).join(" | ")));
     }
     s
+}
+
+/// Columns of the impact-conditions table (report.md and index.html).
+pub const IMPACT_COLUMNS: [&str; 9] = [
+    "scenario",
+    "case",
+    "speed (km/h)",
+    "v0 (m/s)",
+    "d0 (m)",
+    "impact time (s)",
+    "impact speed error (m/s)",
+    "end (s)",
+    "at rest",
+];
+
+/// One run's cells of the impact-conditions table, in `IMPACT_COLUMNS` order.
+pub fn impact_cells(r: &RunResult) -> [String; 9] {
+    [
+        r.scenario.name().to_string(),
+        r.case.name().to_string(),
+        format!("{}", r.speed_kmh),
+        format!("{:.4}", r.solution.v0),
+        format!("{:.4}", r.solution.d0),
+        format!("{:.6}", r.impact_time),
+        format!("{:+.1e}", r.impact_speed - r.speed_kmh / 3.6),
+        format!("{:.3}", r.end_time),
+        (if r.came_to_rest {
+            "yes"
+        } else {
+            "no (time limit)"
+        })
+        .to_string(),
+    ]
 }
 
 /// The paper's headline: how much ABS + under-pitch lowers maximum pitch
