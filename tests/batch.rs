@@ -52,15 +52,8 @@ fn solve_and_run_answers_are_the_study_runs_bit_for_bit() {
         "",
     );
     let row = Row::from_run(&reference);
-    let names = [
-        "max_deformation_m",
-        "max_deceleration_g",
-        "max_pitch_deg",
-        "max_pitch_acc_deg_s2",
-        "max_yaw_deg",
-        "max_yaw_rate_deg_s",
-        "max_yaw_acc_deg_s2",
-    ];
+    // the answer names its maxima as study.csv does
+    let names = &vdcs_crash::study::table::STUDY_COLUMNS[3..];
     for (name, value) in names.iter().zip(row.values) {
         assert_eq!(num(&got, name).to_bits(), value.to_bits(), "{name}: {got}");
     }

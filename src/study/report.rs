@@ -41,15 +41,8 @@ pub fn markdown(
         wall_time_s
     ));
     for (metric, paper) in TABLE2 {
-        s.push_str(&format!("## {}\n\n| case |", metric.title()));
-        for v in TABLE2_SPEEDS {
-            s.push_str(&format!(" {v} km/h |"));
-        }
-        s.push_str("\n| --- |");
-        for _ in TABLE2_SPEEDS {
-            s.push_str(" --- |");
-        }
-        s.push('\n');
+        s.push_str(&format!("## {}\n\n", metric.title()));
+        s.push_str(&speed_header("case"));
         for (ci, case) in Case::ALL.into_iter().enumerate() {
             s.push_str(&format!("| {} |", case.label()));
             for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
@@ -111,6 +104,20 @@ pub fn markdown(
     for r in runs {
         s.push_str(&format!("| {} |\n", impact_cells(r).join(" | ")));
     }
+    s
+}
+
+/// The header of a table with one column per speed of the paper's tables.
+fn speed_header(first: &str) -> String {
+    let mut s = format!("| {first} |");
+    for v in TABLE2_SPEEDS {
+        s.push_str(&format!(" {v} km/h |"));
+    }
+    s.push_str("\n| --- |");
+    for _ in TABLE2_SPEEDS {
+        s.push_str(" --- |");
+    }
+    s.push('\n');
     s
 }
 
@@ -196,17 +203,9 @@ fn table3(rows: &[Row]) -> String {
     if TABLE2_SPEEDS.iter().all(|&v| row_at(v).is_none()) {
         return String::new();
     }
-    let mut s = String::from(
-        "## Offset frontal impact, free rolling, against the paper's Table 3\n\n| metric |",
-    );
-    for v in TABLE2_SPEEDS {
-        s.push_str(&format!(" {v} km/h |"));
-    }
-    s.push_str("\n| --- |");
-    for _ in TABLE2_SPEEDS {
-        s.push_str(" --- |");
-    }
-    s.push('\n');
+    let mut s =
+        String::from("## Offset frontal impact, free rolling, against the paper's Table 3\n\n");
+    s.push_str(&speed_header("metric"));
     for (metric, paper) in TABLE3_FREE_ROLLING {
         s.push_str(&format!("| {} |", metric.offset_title()));
         for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
