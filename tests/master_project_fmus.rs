@@ -3,7 +3,7 @@
 
 mod common;
 
-use vdcs_crash::master::{Fmu, Port, Slave, System};
+use vdcs_crash::master::{ffi, Error, Fmu, Port, Slave, System};
 
 #[test]
 fn abs_controller_brakes_a_rolling_wheel_and_releases_a_locked_one() {
@@ -126,4 +126,36 @@ fn first_inputs_are_the_outputs_after_initialization_or_zero_on_request() {
         let expect = 2000.0 * (1.0 - decay.powi(10 - late_steps));
         assert!((t - expect).abs() < 1e-9, "{mode:?}: {t} vs {expect}");
     }
+}
+
+#[test]
+fn a_refused_step_is_a_step_error_with_its_time_and_size() {
+    let dir = common::project_fmus();
+    let fmu = Fmu::load(&dir.join("AbsController.fmu")).unwrap();
+    let mut abs = Slave::instantiate(&fmu, "abs", false).unwrap();
+    abs.setup_experiment(0.0, None).unwrap();
+    abs.enter_initialization_mode().unwrap();
+    abs.exit_initialization_mode().unwrap();
+    let e = abs.do_step(0.0, -1.0).unwrap_err();
+    match &e {
+        Error::Step {
+            instance,
+            time,
+            step,
+            status,
+            ..
+        } => {
+            assert_eq!(instance, "abs");
+            assert_eq!((*time, *step), (0.0, -1.0));
+            assert!(*status >= ffi::DISCARD, "{status}");
+        }
+        other => panic!("not a Step error: {other:?}"),
+    }
+    assert!(
+        e.to_string()
+            .starts_with("abs: fmi2DoStep(t = 0, h = -1) returned fmi2"),
+        "{e}"
+    );
+    let e = abs.set_by_name("no_such_input", 1.0).unwrap_err();
+    assert!(matches!(e, Error::UnknownVariable { .. }), "{e:?}");
 }

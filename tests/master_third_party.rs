@@ -3,7 +3,7 @@
 
 mod common;
 
-use vdcs_crash::master::{Fmu, Port, Slave, System};
+use vdcs_crash::master::{ffi, Error, Fmu, Port, Slave, System};
 
 #[test]
 fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {
@@ -54,20 +54,43 @@ fn connections_are_checked_against_the_description() {
         .connect(&Port::new("a", "v"), &Port::new("b", "v"))
         .unwrap_err();
     assert!(e.to_string().contains("not an output"), "{e}");
+    assert!(
+        matches!(&e, Error::NotAnOutput { port, causality } if port == "a.v" && causality == "input"),
+        "{e:?}"
+    );
     let e = sys
         .connect(&Port::new("a", "torque_rear"), &Port::new("b", "tau"))
         .unwrap_err();
     assert!(e.to_string().contains("not an input"), "{e}");
+    assert!(matches!(e, Error::NotAnInput { .. }), "{e:?}");
     let e = sys
         .connect(&Port::new("a", "nope"), &Port::new("b", "v"))
         .unwrap_err();
     assert!(e.to_string().contains("no variable"), "{e}");
+    assert_eq!(
+        e,
+        Error::UnknownVariable {
+            model: "ThirdPartyBrake".into(),
+            name: "nope".into()
+        }
+    );
     sys.connect(&Port::new("a", "torque_rear"), &Port::new("b", "v"))
         .unwrap();
     let e = sys
         .connect(&Port::new("a", "torque_front"), &Port::new("b", "v"))
         .unwrap_err();
     assert!(e.to_string().contains("already fed"), "{e}");
+    assert_eq!(
+        e,
+        Error::AlreadyConnected {
+            to: "b.v".into(),
+            from: "a.torque_rear".into()
+        }
+    );
+    let e = sys
+        .connect(&Port::new("c", "torque_rear"), &Port::new("b", "v"))
+        .unwrap_err();
+    assert_eq!(e, Error::UnknownComponent { name: "c".into() });
     assert_eq!(sys.unconnected_inputs("a").unwrap(), vec!["v".to_string()]);
 }
 
@@ -81,6 +104,23 @@ fn a_failing_instantiate_reports_the_fmus_own_message() {
         .err()
         .expect("instantiate must fail");
     assert!(e.to_string().contains("wrong GUID {other}"), "{e}");
+    match e {
+        Error::Instantiate {
+            instance,
+            model,
+            messages,
+        } => {
+            assert_eq!(
+                (instance.as_str(), model.as_str()),
+                ("x", "ThirdPartyBrake")
+            );
+            assert!(
+                messages.iter().any(|m| m.contains("wrong GUID")),
+                "{messages:?}"
+            );
+        }
+        other => panic!("not an Instantiate error: {other:?}"),
+    }
 }
 
 #[test]
@@ -91,10 +131,16 @@ fn a_step_error_carries_the_instance_name() {
     s.set_by_name("tau", -1.0).unwrap();
     s.setup_experiment(0.0, None).unwrap();
     s.enter_initialization_mode().unwrap();
-    let e = s.exit_initialization_mode().unwrap_err().to_string();
+    let err = s.exit_initialization_mode().unwrap_err();
+    let e = err.to_string();
     assert!(
         e.contains("brake") && e.contains("tau must be > 0") && e.contains("fmi2Error"),
         "{e}"
+    );
+    assert!(
+        matches!(&err, Error::Status { instance, call: "fmi2ExitInitializationMode", status: ffi::ERROR, messages }
+            if instance == "brake" && messages.last().is_some_and(|m| m == "tau must be > 0")),
+        "{err:?}"
     );
 }
 
@@ -103,8 +149,31 @@ fn loading_rejects_what_is_not_an_fmu() {
     let dir = common::scratch("master_not_fmu");
     let p = dir.join("junk.fmu");
     std::fs::write(&p, b"not a zip").unwrap();
-    assert!(Fmu::load(&p).is_err());
-    assert!(Fmu::load(&dir.join("missing.fmu")).is_err());
+    let junk = Fmu::load(&p).err().expect("junk must be refused");
+    assert!(
+        matches!(&junk, Error::Load { path, .. } if *path == p),
+        "{junk:?}"
+    );
+    let missing = dir.join("missing.fmu");
+    let e = Fmu::load(&missing)
+        .err()
+        .expect("a missing file must be refused");
+    assert!(
+        matches!(&e, Error::Load { path, .. } if *path == missing),
+        "{e:?}"
+    );
+    // A zip without a modelDescription.xml is a description error.
+    let empty = dir.join("empty.fmu");
+    zip::ZipWriter::new(std::fs::File::create(&empty).unwrap())
+        .finish()
+        .unwrap();
+    let e = Fmu::load(&empty)
+        .err()
+        .expect("an empty zip must be refused");
+    assert!(
+        matches!(&e, Error::Description { reason, .. } if reason.starts_with("modelDescription.xml: ")),
+        "{e:?}"
+    );
 }
 
 #[test]

@@ -30,9 +30,9 @@ impl Port {
         let s = s.trim();
         match s.split_once('.') {
             Some((c, v)) if !c.is_empty() && !v.is_empty() => Ok(Port::new(c, v)),
-            _ => Err(Error::new(format!(
-                "{s:?} is not of the form component.variable"
-            ))),
+            _ => Err(Error::BadPort {
+                text: s.to_string(),
+            }),
         }
     }
 }
@@ -129,7 +129,9 @@ impl System {
     pub fn new(slaves: Vec<Slave>) -> Result<System, Error> {
         for (i, s) in slaves.iter().enumerate() {
             if slaves[..i].iter().any(|o| o.name() == s.name()) {
-                return Err(Error::new(format!("two components named {:?}", s.name())));
+                return Err(Error::DuplicateComponent {
+                    name: s.name().to_string(),
+                });
             }
         }
         Ok(System {
@@ -151,7 +153,9 @@ impl System {
         self.slaves
             .iter()
             .position(|s| s.name() == component)
-            .ok_or_else(|| Error::new(format!("no component {component:?}")))
+            .ok_or_else(|| Error::UnknownComponent {
+                name: component.to_string(),
+            })
     }
 
     pub fn slave(&self, component: &str) -> Result<&Slave, Error> {
@@ -175,25 +179,30 @@ impl System {
         let fv = self.slaves[fi].fmu().variable(&from.variable)?.clone();
         let tv = self.slaves[ti].fmu().variable(&to.variable)?.clone();
         if fv.causality != "output" {
-            return Err(Error::new(format!(
-                "{from} is not an output (causality {})",
-                fv.causality
-            )));
+            return Err(Error::NotAnOutput {
+                port: from.to_string(),
+                causality: fv.causality,
+            });
         }
         if tv.causality != "input" {
-            return Err(Error::new(format!(
-                "{to} is not an input (causality {})",
-                tv.causality
-            )));
+            return Err(Error::NotAnInput {
+                port: to.to_string(),
+                causality: tv.causality,
+            });
         }
         if fv.kind != tv.kind || fv.kind == VarKind::String {
-            return Err(Error::new(format!(
-                "{from} ({:?}) cannot feed {to} ({:?})",
-                fv.kind, tv.kind
-            )));
+            return Err(Error::TypeMismatch {
+                from: from.to_string(),
+                from_kind: fv.kind,
+                to: to.to_string(),
+                to_kind: tv.kind,
+            });
         }
         if let Some((f, _)) = self.connections.iter().find(|(_, t)| t == to) {
-            return Err(Error::new(format!("{to} is already fed by {f}")));
+            return Err(Error::AlreadyConnected {
+                to: to.to_string(),
+                from: f.to_string(),
+            });
         }
         self.connections.push((from.clone(), to.clone()));
         self.resolved.push(Resolved {
@@ -246,11 +255,14 @@ impl System {
                         made += 1;
                     }
                     _ => {
-                        let names: Vec<&str> =
-                            sources.iter().map(|&i| self.slaves[i].name()).collect();
-                        return Err(Error::new(format!(
-                            "{to}: output {name:?} of several components {names:?}"
-                        )));
+                        return Err(Error::AmbiguousSource {
+                            to: to.to_string(),
+                            components: sources
+                                .iter()
+                                .map(|&i| self.slaves[i].name().to_string())
+                                .collect(),
+                            name,
+                        });
                     }
                 }
             }
@@ -364,28 +376,36 @@ impl Mapping {
             if line.is_empty() {
                 continue;
             }
-            let at = |e: Error| Error::new(format!("mapping line {}: {e}", n + 1));
+            let at = |e: Error| Error::MappingLine {
+                line: n + 1,
+                error: Box::new(e),
+            };
+            let syntax = |expected| {
+                at(Error::Syntax {
+                    text: line.to_string(),
+                    expected,
+                })
+            };
             if let Some(rest) = line.strip_prefix("set ") {
-                let (lhs, rhs) = rest.split_once('=').ok_or_else(|| {
-                    at(Error::new(format!(
-                        "{line:?}: expected set component.var = value"
-                    )))
-                })?;
+                let (lhs, rhs) = rest
+                    .split_once('=')
+                    .ok_or_else(|| syntax("set component.var = value"))?;
                 let value = match rhs.trim() {
                     "true" => 1.0,
                     "false" => 0.0,
-                    v => v
-                        .parse::<f64>()
-                        .map_err(|e| at(Error::new(format!("{v:?}: {e}"))))?,
+                    v => v.parse::<f64>().map_err(|e| {
+                        at(Error::BadNumber {
+                            text: v.to_string(),
+                            reason: e.to_string(),
+                        })
+                    })?,
                 };
                 m.parameters.push((Port::parse(lhs).map_err(at)?, value));
             } else if let Some((lhs, rhs)) = line.split_once("->") {
                 m.connections
                     .push((Port::parse(lhs).map_err(at)?, Port::parse(rhs).map_err(at)?));
             } else {
-                return Err(at(Error::new(format!(
-                    "{line:?}: expected a.x -> b.y or set a.x = value"
-                ))));
+                return Err(syntax("a.x -> b.y or set a.x = value"));
             }
         }
         Ok(m)
@@ -427,7 +447,22 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 2"), "{e}");
-        assert!(Mapping::parse("a -> c.d").is_err());
-        assert!(Mapping::parse("set a.b = x").is_err());
+        let e = Mapping::parse("a -> c.d").unwrap_err();
+        assert_eq!(
+            e,
+            Error::MappingLine {
+                line: 1,
+                error: Box::new(Error::BadPort { text: "a".into() })
+            }
+        );
+        let e = Mapping::parse("\nset a.b = x").unwrap_err();
+        assert!(
+            matches!(&e, Error::MappingLine { line: 2, error } if matches!(**error, Error::BadNumber { .. })),
+            "{e:?}"
+        );
+        assert_eq!(
+            Mapping::parse("set a.b").unwrap_err().to_string(),
+            "mapping line 1: \"set a.b\": expected set component.var = value"
+        );
     }
 }

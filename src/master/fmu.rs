@@ -28,49 +28,57 @@ unsafe impl Sync for Fmu {}
 impl Fmu {
     /// Unpack `path` and open binaries/linux64/<modelIdentifier>.so.
     pub fn load(path: &Path) -> Result<Arc<Fmu>, Error> {
-        let file = std::fs::File::open(path)
-            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
-        let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        let load = |e: &dyn std::fmt::Display| Error::Load {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        };
+        let file = std::fs::File::open(path).map_err(|e| load(&e))?;
+        let mut archive = zip::ZipArchive::new(file).map_err(|e| load(&e))?;
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("fmu");
         let unpack_dir = fresh_dir(stem)?;
         // From here on the folder is ours to clean up, also on error.
         let guard = DirGuard(Some(unpack_dir.clone()));
-        archive
-            .extract(&unpack_dir)
-            .map_err(|e| Error::new(format!("unpacking {}: {e}", path.display())))?;
+        archive.extract(&unpack_dir).map_err(|e| Error::Unpack {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        let description = |reason: String| Error::Description {
+            path: path.to_path_buf(),
+            reason,
+        };
         let xml = std::fs::read_to_string(unpack_dir.join("modelDescription.xml"))
-            .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
-        let info =
-            ModelInfo::parse(&xml).map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+            .map_err(|e| description(format!("modelDescription.xml: {e}")))?;
+        let info = ModelInfo::parse(&xml).map_err(description)?;
         let lib = unpack_dir
             .join("binaries")
             .join(platform_folder())
             .join(format!("{}.so", info.model_identifier));
         if !lib.exists() {
-            return Err(Error::new(format!(
-                "{}: no {}",
-                path.display(),
-                lib.display()
-            )));
+            return Err(Error::MissingBinary {
+                path: path.to_path_buf(),
+                library: lib,
+            });
         }
-        let c_lib = CString::new(lib.to_string_lossy().as_bytes())
-            .map_err(|_| Error::new("library path holds NUL"))?;
+        let c_lib = CString::new(lib.to_string_lossy().as_bytes()).map_err(|_| Error::Nul {
+            what: "library path",
+        })?;
         // RTLD_LOCAL: each FMU's symbols stay private, so two FMUs that
         // export the same fmi2 names (all of them do) never mix.
         let handle = unsafe { libc::dlopen(c_lib.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
         if handle.is_null() {
-            return Err(Error::new(format!(
-                "dlopen {}: {}",
-                lib.display(),
-                dlerror()
-            )));
+            return Err(Error::Dlopen {
+                library: lib,
+                reason: dlerror(),
+            });
         }
         let functions = match unsafe { Functions::load(handle) } {
             Ok(f) => f,
             Err(e) => {
                 unsafe { libc::dlclose(handle) };
-                return Err(Error::new(format!("{}: {e}", lib.display())));
+                return Err(Error::MissingFunction {
+                    library: lib,
+                    reason: e,
+                });
             }
         };
         let version = unsafe { CStr::from_ptr((functions.get_version)()) }
@@ -78,10 +86,10 @@ impl Fmu {
             .into_owned();
         if version != "2.0" {
             unsafe { libc::dlclose(handle) };
-            return Err(Error::new(format!(
-                "{}: fmi2GetVersion returned {version:?}",
-                lib.display()
-            )));
+            return Err(Error::Version {
+                library: lib,
+                version,
+            });
         }
         std::mem::forget(guard);
         Ok(Arc::new(Fmu {
@@ -109,12 +117,12 @@ impl Fmu {
     }
 
     pub fn variable(&self, name: &str) -> Result<&ScalarVariable, Error> {
-        self.info.variable(name).ok_or_else(|| {
-            Error::new(format!(
-                "{} has no variable {name:?}",
-                self.info.model_identifier
-            ))
-        })
+        self.info
+            .variable(name)
+            .ok_or_else(|| Error::UnknownVariable {
+                model: self.info.model_identifier.clone(),
+                name: name.to_string(),
+            })
     }
 }
 
@@ -142,13 +150,18 @@ fn fresh_dir(stem: &str) -> Result<PathBuf, Error> {
         match std::fs::create_dir(&d) {
             Ok(()) => return Ok(d),
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(Error::new(format!("{}: {e}", d.display()))),
+            Err(e) => {
+                return Err(Error::Load {
+                    path: d,
+                    reason: e.to_string(),
+                })
+            }
         }
     }
-    Err(Error::new(format!(
-        "no free folder for unpacking {stem} in {}",
-        base.display()
-    )))
+    Err(Error::NoUnpackFolder {
+        stem: stem.to_string(),
+        dir: base,
+    })
 }
 
 struct DirGuard(Option<PathBuf>);
@@ -296,12 +309,10 @@ impl Slave {
             step_finished: None,
             component_environment: &*env as *const LogEnvironment as *mut c_void,
         });
-        let c_name =
-            CString::new(instance_name).map_err(|_| Error::new("instance name holds NUL"))?;
-        let c_guid =
-            CString::new(fmu.info.guid.as_str()).map_err(|_| Error::new("GUID holds NUL"))?;
-        let c_uri =
-            CString::new(fmu.resource_uri()).map_err(|_| Error::new("resource URI holds NUL"))?;
+        let nul = |what: &'static str| move |_| Error::Nul { what };
+        let c_name = CString::new(instance_name).map_err(nul("instance name"))?;
+        let c_guid = CString::new(fmu.info.guid.as_str()).map_err(nul("GUID"))?;
+        let c_uri = CString::new(fmu.resource_uri()).map_err(nul("resource URI"))?;
         let component = unsafe {
             (fmu.functions.instantiate)(
                 c_name.as_ptr(),
@@ -315,13 +326,11 @@ impl Slave {
         };
         if component.is_null() {
             let log = sink.messages.lock().map(|v| v.clone()).unwrap_or_default();
-            let detail: Vec<String> = log.iter().map(|m| m.message.clone()).collect();
-            return Err(Error::new(format!(
-                "fmi2Instantiate of {} ({}) returned NULL: {}",
-                instance_name,
-                fmu.info.model_identifier,
-                detail.join("; ")
-            )));
+            return Err(Error::Instantiate {
+                instance: instance_name.to_string(),
+                model: fmu.info.model_identifier.clone(),
+                messages: log.into_iter().map(|m| m.message).collect(),
+            });
         }
         Ok(Slave {
             fmu: fmu.clone(),
@@ -351,24 +360,23 @@ impl Slave {
             .unwrap_or_default()
     }
 
-    fn check(&self, what: &str, status: ffi::Status) -> Result<(), Error> {
+    fn check(&self, call: &'static str, status: ffi::Status) -> Result<(), Error> {
         if status == ffi::OK || status == ffi::WARNING {
             return Ok(());
         }
+        Err(Error::Status {
+            instance: self.name.clone(),
+            call,
+            status,
+            messages: self.last_messages(),
+        })
+    }
+
+    /// The texts of the last (up to 3) messages: what explains a failure.
+    fn last_messages(&self) -> Vec<String> {
         let log = self.messages();
-        let tail: Vec<String> = log
-            .iter()
-            .rev()
-            .take(3)
-            .rev()
-            .map(|m| m.message.clone())
-            .collect();
-        Err(Error::new(format!(
-            "{}: {what} returned {}: {}",
-            self.name,
-            ffi::status_name(status),
-            tail.join("; ")
-        )))
+        let first = log.len().saturating_sub(3);
+        log[first..].iter().map(|m| m.message.clone()).collect()
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
@@ -401,12 +409,16 @@ impl Slave {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         let s = unsafe { (self.fmu.functions.do_step)(self.component, t, h, 1) };
-        // The call's description is only formatted on failure: this runs at
-        // every communication step.
-        if s == ffi::OK {
+        if s == ffi::OK || s == ffi::WARNING {
             return Ok(());
         }
-        self.check(&format!("fmi2DoStep(t = {t}, h = {h})"), s)
+        Err(Error::Step {
+            instance: self.name.clone(),
+            time: t,
+            step: h,
+            status: s,
+            messages: self.last_messages(),
+        })
     }
 
     /// Bytes of this instance's state serialized now (fmi2GetFMUstate +
@@ -429,7 +441,7 @@ impl Slave {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
         let c: Vec<CString> = categories
             .iter()
-            .map(|s| CString::new(*s).map_err(|_| Error::new("category holds NUL")))
+            .map(|s| CString::new(*s).map_err(|_| Error::Nul { what: "category" }))
             .collect::<Result<_, _>>()?;
         let ptrs: Vec<*const std::os::raw::c_char> = c.iter().map(|s| s.as_ptr()).collect();
         let s = unsafe {
@@ -560,10 +572,10 @@ impl Slave {
                 x[0] as i32 as f64
             }
             VarKind::String => {
-                return Err(Error::new(format!(
-                    "{}: {} is a String",
-                    self.name, var.name
-                )))
+                return Err(Error::StringVariable {
+                    instance: self.name.clone(),
+                    variable: var.name.clone(),
+                })
             }
         })
     }
@@ -576,18 +588,19 @@ impl Slave {
             VarKind::Real => self.set_real(&vr, &[x]),
             VarKind::Integer => {
                 if x.fract() != 0.0 || !x.is_finite() {
-                    return Err(Error::new(format!(
-                        "{}: {} is an Integer, got {x}",
-                        self.name, var.name
-                    )));
+                    return Err(Error::NotAnInteger {
+                        instance: self.name.clone(),
+                        variable: var.name.clone(),
+                        value: x,
+                    });
                 }
                 self.set_integer(&vr, &[x as i32])
             }
             VarKind::Boolean => self.set_boolean(&vr, &[x != 0.0]),
-            VarKind::String => Err(Error::new(format!(
-                "{}: {} is a String",
-                self.name, var.name
-            ))),
+            VarKind::String => Err(Error::StringVariable {
+                instance: self.name.clone(),
+                variable: var.name.clone(),
+            }),
         }
     }
 
