@@ -22,6 +22,11 @@ import time
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+from study_rules import rules
+
+# The study's communication step (src/study/run.rs, via `study --describe-json`).
+STEP = rules()["step"]
+
 
 def load(path, name):
     md = read_model_description(path)
@@ -48,7 +53,7 @@ def real_io(vr, kinds, causality, wanted_outputs=None):
     return ins, outs
 
 
-def triple_cost(s, ins, outs, n, h=1e-3):
+def triple_cost(s, ins, outs, n, h=STEP):
     """us per (setReal + doStep + getReal) via fmpy's FMU2Slave."""
     u = [0.0] * len(ins)
     t = 0.0
@@ -140,7 +145,7 @@ def main():
 
             timed.argtypes, timed.restype = raw.argtypes, raw.restype
             setattr(s, fn, timed)
-    h = 1e-3
+    h = STEP
     steps = 500 if a.quick else 3500
     slaves = [c[0] for c in comps.values()]
     t0 = time.perf_counter()

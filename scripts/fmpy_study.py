@@ -13,7 +13,8 @@ same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
     python scripts/fmpy_study.py --scenario offset --case under_pitch --speed 55 --json out.json
     python scripts/fmpy_study.py --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
 
-Names of the FMU variables: keep in sync with src/study/signals.rs.
+Names of the FMU variables and the study's constants: read from the Rust study
+(`study --describe-json`, scripts/study_rules.py), never restated here.
 """
 
 import argparse
@@ -26,43 +27,46 @@ import sys
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+from study_rules import rules
+
+# Every name and constant of the study comes from the Rust study itself
+# (`study --describe-json`, src/study/describe.rs; scripts/study_rules.py).
+_R = rules()
+
 # ---- the interface as the study sees it (src/study/signals.rs) ----
-PLANT, ABS, SUSPENSION = "plant", "abs", "suspension"
-PLANT_FMU, ABS_FMU, SUSPENSION_FMU = "CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"
-P_SCENARIO, P_V0, P_D0 = "scenario", "v0", "d0"
-AS_MODE, AS_IMPACT_SPEED = "mode", "impact_speed"
-SPEED, DISTANCE, CONTACT = "vehicle_speed", "distance_to_barrier", "contact"
-PITCH_RATE, YAW_RATE, DECEL_G = "pitch_rate", "yaw_rate", "decel_g"
-IMPACT_TIME, IMPACT_SPEED = "impact_time", "impact_speed"
-MAXIMA = ["max_crush", "max_decel_g", "max_pitch", "max_pitch_acc", "max_yaw", "max_yaw_rate", "max_yaw_acc"]
-DEG = 180.0 / math.pi
+PLANT, ABS, SUSPENSION = (_R["components"][k] for k in ("plant", "abs", "suspension"))
+PLANT_FMU, ABS_FMU, SUSPENSION_FMU = (_R["fmus"][k] for k in ("plant", "abs", "suspension"))
+P_SCENARIO, P_V0, P_D0 = (_R["parameters"][k] for k in ("scenario", "v0", "d0"))
+AS_MODE, AS_IMPACT_SPEED = _R["parameters"]["suspension_mode"], _R["parameters"]["suspension_impact_speed"]
+SPEED, DISTANCE, CONTACT = (_R["signals"][k] for k in ("speed", "distance", "contact"))
+PITCH_RATE, YAW_RATE, DECEL_G = (_R["signals"][k] for k in ("pitch_rate", "yaw_rate", "decel_g"))
+IMPACT_TIME, IMPACT_SPEED = _R["signals"]["impact_time"], _R["signals"]["impact_speed"]
+MAXIMA = list(_R["maxima"])
+DEG = _R["deg"]
 
-SCENARIOS = {"full": 0, "offset": 1}
-CASES = {  # name: (uses ABS, active suspension mode or None)
-    "free_rolling": (False, None),
-    "abs": (True, None),
-    "anti_pitch": (True, 1),
-    "under_pitch": (True, 2),
-}
-STUDY_COLUMNS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "max_pitch_acc_deg_s2",
-                 "max_yaw_deg", "max_yaw_rate_deg_s", "max_yaw_acc_deg_s2"]
+SCENARIOS = {s["name"]: s["plant_code"] for s in _R["scenarios"]}
+CASES = {c["name"]: (c["uses_abs"], c["suspension_mode"]) for c in _R["cases"]}  # (uses ABS, mode or None)
+STUDY_COLUMNS = list(_R["metric_columns"])
 
-# ---- the study's constants (src/study/run.rs) ----
-T_IMPACT = 1.5
-SPEED_TOLERANCE = 5e-4
-SPEED_REQUIRED = 1e-3
-SPEED_USABLE = 5e-2  # src/study/run.rs: kept, and reported, when nothing closer exists
-CONTACT_TIME_TOLERANCE = 1e-7
-CONTACT_ITERATIONS = 10
-FAR_AWAY = 1000.0
-MAX_EVALUATIONS = 40
-BRACKET_COLLAPSED = 1e-9
-SCAN_STEP = 1e-4
-SCAN_POINTS = 100
-REST_RATE_LIMIT = 2.0 / DEG
-REST_DECEL_LIMIT = 0.02
-REST_HOLD = 0.2
-REST_T_MAX = 6.5
+# ---- the study's constants (src/study/run.rs, solve.rs) ----
+STEP = _R["step"]
+T_IMPACT = _R["impact"]["t_impact"]
+SPEED_TOLERANCE = _R["impact"]["speed_tolerance"]
+SPEED_REQUIRED = _R["impact"]["speed_required"]
+SPEED_USABLE = _R["impact"]["speed_usable"]  # kept, and reported, when nothing closer exists
+CONTACT_TIME_TOLERANCE = _R["impact"]["contact_time_tolerance"]
+CONTACT_ITERATIONS = _R["impact"]["contact_iterations"]
+FAR_AWAY = _R["impact"]["far_away"]
+IMPACT_TIME_CHECK = _R["impact"]["impact_time_check"]
+MAX_EVALUATIONS = _R["solver"]["max_evaluations"]
+BRACKET_COLLAPSED = _R["solver"]["bracket_collapsed"]
+SCAN_STEP = _R["solver"]["scan_step"]
+SCAN_POINTS = _R["solver"]["scan_points"]
+SLOPE_LOW, SLOPE_HIGH = _R["solver"]["slope_range"]
+REST_RATE_LIMIT = _R["rest"]["rate_limit"]
+REST_DECEL_LIMIT = _R["rest"]["decel_limit"]
+REST_HOLD = _R["rest"]["hold"]
+REST_T_MAX = _R["rest"]["t_max"]
 
 
 def steps_to(t, h):
@@ -312,7 +316,7 @@ def solve_initial_speed(v_nominal, tolerance, acceptable, f):
                 s = (r - rp) / (x - xp)
             except ZeroDivisionError:
                 s = math.nan
-            if math.isfinite(s) and 0.2 <= s <= 5.0:
+            if math.isfinite(s) and SLOPE_LOW <= s <= SLOPE_HIGH:
                 slope = s
         nxt = x - r / slope
         if lo is not None and hi is not None:
@@ -346,7 +350,7 @@ def scan(v_nominal, tolerance, acceptable, centre, f):
     raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best[0], best[2] - v_nominal))
 
 
-def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
+def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
     """Solve (unless v0 and d0 are given) and run one case; returns a dict."""
     evaluations = 0
     if v0 is None or d0 is None:
@@ -384,7 +388,7 @@ def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, 
     dv = out["impact_speed"] - speed_kmh / 3.6
     if not abs(dv) < SPEED_USABLE:
         raise RuntimeError("impact speed %r m/s is %r m/s off the nominal" % (out["impact_speed"], dv))
-    if not abs(out["impact_time"] - T_IMPACT) < 1e-6:
+    if not abs(out["impact_time"] - T_IMPACT) < IMPACT_TIME_CHECK:
         raise RuntimeError("first contact at %r s, not %r s" % (out["impact_time"], T_IMPACT))
     return out
 
@@ -396,7 +400,7 @@ def main(argv=None):
     ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
     ap.add_argument("--case", choices=list(CASES), default="abs")
     ap.add_argument("--speed", type=float, default=70.0, help="nominal impact speed [km/h]")
-    ap.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    ap.add_argument("--step", type=float, default=STEP, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=REST_T_MAX)
     ap.add_argument("--zero-first-inputs", action="store_true")

@@ -15,9 +15,11 @@ import argparse
 import csv
 from collections import defaultdict
 
-CASES = ["free_rolling", "abs", "anti_pitch", "under_pitch"]
-LABELS = {"free_rolling": "free rolling", "abs": "ABS", "anti_pitch": "ABS + anti-pitch",
-          "under_pitch": "ABS + under-pitch"}
+from study_rules import rules
+
+# The study's cases and their legend labels (src/study/cases.rs, via `study --describe-json`).
+CASES = [c["name"] for c in rules()["cases"]]
+LABELS = {c["name"]: c["label"] for c in rules()["cases"]}
 
 
 def read(path: str, speed: float) -> dict[str, dict[str, list[float]]]:

@@ -15,15 +15,10 @@ import argparse
 import csv
 from pathlib import Path
 
-MAXIMA = [
-    "max_deformation_m",
-    "max_deceleration_g",
-    "max_pitch_deg",
-    "max_pitch_acc_deg_s2",
-    "max_yaw_deg",
-    "max_yaw_rate_deg_s",
-    "max_yaw_acc_deg_s2",
-]
+from study_rules import rules
+
+# The metric columns of study.csv (src/study/table.rs, via `study --describe-json`).
+MAXIMA = list(rules()["metric_columns"])
 
 Key = tuple[str, str, str]
 

@@ -346,7 +346,7 @@ def main(argv: Optional[list] = None) -> int:
     ap.add_argument("--controller-fmu")
     ap.add_argument("--replaces", choices=[fs.ABS, fs.SUSPENSION], default=fs.ABS)
     ap.add_argument("--mapping")
-    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--step", type=float, default=fs.STEP)
     ap.add_argument("--plot", help="write the convergence plot (PNG; needs matplotlib)")
     ap.add_argument("--best-json", help="write the best feasible trial here")
     ap.add_argument("--no-progress", action="store_true")

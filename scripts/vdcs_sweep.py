@@ -40,8 +40,9 @@ its impact speed and time as the study does.
 
 Local runs use every core (a process pool, one engine per process); given a
 Dask scheduler address the points run on that cluster's workers: this
-module and fmpy_study.py are uploaded to them, the .fmu files and the Rust
-engine's binary are scattered to them once as bytes (each worker process
+module, fmpy_study.py, study_rules.py and the study's rules (study_rules.json)
+are uploaded to them, the .fmu files and the Rust engine's binary are
+scattered to them once as bytes (each worker process
 writes them into its own temp dir, by digest, and starts its engine there).
 Nothing relies on the repository being present on the workers, but they
 need fmpy (and numpy) installed. `vdcs_sweep.py optimize` (vdcs_optimize.py)
@@ -93,6 +94,7 @@ if HERE not in sys.path:
     sys.path.insert(0, HERE)
 
 import fmpy_study as fs  # noqa: E402
+import study_rules  # noqa: E402
 
 # ---- points ----
 SCENARIO, CASE, SPEED = "scenario", "case", "speed_kmh"
@@ -166,7 +168,7 @@ def point_key(point, settings):
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def run_settings(step=1e-3, t_end=None, t_max=fs.REST_T_MAX, zero_first=False):
+def run_settings(step=fs.STEP, t_end=None, t_max=fs.REST_T_MAX, zero_first=False):
     return {"step": float(step), "t_end": None if t_end is None else float(t_end), "t_max": float(t_max),
             "zero_first": bool(zero_first)}
 
@@ -945,6 +947,10 @@ def _send(client, job):
     key = (client.id, job.digest, binary["digest"] if binary else None)
     if key not in _SENT:
         if not any(k[0] == client.id for k in _SENT):
+            # The study's rules first: the workers have no study binary to ask.
+            with tempfile.TemporaryDirectory() as folder:
+                client.upload_file(study_rules.write(folder))
+            client.upload_file(os.path.join(HERE, "study_rules.py"))
             client.upload_file(os.path.join(HERE, "fmpy_study.py"))
             client.upload_file(os.path.abspath(__file__))
         fmus = client.scatter(job.fmus, broadcast=True)
@@ -1123,7 +1129,7 @@ def main(argv=None):
     ap.add_argument("--replaces", choices=[fs.ABS, fs.SUSPENSION], default=fs.ABS,
                     help="which controller it replaces (default abs)")
     ap.add_argument("--mapping", help="its coupling: lines `from.var -> to.var`, `set comp.var = value`")
-    ap.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    ap.add_argument("--step", type=float, default=fs.STEP, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=fs.REST_T_MAX)
     ap.add_argument("--retry-failed", action="store_true", help="rerun points whose row has an error")

@@ -33,7 +33,9 @@ const USAGE: &str = "usage: study [options]
                           OUT/animations/<scenario>_<case>_<speed>kmh.svg (repeatable),
                           e.g. --animate full,under_pitch,70
   --batch                 serve runs for sweeps instead: one request a line on stdin, one JSON
-                          answer a line on stdout (src/study/batch.rs; scripts/vdcs_sweep.py)";
+                          answer a line on stdout (src/study/batch.rs; scripts/vdcs_sweep.py)
+  --describe-json         print the study's rules (step, impact and rest rules, solver settings,
+                          names, cases, columns) as JSON and exit (src/study/describe.rs)";
 
 fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
     s.split(',').map(|x| f(x.trim())).collect()
@@ -162,6 +164,10 @@ fn real_main() -> Result<(), String> {
             "--animate" => animate.push(parse_job(&val()?)?),
             "-h" | "--help" => {
                 println!("{USAGE}");
+                return Ok(());
+            }
+            "--describe-json" => {
+                println!("{}", study::describe::describe_json());
                 return Ok(());
             }
             other => return Err(format!("unknown option {other:?}\n{USAGE}")),

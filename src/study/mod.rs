@@ -8,6 +8,7 @@ pub mod animation;
 pub mod batch;
 pub mod cases;
 pub mod checks;
+pub mod describe;
 pub mod figures;
 pub mod html;
 pub mod paper;

@@ -19,6 +19,21 @@ pub const STUDY_COLUMNS: [&str; 10] = [
     "max_yaw_acc_deg_s2",
 ];
 
+/// The columns of results/runs.csv.
+pub const RUNS_COLUMNS: [&str; 11] = [
+    "scenario",
+    "case",
+    "speed_kmh",
+    "v0_m_s",
+    "d0_m",
+    "solver_evaluations",
+    "impact_time_s",
+    "impact_speed_m_s",
+    "impact_speed_error_m_s",
+    "end_time_s",
+    "came_to_rest",
+];
+
 /// One row of study.csv, in the CSV's units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
@@ -81,9 +96,8 @@ pub fn study_csv(rows: &[Row]) -> String {
 /// Per-run details that the fixed study.csv has no room for: the solved
 /// initial conditions and the check that the impact happened as planned.
 pub fn runs_csv(runs: &[RunResult]) -> String {
-    let mut s = String::from(
-        "scenario,case,speed_kmh,v0_m_s,d0_m,solver_evaluations,impact_time_s,impact_speed_m_s,impact_speed_error_m_s,end_time_s,came_to_rest\n",
-    );
+    let mut s = RUNS_COLUMNS.join(",");
+    s.push('\n');
     for r in runs {
         s.push_str(&format!(
             "{},{},{},{:?},{:?},{},{:?},{:?},{:e},{:?},{}\n",

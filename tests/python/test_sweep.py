@@ -13,6 +13,7 @@ import time
 import pytest
 
 import fmpy_study as fs
+import study_rules
 import vdcs_sweep as vs
 from conftest import ROOT
 
@@ -300,6 +301,18 @@ def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
             return [sys.modules["vdcs_sweep"].__file__, sys.modules["fmpy_study"].__file__] + engines
 
         files = client.run(origin)
+
+        def rules_origin():
+            m = sys.modules["study_rules"]
+            beside = os.path.join(os.path.dirname(m.__file__), m.FILE_NAME)
+            return m.__file__, os.path.isfile(beside), m.rules()
+
+        rules = client.run(rules_origin)
+    # The study's rules came to the workers as an uploaded file beside the uploaded module:
+    # they have no study binary of their own to ask.
+    for path, beside, got in rules.values():
+        assert not path.startswith(str(ROOT)) and beside, path
+        assert got == study_rules.rules()
     # The workers ran the uploaded copies of the code and the scattered engine binary (their own
     # directories), not the repository's.
     engines = [x for paths in files.values() for x in paths[2:]]

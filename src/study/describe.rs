@@ -1,0 +1,353 @@
+//! The study's rules as data, for `study --describe-json`: the Python
+//! scripts (scripts/study_rules.py) read the step, the impact and rest
+//! rules, the solver's settings, the names of the components, parameters
+//! and signals, the cases and the columns of study.csv from here, so the
+//! two masters cannot drift apart by a restated constant.
+//!
+//! Every value is taken from the constant the Rust study itself uses; the
+//! two literals that live inside function bodies (the impact-time check of
+//! `run::check_impact`, the slope range of the solver) are restated here
+//! once and tied to that code by tests of its behaviour.
+
+use super::cases::{Case, Scenario};
+use super::run::{self, RestRule, Settings};
+use super::signals as sig;
+use super::solve;
+use super::table::{RUNS_COLUMNS, STUDY_COLUMNS};
+use serde::{Deserialize, Serialize};
+
+/// Bumped when a field changes meaning or goes away, so a script can refuse
+/// a description it does not understand.
+pub const FORMAT: u32 = 1;
+
+/// |impact_time - T_IMPACT| bound [s] of `run::check_impact`: the barrier is
+/// placed to CONTACT_TIME_TOLERANCE, plus room for the plant's event location.
+pub const IMPACT_TIME_CHECK: f64 = 1e-6;
+
+/// Secant slopes the solver accepts (`solve::solve_initial_speed`); outside,
+/// it falls back to slope 1.
+pub const SLOPE_RANGE: [f64; 2] = [0.2, 5.0];
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Description {
+    pub format: u32,
+    /// Component names in a coupled system (and in mapping files, SSPs).
+    pub components: Roles,
+    /// File names of our FMUs in the fmus/ folder.
+    pub fmus: Roles,
+    pub parameters: Parameters,
+    pub signals: Signals,
+    /// The plant's running maxima, in the order of study.csv's columns.
+    pub maxima: Vec<String>,
+    pub study_columns: Vec<String>,
+    /// The columns of study.csv after scenario, case and speed: the metrics.
+    pub metric_columns: Vec<String>,
+    pub runs_columns: Vec<String>,
+    /// Time-history columns: (CSV header, plant output, factor).
+    pub history: Vec<(String, String, f64)>,
+    pub scenarios: Vec<ScenarioRule>,
+    pub cases: Vec<CaseRule>,
+    /// The study's default impact speeds [km/h].
+    pub speeds_kmh: Vec<f64>,
+    /// Default communication step [s].
+    pub step: f64,
+    pub impact: ImpactRule,
+    pub solver: SolverRule,
+    pub rest: RestRuleData,
+    /// Degrees per radian, as the study converts.
+    pub deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Roles {
+    pub plant: String,
+    pub abs: String,
+    pub suspension: String,
+}
+
+/// The parameters the study sets itself.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    pub scenario: String,
+    pub v0: String,
+    pub d0: String,
+    pub suspension_mode: String,
+    pub suspension_impact_speed: String,
+}
+
+/// Plant outputs read by the study's logic.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Signals {
+    pub speed: String,
+    pub distance: String,
+    pub contact: String,
+    pub pitch_rate: String,
+    pub yaw_rate: String,
+    pub decel_g: String,
+    pub impact_time: String,
+    pub impact_speed: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioRule {
+    pub name: String,
+    /// Value of the plant's `scenario` parameter.
+    pub plant_code: i32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseRule {
+    pub name: String,
+    pub label: String,
+    pub uses_abs: bool,
+    /// The ActiveSuspension `mode`, if the case has active suspension.
+    pub suspension_mode: Option<i32>,
+}
+
+/// How the impact is placed (src/study/run.rs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImpactRule {
+    pub t_impact: f64,
+    pub speed_tolerance: f64,
+    pub speed_required: f64,
+    pub speed_usable: f64,
+    pub contact_time_tolerance: f64,
+    pub contact_iterations: usize,
+    pub far_away: f64,
+    pub impact_time_check: f64,
+}
+
+/// The initial-speed solver's settings (src/study/solve.rs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SolverRule {
+    pub max_evaluations: usize,
+    pub bracket_collapsed: f64,
+    pub scan_step: f64,
+    pub scan_points: usize,
+    pub slope_range: [f64; 2],
+}
+
+/// `run::RestRule::default()`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RestRuleData {
+    pub rate_limit: f64,
+    pub decel_limit: f64,
+    pub hold: f64,
+    pub t_max: f64,
+}
+
+fn strings(names: &[&str]) -> Vec<String> {
+    names.iter().map(|s| s.to_string()).collect()
+}
+
+fn roles(plant: &str, abs: &str, suspension: &str) -> Roles {
+    Roles {
+        plant: plant.into(),
+        abs: abs.into(),
+        suspension: suspension.into(),
+    }
+}
+
+fn signals() -> Signals {
+    Signals {
+        speed: sig::SPEED.into(),
+        distance: sig::DISTANCE.into(),
+        contact: sig::CONTACT.into(),
+        pitch_rate: sig::PITCH_RATE.into(),
+        yaw_rate: sig::YAW_RATE.into(),
+        decel_g: sig::DECEL_G.into(),
+        impact_time: sig::IMPACT_TIME.into(),
+        impact_speed: sig::IMPACT_SPEED.into(),
+    }
+}
+
+fn parameters() -> Parameters {
+    Parameters {
+        scenario: sig::P_SCENARIO.into(),
+        v0: sig::P_V0.into(),
+        d0: sig::P_D0.into(),
+        suspension_mode: sig::AS_MODE.into(),
+        suspension_impact_speed: sig::AS_IMPACT_SPEED.into(),
+    }
+}
+
+fn impact() -> ImpactRule {
+    ImpactRule {
+        t_impact: run::T_IMPACT,
+        speed_tolerance: run::SPEED_TOLERANCE,
+        speed_required: run::SPEED_REQUIRED,
+        speed_usable: run::SPEED_USABLE,
+        contact_time_tolerance: run::CONTACT_TIME_TOLERANCE,
+        contact_iterations: run::CONTACT_ITERATIONS,
+        far_away: run::FAR_AWAY,
+        impact_time_check: IMPACT_TIME_CHECK,
+    }
+}
+
+fn solver() -> SolverRule {
+    SolverRule {
+        max_evaluations: solve::MAX_EVALUATIONS,
+        bracket_collapsed: solve::BRACKET_COLLAPSED,
+        scan_step: solve::SCAN_STEP,
+        scan_points: solve::SCAN_POINTS,
+        slope_range: SLOPE_RANGE,
+    }
+}
+
+fn rest() -> RestRuleData {
+    let r = RestRule::default();
+    RestRuleData {
+        rate_limit: r.rate_limit,
+        decel_limit: r.decel_limit,
+        hold: r.hold,
+        t_max: r.t_max,
+    }
+}
+
+fn scenarios() -> Vec<ScenarioRule> {
+    Scenario::ALL
+        .iter()
+        .map(|s| ScenarioRule {
+            name: s.name().into(),
+            plant_code: s.plant_code(),
+        })
+        .collect()
+}
+
+fn cases() -> Vec<CaseRule> {
+    Case::ALL
+        .iter()
+        .map(|c| CaseRule {
+            name: c.name().into(),
+            label: c.label().into(),
+            uses_abs: c.uses_abs(),
+            suspension_mode: c.suspension_mode(),
+        })
+        .collect()
+}
+
+/// The study's rules as the Rust study applies them.
+pub fn describe() -> Description {
+    Description {
+        format: FORMAT,
+        components: roles(sig::PLANT, sig::ABS, sig::SUSPENSION),
+        fmus: roles(sig::PLANT_FMU, sig::ABS_FMU, sig::SUSPENSION_FMU),
+        parameters: parameters(),
+        signals: signals(),
+        maxima: strings(&[
+            sig::MAX_CRUSH,
+            sig::MAX_DECEL_G,
+            sig::MAX_PITCH,
+            sig::MAX_PITCH_ACC,
+            sig::MAX_YAW,
+            sig::MAX_YAW_RATE,
+            sig::MAX_YAW_ACC,
+        ]),
+        study_columns: strings(&STUDY_COLUMNS),
+        metric_columns: strings(&STUDY_COLUMNS[3..]),
+        runs_columns: strings(&RUNS_COLUMNS),
+        history: sig::HISTORY
+            .iter()
+            .map(|&(c, v, f)| (c.to_string(), v.to_string(), f))
+            .collect(),
+        scenarios: scenarios(),
+        cases: cases(),
+        speeds_kmh: super::SPEEDS_KMH.to_vec(),
+        step: Settings::default().step,
+        impact: impact(),
+        solver: solver(),
+        rest: rest(),
+        deg: sig::DEG,
+    }
+}
+
+/// `describe()` as pretty JSON; floats in their shortest round-tripping form.
+pub fn describe_json() -> String {
+    serde_json::to_string_pretty(&describe())
+        .expect("the description has no map with non-string keys")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::run::{check_impact, History, Maxima, RunResult};
+    use crate::study::solve::{solve_initial_speed, PreImpact, Solution};
+
+    #[test]
+    fn the_json_round_trips_every_constant_to_the_bit() {
+        let d = describe();
+        let back: Description = serde_json::from_str(&describe_json()).unwrap();
+        assert_eq!(back, d);
+        let bits = |x: f64| x.to_bits();
+        assert_eq!(bits(back.impact.t_impact), bits(run::T_IMPACT));
+        assert_eq!(bits(back.impact.speed_usable), bits(run::SPEED_USABLE));
+        assert_eq!(
+            bits(back.rest.rate_limit),
+            bits(RestRule::default().rate_limit)
+        );
+        assert_eq!(bits(back.step), bits(Settings::default().step));
+        assert_eq!(bits(back.deg), bits(sig::DEG));
+        assert_eq!(back.solver.scan_points, solve::SCAN_POINTS);
+        assert_eq!(back.speeds_kmh, super::super::SPEEDS_KMH);
+        assert_eq!(back.study_columns, STUDY_COLUMNS);
+        assert_eq!(back.cases.len(), Case::ALL.len());
+        assert_eq!(
+            back.cases[3].suspension_mode,
+            Some(sig::AS_MODE_UNDER_PITCH)
+        );
+    }
+
+    fn run_with(impact_time: f64, impact_speed: f64) -> RunResult {
+        RunResult {
+            scenario: Scenario::Full,
+            case: Case::Abs,
+            speed_kmh: 36.0,
+            solution: Solution {
+                v0: 11.0,
+                d0: 15.0,
+                speed: 10.0,
+                evaluations: 1,
+            },
+            maxima: Maxima::default(),
+            impact_time,
+            impact_speed,
+            end_time: 3.0,
+            came_to_rest: true,
+            history: History::default(),
+        }
+    }
+
+    #[test]
+    fn the_impact_checks_are_the_ones_check_impact_applies() {
+        let (t, v) = (run::T_IMPACT, 10.0);
+        let dt = IMPACT_TIME_CHECK;
+        assert!(check_impact(&run_with(t + 0.99 * dt, v)).is_ok());
+        assert!(check_impact(&run_with(t - 1.01 * dt, v)).is_err());
+        let dv = run::SPEED_USABLE;
+        assert!(check_impact(&run_with(t, v - 0.99 * dv)).is_ok());
+        assert!(check_impact(&run_with(t, v + 1.01 * dv)).is_err());
+    }
+
+    /// Evaluations the solver needs on a linear response of slope `k`.
+    fn evaluations_at_slope(k: f64) -> usize {
+        solve_initial_speed::<()>(10.0, 1e-9, 1e-6, |v0| {
+            Ok(PreImpact {
+                speed: 10.0 + k * (v0 - 12.0),
+                travelled: v0,
+            })
+        })
+        .map(|s| s.evaluations)
+        .unwrap_or(usize::MAX)
+    }
+
+    #[test]
+    fn the_slope_range_is_the_one_the_solver_accepts() {
+        // Inside the range the secant lands on the root at the third
+        // evaluation; outside, slope 1 overshoots and bisection takes longer.
+        let [lo, hi] = SLOPE_RANGE;
+        assert_eq!(evaluations_at_slope(hi * 0.999), 3);
+        assert!(evaluations_at_slope(hi * 1.001) > 3);
+        assert_eq!(evaluations_at_slope(lo * 1.001), 3);
+        assert!(evaluations_at_slope(lo * 0.999) > 3);
+    }
+}
