@@ -22,10 +22,11 @@ import time
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from study_rules import rules
+import fmpy_study as study
 
-# The study's communication step (src/study/run.rs, via `study --describe-json`).
-STEP = rules()["step"]
+# The study's communication step and names (via `study --describe-json`, scripts/study_rules.py).
+STEP = study.STEP
+UNDER_PITCH_MODE = study.CASES["under_pitch"][1]
 
 
 def load(path, name):
@@ -75,9 +76,9 @@ def main():
     n = 200 if a.quick else 1500
     dirs = []
     print("== fmpy: setReal + doStep + getReal per step (us) through FMU2Slave")
-    plant_path = os.path.join(a.fmus, "CrashPlant.fmu")
-    abs_path = os.path.join(a.fmus, "AbsController.fmu")
-    sus_path = os.path.join(a.fmus, "ActiveSuspension.fmu")
+    plant_path = os.path.join(a.fmus, study.PLANT_FMU)
+    abs_path = os.path.join(a.fmus, study.ABS_FMU)
+    sus_path = os.path.join(a.fmus, study.SUSPENSION_FMU)
     # Plant outputs read by a controller.
     _, d1, vr_a, k_a, c_a = load(abs_path, "probe_a")
     _, d2, vr_s, k_s, c_s = load(sus_path, "probe_s")
@@ -92,8 +93,8 @@ def main():
     for label, path, wanted in cases:
         s, d, vr, kinds, caus = load(path, "bench")
         dirs.append(d)
-        if "CrashPlant" in path:
-            s.setReal([vr["v0"], vr["d0"]], [70 / 3.6, 1000.0])
+        if path == plant_path:
+            s.setReal([vr[study.P_V0], vr[study.P_D0]], [70 / 3.6, study.FAR_AWAY])
         start(s)
         ins, outs = real_io(vr, kinds, caus, wanted)
         f = triple_cost(s, ins, outs, n)
@@ -103,16 +104,16 @@ def main():
 
     print("== fmpy coupled run: plant + ABS + active suspension (under-pitch), full frontal 70 km/h, 3.5 s, h = 1 ms")
     comps = {}
-    for name, path in (("plant", plant_path), ("abs", abs_path), ("suspension", sus_path)):
+    for name, path in ((study.PLANT, plant_path), (study.ABS, abs_path), (study.SUSPENSION, sus_path)):
         s, d, vr, kinds, caus = load(path, name)
         dirs.append(d)
         comps[name] = (s, vr, kinds, caus)
-    p = comps["plant"]
-    p[0].setInteger([p[1]["scenario"]], [0])
-    p[0].setReal([p[1]["v0"], p[1]["d0"]], [33.862, 40.099])
-    sus = comps["suspension"]
-    sus[0].setInteger([sus[1]["mode"]], [2])
-    sus[0].setReal([sus[1]["impact_speed"]], [70 / 3.6])
+    p = comps[study.PLANT]
+    p[0].setInteger([p[1][study.P_SCENARIO]], [study.SCENARIOS["full"]])
+    p[0].setReal([p[1][study.P_V0], p[1][study.P_D0]], [33.862, 40.099])
+    sus = comps[study.SUSPENSION]
+    sus[0].setInteger([sus[1][study.AS_MODE]], [UNDER_PITCH_MODE])
+    sus[0].setReal([sus[1][study.AS_IMPACT_SPEED]], [70 / 3.6])
     for s, *_ in comps.values():
         start(s)
     # Connections by equal names (Real and Boolean outputs -> inputs).

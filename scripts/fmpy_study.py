@@ -45,6 +45,7 @@ MAXIMA = list(_R["maxima"])
 DEG = _R["deg"]
 
 SCENARIOS = {s["name"]: s["plant_code"] for s in _R["scenarios"]}
+YAW_REPORTED = {s["name"]: s["yaw_reported"] for s in _R["scenarios"]}  # else the yaw maxima are 0
 CASES = {c["name"]: (c["uses_abs"], c["suspension_mode"]) for c in _R["cases"]}  # (uses ABS, mode or None)
 STUDY_COLUMNS = list(_R["metric_columns"])
 
@@ -373,7 +374,7 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
                 rest = True
                 break
     m = [sys_.plant(n) for n in MAXIMA]
-    yaw = scenario == "offset"
+    yaw = YAW_REPORTED[scenario]
     values = [abs(m[0]), abs(m[1]), abs(m[2]) * DEG, abs(m[3]) * DEG] + \
              [abs(x) * DEG if yaw else 0.0 for x in m[4:]]
     out = {

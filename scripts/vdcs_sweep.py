@@ -102,8 +102,9 @@ RAIL_SCALE, UNDER_PITCH_TARGET = "rail_scale", "under_pitch_target_deg"
 CONVENIENCE = (RAIL_SCALE, UNDER_PITCH_TARGET)
 DEFAULT_POINT = {SCENARIO: "full", CASE: "under_pitch", SPEED: 70.0}
 # The FMUs' model identifiers and the study's component names.
-COMPONENTS = {"CrashPlant": fs.PLANT, "AbsController": fs.ABS, "ActiveSuspension": fs.SUSPENSION,
-              fs.PLANT: fs.PLANT, fs.ABS: fs.ABS, fs.SUSPENSION: fs.SUSPENSION}
+COMPONENTS = {os.path.splitext(f)[0]: c for f, c in ((fs.PLANT_FMU, fs.PLANT), (fs.ABS_FMU, fs.ABS),
+                                                      (fs.SUSPENSION_FMU, fs.SUSPENSION))}
+COMPONENTS.update({c: c for c in (fs.PLANT, fs.ABS, fs.SUSPENSION)})
 # Set by the study for every run; a sweep over them would be overwritten or break the solve.
 RESERVED = {(fs.PLANT, fs.P_SCENARIO), (fs.PLANT, fs.P_V0), (fs.PLANT, fs.P_D0),
             (fs.SUSPENSION, fs.AS_MODE), (fs.SUSPENSION, fs.AS_IMPACT_SPEED)}

@@ -93,6 +93,9 @@ pub struct ScenarioRule {
     pub name: String,
     /// Value of the plant's `scenario` parameter.
     pub plant_code: i32,
+    /// Whether study.csv reports the yaw maxima (else 0: the full frontal
+    /// model has no yaw degree of freedom), as `table::Row::from_run`.
+    pub yaw_reported: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -210,6 +213,7 @@ fn scenarios() -> Vec<ScenarioRule> {
         .map(|s| ScenarioRule {
             name: s.name().into(),
             plant_code: s.plant_code(),
+            yaw_reported: *s == Scenario::Offset,
         })
         .collect()
 }
@@ -295,6 +299,21 @@ mod tests {
             back.cases[3].suspension_mode,
             Some(sig::AS_MODE_UNDER_PITCH)
         );
+    }
+
+    #[test]
+    fn yaw_is_reported_in_the_scenarios_whose_rows_carry_it() {
+        let yaw = STUDY_COLUMNS[3..]
+            .iter()
+            .position(|c| *c == "max_yaw_deg")
+            .unwrap();
+        for s in describe().scenarios {
+            let mut r = run_with(run::T_IMPACT, 10.0);
+            r.scenario = Scenario::parse(&s.name).unwrap();
+            r.maxima.yaw = 0.1;
+            let row = crate::study::table::Row::from_run(&r);
+            assert_eq!(row.values[yaw] != 0.0, s.yaw_reported, "{s:?}");
+        }
     }
 
     fn run_with(impact_time: f64, impact_speed: f64) -> RunResult {

@@ -39,7 +39,8 @@ def changed(rules: dict) -> dict:
     r["metric_columns"] = [c + "_c" for c in r["metric_columns"]]
     r["runs_columns"] = [c + "_r" for c in r["runs_columns"]]
     r["cases"] = [dict(c, name=c["name"] + "_k", label=c["label"] + " (k)") for c in r["cases"]]
-    r["scenarios"] = [dict(s, name=s["name"] + "_s", plant_code=s["plant_code"] + 10) for s in r["scenarios"]]
+    r["scenarios"] = [dict(s, name=s["name"] + "_s", plant_code=s["plant_code"] + 10, yaw_reported=not s["yaw_reported"])
+                      for s in r["scenarios"]]
     r["deg"] = 57.0
     return r
 
@@ -62,7 +63,7 @@ print(json.dumps({
                 fs.IMPACT_TIME, fs.IMPACT_SPEED],
     "maxima": fs.MAXIMA, "study_columns": fs.STUDY_COLUMNS, "convergence_maxima": sc.MAXIMA,
     "runs_table": [rt.SCENARIO, rt.CASE, rt.SPEED, rt.V0, rt.D0],
-    "cases": fs.CASES, "scenarios": fs.SCENARIOS, "deg": fs.DEG,
+    "cases": fs.CASES, "scenarios": fs.SCENARIOS, "yaw": fs.YAW_REPORTED, "deg": fs.DEG,
     "sweep_step": vs.run_settings()["step"], "sweep_t_max": vs.run_settings()["t_max"],
 }))
 """
@@ -91,7 +92,8 @@ def expected(r: dict) -> dict:
         "maxima": r["maxima"], "study_columns": r["metric_columns"], "convergence_maxima": r["metric_columns"],
         "runs_table": r["runs_columns"][:5],
         "cases": {c["name"]: [c["uses_abs"], c["suspension_mode"]] for c in r["cases"]},
-        "scenarios": {s["name"]: s["plant_code"] for s in r["scenarios"]}, "deg": r["deg"],
+        "scenarios": {s["name"]: s["plant_code"] for s in r["scenarios"]},
+        "yaw": {s["name"]: s["yaw_reported"] for s in r["scenarios"]}, "deg": r["deg"],
         "sweep_step": r["step"], "sweep_t_max": r["rest"]["t_max"],
     }
 
