@@ -38,16 +38,38 @@ const WARNING: c_int = 1;
 const DISCARD: c_int = 2;
 const ERROR: c_int = 3;
 
-/// splitmix64: small, fast, deterministic.
-struct Rng(u64);
+/// FNV-1a step over a 64-bit word: the digest that shows two versions of
+/// this harness make the same calls (same draws, same statuses).
+fn mix(h: u64, x: u64) -> u64 {
+    (h ^ x).wrapping_mul(0x0000_0100_0000_01B3)
+}
+
+const DIGEST_START: u64 = 0xCBF2_9CE4_8422_2325;
+
+/// splitmix64: small, fast, deterministic; it keeps a digest of its draws.
+struct Rng {
+    state: u64,
+    draws: u64,
+    digest: u64,
+}
 
 impl Rng {
+    fn new(seed: u64) -> Rng {
+        Rng {
+            state: seed,
+            draws: 0,
+            digest: DIGEST_START,
+        }
+    }
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        let z = z ^ (z >> 31);
+        self.draws += 1;
+        self.digest = mix(self.digest, z);
+        z
     }
     fn below(&mut self, n: usize) -> usize {
         (self.next() % n.max(1) as u64) as usize
@@ -328,6 +350,11 @@ struct Figures {
     bad_bytes: usize,
     errors_logged: usize,
     unchanged_checked: usize,
+    /// Digest of (function, status) of every checked call, in order.
+    status_digest: u64,
+    /// Digest of every sequence's random draws, and their number.
+    draw_digest: u64,
+    draws: u64,
     slowest: Duration,
     slowest_call: String,
 }
@@ -419,6 +446,7 @@ impl Fuzz<'_> {
             ctx()
         );
         self.fig.statuses[s as usize] += 1;
+        self.fig.status_digest = mix(self.fig.status_digest, ((f as u64) << 8) | s as u64);
         assert!(s != 4, "{}: fmi2Fatal", ctx());
         assert!(
             s != DISCARD || f == F::DoStep,
@@ -1199,6 +1227,7 @@ impl Fuzz<'_> {
             self.fig.calls += 1;
             *self.fig.by_function.entry(f).or_default() += 1;
             self.fig.statuses[s as usize] += 1;
+            self.fig.status_digest = mix(self.fig.status_digest, ((f as u64) << 8) | s as u64);
             return;
         }
         let legal = allowed(f, self.live[i].st);
@@ -1591,7 +1620,7 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         if only.is_some_and(|o| o != id) {
             continue;
         }
-        let mut rng = Rng(id);
+        let mut rng = Rng::new(id);
         let lib = rng.below(libs.len());
         let calls = 20 + rng.below(300);
         let fakes = vec![
@@ -1620,6 +1649,8 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
             fz.one_call();
         }
         fz.finish();
+        fz.fig.draws += fz.rng.draws;
+        fz.fig.draw_digest = mix(fz.fig.draw_digest, fz.rng.digest);
         fig.sequences += 1;
         if fig.sequences % 500 == 0 {
             eprintln!(
@@ -1649,6 +1680,10 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         fig.slowest_call
     );
     println!("fuzz: calls per function {:?}", fig.by_function);
+    println!(
+        "fuzz: digest of the sequences: {} random draws, draws {:016x}, statuses {:016x}",
+        fig.draws, fig.draw_digest, fig.status_digest
+    );
     for f in ALL {
         assert!(
             only.is_some() || fig.by_function.get(&f).copied().unwrap_or(0) > 0,
