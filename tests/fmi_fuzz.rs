@@ -379,6 +379,31 @@ struct Expect {
     must_fail: bool,
 }
 
+/// One call in the making, as its family of functions fills it in.
+struct Call {
+    /// The instance it is meant for, and its model.
+    i: usize,
+    m: usize,
+    /// The handle passed: the instance's, or NULL / fake when `wrong_handle`.
+    c: Fmi2Component,
+    wrong_handle: bool,
+    /// Errors the instance had logged before the call.
+    e0: usize,
+    exp: Expect,
+    /// The arguments, for the messages.
+    what: String,
+}
+
+/// The type a Get/Set function reads or writes.
+fn value_type(f: F) -> VarType {
+    match f {
+        F::GetReal | F::SetReal => VarType::Real,
+        F::GetInteger | F::SetInteger => VarType::Integer,
+        F::GetBoolean | F::SetBoolean => VarType::Boolean,
+        _ => VarType::String,
+    }
+}
+
 impl Fuzz<'_> {
     fn ctx(&self, what: &str) -> String {
         format!("sequence {} (FMI_FUZZ_ONLY={}): {what}", self.seq, self.seq)
@@ -607,6 +632,9 @@ impl Fuzz<'_> {
         }
     }
 
+    /// One random call: pick an instance, a function (half of the time one
+    /// that advances the instance's state), a handle and maybe a snapshot,
+    /// make the call through its family, then check and mirror it.
     fn one_call(&mut self) {
         let i = self.rng.below(self.live.len());
         let st = self.live[i].st;
@@ -615,7 +643,6 @@ impl Fuzz<'_> {
         } else {
             *self.rng.pick(&ALL)
         };
-        let api = self.api(i);
         let m = self.live[i].model;
         let e0 = self.live[i].sink.errors();
         let (c, wrong_handle) = if matches!(
@@ -626,8 +653,16 @@ impl Fuzz<'_> {
         } else {
             self.handle(i)
         };
-        let mut exp = Expect {
-            must_fail: wrong_handle,
+        let mut call = Call {
+            i,
+            m,
+            c,
+            wrong_handle,
+            e0,
+            exp: Expect {
+                must_fail: wrong_handle,
+            },
+            what: String::new(),
         };
         // Sometimes take a snapshot of every Real and of the time, to check
         // that a refused call changed nothing.
@@ -641,597 +676,84 @@ impl Fuzz<'_> {
             None
         };
         let t0 = Instant::now();
-        let mut what = String::new();
-        let s: c_int = unsafe {
-            match f {
-                F::GetTypesPlatform => {
-                    let p = (api.get_types_platform)();
-                    assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "default");
-                    self.fig.calls += 1;
-                    *self.fig.by_function.entry(f).or_default() += 1;
-                    return;
-                }
-                F::GetVersion => {
-                    let p = (api.get_version)();
-                    assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "2.0");
-                    self.fig.calls += 1;
-                    *self.fig.by_function.entry(f).or_default() += 1;
-                    return;
-                }
-                F::Instantiate => {
-                    self.random_instantiate(self.live[i].lib);
-                    return;
-                }
-                F::FreeInstance => {
-                    self.free_instance(i);
-                    return;
-                }
-                F::SetDebugLogging => {
-                    let mo = &self.models[m];
-                    let n = *self.rng.pick(&[0usize, 1, 2, 3]);
-                    let mut cats: Vec<*const c_char> = (0..n)
-                        .map(|_| self.rng.pick(&mo.categories).as_ptr())
-                        .collect();
-                    let r = self.rng.below(10);
-                    if r == 0 && n > 0 {
-                        cats[0] = c"noSuchCategory".as_ptr();
-                        exp.must_fail = true;
-                    } else if r == 1 && n > 0 {
-                        cats[n - 1] = null();
-                        exp.must_fail = true;
-                    }
-                    let arr = if r == 2 && n > 0 {
-                        exp.must_fail = true;
-                        null()
-                    } else {
-                        cats.as_ptr()
-                    };
-                    let on = *self.rng.pick(&[0, 1, 1, 7]);
-                    what = format!("(on={on}, n={n})");
-                    (api.set_debug_logging)(c, on, n, arr)
-                }
-                F::SetupExperiment => {
-                    let tol_def = self.rng.below(2) as c_int;
-                    let tol = *self
-                        .rng
-                        .pick(&[1e-6, 1e-4, 0.0, -1.0, f64::NAN, f64::INFINITY]);
-                    let start = *self.rng.pick(&[
-                        0.0,
-                        0.0,
-                        0.0,
-                        1.0,
-                        -2.5,
-                        1e9,
-                        f64::NAN,
-                        f64::INFINITY,
-                        -1e300,
-                    ]);
-                    let stop_def = self.rng.below(2) as c_int;
-                    let stop = start
-                        + *self
-                            .rng
-                            .pick(&[0.5, 2.0, 10.0, 0.0, -1.0, f64::NAN, f64::INFINITY]);
-                    let mut bad = !start.is_finite();
-                    if stop_def != 0 && (stop.is_nan() || stop < start) {
-                        bad = true;
-                    }
-                    if tol_def != 0 && (tol.is_nan() || tol <= 0.0) {
-                        bad = true;
-                    }
-                    exp.must_fail |= bad;
-                    what =
-                        format!("(tol {tol} ({tol_def}), start {start}, stop {stop} ({stop_def}))");
-                    let s = (api.setup_experiment)(c, tol_def, tol, start, stop_def, stop);
-                    if s <= WARNING && !wrong_handle {
-                        self.live[i].time = start;
-                        self.live[i].stop = (stop_def != 0).then_some(stop);
-                    }
-                    s
-                }
-                F::EnterInitializationMode => (api.enter_initialization_mode)(c),
-                F::ExitInitializationMode => (api.exit_initialization_mode)(c),
-                F::Terminate => (api.terminate)(c),
-                F::Reset => (api.reset)(c),
-                F::GetReal | F::GetInteger | F::GetBoolean | F::GetString => {
-                    let t = match f {
-                        F::GetReal => VarType::Real,
-                        F::GetInteger => VarType::Integer,
-                        F::GetBoolean => VarType::Boolean,
-                        _ => VarType::String,
-                    };
-                    let (vrs, n, bad) = self.vrs(m, t);
-                    exp.must_fail |= bad;
-                    let null_vr = n > 0 && self.rng.chance(0.03);
-                    let null_out = n > 0 && self.rng.chance(0.03);
-                    exp.must_fail |= null_vr || null_out;
-                    let vp = if null_vr { null() } else { vrs.as_ptr() };
-                    what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
-                    match t {
-                        VarType::Real => {
-                            let mut out = vec![0.0f64; n];
-                            let op = if null_out {
-                                null_mut()
-                            } else {
-                                out.as_mut_ptr()
-                            };
-                            let s = (api.get_real)(c, vp, n, op);
-                            if s <= WARNING {
-                                for (k, x) in out.iter().enumerate() {
-                                    assert!(
-                                        x.is_finite(),
-                                        "{}",
-                                        self.ctx(&format!(
-                                            "{} real vr {} = {x}",
-                                            self.models[m].id, vrs[k]
-                                        ))
-                                    );
-                                }
-                            }
-                            s
-                        }
-                        VarType::Integer => {
-                            let mut out = vec![0i32; n];
-                            let op = if null_out {
-                                null_mut()
-                            } else {
-                                out.as_mut_ptr()
-                            };
-                            (api.get_integer)(c, vp, n, op)
-                        }
-                        VarType::Boolean => {
-                            let mut out = vec![-5i32; n];
-                            let op = if null_out {
-                                null_mut()
-                            } else {
-                                out.as_mut_ptr()
-                            };
-                            let s = (api.get_boolean)(c, vp, n, op);
-                            if s <= WARNING {
-                                assert!(
-                                    out.iter().all(|&b| b == 0 || b == 1),
-                                    "{}",
-                                    self.ctx("fmi2Boolean not 0/1")
-                                );
-                            }
-                            s
-                        }
-                        VarType::String => {
-                            let mut out = vec![null(); n];
-                            let op = if null_out {
-                                null_mut()
-                            } else {
-                                out.as_mut_ptr()
-                            };
-                            let s = (api.get_string)(c, vp, n, op);
-                            if s <= WARNING {
-                                for p in &out {
-                                    assert!(!p.is_null(), "{}", self.ctx("NULL string"));
-                                    let _ = CStr::from_ptr(*p).to_bytes().len();
-                                }
-                            }
-                            s
-                        }
-                    }
-                }
-                F::SetReal | F::SetInteger | F::SetBoolean | F::SetString => {
-                    let t = match f {
-                        F::SetReal => VarType::Real,
-                        F::SetInteger => VarType::Integer,
-                        F::SetBoolean => VarType::Boolean,
-                        _ => VarType::String,
-                    };
-                    let (vrs, n, bad) = self.vrs(m, t);
-                    exp.must_fail |= bad;
-                    // outputs have no start value: never settable
-                    let mo = &self.models[m];
-                    if vrs.iter().any(|&r| {
-                        mo.var(t, r)
-                            .is_some_and(|v| v.causality == Causality::Output)
-                    }) {
-                        exp.must_fail = true;
-                    }
-                    let null_vr = n > 0 && self.rng.chance(0.03);
-                    let null_val = n > 0 && self.rng.chance(0.03);
-                    exp.must_fail |= null_vr || null_val;
-                    let vp = if null_vr { null() } else { vrs.as_ptr() };
-                    what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
-                    match t {
-                        VarType::Real => {
-                            let mut vals = Vec::with_capacity(n);
-                            for &r in &vrs {
-                                let (x, b) = self.real_value(m, r);
-                                exp.must_fail |= b;
-                                vals.push(x);
-                            }
-                            let p = if null_val { null() } else { vals.as_ptr() };
-                            (api.set_real)(c, vp, n, p)
-                        }
-                        VarType::Integer => {
-                            let vals: Vec<i32> = (0..n)
-                                .map(|_| match self.rng.below(8) {
-                                    0 => i32::MIN,
-                                    1 => i32::MAX,
-                                    2 => -1,
-                                    3 => self.rng.next() as i32,
-                                    _ => self.rng.below(4) as i32,
-                                })
-                                .collect();
-                            let mo = &self.models[m];
-                            for (&r, &x) in vrs.iter().zip(&vals) {
-                                if let Some(v) = mo.var(t, r) {
-                                    if v.min.is_some_and(|lo| (x as f64) < lo)
-                                        || v.max.is_some_and(|hi| (x as f64) > hi)
-                                    {
-                                        exp.must_fail = true;
-                                    }
-                                }
-                            }
-                            let p = if null_val { null() } else { vals.as_ptr() };
-                            (api.set_integer)(c, vp, n, p)
-                        }
-                        VarType::Boolean => {
-                            let vals: Vec<i32> = (0..n)
-                                .map(|_| *self.rng.pick(&[0, 1, 1, 0, 7, -1]))
-                                .collect();
-                            let p = if null_val { null() } else { vals.as_ptr() };
-                            (api.set_boolean)(c, vp, n, p)
-                        }
-                        VarType::String => {
-                            let strings: Vec<CString> = (0..n)
-                                .map(|_| match self.rng.below(5) {
-                                    0 => CString::new("%s%n%x%%").unwrap(),
-                                    1 if n <= 10 => CString::new(vec![b'x'; 10_000]).unwrap(),
-                                    2 => CString::new(vec![0xff, 0xfe, b'a']).unwrap(),
-                                    3 => CString::new("").unwrap(),
-                                    _ => {
-                                        CString::new(format!("label {}", self.rng.next())).unwrap()
-                                    }
-                                })
-                                .collect();
-                            let mut ptrs: Vec<*const c_char> =
-                                strings.iter().map(|s| s.as_ptr()).collect();
-                            if n > 0 && self.rng.chance(0.05) {
-                                ptrs[self.rng.below(n)] = null();
-                                exp.must_fail = true;
-                            }
-                            let p = if null_val { null() } else { ptrs.as_ptr() };
-                            (api.set_string)(c, vp, n, p)
-                        }
-                    }
-                }
-                F::GetFMUstate => {
-                    let r = self.rng.below(10);
-                    if r == 0 {
-                        exp.must_fail = true;
-                        (api.get_fmu_state)(c, null_mut())
-                    } else if r <= 2 && !self.pool.is_empty() {
-                        // overwrite a state of this library
-                        let lib = self.live[i].lib;
-                        match self.pool.iter().position(|p| p.lib == lib) {
-                            Some(k) => {
-                                let mut p = self.pool[k].ptr;
-                                let s = (api.get_fmu_state)(c, &mut p);
-                                if s <= WARNING && !wrong_handle {
-                                    assert_eq!(
-                                        p,
-                                        self.pool[k].ptr,
-                                        "{}",
-                                        self.ctx("overwritten state moved")
-                                    );
-                                    let l = &self.live[i];
-                                    self.pool[k] = Saved {
-                                        ptr: p,
-                                        lib,
-                                        model: m,
-                                        st: l.st,
-                                        time: l.time,
-                                        stop: l.stop,
-                                    };
-                                }
-                                s
-                            }
-                            None => OK,
-                        }
-                    } else {
-                        let mut p: Fmi2FmuState = null_mut();
-                        let s = (api.get_fmu_state)(c, &mut p);
-                        if s <= WARNING && !wrong_handle {
-                            assert!(!p.is_null());
-                            let l = &self.live[i];
-                            self.pool.push(Saved {
-                                ptr: p,
-                                lib: l.lib,
-                                model: m,
-                                st: l.st,
-                                time: l.time,
-                                stop: l.stop,
-                            });
-                        } else {
-                            assert!(
-                                p.is_null(),
-                                "{}",
-                                self.ctx("failed GetFMUstate returned a state")
-                            );
-                        }
-                        s
-                    }
-                }
-                F::SetFMUstate => {
-                    let (p, k) = self.some_state(i, &mut exp);
-                    let s = (api.set_fmu_state)(c, p);
-                    if s <= WARNING && !wrong_handle {
-                        let k = k.expect("only pool states can be accepted");
-                        let sv = &self.pool[k];
-                        let (st, time, stop) = (sv.st, sv.time, sv.stop);
-                        let l = &mut self.live[i];
-                        l.st = st;
-                        l.time = time;
-                        l.stop = stop;
-                    }
-                    s
-                }
-                F::FreeFMUstate => {
-                    let r = self.rng.below(10);
-                    if r == 0 {
-                        exp.must_fail = true;
-                        (api.free_fmu_state)(c, null_mut())
-                    } else if r == 1 {
-                        let mut p: Fmi2FmuState = null_mut();
-                        (api.free_fmu_state)(c, &mut p)
-                    } else if r == 2 {
-                        exp.must_fail = true;
-                        self.fig.fake_handles += 1;
-                        let k = self.rng.below(self.fakes.len());
-                        let mut p = self.fakes[k].as_mut_ptr() as Fmi2FmuState;
-                        (api.free_fmu_state)(c, &mut p)
-                    } else {
-                        let lib = self.live[i].lib;
-                        match self.pool.iter().position(|p| p.lib == lib) {
-                            Some(k) if !wrong_handle => {
-                                let mut p = self.pool[k].ptr;
-                                let s = (api.free_fmu_state)(c, &mut p);
-                                if s <= WARNING {
-                                    assert!(
-                                        p.is_null(),
-                                        "{}",
-                                        self.ctx("FreeFMUstate left the pointer")
-                                    );
-                                    self.pool.swap_remove(k);
-                                }
-                                s
-                            }
-                            _ => {
-                                let mut p: Fmi2FmuState = null_mut();
-                                (api.free_fmu_state)(c, &mut p)
-                            }
-                        }
-                    }
-                }
-                F::SerializedFMUstateSize => {
-                    let (p, _) = self.some_state(i, &mut exp);
-                    let mut size = 0usize;
-                    let null_size = self.rng.chance(0.05);
-                    exp.must_fail |= null_size;
-                    (api.serialized_fmu_state_size)(
-                        c,
-                        p,
-                        if null_size { null_mut() } else { &mut size },
-                    )
-                }
-                F::SerializeFMUstate => {
-                    let (p, k) = self.some_state(i, &mut exp);
-                    let mut size = 0usize;
-                    let s0 = if wrong_handle {
-                        ERROR
-                    } else {
-                        (api.serialized_fmu_state_size)(c, p, &mut size)
-                    };
-                    if s0 <= WARNING {
-                        let r = self.rng.below(10);
-                        let (len, buf_len) = match r {
-                            0 => (size - 1, size),
-                            1 => (0, 0),
-                            2 => (size + 100_000, size + 100_000),
-                            _ => (size, size),
-                        };
-                        if len < size {
-                            exp.must_fail = true;
-                        }
-                        let mut buf = vec![0u8; buf_len];
-                        let s =
-                            (api.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut Fmi2Byte, len);
-                        if s <= WARNING {
-                            let k = k.expect("pool state");
-                            let sv = &self.pool[k];
-                            buf.truncate(size);
-                            self.blobs.push(Blob {
-                                bytes: buf,
-                                model: sv.model,
-                                st: sv.st,
-                                time: sv.time,
-                                stop: sv.stop,
-                            });
-                            if self.blobs.len() > 8 {
-                                self.blobs.remove(0);
-                            }
-                        }
-                        s
-                    } else {
-                        (api.serialize_fmu_state)(c, p, null_mut(), 0)
-                    }
-                }
-                F::DeSerializeFMUstate => self.deserialize(i, c, &mut exp, &mut what),
-                F::GetDirectionalDerivative => {
-                    let vr = [0u32; 2];
-                    let dv = [1.0; 2];
-                    let mut out = [0.0; 2];
-                    exp.must_fail = true;
-                    if self.rng.chance(0.5) {
-                        (api.get_directional_derivative)(
-                            c,
-                            vr.as_ptr(),
-                            2,
-                            vr.as_ptr(),
-                            2,
-                            dv.as_ptr(),
-                            out.as_mut_ptr(),
-                        )
-                    } else {
-                        (api.get_directional_derivative)(
-                            c,
-                            null(),
-                            1_000_000,
-                            null(),
-                            7,
-                            null(),
-                            null_mut(),
-                        )
-                    }
-                }
-                F::SetRealInputDerivatives => {
-                    exp.must_fail = true;
-                    let order = [1];
-                    let v = [f64::NAN];
-                    (api.set_real_input_derivatives)(
-                        c,
-                        [0u32].as_ptr(),
-                        1,
-                        order.as_ptr(),
-                        v.as_ptr(),
-                    )
-                }
-                F::GetRealOutputDerivatives => {
-                    exp.must_fail = true;
-                    (api.get_real_output_derivatives)(c, null(), 5, null(), null_mut())
-                }
-                F::DoStep => {
-                    let l = &self.live[i];
-                    let hstep = self.models[m].step;
-                    let now = l.time;
-                    let r = self.rng.below(40);
-                    let (t, h) = match r {
-                        0 => (now, 0.0),
-                        1 => (now, -hstep),
-                        2 => (now, f64::NAN),
-                        3 => (now, f64::INFINITY),
-                        4 => (f64::NAN, hstep),
-                        5 => (now + 0.5 * hstep + 1.0, hstep),
-                        6 => (now - hstep - 1.0, hstep),
-                        7 => (now, 1e-300),
-                        8 => (now, *self.rng.pick(&[1e300, 1.7e308, 1e30])),
-                        9 => (now, 1.0 + 5.0 * self.rng.unit()),
-                        _ => (now, hstep * (0.25 + 2.0 * self.rng.unit())),
-                    };
-                    let end = t + h;
-                    let mut bad = !(t.is_finite() && h.is_finite() && h > 0.0)
-                        || (t - now).abs() > 1e-6 * now.abs().max(1.0);
-                    bad |= !end.is_finite();
-                    if let Some(stop) = l.stop {
-                        if end > stop + 1e-6 * stop.abs().max(1.0) {
-                            bad = true;
-                        }
-                    }
-                    // An unbounded huge step without a stop time would keep the
-                    // plant integrating for its whole internal step budget:
-                    // legal but slow, skipped (a stop time bounds it).
-                    if !bad && h > 20.0 {
-                        return;
-                    }
-                    exp.must_fail |= bad;
-                    what = format!("(t={t}, h={h}) at {now}");
-                    let s = (api.do_step)(c, t, h, self.rng.below(2) as c_int);
-                    if !wrong_handle && allowed(F::DoStep, self.live[i].st) {
-                        match s {
-                            OK | WARNING => self.live[i].time = end,
-                            DISCARD => {
-                                let mut lt = f64::NAN;
-                                assert_eq!(
-                                    (api.get_real_status)(c, FMI2_LAST_SUCCESSFUL_TIME, &mut lt),
-                                    OK
-                                );
-                                assert!(
-                                    lt.is_finite() && lt >= now && lt <= end,
-                                    "{}",
-                                    self.ctx(&format!("last successful time {lt}"))
-                                );
-                                self.live[i].time = lt;
-                            }
-                            _ => {}
-                        }
-                    }
-                    s
-                }
-                F::CancelStep => (api.cancel_step)(c),
-                F::GetStatus => {
-                    exp.must_fail = true;
-                    let mut v = 0;
-                    (api.get_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99, -1]), &mut v)
-                }
-                F::GetIntegerStatus => {
-                    exp.must_fail = true;
-                    let mut v = 0;
-                    (api.get_integer_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
-                }
-                F::GetStringStatus => {
-                    exp.must_fail = true;
-                    let mut v = null();
-                    (api.get_string_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
-                }
-                F::GetRealStatus => {
-                    let kind = *self.rng.pick(&[2, 2, 2, 0, 1, 3, 77]);
-                    let null_out = self.rng.chance(0.1);
-                    exp.must_fail |= kind != FMI2_LAST_SUCCESSFUL_TIME || null_out;
-                    let mut v = f64::NAN;
-                    let s =
-                        (api.get_real_status)(c, kind, if null_out { null_mut() } else { &mut v });
-                    if s <= WARNING {
-                        assert!(
-                            v.is_finite(),
-                            "{}",
-                            self.ctx("last successful time not finite")
-                        );
-                    }
-                    s
-                }
-                F::GetBooleanStatus => {
-                    let kind = *self.rng.pick(&[3, 3, 3, 0, 1, 2, -7]);
-                    let null_out = self.rng.chance(0.1);
-                    exp.must_fail |= kind != FMI2_TERMINATED || null_out;
-                    let mut v = -1;
-                    let s = (api.get_boolean_status)(
-                        c,
-                        kind,
-                        if null_out { null_mut() } else { &mut v },
-                    );
-                    if s <= WARNING {
-                        assert!(v == 0 || v == 1);
-                        assert_eq!(
-                            v == 1,
-                            self.live[i].st == StepFailed
-                                || (v == 1 && self.live[i].st == Terminated),
-                            "{}",
-                            self.ctx("fmi2Terminated does not match the state")
-                        );
-                    }
-                    s
-                }
-            }
+        // SAFETY: every pointer passed is either valid for the call or one the
+        // standard requires the FMU to refuse (NULL, fake, foreign).
+        let Some(s) = (unsafe { self.dispatch(f, &mut call) }) else {
+            return;
         };
-        if wrong_handle {
-            assert_eq!(
-                s,
-                ERROR,
-                "{}",
-                self.ctx(&format!("{f:?} on a wrong handle returned {s}"))
-            );
-            self.fig.calls += 1;
-            *self.fig.by_function.entry(f).or_default() += 1;
-            self.fig.statuses[s as usize] += 1;
-            self.fig.status_digest = mix(self.fig.status_digest, ((f as u64) << 8) | s as u64);
+        self.after_call(f, &call, s, before, t0);
+    }
+
+    /// The family of calls `f` belongs to; None when there is no status to
+    /// check (the functions without an instance, a skipped step).
+    unsafe fn dispatch(&mut self, f: F, call: &mut Call) -> Option<c_int> {
+        let api = self.api(call.i);
+        let c = call.c;
+        Some(match f {
+            F::GetTypesPlatform | F::GetVersion | F::Instantiate | F::FreeInstance => {
+                self.without_instance(f, call.i);
+                return None;
+            }
+            F::SetDebugLogging => self.set_debug_logging(call),
+            F::SetupExperiment => self.setup_experiment(call),
+            F::EnterInitializationMode => (api.enter_initialization_mode)(c),
+            F::ExitInitializationMode => (api.exit_initialization_mode)(c),
+            F::Terminate => (api.terminate)(c),
+            F::Reset => (api.reset)(c),
+            F::GetReal | F::GetInteger | F::GetBoolean | F::GetString => self.get_values(f, call),
+            F::SetReal | F::SetInteger | F::SetBoolean | F::SetString => self.set_values(f, call),
+            F::GetFMUstate => self.get_fmu_state(call),
+            F::SetFMUstate => self.set_fmu_state(call),
+            F::FreeFMUstate => self.free_fmu_state(call),
+            F::SerializedFMUstateSize => self.serialized_size(call),
+            F::SerializeFMUstate => self.serialize(call),
+            F::DeSerializeFMUstate => self.deserialize(call),
+            F::GetDirectionalDerivative
+            | F::SetRealInputDerivatives
+            | F::GetRealOutputDerivatives => self.derivatives(f, call),
+            F::DoStep => self.do_step(call)?,
+            F::CancelStep => (api.cancel_step)(c),
+            F::GetStatus
+            | F::GetRealStatus
+            | F::GetIntegerStatus
+            | F::GetBooleanStatus
+            | F::GetStringStatus => self.status(f, call),
+        })
+    }
+
+    /// The functions without a (live) instance argument: checked here, as
+    /// their results are not an fmi2Status of the instance.
+    unsafe fn without_instance(&mut self, f: F, i: usize) {
+        let api = self.api(i);
+        match f {
+            F::GetTypesPlatform => {
+                let p = (api.get_types_platform)();
+                assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "default");
+                self.fig.calls += 1;
+                *self.fig.by_function.entry(f).or_default() += 1;
+            }
+            F::GetVersion => {
+                let p = (api.get_version)();
+                assert_eq!(CStr::from_ptr(p).to_str().unwrap(), "2.0");
+                self.fig.calls += 1;
+                *self.fig.by_function.entry(f).or_default() += 1;
+            }
+            F::Instantiate => self.random_instantiate(self.live[i].lib),
+            F::FreeInstance => self.free_instance(i),
+            _ => unreachable!("{f:?} has an instance argument"),
+        }
+    }
+
+    /// Check the status of a call, that a refusal changed nothing, and
+    /// mirror the state transition the standard defines.
+    fn after_call(&mut self, f: F, call: &Call, s: c_int, before: Option<Vec<u64>>, t0: Instant) {
+        let (i, what) = (call.i, &call.what);
+        if call.wrong_handle {
+            self.wrong_handle_refused(f, s);
             return;
         }
         let legal = allowed(f, self.live[i].st);
-        self.check(i, f, &what, s, e0, exp, t0);
+        self.check(i, f, what, s, call.e0, call.exp, t0);
         if s == ERROR {
             if let Some(b) = before {
                 let after = self.snapshot(i);
@@ -1243,24 +765,676 @@ impl Fuzz<'_> {
                 self.fig.unchanged_checked += 1;
             }
         }
-        // mirror the transitions
         if legal {
-            let l = &mut self.live[i];
-            match (f, s) {
-                (F::EnterInitializationMode, OK | WARNING) => l.st = Init,
-                (F::ExitInitializationMode, OK | WARNING) => l.st = StepComplete,
-                (F::ExitInitializationMode, _) => l.st = Error,
-                (F::Terminate, OK | WARNING) => l.st = Terminated,
-                (F::Reset, OK | WARNING) => {
-                    l.st = Instantiated;
-                    l.time = self.models[m].md.default_experiment.start_time;
-                    l.stop = None;
+            self.mirror(i, f, s);
+        }
+    }
+
+    /// A NULL or fake instance handle: fmi2Error, nothing else to check (no
+    /// instance to log the reason to).
+    fn wrong_handle_refused(&mut self, f: F, s: c_int) {
+        assert_eq!(
+            s,
+            ERROR,
+            "{}",
+            self.ctx(&format!("{f:?} on a wrong handle returned {s}"))
+        );
+        self.fig.calls += 1;
+        *self.fig.by_function.entry(f).or_default() += 1;
+        self.fig.statuses[s as usize] += 1;
+        self.fig.status_digest = mix(self.fig.status_digest, ((f as u64) << 8) | s as u64);
+    }
+
+    /// The transitions of the standard's state machine after a legal call.
+    fn mirror(&mut self, i: usize, f: F, s: c_int) {
+        let m = self.live[i].model;
+        let l = &mut self.live[i];
+        match (f, s) {
+            (F::EnterInitializationMode, OK | WARNING) => l.st = Init,
+            (F::ExitInitializationMode, OK | WARNING) => l.st = StepComplete,
+            (F::ExitInitializationMode, _) => l.st = Error,
+            (F::Terminate, OK | WARNING) => l.st = Terminated,
+            (F::Reset, OK | WARNING) => {
+                l.st = Instantiated;
+                l.time = self.models[m].md.default_experiment.start_time;
+                l.stop = None;
+            }
+            (F::DoStep, DISCARD) => l.st = StepFailed,
+            (F::DoStep, ERROR) => self.probe_after_step_error(i),
+            _ => {}
+        }
+    }
+
+    /// fmi2SetDebugLogging: known, unknown and NULL categories, a NULL array.
+    unsafe fn set_debug_logging(&mut self, call: &mut Call) -> c_int {
+        let api = self.api(call.i);
+        let mo = &self.models[call.m];
+        let n = *self.rng.pick(&[0usize, 1, 2, 3]);
+        let mut cats: Vec<*const c_char> = (0..n)
+            .map(|_| self.rng.pick(&mo.categories).as_ptr())
+            .collect();
+        let r = self.rng.below(10);
+        if r == 0 && n > 0 {
+            cats[0] = c"noSuchCategory".as_ptr();
+            call.exp.must_fail = true;
+        } else if r == 1 && n > 0 {
+            cats[n - 1] = null();
+            call.exp.must_fail = true;
+        }
+        let arr = if r == 2 && n > 0 {
+            call.exp.must_fail = true;
+            null()
+        } else {
+            cats.as_ptr()
+        };
+        let on = *self.rng.pick(&[0, 1, 1, 7]);
+        call.what = format!("(on={on}, n={n})");
+        (api.set_debug_logging)(call.c, on, n, arr)
+    }
+
+    /// fmi2SetupExperiment: tolerances, start and stop times, some of them
+    /// NaN, infinite, negative or before the start.
+    unsafe fn setup_experiment(&mut self, call: &mut Call) -> c_int {
+        let api = self.api(call.i);
+        let tol_def = self.rng.below(2) as c_int;
+        let tol = *self
+            .rng
+            .pick(&[1e-6, 1e-4, 0.0, -1.0, f64::NAN, f64::INFINITY]);
+        let start = *self.rng.pick(&[
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+            -2.5,
+            1e9,
+            f64::NAN,
+            f64::INFINITY,
+            -1e300,
+        ]);
+        let stop_def = self.rng.below(2) as c_int;
+        let stop = start
+            + *self
+                .rng
+                .pick(&[0.5, 2.0, 10.0, 0.0, -1.0, f64::NAN, f64::INFINITY]);
+        let mut bad = !start.is_finite();
+        if stop_def != 0 && (stop.is_nan() || stop < start) {
+            bad = true;
+        }
+        if tol_def != 0 && (tol.is_nan() || tol <= 0.0) {
+            bad = true;
+        }
+        call.exp.must_fail |= bad;
+        call.what = format!("(tol {tol} ({tol_def}), start {start}, stop {stop} ({stop_def}))");
+        let s = (api.setup_experiment)(call.c, tol_def, tol, start, stop_def, stop);
+        if s <= WARNING && !call.wrong_handle {
+            self.live[call.i].time = start;
+            self.live[call.i].stop = (stop_def != 0).then_some(stop);
+        }
+        s
+    }
+
+    /// fmi2Get{Real,Integer,Boolean,String}: value references (a few
+    /// unknown), zero to huge lengths, NULL arrays.
+    unsafe fn get_values(&mut self, f: F, call: &mut Call) -> c_int {
+        let t = value_type(f);
+        let (vrs, n, bad) = self.vrs(call.m, t);
+        call.exp.must_fail |= bad;
+        let null_vr = n > 0 && self.rng.chance(0.03);
+        let null_out = n > 0 && self.rng.chance(0.03);
+        call.exp.must_fail |= null_vr || null_out;
+        let vp = if null_vr { null() } else { vrs.as_ptr() };
+        call.what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+        match t {
+            VarType::Real => self.get_reals(call, &vrs, vp, null_out),
+            VarType::Integer => self.get_integers(call, vp, n, null_out),
+            VarType::Boolean => self.get_booleans(call, vp, n, null_out),
+            VarType::String => self.get_strings(call, vp, n, null_out),
+        }
+    }
+
+    /// Reals read must be finite.
+    unsafe fn get_reals(&self, call: &Call, vrs: &[u32], vp: *const Vr, null_out: bool) -> c_int {
+        let n = vrs.len();
+        let mut out = vec![0.0f64; n];
+        let op = if null_out {
+            null_mut()
+        } else {
+            out.as_mut_ptr()
+        };
+        let s = (self.api(call.i).get_real)(call.c, vp, n, op);
+        if s <= WARNING {
+            for (k, x) in out.iter().enumerate() {
+                assert!(
+                    x.is_finite(),
+                    "{}",
+                    self.ctx(&format!(
+                        "{} real vr {} = {x}",
+                        self.models[call.m].id, vrs[k]
+                    ))
+                );
+            }
+        }
+        s
+    }
+
+    unsafe fn get_integers(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
+        let mut out = vec![0i32; n];
+        let op = if null_out {
+            null_mut()
+        } else {
+            out.as_mut_ptr()
+        };
+        (self.api(call.i).get_integer)(call.c, vp, n, op)
+    }
+
+    /// Booleans read must be fmi2True or fmi2False.
+    unsafe fn get_booleans(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
+        let mut out = vec![-5i32; n];
+        let op = if null_out {
+            null_mut()
+        } else {
+            out.as_mut_ptr()
+        };
+        let s = (self.api(call.i).get_boolean)(call.c, vp, n, op);
+        if s <= WARNING {
+            assert!(
+                out.iter().all(|&b| b == 0 || b == 1),
+                "{}",
+                self.ctx("fmi2Boolean not 0/1")
+            );
+        }
+        s
+    }
+
+    /// Strings read must be non-NULL, readable C strings.
+    unsafe fn get_strings(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
+        let mut out = vec![null(); n];
+        let op = if null_out {
+            null_mut()
+        } else {
+            out.as_mut_ptr()
+        };
+        let s = (self.api(call.i).get_string)(call.c, vp, n, op);
+        if s <= WARNING {
+            for p in &out {
+                assert!(!p.is_null(), "{}", self.ctx("NULL string"));
+                let _ = CStr::from_ptr(*p).to_bytes().len();
+            }
+        }
+        s
+    }
+
+    /// fmi2Set{Real,Integer,Boolean,String}: as the getters, plus outputs
+    /// (never settable) and values the variable's range or type refuses.
+    unsafe fn set_values(&mut self, f: F, call: &mut Call) -> c_int {
+        let t = value_type(f);
+        let (vrs, n, bad) = self.vrs(call.m, t);
+        call.exp.must_fail |= bad;
+        // outputs have no start value: never settable
+        let mo = &self.models[call.m];
+        if vrs.iter().any(|&r| {
+            mo.var(t, r)
+                .is_some_and(|v| v.causality == Causality::Output)
+        }) {
+            call.exp.must_fail = true;
+        }
+        let null_vr = n > 0 && self.rng.chance(0.03);
+        let null_val = n > 0 && self.rng.chance(0.03);
+        call.exp.must_fail |= null_vr || null_val;
+        let vp = if null_vr { null() } else { vrs.as_ptr() };
+        call.what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+        match t {
+            VarType::Real => self.set_reals(call, &vrs, vp, null_val),
+            VarType::Integer => self.set_integers(call, &vrs, vp, null_val),
+            VarType::Boolean => self.set_booleans(call, vp, n, null_val),
+            VarType::String => self.set_strings(call, vp, n, null_val),
+        }
+    }
+
+    /// NaN, infinities, extremes and values outside [min, max].
+    unsafe fn set_reals(
+        &mut self,
+        call: &mut Call,
+        vrs: &[u32],
+        vp: *const Vr,
+        null_val: bool,
+    ) -> c_int {
+        let n = vrs.len();
+        let mut vals = Vec::with_capacity(n);
+        for &r in vrs {
+            let (x, b) = self.real_value(call.m, r);
+            call.exp.must_fail |= b;
+            vals.push(x);
+        }
+        let p = if null_val { null() } else { vals.as_ptr() };
+        (self.api(call.i).set_real)(call.c, vp, n, p)
+    }
+
+    /// Extremes, random bits and values outside the variable's range.
+    unsafe fn set_integers(
+        &mut self,
+        call: &mut Call,
+        vrs: &[u32],
+        vp: *const Vr,
+        null_val: bool,
+    ) -> c_int {
+        let n = vrs.len();
+        let vals: Vec<i32> = (0..n)
+            .map(|_| match self.rng.below(8) {
+                0 => i32::MIN,
+                1 => i32::MAX,
+                2 => -1,
+                3 => self.rng.next() as i32,
+                _ => self.rng.below(4) as i32,
+            })
+            .collect();
+        let mo = &self.models[call.m];
+        for (&r, &x) in vrs.iter().zip(&vals) {
+            if let Some(v) = mo.var(VarType::Integer, r) {
+                if v.min.is_some_and(|lo| (x as f64) < lo)
+                    || v.max.is_some_and(|hi| (x as f64) > hi)
+                {
+                    call.exp.must_fail = true;
                 }
-                (F::DoStep, DISCARD) => l.st = StepFailed,
-                (F::DoStep, ERROR) => self.probe_after_step_error(i),
+            }
+        }
+        let p = if null_val { null() } else { vals.as_ptr() };
+        (self.api(call.i).set_integer)(call.c, vp, n, p)
+    }
+
+    /// fmi2Boolean values other than 0 and 1 (which C masters do pass).
+    unsafe fn set_booleans(
+        &mut self,
+        call: &Call,
+        vp: *const Vr,
+        n: usize,
+        null_val: bool,
+    ) -> c_int {
+        let vals: Vec<i32> = (0..n)
+            .map(|_| *self.rng.pick(&[0, 1, 1, 0, 7, -1]))
+            .collect();
+        let p = if null_val { null() } else { vals.as_ptr() };
+        (self.api(call.i).set_boolean)(call.c, vp, n, p)
+    }
+
+    /// Format directives, long, non-UTF-8, empty and NULL strings.
+    unsafe fn set_strings(
+        &mut self,
+        call: &mut Call,
+        vp: *const Vr,
+        n: usize,
+        null_val: bool,
+    ) -> c_int {
+        let strings: Vec<CString> = (0..n)
+            .map(|_| match self.rng.below(5) {
+                0 => CString::new("%s%n%x%%").unwrap(),
+                1 if n <= 10 => CString::new(vec![b'x'; 10_000]).unwrap(),
+                2 => CString::new(vec![0xff, 0xfe, b'a']).unwrap(),
+                3 => CString::new("").unwrap(),
+                _ => CString::new(format!("label {}", self.rng.next())).unwrap(),
+            })
+            .collect();
+        let mut ptrs: Vec<*const c_char> = strings.iter().map(|s| s.as_ptr()).collect();
+        if n > 0 && self.rng.chance(0.05) {
+            ptrs[self.rng.below(n)] = null();
+            call.exp.must_fail = true;
+        }
+        let p = if null_val { null() } else { ptrs.as_ptr() };
+        (self.api(call.i).set_string)(call.c, vp, n, p)
+    }
+
+    /// fmi2GetFMUstate: a NULL pointer, overwriting a state of the pool, or
+    /// a new state added to the pool with the mirrored situation.
+    unsafe fn get_fmu_state(&mut self, call: &mut Call) -> c_int {
+        let (i, m, c) = (call.i, call.m, call.c);
+        let api = self.api(i);
+        let r = self.rng.below(10);
+        if r == 0 {
+            call.exp.must_fail = true;
+            (api.get_fmu_state)(c, null_mut())
+        } else if r <= 2 && !self.pool.is_empty() {
+            // overwrite a state of this library
+            let lib = self.live[i].lib;
+            match self.pool.iter().position(|p| p.lib == lib) {
+                Some(k) => {
+                    let mut p = self.pool[k].ptr;
+                    let s = (api.get_fmu_state)(c, &mut p);
+                    if s <= WARNING && !call.wrong_handle {
+                        assert_eq!(
+                            p,
+                            self.pool[k].ptr,
+                            "{}",
+                            self.ctx("overwritten state moved")
+                        );
+                        let l = &self.live[i];
+                        self.pool[k] = Saved {
+                            ptr: p,
+                            lib,
+                            model: m,
+                            st: l.st,
+                            time: l.time,
+                            stop: l.stop,
+                        };
+                    }
+                    s
+                }
+                None => OK,
+            }
+        } else {
+            let mut p: Fmi2FmuState = null_mut();
+            let s = (api.get_fmu_state)(c, &mut p);
+            if s <= WARNING && !call.wrong_handle {
+                assert!(!p.is_null());
+                let l = &self.live[i];
+                self.pool.push(Saved {
+                    ptr: p,
+                    lib: l.lib,
+                    model: m,
+                    st: l.st,
+                    time: l.time,
+                    stop: l.stop,
+                });
+            } else {
+                assert!(
+                    p.is_null(),
+                    "{}",
+                    self.ctx("failed GetFMUstate returned a state")
+                );
+            }
+            s
+        }
+    }
+
+    /// fmi2SetFMUstate: an accepted state brings back its mirrored situation.
+    unsafe fn set_fmu_state(&mut self, call: &mut Call) -> c_int {
+        let i = call.i;
+        let (p, k) = self.some_state(i, &mut call.exp);
+        let s = (self.api(i).set_fmu_state)(call.c, p);
+        if s <= WARNING && !call.wrong_handle {
+            let k = k.expect("only pool states can be accepted");
+            let sv = &self.pool[k];
+            let (st, time, stop) = (sv.st, sv.time, sv.stop);
+            let l = &mut self.live[i];
+            l.st = st;
+            l.time = time;
+            l.stop = stop;
+        }
+        s
+    }
+
+    /// fmi2FreeFMUstate: NULL, a pointer to NULL, a fake state, or a state
+    /// of the pool (which must come back as NULL).
+    unsafe fn free_fmu_state(&mut self, call: &mut Call) -> c_int {
+        let (i, c) = (call.i, call.c);
+        let api = self.api(i);
+        let r = self.rng.below(10);
+        if r == 0 {
+            call.exp.must_fail = true;
+            (api.free_fmu_state)(c, null_mut())
+        } else if r == 1 {
+            let mut p: Fmi2FmuState = null_mut();
+            (api.free_fmu_state)(c, &mut p)
+        } else if r == 2 {
+            call.exp.must_fail = true;
+            self.fig.fake_handles += 1;
+            let k = self.rng.below(self.fakes.len());
+            let mut p = self.fakes[k].as_mut_ptr() as Fmi2FmuState;
+            (api.free_fmu_state)(c, &mut p)
+        } else {
+            let lib = self.live[i].lib;
+            match self.pool.iter().position(|p| p.lib == lib) {
+                Some(k) if !call.wrong_handle => {
+                    let mut p = self.pool[k].ptr;
+                    let s = (api.free_fmu_state)(c, &mut p);
+                    if s <= WARNING {
+                        assert!(p.is_null(), "{}", self.ctx("FreeFMUstate left the pointer"));
+                        self.pool.swap_remove(k);
+                    }
+                    s
+                }
+                _ => {
+                    let mut p: Fmi2FmuState = null_mut();
+                    (api.free_fmu_state)(c, &mut p)
+                }
+            }
+        }
+    }
+
+    /// fmi2SerializedFMUstateSize, sometimes into a NULL size.
+    unsafe fn serialized_size(&mut self, call: &mut Call) -> c_int {
+        let (p, _) = self.some_state(call.i, &mut call.exp);
+        let mut size = 0usize;
+        let null_size = self.rng.chance(0.05);
+        call.exp.must_fail |= null_size;
+        (self.api(call.i).serialized_fmu_state_size)(
+            call.c,
+            p,
+            if null_size { null_mut() } else { &mut size },
+        )
+    }
+
+    /// fmi2SerializeFMUstate into a buffer too short, empty, longer or
+    /// exact; the bytes written join the blobs deserialization picks from.
+    unsafe fn serialize(&mut self, call: &mut Call) -> c_int {
+        let c = call.c;
+        let api = self.api(call.i);
+        let (p, k) = self.some_state(call.i, &mut call.exp);
+        let mut size = 0usize;
+        let s0 = if call.wrong_handle {
+            ERROR
+        } else {
+            (api.serialized_fmu_state_size)(c, p, &mut size)
+        };
+        if s0 > WARNING {
+            return (api.serialize_fmu_state)(c, p, null_mut(), 0);
+        }
+        let r = self.rng.below(10);
+        let (len, buf_len) = match r {
+            0 => (size - 1, size),
+            1 => (0, 0),
+            2 => (size + 100_000, size + 100_000),
+            _ => (size, size),
+        };
+        if len < size {
+            call.exp.must_fail = true;
+        }
+        let mut buf = vec![0u8; buf_len];
+        let s = (api.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut Fmi2Byte, len);
+        if s <= WARNING {
+            let k = k.expect("pool state");
+            let sv = &self.pool[k];
+            buf.truncate(size);
+            self.blobs.push(Blob {
+                bytes: buf,
+                model: sv.model,
+                st: sv.st,
+                time: sv.time,
+                stop: sv.stop,
+            });
+            if self.blobs.len() > 8 {
+                self.blobs.remove(0);
+            }
+        }
+        s
+    }
+
+    /// The derivative functions: a Co-Simulation FMU without
+    /// canGetDirectionalDerivative / canInterpolateInputs /
+    /// maxOutputDerivativeOrder must refuse them all.
+    unsafe fn derivatives(&mut self, f: F, call: &mut Call) -> c_int {
+        let (api, c) = (self.api(call.i), call.c);
+        call.exp.must_fail = true;
+        match f {
+            F::GetDirectionalDerivative => {
+                let vr = [0u32; 2];
+                let dv = [1.0; 2];
+                let mut out = [0.0; 2];
+                if self.rng.chance(0.5) {
+                    (api.get_directional_derivative)(
+                        c,
+                        vr.as_ptr(),
+                        2,
+                        vr.as_ptr(),
+                        2,
+                        dv.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                } else {
+                    (api.get_directional_derivative)(
+                        c,
+                        null(),
+                        1_000_000,
+                        null(),
+                        7,
+                        null(),
+                        null_mut(),
+                    )
+                }
+            }
+            F::SetRealInputDerivatives => {
+                let order = [1];
+                let v = [f64::NAN];
+                (api.set_real_input_derivatives)(c, [0u32].as_ptr(), 1, order.as_ptr(), v.as_ptr())
+            }
+            F::GetRealOutputDerivatives => {
+                (api.get_real_output_derivatives)(c, null(), 5, null(), null_mut())
+            }
+            _ => unreachable!("{f:?} is not a derivative function"),
+        }
+    }
+
+    /// fmi2DoStep at the instance's time or elsewhere, with zero, negative,
+    /// NaN, tiny, huge and ordinary step sizes; the mirror follows the time
+    /// (to the last successful time on fmi2Discard). None: a legal step so
+    /// long that it is skipped.
+    unsafe fn do_step(&mut self, call: &mut Call) -> Option<c_int> {
+        let (i, c) = (call.i, call.c);
+        let api = self.api(i);
+        let l = &self.live[i];
+        let hstep = self.models[call.m].step;
+        let now = l.time;
+        let r = self.rng.below(40);
+        let (t, h) = match r {
+            0 => (now, 0.0),
+            1 => (now, -hstep),
+            2 => (now, f64::NAN),
+            3 => (now, f64::INFINITY),
+            4 => (f64::NAN, hstep),
+            5 => (now + 0.5 * hstep + 1.0, hstep),
+            6 => (now - hstep - 1.0, hstep),
+            7 => (now, 1e-300),
+            8 => (now, *self.rng.pick(&[1e300, 1.7e308, 1e30])),
+            9 => (now, 1.0 + 5.0 * self.rng.unit()),
+            _ => (now, hstep * (0.25 + 2.0 * self.rng.unit())),
+        };
+        let end = t + h;
+        let mut bad = !(t.is_finite() && h.is_finite() && h > 0.0)
+            || (t - now).abs() > 1e-6 * now.abs().max(1.0);
+        bad |= !end.is_finite();
+        if let Some(stop) = l.stop {
+            if end > stop + 1e-6 * stop.abs().max(1.0) {
+                bad = true;
+            }
+        }
+        // An unbounded huge step without a stop time would keep the
+        // plant integrating for its whole internal step budget:
+        // legal but slow, skipped (a stop time bounds it).
+        if !bad && h > 20.0 {
+            return None;
+        }
+        call.exp.must_fail |= bad;
+        call.what = format!("(t={t}, h={h}) at {now}");
+        let s = (api.do_step)(c, t, h, self.rng.below(2) as c_int);
+        if !call.wrong_handle && allowed(F::DoStep, self.live[i].st) {
+            match s {
+                OK | WARNING => self.live[i].time = end,
+                DISCARD => {
+                    let mut lt = f64::NAN;
+                    assert_eq!(
+                        (api.get_real_status)(c, FMI2_LAST_SUCCESSFUL_TIME, &mut lt),
+                        OK
+                    );
+                    assert!(
+                        lt.is_finite() && lt >= now && lt <= end,
+                        "{}",
+                        self.ctx(&format!("last successful time {lt}"))
+                    );
+                    self.live[i].time = lt;
+                }
                 _ => {}
             }
         }
+        Some(s)
+    }
+
+    /// The fmi2Get*Status functions: only fmi2LastSuccessfulTime (Real) and
+    /// fmi2Terminated (Boolean) exist for a synchronous FMU; the Boolean must
+    /// match the mirrored state.
+    unsafe fn status(&mut self, f: F, call: &mut Call) -> c_int {
+        let (api, c) = (self.api(call.i), call.c);
+        match f {
+            F::GetStatus => {
+                call.exp.must_fail = true;
+                let mut v = 0;
+                (api.get_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99, -1]), &mut v)
+            }
+            F::GetIntegerStatus => {
+                call.exp.must_fail = true;
+                let mut v = 0;
+                (api.get_integer_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
+            }
+            F::GetStringStatus => {
+                call.exp.must_fail = true;
+                let mut v = null();
+                (api.get_string_status)(c, *self.rng.pick(&[0, 1, 2, 3, 99]), &mut v)
+            }
+            F::GetRealStatus => self.real_status(call),
+            F::GetBooleanStatus => self.boolean_status(call),
+            _ => unreachable!("{f:?} is not a status function"),
+        }
+    }
+
+    unsafe fn real_status(&mut self, call: &mut Call) -> c_int {
+        let kind = *self.rng.pick(&[2, 2, 2, 0, 1, 3, 77]);
+        let null_out = self.rng.chance(0.1);
+        call.exp.must_fail |= kind != FMI2_LAST_SUCCESSFUL_TIME || null_out;
+        let mut v = f64::NAN;
+        let s = (self.api(call.i).get_real_status)(
+            call.c,
+            kind,
+            if null_out { null_mut() } else { &mut v },
+        );
+        if s <= WARNING {
+            assert!(
+                v.is_finite(),
+                "{}",
+                self.ctx("last successful time not finite")
+            );
+        }
+        s
+    }
+
+    unsafe fn boolean_status(&mut self, call: &mut Call) -> c_int {
+        let kind = *self.rng.pick(&[3, 3, 3, 0, 1, 2, -7]);
+        let null_out = self.rng.chance(0.1);
+        call.exp.must_fail |= kind != FMI2_TERMINATED || null_out;
+        let mut v = -1;
+        let s = (self.api(call.i).get_boolean_status)(
+            call.c,
+            kind,
+            if null_out { null_mut() } else { &mut v },
+        );
+        if s <= WARNING {
+            let st = self.live[call.i].st;
+            assert!(v == 0 || v == 1);
+            assert_eq!(
+                v == 1,
+                st == StepFailed || (v == 1 && st == Terminated),
+                "{}",
+                self.ctx("fmi2Terminated does not match the state")
+            );
+        }
+        s
     }
 
     /// A state argument: from the pool (maybe of another model), NULL or fake.
@@ -1300,13 +1474,13 @@ impl Fuzz<'_> {
         (self.pool[k].ptr, Some(k))
     }
 
-    unsafe fn deserialize(
-        &mut self,
-        i: usize,
-        c: Fmi2Component,
-        exp: &mut Expect,
-        what: &mut String,
-    ) -> c_int {
+    /// fmi2DeSerializeFMUstate of bytes serialized before (intact,
+    /// truncated, with a flipped bit, extended), of another model, or of
+    /// bytes that are no state at all.
+    unsafe fn deserialize(&mut self, call: &mut Call) -> c_int {
+        let (i, c) = (call.i, call.c);
+        let exp = &mut call.exp;
+        let what = &mut call.what;
         let api = self.api(i);
         let m = self.live[i].model;
         let r = self.rng.below(12);
