@@ -39,6 +39,21 @@ pub enum Status {
 }
 
 impl Status {
+    /// The status a returned int stands for, None for an int that is none
+    /// (what an importer must be ready for from a library written in C).
+    pub fn from_c(s: Fmi2Status) -> Option<Status> {
+        [
+            Status::Ok,
+            Status::Warning,
+            Status::Discard,
+            Status::Error,
+            Status::Fatal,
+            Status::Pending,
+        ]
+        .into_iter()
+        .find(|&k| k as Fmi2Status == s)
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Status::Ok => "fmi2OK",
@@ -125,5 +140,14 @@ mod tests {
         assert!(Status::Ok < Status::Warning && Status::Warning < Status::Discard);
         assert!(Status::Discard < Status::Error && Status::Error < Status::Fatal);
         assert_eq!(Fmi2Status::from(Status::Error), 3);
+    }
+
+    #[test]
+    fn every_status_comes_back_from_its_int_and_no_other_int_does() {
+        for k in 0..=5 {
+            assert_eq!(Status::from_c(k).map(Fmi2Status::from), Some(k));
+        }
+        assert_eq!(Status::from_c(6), None);
+        assert_eq!(Status::from_c(-1), None);
     }
 }
