@@ -10,13 +10,11 @@ mod common;
 use common::fmi::*;
 use std::ffi::{c_int, CString};
 use vdcs_crash::description::{Causality, ModelDescription, VarType};
-
-const OK: c_int = 0;
-const ERROR: c_int = 3;
+use vdcs_crash::fmi2::import::{ERROR, OK};
 
 /// The packed project FMUs, unpacked once per test binary.
-fn fmus() -> &'static Vec<(Unpacked, Api)> {
-    static F: std::sync::OnceLock<Vec<(Unpacked, Api)>> = std::sync::OnceLock::new();
+fn fmus() -> &'static Vec<(Unpacked, Functions)> {
+    static F: std::sync::OnceLock<Vec<(Unpacked, Functions)>> = std::sync::OnceLock::new();
     F.get_or_init(|| {
         unpack_all("contract")
             .into_iter()

@@ -31,12 +31,9 @@ use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
 use vdcs_crash::description::{Causality, ModelDescription, Value, VarType};
+use vdcs_crash::fmi2::import::{DISCARD, ERROR, OK, WARNING};
+use vdcs_crash::fmi2::instance::frame;
 use vdcs_crash::fmi2::types::*;
-
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
 
 /// FNV-1a step over a 64-bit word: the digest that shows two versions of
 /// this harness make the same calls (same draws, same statuses).
@@ -332,7 +329,7 @@ struct Blob {
 
 /// A library: its functions and the models it may instantiate.
 struct Lib {
-    api: Api,
+    api: Functions,
     models: Vec<usize>,
 }
 
@@ -440,7 +437,7 @@ impl Fuzz<'_> {
         Some(self.live.len() - 1)
     }
 
-    fn api(&self, i: usize) -> Api {
+    fn api(&self, i: usize) -> Functions {
         self.libs[self.live[i].lib].api
     }
 
@@ -1509,7 +1506,7 @@ impl Fuzz<'_> {
                     let len: u64 = *self.rng.pick(&[u64::MAX, 1 << 40, 1 << 33, 1 << 20]);
                     let mut payload = len.to_le_bytes().to_vec();
                     payload.extend_from_slice(&[b'{'; 56]);
-                    framed(&payload)
+                    frame(&payload)
                 }
                 _ => vec![0u8; 1 + self.rng.below(200)],
             };
@@ -1736,19 +1733,6 @@ impl Fuzz<'_> {
             }
         }
     }
-}
-
-/// Bytes framed like a serialized state of the layer (valid header and
-/// checksum) around an arbitrary payload.
-fn framed(payload: &[u8]) -> Vec<u8> {
-    use sha2::Digest;
-    use vdcs_crash::fmi2::instance::{STATE_FORMAT_VERSION, STATE_MAGIC};
-    let mut b = STATE_MAGIC.to_vec();
-    b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    b.extend_from_slice(&sha2::Sha256::digest(payload));
-    b.extend_from_slice(payload);
-    b
 }
 
 fn env_usize(name: &str, default: usize) -> usize {

@@ -18,16 +18,16 @@
 mod common;
 
 use common::fmi::*;
-use std::ffi::{c_int, CStr, CString};
+use std::ffi::{CStr, CString};
 use std::ptr::null_mut;
 use vdcs_crash::description::{Causality, ModelDescription, VarType};
+use vdcs_crash::fmi2::import::OK;
+use vdcs_crash::fmi2::instance::{frame, unframe, STATE_MAGIC};
 use vdcs_crash::fmi2::types::*;
-
-const OK: c_int = 0;
 
 struct Fmus {
     units: Vec<Unpacked>,
-    apis: Vec<Api>,
+    apis: Vec<Functions>,
 }
 
 impl Fmus {
@@ -55,7 +55,7 @@ struct Fmu {
 }
 
 impl Fmu {
-    fn api(&self) -> Api {
+    fn api(&self) -> Functions {
         self.inst.api
     }
     fn c(&self) -> Fmi2Component {
@@ -422,24 +422,21 @@ fn foreign_truncated_and_corrupted_states_are_refused() {
             assert!(x.deserialize(&bytes[..cut]).is_err(), "cut at {cut}");
             refused += 1;
         }
-        // another version of the layer's format
+        // another version of the layer's format (the u32 after the magic)
         let mut v = bytes.clone();
-        v[8] = v[8].wrapping_add(1);
+        let version_at = STATE_MAGIC.len();
+        v[version_at] = v[version_at].wrapping_add(1);
         assert!(x.deserialize(&v).unwrap_err().contains("format version"));
         // another version of the model: same layout, other GUID (the GUID is
         // the hash of the modelDescription, which carries the version)
         let guid = x.md_guid();
-        let pos = bytes
+        let mut payload = unframe(bytes).expect("genuine bytes").to_vec();
+        let pos = payload
             .windows(guid.len())
             .position(|w| w == guid.as_bytes())
             .expect("GUID in the payload");
-        let mut payload = bytes[52..].to_vec();
-        payload[pos - 52 + 1] = if payload[pos - 52 + 1] == b'0' {
-            b'1'
-        } else {
-            b'0'
-        };
-        let e = x.deserialize(&reframe(&payload)).unwrap_err();
+        payload[pos + 1] = if payload[pos + 1] == b'0' { b'1' } else { b'0' };
+        let e = x.deserialize(&frame(&payload)).unwrap_err();
         assert!(e.contains("GUID"), "{e}");
         // corrupted anywhere
         for at in (0..bytes.len()).step_by(13) {
@@ -471,17 +468,6 @@ impl Guid for Fmu {
             .guid
             .clone()
     }
-}
-
-fn reframe(payload: &[u8]) -> Vec<u8> {
-    use sha2::Digest;
-    use vdcs_crash::fmi2::instance::{STATE_FORMAT_VERSION, STATE_MAGIC};
-    let mut b = STATE_MAGIC.to_vec();
-    b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    b.extend_from_slice(&sha2::Sha256::digest(payload));
-    b.extend_from_slice(payload);
-    b
 }
 
 #[test]

@@ -4,65 +4,14 @@
 
 mod common;
 
-use std::ffi::{c_void, CString};
+use common::fmi::{load, Functions};
+use std::ffi::CString;
 use vdcs_crash::fmi2::test_model::vr;
 use vdcs_crash::fmi2::types::*;
 use vdcs_crash::packaging;
 
-type Instantiate = unsafe extern "C" fn(
-    Fmi2String,
-    Fmi2Type,
-    Fmi2String,
-    Fmi2String,
-    *const Fmi2CallbackFunctions,
-    Fmi2Boolean,
-    Fmi2Boolean,
-) -> Fmi2Component;
-type Setup =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-type Plain = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
-type SetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
-type GetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
-type DoStep = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
-type Free = unsafe extern "C" fn(Fmi2Component);
-
-#[derive(Clone, Copy)]
-struct Api {
-    instantiate: Instantiate,
-    setup: Setup,
-    enter: Plain,
-    exit: Plain,
-    set_real: SetReal,
-    get_real: GetReal,
-    do_step: DoStep,
-    free: Free,
-}
-
-unsafe fn sym<T: Copy>(lib: *mut c_void, name: &str) -> T {
-    let n = CString::new(name).unwrap();
-    let p = libc::dlsym(lib, n.as_ptr());
-    assert!(!p.is_null(), "{name} not exported");
-    std::mem::transmute_copy(&p)
-}
-
-unsafe fn load(so: &std::path::Path) -> Api {
-    let path = CString::new(so.to_str().unwrap()).unwrap();
-    let lib = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-    assert!(!lib.is_null(), "dlopen {}", so.display());
-    Api {
-        instantiate: sym(lib, "fmi2Instantiate"),
-        setup: sym(lib, "fmi2SetupExperiment"),
-        enter: sym(lib, "fmi2EnterInitializationMode"),
-        exit: sym(lib, "fmi2ExitInitializationMode"),
-        set_real: sym(lib, "fmi2SetReal"),
-        get_real: sym(lib, "fmi2GetReal"),
-        do_step: sym(lib, "fmi2DoStep"),
-        free: sym(lib, "fmi2FreeInstance"),
-    }
-}
-
 /// Run the lag with rate k for n steps of h; final x.
-fn run(api: Api, guid: &str, k: f64, n: usize, h: f64) -> f64 {
+fn run(api: Functions, guid: &str, k: f64, n: usize, h: f64) -> f64 {
     let name = CString::new(format!("k{k}")).unwrap();
     let guid = CString::new(guid).unwrap();
     let res = c"file:///nonexistent/resources";
@@ -84,16 +33,16 @@ fn run(api: Api, guid: &str, k: f64, n: usize, h: f64) -> f64 {
             0,
         );
         assert!(!c.is_null());
-        assert_eq!((api.setup)(c, 0, 0.0, 0.0, 1, n as f64 * h), 0);
+        assert_eq!((api.setup_experiment)(c, 0, 0.0, 0.0, 1, n as f64 * h), 0);
         assert_eq!((api.set_real)(c, &vr::K, 1, &k), 0);
-        assert_eq!((api.enter)(c), 0);
-        assert_eq!((api.exit)(c), 0);
+        assert_eq!((api.enter_initialization_mode)(c), 0);
+        assert_eq!((api.exit_initialization_mode)(c), 0);
         for i in 0..n {
             assert_eq!((api.do_step)(c, i as f64 * h, h, 1), 0);
         }
         let mut x = 0.0;
         assert_eq!((api.get_real)(c, &vr::X, 1, &mut x), 0);
-        (api.free)(c);
+        (api.free_instance)(c);
         x
     }
 }

@@ -33,6 +33,50 @@ pub const STATE_MAGIC: [u8; 8] = *b"VDCSFMU\0";
 /// than the bytes it was given.
 pub const STATE_HEADER_LEN: usize = 8 + 4 + 8 + 32;
 
+/// Frame a payload as a serialized FMU state (see `STATE_HEADER_LEN`).
+pub fn frame(payload: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
+    out.extend_from_slice(&STATE_MAGIC);
+    out.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&sha256(payload));
+    out.extend_from_slice(payload);
+    out
+}
+
+/// The payload of bytes `frame` wrote, or why they are not: no header or
+/// another magic, another format version, another length, another checksum
+/// (checked in that order, before a byte of the payload is decoded).
+pub fn unframe(bytes: &[u8]) -> Result<&[u8], String> {
+    if bytes.len() < STATE_HEADER_LEN || bytes[..8] != STATE_MAGIC {
+        return Err(format!(
+            "{} bytes that are not a serialized FMU state of this FMU (no {STATE_HEADER_LEN}-byte header starting with {:?})",
+            bytes.len(),
+            String::from_utf8_lossy(&STATE_MAGIC[..7])
+        ));
+    }
+    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+    if version != STATE_FORMAT_VERSION {
+        return Err(format!(
+            "serialized FMU state has format version {version}, this FMU reads version {STATE_FORMAT_VERSION}"
+        ));
+    }
+    let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+    let payload = &bytes[STATE_HEADER_LEN..];
+    if len != payload.len() as u64 {
+        return Err(format!(
+            "serialized FMU state is truncated or extended: {} payload bytes, the header says {len}",
+            payload.len()
+        ));
+    }
+    if sha256(payload)[..] != bytes[20..52] {
+        return Err(
+            "serialized FMU state is corrupted: its SHA-256 checksum does not match".to_string(),
+        );
+    }
+    Ok(payload)
+}
+
 fn state_codec(limit: usize) -> impl bincode::Options {
     use bincode::Options;
     bincode::DefaultOptions::new()
@@ -603,44 +647,12 @@ impl<M: Model> Component for Instance<M> {
         let payload = state_codec(usize::MAX)
             .serialize(&(&self.guid, saved))
             .map_err(|e| format!("serialization failed: {e}"))?;
-        let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
-        out.extend_from_slice(&STATE_MAGIC);
-        out.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        out.extend_from_slice(&sha256(&payload));
-        out.extend_from_slice(&payload);
-        Ok(out)
+        Ok(frame(&payload))
     }
 
     fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, String> {
         use bincode::Options;
-        if bytes.len() < STATE_HEADER_LEN || bytes[..8] != STATE_MAGIC {
-            return Err(format!(
-                "{} bytes that are not a serialized FMU state of this FMU (no {STATE_HEADER_LEN}-byte header starting with {:?})",
-                bytes.len(),
-                String::from_utf8_lossy(&STATE_MAGIC[..7])
-            ));
-        }
-        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
-        if version != STATE_FORMAT_VERSION {
-            return Err(format!(
-                "serialized FMU state has format version {version}, this FMU reads version {STATE_FORMAT_VERSION}"
-            ));
-        }
-        let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
-        let payload = &bytes[STATE_HEADER_LEN..];
-        if len != payload.len() as u64 {
-            return Err(format!(
-                "serialized FMU state is truncated or extended: {} payload bytes, the header says {len}",
-                payload.len()
-            ));
-        }
-        if sha256(payload)[..] != bytes[20..52] {
-            return Err(
-                "serialized FMU state is corrupted: its SHA-256 checksum does not match"
-                    .to_string(),
-            );
-        }
+        let payload = unframe(bytes)?;
         let bad = |e: bincode::Error| format!("not a serialized FMU state of this model: {e}");
         let guid: String = state_codec(payload.len())
             .allow_trailing_bytes()
@@ -826,14 +838,13 @@ mod tests {
         assert_eq!(run(&mut i), first);
     }
 
-    /// Frame a payload exactly as `serialize_fmu_state` does.
-    fn framed(payload: &[u8]) -> Vec<u8> {
-        let mut b = STATE_MAGIC.to_vec();
-        b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        b.extend_from_slice(&sha256(payload));
-        b.extend_from_slice(payload);
-        b
+    #[test]
+    fn unframe_gives_back_what_frame_wrapped() {
+        for payload in [&b""[..], b"x", &[0u8; 1000]] {
+            let b = frame(payload);
+            assert_eq!(b.len(), STATE_HEADER_LEN + payload.len());
+            assert_eq!(unframe(&b), Ok(payload));
+        }
     }
 
     #[test]
@@ -899,7 +910,7 @@ mod tests {
         for len in [u64::MAX, 1 << 40, 1 << 33, 1 << 20] {
             let mut payload = len.to_le_bytes().to_vec();
             payload.extend_from_slice(&[b'{'; 40]);
-            let e = i.deserialize_fmu_state(&framed(&payload)).unwrap_err();
+            let e = i.deserialize_fmu_state(&frame(&payload)).unwrap_err();
             assert!(
                 e.contains("not a serialized FMU state of this model"),
                 "{e}"
@@ -910,7 +921,7 @@ mod tests {
         let mut payload = state_codec(usize::MAX).serialize(&i.guid).unwrap();
         payload.extend_from_slice(&[0u8; 4]);
         payload.extend_from_slice(&(1u64 << 40).to_le_bytes());
-        assert!(i.deserialize_fmu_state(&framed(&payload)).is_err());
+        assert!(i.deserialize_fmu_state(&frame(&payload)).is_err());
     }
 
     #[test]

@@ -1,161 +1,28 @@
-//! The 34 functions of an FMU's shared library, resolved with dlsym, and a
-//! logger that counts what the FMU reports: what the robustness tests use to
-//! drive the FMUs exactly as a C master does.
+//! The 34 functions of an FMU's shared library (the FMI layer's importer
+//! table), and a logger that counts what the FMU reports: what the C-ABI
+//! tests use to drive the FMUs exactly as a C master does.
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
+use vdcs_crash::fmi2::import::dlopen;
+pub use vdcs_crash::fmi2::import::Functions;
 use vdcs_crash::fmi2::types::*;
 
 pub type Vr = Fmi2ValueReference;
 
-/// Function pointers of one loaded library (copies of the same pointers are
-/// fine on every thread: the library has no global mutable state).
-#[derive(Clone, Copy)]
-#[allow(clippy::type_complexity)]
-pub struct Api {
-    pub get_types_platform: unsafe extern "C" fn() -> *const c_char,
-    pub get_version: unsafe extern "C" fn() -> *const c_char,
-    pub set_debug_logging:
-        unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, usize, *const Fmi2String) -> Fmi2Status,
-    pub instantiate: unsafe extern "C" fn(
-        Fmi2String,
-        Fmi2Type,
-        Fmi2String,
-        Fmi2String,
-        *const Fmi2CallbackFunctions,
-        Fmi2Boolean,
-        Fmi2Boolean,
-    ) -> Fmi2Component,
-    pub free_instance: unsafe extern "C" fn(Fmi2Component),
-    pub setup_experiment:
-        unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status,
-    pub enter_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub exit_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub terminate: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub reset: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub get_real: unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *mut f64) -> Fmi2Status,
-    pub get_integer:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *mut Fmi2Integer) -> Fmi2Status,
-    pub get_boolean:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *mut Fmi2Boolean) -> Fmi2Status,
-    pub get_string:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *mut Fmi2String) -> Fmi2Status,
-    pub set_real: unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *const f64) -> Fmi2Status,
-    pub set_integer:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *const Fmi2Integer) -> Fmi2Status,
-    pub set_boolean:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *const Fmi2Boolean) -> Fmi2Status,
-    pub set_string:
-        unsafe extern "C" fn(Fmi2Component, *const Vr, usize, *const Fmi2String) -> Fmi2Status,
-    pub get_fmu_state: unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status,
-    pub set_fmu_state: unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status,
-    pub free_fmu_state: unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status,
-    pub serialized_fmu_state_size:
-        unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status,
-    pub serialize_fmu_state:
-        unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut Fmi2Byte, usize) -> Fmi2Status,
-    pub deserialize_fmu_state: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Fmi2Byte,
-        usize,
-        *mut Fmi2FmuState,
-    ) -> Fmi2Status,
-    pub get_directional_derivative: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Vr,
-        usize,
-        *const Vr,
-        usize,
-        *const f64,
-        *mut f64,
-    ) -> Fmi2Status,
-    pub set_real_input_derivatives: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Vr,
-        usize,
-        *const Fmi2Integer,
-        *const f64,
-    ) -> Fmi2Status,
-    pub get_real_output_derivatives: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Vr,
-        usize,
-        *const Fmi2Integer,
-        *mut f64,
-    ) -> Fmi2Status,
-    pub do_step: unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status,
-    pub cancel_step: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub get_status:
-        unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Status) -> Fmi2Status,
-    pub get_real_status:
-        unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut f64) -> Fmi2Status,
-    pub get_integer_status:
-        unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Integer) -> Fmi2Status,
-    pub get_boolean_status:
-        unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2Boolean) -> Fmi2Status,
-    pub get_string_status:
-        unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2String) -> Fmi2Status,
-}
-
-unsafe fn sym<T: Copy>(lib: *mut c_void, name: &str) -> T {
-    let n = CString::new(name).unwrap();
-    let p = libc::dlsym(lib, n.as_ptr());
-    assert!(!p.is_null(), "{name} not exported");
-    std::mem::transmute_copy(&p)
-}
-
-/// dlopen a library and resolve the 34 functions.
+/// dlopen a library and resolve the 34 functions into the FMI layer's
+/// importer table (the master's too), panicking with the reason when either
+/// fails. Copies of the table are fine on every thread: the library has no
+/// global mutable state.
 ///
 /// # Safety
-/// `so` must be an FMI 2.0 library (ours): the symbols are given their
-/// standard types.
-pub unsafe fn load(so: &Path) -> Api {
-    let path = CString::new(so.to_str().unwrap()).unwrap();
-    let lib = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-    assert!(
-        !lib.is_null(),
-        "dlopen {}: {}",
-        so.display(),
-        CStr::from_ptr(libc::dlerror()).to_string_lossy()
-    );
-    Api {
-        get_types_platform: sym(lib, "fmi2GetTypesPlatform"),
-        get_version: sym(lib, "fmi2GetVersion"),
-        set_debug_logging: sym(lib, "fmi2SetDebugLogging"),
-        instantiate: sym(lib, "fmi2Instantiate"),
-        free_instance: sym(lib, "fmi2FreeInstance"),
-        setup_experiment: sym(lib, "fmi2SetupExperiment"),
-        enter_initialization_mode: sym(lib, "fmi2EnterInitializationMode"),
-        exit_initialization_mode: sym(lib, "fmi2ExitInitializationMode"),
-        terminate: sym(lib, "fmi2Terminate"),
-        reset: sym(lib, "fmi2Reset"),
-        get_real: sym(lib, "fmi2GetReal"),
-        get_integer: sym(lib, "fmi2GetInteger"),
-        get_boolean: sym(lib, "fmi2GetBoolean"),
-        get_string: sym(lib, "fmi2GetString"),
-        set_real: sym(lib, "fmi2SetReal"),
-        set_integer: sym(lib, "fmi2SetInteger"),
-        set_boolean: sym(lib, "fmi2SetBoolean"),
-        set_string: sym(lib, "fmi2SetString"),
-        get_fmu_state: sym(lib, "fmi2GetFMUstate"),
-        set_fmu_state: sym(lib, "fmi2SetFMUstate"),
-        free_fmu_state: sym(lib, "fmi2FreeFMUstate"),
-        serialized_fmu_state_size: sym(lib, "fmi2SerializedFMUstateSize"),
-        serialize_fmu_state: sym(lib, "fmi2SerializeFMUstate"),
-        deserialize_fmu_state: sym(lib, "fmi2DeSerializeFMUstate"),
-        get_directional_derivative: sym(lib, "fmi2GetDirectionalDerivative"),
-        set_real_input_derivatives: sym(lib, "fmi2SetRealInputDerivatives"),
-        get_real_output_derivatives: sym(lib, "fmi2GetRealOutputDerivatives"),
-        do_step: sym(lib, "fmi2DoStep"),
-        cancel_step: sym(lib, "fmi2CancelStep"),
-        get_status: sym(lib, "fmi2GetStatus"),
-        get_real_status: sym(lib, "fmi2GetRealStatus"),
-        get_integer_status: sym(lib, "fmi2GetIntegerStatus"),
-        get_boolean_status: sym(lib, "fmi2GetBooleanStatus"),
-        get_string_status: sym(lib, "fmi2GetStringStatus"),
-    }
+/// `so` must be an FMI 2.0 library: the symbols are given their standard
+/// types.
+pub unsafe fn load(so: &Path) -> Functions {
+    let lib = dlopen(so).unwrap_or_else(|e| panic!("{e}"));
+    Functions::load(lib).unwrap_or_else(|e| panic!("{}: {e}", so.display()))
 }
 
 /// What one instance's logger received (the component environment).
@@ -292,19 +159,19 @@ pub fn unpack_all(tag: &str) -> Vec<Unpacked> {
 
 /// One instance with its logger, freed on drop.
 pub struct Inst {
-    pub api: Api,
+    pub api: Functions,
     pub c: Fmi2Component,
     pub sink: Box<LogSink>,
 }
 
 impl Inst {
     /// Instantiate (Co-Simulation, logging off), panicking on refusal.
-    pub fn new(api: Api, fmu: &Unpacked, name: &str) -> Inst {
+    pub fn new(api: Functions, fmu: &Unpacked, name: &str) -> Inst {
         Inst::with_logging(api, fmu, name, false)
     }
 
     /// Instantiate with the given loggingOn, panicking on refusal.
-    pub fn with_logging(api: Api, fmu: &Unpacked, name: &str, logging_on: bool) -> Inst {
+    pub fn with_logging(api: Functions, fmu: &Unpacked, name: &str, logging_on: bool) -> Inst {
         let sink = Box::<LogSink>::default();
         let cb = callbacks(&sink);
         let n = CString::new(name).unwrap();
