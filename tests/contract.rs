@@ -9,7 +9,7 @@ mod common;
 
 use common::fmi::*;
 use std::ffi::{c_int, CString};
-use vdcs_crash::description::{Causality, ModelDescription, VarType};
+use vdcs_crash::description::{Causality, VarType};
 use vdcs_crash::fmi2::import::{ERROR, OK};
 
 /// The packed project FMUs, unpacked once per test binary.
@@ -26,59 +26,33 @@ fn fmus() -> &'static Vec<(Unpacked, Functions)> {
     })
 }
 
-/// One instance with name lookups.
-struct Fmu {
-    inst: Inst,
-    md: &'static ModelDescription,
-}
-
-fn instance(id: &str, logging_on: bool) -> Fmu {
+/// One instance of the packed model `id`.
+fn instance(id: &str, logging_on: bool) -> Inst {
     let (u, api) = fmus()
         .iter()
         .find(|(u, _)| u.identifier == id)
         .unwrap_or_else(|| panic!("{id} packed"));
-    Fmu {
-        inst: Inst::with_logging(*api, u, id, logging_on),
-        md: u.entry.description,
-    }
+    Inst::with_logging(*api, u, id, logging_on)
 }
 
-impl Fmu {
-    fn vr(&self, name: &str) -> u32 {
-        self.md.variable(name).unwrap().value_reference
-    }
-    fn set(&self, name: &str, x: f64) -> c_int {
-        unsafe { (self.inst.api.set_real)(self.inst.c, &self.vr(name), 1, &x) }
-    }
-    fn set_int(&self, name: &str, x: i32) -> c_int {
-        unsafe { (self.inst.api.set_integer)(self.inst.c, &self.vr(name), 1, &x) }
-    }
-    fn get(&self, name: &str) -> f64 {
-        let mut x = f64::NAN;
-        let s = unsafe { (self.inst.api.get_real)(self.inst.c, &self.vr(name), 1, &mut x) };
-        self.inst.check(name, s);
-        x
-    }
+/// The calls these tests make beyond common::fmi's.
+impl Inst {
     fn enter(&self, stop: f64) {
-        let api = self.inst.api;
+        let api = self.api;
         unsafe {
-            self.inst.check(
+            self.check(
                 "setup",
-                (api.setup_experiment)(self.inst.c, 0, 0.0, 0.0, 1, stop),
+                (api.setup_experiment)(self.c, 0, 0.0, 0.0, 1, stop),
             );
-            self.inst
-                .check("enter", (api.enter_initialization_mode)(self.inst.c));
+            self.check("enter", (api.enter_initialization_mode)(self.c));
         }
     }
     fn exit(&self) -> c_int {
-        unsafe { (self.inst.api.exit_initialization_mode)(self.inst.c) }
+        unsafe { (self.api.exit_initialization_mode)(self.c) }
     }
     fn init(&self, stop: f64) -> c_int {
         self.enter(stop);
         self.exit()
-    }
-    fn step(&self, t: f64, h: f64) -> c_int {
-        unsafe { (self.inst.api.do_step)(self.inst.c, t, h, 1) }
     }
     fn debug_logging(&self, on: bool, categories: &[&str]) -> c_int {
         let c: Vec<CString> = categories
@@ -86,10 +60,10 @@ impl Fmu {
             .map(|s| CString::new(*s).unwrap())
             .collect();
         let p: Vec<*const std::ffi::c_char> = c.iter().map(|s| s.as_ptr()).collect();
-        unsafe { (self.inst.api.set_debug_logging)(self.inst.c, on as i32, p.len(), p.as_ptr()) }
+        unsafe { (self.api.set_debug_logging)(self.c, on as i32, p.len(), p.as_ptr()) }
     }
     fn lines(&self) -> Vec<(c_int, String, String)> {
-        self.inst.sink.lines.lock().unwrap().clone()
+        self.sink.lines.lock().unwrap().clone()
     }
 }
 
@@ -113,14 +87,10 @@ fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
             _ => unreachable!("a Real"),
         };
         for bad in [min - 1e-3 * min.abs().max(1e-9), max * 1.5 + 1.0] {
-            let errors = p.inst.sink.errors();
+            let errors = p.sink.errors();
             assert_eq!(p.set(&v.name, bad), ERROR, "{} = {bad} accepted", v.name);
-            assert!(
-                p.inst.sink.errors() > errors,
-                "{}: no reason logged",
-                v.name
-            );
-            let e = p.inst.sink.last_error();
+            assert!(p.sink.errors() > errors, "{}: no reason logged", v.name);
+            let e = p.sink.last_error();
             assert!(
                 e.contains(&v.name) && (e.contains("below its min") || e.contains("above its max")),
                 "{}: {e}",
@@ -143,7 +113,7 @@ fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
             assert_eq!(p.get(&v.name), *x, "{}: a refused value was kept", v.name);
         }
     }
-    assert_eq!(p.exit(), OK, "{}", p.inst.sink.last_error());
+    assert_eq!(p.exit(), OK, "{}", p.sink.last_error());
 }
 
 #[test]
@@ -153,7 +123,7 @@ fn a_refused_brake_torque_keeps_the_previous_one() {
     assert_eq!(p.set("brake_torque_fR", 100.0), OK);
     for bad in [-100.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         assert_eq!(p.set("brake_torque_fR", bad), ERROR, "{bad} accepted");
-        let e = p.inst.sink.last_error();
+        let e = p.sink.last_error();
         assert!(e.contains("brake_torque_fR"), "{e}");
         assert_eq!(p.get("brake_torque_fR"), 100.0);
     }
@@ -174,7 +144,7 @@ fn categories_narrow_what_logging_on_at_instantiation_enabled() {
     assert_eq!(p.init(2.0), OK);
     let h = 1e-3;
     for k in 0..1600 {
-        assert!(p.step(k as f64 * h, h) <= 1, "{}", p.inst.sink.last_error());
+        assert!(p.step(k as f64 * h, h) <= 1, "{}", p.sink.last_error());
     }
     let after: Vec<_> = p.lines()[from..].to_vec();
     // the impact above 85 km/h is warned under logWarnings; the calls and
@@ -214,7 +184,7 @@ fn active_suspension_starts_on_the_measured_speed_and_says_so() {
     // asks more than the actuators hold, the most nose-up target applies)
     let vr = s.vr("vehicle_speed");
     let v = 70.0 / 3.6;
-    unsafe { (s.inst.api.set_real)(s.inst.c, &vr, 1, &v) };
+    unsafe { (s.api.set_real)(s.c, &vr, 1, &v) };
     assert_eq!(s.step(0.0, 1e-3), OK);
     assert!(s.get("pitch_target") < 0.0);
 

@@ -20,7 +20,7 @@ mod common;
 use common::fmi::*;
 use std::ffi::{CStr, CString};
 use std::ptr::null_mut;
-use vdcs_crash::description::{Causality, ModelDescription, VarType};
+use vdcs_crash::description::{Causality, VarType};
 use vdcs_crash::fmi2::import::OK;
 use vdcs_crash::fmi2::instance::{frame, unframe, STATE_MAGIC};
 use vdcs_crash::fmi2::types::*;
@@ -39,112 +39,69 @@ impl Fmus {
     fn index(&self, id: &str) -> usize {
         self.units.iter().position(|u| u.identifier == id).unwrap()
     }
-    fn inst(&self, id: &str, name: &str) -> Fmu {
+    fn inst(&self, id: &str, name: &str) -> Inst {
         let k = self.index(id);
-        Fmu {
-            inst: Inst::new(self.apis[k], &self.units[k], name),
-            md: self.units[k].entry.description,
-        }
+        Inst::new(self.apis[k], &self.units[k], name)
     }
 }
 
-/// One instance and its model description.
-struct Fmu {
-    inst: Inst,
-    md: &'static ModelDescription,
-}
-
-impl Fmu {
-    fn api(&self) -> Functions {
-        self.inst.api
-    }
-    fn c(&self) -> Fmi2Component {
-        self.inst.c
-    }
-    fn vr(&self, name: &str) -> u32 {
-        self.md
-            .variable(name)
-            .unwrap_or_else(|| panic!("{} has no variable {name}", self.md.model_identifier))
-            .value_reference
-    }
+/// The calls these tests make beyond common::fmi's.
+impl Inst {
     fn has(&self, name: &str) -> bool {
         self.md.variable(name).is_some()
     }
     fn ok(&self, what: &str, s: Fmi2Status) {
-        self.inst
-            .check(&format!("{} {what}", self.md.model_identifier), s);
-    }
-    fn set(&self, name: &str, x: f64) -> Fmi2Status {
-        unsafe { (self.api().set_real)(self.c(), &self.vr(name), 1, &x) }
-    }
-    fn set_int(&self, name: &str, x: i32) -> Fmi2Status {
-        unsafe { (self.api().set_integer)(self.c(), &self.vr(name), 1, &x) }
-    }
-    #[allow(dead_code)]
-    fn get(&self, name: &str) -> f64 {
-        let mut x = f64::NAN;
-        self.ok(name, unsafe {
-            (self.api().get_real)(self.c(), &self.vr(name), 1, &mut x)
-        });
-        x
+        self.check(&format!("{} {what}", self.md.model_identifier), s);
     }
     fn all_reals(&self) -> Vec<f64> {
         let n = self.md.variables_of(VarType::Real).count();
         let vrs: Vec<u32> = (0..n as u32).collect();
         let mut x = vec![f64::NAN; n];
         self.ok("GetReal(all)", unsafe {
-            (self.api().get_real)(self.c(), vrs.as_ptr(), n, x.as_mut_ptr())
+            (self.api.get_real)(self.c, vrs.as_ptr(), n, x.as_mut_ptr())
         });
         x
     }
     fn setup(&self, stop: f64) {
         self.ok("setup", unsafe {
-            (self.api().setup_experiment)(self.c(), 0, 0.0, 0.0, 1, stop)
+            (self.api.setup_experiment)(self.c, 0, 0.0, 0.0, 1, stop)
         });
     }
     fn init(&self) -> Fmi2Status {
         unsafe {
-            let s = (self.api().enter_initialization_mode)(self.c());
+            let s = (self.api.enter_initialization_mode)(self.c);
             self.ok("enter", s);
-            (self.api().exit_initialization_mode)(self.c())
+            (self.api.exit_initialization_mode)(self.c)
         }
-    }
-    fn step(&self, t: f64, h: f64) -> Fmi2Status {
-        unsafe { (self.api().do_step)(self.c(), t, h, 1) }
     }
     fn save(&self) -> (Fmi2FmuState, Vec<u8>) {
         unsafe {
             let mut st: Fmi2FmuState = null_mut();
-            self.ok("GetFMUstate", (self.api().get_fmu_state)(self.c(), &mut st));
+            self.ok("GetFMUstate", (self.api.get_fmu_state)(self.c, &mut st));
             let mut size = 0;
             self.ok(
                 "size",
-                (self.api().serialized_fmu_state_size)(self.c(), st, &mut size),
+                (self.api.serialized_fmu_state_size)(self.c, st, &mut size),
             );
             let mut b = vec![0u8; size];
             self.ok(
                 "serialize",
-                (self.api().serialize_fmu_state)(
-                    self.c(),
-                    st,
-                    b.as_mut_ptr() as *mut Fmi2Byte,
-                    size,
-                ),
+                (self.api.serialize_fmu_state)(self.c, st, b.as_mut_ptr() as *mut Fmi2Byte, size),
             );
             (st, b)
         }
     }
     fn restore(&self, st: Fmi2FmuState) {
         self.ok("SetFMUstate", unsafe {
-            (self.api().set_fmu_state)(self.c(), st)
+            (self.api.set_fmu_state)(self.c, st)
         });
     }
     fn deserialize(&self, b: &[u8]) -> Result<Fmi2FmuState, String> {
         let mut st: Fmi2FmuState = null_mut();
-        let e0 = self.inst.sink.errors();
+        let e0 = self.sink.errors();
         let s = unsafe {
-            (self.api().deserialize_fmu_state)(
-                self.c(),
+            (self.api.deserialize_fmu_state)(
+                self.c,
                 b.as_ptr() as *const Fmi2Byte,
                 b.len(),
                 &mut st,
@@ -153,14 +110,14 @@ impl Fmu {
         if s == OK {
             Ok(st)
         } else {
-            assert!(self.inst.sink.errors() > e0, "refused without a reason");
+            assert!(self.sink.errors() > e0, "refused without a reason");
             assert!(st.is_null());
-            Err(self.inst.sink.last_error())
+            Err(self.sink.last_error())
         }
     }
     fn free_state(&self, mut st: Fmi2FmuState) {
         self.ok("FreeFMUstate", unsafe {
-            (self.api().free_fmu_state)(self.c(), &mut st)
+            (self.api.free_fmu_state)(self.c, &mut st)
         });
     }
 }
@@ -170,7 +127,7 @@ type Link = (usize, u32, usize, u32);
 
 /// The plant with both controllers, coupled by signal name.
 struct System {
-    fmus: Vec<Fmu>,
+    fmus: Vec<Inst>,
     links: Vec<Link>,
     h: f64,
     stop: f64,
@@ -255,11 +212,9 @@ impl System {
             let (a, b) = (&self.fmus[from], &self.fmus[to]);
             let mut x = 0.0;
             a.ok("link get", unsafe {
-                (a.api().get_real)(a.c(), &ovr, 1, &mut x)
+                (a.api.get_real)(a.c, &ovr, 1, &mut x)
             });
-            b.ok("link set", unsafe {
-                (b.api().set_real)(b.c(), &ivr, 1, &x)
-            });
+            b.ok("link set", unsafe { (b.api.set_real)(b.c, &ivr, 1, &x) });
         }
         for f in &self.fmus {
             f.ok("DoStep", f.step(self.t, self.h));
@@ -411,9 +366,9 @@ fn foreign_truncated_and_corrupted_states_are_refused() {
             refused += 1;
             // another model's FMUstate pointer (the libraries are separate
             // copies: each refuses what it did not allocate or another GUID)
-            let e0 = x.inst.sink.errors();
-            assert_eq!(unsafe { (x.api().set_fmu_state)(x.c(), *st) }, 3);
-            assert!(x.inst.sink.errors() > e0);
+            let e0 = x.sink.errors();
+            assert_eq!(unsafe { (x.api.set_fmu_state)(x.c, *st) }, 3);
+            assert!(x.sink.errors() > e0);
             refused += 1;
         }
         let bytes = &saved[i].1;
@@ -459,7 +414,7 @@ fn foreign_truncated_and_corrupted_states_are_refused() {
 trait Guid {
     fn md_guid(&self) -> String;
 }
-impl Guid for Fmu {
+impl Guid for Inst {
     fn md_guid(&self) -> String {
         vdcs_crash::packaging::described_models()
             .into_iter()
@@ -486,15 +441,15 @@ fn reset_then_run_equals_a_fresh_instance() {
     assert_ne!(first, fresh);
     for x in &sys.fmus {
         unsafe {
-            x.ok("terminate", (x.api().terminate)(x.c()));
-            x.ok("reset", (x.api().reset)(x.c()));
+            x.ok("terminate", (x.api.terminate)(x.c));
+            x.ok("reset", (x.api.reset)(x.c));
         }
     }
     sys.start(s);
     assert_eq!(sys.run_from(0), fresh, "after fmi2Reset");
     // reset from the middle of a run, without terminating
     for x in &sys.fmus {
-        x.ok("reset", unsafe { (x.api().reset)(x.c()) });
+        x.ok("reset", unsafe { (x.api.reset)(x.c) });
     }
     sys.start(s);
     assert_eq!(sys.run_from(0), fresh, "after fmi2Reset mid-run");
@@ -536,7 +491,7 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
         // already (modelDescription min/max), before initialization
         let s = p.set(n, *x);
         if s == 3 && c.refused.is_some() {
-            return Err(p.inst.sink.last_error());
+            return Err(p.sink.last_error());
         }
         p.ok(n, s);
     }
@@ -549,7 +504,7 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
     let s = p.init();
     if s != OK && s != 1 {
         assert_eq!(s, 3);
-        return Err(p.inst.sink.last_error());
+        return Err(p.sink.last_error());
     }
     let n = (c.stop / c.h).round() as usize;
     let mut t = 0.0;
@@ -566,11 +521,11 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
             0 | 1 => t = c.h * (k + 1) as f64,
             2 => {
                 let mut lt = 0.0;
-                unsafe { (p.api().get_real_status)(p.c(), FMI2_LAST_SUCCESSFUL_TIME, &mut lt) };
-                return Err(format!("discarded at {lt}: {}", p.inst.sink.last_error()));
+                unsafe { (p.api.get_real_status)(p.c, FMI2_LAST_SUCCESSFUL_TIME, &mut lt) };
+                return Err(format!("discarded at {lt}: {}", p.sink.last_error()));
             }
             _ => {
-                let e = p.inst.sink.last_error();
+                let e = p.sink.last_error();
                 assert!(!e.is_empty(), "{}: error without a reason", c.name);
                 return Err(format!("step error at {t}: {e}"));
             }

@@ -6,6 +6,7 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
+use vdcs_crash::description::ModelDescription;
 use vdcs_crash::fmi2::import::dlopen;
 pub use vdcs_crash::fmi2::import::Functions;
 use vdcs_crash::fmi2::types::*;
@@ -157,11 +158,13 @@ pub fn unpack_all(tag: &str) -> Vec<Unpacked> {
         .collect()
 }
 
-/// One instance with its logger, freed on drop.
+/// One instance with its logger and its model's description (for lookups
+/// by variable name), freed on drop.
 pub struct Inst {
     pub api: Functions,
     pub c: Fmi2Component,
     pub sink: Box<LogSink>,
+    pub md: &'static ModelDescription,
 }
 
 impl Inst {
@@ -189,7 +192,12 @@ impl Inst {
             )
         };
         assert!(!c.is_null(), "{}: instantiation refused", fmu.identifier);
-        Inst { api, c, sink }
+        Inst {
+            api,
+            c,
+            sink,
+            md: fmu.entry.description,
+        }
     }
 
     pub fn check(&self, what: &str, s: Fmi2Status) -> Fmi2Status {
@@ -199,6 +207,32 @@ impl Inst {
             self.sink.last_error()
         );
         s
+    }
+}
+
+/// Calls by variable name, the ones every C-ABI test makes.
+impl Inst {
+    pub fn vr(&self, name: &str) -> Vr {
+        self.md
+            .variable(name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.md.model_identifier))
+            .value_reference
+    }
+    pub fn set(&self, name: &str, x: f64) -> Fmi2Status {
+        unsafe { (self.api.set_real)(self.c, &self.vr(name), 1, &x) }
+    }
+    pub fn set_int(&self, name: &str, x: i32) -> Fmi2Status {
+        unsafe { (self.api.set_integer)(self.c, &self.vr(name), 1, &x) }
+    }
+    /// The value of a Real, panicking with the logged reason on a refusal.
+    pub fn get(&self, name: &str) -> f64 {
+        let mut x = f64::NAN;
+        let s = unsafe { (self.api.get_real)(self.c, &self.vr(name), 1, &mut x) };
+        self.check(&format!("{} GetReal {name}", self.md.model_identifier), s);
+        x
+    }
+    pub fn step(&self, t: f64, h: f64) -> Fmi2Status {
+        unsafe { (self.api.do_step)(self.c, t, h, 1) }
     }
 }
 
