@@ -1476,101 +1476,19 @@ impl Fuzz<'_> {
     /// bytes that are no state at all.
     unsafe fn deserialize(&mut self, call: &mut Call) -> c_int {
         let (i, c) = (call.i, call.c);
-        let exp = &mut call.exp;
-        let what = &mut call.what;
         let api = self.api(i);
         let m = self.live[i].model;
-        let r = self.rng.below(12);
-        let own: Vec<usize> = (0..self.blobs.len())
-            .filter(|&k| self.blobs[k].model == m)
-            .collect();
-        let (bytes, origin): (Vec<u8>, Option<usize>) = if own.is_empty() || r >= 9 {
-            // not a serialized state of this model
-            exp.must_fail = true;
-            self.fig.bad_bytes += 1;
-            let b = match self.rng.below(5) {
-                0 => Vec::new(),
-                1 => (0..self.rng.below(4096))
-                    .map(|_| self.rng.next() as u8)
-                    .collect(),
-                2 if self.blobs.iter().any(|b| b.model != m) => {
-                    let other: Vec<usize> = (0..self.blobs.len())
-                        .filter(|&k| self.blobs[k].model != m)
-                        .collect();
-                    self.blobs[*self.rng.pick(&other)].bytes.clone()
-                }
-                3 => {
-                    // a huge length prefix after a plausible header
-                    // a huge length prefix behind a valid header and
-                    // checksum: the decoder must not believe it
-                    let len: u64 = *self.rng.pick(&[u64::MAX, 1 << 40, 1 << 33, 1 << 20]);
-                    let mut payload = len.to_le_bytes().to_vec();
-                    payload.extend_from_slice(&[b'{'; 56]);
-                    frame(&payload)
-                }
-                _ => vec![0u8; 1 + self.rng.below(200)],
-            };
-            (b, None)
-        } else {
-            let k = *self.rng.pick(&own);
-            let mut b = self.blobs[k].bytes.clone();
-            match r {
-                0 => {
-                    // truncated
-                    exp.must_fail = true;
-                    self.fig.bad_bytes += 1;
-                    b.truncate(self.rng.below(b.len()));
-                }
-                1 => {
-                    // one bit flipped anywhere
-                    exp.must_fail = true;
-                    self.fig.bad_bytes += 1;
-                    let at = self.rng.below(b.len());
-                    b[at] ^= 1 << self.rng.below(8);
-                }
-                2 => {
-                    exp.must_fail = true;
-                    self.fig.bad_bytes += 1;
-                    b.extend_from_slice(&[0, 1, 2]);
-                }
-                _ => {}
-            }
-            (b, (!exp.must_fail).then_some(k))
-        };
-        *what = format!("({} bytes)", bytes.len());
+        let (bytes, origin) = self.state_bytes(m, &mut call.exp);
+        call.what = format!("({} bytes)", bytes.len());
         let mut p: Fmi2FmuState = null_mut();
         let s = if self.rng.chance(0.03) {
-            exp.must_fail = true;
+            call.exp.must_fail = true;
             (api.deserialize_fmu_state)(c, null(), 1 << 40, &mut p)
         } else {
             (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const Fmi2Byte, bytes.len(), &mut p)
         };
         if s <= WARNING && !p.is_null() && c == self.live[i].c {
-            match origin {
-                Some(k) => {
-                    let b = &self.blobs[k];
-                    self.pool.push(Saved {
-                        ptr: p,
-                        lib: self.live[i].lib,
-                        model: m,
-                        st: b.st,
-                        time: b.time,
-                        stop: b.stop,
-                    });
-                }
-                None => {
-                    // accepted bytes that are not a state: still tracked so
-                    // that it is freed, and the check reports the failure
-                    self.pool.push(Saved {
-                        ptr: p,
-                        lib: self.live[i].lib,
-                        model: m,
-                        st: Error,
-                        time: 0.0,
-                        stop: None,
-                    });
-                }
-            }
+            self.track_deserialized(i, p, origin);
         } else {
             assert!(
                 p.is_null(),
@@ -1579,6 +1497,106 @@ impl Fuzz<'_> {
             );
         }
         s
+    }
+
+    /// Bytes to deserialize into model `m`, and the blob they are an intact
+    /// copy of (None when they must be refused).
+    fn state_bytes(&mut self, m: usize, exp: &mut Expect) -> (Vec<u8>, Option<usize>) {
+        let r = self.rng.below(12);
+        let own: Vec<usize> = (0..self.blobs.len())
+            .filter(|&k| self.blobs[k].model == m)
+            .collect();
+        if own.is_empty() || r >= 9 {
+            exp.must_fail = true;
+            self.fig.bad_bytes += 1;
+            (self.not_a_state(m), None)
+        } else {
+            self.own_blob(&own, r, exp)
+        }
+    }
+
+    /// Bytes that are not a serialized state of model `m`: empty, random,
+    /// another model's, zeros, or framed with a valid header and checksum
+    /// around a huge length prefix the decoder must not believe.
+    fn not_a_state(&mut self, m: usize) -> Vec<u8> {
+        match self.rng.below(5) {
+            0 => Vec::new(),
+            1 => (0..self.rng.below(4096))
+                .map(|_| self.rng.next() as u8)
+                .collect(),
+            2 if self.blobs.iter().any(|b| b.model != m) => {
+                let other: Vec<usize> = (0..self.blobs.len())
+                    .filter(|&k| self.blobs[k].model != m)
+                    .collect();
+                self.blobs[*self.rng.pick(&other)].bytes.clone()
+            }
+            3 => {
+                let len: u64 = *self.rng.pick(&[u64::MAX, 1 << 40, 1 << 33, 1 << 20]);
+                let mut payload = len.to_le_bytes().to_vec();
+                payload.extend_from_slice(&[b'{'; 56]);
+                frame(&payload)
+            }
+            _ => vec![0u8; 1 + self.rng.below(200)],
+        }
+    }
+
+    /// One of the model's own blobs, intact or (r = 0, 1, 2) truncated, with
+    /// one bit flipped, or extended.
+    fn own_blob(&mut self, own: &[usize], r: usize, exp: &mut Expect) -> (Vec<u8>, Option<usize>) {
+        let k = *self.rng.pick(own);
+        let mut b = self.blobs[k].bytes.clone();
+        match r {
+            0 => {
+                // truncated
+                exp.must_fail = true;
+                self.fig.bad_bytes += 1;
+                b.truncate(self.rng.below(b.len()));
+            }
+            1 => {
+                // one bit flipped anywhere
+                exp.must_fail = true;
+                self.fig.bad_bytes += 1;
+                let at = self.rng.below(b.len());
+                b[at] ^= 1 << self.rng.below(8);
+            }
+            2 => {
+                exp.must_fail = true;
+                self.fig.bad_bytes += 1;
+                b.extend_from_slice(&[0, 1, 2]);
+            }
+            _ => {}
+        }
+        (b, (!exp.must_fail).then_some(k))
+    }
+
+    /// A state the library accepted joins the pool with the situation of
+    /// the blob it came from.
+    fn track_deserialized(&mut self, i: usize, p: Fmi2FmuState, origin: Option<usize>) {
+        let (lib, model) = (self.live[i].lib, self.live[i].model);
+        let saved = match origin {
+            Some(k) => {
+                let b = &self.blobs[k];
+                Saved {
+                    ptr: p,
+                    lib,
+                    model,
+                    st: b.st,
+                    time: b.time,
+                    stop: b.stop,
+                }
+            }
+            // accepted bytes that are not a state: still tracked so that it
+            // is freed, and the check reports the failure
+            None => Saved {
+                ptr: p,
+                lib,
+                model,
+                st: Error,
+                time: 0.0,
+                stop: None,
+            },
+        };
+        self.pool.push(saved);
     }
 
     fn random_instantiate(&mut self, lib: usize) {
