@@ -165,7 +165,7 @@ impl Phase {
 }
 
 /// Measurements the ECU reads at a sampling instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct AbsInputs {
     /// Vehicle speed reference, m/s (forward positive).
     pub vehicle_speed: f64,

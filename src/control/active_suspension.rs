@@ -411,7 +411,7 @@ impl AsParams {
 }
 
 /// Measurements at a sampling instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct AsInputs {
     /// Body pitch, rad, positive nose down.
     pub pitch: f64,

@@ -7,6 +7,7 @@
 //! the XML and the binary can never disagree.
 
 mod table;
+pub mod units;
 pub mod validate;
 pub mod xml;
 pub use table::*;

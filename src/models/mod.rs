@@ -8,6 +8,14 @@ pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
+use crate::fmi2::{family, Row};
+
+/// One row per corner fR, fL, rR, rL (the order of every corner array of
+/// the physics and the controllers): `row(k, corner)`.
+fn per_corner<P, I, O>(row: impl Fn(usize, &'static str) -> Row<P, I, O>) -> Vec<Row<P, I, O>> {
+    family(&crate::control::CORNERS, row)
+}
+
 crate::fmi2_export!(
     plant::CrashPlant,
     abs::AbsController,
