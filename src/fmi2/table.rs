@@ -32,6 +32,8 @@ enum Bind<P, I, O> {
     Param(SetParam<P>),
     Input(ReadInput<I>),
     Output(WriteOutput<O>),
+    /// Taken over by the table's list of its kind.
+    Moved,
 }
 
 /// One variable of a model: its FMI attributes and its place in the
@@ -282,9 +284,17 @@ pub enum XmlOrder {
 }
 
 /// The rows of one model with their value references.
+///
+/// The bindings are kept apart from the variables, one compact list per
+/// kind: `write_outputs` runs after every step and `inputs` before it, and
+/// walking the whole table of Variables there cost the plant 20 % more per
+/// step through the C ABI (`bench layer`).
 pub struct Table<P, I, O> {
     rows: Vec<Row<P, I, O>>,
     order: XmlOrder,
+    params: Vec<(u32, SetParam<P>)>,
+    inputs: Vec<(u32, ReadInput<I>)>,
+    outputs: Vec<(u32, WriteOutput<O>)>,
 }
 
 fn type_rank(t: VarType) -> u8 {
@@ -309,14 +319,28 @@ fn causality_rank(c: Causality) -> u8 {
 impl<P, I, O> Table<P, I, O> {
     /// The table of `rows`, numbering each type's rows 0, 1, ... in order.
     pub fn new(order: XmlOrder, rows: impl IntoIterator<Item = Row<P, I, O>>) -> Self {
-        let mut rows: Vec<Row<P, I, O>> = rows.into_iter().collect();
+        let mut table = Table {
+            rows: Vec::new(),
+            order,
+            params: Vec::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+        };
         let mut next = [0u32; 4];
-        for r in &mut rows {
+        for mut r in rows {
             let n = &mut next[type_rank(r.var.var_type()) as usize];
             r.var.value_reference = *n;
             *n += 1;
+            let vr = r.var.value_reference;
+            match std::mem::replace(&mut r.bind, Bind::Moved) {
+                Bind::Param(f) => table.params.push((vr, f)),
+                Bind::Input(f) => table.inputs.push((vr, f)),
+                Bind::Output(f) => table.outputs.push((vr, f)),
+                Bind::Moved => {}
+            }
+            table.rows.push(r);
         }
-        Table { rows, order }
+        table
     }
 
     /// The variables in XML order (see the module documentation).
@@ -424,30 +448,24 @@ impl<P, I, O> Table<P, I, O> {
     /// order (a row may build on fields set by the rows before it); the
     /// first refused value fails the whole.
     pub fn params(&self, values: &Values, mut base: P) -> Result<P, String> {
-        for r in &self.rows {
-            if let Bind::Param(set) = &r.bind {
-                set(&mut base, values, r.var.value_reference)?;
-            }
+        for (vr, set) in &self.params {
+            set(&mut base, values, *vr)?;
         }
         Ok(base)
     }
 
     /// The inputs in `values` written over `base`.
     pub fn inputs(&self, values: &Values, mut base: I) -> I {
-        for r in &self.rows {
-            if let Bind::Input(read) = &r.bind {
-                read(&mut base, values, r.var.value_reference);
-            }
+        for (vr, read) in &self.inputs {
+            read(&mut base, values, *vr);
         }
         base
     }
 
     /// Every output computed from `o`, written to `values`.
     pub fn write_outputs(&self, o: &O, values: &mut Values) {
-        for r in &self.rows {
-            if let Bind::Output(write) = &r.bind {
-                write(o, values, r.var.value_reference);
-            }
+        for (vr, write) in &self.outputs {
+            write(o, values, *vr);
         }
     }
 }
