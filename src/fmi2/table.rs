@@ -32,8 +32,6 @@ enum Bind<P, I, O> {
     Param(SetParam<P>),
     Input(ReadInput<I>),
     Output(WriteOutput<O>),
-    /// Taken over by the table's list of its kind.
-    Moved,
 }
 
 /// One variable of a model: its FMI attributes and its place in the
@@ -283,6 +281,12 @@ pub enum XmlOrder {
     ByReference,
 }
 
+/// A variable of the table and the one it is shown after in the XML.
+struct Placed {
+    var: Variable,
+    xml_after: Option<String>,
+}
+
 /// The rows of one model with their value references.
 ///
 /// The bindings are kept apart from the variables, one compact list per
@@ -290,7 +294,8 @@ pub enum XmlOrder {
 /// walking the whole table of Variables there cost the plant 20 % more per
 /// step through the C ABI (`bench layer`).
 pub struct Table<P, I, O> {
-    rows: Vec<Row<P, I, O>>,
+    /// The variables in table order, each with its `xml_after` anchor.
+    rows: Vec<Placed>,
     order: XmlOrder,
     params: Vec<(u32, SetParam<P>)>,
     inputs: Vec<(u32, ReadInput<I>)>,
@@ -332,13 +337,15 @@ impl<P, I, O> Table<P, I, O> {
             r.var.value_reference = *n;
             *n += 1;
             let vr = r.var.value_reference;
-            match std::mem::replace(&mut r.bind, Bind::Moved) {
+            match r.bind {
                 Bind::Param(f) => table.params.push((vr, f)),
                 Bind::Input(f) => table.inputs.push((vr, f)),
                 Bind::Output(f) => table.outputs.push((vr, f)),
-                Bind::Moved => {}
             }
-            table.rows.push(r);
+            table.rows.push(Placed {
+                var: r.var,
+                xml_after: r.xml_after,
+            });
         }
         table
     }
