@@ -54,14 +54,4 @@ fn main() {
         "compiling tests/c_master/c_cycles.c failed"
     );
     println!("cargo:rustc-env=C_CYCLES_EXE={}", cycles.display());
-    // ---- study section (src/master): the Rust master's C logger ----
-    // FMI 2.0's logger callback is C-variadic; Rust can't define one on
-    // stable, so it is compiled from C into a static library linked into
-    // the rlib (the study binary and the tests use the master through it).
-    println!("cargo:rerun-if-changed=src/master/logger.c");
-    cc::Build::new()
-        .file("src/master/logger.c")
-        .warnings(true)
-        .compile("vdcs_master_logger");
-    // ---- end of study section ----
 }

@@ -3,7 +3,7 @@
 
 For users who work in Python: runs any scenario, VDCS case and impact speed
 of the study (README) with the packed FMUs in fmus/, and prints the same
-maxima as the study's own master (src/study, `cargo run --bin study`). It
+maxima as the study's own master (crates/vdcs-tools/src/study, `cargo run --bin study`). It
 repeats that master's algorithm step for step -- the same components,
 connections (equal names, or a mapping file), parameters, initial-speed
 solver, Jacobi coupling at the same communication points t = k*h, and the
@@ -13,7 +13,7 @@ same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
     python scripts/fmpy_study.py --scenario offset --case under_pitch --speed 55 --json out.json
     python scripts/fmpy_study.py --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
 
-Names of the FMU variables: keep in sync with src/study/signals.rs.
+Names of the FMU variables: keep in sync with crates/vdcs-tools/src/study/signals.rs.
 """
 
 import argparse
@@ -26,7 +26,7 @@ import sys
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-# ---- the interface as the study sees it (src/study/signals.rs) ----
+# ---- the interface as the study sees it (crates/vdcs-tools/src/study/signals.rs) ----
 PLANT, ABS, SUSPENSION = "plant", "abs", "suspension"
 PLANT_FMU, ABS_FMU, SUSPENSION_FMU = "CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"
 P_SCENARIO, P_V0, P_D0 = "scenario", "v0", "d0"
@@ -47,11 +47,11 @@ CASES = {  # name: (uses ABS, active suspension mode or None)
 STUDY_COLUMNS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "max_pitch_acc_deg_s2",
                  "max_yaw_deg", "max_yaw_rate_deg_s", "max_yaw_acc_deg_s2"]
 
-# ---- the study's constants (src/study/run.rs) ----
+# ---- the study's constants (crates/vdcs-tools/src/study/run.rs) ----
 T_IMPACT = 1.5
 SPEED_TOLERANCE = 5e-4
 SPEED_REQUIRED = 1e-3
-SPEED_USABLE = 5e-2  # src/study/run.rs: kept, and reported, when nothing closer exists
+SPEED_USABLE = 5e-2  # crates/vdcs-tools/src/study/run.rs: kept, and reported, when nothing closer exists
 CONTACT_TIME_TOLERANCE = 1e-7
 CONTACT_ITERATIONS = 10
 FAR_AWAY = 1000.0
@@ -176,7 +176,7 @@ def put(slave, var, x):
 
 
 class System:
-    """The case's coupled FMUs; Jacobi steps like src/master/coupling.rs."""
+    """The case's coupled FMUs; Jacobi steps like crates/vdcs-tools/src/master/coupling.rs."""
 
     def __init__(self, study, scenario, case, speed_kmh, v0, d0):
         self.comps = []
@@ -274,7 +274,7 @@ def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
 
 
 def solve_case(study, scenario, case, speed_kmh, h, zero_first):
-    """Initial speed, then the barrier placed for first contact at T_IMPACT (src/study/run.rs)."""
+    """Initial speed, then the barrier placed for first contact at T_IMPACT (crates/vdcs-tools/src/study/run.rs)."""
     v0, d0, speed, evaluations = solve_initial_speed(
         speed_kmh / 3.6, SPEED_TOLERANCE, SPEED_USABLE,
         lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
@@ -289,7 +289,7 @@ def solve_case(study, scenario, case, speed_kmh, h, zero_first):
 
 
 def solve_initial_speed(v_nominal, tolerance, acceptable, f):
-    """The solver of src/study/solve.rs, operation for operation."""
+    """The solver of crates/vdcs-tools/src/study/solve.rs, operation for operation."""
     x = v_nominal
     speed, travelled = f(x)
     r = speed - v_nominal
@@ -327,7 +327,7 @@ def solve_initial_speed(v_nominal, tolerance, acceptable, f):
 
 
 def scan(v_nominal, tolerance, acceptable, centre, f):
-    """The solver's last resort (src/study/solve.rs): centre +- k * SCAN_STEP."""
+    """The solver's last resort (crates/vdcs-tools/src/study/solve.rs): centre +- k * SCAN_STEP."""
     best = centre  # (v0, d0, speed, evaluations)
     evaluations = centre[3]
     for k in range(1, SCAN_POINTS + 1):
@@ -379,7 +379,7 @@ def run(study, scenario, case, speed_kmh, h=1e-3, t_end=None, t_max=REST_T_MAX, 
     }
     out.update(dict(zip(STUDY_COLUMNS, values)))
     sys_.free()
-    # As the master (src/study/run.rs check_impact): the run must show the
+    # As the master (crates/vdcs-tools/src/study/run.rs check_impact): the run must show the
     # impact the solve aimed at.
     dv = out["impact_speed"] - speed_kmh / 3.6
     if not abs(dv) < SPEED_USABLE:

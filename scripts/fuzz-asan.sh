@@ -19,6 +19,6 @@ export RUST_BACKTRACE=0
 # abort at the first report; leaks are reported when the process exits
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 # --target keeps the sanitizer out of build scripts and proc macros
-# the conformance model's own library (examples/fmi2_conformance.rs), built alike
+# the conformance model's own library (crates/fmi2-export/examples/fmi2_conformance.rs), built alike
 cargo +nightly build --release --target x86_64-unknown-linux-gnu --example fmi2_conformance
 cargo +nightly test --release --target x86_64-unknown-linux-gnu --test fmi_fuzz -- --nocapture

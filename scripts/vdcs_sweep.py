@@ -6,7 +6,7 @@ Jacobi loop, the initial speed solved for the nominal impact speed at
 t = 1.5 s, run until the car is at rest) with some FMU parameters changed,
 by one of two engines with the same metrics: `rust` (default), the
 project's master in the study binary's batch mode (`study --batch`,
-src/study/batch.rs), one process kept per worker; or `fmpy`, fmpy's
+crates/vdcs-tools/src/study/batch.rs), one process kept per worker; or `fmpy`, fmpy's
 FMU2Slave in Python (scripts/fmpy_study.py). Points come from a grid, a Latin hypercube
 sample, or any list of dicts:
 
@@ -312,7 +312,7 @@ def solve_key(point, params, settings):
 # ---- engines: what runs a point ----
 ENGINES = ("rust", "fmpy")
 DEFAULT_ENGINE = "rust"
-# The study binary of this repository; its `--batch` mode is the Rust engine (src/study/batch.rs).
+# The study binary of this repository; its `--batch` mode is the Rust engine (crates/vdcs-tools/src/study/batch.rs).
 # A Dask scheduler in this process (a LocalCluster) reloads this module from its uploaded copy,
 # elsewhere: a reload keeps the module's globals, so the first value (the repository's) stays.
 DEFAULT_FMUS = globals().get("DEFAULT_FMUS") or os.path.normpath(os.path.join(HERE, "..", "fmus"))
@@ -394,7 +394,7 @@ def _token(name, value):
 
 class RustEngine:
     """Points through the project's Rust master: one `study --batch` process, started once and
-    fed one point per request line (src/study/batch.rs); it loads (unpacks) the FMUs once.
+    fed one point per request line (crates/vdcs-tools/src/study/batch.rs); it loads (unpacks) the FMUs once.
     A process that dies (a crashing FMU) fails its point and is started again for the next."""
 
     name = "rust"

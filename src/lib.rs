@@ -1,19 +1,48 @@
 //! 6-DOF vehicle crash model of Elkady & Elmarakbi (2012) with its vehicle
 //! dynamics control systems, exported as FMI 2.0 Co-Simulation FMUs.
 //!
+//! This crate is what the FMUs' shared library holds:
 //! - [`physics`]: the crash plant, pure Rust;
 //! - [`control`]: ABS and fuzzy active suspension, pure Rust;
-//! - [`models`]: one file per FMU, mapping FMI variables to the above;
-//! - [`fmi2`]: the generic FMI 2.0 export layer (knows nothing about crashes);
-//! - [`description`]: the variable table and the modelDescription.xml made from it;
-//! - [`packaging`]: writes the .fmu archives;
-//! - [`master`]: the project's own FMI 2.0 importer and co-simulation master;
-//! - [`study`]: the paper's study through the packed FMUs.
+//! - [`models`]: one file per FMU, mapping FMI variables to the above.
+//!
+//! The generic FMI 2.0 export layer is the crate `fmi2_export`
+//! (crates/fmi2-export), re-exported here as [`fmi2`] and [`description`] so
+//! the models name it as before; the packager, master and study are the
+//! crate `vdcs_tools` (crates/vdcs-tools).
 pub mod control;
-pub mod description;
-pub mod fmi2;
-pub mod master;
 pub mod models;
-pub mod packaging;
 pub mod physics;
-pub mod study;
+pub use fmi2_export::{description, fmi2, fmi2_export};
+
+use fmi2_export::fmi2::ModelEntry;
+
+/// The file name cargo gives this crate's cdylib; the packager copies it
+/// into each FMU as binaries/linux64/<modelIdentifier>.so.
+pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
+
+/// The project's FMUs: every model this library exports (the export
+/// layer's conformance model is not one of them).
+pub fn project_models() -> Vec<&'static ModelEntry> {
+    models::registry().iter().collect()
+}
+
+/// Every model with a golden modelDescription/<id>.xml: the project's and
+/// the export layer's conformance model.
+pub fn described_models() -> Vec<&'static ModelEntry> {
+    let mut v = project_models();
+    v.push(fmi2_export::fmi2::test_model::entry());
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conformance_model_is_not_a_project_fmu() {
+        assert!(project_models()
+            .iter()
+            .all(|e| e.identifier != fmi2_export::fmi2::test_model::IDENTIFIER));
+    }
+}

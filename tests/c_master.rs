@@ -5,6 +5,7 @@
 
 mod common;
 
+use fmi2_export::packaging;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -13,7 +14,6 @@ use vdcs_crash::fmi2::instance::InstanceArgs;
 use vdcs_crash::fmi2::logging::Logger;
 use vdcs_crash::fmi2::test_model::{self, vr};
 use vdcs_crash::fmi2::ModelEntry;
-use vdcs_crash::packaging;
 
 /// What the master sets before initialization, per model.
 fn settings(e: &ModelEntry) -> Vec<(char, u32, String)> {
@@ -226,7 +226,7 @@ fn c_master_conformance_values_match_the_closed_form() {
 
 #[test]
 fn c_master_on_shipped_fmus() {
-    let models = packaging::project_models();
+    let models = vdcs_crash::project_models();
     if models.is_empty() {
         println!("no project models registered yet: nothing in fmus/ to test");
     }

@@ -237,7 +237,7 @@ fn active_suspension_starts_on_the_measured_speed_and_says_so() {
 /// none of its code is in it (it has a library of its own).
 #[test]
 fn the_shipped_library_holds_no_test_model() {
-    use vdcs_crash::packaging;
+    use fmi2_export::packaging;
     let conformance = packaging::conformance_model();
     let lib = common::release_library();
     let bytes = std::fs::read(&lib).unwrap();
@@ -249,7 +249,7 @@ fn the_shipped_library_holds_no_test_model() {
     );
     let own = std::fs::read(common::conformance_library()).unwrap();
     assert!(own.windows(marker.len()).any(|w| w == marker));
-    assert!(packaging::project_models()
+    assert!(vdcs_crash::project_models()
         .iter()
         .all(|e| e.identifier != conformance.identifier));
     for (u, api) in fmus()
@@ -279,7 +279,7 @@ fn the_shipped_library_holds_no_test_model() {
         let e = sink.last_error();
         assert!(e.contains("none of this binary's models"), "{e}");
         assert!(!e.contains(conformance.identifier), "{}: {e}", u.identifier);
-        for m in packaging::project_models() {
+        for m in vdcs_crash::project_models() {
             assert!(e.contains(m.identifier), "{e}");
         }
     }

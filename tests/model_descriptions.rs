@@ -4,17 +4,17 @@
 //!   UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test model_descriptions
 //! or `cargo run --release --bin package -- --update-descriptions`.
 
+use fmi2_export::packaging;
 use std::path::PathBuf;
 use vdcs_crash::description::validate::validate;
-use vdcs_crash::packaging;
 
 #[test]
 fn repository_descriptions_match_the_code() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
-        packaging::write_descriptions(&dir).unwrap();
+        packaging::write_descriptions(&dir, &vdcs_crash::described_models()).unwrap();
     }
-    let problems = packaging::check_descriptions(&dir);
+    let problems = packaging::check_descriptions(&dir, &vdcs_crash::described_models());
     assert!(
         problems.is_empty(),
         "{}\nregenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test model_descriptions",
@@ -24,7 +24,7 @@ fn repository_descriptions_match_the_code() {
 
 #[test]
 fn every_model_table_follows_the_standard() {
-    for e in vdcs_crash::packaging::described_models() {
+    for e in vdcs_crash::described_models() {
         let p = validate(e.description);
         assert!(p.is_empty(), "{}:\n{}", e.identifier, p.join("\n"));
     }
@@ -32,7 +32,7 @@ fn every_model_table_follows_the_standard() {
 
 #[test]
 fn guids_differ_between_models_and_are_in_the_xml() {
-    let reg = vdcs_crash::packaging::described_models();
+    let reg = vdcs_crash::described_models();
     for (i, a) in reg.iter().enumerate() {
         assert!(a.xml.contains(&format!("guid=\"{}\"", a.guid)));
         assert!(a

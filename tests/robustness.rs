@@ -464,7 +464,7 @@ trait Guid {
 }
 impl Guid for Fmu {
     fn md_guid(&self) -> String {
-        vdcs_crash::packaging::described_models()
+        vdcs_crash::described_models()
             .into_iter()
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()

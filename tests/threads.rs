@@ -4,10 +4,10 @@
 
 mod common;
 
+use fmi2_export::packaging;
 use std::ffi::{c_void, CString};
 use vdcs_crash::fmi2::test_model::vr;
 use vdcs_crash::fmi2::types::*;
-use vdcs_crash::packaging;
 
 type Instantiate = unsafe extern "C" fn(
     Fmi2String,

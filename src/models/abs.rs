@@ -174,6 +174,7 @@ fn build_description() -> ModelDescription {
             .into(),
         author: "vdcs_crash contributors".into(),
         version: env!("CARGO_PKG_VERSION").into(),
+        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).into(),
         variables: v,
         units: vec![
             Unit::new("1", 0, 0, 0, 0),

@@ -388,6 +388,7 @@ fn build_description() -> ModelDescription {
         description: "Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits".into(),
         author: "vdcs_crash contributors".into(),
         version: env!("CARGO_PKG_VERSION").into(),
+        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).into(),
         variables: v,
         units: vec![
             Unit::new("1", 0, 0, 0, 0),

@@ -549,6 +549,7 @@ fn build() -> ModelDescription {
             .to_string(),
         author: "vdcs_crash developers".to_string(),
         version: "1.0".to_string(),
+        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).into(),
         variables,
         units: vec![
             Unit::new("1", 0, 0, 0, 0),

@@ -4,15 +4,28 @@
 
 pub mod fmi;
 
+use fmi2_export::packaging;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vdcs_crash::fmi2::ModelEntry;
-use vdcs_crash::packaging;
 
+/// The workspace's root folder, for the tests of the root package and of
+/// crates/vdcs-tools alike (both include this file).
 pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .ancestors()
+        .find(|d| d.join("crates").is_dir() && d.join("modelDescription").is_dir())
+        .unwrap_or(manifest)
+        .to_path_buf()
 }
+
+/// The sources compiled into the FMU library: its own and the export layer's.
+const LIBRARY_SOURCES: &[&str] = &["src", "crates/fmi2-export/src"];
+
+/// The sources of the conformance library.
+const CONFORMANCE_SOURCES: &[&str] = &["crates/fmi2-export/src", "crates/fmi2-export/examples"];
 
 /// The library to pack, refused when missing or older than the sources.
 ///
@@ -23,16 +36,16 @@ pub fn root() -> PathBuf {
 pub fn release_library() -> PathBuf {
     let beside = std::env::current_exe()
         .ok()
-        .and_then(|e| e.parent().map(|d| d.join(packaging::LIBRARY_FILE)));
+        .and_then(|e| e.parent().map(|d| d.join(vdcs_crash::LIBRARY_FILE)));
     let lib = match beside.filter(|p| p.is_file()) {
         Some(p) => p,
-        None => packaging::find_release_library(&root())
+        None => packaging::find_release_library(&root(), vdcs_crash::LIBRARY_FILE)
             .unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)")),
     };
     let built = std::fs::metadata(&lib)
         .and_then(|m| m.modified())
         .expect("library mtime");
-    if let Some((t, p)) = newest_source(&["src"]) {
+    if let Some((t, p)) = newest_source(LIBRARY_SOURCES) {
         assert!(
             t <= built,
             "{} is older than {}: run `cargo build --release` first (scripts/test-all.sh does)",
@@ -60,7 +73,7 @@ pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
     let lib = release_library();
     let conformance = conformance_library();
     let dir = root().join("target").join("test-fmus").join(tag);
-    packaging::described_models()
+    vdcs_crash::described_models()
         .into_iter()
         .map(|e| {
             let path = dir.join(format!("{}.fmu", e.identifier));
@@ -75,7 +88,7 @@ pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
         .collect()
 }
 
-/// The conformance model's library (examples/fmi2_conformance.rs) of this
+/// The conformance model's library (crates/fmi2-export/examples/fmi2_conformance.rs) of this
 /// test run's profile. `cargo test` builds it with the other examples; a
 /// run of selected test targets does not, so it is built here then.
 pub fn conformance_library() -> PathBuf {
@@ -91,23 +104,28 @@ pub fn conformance_library() -> PathBuf {
     let fresh = |lib: &Path| {
         std::fs::metadata(lib)
             .and_then(|m| m.modified())
-            .is_ok_and(|built| {
-                newest_source(&["src/fmi2", "src/description"]).is_none_or(|(t, _)| t <= built)
-            })
+            .is_ok_and(|built| newest_source(CONFORMANCE_SOURCES).is_none_or(|(t, _)| t <= built))
     };
     static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     if !fresh(&lib) {
         let mut cmd = Command::new(env!("CARGO"));
-        cmd.args(["build", "--quiet", "--example", "fmi2_conformance"])
-            .current_dir(root());
+        cmd.args([
+            "build",
+            "--quiet",
+            "-p",
+            "fmi2-export",
+            "--example",
+            "fmi2_conformance",
+        ])
+        .current_dir(root());
         if profile_dir.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
         }
         let status = cmd.status().expect("running cargo");
         assert!(
             status.success() && fresh(&lib),
-            "cargo build --example fmi2_conformance did not make {}",
+            "cargo build -p fmi2-export --example fmi2_conformance did not make {}",
             lib.display()
         );
     }
@@ -143,7 +161,7 @@ pub fn unpack(fmu: &Path, into: &Path) -> PathBuf {
 /// system C compiler and zip it as `<dir>/ThirdPartyBrake.fmu`, with the
 /// description's GUID replaced by `guid` when given.
 pub fn build_third_party_fmu(dir: &Path, guid: Option<&str>) -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
+    let root = root().join("tests/fixtures");
     std::fs::create_dir_all(dir).unwrap();
     let so = dir.join("ThirdPartyBrake.so");
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());

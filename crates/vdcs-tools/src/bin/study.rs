@@ -6,8 +6,8 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use vdcs_crash::master::{FirstInputs, Fmu, Mapping};
-use vdcs_crash::study::{
+use vdcs_tools::master::{FirstInputs, Fmu, Mapping};
+use vdcs_tools::study::{
     self, Case, End, FmuSet, Replacement, RestRule, Role, Scenario, Settings, StudyConfig,
 };
 

@@ -340,7 +340,7 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
         description: &md.description,
         author: &md.author,
         version: &md.version,
-        generation_tool: format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
+        generation_tool: md.generation_tool.clone(),
         naming: "flat",
         event_indicators: 0,
         co_simulation: CoSimulation {

@@ -11,7 +11,7 @@ use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
 use vdcs_crash::physics::plant::Outputs;
 use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
-use vdcs_crash::study::paper::{table2, Metric};
+use vdcs_tools::study::paper::{table2, Metric};
 
 const H: f64 = 1e-3;
 const PRE_IMPACT: f64 = 1.5;
@@ -37,10 +37,10 @@ const CASES: [Case; 4] = [
 /// case, per speed, (crush m, decel g, pitch deg, pitch acc deg/s^2).
 fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
     let case = match case {
-        Case::FreeRolling => vdcs_crash::study::Case::FreeRolling,
-        Case::Abs => vdcs_crash::study::Case::Abs,
-        Case::AntiPitch => vdcs_crash::study::Case::AntiPitch,
-        Case::UnderPitch => vdcs_crash::study::Case::UnderPitch,
+        Case::FreeRolling => vdcs_tools::study::Case::FreeRolling,
+        Case::Abs => vdcs_tools::study::Case::Abs,
+        Case::AntiPitch => vdcs_tools::study::Case::AntiPitch,
+        Case::UnderPitch => vdcs_tools::study::Case::UnderPitch,
     };
     let cell = |metric: Metric, speed: usize| table2(metric, case, speed).unwrap();
     std::array::from_fn(|k| {

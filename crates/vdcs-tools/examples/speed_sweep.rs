@@ -9,8 +9,8 @@
 //! table as CSV.
 
 use std::path::Path;
-use vdcs_crash::study::figures::{line_plot, Series};
-use vdcs_crash::study::{run_jobs, Case, FmuSet, Job, Scenario, Settings};
+use vdcs_tools::study::figures::{line_plot, Series};
+use vdcs_tools::study::{run_jobs, Case, FmuSet, Job, Scenario, Settings};
 
 const STEPS: [f64; 2] = [1e-3, 5e-4];
 

@@ -6,9 +6,9 @@
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-use vdcs_crash::master::{Fmu, Slave};
-use vdcs_crash::study::cases::{Case, Scenario};
-use vdcs_crash::study::run::{self, FmuSet, Settings};
+use vdcs_tools::master::{Fmu, Slave};
+use vdcs_tools::study::cases::{Case, Scenario};
+use vdcs_tools::study::run::{self, FmuSet, Settings};
 
 fn main() {
     if let Err(e) = real_main() {
@@ -151,14 +151,14 @@ fn phase_of(impact_time: f64, decel_g: f64) -> usize {
 const V0: f64 = 70.0 / 3.6;
 const T_END: f64 = 3.5;
 
-fn err(e: vdcs_crash::master::Error) -> String {
+fn err(e: vdcs_tools::master::Error) -> String {
     e.to_string()
 }
 
 /// The plant's Real inputs, and the Real outputs some controller reads.
 fn plant_io(fmus: &FmuSet) -> (Vec<u32>, Vec<u32>) {
-    let real = |v: &&vdcs_crash::master::ScalarVariable, causality: &str| {
-        v.causality == causality && v.kind == vdcs_crash::master::VarKind::Real
+    let real = |v: &&vdcs_tools::master::ScalarVariable, causality: &str| {
+        v.causality == causality && v.kind == vdcs_tools::master::VarKind::Real
     };
     let info = &fmus.plant.info;
     let inputs = info
@@ -429,8 +429,8 @@ fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     let mut jobs = Vec::new();
     for scenario in Scenario::ALL {
         for case in Case::ALL {
-            for speed_kmh in vdcs_crash::study::SPEEDS_KMH {
-                jobs.push(vdcs_crash::study::Job {
+            for speed_kmh in vdcs_tools::study::SPEEDS_KMH {
+                jobs.push(vdcs_tools::study::Job {
                     scenario,
                     case,
                     speed_kmh,
@@ -448,7 +448,7 @@ fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     }
     for t in threads {
         let t0 = Instant::now();
-        let r = vdcs_crash::study::run_jobs(fmus, &jobs, &settings, t, &|_| {});
+        let r = vdcs_tools::study::run_jobs(fmus, &jobs, &settings, t, &|_| {});
         let wall = t0.elapsed();
         let failed = r.iter().filter(|r| r.is_err()).count();
         let evaluations: usize = r
@@ -477,7 +477,7 @@ fn heap_bytes() -> f64 {
 /// instances) and the size of a serialized FMU state.
 fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!("== memory per instance (heap growth over N initialized instances, the master's Slave included) and serialized state size");
-    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let e = |e: vdcs_tools::master::Error| e.to_string();
     let n = if cfg.quick { 20 } else { 500 };
     for (name, fmu) in [
         ("CrashPlant", &fmus.plant),
@@ -513,7 +513,7 @@ fn bench_memory(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
 /// pitched body for the suspension).
 fn bench_controllers(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!("== controllers through the C ABI: set inputs + fmi2DoStep + get outputs, thread CPU time per step");
-    let e = |e: vdcs_crash::master::Error| e.to_string();
+    let e = |e: vdcs_tools::master::Error| e.to_string();
     let n = if cfg.quick { 200 } else { 20_000 };
     type Case<'a> = (&'a str, &'a std::sync::Arc<Fmu>, Vec<(&'a str, f64)>);
     let cases: [Case; 3] = [
@@ -534,7 +534,7 @@ fn bench_controllers(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
         let real = |c: &str| -> Vec<(String, u32)> {
             info.variables
                 .iter()
-                .filter(|v| v.causality == c && v.kind == vdcs_crash::master::VarKind::Real)
+                .filter(|v| v.causality == c && v.kind == vdcs_tools::master::VarKind::Real)
                 .map(|v| (v.name.clone(), v.value_reference))
                 .collect()
         };

@@ -2,11 +2,13 @@
 //! the plant ran with, consistent with the plant's own crush, valid SVG,
 //! and written alone by `study --animate`.
 
+// The helpers shared with the FMU library's tests (tests/common).
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
 use quick_xml::events::Event;
-use vdcs_crash::study::animation::{self, Geometry};
-use vdcs_crash::study::{run, Case, FmuSet, Scenario, Settings};
+use vdcs_tools::study::animation::{self, Geometry};
+use vdcs_tools::study::{run, Case, FmuSet, Scenario, Settings};
 
 /// Every element and attribute parses; returns the `values` lists of the
 /// interpolated animations.
@@ -97,7 +99,7 @@ fn a_parameter_override_changes_the_drawing() {
     ])
     .unwrap();
     let settings = Settings {
-        end: vdcs_crash::study::End::At(1.6),
+        end: vdcs_tools::study::End::At(1.6),
         ..Settings::default()
     };
     let r = run::run(&fmus, Scenario::Full, Case::FreeRolling, 25.0, &settings).unwrap();

@@ -292,6 +292,10 @@ pub struct ModelDescription {
     pub description: String,
     pub author: String,
     pub version: String,
+    /// The generationTool attribute: the tool that made the FMU, so a
+    /// model's crate names itself (e.g. `concat!(env!("CARGO_PKG_NAME"), " ",
+    /// env!("CARGO_PKG_VERSION"))`), not this layer.
+    pub generation_tool: String,
     pub variables: Vec<Variable>,
     pub units: Vec<Unit>,
     pub default_experiment: DefaultExperiment,

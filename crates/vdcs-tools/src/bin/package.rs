@@ -13,7 +13,7 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use vdcs_crash::packaging;
+use vdcs_tools::packaging;
 
 fn main() -> ExitCode {
     match run() {
@@ -26,7 +26,7 @@ fn main() -> ExitCode {
 }
 
 fn run() -> Result<(), String> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = packaging::workspace_root();
     let mut out = root.join("fmus");
     let mut lib = None;
     let mut conformance = None;
@@ -53,7 +53,11 @@ fn run() -> Result<(), String> {
                     problems.join("\n")
                 ));
             }
-            other => return Err(format!("unknown argument {other} (see src/bin/package.rs)")),
+            other => {
+                return Err(format!(
+                    "unknown argument {other} (see crates/vdcs-tools/src/bin/package.rs)"
+                ))
+            }
         }
     }
     let lib = match lib {
@@ -75,7 +79,7 @@ fn run() -> Result<(), String> {
         let lib = packaging::conformance_library(&root);
         if !lib.is_file() {
             return Err(format!(
-                "{} not found: run `cargo build --release --example fmi2_conformance` first",
+                "{} not found: run `cargo build --release -p fmi2-export --example fmi2_conformance` first",
                 lib.display()
             ));
         }

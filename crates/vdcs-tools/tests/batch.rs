@@ -3,12 +3,14 @@
 //! give bit for bit the run of `run::run`, with and without a parameter
 //! override; a bad request or a refused value is an answer, not the end.
 
+// The helpers shared with the FMU library's tests (tests/common).
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use vdcs_crash::study::batch::{answer, serve};
-use vdcs_crash::study::run;
-use vdcs_crash::study::table::Row;
-use vdcs_crash::study::{Case, FmuSet, Scenario, Settings};
+use vdcs_tools::study::batch::{answer, serve};
+use vdcs_tools::study::run;
+use vdcs_tools::study::table::Row;
+use vdcs_tools::study::{Case, FmuSet, Scenario, Settings};
 
 /// The value of `"key":` in a flat JSON answer.
 fn field(json: &str, key: &str) -> String {
@@ -53,7 +55,7 @@ fn solve_and_run_answers_are_the_study_runs_bit_for_bit() {
     );
     let row = Row::from_run(&reference);
     // the answer names its maxima as study.csv does
-    let names = &vdcs_crash::study::table::STUDY_COLUMNS[3..];
+    let names = &vdcs_tools::study::table::STUDY_COLUMNS[3..];
     for (name, value) in names.iter().zip(row.values) {
         assert_eq!(num(&got, name).to_bits(), value.to_bits(), "{name}: {got}");
     }

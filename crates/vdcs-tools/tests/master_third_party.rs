@@ -1,9 +1,11 @@
 //! The master against an FMU that has nothing of ours in it: a C fixture
 //! compiled and zipped by the test, loaded through dlopen.
 
+// The helpers shared with the FMU library's tests (tests/common).
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use vdcs_crash::master::{Fmu, Port, Slave, System};
+use vdcs_tools::master::{Fmu, Port, Slave, System};
 
 #[test]
 fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {

@@ -17,6 +17,14 @@ use std::sync::OnceLock;
 
 pub const IDENTIFIER: &str = "Fmi2Conformance";
 
+/// The model's entry: the same table and GUID as the model exported by the
+/// conformance library (examples/fmi2_conformance.rs), for packers and tests
+/// that are not that library.
+pub fn entry() -> &'static super::ModelEntry {
+    static E: OnceLock<super::ModelEntry> = OnceLock::new();
+    E.get_or_init(super::ModelEntry::of::<Conformance>)
+}
+
 /// Value references (dense per type).
 pub mod vr {
     pub const X: u32 = 0;
@@ -91,6 +99,9 @@ fn build() -> ModelDescription {
             .to_string(),
         author: "vdcs_crash developers".to_string(),
         version: "1.0".to_string(),
+        // The layer was written inside the vdcs_crash crate; the golden
+        // modelDescription/Fmi2Conformance.xml (and so its GUID) names it.
+        generation_tool: "vdcs_crash 0.1.0".to_string(),
         variables,
         units: vec![Unit::new("1", 0, 0, 0, 0), Unit::new("1/s", 0, 0, -1, 0)],
         default_experiment: DefaultExperiment {

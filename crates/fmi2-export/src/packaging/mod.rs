@@ -10,52 +10,40 @@ use crate::fmi2::{test_model, ModelEntry};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// The library name cargo gives the cdylib.
-pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
-
 /// The file cargo gives the conformance model's own library
 /// (examples/fmi2_conformance.rs), under target/<profile>/examples/.
 pub const CONFORMANCE_LIBRARY_FILE: &str = "libfmi2_conformance.so";
 
-/// The project's FMUs: every model the crate's library exports (the layer's
-/// conformance model is not one of them).
-pub fn project_models() -> Vec<&'static ModelEntry> {
-    crate::models::registry().iter().collect()
-}
-
 /// The conformance model's entry: the same table and GUID as the model
 /// exported by the conformance library.
 pub fn conformance_model() -> &'static ModelEntry {
-    static E: std::sync::OnceLock<ModelEntry> = std::sync::OnceLock::new();
-    E.get_or_init(ModelEntry::of::<test_model::Conformance>)
-}
-
-/// Every model with a golden modelDescription/<id>.xml: the project's and
-/// the conformance model.
-pub fn described_models() -> Vec<&'static ModelEntry> {
-    let mut v = project_models();
-    v.push(conformance_model());
-    v
+    test_model::entry()
 }
 
 /// Where cargo writes the release build of the conformance library.
 pub fn conformance_library(project_root: &Path) -> PathBuf {
-    release_library(project_root)
+    release_library(project_root, CONFORMANCE_LIBRARY_FILE)
         .with_file_name("examples")
         .join(CONFORMANCE_LIBRARY_FILE)
 }
 
-/// Where cargo writes the release build of the library.
-pub fn release_library(project_root: &Path) -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
+/// The target folder of the workspace at `project_root` ($CARGO_TARGET_DIR
+/// when set).
+pub fn target_dir(project_root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| project_root.join("target"));
-    target.join("release").join(LIBRARY_FILE)
+        .unwrap_or_else(|| project_root.join("target"))
 }
 
-/// The library, or an error saying how to get it.
-pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
-    let lib = release_library(project_root);
+/// Where cargo writes the release build of the library `file`
+/// (e.g. `libmy_model.so`).
+pub fn release_library(project_root: &Path, file: &str) -> PathBuf {
+    target_dir(project_root).join("release").join(file)
+}
+
+/// The release library `file`, or an error saying how to get it.
+pub fn find_release_library(project_root: &Path, file: &str) -> Result<PathBuf, String> {
+    let lib = release_library(project_root, file);
     if lib.is_file() {
         Ok(lib)
     } else {
@@ -164,16 +152,15 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
         start = fmt_real(de.start_time),
         stop = fmt_real(de.stop_time),
         step = fmt_real(de.step_size),
-        tool = env!("CARGO_PKG_NAME"),
+        tool = escape(&md.generation_tool),
     )
 }
 
 /// Compare the XML in `dir` (modelDescription/<modelIdentifier>.xml) with
-/// what the code generates; each difference is one message.
-pub fn check_descriptions(dir: &Path) -> Vec<String> {
+/// what the code generates for `registry`; each difference is one message.
+pub fn check_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Vec<String> {
     let mut problems = Vec::new();
-    let registry = described_models();
-    for e in &registry {
+    for e in registry {
         let path = dir.join(format!("{}.xml", e.identifier));
         match std::fs::read_to_string(&path) {
             Ok(s) if s == e.xml => {}
@@ -197,10 +184,10 @@ pub fn check_descriptions(dir: &Path) -> Vec<String> {
     problems
 }
 
-/// Rewrite modelDescription/*.xml from the code (and remove stale ones).
-pub fn write_descriptions(dir: &Path) -> Result<(), String> {
+/// Rewrite modelDescription/*.xml of `registry` from the code (and remove
+/// stale ones).
+pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let registry = described_models();
     for f in std::fs::read_dir(dir).map_err(|e| e.to_string())?.flatten() {
         let name = f.file_name().to_string_lossy().into_owned();
         if let Some(id) = name.strip_suffix(".xml") {
@@ -209,7 +196,7 @@ pub fn write_descriptions(dir: &Path) -> Result<(), String> {
             }
         }
     }
-    for e in &registry {
+    for e in registry {
         let path = dir.join(format!("{}.xml", e.identifier));
         std::fs::write(&path, &e.xml).map_err(|err| format!("{}: {err}", path.display()))?;
     }
@@ -263,12 +250,5 @@ mod tests {
             );
         }
         assert!(html.contains("<td>1/s</td>"));
-    }
-
-    #[test]
-    fn conformance_model_is_not_a_project_fmu() {
-        assert!(project_models()
-            .iter()
-            .all(|e| e.identifier != test_model::IDENTIFIER));
     }
 }

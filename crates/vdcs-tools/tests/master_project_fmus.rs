@@ -1,9 +1,11 @@
 //! The master on the project's own packed FMUs (built from the sources by
 //! the test), coupled with each other and with the C fixture FMU.
 
+// The helpers shared with the FMU library's tests (tests/common).
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use vdcs_crash::master::{Fmu, Port, Slave, System};
+use vdcs_tools::master::{Fmu, Port, Slave, System};
 
 #[test]
 fn abs_controller_brakes_a_rolling_wheel_and_releases_a_locked_one() {
@@ -86,7 +88,7 @@ fn a_c_fmu_feeds_a_rust_fmu() {
 
 #[test]
 fn first_inputs_are_the_outputs_after_initialization_or_zero_on_request() {
-    use vdcs_crash::master::FirstInputs;
+    use vdcs_tools::master::FirstInputs;
     let dir = common::project_fmus();
     let scratch = common::scratch("master_first_inputs");
     let plant = Fmu::load(&dir.join("CrashPlant.fmu")).unwrap();

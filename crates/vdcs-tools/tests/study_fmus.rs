@@ -1,12 +1,14 @@
 //! The study's runs through the master on the project's packed FMUs, and
 //! the same run with a third-party controller FMU in place of our ABS.
 
+// The helpers shared with the FMU library's tests (tests/common).
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use vdcs_crash::master::{Fmu, Mapping};
-use vdcs_crash::study::paper::Metric;
-use vdcs_crash::study::run::{self, SPEED_REQUIRED, T_IMPACT};
-use vdcs_crash::study::{checks, Case, End, FmuSet, Replacement, Role, Scenario, Settings};
+use vdcs_tools::master::{Fmu, Mapping};
+use vdcs_tools::study::paper::Metric;
+use vdcs_tools::study::run::{self, SPEED_REQUIRED, T_IMPACT};
+use vdcs_tools::study::{checks, Case, End, FmuSet, Replacement, Role, Scenario, Settings};
 
 fn settings(end: End) -> Settings {
     Settings {
@@ -86,7 +88,7 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
     let brake = Fmu::load(&common::build_third_party_fmu(&scratch, None)).unwrap();
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/examples/third_party_brake.map"
+        "/../../examples/third_party_brake.map"
     ))
     .unwrap();
     fmus.replacement = Some(Replacement {
@@ -184,7 +186,7 @@ const TABLE2_PITCH_ACC_KNOWN_OUTSIDE: &[(Case, f64)] = &[
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_rows() {
-    use vdcs_crash::study::{table::Row, Job, SPEEDS_KMH};
+    use vdcs_tools::study::{table::Row, Job, SPEEDS_KMH};
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let mut jobs = Vec::new();
     for scenario in Scenario::ALL {
@@ -200,7 +202,7 @@ fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_rows() {
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let rows: Vec<Row> =
-        vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
+        vdcs_tools::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
             .into_iter()
             .map(|r| Row::from_run(&r.expect("every run completes")))
             .collect();
@@ -320,7 +322,7 @@ fn parameter_overrides_reach_every_run() {
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
-    use vdcs_crash::study::Job;
+    use vdcs_tools::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let speeds = [50.0, 52.0, 54.0, 56.0, 58.0, 60.0];
     for scenario in Scenario::ALL {
@@ -334,7 +336,7 @@ fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
             .collect();
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let pitch: Vec<f64> =
-            vdcs_crash::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
+            vdcs_tools::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
                 .into_iter()
                 .map(|r| r.expect("run").maxima.pitch.to_degrees())
                 .collect();
@@ -354,7 +356,7 @@ fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
 /// nothing of an earlier study in the same folder survives to look fresh.
 #[test]
 fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
-    use vdcs_crash::study::{provenance, StudyConfig};
+    use vdcs_tools::study::{provenance, StudyConfig};
     let out = common::scratch("study_provenance");
     std::fs::create_dir_all(out.join("figures")).unwrap();
     std::fs::write(out.join("figures/max_pitch_old.png"), b"old").unwrap();
@@ -364,7 +366,7 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
     let brake_fmu = common::build_third_party_fmu(&out.join("brake"), None);
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/examples/third_party_brake.map"
+        "/../../examples/third_party_brake.map"
     ))
     .unwrap();
     fmus.replacement = Some(Replacement {
@@ -385,7 +387,7 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
         ssp: false,
         animations: false,
     };
-    vdcs_crash::study::run_study(&fmus, &cfg, &|_| {}).unwrap();
+    vdcs_tools::study::run_study(&fmus, &cfg, &|_| {}).unwrap();
     assert!(!out.join("figures").exists(), "stale figures left");
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     let csv = std::fs::read_to_string(out.join("provenance.csv")).unwrap();
@@ -434,7 +436,7 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
-    use vdcs_crash::study::Job;
+    use vdcs_tools::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let jobs = [
         (Scenario::Full, Case::UnderPitch, 70.0),
@@ -454,7 +456,7 @@ fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
             step,
             ..Settings::default()
         };
-        vdcs_crash::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
+        vdcs_tools::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
             .into_iter()
             .map(|r| {
                 let m = r.expect("every run completes").maxima;

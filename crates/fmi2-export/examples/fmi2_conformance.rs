@@ -1,0 +1,8 @@
+//! The FMI layer's conformance model as a shared library of its own, so
+//! that the test model stays out of any project's FMUs.
+//!
+//! Built by `cargo test` (every example is), or alone with
+//! `cargo build --release -p fmi2-export --example fmi2_conformance`; packed by
+//! `cargo run --release --bin package -- --conformance DIR`.
+
+fmi2_export::fmi2_export!(fmi2_export::fmi2::test_model::Conformance);

@@ -1,0 +1,12 @@
+//! FMI 2.0 Co-Simulation export layer for models written in Rust.
+//!
+//! A model implements [`fmi2::Model`] (parameters in, one communication step,
+//! outputs out) and describes its variables in a [`description`] table; the
+//! [`fmi2_export!`] macro, invoked once in a cdylib, defines the standard's
+//! 34 `fmi2*` C functions for the listed models; [`packaging`] (feature
+//! `packaging`) writes the .fmu archive from that library and the same table.
+//! Nothing in here knows which model it exports: see README.md.
+pub mod description;
+pub mod fmi2;
+#[cfg(feature = "packaging")]
+pub mod packaging;

@@ -1,0 +1,41 @@
+//! The project's packaging: which FMUs (the models of `vdcs_crash` and the
+//! export layer's conformance model) and where (fmus/, modelDescription/ and
+//! target/ of the workspace). The .fmu writer itself is
+//! `fmi2_export::packaging`.
+
+pub use fmi2_export::packaging::{
+    conformance_library, conformance_model, documentation_html, write_fmu, CONFORMANCE_LIBRARY_FILE,
+};
+pub use vdcs_crash::{described_models, project_models, LIBRARY_FILE};
+
+use std::path::{Path, PathBuf};
+
+/// The workspace's root folder (this crate is crates/vdcs-tools in it).
+pub fn workspace_root() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .parent()
+        .and_then(Path::parent)
+        .unwrap_or(manifest)
+        .to_path_buf()
+}
+
+/// Where cargo writes the release build of the FMU library.
+pub fn release_library(project_root: &Path) -> PathBuf {
+    fmi2_export::packaging::release_library(project_root, LIBRARY_FILE)
+}
+
+/// The FMU library, or an error saying how to get it.
+pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
+    fmi2_export::packaging::find_release_library(project_root, LIBRARY_FILE)
+}
+
+/// Compare modelDescription/ in `dir` with the code, for every described model.
+pub fn check_descriptions(dir: &Path) -> Vec<String> {
+    fmi2_export::packaging::check_descriptions(dir, &described_models())
+}
+
+/// Rewrite modelDescription/ in `dir` from the code.
+pub fn write_descriptions(dir: &Path) -> Result<(), String> {
+    fmi2_export::packaging::write_descriptions(dir, &described_models())
+}
