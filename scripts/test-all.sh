@@ -31,10 +31,10 @@ cargo clippy --release --all-targets --quiet -- -D warnings
 echo "== cargo build --release (the cdylib packed into every FMU)"
 cargo build --release
 
-echo "== cargo build --release --example fmi2_conformance (the FMI layer's test model, in a library of its own)"
-cargo build --release --example fmi2_conformance
+echo "== cargo build --release --example fmi2_conformance --example dahlquist (the export layer's example models, in libraries of their own)"
+cargo build --release --example fmi2_conformance --example dahlquist
 
-echo "== packing fmus/*.fmu and the conformance FMU of the FMI layer"
+echo "== packing fmus/*.fmu and the export layer's example FMUs (target/conformance)"
 cargo run --release --bin package -- --conformance target/conformance
 
 echo "== cargo test --release"

@@ -252,10 +252,14 @@ fn the_shipped_library_holds_no_test_model() {
     assert!(vdcs_crash::project_models()
         .iter()
         .all(|e| e.identifier != conformance.identifier));
-    for (u, api) in fmus()
-        .iter()
-        .filter(|(u, _)| u.identifier != conformance.identifier)
-    {
+    let dahlquist = b"Dahlquist test equation";
+    assert!(!bytes.windows(dahlquist.len()).any(|w| w == dahlquist));
+    let project = |id: &str| {
+        vdcs_crash::project_models()
+            .iter()
+            .any(|e| e.identifier == id)
+    };
+    for (u, api) in fmus().iter().filter(|(u, _)| project(u.identifier)) {
         let sink = Box::<LogSink>::default();
         let cb = callbacks(&sink);
         let g = CString::new(conformance.guid.as_str()).unwrap();
@@ -279,6 +283,7 @@ fn the_shipped_library_holds_no_test_model() {
         let e = sink.last_error();
         assert!(e.contains("none of this binary's models"), "{e}");
         assert!(!e.contains(conformance.identifier), "{}: {e}", u.identifier);
+        assert!(!e.contains(fmi2_export::dahlquist::IDENTIFIER), "{e}");
         for m in vdcs_crash::project_models() {
             assert!(e.contains(m.identifier), "{e}");
         }

@@ -1570,12 +1570,16 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         .collect();
     // The cdylib itself (not named after a model): every project model in
     // one library, so instances and states of different models meet (the
-    // conformance model has a library of its own).
+    // export layer's example models have libraries of their own).
     let all = common::release_library();
     libs.push(Lib {
         api: unsafe { load(&all) },
         models: (0..models.len())
-            .filter(|&k| fmus[k].identifier != vdcs_crash::fmi2::test_model::IDENTIFIER)
+            .filter(|&k| {
+                vdcs_crash::project_models()
+                    .iter()
+                    .any(|e| e.identifier == fmus[k].identifier)
+            })
             .collect(),
     });
 

@@ -93,3 +93,8 @@ fn the_project_library_exports_only_fmi2_and_has_no_debug_info() {
 fn the_conformance_library_exports_only_fmi2_and_has_no_debug_info() {
     assert_fmu_library(&common::conformance_library());
 }
+
+#[test]
+fn the_dahlquist_library_exports_only_fmi2_and_has_no_debug_info() {
+    assert_fmu_library(&common::example_library("dahlquist"));
+}

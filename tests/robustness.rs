@@ -466,6 +466,7 @@ impl Guid for Fmu {
     fn md_guid(&self) -> String {
         vdcs_crash::described_models()
             .into_iter()
+            .chain([fmi2_export::dahlquist::entry()])
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()
             .guid

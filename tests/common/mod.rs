@@ -24,8 +24,8 @@ pub fn root() -> PathBuf {
 /// The sources compiled into the FMU library: its own and the export layer's.
 const LIBRARY_SOURCES: &[&str] = &["src", "crates/fmi2-export/src"];
 
-/// The sources of the conformance library.
-const CONFORMANCE_SOURCES: &[&str] = &["crates/fmi2-export/src", "crates/fmi2-export/examples"];
+/// The sources of the export layer's example libraries.
+const EXAMPLE_SOURCES: &[&str] = &["crates/fmi2-export/src", "crates/fmi2-export/examples"];
 
 /// The library to pack, refused when missing or older than the sources.
 ///
@@ -67,65 +67,69 @@ fn visit(dir: &Path, f: &mut dyn FnMut(&Path)) {
     }
 }
 
-/// Pack every project model from the release library and the conformance
-/// model from its own library into target/test-fmus/<tag>/.
-pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
+/// Every model the integration tests pack: the project's models and the
+/// export layer's example models (the conformance model and Dahlquist),
+/// each with the library that exports it.
+pub fn packed_models() -> Vec<(&'static ModelEntry, PathBuf)> {
     let lib = release_library();
-    let conformance = conformance_library();
-    let dir = root().join("target").join("test-fmus").join(tag);
-    vdcs_crash::described_models()
+    let mut v: Vec<(&'static ModelEntry, PathBuf)> = vdcs_crash::project_models()
         .into_iter()
-        .map(|e| {
+        .map(|e| (e, lib.clone()))
+        .collect();
+    for (e, example) in packaging::example_models() {
+        v.push((e, example_library(example)));
+    }
+    v
+}
+
+/// Pack every model of `packed_models` into target/test-fmus/<tag>/.
+pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
+    let dir = root().join("target").join("test-fmus").join(tag);
+    packed_models()
+        .into_iter()
+        .map(|(e, so)| {
             let path = dir.join(format!("{}.fmu", e.identifier));
-            let so = if std::ptr::eq(e, packaging::conformance_model()) {
-                &conformance
-            } else {
-                &lib
-            };
-            packaging::write_fmu(e, so, &path).expect("packing works");
+            packaging::write_fmu(e, &so, &path).expect("packing works");
             (e, path)
         })
         .collect()
 }
 
-/// The conformance model's library (crates/fmi2-export/examples/fmi2_conformance.rs) of this
-/// test run's profile. `cargo test` builds it with the other examples; a
-/// run of selected test targets does not, so it is built here then.
+/// The conformance model's library of this test run's profile.
 pub fn conformance_library() -> PathBuf {
+    example_library("fmi2_conformance")
+}
+
+/// The library of the export layer's example `name`
+/// (crates/fmi2-export/examples/<name>.rs) of this test run's profile.
+/// `cargo test` builds it with the other examples; a run of selected test
+/// targets does not, so it is built here then.
+pub fn example_library(name: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("test executable");
     // target/<profile>/deps/<test> -> target/<profile>/examples/
     let profile_dir = exe
         .parent()
         .and_then(|d| d.parent())
         .expect("test executable under target/<profile>/deps");
-    let lib = profile_dir
-        .join("examples")
-        .join(packaging::CONFORMANCE_LIBRARY_FILE);
+    let lib = profile_dir.join("examples").join(format!("lib{name}.so"));
     let fresh = |lib: &Path| {
         std::fs::metadata(lib)
             .and_then(|m| m.modified())
-            .is_ok_and(|built| newest_source(CONFORMANCE_SOURCES).is_none_or(|(t, _)| t <= built))
+            .is_ok_and(|built| newest_source(EXAMPLE_SOURCES).is_none_or(|(t, _)| t <= built))
     };
     static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     if !fresh(&lib) {
         let mut cmd = Command::new(env!("CARGO"));
-        cmd.args([
-            "build",
-            "--quiet",
-            "-p",
-            "fmi2-export",
-            "--example",
-            "fmi2_conformance",
-        ])
-        .current_dir(root());
+        cmd.args(["build", "--quiet", "-p", "fmi2-export", "--example", name])
+            .current_dir(root());
         if profile_dir.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
         }
         let status = cmd.status().expect("running cargo");
         assert!(
             status.success() && fresh(&lib),
-            "cargo build -p fmi2-export --example fmi2_conformance did not make {}",
+            "cargo build -p fmi2-export --example {name} did not make {}",
             lib.display()
         );
     }

@@ -5,7 +5,10 @@
 //! [`fmi2_export!`] macro, invoked once in a cdylib, defines the standard's
 //! 34 `fmi2*` C functions for the listed models; [`packaging`] (feature
 //! `packaging`) writes the .fmu archive from that library and the same table.
-//! Nothing in here knows which model it exports: see README.md.
+//! Nothing in here knows which model it exports: see README.md. Two example
+//! models prove it: the conformance model (`fmi2::test_model`) and the
+//! Reference-FMUs' [`dahlquist`] test equation.
+pub mod dahlquist;
 pub mod description;
 pub mod fmi2;
 #[cfg(feature = "packaging")]

@@ -20,6 +20,23 @@ pub fn conformance_model() -> &'static ModelEntry {
     test_model::entry()
 }
 
+/// The layer's example models with the example (under examples/) whose
+/// cdylib exports each: the conformance model and Dahlquist.
+pub fn example_models() -> [(&'static ModelEntry, &'static str); 2] {
+    [
+        (conformance_model(), "fmi2_conformance"),
+        (crate::dahlquist::entry(), "dahlquist"),
+    ]
+}
+
+/// Where cargo writes the release build of the example library `name`.
+pub fn example_library(project_root: &Path, name: &str) -> PathBuf {
+    target_dir(project_root)
+        .join("release")
+        .join("examples")
+        .join(format!("lib{name}.so"))
+}
+
 /// Where cargo writes the release build of the conformance library.
 pub fn conformance_library(project_root: &Path) -> PathBuf {
     release_library(project_root, CONFORMANCE_LIBRARY_FILE)

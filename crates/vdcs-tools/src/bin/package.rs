@@ -7,7 +7,8 @@
 //! Options:
 //!   --out DIR                 where to write the FMUs (default: fmus)
 //!   --lib PATH                library to pack (default: target/release/libvdcs_crash.so)
-//!   --conformance DIR         also write the layer's conformance FMU to DIR
+//!   --conformance DIR         also write the export layer's example FMUs
+//!                             (Fmi2Conformance, Dahlquist) to DIR
 //!   --update-descriptions     rewrite modelDescription/*.xml from the code
 //!   --check-descriptions      fail if modelDescription/*.xml differ from the code
 
@@ -74,17 +75,18 @@ fn run() -> Result<(), String> {
         println!("wrote {} (GUID {})", path.display(), e.guid);
     }
     if let Some(dir) = conformance {
-        let e = packaging::conformance_model();
-        let path = dir.join(format!("{}.fmu", e.identifier));
-        let lib = packaging::conformance_library(&root);
-        if !lib.is_file() {
-            return Err(format!(
-                "{} not found: run `cargo build --release -p fmi2-export --example fmi2_conformance` first",
-                lib.display()
-            ));
+        for (e, example) in fmi2_export::packaging::example_models() {
+            let path = dir.join(format!("{}.fmu", e.identifier));
+            let lib = fmi2_export::packaging::example_library(&root, example);
+            if !lib.is_file() {
+                return Err(format!(
+                    "{} not found: run `cargo build --release -p fmi2-export --example {example}` first",
+                    lib.display()
+                ));
+            }
+            packaging::write_fmu(e, &lib, &path)?;
+            println!("wrote {} (GUID {})", path.display(), e.guid);
         }
-        packaging::write_fmu(e, &lib, &path)?;
-        println!("wrote {} (GUID {})", path.display(), e.guid);
     }
     Ok(())
 }
