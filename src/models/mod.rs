@@ -2,7 +2,7 @@
 //!
 //! Every model listed in `fmi2_export!` can be instantiated through the C ABI
 //! (selected by GUID). The conformance model of the FMI layer is not listed:
-//! it is exported by a library of its own (examples/fmi2_conformance.rs), so
+//! it is exported by a library of its own (crates/fmi2-export/examples/fmi2_conformance.rs), so
 //! that the FMUs users get hold only the project's models.
 pub mod abs;
 pub mod active_suspension;
