@@ -3,7 +3,7 @@
 
 For users who work in Python: runs any scenario, VDCS case and impact speed
 of the study (README) with the packed FMUs in fmus/, and prints the same
-maxima as the study's own master (src/study, `cargo run --bin study`). It
+maxima as the study's own master (crates/vdcs-tools/src/study, `cargo run --bin study`). It
 repeats that master's algorithm step for step -- the same components,
 connections (equal names, or a mapping file), parameters, initial-speed
 solver, Jacobi coupling at the same communication points t = k*h, and the
@@ -30,10 +30,10 @@ from fmpy.fmi2 import FMU2Slave
 from study_rules import rules
 
 # Every name and constant of the study comes from the Rust study itself
-# (`study --describe-json`, src/study/describe.rs; scripts/study_rules.py).
+# (`study --describe-json`, crates/vdcs-tools/src/study/describe.rs; scripts/study_rules.py).
 _R = rules()
 
-# ---- the interface as the study sees it (src/study/signals.rs) ----
+# ---- the interface as the study sees it (crates/vdcs-tools/src/study/signals.rs) ----
 PLANT, ABS, SUSPENSION = (_R["components"][k] for k in ("plant", "abs", "suspension"))
 PLANT_FMU, ABS_FMU, SUSPENSION_FMU = (_R["fmus"][k] for k in ("plant", "abs", "suspension"))
 P_SCENARIO, P_V0, P_D0 = (_R["parameters"][k] for k in ("scenario", "v0", "d0"))
@@ -49,7 +49,7 @@ YAW_REPORTED = {s["name"]: s["yaw_reported"] for s in _R["scenarios"]}  # else t
 CASES = {c["name"]: (c["uses_abs"], c["suspension_mode"]) for c in _R["cases"]}  # (uses ABS, mode or None)
 STUDY_COLUMNS = list(_R["metric_columns"])
 
-# ---- the study's constants (src/study/run.rs, solve.rs) ----
+# ---- the study's constants (crates/vdcs-tools/src/study/run.rs, solve.rs) ----
 STEP = _R["step"]
 T_IMPACT = _R["impact"]["t_impact"]
 SPEED_TOLERANCE = _R["impact"]["speed_tolerance"]
@@ -181,7 +181,7 @@ def put(slave, var, x):
 
 
 class System:
-    """The case's coupled FMUs; Jacobi steps like src/master/coupling.rs."""
+    """The case's coupled FMUs; Jacobi steps like crates/vdcs-tools/src/master/coupling.rs."""
 
     def __init__(self, study, scenario, case, speed_kmh, v0, d0):
         self.comps = []
@@ -279,7 +279,7 @@ def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
 
 
 def solve_case(study, scenario, case, speed_kmh, h, zero_first):
-    """Initial speed, then the barrier placed for first contact at T_IMPACT (src/study/run.rs)."""
+    """Initial speed, then the barrier placed for first contact at T_IMPACT (crates/vdcs-tools/src/study/run.rs)."""
     v0, d0, speed, evaluations = solve_initial_speed(
         speed_kmh / 3.6, SPEED_TOLERANCE, SPEED_USABLE,
         lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
@@ -294,7 +294,7 @@ def solve_case(study, scenario, case, speed_kmh, h, zero_first):
 
 
 def solve_initial_speed(v_nominal, tolerance, acceptable, f):
-    """The solver of src/study/solve.rs, operation for operation."""
+    """The solver of crates/vdcs-tools/src/study/solve.rs, operation for operation."""
     x = v_nominal
     speed, travelled = f(x)
     r = speed - v_nominal
@@ -332,7 +332,7 @@ def solve_initial_speed(v_nominal, tolerance, acceptable, f):
 
 
 def scan(v_nominal, tolerance, acceptable, centre, f):
-    """The solver's last resort (src/study/solve.rs): centre +- k * SCAN_STEP."""
+    """The solver's last resort (crates/vdcs-tools/src/study/solve.rs): centre +- k * SCAN_STEP."""
     best = centre  # (v0, d0, speed, evaluations)
     evaluations = centre[3]
     for k in range(1, SCAN_POINTS + 1):
@@ -384,7 +384,7 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
     }
     out.update(dict(zip(STUDY_COLUMNS, values)))
     sys_.free()
-    # As the master (src/study/run.rs check_impact): the run must show the
+    # As the master (crates/vdcs-tools/src/study/run.rs check_impact): the run must show the
     # impact the solve aimed at.
     dv = out["impact_speed"] - speed_kmh / 3.6
     if not abs(dv) < SPEED_USABLE:

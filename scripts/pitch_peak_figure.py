@@ -17,7 +17,7 @@ from collections import defaultdict
 
 from study_rules import rules
 
-# The study's cases and their legend labels (src/study/cases.rs, via `study --describe-json`).
+# The study's cases and their legend labels (crates/vdcs-tools/src/study/cases.rs, via `study --describe-json`).
 CASES = [c["name"] for c in rules()["cases"]]
 LABELS = {c["name"]: c["label"] for c in rules()["cases"]}
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from study_rules import rules
 
-# The metric columns of study.csv (src/study/table.rs, via `study --describe-json`).
+# The metric columns of study.csv (crates/vdcs-tools/src/study/table.rs, via `study --describe-json`).
 MAXIMA = list(rules()["metric_columns"])
 
 Key = tuple[str, str, str]

@@ -3,7 +3,7 @@
 The communication step, the impact and rest rules, the initial-speed
 solver's settings, the names of the components, parameters and signals, the
 cases and the columns of study.csv and runs.csv are not restated in Python:
-they come from ``study --describe-json`` (src/study/describe.rs), which
+they come from ``study --describe-json`` (crates/vdcs-tools/src/study/describe.rs), which
 prints them from the constants the Rust study runs with. The binary is asked
 once per process:
 
@@ -29,7 +29,7 @@ from typing import Any
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, ".."))
 FILE_NAME = "study_rules.json"
-# The layout of the description this module reads (src/study/describe.rs FORMAT).
+# The layout of the description this module reads (crates/vdcs-tools/src/study/describe.rs FORMAT).
 FORMAT = 1
 
 

@@ -205,7 +205,7 @@ fn active_suspension_starts_on_the_measured_speed_and_says_so() {
 /// none of its code is in it (it has a library of its own).
 #[test]
 fn the_shipped_library_holds_no_test_model() {
-    use vdcs_crash::packaging;
+    use fmi2_export::packaging;
     let conformance = packaging::conformance_model();
     let lib = common::release_library();
     let bytes = std::fs::read(&lib).unwrap();
@@ -217,13 +217,17 @@ fn the_shipped_library_holds_no_test_model() {
     );
     let own = std::fs::read(common::conformance_library()).unwrap();
     assert!(own.windows(marker.len()).any(|w| w == marker));
-    assert!(packaging::project_models()
+    assert!(vdcs_crash::project_models()
         .iter()
         .all(|e| e.identifier != conformance.identifier));
-    for (u, api) in fmus()
-        .iter()
-        .filter(|(u, _)| u.identifier != conformance.identifier)
-    {
+    let dahlquist = b"Dahlquist test equation";
+    assert!(!bytes.windows(dahlquist.len()).any(|w| w == dahlquist));
+    let project = |id: &str| {
+        vdcs_crash::project_models()
+            .iter()
+            .any(|e| e.identifier == id)
+    };
+    for (u, api) in fmus().iter().filter(|(u, _)| project(u.identifier)) {
         let sink = Box::<LogSink>::default();
         let cb = callbacks(&sink);
         let g = CString::new(conformance.guid.as_str()).unwrap();
@@ -247,7 +251,8 @@ fn the_shipped_library_holds_no_test_model() {
         let e = sink.last_error();
         assert!(e.contains("none of this binary's models"), "{e}");
         assert!(!e.contains(conformance.identifier), "{}: {e}", u.identifier);
-        for m in packaging::project_models() {
+        assert!(!e.contains(fmi2_export::dahlquist::IDENTIFIER), "{e}");
+        for m in vdcs_crash::project_models() {
             assert!(e.contains(m.identifier), "{e}");
         }
     }

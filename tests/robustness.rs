@@ -416,8 +416,9 @@ trait Guid {
 }
 impl Guid for Inst {
     fn md_guid(&self) -> String {
-        vdcs_crash::packaging::described_models()
+        vdcs_crash::described_models()
             .into_iter()
+            .chain([fmi2_export::dahlquist::entry()])
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()
             .guid

@@ -375,6 +375,7 @@ fn build_description() -> ModelDescription {
         description: "Fuzzy (Mamdani) active suspension: anti-pitch (mode 1) or under-pitch (mode 2) pitch control with force, travel and response-time limits".into(),
         author: "vdcs_crash contributors".into(),
         version: env!("CARGO_PKG_VERSION").into(),
+        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).into(),
         variables: table().variables(),
         units: units::pick(&UNITS, &DISPLAY_UNITS),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.0, tolerance: 1e-6, step_size: 1e-3 },

@@ -464,6 +464,7 @@ fn build() -> ModelDescription {
             .to_string(),
         author: "vdcs_crash developers".to_string(),
         version: "1.0".to_string(),
+        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).into(),
         variables: table().variables(),
         units: units::pick(&UNITS, &DISPLAY_UNITS),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.5, tolerance: 1e-6, step_size: 1e-3 },

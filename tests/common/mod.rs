@@ -4,15 +4,28 @@
 
 pub mod fmi;
 
+use fmi2_export::packaging;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vdcs_crash::fmi2::ModelEntry;
-use vdcs_crash::packaging;
 
+/// The workspace's root folder, for the tests of the root package and of
+/// crates/vdcs-tools alike (both include this file).
 pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .ancestors()
+        .find(|d| d.join("crates").is_dir() && d.join("modelDescription").is_dir())
+        .unwrap_or(manifest)
+        .to_path_buf()
 }
+
+/// The sources compiled into the FMU library: its own and the export layer's.
+const LIBRARY_SOURCES: &[&str] = &["src", "crates/fmi2-export/src"];
+
+/// The sources of the export layer's example libraries.
+const EXAMPLE_SOURCES: &[&str] = &["crates/fmi2-export/src", "crates/fmi2-export/examples"];
 
 /// The library to pack, refused when missing or older than the sources.
 ///
@@ -23,16 +36,16 @@ pub fn root() -> PathBuf {
 pub fn release_library() -> PathBuf {
     let beside = std::env::current_exe()
         .ok()
-        .and_then(|e| e.parent().map(|d| d.join(packaging::LIBRARY_FILE)));
+        .and_then(|e| e.parent().map(|d| d.join(vdcs_crash::LIBRARY_FILE)));
     let lib = match beside.filter(|p| p.is_file()) {
         Some(p) => p,
-        None => packaging::find_release_library(&root())
+        None => packaging::find_release_library(&root(), vdcs_crash::LIBRARY_FILE)
             .unwrap_or_else(|e| panic!("{e} (scripts/test-all.sh does)")),
     };
     let built = std::fs::metadata(&lib)
         .and_then(|m| m.modified())
         .expect("library mtime");
-    if let Some((t, p)) = newest_source(&["src"]) {
+    if let Some((t, p)) = newest_source(LIBRARY_SOURCES) {
         assert!(
             t <= built,
             "{} is older than {}: run `cargo build --release` first (scripts/test-all.sh does)",
@@ -54,52 +67,61 @@ fn visit(dir: &Path, f: &mut dyn FnMut(&Path)) {
     }
 }
 
-/// Pack every project model from the release library and the conformance
-/// model from its own library into target/test-fmus/<tag>/.
-pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
+/// Every model the integration tests pack: the project's models and the
+/// export layer's example models (the conformance model and Dahlquist),
+/// each with the library that exports it.
+pub fn packed_models() -> Vec<(&'static ModelEntry, PathBuf)> {
     let lib = release_library();
-    let conformance = conformance_library();
-    let dir = root().join("target").join("test-fmus").join(tag);
-    packaging::described_models()
+    let mut v: Vec<(&'static ModelEntry, PathBuf)> = vdcs_crash::project_models()
         .into_iter()
-        .map(|e| {
+        .map(|e| (e, lib.clone()))
+        .collect();
+    for (e, example) in packaging::example_models() {
+        v.push((e, example_library(example)));
+    }
+    v
+}
+
+/// Pack every model of `packed_models` into target/test-fmus/<tag>/.
+pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
+    let dir = root().join("target").join("test-fmus").join(tag);
+    packed_models()
+        .into_iter()
+        .map(|(e, so)| {
             let path = dir.join(format!("{}.fmu", e.identifier));
-            let so = if std::ptr::eq(e, packaging::conformance_model()) {
-                &conformance
-            } else {
-                &lib
-            };
-            packaging::write_fmu(e, so, &path).expect("packing works");
+            packaging::write_fmu(e, &so, &path).expect("packing works");
             (e, path)
         })
         .collect()
 }
 
-/// The conformance model's library (examples/fmi2_conformance.rs) of this
-/// test run's profile. `cargo test` builds it with the other examples; a
-/// run of selected test targets does not, so it is built here then.
+/// The conformance model's library of this test run's profile.
 pub fn conformance_library() -> PathBuf {
+    example_library("fmi2_conformance")
+}
+
+/// The library of the export layer's example `name`
+/// (crates/fmi2-export/examples/<name>.rs) of this test run's profile.
+/// `cargo test` builds it with the other examples; a run of selected test
+/// targets does not, so it is built here then.
+pub fn example_library(name: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("test executable");
     // target/<profile>/deps/<test> -> target/<profile>/examples/
     let profile_dir = exe
         .parent()
         .and_then(|d| d.parent())
         .expect("test executable under target/<profile>/deps");
-    let lib = profile_dir
-        .join("examples")
-        .join(packaging::CONFORMANCE_LIBRARY_FILE);
+    let lib = profile_dir.join("examples").join(format!("lib{name}.so"));
     let fresh = |lib: &Path| {
         std::fs::metadata(lib)
             .and_then(|m| m.modified())
-            .is_ok_and(|built| {
-                newest_source(&["src/fmi2", "src/description"]).is_none_or(|(t, _)| t <= built)
-            })
+            .is_ok_and(|built| newest_source(EXAMPLE_SOURCES).is_none_or(|(t, _)| t <= built))
     };
     static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     if !fresh(&lib) {
         let mut cmd = Command::new(env!("CARGO"));
-        cmd.args(["build", "--quiet", "--example", "fmi2_conformance"])
+        cmd.args(["build", "--quiet", "-p", "fmi2-export", "--example", name])
             .current_dir(root());
         if profile_dir.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
@@ -107,7 +129,7 @@ pub fn conformance_library() -> PathBuf {
         let status = cmd.status().expect("running cargo");
         assert!(
             status.success() && fresh(&lib),
-            "cargo build --example fmi2_conformance did not make {}",
+            "cargo build -p fmi2-export --example {name} did not make {}",
             lib.display()
         );
     }
@@ -143,7 +165,7 @@ pub fn unpack(fmu: &Path, into: &Path) -> PathBuf {
 /// system C compiler and zip it as `<dir>/ThirdPartyBrake.fmu`, with the
 /// description's GUID replaced by `guid` when given.
 pub fn build_third_party_fmu(dir: &Path, guid: Option<&str>) -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
+    let root = root().join("tests/fixtures");
     std::fs::create_dir_all(dir).unwrap();
     let so = dir.join("ThirdPartyBrake.so");
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());

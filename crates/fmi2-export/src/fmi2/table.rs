@@ -603,6 +603,7 @@ mod tests {
             description: String::new(),
             author: String::new(),
             version: String::new(),
+            generation_tool: String::new(),
             variables: t.variables(),
             units: Vec::new(),
             default_experiment: crate::description::DefaultExperiment {
