@@ -6,9 +6,38 @@
 //! The GUID is a hash of the generated XML (without the GUID attribute), so
 //! the XML and the binary can never disagree.
 
+pub mod log_categories;
 mod table;
 pub mod units;
 pub mod validate;
 pub mod xml;
 pub use table::*;
 pub use xml::{fmt_real, generate, Generated};
+
+#[cfg(test)]
+mod tests {
+    /// The description is the bottom of the layer: the runtime (`fmi2`)
+    /// and the packager use it, never the other way round, so that the XML
+    /// can be generated (and reasoned about) without the runtime. Only the
+    /// tests may use the conformance model of `fmi2`.
+    #[test]
+    fn depends_on_nothing_else_in_the_crate() {
+        let sources = [
+            ("mod.rs", include_str!("mod.rs")),
+            ("table.rs", include_str!("table.rs")),
+            ("units.rs", include_str!("units.rs")),
+            ("log_categories.rs", include_str!("log_categories.rs")),
+            ("validate.rs", include_str!("validate.rs")),
+            ("xml.rs", include_str!("xml.rs")),
+        ];
+        for (file, text) in sources {
+            let code = text.split("#[cfg(test)]").next().unwrap_or(text);
+            for forbidden in ["crate::fmi2", "crate::packaging", "super::super"] {
+                assert!(
+                    !code.contains(forbidden),
+                    "description/{file} uses {forbidden} outside its tests"
+                );
+            }
+        }
+    }
+}

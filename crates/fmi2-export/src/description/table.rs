@@ -85,6 +85,30 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// The `initial` attribute in force (the explicit one or the standard's
+    /// default for the causality/variability combination).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if let Some(i) = self.initial {
+            return Some(i);
+        }
+        match (self.causality, self.variability) {
+            (Causality::Input, _) => None,
+            (Causality::Parameter, _) => Some(Initial::Exact),
+            (_, Variability::Constant) => Some(Initial::Exact),
+            _ => Some(Initial::Calculated),
+        }
+    }
+
+    /// Whether the variable carries a start value in the XML (and so may be
+    /// set before initialization).
+    pub fn has_start(&self) -> bool {
+        self.causality == Causality::Input
+            || matches!(
+                self.effective_initial(),
+                Some(Initial::Exact | Initial::Approx)
+            )
+    }
+
     fn new(
         name: &str,
         vr: u32,

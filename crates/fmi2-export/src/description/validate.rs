@@ -54,7 +54,7 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             (Value::Real(_), Some(u)) if !units.contains(u.as_str()) => {
                 p.push(format!("{n}: unit {u} is not in the unit table"))
             }
-            (Value::Real(x), _) if !x.is_finite() && crate::fmi2::instance::has_start(v) => {
+            (Value::Real(x), _) if !x.is_finite() && v.has_start() => {
                 p.push(format!("{n}: start value {x} is not finite"))
             }
             _ => {}
@@ -72,7 +72,7 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             Value::Integer(x) => Some(x as f64),
             _ => None,
         };
-        if let (Some(x), true) = (start, crate::fmi2::instance::has_start(v)) {
+        if let (Some(x), true) = (start, v.has_start()) {
             if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
                 p.push(format!("{n}: start {x} outside [{:?}, {:?}]", v.min, v.max));
             }

@@ -4,8 +4,6 @@
 //! changes the GUID, and the binary, built from the same table, checks it.
 
 use super::{Causality, Initial, ModelDescription, Value, VarType, Variability, Variable};
-use crate::fmi2::instance::{effective_initial, has_start};
-use crate::fmi2::logging;
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
@@ -274,7 +272,7 @@ fn initial(i: Initial) -> &'static str {
 }
 
 fn scalar_variable(v: &Variable) -> ScalarVariable {
-    let start = has_start(v).then(|| match &v.start {
+    let start = v.has_start().then(|| match &v.start {
         Value::Real(x) => fmt_real(*x),
         Value::Integer(x) => x.to_string(),
         Value::Boolean(x) => x.to_string(),
@@ -381,7 +379,7 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
                 .collect(),
         }),
         log_categories: LogCategories {
-            categories: logging::categories(md)
+            categories: super::log_categories::categories(md)
                 .into_iter()
                 .map(|(name, description)| Category { name, description })
                 .collect(),
@@ -400,7 +398,7 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
             initial_unknowns: unknowns(md, |v| {
                 (v.causality == Causality::Output
                     && matches!(
-                        effective_initial(v),
+                        v.effective_initial(),
                         Some(Initial::Approx | Initial::Calculated)
                     ))
                     || v.causality == Causality::CalculatedParameter

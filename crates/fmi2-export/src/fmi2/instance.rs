@@ -214,26 +214,6 @@ fn type_slot(t: VarType) -> usize {
     }
 }
 
-/// The `initial` attribute in force (the explicit one or the standard's
-/// default for the causality/variability combination).
-pub fn effective_initial(v: &Variable) -> Option<Initial> {
-    if let Some(i) = v.initial {
-        return Some(i);
-    }
-    match (v.causality, v.variability) {
-        (Causality::Input, _) => None,
-        (Causality::Parameter, _) => Some(Initial::Exact),
-        (_, Variability::Constant) => Some(Initial::Exact),
-        _ => Some(Initial::Calculated),
-    }
-}
-
-/// Whether the variable carries a start value in the XML.
-pub fn has_start(v: &Variable) -> bool {
-    v.causality == Causality::Input
-        || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
-}
-
 impl<M: Model> Instance<M> {
     pub fn new(guid: String, args: InstanceArgs) -> Self {
         let md = M::description();
@@ -284,9 +264,9 @@ impl<M: Model> Instance<M> {
         let st = self.s.state;
         let ok = v.variability != Variability::Constant
             && match st {
-                State::Instantiated => has_start(v),
+                State::Instantiated => v.has_start(),
                 State::InitializationMode => {
-                    v.causality == Causality::Input || effective_initial(v) == Some(Initial::Exact)
+                    v.causality == Causality::Input || v.effective_initial() == Some(Initial::Exact)
                 }
                 State::StepComplete => {
                     v.causality == Causality::Input

@@ -12,49 +12,9 @@
 
 use super::types::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Status};
 use super::{Log, LogLevel};
+pub use crate::description::log_categories::{categories, LAYER_CATEGORIES, LOG_ALL, LOG_CALLS};
 use crate::description::ModelDescription;
 use std::ffi::CString;
-
-/// Categories the layer itself logs under, declared in every model's XML.
-pub const LAYER_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusWarning", "Messages with status fmi2Warning"),
-    (
-        "logStatusDiscard",
-        "Messages with status fmi2Discard (a step that could not be completed)",
-    ),
-    (
-        "logStatusError",
-        "Messages with status fmi2Error (always reported, whatever the settings)",
-    ),
-    (
-        "logStatusFatal",
-        "Messages with status fmi2Fatal (always reported, whatever the settings)",
-    ),
-    (
-        "logCalls",
-        "Every call of an fmi2 function, with its arguments",
-    ),
-    ("logAll", "Enables every category"),
-];
-
-pub const LOG_CALLS: &str = "logCalls";
-pub const LOG_ALL: &str = "logAll";
-
-/// The categories of a model as written to its modelDescription.xml: the
-/// layer's, then the model's own (a model category repeating a layer name is
-/// dropped).
-pub fn categories(md: &ModelDescription) -> Vec<(String, String)> {
-    let mut all: Vec<(String, String)> = LAYER_CATEGORIES
-        .iter()
-        .map(|(n, d)| (n.to_string(), d.to_string()))
-        .collect();
-    for (n, d) in &md.log_categories {
-        if !all.iter().any(|(m, _)| m == n) {
-            all.push((n.clone(), d.clone()));
-        }
-    }
-    all
-}
 
 /// The category a message of a given status goes to when the caller names none.
 pub fn status_category(status: Status) -> &'static str {

@@ -5,7 +5,6 @@
 //! copied under each model's name) and documentation/index.html.
 
 use crate::description::{fmt_real, Value};
-use crate::fmi2::instance::has_start;
 use crate::fmi2::{test_model, ModelEntry};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -124,7 +123,7 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
     let md = entry.description;
     let mut rows = String::new();
     for v in &md.variables {
-        let start = if has_start(v) {
+        let start = if v.has_start() {
             value_text(&v.start)
         } else {
             "(calculated)".to_string()
