@@ -72,11 +72,11 @@ fn row(plant: &Plant, t: f64, force: [f64; 4]) -> Row {
     let m_tyre: f64 = (0..4)
         .map(|k| (hz - p.rw) * e.fb[k] + e.tb_applied[k])
         .sum();
-    let m_total = p.iyy * e.ath;
+    let m_total = p.iyy * e.pitch_acc;
     Row {
         t,
         pitch: o.pitch * G_DEG,
-        pitch_acc: e.ath * G_DEG,
+        pitch_acc: e.pitch_acc * G_DEG,
         rail_upper: e.rail_force[0] + e.rail_force[1],
         rail_lower: e.rail_force[2] + e.rail_force[3],
         m_rail: m_total - m_support - m_tyre,

@@ -151,19 +151,19 @@ impl Core {
         if dec > m.decel_g {
             m.decel_g = dec;
         }
-        if y[ix::TH] > m.pitch {
-            m.pitch = y[ix::TH];
+        if y[ix::PITCH] > m.pitch {
+            m.pitch = y[ix::PITCH];
             m.t_pitch = t;
         }
-        m.pitch_up = m.pitch_up.max(-y[ix::TH]);
-        m.pitch_acc_up = m.pitch_acc_up.max(-f[ix::WTH]);
-        if f[ix::WTH] > m.pitch_acc {
-            m.pitch_acc = f[ix::WTH];
+        m.pitch_up = m.pitch_up.max(-y[ix::PITCH]);
+        m.pitch_acc_up = m.pitch_acc_up.max(-f[ix::PITCH_RATE]);
+        if f[ix::PITCH_RATE] > m.pitch_acc {
+            m.pitch_acc = f[ix::PITCH_RATE];
             m.t_pitch_acc = t;
         }
-        m.yaw = m.yaw.max(y[ix::PHI].abs());
-        m.yaw_rate = m.yaw_rate.max(y[ix::WPHI].abs());
-        m.yaw_acc = m.yaw_acc.max(f[ix::WPHI].abs());
+        m.yaw = m.yaw.max(y[ix::YAW].abs());
+        m.yaw_rate = m.yaw_rate.max(y[ix::YAW_RATE].abs());
+        m.yaw_acc = m.yaw_acc.max(f[ix::YAW_RATE].abs());
     }
 }
 
@@ -194,28 +194,43 @@ impl Hybrid<N, N_SWITCH> for Core {
         match i {
             ix::X | ix::Z => 1e-7,
             ix::VX | ix::VZ => 1e-6,
-            ix::TH | ix::PHI | ix::PSI | ix::PHB => 1e-8,
-            ix::WTH | ix::WPHI | ix::WPSI | ix::WPHB | ix::VY => 1e-6,
+            ix::PITCH | ix::YAW | ix::ROLL | ix::BUMPER_YAW => 1e-8,
+            ix::PITCH_RATE | ix::YAW_RATE | ix::ROLL_RATE | ix::BUMPER_YAW_RATE | ix::VY => 1e-6,
             i if (ix::OMEGA..ix::OMEGA + 4).contains(&i) => 1e-4,
             _ => 0.0,
         }
     }
     fn observe_step(&mut self, t0: f64, y0: &State, f0: &State, t1: f64, y1: &State, f1: &State) {
         let h = t1 - t0;
-        if let Some((q, s)) = hermite_peak(y0[ix::TH], y1[ix::TH], y0[ix::WTH], y1[ix::WTH], h) {
+        if let Some((q, s)) = hermite_peak(
+            y0[ix::PITCH],
+            y1[ix::PITCH],
+            y0[ix::PITCH_RATE],
+            y1[ix::PITCH_RATE],
+            h,
+        ) {
             if q > self.max.pitch {
                 self.max.pitch = q;
                 self.max.t_pitch = t0 + s * h;
             }
             self.max.pitch_up = self.max.pitch_up.max(-q);
         }
-        if let Some((q, _)) = hermite_peak(y0[ix::PHI], y1[ix::PHI], y0[ix::WPHI], y1[ix::WPHI], h)
-        {
+        if let Some((q, _)) = hermite_peak(
+            y0[ix::YAW],
+            y1[ix::YAW],
+            y0[ix::YAW_RATE],
+            y1[ix::YAW_RATE],
+            h,
+        ) {
             self.max.yaw = self.max.yaw.max(q.abs());
         }
-        if let Some((q, _)) =
-            hermite_peak(y0[ix::WPHI], y1[ix::WPHI], f0[ix::WPHI], f1[ix::WPHI], h)
-        {
+        if let Some((q, _)) = hermite_peak(
+            y0[ix::YAW_RATE],
+            y1[ix::YAW_RATE],
+            f0[ix::YAW_RATE],
+            f1[ix::YAW_RATE],
+            h,
+        ) {
             self.max.yaw_rate = self.max.yaw_rate.max(q.abs());
         }
         self.track(t1, y1, f1);
@@ -390,15 +405,15 @@ impl Plant {
             intrusion: (crush - v.p.la).max(0.0),
             accel_x: ax,
             decel_g: -ax / G,
-            pitch: y[ix::TH],
-            pitch_rate: y[ix::WTH],
-            pitch_acc: e.ath,
-            yaw: y[ix::PHI],
-            yaw_rate: y[ix::WPHI],
-            yaw_acc: e.aphi,
-            roll: y[ix::PSI],
-            roll_rate: y[ix::WPSI],
-            bumper_rot: y[ix::PHB],
+            pitch: y[ix::PITCH],
+            pitch_rate: y[ix::PITCH_RATE],
+            pitch_acc: e.pitch_acc,
+            yaw: y[ix::YAW],
+            yaw_rate: y[ix::YAW_RATE],
+            yaw_acc: e.yaw_acc,
+            roll: y[ix::ROLL],
+            roll_rate: y[ix::ROLL_RATE],
+            bumper_rot: y[ix::BUMPER_YAW],
             z: y[ix::Z],
             susp_defl: e.susp_defl,
             susp_defl_rate: e.susp_rate,

@@ -194,7 +194,7 @@ fn suspension_natural_frequencies() {
     };
     let (w1, w2) = heave_pitch_frequencies(&p);
     let heave = measured_frequency(ix::Z, &p);
-    let pitch = measured_frequency(ix::TH, &p);
+    let pitch = measured_frequency(ix::PITCH, &p);
     // the pitch-heave coupling of Table 1 is weak: z excites mode 1, pitch mode 2
     assert!(
         (heave / w1 - 1.0).abs() < 0.01,
@@ -676,7 +676,7 @@ fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
     let mut hist = Vec::new();
     for _ in 0..1500 {
         plant.step(Inputs::default(), 1e-3).unwrap();
-        hist.push((plant.t, plant.y[ix::WPHI]));
+        hist.push((plant.t, plant.y[ix::YAW_RATE]));
     }
     let log = &plant.core.event_log;
     let lift = log

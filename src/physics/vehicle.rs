@@ -24,14 +24,19 @@ pub mod ix {
     /// CG vertical displacement from static equilibrium and its rate.
     pub const Z: usize = 2;
     pub const VZ: usize = 3;
-    pub const TH: usize = 4;
-    pub const WTH: usize = 5;
-    pub const PHI: usize = 6;
-    pub const WPHI: usize = 7;
-    pub const PSI: usize = 8;
-    pub const WPSI: usize = 9;
-    pub const PHB: usize = 10;
-    pub const WPHB: usize = 11;
+    /// Pitch angle theta (nose down positive) and its rate.
+    pub const PITCH: usize = 4;
+    pub const PITCH_RATE: usize = 5;
+    /// Yaw angle phi (nose left positive) and its rate.
+    pub const YAW: usize = 6;
+    pub const YAW_RATE: usize = 7;
+    /// Roll angle psi (right side down positive) and its rate.
+    pub const ROLL: usize = 8;
+    pub const ROLL_RATE: usize = 9;
+    /// Offset: yaw of the bumper part about its hinge at the barrier edge
+    /// (world frame, like the body's yaw) and its rate.
+    pub const BUMPER_YAW: usize = 10;
+    pub const BUMPER_YAW_RATE: usize = 11;
     /// Wheel spins fR, fL, rR, rL.
     pub const OMEGA: usize = 12;
     /// Energy accumulators (not part of the error control): rail work, tyre
@@ -119,10 +124,10 @@ pub struct Eval {
     /// Accelerations.
     pub ax: f64,
     pub az: f64,
-    pub ath: f64,
-    pub aphi: f64,
-    pub apsi: f64,
-    pub aphb: f64,
+    pub pitch_acc: f64,
+    pub yaw_acc: f64,
+    pub roll_acc: f64,
+    pub bumper_yaw_acc: f64,
     pub domega: [f64; 4],
     /// CG lateral (world y) speed [m/s] and acceleration [m/s^2].
     pub vy: f64,
@@ -222,8 +227,8 @@ impl Vehicle {
     /// no lateral speed), else the free state.
     pub fn lateral_speed(&self, y: &State) -> f64 {
         if self.pivot() {
-            let c = self.z_pivot * y[ix::PHI].cos();
-            -y[ix::WPHI] * (-y[ix::X]) + c * y[ix::WPSI]
+            let c = self.z_pivot * y[ix::YAW].cos();
+            -y[ix::YAW_RATE] * (-y[ix::X]) + c * y[ix::ROLL_RATE]
         } else {
             y[ix::VY]
         }
@@ -232,8 +237,8 @@ impl Vehicle {
     /// Velocity-level constraint residual of the edge hold: lateral speed of
     /// the body point at the barrier plane and the hold's height.
     fn hold_residual(&self, y: &State) -> f64 {
-        let c = self.z_pivot * y[ix::PHI].cos();
-        y[ix::VY] + y[ix::WPHI] * (-y[ix::X]) - c * y[ix::WPSI]
+        let c = self.z_pivot * y[ix::YAW].cos();
+        y[ix::VY] + y[ix::YAW_RATE] * (-y[ix::X]) - c * y[ix::ROLL_RATE]
     }
 
     /// The edge catches the car: plastic lateral impulse J at the edge that
@@ -242,13 +247,13 @@ impl Vehicle {
     fn engage_pivot(&mut self, y: &mut State) {
         let p = &self.p;
         let d = -y[ix::X];
-        let c = self.z_pivot * y[ix::PHI].cos();
+        let c = self.z_pivot * y[ix::YAW].cos();
         let g = self.hold_residual(y);
         let e0 = self.mechanical_energy(y);
         let j = -g / (1.0 / p.m + d * d / p.izz + c * c / p.ixx);
         y[ix::VY] += j / p.m;
-        y[ix::WPHI] += d * j / p.izz;
-        y[ix::WPSI] -= c * j / p.ixx;
+        y[ix::YAW_RATE] += d * j / p.izz;
+        y[ix::ROLL_RATE] -= c * j / p.ixx;
         self.mode.pivot_engaged = true;
         y[ix::E_LAT] += e0 - self.mechanical_energy(y);
     }
@@ -268,7 +273,7 @@ impl Vehicle {
     /// Crush of the front face at lateral body position `yl` (positive once
     /// the face is through the barrier plane); pitch ignored (face = bumper).
     pub fn face_crush(&self, y: &State, yl: f64) -> f64 {
-        let (s, c) = sin_cos(y[ix::PHI]);
+        let (s, c) = sin_cos(y[ix::YAW]);
         y[ix::X] + self.p.l_front() * c - yl * s
     }
 
@@ -276,7 +281,7 @@ impl Vehicle {
     /// full case, the impacted rails' line in the offset case.
     pub fn front_crush(&self, y: &State) -> f64 {
         if self.offset() {
-            if y[ix::PHI].cos() < FACING_COS {
+            if y[ix::YAW].cos() < FACING_COS {
                 // turned away from the barrier: nothing is being crushed
                 return 0.0;
             }
@@ -305,8 +310,8 @@ impl Vehicle {
         let p = &self.p;
         let (mut d, mut dd, d_dphi) = self.root_geometry(y, self.rail_y[i], self.rail_z[i], tr);
         if self.rail_via_bumper[i] {
-            d -= p.lo * tr.sb;
-            dd -= p.lo * tr.cb * y[ix::WPHB];
+            d -= p.lo * tr.sin_bumper;
+            dd -= p.lo * tr.cos_bumper * y[ix::BUMPER_YAW_RATE];
         }
         (d, dd, 1.0, d_dphi)
     }
@@ -316,11 +321,11 @@ impl Vehicle {
     /// front face (the rails, and the barrier-edge path at yi = y_pivot).
     fn root_geometry(&self, y: &State, yi: f64, zi: f64, tr: &Trig) -> (f64, f64, f64) {
         let p = &self.p;
-        let (st, ct) = (tr.st, tr.ct);
-        let (sp, cp) = (tr.sp, tr.cp);
+        let (st, ct) = (tr.sin_pitch, tr.cos_pitch);
+        let (sp, cp) = (tr.sin_yaw, tr.cos_yaw);
         let xa = p.rail_x;
-        let wth = y[ix::WTH];
-        let wphi = y[ix::WPHI];
+        let wth = y[ix::PITCH_RATE];
+        let wphi = y[ix::YAW_RATE];
         // root position ahead of the CG along world x after pitch, then yaw
         let a = xa * ct + zi * st;
         let root_rel = a * cp - yi * sp;
@@ -344,30 +349,40 @@ impl Vehicle {
     }
 
     /// Evaluate forces and accelerations in the current mode.
+    ///
+    /// The stages add into one `BodyLoads` in a fixed order (rails, edge
+    /// path, suspension, tyres): the sums' bits, and so the study's
+    /// results, depend on that order.
     pub fn eval(&self, y: &State) -> Eval {
         let p = &self.p;
-        let md = &self.mode;
         let mut e = Eval::default();
         let tr = Trig::of(y);
-        let (st, ct, sp, cp, sps, cps) = (tr.st, tr.ct, tr.sp, tr.cp, tr.sps, tr.cps);
-        let z = y[ix::Z];
-        let vx = y[ix::VX];
-        let wth = y[ix::WTH];
-        let wphi = y[ix::WPHI];
-        let wpsi = y[ix::WPSI];
-        let pivot = self.pivot();
-        let dpiv = -y[ix::X]; // CG to barrier plane (world x)
-        let vy = self.lateral_speed(y);
-        e.vy = vy;
+        e.vy = self.lateral_speed(y);
+        let mut loads = BodyLoads::default();
+        self.rail_loads(y, &tr, &mut e, &mut loads);
+        self.edge_loads(y, &tr, &mut e, &mut loads);
+        self.suspension_loads(y, &tr, &mut e, &mut loads);
+        self.tyre_loads(y, &tr, &mut e, &mut loads);
+        e.ax = loads.fx_world / p.m;
+        e.az = (loads.fz_sum - p.m * G) / p.m;
+        e.pitch_acc = loads.m_pitch / p.iyy;
+        if self.offset() {
+            self.lateral_accelerations(y, &tr, &loads, &mut e);
+            self.bumper_acceleration(y, loads.m_bumper, &mut e);
+        }
+        for k in 0..2 {
+            e.wheel_line_crush[k] =
+                y[ix::X] + p.l_front() * tr.cos_yaw - self.wheel_y[k] * tr.sin_yaw;
+        }
+        e
+    }
 
-        // --- rails ---
-        let mut fx_world = 0.0;
-        let mut fy_world = 0.0;
-        let mut m_pitch = 0.0;
-        let mut m_yaw = 0.0;
-        let mut m_bumper = 0.0;
+    /// The rails' crush forces and their generalized forces.
+    fn rail_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+        let p = &self.p;
+        let md = &self.mode;
         for i in 0..4 {
-            let (d, dd, d_dx, d_dphi) = self.rail_geometry(y, i, &tr);
+            let (d, dd, d_dx, d_dyaw) = self.rail_geometry(y, i, tr);
             e.rail_defl[i] = d;
             e.rail_rate[i] = dd;
             let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
@@ -382,143 +397,186 @@ impl Vehicle {
             // its face (world -x) with Fs on the rail's line through its
             // root; no tangential force (the edge's lateral hold is the
             // constraint), so the rail's power is exactly -Fs delta'
-            fx_world -= f * d_dx;
-            m_pitch += f * (p.rail_x * st - self.rail_z[i] * ct);
-            m_yaw -= f * d_dphi;
+            loads.fx_world -= f * d_dx;
+            loads.m_pitch += f * (p.rail_x * tr.sin_pitch - self.rail_z[i] * tr.cos_pitch);
+            loads.m_yaw -= f * d_dyaw;
             if self.rail_via_bumper[i] {
-                m_bumper += p.lo * tr.cb * f;
+                loads.m_bumper += p.lo * tr.cos_bumper * f;
             }
         }
-        if let Some(curve) = &self.edge_curve {
-            // the barrier-edge path: a normal force on the barrier at the
-            // edge's line, generalized forces of its crush as for a rail
-            let (d, dd, d_dphi) = self.edge_kinematics(y, &tr);
-            let f = md.edge.force(curve, d);
-            e.edge_defl = d;
-            e.edge_force = f;
-            e.p_rail += f * dd;
-            fx_world -= f;
-            m_pitch += f * (p.rail_x * st - self.edge_z() * ct);
-            m_yaw -= f * d_dphi;
-        }
+    }
 
-        // --- suspension, tyre loads ---
-        let mut fz_sum = 0.0;
-        let mut m_roll = 0.0;
+    /// The barrier-edge path (offset only): a normal force on the barrier
+    /// at the edge's line, generalized forces of its crush as for a rail.
+    fn edge_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+        let Some(curve) = &self.edge_curve else {
+            return;
+        };
+        let p = &self.p;
+        let (d, dd, d_dyaw) = self.edge_kinematics(y, tr);
+        let f = self.mode.edge.force(curve, d);
+        e.edge_defl = d;
+        e.edge_force = f;
+        e.p_rail += f * dd;
+        loads.fx_world -= f;
+        loads.m_pitch += f * (p.rail_x * tr.sin_pitch - self.edge_z() * tr.cos_pitch);
+        loads.m_yaw -= f * d_dyaw;
+    }
+
+    /// Suspension of corner `k`: what the corner's springs, damper, bump
+    /// stop and active force would push on the body. The same numbers
+    /// serve the forces and the lift-off / bump-stop switching functions.
+    fn corner(&self, y: &State, tr: &Trig, k: usize) -> Corner {
+        let p = &self.p;
+        let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+        let defl = -y[ix::Z] + xk * tr.sin_pitch - yk * tr.sin_roll;
+        let rate = -y[ix::VZ] + xk * tr.cos_pitch * y[ix::PITCH_RATE]
+            - yk * tr.cos_roll * y[ix::ROLL_RATE];
+        let (ks, damping) = if k < 2 {
+            (p.ks_f, p.c_f)
+        } else {
+            (p.ks_r, p.c_r)
+        };
+        let stop = if self.mode.in_stop[k] {
+            p.k_stop * (defl - p.susp_stop)
+        } else {
+            0.0
+        };
+        let raw = self.w_static[k] + ks * defl + damping * rate + self.inputs.as_force[k] + stop;
+        Corner {
+            defl,
+            rate,
+            damping,
+            stop,
+            raw,
+        }
+    }
+
+    /// Suspension forces, tyre loads and their moments on the body.
+    fn suspension_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+        let md = &self.mode;
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-            let d = -z + xk * st - yk * sps;
-            let dd = -y[ix::VZ] + xk * ct * wth - yk * cps * wpsi;
+            let c = self.corner(y, tr, k);
+            let (d, dd) = (c.defl, c.rate);
             e.susp_defl[k] = d;
             e.susp_rate[k] = dd;
-            let (ks, c) = if k < 2 {
-                (p.ks_f, p.c_f)
-            } else {
-                (p.ks_r, p.c_r)
-            };
-            let stop = if md.in_stop[k] {
-                p.k_stop * (d - p.susp_stop)
-            } else {
-                0.0
-            };
-            e.stop_force[k] = stop;
-            let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
-            e.support_raw[k] = raw;
-            let s = if md.airborne[k] { 0.0 } else { raw };
+            e.stop_force[k] = c.stop;
+            e.support_raw[k] = c.raw;
+            let s = if md.airborne[k] { 0.0 } else { c.raw };
             e.fz[k] = s;
             if !md.airborne[k] {
-                e.p_damp += c * dd * dd;
-                e.p_stop += stop * dd;
+                e.p_damp += c.damping * dd * dd;
+                e.p_stop += c.stop * dd;
             }
-            fz_sum += s;
-            m_pitch -= xk * ct * s;
-            m_roll += yk * cps * s;
+            loads.fz_sum += s;
+            loads.m_pitch -= xk * tr.cos_pitch * s;
+            loads.m_roll += yk * tr.cos_roll * s;
         }
+    }
 
-        // --- wheels and tyres ---
-        let hz = p.h + z;
+    /// Wheels and tyres: spin accelerations, tyre forces and their moments.
+    fn tyre_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+        let p = &self.p;
+        let hz = p.h + y[ix::Z];
         let mut m_yaw_tyre = 0.0;
         let mut fy_tyre_body = 0.0;
         for k in 0..4 {
+            let t = self.tyre(y, tr, hz, k, e);
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-            let omega = y[ix::OMEGA + k];
-            // hub speed along the wheel heading: CG velocity, yaw about the CG,
-            // pitch about the CG at the hub height (hz - rw below the CG)
-            let v_hub = vx * cp + vy * sp - wphi * yk - wth * (hz - p.rw);
-            e.wheel_v[k] = v_hub;
-            let lam = tyre::slip(v_hub, omega, p.rw, p.slip_v_eps);
-            e.slip[k] = lam;
-            let blocked = k < 2 && md.wheel_blocked[k];
-            let fb = if blocked {
-                0.0
-            } else {
-                tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k]
-            };
-            e.fb[k] = fb;
-            let tb = self.inputs.brake_torque[k].max(0.0) * tanh(omega / p.brake_omega_eps);
-            e.tb_applied[k] = tb;
-            e.domega[k] = (p.rw * fb - tb) / p.iw;
-            e.p_tyre += fb * (v_hub - omega * p.rw);
-            e.p_brake += tb * (omega - wth);
-            // lateral sliding of the contact patch (body y)
-            let v_lat = -vx * sp + vy * cp + wphi * xk + hz * wpsi;
-            // a front wheel reached by the crush no longer grips sideways
-            // either: the paper's arm (lb - x) of its friction in [4] vanishes
-            let flat = if self.offset() && !blocked {
-                // friction circle: what the longitudinal force leaves
-                let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
-                -cap * tanh(v_lat / p.v_lat_eps)
-            } else {
-                0.0
-            };
-            e.flat[k] = flat;
-            e.p_tyre -= flat * v_lat;
-            fx_world += -fb * cp - flat * sp;
-            fy_world += -fb * sp + flat * cp;
-            fy_tyre_body += flat;
+            loads.fx_world += -t.fb * tr.cos_yaw - t.flat * tr.sin_yaw;
+            loads.fy_world += -t.fb * tr.sin_yaw + t.flat * tr.cos_yaw;
+            fy_tyre_body += t.flat;
             // pitch: tyre force through the hub, brake reaction torque on the body
-            m_pitch += (hz - p.rw) * fb + tb;
-            m_yaw_tyre += yk * fb + xk * flat;
+            loads.m_pitch += (hz - p.rw) * t.fb + t.tb;
+            m_yaw_tyre += yk * t.fb + xk * t.flat;
         }
-        m_yaw += m_yaw_tyre;
-        m_roll += hz * fy_tyre_body;
+        loads.m_yaw += m_yaw_tyre;
+        loads.m_roll += hz * fy_tyre_body;
+    }
 
-        e.ax = fx_world / p.m;
-        e.az = (fz_sum - p.m * G) / p.m;
-        e.ath = m_pitch / p.iyy;
-        if self.offset() {
-            if pivot {
-                // lateral hold at the barrier edge, at height z_pivot:
-                // Y' + D phi' - c psi' = 0 with c = z_pivot cos(phi), D = -X.
-                // Its derivative with Newton-Euler for Y, phi, psi and the
-                // reaction R (world y, at the edge) gives R in closed form.
-                let c = self.z_pivot * cp;
-                let rhs = vx * wphi
-                    - self.z_pivot * sp * wphi * wpsi
-                    - fy_world / p.m
-                    - dpiv * m_yaw / p.izz
-                    + c * m_roll / p.ixx;
-                let r = rhs / (1.0 / p.m + dpiv * dpiv / p.izz + c * c / p.ixx);
-                e.r_lat = r;
-                e.ay = (fy_world + r) / p.m;
-                e.aphi = (m_yaw + dpiv * r) / p.izz;
-                e.apsi = (m_roll - c * r) / p.ixx;
-            } else {
-                e.ay = fy_world / p.m;
-                e.aphi = m_yaw / p.izz;
-                e.apsi = m_roll / p.ixx;
-            }
-            if md.contact_started && !md.bumper_off {
-                // plastic hinge of the bumper beam at the barrier edge
-                let hinge = p.bumper_hinge_moment * tanh(y[ix::WPHB] / 0.1);
-                e.aphb = (m_bumper - hinge) / p.izzb;
-                e.p_bumper = hinge * y[ix::WPHB];
-            }
+    /// Wheel `k`: slip, tyre forces, brake torque, spin acceleration and
+    /// the powers they dissipate (into `e`); `hz` is the CG height.
+    fn tyre(&self, y: &State, tr: &Trig, hz: f64, k: usize, e: &mut Eval) -> TyreForces {
+        let p = &self.p;
+        let (vx, vy) = (y[ix::VX], e.vy);
+        let (pitch_rate, yaw_rate) = (y[ix::PITCH_RATE], y[ix::YAW_RATE]);
+        let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
+        let omega = y[ix::OMEGA + k];
+        // hub speed along the wheel heading: CG velocity, yaw about the CG,
+        // pitch about the CG at the hub height (hz - rw below the CG)
+        let v_hub = vx * tr.cos_yaw + vy * tr.sin_yaw - yaw_rate * yk - pitch_rate * (hz - p.rw);
+        e.wheel_v[k] = v_hub;
+        let lam = tyre::slip(v_hub, omega, p.rw, p.slip_v_eps);
+        e.slip[k] = lam;
+        let blocked = k < 2 && self.mode.wheel_blocked[k];
+        let fb = if blocked {
+            0.0
+        } else {
+            tyre::mu(lam, p.mu_o, p.lambda_o) * e.fz[k]
+        };
+        e.fb[k] = fb;
+        let tb = self.inputs.brake_torque[k].max(0.0) * tanh(omega / p.brake_omega_eps);
+        e.tb_applied[k] = tb;
+        e.domega[k] = (p.rw * fb - tb) / p.iw;
+        e.p_tyre += fb * (v_hub - omega * p.rw);
+        e.p_brake += tb * (omega - pitch_rate);
+        // lateral sliding of the contact patch (body y)
+        let v_lat = -vx * tr.sin_yaw + vy * tr.cos_yaw + yaw_rate * xk + hz * y[ix::ROLL_RATE];
+        // a front wheel reached by the crush no longer grips sideways
+        // either: the paper's arm (lb - x) of its friction in [4] vanishes
+        let flat = if self.offset() && !blocked {
+            // friction circle: what the longitudinal force leaves
+            let cap = ((p.mu_lat * e.fz[k]).powi(2) - fb * fb).max(0.0).sqrt();
+            -cap * tanh(v_lat / p.v_lat_eps)
+        } else {
+            0.0
+        };
+        e.flat[k] = flat;
+        e.p_tyre -= flat * v_lat;
+        TyreForces { fb, flat, tb }
+    }
+
+    /// Lateral, yaw and roll accelerations (offset): free in the ground
+    /// plane, or held by the barrier edge with its reaction in closed form.
+    fn lateral_accelerations(&self, y: &State, tr: &Trig, loads: &BodyLoads, e: &mut Eval) {
+        let p = &self.p;
+        if self.pivot() {
+            let dpiv = -y[ix::X]; // CG to barrier plane (world x)
+            let (yaw_rate, roll_rate) = (y[ix::YAW_RATE], y[ix::ROLL_RATE]);
+            // lateral hold at the barrier edge, at height z_pivot:
+            // Y' + D phi' - c psi' = 0 with c = z_pivot cos(phi), D = -X.
+            // Its derivative with Newton-Euler for Y, phi, psi and the
+            // reaction R (world y, at the edge) gives R in closed form.
+            let c = self.z_pivot * tr.cos_yaw;
+            let rhs = y[ix::VX] * yaw_rate
+                - self.z_pivot * tr.sin_yaw * yaw_rate * roll_rate
+                - loads.fy_world / p.m
+                - dpiv * loads.m_yaw / p.izz
+                + c * loads.m_roll / p.ixx;
+            let r = rhs / (1.0 / p.m + dpiv * dpiv / p.izz + c * c / p.ixx);
+            e.r_lat = r;
+            e.ay = (loads.fy_world + r) / p.m;
+            e.yaw_acc = (loads.m_yaw + dpiv * r) / p.izz;
+            e.roll_acc = (loads.m_roll - c * r) / p.ixx;
+        } else {
+            e.ay = loads.fy_world / p.m;
+            e.yaw_acc = loads.m_yaw / p.izz;
+            e.roll_acc = loads.m_roll / p.ixx;
         }
-        for k in 0..2 {
-            e.wheel_line_crush[k] = y[ix::X] + p.l_front() * cp - self.wheel_y[k] * sp;
+    }
+
+    /// The bumper part's rotation (offset) while it carries load: driven
+    /// by the outer rails, held back by the beam's plastic hinge at the
+    /// barrier edge.
+    fn bumper_acceleration(&self, y: &State, m_bumper: f64, e: &mut Eval) {
+        let md = &self.mode;
+        if md.contact_started && !md.bumper_off {
+            let p = &self.p;
+            let hinge = p.bumper_hinge_moment * tanh(y[ix::BUMPER_YAW_RATE] / 0.1);
+            e.bumper_yaw_acc = (m_bumper - hinge) / p.izzb;
+            e.p_bumper = hinge * y[ix::BUMPER_YAW_RATE];
         }
-        e
     }
 
     /// Time derivative of the state in the current mode.
@@ -528,22 +586,22 @@ impl Vehicle {
         dy[ix::VX] = e.ax;
         dy[ix::Z] = y[ix::VZ];
         dy[ix::VZ] = e.az;
-        dy[ix::TH] = y[ix::WTH];
-        dy[ix::WTH] = e.ath;
+        dy[ix::PITCH] = y[ix::PITCH_RATE];
+        dy[ix::PITCH_RATE] = e.pitch_acc;
         if self.offset() {
-            dy[ix::PHI] = y[ix::WPHI];
-            dy[ix::WPHI] = e.aphi;
-            dy[ix::PSI] = y[ix::WPSI];
-            dy[ix::WPSI] = e.apsi;
+            dy[ix::YAW] = y[ix::YAW_RATE];
+            dy[ix::YAW_RATE] = e.yaw_acc;
+            dy[ix::ROLL] = y[ix::ROLL_RATE];
+            dy[ix::ROLL_RATE] = e.roll_acc;
             // the stopped bumper part turns with the body
             // the part turns about the edge while it carries load; torn off
             // (or left behind) it is frozen: its angle is only an output
             let moving = self.mode.contact_started && !self.mode.bumper_off;
-            dy[ix::PHB] = if moving { y[ix::WPHB] } else { 0.0 };
-            dy[ix::WPHB] = if moving { e.aphb } else { 0.0 };
+            dy[ix::BUMPER_YAW] = if moving { y[ix::BUMPER_YAW_RATE] } else { 0.0 };
+            dy[ix::BUMPER_YAW_RATE] = if moving { e.bumper_yaw_acc } else { 0.0 };
             dy[ix::VY] = e.ay;
         } else {
-            dy[ix::PHI..=ix::WPHB].fill(0.0);
+            dy[ix::YAW..=ix::BUMPER_YAW_RATE].fill(0.0);
             dy[ix::VY] = 0.0;
         }
         dy[ix::E_LAT] = 0.0;
@@ -579,7 +637,7 @@ impl Vehicle {
                 g[4 + i] = -1.0;
             } else if r.loading {
                 g[i] = if self.offset() {
-                    (-dd).max(FACING_COS - tr.cp)
+                    (-dd).max(FACING_COS - tr.cos_yaw)
                 } else {
                     -dd
                 };
@@ -594,26 +652,13 @@ impl Vehicle {
             } else {
                 g[i] = d - r.reload_threshold(p.rail_reload_gap);
                 if self.offset() {
-                    g[i] = g[i].min(tr.cp - FACING_COS);
+                    g[i] = g[i].min(tr.cos_yaw - FACING_COS);
                 }
                 g[4 + i] = -1.0;
             }
         }
         for k in 0..4 {
-            let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-            let d = -y[ix::Z] + xk * tr.st - yk * tr.sps;
-            let dd = -y[ix::VZ] + xk * tr.ct * y[ix::WTH] - yk * tr.cps * y[ix::WPSI];
-            let (ks, c) = if k < 2 {
-                (p.ks_f, p.c_f)
-            } else {
-                (p.ks_r, p.c_r)
-            };
-            let stop = if md.in_stop[k] {
-                p.k_stop * (d - p.susp_stop)
-            } else {
-                0.0
-            };
-            let raw = self.w_static[k] + ks * d + c * dd + self.inputs.as_force[k] + stop;
+            let Corner { defl: d, raw, .. } = self.corner(y, &tr, k);
             g[8 + k] = if md.airborne[k] { raw } else { -raw };
             g[14 + k] = if md.in_stop[k] {
                 p.susp_stop - d
@@ -632,7 +677,7 @@ impl Vehicle {
         // outer side of the face turns forward by side * yaw)
         let side = p.offset_side as f64;
         g[18] = if self.offset() && md.contact_started && !md.bumper_off {
-            y[ix::PHB] - side * y[ix::PHI] - p.bumper_max_rot
+            y[ix::BUMPER_YAW] - side * y[ix::YAW] - p.bumper_max_rot
         } else {
             -1.0
         };
@@ -646,7 +691,7 @@ impl Vehicle {
         // contact itself)
         let edge_pen = (0..4)
             .filter(|&i| !self.rail_via_bumper[i])
-            .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sp)
+            .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sin_yaw)
             .fold(f64::NEG_INFINITY, f64::max);
         if self.offset() && md.pivot_engaged {
             g[19] = side * self.eval(y).r_lat;
@@ -673,7 +718,7 @@ impl Vehicle {
         let (d, dd, _) = self.edge_kinematics(y, tr);
         let r = &self.mode.edge;
         if r.loading {
-            g[21] = (-dd).max(FACING_COS - tr.cp);
+            g[21] = (-dd).max(FACING_COS - tr.cos_yaw);
             g[22] = if r.stage < curve.d.len() {
                 d - curve.d[r.stage]
             } else {
@@ -681,7 +726,7 @@ impl Vehicle {
             };
         } else if r.dmax <= 0.0 {
             // first contact of the face at the edge's line
-            g[21] = d.min(tr.cp - FACING_COS);
+            g[21] = d.min(tr.cos_yaw - FACING_COS);
         }
         // once released the collapsed path carries nothing more: the cross
         // member has been pushed past the edge (g[21] stays -1)
@@ -814,8 +859,8 @@ impl Vehicle {
     /// and its kinetic energy is booked as lost (it is debris now).
     fn bumper_off(&mut self, y: &mut State) {
         self.mode.bumper_off = true;
-        y[ix::E_BUMPER] += 0.5 * self.p.izzb * y[ix::WPHB].powi(2);
-        y[ix::WPHB] = 0.0;
+        y[ix::E_BUMPER] += 0.5 * self.p.izzb * y[ix::BUMPER_YAW_RATE].powi(2);
+        y[ix::BUMPER_YAW_RATE] = 0.0;
         for i in 0..4 {
             if self.rail_via_bumper[i] && self.mode.rails[i].loading {
                 let (d, _) = self.rail_kinematics(y, i);
@@ -832,15 +877,15 @@ impl Vehicle {
         let p = &self.p;
         let vy = self.lateral_speed(y);
         let mut e = 0.5 * p.m * (y[ix::VX].powi(2) + vy * vy + y[ix::VZ].powi(2))
-            + 0.5 * p.iyy * y[ix::WTH].powi(2)
-            + 0.5 * p.izz * y[ix::WPHI].powi(2)
-            + 0.5 * p.ixx * y[ix::WPSI].powi(2)
-            + 0.5 * p.izzb * y[ix::WPHB].powi(2)
+            + 0.5 * p.iyy * y[ix::PITCH_RATE].powi(2)
+            + 0.5 * p.izz * y[ix::YAW_RATE].powi(2)
+            + 0.5 * p.ixx * y[ix::ROLL_RATE].powi(2)
+            + 0.5 * p.izzb * y[ix::BUMPER_YAW_RATE].powi(2)
             + p.m * G * y[ix::Z];
         for k in 0..4 {
             e += 0.5 * p.iw * y[ix::OMEGA + k].powi(2);
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
-            let d = -y[ix::Z] + xk * y[ix::TH].sin() - yk * y[ix::PSI].sin();
+            let d = -y[ix::Z] + xk * y[ix::PITCH].sin() - yk * y[ix::ROLL].sin();
             let ks = if k < 2 { p.ks_f } else { p.ks_r };
             let w = self.w_static[k];
             // potential of the clamped support force max(0, W + ks d): the
@@ -858,14 +903,55 @@ impl Vehicle {
 
 /// Sines and cosines of the state's angles, computed once per evaluation.
 struct Trig {
-    st: f64,
-    ct: f64,
-    sp: f64,
-    cp: f64,
-    sps: f64,
-    cps: f64,
-    sb: f64,
-    cb: f64,
+    sin_pitch: f64,
+    cos_pitch: f64,
+    sin_yaw: f64,
+    cos_yaw: f64,
+    sin_roll: f64,
+    cos_roll: f64,
+    sin_bumper: f64,
+    cos_bumper: f64,
+}
+
+/// Forces and moments on the body, summed over the load paths by the
+/// stages of `Vehicle::eval`.
+#[derive(Default)]
+struct BodyLoads {
+    /// Force along world x and y [N].
+    fx_world: f64,
+    fy_world: f64,
+    /// Moments about the body's pitch, yaw and roll axes [N m].
+    m_pitch: f64,
+    m_yaw: f64,
+    m_roll: f64,
+    /// Moment of the outer rails on the bumper part about its hinge [N m].
+    m_bumper: f64,
+    /// Sum of the corner support forces [N].
+    fz_sum: f64,
+}
+
+/// One corner's suspension (see `Vehicle::corner`).
+struct Corner {
+    /// Deflection, positive compressed from static equilibrium [m].
+    defl: f64,
+    /// Its rate [m/s].
+    rate: f64,
+    /// Damping coefficient of the corner's axle [N s/m].
+    damping: f64,
+    /// Bump-stop force [N].
+    stop: f64,
+    /// Unclamped support force (negative: the wheel would pull) [N].
+    raw: f64,
+}
+
+/// What one tyre and brake put on the body (see `Vehicle::tyre`).
+struct TyreForces {
+    /// Longitudinal tyre force, positive braking [N].
+    fb: f64,
+    /// Lateral tyre force along body y [N].
+    flat: f64,
+    /// Applied brake torque [N m].
+    tb: f64,
 }
 
 /// `x.sin_cos()`, skipping the library call at exactly 0, where it returns
@@ -893,19 +979,19 @@ fn tanh(x: f64) -> f64 {
 
 impl Trig {
     fn of(y: &State) -> Self {
-        let (st, ct) = sin_cos(y[ix::TH]);
-        let (sp, cp) = sin_cos(y[ix::PHI]);
-        let (sps, cps) = sin_cos(y[ix::PSI]);
-        let (sb, cb) = sin_cos(y[ix::PHB]);
+        let (sin_pitch, cos_pitch) = sin_cos(y[ix::PITCH]);
+        let (sin_yaw, cos_yaw) = sin_cos(y[ix::YAW]);
+        let (sin_roll, cos_roll) = sin_cos(y[ix::ROLL]);
+        let (sin_bumper, cos_bumper) = sin_cos(y[ix::BUMPER_YAW]);
         Trig {
-            st,
-            ct,
-            sp,
-            cp,
-            sps,
-            cps,
-            sb,
-            cb,
+            sin_pitch,
+            cos_pitch,
+            sin_yaw,
+            cos_yaw,
+            sin_roll,
+            cos_roll,
+            sin_bumper,
+            cos_bumper,
         }
     }
 }
