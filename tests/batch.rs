@@ -8,7 +8,7 @@ mod common;
 use vdcs_crash::study::batch::{answer, serve};
 use vdcs_crash::study::run;
 use vdcs_crash::study::table::Row;
-use vdcs_crash::study::{Case, FmuSet, Scenario, Settings};
+use vdcs_crash::study::{Case, FmuSet, Job, RunSpec, Scenario, Settings};
 
 /// The value of `"key":` in a flat JSON answer.
 fn field(json: &str, key: &str) -> String {
@@ -38,13 +38,11 @@ fn solve_then_run(fmus: &mut FmuSet, head: &str, extra: &str) -> String {
 #[test]
 fn solve_and_run_answers_are_the_study_runs_bit_for_bit() {
     let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
-    let reference = run::run(
+    let reference = run::run(&RunSpec::new(
         &fmus,
-        Scenario::Offset,
-        Case::UnderPitch,
-        55.0,
+        Job::new(Scenario::Offset, Case::UnderPitch, 55.0),
         &Settings::default(),
-    )
+    ))
     .unwrap();
     let got = solve_then_run(
         &mut fmus,
@@ -66,7 +64,12 @@ fn solve_and_run_answers_are_the_study_runs_bit_for_bit() {
     let mut with = FmuSet::load(&common::project_fmus()).unwrap();
     with.set_overrides(vec![("plant.mu_o".into(), 0.6)])
         .unwrap();
-    let reference = run::run(&with, Scenario::Full, Case::Abs, 40.0, &Settings::default()).unwrap();
+    let reference = run::run(&RunSpec::new(
+        &with,
+        Job::new(Scenario::Full, Case::Abs, 40.0),
+        &Settings::default(),
+    ))
+    .unwrap();
     let got = solve_then_run(
         &mut fmus,
         "scenario=full case=abs speed_kmh=40",

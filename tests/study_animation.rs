@@ -6,7 +6,7 @@ mod common;
 
 use quick_xml::events::Event;
 use vdcs_crash::study::animation::{self, Geometry};
-use vdcs_crash::study::{run, Case, FmuSet, Scenario, Settings};
+use vdcs_crash::study::{run, Case, FmuSet, Job, RunSpec, Scenario, Settings};
 
 /// Every element and attribute parses; returns the `values` lists of the
 /// interpolated animations.
@@ -42,13 +42,11 @@ fn parse(svg: &str) -> Vec<usize> {
 #[test]
 fn the_offset_animation_is_drawn_where_the_plant_crushed_the_rails() {
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
-    let r = run::run(
+    let r = run::run(&RunSpec::new(
         &fmus,
-        Scenario::Offset,
-        Case::FreeRolling,
-        40.0,
+        Job::new(Scenario::Offset, Case::FreeRolling, 40.0),
         &Settings::default(),
-    )
+    ))
     .unwrap();
     let g = Geometry::of_run(&fmus, &r).unwrap();
     assert!(g.offset && g.side == 1.0);
@@ -100,7 +98,12 @@ fn a_parameter_override_changes_the_drawing() {
         end: vdcs_crash::study::End::At(1.6),
         ..Settings::default()
     };
-    let r = run::run(&fmus, Scenario::Full, Case::FreeRolling, 25.0, &settings).unwrap();
+    let r = run::run(&RunSpec::new(
+        &fmus,
+        Job::new(Scenario::Full, Case::FreeRolling, 25.0),
+        &settings,
+    ))
+    .unwrap();
     let g = Geometry::of_run(&fmus, &r).unwrap();
     assert_eq!((g.lf, g.la, g.lr), (1.4, 1.0, 1.58));
     let svg = animation::svg(&r, &g).unwrap();

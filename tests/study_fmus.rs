@@ -6,7 +6,9 @@ mod common;
 use vdcs_crash::master::{Fmu, Mapping};
 use vdcs_crash::study::paper::Metric;
 use vdcs_crash::study::run::{self, SPEED_REQUIRED, T_IMPACT};
-use vdcs_crash::study::{checks, Case, End, FmuSet, Replacement, Role, Scenario, Settings};
+use vdcs_crash::study::{
+    checks, Case, End, FmuSet, Job, OverrideError, Replacement, Role, RunSpec, Scenario, Settings,
+};
 
 fn settings(end: End) -> Settings {
     Settings {
@@ -18,13 +20,11 @@ fn settings(end: End) -> Settings {
 #[test]
 fn free_rolling_full_frontal_meets_the_barrier_at_the_nominal_speed_and_comes_to_rest() {
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
-    let r = run::run(
+    let r = run::run(&RunSpec::new(
         &fmus,
-        Scenario::Full,
-        Case::FreeRolling,
-        40.0,
+        Job::new(Scenario::Full, Case::FreeRolling, 40.0),
         &Settings::default(),
-    )
+    ))
     .unwrap();
     assert!(
         (r.impact_time - T_IMPACT).abs() < 1e-6,
@@ -64,8 +64,18 @@ fn free_rolling_full_frontal_meets_the_barrier_at_the_nominal_speed_and_comes_to
 fn abs_braking_needs_a_higher_initial_speed_for_the_same_impact_speed() {
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let s = settings(End::At(T_IMPACT + 0.2));
-    let free = run::solve_case(&fmus, Scenario::Full, Case::FreeRolling, 55.0, &s).unwrap();
-    let abs = run::solve_case(&fmus, Scenario::Full, Case::Abs, 55.0, &s).unwrap();
+    let free = run::solve_case(&RunSpec::new(
+        &fmus,
+        Job::new(Scenario::Full, Case::FreeRolling, 55.0),
+        &s,
+    ))
+    .unwrap();
+    let abs = run::solve_case(&RunSpec::new(
+        &fmus,
+        Job::new(Scenario::Full, Case::Abs, 55.0),
+        &s,
+    ))
+    .unwrap();
     assert!(
         (free.v0 - 55.0 / 3.6).abs() < 1e-3,
         "no rolling resistance: v0 = v"
@@ -115,7 +125,12 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
         ]
     );
     drop(sys);
-    let r = run::run(&fmus, Scenario::Full, Case::Abs, 55.0, &s).unwrap();
+    let r = run::run(&RunSpec::new(
+        &fmus,
+        Job::new(Scenario::Full, Case::Abs, 55.0),
+        &s,
+    ))
+    .unwrap();
     assert!((r.impact_speed - 55.0 / 3.6).abs() < SPEED_REQUIRED);
     // Its fixed torques (1500 / 600 N m per wheel) brake the car before the
     // impact: the solver needed a higher initial speed than free rolling.
@@ -184,7 +199,7 @@ const TABLE2_PITCH_ACC_KNOWN_OUTSIDE: &[(Case, f64)] = &[
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn the_study_through_the_fmus_meets_the_orderings_and_the_free_rolling_rows() {
-    use vdcs_crash::study::{table::Row, Job, SPEEDS_KMH};
+    use vdcs_crash::study::{table::Row, SPEEDS_KMH};
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let mut jobs = Vec::new();
     for scenario in Scenario::ALL {
@@ -269,10 +284,13 @@ fn parameter_overrides_reach_every_run() {
     let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let s = settings(End::At(T_IMPACT + 0.2));
     let dv = |fmus: &FmuSet| {
-        run::solve_case(fmus, Scenario::Full, Case::Abs, 55.0, &s)
-            .unwrap()
-            .v0
-            - 55.0 / 3.6
+        run::solve_case(&RunSpec::new(
+            fmus,
+            Job::new(Scenario::Full, Case::Abs, 55.0),
+            &s,
+        ))
+        .unwrap()
+        .v0 - 55.0 / 3.6
     };
     let full = dv(&fmus);
     fmus.set_overrides(vec![("plant.mu_o".to_string(), 0.5)])
@@ -287,12 +305,14 @@ fn parameter_overrides_reach_every_run() {
     assert!(p.iter().any(|(n, v)| n == "plant.mu_o" && *v == 0.5));
     fmus.set_overrides(vec![("abs.slip_high".to_string(), 0.25)])
         .unwrap();
-    assert!(fmus
-        .set_overrides(vec![("abs.nope".to_string(), 1.0)])
-        .is_err());
-    assert!(fmus
-        .set_overrides(vec![("wheel.mu".to_string(), 1.0)])
-        .is_err());
+    assert!(matches!(
+        fmus.set_overrides(vec![("abs.nope".to_string(), 1.0)]),
+        Err(OverrideError::UnknownVariable { variable, .. }) if variable == "nope"
+    ));
+    assert!(matches!(
+        fmus.set_overrides(vec![("wheel.mu".to_string(), 1.0)]),
+        Err(OverrideError::UnknownComponent { .. })
+    ));
     // what the study sets itself is refused before any run, with the option named
     for (name, option) in [
         ("plant.v0", "--speeds"),
@@ -303,8 +323,12 @@ fn parameter_overrides_reach_every_run() {
     ] {
         let err = fmus
             .set_overrides(vec![(name.to_string(), 30.0)])
-            .unwrap_err()
-            .to_string();
+            .unwrap_err();
+        assert!(
+            matches!(&err, OverrideError::SetByTheStudy { name: n, .. } if n == name),
+            "{err}"
+        );
+        let err = err.to_string();
         assert!(err.contains(name) && err.contains(option), "{err}");
     }
     let p = fmus.parameters(Scenario::Full, Case::FreeRolling, 55.0, 15.0, 22.0);
@@ -320,7 +344,6 @@ fn parameter_overrides_reach_every_run() {
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
-    use vdcs_crash::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let speeds = [50.0, 52.0, 54.0, 56.0, 58.0, 60.0];
     for scenario in Scenario::ALL {
@@ -434,7 +457,6 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
-    use vdcs_crash::study::Job;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let jobs = [
         (Scenario::Full, Case::UnderPitch, 70.0),

@@ -8,7 +8,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use vdcs_crash::master::{Fmu, Slave};
 use vdcs_crash::study::cases::{Case, Scenario};
-use vdcs_crash::study::run::{self, FmuSet, Settings};
+use vdcs_crash::study::run::{self, FmuSet, RunSpec, Settings};
+use vdcs_crash::study::Job;
 
 fn main() {
     if let Err(e) = real_main() {
@@ -96,11 +97,11 @@ fn scan(fmus: &FmuSet, a: &[String]) -> Result<(), String> {
     let to = num(3, 33.89)?;
     let n = num(4, 201.0)? as usize;
     let settings = Settings::default();
+    let spec = RunSpec::new(fmus, Job::new(Scenario::Full, case, kmh), &settings);
     println!("# v0_m_s,speed_at_1.5s_m_s");
     for i in 0..n {
         let v0 = from + (to - from) * i as f64 / (n.max(2) - 1) as f64;
-        let p = run::pre_impact(fmus, Scenario::Full, case, kmh, v0, &settings)
-            .map_err(|e| e.to_string())?;
+        let p = run::pre_impact(&spec, v0).map_err(|e| e.to_string())?;
         println!("{v0:.7},{:.9}", p.speed);
     }
     Ok(())
@@ -398,15 +399,14 @@ fn bench_coupled(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     let reps = if cfg.quick { 1 } else { 5 };
     for scenario in Scenario::ALL {
         let t0 = Instant::now();
-        let sol = run::solve_case(fmus, scenario, Case::UnderPitch, 70.0, &settings)
-            .map_err(|e| e.to_string())?;
+        let spec = RunSpec::new(fmus, Job::new(scenario, Case::UnderPitch, 70.0), &settings);
+        let sol = run::solve_case(&spec).map_err(|e| e.to_string())?;
         let solve = t0.elapsed();
         let mut best = Duration::MAX;
         let mut simulated = 0.0;
         for _ in 0..reps {
             let t0 = Instant::now();
-            let r = run::crash_run(fmus, scenario, Case::UnderPitch, 70.0, sol, &settings)
-                .map_err(|e| e.to_string())?;
+            let r = run::crash_run(&spec, sol).map_err(|e| e.to_string())?;
             best = best.min(t0.elapsed());
             simulated = r.end_time;
         }

@@ -22,9 +22,11 @@
 //! round-trips, so the sweep's table holds the very bits computed here.
 
 use super::cases::{Case, Scenario};
-use super::run::{self, End, FmuSet, RestRule, Settings};
+use super::error::RunError;
+use super::run::{self, End, FmuSet, RestRule, RunSpec, Settings};
 use super::solve::Solution;
 use super::table::{Row, STUDY_COLUMNS};
+use super::Job;
 use crate::master::FirstInputs;
 use std::io::{BufRead, Write};
 
@@ -217,25 +219,24 @@ pub fn answer(fmus: &mut FmuSet, line: &str) -> String {
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| execute(fmus, &r)));
     match result {
         Ok(Ok(json)) => json,
-        Ok(Err(e)) => error_json(&e),
+        Ok(Err(e)) => error_json(&e.to_string()),
         Err(_) => error_json("the engine panicked on this request"),
     }
 }
 
-fn execute(fmus: &FmuSet, r: &Request) -> Result<String, String> {
-    let e = |e: crate::master::Error| e.to_string();
-    let (scenario, case, speed, settings) = (r.scenario, r.case, r.speed_kmh, &r.settings);
+fn execute(fmus: &FmuSet, r: &Request) -> Result<String, RunError> {
+    let spec = RunSpec::new(fmus, Job::new(r.scenario, r.case, r.speed_kmh), &r.settings);
     if r.op == Op::Solve {
-        let s = run::solve_case(fmus, scenario, case, speed, settings).map_err(e)?;
+        let s = run::solve_case(&spec)?;
         return Ok(solution_json(&s).end());
     }
     let run = match r.given {
         Some(s) => {
-            let run = run::crash_run(fmus, scenario, case, speed, s, settings).map_err(e)?;
-            run::check_impact(&run).map_err(e)?;
+            let run = run::crash_run(&spec, s)?;
+            run::check_impact(&run)?;
             run
         }
-        None => run::run(fmus, scenario, case, speed, settings).map_err(e)?,
+        None => run::run(&spec)?,
     };
     let row = Row::from_run(&run);
     let mut json = solution_json(&run.solution);

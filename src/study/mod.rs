@@ -8,6 +8,7 @@ pub mod animation;
 pub mod batch;
 pub mod cases;
 pub mod checks;
+pub mod error;
 pub mod figures;
 pub mod html;
 pub mod paper;
@@ -20,7 +21,8 @@ pub mod ssp;
 pub mod table;
 
 pub use cases::{Case, Scenario};
-pub use run::{End, FmuSet, Replacement, RestRule, Role, RunResult, Settings};
+pub use error::{OverrideError, RunError};
+pub use run::{End, FmuSet, Replacement, RestRule, Role, RunResult, RunSpec, Settings};
 
 use crate::master::Error;
 use std::path::{Path, PathBuf};
@@ -51,6 +53,30 @@ pub struct Job {
     pub speed_kmh: f64,
 }
 
+impl Job {
+    pub fn new(scenario: Scenario, case: Case, speed_kmh: f64) -> Job {
+        Job {
+            scenario,
+            case,
+            speed_kmh,
+        }
+    }
+}
+
+/// As the progress lines, the report and the errors name a run:
+/// `full abs 70 km/h`.
+impl std::fmt::Display for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} {} {} km/h",
+            self.scenario.name(),
+            self.case.name(),
+            self.speed_kmh
+        )
+    }
+}
+
 impl StudyConfig {
     pub fn jobs(&self) -> Vec<Job> {
         let mut v = Vec::new();
@@ -72,7 +98,7 @@ impl StudyConfig {
 pub struct StudyOutput {
     pub runs: Vec<RunResult>,
     /// Runs that failed; the outputs are written for the others.
-    pub failures: Vec<(Job, Error)>,
+    pub failures: Vec<(Job, RunError)>,
     pub files: Vec<PathBuf>,
     pub wall_time_s: f64,
 }
@@ -85,7 +111,7 @@ pub fn run_jobs(
     settings: &Settings,
     threads: usize,
     progress: &(dyn Fn(&str) + Sync),
-) -> Vec<Result<RunResult, Error>> {
+) -> Vec<Result<RunResult, RunError>> {
     let threads = if fmus.allows_parallel_instances() {
         threads.max(1)
     } else {
@@ -115,7 +141,7 @@ pub fn run_jobs(
     };
     let finish = |i: usize| state.lock().expect("a worker panicked")[i] = 2;
     let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<RunResult, Error>>>> =
+    let results: Mutex<Vec<Option<Result<RunResult, RunError>>>> =
         Mutex::new(jobs.iter().map(|_| None).collect());
     let start = Instant::now();
     std::thread::scope(|scope| {
@@ -132,7 +158,7 @@ pub fn run_jobs(
                     .iter()
                     .find(|(c, v, _)| *c == job.case && *v == job.speed_kmh)
                     .map(|(_, _, v0)| *v0);
-                let r = run::run_with_hint(fmus, job.scenario, job.case, job.speed_kmh, settings, hint);
+                let r = run::run_with_hint(&RunSpec::new(fmus, *job, settings), hint);
                 if let Ok(r) = &r {
                     solved
                         .lock()
@@ -140,7 +166,7 @@ pub fn run_jobs(
                         .push((job.case, job.speed_kmh, r.solution.v0));
                 }
                 let n = done.fetch_add(1, Ordering::SeqCst) + 1;
-                let what = format!("{} {} {} km/h", job.scenario.name(), job.case.name(), job.speed_kmh);
+                let what = job.to_string();
                 match &r {
                     Ok(r) => progress(&format!(
                         "[{n:>2}/{}] {what:<28} v0 = {:7.3} m/s, d0 = {:7.3} m, impact {:.4} s at {:.4} m/s, end {:.3} s{} ({:.2} s, total {:.1} s)",
@@ -255,17 +281,7 @@ pub fn run_study(
         }
     }
     let wall_time_s = start.elapsed().as_secs_f64();
-    let failed: Vec<String> = failures
-        .iter()
-        .map(|(j, e)| {
-            format!(
-                "{} {} {} km/h: {e}",
-                j.scenario.name(),
-                j.case.name(),
-                j.speed_kmh
-            )
-        })
-        .collect();
+    let failed: Vec<String> = failures.iter().map(|(j, e)| format!("{j}: {e}")).collect();
     let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
     report.push('\n');
     report.push_str(&provenance.markdown());

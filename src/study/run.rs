@@ -2,9 +2,11 @@
 //! FMUs, the pre-impact solve, the crash run and its stop rule.
 
 use super::cases::{Case, Scenario};
+use super::error::{OverrideError, RunError};
 use super::signals as sig;
 use super::solve::{self, PreImpact, Solution};
-use crate::master::{Error, FirstInputs, Fmu, Mapping, Slave, System};
+use super::Job;
+use crate::master::{Error, FirstInputs, Fmu, Mapping, ScalarVariable, Slave, System, VarKind};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -130,33 +132,28 @@ impl FmuSet {
 
     /// Set `overrides` after checking that each names a parameter or
     /// variable of one of our three FMUs (component.variable).
-    pub fn set_overrides(&mut self, overrides: Vec<(String, f64)>) -> Result<(), Error> {
+    pub fn set_overrides(&mut self, overrides: Vec<(String, f64)>) -> Result<(), OverrideError> {
         for (name, _) in &overrides {
             let (component, variable) = name.split_once('.').unwrap_or((name, ""));
             let fmu = match component {
                 sig::PLANT => &self.plant,
                 sig::ABS => &self.abs,
                 sig::SUSPENSION => &self.suspension,
-                _ => {
-                    return Err(Error::new(format!(
-                        "{name}: components are {}, {}, {}",
-                        sig::PLANT,
-                        sig::ABS,
-                        sig::SUSPENSION
-                    )))
-                }
+                _ => return Err(OverrideError::UnknownComponent { name: name.clone() }),
             };
             if fmu.info.variable(variable).is_none() {
-                return Err(Error::new(format!(
-                    "{name}: {} has no variable {variable:?}",
-                    fmu.info.model_name
-                )));
+                return Err(OverrideError::UnknownVariable {
+                    name: name.clone(),
+                    model: fmu.info.model_name.clone(),
+                    variable: variable.to_string(),
+                });
             }
             if let Some(option) = set_by_the_study(component, variable) {
-                return Err(Error::new(format!(
-                    "{name}: the study sets {variable} itself on every run ({option}); \
-                     an override would break what it solves for"
-                )));
+                return Err(OverrideError::SetByTheStudy {
+                    name: name.clone(),
+                    variable: variable.to_string(),
+                    option,
+                });
             }
         }
         self.overrides = overrides;
@@ -292,21 +289,47 @@ pub fn steps_to(t: f64, h: f64) -> u64 {
     (t / h).round() as u64
 }
 
+/// One run of the study and what it runs on: the FMUs, the case
+/// (scenario, VDCS case, nominal impact speed) and the master's settings.
+/// Every step of a run (the initial-speed solve, the barrier placement, the
+/// crash run) takes it, so they cannot disagree on any of them.
+#[derive(Clone, Copy)]
+pub struct RunSpec<'a> {
+    pub fmus: &'a FmuSet,
+    pub job: Job,
+    pub settings: &'a Settings,
+}
+
+impl<'a> RunSpec<'a> {
+    pub fn new(fmus: &'a FmuSet, job: Job, settings: &'a Settings) -> Self {
+        RunSpec {
+            fmus,
+            job,
+            settings,
+        }
+    }
+
+    /// The case's system built, with initial conditions `v0` and `d0`,
+    /// and initialized at t = 0.
+    fn start(&self, v0: f64, d0: f64) -> Result<System, Error> {
+        let Job {
+            scenario,
+            case,
+            speed_kmh,
+        } = self.job;
+        let mut sys = self.fmus.build(scenario, case, speed_kmh, v0, d0)?;
+        sys.set_first_inputs(self.settings.first_inputs);
+        sys.initialize(0.0, None)?;
+        Ok(sys)
+    }
+}
+
 /// Co-simulate the case up to the nominal impact time with the barrier far
 /// away: speed and travelled distance then, for the solver.
-pub fn pre_impact(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    v0: f64,
-    settings: &Settings,
-) -> Result<PreImpact, Error> {
-    let mut sys = fmus.build(scenario, case, speed_kmh, v0, FAR_AWAY)?;
-    sys.set_first_inputs(settings.first_inputs);
-    let h = settings.step;
+pub fn pre_impact(spec: &RunSpec, v0: f64) -> Result<PreImpact, Error> {
+    let mut sys = spec.start(v0, FAR_AWAY)?;
+    let h = spec.settings.step;
     let n = steps_to(T_IMPACT, h);
-    sys.initialize(0.0, None)?;
     for k in 0..n {
         sys.step(k as f64 * h, h)?;
     }
@@ -320,21 +343,11 @@ pub fn pre_impact(
 /// Time of first contact with the barrier at `d0` (the plant's
 /// `impact_time`, located inside its steps), running no further than
 /// needed.
-pub fn first_contact(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    v0: f64,
-    d0: f64,
-    settings: &Settings,
-) -> Result<f64, Error> {
-    let mut sys = fmus.build(scenario, case, speed_kmh, v0, d0)?;
-    sys.set_first_inputs(settings.first_inputs);
-    let h = settings.step;
-    sys.initialize(0.0, None)?;
+pub fn first_contact(spec: &RunSpec, v0: f64, d0: f64) -> Result<f64, RunError> {
+    let mut sys = spec.start(v0, d0)?;
+    let h = spec.settings.step;
     let limit = steps_to(2.0 * T_IMPACT, h);
-    let var = fmus.plant.variable(sig::IMPACT_TIME)?.clone();
+    let var = spec.fmus.plant.variable(sig::IMPACT_TIME)?.clone();
     for k in 0..limit {
         sys.step(k as f64 * h, h)?;
         let t = sys.slave(sig::PLANT)?.get_as_f64(&var)?;
@@ -343,10 +356,11 @@ pub fn first_contact(
             return Ok(t);
         }
     }
-    Err(Error::new(format!(
-        "no contact within {} s with d0 = {d0} m",
-        2.0 * T_IMPACT
-    )))
+    Err(RunError::NoContact {
+        job: spec.job,
+        within: 2.0 * T_IMPACT,
+        d0,
+    })
 }
 
 /// Initial speed and barrier distance of a run: the speed at T_IMPACT is
@@ -355,14 +369,8 @@ pub fn first_contact(
 /// travelled distance alone is not enough: a pitched body reaches the
 /// barrier with its upper (nose down) or lower (nose up) rail a few mm
 /// before its centre line does.
-pub fn solve_case(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    settings: &Settings,
-) -> Result<Solution, Error> {
-    solve_case_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+pub fn solve_case(spec: &RunSpec) -> Result<Solution, RunError> {
+    solve_case_with_hint(spec, None)
 }
 
 /// `solve_case`, trying `hint` first: the initial speed solved for the same
@@ -370,18 +378,10 @@ pub fn solve_case(
 /// plays no part, so one pre-impact run at the hint normally shows it
 /// meets the tolerance; if not, the solver starts from scratch as without
 /// a hint (the hint's run is counted, nothing else of it is used).
-pub fn solve_case_with_hint(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    settings: &Settings,
-    hint: Option<f64>,
-) -> Result<Solution, Error> {
-    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
-    let (s, ()) = place_barrier(s, &what, |s, _| {
-        let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+pub fn solve_case_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solution, RunError> {
+    let s = solve_speed_with_hint(spec, hint)?;
+    let (s, ()) = place_barrier(s, spec.job, |s, _| {
+        let t = first_contact(spec, s.v0, s.d0)?;
         Ok((t, ()))
     })?;
     Ok(s)
@@ -393,9 +393,9 @@ pub fn solve_case_with_hint(
 /// back with the solution that met the tolerance.
 fn place_barrier<T>(
     mut s: Solution,
-    what: &dyn Fn() -> String,
-    mut contact: impl FnMut(&Solution, usize) -> Result<(f64, T), Error>,
-) -> Result<(Solution, T), Error> {
+    job: Job,
+    mut contact: impl FnMut(&Solution, usize) -> Result<(f64, T), RunError>,
+) -> Result<(Solution, T), RunError> {
     for i in 0..CONTACT_ITERATIONS {
         let (t, produced) = contact(&s, i)?;
         let late = t - T_IMPACT;
@@ -405,27 +405,16 @@ fn place_barrier<T>(
         s.d0 -= s.speed * late;
         s.evaluations += 1;
     }
-    Err(Error::new(format!(
-        "{}: first contact not placed at {T_IMPACT} s in {CONTACT_ITERATIONS} iterations",
-        what()
-    )))
+    Err(RunError::ContactNotPlaced { job })
 }
 
 /// The initial-speed part of `solve_case_with_hint` (d0 = travelled distance).
-pub fn solve_speed_with_hint(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    settings: &Settings,
-    hint: Option<f64>,
-) -> Result<Solution, Error> {
-    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let v_nominal = speed_kmh / 3.6;
+pub fn solve_speed_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solution, RunError> {
+    let v_nominal = spec.job.speed_kmh / 3.6;
     let mut hinted = None;
     let mut spent = 0;
     if let Some(v0) = hint {
-        let p = pre_impact(fmus, scenario, case, speed_kmh, v0, settings)?;
+        let p = pre_impact(spec, v0)?;
         spent = 1;
         if (p.speed - v_nominal).abs() < SPEED_TOLERANCE {
             hinted = Some(Solution {
@@ -441,9 +430,12 @@ pub fn solve_speed_with_hint(
         None => {
             let mut s =
                 solve::solve_initial_speed(v_nominal, SPEED_TOLERANCE, SPEED_USABLE, |v0| {
-                    pre_impact(fmus, scenario, case, speed_kmh, v0, settings)
+                    pre_impact(spec, v0)
                 })
-                .map_err(|e| Error::new(format!("{}: {e}", what())))?;
+                .map_err(|source| RunError::InitialSpeed {
+                    job: spec.job,
+                    source,
+                })?;
             s.evaluations += spent;
             s
         }
@@ -508,110 +500,198 @@ pub struct RunResult {
     pub history: History,
 }
 
-/// The crash run: from the trigger until the car is at rest.
-pub fn crash_run(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    solution: Solution,
-    settings: &Settings,
-) -> Result<RunResult, Error> {
-    let mut sys = fmus.build(scenario, case, speed_kmh, solution.v0, solution.d0)?;
-    sys.set_first_inputs(settings.first_inputs);
-    let h = settings.step;
-    sys.initialize(0.0, None)?;
-
-    let plant_fmu = fmus.plant.clone();
-    let var = |n: &str| plant_fmu.variable(n).cloned();
-    let present = |list: &'static [(&'static str, &'static str, f64)]| {
-        list.iter()
-            .filter_map(|(col, name, f)| {
-                plant_fmu.info.variable(name).map(|v| (*col, v.clone(), *f))
-            })
-            .collect::<Vec<_>>()
-    };
-    let drawn = present(sig::DRAWN);
-    let mut recorded: Vec<(&str, crate::master::ScalarVariable, f64)> = present(sig::HISTORY);
-    let mut history = History {
-        columns: vec!["time_s".to_string()],
-        rows: Vec::new(),
-        in_memory_only: drawn.len(),
-    };
-    recorded.extend(drawn);
-    history
-        .columns
-        .extend(recorded.iter().map(|(c, _, _)| c.to_string()));
-    // One fmi2GetReal per step for the Real columns (the rest one by one):
-    // the history costs the plant 2 calls per step instead of 12.
-    let real_cols: Vec<usize> = (0..recorded.len())
-        .filter(|&i| recorded[i].1.kind == crate::master::VarKind::Real)
-        .collect();
-    let real_vrs: Vec<u32> = real_cols
-        .iter()
-        .map(|&i| recorded[i].1.value_reference)
-        .collect();
-    let mut real_values = vec![0.0; real_vrs.len()];
-    let mut record = |sys: &System, t: f64, history: &mut History| -> Result<(), Error> {
-        let plant = sys.slave(sig::PLANT)?;
-        plant.get_real(&real_vrs, &mut real_values)?;
-        let mut row = vec![0.0; recorded.len() + 1];
-        row[0] = t;
-        for (&i, &x) in real_cols.iter().zip(&real_values) {
-            row[i + 1] = x * recorded[i].2;
+impl RunResult {
+    /// The run it is the result of.
+    pub fn job(&self) -> Job {
+        Job {
+            scenario: self.scenario,
+            case: self.case,
+            speed_kmh: self.speed_kmh,
         }
-        for (i, (_, v, f)) in recorded.iter().enumerate() {
-            if v.kind != crate::master::VarKind::Real {
+    }
+}
+
+/// Records the time history of a crash run: the plant's `signals::HISTORY`
+/// columns, then its `signals::DRAWN` ones (kept in memory only), at each
+/// communication point.
+struct Recorder {
+    /// (column, variable, scale factor) of each recorded plant variable.
+    recorded: Vec<(&'static str, ScalarVariable, f64)>,
+    /// One fmi2GetReal per step for the Real columns (the rest one by
+    /// one): the history costs the plant 2 calls per step instead of 12.
+    real_cols: Vec<usize>,
+    real_vrs: Vec<u32>,
+    real_values: Vec<f64>,
+    history: History,
+}
+
+impl Recorder {
+    /// The columns the plant has (a user's plant may lack some).
+    fn new(plant: &Fmu) -> Recorder {
+        let present = |list: &'static [(&'static str, &'static str, f64)]| {
+            list.iter()
+                .filter_map(|(col, name, f)| {
+                    plant.info.variable(name).map(|v| (*col, v.clone(), *f))
+                })
+                .collect::<Vec<_>>()
+        };
+        let drawn = present(sig::DRAWN);
+        let mut recorded = present(sig::HISTORY);
+        let mut history = History {
+            columns: vec!["time_s".to_string()],
+            rows: Vec::new(),
+            in_memory_only: drawn.len(),
+        };
+        recorded.extend(drawn);
+        history
+            .columns
+            .extend(recorded.iter().map(|(c, _, _)| c.to_string()));
+        let real_cols: Vec<usize> = (0..recorded.len())
+            .filter(|&i| recorded[i].1.kind == VarKind::Real)
+            .collect();
+        let real_vrs: Vec<u32> = real_cols
+            .iter()
+            .map(|&i| recorded[i].1.value_reference)
+            .collect();
+        Recorder {
+            recorded,
+            real_cols,
+            real_values: vec![0.0; real_vrs.len()],
+            real_vrs,
+            history,
+        }
+    }
+
+    /// Append the row of time `t`.
+    fn record(&mut self, sys: &System, t: f64) -> Result<(), Error> {
+        let plant = sys.slave(sig::PLANT)?;
+        plant.get_real(&self.real_vrs, &mut self.real_values)?;
+        let mut row = vec![0.0; self.recorded.len() + 1];
+        row[0] = t;
+        for (&i, &x) in self.real_cols.iter().zip(&self.real_values) {
+            row[i + 1] = x * self.recorded[i].2;
+        }
+        for (i, (_, v, f)) in self.recorded.iter().enumerate() {
+            if v.kind != VarKind::Real {
                 row[i + 1] = plant.get_as_f64(v)? * f;
             }
         }
-        history.rows.push(row);
+        self.history.rows.push(row);
         Ok(())
-    };
+    }
+}
 
-    let (v_contact, v_pitch_rate, v_yaw_rate, v_decel, v_impact_time) = (
-        var(sig::CONTACT)?,
-        var(sig::PITCH_RATE)?,
-        var(sig::YAW_RATE)?,
-        var(sig::DECEL_G)?,
-        var(sig::IMPACT_TIME)?,
-    );
-    let rest_vrs = [
-        v_impact_time.value_reference,
-        v_pitch_rate.value_reference,
-        v_yaw_rate.value_reference,
-        v_decel.value_reference,
-    ];
-    let (n_max, rule) = match settings.end {
+/// Applies the `RestRule` at each communication point: counts the points
+/// in a row at which the car is still after the contact, and says when
+/// they span the rule's `hold`. With a fixed end (`rule` None) the car is
+/// never at rest.
+struct RestDetector {
+    rule: Option<RestRule>,
+    /// Value references of impact_time, pitch_rate, yaw_rate, decel_g.
+    vrs: [u32; 4],
+    contact: ScalarVariable,
+    hold_steps: u64,
+    quiet: u64,
+}
+
+impl RestDetector {
+    fn new(plant: &Fmu, rule: Option<RestRule>, h: f64) -> Result<RestDetector, Error> {
+        let var = |n: &str| plant.variable(n).cloned();
+        let (contact, pitch_rate, yaw_rate, decel, impact_time) = (
+            var(sig::CONTACT)?,
+            var(sig::PITCH_RATE)?,
+            var(sig::YAW_RATE)?,
+            var(sig::DECEL_G)?,
+            var(sig::IMPACT_TIME)?,
+        );
+        Ok(RestDetector {
+            rule,
+            vrs: [
+                impact_time.value_reference,
+                pitch_rate.value_reference,
+                yaw_rate.value_reference,
+                decel.value_reference,
+            ],
+            contact,
+            hold_steps: rule.map(|r| steps_to(r.hold, h)).unwrap_or(0),
+            quiet: 0,
+        })
+    }
+
+    /// Take the communication point just reached; true once the car has
+    /// been at rest for `hold`.
+    fn at_rest(&mut self, sys: &System) -> Result<bool, Error> {
+        let Some(r) = self.rule else {
+            return Ok(false);
+        };
+        let p = sys.slave(sig::PLANT)?;
+        let mut x = [0.0; 4];
+        p.get_real(&self.vrs, &mut x)?;
+        let [impact_time, pitch_rate, yaw_rate, decel] = x;
+        let after_contact = impact_time >= 0.0 && p.get_as_f64(&self.contact)? < 0.5;
+        let still = pitch_rate.abs() < r.rate_limit
+            && yaw_rate.abs() < r.rate_limit
+            && decel.abs() < r.decel_limit;
+        self.quiet = if after_contact && still {
+            self.quiet + 1
+        } else {
+            0
+        };
+        Ok(self.quiet >= self.hold_steps)
+    }
+}
+
+/// The rest rule of an end, if any, and the number of steps that ends the
+/// run at the latest.
+fn end_rule(end: End, h: f64) -> (u64, Option<RestRule>) {
+    match end {
         End::Rest(r) => (steps_to(r.t_max, h), Some(r)),
         End::At(t) => (steps_to(t, h), None),
-    };
-    let hold_steps = rule.map(|r| steps_to(r.hold, h)).unwrap_or(0);
-    record(&sys, 0.0, &mut history)?;
-    let mut quiet = 0u64;
+    }
+}
+
+/// The crash run: from the trigger until the car is at rest.
+pub fn crash_run(spec: &RunSpec, solution: Solution) -> Result<RunResult, RunError> {
+    let mut sys = spec.start(solution.v0, solution.d0)?;
+    let h = spec.settings.step;
+    let mut recorder = Recorder::new(&spec.fmus.plant);
+    let (n_max, rule) = end_rule(spec.settings.end, h);
+    let mut rest = RestDetector::new(&spec.fmus.plant, rule, h)?;
+    recorder.record(&sys, 0.0)?;
     let mut k = 0u64;
     let mut came_to_rest = false;
     while k < n_max {
         sys.step(k as f64 * h, h)?;
         k += 1;
-        let t = k as f64 * h;
-        record(&sys, t, &mut history)?;
-        if let Some(r) = rule {
-            let p = sys.slave(sig::PLANT)?;
-            let mut x = [0.0; 4];
-            p.get_real(&rest_vrs, &mut x)?;
-            let [impact_time, pitch_rate, yaw_rate, decel] = x;
-            let after_contact = impact_time >= 0.0 && p.get_as_f64(&v_contact)? < 0.5;
-            let still = pitch_rate.abs() < r.rate_limit
-                && yaw_rate.abs() < r.rate_limit
-                && decel.abs() < r.decel_limit;
-            quiet = if after_contact && still { quiet + 1 } else { 0 };
-            if quiet >= hold_steps {
-                came_to_rest = true;
-                break;
-            }
+        recorder.record(&sys, k as f64 * h)?;
+        if rest.at_rest(&sys)? {
+            came_to_rest = true;
+            break;
         }
     }
+    let (maxima, impact_time, impact_speed) = final_values(&sys)?;
+    sys.terminate()?;
+    let Job {
+        scenario,
+        case,
+        speed_kmh,
+    } = spec.job;
+    Ok(RunResult {
+        scenario,
+        case,
+        speed_kmh,
+        solution,
+        maxima,
+        impact_time,
+        impact_speed,
+        end_time: k as f64 * h,
+        came_to_rest,
+        history: recorder.history,
+    })
+}
+
+/// The plant's maxima, impact time and impact speed at the end of a run.
+fn final_values(sys: &System) -> Result<(Maxima, f64, f64), Error> {
     let p = sys.slave(sig::PLANT)?;
     let g = |n: &str| p.get_by_name(n);
     let maxima = Maxima {
@@ -623,67 +703,38 @@ pub fn crash_run(
         yaw_rate: g(sig::MAX_YAW_RATE)?,
         yaw_acc: g(sig::MAX_YAW_ACC)?,
     };
-    let impact_time = g(sig::IMPACT_TIME)?;
-    let impact_speed = g(sig::IMPACT_SPEED)?;
-    sys.terminate()?;
-    Ok(RunResult {
-        scenario,
-        case,
-        speed_kmh,
-        solution,
-        maxima,
-        impact_time,
-        impact_speed,
-        end_time: k as f64 * h,
-        came_to_rest,
-        history,
-    })
+    Ok((maxima, g(sig::IMPACT_TIME)?, g(sig::IMPACT_SPEED)?))
 }
 
 /// Solve and run one case at one nominal impact speed.
-pub fn run(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    settings: &Settings,
-) -> Result<RunResult, Error> {
-    run_with_hint(fmus, scenario, case, speed_kmh, settings, None)
+pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
+    run_with_hint(spec, None)
 }
 
 /// `run` with a hint for the initial speed (see `solve_case_with_hint`).
-pub fn run_with_hint(
-    fmus: &FmuSet,
-    scenario: Scenario,
-    case: Case,
-    speed_kmh: f64,
-    settings: &Settings,
-    hint: Option<f64>,
-) -> Result<RunResult, Error> {
+pub fn run_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<RunResult, RunError> {
     // As solve_case_with_hint, except that once the barrier distance has
     // been corrected the crash run itself checks the contact time: up to
     // the contact it is the same co-simulation as `first_contact`, so a
     // separate check run would only repeat it.
-    let what = || format!("{} {} {speed_kmh} km/h", scenario.name(), case.name());
-    let s = solve_speed_with_hint(fmus, scenario, case, speed_kmh, settings, hint)?;
-    let (s, run) = place_barrier(s, &what, |s, i| {
+    let s = solve_speed_with_hint(spec, hint)?;
+    let (s, run) = place_barrier(s, spec.job, |s, i| {
         if i == 0 {
-            let t = first_contact(fmus, scenario, case, speed_kmh, s.v0, s.d0, settings)?;
+            let t = first_contact(spec, s.v0, s.d0)?;
             return Ok((t, None));
         }
-        let r = crash_run(fmus, scenario, case, speed_kmh, *s, settings)?;
+        let r = crash_run(spec, *s)?;
         if r.impact_time < 0.0 {
-            return Err(Error::new(format!(
-                "{}: no contact with d0 = {} m",
-                what(),
-                s.d0
-            )));
+            return Err(RunError::NoContactInRun {
+                job: spec.job,
+                d0: s.d0,
+            });
         }
         Ok((r.impact_time, Some(r)))
     })?;
     let r = match run {
         Some(r) => r,
-        None => crash_run(fmus, scenario, case, speed_kmh, s, settings)?,
+        None => crash_run(spec, s)?,
     };
     check_impact(&r)?;
     Ok(r)
@@ -691,28 +742,23 @@ pub fn run_with_hint(
 
 /// The crash run itself must show the impact the solve aimed at: first
 /// contact at T_IMPACT and the nominal speed then, as the plant saw them.
-pub fn check_impact(r: &RunResult) -> Result<(), Error> {
-    let what = format!(
-        "{} {} {} km/h",
-        r.scenario.name(),
-        r.case.name(),
-        r.speed_kmh
-    );
+pub fn check_impact(r: &RunResult) -> Result<(), RunError> {
     let dv = r.impact_speed - r.speed_kmh / 3.6;
     if dv.is_nan() || dv.abs() >= SPEED_USABLE {
-        return Err(Error::new(format!(
-            "{what}: impact speed {} m/s is {dv:e} m/s off the nominal",
-            r.impact_speed
-        )));
+        return Err(RunError::ImpactSpeedOff {
+            job: r.job(),
+            impact_speed: r.impact_speed,
+            off: dv,
+        });
     }
     // The barrier is placed to CONTACT_TIME_TOLERANCE; allow for the
     // plant's event location.
     let dt = r.impact_time - T_IMPACT;
     if dt.is_nan() || dt.abs() >= 1e-6 {
-        return Err(Error::new(format!(
-            "{what}: first contact at {} s, not {T_IMPACT} s",
-            r.impact_time
-        )));
+        return Err(RunError::ContactTimeOff {
+            job: r.job(),
+            impact_time: r.impact_time,
+        });
     }
     Ok(())
 }
@@ -761,15 +807,27 @@ mod tests {
         // outside the requirement but usable: kept (the report lists it)
         assert!(check_impact(&result(1.5, 10.0011)).is_ok());
         assert!(check_impact(&result(1.5, 9.951)).is_ok());
-        let e = check_impact(&result(1.5, 10.0501)).unwrap_err().to_string();
-        assert!(e.contains("off the nominal"), "{e}");
-        assert!(check_impact(&result(1.4994, 10.0))
-            .unwrap_err()
-            .to_string()
-            .contains("first contact"));
+        let e = check_impact(&result(1.5, 10.0501)).unwrap_err();
+        assert!(
+            matches!(e, RunError::ImpactSpeedOff { impact_speed, .. } if impact_speed == 10.0501),
+            "{e}"
+        );
+        assert!(e.to_string().contains("off the nominal"), "{e}");
+        let e = check_impact(&result(1.4994, 10.0)).unwrap_err();
+        assert!(
+            matches!(e, RunError::ContactTimeOff { impact_time, .. } if impact_time == 1.4994),
+            "{e}"
+        );
+        assert!(e.to_string().contains("first contact"), "{e}");
         // No contact at all: the plant reports -1.
-        assert!(check_impact(&result(-1.0, -1.0)).is_err());
-        assert!(check_impact(&result(f64::NAN, 10.0)).is_err());
+        assert!(matches!(
+            check_impact(&result(-1.0, -1.0)),
+            Err(RunError::ImpactSpeedOff { .. })
+        ));
+        assert!(matches!(
+            check_impact(&result(f64::NAN, 10.0)),
+            Err(RunError::ContactTimeOff { .. })
+        ));
     }
 
     #[test]

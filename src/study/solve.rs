@@ -155,22 +155,14 @@ fn scan<E>(
     })
 }
 
-#[derive(Debug, Clone, PartialEq)]
+/// Why no initial speed was found: a pre-impact co-simulation failed, or
+/// none came within the acceptable error (the closest is reported).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError<E> {
+    #[error("pre-impact simulation: {0}")]
     Simulation(E),
+    #[error("initial speed not found (closest: v0 = {v0} m/s, speed error {residual} m/s)")]
     NoConvergence { v0: f64, residual: f64 },
-}
-
-impl<E: std::fmt::Display> std::fmt::Display for SolveError<E> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SolveError::Simulation(e) => write!(f, "pre-impact simulation: {e}"),
-            SolveError::NoConvergence { v0, residual } => write!(
-                f,
-                "initial speed not found (closest: v0 = {v0} m/s, speed error {residual} m/s)"
-            ),
-        }
-    }
 }
 
 #[cfg(test)]
