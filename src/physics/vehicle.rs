@@ -622,43 +622,61 @@ impl Vehicle {
     /// (the edge would pull) / catches the car; 20 the body backs off the
     /// barrier plane at the edge.
     pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
-        let p = &self.p;
-        let md = &self.mode;
         let tr = Trig::of(y);
         let e_rails: [(f64, f64); 4] =
             std::array::from_fn(|i| self.rail_kinematics_with(y, i, &tr));
-        for i in 0..4 {
-            let (d, dd) = e_rails[i];
-            let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
-            let r = &md.rails[i];
-            if self.rail_via_bumper[i] && md.bumper_off {
-                // nothing left in front of an outer rail
-                g[i] = -1.0;
-                g[4 + i] = -1.0;
-            } else if r.loading {
-                g[i] = if self.offset() {
-                    (-dd).max(FACING_COS - tr.cos_yaw)
-                } else {
-                    -dd
-                };
-                g[4 + i] = if r.elastic {
-                    // elastic re-loading line meets the plastic curve
-                    curve.k[0] * (d - r.reload_from) - curve.force(d)
-                } else if r.stage < curve.d.len() {
-                    d - curve.d[r.stage]
-                } else {
-                    -1.0
-                };
-            } else {
-                g[i] = d - r.reload_threshold(p.rail_reload_gap);
-                if self.offset() {
-                    g[i] = g[i].min(tr.cos_yaw - FACING_COS);
-                }
-                g[4 + i] = -1.0;
-            }
+        for (i, &(d, dd)) in e_rails.iter().enumerate() {
+            let (unload_reload, stage) = self.rail_switching(i, d, dd, &tr);
+            g[i] = unload_reload;
+            g[4 + i] = stage;
         }
+        self.corner_switching(y, &tr, g);
+        self.bumper_switching(y, g);
+        self.hold_switching(y, &tr, &e_rails, g);
+        self.edge_switching(y, &tr, g);
+    }
+
+    /// Switching functions i (unload / reload) and 4 + i (next stage) of
+    /// rail `i` at deformation `d` and rate `dd`.
+    fn rail_switching(&self, i: usize, d: f64, dd: f64, tr: &Trig) -> (f64, f64) {
+        let p = &self.p;
+        let md = &self.mode;
+        let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+        let r = &md.rails[i];
+        if self.rail_via_bumper[i] && md.bumper_off {
+            // nothing left in front of an outer rail
+            (-1.0, -1.0)
+        } else if r.loading {
+            let unload = if self.offset() {
+                (-dd).max(FACING_COS - tr.cos_yaw)
+            } else {
+                -dd
+            };
+            let stage = if r.elastic {
+                // elastic re-loading line meets the plastic curve
+                curve.k[0] * (d - r.reload_from) - curve.force(d)
+            } else if r.stage < curve.d.len() {
+                d - curve.d[r.stage]
+            } else {
+                -1.0
+            };
+            (unload, stage)
+        } else {
+            let mut reload = d - r.reload_threshold(p.rail_reload_gap);
+            if self.offset() {
+                reload = reload.min(tr.cos_yaw - FACING_COS);
+            }
+            (reload, -1.0)
+        }
+    }
+
+    /// Switching functions 8..12 (lift-off / touch-down), 14..18 (bump
+    /// stop) and 12..14 (the crush reaches a front wheel).
+    fn corner_switching(&self, y: &State, tr: &Trig, g: &mut [f64; N_SWITCH]) {
+        let p = &self.p;
+        let md = &self.mode;
         for k in 0..4 {
-            let Corner { defl: d, raw, .. } = self.corner(y, &tr, k);
+            let Corner { defl: d, raw, .. } = self.corner(y, tr, k);
             g[8 + k] = if md.airborne[k] { raw } else { -raw };
             g[14 + k] = if md.in_stop[k] {
                 p.susp_stop - d
@@ -673,19 +691,37 @@ impl Vehicle {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
             };
         }
-        // the part tears off at bumper_max_rot relative to the body (the
-        // outer side of the face turns forward by side * yaw)
+    }
+
+    /// Switching function 18: the part tears off at bumper_max_rot
+    /// relative to the body (the outer side of the face turns forward by
+    /// side * yaw).
+    fn bumper_switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
+        let p = &self.p;
+        let md = &self.mode;
         let side = p.offset_side as f64;
         g[18] = if self.offset() && md.contact_started && !md.bumper_off {
             y[ix::BUMPER_YAW] - side * y[ix::YAW] - p.bumper_max_rot
         } else {
             -1.0
         };
-        // the barrier edge's lateral hold is unilateral: its side face can
-        // only push the car towards the open side (side * R < 0). It lets go
-        // when it would have to pull (19) or once the body has backed off
-        // the barrier plane at the edge (20); it catches the car again when
-        // the body point at the edge starts moving into the side face.
+    }
+
+    /// Switching functions 19 and 20 of the barrier edge's lateral hold.
+    /// The hold is unilateral: its side face can only push the car towards
+    /// the open side (side * R < 0). It lets go when it would have to pull
+    /// (19) or once the body has backed off the barrier plane at the edge
+    /// (20); it catches the car again when the body point at the edge
+    /// starts moving into the side face.
+    fn hold_switching(
+        &self,
+        y: &State,
+        tr: &Trig,
+        e_rails: &[(f64, f64); 4],
+        g: &mut [f64; N_SWITCH],
+    ) {
+        let md = &self.mode;
+        let side = self.p.offset_side as f64;
         // penetration at the edge's line: the impacted rails' crush carried
         // over to the edge's lateral position (pitch included, as for the
         // contact itself)
@@ -703,7 +739,6 @@ impl Vehicle {
             g[19] = -1.0;
             g[20] = -1.0;
         }
-        self.edge_switching(y, &tr, g);
     }
 
     /// Switching functions 21 (edge path first load / unload) and 22 (its
@@ -773,41 +808,65 @@ impl Vehicle {
         fired: &[bool; N_SWITCH],
         log: &mut Vec<EventKind>,
     ) {
-        let p = self.p.clone();
         for i in 0..4 {
-            let (d, _) = self.rail_kinematics(y, i);
-            let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
-            let r = &mut self.mode.rails[i];
-            if fired[i] {
-                if r.loading {
-                    r.loading = false;
-                    r.dmax = r.dmax.max(d);
-                    log.push(EventKind::RailUnload(i));
-                } else {
-                    r.loading = true;
-                    r.stage = curve.stage_of(d.max(0.0));
-                    // first contact loads on the plastic curve; re-contact elastically
-                    r.elastic = r.dmax > 0.0;
-                    r.reload_from = d;
-                    if !self.mode.contact_started {
-                        self.mode.contact_started = true;
-                        log.push(EventKind::ContactStart);
-                    }
-                    log.push(EventKind::RailLoad(i));
-                }
-            } else if fired[4 + i] && r.loading && r.elastic {
-                r.elastic = false;
-                r.stage = curve.stage_of(d);
-                log.push(EventKind::Breakpoint(i));
-            } else if fired[4 + i] && r.loading {
-                r.stage = (r.stage + 1).min(curve.d.len());
-                r.dmax = r.dmax.max(d);
-                log.push(EventKind::Breakpoint(i));
-            }
-            if r.loading {
-                r.dmax = r.dmax.max(d);
-            }
+            self.apply_rail_events(y, i, fired, log);
         }
+        self.apply_corner_events(fired, log);
+        if fired[18] {
+            self.bumper_off(y);
+            log.push(EventKind::BumperTorn);
+        }
+        self.apply_edge_events(y, fired, log);
+        self.apply_hold_events(y, fired, log);
+    }
+
+    /// Mode change of rail `i` (events i and 4 + i).
+    fn apply_rail_events(
+        &mut self,
+        y: &State,
+        i: usize,
+        fired: &[bool; N_SWITCH],
+        log: &mut Vec<EventKind>,
+    ) {
+        let (d, _) = self.rail_kinematics(y, i);
+        let p = &self.p;
+        let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
+        let r = &mut self.mode.rails[i];
+        if fired[i] {
+            if r.loading {
+                r.loading = false;
+                r.dmax = r.dmax.max(d);
+                log.push(EventKind::RailUnload(i));
+            } else {
+                r.loading = true;
+                r.stage = curve.stage_of(d.max(0.0));
+                // first contact loads on the plastic curve; re-contact elastically
+                r.elastic = r.dmax > 0.0;
+                r.reload_from = d;
+                if !self.mode.contact_started {
+                    self.mode.contact_started = true;
+                    log.push(EventKind::ContactStart);
+                }
+                log.push(EventKind::RailLoad(i));
+            }
+        } else if fired[4 + i] && r.loading && r.elastic {
+            r.elastic = false;
+            r.stage = curve.stage_of(d);
+            log.push(EventKind::Breakpoint(i));
+        } else if fired[4 + i] && r.loading {
+            r.stage = (r.stage + 1).min(curve.d.len());
+            r.dmax = r.dmax.max(d);
+            log.push(EventKind::Breakpoint(i));
+        }
+        let r = &mut self.mode.rails[i];
+        if r.loading {
+            r.dmax = r.dmax.max(d);
+        }
+    }
+
+    /// Lift-off / touch-down (8..12), bump stops (14..18) and front wheels
+    /// reached by the crush (12..14).
+    fn apply_corner_events(&mut self, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
         for k in 0..4 {
             if fired[8 + k] {
                 self.mode.airborne[k] = !self.mode.airborne[k];
@@ -828,30 +887,37 @@ impl Vehicle {
                 log.push(EventKind::WheelReached(k));
             }
         }
-        if fired[18] {
-            self.bumper_off(y);
-            log.push(EventKind::BumperTorn);
+    }
+
+    /// The barrier edge's lateral hold (offset, after first contact) lets
+    /// go (events 19, 20) or catches the car (an impacted load path
+    /// pressing on the barrier, or event 19).
+    fn apply_hold_events(
+        &mut self,
+        y: &mut State,
+        fired: &[bool; N_SWITCH],
+        log: &mut Vec<EventKind>,
+    ) {
+        if !(self.offset() && self.mode.contact_started) {
+            return;
         }
-        self.apply_edge_events(y, fired, log);
-        if self.offset() && self.mode.contact_started {
-            let imp_loading = self.mode.edge.loading
-                || (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
-            if self.mode.pivot_engaged && (fired[19] || fired[20]) {
-                // the edge lets go: the body keeps its lateral speed. Once
-                // the body has backed off the plane at the edge, the bumper
-                // part, hinged there, stays behind; while the face is still
-                // on the barrier (the edge would only have to pull) it keeps
-                // bearing on the edge
-                y[ix::VY] = self.lateral_speed(y);
-                self.mode.pivot_engaged = false;
-                if fired[20] && !self.mode.bumper_off {
-                    self.bumper_off(y);
-                }
-                log.push(EventKind::PivotRelease);
-            } else if !self.mode.pivot_engaged && (imp_loading || fired[19]) {
-                self.engage_pivot(y);
-                log.push(EventKind::PivotEngage);
+        let imp_loading = self.mode.edge.loading
+            || (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
+        if self.mode.pivot_engaged && (fired[19] || fired[20]) {
+            // the edge lets go: the body keeps its lateral speed. Once
+            // the body has backed off the plane at the edge, the bumper
+            // part, hinged there, stays behind; while the face is still
+            // on the barrier (the edge would only have to pull) it keeps
+            // bearing on the edge
+            y[ix::VY] = self.lateral_speed(y);
+            self.mode.pivot_engaged = false;
+            if fired[20] && !self.mode.bumper_off {
+                self.bumper_off(y);
             }
+            log.push(EventKind::PivotRelease);
+        } else if !self.mode.pivot_engaged && (imp_loading || fired[19]) {
+            self.engage_pivot(y);
+            log.push(EventKind::PivotEngage);
         }
     }
 
