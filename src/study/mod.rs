@@ -103,6 +103,108 @@ pub struct StudyOutput {
     pub wall_time_s: f64,
 }
 
+/// Where a job is in `run_jobs`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum JobState {
+    Waiting,
+    Running,
+    Done,
+}
+
+/// The jobs the workers take one by one. A worker takes the first waiting
+/// job whose twin (same case and speed, other scenario) is not running:
+/// the twin's initial speed is then available as a hint, or the twin will
+/// take this one's.
+struct JobQueue<'a> {
+    jobs: &'a [Job],
+    state: Mutex<Vec<JobState>>,
+}
+
+impl<'a> JobQueue<'a> {
+    fn new(jobs: &'a [Job]) -> Self {
+        JobQueue {
+            jobs,
+            state: Mutex::new(vec![JobState::Waiting; jobs.len()]),
+        }
+    }
+
+    /// The index of the next job to run, marked running; None when all
+    /// have been taken.
+    fn take(&self) -> Option<usize> {
+        let jobs = self.jobs;
+        let mut st = self.state.lock().expect("a worker panicked");
+        let twin_running = |i: usize| {
+            jobs.iter().enumerate().any(|(k, o)| {
+                st[k] == JobState::Running
+                    && o.case == jobs[i].case
+                    && o.speed_kmh == jobs[i].speed_kmh
+            })
+        };
+        let waiting: Vec<usize> = (0..jobs.len())
+            .filter(|&i| st[i] == JobState::Waiting)
+            .collect();
+        let i = waiting
+            .iter()
+            .copied()
+            .find(|&i| !twin_running(i))
+            .or_else(|| waiting.first().copied())?;
+        st[i] = JobState::Running;
+        Some(i)
+    }
+
+    fn finish(&self, i: usize) {
+        self.state.lock().expect("a worker panicked")[i] = JobState::Done;
+    }
+}
+
+/// The initial speeds solved so far, as (case, speed, v0): a hint for the
+/// same case and speed in the other scenario (see `solve_case_with_hint`).
+#[derive(Default)]
+struct Hints(Mutex<Vec<(Case, f64, f64)>>);
+
+impl Hints {
+    fn get(&self, job: &Job) -> Option<f64> {
+        self.0
+            .lock()
+            .expect("a worker panicked")
+            .iter()
+            .find(|(c, v, _)| *c == job.case && *v == job.speed_kmh)
+            .map(|(_, _, v0)| *v0)
+    }
+
+    fn add(&self, job: &Job, v0: f64) {
+        self.0
+            .lock()
+            .expect("a worker panicked")
+            .push((job.case, job.speed_kmh, v0));
+    }
+}
+
+/// The progress line of the `n`th finished run of `total`, which took
+/// `took` seconds, `total_s` since the start.
+fn progress_line(
+    n: usize,
+    total: usize,
+    job: &Job,
+    r: &Result<RunResult, RunError>,
+    took: f64,
+    total_s: f64,
+) -> String {
+    let what = job.to_string();
+    match r {
+        Ok(r) => format!(
+            "[{n:>2}/{total}] {what:<28} v0 = {:7.3} m/s, d0 = {:7.3} m, impact {:.4} s at {:.4} m/s, end {:.3} s{} ({took:.2} s, total {total_s:.1} s)",
+            r.solution.v0,
+            r.solution.d0,
+            r.impact_time,
+            r.impact_speed,
+            r.end_time,
+            if r.came_to_rest { "" } else { " (time limit)" },
+        ),
+        Err(e) => format!("[{n:>2}/{total}] {what}: FAILED: {e}"),
+    }
+}
+
 /// Run every job on `threads` threads (runs are independent: each has its
 /// own instances), printing progress; results come back in job order.
 pub fn run_jobs(
@@ -117,29 +219,8 @@ pub fn run_jobs(
     } else {
         1
     };
-    let solved: Mutex<Vec<(Case, f64, f64)>> = Mutex::new(Vec::new());
-    // 0 waiting, 1 running, 2 done. A worker takes the first waiting job
-    // whose twin (same case and speed, other scenario) is not running: the
-    // twin's initial speed is then available as a hint, or the twin will
-    // take this one's.
-    let state: Mutex<Vec<u8>> = Mutex::new(vec![0; jobs.len()]);
-    let take = || -> Option<usize> {
-        let mut st = state.lock().expect("a worker panicked");
-        let twin_running = |i: usize| {
-            jobs.iter().enumerate().any(|(k, o)| {
-                st[k] == 1 && o.case == jobs[i].case && o.speed_kmh == jobs[i].speed_kmh
-            })
-        };
-        let waiting: Vec<usize> = (0..jobs.len()).filter(|&i| st[i] == 0).collect();
-        let i = waiting
-            .iter()
-            .copied()
-            .find(|&i| !twin_running(i))
-            .or_else(|| waiting.first().copied())?;
-        st[i] = 1;
-        Some(i)
-    };
-    let finish = |i: usize| state.lock().expect("a worker panicked")[i] = 2;
+    let queue = JobQueue::new(jobs);
+    let hints = Hints::default();
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<RunResult, RunError>>>> =
         Mutex::new(jobs.iter().map(|_| None).collect());
@@ -147,43 +228,24 @@ pub fn run_jobs(
     std::thread::scope(|scope| {
         for _ in 0..threads.min(jobs.len()) {
             scope.spawn(|| {
-                while let Some(i) = take() {
-                let job = &jobs[i];
-                let t0 = Instant::now();
-                // The initial speed another scenario found for this case
-                // and speed, if one has finished (see solve_case_with_hint).
-                let hint = solved
-                    .lock()
-                    .expect("a worker panicked")
-                    .iter()
-                    .find(|(c, v, _)| *c == job.case && *v == job.speed_kmh)
-                    .map(|(_, _, v0)| *v0);
-                let r = run::run_with_hint(&RunSpec::new(fmus, *job, settings), hint);
-                if let Ok(r) = &r {
-                    solved
-                        .lock()
-                        .expect("a worker panicked")
-                        .push((job.case, job.speed_kmh, r.solution.v0));
-                }
-                let n = done.fetch_add(1, Ordering::SeqCst) + 1;
-                let what = job.to_string();
-                match &r {
-                    Ok(r) => progress(&format!(
-                        "[{n:>2}/{}] {what:<28} v0 = {:7.3} m/s, d0 = {:7.3} m, impact {:.4} s at {:.4} m/s, end {:.3} s{} ({:.2} s, total {:.1} s)",
+                while let Some(i) = queue.take() {
+                    let job = &jobs[i];
+                    let t0 = Instant::now();
+                    let r = run::run_with_hint(&RunSpec::new(fmus, *job, settings), hints.get(job));
+                    if let Ok(r) = &r {
+                        hints.add(job, r.solution.v0);
+                    }
+                    let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+                    progress(&progress_line(
+                        n,
                         jobs.len(),
-                        r.solution.v0,
-                        r.solution.d0,
-                        r.impact_time,
-                        r.impact_speed,
-                        r.end_time,
-                        if r.came_to_rest { "" } else { " (time limit)" },
+                        job,
+                        &r,
                         t0.elapsed().as_secs_f64(),
-                        start.elapsed().as_secs_f64()
-                    )),
-                    Err(e) => progress(&format!("[{n:>2}/{}] {what}: FAILED: {e}", jobs.len())),
-                }
-                results.lock().expect("a worker panicked")[i] = Some(r);
-                finish(i);
+                        start.elapsed().as_secs_f64(),
+                    ));
+                    results.lock().expect("a worker panicked")[i] = Some(r);
+                    queue.finish(i);
                 }
             });
         }
@@ -203,11 +265,10 @@ pub fn run_study(
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<StudyOutput, Error> {
     let start = Instant::now();
-    let io = |p: &Path, e: std::io::Error| Error::new(format!("{}: {e}", p.display()));
     let provenance = provenance::Provenance::collect(fmus);
-    provenance::clear_outputs(&cfg.out).map_err(|e| io(&cfg.out, e))?;
+    provenance::clear_outputs(&cfg.out).map_err(|e| io_error(&cfg.out, e))?;
     let history_dir = cfg.out.join("histories");
-    std::fs::create_dir_all(&history_dir).map_err(|e| io(&history_dir, e))?;
+    std::fs::create_dir_all(&history_dir).map_err(|e| io_error(&history_dir, e))?;
     let jobs = cfg.jobs();
     let mut runs = Vec::new();
     let mut failures = Vec::new();
@@ -220,109 +281,134 @@ pub fn run_study(
             Err(e) => failures.push((*job, e)),
         }
     }
-    let mut files = Vec::new();
-    for r in &runs {
-        let p = history_dir.join(format!(
-            "{}_{}_{}kmh.csv",
-            r.scenario.name(),
-            r.case.name(),
-            r.speed_kmh
-        ));
-        r.history.write_csv(&p).map_err(|e| io(&p, e))?;
-        files.push(p);
-    }
+    let mut files = write_histories(&history_dir, &runs)?;
     let rows: Vec<table::Row> = runs.iter().map(table::Row::from_run).collect();
     let write = |name: &str, text: &str, files: &mut Vec<PathBuf>| -> Result<(), Error> {
         let p = cfg.out.join(name);
-        std::fs::write(&p, text).map_err(|e| io(&p, e))?;
+        std::fs::write(&p, text).map_err(|e| io_error(&p, e))?;
         files.push(p);
         Ok(())
     };
     write("study.csv", &table::study_csv(&rows), &mut files)?;
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
     write("provenance.csv", &provenance.csv(), &mut files)?;
-    let mut figure_files = Vec::new();
-    if cfg.figures {
-        let t0 = Instant::now();
-        figure_files =
-            figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)?;
-        progress(&format!(
-            "figures: {} files in {:.2} s",
-            figure_files.len(),
-            t0.elapsed().as_secs_f64()
-        ));
-        files.extend(figure_files.iter().cloned());
-    }
-    let mut animations = Vec::new();
-    if cfg.animations {
-        let t0 = Instant::now();
-        animations = animation::write_animations(&cfg.out.join("animations"), fmus, &runs)
-            .map_err(Error::new)?;
-        progress(&format!(
-            "animations: {} files in {:.2} s",
-            animations.len(),
-            t0.elapsed().as_secs_f64()
-        ));
-        files.extend(animations.iter().cloned());
-    }
+    let figure_files = timed(cfg.figures, "figures", progress, || {
+        figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)
+    })?;
+    files.extend(figure_files.iter().cloned());
+    let animations = timed(cfg.animations, "animations", progress, || {
+        animation::write_animations(&cfg.out.join("animations"), fmus, &runs).map_err(Error::new)
+    })?;
+    files.extend(animations.iter().cloned());
     if cfg.ssp {
         progress("SSP files ...");
-        for &case in &cfg.cases {
-            // Default parameters of the file: the full-frontal run at
-            // 70 km/h if the study made it, else the case's first run.
-            let pick = runs
-                .iter()
-                .find(|r| r.case == case && r.scenario == Scenario::Full && r.speed_kmh == 70.0)
-                .or_else(|| runs.iter().find(|r| r.case == case));
-            let Some(r) = pick else { continue };
-            let text = ssp::ssd(fmus, r, &cfg.settings)?;
-            let used: Vec<_> = fmus.components(case).into_iter().map(|(_, f)| f).collect();
-            files.push(ssp::write_ssp(&cfg.out.join("ssp"), case, &text, &used)?);
-        }
+        files.extend(write_ssps(fmus, cfg, &runs)?);
     }
     let wall_time_s = start.elapsed().as_secs_f64();
     let failed: Vec<String> = failures.iter().map(|(j, e)| format!("{j}: {e}")).collect();
     let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
-    report.push('\n');
-    report.push_str(&provenance.markdown());
     let foreign = provenance::foreign_files(&cfg.out);
-    if !foreign.is_empty() {
-        report.push_str(&format!(
-            "\nIn the output folder but not written by this run: {}\n",
-            foreign.join(", ")
-        ));
-    }
+    report.push_str(&provenance_section(&provenance, &foreign));
     write("report.md", &report, &mut files)?;
-    {
-        let relative = |v: &[PathBuf]| -> Vec<String> {
-            v.iter()
-                .filter_map(|p| p.strip_prefix(&cfg.out).ok())
-                .map(|p| p.to_string_lossy().replace('\\', "/"))
-                .collect()
-        };
-        let (figures, animations) = (relative(&figure_files), relative(&animations));
-        let page = html::Page {
-            rows: &rows,
-            runs: &runs,
-            failures: &failed,
-            figures: &figures,
-            animations: &animations,
-            step: cfg.settings.step,
-            wall_time_s,
-        };
-        write(
-            "index.html",
-            &html::page(
-                &page,
-                Some(&html::provenance_table(&provenance.rows(), &foreign)),
-            ),
-            &mut files,
-        )?;
-    }
+    let relative = |v: &[PathBuf]| -> Vec<String> {
+        v.iter()
+            .filter_map(|p| p.strip_prefix(&cfg.out).ok())
+            .map(|p| p.to_string_lossy().replace('\\', "/"))
+            .collect()
+    };
+    let (figures, animations) = (relative(&figure_files), relative(&animations));
+    let page = html::Page {
+        rows: &rows,
+        runs: &runs,
+        failures: &failed,
+        figures: &figures,
+        animations: &animations,
+        step: cfg.settings.step,
+        wall_time_s,
+    };
+    let provenance_table = html::provenance_table(&provenance.rows(), &foreign);
+    write(
+        "index.html",
+        &html::page(&page, Some(&provenance_table)),
+        &mut files,
+    )?;
     Ok(StudyOutput {
         runs,
         failures,
         files,
         wall_time_s,
     })
+}
+
+/// The end of report.md: where the FMUs and the outputs came from, and
+/// the files in the output folder that this run did not write.
+fn provenance_section(provenance: &provenance::Provenance, foreign: &[String]) -> String {
+    let mut text = String::from("\n");
+    text.push_str(&provenance.markdown());
+    if !foreign.is_empty() {
+        text.push_str(&format!(
+            "\nIn the output folder but not written by this run: {}\n",
+            foreign.join(", ")
+        ));
+    }
+    text
+}
+
+fn io_error(p: &Path, e: std::io::Error) -> Error {
+    Error::new(format!("{}: {e}", p.display()))
+}
+
+/// One time-history CSV per run, named after the run.
+fn write_histories(dir: &Path, runs: &[RunResult]) -> Result<Vec<PathBuf>, Error> {
+    let mut files = Vec::new();
+    for r in runs {
+        let p = dir.join(format!(
+            "{}_{}_{}kmh.csv",
+            r.scenario.name(),
+            r.case.name(),
+            r.speed_kmh
+        ));
+        r.history.write_csv(&p).map_err(|e| io_error(&p, e))?;
+        files.push(p);
+    }
+    Ok(files)
+}
+
+/// `write()` if `wanted` (else no files), with a progress line saying how
+/// many files it wrote and how long it took.
+fn timed(
+    wanted: bool,
+    what: &str,
+    progress: &(dyn Fn(&str) + Sync),
+    write: impl FnOnce() -> Result<Vec<PathBuf>, Error>,
+) -> Result<Vec<PathBuf>, Error> {
+    if !wanted {
+        return Ok(Vec::new());
+    }
+    let t0 = Instant::now();
+    let files = write()?;
+    progress(&format!(
+        "{what}: {} files in {:.2} s",
+        files.len(),
+        t0.elapsed().as_secs_f64()
+    ));
+    Ok(files)
+}
+
+/// One SSP file per case that has a run.
+fn write_ssps(fmus: &FmuSet, cfg: &StudyConfig, runs: &[RunResult]) -> Result<Vec<PathBuf>, Error> {
+    let mut files = Vec::new();
+    for &case in &cfg.cases {
+        // Default parameters of the file: the full-frontal run at
+        // 70 km/h if the study made it, else the case's first run.
+        let pick = runs
+            .iter()
+            .find(|r| r.case == case && r.scenario == Scenario::Full && r.speed_kmh == 70.0)
+            .or_else(|| runs.iter().find(|r| r.case == case));
+        let Some(r) = pick else { continue };
+        let text = ssp::ssd(fmus, r, &cfg.settings)?;
+        let used: Vec<_> = fmus.components(case).into_iter().map(|(_, f)| f).collect();
+        files.push(ssp::write_ssp(&cfg.out.join("ssp"), case, &text, &used)?);
+    }
+    Ok(files)
 }
