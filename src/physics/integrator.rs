@@ -157,6 +157,18 @@ fn crossed<const M: usize>(g0: &[f64; M], g1: &[f64; M]) -> [bool; M] {
     std::array::from_fn(|i| g0[i] < 0.0 && g1[i] >= 0.0)
 }
 
+/// Where `integrate` is: the time, and the derivative and switching
+/// functions of the state there (the state itself is the caller's `y`).
+struct Point<const N: usize, const M: usize> {
+    t: f64,
+    f: [f64; N],
+    g: [f64; M],
+}
+
+/// A trial step's end: state, derivative and switching functions at
+/// `t + dt`.
+type StepEnd<const N: usize, const M: usize> = ([f64; N], [f64; N], [f64; M]);
+
 /// Integrate from `t0` to `t1`. `h` is the step-size guess (updated).
 /// On failure returns the time reached (state valid there) and a reason.
 pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
@@ -168,29 +180,11 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
     opt: &Options,
     stats: &mut Stats,
 ) -> Result<(), (f64, String)> {
-    let mut t = t0;
-    let mut f0 = [0.0; N];
-    sys.deriv(t, y, &mut f0);
-    stats.evals += 1;
-    let mut g0 = [0.0; M];
-    sys.switching(t, y, &mut g0);
-    // an input that jumped at the communication point (e.g. an active
-    // suspension force) can leave a switching function already > 0: the
-    // mode no longer matches the state (a grounded wheel pulling on the
-    // ground, an airborne one inside it) and no crossing would ever be seen.
-    // Switch those modes now.
-    let pending: [bool; M] = std::array::from_fn(|i| g0[i] > 0.0);
-    if pending.iter().any(|&b| b) {
-        sys.apply_events(t, y, &pending);
-        stats.events += 1;
-        sys.deriv(t, y, &mut f0);
-        stats.evals += 1;
-        sys.observe_point(t, y, &f0);
-        sys.switching(t, y, &mut g0);
-    }
+    let mut at = start_point(sys, t0, y, stats);
     let mut steps = 0usize;
     let t_eps = 1e-12 * t1.abs().max(1.0);
-    while t1 - t > t_eps {
+    while t1 - at.t > t_eps {
+        let t = at.t;
         steps += 1;
         if steps > opt.max_steps {
             return Err((
@@ -205,75 +199,27 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
         if t + hh >= t1 - t_eps || t1 - (t + hh) < 0.01 * hh {
             hh = t1 - t;
         }
-        let (y1, f1, err) = dp_step(sys, t, y, &f0, hh, opt.rtol, stats);
+        let (y1, f1, err) = dp_step(sys, t, y, &at.f, hh, opt.rtol, stats);
         if err > 1.0 || !err.is_finite() {
-            stats.rejected += 1;
-            let fac = if err.is_finite() {
-                (0.9 * err.powf(-0.2)).max(0.1)
-            } else {
-                0.1
-            };
-            *h = hh * fac;
-            if *h < opt.h_min {
-                return Err((
-                    t,
-                    format!(
-                        "step size fell below {} s at t = {t} s (error norm {err})",
-                        opt.h_min
-                    ),
-                ));
-            }
+            rejected_step(t, hh, err, h, opt, stats)?;
             continue;
         }
         let mut g1 = [0.0; M];
         sys.switching(t + hh, &y1, &mut g1);
-        let fired = crossed(&g0, &g1);
-        if fired.iter().any(|&b| b) {
-            // bisection on the step length for the earliest crossing
-            let (mut lo, mut hi) = (0.0, hh);
-            let (mut yhi, mut fhi, mut ghi) = (y1, f1, g1);
-            while hi - lo > opt.event_tol {
-                let mid = 0.5 * (lo + hi);
-                let (ym, fm, em) = dp_step(sys, t, y, &f0, mid, opt.rtol, stats);
-                if !em.is_finite() {
-                    return Err((
-                        t,
-                        format!("non-finite state while locating an event at t = {t} s"),
-                    ));
-                }
-                let mut gm = [0.0; M];
-                sys.switching(t + mid, &ym, &mut gm);
-                if crossed(&g0, &gm).iter().any(|&b| b) {
-                    hi = mid;
-                    yhi = ym;
-                    fhi = fm;
-                    ghi = gm;
-                } else {
-                    lo = mid;
-                }
-            }
-            let fired = crossed(&g0, &ghi);
-            let te = t + hi;
-            sys.observe_step(t, y, &f0, te, &yhi, &fhi);
-            *y = yhi;
-            sys.observe_point(te, y, &fhi);
-            sys.apply_events(te, y, &fired);
-            stats.events += 1;
-            t = te;
-            sys.deriv(t, y, &mut f0);
-            stats.evals += 1;
-            sys.observe_point(t, y, &f0);
-            sys.switching(t, y, &mut g0);
-            stats.steps += 1;
+        if crossed(&at.g, &g1).iter().any(|&b| b) {
+            let (hi, end) = locate_event(sys, &at, y, hh, (y1, f1, g1), opt, stats)?;
+            at = cross_event(sys, &at, y, hi, end, stats);
             // restart with a modest step: the dynamics just changed
             *h = (*h).min(hh).max(opt.h_min * 10.0);
             continue;
         }
-        sys.observe_step(t, y, &f0, t + hh, &y1, &f1);
-        t += hh;
+        sys.observe_step(t, y, &at.f, t + hh, &y1, &f1);
+        at = Point {
+            t: t + hh,
+            f: f1,
+            g: g1,
+        };
         *y = y1;
-        f0 = f1;
-        g0 = g1;
         stats.steps += 1;
         let fac = if err > 0.0 {
             (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
@@ -282,12 +228,140 @@ pub fn integrate<S: Hybrid<N, M>, const N: usize, const M: usize>(
         };
         // a last step shortened to land on t1 says nothing about the step
         // size the dynamics allow: keep the previous guess then
-        let truncated = hh < *h * 0.999 && (t1 - t).abs() <= t_eps;
+        let truncated = hh < *h * 0.999 && (t1 - at.t).abs() <= t_eps;
         if !truncated {
             *h = hh * fac;
         }
     }
     Ok(())
+}
+
+/// Derivative and switching functions at the start of a communication
+/// step. An input that jumped at the communication point (e.g. an active
+/// suspension force) can leave a switching function already > 0: the mode
+/// no longer matches the state (a grounded wheel pulling on the ground, an
+/// airborne one inside it) and no crossing would ever be seen. Those modes
+/// are switched here.
+fn start_point<S: Hybrid<N, M>, const N: usize, const M: usize>(
+    sys: &mut S,
+    t: f64,
+    y: &mut [f64; N],
+    stats: &mut Stats,
+) -> Point<N, M> {
+    let mut f0 = [0.0; N];
+    sys.deriv(t, y, &mut f0);
+    stats.evals += 1;
+    let mut g0 = [0.0; M];
+    sys.switching(t, y, &mut g0);
+    let pending: [bool; M] = std::array::from_fn(|i| g0[i] > 0.0);
+    if pending.iter().any(|&b| b) {
+        sys.apply_events(t, y, &pending);
+        stats.events += 1;
+        sys.deriv(t, y, &mut f0);
+        stats.evals += 1;
+        sys.observe_point(t, y, &f0);
+        sys.switching(t, y, &mut g0);
+    }
+    Point { t, f: f0, g: g0 }
+}
+
+/// After a step of `hh` from `t` failed the error test (error norm
+/// `err`): the step size to retry with in `h`, or why integration cannot
+/// go on.
+fn rejected_step(
+    t: f64,
+    hh: f64,
+    err: f64,
+    h: &mut f64,
+    opt: &Options,
+    stats: &mut Stats,
+) -> Result<(), (f64, String)> {
+    stats.rejected += 1;
+    let fac = if err.is_finite() {
+        (0.9 * err.powf(-0.2)).max(0.1)
+    } else {
+        0.1
+    };
+    *h = hh * fac;
+    if *h < opt.h_min {
+        return Err((
+            t,
+            format!(
+                "step size fell below {} s at t = {t} s (error norm {err})",
+                opt.h_min
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Bisection on the step length for the earliest crossing of a step of
+/// `hh` from `at` whose end `end` has one: the step length just after the
+/// crossing (to `event_tol`) and the step's end there.
+fn locate_event<S: Hybrid<N, M>, const N: usize, const M: usize>(
+    sys: &S,
+    at: &Point<N, M>,
+    y: &[f64; N],
+    hh: f64,
+    end: StepEnd<N, M>,
+    opt: &Options,
+    stats: &mut Stats,
+) -> Result<(f64, StepEnd<N, M>), (f64, String)> {
+    let t = at.t;
+    let (mut lo, mut hi) = (0.0, hh);
+    let (mut yhi, mut fhi, mut ghi) = end;
+    while hi - lo > opt.event_tol {
+        let mid = 0.5 * (lo + hi);
+        let (ym, fm, em) = dp_step(sys, t, y, &at.f, mid, opt.rtol, stats);
+        if !em.is_finite() {
+            return Err((
+                t,
+                format!("non-finite state while locating an event at t = {t} s"),
+            ));
+        }
+        let mut gm = [0.0; M];
+        sys.switching(t + mid, &ym, &mut gm);
+        if crossed(&at.g, &gm).iter().any(|&b| b) {
+            hi = mid;
+            yhi = ym;
+            fhi = fm;
+            ghi = gm;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok((hi, (yhi, fhi, ghi)))
+}
+
+/// Step to the located event at `at.t + hi`, switch the modes of the
+/// functions that crossed there and start again from the new mode.
+fn cross_event<S: Hybrid<N, M>, const N: usize, const M: usize>(
+    sys: &mut S,
+    at: &Point<N, M>,
+    y: &mut [f64; N],
+    hi: f64,
+    (yhi, fhi, ghi): StepEnd<N, M>,
+    stats: &mut Stats,
+) -> Point<N, M> {
+    let t = at.t;
+    let fired = crossed(&at.g, &ghi);
+    let te = t + hi;
+    sys.observe_step(t, y, &at.f, te, &yhi, &fhi);
+    *y = yhi;
+    sys.observe_point(te, y, &fhi);
+    sys.apply_events(te, y, &fired);
+    stats.events += 1;
+    let (mut f0, mut g0) = (at.f, at.g);
+    sys.deriv(te, y, &mut f0);
+    stats.evals += 1;
+    sys.observe_point(te, y, &f0);
+    sys.switching(te, y, &mut g0);
+    stats.steps += 1;
+    Point {
+        t: te,
+        f: f0,
+        g: g0,
+    }
 }
 
 #[cfg(test)]
