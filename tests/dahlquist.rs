@@ -7,7 +7,7 @@
 mod common;
 
 use common::fmi::{load, unpack_all, Inst, Unpacked};
-use fmi2_export::dahlquist::{substeps, vr, IDENTIFIER};
+use fmi2_export::dahlquist::{self, substeps, IDENTIFIER};
 use fmi2_export::fmi2::types::*;
 
 fn dahlquist() -> &'static Unpacked {
@@ -16,6 +16,11 @@ fn dahlquist() -> &'static Unpacked {
         .iter()
         .find(|u| u.identifier == IDENTIFIER)
         .expect("Dahlquist is packed with the layer's examples")
+}
+
+/// The value reference of a Dahlquist variable, from the model's table.
+fn vr(name: &str) -> u32 {
+    dahlquist::vr(name).unwrap_or_else(|| panic!("Dahlquist has no variable {name}"))
 }
 
 fn real(i: &Inst, vr: u32) -> f64 {
@@ -37,8 +42,8 @@ fn simulate(k: f64, x0: f64, h: f64, steps: usize) -> Vec<f64> {
             "fmi2SetupExperiment",
             (api.setup_experiment)(i.c, FMI2_FALSE, 0.0, 0.0, FMI2_TRUE, stop),
         );
-        i.check("fmi2SetReal", (api.set_real)(i.c, &vr::K, 1, &k));
-        i.check("fmi2SetReal", (api.set_real)(i.c, &vr::X0, 1, &x0));
+        i.check("fmi2SetReal", (api.set_real)(i.c, &vr("k"), 1, &k));
+        i.check("fmi2SetReal", (api.set_real)(i.c, &vr("x0"), 1, &x0));
         i.check(
             "fmi2EnterInitializationMode",
             (api.enter_initialization_mode)(i.c),
@@ -48,14 +53,14 @@ fn simulate(k: f64, x0: f64, h: f64, steps: usize) -> Vec<f64> {
             (api.exit_initialization_mode)(i.c),
         );
     }
-    assert_eq!(real(&i, vr::X), x0);
+    assert_eq!(real(&i, vr("x")), x0);
     (0..steps)
         .map(|n| {
             let t = n as f64 * h;
             let s = unsafe { (api.do_step)(i.c, t, h, FMI2_TRUE) };
             assert_eq!(s, Status::Ok as i32, "fmi2DoStep at t = {t}");
-            let x = real(&i, vr::X);
-            assert_eq!(real(&i, vr::DER_X), -k * x);
+            let x = real(&i, vr("x"));
+            assert_eq!(real(&i, vr("der(x)")), -k * x);
             x
         })
         .collect()
@@ -94,7 +99,7 @@ fn a_rate_outside_the_range_is_refused_and_the_old_one_kept() {
     let api = unsafe { load(&u.so) };
     let i = Inst::new(api, u, "dahlquist-range");
     let k = 11.0;
-    let s = unsafe { (api.set_real)(i.c, &vr::K, 1, &k) };
+    let s = unsafe { (api.set_real)(i.c, &vr("k"), 1, &k) };
     assert_eq!(s, Status::Error as i32);
     assert!(
         i.sink.last_error().contains("max"),
@@ -107,5 +112,5 @@ fn a_rate_outside_the_range_is_refused_and_the_old_one_kept() {
         let enter = (api.enter_initialization_mode)(i.c);
         i.check("fmi2EnterInitializationMode", enter);
     }
-    assert_eq!(real(&i, vr::K), 1.0);
+    assert_eq!(real(&i, vr("k")), 1.0);
 }

@@ -1,7 +1,8 @@
 //! An example model unrelated to any project: the Dahlquist test equation
 //! `der(x) = -k x` of the Modelica Reference-FMUs, exported by
 //! examples/dahlquist.rs. It shows what a model written against this crate
-//! needs (a state struct, a table, three methods) and, having a closed-form
+//! needs (a state struct, a parameter struct, a table of rows, three
+//! methods) and, having a closed-form
 //! solution, checks the layer end to end against numbers derived by hand.
 //!
 //! As in the Reference-FMUs' Co-Simulation interface, the state is advanced
@@ -15,8 +16,8 @@
 //! calculated, not settable), `der(x)` is an output rather than a local, the
 //! variables have units, and there is no `time` variable.
 
-use crate::description::{DefaultExperiment, ModelDescription, Unit, Variable};
-use crate::fmi2::{Log, Model, ModelEntry, StepOutcome, Values};
+use crate::description::{units, DefaultExperiment, ModelDescription};
+use crate::fmi2::{Log, Model, ModelEntry, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -26,19 +27,55 @@ pub const IDENTIFIER: &str = "Dahlquist";
 /// Reference-FMUs' FIXED_SOLVER_STEP).
 pub const SOLVER_STEP: f64 = 0.1;
 
-/// Value references (Real, dense).
-pub mod vr {
-    pub const X: u32 = 0;
-    pub const DER_X: u32 = 1;
-    pub const K: u32 = 2;
-    pub const X0: u32 = 3;
-}
-
 /// The state: what fmi2GetFMUstate saves.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Dahlquist {
     x: f64,
     k: f64,
+}
+
+/// The parameters, read once at initialization; their defaults are the
+/// start values of the XML.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    pub k: f64,
+    pub x0: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params { k: 1.0, x0: 1.0 }
+    }
+}
+
+/// The equation is autonomous: no inputs.
+#[derive(Debug, Default)]
+pub struct Inputs;
+
+type Row = crate::fmi2::Row<Params, Inputs, Dahlquist>;
+
+/// Every variable, in value-reference order (the position within its type;
+/// append only). The XML lists them in this order too.
+fn rows() -> Vec<Row> {
+    vec![
+        Row::output("x", "1", "the only state", |m| m.x),
+        Row::output("der(x)", "1/s", "its derivative -k x", |m| -m.k * m.x),
+        Row::param("k", "1/s", "rate constant", |p| &mut p.k).range(0.0, 1.0 / SOLVER_STEP),
+        Row::param("x0", "1", "initial state", |p| &mut p.x0).range(-1e12, 1e12),
+    ]
+}
+
+const UNITS: [&str; 2] = ["1", "1/s"];
+
+fn table() -> &'static Table<Params, Inputs, Dahlquist> {
+    static T: OnceLock<Table<Params, Inputs, Dahlquist>> = OnceLock::new();
+    T.get_or_init(|| Table::new(XmlOrder::ByReference, rows()))
+}
+
+/// The value reference of a variable, for masters written in Rust and
+/// tests (the model itself never looks a variable up by name).
+pub fn vr(name: &str) -> Option<u32> {
+    table().vr(name)
 }
 
 /// The model's entry (table, XML, GUID) for packers and tests.
@@ -48,12 +85,6 @@ pub fn entry() -> &'static ModelEntry {
 }
 
 fn build() -> ModelDescription {
-    let variables = vec![
-        Variable::output("x", vr::X, "1", "the only state"),
-        Variable::output("der(x)", vr::DER_X, "1/s", "its derivative -k x"),
-        Variable::parameter("k", vr::K, 1.0, "1/s", "rate constant").range(0.0, 1.0 / SOLVER_STEP),
-        Variable::parameter("x0", vr::X0, 1.0, "1", "initial state").range(-1e12, 1e12),
-    ];
     ModelDescription {
         model_name: IDENTIFIER.to_string(),
         model_identifier: IDENTIFIER.to_string(),
@@ -62,8 +93,8 @@ fn build() -> ModelDescription {
         version: "1.0".to_string(),
         generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"))
             .to_string(),
-        variables,
-        units: vec![Unit::new("1", 0, 0, 0, 0), Unit::new("1/s", 0, 0, -1, 0)],
+        variables: table().variables(),
+        units: units::pick(&UNITS, &[]),
         default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
@@ -107,7 +138,8 @@ impl Model for Dahlquist {
     }
 
     fn initialize(values: &Values, _start_time: f64, _log: &mut dyn Log) -> Result<Self, String> {
-        let k = values.real(vr::K);
+        let p = table().params(values, Params::default())?;
+        let k = p.k;
         // Beyond k dt = 1 forward Euler at the fixed step oscillates or
         // diverges; the table's range says the same, this guards Rust callers.
         if k.is_nan() || k < 0.0 || k * SOLVER_STEP > 1.0 {
@@ -115,15 +147,11 @@ impl Model for Dahlquist {
                 "k = {k} 1/s: 0 <= k * {SOLVER_STEP} s <= 1 is needed by the fixed-step solver"
             ));
         }
-        Ok(Dahlquist {
-            x: values.real(vr::X0),
-            k,
-        })
+        Ok(Dahlquist { x: p.x0, k })
     }
 
     fn write_outputs(&self, values: &mut Values) {
-        values.set_real(vr::X, self.x);
-        values.set_real(vr::DER_X, -self.k * self.x);
+        table().write_outputs(self, values);
     }
 
     fn do_step(&mut self, _values: &Values, _time: f64, h: f64, _log: &mut dyn Log) -> StepOutcome {
@@ -136,13 +164,18 @@ impl Model for Dahlquist {
 mod tests {
     use super::*;
     use crate::description::validate::validate;
+    use crate::description::Value;
     use crate::fmi2::NoLog;
+
+    fn at(name: &str) -> u32 {
+        vr(name).unwrap_or_else(|| panic!("{name}"))
+    }
 
     fn run(k: f64, x0: f64, h: f64, steps: usize) -> f64 {
         let md = Dahlquist::description();
         let mut values = Values::from_start(md);
-        values.set_real(vr::K, k);
-        values.set_real(vr::X0, x0);
+        values.set_real(at("k"), k);
+        values.set_real(at("x0"), x0);
         let mut m = Dahlquist::initialize(&values, 0.0, &mut NoLog).unwrap();
         for i in 0..steps {
             assert_eq!(
@@ -151,8 +184,8 @@ mod tests {
             );
         }
         m.write_outputs(&mut values);
-        assert_eq!(values.real(vr::DER_X), -k * values.real(vr::X));
-        values.real(vr::X)
+        assert_eq!(values.real(at("der(x)")), -k * values.real(at("x")));
+        values.real(at("x"))
     }
 
     #[test]
@@ -201,7 +234,7 @@ mod tests {
     fn a_rate_too_stiff_for_the_fixed_step_is_refused() {
         let md = Dahlquist::description();
         let mut values = Values::from_start(md);
-        values.set_real(vr::K, 20.0);
+        values.set_real(at("k"), 20.0);
         let e = Dahlquist::initialize(&values, 0.0, &mut NoLog).unwrap_err();
         assert!(e.contains("k = 20"), "{e}");
     }
@@ -210,5 +243,24 @@ mod tests {
     fn table_follows_the_standard() {
         let p = validate(Dahlquist::description());
         assert!(p.is_empty(), "{}", p.join("\n"));
+        assert_eq!(table().problems(), Vec::<String>::new());
+        assert_eq!(units::unknown(&UNITS, &[]), Vec::<String>::new());
+    }
+
+    #[test]
+    fn value_references_are_the_positions_of_the_rows() {
+        // The interface masters and scripts already use: appending a row
+        // must not move these.
+        let vrs: Vec<u32> = ["x", "der(x)", "k", "x0"].iter().map(|n| at(n)).collect();
+        assert_eq!(vrs, [0, 1, 2, 3]);
+        assert_eq!(vr("time"), None);
+    }
+
+    #[test]
+    fn start_values_are_the_parameter_defaults() {
+        let md = Dahlquist::description();
+        let d = Params::default();
+        assert_eq!(md.variable("k").unwrap().start, Value::Real(d.k));
+        assert_eq!(md.variable("x0").unwrap().start, Value::Real(d.x0));
     }
 }

@@ -28,6 +28,7 @@ const UNITS: &[(&str, [i32; 4])] = &[
     ("J", [1, 2, -2, 0]),
     ("rad.s/m", [0, -1, 1, 1]),
     ("s2/m", [0, -1, 2, 0]),
+    ("1/s", [0, 0, -1, 0]),
 ];
 
 /// Every display unit: (name, unit it displays, factor), with

@@ -25,7 +25,14 @@ pub fn entry() -> &'static super::ModelEntry {
     E.get_or_init(super::ModelEntry::of::<Conformance>)
 }
 
-/// Value references (dense per type).
+/// Value references (dense per type), numbered by hand: this model is not
+/// written with the `Row` table (src/fmi2/table.rs) that every other model
+/// uses, on purpose. Its golden modelDescription/Fmi2Conformance.xml must not
+/// change, and the table cannot express it: `label` is a String parameter
+/// (the table has no String rows), `gain` and `fault` are tunable parameters
+/// read from `Values` during steps (the table's parameters are read once, at
+/// initialization), `u` is an input with a start value and a range; and the
+/// C-ABI tests address its variables through these constants.
 pub mod vr {
     pub const X: u32 = 0;
     pub const U: u32 = 1;
