@@ -7,13 +7,13 @@
 //! - [`models`]: one file per FMU, mapping FMI variables to the above.
 //!
 //! The generic FMI 2.0 export layer is the crate `fmi2_export`
-//! (crates/fmi2-export), re-exported here as [`fmi2`] and [`description`] so
-//! the models name it as before; the packager, master and study are the
-//! crate `vdcs_tools` (crates/vdcs-tools).
+//! (crates/fmi2-export); the models, the tests and the tools name it by that
+//! crate (`fmi2_export::fmi2`, `fmi2_export::description`), so that one thing
+//! has one name. The packager, master and study are the crate `vdcs_tools`
+//! (crates/vdcs-tools).
 pub mod control;
 pub mod models;
 pub mod physics;
-pub use fmi2_export::{description, fmi2, fmi2_export};
 
 use fmi2_export::fmi2::ModelEntry;
 

@@ -5,15 +5,15 @@
 
 mod common;
 
+use fmi2_export::description::{Causality, Value, VarType};
+use fmi2_export::fmi2::instance::InstanceArgs;
+use fmi2_export::fmi2::logging::Logger;
+use fmi2_export::fmi2::test_model::{self, vr};
+use fmi2_export::fmi2::ModelEntry;
 use fmi2_export::packaging;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use vdcs_crash::description::{Causality, Value, VarType};
-use vdcs_crash::fmi2::instance::InstanceArgs;
-use vdcs_crash::fmi2::logging::Logger;
-use vdcs_crash::fmi2::test_model::{self, vr};
-use vdcs_crash::fmi2::ModelEntry;
 
 /// What the master sets before initialization, per model.
 fn settings(e: &ModelEntry) -> Vec<(char, u32, String)> {
@@ -66,7 +66,7 @@ fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
     let n = ((de.stop_time - de.start_time) / de.step_size).round() as i64;
     for k in 0..n {
         let t = de.start_time + k as f64 * de.step_size;
-        assert!(c.do_step(t, de.step_size).unwrap() <= vdcs_crash::fmi2::types::Status::Warning);
+        assert!(c.do_step(t, de.step_size).unwrap() <= fmi2_export::fmi2::types::Status::Warning);
     }
     let mut out = HashMap::new();
     let vrs = |t| (0..count(e, t) as u32).collect::<Vec<u32>>();

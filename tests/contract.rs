@@ -8,9 +8,9 @@
 mod common;
 
 use common::fmi::*;
+use fmi2_export::description::{Causality, VarType};
+use fmi2_export::fmi2::import::{ERROR, OK};
 use std::ffi::{c_int, CString};
-use vdcs_crash::description::{Causality, VarType};
-use vdcs_crash::fmi2::import::{ERROR, OK};
 
 /// The packed project FMUs, unpacked once per test binary.
 fn fmus() -> &'static Vec<(Unpacked, Functions)> {
@@ -83,7 +83,7 @@ fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
         );
         let (min, max) = (min.unwrap(), max.unwrap());
         let before = match v.start {
-            vdcs_crash::description::Value::Real(x) => x,
+            fmi2_export::description::Value::Real(x) => x,
             _ => unreachable!("a Real"),
         };
         for bad in [min - 1e-3 * min.abs().max(1e-9), max * 1.5 + 1.0] {
@@ -107,7 +107,7 @@ fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
     // initializes with them
     p.enter(3.5);
     for v in p.md.variables_of(VarType::Real) {
-        if let (Causality::Parameter, vdcs_crash::description::Value::Real(x)) =
+        if let (Causality::Parameter, fmi2_export::description::Value::Real(x)) =
             (v.causality, &v.start)
         {
             assert_eq!(p.get(&v.name), *x, "{}: a refused value was kept", v.name);
@@ -235,7 +235,7 @@ fn the_shipped_library_holds_no_test_model() {
         let c = unsafe {
             (api.instantiate)(
                 c"x".as_ptr(),
-                vdcs_crash::fmi2::types::FMI2_CO_SIMULATION,
+                fmi2_export::fmi2::types::FMI2_CO_SIMULATION,
                 g.as_ptr(),
                 resources.as_ptr(),
                 &cb,

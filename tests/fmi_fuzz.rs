@@ -26,14 +26,14 @@
 mod common;
 
 use common::fmi::*;
+use fmi2_export::description::{Causality, ModelDescription, Value, VarType};
+use fmi2_export::fmi2::import::{DISCARD, ERROR, OK, WARNING};
+use fmi2_export::fmi2::instance::frame;
+use fmi2_export::fmi2::types::*;
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
-use vdcs_crash::description::{Causality, ModelDescription, Value, VarType};
-use vdcs_crash::fmi2::import::{DISCARD, ERROR, OK, WARNING};
-use vdcs_crash::fmi2::instance::frame;
-use vdcs_crash::fmi2::types::*;
 
 /// FNV-1a step over a 64-bit word: the digest that shows two versions of
 /// this harness make the same calls (same draws, same statuses).
@@ -277,13 +277,13 @@ impl Model {
                 count(VarType::String),
             ],
             step: md.default_experiment.step_size,
-            categories: vdcs_crash::fmi2::logging::categories(md)
+            categories: fmi2_export::fmi2::logging::categories(md)
                 .into_iter()
                 .map(|(n, _)| CString::new(n).unwrap())
                 .collect(),
         }
     }
-    fn var(&self, t: VarType, vr: u32) -> Option<&'static vdcs_crash::description::Variable> {
+    fn var(&self, t: VarType, vr: u32) -> Option<&'static fmi2_export::description::Variable> {
         self.md.variables_of(t).find(|v| v.value_reference == vr)
     }
 }

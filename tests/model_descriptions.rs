@@ -4,9 +4,9 @@
 //!   UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test model_descriptions
 //! or `cargo run --release --bin package -- --update-descriptions`.
 
+use fmi2_export::description::validate::validate;
 use fmi2_export::packaging;
 use std::path::PathBuf;
-use vdcs_crash::description::validate::validate;
 
 #[test]
 fn repository_descriptions_match_the_code() {

@@ -18,12 +18,12 @@
 mod common;
 
 use common::fmi::*;
+use fmi2_export::description::{Causality, VarType};
+use fmi2_export::fmi2::import::OK;
+use fmi2_export::fmi2::instance::{frame, unframe, STATE_MAGIC};
+use fmi2_export::fmi2::types::*;
 use std::ffi::{CStr, CString};
 use std::ptr::null_mut;
-use vdcs_crash::description::{Causality, VarType};
-use vdcs_crash::fmi2::import::OK;
-use vdcs_crash::fmi2::instance::{frame, unframe, STATE_MAGIC};
-use vdcs_crash::fmi2::types::*;
 
 struct Fmus {
     units: Vec<Unpacked>,
@@ -540,7 +540,7 @@ fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
 /// CrashPlant FMU writes 0 for a non-finite physics output, so the raw
 /// state and outputs are checked here. Returns the number of steps run.
 fn physics_case(c: &Case) -> usize {
-    use vdcs_crash::fmi2::{Model, Values};
+    use fmi2_export::fmi2::{Model, Values};
     use vdcs_crash::models::plant::{params_from_values, CrashPlant};
     let md = CrashPlant::description();
     let mut values = Values::from_start(md);
@@ -816,7 +816,7 @@ fn corner(prefix: &str, k: &str) -> &'static str {
 fn get_string_pointers_are_valid_c_strings() {
     // the conformance model has the only String variable
     let f = Fmus::load("robust-strings");
-    let k = f.index(vdcs_crash::fmi2::test_model::IDENTIFIER);
+    let k = f.index(fmi2_export::fmi2::test_model::IDENTIFIER);
     let i = Inst::new(f.apis[k], &f.units[k], "s");
     let label = CString::new("100% %s %n").unwrap();
     unsafe {

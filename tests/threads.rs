@@ -5,10 +5,10 @@
 mod common;
 
 use common::fmi::{load, Functions};
+use fmi2_export::fmi2::test_model::vr;
+use fmi2_export::fmi2::types::*;
 use fmi2_export::packaging;
 use std::ffi::CString;
-use vdcs_crash::fmi2::test_model::vr;
-use vdcs_crash::fmi2::types::*;
 
 /// Run the lag with rate k for n steps of h; final x.
 fn run(api: Functions, guid: &str, k: f64, n: usize, h: f64) -> f64 {

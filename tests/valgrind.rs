@@ -9,8 +9,8 @@
 
 mod common;
 
+use fmi2_export::description::VarType;
 use std::process::Command;
-use vdcs_crash::description::VarType;
 
 #[test]
 fn instantiate_step_free_cycles_leak_nothing_under_memcheck() {

@@ -6,8 +6,8 @@
 //! docs/interfaces.md, the parameters docs/controllers.md.
 
 use crate::control::abs::{Abs, AbsInputs, AbsParams, Phase};
-use crate::description::{units, DefaultExperiment, ModelDescription};
-use crate::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
+use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -17,7 +17,7 @@ pub struct AbsController {
     abs: Abs,
 }
 
-type Row = crate::fmi2::Row<AbsParams, AbsInputs, Abs>;
+type Row = fmi2_export::fmi2::Row<AbsParams, AbsInputs, Abs>;
 
 /// Every variable of the FMU, in value-reference order within each type
 /// (append only: see docs/fmi-layer.md). The XML lists parameters, inputs,
@@ -224,8 +224,8 @@ impl Model for AbsController {
 mod tests {
     use super::*;
     use crate::control::CORNERS;
-    use crate::description::{Causality, Variable};
-    use crate::fmi2::NoLog;
+    use fmi2_export::description::{Causality, Variable};
+    use fmi2_export::fmi2::NoLog;
 
     fn vr(name: &str) -> u32 {
         table().vr(name).unwrap_or_else(|| panic!("{name}"))
@@ -243,7 +243,7 @@ mod tests {
         // variable described, display units of their unit, ...: the same
         // validator the packager's test runs on every model.
         assert_eq!(
-            crate::description::validate::validate(AbsController::description()),
+            fmi2_export::description::validate::validate(AbsController::description()),
             Vec::<String>::new()
         );
         assert_eq!(table().problems(), Vec::<String>::new());

@@ -9,8 +9,8 @@
 //! engine's 25 rule parameters for no gain.
 
 use crate::control::active_suspension::{self as asc, AsInputs, AsParams, Mode, SET_NAMES};
-use crate::description::{units, DefaultExperiment, ModelDescription};
-use crate::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
+use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -31,7 +31,7 @@ struct FmuInputs {
     vehicle_speed: f64,
 }
 
-type Row = crate::fmi2::Row<AsParams, FmuInputs, asc::ActiveSuspension>;
+type Row = fmi2_export::fmi2::Row<AsParams, FmuInputs, asc::ActiveSuspension>;
 
 fn deg(x: f64) -> f64 {
     x.to_degrees()
@@ -489,8 +489,8 @@ impl Model for ActiveSuspension {
 mod tests {
     use super::*;
     use crate::control::CORNERS;
-    use crate::description::{Causality, Variable};
-    use crate::fmi2::NoLog;
+    use fmi2_export::description::{Causality, Variable};
+    use fmi2_export::fmi2::NoLog;
 
     fn vr(name: &str) -> u32 {
         table().vr(name).unwrap_or_else(|| panic!("{name}"))
@@ -508,7 +508,7 @@ mod tests {
         // variable described, display units of their unit, ...: the same
         // validator the packager's test runs on every model.
         assert_eq!(
-            crate::description::validate::validate(ActiveSuspension::description()),
+            fmi2_export::description::validate::validate(ActiveSuspension::description()),
             Vec::<String>::new()
         );
         assert_eq!(table().problems(), Vec::<String>::new());
@@ -527,11 +527,11 @@ mod tests {
         // The rule parameters start from the documented default table.
         assert_eq!(
             find("rule_ePB_rNB").start,
-            crate::description::Value::Integer(0)
+            fmi2_export::description::Value::Integer(0)
         );
         assert_eq!(
             find("rule_ePB_rPB").start,
-            crate::description::Value::Integer(2)
+            fmi2_export::description::Value::Integer(2)
         );
     }
 

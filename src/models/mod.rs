@@ -8,7 +8,7 @@ pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
-use crate::fmi2::{family, Row};
+use fmi2_export::fmi2::{family, Row};
 
 /// One row per corner fR, fL, rR, rL (the order of every corner array of
 /// the physics and the controllers): `row(k, corner)`.
@@ -16,7 +16,7 @@ fn per_corner<P, I, O>(row: impl Fn(usize, &'static str) -> Row<P, I, O>) -> Vec
     family(&crate::control::CORNERS, row)
 }
 
-crate::fmi2_export!(
+fmi2_export::fmi2_export!(
     plant::CrashPlant,
     abs::AbsController,
     active_suspension::ActiveSuspension,

@@ -8,13 +8,13 @@
 //! being used or used without being exposed. Defaults are the calibrated
 //! defaults of `VehicleParams`.
 
-use crate::description::{units, DefaultExperiment, ModelDescription};
-use crate::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use crate::physics::params::{Scenario, VehicleParams};
 use crate::physics::plant::Outputs;
 use crate::physics::rail::RailCurve;
 use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
 use crate::physics::{Inputs, Plant};
+use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
+use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -29,7 +29,7 @@ pub struct Snapshot {
     energy_rails: f64,
 }
 
-type Row = crate::fmi2::Row<VehicleParams, Inputs, Snapshot>;
+type Row = fmi2_export::fmi2::Row<VehicleParams, Inputs, Snapshot>;
 
 /// Stage values of a curve padded to MAX_STAGES (unused stages repeat the
 /// last stiffness and continue the breakpoints, so the defaults stay valid
@@ -229,13 +229,13 @@ fn wheel_output_rows() -> Vec<Row> {
 const RAIL_WORDS: [&str; 4] = ["upper right", "upper left", "lower right", "lower left"];
 
 fn rail_output_rows() -> Vec<Row> {
-    let mut v = crate::fmi2::family(&RAIL_NAMES, |i, r| {
+    let mut v = fmi2_export::fmi2::family(&RAIL_NAMES, |i, r| {
         let desc = format!("Deformation of the {} rail", RAIL_WORDS[i]);
         Row::output(format!("rail_crush_{r}"), "m", desc, move |s| {
             s.o.rail_crush[i]
         })
     });
-    v.extend(crate::fmi2::family(&RAIL_NAMES, |i, r| {
+    v.extend(fmi2_export::fmi2::family(&RAIL_NAMES, |i, r| {
         let desc = format!("Force of the {} rail", RAIL_WORDS[i]);
         Row::output(format!("rail_force_{r}"), "N", desc, move |s| {
             s.o.rail_force[i]
@@ -601,7 +601,7 @@ impl Model for CrashPlant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::NoLog;
+    use fmi2_export::fmi2::NoLog;
 
     fn vr(name: &str) -> u32 {
         table().vr(name).unwrap_or_else(|| panic!("{name}"))
@@ -612,7 +612,7 @@ mod tests {
         assert_eq!(table().problems(), Vec::<String>::new());
         assert_eq!(units::unknown(&UNITS, &DISPLAY_UNITS), Vec::<String>::new());
         assert_eq!(
-            crate::description::validate::validate(CrashPlant::description()),
+            fmi2_export::description::validate::validate(CrashPlant::description()),
             Vec::<String>::new()
         );
     }
@@ -648,9 +648,9 @@ mod tests {
         let md = CrashPlant::description();
         let mut names = std::collections::HashSet::new();
         for t in [
-            crate::description::VarType::Real,
-            crate::description::VarType::Integer,
-            crate::description::VarType::Boolean,
+            fmi2_export::description::VarType::Real,
+            fmi2_export::description::VarType::Integer,
+            fmi2_export::description::VarType::Boolean,
         ] {
             let vrs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
             assert_eq!(vrs, (0..vrs.len() as u32).collect::<Vec<_>>());
@@ -698,8 +698,10 @@ mod tests {
     fn the_xml_range_covers_what_the_physics_refuses() {
         let md = CrashPlant::description();
         let params = md
-            .variables_of(crate::description::VarType::Real)
-            .filter(|v| v.causality == crate::description::Causality::Parameter && v.name != "v0");
+            .variables_of(fmi2_export::description::VarType::Real)
+            .filter(|v| {
+                v.causality == fmi2_export::description::Causality::Parameter && v.name != "v0"
+            });
         for v in params {
             for x in [-1.0, 0.0] {
                 let mut values = Values::from_start(md);

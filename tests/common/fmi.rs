@@ -2,14 +2,14 @@
 //! table), and a logger that counts what the FMU reports: what the C-ABI
 //! tests use to drive the FMUs exactly as a C master does.
 
+use fmi2_export::description::ModelDescription;
+use fmi2_export::fmi2::import::dlopen;
+pub use fmi2_export::fmi2::import::Functions;
+use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
-use vdcs_crash::description::ModelDescription;
-use vdcs_crash::fmi2::import::dlopen;
-pub use vdcs_crash::fmi2::import::Functions;
-use vdcs_crash::fmi2::types::*;
 
 pub type Vr = Fmi2ValueReference;
 
@@ -123,7 +123,7 @@ pub struct Unpacked {
     pub guid: String,
     pub dir: PathBuf,
     pub so: PathBuf,
-    pub entry: &'static vdcs_crash::fmi2::ModelEntry,
+    pub entry: &'static fmi2_export::fmi2::ModelEntry,
 }
 
 impl Unpacked {

@@ -4,11 +4,11 @@
 
 pub mod fmi;
 
+use fmi2_export::fmi2::ModelEntry;
 use fmi2_export::packaging;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use vdcs_crash::fmi2::ModelEntry;
 
 /// The workspace's root folder, for the tests of the root package and of
 /// crates/vdcs-tools alike (both include this file).

@@ -4,10 +4,9 @@
 //! - [`master`]: the project's own FMI 2.0 importer and co-simulation master;
 //! - [`study`]: the paper's study through the packed FMUs.
 //!
-//! The FMU library (`vdcs_crash`) and the export layer (`fmi2_export`) are
-//! re-exported under their module names, so the tools name them as before.
+//! The FMU library's modules are re-exported under their names; the export
+//! layer is named by its crate, `fmi2_export`.
 pub mod master;
 pub mod packaging;
 pub mod study;
-pub use fmi2_export::{description, fmi2};
 pub use vdcs_crash::{control, models, physics};

@@ -5,17 +5,17 @@
 
 use libc::{c_char, c_int, c_void};
 
-pub use crate::fmi2::import::{
+pub use fmi2_export::fmi2::import::{
     status_name, Functions, DISCARD, ERROR, FATAL, OK, PENDING, WARNING,
 };
-pub use crate::fmi2::types::{
+pub use fmi2_export::fmi2::types::{
     Fmi2Boolean as Boolean, Fmi2CallbackFunctions as CallbackFunctions,
     Fmi2CallbackLogger as Logger, Fmi2Component as Component, Fmi2Status as Status,
     Fmi2ValueReference as ValueReference,
 };
 
 /// fmi2Type: the master only instantiates co-simulation slaves.
-pub const CO_SIMULATION: c_int = crate::fmi2::types::FMI2_CO_SIMULATION;
+pub const CO_SIMULATION: c_int = fmi2_export::fmi2::types::FMI2_CO_SIMULATION;
 
 /// What the C logger (src/master/logger.c) finds behind the component
 /// environment: the finished message goes to `sink(ctx, ...)`.
