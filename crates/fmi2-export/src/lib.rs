@@ -13,3 +13,9 @@ pub mod description;
 pub mod fmi2;
 #[cfg(feature = "packaging")]
 pub mod packaging;
+
+/// The README's Rust blocks, compiled and run as doc tests, so that the
+/// model it shows newcomers keeps building against this crate.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
