@@ -4,9 +4,9 @@
 //! - [`master`]: the project's own FMI 2.0 importer and co-simulation master;
 //! - [`study`]: the paper's study through the packed FMUs.
 //!
-//! The FMU library's modules are re-exported under their names; the export
-//! layer is named by its crate, `fmi2_export`.
+//! The FMU library and the export layer are named by their crates,
+//! `vdcs_crash` and `fmi2_export`: the tools depend on them, never the
+//! other way round.
 pub mod master;
 pub mod packaging;
 pub mod study;
-pub use vdcs_crash::{control, models, physics};

@@ -11,9 +11,9 @@
 use super::cases::Scenario;
 use super::run::{FmuSet, History, RunResult};
 use super::signals::{self as sig, DEG};
-use crate::physics::params::G;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
+use vdcs_crash::physics::params::G;
 
 /// The plant's dimensions the drawing uses [m, kg, N/m]; read from the
 /// parameter values of the run, so a user's `--set plant.lf=...` shows.
@@ -851,7 +851,7 @@ mod tests {
     use super::*;
 
     fn geometry(offset: bool) -> Geometry {
-        let d = crate::physics::params::VehicleParams::default();
+        let d = vdcs_crash::physics::params::VehicleParams::default();
         let get = |n: &str| -> Option<f64> {
             Some(match n {
                 "lf" => d.lf,
