@@ -101,10 +101,28 @@ fn main() -> ExitCode {
     }
 }
 
-fn real_main() -> Result<(), String> {
-    let start = Instant::now();
-    let mut fmus_dir = PathBuf::from("fmus");
-    let mut cfg = StudyConfig {
+/// What the command line asks for: a one-shot answer, or a study to run.
+enum Command {
+    Help,
+    DescribeJson,
+    Run(Box<Options>),
+}
+
+/// The study's options once the command line is read and checked.
+struct Options {
+    fmus_dir: PathBuf,
+    cfg: StudyConfig,
+    controller: Option<PathBuf>,
+    mapping: Option<PathBuf>,
+    role: Role,
+    overrides: Vec<(String, f64)>,
+    batch: bool,
+    animate: Vec<study::Job>,
+}
+
+/// The settings that hold when an option is absent.
+fn default_config() -> StudyConfig {
+    StudyConfig {
         scenarios: Scenario::ALL.to_vec(),
         cases: Case::ALL.to_vec(),
         speeds_kmh: study::SPEEDS_KMH.to_vec(),
@@ -116,85 +134,112 @@ fn real_main() -> Result<(), String> {
         figures: true,
         ssp: true,
         animations: true,
-    };
-    let mut rest = RestRule::default();
-    let mut t_end: Option<f64> = None;
-    let mut controller: Option<PathBuf> = None;
-    let mut mapping: Option<PathBuf> = None;
-    let mut role = Role::Abs;
-    let mut overrides = Vec::new();
-    let mut batch = false;
-    let mut animate = Vec::new();
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut val = || {
-            args.next()
-                .ok_or_else(|| format!("{a} needs a value\n{USAGE}"))
+    }
+}
+
+fn parse_role(s: &str) -> Result<Role, String> {
+    match s {
+        "abs" => Ok(Role::Abs),
+        "suspension" => Ok(Role::Suspension),
+        other => Err(format!("--replaces {other:?}: abs or suspension")),
+    }
+}
+
+impl Command {
+    /// Reads the options in order; `--help` and `--describe-json` answer at
+    /// once, so an error in a later option is not reported.
+    fn parse(mut args: impl Iterator<Item = String>) -> Result<Command, String> {
+        let mut o = Options {
+            fmus_dir: PathBuf::from("fmus"),
+            cfg: default_config(),
+            controller: None,
+            mapping: None,
+            role: Role::Abs,
+            overrides: Vec::new(),
+            batch: false,
+            animate: Vec::new(),
         };
-        let num = |s: String| s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"));
-        match a.as_str() {
-            "--fmus" => fmus_dir = PathBuf::from(val()?),
-            "--out" => cfg.out = PathBuf::from(val()?),
-            "--scenarios" => cfg.scenarios = parse_list(&val()?, Scenario::parse)?,
-            "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
-            "--speeds" => {
-                cfg.speeds_kmh = parse_list(&val()?, |s| {
-                    s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))
-                })?
-            }
-            "--step" => cfg.settings.step = num(val()?)?,
-            "--threads" => cfg.threads = val()?.parse().map_err(|e| format!("--threads: {e}"))?,
-            "--t-end" => t_end = Some(num(val()?)?),
-            "--t-max" => rest.t_max = num(val()?)?,
-            "--zero-first-inputs" => cfg.settings.first_inputs = FirstInputs::Zero,
-            "--controller-fmu" => controller = Some(PathBuf::from(val()?)),
-            "--mapping" => mapping = Some(PathBuf::from(val()?)),
-            "--replaces" => {
-                role = match val()?.as_str() {
-                    "abs" => Role::Abs,
-                    "suspension" => Role::Suspension,
-                    other => return Err(format!("--replaces {other:?}: abs or suspension")),
+        let mut rest = RestRule::default();
+        let mut t_end: Option<f64> = None;
+        while let Some(a) = args.next() {
+            let mut val = || {
+                args.next()
+                    .ok_or_else(|| format!("{a} needs a value\n{USAGE}"))
+            };
+            let num = |s: String| s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"));
+            let cfg = &mut o.cfg;
+            match a.as_str() {
+                "--fmus" => o.fmus_dir = PathBuf::from(val()?),
+                "--out" => cfg.out = PathBuf::from(val()?),
+                "--scenarios" => cfg.scenarios = parse_list(&val()?, Scenario::parse)?,
+                "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
+                "--speeds" => {
+                    cfg.speeds_kmh = parse_list(&val()?, |s| {
+                        s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))
+                    })?
                 }
+                "--step" => cfg.settings.step = num(val()?)?,
+                "--threads" => {
+                    cfg.threads = val()?.parse().map_err(|e| format!("--threads: {e}"))?
+                }
+                "--t-end" => t_end = Some(num(val()?)?),
+                "--t-max" => rest.t_max = num(val()?)?,
+                "--zero-first-inputs" => cfg.settings.first_inputs = FirstInputs::Zero,
+                "--controller-fmu" => o.controller = Some(PathBuf::from(val()?)),
+                "--mapping" => o.mapping = Some(PathBuf::from(val()?)),
+                "--replaces" => o.role = parse_role(&val()?)?,
+                "--set" => o.overrides.push(parse_override(&val()?)?),
+                "--no-figures" => cfg.figures = false,
+                "--no-ssp" => cfg.ssp = false,
+                "--batch" => o.batch = true,
+                "--no-animations" => cfg.animations = false,
+                "--animate" => o.animate.push(parse_job(&val()?)?),
+                "-h" | "--help" => return Ok(Command::Help),
+                "--describe-json" => return Ok(Command::DescribeJson),
+                other => return Err(format!("unknown option {other:?}\n{USAGE}")),
             }
-            "--set" => overrides.push(parse_override(&val()?)?),
-            "--no-figures" => cfg.figures = false,
-            "--no-ssp" => cfg.ssp = false,
-            "--batch" => batch = true,
-            "--no-animations" => cfg.animations = false,
-            "--animate" => animate.push(parse_job(&val()?)?),
-            "-h" | "--help" => {
-                println!("{USAGE}");
-                return Ok(());
-            }
-            "--describe-json" => {
-                println!("{}", study::describe::describe_json());
-                return Ok(());
-            }
-            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
         }
+        o.finish(t_end, rest)?;
+        Ok(Command::Run(Box::new(o)))
     }
-    if cfg.settings.step.is_nan() || cfg.settings.step <= 0.0 {
-        return Err("--step must be > 0".into());
-    }
-    cfg.settings.end = match t_end {
-        Some(t) => End::At(t),
-        None => End::Rest(rest),
-    };
-    if mapping.is_some() && controller.is_none() {
-        return Err("--mapping goes with --controller-fmu".into());
-    }
-    let mut fmus =
-        FmuSet::load(&fmus_dir).map_err(|e| format!("{e} (build them with scripts/study.sh)"))?;
-    if let Some(path) = controller {
-        let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
-        let mapping = match mapping {
-            Some(m) => {
-                let text =
-                    std::fs::read_to_string(&m).map_err(|e| format!("{}: {e}", m.display()))?;
-                Mapping::parse(&text).map_err(|e| format!("{}: {e}", m.display()))?
-            }
-            None => Mapping::default(),
+}
+
+impl Options {
+    /// The checks that need every option read, and the end rule they make.
+    fn finish(&mut self, t_end: Option<f64>, rest: RestRule) -> Result<(), String> {
+        let step = self.cfg.settings.step;
+        if step.is_nan() || step <= 0.0 {
+            return Err("--step must be > 0".into());
+        }
+        self.cfg.settings.end = match t_end {
+            Some(t) => End::At(t),
+            None => End::Rest(rest),
         };
+        if self.mapping.is_some() && self.controller.is_none() {
+            return Err("--mapping goes with --controller-fmu".into());
+        }
+        Ok(())
+    }
+}
+
+fn read_mapping(mapping: Option<PathBuf>) -> Result<Mapping, String> {
+    match mapping {
+        Some(m) => {
+            let text = std::fs::read_to_string(&m).map_err(|e| format!("{}: {e}", m.display()))?;
+            Mapping::parse(&text).map_err(|e| format!("{}: {e}", m.display()))
+        }
+        None => Ok(Mapping::default()),
+    }
+}
+
+/// The packed FMUs, with the user's controller in place of ours when asked.
+fn load_fmus(o: &mut Options) -> Result<FmuSet, String> {
+    let mut fmus =
+        FmuSet::load(&o.fmus_dir).map_err(|e| format!("{e} (build them with scripts/study.sh)"))?;
+    if let Some(path) = o.controller.take() {
+        let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
+        let mapping = read_mapping(o.mapping.take())?;
+        let role = o.role;
         // stdout is the answers' channel in batch mode
         let using = format!(
             "using {} ({}) in place of our {}",
@@ -202,27 +247,28 @@ fn real_main() -> Result<(), String> {
             fmu.info.model_name,
             role.component()
         );
-        if batch {
+        if o.batch {
             eprintln!("{using}");
         } else {
             println!("{using}");
         }
         fmus.replacement = Some(Replacement { role, fmu, mapping });
     }
-    if batch {
-        if !overrides.is_empty() {
-            return Err("with --batch the parameters go in the requests, not --set".into());
-        }
-        let stdin = std::io::stdin();
-        return study::batch::serve(&mut fmus, stdin.lock(), std::io::stdout().lock())
-            .map_err(|e| format!("--batch: {e}"));
+    Ok(fmus)
+}
+
+/// `--batch`: answers requests on stdin until it closes.
+fn serve_batch(fmus: &mut FmuSet, overrides: &[(String, f64)]) -> Result<(), String> {
+    if !overrides.is_empty() {
+        return Err("with --batch the parameters go in the requests, not --set".into());
     }
-    fmus.set_overrides(overrides)
-        .map_err(|e| format!("--set {e}"))?;
-    std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
-    if !animate.is_empty() {
-        return animate_only(&fmus, &cfg, &animate);
-    }
+    let stdin = std::io::stdin();
+    study::batch::serve(fmus, stdin.lock(), std::io::stdout().lock())
+        .map_err(|e| format!("--batch: {e}"))
+}
+
+/// The whole study: every run, then the files and a summary on stdout.
+fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), String> {
     let n = cfg.jobs().len();
     println!(
         "study: {n} runs, communication step {} ms, {} threads, output in {}",
@@ -230,8 +276,7 @@ fn real_main() -> Result<(), String> {
         cfg.threads,
         cfg.out.display()
     );
-    let out =
-        study::run_study(&fmus, &cfg, &|line| println!("{line}")).map_err(|e| e.to_string())?;
+    let out = study::run_study(fmus, cfg, &|line| println!("{line}")).map_err(|e| e.to_string())?;
     for f in out
         .files
         .iter()
@@ -252,4 +297,31 @@ fn real_main() -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+fn real_main() -> Result<(), String> {
+    let start = Instant::now();
+    let mut o = match Command::parse(std::env::args().skip(1))? {
+        Command::Help => {
+            println!("{USAGE}");
+            return Ok(());
+        }
+        Command::DescribeJson => {
+            println!("{}", study::describe::describe_json());
+            return Ok(());
+        }
+        Command::Run(o) => o,
+    };
+    let mut fmus = load_fmus(&mut o)?;
+    if o.batch {
+        return serve_batch(&mut fmus, &o.overrides);
+    }
+    fmus.set_overrides(o.overrides)
+        .map_err(|e| format!("--set {e}"))?;
+    let cfg = &o.cfg;
+    std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
+    if !o.animate.is_empty() {
+        return animate_only(&fmus, cfg, &o.animate);
+    }
+    run_all(&fmus, cfg, start)
 }
