@@ -50,121 +50,123 @@ pub struct ModelInfo {
     by_name: HashMap<String, usize>,
 }
 
-impl ModelInfo {
-    pub fn parse(xml: &str) -> Result<ModelInfo, String> {
-        let mut reader = Reader::from_str(xml);
-        let mut info = ModelInfo {
-            fmi_version: String::new(),
-            model_name: String::new(),
-            guid: String::new(),
-            model_identifier: String::new(),
-            can_be_instantiated_only_once_per_process: false,
-            can_handle_variable_step: false,
-            default_start: None,
-            default_stop: None,
-            default_step: None,
-            variables: Vec::new(),
-            log_categories: Vec::new(),
-            by_name: HashMap::new(),
-        };
-        let mut current: Option<ScalarVariable> = None;
-        let mut in_model_variables = false;
-        loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml: {e}"))?;
-            match event {
-                Event::Start(ref e) | Event::Empty(ref e) => {
-                    let empty = matches!(event, Event::Empty(_));
-                    let attrs = attributes(e)?;
-                    match e.name().as_ref() {
-                        b"fmiModelDescription" => {
-                            info.fmi_version = attrs.get("fmiVersion").cloned().unwrap_or_default();
-                            info.model_name = attrs.get("modelName").cloned().unwrap_or_default();
-                            info.guid = attrs.get("guid").cloned().unwrap_or_default();
-                        }
-                        b"Category" => {
-                            if let Some(n) = attrs.get("name") {
-                                info.log_categories.push(n.clone());
-                            }
-                        }
-                        b"CoSimulation" => {
-                            info.model_identifier =
-                                attrs.get("modelIdentifier").cloned().unwrap_or_default();
-                            info.can_be_instantiated_only_once_per_process = attrs
-                                .get("canBeInstantiatedOnlyOncePerProcess")
-                                .map(|s| s == "true")
-                                .unwrap_or(false);
-                            info.can_handle_variable_step = attrs
-                                .get("canHandleVariableCommunicationStepSize")
-                                .map(|s| s == "true")
-                                .unwrap_or(false);
-                        }
-                        b"DefaultExperiment" => {
-                            info.default_start =
-                                attrs.get("startTime").and_then(|s| s.parse().ok());
-                            info.default_stop = attrs.get("stopTime").and_then(|s| s.parse().ok());
-                            info.default_step = attrs.get("stepSize").and_then(|s| s.parse().ok());
-                        }
-                        b"ModelVariables" => in_model_variables = !empty,
-                        b"ScalarVariable" if in_model_variables => {
-                            let name = attrs
-                                .get("name")
-                                .cloned()
-                                .ok_or("ScalarVariable without name")?;
-                            let vr = attrs
-                                .get("valueReference")
-                                .ok_or_else(|| format!("{name}: no valueReference"))?
-                                .parse::<u32>()
-                                .map_err(|e| format!("{name}: valueReference: {e}"))?;
-                            current = Some(ScalarVariable {
-                                name,
-                                value_reference: vr,
-                                kind: VarKind::Real,
-                                causality: attrs
-                                    .get("causality")
-                                    .cloned()
-                                    .unwrap_or_else(|| "local".into()),
-                                variability: attrs
-                                    .get("variability")
-                                    .cloned()
-                                    .unwrap_or_else(|| "continuous".into()),
-                                start: None,
-                                unit: None,
-                                description: attrs.get("description").cloned(),
-                            });
-                            if empty {
-                                return Err("ScalarVariable without a type element".into());
-                            }
-                        }
-                        tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
-                            if let Some(v) = current.as_mut() {
-                                v.kind = match tag {
-                                    b"Real" => VarKind::Real,
-                                    b"Boolean" => VarKind::Boolean,
-                                    b"String" => VarKind::String,
-                                    _ => VarKind::Integer,
-                                };
-                                v.start = attrs.get("start").cloned();
-                                v.unit = attrs.get("unit").cloned();
-                            }
-                        }
-                        _ => {}
-                    }
-                }
-                Event::End(ref e) => match e.name().as_ref() {
-                    b"ScalarVariable" => {
-                        if let Some(v) = current.take() {
-                            info.variables.push(v);
-                        }
-                    }
-                    b"ModelVariables" => in_model_variables = false,
-                    _ => {}
-                },
-                Event::Eof => break,
-                _ => {}
-            }
+type Attrs = HashMap<String, String>;
+
+fn flag(attrs: &Attrs, key: &str) -> bool {
+    attrs.get(key).map(|s| s == "true").unwrap_or(false)
+}
+
+fn number(attrs: &Attrs, key: &str) -> Option<f64> {
+    attrs.get(key).and_then(|s| s.parse().ok())
+}
+
+/// The reader's state between events: variables are only those inside
+/// ModelVariables, so a vendor annotation's `<Real>` is not taken for one.
+struct Parser {
+    info: ModelInfo,
+    current: Option<ScalarVariable>,
+    in_model_variables: bool,
+}
+
+impl Parser {
+    fn new() -> Parser {
+        Parser {
+            info: ModelInfo {
+                fmi_version: String::new(),
+                model_name: String::new(),
+                guid: String::new(),
+                model_identifier: String::new(),
+                can_be_instantiated_only_once_per_process: false,
+                can_handle_variable_step: false,
+                default_start: None,
+                default_stop: None,
+                default_step: None,
+                variables: Vec::new(),
+                log_categories: Vec::new(),
+                by_name: HashMap::new(),
+            },
+            current: None,
+            in_model_variables: false,
         }
+    }
+
+    fn start(&mut self, e: &BytesStart, empty: bool) -> Result<(), String> {
+        let attrs = attributes(e)?;
+        match e.name().as_ref() {
+            b"fmiModelDescription" => self.root(&attrs),
+            b"Category" => {
+                if let Some(n) = attrs.get("name") {
+                    self.info.log_categories.push(n.clone());
+                }
+            }
+            b"CoSimulation" => self.co_simulation(&attrs),
+            b"DefaultExperiment" => self.default_experiment(&attrs),
+            b"ModelVariables" => self.in_model_variables = !empty,
+            b"ScalarVariable" if self.in_model_variables => {
+                self.current = Some(scalar_variable(&attrs)?);
+                if empty {
+                    return Err("ScalarVariable without a type element".into());
+                }
+            }
+            tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
+                self.type_element(tag, &attrs)
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    fn end(&mut self, name: &[u8]) {
+        match name {
+            b"ScalarVariable" => {
+                if let Some(v) = self.current.take() {
+                    self.info.variables.push(v);
+                }
+            }
+            b"ModelVariables" => self.in_model_variables = false,
+            _ => {}
+        }
+    }
+
+    fn root(&mut self, attrs: &Attrs) {
+        let info = &mut self.info;
+        info.fmi_version = attrs.get("fmiVersion").cloned().unwrap_or_default();
+        info.model_name = attrs.get("modelName").cloned().unwrap_or_default();
+        info.guid = attrs.get("guid").cloned().unwrap_or_default();
+    }
+
+    fn co_simulation(&mut self, attrs: &Attrs) {
+        let info = &mut self.info;
+        info.model_identifier = attrs.get("modelIdentifier").cloned().unwrap_or_default();
+        info.can_be_instantiated_only_once_per_process =
+            flag(attrs, "canBeInstantiatedOnlyOncePerProcess");
+        info.can_handle_variable_step = flag(attrs, "canHandleVariableCommunicationStepSize");
+    }
+
+    fn default_experiment(&mut self, attrs: &Attrs) {
+        let info = &mut self.info;
+        info.default_start = number(attrs, "startTime");
+        info.default_stop = number(attrs, "stopTime");
+        info.default_step = number(attrs, "stepSize");
+    }
+
+    /// The type element inside a ScalarVariable: its kind, start and unit.
+    fn type_element(&mut self, tag: &[u8], attrs: &Attrs) {
+        if let Some(v) = self.current.as_mut() {
+            v.kind = match tag {
+                b"Real" => VarKind::Real,
+                b"Boolean" => VarKind::Boolean,
+                b"String" => VarKind::String,
+                _ => VarKind::Integer,
+            };
+            v.start = attrs.get("start").cloned();
+            v.unit = attrs.get("unit").cloned();
+        }
+    }
+
+    /// The checks that need the whole file, and the index by name.
+    fn finish(self) -> Result<ModelInfo, String> {
+        let mut info = self.info;
         if info.fmi_version != "2.0" {
             return Err(format!(
                 "fmiVersion is {:?}, this master loads FMI 2.0 only",
@@ -179,13 +181,63 @@ impl ModelInfo {
         }
         Ok(info)
     }
+}
+
+/// A ScalarVariable's own attributes; kind, start and unit come from its
+/// type element.
+fn scalar_variable(attrs: &Attrs) -> Result<ScalarVariable, String> {
+    let name = attrs
+        .get("name")
+        .cloned()
+        .ok_or("ScalarVariable without name")?;
+    let vr = attrs
+        .get("valueReference")
+        .ok_or_else(|| format!("{name}: no valueReference"))?
+        .parse::<u32>()
+        .map_err(|e| format!("{name}: valueReference: {e}"))?;
+    Ok(ScalarVariable {
+        name,
+        value_reference: vr,
+        kind: VarKind::Real,
+        causality: attrs
+            .get("causality")
+            .cloned()
+            .unwrap_or_else(|| "local".into()),
+        variability: attrs
+            .get("variability")
+            .cloned()
+            .unwrap_or_else(|| "continuous".into()),
+        start: None,
+        unit: None,
+        description: attrs.get("description").cloned(),
+    })
+}
+
+impl ModelInfo {
+    pub fn parse(xml: &str) -> Result<ModelInfo, String> {
+        let mut reader = Reader::from_str(xml);
+        let mut p = Parser::new();
+        loop {
+            let event = reader
+                .read_event()
+                .map_err(|e| format!("modelDescription.xml: {e}"))?;
+            match event {
+                Event::Start(ref e) => p.start(e, false)?,
+                Event::Empty(ref e) => p.start(e, true)?,
+                Event::End(ref e) => p.end(e.name().as_ref()),
+                Event::Eof => break,
+                _ => {}
+            }
+        }
+        p.finish()
+    }
 
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.by_name.get(name).map(|&i| &self.variables[i])
     }
 }
 
-fn attributes(e: &BytesStart) -> Result<HashMap<String, String>, String> {
+fn attributes(e: &BytesStart) -> Result<Attrs, String> {
     let mut map = HashMap::new();
     for a in e.attributes() {
         let a = a.map_err(|e| format!("modelDescription.xml attribute: {e}"))?;
