@@ -586,8 +586,24 @@ fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
         fr.dur,
         false,
     ));
+    top_barrier(out, g);
+    let hit = ImpactFrame::new(fr, t_impact);
+    top_car(out, fr, g, &hit);
+    out.push_str("</g>");
+    top_hinged_bumper(out, fr, g, &hit);
+    out.push_str("</g></g>");
+    let _ = write!(out, "<text x=\"8\" y=\"18\">top view: yaw about the barrier corner; orange: the rotating bumper part (dot: the outer rails' bearing point, lo)</text></g>");
+}
+
+/// The barrier's band across the car's path, in the top view's pixels.
+fn barrier_band(g: &Geometry) -> (f64, f64) {
     let yp = g.y_pivot();
-    let (y_a, y_b) = (-yp * S, -(yp + g.side * 30.0) * S);
+    (-yp * S, -(yp + g.side * 30.0) * S)
+}
+
+/// The barrier, and the clip that opens the car's group.
+fn top_barrier(out: &mut String, g: &Geometry) {
+    let (y_a, y_b) = barrier_band(g);
     let _ = write!(
         out,
         "<rect x=\"0\" y=\"{}\" width=\"120\" height=\"{}\" fill=\"#8c8c8c\" stroke=\"#333\"/>",
@@ -601,7 +617,61 @@ fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
         a = f1(y_a.min(y_b)),
         b = f1(y_a.max(y_b)),
     );
+}
+
+/// Length of the bumper part that turns about the barrier edge.
+fn bumper_part(g: &Geometry) -> f64 {
     let half_w = 0.5 * (g.bi + g.bo) + 0.1;
+    half_w + g.side * g.y_pivot()
+}
+
+/// The frame at which the bumper part leaves the car's face for its hinge.
+struct ImpactFrame {
+    hit: usize,
+    n: usize,
+    dur: f64,
+}
+
+impl ImpactFrame {
+    fn new(fr: &Frames, t_impact: f64) -> ImpactFrame {
+        let n = fr.poses.len().max(2) - 1;
+        let hit = fr
+            .poses
+            .iter()
+            .position(|p| t_impact >= 0.0 && p.t >= t_impact)
+            .unwrap_or(n + 1);
+        ImpactFrame {
+            hit,
+            n,
+            dur: fr.dur,
+        }
+    }
+
+    /// Visibility that switches at the impact frame.
+    fn until(&self, visible_first: bool) -> String {
+        let (hit, n) = (self.hit, self.n);
+        let (a, b) = if visible_first {
+            ("visible", "hidden")
+        } else {
+            ("hidden", "visible")
+        };
+        if hit > n {
+            return format!("<set attributeName=\"visibility\" to=\"{a}\"/>");
+        }
+        if hit == 0 {
+            return format!("<set attributeName=\"visibility\" to=\"{b}\"/>");
+        }
+        format!(
+            "<animate attributeName=\"visibility\" calcMode=\"discrete\" dur=\"{:.2}s\" repeatCount=\"indefinite\" keyTimes=\"0;{:.5}\" values=\"{a};{b}\"/>",
+            self.dur,
+            hit as f64 / n as f64
+        )
+    }
+}
+
+/// The car moving and yawing: body, wheels, rails and the bumper part on
+/// its face until the impact.
+fn top_car(out: &mut String, fr: &Frames, g: &Geometry, hit: &ImpactFrame) {
     let xf = g.l_front();
     let xr = -(g.lr + REAR_OVERHANG);
     let outline = [
@@ -627,7 +697,22 @@ fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
         )
     );
     let _ = write!(out, "<path d=\"{}\" fill=\"#9ecae1\" fill-opacity=\"0.45\" stroke=\"#08519c\" stroke-width=\"1.5\"/>", path(&outline, 1.0));
-    // wheels as rectangles, rails as lines whose front end moves back
+    top_wheels_and_rails(out, fr, g);
+    let yp = g.y_pivot();
+    let _ = write!(
+        out,
+        "<line x1=\"{x}\" x2=\"{x}\" y1=\"{}\" y2=\"{}\" stroke=\"#e6550d\" stroke-width=\"6\">{}</line></g>",
+        f1(-yp * S),
+        f1(-(yp - g.side * bumper_part(g)) * S),
+        hit.until(true),
+        x = f1(xf * S),
+    );
+}
+
+/// Wheels as rectangles, rails as lines whose front end moves back as
+/// the rail crushes.
+fn top_wheels_and_rails(out: &mut String, fr: &Frames, g: &Geometry) {
+    let xf = g.l_front();
     for (wx, wy) in [(g.lf, -g.bo), (g.lf, g.bi), (-g.lr, -g.bo), (-g.lr, g.bi)] {
         let _ = write!(
             out,
@@ -649,42 +734,13 @@ fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
             y = f1(-y * S),
         );
     }
-    // the bumper part: on the face until the impact, then hinged at the
-    // barrier edge, turning by bumper_rotation
-    let part = half_w + g.side * yp;
-    let n = fr.poses.len().max(2) - 1;
-    let hit = fr
-        .poses
-        .iter()
-        .position(|p| t_impact >= 0.0 && p.t >= t_impact)
-        .unwrap_or(n + 1);
-    let until = |visible_first: bool| {
-        let (a, b) = if visible_first {
-            ("visible", "hidden")
-        } else {
-            ("hidden", "visible")
-        };
-        if hit > n {
-            return format!("<set attributeName=\"visibility\" to=\"{a}\"/>");
-        }
-        if hit == 0 {
-            return format!("<set attributeName=\"visibility\" to=\"{b}\"/>");
-        }
-        format!(
-            "<animate attributeName=\"visibility\" calcMode=\"discrete\" dur=\"{:.2}s\" repeatCount=\"indefinite\" keyTimes=\"0;{:.5}\" values=\"{a};{b}\"/>",
-            fr.dur,
-            hit as f64 / n as f64
-        )
-    };
-    let _ = write!(
-        out,
-        "<line x1=\"{x}\" x2=\"{x}\" y1=\"{}\" y2=\"{}\" stroke=\"#e6550d\" stroke-width=\"6\">{}</line></g>",
-        f1(-yp * S),
-        f1(-(yp - g.side * part) * S),
-        until(true),
-        x = f1(xf * S),
-    );
-    out.push_str("</g>");
+}
+
+/// From the impact on, the bumper part hinged at the barrier edge, turning
+/// by bumper_rotation.
+fn top_hinged_bumper(out: &mut String, fr: &Frames, g: &Geometry, hit: &ImpactFrame) {
+    let yp = g.y_pivot();
+    let part = bumper_part(g);
     let _ = write!(
         out,
         "<g transform=\"translate(0,{})\"><g>{}<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"{}\" stroke=\"#e6550d\" stroke-width=\"6\"/>\
@@ -693,10 +749,8 @@ fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
         animate_transform("rotate", &fr.values(|p| format!("{:.2}", -g.side * p.bumper * DEG)), fr.dur, false),
         f1(g.side * part * S),
         f1(g.side * g.lo * S),
-        until(false),
+        hit.until(false),
     );
-    out.push_str("</g></g>");
-    let _ = write!(out, "<text x=\"8\" y=\"18\">top view: yaw about the barrier corner; orange: the rotating bumper part (dot: the outer rails' bearing point, lo)</text></g>");
 }
 
 /// Caption lines: one per frame, stacked, shown one at a time through a
