@@ -9,7 +9,7 @@
 
 use super::cases::Case;
 use super::run::{FmuSet, RunResult, Settings};
-use crate::master::{Error, Fmu, VarKind};
+use crate::master::{Error, Fmu, Port, ScalarVariable, VarKind};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -48,6 +48,23 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
     let sys = fmus.build(scenario, case, speed_kmh, v0, d0)?;
     let params = fmus.parameters(scenario, case, speed_kmh, v0, d0);
     let mut s = String::new();
+    header(&mut s, case, settings);
+    s.push_str("    <ssd:Elements>\n");
+    for (name, fmu) in &components {
+        component(&mut s, name, fmu, &params, sys.connections())?;
+    }
+    s.push_str("    </ssd:Elements>\n");
+    connections(&mut s, sys.connections());
+    s.push_str("  </ssd:System>\n");
+    s.push_str(&format!(
+        "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop_time:?}\"/>\n"
+    ));
+    s.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(s)
+}
+
+/// The XML declaration and the opening SystemStructureDescription and System.
+fn header(s: &mut String, case: Case, settings: &Settings) {
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str(&format!(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
@@ -62,85 +79,113 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
         esc(case.label()),
         settings.step
     ));
-    s.push_str("    <ssd:Elements>\n");
-    for (name, fmu) in &components {
-        s.push_str(&format!(
-            "      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n",
-            esc(&fmu.info.model_identifier)
-        ));
-        s.push_str("        <ssd:Connectors>\n");
-        let mine: Vec<(&str, f64)> = params
-            .iter()
-            .filter_map(|(p, v)| {
-                p.split_once('.')
-                    .filter(|(c, _)| c == name)
-                    .map(|(_, var)| (var, *v))
-            })
-            .collect();
-        for v in &fmu.info.variables {
-            let kind = match v.causality.as_str() {
-                "output" => "output",
-                // Only connected inputs: an SSP runner drives every input
-                // connector (fmpy's with 0 when unconnected), which would
-                // override an unconnected input's start value (e.g. the
-                // controllers' `enable`).
-                "input"
-                    if sys
-                        .connections()
-                        .iter()
-                        .any(|(_, to)| to.component == *name && to.variable == v.name) =>
-                {
-                    "input"
-                }
-                "parameter" if mine.iter().any(|(n, _)| *n == v.name) => "parameter",
-                _ => continue,
-            };
-            if v.kind == VarKind::String {
-                continue;
-            }
-            s.push_str(&format!(
-                "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>\n",
-                esc(&v.name),
-                type_element(v.kind)
-            ));
-        }
-        s.push_str("        </ssd:Connectors>\n");
-        if !mine.is_empty() {
-            s.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
-            s.push_str(&format!("              <ssv:ParameterSet version=\"1.0\" name=\"{name}\">\n                <ssv:Parameters>\n"));
-            for (var, value) in &mine {
-                let kind = fmu.variable(var)?.kind;
-                s.push_str(&format!(
-                    "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>\n",
-                    esc(var),
-                    value_element(kind, *value)
-                ));
-            }
-            s.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
-            s.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
-        }
-        s.push_str("      </ssd:Component>\n");
-    }
-    s.push_str("    </ssd:Elements>\n");
-    if !sys.connections().is_empty() {
-        s.push_str("    <ssd:Connections>\n");
-        for (from, to) in sys.connections() {
-            s.push_str(&format!(
-                "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
-                esc(&from.component),
-                esc(&from.variable),
-                esc(&to.component),
-                esc(&to.variable)
-            ));
-        }
-        s.push_str("    </ssd:Connections>\n");
-    }
-    s.push_str("  </ssd:System>\n");
+}
+
+/// One Component: its connectors and the parameters the master sets on it.
+fn component(
+    s: &mut String,
+    name: &str,
+    fmu: &Fmu,
+    params: &[(String, f64)],
+    links: &[(Port, Port)],
+) -> Result<(), Error> {
     s.push_str(&format!(
-        "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop_time:?}\"/>\n"
+        "      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n",
+        esc(&fmu.info.model_identifier)
     ));
-    s.push_str("</ssd:SystemStructureDescription>\n");
-    Ok(s)
+    s.push_str("        <ssd:Connectors>\n");
+    let mine: Vec<(&str, f64)> = params
+        .iter()
+        .filter_map(|(p, v)| {
+            p.split_once('.')
+                .filter(|(c, _)| *c == name)
+                .map(|(_, var)| (var, *v))
+        })
+        .collect();
+    for v in &fmu.info.variables {
+        let Some(kind) = connector_kind(name, v, &mine, links) else {
+            continue;
+        };
+        if v.kind == VarKind::String {
+            continue;
+        }
+        s.push_str(&format!(
+            "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>\n",
+            esc(&v.name),
+            type_element(v.kind)
+        ));
+    }
+    s.push_str("        </ssd:Connectors>\n");
+    if !mine.is_empty() {
+        parameter_bindings(s, name, fmu, &mine)?;
+    }
+    s.push_str("      </ssd:Component>\n");
+    Ok(())
+}
+
+/// The connector kind of a variable, or None when it is not listed.
+fn connector_kind(
+    component: &str,
+    v: &ScalarVariable,
+    mine: &[(&str, f64)],
+    links: &[(Port, Port)],
+) -> Option<&'static str> {
+    match v.causality.as_str() {
+        "output" => Some("output"),
+        // Only connected inputs: an SSP runner drives every input
+        // connector (fmpy's with 0 when unconnected), which would
+        // override an unconnected input's start value (e.g. the
+        // controllers' `enable`).
+        "input"
+            if links
+                .iter()
+                .any(|(_, to)| to.component == component && to.variable == v.name) =>
+        {
+            Some("input")
+        }
+        "parameter" if mine.iter().any(|(n, _)| *n == v.name) => Some("parameter"),
+        _ => None,
+    }
+}
+
+/// The component's parameters as inline parameter values.
+fn parameter_bindings(
+    s: &mut String,
+    name: &str,
+    fmu: &Fmu,
+    mine: &[(&str, f64)],
+) -> Result<(), Error> {
+    s.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
+    s.push_str(&format!("              <ssv:ParameterSet version=\"1.0\" name=\"{name}\">\n                <ssv:Parameters>\n"));
+    for (var, value) in mine {
+        let kind = fmu.variable(var)?.kind;
+        s.push_str(&format!(
+            "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>\n",
+            esc(var),
+            value_element(kind, *value)
+        ));
+    }
+    s.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
+    s.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+    Ok(())
+}
+
+/// The connections the master makes, when there are any.
+fn connections(s: &mut String, links: &[(Port, Port)]) {
+    if links.is_empty() {
+        return;
+    }
+    s.push_str("    <ssd:Connections>\n");
+    for (from, to) in links {
+        s.push_str(&format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            esc(&from.component),
+            esc(&from.variable),
+            esc(&to.component),
+            esc(&to.variable)
+        ));
+    }
+    s.push_str("    </ssd:Connections>\n");
 }
 
 /// Write `<dir>/<case>.ssp`.
