@@ -222,49 +222,72 @@ pub fn study_figures(dir: &Path, runs: &[RunResult]) -> Result<Vec<PathBuf>, Str
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
     for (focus, scenario) in speeds.iter().flat_map(|&v| Scenario::ALL.map(|s| (v, s))) {
-        let at: Vec<&RunResult> = Case::ALL
-            .iter()
-            .filter_map(|c| {
-                runs.iter()
-                    .find(|r| r.scenario == scenario && r.case == *c && r.speed_kmh == focus)
-            })
-            .collect();
-        if at.is_empty() {
+        per_case_figures(dir, runs, scenario, focus, &mut written)?;
+    }
+    speed_sweep_figures(dir, runs, &mut written)?;
+    Ok(written)
+}
+
+/// The four cases compared, one figure per signal, at one scenario and speed.
+fn per_case_figures(
+    dir: &Path,
+    runs: &[RunResult],
+    scenario: Scenario,
+    focus: f64,
+    written: &mut Vec<PathBuf>,
+) -> Result<(), String> {
+    let at: Vec<&RunResult> = Case::ALL
+        .iter()
+        .filter_map(|c| {
+            runs.iter()
+                .find(|r| r.scenario == scenario && r.case == *c && r.speed_kmh == focus)
+        })
+        .collect();
+    if at.is_empty() {
+        return Ok(());
+    }
+    for (stem, title, ylabel, col, crash_only) in PER_CASE {
+        let yaw = stem.starts_with("yaw");
+        if yaw && scenario == Scenario::Full {
             continue;
         }
-        for (stem, title, ylabel, col, crash_only) in PER_CASE {
-            let yaw = stem.starts_with("yaw");
-            if yaw && scenario == Scenario::Full {
-                continue;
-            }
-            let series: Vec<Series> = at
-                .iter()
-                .filter_map(|r| {
-                    r.history.column(col).map(|p| Series {
-                        label: r.case.label().into(),
-                        points: p,
-                    })
+        let series: Vec<Series> = at
+            .iter()
+            .filter_map(|r| {
+                r.history.column(col).map(|p| Series {
+                    label: r.case.label().into(),
+                    points: p,
                 })
-                .collect();
-            if series.is_empty() {
-                continue;
-            }
-            let path = dir.join(format!("{}_{stem}_{focus}kmh.png", scenario.name()));
-            let t = format!(
-                "{title}, {} impact at {focus} km/h",
-                scenario_label(scenario)
-            );
-            line_plot(
-                &path,
-                &t,
-                TIME_LABEL,
-                ylabel,
-                &series,
-                window(&at, crash_only),
-            )?;
-            written.push(path);
+            })
+            .collect();
+        if series.is_empty() {
+            continue;
         }
+        let path = dir.join(format!("{}_{stem}_{focus}kmh.png", scenario.name()));
+        let t = format!(
+            "{title}, {} impact at {focus} km/h",
+            scenario_label(scenario)
+        );
+        line_plot(
+            &path,
+            &t,
+            TIME_LABEL,
+            ylabel,
+            &series,
+            window(&at, crash_only),
+        )?;
+        written.push(path);
     }
+    Ok(())
+}
+
+/// ABS + under-pitch over the impact speeds: pitch in the full frontal
+/// impact, yaw in the offset one.
+fn speed_sweep_figures(
+    dir: &Path,
+    runs: &[RunResult],
+    written: &mut Vec<PathBuf>,
+) -> Result<(), String> {
     for (scenario, stem, title, ylabel, col) in [
         (
             Scenario::Full,
@@ -313,7 +336,7 @@ pub fn study_figures(dir: &Path, runs: &[RunResult]) -> Result<Vec<PathBuf>, Str
         )?;
         written.push(path);
     }
-    Ok(written)
+    Ok(())
 }
 
 fn scenario_label(s: Scenario) -> &'static str {
