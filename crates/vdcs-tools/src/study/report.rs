@@ -30,6 +30,20 @@ pub fn markdown(
     step: f64,
     wall_time_s: f64,
 ) -> String {
+    let mut s = intro(step, wall_time_s);
+    s.push_str(&table2(rows));
+    s.push_str(&headline(rows));
+    s.push_str(&table3(rows));
+    s.push_str(&super::checks::markdown(rows));
+    s.push_str(&offset_table(rows));
+    s.push_str(&failed_runs(failures));
+    s.push_str(&off_speed_runs(runs));
+    s.push_str(&impact_conditions(runs));
+    s
+}
+
+/// Title and how the numbers were made.
+fn intro(step: f64, wall_time_s: f64) -> String {
     let mut s = String::new();
     s.push_str("# Study results: full frontal impact against the paper's Table 2\n\n");
     s.push_str(&format!(
@@ -40,6 +54,12 @@ pub fn markdown(
         step * 1e3,
         wall_time_s
     ));
+    s
+}
+
+/// One table per metric of the paper's Table 2: model / paper (error).
+fn table2(rows: &[Row]) -> String {
+    let mut s = String::new();
     for (metric, paper) in TABLE2 {
         s.push_str(&format!("## {}\n\n", metric.title()));
         s.push_str(&speed_header("case"));
@@ -64,10 +84,12 @@ pub fn markdown(
         }
         s.push('\n');
     }
-    s.push_str(&headline(rows));
-    s.push_str(&table3(rows));
-    s.push_str(&super::checks::markdown(rows));
-    s.push_str(&offset_table(rows));
+    s
+}
+
+/// The failed runs' messages; nothing when every run succeeded.
+fn failed_runs(failures: &[String]) -> String {
+    let mut s = String::new();
     if !failures.is_empty() {
         s.push_str("## Failed runs\n\n");
         for f in failures {
@@ -75,6 +97,12 @@ pub fn markdown(
         }
         s.push('\n');
     }
+    s
+}
+
+/// The runs whose impact speed misses the requirement but is usable.
+fn off_speed_runs(runs: &[RunResult]) -> String {
+    let mut s = String::new();
     let off: Vec<&RunResult> = runs
         .iter()
         .filter(|r| (r.impact_speed - r.speed_kmh / 3.6).abs() >= super::run::SPEED_REQUIRED)
@@ -98,6 +126,13 @@ pub fn markdown(
         }
         s.push('\n');
     }
+    s
+}
+
+/// Every run's initial and impact conditions, so a reader can check the
+/// impact-speed solve cell by cell.
+fn impact_conditions(runs: &[RunResult]) -> String {
+    let mut s = String::new();
     s.push_str("## Impact conditions of every run\n\n");
     s.push_str(&format!("| {} |\n", IMPACT_COLUMNS.join(" | ")));
     s.push_str(&format!("|{}\n", " --- |".repeat(IMPACT_COLUMNS.len())));
