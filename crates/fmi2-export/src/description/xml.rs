@@ -330,7 +330,6 @@ fn unknowns(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> Option<U
 }
 
 fn to_xml(md: &ModelDescription, guid: &str) -> String {
-    let de = &md.default_experiment;
     let fmd = Fmd {
         fmi_version: "2.0",
         model_name: &md.model_name,
@@ -341,75 +340,98 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
         generation_tool: md.generation_tool.clone(),
         naming: "flat",
         event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: &md.model_identifier,
-            needs_execution_tool: false,
-            variable_step: true,
-            interpolate_inputs: false,
-            max_output_derivative_order: 0,
-            asynchronous: false,
-            once_per_process: false,
-            no_memory_functions: true,
-            get_set_state: true,
-            serialize_state: true,
-            directional_derivative: false,
-        },
-        units: (!md.units.is_empty()).then(|| UnitDefinitions {
-            units: md
-                .units
-                .iter()
-                .map(|u| UnitEl {
-                    name: u.name.clone(),
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                        factor: (u.factor != 1.0).then(|| fmt_real(u.factor)),
-                    },
-                    display: u
-                        .display_units
-                        .iter()
-                        .map(|(n, f)| DisplayUnit {
-                            name: n.clone(),
-                            factor: fmt_real(*f),
-                        })
-                        .collect(),
-                })
-                .collect(),
-        }),
+        co_simulation: co_simulation(md),
+        units: unit_definitions(md),
         log_categories: LogCategories {
             categories: super::log_categories::categories(md)
                 .into_iter()
                 .map(|(name, description)| Category { name, description })
                 .collect(),
         },
-        default_experiment: DefaultExperiment {
-            start: fmt_real(de.start_time),
-            stop: fmt_real(de.stop_time),
-            tolerance: fmt_real(de.tolerance),
-            step: fmt_real(de.step_size),
-        },
+        default_experiment: default_experiment(md),
         model_variables: ModelVariables {
             variables: md.variables.iter().map(scalar_variable).collect(),
         },
-        model_structure: ModelStructure {
-            outputs: unknowns(md, |v| v.causality == Causality::Output),
-            initial_unknowns: unknowns(md, |v| {
-                (v.causality == Causality::Output
-                    && matches!(
-                        v.effective_initial(),
-                        Some(Initial::Approx | Initial::Calculated)
-                    ))
-                    || v.causality == Causality::CalculatedParameter
-            }),
-        },
+        model_structure: model_structure(md),
     };
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
     fmd.serialize(ser).expect("the description serializes");
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// The capabilities the export layer implements for every model: variable
+/// steps, FMU state get/set and serialization, no directional derivatives.
+fn co_simulation(md: &ModelDescription) -> CoSimulation<'_> {
+    CoSimulation {
+        model_identifier: &md.model_identifier,
+        needs_execution_tool: false,
+        variable_step: true,
+        interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        asynchronous: false,
+        once_per_process: false,
+        no_memory_functions: true,
+        get_set_state: true,
+        serialize_state: true,
+        directional_derivative: false,
+    }
+}
+
+/// The units in SI base exponents; a factor only where it is not 1, and
+/// no element at all for a model without units.
+fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
+    (!md.units.is_empty()).then(|| UnitDefinitions {
+        units: md
+            .units
+            .iter()
+            .map(|u| UnitEl {
+                name: u.name.clone(),
+                base: BaseUnit {
+                    kg: u.kg,
+                    m: u.m,
+                    s: u.s,
+                    rad: u.rad,
+                    factor: (u.factor != 1.0).then(|| fmt_real(u.factor)),
+                },
+                display: u
+                    .display_units
+                    .iter()
+                    .map(|(n, f)| DisplayUnit {
+                        name: n.clone(),
+                        factor: fmt_real(*f),
+                    })
+                    .collect(),
+            })
+            .collect(),
+    })
+}
+
+fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
+    let de = &md.default_experiment;
+    DefaultExperiment {
+        start: fmt_real(de.start_time),
+        stop: fmt_real(de.stop_time),
+        tolerance: fmt_real(de.tolerance),
+        step: fmt_real(de.step_size),
+    }
+}
+
+/// Outputs, and as initial unknowns the outputs computed at initialization
+/// (approx or calculated) and the calculated parameters.
+fn model_structure(md: &ModelDescription) -> ModelStructure {
+    ModelStructure {
+        outputs: unknowns(md, |v| v.causality == Causality::Output),
+        initial_unknowns: unknowns(md, |v| {
+            (v.causality == Causality::Output
+                && matches!(
+                    v.effective_initial(),
+                    Some(Initial::Approx | Initial::Calculated)
+                ))
+                || v.causality == Causality::CalculatedParameter
+        }),
+    }
 }
 
 #[cfg(test)]
