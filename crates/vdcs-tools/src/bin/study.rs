@@ -325,3 +325,89 @@ fn real_main() -> Result<(), String> {
     }
     run_all(&fmus, cfg, start)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Result<Command, String> {
+        Command::parse(args.iter().map(|s| s.to_string()))
+    }
+
+    fn options(args: &[&str]) -> Options {
+        match parse(args) {
+            Ok(Command::Run(o)) => *o,
+            Ok(_) => panic!("{args:?}: not a run"),
+            Err(e) => panic!("{args:?}: {e}"),
+        }
+    }
+
+    #[test]
+    fn defaults_are_the_whole_study_ending_at_rest() {
+        let o = options(&[]);
+        assert_eq!(o.fmus_dir, PathBuf::from("fmus"));
+        assert_eq!(o.cfg.out, PathBuf::from("results"));
+        assert_eq!(o.cfg.jobs().len(), 40);
+        assert!(matches!(o.cfg.settings.end, End::Rest(_)));
+        assert!(!o.batch && o.animate.is_empty() && o.overrides.is_empty());
+    }
+
+    #[test]
+    fn options_land_in_the_config() {
+        let o = options(&[
+            "--scenarios",
+            "offset",
+            "--cases",
+            "abs, under_pitch",
+            "--speeds",
+            "70",
+            "--step",
+            "0.0005",
+            "--t-end",
+            "2",
+            "--replaces",
+            "suspension",
+            "--set",
+            "abs.standstill_torque=2500",
+        ]);
+        assert_eq!(o.cfg.scenarios, [Scenario::Offset]);
+        assert_eq!(o.cfg.cases, [Case::Abs, Case::UnderPitch]);
+        assert_eq!(o.cfg.speeds_kmh, [70.0]);
+        assert_eq!(o.cfg.settings.step, 0.0005);
+        assert!(matches!(o.cfg.settings.end, End::At(t) if t == 2.0));
+        assert_eq!(o.role, Role::Suspension);
+        assert_eq!(o.overrides, [("abs.standstill_torque".to_string(), 2500.0)]);
+    }
+
+    #[test]
+    fn help_and_describe_answer_before_later_options_are_read() {
+        assert!(matches!(parse(&["--help", "--bogus"]), Ok(Command::Help)));
+        assert!(matches!(
+            parse(&["--describe-json", "--step", "0"]),
+            Ok(Command::DescribeJson)
+        ));
+        assert!(parse(&["--bogus", "--help"]).is_err());
+    }
+
+    #[test]
+    fn bad_input_is_a_clear_error() {
+        let err = |args: &[&str]| match parse(args) {
+            Err(e) => e,
+            Ok(_) => panic!("{args:?} accepted"),
+        };
+        assert!(err(&["--step"]).starts_with("--step needs a value\n"));
+        assert_eq!(err(&["--step", "0"]), "--step must be > 0");
+        assert_eq!(err(&["--step", "NaN"]), "--step must be > 0");
+        assert_eq!(
+            err(&["--mapping", "m.txt"]),
+            "--mapping goes with --controller-fmu"
+        );
+        assert_eq!(
+            err(&["--replaces", "brakes"]),
+            "--replaces \"brakes\": abs or suspension"
+        );
+        assert!(err(&["--frobnicate"]).starts_with("unknown option \"--frobnicate\"\n"));
+        assert!(err(&["--animate", "full,abs"]).contains("expected SCENARIO,CASE,SPEED"));
+        assert!(err(&["--set", "v0=3"]).contains("component.variable"));
+    }
+}
