@@ -217,9 +217,36 @@ impl Default for AsParams {
     }
 }
 
+/// The reason of the first broken rule, in table order.
+fn first_broken(rules: &[(bool, &'static str)]) -> Result<(), String> {
+    match rules.iter().find(|(broken, _)| *broken) {
+        Some((_, reason)) => Err((*reason).into()),
+        None => Ok(()),
+    }
+}
+
 impl AsParams {
+    /// Check every parameter; the reason names the first bad one.
+    ///
+    /// The checks run in a fixed order so that with several bad parameters
+    /// the same one is always reported first: finiteness, the actuator and
+    /// fuzzy ranges, the crash modes, the target and approach laws, the rule
+    /// table, the sampling schedule.
     pub fn validate(&self) -> Result<(), String> {
-        let reals = [
+        if self.reals().iter().any(|x| !x.is_finite()) {
+            return Err("active suspension parameters must be finite".into());
+        }
+        first_broken(&self.actuator_and_range_rules())?;
+        self.check_crash_modes()?;
+        first_broken(&self.target_and_approach_rules())?;
+        self.check_rule_table()?;
+        Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
+        Ok(())
+    }
+
+    /// Every Real parameter, for the finiteness check.
+    fn reals(&self) -> [f64; 26] {
+        [
             self.force_max,
             self.travel_limit,
             self.travel_margin,
@@ -246,66 +273,77 @@ impl AsParams {
             self.crash_hold,
             self.sample_period,
             self.computation_delay,
-        ];
-        if reals.iter().any(|x| !x.is_finite()) {
-            return Err("active suspension parameters must be finite".into());
-        }
-        if self.force_max < 0.0 {
-            return Err("force_max must be >= 0".into());
-        }
-        if self.travel_limit <= 0.0
-            || self.travel_margin <= 0.0
-            || self.travel_margin > self.travel_limit
-        {
-            return Err("need 0 < travel_margin <= travel_limit".into());
-        }
-        if self.response_time < 0.0 {
-            return Err("response_time must be >= 0".into());
-        }
-        if self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0 {
-            return Err("pitch_error_range and pitch_rate_range must be > 0".into());
-        }
-        if self.impact_time < 0.0 || self.crash_lead < 0.0 || self.crash_hold < 0.0 {
-            return Err("impact_time, crash_lead and crash_hold must be >= 0".into());
-        }
+        ]
+    }
+
+    /// (broken, reason) for the actuator, the fuzzy input ranges and the
+    /// crash window, in reporting order.
+    fn actuator_and_range_rules(&self) -> [(bool, &'static str); 5] {
+        [
+            (self.force_max < 0.0, "force_max must be >= 0"),
+            (
+                self.travel_limit <= 0.0
+                    || self.travel_margin <= 0.0
+                    || self.travel_margin > self.travel_limit,
+                "need 0 < travel_margin <= travel_limit",
+            ),
+            (self.response_time < 0.0, "response_time must be >= 0"),
+            (
+                self.pitch_error_range <= 0.0 || self.pitch_rate_range <= 0.0,
+                "pitch_error_range and pitch_rate_range must be > 0",
+            ),
+            (
+                self.impact_time < 0.0 || self.crash_lead < 0.0 || self.crash_hold < 0.0,
+                "impact_time, crash_lead and crash_hold must be >= 0",
+            ),
+        ]
+    }
+
+    fn check_crash_modes(&self) -> Result<(), String> {
         if !(0..=3).contains(&self.crash_modes) {
             return Err(format!(
                 "crash_modes must be 0 (none), 1 (anti-pitch), 2 (under-pitch) or 3 (both), got {}",
                 self.crash_modes
             ));
         }
-        if self.error_range_slope < 0.0 {
-            return Err("error_range_slope must be >= 0".into());
-        }
-        if self.target_pitch_gain < 0.0 || self.target_pitch_gain_high < 0.0 {
-            return Err(
-                "target_pitch_gain and target_pitch_gain_high must be >= 0 (a faster impact never asks for less nose-up)"
-                    .into(),
-            );
-        }
-        if self.target_pitch_knee_speed < 0.0 {
-            return Err("target_pitch_knee_speed must be >= 0 (0: no knee)".into());
-        }
-        if self.approach_speed < 0.0
-            || self.approach_time_gain < 0.0
-            || self.approach_rate < 0.0
-            || self.approach_time_max < 0.0
-        {
-            return Err(
-                "approach_speed, approach_time_gain, approach_time_max and approach_rate must be >= 0"
-                    .into(),
-            );
-        }
-        if self.approach_target > 0.0 {
-            return Err("approach_target must be <= 0 (nose-up)".into());
-        }
-        if self.target_pitch_min > 0.0 {
-            return Err("target_pitch_min must be <= 0".into());
-        }
+        Ok(())
+    }
+
+    /// (broken, reason) for the error-range, target-pitch and approach laws,
+    /// in reporting order.
+    fn target_and_approach_rules(&self) -> [(bool, &'static str); 6] {
+        [
+            (
+                self.error_range_slope < 0.0,
+                "error_range_slope must be >= 0",
+            ),
+            (
+                self.target_pitch_gain < 0.0 || self.target_pitch_gain_high < 0.0,
+                "target_pitch_gain and target_pitch_gain_high must be >= 0 (a faster impact never asks for less nose-up)",
+            ),
+            (
+                self.target_pitch_knee_speed < 0.0,
+                "target_pitch_knee_speed must be >= 0 (0: no knee)",
+            ),
+            (
+                self.approach_speed < 0.0
+                    || self.approach_time_gain < 0.0
+                    || self.approach_rate < 0.0
+                    || self.approach_time_max < 0.0,
+                "approach_speed, approach_time_gain, approach_time_max and approach_rate must be >= 0",
+            ),
+            (
+                self.approach_target > 0.0,
+                "approach_target must be <= 0 (nose-up)",
+            ),
+            (self.target_pitch_min > 0.0, "target_pitch_min must be <= 0"),
+        ]
+    }
+
+    fn check_rule_table(&self) -> Result<(), String> {
         if let Some(r) = self.rules.iter().flatten().find(|r| !(-2..=2).contains(*r)) {
             return Err(format!("rule outputs must be -2 .. 2 (NB .. PB), got {r}"));
         }
-        Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
         Ok(())
     }
 

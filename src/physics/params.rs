@@ -239,8 +239,27 @@ impl VehicleParams {
     }
 
     /// Check every parameter; the reason names the first bad one.
+    ///
+    /// The groups run in a fixed order (signs, single bounds, geometry,
+    /// rails, the approach) so that with several bad parameters the same one
+    /// is always reported first.
     pub fn validate(&self) -> Result<(), String> {
-        for (n, x) in [
+        for (n, x) in self.must_be_positive() {
+            positive(n, x)?;
+        }
+        for (n, x) in self.must_be_non_negative() {
+            non_negative(n, x)?;
+        }
+        self.check_bounds()?;
+        self.check_geometry()?;
+        self.check_rails()?;
+        self.check_reaches_barrier()
+    }
+
+    /// Masses, inertias, lengths, stiffnesses and tolerances: the model
+    /// divides by or scales with them, so zero makes it degenerate.
+    fn must_be_positive(&self) -> [(&'static str, f64); 27] {
+        [
             ("m", self.m),
             ("Iyy", self.iyy),
             ("Ixx", self.ixx),
@@ -268,10 +287,13 @@ impl VehicleParams {
             ("lo", self.lo),
             ("bumper_max_rot", self.bumper_max_rot),
             ("rtol", self.rtol),
-        ] {
-            positive(n, x)?;
-        }
-        for (n, x) in [
+        ]
+    }
+
+    /// Parameters for which zero is legitimate (no damping, no friction, no
+    /// edge path, no run-up distance).
+    fn must_be_non_negative(&self) -> [(&'static str, f64); 13] {
+        [
             ("c_f", self.c_f),
             ("c_r", self.c_r),
             ("e1", self.e1),
@@ -285,9 +307,11 @@ impl VehicleParams {
             ("edge_force_max", self.edge_force_max),
             ("edge_gap", self.edge_gap),
             ("d0", self.d0),
-        ] {
-            non_negative(n, x)?;
-        }
+        ]
+    }
+
+    /// Bounds on one parameter at a time beyond its sign.
+    fn check_bounds(&self) -> Result<(), String> {
         if !(self.edge_depth.is_finite() && self.edge_depth.abs() < self.h) {
             return Err(format!(
                 "edge_depth = {} m must be finite and within the CG height h = {} m",
@@ -315,6 +339,11 @@ impl VehicleParams {
                 self.offset_side
             ));
         }
+        Ok(())
+    }
+
+    /// Where the barrier meets the front end, and how far the bumper turns.
+    fn check_geometry(&self) -> Result<(), String> {
         if self.scenario == Scenario::Offset && self.ai >= self.rail_half() {
             // the impact point must lie between the rails (ai < ao)
             return Err(format!(
@@ -328,11 +357,21 @@ impl VehicleParams {
                 self.bumper_max_rot
             ));
         }
+        Ok(())
+    }
+
+    /// Each rail curve on its own, then together: a crash needs some force.
+    fn check_rails(&self) -> Result<(), String> {
         self.rail_upper.validate("upper rail curve")?;
         self.rail_lower.validate("lower rail curve")?;
         if self.rail_upper.force(1.0) + self.rail_lower.force(1.0) <= 0.0 {
             return Err("the rails carry no force at all (all stiffnesses zero)".into());
         }
+        Ok(())
+    }
+
+    /// A run-up with no speed would wait forever for the impact.
+    fn check_reaches_barrier(&self) -> Result<(), String> {
         if self.d0 > 0.0 && self.v0 <= 0.0 {
             return Err(format!(
                 "v0 = {} m/s with d0 = {} m: the car never reaches the barrier (no braking or drive can change that)",
