@@ -297,6 +297,19 @@ fn slot(t: VarType) -> usize {
     }
 }
 
+/// The drawn arguments of one fmi2Instantiate.
+struct Instantiation {
+    model: usize,
+    /// which argument is wrong (0..=5), if any
+    r: usize,
+    guid: CString,
+    fmu_type: c_int,
+    res: CString,
+    /// which pointer is NULL (0..=3) or no logger (4)
+    nulls: usize,
+    must_fail: bool,
+}
+
 /// A live instance and the harness' mirror of it.
 struct Live {
     c: Fmi2Component,
@@ -1599,92 +1612,155 @@ impl Fuzz<'_> {
         self.pool.push(saved);
     }
 
+    /// fmi2Instantiate with drawn arguments: a legal call must give an
+    /// instance, an illegal one NULL with a logged reason.
     fn random_instantiate(&mut self, lib: usize) {
-        let api = self.libs[lib].api;
         let sink = Box::<LogSink>::default();
         let mut cb = callbacks(&sink);
-        let mut must_fail = false;
+        let call = self.draw_instantiation(lib);
+        if call.nulls == 4 {
+            cb.logger = None;
+        }
+        let e0 = sink.errors();
+        let c = self.instantiate_with(lib, &call, &cb);
+        self.fig.calls += 1;
+        *self.fig.by_function.entry(F::Instantiate).or_default() += 1;
+        if call.must_fail {
+            self.check_refused_instantiation(c, &call, &sink, e0);
+        } else {
+            self.adopt_instance(c, lib, &call, sink);
+        }
+    }
+
+    /// Draws the arguments of one fmi2Instantiate (case `r` picks what is
+    /// wrong, `nulls` which pointer is NULL or whether the logger is absent).
+    fn draw_instantiation(&mut self, lib: usize) -> Instantiation {
         let r = self.rng.below(12);
         let model = *self.rng.pick(&self.libs[lib].models);
-        let m = &self.models[model];
-        let foreign: Vec<usize> = (0..self.models.len())
-            .filter(|k| !self.libs[lib].models.contains(k))
-            .collect();
-        let guid = match r {
-            0 => {
-                must_fail = true;
-                CString::new("{00000000-0000-0000-0000-000000000000}").unwrap()
-            }
-            1 if !foreign.is_empty() => {
-                must_fail = true;
-                self.models[*self.rng.pick(&foreign)].guid.clone()
-            }
-            _ => m.guid.clone(),
-        };
+        let mut must_fail = false;
+        let guid = self.draw_guid(lib, model, r, &mut must_fail);
         let fmu_type = if r == 2 {
             must_fail = true;
             *self.rng.pick(&[0, 2, -1, 1000])
         } else {
             FMI2_CO_SIMULATION
         };
-        let res = match r {
-            3 => {
-                must_fail = true;
-                CString::new("http://example.org/resources").unwrap()
-            }
-            4 => {
-                must_fail = true;
-                CString::new("file:relative/path").unwrap()
-            }
-            5 => {
-                must_fail = true;
-                CString::new("file:///bad%zz").unwrap()
-            }
-            _ => m.res.clone(),
-        };
-        let name = CString::new("inst %s %n").unwrap();
+        let res = self.draw_resource_uri(model, r, &mut must_fail);
         let nulls = self.rng.below(16);
         if nulls <= 3 {
             must_fail = true;
         }
-        if nulls == 4 {
-            cb.logger = None;
+        Instantiation {
+            model,
+            r,
+            guid,
+            fmu_type,
+            res,
+            nulls,
+            must_fail,
         }
-        let t0 = Instant::now();
-        let e0 = sink.errors();
-        let c = unsafe {
-            (api.instantiate)(
+    }
+
+    /// The model's GUID, or (r = 0, 1) a zero GUID or another library's.
+    fn draw_guid(&mut self, lib: usize, model: usize, r: usize, must_fail: &mut bool) -> CString {
+        let foreign: Vec<usize> = (0..self.models.len())
+            .filter(|k| !self.libs[lib].models.contains(k))
+            .collect();
+        match r {
+            0 => {
+                *must_fail = true;
+                CString::new("{00000000-0000-0000-0000-000000000000}").unwrap()
+            }
+            1 if !foreign.is_empty() => {
+                *must_fail = true;
+                self.models[*self.rng.pick(&foreign)].guid.clone()
+            }
+            _ => self.models[model].guid.clone(),
+        }
+    }
+
+    /// The model's resource URI, or (r = 3, 4, 5) one that is not a usable
+    /// file URI.
+    fn draw_resource_uri(&self, model: usize, r: usize, must_fail: &mut bool) -> CString {
+        let bad = match r {
+            3 => "http://example.org/resources",
+            4 => "file:relative/path",
+            5 => "file:///bad%zz",
+            _ => return self.models[model].res.clone(),
+        };
+        *must_fail = true;
+        CString::new(bad).unwrap()
+    }
+
+    /// The C call itself; the visibility and logging flags are drawn here,
+    /// after the other arguments.
+    fn instantiate_with(
+        &mut self,
+        lib: usize,
+        call: &Instantiation,
+        cb: &Fmi2CallbackFunctions,
+    ) -> Fmi2Component {
+        let name = CString::new("inst %s %n").unwrap();
+        let nulls = call.nulls;
+        unsafe {
+            (self.libs[lib].api.instantiate)(
                 if nulls == 0 { null() } else { name.as_ptr() },
-                fmu_type,
-                if nulls == 1 { null() } else { guid.as_ptr() },
-                if nulls == 2 { null() } else { res.as_ptr() },
-                if nulls == 3 { null() } else { &cb },
+                call.fmu_type,
+                if nulls == 1 {
+                    null()
+                } else {
+                    call.guid.as_ptr()
+                },
+                if nulls == 2 {
+                    null()
+                } else {
+                    call.res.as_ptr()
+                },
+                if nulls == 3 { null() } else { cb },
                 self.rng.below(2) as c_int,
                 *self.rng.pick(&[0, 1, 3]),
             )
-        };
-        self.fig.calls += 1;
-        *self.fig.by_function.entry(F::Instantiate).or_default() += 1;
-        let _ = t0;
-        if must_fail {
-            self.fig.illegal_args += 1;
-            assert!(
-                c.is_null(),
-                "{}",
-                self.ctx(&format!(
-                    "illegal instantiation accepted (case {r}, nulls {nulls})"
-                ))
-            );
-            if nulls != 3 && nulls != 4 {
-                assert!(
-                    sink.errors() > e0,
-                    "{}",
-                    self.ctx("refused instantiation without a logged reason")
-                );
-                self.fig.errors_logged += 1;
-            }
-            return;
         }
+    }
+
+    /// An illegal instantiation gives NULL, and a reason when there is a
+    /// logger to give it to.
+    fn check_refused_instantiation(
+        &mut self,
+        c: Fmi2Component,
+        call: &Instantiation,
+        sink: &LogSink,
+        e0: usize,
+    ) {
+        let (r, nulls) = (call.r, call.nulls);
+        self.fig.illegal_args += 1;
+        assert!(
+            c.is_null(),
+            "{}",
+            self.ctx(&format!(
+                "illegal instantiation accepted (case {r}, nulls {nulls})"
+            ))
+        );
+        if nulls != 3 && nulls != 4 {
+            assert!(
+                sink.errors() > e0,
+                "{}",
+                self.ctx("refused instantiation without a logged reason")
+            );
+            self.fig.errors_logged += 1;
+        }
+    }
+
+    /// A legal instantiation gives an instance, which joins the live ones
+    /// (at most four: a full set first loses a random one).
+    fn adopt_instance(
+        &mut self,
+        c: Fmi2Component,
+        lib: usize,
+        call: &Instantiation,
+        sink: Box<LogSink>,
+    ) {
+        let m = &self.models[call.model];
         assert!(
             !c.is_null(),
             "{}",
@@ -1701,9 +1777,9 @@ impl Fuzz<'_> {
         self.live.push(Live {
             c,
             lib,
-            model,
+            model: call.model,
             sink,
-            has_logger: nulls != 4,
+            has_logger: call.nulls != 4,
             st: Instantiated,
             time: m.md.default_experiment.start_time,
             stop: None,
@@ -1760,11 +1836,11 @@ fn env_usize(name: &str, default: usize) -> usize {
         .unwrap_or(default)
 }
 
-#[test]
-fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
-    let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
-    let fmus = unpack_all(&tag);
-    let models: Vec<Model> = fmus.iter().map(Model::new).collect();
+/// One library per packed FMU, plus the cdylib itself (not named after a
+/// model): every project model in one library, so instances and states of
+/// different models meet (the export layer's example models have libraries
+/// of their own).
+fn load_libraries(fmus: &[Unpacked], models: &[Model]) -> Vec<Lib> {
     let mut libs: Vec<Lib> = fmus
         .iter()
         .enumerate()
@@ -1773,9 +1849,6 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
             models: vec![k],
         })
         .collect();
-    // The cdylib itself (not named after a model): every project model in
-    // one library, so instances and states of different models meet (the
-    // export layer's example models have libraries of their own).
     let all = common::release_library();
     libs.push(Lib {
         api: unsafe { load(&all) },
@@ -1787,61 +1860,48 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
             })
             .collect(),
     });
+    libs
+}
 
-    let sequences = env_usize("FMI_FUZZ_SEQUENCES", 240);
-    let seed = env_usize("FMI_FUZZ_SEED", 1) as u64;
-    let only = std::env::var("FMI_FUZZ_ONLY")
-        .ok()
-        .and_then(|s| s.parse::<u64>().ok());
-    let mut fig = Figures::default();
-    let started = Instant::now();
-    for seq in 0..sequences as u64 {
-        let id = seed.wrapping_mul(1_000_003).wrapping_add(seq);
-        if only.is_some_and(|o| o != id) {
-            continue;
-        }
-        let mut rng = Rng::new(id);
-        let lib = rng.below(libs.len());
-        let calls = 20 + rng.below(300);
-        let fakes = vec![
-            [0u64; 16],
-            std::array::from_fn(|_| rng.next()),
-            [u64::MAX; 16],
-        ];
-        let mut fz = Fuzz {
-            rng,
-            libs: &libs,
-            models: &models,
-            live: Vec::new(),
-            pool: Vec::new(),
-            blobs: Vec::new(),
-            fig: &mut fig,
-            seq: id,
-            fakes,
-        };
-        let n0 = 1 + fz.rng.below(3);
-        for _ in 0..n0 {
-            let model = *fz.rng.pick(&libs[lib].models);
-            let logging = fz.rng.chance(0.2);
-            fz.new_instance(lib, model, logging);
-        }
-        for _ in 0..calls {
-            fz.one_call();
-        }
-        fz.finish();
-        fz.fig.draws += fz.rng.draws;
-        fz.fig.draw_digest = mix(fz.fig.draw_digest, fz.rng.digest);
-        fig.sequences += 1;
-        if fig.sequences % 500 == 0 {
-            eprintln!(
-                "fuzz: {} sequences, {} calls, {:.0} s",
-                fig.sequences,
-                fig.calls,
-                started.elapsed().as_secs_f64()
-            );
-        }
+/// One sequence: its own PRNG seeded by `id`, one library, a few
+/// instances, then random calls; its draws join the digest.
+fn run_sequence(id: u64, libs: &[Lib], models: &[Model], fig: &mut Figures) {
+    let mut rng = Rng::new(id);
+    let lib = rng.below(libs.len());
+    let calls = 20 + rng.below(300);
+    let fakes = vec![
+        [0u64; 16],
+        std::array::from_fn(|_| rng.next()),
+        [u64::MAX; 16],
+    ];
+    let mut fz = Fuzz {
+        rng,
+        libs,
+        models,
+        live: Vec::new(),
+        pool: Vec::new(),
+        blobs: Vec::new(),
+        fig,
+        seq: id,
+        fakes,
+    };
+    let n0 = 1 + fz.rng.below(3);
+    for _ in 0..n0 {
+        let model = *fz.rng.pick(&libs[lib].models);
+        let logging = fz.rng.chance(0.2);
+        fz.new_instance(lib, model, logging);
     }
-    let secs = started.elapsed().as_secs_f64();
+    for _ in 0..calls {
+        fz.one_call();
+    }
+    fz.finish();
+    fz.fig.draws += fz.rng.draws;
+    fz.fig.draw_digest = mix(fz.fig.draw_digest, fz.rng.digest);
+}
+
+/// The figures of a run, ending with the digest line that two versions of
+/// the harness must print identically.
+fn print_figures(fig: &Figures, secs: f64, seed: u64) {
     let st = &fig.statuses;
     println!(
         "fuzz: {} sequences, {} calls in {secs:.1} s (seed {seed}); statuses OK {} Warning {} Discard {} Error {} Fatal {}",
@@ -1864,6 +1924,39 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         "fuzz: digest of the sequences: {} random draws, draws {:016x}, statuses {:016x}",
         fig.draws, fig.draw_digest, fig.status_digest
     );
+}
+
+#[test]
+fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
+    let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
+    let fmus = unpack_all(&tag);
+    let models: Vec<Model> = fmus.iter().map(Model::new).collect();
+    let libs = load_libraries(&fmus, &models);
+
+    let sequences = env_usize("FMI_FUZZ_SEQUENCES", 240);
+    let seed = env_usize("FMI_FUZZ_SEED", 1) as u64;
+    let only = std::env::var("FMI_FUZZ_ONLY")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok());
+    let mut fig = Figures::default();
+    let started = Instant::now();
+    for seq in 0..sequences as u64 {
+        let id = seed.wrapping_mul(1_000_003).wrapping_add(seq);
+        if only.is_some_and(|o| o != id) {
+            continue;
+        }
+        run_sequence(id, &libs, &models, &mut fig);
+        fig.sequences += 1;
+        if fig.sequences % 500 == 0 {
+            eprintln!(
+                "fuzz: {} sequences, {} calls, {:.0} s",
+                fig.sequences,
+                fig.calls,
+                started.elapsed().as_secs_f64()
+            );
+        }
+    }
+    print_figures(&fig, started.elapsed().as_secs_f64(), seed);
     for f in ALL {
         assert!(
             only.is_some() || fig.by_function.get(&f).copied().unwrap_or(0) > 0,
