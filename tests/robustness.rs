@@ -589,32 +589,45 @@ fn physics_case(c: &Case) -> usize {
     n
 }
 
-#[test]
-fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
-    let f = Fmus::load("robust-hostile");
-    let d = vdcs_crash::physics::params::VehicleParams::default();
+/// The same constant input on all four corners.
+fn all_corners(prefix: &str, x: f64) -> Vec<(&'static str, f64)> {
+    ["fR", "fL", "rR", "rL"]
+        .iter()
+        .map(|k| (corner(prefix, k), x))
+        .collect()
+}
+
+/// A case simulated for 100 s at a 10 ms step.
+fn long_case(name: &'static str) -> Case {
+    let mut c = case(name);
+    c.stop = 100.0;
+    c.h = 1e-2;
+    c
+}
+
+/// Impact speeds far above the paper's range, on both scenarios.
+fn speed_cases() -> Vec<Case> {
+    [(0, "200 km/h full"), (1, "200 km/h offset")]
+        .into_iter()
+        .map(|(scen, name)| {
+            let mut c = case(name);
+            c.reals = vec![("v0", 200.0 / 3.6)];
+            c.ints = vec![("scenario", scen)];
+            c
+        })
+        .collect()
+}
+
+/// Tyre friction from none (refused) through tiny to implausibly high.
+fn friction_cases() -> Vec<Case> {
     let mut cases = Vec::new();
-    for (scen, tag) in [(0, "full"), (1, "offset")] {
-        let mut c = case(if scen == 0 {
-            "200 km/h full"
-        } else {
-            "200 km/h offset"
-        });
-        let _ = tag;
-        c.reals = vec![("v0", 200.0 / 3.6)];
-        c.ints = vec![("scenario", scen)];
-        cases.push(c);
-    }
     let mut c = case("zero friction");
     c.reals = vec![("mu_o", 0.0)];
     c.refused = Some("mu_o");
     cases.push(c);
     let mut c = case("near-zero friction, full braking");
     c.reals = vec![("mu_o", 1e-4)];
-    c.inputs = ["fR", "fL", "rR", "rL"]
-        .iter()
-        .map(|k| (corner("brake_torque_", k), 3000.0))
-        .collect();
+    c.inputs = all_corners("brake_torque_", 3000.0);
     cases.push(c);
     for mu in [3.0, 10.0] {
         let mut c = case(if mu == 3.0 {
@@ -623,17 +636,17 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
             "friction 10, full braking"
         });
         c.reals = vec![("mu_o", mu)];
-        c.inputs = ["fR", "fL", "rR", "rL"]
-            .iter()
-            .map(|k| (corner("brake_torque_", k), 1e4))
-            .collect();
+        c.inputs = all_corners("brake_torque_", 1e4);
         cases.push(c);
     }
+    cases
+}
+
+/// Brake torques and active forces far beyond the controllers' outputs.
+fn input_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
     let mut c = case("brake torque 1e6 N.m from t = 0");
-    c.inputs = ["fR", "fL", "rR", "rL"]
-        .iter()
-        .map(|k| (corner("brake_torque_", k), 1e6))
-        .collect();
+    c.inputs = all_corners("brake_torque_", 1e6);
     cases.push(c);
     for fa in [2000.0, -2000.0, 1e5] {
         let mut c = case(match fa as i64 {
@@ -641,32 +654,26 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
             -2000 => "active force -2000 N from t = 0",
             _ => "active force 1e5 N from t = 0",
         });
-        c.inputs = ["fR", "fL", "rR", "rL"]
-            .iter()
-            .map(|k| (corner("as_force_", k), fa))
-            .collect();
+        c.inputs = all_corners("as_force_", fa);
         cases.push(c);
     }
-    let mut c = case("barrier never reached, 100 s");
+    cases
+}
+
+/// Long runs: no impact at all, a crash followed by a long rest, and
+/// everything extreme at once.
+fn long_cases() -> Vec<Case> {
+    let mut c = long_case("barrier never reached, 100 s");
     c.reals = vec![("d0", 1e4)];
-    c.stop = 100.0;
-    c.h = 1e-2;
-    cases.push(c);
-    let mut c = case("standing still, 100 s");
+    let mut cases = vec![c];
+    let mut c = long_case("standing still, 100 s");
     c.reals = vec![("v0", 0.0)];
-    c.stop = 100.0;
-    c.h = 1e-2;
     cases.push(c);
-    let mut c = case("driving away, 100 s");
+    let mut c = long_case("driving away, 100 s");
     c.reals = vec![("v0", -10.0)];
-    c.stop = 100.0;
-    c.h = 1e-2;
     cases.push(c);
-    let mut c = case("default crash, stop time 100 s");
-    c.stop = 100.0;
-    c.h = 1e-2;
-    cases.push(c);
-    let mut c = case("200 km/h, braking 1e6, forces 1e5, long");
+    cases.push(long_case("default crash, stop time 100 s"));
+    let mut c = long_case("200 km/h, braking 1e6, forces 1e5, long");
     c.reals = vec![("v0", 200.0 / 3.6)];
     c.inputs = ["fR", "fL", "rR", "rL"]
         .iter()
@@ -685,9 +692,143 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
     } else {
         3.5
     };
-    c.h = 1e-2;
     cases.push(c);
+    cases
+}
 
+fn hostile_cases() -> Vec<Case> {
+    let mut cases = speed_cases();
+    cases.extend(friction_cases());
+    cases.extend(input_cases());
+    cases.extend(long_cases());
+    cases
+}
+
+/// A parameter of the case, or its default.
+fn setting(c: &Case, name: &str, default: f64) -> f64 {
+    c.reals
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map_or(default, |x| x.1)
+}
+
+/// Checks one case's outcome against what the case expects; returns its
+/// report line.
+fn judge(c: &Case, r: &Result<(f64, Vec<(String, f64)>), String>, secs: f64) -> String {
+    match (r, c.refused) {
+        (Err(e), Some(word)) => {
+            assert!(
+                e.contains(word),
+                "{}: refused, but the reason does not name {word}: {e}",
+                c.name
+            );
+            format!("{} ({secs:.1} s CPU): refused: {e}", c.name)
+        }
+        (Ok(_), Some(_)) => panic!("{}: should have been refused", c.name),
+        (Err(e), None) => {
+            // a clear error is acceptable: it names the culprit
+            let named = c.reals.iter().chain(&c.inputs).any(|(n, _)| e.contains(n));
+            assert!(
+                named,
+                "{}: the error names none of the case's settings: {e}",
+                c.name
+            );
+            format!("{} ({secs:.1} s CPU): clear error: {e}", c.name)
+        }
+        (Ok((t, vals)), None) => judge_run(c, *t, vals, secs),
+    }
+}
+
+/// A run that went through: energy, speed, crush and deceleration within
+/// what physics allows, and the case's own expectations.
+fn judge_run(c: &Case, t: f64, vals: &[(String, f64)], secs: f64) -> String {
+    let d = vdcs_crash::physics::params::VehicleParams::default();
+    let g = |n: &str| vals.iter().find(|(m, _)| m == n).unwrap().1;
+    let v0 = setting(c, "v0", d.v0);
+    let mass = d.m;
+    // wheel spin energy bound: omega = v / rw at the start
+    let e0 = 0.5 * mass * v0 * v0 + 4.0 * 0.5 * d.iw * (v0 / d.rw).powi(2);
+    let absorbed = g("energy_rails");
+    assert!(
+        absorbed >= 0.0 && absorbed <= 1.02 * e0 + 1.0,
+        "{}: rails absorbed {absorbed} J of {e0} J",
+        c.name
+    );
+    assert!(
+        g("vehicle_speed").abs() <= v0.abs() + 0.5,
+        "{}: speed grew to {}",
+        c.name,
+        g("vehicle_speed")
+    );
+    let hit = g("impact_time") >= 0.0;
+    check_crush_and_braking(c, t, v0, hit, &g);
+    check_expected_impact(c, v0, hit, absorbed, &g);
+    format!(
+        "{} ({secs:.1} s CPU): ran to t = {t:.1} s; impact {:.2} m/s, max crush {:.3} m (rail length la = {} m), max decel {:.1} g, max pitch {:.2} deg, rails {:.0} kJ of {:.0} kJ",
+        c.name,
+        g("impact_speed"),
+        g("max_crush"),
+        d.la,
+        g("max_decel_g"),
+        g("max_pitch").to_degrees(),
+        absorbed / 1e3,
+        e0 / 1e3
+    )
+}
+
+/// Kinematic bounds: the crush and the braking before the impact.
+fn check_crush_and_braking(c: &Case, t: f64, v0: f64, hit: bool, g: &dyn Fn(&str) -> f64) {
+    // the front cannot crush more than the car travelled since
+    // the contact, at no more than its initial speed (when
+    // active forces push on the ground, the tyres carry more
+    // than the weight and friction more than mu m g)
+    let travel = if hit {
+        v0.abs() * (t - g("impact_time"))
+    } else {
+        0.0
+    };
+    assert!(
+        g("max_crush") <= travel + 1e-9,
+        "{}: crush {} m after {travel} m of travel",
+        c.name,
+        g("max_crush")
+    );
+    // no brake can decelerate the car harder than the friction
+    // allows before the impact (the tyres carry the weight)
+    if hit && !c.inputs.iter().any(|(n, _)| n.starts_with("as_force")) {
+        let d = vdcs_crash::physics::params::VehicleParams::default();
+        let mu = setting(c, "mu_o", d.mu_o);
+        let floor = v0 - 1.01 * mu * 9.81 * g("impact_time");
+        assert!(
+            g("impact_speed") >= floor,
+            "{}: impact at {} m/s, friction allows no less than {floor}",
+            c.name,
+            g("impact_speed")
+        );
+    }
+}
+
+/// What the case's name promises: no impact when the car never gets
+/// there, the set speed at the barrier when nothing brakes.
+fn check_expected_impact(c: &Case, v0: f64, hit: bool, absorbed: f64, g: &dyn Fn(&str) -> f64) {
+    if c.name.contains("never") || c.name.contains("still") || c.name.contains("away") {
+        assert!(!hit, "{}: hit the barrier", c.name);
+        assert_eq!(absorbed, 0.0);
+    }
+    if c.name.contains("200 km/h") && !c.name.contains("braking") {
+        assert!(
+            hit && (g("impact_speed") - v0).abs() < 0.05 * v0,
+            "{}: impact at {}",
+            c.name,
+            g("impact_speed")
+        );
+    }
+}
+
+#[test]
+fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
+    let f = Fmus::load("robust-hostile");
+    let cases = hostile_cases();
     let mut report = Vec::new();
     let mut physics_checked = 0;
     for c in &cases {
@@ -699,105 +840,7 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
             physics_case(c);
             physics_checked += 1;
         }
-        match (&r, c.refused) {
-            (Err(e), Some(word)) => {
-                assert!(
-                    e.contains(word),
-                    "{}: refused, but the reason does not name {word}: {e}",
-                    c.name
-                );
-                report.push(format!("{} ({secs:.1} s CPU): refused: {e}", c.name));
-            }
-            (Ok(_), Some(_)) => panic!("{}: should have been refused", c.name),
-            (Err(e), None) => {
-                // a clear error is acceptable: it names the culprit
-                let named = c.reals.iter().chain(&c.inputs).any(|(n, _)| e.contains(n));
-                assert!(
-                    named,
-                    "{}: the error names none of the case's settings: {e}",
-                    c.name
-                );
-                report.push(format!("{} ({secs:.1} s CPU): clear error: {e}", c.name));
-            }
-            (Ok((t, vals)), None) => {
-                let g = |n: &str| vals.iter().find(|(m, _)| m == n).unwrap().1;
-                let v0 = c
-                    .reals
-                    .iter()
-                    .find(|(n, _)| *n == "v0")
-                    .map_or(d.v0, |x| x.1);
-                let mass = d.m;
-                // wheel spin energy bound: omega = v / rw at the start
-                let e0 = 0.5 * mass * v0 * v0 + 4.0 * 0.5 * d.iw * (v0 / d.rw).powi(2);
-                let absorbed = g("energy_rails");
-                assert!(
-                    absorbed >= 0.0 && absorbed <= 1.02 * e0 + 1.0,
-                    "{}: rails absorbed {absorbed} J of {e0} J",
-                    c.name
-                );
-                assert!(
-                    g("vehicle_speed").abs() <= v0.abs() + 0.5,
-                    "{}: speed grew to {}",
-                    c.name,
-                    g("vehicle_speed")
-                );
-                let hit = g("impact_time") >= 0.0;
-                // the front cannot crush more than the car travelled since
-                // the contact, at no more than its initial speed (when
-                // active forces push on the ground, the tyres carry more
-                // than the weight and friction more than mu m g)
-                let travel = if hit {
-                    v0.abs() * (t - g("impact_time"))
-                } else {
-                    0.0
-                };
-                assert!(
-                    g("max_crush") <= travel + 1e-9,
-                    "{}: crush {} m after {travel} m of travel",
-                    c.name,
-                    g("max_crush")
-                );
-                // no brake can decelerate the car harder than the friction
-                // allows before the impact (the tyres carry the weight)
-                if hit && !c.inputs.iter().any(|(n, _)| n.starts_with("as_force")) {
-                    let mu = c
-                        .reals
-                        .iter()
-                        .find(|(n, _)| *n == "mu_o")
-                        .map_or(d.mu_o, |x| x.1);
-                    let floor = v0 - 1.01 * mu * 9.81 * g("impact_time");
-                    assert!(
-                        g("impact_speed") >= floor,
-                        "{}: impact at {} m/s, friction allows no less than {floor}",
-                        c.name,
-                        g("impact_speed")
-                    );
-                }
-                if c.name.contains("never") || c.name.contains("still") || c.name.contains("away") {
-                    assert!(!hit, "{}: hit the barrier", c.name);
-                    assert_eq!(absorbed, 0.0);
-                }
-                if c.name.contains("200 km/h") && !c.name.contains("braking") {
-                    assert!(
-                        hit && (g("impact_speed") - v0).abs() < 0.05 * v0,
-                        "{}: impact at {}",
-                        c.name,
-                        g("impact_speed")
-                    );
-                }
-                report.push(format!(
-                    "{} ({secs:.1} s CPU): ran to t = {t:.1} s; impact {:.2} m/s, max crush {:.3} m (rail length la = {} m), max decel {:.1} g, max pitch {:.2} deg, rails {:.0} kJ of {:.0} kJ",
-                    c.name,
-                    g("impact_speed"),
-                    g("max_crush"),
-                    d.la,
-                    g("max_decel_g"),
-                    g("max_pitch").to_degrees(),
-                    absorbed / 1e3,
-                    e0 / 1e3
-                ));
-            }
-        }
+        report.push(judge(c, &r, secs));
     }
     for r in &report {
         println!("hostile: {r}");
