@@ -482,9 +482,12 @@ fn case(name: &'static str) -> Case {
     }
 }
 
+/// (reached time, final reals by name), or the reason of a refusal/failure.
+type CaseResult = Result<(f64, Vec<(String, f64)>), String>;
+
 /// Run a case; returns (reached time, final reals by name) or the reason of
 /// a refusal/failure. Checks every output after every step.
-fn run_case(f: &Fmus, c: &Case) -> Result<(f64, Vec<(String, f64)>), String> {
+fn run_case(f: &Fmus, c: &Case) -> CaseResult {
     let p = f.inst("CrashPlant", c.name);
     p.setup(c.stop);
     for (n, x) in &c.reals {
@@ -714,7 +717,7 @@ fn setting(c: &Case, name: &str, default: f64) -> f64 {
 
 /// Checks one case's outcome against what the case expects; returns its
 /// report line.
-fn judge(c: &Case, r: &Result<(f64, Vec<(String, f64)>), String>, secs: f64) -> String {
+fn judge(c: &Case, r: &CaseResult, secs: f64) -> String {
     match (r, c.refused) {
         (Err(e), Some(word)) => {
             assert!(
