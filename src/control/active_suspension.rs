@@ -1330,6 +1330,37 @@ mod tests {
         }
     }
 
+    /// With several bad parameters the one checked first is named, and
+    /// fixing it names the next.
+    #[test]
+    fn several_bad_parameters_are_reported_in_check_order() {
+        let mut p = AsParams {
+            force_max: -1.0,
+            crash_modes: 7,
+            approach_target: 0.1,
+            ..AsParams::default()
+        };
+        p.rules[0][0] = 5;
+        assert_eq!(p.validate().unwrap_err(), "force_max must be >= 0");
+        p.force_max = 1000.0;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "crash_modes must be 0 (none), 1 (anti-pitch), 2 (under-pitch) or 3 (both), got 7"
+        );
+        p.crash_modes = 1;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "approach_target must be <= 0 (nose-up)"
+        );
+        p.approach_target = 0.0;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "rule outputs must be -2 .. 2 (NB .. PB), got 5"
+        );
+        p.rules[0][0] = 0;
+        p.validate().unwrap();
+    }
+
     #[test]
     fn approach_target_drives_the_demand_to_full_nose_up() {
         // the body held at the schedule's -1.5 deg: no demand before the

@@ -443,4 +443,39 @@ mod tests {
         .unwrap_err();
         assert!(e.contains("edge_depth"), "{e}");
     }
+
+    /// With several bad parameters the one checked first is named, and
+    /// fixing it names the next: users fix them one message at a time.
+    #[test]
+    fn several_bad_parameters_are_reported_in_check_order() {
+        let mut p = VehicleParams {
+            c_f: -1.0,
+            offset_side: 0,
+            bumper_max_rot: 2.0,
+            v0: 0.0,
+            d0: 5.0,
+            ..Default::default()
+        };
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "c_f = -1 must be finite and >= 0"
+        );
+        p.c_f = 0.0;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "offset_side = 0 must be +1 (left) or -1 (right)"
+        );
+        p.offset_side = 1;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "bumper_max_rot = 2 must be below pi/2"
+        );
+        p.bumper_max_rot = 0.5;
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "v0 = 0 m/s with d0 = 5 m: the car never reaches the barrier (no braking or drive can change that)"
+        );
+        p.v0 = 10.0;
+        p.validate().unwrap();
+    }
 }
