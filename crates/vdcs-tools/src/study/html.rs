@@ -6,7 +6,9 @@
 use super::cases::{Case, Scenario};
 use super::checks::{self, Miss};
 use super::paper::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
-use super::report::{impact_cells, relative_error, sig4, IMPACT_COLUMNS};
+use super::report::{
+    impact_cells, off_speed, off_speed_text, relative_error, sig4, IMPACT_COLUMNS,
+};
 use super::run::{RunResult, SPEED_REQUIRED};
 use super::table::Row;
 
@@ -223,22 +225,13 @@ fn problems(failures: &[String], runs: &[RunResult]) -> String {
         }
         s.push_str("</ul>");
     }
-    let off: Vec<&RunResult> = runs
-        .iter()
-        .filter(|r| (r.impact_speed - r.speed_kmh / 3.6).abs() >= SPEED_REQUIRED)
-        .collect();
+    let off = off_speed(runs);
     if !off.is_empty() {
         s.push_str(&format!(
             "<h2>Runs outside the impact-speed requirement ({SPEED_REQUIRED} m/s)</h2><ul>"
         ));
         for r in off {
-            s.push_str(&format!(
-                "<li>{} {} {} km/h: impact speed {:+.2e} m/s off</li>",
-                r.scenario.name(),
-                r.case.name(),
-                r.speed_kmh,
-                r.impact_speed - r.speed_kmh / 3.6
-            ));
+            s.push_str(&format!("<li>{}</li>", off_speed_text(r)));
         }
         s.push_str("</ul>");
     }

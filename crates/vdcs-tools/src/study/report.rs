@@ -100,13 +100,29 @@ fn failed_runs(failures: &[String]) -> String {
     s
 }
 
+/// The runs whose impact speed misses the requirement (kept because
+/// usable): listed by report.md and index.html alike.
+pub fn off_speed(runs: &[RunResult]) -> Vec<&RunResult> {
+    runs.iter()
+        .filter(|r| r.impact_speed_off().abs() >= super::run::SPEED_REQUIRED)
+        .collect()
+}
+
+/// One run of `off_speed`, as both reports say it.
+pub fn off_speed_text(r: &RunResult) -> String {
+    format!(
+        "{} {} {} km/h: impact speed {:+.2e} m/s off",
+        r.scenario.name(),
+        r.case.name(),
+        r.speed_kmh,
+        r.impact_speed_off()
+    )
+}
+
 /// The runs whose impact speed misses the requirement but is usable.
 fn off_speed_runs(runs: &[RunResult]) -> String {
     let mut s = String::new();
-    let off: Vec<&RunResult> = runs
-        .iter()
-        .filter(|r| (r.impact_speed - r.speed_kmh / 3.6).abs() >= super::run::SPEED_REQUIRED)
-        .collect();
+    let off = off_speed(runs);
     if !off.is_empty() {
         s.push_str(&format!(
             "## Runs outside the impact-speed requirement ({} m/s)\n\n\
@@ -116,13 +132,7 @@ fn off_speed_runs(runs: &[RunResult]) -> String {
             super::run::SPEED_USABLE
         ));
         for r in off {
-            s.push_str(&format!(
-                "- {} {} {} km/h: impact speed {:+.2e} m/s off\n",
-                r.scenario.name(),
-                r.case.name(),
-                r.speed_kmh,
-                r.impact_speed - r.speed_kmh / 3.6
-            ));
+            s.push_str(&format!("- {}\n", off_speed_text(r)));
         }
         s.push('\n');
     }
@@ -178,7 +188,7 @@ pub fn impact_cells(r: &RunResult) -> [String; 9] {
         format!("{:.4}", r.solution.v0),
         format!("{:.4}", r.solution.d0),
         format!("{:.6}", r.impact_time),
-        format!("{:+.1e}", r.impact_speed - r.speed_kmh / 3.6),
+        format!("{:+.1e}", r.impact_speed_off()),
         format!("{:.3}", r.end_time),
         (if r.came_to_rest {
             "yes"

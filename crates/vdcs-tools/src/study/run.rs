@@ -509,6 +509,11 @@ impl RunResult {
             speed_kmh: self.speed_kmh,
         }
     }
+
+    /// How far the impact speed the plant saw is from the nominal [m/s].
+    pub fn impact_speed_off(&self) -> f64 {
+        self.impact_speed - self.speed_kmh / 3.6
+    }
 }
 
 /// Records the time history of a crash run: the plant's `signals::HISTORY`
@@ -743,7 +748,7 @@ pub fn run_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<RunResult, Run
 /// The crash run itself must show the impact the solve aimed at: first
 /// contact at T_IMPACT and the nominal speed then, as the plant saw them.
 pub fn check_impact(r: &RunResult) -> Result<(), RunError> {
-    let dv = r.impact_speed - r.speed_kmh / 3.6;
+    let dv = r.impact_speed_off();
     if dv.is_nan() || dv.abs() >= SPEED_USABLE {
         return Err(RunError::ImpactSpeedOff {
             job: r.job(),

@@ -109,7 +109,7 @@ pub fn runs_csv(runs: &[RunResult]) -> String {
             r.solution.evaluations,
             r.impact_time,
             r.impact_speed,
-            r.impact_speed - r.speed_kmh / 3.6,
+            r.impact_speed_off(),
             r.end_time,
             r.came_to_rest
         ));
