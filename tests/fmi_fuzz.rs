@@ -96,6 +96,24 @@ enum St {
 
 use St::*;
 
+/// An array argument as the master passes it: its data, or NULL.
+fn in_ptr<T>(v: &[T], as_null: bool) -> *const T {
+    if as_null {
+        null()
+    } else {
+        v.as_ptr()
+    }
+}
+
+/// An output array argument: its storage, or NULL.
+fn out_ptr<T>(v: &mut [T], as_null: bool) -> *mut T {
+    if as_null {
+        null_mut()
+    } else {
+        v.as_mut_ptr()
+    }
+}
+
 /// The functions with an instance argument.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 enum F {
@@ -883,17 +901,25 @@ impl Fuzz<'_> {
         s
     }
 
+    /// The arrays of an fmi2Get*/fmi2Set* call: the value references (a
+    /// few unknown, any length) and whether the references' or the values'
+    /// pointer is passed as NULL; every such refusal is noted in `call`.
+    fn array_args(&mut self, call: &mut Call, t: VarType) -> (Vec<u32>, bool, bool) {
+        let (vrs, n, bad) = self.vrs(call.m, t);
+        call.exp.must_fail |= bad;
+        let null_vr = n > 0 && self.rng.chance(0.03);
+        let null_data = n > 0 && self.rng.chance(0.03);
+        call.exp.must_fail |= null_vr || null_data;
+        call.what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+        (vrs, null_vr, null_data)
+    }
+
     /// fmi2Get{Real,Integer,Boolean,String}: value references (a few
     /// unknown), zero to huge lengths, NULL arrays.
     unsafe fn get_values(&mut self, f: F, call: &mut Call) -> c_int {
         let t = value_type(f);
-        let (vrs, n, bad) = self.vrs(call.m, t);
-        call.exp.must_fail |= bad;
-        let null_vr = n > 0 && self.rng.chance(0.03);
-        let null_out = n > 0 && self.rng.chance(0.03);
-        call.exp.must_fail |= null_vr || null_out;
-        let vp = if null_vr { null() } else { vrs.as_ptr() };
-        call.what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
+        let (vrs, null_vr, null_out) = self.array_args(call, t);
+        let (n, vp) = (vrs.len(), in_ptr(&vrs, null_vr));
         match t {
             VarType::Real => self.get_reals(call, &vrs, vp, null_out),
             VarType::Integer => self.get_integers(call, vp, n, null_out),
@@ -906,11 +932,7 @@ impl Fuzz<'_> {
     unsafe fn get_reals(&self, call: &Call, vrs: &[u32], vp: *const Vr, null_out: bool) -> c_int {
         let n = vrs.len();
         let mut out = vec![0.0f64; n];
-        let op = if null_out {
-            null_mut()
-        } else {
-            out.as_mut_ptr()
-        };
+        let op = out_ptr(&mut out, null_out);
         let s = (self.api(call.i).get_real)(call.c, vp, n, op);
         if s <= WARNING {
             for (k, x) in out.iter().enumerate() {
@@ -929,22 +951,14 @@ impl Fuzz<'_> {
 
     unsafe fn get_integers(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
         let mut out = vec![0i32; n];
-        let op = if null_out {
-            null_mut()
-        } else {
-            out.as_mut_ptr()
-        };
+        let op = out_ptr(&mut out, null_out);
         (self.api(call.i).get_integer)(call.c, vp, n, op)
     }
 
     /// Booleans read must be fmi2True or fmi2False.
     unsafe fn get_booleans(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
         let mut out = vec![-5i32; n];
-        let op = if null_out {
-            null_mut()
-        } else {
-            out.as_mut_ptr()
-        };
+        let op = out_ptr(&mut out, null_out);
         let s = (self.api(call.i).get_boolean)(call.c, vp, n, op);
         if s <= WARNING {
             assert!(
@@ -959,11 +973,7 @@ impl Fuzz<'_> {
     /// Strings read must be non-NULL, readable C strings.
     unsafe fn get_strings(&self, call: &Call, vp: *const Vr, n: usize, null_out: bool) -> c_int {
         let mut out = vec![null(); n];
-        let op = if null_out {
-            null_mut()
-        } else {
-            out.as_mut_ptr()
-        };
+        let op = out_ptr(&mut out, null_out);
         let s = (self.api(call.i).get_string)(call.c, vp, n, op);
         if s <= WARNING {
             for p in &out {
@@ -978,8 +988,8 @@ impl Fuzz<'_> {
     /// (never settable) and values the variable's range or type refuses.
     unsafe fn set_values(&mut self, f: F, call: &mut Call) -> c_int {
         let t = value_type(f);
-        let (vrs, n, bad) = self.vrs(call.m, t);
-        call.exp.must_fail |= bad;
+        let (vrs, null_vr, null_val) = self.array_args(call, t);
+        let (n, vp) = (vrs.len(), in_ptr(&vrs, null_vr));
         // outputs have no start value: never settable
         let mo = &self.models[call.m];
         if vrs.iter().any(|&r| {
@@ -988,11 +998,6 @@ impl Fuzz<'_> {
         }) {
             call.exp.must_fail = true;
         }
-        let null_vr = n > 0 && self.rng.chance(0.03);
-        let null_val = n > 0 && self.rng.chance(0.03);
-        call.exp.must_fail |= null_vr || null_val;
-        let vp = if null_vr { null() } else { vrs.as_ptr() };
-        call.what = format!("(n={n}{})", if bad { ", unknown vr" } else { "" });
         match t {
             VarType::Real => self.set_reals(call, &vrs, vp, null_val),
             VarType::Integer => self.set_integers(call, &vrs, vp, null_val),
@@ -1016,7 +1021,7 @@ impl Fuzz<'_> {
             call.exp.must_fail |= b;
             vals.push(x);
         }
-        let p = if null_val { null() } else { vals.as_ptr() };
+        let p = in_ptr(&vals, null_val);
         (self.api(call.i).set_real)(call.c, vp, n, p)
     }
 
@@ -1048,7 +1053,7 @@ impl Fuzz<'_> {
                 }
             }
         }
-        let p = if null_val { null() } else { vals.as_ptr() };
+        let p = in_ptr(&vals, null_val);
         (self.api(call.i).set_integer)(call.c, vp, n, p)
     }
 
@@ -1063,7 +1068,7 @@ impl Fuzz<'_> {
         let vals: Vec<i32> = (0..n)
             .map(|_| *self.rng.pick(&[0, 1, 1, 0, 7, -1]))
             .collect();
-        let p = if null_val { null() } else { vals.as_ptr() };
+        let p = in_ptr(&vals, null_val);
         (self.api(call.i).set_boolean)(call.c, vp, n, p)
     }
 
@@ -1089,7 +1094,7 @@ impl Fuzz<'_> {
             ptrs[self.rng.below(n)] = null();
             call.exp.must_fail = true;
         }
-        let p = if null_val { null() } else { ptrs.as_ptr() };
+        let p = in_ptr(&ptrs, null_val);
         (self.api(call.i).set_string)(call.c, vp, n, p)
     }
 
