@@ -8,7 +8,7 @@
 //! being used or used without being exposed. Defaults are the calibrated
 //! defaults of `VehicleParams`.
 
-use crate::physics::params::{Scenario, VehicleParams};
+use crate::physics::params::{Formulation, Scenario, VehicleParams};
 use crate::physics::plant::Outputs;
 use crate::physics::rail::RailCurve;
 use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
@@ -143,7 +143,7 @@ fn param_rows() -> Vec<Row> {
         Row::param("m", "kg", "Vehicle mass (Table 1)", |p| &mut p.m).range(1.0, 1e5),
         Row::param("Iyy", "kg.m2", "Pitch inertia about the CG (Table 1)", |p| &mut p.iyy).range(1e-3, 1e7),
         Row::param("Ixx", "kg.m2", "Roll inertia about the CG (Table 1)", |p| &mut p.ixx).range(1e-3, 1e7),
-        Row::param("Izz", "kg.m2", "Yaw inertia about the CG (Table 1; the pivot adds m d^2)", |p| &mut p.izz).range(1e-3, 1e7),
+        Row::param("Izz", "kg.m2", "Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)", |p| &mut p.izz).range(1e-3, 1e7),
         Row::param("Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)", |p| &mut p.izzb).range(1e-6, 1e5),
         Row::param("ks_f", "N/m", "Suspension stiffness per front corner (Table 1)", |p| &mut p.ks_f).range(1.0, 1e9),
         Row::param("ks_r", "N/m", "Suspension stiffness per rear corner (Table 1)", |p| &mut p.ks_r).range(1.0, 1e9),
@@ -442,7 +442,36 @@ fn rows() -> Vec<Row> {
         Row::param("edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge", |p| &mut p.edge_gap).range(0.0, 0.6),
     ]);
     v.extend(discrete_rows());
+    v.extend(formulation_rows());
     v
+}
+
+/// Appended in #21: the choice of equations and the energy audit.
+fn formulation_rows() -> Vec<Row> {
+    vec![
+        Row::integer_param_via(
+            "formulation",
+            "Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)",
+            |p| p.formulation.code(),
+            |p, c| {
+                p.formulation = Formulation::from_code(c)?;
+                Ok(())
+            },
+        )
+        .range(1.0, 2.0),
+        Row::output(
+            "energy_residual",
+            "J",
+            "Energy audit: initial kinetic and potential energy plus the active suspension's work, minus the kinetic, potential and dissipated energy now (near 0 for the rigid body; the paper's equations do not conserve it)",
+            |s| s.o.energy_residual,
+        ),
+        Row::output(
+            "max_energy_residual",
+            "1",
+            "Running maximum of |energy_residual| as a fraction of the initial kinetic energy",
+            |s| s.o.max.energy_residual,
+        ),
+    ]
 }
 
 const UNITS: [&str; 15] = [

@@ -6,6 +6,7 @@
 //! drivers for whole runs.
 
 pub mod integrator;
+pub mod paper;
 pub mod params;
 pub mod plant;
 pub mod rail;
@@ -13,7 +14,7 @@ pub mod scenario;
 pub mod tyre;
 pub mod vehicle;
 
-pub use params::{Scenario, VehicleParams, G};
+pub use params::{Formulation, Scenario, VehicleParams, G};
 pub use plant::{Maxima, Outputs, Plant, StepError};
 pub use vehicle::Inputs;
 #[cfg(test)]

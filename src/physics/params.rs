@@ -18,6 +18,40 @@ pub enum Scenario {
     Offset,
 }
 
+/// Which equations of motion the plant integrates (docs/model.md,
+/// "Two formulations"): the paper's equations [1]-[38] as printed (with
+/// only their misprints fixed), or the energy-consistent rigid body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Formulation {
+    /// Eqs. [1]-[38]: six degrees of freedom, yaw about the point of
+    /// impact with Table 1's Izz taken there, brake moment (sum Fb)(z + h),
+    /// rail forces with their lateral components, the bumper part [6].
+    Paper,
+    /// Newton-Euler about the CG with lateral translation and a unilateral
+    /// constraint at the barrier edge; closes its energy balance.
+    RigidBody,
+}
+
+impl Formulation {
+    /// The FMU's Integer code: 1 paper, 2 rigid body.
+    pub fn code(self) -> i32 {
+        match self {
+            Formulation::Paper => 1,
+            Formulation::RigidBody => 2,
+        }
+    }
+
+    pub fn from_code(c: i32) -> Result<Self, String> {
+        match c {
+            1 => Ok(Formulation::Paper),
+            2 => Ok(Formulation::RigidBody),
+            c => Err(format!(
+                "formulation = {c}: must be 1 (the paper's equations) or 2 (rigid body)"
+            )),
+        }
+    }
+}
+
 /// Standard gravity [m/s^2].
 pub const G: f64 = 9.80665;
 
@@ -89,6 +123,9 @@ pub struct VehicleParams {
     pub susp_stop: f64,
     /// Bump stop stiffness [N/m].
     pub k_stop: f64,
+    // --- equations ---
+    /// The equations of motion (default: the paper's).
+    pub formulation: Formulation,
     // --- offset geometry ---
     pub scenario: Scenario,
     /// +1: left side hits the barrier, -1: right side.
@@ -169,6 +206,7 @@ impl Default for VehicleParams {
             brake_omega_eps: 1.0,
             susp_stop: 1.0,
             k_stop: 1.0e6,
+            formulation: Formulation::Paper,
             scenario: Scenario::Full,
             offset_side: 1,
             ai: 0.33,

@@ -42,6 +42,9 @@ pub struct Maxima {
     /// Time of the largest pitch and of the largest pitch acceleration [s].
     pub t_pitch: f64,
     pub t_pitch_acc: f64,
+    /// Largest magnitude of the energy residual so far, as a fraction of
+    /// the initial kinetic energy (see `Core::energy_residual`).
+    pub energy_residual: f64,
 }
 
 impl Default for Maxima {
@@ -61,6 +64,7 @@ impl Default for Maxima {
             crush_origin: 0.0,
             t_pitch: -1.0,
             t_pitch_acc: -1.0,
+            energy_residual: 0.0,
         }
     }
 }
@@ -106,6 +110,10 @@ pub struct Core {
     pub n_events: usize,
     pub n_liftoff: usize,
     pub n_touchdown: usize,
+    /// Mechanical energy (kinetic + potential) at t0, and the initial
+    /// kinetic energy the residual is measured against [J].
+    pub e0: f64,
+    pub ke0: f64,
     #[serde(skip)]
     pub event_log: Vec<(f64, EventKind)>,
     #[serde(skip)]
@@ -113,6 +121,22 @@ pub struct Core {
 }
 
 impl Core {
+    /// Energy audit: initial mechanical energy plus the actuators' work,
+    /// minus the mechanical energy now and everything dissipated (rails,
+    /// tyres, dampers, brakes, bump stops, bumper part, lateral impulses)
+    /// [J]. Near zero for the rigid body; for the paper's equations the
+    /// work their simplifications create or lose.
+    pub fn energy_residual(&self, y: &State) -> f64 {
+        let dissipated = y[ix::E_RAIL]
+            + y[ix::E_TYRE]
+            + y[ix::E_DAMP]
+            + y[ix::E_BRAKE]
+            + y[ix::E_STOP]
+            + y[ix::E_BUMPER]
+            + y[ix::E_LAT];
+        self.e0 + y[ix::E_INPUT] - self.veh.mechanical_energy(y) - dissipated
+    }
+
     /// Crush of the front end: how far the body has travelled into the
     /// barrier since the first contact.
     fn crush(&self, y: &State) -> f64 {
@@ -164,6 +188,9 @@ impl Core {
         m.yaw = m.yaw.max(y[ix::YAW].abs());
         m.yaw_rate = m.yaw_rate.max(y[ix::YAW_RATE].abs());
         m.yaw_acc = m.yaw_acc.max(f[ix::YAW_RATE].abs());
+        let r = self.energy_residual(y).abs() / self.ke0;
+        let m = &mut self.max;
+        m.energy_residual = m.energy_residual.max(r);
     }
 }
 
@@ -240,6 +267,11 @@ impl Hybrid<N, N_SWITCH> for Core {
     }
 }
 
+/// Kinetic energy of the body and the four wheels rolling at v0 [J].
+fn initial_kinetic_energy(p: &VehicleParams) -> f64 {
+    0.5 * p.m * p.v0 * p.v0 + 2.0 * p.iw * (p.v0 / p.rw).powi(2)
+}
+
 /// Error from a communication step: the time reached and why it stopped.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepError {
@@ -274,6 +306,8 @@ impl Plant {
         let rtol = p.rtol;
         let veh = Vehicle::new(p);
         let y = veh.initial_state();
+        let e0 = veh.mechanical_energy(&y);
+        let ke0 = initial_kinetic_energy(&veh.p).max(1e-300);
         let mut plant = Plant {
             core: Core {
                 veh,
@@ -281,6 +315,8 @@ impl Plant {
                 n_events: 0,
                 n_liftoff: 0,
                 n_touchdown: 0,
+                e0,
+                ke0,
                 event_log: Vec::new(),
                 keep_log: false,
             },
@@ -309,7 +345,8 @@ impl Plant {
                     plant.core.start_contact(t0, &y);
                 }
                 // nothing moves sideways yet: the edge holds without an impulse
-                if plant.core.veh.offset() && !plant.core.veh.rail_via_bumper[i] {
+                let veh = &plant.core.veh;
+                if veh.offset() && !veh.paper() && !veh.rail_via_bumper[i] {
                     plant.core.veh.mode.pivot_engaged = true;
                 }
             }
@@ -428,6 +465,7 @@ impl Plant {
             max: self.core.max,
             cg_x: y[ix::X],
             lateral_speed: e.vy,
+            energy_residual: self.core.energy_residual(y),
         }
     }
 }
@@ -469,6 +507,8 @@ pub struct Outputs {
     /// World lateral speed of the CG [m/s]: with `cg_x` and the angles it
     /// places the body in a drawing (the lateral position is not a state).
     pub lateral_speed: f64,
+    /// Energy residual now [J] (`Core::energy_residual`).
+    pub energy_residual: f64,
 }
 
 #[cfg(test)]

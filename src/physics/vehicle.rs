@@ -7,13 +7,13 @@
 //! +z), roll psi positive right side down (about +x). Wheels and corners are
 //! indexed fR, fL, rR, rL; rails uR, uL, lR, lL.
 
-use super::params::{Scenario, VehicleParams, G};
+use super::params::{Formulation, Scenario, VehicleParams, G};
 use super::rail::{RailCurve, RailState};
 use super::tyre;
 use serde::{Deserialize, Serialize};
 
 /// Number of continuous states.
-pub const N: usize = 24;
+pub const N: usize = 25;
 pub type State = [f64; N];
 
 /// Indices into the state vector.
@@ -56,12 +56,15 @@ pub mod ix {
     /// Kinetic energy lost in the plastic lateral impulse when the barrier
     /// edge catches a car that slides along it (re-contact).
     pub const E_LAT: usize = 23;
+    /// Work done on the body by the active suspension forces (the one
+    /// external power; the energy residual counts it as input).
+    pub const E_INPUT: usize = 24;
 }
 
 /// A rail takes load only while the car faces the barrier, |yaw| < 45 deg:
 /// beyond that the yawed car's corner and side, which the model does not
 /// have, would meet the barrier, and the rails' crush geometry means nothing.
-const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+pub(super) const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
 /// Number of switching functions (see `Vehicle::switching`).
 pub const N_SWITCH: usize = 23;
@@ -141,6 +144,7 @@ pub struct Eval {
     pub p_brake: f64,
     pub p_stop: f64,
     pub p_bumper: f64,
+    pub p_input: f64,
 }
 
 /// Parameters plus the derived geometry, the inputs and the discrete mode.
@@ -207,13 +211,22 @@ impl Vehicle {
             wheel_behind_barrier,
             y_pivot,
             z_pivot: 0.5 * (p.e1 - p.e2),
-            edge_curve: if offset { p.edge_curve() } else { None },
+            edge_curve: if offset && p.formulation == Formulation::RigidBody {
+                p.edge_curve()
+            } else {
+                None
+            },
             p,
         }
     }
 
     pub fn offset(&self) -> bool {
         self.p.scenario == Scenario::Offset
+    }
+
+    /// The paper's equations (not the rigid body).
+    pub fn paper(&self) -> bool {
+        self.p.formulation == Formulation::Paper
     }
 
     /// The barrier edge holds the car laterally (offset, while an impacted
@@ -280,6 +293,9 @@ impl Vehicle {
     /// Crush reported as the deformation of the front end: the CG line in the
     /// full case, the impacted rails' line in the offset case.
     pub fn front_crush(&self, y: &State) -> f64 {
+        if self.paper() {
+            return self.paper_front_crush(y);
+        }
         if self.offset() {
             if y[ix::YAW].cos() < FACING_COS {
                 // turned away from the barrier: nothing is being crushed
@@ -299,6 +315,10 @@ impl Vehicle {
     }
 
     fn rail_kinematics_with(&self, y: &State, i: usize, tr: &Trig) -> (f64, f64) {
+        if self.paper() {
+            let g = self.paper_rail_geometry(y, i, tr);
+            return (g.defl, g.rate);
+        }
         let (d, dd, _, _) = self.rail_geometry(y, i, tr);
         (d, dd)
     }
@@ -354,6 +374,9 @@ impl Vehicle {
     /// path, suspension, tyres): the sums' bits, and so the study's
     /// results, depend on that order.
     pub fn eval(&self, y: &State) -> Eval {
+        if self.paper() {
+            return self.paper_eval(y);
+        }
         let p = &self.p;
         let mut e = Eval::default();
         let tr = Trig::of(y);
@@ -426,7 +449,7 @@ impl Vehicle {
     /// Suspension of corner `k`: what the corner's springs, damper, bump
     /// stop and active force would push on the body. The same numbers
     /// serve the forces and the lift-off / bump-stop switching functions.
-    fn corner(&self, y: &State, tr: &Trig, k: usize) -> Corner {
+    pub(super) fn corner(&self, y: &State, tr: &Trig, k: usize) -> Corner {
         let p = &self.p;
         let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
         let defl = -y[ix::Z] + xk * tr.sin_pitch - yk * tr.sin_roll;
@@ -453,7 +476,7 @@ impl Vehicle {
     }
 
     /// Suspension forces, tyre loads and their moments on the body.
-    fn suspension_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+    pub(super) fn suspension_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
         let md = &self.mode;
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
@@ -468,6 +491,8 @@ impl Vehicle {
             if !md.airborne[k] {
                 e.p_damp += c.damping * dd * dd;
                 e.p_stop += c.stop * dd;
+                // the actuator pushes the body up while it moves up at -dd
+                e.p_input -= self.inputs.as_force[k] * dd;
             }
             loads.fz_sum += s;
             loads.m_pitch -= xk * tr.cos_pitch * s;
@@ -497,7 +522,14 @@ impl Vehicle {
 
     /// Wheel `k`: slip, tyre forces, brake torque, spin acceleration and
     /// the powers they dissipate (into `e`); `hz` is the CG height.
-    fn tyre(&self, y: &State, tr: &Trig, hz: f64, k: usize, e: &mut Eval) -> TyreForces {
+    pub(super) fn tyre(
+        &self,
+        y: &State,
+        tr: &Trig,
+        hz: f64,
+        k: usize,
+        e: &mut Eval,
+    ) -> TyreForces {
         let p = &self.p;
         let (vx, vy) = (y[ix::VX], e.vy);
         let (pitch_rate, yaw_rate) = (y[ix::PITCH_RATE], y[ix::YAW_RATE]);
@@ -522,7 +554,11 @@ impl Vehicle {
         e.p_tyre += fb * (v_hub - omega * p.rw);
         e.p_brake += tb * (omega - pitch_rate);
         // lateral sliding of the contact patch (body y)
-        let v_lat = -vx * tr.sin_yaw + vy * tr.cos_yaw + yaw_rate * xk + hz * y[ix::ROLL_RATE];
+        let v_lat = if self.paper() {
+            self.paper_lateral_slip(y, hz, k)
+        } else {
+            -vx * tr.sin_yaw + vy * tr.cos_yaw + yaw_rate * xk + hz * y[ix::ROLL_RATE]
+        };
         // a front wheel reached by the crush no longer grips sideways
         // either: the paper's arm (lb - x) of its friction in [4] vanishes
         let flat = if self.offset() && !blocked {
@@ -569,7 +605,7 @@ impl Vehicle {
     /// The bumper part's rotation (offset) while it carries load: driven
     /// by the outer rails, held back by the beam's plastic hinge at the
     /// barrier edge.
-    fn bumper_acceleration(&self, y: &State, m_bumper: f64, e: &mut Eval) {
+    pub(super) fn bumper_acceleration(&self, y: &State, m_bumper: f64, e: &mut Eval) {
         let md = &self.mode;
         if md.contact_started && !md.bumper_off {
             let p = &self.p;
@@ -612,6 +648,7 @@ impl Vehicle {
         dy[ix::E_BRAKE] = e.p_brake;
         dy[ix::E_STOP] = e.p_stop;
         dy[ix::E_BUMPER] = e.p_bumper;
+        dy[ix::E_INPUT] = e.p_input;
         e
     }
 
@@ -622,6 +659,9 @@ impl Vehicle {
     /// (the edge would pull) / catches the car; 20 the body backs off the
     /// barrier plane at the edge.
     pub fn switching(&self, y: &State, g: &mut [f64; N_SWITCH]) {
+        if self.paper() {
+            return self.paper_switching(y, g);
+        }
         let tr = Trig::of(y);
         let e_rails: [(f64, f64); 4] =
             std::array::from_fn(|i| self.rail_kinematics_with(y, i, &tr));
@@ -638,7 +678,7 @@ impl Vehicle {
 
     /// Switching functions i (unload / reload) and 4 + i (next stage) of
     /// rail `i` at deformation `d` and rate `dd`.
-    fn rail_switching(&self, i: usize, d: f64, dd: f64, tr: &Trig) -> (f64, f64) {
+    pub(super) fn rail_switching(&self, i: usize, d: f64, dd: f64, tr: &Trig) -> (f64, f64) {
         let p = &self.p;
         let md = &self.mode;
         let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
@@ -672,7 +712,7 @@ impl Vehicle {
 
     /// Switching functions 8..12 (lift-off / touch-down), 14..18 (bump
     /// stop) and 12..14 (the crush reaches a front wheel).
-    fn corner_switching(&self, y: &State, tr: &Trig, g: &mut [f64; N_SWITCH]) {
+    pub(super) fn corner_switching(&self, y: &State, tr: &Trig, g: &mut [f64; N_SWITCH]) {
         let p = &self.p;
         let md = &self.mode;
         for k in 0..4 {
@@ -816,8 +856,10 @@ impl Vehicle {
             self.bumper_off(y);
             log.push(EventKind::BumperTorn);
         }
-        self.apply_edge_events(y, fired, log);
-        self.apply_hold_events(y, fired, log);
+        if !self.paper() {
+            self.apply_edge_events(y, fired, log);
+            self.apply_hold_events(y, fired, log);
+        }
     }
 
     /// Mode change of rail `i` (events i and 4 + i).
@@ -968,36 +1010,36 @@ impl Vehicle {
 }
 
 /// Sines and cosines of the state's angles, computed once per evaluation.
-struct Trig {
-    sin_pitch: f64,
-    cos_pitch: f64,
-    sin_yaw: f64,
-    cos_yaw: f64,
-    sin_roll: f64,
-    cos_roll: f64,
-    sin_bumper: f64,
-    cos_bumper: f64,
+pub(super) struct Trig {
+    pub sin_pitch: f64,
+    pub cos_pitch: f64,
+    pub sin_yaw: f64,
+    pub cos_yaw: f64,
+    pub sin_roll: f64,
+    pub cos_roll: f64,
+    pub sin_bumper: f64,
+    pub cos_bumper: f64,
 }
 
 /// Forces and moments on the body, summed over the load paths by the
 /// stages of `Vehicle::eval`.
 #[derive(Default)]
-struct BodyLoads {
+pub(super) struct BodyLoads {
     /// Force along world x and y [N].
-    fx_world: f64,
-    fy_world: f64,
+    pub fx_world: f64,
+    pub fy_world: f64,
     /// Moments about the body's pitch, yaw and roll axes [N m].
-    m_pitch: f64,
-    m_yaw: f64,
-    m_roll: f64,
+    pub m_pitch: f64,
+    pub m_yaw: f64,
+    pub m_roll: f64,
     /// Moment of the outer rails on the bumper part about its hinge [N m].
-    m_bumper: f64,
+    pub m_bumper: f64,
     /// Sum of the corner support forces [N].
-    fz_sum: f64,
+    pub fz_sum: f64,
 }
 
 /// One corner's suspension (see `Vehicle::corner`).
-struct Corner {
+pub(super) struct Corner {
     /// Deflection, positive compressed from static equilibrium [m].
     defl: f64,
     /// Its rate [m/s].
@@ -1011,13 +1053,13 @@ struct Corner {
 }
 
 /// What one tyre and brake put on the body (see `Vehicle::tyre`).
-struct TyreForces {
+pub(super) struct TyreForces {
     /// Longitudinal tyre force, positive braking [N].
-    fb: f64,
+    pub fb: f64,
     /// Lateral tyre force along body y [N].
-    flat: f64,
+    pub flat: f64,
     /// Applied brake torque [N m].
-    tb: f64,
+    pub tb: f64,
 }
 
 /// `x.sin_cos()`, skipping the library call at exactly 0, where it returns
@@ -1035,7 +1077,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 /// `x.tanh()`, skipping the library call where it is exactly +-1: glibc
 /// returns +-1 for |x| >= 22 (1 - 2 exp(-44) rounds to 1), and a braked
 /// wheel's spin over `brake_omega_eps` is far beyond that.
-fn tanh(x: f64) -> f64 {
+pub(super) fn tanh(x: f64) -> f64 {
     if x.abs() >= 22.0 {
         1.0f64.copysign(x)
     } else {
@@ -1044,7 +1086,7 @@ fn tanh(x: f64) -> f64 {
 }
 
 impl Trig {
-    fn of(y: &State) -> Self {
+    pub(super) fn of(y: &State) -> Self {
         let (sin_pitch, cos_pitch) = sin_cos(y[ix::PITCH]);
         let (sin_yaw, cos_yaw) = sin_cos(y[ix::YAW]);
         let (sin_roll, cos_roll) = sin_cos(y[ix::ROLL]);
