@@ -363,6 +363,7 @@ mod tests {
 
     fn row(scenario: &'static str, case: Case, speed_kmh: f64, pitch: f64, acc: f64) -> Row {
         Row {
+            energy_residual: 0.0,
             scenario,
             case: case.name(),
             speed_kmh,
@@ -403,6 +404,7 @@ mod tests {
 
     fn offset_row(case: Case, speed_kmh: f64, yaw: [f64; 3]) -> Row {
         Row {
+            energy_residual: 0.0,
             scenario: "offset",
             case: case.name(),
             speed_kmh,
@@ -466,6 +468,7 @@ mod tests {
         // 70 km/h: crush +2.9 % inside, deceleration -3.1 % outside, pitch
         // +9.9 % inside, pitch acc inside, yaw -11 % outside, yaw acc inside
         let r = Row {
+            energy_residual: 0.0,
             scenario: "offset",
             case: Case::FreeRolling.name(),
             speed_kmh: 70.0,
@@ -492,6 +495,7 @@ mod tests {
         // ABS at 25 km/h: crush +2.9 % (inside), deceleration -3.1 %
         // (outside), pitch +9.9 % (inside)
         let r = Row {
+            energy_residual: 0.0,
             scenario: "full",
             case: Case::Abs.name(),
             speed_kmh: 25.0,

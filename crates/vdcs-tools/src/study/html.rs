@@ -21,6 +21,8 @@ pub struct Page<'a> {
     pub animations: &'a [String],
     pub step: f64,
     pub wall_time_s: f64,
+    /// The free-rolling rows in both of the plant's formulations.
+    pub formulations: Option<&'a super::formulations::Comparison>,
 }
 
 /// Text for HTML element content and attribute values.
@@ -469,10 +471,74 @@ pub fn page(p: &Page, provenance: Option<&str>) -> String {
     s.push_str(&table2(p.rows));
     s.push_str(&offset_row(p.rows));
     s.push_str(&checks_section(p.rows));
+    if let Some(c) = p.formulations {
+        s.push_str(&formulations_section(c));
+    }
     s.push_str(&figures_section(p.figures, p.runs));
     s.push_str(&impact_conditions(p.runs));
     s.push_str(&provenance_section(provenance));
     s.push_str("</body></html>\n");
+    s
+}
+
+/// "The paper's equations against rigid-body mechanics" (as in report.md).
+fn formulations_section(c: &super::formulations::Comparison) -> String {
+    use super::formulations::{Comparison, PAPER, RIGID_BODY};
+    use super::paper::TABLE2_SPEEDS;
+    let mut s = format!(
+        "<h2 id=\"formulations\">The paper's equations against rigid-body mechanics</h2><p>{}</p>",
+        escape(super::formulations::INTRO)
+    );
+    for scenario in [Scenario::Full, Scenario::Offset] {
+        let (p_in, p_n) = c.count(PAPER, scenario);
+        let (r_in, r_n) = c.count(RIGID_BODY, scenario);
+        if p_n + r_n == 0 {
+            continue;
+        }
+        s.push_str(&format!(
+            "<h3>{} free rolling: paper formulation {p_in} of {p_n} cells inside, rigid body {r_in} of {r_n}</h3>",
+            if scenario == Scenario::Full { "Full frontal" } else { "Offset" }
+        ));
+        s.push_str("<table><tr><th>metric</th><th>km/h</th><th>the paper</th><th>paper formulation</th><th>rigid body</th></tr>");
+        for m in Comparison::metrics(scenario) {
+            for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
+                let cells: Vec<String> = [PAPER, RIGID_BODY]
+                    .iter()
+                    .map(|&code| match c.cell(code, scenario, m, si) {
+                        Some(x) => format!(
+                            "<td class=\"{}\">{} ({})</td>",
+                            if x.inside { "in" } else { "out" },
+                            super::report::sig4(x.model),
+                            super::report::relative_error(x.model, x.paper)
+                        ),
+                        None => "<td class=\"none\">-</td>".to_string(),
+                    })
+                    .collect();
+                let paper = c
+                    .cell(PAPER, scenario, m, si)
+                    .or_else(|| c.cell(RIGID_BODY, scenario, m, si))
+                    .map_or("-".to_string(), |x| super::report::sig4(x.paper));
+                s.push_str(&format!(
+                    "<tr><td>{}</td><td>{v}</td><td>{paper}</td>{}</tr>",
+                    escape(m.title()),
+                    cells.join("")
+                ));
+            }
+        }
+        s.push_str("</table><table><tr><th>km/h</th><th>energy residual, paper formulation</th><th>rigid body</th></tr>");
+        for v in TABLE2_SPEEDS {
+            let pct = |code| match c.residual(code, scenario, v) {
+                Some(x) if x.is_finite() => format!("{:.2} %", 100.0 * x),
+                _ => "-".to_string(),
+            };
+            s.push_str(&format!(
+                "<tr><td>{v}</td><td>{}</td><td>{}</td></tr>",
+                pct(PAPER),
+                pct(RIGID_BODY)
+            ));
+        }
+        s.push_str("</table>");
+    }
     s
 }
 
@@ -482,6 +548,7 @@ mod tests {
 
     fn row(scenario: &'static str, case: Case, speed_kmh: f64, values: [f64; 7]) -> Row {
         Row {
+            energy_residual: 0.0,
             scenario,
             case: case.name(),
             speed_kmh,
@@ -545,6 +612,7 @@ mod tests {
             animations: &animations,
             step: 1e-3,
             wall_time_s: 2.0,
+            formulations: None,
         };
         let html = page(&p, None);
         assert!(html.contains("<td class=\"in\">0.8397 / 0.8397"), "{html}");

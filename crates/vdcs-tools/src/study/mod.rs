@@ -11,6 +11,7 @@ pub mod checks;
 pub mod describe;
 pub mod error;
 pub mod figures;
+pub mod formulations;
 pub mod html;
 pub mod paper;
 pub mod provenance;
@@ -284,6 +285,8 @@ pub fn run_study(
     }
     let mut files = write_histories(&history_dir, &runs)?;
     let rows: Vec<table::Row> = runs.iter().map(table::Row::from_run).collect();
+    let comparison =
+        formulations::compare(fmus, &jobs, &rows, &cfg.settings, cfg.threads, progress);
     let write = |name: &str, text: &str, files: &mut Vec<PathBuf>| -> Result<(), Error> {
         let p = cfg.out.join(name);
         std::fs::write(&p, text).map_err(|e| io_error(&p, e))?;
@@ -293,6 +296,18 @@ pub fn run_study(
     write("study.csv", &table::study_csv(&rows), &mut files)?;
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
     write("provenance.csv", &provenance.csv(), &mut files)?;
+    let mut failed: Vec<String> = failures.iter().map(|(j, e)| format!("{j}: {e}")).collect();
+    let comparison = match comparison {
+        Some(Ok(c)) => {
+            write("formulations.csv", &c.csv(), &mut files)?;
+            Some(c)
+        }
+        Some(Err(e)) => {
+            failed.push(format!("the formulation comparison: {e}"));
+            None
+        }
+        None => None,
+    };
     let figure_files = timed(cfg.figures, "figures", progress, || {
         figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)
     })?;
@@ -306,8 +321,10 @@ pub fn run_study(
         files.extend(write_ssps(fmus, cfg, &runs)?);
     }
     let wall_time_s = start.elapsed().as_secs_f64();
-    let failed: Vec<String> = failures.iter().map(|(j, e)| format!("{j}: {e}")).collect();
     let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
+    if let Some(c) = &comparison {
+        report.push_str(&c.markdown());
+    }
     let foreign = provenance::foreign_files(&cfg.out);
     report.push_str(&provenance_section(&provenance, &foreign));
     write("report.md", &report, &mut files)?;
@@ -326,6 +343,7 @@ pub fn run_study(
         animations: &animations,
         step: cfg.settings.step,
         wall_time_s,
+        formulations: comparison.as_ref(),
     };
     let provenance_table = html::provenance_table(&provenance.rows(), &foreign);
     write(

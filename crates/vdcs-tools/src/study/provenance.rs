@@ -298,6 +298,7 @@ pub const STUDY_OUTPUTS: &[&str] = &[
     "study.csv",
     "runs.csv",
     "provenance.csv",
+    "formulations.csv",
     "report.md",
     "index.html",
     "histories",

@@ -323,6 +323,7 @@ mod tests {
     #[test]
     fn table3_sets_the_offset_free_rolling_row_beside_the_paper() {
         let rows = vec![Row {
+            energy_residual: 0.0,
             scenario: "offset",
             case: "free_rolling",
             speed_kmh: 40.0,
@@ -358,6 +359,7 @@ mod tests {
     #[test]
     fn report_sets_each_cell_beside_the_paper() {
         let rows = vec![Row {
+            energy_residual: 0.0,
             scenario: "full",
             case: "abs",
             speed_kmh: 70.0,

@@ -453,6 +453,9 @@ pub struct Maxima {
     pub yaw: f64,
     pub yaw_rate: f64,
     pub yaw_acc: f64,
+    /// Largest |energy residual| / initial kinetic energy (NaN for a plant
+    /// without the output).
+    pub energy_residual: f64,
 }
 
 /// A recorded time history: column names and one row per communication
@@ -707,6 +710,7 @@ fn final_values(sys: &System) -> Result<(Maxima, f64, f64), Error> {
         yaw: g(sig::MAX_YAW)?,
         yaw_rate: g(sig::MAX_YAW_RATE)?,
         yaw_acc: g(sig::MAX_YAW_ACC)?,
+        energy_residual: g(sig::MAX_ENERGY_RESIDUAL).unwrap_or(f64::NAN),
     };
     Ok((maxima, g(sig::IMPACT_TIME)?, g(sig::IMPACT_SPEED)?))
 }

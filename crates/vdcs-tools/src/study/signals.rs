@@ -45,6 +45,9 @@ pub const MAX_PITCH_ACC: &str = "max_pitch_acc";
 pub const MAX_YAW: &str = "max_yaw";
 pub const MAX_YAW_RATE: &str = "max_yaw_rate";
 pub const MAX_YAW_ACC: &str = "max_yaw_acc";
+/// Largest |energy residual| over the run, a fraction of the initial
+/// kinetic energy (our plant's audit; optional for a third-party plant).
+pub const MAX_ENERGY_RESIDUAL: &str = "max_energy_residual";
 
 /// Time-history columns: (CSV header, plant output, factor from the
 /// plant's SI unit to the header's unit). Columns whose variable the

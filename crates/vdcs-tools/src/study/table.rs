@@ -19,6 +19,11 @@ pub const STUDY_COLUMNS: [&str; 10] = [
     "max_yaw_acc_deg_s2",
 ];
 
+/// The column after the metrics: the largest magnitude of the plant's
+/// energy residual over the run, as a fraction of the initial kinetic
+/// energy (empty for a plant without the `max_energy_residual` output).
+pub const ENERGY_COLUMN: &str = "max_energy_residual_rel";
+
 /// The columns of results/runs.csv.
 pub const RUNS_COLUMNS: [&str; 11] = [
     "scenario",
@@ -41,6 +46,8 @@ pub struct Row {
     pub case: &'static str,
     pub speed_kmh: f64,
     pub values: [f64; 7],
+    /// `ENERGY_COLUMN` (NaN when the plant does not report it).
+    pub energy_residual: f64,
 }
 
 impl Row {
@@ -63,6 +70,7 @@ impl Row {
                 y(m.yaw_rate),
                 y(m.yaw_acc),
             ],
+            energy_residual: m.energy_residual,
         }
     }
 
@@ -79,12 +87,19 @@ impl Row {
         // Shortest representation that round-trips: no digit is lost
         // between the CSV and the comparisons made from it.
         cells.extend(self.values.iter().map(|v| format!("{v:?}")));
+        cells.push(if self.energy_residual.is_nan() {
+            String::new()
+        } else {
+            format!("{:?}", self.energy_residual)
+        });
         cells.join(",")
     }
 }
 
 pub fn study_csv(rows: &[Row]) -> String {
     let mut s = STUDY_COLUMNS.join(",");
+    s.push(',');
+    s.push_str(ENERGY_COLUMN);
     s.push('\n');
     for r in rows {
         s.push_str(&r.csv_line());
@@ -143,6 +158,7 @@ mod tests {
                 yaw: 0.2,
                 yaw_rate: 1.0,
                 yaw_acc: 30.0,
+                energy_residual: 0.012,
             },
             impact_time: 1.5,
             impact_speed: 19.444,
@@ -161,11 +177,11 @@ mod tests {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(
             lines[0],
-            "scenario,case,speed_kmh,max_deformation_m,max_deceleration_g,max_pitch_deg,max_pitch_acc_deg_s2,max_yaw_deg,max_yaw_rate_deg_s,max_yaw_acc_deg_s2"
+            "scenario,case,speed_kmh,max_deformation_m,max_deceleration_g,max_pitch_deg,max_pitch_acc_deg_s2,max_yaw_deg,max_yaw_rate_deg_s,max_yaw_acc_deg_s2,max_energy_residual_rel"
         );
         assert_eq!(lines.len(), 3);
         for l in &lines[1..] {
-            assert_eq!(l.split(',').count(), 10, "{l}");
+            assert_eq!(l.split(',').count(), 11, "{l}");
         }
         let full: Vec<&str> = lines[1].split(',').collect();
         assert_eq!(&full[..3], &["full", "under_pitch", "70"]);
@@ -173,7 +189,7 @@ mod tests {
         assert_eq!(full[4], "36.0");
         let pitch: f64 = full[5].parse().unwrap();
         assert!((pitch - 0.05 * 180.0 / std::f64::consts::PI).abs() < 1e-12);
-        assert_eq!(&full[7..], &["0.0", "0.0", "0.0"]);
+        assert_eq!(&full[7..], &["0.0", "0.0", "0.0", "0.012"]);
         let offset: Vec<&str> = lines[2].split(',').collect();
         let yaw: f64 = offset[7].parse().unwrap();
         assert!((yaw - 0.2 * 180.0 / std::f64::consts::PI).abs() < 1e-12);
