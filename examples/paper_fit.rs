@@ -35,7 +35,11 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
         "upper_scale" => p.rail_upper.k.iter_mut().for_each(|k| *k *= x),
         n if n.starts_with("upper_k") || n.starts_with("lower_k") => {
             let j: usize = n[7..].parse().map_err(|_| format!("{n}: no stage"))?;
-            let c = if n.starts_with("upper") { &mut p.rail_upper } else { &mut p.rail_lower };
+            let c = if n.starts_with("upper") {
+                &mut p.rail_upper
+            } else {
+                &mut p.rail_lower
+            };
             *c.k.get_mut(j - 1).ok_or(format!("{n}: no such stage"))? *= x;
         }
         "lower_scale" => p.rail_lower.k.iter_mut().for_each(|k| *k *= x),
@@ -113,7 +117,12 @@ fn cells(p: &VehicleParams, only: &str) -> Result<Vec<(String, f64, f64, f64)>, 
         out.push((format!("full {v} crush"), m.crush, r.1, 0.03));
         out.push((format!("full {v} decel"), m.decel_g, r.2, 0.03));
         out.push((format!("full {v} pitch"), m.pitch.to_degrees(), r.3, 0.10));
-        out.push((format!("full {v} pitch acc"), m.pitch_acc.to_degrees(), r.4, 0.10));
+        out.push((
+            format!("full {v} pitch acc"),
+            m.pitch_acc.to_degrees(),
+            r.4,
+            0.10,
+        ));
     }
     for r in offset {
         let m = run_offset_free_rolling(p, r.0, 1, 1e-3)?;
@@ -121,9 +130,19 @@ fn cells(p: &VehicleParams, only: &str) -> Result<Vec<(String, f64, f64, f64)>, 
         out.push((format!("offset {v} crush"), m.crush, r.1, 0.03));
         out.push((format!("offset {v} decel"), m.decel_g, r.2, 0.03));
         out.push((format!("offset {v} pitch"), m.pitch.to_degrees(), r.3, 0.10));
-        out.push((format!("offset {v} pitch acc"), m.pitch_acc.to_degrees(), r.4, 0.10));
+        out.push((
+            format!("offset {v} pitch acc"),
+            m.pitch_acc.to_degrees(),
+            r.4,
+            0.10,
+        ));
         out.push((format!("offset {v} yaw"), m.yaw.to_degrees(), r.5, 0.10));
-        out.push((format!("offset {v} yaw acc"), m.yaw_acc.to_degrees(), r.6, 0.10));
+        out.push((
+            format!("offset {v} yaw acc"),
+            m.yaw_acc.to_degrees(),
+            r.6,
+            0.10,
+        ));
     }
     Ok(out)
 }
@@ -135,7 +154,11 @@ fn print_cells(p: &VehicleParams) -> Result<(), String> {
         let e = m / t - 1.0;
         let ok = e.abs() <= *tol;
         inside += ok as usize;
-        println!("{label:22} {m:12.4} {t:12.4} {:+7.1} %{}", 100.0 * e, if ok { "" } else { "  !" });
+        println!(
+            "{label:22} {m:12.4} {t:12.4} {:+7.1} %{}",
+            100.0 * e,
+            if ok { "" } else { "  !" }
+        );
     }
     println!("{inside} / {} cells inside", c.len());
     Ok(())
@@ -186,9 +209,12 @@ fn fit(base: &VehicleParams, g: &[(&str, f64, f64)], only: &str, iterations: usi
     for it in 0..iterations {
         s.sort_by(|a, b| a.1.total_cmp(&b.1));
         eprintln!("iteration {it}: cost {:.3} at {:?}", s[0].1, s[0].0);
-        let cen: Vec<f64> = (0..n).map(|j| s[..n].iter().map(|v| v.0[j]).sum::<f64>() / n as f64).collect();
+        let cen: Vec<f64> = (0..n)
+            .map(|j| s[..n].iter().map(|v| v.0[j]).sum::<f64>() / n as f64)
+            .collect();
         let worst = s[n].clone();
-        let along = |t: f64| -> Vec<f64> { (0..n).map(|j| cen[j] + t * (worst.0[j] - cen[j])).collect() };
+        let along =
+            |t: f64| -> Vec<f64> { (0..n).map(|j| cen[j] + t * (worst.0[j] - cen[j])).collect() };
         let xr = along(-1.0);
         let cr = f(&xr);
         if cr < s[0].1 {
@@ -222,9 +248,16 @@ fn main() -> Result<(), String> {
     while let Some(a) = it.next() {
         if a == "fit" {
             let gname = it.next().ok_or("fit needs a group")?;
-            let iterations = it.next().map_or(Ok(60), |s| s.parse()).map_err(|e| format!("{e}"))?;
+            let iterations = it
+                .next()
+                .map_or(Ok(60), |s| s.parse())
+                .map_err(|e| format!("{e}"))?;
             let g = group(gname)?;
-            let only = if gname.starts_with("offset") { "offset" } else { "full" };
+            let only = if gname.starts_with("offset") {
+                "offset"
+            } else {
+                "full"
+            };
             let u = fit(&p, &g, only, iterations);
             for (x, (n, lo, hi)) in u.iter().zip(&g) {
                 println!("{n}={}", lo + x.clamp(0.0, 1.0) * (hi - lo));
@@ -233,7 +266,9 @@ fn main() -> Result<(), String> {
             println!("cost {:.3}", cost(&best, only));
             return print_cells(&best);
         }
-        let (n, v) = a.split_once('=').ok_or(format!("{a}: expected name=value"))?;
+        let (n, v) = a
+            .split_once('=')
+            .ok_or(format!("{a}: expected name=value"))?;
         set(&mut p, n, v.parse().map_err(|e| format!("{a}: {e}"))?)?;
     }
     p.validate()?;

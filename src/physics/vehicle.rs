@@ -476,7 +476,13 @@ impl Vehicle {
     }
 
     /// Suspension forces, tyre loads and their moments on the body.
-    pub(super) fn suspension_loads(&self, y: &State, tr: &Trig, e: &mut Eval, loads: &mut BodyLoads) {
+    pub(super) fn suspension_loads(
+        &self,
+        y: &State,
+        tr: &Trig,
+        e: &mut Eval,
+        loads: &mut BodyLoads,
+    ) {
         let md = &self.mode;
         for k in 0..4 {
             let (xk, yk) = (self.wheel_x[k], self.wheel_y[k]);
@@ -522,14 +528,7 @@ impl Vehicle {
 
     /// Wheel `k`: slip, tyre forces, brake torque, spin acceleration and
     /// the powers they dissipate (into `e`); `hz` is the CG height.
-    pub(super) fn tyre(
-        &self,
-        y: &State,
-        tr: &Trig,
-        hz: f64,
-        k: usize,
-        e: &mut Eval,
-    ) -> TyreForces {
+    pub(super) fn tyre(&self, y: &State, tr: &Trig, hz: f64, k: usize, e: &mut Eval) -> TyreForces {
         let p = &self.p;
         let (vx, vy) = (y[ix::VX], e.vy);
         let (pitch_rate, yaw_rate) = (y[ix::PITCH_RATE], y[ix::YAW_RATE]);

@@ -70,7 +70,10 @@ pub fn compare(
     }
     let mut overrides = fmus.overrides.clone();
     overrides.retain(|(n, _)| !n.ends_with(&format!(".{PARAMETER}")));
-    overrides.push((format!("{}.{PARAMETER}", super::signals::PLANT), other as f64));
+    overrides.push((
+        format!("{}.{PARAMETER}", super::signals::PLANT),
+        other as f64,
+    ));
     let set = FmuSet {
         plant: fmus.plant.clone(),
         abs: fmus.abs.clone(),
@@ -182,7 +185,11 @@ impl Comparison {
         s.push_str(super::table::ENERGY_COLUMN);
         s.push('\n');
         for (code, r) in &self.rows {
-            s.push_str(&format!("{},{}\n", name(*code).replace(' ', "_"), r.csv_line()));
+            s.push_str(&format!(
+                "{},{}\n",
+                name(*code).replace(' ', "_"),
+                r.csv_line()
+            ));
         }
         s
     }
@@ -239,7 +246,9 @@ impl Comparison {
                 ));
             }
         }
-        s.push_str("\nLargest energy residual over the run, in % of the initial kinetic energy:\n\n");
+        s.push_str(
+            "\nLargest energy residual over the run, in % of the initial kinetic energy:\n\n",
+        );
         s.push_str("| km/h | paper formulation | rigid body |\n| --- | --- | --- |\n");
         for v in TABLE2_SPEEDS {
             let pct = |code| match self.residual(code, scenario, v) {
