@@ -1,9 +1,18 @@
 //! Whole-model physics tests (run them with `cargo test --release`).
 
-use super::params::{Scenario, VehicleParams, G};
+use super::params::{Formulation, Scenario, VehicleParams, G};
 use super::plant::Plant;
 use super::scenario::{run, run_free_rolling, run_offset_free_rolling, TABLE2_FREE_ROLLING};
 use super::vehicle::{ix, EventKind, Inputs};
+
+/// The defaults with the rigid-body equations: the energy balance and the
+/// barrier edge's constraint are properties of that formulation.
+fn rigid() -> VehicleParams {
+    VehicleParams {
+        formulation: Formulation::RigidBody,
+        ..Default::default()
+    }
+}
 
 fn free() -> impl FnMut(f64, &super::plant::Outputs) -> Inputs {
     |_, _| Inputs::default()
@@ -26,7 +35,7 @@ fn energy_balance_free_rolling() {
         let p = VehicleParams {
             v0: v / 3.6,
             d0: 0.2,
-            ..Default::default()
+            ..rigid()
         };
         let mut plant = Plant::new(p, 0.0).unwrap();
         let e0 = plant.core.veh.mechanical_energy(&plant.y);
@@ -72,21 +81,27 @@ fn energy_balance_free_rolling() {
 
 #[test]
 fn static_equilibrium_stays_at_rest() {
-    let p = VehicleParams {
-        v0: 0.0,
-        d0: 0.0,
-        ..Default::default()
-    };
-    let plant = run(p, 1e-3, 2.0, free()).unwrap();
-    for i in 0..ix::E_RAIL {
-        assert!(
-            plant.y[i].abs() < 1e-9 || i == ix::X,
-            "state {i} = {}",
-            plant.y[i]
-        );
+    for formulation in [Formulation::Paper, Formulation::RigidBody] {
+        let p = VehicleParams {
+            v0: 0.0,
+            d0: 0.0,
+            formulation,
+            ..Default::default()
+        };
+        let plant = run(p, 1e-3, 2.0, free()).unwrap();
+        for i in 0..ix::E_RAIL {
+            assert!(
+                plant.y[i].abs() < 1e-9 || i == ix::X,
+                "{formulation:?}: state {i} = {}",
+                plant.y[i]
+            );
+        }
+        assert!((plant.y[ix::X] + VehicleParams::default().l_front()).abs() < 1e-12);
+        // resting on the barrier plane: whether the rounding of a zero gap
+        // counts as a touch differs, but nothing is crushed or pushed
+        assert!(plant.maxima().crush < 1e-9, "{formulation:?}");
+        assert!(plant.maxima().decel_g < 1e-6, "{formulation:?}");
     }
-    assert!((plant.y[ix::X] + VehicleParams::default().l_front()).abs() < 1e-12);
-    assert_eq!(plant.maxima().impact_time, -1.0);
 }
 
 #[test]
@@ -599,7 +614,7 @@ fn energy_balance_offset() {
             v0: v / 3.6,
             d0: 0.1,
             scenario: Scenario::Offset,
-            ..Default::default()
+            ..rigid()
         };
         let mut plant = Plant::new(p, 0.0).unwrap();
         let e0 = plant.core.veh.mechanical_energy(&plant.y);
@@ -669,7 +684,7 @@ fn offset_yaw_stages(v: f64) -> Option<(f64, f64)> {
         v0: v / 3.6,
         d0: 0.05,
         scenario: Scenario::Offset,
-        ..Default::default()
+        ..rigid()
     };
     let mut plant = Plant::new(p, 0.0).unwrap();
     plant.core.keep_log = true;
@@ -759,7 +774,7 @@ fn barrier_edge_only_pushes_and_lets_go_after_the_crash() {
             d0: 0.05,
             scenario: Scenario::Offset,
             offset_side: side,
-            ..Default::default()
+            ..rigid()
         };
         let mut plant = Plant::new(p, 0.0).unwrap();
         plant.core.keep_log = true;
@@ -1009,7 +1024,7 @@ fn edge_path_loads_once_and_only_in_the_offset() {
         v0: 55.0 / 3.6,
         d0: 0.05,
         scenario: Scenario::Offset,
-        ..Default::default()
+        ..rigid()
     };
     let (fmax, gap) = (p.edge_force_max, p.edge_gap);
     let mut plant = Plant::new(p, 0.0).unwrap();
