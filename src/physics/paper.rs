@@ -233,3 +233,150 @@ impl Vehicle {
         g[18..N_SWITCH].fill(-1.0);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::params::{Formulation, Scenario, VehicleParams};
+    use super::super::vehicle::{ix, Inputs, Mode, State, Vehicle};
+
+    /// A state 10 cm into a full-frontal crash: pitched, heaving, wheels
+    /// spinning slower than the road (braked) or faster (rolling on).
+    fn crash_state(v: &Vehicle) -> State {
+        let mut y = v.initial_state();
+        y[ix::X] = 0.1 - v.p.l_front();
+        y[ix::VX] = 15.0;
+        y[ix::Z] = -0.01;
+        y[ix::VZ] = -0.2;
+        y[ix::PITCH] = 0.03;
+        y[ix::PITCH_RATE] = 0.4;
+        for (k, w) in [40.0, 42.0, 55.0, 60.0].iter().enumerate() {
+            y[ix::OMEGA + k] = *w;
+        }
+        y
+    }
+
+    fn vehicle(formulation: Formulation, scenario: Scenario) -> Vehicle {
+        let mut v = Vehicle::new(VehicleParams {
+            formulation,
+            scenario,
+            ..Default::default()
+        });
+        v.inputs = Inputs {
+            brake_torque: [900.0, 950.0, 300.0, 350.0],
+            as_force: [500.0, 400.0, -300.0, -200.0],
+        };
+        // every rail loading on its first stage
+        v.mode = Mode::default();
+        for r in v.mode.rails.iter_mut() {
+            r.loading = true;
+        }
+        v.mode.contact_started = true;
+        v
+    }
+
+    /// Full frontal, the two formulations differ only in [3]'s brake
+    /// term: the paper's (z + h) sum Fb against the rigid body's
+    /// (h + z - rw) Fb + Tb, i.e. by sum (rw Fb - Tb) / Iyy in the pitch
+    /// acceleration; forces, heave and wheels agree to rounding (the two
+    /// compute the crush by different sums).
+    #[test]
+    fn full_frontal_differs_from_the_rigid_body_by_the_brake_moment_alone() {
+        let paper = vehicle(Formulation::Paper, Scenario::Full);
+        let rigid = vehicle(Formulation::RigidBody, Scenario::Full);
+        let y = crash_state(&paper);
+        let (a, b) = (paper.eval(&y), rigid.eval(&y));
+        let close = |x: f64, z: f64| (x - z).abs() <= 1e-12 * z.abs().max(1.0);
+        for k in 0..4 {
+            assert!(close(a.rail_force[k], b.rail_force[k]), "rail {k}");
+            assert!(close(a.fb[k], b.fb[k]), "tyre {k}");
+            assert!(close(a.domega[k], b.domega[k]), "wheel {k}");
+        }
+        assert!(close(a.ax, b.ax) && close(a.az, b.az));
+        let p = &paper.p;
+        let expected: f64 = (0..4)
+            .map(|k| (p.rw * a.fb[k] - a.tb_applied[k]) / p.iyy)
+            .sum();
+        let got = a.pitch_acc - b.pitch_acc;
+        assert!(
+            (got - expected).abs() < 1e-9 * expected.abs().max(1.0),
+            "{got} vs {expected}"
+        );
+        assert!(expected.abs() > 0.1, "the state exercises the term: {expected}");
+        assert_eq!((a.yaw_acc, a.roll_acc, a.vy), (0.0, 0.0, 0.0));
+    }
+
+    /// Offset at the first contact (phi = phi_b = 0, level body): the
+    /// outer struts deform as the impacted rails do, push straight back
+    /// (gamma = 0), and the yaw moment about P is ai F_impacted - ao F_outer
+    /// (by hand: [4] with the lateral terms zero at phi = gamma = 0).
+    #[test]
+    fn offset_at_contact_loads_both_sides_and_yaws_by_the_arms_about_p() {
+        let v = vehicle(Formulation::Paper, Scenario::Offset);
+        let mut y = v.initial_state();
+        y[ix::X] = 0.02 - v.p.l_front();
+        y[ix::VX] = 10.0;
+        for k in 0..4 {
+            y[ix::OMEGA + k] = 10.0 / v.p.rw;
+        }
+        let mut v = v;
+        v.inputs = Inputs::default();
+        let e = v.eval(&y);
+        let side = v.p.offset_side as f64;
+        let (mut f_imp, mut f_out) = (0.0, 0.0);
+        for i in 0..4 {
+            assert!((e.rail_defl[i] - 0.02).abs() < 1e-12, "rail {i}: {}", e.rail_defl[i]);
+            if v.rail_via_bumper[i] {
+                f_out += e.rail_force[i];
+            } else {
+                f_imp += e.rail_force[i];
+            }
+        }
+        assert!(f_imp > 0.0 && f_out > 0.0);
+        let m_yaw = side * (v.p.ai * f_imp - v.p.ao * f_out);
+        assert!(
+            (e.yaw_acc * v.p.izz - m_yaw).abs() < 1e-9 * m_yaw.abs(),
+            "{} vs {m_yaw}",
+            e.yaw_acc * v.p.izz
+        );
+        // no lateral translation in the paper's equations
+        assert_eq!(e.vy, 0.0);
+        assert_eq!(e.ay, 0.0);
+    }
+
+    /// The outer strut's deformation rate is the time derivative of its
+    /// deformation (checked against a central difference along the motion).
+    #[test]
+    fn outer_strut_rate_is_the_derivative_of_its_deformation() {
+        let mut v = vehicle(Formulation::Paper, Scenario::Offset);
+        v.inputs = Inputs::default();
+        let mut y = v.initial_state();
+        y[ix::X] = 0.3 - v.p.l_front();
+        y[ix::VX] = 12.0;
+        y[ix::PITCH] = 0.05;
+        y[ix::PITCH_RATE] = 0.7;
+        y[ix::YAW] = 0.1;
+        y[ix::YAW_RATE] = 1.2;
+        y[ix::BUMPER_YAW] = 0.4;
+        y[ix::BUMPER_YAW_RATE] = 6.0;
+        let i = (0..4).find(|&i| v.rail_via_bumper[i]).unwrap();
+        let h = 1e-6;
+        let at = |dt: f64| {
+            let mut z = y;
+            for (q, dq) in [
+                (ix::X, ix::VX),
+                (ix::PITCH, ix::PITCH_RATE),
+                (ix::YAW, ix::YAW_RATE),
+                (ix::BUMPER_YAW, ix::BUMPER_YAW_RATE),
+            ] {
+                z[q] += dt * y[dq];
+            }
+            v.eval(&z).rail_defl[i]
+        };
+        let numeric = (at(h) - at(-h)) / (2.0 * h);
+        let analytic = v.eval(&y).rail_rate[i];
+        assert!(
+            (numeric - analytic).abs() < 1e-6 * analytic.abs().max(1.0),
+            "{numeric} vs {analytic}"
+        );
+    }
+}
