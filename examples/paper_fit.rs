@@ -29,6 +29,12 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
             p.ai = x;
             p.ao = 1.0 - x;
         }
+        // the same, with the outer struts meeting the beam on their own line
+        "overlap_ai_lo" => {
+            p.ai = x;
+            p.ao = 1.0 - x;
+            p.lo = 1.0 - x;
+        }
         "formulation" => {
             p.formulation = Formulation::from_code(x as i32)?;
         }
@@ -56,7 +62,7 @@ fn get(p: &VehicleParams, name: &str) -> f64 {
         "lo" => p.lo,
         "mu_lat" => p.mu_lat,
         "v_lat_eps" => p.v_lat_eps,
-        "overlap_ai" => p.ai,
+        "overlap_ai" | "overlap_ai_lo" => p.ai,
         _ => 1.0,
     }
 }
@@ -94,6 +100,12 @@ fn group(name: &str) -> Result<Vec<(&'static str, f64, f64)>, String> {
             ("lo", 0.3, 1.0),
             ("mu_lat", 0.6, 1.0),
             ("v_lat_eps", 0.01, 1.0),
+        ],
+        "offset_geo" => vec![
+            ("bumper_hinge_moment", 0.0, 40e3),
+            ("mu_lat", 0.6, 1.0),
+            ("v_lat_eps", 0.01, 1.0),
+            ("overlap_ai_lo", 0.22, 0.45),
         ],
         "offset5" => vec![
             ("bumper_hinge_moment", 0.0, 80e3),

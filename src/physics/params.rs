@@ -180,20 +180,22 @@ impl Default for VehicleParams {
             lb: 0.85,
             bi: 0.8,
             bo: 0.8,
-            // Calibrated (examples/calibrate.rs, docs/model.md "Calibration")
-            // from the spec section 9 pair curves halved per rail:
-            // upper 305/125.5/104/67 kN/m to 0.053/0.159/0.625 m,
-            // lower 542.5/184/70/41.5 kN/m to 0.046/0.419/0.730 m, e1 0.127, e2 0.291.
+            // Calibrated for the paper formulation over all 80 cells of
+            // Table 2 through the FMUs (scripts/calibrate_table2.py,
+            // docs/model.md 13.6), from the rigid body's set
+            // (examples/calibrate.rs: upper 283.8/147.9/99.6/63.2,
+            // lower 499.8/178.6/62.9/25.7 kN/m, e1 0.136, e2 0.3139), which
+            // came from the spec section 9 pair curves halved per rail.
             rail_upper: RailCurve::new(
-                vec![283.8e3, 147.9e3, 99.6e3, 63.2e3],
+                vec![283.8e3, 135.5e3, 99.6e3, 63.2e3],
                 vec![0.0611, 0.2013, 0.7812],
             ),
             rail_lower: RailCurve::new(
-                vec![499.8e3, 178.6e3, 62.9e3, 25.7e3],
+                vec![499.8e3, 178.6e3, 55.3e3, 19.7e3],
                 vec![0.0463, 0.4619, 0.6995],
             ),
-            e1: 0.136,
-            e2: 0.3139,
+            e1: 0.1485,
+            e2: 0.3266,
             rail_x: 1.185,
             rail_reload_gap: 1.0e-3,
             mu_o: 1.0,

@@ -519,3 +519,75 @@ fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
     }
     assert!(off.is_empty(), "maxima more than 1 % apart: {off:#?}");
 }
+
+/// Step independence of the whole study in the default (paper)
+/// formulation: at 0.5 ms and 1 ms communication steps against 0.25 ms, no
+/// maximum of any run is more than 5 % off, and at most 1 % of them more
+/// than 1 % off (the controllers sample on their own 1 ms clock, the plant
+/// integrates with its own error control between communication points).
+#[test]
+#[cfg_attr(debug_assertions, ignore)]
+fn the_study_is_step_independent_at_half_and_one_millisecond() {
+    use vdcs_tools::study::SPEEDS_KMH;
+    let fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let mut jobs = Vec::new();
+    for scenario in Scenario::ALL {
+        for case in Case::ALL {
+            for speed_kmh in SPEEDS_KMH {
+                jobs.push(Job::new(scenario, case, speed_kmh));
+            }
+        }
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let maxima = |step: f64| -> Vec<[f64; 7]> {
+        let s = Settings {
+            step,
+            ..Settings::default()
+        };
+        vdcs_tools::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
+            .into_iter()
+            .map(|r| {
+                let m = r.expect("every run completes").maxima;
+                [
+                    m.crush,
+                    m.decel_g,
+                    m.pitch,
+                    m.pitch_acc,
+                    m.yaw,
+                    m.yaw_rate,
+                    m.yaw_acc,
+                ]
+            })
+            .collect()
+    };
+    let reference = maxima(2.5e-4);
+    for step in [5e-4, 1e-3] {
+        let other = maxima(step);
+        let mut devs = Vec::new();
+        for ((job, a), b) in jobs.iter().zip(&reference).zip(&other) {
+            for (q, (x, y)) in a.iter().zip(b).enumerate() {
+                let dev = if *x == 0.0 && *y == 0.0 {
+                    0.0
+                } else {
+                    (y - x).abs() / x.abs().max(1e-12)
+                };
+                devs.push((dev, format!("{job} maximum {q}: {x} at 0.25 ms, {y} at {step} s")));
+            }
+        }
+        devs.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let over1 = devs.iter().filter(|d| d.0 > 0.01).count();
+        println!(
+            "step {step} s: largest deviation {:.2e} ({}), {over1} of {} maxima over 1 %",
+            devs[0].0,
+            devs[0].1,
+            devs.len()
+        );
+        assert!(devs[0].0 <= 0.05, "more than 5 % off: {:#?}", &devs[..3]);
+        assert!(
+            over1 * 100 <= devs.len(),
+            "{over1} of {} maxima more than 1 % off: {:#?}",
+            devs.len(),
+            &devs[..over1.min(10)]
+        );
+    }
+}
