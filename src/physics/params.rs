@@ -200,8 +200,11 @@ impl Default for VehicleParams {
             rail_reload_gap: 1.0e-3,
             mu_o: 1.0,
             lambda_o: 0.22,
-            mu_lat: 1.0,
-            v_lat_eps: 0.05,
+            // offset: calibrated with the paper formulation against the
+            // free-rolling offset row of Table 3 (examples/paper_fit.rs,
+            // docs/model.md 13.6; the rigid body's were 1.0 and 0.05)
+            mu_lat: 0.93,
+            v_lat_eps: 0.34,
             rw: 0.3,
             iw: 1.0,
             slip_v_eps: 1.0,
@@ -211,13 +214,17 @@ impl Default for VehicleParams {
             formulation: Formulation::Paper,
             scenario: Scenario::Full,
             offset_side: 1,
-            ai: 0.33,
-            ao: 0.67,
-            lo: 0.67,
+            // offset geometry, calibrated as above (was 0.33 / 0.67 / 0.67):
+            // the rails 1.0 m apart, the barrier edge 0.11 m from the
+            // centreline, the outer struts meeting the beam 0.51 m from it
+            ai: 0.39,
+            ao: 0.61,
+            lo: 0.51,
             bumper_max_rot: 1.2,
             // offset-only, calibrated against the free-rolling offset row of
-            // Table 3 (examples/offset_fit.rs; reasoning in docs/model.md 8, 9.2)
-            bumper_hinge_moment: 7.0e3,
+            // Table 3 with the paper formulation (examples/paper_fit.rs;
+            // reasoning in docs/model.md 13.6; the rigid body's was 7 kN m)
+            bumper_hinge_moment: 11.4e3,
             edge_k: 400.0e3,
             edge_force_max: 27.0e3,
             edge_depth: 0.17,
