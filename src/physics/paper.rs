@@ -301,7 +301,10 @@ mod tests {
             (got - expected).abs() < 1e-9 * expected.abs().max(1.0),
             "{got} vs {expected}"
         );
-        assert!(expected.abs() > 0.1, "the state exercises the term: {expected}");
+        assert!(
+            expected.abs() > 0.1,
+            "the state exercises the term: {expected}"
+        );
         assert_eq!((a.yaw_acc, a.roll_acc, a.vy), (0.0, 0.0, 0.0));
     }
 
@@ -324,7 +327,11 @@ mod tests {
         let side = v.p.offset_side as f64;
         let (mut f_imp, mut f_out) = (0.0, 0.0);
         for i in 0..4 {
-            assert!((e.rail_defl[i] - 0.02).abs() < 1e-12, "rail {i}: {}", e.rail_defl[i]);
+            assert!(
+                (e.rail_defl[i] - 0.02).abs() < 1e-12,
+                "rail {i}: {}",
+                e.rail_defl[i]
+            );
             if v.rail_via_bumper[i] {
                 f_out += e.rail_force[i];
             } else {
