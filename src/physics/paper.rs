@@ -77,6 +77,21 @@ impl Vehicle {
         x - self.p.ai * tan_clamped(phi_s).0
     }
 
+    /// World x and lateral speed of the CG for drawing a run. The paper's
+    /// yaw is a rotation about P, the barrier edge, fixed in the world once
+    /// the crash has begun: the CG sits at P - R(phi) (D, y_P), D = lf + lb - x
+    /// ahead of it along the car, and moves with that rotation and with x'.
+    /// The rigid body's are its states X and Y'.
+    pub fn drawn_cg(&self, y: &State) -> (f64, f64) {
+        if !self.paper() || !self.offset() || !self.mode.contact_started {
+            return (y[ix::X], self.lateral_speed(y));
+        }
+        let d = self.p.l_front() - self.paper_x(y);
+        let (s, c) = y[ix::YAW].sin_cos();
+        let along = d * c - self.y_pivot * s;
+        (-along, -y[ix::YAW_RATE] * along + y[ix::VX] * s)
+    }
+
     /// Rail `i`: deformation [29]-[38] and the directions of its force.
     pub(super) fn paper_rail_geometry(&self, y: &State, i: usize, tr: &Trig) -> RailGeometry {
         let p = &self.p;

@@ -463,8 +463,8 @@ impl Plant {
                 .copied()
                 .fold(f64::NEG_INFINITY, f64::max),
             max: self.core.max,
-            cg_x: y[ix::X],
-            lateral_speed: e.vy,
+            cg_x: v.drawn_cg(y).0,
+            lateral_speed: v.drawn_cg(y).1,
             energy_residual: self.core.energy_residual(y),
         }
     }
