@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{6fa6b2c8-6743-7104-f934-bec4f980d89f}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{bd41ab2a-da50-3f4e-185f-784867b8a9ec}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -103,7 +103,7 @@
     <ScalarVariable name="Ixx" valueReference="12" description="Roll inertia about the CG (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="350" min="0.001" max="10000000"/>
     </ScalarVariable>
-    <ScalarVariable name="Izz" valueReference="13" description="Yaw inertia about the CG (Table 1; the pivot adds m d^2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Izz" valueReference="13" description="Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1750" min="0.001" max="10000000"/>
     </ScalarVariable>
     <ScalarVariable name="Izzb" valueReference="14" description="Yaw inertia of the rotating bumper part about the impact point (Table 1)" causality="parameter" variability="fixed" initial="exact">
@@ -143,10 +143,10 @@
       <Real unit="m" start="0.8" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="e1" valueReference="26" description="Height of the upper rails' force line above the CG (calibrated)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.136" min="0" max="20"/>
+      <Real unit="m" start="0.1485" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="e2" valueReference="27" description="Depth of the lower rails' force line below the CG (calibrated)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3139" min="0" max="20"/>
+      <Real unit="m" start="0.3266" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="rail_x" valueReference="28" description="Rail attachment (centre of rotation of the force line) ahead of the CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.185" min="0" max="20"/>
@@ -161,10 +161,10 @@
       <Real unit="1" start="0.22" min="1e-6" max="0.99"/>
     </ScalarVariable>
     <ScalarVariable name="mu_lat" valueReference="32" description="Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1" min="0" max="10"/>
+      <Real unit="1" start="0.93" min="0" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="v_lat_eps" valueReference="33" description="Lateral sliding speed of the friction smoothing" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.05" min="1e-9" max="100"/>
+      <Real unit="m/s" start="0.34" min="1e-9" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="rw" valueReference="34" description="Wheel radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.3" min="0.001" max="20"/>
@@ -185,19 +185,19 @@
       <Real unit="N/m" start="1000000" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="ai" valueReference="40" description="Offset: impact point to the impacted rails' line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.33" min="0.001" max="20"/>
+      <Real unit="m" start="0.39" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="ao" valueReference="41" description="Offset: impact point to the outer rails' line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.67" min="0.001" max="20"/>
+      <Real unit="m" start="0.61" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="lo" valueReference="42" description="Offset: arm of the outer rails' load on the rotating bumper part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.67" min="0.001" max="20"/>
+      <Real unit="m" start="0.51" min="0.001" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.2" min="1e-6" max="1.57"/>
     </ScalarVariable>
     <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="7000" min="0" max="100000000"/>
+      <Real unit="N.m" start="11400" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="45" description="Relative tolerance of the internal adaptive integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-14" max="0.01"/>
@@ -206,7 +206,7 @@
       <Real unit="N/m" start="283800" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k2" valueReference="47" description="Stiffness of stage 2 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="147900" min="0" max="10000000000"/>
+      <Real unit="N/m" start="135500" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_upper_k3" valueReference="48" description="Stiffness of stage 3 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="99600" min="0" max="10000000000"/>
@@ -242,16 +242,16 @@
       <Real unit="N/m" start="178600" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k3" valueReference="59" description="Stiffness of stage 3 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="62900" min="0" max="10000000000"/>
+      <Real unit="N/m" start="55300" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k4" valueReference="60" description="Stiffness of stage 4 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
+      <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k5" valueReference="61" description="Stiffness of stage 5 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
+      <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_k6" valueReference="62" description="Stiffness of stage 6 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25700" min="0" max="10000000000"/>
+      <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
     <ScalarVariable name="rail_lower_d1" valueReference="63" description="Deformation at the end of stage 1 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0463" min="1e-6" max="100"/>
@@ -466,6 +466,12 @@
     <ScalarVariable name="edge_gap" valueReference="133" description="Offset: crush at the barrier edge's line before the edge load path meets the edge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.075" min="0" max="0.6"/>
     </ScalarVariable>
+    <ScalarVariable name="energy_residual" valueReference="134" description="Energy audit: initial kinetic and potential energy plus the active suspension's work, minus the kinetic, potential and dissipated energy now (near 0 for the rigid body; the paper's equations do not conserve it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_energy_residual" valueReference="135" description="Running maximum of |energy_residual| as a fraction of the initial kinetic energy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="scenario" valueReference="0" description="0 = full frontal, 1 = offset frontal" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
@@ -477,6 +483,9 @@
     </ScalarVariable>
     <ScalarVariable name="rail_lower_stages" valueReference="3" description="Number of stages of the lower rail curves" causality="parameter" variability="fixed" initial="exact">
       <Integer start="4" min="1" max="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="formulation" valueReference="4" description="Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="contact" valueReference="0" description="A rail carries force" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
@@ -546,7 +555,9 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
-      <Unknown index="139"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="142"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -611,7 +622,9 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
-      <Unknown index="139"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="142"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
