@@ -24,8 +24,15 @@ def test_fmpy_matches_the_master(tmp_path, fmus_dir, study_bin, scenario, case, 
     assert py["v0"] == pytest.approx(float(rust_run["v0_m_s"]), rel=1e-12)
     assert py["d0"] == pytest.approx(float(rust_run["d0_m"]), rel=1e-12)
     assert py["end_time"] == pytest.approx(float(rust_run["end_time_s"]), abs=1e-12)
-    # The run is a real crash at the nominal speed.
-    assert abs(py["impact_speed"] - speed / 3.6) < 1e-3
+    # The run is a real crash at the nominal speed: within the requirement,
+    # or, where the ABS staircase of v(1.5 s; v0) has no initial speed that
+    # close (full ABS at 40 km/h: 5e-3 m/s, which runs.csv and the report
+    # list), the master's best point, within the usable bound.
+    err = py["impact_speed"] - speed / 3.6
+    assert err == pytest.approx(float(rust_run["impact_speed_error_m_s"]), abs=1e-12)
+    assert abs(err) < fmpy_study.SPEED_USABLE
+    if abs(err) >= fmpy_study.SPEED_REQUIRED:
+        assert int(rust_run["solver_evaluations"]) > fmpy_study.SCAN_POINTS, "only after the scan"
     assert float(rust["max_deformation_m"]) > 0.1
     for c in COLUMNS:
         assert py[c] == pytest.approx(float(rust[c]), rel=1e-9, abs=1e-12), c

@@ -46,3 +46,27 @@ def test_every_snippet_prints_what_the_readme_says(fmus_dir: str, tmp_path: path
                            text=True, timeout=300)
         assert r.returncode == 0, r.stderr
         assert r.stdout == expected, f"snippet {i} printed {r.stdout!r}, README says {expected!r}"
+
+
+def test_the_coupled_snippet_is_the_studys_run(study_bin: str, fmus_dir: str, tmp_path: pathlib.Path) -> None:
+    """The coupled snippet's initial conditions are the study's (runs.csv), its
+    run hits at the nominal time and speed, and every value the README
+    attributes to the study is what study.csv holds, as the README rounds it."""
+    import csv
+    out = tmp_path / "study"
+    subprocess.run([study_bin, "--fmus", fmus_dir, "--out", str(out), "--scenarios", "full",
+                    "--cases", "under_pitch", "--speeds", "70", "--no-figures", "--no-ssp",
+                    "--no-animations"], check=True, capture_output=True, timeout=600)
+    run = next(csv.DictReader(open(out / "runs.csv")))
+    row = next(csv.DictReader(open(out / "study.csv")))
+    code, printed = snippets()[1]
+    m = re.search(r"^v0, d0 = ([0-9.]+), ([0-9.]+)", code, re.M)
+    assert m, "the coupled snippet sets v0, d0 from runs.csv"
+    assert (float(m.group(1)), float(m.group(2))) == (float(run["v0_m_s"]), float(run["d0_m"]))
+    assert printed.splitlines()[0] == "impact at 1.5000 s, 70.00 km/h"
+    text = (ROOT / "README.md").read_text()
+    quoted = re.search(r"max_deformation_m\s+([0-9.]+), max_pitch_deg ([0-9.]+)", text)
+    assert quoted, "the README quotes the study's values"
+    assert quoted.group(1) == "%.4f" % float(row["max_deformation_m"])
+    assert quoted.group(2) == "%.4f" % float(row["max_pitch_deg"])
+    assert f"max crush {quoted.group(1)} m, max pitch {quoted.group(2)} deg" in printed
