@@ -501,8 +501,9 @@ fn build() -> ModelDescription {
             ("logEvents".to_string(), "Located switching events (contact, rail release, lift-off ...)".to_string()),
             ("logWarnings".to_string(), "Inputs outside their documented range".to_string()),
         ],
-        documentation_html: "<p>Crash plant of the vdcs_crash project. Equations, sign conventions and every parameter \
-            with its source: docs/model.md. Signals: docs/interfaces.md. Time 0 is the VDCS trigger; the default run \
+        documentation_html: "<p>Crash plant of the vdcs_crash project. Two formulations (parameter formulation): \
+            1, the paper's equations as printed (the default), 2, an energy-consistent rigid body. Equations, sign \
+            conventions and every parameter with its source: docs/model.md. Signals: docs/interfaces.md. Time 0 is the VDCS trigger; the default run \
             hits the barrier at t = 1.5 s at 70 km/h.</p>"
             .to_string(),
     }
@@ -540,8 +541,9 @@ impl Model for CrashPlant {
             LogLevel::Info,
             "logEvents",
             &format!(
-                "initialized: {:?}, v0 = {} m/s, d0 = {} m",
+                "initialized: {:?}, {:?} formulation, v0 = {} m/s, d0 = {} m",
                 plant.params().scenario,
+                plant.params().formulation,
                 plant.params().v0,
                 plant.params().d0
             ),

@@ -28,7 +28,7 @@
 //! `energy_residual` output measures what that costs.
 
 use super::params::G;
-use super::vehicle::{ix, BodyLoads, Eval, State, Trig, Vehicle, FACING_COS, N_SWITCH};
+use super::vehicle::{ix, sw, BodyLoads, Eval, State, Trig, Vehicle, FACING_COS, N_SWITCH};
 
 /// One rail's (or outer strut's) deformation and how its force acts.
 #[derive(Debug, Clone, Copy)]
@@ -236,16 +236,16 @@ impl Vehicle {
         for i in 0..4 {
             let r = self.paper_rail_geometry(y, i, &tr);
             let (unload_reload, stage) = self.rail_switching(i, r.defl, r.rate, &tr);
-            g[i] = unload_reload;
-            g[4 + i] = stage;
+            g[sw::RAIL + i] = unload_reload;
+            g[sw::STAGE + i] = stage;
         }
         self.corner_switching(y, &tr, g);
         let x = self.paper_x(y);
         for k in 0..2 {
             let reachable = !self.mode.wheel_blocked[k] && self.wheel_behind_barrier[k];
-            g[12 + k] = if reachable { x - self.p.lb } else { -1.0 };
+            g[sw::WHEEL_REACHED + k] = if reachable { x - self.p.lb } else { -1.0 };
         }
-        g[18..N_SWITCH].fill(-1.0);
+        g[sw::BUMPER_TEAR..N_SWITCH].fill(-1.0);
     }
 }
 

@@ -69,6 +69,31 @@ pub(super) const FACING_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
 /// Number of switching functions (see `Vehicle::switching`).
 pub const N_SWITCH: usize = 23;
 
+/// Slots of the switching functions: the first of each family (rails and
+/// corners take four, front wheels two).
+pub mod sw {
+    /// Rail i unloads (while loading) or re-loads (while unloaded).
+    pub const RAIL: usize = 0;
+    /// Rail i reaches its next stage breakpoint (or the plastic curve).
+    pub const STAGE: usize = 4;
+    /// Corner k lifts off / touches down.
+    pub const LIFT: usize = 8;
+    /// The crush reaches front wheel k.
+    pub const WHEEL_REACHED: usize = 12;
+    /// Corner k's bump stop engages / lets go.
+    pub const STOP: usize = 14;
+    /// Rigid body, offset: the bumper part tears off.
+    pub const BUMPER_TEAR: usize = 18;
+    /// Rigid body, offset: the barrier edge lets go (it would pull) or catches the car.
+    pub const HOLD: usize = 19;
+    /// Rigid body, offset: the body backs off the barrier plane at the edge.
+    pub const BACK_OFF: usize = 20;
+    /// Rigid body, offset: the edge load path first loads / unloads.
+    pub const EDGE_LOAD: usize = 21;
+    /// Rigid body, offset: the edge load path ends its gap / collapses.
+    pub const EDGE_STAGE: usize = 22;
+}
+
 /// Inputs held over a communication step.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -666,8 +691,8 @@ impl Vehicle {
             std::array::from_fn(|i| self.rail_kinematics_with(y, i, &tr));
         for (i, &(d, dd)) in e_rails.iter().enumerate() {
             let (unload_reload, stage) = self.rail_switching(i, d, dd, &tr);
-            g[i] = unload_reload;
-            g[4 + i] = stage;
+            g[sw::RAIL + i] = unload_reload;
+            g[sw::STAGE + i] = stage;
         }
         self.corner_switching(y, &tr, g);
         self.bumper_switching(y, g);
@@ -716,15 +741,15 @@ impl Vehicle {
         let md = &self.mode;
         for k in 0..4 {
             let Corner { defl: d, raw, .. } = self.corner(y, tr, k);
-            g[8 + k] = if md.airborne[k] { raw } else { -raw };
-            g[14 + k] = if md.in_stop[k] {
+            g[sw::LIFT + k] = if md.airborne[k] { raw } else { -raw };
+            g[sw::STOP + k] = if md.in_stop[k] {
                 p.susp_stop - d
             } else {
                 d - p.susp_stop
             };
         }
         for k in 0..2 {
-            g[12 + k] = if md.wheel_blocked[k] || !self.wheel_behind_barrier[k] {
+            g[sw::WHEEL_REACHED + k] = if md.wheel_blocked[k] || !self.wheel_behind_barrier[k] {
                 -1.0
             } else {
                 self.face_crush(y, self.wheel_y[k]) - p.lb
@@ -739,7 +764,7 @@ impl Vehicle {
         let p = &self.p;
         let md = &self.mode;
         let side = p.offset_side as f64;
-        g[18] = if self.offset() && md.contact_started && !md.bumper_off {
+        g[sw::BUMPER_TEAR] = if self.offset() && md.contact_started && !md.bumper_off {
             y[ix::BUMPER_YAW] - side * y[ix::YAW] - p.bumper_max_rot
         } else {
             -1.0
@@ -769,14 +794,14 @@ impl Vehicle {
             .map(|i| e_rails[i].0 + (self.rail_y[i] - self.y_pivot) * tr.sin_yaw)
             .fold(f64::NEG_INFINITY, f64::max);
         if self.offset() && md.pivot_engaged {
-            g[19] = side * self.eval(y).r_lat;
-            g[20] = -edge_pen;
+            g[sw::HOLD] = side * self.eval(y).r_lat;
+            g[sw::BACK_OFF] = -edge_pen;
         } else if self.offset() && md.contact_started && edge_pen > 0.0 {
-            g[19] = side * self.hold_residual(y);
-            g[20] = -1.0;
+            g[sw::HOLD] = side * self.hold_residual(y);
+            g[sw::BACK_OFF] = -1.0;
         } else {
-            g[19] = -1.0;
-            g[20] = -1.0;
+            g[sw::HOLD] = -1.0;
+            g[sw::BACK_OFF] = -1.0;
         }
     }
 
@@ -784,26 +809,26 @@ impl Vehicle {
     /// stage breakpoints): the rails' rules with the facing condition of the
     /// offset, but no re-loading.
     fn edge_switching(&self, y: &State, tr: &Trig, g: &mut [f64; N_SWITCH]) {
-        g[21] = -1.0;
-        g[22] = -1.0;
+        g[sw::EDGE_LOAD] = -1.0;
+        g[sw::EDGE_STAGE] = -1.0;
         let Some(curve) = &self.edge_curve else {
             return;
         };
         let (d, dd, _) = self.edge_kinematics(y, tr);
         let r = &self.mode.edge;
         if r.loading {
-            g[21] = (-dd).max(FACING_COS - tr.cos_yaw);
-            g[22] = if r.stage < curve.d.len() {
+            g[sw::EDGE_LOAD] = (-dd).max(FACING_COS - tr.cos_yaw);
+            g[sw::EDGE_STAGE] = if r.stage < curve.d.len() {
                 d - curve.d[r.stage]
             } else {
                 -1.0
             };
         } else if r.dmax <= 0.0 {
             // first contact of the face at the edge's line
-            g[21] = d.min(tr.cos_yaw - FACING_COS);
+            g[sw::EDGE_LOAD] = d.min(tr.cos_yaw - FACING_COS);
         }
         // once released the collapsed path carries nothing more: the cross
-        // member has been pushed past the edge (g[21] stays -1)
+        // member has been pushed past the edge (g[sw::EDGE_LOAD] stays -1)
     }
 
     /// Mode change of the barrier-edge path (events 21, 22).
@@ -813,7 +838,7 @@ impl Vehicle {
         };
         let (d, _, _) = self.edge_kinematics(y, &Trig::of(y));
         let r = &mut self.mode.edge;
-        if fired[21] {
+        if fired[sw::EDGE_LOAD] {
             if r.loading {
                 r.loading = false;
                 r.dmax = r.dmax.max(d);
@@ -828,7 +853,7 @@ impl Vehicle {
                 }
                 log.push(EventKind::EdgeLoad);
             }
-        } else if fired[22] && r.loading {
+        } else if fired[sw::EDGE_STAGE] && r.loading {
             r.stage = (r.stage + 1).min(curve.d.len());
             log.push(EventKind::EdgeCollapse);
         }
@@ -851,7 +876,7 @@ impl Vehicle {
             self.apply_rail_events(y, i, fired, log);
         }
         self.apply_corner_events(fired, log);
-        if fired[18] {
+        if fired[sw::BUMPER_TEAR] {
             self.bumper_off(y);
             log.push(EventKind::BumperTorn);
         }
@@ -873,7 +898,7 @@ impl Vehicle {
         let p = &self.p;
         let curve = if i < 2 { &p.rail_upper } else { &p.rail_lower };
         let r = &mut self.mode.rails[i];
-        if fired[i] {
+        if fired[sw::RAIL + i] {
             if r.loading {
                 r.loading = false;
                 r.dmax = r.dmax.max(d);
@@ -890,11 +915,11 @@ impl Vehicle {
                 }
                 log.push(EventKind::RailLoad(i));
             }
-        } else if fired[4 + i] && r.loading && r.elastic {
+        } else if fired[sw::STAGE + i] && r.loading && r.elastic {
             r.elastic = false;
             r.stage = curve.stage_of(d);
             log.push(EventKind::Breakpoint(i));
-        } else if fired[4 + i] && r.loading {
+        } else if fired[sw::STAGE + i] && r.loading {
             r.stage = (r.stage + 1).min(curve.d.len());
             r.dmax = r.dmax.max(d);
             log.push(EventKind::Breakpoint(i));
@@ -909,7 +934,7 @@ impl Vehicle {
     /// reached by the crush (12..14).
     fn apply_corner_events(&mut self, fired: &[bool; N_SWITCH], log: &mut Vec<EventKind>) {
         for k in 0..4 {
-            if fired[8 + k] {
+            if fired[sw::LIFT + k] {
                 self.mode.airborne[k] = !self.mode.airborne[k];
                 log.push(if self.mode.airborne[k] {
                     EventKind::LiftOff(k)
@@ -917,13 +942,13 @@ impl Vehicle {
                     EventKind::TouchDown(k)
                 });
             }
-            if fired[14 + k] {
+            if fired[sw::STOP + k] {
                 self.mode.in_stop[k] = !self.mode.in_stop[k];
                 log.push(EventKind::BumpStop(k));
             }
         }
         for k in 0..2 {
-            if fired[12 + k] {
+            if fired[sw::WHEEL_REACHED + k] {
                 self.mode.wheel_blocked[k] = true;
                 log.push(EventKind::WheelReached(k));
             }
@@ -944,7 +969,7 @@ impl Vehicle {
         }
         let imp_loading = self.mode.edge.loading
             || (0..4).any(|i| !self.rail_via_bumper[i] && self.mode.rails[i].loading);
-        if self.mode.pivot_engaged && (fired[19] || fired[20]) {
+        if self.mode.pivot_engaged && (fired[sw::HOLD] || fired[sw::BACK_OFF]) {
             // the edge lets go: the body keeps its lateral speed. Once
             // the body has backed off the plane at the edge, the bumper
             // part, hinged there, stays behind; while the face is still
@@ -952,11 +977,11 @@ impl Vehicle {
             // bearing on the edge
             y[ix::VY] = self.lateral_speed(y);
             self.mode.pivot_engaged = false;
-            if fired[20] && !self.mode.bumper_off {
+            if fired[sw::BACK_OFF] && !self.mode.bumper_off {
                 self.bumper_off(y);
             }
             log.push(EventKind::PivotRelease);
-        } else if !self.mode.pivot_engaged && (imp_loading || fired[19]) {
+        } else if !self.mode.pivot_engaged && (imp_loading || fired[sw::HOLD]) {
             self.engage_pivot(y);
             log.push(EventKind::PivotEngage);
         }
