@@ -381,9 +381,15 @@ fn under_pitch_max_pitch_is_smooth_through_the_transition_band() {
 fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
     use vdcs_tools::study::{provenance, StudyConfig};
     let out = common::scratch("study_provenance");
+    // an earlier study's figure (in its manifest), the user's own notes
     std::fs::create_dir_all(out.join("figures")).unwrap();
-    std::fs::write(out.join("figures/max_pitch_old.png"), b"old").unwrap();
+    std::fs::write(out.join("figures/full_pitch_25kmh.png"), b"old").unwrap();
     std::fs::write(out.join("report.md"), b"an old report").unwrap();
+    std::fs::write(
+        out.join("provenance.csv"),
+        b"key,value\ndate_utc,2026-01-01T00:00:00Z\n",
+    )
+    .unwrap();
     std::fs::write(out.join("notes.txt"), b"the user's").unwrap();
     let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let brake_fmu = common::build_third_party_fmu(&out.join("brake"), None);

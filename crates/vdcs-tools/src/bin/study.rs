@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 use vdcs_tools::master::{FirstInputs, Fmu, Mapping};
+use vdcs_tools::study::outdir::{self, OutDir};
 use vdcs_tools::study::{
     self, Case, End, FmuSet, Replacement, RestRule, Role, Scenario, Settings, StudyConfig,
 };
@@ -63,13 +64,20 @@ fn parse_job(s: &str) -> Result<study::Job, String> {
     })
 }
 
-/// `--animate`: the selected runs and their animations only.
-fn animate_only(fmus: &FmuSet, cfg: &StudyConfig, jobs: &[study::Job]) -> Result<(), String> {
+/// `--animate`: the selected runs and their animations only, added to
+/// the output folder (staged, then moved in; the other files stay).
+fn animate_only(
+    fmus: &FmuSet,
+    cfg: &StudyConfig,
+    dir: OutDir,
+    jobs: &[study::Job],
+) -> Result<(), String> {
     let mut runs = Vec::new();
     for r in study::run_jobs(fmus, jobs, &cfg.settings, cfg.threads, &|l| println!("{l}")) {
         runs.push(r.map_err(|e| e.to_string())?);
     }
-    for f in study::animation::write_animations(&cfg.out.join("animations"), fmus, &runs)? {
+    let files = study::animation::write_animations(&dir.stage().join("animations"), fmus, &runs)?;
+    for f in dir.commit(&files, false).map_err(|e| e.to_string())? {
         println!("wrote {}", f.display());
     }
     Ok(())
@@ -218,6 +226,9 @@ impl Options {
         if self.mapping.is_some() && self.controller.is_none() {
             return Err("--mapping goes with --controller-fmu".into());
         }
+        if !self.batch {
+            outdir::check_out_arg(&self.cfg.out).map_err(|e| e.to_string())?;
+        }
         Ok(())
     }
 }
@@ -268,7 +279,7 @@ fn serve_batch(fmus: &mut FmuSet, overrides: &[(String, f64)]) -> Result<(), Str
 }
 
 /// The whole study: every run, then the files and a summary on stdout.
-fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), String> {
+fn run_all(fmus: &FmuSet, cfg: &StudyConfig, dir: OutDir, start: Instant) -> Result<(), String> {
     let n = cfg.jobs().len();
     println!(
         "study: {n} runs, communication step {} ms, {} threads, output in {}",
@@ -276,19 +287,24 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), Strin
         cfg.threads,
         cfg.out.display()
     );
-    let out = study::run_study(fmus, cfg, &|line| println!("{line}")).map_err(|e| e.to_string())?;
-    for f in out
-        .files
-        .iter()
-        .filter(|f| !f.starts_with(cfg.out.join("histories")))
-    {
+    let out = study::run_study_in(fmus, cfg, dir, &|line| println!("{line}"))
+        .map_err(|e| e.to_string())?;
+    let histories = out.written_to.join("histories");
+    for f in out.files.iter().filter(|f| !f.starts_with(&histories)) {
         println!("wrote {}", f.display());
     }
     println!(
         "wrote {} time histories under {}",
-        n,
-        cfg.out.join("histories").display()
+        out.runs.len(),
+        histories.display()
     );
+    if let Some(earlier) = &out.kept_earlier {
+        println!(
+            "runs failed: the earlier study in {} is left as it was; this one is in {}",
+            earlier.display(),
+            out.written_to.display()
+        );
+    }
     println!("total time {:.1} s", start.elapsed().as_secs_f64());
     if !out.failures.is_empty() {
         return Err(format!(
@@ -319,11 +335,12 @@ fn real_main() -> Result<(), String> {
     fmus.set_overrides(o.overrides)
         .map_err(|e| format!("--set {e}"))?;
     let cfg = &o.cfg;
-    std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
+    // every option and value is checked: only now the output folder
+    let dir = OutDir::prepare(&cfg.out).map_err(|e| e.to_string())?;
     if !o.animate.is_empty() {
-        return animate_only(&fmus, cfg, &o.animate);
+        return animate_only(&fmus, cfg, dir, &o.animate);
     }
-    run_all(&fmus, cfg, start)
+    run_all(&fmus, cfg, dir, start)
 }
 
 #[cfg(test)]
@@ -409,5 +426,6 @@ mod tests {
         assert!(err(&["--frobnicate"]).starts_with("unknown option \"--frobnicate\"\n"));
         assert!(err(&["--animate", "full,abs"]).contains("expected SCENARIO,CASE,SPEED"));
         assert!(err(&["--set", "v0=3"]).contains("component.variable"));
+        assert!(err(&["--out", ""]).starts_with("--out is empty"));
     }
 }

@@ -30,6 +30,40 @@ pub struct ScalarVariable {
     pub start: Option<String>,
     pub unit: Option<String>,
     pub description: Option<String>,
+    /// The type element's `min` and `max` (inline), when given.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl ScalarVariable {
+    /// Whether `x` is a value this variable can take, as its type and its
+    /// `min`/`max` say: finite; Integers (and Enumerations) whole numbers in
+    /// the 32-bit range; Booleans 0 or 1; none for Strings. The reason, as
+    /// one phrase, when not.
+    pub fn check_value(&self, x: f64) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!("{x} is not a finite number"));
+        }
+        match self.kind {
+            VarKind::String => return Err("is a String, not a number".into()),
+            VarKind::Boolean if x != 0.0 && x != 1.0 => {
+                return Err(format!("{x} is not a Boolean (0 or 1)"))
+            }
+            VarKind::Integer
+                if x.fract() != 0.0 || x < f64::from(i32::MIN) || x > f64::from(i32::MAX) =>
+            {
+                return Err(format!("{x} is not an Integer"))
+            }
+            _ => {}
+        }
+        if let Some(min) = self.min.filter(|m| x < *m) {
+            return Err(format!("{x} is below its min {min}"));
+        }
+        if let Some(max) = self.max.filter(|m| x > *m) {
+            return Err(format!("{x} is above its max {max}"));
+        }
+        Ok(())
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -161,6 +195,8 @@ impl Parser {
             };
             v.start = attrs.get("start").cloned();
             v.unit = attrs.get("unit").cloned();
+            v.min = number(attrs, "min");
+            v.max = number(attrs, "max");
         }
     }
 
@@ -210,6 +246,8 @@ fn scalar_variable(attrs: &Attrs) -> Result<ScalarVariable, String> {
         start: None,
         unit: None,
         description: attrs.get("description").cloned(),
+        min: None,
+        max: None,
     })
 }
 

@@ -83,6 +83,15 @@ pub enum OverrideError {
         variable: String,
         option: &'static str,
     },
+    /// A value the variable cannot take (type, min/max of the FMU's
+    /// modelDescription, not finite).
+    #[error("{name}={value}: {reason} ({model})")]
+    BadValue {
+        name: String,
+        value: f64,
+        model: String,
+        reason: String,
+    },
 }
 
 #[cfg(test)]

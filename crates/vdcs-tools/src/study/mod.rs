@@ -12,6 +12,7 @@ pub mod describe;
 pub mod error;
 pub mod figures;
 pub mod html;
+pub mod outdir;
 pub mod paper;
 pub mod provenance;
 pub mod report;
@@ -102,6 +103,11 @@ pub struct StudyOutput {
     pub failures: Vec<(Job, RunError)>,
     pub files: Vec<PathBuf>,
     pub wall_time_s: f64,
+    /// The folder the outputs are in: `--out`, or `<out>.failed` when runs
+    /// failed and `--out` held an earlier study (then `kept_earlier`).
+    pub written_to: PathBuf,
+    /// The folder whose earlier study was left as it was.
+    pub kept_earlier: Option<PathBuf>,
 }
 
 /// Where a job is in `run_jobs`.
@@ -259,16 +265,31 @@ pub fn run_jobs(
         .collect()
 }
 
-/// The whole study: runs, CSV files, report, figures, SSPs.
+/// The whole study: runs, CSV files, report, figures, SSPs. The outputs
+/// are written into a staging folder beside `cfg.out` and moved in when
+/// complete (`outdir`): the files of an earlier study there are replaced,
+/// nothing else is touched. When runs failed and `cfg.out` holds an earlier
+/// study, that one is left as it was and this one goes to `<out>.failed`.
 pub fn run_study(
     fmus: &FmuSet,
     cfg: &StudyConfig,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<StudyOutput, Error> {
+    let dir = outdir::OutDir::prepare(&cfg.out).map_err(|e| Error::new(e.to_string()))?;
+    run_study_in(fmus, cfg, dir, progress)
+}
+
+/// `run_study` into an output folder already checked and staged.
+pub fn run_study_in(
+    fmus: &FmuSet,
+    cfg: &StudyConfig,
+    dir: outdir::OutDir,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<StudyOutput, Error> {
     let start = Instant::now();
     let provenance = provenance::Provenance::collect(fmus);
-    provenance::clear_outputs(&cfg.out).map_err(|e| io_error(&cfg.out, e))?;
-    let history_dir = cfg.out.join("histories");
+    let out = dir.stage().to_path_buf();
+    let history_dir = out.join("histories");
     std::fs::create_dir_all(&history_dir).map_err(|e| io_error(&history_dir, e))?;
     let jobs = cfg.jobs();
     let mut runs = Vec::new();
@@ -285,7 +306,7 @@ pub fn run_study(
     let mut files = write_histories(&history_dir, &runs)?;
     let rows: Vec<table::Row> = runs.iter().map(table::Row::from_run).collect();
     let write = |name: &str, text: &str, files: &mut Vec<PathBuf>| -> Result<(), Error> {
-        let p = cfg.out.join(name);
+        let p = out.join(name);
         std::fs::write(&p, text).map_err(|e| io_error(&p, e))?;
         files.push(p);
         Ok(())
@@ -294,26 +315,32 @@ pub fn run_study(
     write("runs.csv", &table::runs_csv(&runs), &mut files)?;
     write("provenance.csv", &provenance.csv(), &mut files)?;
     let figure_files = timed(cfg.figures, "figures", progress, || {
-        figures::study_figures(&cfg.out.join("figures"), &runs).map_err(Error::new)
+        figures::study_figures(&out.join("figures"), &runs).map_err(Error::new)
     })?;
     files.extend(figure_files.iter().cloned());
     let animations = timed(cfg.animations, "animations", progress, || {
-        animation::write_animations(&cfg.out.join("animations"), fmus, &runs).map_err(Error::new)
+        animation::write_animations(&out.join("animations"), fmus, &runs).map_err(Error::new)
     })?;
     files.extend(animations.iter().cloned());
     if cfg.ssp {
         progress("SSP files ...");
-        files.extend(write_ssps(fmus, cfg, &runs)?);
+        files.extend(write_ssps(fmus, cfg, &out, &runs)?);
     }
     let wall_time_s = start.elapsed().as_secs_f64();
-    let failed: Vec<String> = failures.iter().map(|(j, e)| format!("{j}: {e}")).collect();
+    let failed: Vec<String> = failures
+        .iter()
+        .map(|(j, e)| match e.job() {
+            Some(_) => e.to_string(), // the message names its run
+            None => format!("{j}: {e}"),
+        })
+        .collect();
     let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
-    let foreign = provenance::foreign_files(&cfg.out);
+    let foreign = dir.foreign();
     report.push_str(&provenance_section(&provenance, &foreign));
     write("report.md", &report, &mut files)?;
     let relative = |v: &[PathBuf]| -> Vec<String> {
         v.iter()
-            .filter_map(|p| p.strip_prefix(&cfg.out).ok())
+            .filter_map(|p| p.strip_prefix(&out).ok())
             .map(|p| p.to_string_lossy().replace('\\', "/"))
             .collect()
     };
@@ -333,12 +360,39 @@ pub fn run_study(
         &html::page(&page, Some(&provenance_table)),
         &mut files,
     )?;
+    let (dir, kept_earlier) = if !failures.is_empty() && dir.has_earlier_study() {
+        let failed_out = failed_folder(dir.shown());
+        let earlier = dir.shown().to_path_buf();
+        let d = dir
+            .retarget(&failed_out)
+            .map_err(|e| Error::new(e.to_string()))?;
+        (d, Some(earlier))
+    } else {
+        (dir, None)
+    };
+    let written_to = dir.shown().to_path_buf();
+    let files = dir
+        .commit(&files, true)
+        .map_err(|e| Error::new(e.to_string()))?;
     Ok(StudyOutput {
         runs,
         failures,
         files,
         wall_time_s,
+        written_to,
+        kept_earlier,
     })
+}
+
+/// Where a study with failed runs goes when the output folder holds an
+/// earlier study: `<out>.failed` beside it.
+pub fn failed_folder(out: &Path) -> PathBuf {
+    let mut name = out
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_else(|| "results".into());
+    name.push(".failed");
+    out.with_file_name(name)
 }
 
 /// The end of report.md: where the FMUs and the outputs came from, and
@@ -397,7 +451,12 @@ fn timed(
 }
 
 /// One SSP file per case that has a run.
-fn write_ssps(fmus: &FmuSet, cfg: &StudyConfig, runs: &[RunResult]) -> Result<Vec<PathBuf>, Error> {
+fn write_ssps(
+    fmus: &FmuSet,
+    cfg: &StudyConfig,
+    out: &Path,
+    runs: &[RunResult],
+) -> Result<Vec<PathBuf>, Error> {
     let mut files = Vec::new();
     for &case in &cfg.cases {
         // Default parameters of the file: the full-frontal run at
@@ -409,7 +468,7 @@ fn write_ssps(fmus: &FmuSet, cfg: &StudyConfig, runs: &[RunResult]) -> Result<Ve
         let Some(r) = pick else { continue };
         let text = ssp::ssd(fmus, r, &cfg.settings)?;
         let used: Vec<_> = fmus.components(case).into_iter().map(|(_, f)| f).collect();
-        files.push(ssp::write_ssp(&cfg.out.join("ssp"), case, &text, &used)?);
+        files.push(ssp::write_ssp(&out.join("ssp"), case, &text, &used)?);
     }
     Ok(files)
 }

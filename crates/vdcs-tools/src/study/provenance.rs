@@ -290,10 +290,10 @@ fn csv_field(v: &str) -> String {
     }
 }
 
-/// The files and folders a study writes into its output folder. The study
-/// removes them before it runs, so that nothing left by an earlier run (a
-/// figure of a run not made this time, a report of other speeds) sits
-/// beside the fresh outputs looking like one of them.
+/// The files and folders a study writes into its output folder. A later
+/// study replaces or removes, of these, only the files the earlier one
+/// listed in its manifest (study/outdir.rs); anything else in the folder is
+/// left and named at the end of report.md as not written by this run.
 pub const STUDY_OUTPUTS: &[&str] = &[
     "study.csv",
     "runs.csv",
@@ -305,35 +305,6 @@ pub const STUDY_OUTPUTS: &[&str] = &[
     "animations",
     "ssp",
 ];
-
-/// Remove the outputs of an earlier study from `out` (only the names in
-/// `STUDY_OUTPUTS`; other files are left and listed by `foreign_files`).
-pub fn clear_outputs(out: &Path) -> std::io::Result<()> {
-    for name in STUDY_OUTPUTS {
-        let p = out.join(name);
-        if p.is_dir() {
-            std::fs::remove_dir_all(&p)?;
-        } else if p.exists() {
-            std::fs::remove_file(&p)?;
-        }
-    }
-    Ok(())
-}
-
-/// Entries of `out` that are not outputs of the study: report.md names them
-/// as not written by this run.
-pub fn foreign_files(out: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(out)
-        .map(|rd| {
-            rd.flatten()
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .filter(|n| !STUDY_OUTPUTS.contains(&n.as_str()))
-                .collect()
-        })
-        .unwrap_or_default();
-    v.sort();
-    v
-}
 
 #[cfg(test)]
 mod tests {
@@ -410,19 +381,6 @@ mod tests {
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
         );
         assert!(sha256_file(&d.join("missing")).starts_with("unreadable"));
-        std::fs::remove_dir_all(&d).unwrap();
-    }
-
-    #[test]
-    fn clearing_removes_only_study_outputs() {
-        let d = std::env::temp_dir().join(format!("vdcs-prov-clear-{}", std::process::id()));
-        std::fs::create_dir_all(d.join("figures")).unwrap();
-        std::fs::write(d.join("figures/old.png"), b"x").unwrap();
-        std::fs::write(d.join("report.md"), b"old").unwrap();
-        std::fs::write(d.join("notes.txt"), b"mine").unwrap();
-        clear_outputs(&d).unwrap();
-        assert!(!d.join("figures").exists() && !d.join("report.md").exists());
-        assert_eq!(foreign_files(&d), ["notes.txt"]);
         std::fs::remove_dir_all(&d).unwrap();
     }
 }

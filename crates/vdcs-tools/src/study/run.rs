@@ -131,9 +131,11 @@ impl FmuSet {
     }
 
     /// Set `overrides` after checking that each names a parameter or
-    /// variable of one of our three FMUs (component.variable).
+    /// variable of one of our three FMUs (component.variable) and that its
+    /// value is one the variable can take (type, min/max: `check_value`),
+    /// so that a study bound to fail stops before it starts.
     pub fn set_overrides(&mut self, overrides: Vec<(String, f64)>) -> Result<(), OverrideError> {
-        for (name, _) in &overrides {
+        for (name, value) in &overrides {
             let (component, variable) = name.split_once('.').unwrap_or((name, ""));
             let fmu = match component {
                 sig::PLANT => &self.plant,
@@ -141,18 +143,36 @@ impl FmuSet {
                 sig::SUSPENSION => &self.suspension,
                 _ => return Err(OverrideError::UnknownComponent { name: name.clone() }),
             };
-            if fmu.info.variable(variable).is_none() {
+            let Some(var) = fmu.info.variable(variable) else {
                 return Err(OverrideError::UnknownVariable {
                     name: name.clone(),
                     model: fmu.info.model_name.clone(),
                     variable: variable.to_string(),
                 });
-            }
+            };
             if let Some(option) = set_by_the_study(component, variable) {
                 return Err(OverrideError::SetByTheStudy {
                     name: name.clone(),
                     variable: variable.to_string(),
                     option,
+                });
+            }
+            let settable = matches!(var.causality.as_str(), "parameter" | "input");
+            let checked = if settable {
+                var.check_value(*value)
+            } else {
+                Err(format!(
+                    "{variable} is {} {}, not a parameter or an input",
+                    if var.causality == "output" { "an" } else { "a" },
+                    var.causality
+                ))
+            };
+            if let Err(reason) = checked {
+                return Err(OverrideError::BadValue {
+                    name: name.clone(),
+                    value: *value,
+                    model: fmu.info.model_name.clone(),
+                    reason,
                 });
             }
         }

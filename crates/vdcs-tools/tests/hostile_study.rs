@@ -1,0 +1,219 @@
+//! The study binary under hostile input (issue #23): it never deletes or
+//! overwrites a file it did not write, refuses a study bound to fail before
+//! it touches the output folder, and a failed or interrupted study leaves
+//! the previous one intact. Each case is one small study (one run) or a
+//! refusal before any run.
+
+#[path = "../../../tests/common/mod.rs"]
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+/// One quick run: full frontal, ABS, 70 km/h, no figures.
+const SMALL: &[&str] = &[
+    "--scenarios",
+    "full",
+    "--cases",
+    "abs",
+    "--speeds",
+    "70",
+    "--threads",
+    "1",
+    "--no-figures",
+    "--no-ssp",
+    "--no-animations",
+];
+
+fn study(out: &Path, args: &[&str]) -> Output {
+    study_in(None, out.as_os_str().to_str().unwrap(), args)
+}
+
+fn study_in(cwd: Option<&Path>, out: &str, args: &[&str]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_study"));
+    c.arg("--fmus")
+        .arg(common::project_fmus())
+        .arg("--out")
+        .arg(out);
+    c.args(args);
+    if let Some(d) = cwd {
+        c.current_dir(d);
+    }
+    c.output().expect("the study binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Every file below `dir` with a digest of its bytes (FNV-1a), sorted.
+fn snapshot(dir: &Path) -> Vec<(String, u64)> {
+    fn walk(d: &Path, v: &mut Vec<(String, u64)>) {
+        for e in std::fs::read_dir(d).unwrap().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(&p, v);
+            } else {
+                v.push((p.display().to_string(), digest(&std::fs::read(&p).unwrap())));
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(dir, &mut v);
+    v.sort();
+    v
+}
+
+fn digest(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf29ce484222325u64, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x100000001b3)
+    })
+}
+
+#[test]
+fn a_user_file_in_our_folders_survives_and_our_names_are_refused() {
+    let d = common::scratch("hostile_study_user_files");
+    std::fs::create_dir_all(d.join("figures")).unwrap();
+    std::fs::write(d.join("figures/mine.png"), b"x").unwrap();
+    std::fs::create_dir_all(d.join("histories")).unwrap();
+    std::fs::write(d.join("histories/keep.csv"), b"mine").unwrap();
+    let o = study(&d, SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read(d.join("figures/mine.png")).unwrap(), b"x");
+    assert_eq!(
+        std::fs::read(d.join("histories/keep.csv")).unwrap(),
+        b"mine"
+    );
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(
+        report.contains("figures/mine.png") && report.contains("histories/keep.csv"),
+        "the report names the files it did not write"
+    );
+    // a second study replaces only what the first wrote
+    let o = study(&d, SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read(d.join("figures/mine.png")).unwrap(), b"x");
+    assert_eq!(
+        std::fs::read(d.join("histories/keep.csv")).unwrap(),
+        b"mine"
+    );
+
+    // the user's own index.html where no study wrote one
+    let u = common::scratch("hostile_study_user_index");
+    std::fs::write(u.join("index.html"), b"my page").unwrap();
+    let o = study(&u, SMALL);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("index.html exists and was not written by a study"),
+        "{e}"
+    );
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert_eq!(
+        snapshot(&u),
+        [(
+            u.join("index.html").display().to_string(),
+            digest(b"my page")
+        )]
+    );
+}
+
+#[test]
+fn an_empty_out_is_refused_and_the_current_folder_untouched() {
+    let d = common::scratch("hostile_study_empty_out");
+    std::fs::create_dir_all(d.join("figures")).unwrap();
+    std::fs::write(d.join("figures/mine.png"), b"x").unwrap();
+    let o = study_in(Some(&d), "", SMALL);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).starts_with("study: --out is empty"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        snapshot(&d),
+        [(
+            d.join("figures/mine.png").display().to_string(),
+            digest(b"x")
+        )]
+    );
+}
+
+#[test]
+fn a_value_out_of_range_is_refused_before_the_folder_is_touched() {
+    let d = common::scratch("hostile_study_set_range");
+    let k = d.join("k");
+    let o = study(&k, SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&d);
+    for (set, says) in [
+        ("plant.mu_o=50", "above its max 10"),
+        ("plant.mu_o=-1", "below its min"),
+        ("abs.enable=nan", "not a finite number"),
+        ("abs.enable=2", "not a Boolean"),
+        ("plant.scenario_unused=1", "has no variable"),
+        ("plant.max_crush=1", "not a parameter or an input"),
+    ] {
+        let mut args = SMALL.to_vec();
+        args.extend(["--set", set]);
+        let o = study(&k, &args);
+        assert!(!o.status.success(), "{set} accepted");
+        let e = stderr(&o);
+        assert!(e.contains(says), "{set}: {e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert_eq!(snapshot(&d), before, "{set} touched the folder");
+    }
+}
+
+#[test]
+fn an_interrupted_study_leaves_the_previous_one_intact() {
+    let d = common::scratch("hostile_study_interrupted");
+    let k = d.join("k");
+    let o = study(&k, SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&k);
+    // the whole study on one thread: seconds, killed once it has staged
+    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
+        .arg("--fmus")
+        .arg(common::project_fmus())
+        .arg("--out")
+        .arg(&k)
+        .args(["--threads", "1"])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // the first progress line comes after a finished run, inside the staging folder
+    use std::io::BufRead;
+    let mut lines = std::io::BufReader::new(child.stdout.take().unwrap()).lines();
+    let first_run = lines
+        .by_ref()
+        .map_while(Result::ok)
+        .take(5)
+        .find(|l| l.starts_with("[ 1/40]"));
+    assert!(first_run.is_some(), "no progress line");
+    // SIGINT, as a Ctrl-C
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let status = child.wait().unwrap();
+    assert!(!status.success());
+    assert_eq!(snapshot(&k), before, "the earlier study changed");
+}
+
+#[test]
+fn a_study_with_failed_runs_leaves_the_previous_one_and_writes_beside_it() {
+    let d = common::scratch("hostile_study_failed");
+    let k = d.join("k");
+    let o = study(&k, SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&k);
+    // no initial speed reaches 400 km/h at the barrier with the ABS braking: the run fails
+    let o = study(
+        &k,
+        &[&SMALL[..4], &["--speeds", "400"], &SMALL[6..]].concat(),
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(!o.status.success(), "{out}");
+    assert_eq!(snapshot(&k), before, "the earlier study changed");
+    let failed = d.join("k.failed");
+    assert!(failed.join("report.md").is_file(), "{out}");
+    assert!(out.contains("is left as it was"), "{out}");
+}
