@@ -707,53 +707,134 @@ def read_table(path):
     return header, rows
 
 
+class TableError(ValueError):
+    """An --out the sweep must not write: not a results table of ours, not a regular file, or
+    held by another sweep."""
+
+
+def _lock(fd: int, path: str) -> None:
+    """An exclusive lock on the open table (released when the sweep closes it): a second sweep
+    into the same file is refused instead of rewriting the first one's rows."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: no lock
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        raise TableError("%s is being written by another sweep: wait for it to end or choose "
+                         "another --out" % path) from None
+
+
+def check_table_path(path: str) -> None:
+    """Refuse, before any work, an --out that exists and is not a regular file (a device, a
+    folder, a symbolic link) or not a results table of ours (its first line is not a header
+    starting with `key` and holding the metric columns). An empty file is taken as a new table."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    import stat
+    if not stat.S_ISREG(st.st_mode):
+        what = "a symbolic link" if stat.S_ISLNK(st.st_mode) else "not a regular file"
+        raise TableError("%s is %s: --out must be a results table (a CSV file) of vdcs_sweep"
+                         % (path, what))
+    if st.st_size == 0:
+        return
+    with open(path, "rb") as f:
+        first = f.read(64 * 1024)
+    line, nl, _ = first.partition(b"\n")
+    try:
+        header = next(csv.reader([line.decode("utf-8").rstrip("\r")]))
+    except (UnicodeDecodeError, StopIteration, csv.Error):
+        header = []
+    if not nl or not header or header[0] != KEY or not set(RESULT_COLUMNS) <= set(header):
+        raise TableError("%s exists and is not a results table of vdcs_sweep (its first line is "
+                         "not our header): choose another --out" % path)
+
+
 class Table:
     """The results file, appended one row at a time (flushed: a killed sweep loses at most
-    the row being written)."""
+    the row being written). Refuses a file that is not ours (`check_table_path`) and holds an
+    exclusive lock on it until `close`, so two sweeps cannot share one --out."""
 
     def __init__(self, path, cols):
         self.path, self.cols = path, cols
+        check_table_path(path)
+        d = os.path.dirname(os.path.abspath(path))
+        os.makedirs(d, exist_ok=True)
+        self.f = self._open_locked(path)
         header, self.rows = read_table(path)
         if header is not None and header != cols:
             if not set(header) <= set(cols) <= set(header) | LATER_COLUMNS:
-                raise ValueError("%s holds another sweep (columns %s); choose another --out"
+                self.f.close()
+                raise TableError("%s holds another sweep (columns %s); choose another --out"
                                  % (path, ",".join(header)))
             self.cols = header
-        d = os.path.dirname(os.path.abspath(path))
-        os.makedirs(d, exist_ok=True)
+        data = self.f.read()
         if header is None:
-            with open(path, "w", newline="") as f:
-                csv.writer(f).writerow(self.cols)
-        else:  # drop a torn last line before appending after it
-            with open(path, "rb+") as f:
-                data = f.read()
-                if data and not data.endswith(b"\n"):
-                    f.truncate(data.rfind(b"\n") + 1)
-        self.f = open(path, "a", newline="")
-        self.w = csv.writer(self.f)
+            self.f.seek(0)
+            self.f.truncate()
+            buf = io.StringIO()
+            csv.writer(buf).writerow(self.cols)
+            self.f.write(buf.getvalue().encode())
+        elif data and not data.endswith(b"\n"):  # drop a torn last line before appending after it
+            self.f.truncate(data.rfind(b"\n") + 1)
+        self.f.seek(0, os.SEEK_END)
+        self.f.flush()
+        self.text = io.TextIOWrapper(self.f, encoding="utf-8", newline="", write_through=True)
+        self.w = csv.writer(self.text)
+
+    @staticmethod
+    def _open_locked(path):
+        """The table opened for update and locked; the lock is on the file the path names now
+        (retried if another sweep replaced it meanwhile)."""
+        for _ in range(10):
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+            try:
+                _lock(fd, path)
+                if os.stat(path).st_ino == os.fstat(fd).st_ino:
+                    return os.fdopen(fd, "rb+", buffering=0)
+            except BaseException:
+                os.close(fd)
+                raise
+            os.close(fd)
+        raise TableError("%s keeps being replaced by another process: choose another --out" % path)
 
     def append(self, row):
         self.w.writerow([_cell(row.get(c)) for c in self.cols])
-        self.f.flush()
+        self.text.flush()
         self.rows.append({c: _typed(c, _cell(row.get(c))) for c in self.cols})
 
     def close(self):
-        self.f.close()
+        """Close the file and release the lock."""
+        try:
+            self.text.close()
+        except ValueError:  # already closed
+            pass
 
     def finish(self, keys):
         """Rewrite the file with one row per point (the last one written), in `keys` order;
-        rows of other keys (an earlier sweep into the same file) follow."""
+        rows of other keys (an earlier sweep into the same file) follow. Written to a temporary
+        file beside it and moved over it while the lock is held."""
         last = {}
         for r in self.rows:
             last[r[KEY]] = r
         order = [k for k in keys if k in last] + [k for k in last if k not in set(keys)]
-        tmp = self.path + ".tmp"
-        with open(tmp, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(self.cols)
-            for k in order:
-                w.writerow([_cell(last[k].get(c)) for c in self.cols])
-        os.replace(tmp, self.path)
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(self.path) + ".",
+                                   dir=os.path.dirname(os.path.abspath(self.path)))
+        try:
+            with os.fdopen(fd, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(self.cols)
+                for k in order:
+                    w.writerow([_cell(last[k].get(c)) for c in self.cols])
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, self.path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
         return [last[k] for k in order]
 
 
@@ -1008,6 +1089,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     "fmpy"; controller: a Controller (a user's FMU in place of one of ours)."""
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
+    check_table_path(out)  # before any work: not a file of the user's, not a device
     job = Job(fmus_dir, engine, controller, binary)
     if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
         raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
@@ -1043,8 +1125,10 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
         raise
     bar.close()
     wall = time.perf_counter() - t0
-    table.close()
-    final = table.finish(keys)
+    try:
+        final = table.finish(keys)  # under the lock: no other sweep appends meanwhile
+    finally:
+        table.close()
     pq = write_parquet(out, final, table.cols)
     failed = sum(1 for r in final if r.get(ERROR))
     if todo:
@@ -1164,6 +1248,8 @@ def main(argv=None):
                          controller=controller, binary=a.engine_bin)
     except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
         return 130
+    except ValueError as e:  # a refused --out, point or setting: one line, no traceback
+        raise SystemExit("vdcs_sweep: %s" % e)
     finally:
         if client is not None:
             client.close()

@@ -126,8 +126,9 @@ def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
     assert [r["key"] for r in rows] == [vs.point_key(p, vs.run_settings()) for p in POINTS]
     ok, failed = rows[:3], rows[3]
     assert all(r["error"] == "" for r in ok), [r["error"] for r in ok]
-    # The engine's error names the refused value and why (the FMU's own message).
-    assert "EngineError" in failed["error"] and "target_pitch_gain = -1 is below its min 0" in failed["error"]
+    # The engine's error names the refused value and why (the FMU's min, checked by the engine
+    # before the point's first co-simulation).
+    assert "EngineError" in failed["error"] and "target_pitch_gain=-1: -1 is below its min 0" in failed["error"]
     assert failed["max_pitch_deg"] is None
     # rail_scale 1 sets every rail stiffness to its start value: the plain study run (fmpy here).
     plain = fs.run(study, "full", "under_pitch", 55.0)

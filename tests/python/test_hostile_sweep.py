@@ -1,0 +1,94 @@
+"""The sweeps under hostile input (issue #23): an --out that is not our results table, or not a
+regular file, is refused before any work and left as it was; two sweeps cannot share one --out;
+bad axes and settings are refused with one line. Every refusal comes before a point runs, so
+these tests are fast."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+import vdcs_sweep as vs
+from conftest import ROOT
+
+SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
+ONE = ["--cases", "free_rolling", "--speeds", "70", "--workers", "1", "--no-progress"]
+
+
+def sweep(fmus_dir, out, *args):
+    """The sweep's command line in a subprocess: (return code, stderr)."""
+    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), *ONE, *args],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
+    return r.returncode, r.stderr
+
+
+@pytest.mark.parametrize("text", [b'{"my":"data"}', b"a,b\n1,2\n", b"key\n", b"\xff\xfe binary"])
+def test_a_file_that_is_not_our_table_is_refused_and_kept(fmus_dir, tmp_path, text):
+    out = tmp_path / "x.json"
+    out.write_bytes(text)
+    rc, err = sweep(fmus_dir, out)
+    assert rc != 0
+    assert "is not a results table of vdcs_sweep" in err, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert out.read_bytes() == text
+
+
+def test_what_is_not_a_regular_file_is_refused(fmus_dir, tmp_path):
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    target = tmp_path / "real.csv"
+    target.write_text("mine\n")
+    link = tmp_path / "link.csv"
+    link.symlink_to(target)
+    for out, says in [(fifo, "not a regular file"), (tmp_path, "not a regular file"),
+                      (link, "a symbolic link"), ("/dev/null", "not a regular file")]:
+        with pytest.raises(vs.TableError, match=says):
+            vs.check_table_path(str(out))
+    assert os.path.exists("/dev/null") and not os.path.isfile("/dev/null")
+    assert target.read_text() == "mine\n"
+
+
+def test_a_second_sweep_into_a_locked_table_is_refused(fmus_dir, tmp_path):
+    out = tmp_path / "s.csv"
+    cols = vs.columns([{"scenario": "full", "case": "free_rolling", "speed_kmh": 70.0}])
+    # another process holds the table, as a running sweep does
+    holder = subprocess.Popen(
+        [sys.executable, "-c",
+         "import sys; sys.path.insert(0, %r); import vdcs_sweep as vs; t = vs.Table(%r, %r); "
+         "t.append({'key': 'k1', 'scenario': 'full'}); print('locked', flush=True); sys.stdin.read()"
+         % (str(ROOT / "scripts"), str(out), cols)],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        before = out.read_bytes()
+        rc, err = sweep(fmus_dir, out)
+        assert rc != 0
+        assert "is being written by another sweep" in err, err
+        assert len(err.strip().splitlines()) == 1, err
+        assert out.read_bytes() == before
+        with pytest.raises(vs.TableError, match="another sweep"):
+            vs.Table(str(out), cols)
+    finally:
+        holder.stdin.close()
+        holder.wait(timeout=60)
+    # once it has ended, the table is free again and its row kept
+    t = vs.Table(str(out), cols)
+    assert [r["key"] for r in t.rows] == ["k1"]
+    t.close()
+
+
+def test_our_table_with_a_torn_last_line_resumes(tmp_path):
+    out = tmp_path / "s.csv"
+    cols = vs.columns([{"scenario": "full"}])
+    t = vs.Table(str(out), cols)
+    t.append({"key": "a", "scenario": "full"})
+    t.close()
+    with open(out, "a") as f:
+        f.write("b,fu")
+    t = vs.Table(str(out), cols)
+    assert [r["key"] for r in t.rows] == ["a"]
+    t.append({"key": "c", "scenario": "full"})
+    rows = t.finish(["a", "c"])
+    t.close()
+    assert [r["key"] for r in rows] == ["a", "c"]
+    assert [p.name for p in tmp_path.iterdir()] == ["s.csv"], "no temporary file left"
