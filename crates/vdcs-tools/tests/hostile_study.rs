@@ -217,3 +217,67 @@ fn a_study_with_failed_runs_leaves_the_previous_one_and_writes_beside_it() {
     assert!(failed.join("report.md").is_file(), "{out}");
     assert!(out.contains("is left as it was"), "{out}");
 }
+
+#[test]
+fn steps_and_end_times_no_run_can_finish_with_are_refused_at_once() {
+    let d = common::scratch("hostile_study_bounds");
+    for (args, says) in [
+        (
+            ["--step", "1e-12"],
+            "--step 0.000000000001: the communication step must be within",
+        ),
+        (
+            ["--step", "10"],
+            "--step 10: the communication step must be within",
+        ),
+        (["--step", "inf"], "--step inf"),
+        (
+            ["--t-end", "inf"],
+            "--t-end inf: the run must end after the impact",
+        ),
+        (
+            ["--t-end", "1"],
+            "--t-end 1: the run must end after the impact at 1.5 s",
+        ),
+        (["--t-max", "1e9"], "--t-max 1000000000"),
+    ] {
+        let o = study(&d, &[SMALL, &args[..]].concat());
+        assert!(!o.status.success(), "{args:?} accepted");
+        let e = stderr(&o);
+        assert!(e.contains(says), "{args:?}: {e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+    assert_eq!(snapshot(&d), [], "nothing written");
+}
+
+#[test]
+fn the_batch_engine_refuses_endless_points_and_stops_one_at_its_wall_time_limit() {
+    use vdcs_tools::study::batch::answer;
+    let mut fmus = vdcs_tools::study::FmuSet::load(&common::project_fmus()).unwrap();
+    let head = "run scenario=full case=abs speed_kmh=70";
+    for (tail, says) in [
+        (
+            "step=1e-12",
+            "step 0.000000000001: the communication step must be within",
+        ),
+        ("t_end=inf", "t_end inf: the run must end after the impact"),
+        ("t_max=1e300", "t_max 1"),
+        ("wall_s=0", "wall_s=0"),
+    ] {
+        let a = answer(&mut fmus, &format!("{head} {tail}"));
+        assert!(
+            a.starts_with("{\"ok\":false") && a.contains(says),
+            "{tail}: {a}"
+        );
+    }
+    // a limit that has expired at the first communication point: the point
+    // stops there, whatever the machine's speed
+    let a = answer(&mut fmus, &format!("{head} wall_s=1e-9"));
+    assert!(
+        a.starts_with("{\"ok\":false") && a.contains("wall-time limit of 0.000000001 s reached"),
+        "{a}"
+    );
+    // and the engine goes on with the next request
+    let a = answer(&mut fmus, &format!("solve {}", &head[4..]));
+    assert!(a.starts_with("{\"ok\":true"), "{a}");
+}

@@ -329,6 +329,11 @@ fn real_main() -> Result<(), String> {
         Command::Run(o) => o,
     };
     let mut fmus = load_fmus(&mut o)?;
+    study::run::check_settings(
+        &o.cfg.settings,
+        &fmus.plant.info,
+        ["--step", "--t-end", "--t-max"],
+    )?;
     if o.batch {
         return serve_batch(&mut fmus, &o.overrides);
     }

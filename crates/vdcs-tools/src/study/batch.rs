@@ -23,7 +23,7 @@
 
 use super::cases::{Case, Scenario};
 use super::error::RunError;
-use super::run::{self, End, FmuSet, RestRule, RunSpec, Settings};
+use super::run::{self, Deadline, End, FmuSet, RestRule, RunSpec, Settings};
 use super::solve::Solution;
 use super::table::{Row, STUDY_COLUMNS};
 use super::Job;
@@ -42,7 +42,14 @@ pub struct Request {
     /// evaluation count to report with them.
     pub given: Option<Solution>,
     pub overrides: Vec<(String, f64)>,
+    /// The request's wall-time limit [s] (`wall_s`, default `WALL_S`):
+    /// when it expires the point is stopped and answered with an error.
+    pub wall_s: f64,
 }
+
+/// The default wall-time limit of one request [s]: a study point takes
+/// 0.05-1 s, the slowest legal settings of the robustness tests about 10 s.
+pub const WALL_S: f64 = 300.0;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Op {
@@ -75,6 +82,7 @@ impl Request {
             settings: Settings::default(),
             given: None,
             overrides: Vec::new(),
+            wall_s: WALL_S,
         };
         let mut rest = RestRule::default();
         let (mut t_end, mut v0, mut d0, mut evaluations) = (None, None, None, 0);
@@ -96,6 +104,7 @@ impl Request {
                         _ => return Err(format!("zero_first={value:?}: 0 or 1")),
                     }
                 }
+                "wall_s" => r.wall_s = number(key, value)?,
                 "v0" => v0 = Some(number(key, value)?),
                 "d0" => d0 = Some(number(key, value)?),
                 "evaluations" => {
@@ -113,6 +122,9 @@ impl Request {
         }
         if r.settings.step.is_nan() || r.settings.step <= 0.0 {
             return Err("step must be > 0".into());
+        }
+        if !(r.wall_s.is_finite() && r.wall_s > 0.0) {
+            return Err(format!("wall_s={}: a wall-time limit > 0 s", r.wall_s));
         }
         r.given = match (v0, d0) {
             (Some(v0), Some(d0)) => Some(Solution {
@@ -208,10 +220,14 @@ fn solution_json(s: &Solution) -> Json {
 /// The answer to one request (never a panic: a run that panics is a
 /// failed request).
 pub fn answer(fmus: &mut FmuSet, line: &str) -> String {
-    let r = match Request::parse(line) {
+    let mut r = match Request::parse(line) {
         Ok(r) => r,
         Err(e) => return error_json(&e),
     };
+    if let Err(e) = run::check_settings(&r.settings, &fmus.plant.info, ["step", "t_end", "t_max"]) {
+        return error_json(&e);
+    }
+    r.settings.deadline = Some(Deadline::after(r.wall_s));
     if let Err(e) = fmus.set_overrides(r.overrides.clone()) {
         return error_json(&e.to_string());
     }
@@ -337,6 +353,8 @@ mod tests {
         assert!(err("run speed_kmh=70 case=flying").contains("flying"));
         assert!(err("run speed_kmh 70").contains("key=value"));
         assert!(err("run speed_kmh=70 zero_first=yes").contains("zero_first"));
+        assert!(err("run speed_kmh=70 wall_s=0").contains("wall_s"));
+        assert!(err("run speed_kmh=70 wall_s=inf").contains("wall_s"));
     }
 
     #[test]

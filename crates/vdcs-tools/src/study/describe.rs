@@ -56,6 +56,31 @@ pub struct Description {
     pub rest: RestRuleData,
     /// Degrees per radian, as the study converts.
     pub deg: f64,
+    /// The bounds on the run settings (`run::check_settings`) and the
+    /// batch engine's default wall-time limit per point.
+    #[serde(default)]
+    pub limits: Limits,
+}
+
+/// `run::check_settings`: the communication step within
+/// `step_range_factors` times the plant's DefaultExperiment stepSize, the
+/// end of a run after the impact and by `end_factor` times its stopTime;
+/// `wall_s` the batch engine's default limit per request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Limits {
+    pub step_range_factors: [f64; 2],
+    pub end_factor: f64,
+    pub wall_s: f64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            step_range_factors: [run::STEP_RANGE_FACTORS.0, run::STEP_RANGE_FACTORS.1],
+            end_factor: run::END_FACTOR,
+            wall_s: super::batch::WALL_S,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -262,6 +287,7 @@ pub fn describe() -> Description {
         solver: solver(),
         rest: rest(),
         deg: sig::DEG,
+        limits: Limits::default(),
     }
 }
 

@@ -72,6 +72,9 @@ pub struct Settings {
     pub step: f64,
     pub end: End,
     pub first_inputs: FirstInputs,
+    /// A wall-time limit on everything run with these settings (the batch
+    /// engine's per-point limit); None: no limit.
+    pub deadline: Option<Deadline>,
 }
 
 impl Default for Settings {
@@ -80,8 +83,95 @@ impl Default for Settings {
             step: 1e-3,
             end: End::Rest(RestRule::default()),
             first_inputs: FirstInputs::Outputs,
+            deadline: None,
         }
     }
+}
+
+/// A wall-time limit: checked at every communication point of every
+/// co-simulation of a run (the initial-speed solve included).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deadline {
+    pub at: std::time::Instant,
+    /// The limit it was set from [s], for the message.
+    pub limit_s: f64,
+}
+
+impl Deadline {
+    /// `limit_s` seconds from now.
+    pub fn after(limit_s: f64) -> Deadline {
+        let now = std::time::Instant::now();
+        let at = std::time::Duration::try_from_secs_f64(limit_s)
+            .ok()
+            .and_then(|d| now.checked_add(d))
+            .unwrap_or(now);
+        Deadline { at, limit_s }
+    }
+
+    fn check(deadline: Option<Deadline>, t: f64) -> Result<(), Error> {
+        match deadline {
+            Some(d) if std::time::Instant::now() >= d.at => Err(Error::new(format!(
+                "wall-time limit of {} s reached (at t = {t} s of a co-simulation); \
+                 the point was stopped",
+                d.limit_s
+            ))),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The smallest and largest communication step, as multiples of the
+/// plant's DefaultExperiment stepSize (1 ms): a step far below what the
+/// plant resolves only multiplies the steps (1e-12 s would be 5e12 of them),
+/// one far above it skips the crash (it lasts 60-80 ms) and the
+/// controllers' 1 ms samples.
+pub const STEP_RANGE_FACTORS: (f64, f64) = (1e-2, 10.0);
+/// The latest end of a run (`--t-end`, `--t-max`), as a multiple of the
+/// plant's DefaultExperiment stopTime (3.5 s).
+pub const END_FACTOR: f64 = 20.0;
+
+/// The bounds `check_settings` applies with `plant`'s description:
+/// (step min, step max, latest end) [s].
+pub fn settings_bounds(plant: &crate::master::ModelInfo) -> (f64, f64, f64) {
+    let step = plant.default_step.filter(|h| *h > 0.0).unwrap_or(1e-3);
+    let stop = plant.default_stop.filter(|t| *t > 0.0).unwrap_or(3.5);
+    (
+        step * STEP_RANGE_FACTORS.0,
+        step * STEP_RANGE_FACTORS.1,
+        stop * END_FACTOR,
+    )
+}
+
+/// Refuse settings no run can finish with: a step outside `settings_bounds`
+/// or not finite, an end time that is not finite, comes before the impact
+/// at T_IMPACT, or lies beyond the latest end. `names` are the step's and
+/// the two end times' names as the caller's user spells them
+/// (`--step`, `--t-end`, `--t-max` or `step`, `t_end`, `t_max`).
+pub fn check_settings(
+    settings: &Settings,
+    plant: &crate::master::ModelInfo,
+    names: [&str; 3],
+) -> Result<(), String> {
+    let (lo, hi, end_max) = settings_bounds(plant);
+    let h = settings.step;
+    if !(h.is_finite() && (lo..=hi).contains(&h)) {
+        return Err(format!(
+            "{} {h}: the communication step must be within {lo} ... {hi} s \
+             (1/100 to 10 times the plant's step size of its modelDescription)",
+            names[0]
+        ));
+    }
+    let (t, name) = match settings.end {
+        End::At(t) => (t, names[1]),
+        End::Rest(r) => (r.t_max, names[2]),
+    };
+    if !(t.is_finite() && t > T_IMPACT + h && t <= end_max) {
+        return Err(format!(
+            "{name} {t}: the run must end after the impact at {T_IMPACT} s and by {end_max} s \
+             ({END_FACTOR} times the plant's stop time of its modelDescription)"
+        ));
+    }
+    Ok(())
 }
 
 /// Which of our controllers a user's FMU replaces.
@@ -351,6 +441,7 @@ pub fn pre_impact(spec: &RunSpec, v0: f64) -> Result<PreImpact, Error> {
     let h = spec.settings.step;
     let n = steps_to(T_IMPACT, h);
     for k in 0..n {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
     }
     let plant = sys.slave(sig::PLANT)?;
@@ -369,6 +460,7 @@ pub fn first_contact(spec: &RunSpec, v0: f64, d0: f64) -> Result<f64, RunError> 
     let limit = steps_to(2.0 * T_IMPACT, h);
     let var = spec.fmus.plant.variable(sig::IMPACT_TIME)?.clone();
     for k in 0..limit {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
         let t = sys.slave(sig::PLANT)?.get_as_f64(&var)?;
         if t >= 0.0 {
@@ -686,6 +778,7 @@ pub fn crash_run(spec: &RunSpec, solution: Solution) -> Result<RunResult, RunErr
     let mut k = 0u64;
     let mut came_to_rest = false;
     while k < n_max {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
         k += 1;
         recorder.record(&sys, k as f64 * h)?;
