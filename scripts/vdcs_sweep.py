@@ -164,14 +164,56 @@ def latin_hypercube(ranges, n, seed=0, base=None):
 
 
 def point_key(point, settings):
-    """Identity of a point's result: its parameters and the run settings (not the FMUs)."""
-    text = json.dumps({"point": normalise(point), "settings": settings}, sort_keys=True)
+    """Identity of a point's result: its parameters and the run settings (not the FMUs, not the
+    wall-time limit, which does not change what a finished point computes)."""
+    kept = {k: v for k, v in settings.items() if k != WALL}
+    text = json.dumps({"point": normalise(point), "settings": kept}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def run_settings(step=fs.STEP, t_end=None, t_max=fs.REST_T_MAX, zero_first=False):
+# The per-point wall-time limit's key in the settings (`--point-timeout`).
+WALL = "wall_s"
+# The Rust engine's bounds on the settings (crates/vdcs-tools/src/study/run.rs check_settings) and its
+# default wall-time limit per point, from the study's rules.
+_LIMITS = dict({"step_range_factors": [1e-2, 10.0], "end_factor": 20.0, "wall_s": 300.0},
+               **study_rules.rules().get("limits", {}))
+POINT_TIMEOUT = float(_LIMITS["wall_s"])
+# How much longer than the point's limit the sweep waits for the Rust engine's answer before it
+# stops the engine (stuck inside one FMU step, where the engine cannot check its limit).
+ENGINE_GRACE = 30.0
+
+
+def run_settings(step: float = fs.STEP, t_end: Optional[float] = None, t_max: float = fs.REST_T_MAX,
+                 zero_first: bool = False, wall_s: float = POINT_TIMEOUT) -> dict:
+    """The run settings of a sweep: communication step, fixed end (or None: the rest rule with
+    `t_max`), zero first inputs, and the wall-time limit of one point [s]."""
     return {"step": float(step), "t_end": None if t_end is None else float(t_end), "t_max": float(t_max),
-            "zero_first": bool(zero_first)}
+            "zero_first": bool(zero_first), WALL: float(wall_s)}
+
+
+def check_settings(settings: dict, fmus_dir: str) -> None:
+    """Refuse, before any work, settings no point can finish with -- the Rust engine's own check
+    (crates/vdcs-tools/src/study/run.rs check_settings), from the plant's modelDescription: the step
+    within 1/100 to 10 times its stepSize, the end after the impact and by 20 times its stopTime;
+    and a wall-time limit that is not a positive number of seconds."""
+    from fmpy import read_model_description
+    de = read_model_description(os.path.join(fmus_dir, fs.PLANT_FMU), validate=False).defaultExperiment
+    step0 = float(de.stepSize) if de is not None and de.stepSize else 1e-3
+    stop0 = float(de.stopTime) if de is not None and de.stopTime else 3.5
+    lo, hi = (step0 * f for f in _LIMITS["step_range_factors"])
+    end_max = stop0 * _LIMITS["end_factor"]
+    h = settings["step"]
+    if not (math.isfinite(h) and lo <= h <= hi):
+        raise ValueError("--step %r: the communication step must be within %r ... %r s (1/100 to 10 times "
+                         "the plant's step size)" % (h, lo, hi))
+    t, name = ((settings["t_end"], "--t-end") if settings["t_end"] is not None
+               else (settings["t_max"], "--t-max"))
+    if not (math.isfinite(t) and fs.T_IMPACT + h < t <= end_max):
+        raise ValueError("%s %r: the run must end after the impact at %r s and by %r s"
+                         % (name, t, fs.T_IMPACT, end_max))
+    w = settings.get(WALL, POINT_TIMEOUT)
+    if not (math.isfinite(w) and w > 0):
+        raise ValueError("--point-timeout %r: a wall-time limit > 0 s" % w)
 
 
 # ---- from a point to the FMU parameters ----
@@ -250,10 +292,12 @@ class Variant:
     """The study with a point's parameters added to every run it builds (the initial-speed
     solve's pre-impact runs too: friction or ABS changes move v0)."""
 
-    def __init__(self, study, params):
+    def __init__(self, study, params, wall_s=None):
         self.study, self.params = study, params
         self.units, self.replacement = study.units, study.replacement
         self.built = []
+        # the point's wall-time limit, checked at every communication point of its runs
+        self.deadline = None if wall_s is None else (time.monotonic() + wall_s, wall_s)
 
     def components(self, case):
         return self.study.components(case)
@@ -279,11 +323,18 @@ class Variant:
 class _System(fs.System):
     def __init__(self, *args):
         self.comps, self.freed = [], False
+        self.deadline = getattr(args[0], "deadline", None)
         try:
             super().__init__(*args)
         except Exception:
             self.free()
             raise
+
+    def step(self, t, h):
+        if self.deadline is not None and time.monotonic() >= self.deadline[0]:
+            raise TimeoutError("wall-time limit of %r s reached (at t = %r s of a co-simulation); the point "
+                               "was stopped" % (self.deadline[1], t))
+        super().step(t, h)
 
     def free(self):
         if self.freed:
@@ -355,7 +406,7 @@ class FmpyEngine:
         self.label = "fmpy"
 
     def solve(self, point, params, settings):
-        variant = Variant(self.study, params)
+        variant = Variant(self.study, params, settings.get(WALL))
         try:
             v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
                                       settings["zero_first"])
@@ -364,7 +415,7 @@ class FmpyEngine:
         return {"v0": v0, "d0": d0, "solver_evaluations": n}
 
     def run(self, point, params, settings, given):
-        variant = Variant(self.study, params)
+        variant = Variant(self.study, params, settings.get(WALL))
         try:
             return fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
                           t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
@@ -429,7 +480,16 @@ class RustEngine:
             raise EngineError("the Rust engine did not start: %s" % ready.get("error", ready))
         self.pid = ready["pid"]
 
-    def _read(self):
+    def _read(self, timeout=None):
+        if timeout is not None:
+            import select
+            ready, _, _ = select.select([self.proc.stdout], [], [], timeout)
+            if not ready:  # the engine is stuck inside a step: stop it, the next point starts another
+                self.proc.kill()
+                self.proc.wait()
+                self.proc = None
+                raise EngineError("no answer within %r s (the point's wall-time limit and %r s): the "
+                                  "engine was stopped" % (timeout, ENGINE_GRACE))
         line = self.proc.stdout.readline()
         if not line:
             status = self.proc.wait()
@@ -437,7 +497,7 @@ class RustEngine:
             raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
         return json.loads(line)
 
-    def request(self, line: str) -> dict:
+    def request(self, line: str, timeout: Optional[float] = None) -> dict:
         if self.proc is None:
             self._start()
         try:
@@ -445,7 +505,7 @@ class RustEngine:
             self.proc.stdin.flush()
         except OSError:
             pass  # it died; _read says how
-        answer = self._read()
+        answer = self._read(timeout)
         if not answer.get("ok"):
             raise EngineError(answer.get("error", "no answer"))
         return answer
@@ -454,10 +514,17 @@ class RustEngine:
     def _head(op, point, params, settings):
         words = [op, "scenario=" + point[SCENARIO], "case=" + point[CASE], _token("speed_kmh", point[SPEED]),
                  _token("step", settings["step"]), "zero_first=%d" % bool(settings["zero_first"])]
+        if settings.get(WALL) is not None:
+            words.append(_token(WALL, settings[WALL]))
         return words + [_token(n, v) for n, v in params]
 
+    @staticmethod
+    def _timeout(settings):
+        w = settings.get(WALL)
+        return None if w is None else w + ENGINE_GRACE
+
     def solve(self, point, params, settings):
-        a = self.request(" ".join(self._head("solve", point, params, settings)))
+        a = self.request(" ".join(self._head("solve", point, params, settings)), self._timeout(settings))
         return {"v0": a["v0"], "d0": a["d0"], "solver_evaluations": a["solver_evaluations"]}
 
     def run(self, point, params, settings, given):
@@ -468,7 +535,7 @@ class RustEngine:
             words.append(_token("t_max", settings["t_max"]))
         if given:
             words += [_token("v0", given["v0"]), _token("d0", given["d0"])]
-        a = self.request(" ".join(words))
+        a = self.request(" ".join(words), self._timeout(settings))
         return {c: a[c] for c in RESULT_COLUMNS}
 
     def cpu_seconds(self):
@@ -1090,6 +1157,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
     check_table_path(out)  # before any work: not a file of the user's, not a device
+    check_settings(settings, fmus_dir)
     job = Job(fmus_dir, engine, controller, binary)
     if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
         raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
@@ -1217,6 +1285,9 @@ def main(argv=None):
     ap.add_argument("--step", type=float, default=fs.STEP, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=fs.REST_T_MAX)
+    ap.add_argument("--point-timeout", type=float, default=POINT_TIMEOUT, metavar="S",
+                    help="wall-time limit of one point [s] (default %g); its row says when it expired"
+                         % POINT_TIMEOUT)
     ap.add_argument("--retry-failed", action="store_true", help="rerun points whose row has an error")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--dry-run", action="store_true", help="list the points and exit")
@@ -1226,7 +1297,7 @@ def main(argv=None):
         for p in points:
             print(json.dumps(p))
         return 0
-    settings = run_settings(a.step, a.t_end, a.t_max)
+    settings = run_settings(a.step, a.t_end, a.t_max, wall_s=a.point_timeout)
     if a.mapping and not a.controller_fmu:
         raise SystemExit("--mapping goes with --controller-fmu")
     try:

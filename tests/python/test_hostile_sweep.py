@@ -92,3 +92,45 @@ def test_our_table_with_a_torn_last_line_resumes(tmp_path):
     t.close()
     assert [r["key"] for r in rows] == ["a", "c"]
     assert [p.name for p in tmp_path.iterdir()] == ["s.csv"], "no temporary file left"
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--step", "1e-12"], "--step 1e-12: the communication step must be within"),
+    (["--step", "10"], "--step 10.0: the communication step must be within"),
+    (["--t-end", "inf"], "--t-end inf: the run must end after the impact"),
+    (["--t-end", "1"], "--t-end 1.0: the run must end after the impact"),
+    (["--t-max", "1e9"], "--t-max 1000000000.0"),
+    (["--point-timeout", "0"], "--point-timeout 0.0"),
+])
+def test_settings_no_point_can_finish_with_are_refused(fmus_dir, tmp_path, args, says):
+    out = tmp_path / "s.csv"
+    rc, err = sweep(fmus_dir, out, *args)
+    assert rc != 0 and says in err, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("engine", ["rust", "fmpy"])
+def test_a_point_past_its_wall_time_limit_is_stopped_and_its_row_says_so(fmus_dir, engine_bin, tmp_path,
+                                                                         engine):
+    # a limit already over at the first communication point: deterministic on any machine
+    out = tmp_path / "s.csv"
+    rows = vs.run_sweep([{"case": "free_rolling", "speed_kmh": 70}], fmus_dir, str(out), workers=1,
+                        progress=False, log=lambda s: None, engine=engine,
+                        settings=vs.run_settings(wall_s=1e-9))
+    assert len(rows) == 1 and "wall-time limit of 1e-09 s reached" in rows[0]["error"].replace("1e-9 s", "1e-09 s"), rows[0]["error"]
+    assert vs.read_table(str(out))[1][0]["error"] == rows[0]["error"]
+
+
+def test_an_engine_that_never_answers_is_stopped(fmus_dir, tmp_path, monkeypatch):
+    # an engine stuck inside a step: it said it was ready, then nothing
+    fake = tmp_path / "stuck-engine"
+    fake.write_text("#!%s\nimport json, sys\nprint(json.dumps({'ok': True, 'ready': True, 'pid': 1}), "
+                    "flush=True)\nsys.stdin.read()\n" % sys.executable)
+    fake.chmod(0o755)
+    monkeypatch.setattr(vs, "ENGINE_GRACE", 0.0)
+    rows = vs.run_sweep([{"case": "free_rolling", "speed_kmh": 70}], fmus_dir, str(tmp_path / "s.csv"),
+                        workers=1, progress=False, log=lambda s: None, binary=str(fake),
+                        settings=vs.run_settings(wall_s=0.5))
+    vs._close_kept()
+    assert "no answer within 0.5 s" in rows[0]["error"] and "engine was stopped" in rows[0]["error"], rows
