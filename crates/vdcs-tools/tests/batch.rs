@@ -94,14 +94,16 @@ fn the_engine_goes_on_after_bad_requests_and_refused_values() {
     let mut out = Vec::new();
     serve(&mut fmus, input.as_bytes(), &mut out).unwrap();
     let lines: Vec<&str> = std::str::from_utf8(&out).unwrap().lines().collect();
-    assert_eq!(lines.len(), 4, "{lines:?}");
+    // every line is answered, the empty one too (issue #23)
+    assert_eq!(lines.len(), 5, "{lines:?}");
     assert_eq!(field(lines[0], "ready"), "true");
     assert!(lines[1].contains("unknown key"), "{}", lines[1]);
+    assert!(lines[2].contains("is empty"), "{}", lines[2]);
     assert!(
-        lines[2].contains("\"ok\":false") && lines[2].contains("target_pitch_gain"),
+        lines[3].contains("\"ok\":false") && lines[3].contains("target_pitch_gain"),
         "{}",
-        lines[2]
+        lines[3]
     );
-    assert_eq!(field(lines[3], "ok"), "true", "{}", lines[3]);
-    assert!((num(lines[3], "v0") - 40.0 / 3.6).abs() < 1e-2);
+    assert_eq!(field(lines[4], "ok"), "true", "{}", lines[4]);
+    assert!((num(lines[4], "v0") - 40.0 / 3.6).abs() < 1e-2);
 }

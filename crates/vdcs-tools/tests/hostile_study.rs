@@ -224,7 +224,7 @@ fn steps_and_end_times_no_run_can_finish_with_are_refused_at_once() {
     for (args, says) in [
         (
             ["--step", "1e-12"],
-            "--step 0.000000000001: the communication step must be within",
+            "--step 1e-12: the communication step must be within",
         ),
         (
             ["--step", "10"],
@@ -239,7 +239,7 @@ fn steps_and_end_times_no_run_can_finish_with_are_refused_at_once() {
             ["--t-end", "1"],
             "--t-end 1: the run must end after the impact at 1.5 s",
         ),
-        (["--t-max", "1e9"], "--t-max 1000000000"),
+        (["--t-max", "1e9"], "--t-max 1e9"),
     ] {
         let o = study(&d, &[SMALL, &args[..]].concat());
         assert!(!o.status.success(), "{args:?} accepted");
@@ -258,7 +258,7 @@ fn the_batch_engine_refuses_endless_points_and_stops_one_at_its_wall_time_limit(
     for (tail, says) in [
         (
             "step=1e-12",
-            "step 0.000000000001: the communication step must be within",
+            "step 1e-12: the communication step must be within",
         ),
         ("t_end=inf", "t_end inf: the run must end after the impact"),
         ("t_max=1e300", "t_max 1"),
@@ -274,10 +274,69 @@ fn the_batch_engine_refuses_endless_points_and_stops_one_at_its_wall_time_limit(
     // stops there, whatever the machine's speed
     let a = answer(&mut fmus, &format!("{head} wall_s=1e-9"));
     assert!(
-        a.starts_with("{\"ok\":false") && a.contains("wall-time limit of 0.000000001 s reached"),
+        a.starts_with("{\"ok\":false") && a.contains("wall-time limit of 1e-9 s reached"),
         "{a}"
     );
     // and the engine goes on with the next request
     let a = answer(&mut fmus, &format!("solve {}", &head[4..]));
     assert!(a.starts_with("{\"ok\":true"), "{a}");
+}
+
+#[test]
+fn the_batch_protocol_answers_every_line_and_runs_only_whole_requests() {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
+        .arg("--batch")
+        .arg("--fmus")
+        .arg(common::project_fmus())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let head = "solve scenario=full case=free_rolling";
+    let mut input = Vec::new();
+    input.extend_from_slice(format!("{head} speed_kmh=70 id=first\n").as_bytes());
+    input.extend_from_slice(b"solve speed_kmh=7\xff0\n");
+    input.extend_from_slice(b"   \n");
+    input.extend_from_slice(format!("{head} speed_kmh=70 speed_kmh=80 id=twice\n").as_bytes());
+    input.extend_from_slice(format!("{head} plant.mu_o={}\n", "9".repeat(10 << 20)).as_bytes());
+    input.extend_from_slice(format!("{head} speed_kmh=7").as_bytes()); // a cut "70"
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        stdin.write_all(&input).unwrap();
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let answers: Vec<&str> = text.lines().collect();
+    assert_eq!(answers.len(), 7, "{text:.2000}");
+    assert!(answers[0].contains("\"ready\":true"));
+    assert!(
+        answers[1].starts_with("{\"line\":1,\"id\":\"first\",\"ok\":true"),
+        "{}",
+        answers[1]
+    );
+    let says = [
+        (2, "is not UTF-8"),
+        (3, "is empty"),
+        (4, "\\\"speed_kmh\\\" given twice"),
+        (5, "longer than 65536: not run"),
+        (6, "cut off by the end of the input (no newline): not run"),
+    ];
+    for (n, what) in says {
+        let a = answers[n];
+        assert!(
+            a.starts_with(&format!("{{\"line\":{n},"))
+                && a.contains("\"ok\":false")
+                && a.contains(what),
+            "line {n}: {a:.300}"
+        );
+    }
+    assert!(answers[4].contains("\"id\":\"twice\""));
+    assert!(
+        answers.iter().all(|a| a.len() < 2000),
+        "an answer is too long"
+    );
 }

@@ -86,11 +86,16 @@ impl Request {
         };
         let mut rest = RestRule::default();
         let (mut t_end, mut v0, mut d0, mut evaluations) = (None, None, None, 0);
+        let mut seen = std::collections::HashSet::new();
         for token in tokens {
             let (key, value) = token
                 .split_once('=')
                 .ok_or_else(|| format!("{token:?}: expected key=value"))?;
+            if !seen.insert(key) {
+                return Err(format!("{key:?} given twice: each key once"));
+            }
             match key {
+                "id" => {} // echoed by `serve`
                 "scenario" => r.scenario = Scenario::parse(value)?,
                 "case" => r.case = Case::parse(value)?,
                 "speed_kmh" => r.speed_kmh = number(key, value)?,
@@ -267,8 +272,124 @@ fn execute(fmus: &FmuSet, r: &Request) -> Result<String, RunError> {
         .end())
 }
 
+/// The longest error text an answer carries: a message quoting a huge
+/// token is cut, so an answer stays small whatever the request.
+pub const MAX_ERROR: usize = 1000;
+
 fn error_json(e: &str) -> String {
-    Json::new().bool("ok", false).str("error", e).end()
+    let e = if e.len() > MAX_ERROR {
+        let mut cut = MAX_ERROR;
+        while !e.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        format!("{}... ({} bytes)", &e[..cut], e.len())
+    } else {
+        e.to_string()
+    };
+    Json::new().bool("ok", false).str("error", &e).end()
+}
+
+/// The longest request line read [bytes]; a longer one is answered with an
+/// error without being kept in memory.
+pub const MAX_REQUEST: usize = 64 * 1024;
+
+/// One line of input as `serve` reads it.
+#[derive(Debug, PartialEq)]
+enum Line {
+    /// Ended by a newline (without it).
+    Complete(Vec<u8>),
+    /// Longer than MAX_REQUEST (its length); read to its end and dropped.
+    TooLong(usize),
+    /// The input ended inside the line: a request cut off, never run.
+    CutOff,
+    Eof,
+}
+
+fn read_line(input: &mut impl BufRead) -> std::io::Result<Line> {
+    let mut buf = Vec::new();
+    let mut len = 0usize;
+    loop {
+        let avail = input.fill_buf()?;
+        if avail.is_empty() {
+            return Ok(if len == 0 { Line::Eof } else { Line::CutOff });
+        }
+        let (part, used, done) = match avail.iter().position(|&b| b == b'\n') {
+            Some(i) => (&avail[..i], i + 1, true),
+            None => (avail, avail.len(), false),
+        };
+        len += part.len();
+        if buf.len() <= MAX_REQUEST {
+            let room = MAX_REQUEST + 1 - buf.len();
+            buf.extend_from_slice(&part[..part.len().min(room)]);
+        }
+        input.consume(used);
+        if done {
+            return Ok(if len > MAX_REQUEST {
+                Line::TooLong(len)
+            } else {
+                Line::Complete(buf)
+            });
+        }
+    }
+}
+
+/// The `id=` of a request, if it has one of the characters an id may have
+/// (letters, digits, `_.:-`, at most 100): echoed in its answer.
+fn request_id(line: &str) -> Option<&str> {
+    line.split_whitespace()
+        .find_map(|t| t.strip_prefix("id="))
+        .filter(|id| {
+            !id.is_empty()
+                && id.len() <= 100
+                && id
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_.:-".contains(c))
+        })
+}
+
+/// The answer to input line `n` (1 = the first line after `ready`): every
+/// line gets one, with `line` and the request's `id`; only a complete,
+/// newline-terminated UTF-8 request is executed.
+fn answer_line(fmus: &mut FmuSet, n: usize, line: &Line) -> String {
+    let (body, id) = match line {
+        Line::Complete(bytes) => match std::str::from_utf8(bytes) {
+            Err(e) => (
+                error_json(&format!(
+                    "request line {n} is not UTF-8 (byte {}): not run",
+                    e.valid_up_to()
+                )),
+                None,
+            ),
+            Ok(text) => {
+                let text = text.strip_suffix('\r').unwrap_or(text);
+                if text.trim().is_empty() {
+                    (error_json(&format!("request line {n} is empty")), None)
+                } else {
+                    (answer(fmus, text), request_id(text).map(str::to_string))
+                }
+            }
+        },
+        Line::TooLong(len) => (
+            error_json(&format!(
+                "request line {n} is {len} bytes, longer than {MAX_REQUEST}: not run"
+            )),
+            None,
+        ),
+        Line::CutOff => (
+            error_json(&format!(
+                "request line {n} was cut off by the end of the input (no newline): not run"
+            )),
+            None,
+        ),
+        Line::Eof => unreachable!("no answer at the end of the input"),
+    };
+    let mut head = Json::new().int("line", n);
+    if let Some(id) = id {
+        head = head.str("id", &id);
+    }
+    // splice `"line":n,"id":..` in front of the answer's own fields
+    let head = head.0;
+    format!("{head},{}", &body[1..])
 }
 
 /// Serve requests until stdin closes. The first line out says the FMUs
@@ -286,12 +407,13 @@ pub fn serve(
         .end();
     writeln!(output, "{ready}")?;
     output.flush()?;
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
+    let mut input = input;
+    for n in 1.. {
+        let line = read_line(&mut input)?;
+        if line == Line::Eof {
+            break;
         }
-        writeln!(output, "{}", answer(fmus, &line))?;
+        writeln!(output, "{}", answer_line(fmus, n, &line))?;
         output.flush()?;
     }
     Ok(())
@@ -354,7 +476,48 @@ mod tests {
         assert!(err("run speed_kmh 70").contains("key=value"));
         assert!(err("run speed_kmh=70 zero_first=yes").contains("zero_first"));
         assert!(err("run speed_kmh=70 wall_s=0").contains("wall_s"));
+        assert!(err("run speed_kmh=70 speed_kmh=80").contains("\"speed_kmh\" given twice"));
+        assert!(err("run speed_kmh=70 plant.mu_o=1 plant.mu_o=2").contains("given twice"));
         assert!(err("run speed_kmh=70 wall_s=inf").contains("wall_s"));
+    }
+
+    #[test]
+    fn lines_are_read_whole_bounded_and_only_when_newline_terminated() {
+        let mut input = std::io::Cursor::new(b"a b\r\n\nxyz".to_vec());
+        assert_eq!(
+            read_line(&mut input).unwrap(),
+            Line::Complete(b"a b\r".to_vec())
+        );
+        assert_eq!(read_line(&mut input).unwrap(), Line::Complete(Vec::new()));
+        assert_eq!(read_line(&mut input).unwrap(), Line::CutOff);
+        assert_eq!(read_line(&mut input).unwrap(), Line::Eof);
+        let mut long = vec![b'x'; 3 * MAX_REQUEST];
+        long.extend_from_slice(b"\nnext\n");
+        let mut input = std::io::BufReader::with_capacity(1000, std::io::Cursor::new(long));
+        assert_eq!(
+            read_line(&mut input).unwrap(),
+            Line::TooLong(3 * MAX_REQUEST)
+        );
+        assert_eq!(
+            read_line(&mut input).unwrap(),
+            Line::Complete(b"next".to_vec())
+        );
+    }
+
+    #[test]
+    fn ids_are_echoed_only_when_plain() {
+        assert_eq!(request_id("run id=p-17 speed_kmh=70"), Some("p-17"));
+        assert_eq!(request_id("run id=\"x\" speed_kmh=70"), None);
+        assert_eq!(request_id("run speed_kmh=70"), None);
+    }
+
+    #[test]
+    fn long_errors_are_cut() {
+        let e = error_json(&"x".repeat(10 * MAX_ERROR));
+        assert!(
+            e.len() < MAX_ERROR + 100 && e.contains("(10000 bytes)"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -113,7 +113,7 @@ impl Deadline {
             Some(d) if std::time::Instant::now() >= d.at => Err(Error::new(format!(
                 "wall-time limit of {} s reached (at t = {t} s of a co-simulation); \
                  the point was stopped",
-                d.limit_s
+                num_text(d.limit_s)
             ))),
             _ => Ok(()),
         }
@@ -129,6 +129,15 @@ pub const STEP_RANGE_FACTORS: (f64, f64) = (1e-2, 10.0);
 /// The latest end of a run (`--t-end`, `--t-max`), as a multiple of the
 /// plant's DefaultExperiment stopTime (3.5 s).
 pub const END_FACTOR: f64 = 20.0;
+
+/// A number as a user reads it: `1e-12` rather than `0.000000000001`.
+pub fn num_text(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && (x.abs() < 1e-4 || x.abs() >= 1e7) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
 
 /// The bounds `check_settings` applies with `plant`'s description:
 /// (step min, step max, latest end) [s].
@@ -156,9 +165,12 @@ pub fn check_settings(
     let h = settings.step;
     if !(h.is_finite() && (lo..=hi).contains(&h)) {
         return Err(format!(
-            "{} {h}: the communication step must be within {lo} ... {hi} s \
+            "{} {}: the communication step must be within {} ... {} s \
              (1/100 to 10 times the plant's step size of its modelDescription)",
-            names[0]
+            names[0],
+            num_text(h),
+            num_text(lo),
+            num_text(hi)
         ));
     }
     let (t, name) = match settings.end {
@@ -167,8 +179,9 @@ pub fn check_settings(
     };
     if !(t.is_finite() && t > T_IMPACT + h && t <= end_max) {
         return Err(format!(
-            "{name} {t}: the run must end after the impact at {T_IMPACT} s and by {end_max} s \
-             ({END_FACTOR} times the plant's stop time of its modelDescription)"
+            "{name} {}: the run must end after the impact at {T_IMPACT} s and by {end_max} s \
+             ({END_FACTOR} times the plant's stop time of its modelDescription)",
+            num_text(t)
         ));
     }
     Ok(())
