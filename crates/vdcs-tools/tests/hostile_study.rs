@@ -340,3 +340,72 @@ fn the_batch_protocol_answers_every_line_and_runs_only_whole_requests() {
         "an answer is too long"
     );
 }
+
+#[test]
+fn mappings_that_cannot_do_what_they_say_are_refused_before_any_run() {
+    let d = common::scratch("hostile_study_mappings");
+    let brake = common::build_third_party_fmu(&d.join("brake"), None);
+    let good = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/third_party_brake.map"
+    ))
+    .unwrap();
+    let plant = common::project_fmus().join("CrashPlant.fmu");
+    let cases: [(&Path, Option<String>, &str); 6] = [
+        (
+            &brake,
+            Some(format!("{good}\nwheel.x -> abs.v\n")),
+            "mapping: wheel.x: unknown component \"wheel\"",
+        ),
+        (
+            &brake,
+            Some(format!("{good}\nplant.vehicle_speed -> abs.nothing\n")),
+            "has no variable \"nothing\"",
+        ),
+        (
+            &brake,
+            Some(format!("{good}\nabs.v -> plant.brake_torque_fL\n")),
+            "connects an output to an input",
+        ),
+        (
+            &brake,
+            Some(format!("{good}\nset plant.v0 = 5\n")),
+            "mapping: set plant.v0: the study sets v0 itself",
+        ),
+        (
+            &brake,
+            Some(String::new()),
+            "drives none of the plant inputs our abs drives",
+        ),
+        (
+            &plant,
+            None,
+            "drives none of the plant inputs our abs drives",
+        ),
+    ];
+    let out = d.join("out");
+    for (i, (fmu, mapping, says)) in cases.iter().enumerate() {
+        let mut args = vec![
+            "--controller-fmu".to_string(),
+            fmu.display().to_string(),
+            "--replaces".into(),
+            "abs".into(),
+        ];
+        if let Some(text) = mapping {
+            let m = d.join(format!("m{i}.map"));
+            std::fs::write(&m, text).unwrap();
+            args.extend(["--mapping".into(), m.display().to_string()]);
+        }
+        let args: Vec<&str> = SMALL
+            .iter()
+            .copied()
+            .chain(args.iter().map(|s| s.as_str()))
+            .collect();
+        let o = study(&out, &args);
+        assert!(!o.status.success(), "case {i} accepted");
+        let e = stderr(&o);
+        assert!(e.contains(says), "case {i}: {e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert!(!out.exists(), "case {i}: the output folder was made");
+    }
+}

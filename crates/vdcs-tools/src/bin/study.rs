@@ -251,19 +251,20 @@ fn load_fmus(o: &mut Options) -> Result<FmuSet, String> {
         let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
         let mapping = read_mapping(o.mapping.take())?;
         let role = o.role;
-        // stdout is the answers' channel in batch mode
         let using = format!(
             "using {} ({}) in place of our {}",
             path.display(),
             fmu.info.model_name,
             role.component()
         );
+        fmus.replacement = Some(Replacement { role, fmu, mapping });
+        fmus.check_replacement()?;
+        // stdout is the answers' channel in batch mode
         if o.batch {
             eprintln!("{using}");
         } else {
             println!("{using}");
         }
-        fmus.replacement = Some(Replacement { role, fmu, mapping });
     }
     Ok(fmus)
 }

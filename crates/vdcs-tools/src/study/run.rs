@@ -283,6 +283,130 @@ impl FmuSet {
         Ok(())
     }
 
+    /// The FMU a mapping's component names: the user's for the role it
+    /// replaces, else ours.
+    fn mapped_fmu(&self, component: &str) -> Option<&Arc<Fmu>> {
+        let user = self
+            .replacement
+            .as_ref()
+            .filter(|r| r.role.component() == component);
+        match (component, user) {
+            (_, Some(r)) => Some(&r.fmu),
+            (sig::PLANT, None) => Some(&self.plant),
+            (sig::ABS, None) => Some(&self.abs),
+            (sig::SUSPENSION, None) => Some(&self.suspension),
+            _ => None,
+        }
+    }
+
+    /// Refuse, before any run, a user's controller and mapping that cannot
+    /// do what they say: a connection naming an unknown component or
+    /// variable, or not from an output to an input; a `set` line on a
+    /// parameter the study sets itself or with a value the variable cannot
+    /// take; and a controller that drives none of the plant inputs the
+    /// controller it replaces drives (it would run the case uncontrolled
+    /// under our controller's name).
+    pub fn check_replacement(&self) -> Result<(), String> {
+        let Some(r) = &self.replacement else {
+            return Ok(());
+        };
+        let role = r.role.component();
+        let var = |port: &crate::master::Port| -> Result<(&Arc<Fmu>, &ScalarVariable), String> {
+            let fmu = self.mapped_fmu(&port.component).ok_or_else(|| {
+                format!(
+                    "mapping: {port}: unknown component {:?} (components: {}, {}, {})",
+                    port.component,
+                    sig::PLANT,
+                    sig::ABS,
+                    sig::SUSPENSION
+                )
+            })?;
+            let v = fmu.info.variable(&port.variable).ok_or_else(|| {
+                format!(
+                    "mapping: {port}: {} has no variable {:?}",
+                    fmu.info.model_name, port.variable
+                )
+            })?;
+            Ok((fmu, v))
+        };
+        for (from, to) in &r.mapping.connections {
+            let (_, f) = var(from)?;
+            let (_, t) = var(to)?;
+            if f.causality != "output" || t.causality != "input" {
+                return Err(format!(
+                    "mapping: {from} -> {to}: connects an output to an input \
+                     ({from} is {}, {to} is {})",
+                    f.causality, t.causality
+                ));
+            }
+        }
+        for (port, value) in &r.mapping.parameters {
+            let (fmu, v) = var(port)?;
+            if let Some(option) = set_by_the_study(&port.component, &port.variable) {
+                return Err(format!(
+                    "mapping: set {port}: the study sets {} itself on every run ({option})",
+                    port.variable
+                ));
+            }
+            if !matches!(v.causality.as_str(), "parameter" | "input") {
+                return Err(format!(
+                    "mapping: set {port}: {} is {}, not a parameter",
+                    port.variable, v.causality
+                ));
+            }
+            v.check_value(*value).map_err(|e| {
+                format!(
+                    "mapping: set {port} = {value}: {e} ({})",
+                    fmu.info.model_name
+                )
+            })?;
+        }
+        // the plant inputs our controller of this role drives (by equal names)
+        let ours = match r.role {
+            Role::Abs => &self.abs,
+            Role::Suspension => &self.suspension,
+        };
+        let plant_input = |name: &str| {
+            self.plant
+                .info
+                .variable(name)
+                .is_some_and(|v| v.causality == "input")
+        };
+        let replaced: Vec<&str> = ours
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .map(|v| v.name.as_str())
+            .collect();
+        let mapped: Vec<&str> = r
+            .mapping
+            .connections
+            .iter()
+            .filter(|(f, t)| f.component == role && t.component == sig::PLANT)
+            .map(|(_, t)| t.variable.as_str())
+            .collect();
+        let by_name = r
+            .fmu
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .map(|v| v.name.as_str());
+        let drives: Vec<&str> = mapped.iter().copied().chain(by_name).collect();
+        if !replaced.iter().any(|n| drives.contains(n)) {
+            return Err(format!(
+                "{} ({}) drives none of the plant inputs our {role} drives ({}): \
+                 connect its outputs to them in the mapping (`{role}.out -> plant.{}`)",
+                r.fmu.source.display(),
+                r.fmu.info.model_name,
+                replaced.join(", "),
+                replaced.first().copied().unwrap_or("input")
+            ));
+        }
+        Ok(())
+    }
+
     /// Whether runs may go in parallel threads.
     pub fn allows_parallel_instances(&self) -> bool {
         let mut all = vec![&self.plant, &self.abs, &self.suspension];
