@@ -256,7 +256,10 @@ def overrides(study, point):
             raise ValueError("%r: %s has no parameter %r" % (name, comp, var))
         if (comp, var) in RESERVED:
             raise ValueError("%r is set by the study for every run (scenario, case, speed_kmh choose it)" % name)
-        out[comp + "." + var] = float(value)
+        x = float(value)
+        if not math.isfinite(x):
+            raise ValueError("%s=%r: not a finite number" % (name, value))
+        out[comp + "." + var] = x
     return sorted(out.items())
 
 
@@ -1207,35 +1210,75 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
 
 
 # ---- command line ----
-def _values(text):
-    return [x.strip() for x in text.split(",") if x.strip()]
+def _values(text, flag="--speeds"):
+    """The comma-separated values of an axis; refuses an empty list and a value given twice."""
+    vals = [x.strip() for x in text.split(",") if x.strip()]
+    if not vals:
+        raise SystemExit("%s %r: no values (the sweep would have no points)" % (flag, text))
+    seen = set()
+    for v in vals:
+        if v in seen:
+            raise SystemExit("%s %s: %s given twice (the sweep would run the same point twice)"
+                             % (flag, text, v))
+        seen.add(v)
+    return vals
+
+
+def _numbers(vals, flag):
+    """Floats of an axis's values, finite and each once; one clear line otherwise."""
+    out = []
+    for v in vals:
+        try:
+            x = float(v)
+        except ValueError:
+            raise SystemExit("%s: %r is not a number" % (flag, v)) from None
+        if not math.isfinite(x):
+            raise SystemExit("%s: %r is not a finite number" % (flag, v))
+        if x in out:
+            raise SystemExit("%s: %r given twice (the same point twice)" % (flag, v))
+        out.append(x)
+    return out
 
 
 def _assignment(text, flag):
     name, sep, value = text.partition("=")
     if not sep or not name.strip():
-        raise argparse.ArgumentTypeError("%s wants NAME=VALUES, not %r" % (flag, text))
+        raise SystemExit("%s wants NAME=VALUES, not %r" % (flag, text))
     return name.strip(), value.strip()
 
 
 def points_from_args(a):
-    axes = {SCENARIO: _values(a.scenarios), CASE: _values(a.cases)}
+    """The points of the command line: the grid of --scenarios x --cases x --speeds x --grid
+    axes, crossed with a Latin hypercube of --lhs ranges; --set values on every point. Refuses
+    with one line an empty axis, a value given twice, a non-number, --samples < 1, and --set of
+    an axis (scenario, case, speed_kmh: use --scenarios, --cases, --speeds)."""
+    axes = {SCENARIO: _values(a.scenarios, "--scenarios"), CASE: _values(a.cases, "--cases")}
     base = {}
     for text in a.set or []:
         name, value = _assignment(text, "--set")
-        base[name] = value
+        if name in (SCENARIO, CASE, SPEED):
+            flag = {SCENARIO: "--scenarios", CASE: "--cases", SPEED: "--speeds"}[name]
+            raise SystemExit("--set %s: %s is an axis of the sweep; give it with %s" % (text, name, flag))
+        if name in base:
+            raise SystemExit("--set %s: %s given twice" % (text, name))
+        base[name] = _numbers([value], "--set " + name)[0]
     lhs = {}
     for text in a.lhs or []:
         name, value = _assignment(text, "--lhs")
         lo, sep, hi = value.partition(":")
         if not sep:
             raise SystemExit("--lhs %s: a range LOW:HIGH" % text)
-        lhs[name] = (float(lo), float(hi))
+        lo, hi = _numbers([lo, hi], "--lhs " + name)
+        lhs[name] = (lo, hi)
+    if lhs and a.samples < 1:
+        raise SystemExit("--samples %d: at least 1 (the sweep would have no points)" % a.samples)
     if SPEED not in lhs:
-        axes[SPEED] = [float(x) for x in _values(a.speeds)]
+        axes[SPEED] = _numbers(_values(a.speeds, "--speeds"), "--speeds")
     for text in a.grid or []:
         name, value = _assignment(text, "--grid")
-        axes[name] = [float(x) for x in _values(value)]
+        if name in axes:
+            raise SystemExit("--grid %s: %s given twice" % (text, name))
+        axes[name] = _numbers(_values(value, "--grid " + name), "--grid " + name)
     for name in list(base) + list(lhs):
         if name in axes:
             raise SystemExit("%s given twice (grid and --set/--lhs)" % name)

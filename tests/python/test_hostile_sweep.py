@@ -134,3 +134,22 @@ def test_an_engine_that_never_answers_is_stopped(fmus_dir, tmp_path, monkeypatch
                         settings=vs.run_settings(wall_s=0.5))
     vs._close_kept()
     assert "no answer within 0.5 s" in rows[0]["error"] and "engine was stopped" in rows[0]["error"], rows
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--set", "scenario=moon"], "--set scenario=moon: scenario is an axis of the sweep; give it with --scenarios"),
+    (["--scenarios", "moon"], "scenario 'moon': one of"),
+    (["--set", "CrashPlant.mu_o=nan"], "not a finite number"),
+    (["--speeds", ""], "--speeds '': no values"),
+    (["--speeds", "70,70"], "70 given twice"),
+    (["--speeds", "abc"], "--speeds: 'abc' is not a number"),
+    (["--lhs", "CrashPlant.mu_o=0.5:1", "--samples", "0"], "--samples 0: at least 1"),
+    (["--grid", "rail_scale=1,1.0"], "given twice"),
+    (["--set", "AbsController.slip_hi=0.2"], "'AbsController.slip_hi': abs has no parameter 'slip_hi'"),
+])
+def test_misleading_or_empty_sweeps_are_one_clear_line(fmus_dir, tmp_path, args, says):
+    out = tmp_path / "s.csv"
+    rc, err = sweep(fmus_dir, out, *args)
+    assert rc != 0 and says in err, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert not out.exists()

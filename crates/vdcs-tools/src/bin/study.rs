@@ -38,8 +38,21 @@ const USAGE: &str = "usage: study [options]
   --describe-json         print the study's rules (step, impact and rest rules, solver settings,
                           names, cases, columns) as JSON and exit (src/study/describe.rs)";
 
-fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
-    s.split(',').map(|x| f(x.trim())).collect()
+/// A comma-separated list; a value given twice is refused (it would run
+/// and write the same run twice).
+fn parse_list<T: PartialEq>(
+    s: &str,
+    f: impl Fn(&str) -> Result<T, String>,
+) -> Result<Vec<T>, String> {
+    let mut v: Vec<T> = Vec::new();
+    for x in s.split(',') {
+        let item = f(x.trim())?;
+        if v.contains(&item) {
+            return Err(format!("{s:?}: {:?} given twice", x.trim()));
+        }
+        v.push(item);
+    }
+    Ok(v)
 }
 
 /// `scenario,case,speed` of `--animate`.
@@ -183,7 +196,10 @@ impl Command {
                 "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
                 "--speeds" => {
                     cfg.speeds_kmh = parse_list(&val()?, |s| {
-                        s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))
+                        s.parse::<f64>()
+                            .ok()
+                            .filter(|v| v.is_finite() && *v > 0.0)
+                            .ok_or_else(|| format!("--speeds: {s:?} is not a speed > 0 in km/h"))
                     })?
                 }
                 "--step" => cfg.settings.step = num(val()?)?,
@@ -433,5 +449,9 @@ mod tests {
         assert!(err(&["--animate", "full,abs"]).contains("expected SCENARIO,CASE,SPEED"));
         assert!(err(&["--set", "v0=3"]).contains("component.variable"));
         assert!(err(&["--out", ""]).starts_with("--out is empty"));
+        assert!(err(&["--speeds", "70,70"]).contains("\"70\" given twice"));
+        assert!(err(&["--cases", "abs,abs"]).contains("given twice"));
+        assert!(err(&["--speeds", ""]).contains("not a speed"));
+        assert!(err(&["--speeds", "nan"]).contains("not a speed"));
     }
 }
