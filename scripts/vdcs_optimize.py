@@ -351,10 +351,62 @@ def main(argv: Optional[list] = None) -> int:
     ap.add_argument("--best-json", help="write the best feasible trial here")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
+    try:  # what a run needs, said before any work
+        import optuna  # noqa: F401
+    except ImportError:
+        raise SystemExit("optimize: needs optuna (pip install optuna)") from None
+    if a.plot:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise SystemExit("optimize: --plot needs matplotlib (pip install matplotlib), or leave --plot "
+                             "out") from None
     try:
+        check_storage(a.storage)
         return _run(a)
     except ValueError as e:
         raise SystemExit("optimize: %s" % e)
+    except KeyboardInterrupt:  # as the sweep: no traceback, the trials done are kept
+        print("optimize: interrupted; the trials done are in %s: run the same command again to go on"
+              % a.storage, file=sys.stderr)
+        return 130
+
+
+# Tables every Optuna RDB storage has.
+OPTUNA_TABLES = {"studies", "trials", "version_info"}
+
+
+def check_storage(storage: str) -> None:
+    """Refuse, before any work, a SQLite --storage that is not an Optuna study store: not a
+    regular file, not a SQLite database (a corrupt file), or a database with tables of another
+    application (Optuna would add its own to it). An absent or empty file is a new store; other
+    RDB URLs are left to Optuna."""
+    if "://" in storage and not storage.startswith("sqlite:///"):
+        return
+    path = storage[len("sqlite:///"):] if storage.startswith("sqlite:///") else storage
+    if not os.path.exists(path):
+        return
+    import sqlite3
+    import stat
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError("--storage %s is not a regular file" % path)
+    if os.path.getsize(path) == 0:
+        return
+    with open(path, "rb") as f:
+        if f.read(16) != b"SQLite format 3\x00":
+            raise ValueError("--storage %s is not a SQLite database: choose another --storage" % path)
+    try:
+        con = sqlite3.connect("file:%s?mode=ro" % os.path.abspath(path), uri=True)
+        try:
+            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        finally:
+            con.close()
+    except sqlite3.DatabaseError as e:
+        raise ValueError("--storage %s is not a readable SQLite database (%s): choose another --storage"
+                         % (path, e)) from None
+    if tables and not OPTUNA_TABLES <= tables:
+        raise ValueError("--storage %s holds tables of another application (%s), not an Optuna study "
+                         "store: choose another --storage" % (path, ", ".join(sorted(tables)[:5])))
 
 
 def _assignments(texts, flag):
@@ -369,7 +421,8 @@ def _assignments(texts, flag):
 
 def _run(a):
     space = [parse_param(p) for p in a.param]
-    problem = Problem(vs._values(a.scenarios), vs._values(a.cases), vs._values(a.speeds), space, a.objective,
+    problem = Problem(vs._values(a.scenarios, "--scenarios"), vs._values(a.cases, "--cases"),
+                      vs._values(a.speeds, "--speeds"), space, a.objective,
                       a.constraint, a.aggregate, _assignments(a.set, "--set"))
     controller = vs.Controller(a.controller_fmu, a.replaces, a.mapping) if a.controller_fmu else None
     out = a.out or os.path.splitext(a.storage.split("///")[-1])[0] + ".csv"

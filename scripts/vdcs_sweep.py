@@ -394,6 +394,20 @@ class Controller:
             raise ValueError("mapping %s: no such file" % mapping)
         self.fmu, self.replaces, self.mapping = os.path.abspath(fmu), replaces, mapping
 
+    def is_pythonfmu(self) -> bool:
+        """Whether the FMU was made with pythonfmu: its library expects the Python interpreter's
+        symbols in the process that loads it (fmpy's has them, the Rust engine's has not)."""
+        import zipfile
+        try:
+            with zipfile.ZipFile(self.fmu) as z:
+                names = z.namelist()
+                if "resources/slavemodule.txt" in names:
+                    return True
+                libs = [n for n in names if n.startswith("binaries/") and n.endswith(".so")]
+                return any(b"PyGILState_Ensure" in z.read(n) for n in libs)
+        except (OSError, zipfile.BadZipFile):
+            return False
+
     def study_args(self) -> tuple:
         """fmpy_study.Study's arguments after the FMU folder."""
         return self.fmu, self.replaces, self.mapping
@@ -1162,6 +1176,12 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     check_table_path(out)  # before any work: not a file of the user's, not a device
     check_settings(settings, fmus_dir)
     job = Job(fmus_dir, engine, controller, binary)
+    if (engine == "rust" and scheduler is None and controller is not None and controller.is_pythonfmu()
+            and "libpython" not in os.environ.get("LD_PRELOAD", "")):
+        raise ValueError("%s is a pythonfmu FMU: the Rust engine loads it only with the interpreter's "
+                         "library preloaded, LD_PRELOAD=$(python3 -c 'import sysconfig, os; print(os.path.join("
+                         "sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))') "
+                         "(docs/sweeps.md), or use --engine fmpy" % controller.fmu)
     if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
         raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
                          "--engine fmpy)" % job.binary)
