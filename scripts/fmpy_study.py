@@ -75,13 +75,41 @@ def steps_to(t, h):
     return int(math.floor(t / h + 0.5))
 
 
+# Unpack folders are named after the process (vdcs_fmpy_<pid>_...): a process killed before it
+# could remove its own leaves them to the next one (remove_stale_unpacked).
+UNPACK_PREFIX = "vdcs_fmpy_"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_stale_unpacked() -> None:
+    """Remove the unpack folders of processes that no longer run (ours only: by their prefix)."""
+    import tempfile
+    base = tempfile.gettempdir()
+    for name in os.listdir(base):
+        if not name.startswith(UNPACK_PREFIX):
+            continue
+        pid = name[len(UNPACK_PREFIX):].split("_", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(os.path.join(base, name), ignore_errors=True)
+
+
 class Unit:
-    """One FMU: unpacked once, its variables by name."""
+    """One FMU: unpacked once (into a folder named after this process), its variables by name."""
 
     def __init__(self, path):
+        import tempfile
         self.path = path
         self.md = read_model_description(path, validate=False)
-        self.unzipdir = extract(path)
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix="%s%d_" % (UNPACK_PREFIX, os.getpid())))
         self.vars = {v.name: v for v in self.md.modelVariables}
 
     def close(self):
@@ -111,6 +139,7 @@ def read_mapping(path):
 
 class Study:
     def __init__(self, fmus_dir, controller_fmu=None, replaces="abs", mapping=None):
+        remove_stale_unpacked()
         self.units = {
             PLANT: Unit(os.path.join(fmus_dir, PLANT_FMU)),
             ABS: Unit(os.path.join(fmus_dir, ABS_FMU)),

@@ -184,10 +184,12 @@ def best_feasible(study) -> Optional["optuna.trial.FrozenTrial"]:
 
 
 def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
-               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True):
+               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True,
+               stop: Optional[Callable[[], bool]] = None):
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
-    vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary)."""
+    vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says
+    whether an interrupt was seen (checked before and after every sweep of trials)."""
     import optuna
     from optuna.trial import TrialState
     log = log or (lambda s: print(s, file=sys.stderr))
@@ -197,13 +199,18 @@ def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, ba
     bar = _bar(max(todo, 0), progress)
     baseline_pts = problem.baseline_points()
     quiet = lambda s: None  # noqa: E731 -- the trial bar is the progress; the sweep's lines would flood it
+    def check():
+        if stop is not None and stop():
+            raise KeyboardInterrupt
     while len(complete(study)) < trials:
+        check()
         n = min(batch, trials - len(complete(study)))
         asked = [study.ask(dists) for _ in range(n)]
         per_trial = [problem.points(t.params) for t in asked]
         points = [p for pts in per_trial for p in pts]
         unique = {vs.point_key(p, sweep.get("settings") or vs.run_settings()): p for p in points + baseline_pts}
         rows = vs.run_sweep(list(unique.values()), fmus_dir, out, progress=False, log=quiet, **sweep)
+        check()
         by_key = {r[vs.KEY]: r for r in rows}
         settings = sweep.get("settings") or vs.run_settings()
         baseline = {(p[vs.SCENARIO], p[vs.SPEED]): by_key[vs.point_key(p, settings)] for p in baseline_pts}
@@ -351,6 +358,7 @@ def main(argv: Optional[list] = None) -> int:
     ap.add_argument("--best-json", help="write the best feasible trial here")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
+    a.stop = _Interrupt().install()
     try:  # what a run needs, said before any work
         import optuna  # noqa: F401
     except ImportError:
@@ -409,6 +417,28 @@ def check_storage(storage: str) -> None:
                          "store: choose another --storage" % (path, ", ".join(sorted(tables)[:5])))
 
 
+class _Interrupt:
+    """SIGINT and SIGTERM: raised as KeyboardInterrupt at once, and remembered, so that run_trials
+    raises it again before the next trial -- sqlite3 turns one that arrives inside a query into an
+    OperationalError, which the storage layer may retry and swallow."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def __call__(self, signum, frame):
+        self.seen = True
+        raise KeyboardInterrupt
+
+    def install(self) -> "Callable[[], bool]":
+        import signal
+        try:
+            signal.signal(signal.SIGINT, self)
+            signal.signal(signal.SIGTERM, self)
+        except ValueError:  # not the main thread: no handler
+            pass
+        return lambda: self.seen
+
+
 def _assignments(texts, flag):
     out = {}
     for text in texts or []:
@@ -452,7 +482,8 @@ def _run(a):
              "settings": vs.run_settings(a.step), "controller": controller}
     t0 = time.perf_counter()
     try:
-        best = run_trials(study, problem, a.fmus, out, a.trials, batch, sweep, progress=not a.no_progress)
+        best = run_trials(study, problem, a.fmus, out, a.trials, batch, sweep, progress=not a.no_progress,
+                          stop=getattr(a, "stop", None))
     finally:
         if client is not None:
             client.close()

@@ -1174,6 +1174,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
     check_table_path(out)  # before any work: not a file of the user's, not a device
+    fs.remove_stale_unpacked()  # what killed sweeps left in the temp dir
     check_settings(settings, fmus_dir)
     job = Job(fmus_dir, engine, controller, binary)
     if (engine == "rust" and scheduler is None and controller is not None and controller.is_pythonfmu()
@@ -1314,8 +1315,22 @@ def points_from_args(a):
     return out
 
 
+def _terminate_as_interrupt() -> None:
+    """SIGTERM (a killed job) ends the sweep as a Ctrl-C does: rows kept, engines and unpacked
+    FMUs cleaned up, status 130."""
+    import signal
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+    try:
+        signal.signal(signal.SIGTERM, stop)
+    except ValueError:  # not the main thread
+        pass
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else list(argv)
+    _terminate_as_interrupt()
     if argv[:1] == ["optimize"]:
         import vdcs_optimize
         return vdcs_optimize.main(argv[1:])

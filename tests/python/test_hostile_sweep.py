@@ -153,3 +153,33 @@ def test_misleading_or_empty_sweeps_are_one_clear_line(fmus_dir, tmp_path, args,
     assert rc != 0 and says in err, err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("engine, workers", [("fmpy", "1"), ("rust", "2")])
+def test_a_terminated_sweep_leaves_no_unpacked_fmus(fmus_dir, engine_bin, tmp_path, engine, workers):
+    import signal
+    import time
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    (tmp / "vdcs_fmpy_999999999_stale").mkdir()  # a killed process's: removed by the next
+    out = tmp_path / "s.csv"
+    env = dict(os.environ, TMPDIR=str(tmp))
+    p = subprocess.Popen([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--no-progress",
+                          "--engine", engine, "--workers", workers, "--cases", "free_rolling",
+                          "--speeds", ",".join(str(v) for v in range(25, 86))],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        for _ in range(3000):  # until the first row is in (bounded)
+            if p.poll() is not None or (out.exists() and len(out.read_text().splitlines()) >= 2):
+                break
+            time.sleep(0.1)
+        assert p.poll() is None, p.communicate()
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=120)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 130, err
+    assert "Traceback" not in err, err
+    assert sorted(os.listdir(tmp)) == [], "left in the temp dir"
+    assert len(vs.read_table(str(out))[1]) >= 1  # the rows done are kept

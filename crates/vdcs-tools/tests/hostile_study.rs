@@ -172,14 +172,19 @@ fn an_interrupted_study_leaves_the_previous_one_intact() {
     let o = study(&k, SMALL);
     assert!(o.status.success(), "{}", stderr(&o));
     let before = snapshot(&k);
-    // the whole study on one thread: seconds, killed once it has staged
+    // the whole study on one thread: seconds, killed once it has staged;
+    // a temp dir of its own to see what it leaves there
+    let tmp = d.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
         .arg("--fmus")
         .arg(common::project_fmus())
         .arg("--out")
         .arg(&k)
         .args(["--threads", "1"])
+        .env("TMPDIR", &tmp)
         .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     // the first progress line comes after a finished run, inside the staging folder
@@ -193,9 +198,65 @@ fn an_interrupted_study_leaves_the_previous_one_intact() {
     assert!(first_run.is_some(), "no progress line");
     // SIGINT, as a Ctrl-C
     unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
-    let status = child.wait().unwrap();
-    assert!(!status.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "exit status after SIGINT");
     assert_eq!(snapshot(&k), before, "the earlier study changed");
+    // nothing left behind: no staging folder beside k, no unpacked FMU
+    let mut left: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["k", "tmp"]);
+    assert_eq!(snapshot(&tmp), [], "unpacked FMUs left in the temp dir");
+}
+
+#[test]
+fn a_batch_engine_ended_by_sigterm_removes_its_unpacked_fmus() {
+    use std::io::BufRead;
+    let tmp = common::scratch("hostile_batch_sigterm");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
+        .arg("--batch")
+        .arg("--fmus")
+        .arg(common::project_fmus())
+        .env("TMPDIR", &tmp)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut ready = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut ready)
+        .unwrap();
+    assert!(ready.contains("\"ready\":true"), "{ready}");
+    assert_eq!(
+        std::fs::read_dir(&tmp).unwrap().count(),
+        3,
+        "three FMUs unpacked"
+    );
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(128 + libc::SIGTERM));
+    assert_eq!(snapshot(&tmp), [], "unpacked FMUs left in the temp dir");
+}
+
+#[test]
+fn unpack_folders_of_a_killed_engine_are_removed_by_the_next() {
+    let tmp = common::scratch("hostile_stale_unpack");
+    let stale = tmp.join("vdcs_master_999999999_1_0_CrashPlant");
+    std::fs::create_dir_all(stale.join("binaries")).unwrap();
+    let other = tmp.join("not_ours");
+    std::fs::create_dir_all(&other).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_study"))
+        .arg("--fmus")
+        .arg(common::project_fmus())
+        .args(["--out", ""])
+        .env("TMPDIR", &tmp)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(!stale.exists() && other.exists());
 }
 
 #[test]

@@ -112,8 +112,49 @@ fn parse_override(s: &str) -> Result<(String, f64), String> {
     Ok((name.to_string(), value))
 }
 
+/// Folders to remove when a signal ends the process: the staging folder
+/// of the study being written (the unpacked FMUs are found by their pid
+/// prefix). Owned by main and the signal thread, no global.
+type Leftovers = std::sync::Arc<std::sync::Mutex<Vec<PathBuf>>>;
+
+/// SIGINT, SIGTERM and SIGHUP are blocked in every thread and taken by one
+/// thread with sigwait: it removes this process's unpacked FMUs and the
+/// staging folder, then ends the process with 128 + the signal (130 for a
+/// Ctrl-C). Called before any other thread starts, so all inherit the mask.
+fn clean_up_on_signals(leftovers: Leftovers) {
+    // SAFETY: plain libc signal-set calls on a local set; no handler runs
+    // Rust code in signal context (the thread below waits synchronously).
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for s in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+            libc::sigaddset(&mut set, s);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        std::thread::spawn(move || loop {
+            let mut sig: libc::c_int = 0;
+            if libc::sigwait(&set, &mut sig) != 0 {
+                continue;
+            }
+            vdcs_tools::master::fmu::remove_unpacked();
+            if let Ok(dirs) = leftovers.lock() {
+                for d in dirs.iter() {
+                    let _ = std::fs::remove_dir_all(d);
+                }
+            }
+            eprintln!("study: stopped by signal {sig}; the earlier results are left as they were");
+            libc::_exit(128 + sig);
+        });
+    }
+}
+
 fn main() -> ExitCode {
-    match real_main() {
+    let leftovers = Leftovers::default();
+    clean_up_on_signals(leftovers.clone());
+    vdcs_tools::master::fmu::remove_stale_unpacked();
+    match real_main(&leftovers) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("study: {e}");
@@ -332,7 +373,7 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, dir: OutDir, start: Instant) -> Res
     Ok(())
 }
 
-fn real_main() -> Result<(), String> {
+fn real_main(leftovers: &Leftovers) -> Result<(), String> {
     let start = Instant::now();
     let mut o = match Command::parse(std::env::args().skip(1))? {
         Command::Help => {
@@ -359,6 +400,9 @@ fn real_main() -> Result<(), String> {
     let cfg = &o.cfg;
     // every option and value is checked: only now the output folder
     let dir = OutDir::prepare(&cfg.out).map_err(|e| e.to_string())?;
+    if let Ok(mut l) = leftovers.lock() {
+        l.push(dir.stage().to_path_buf());
+    }
     if !o.animate.is_empty() {
         return animate_only(&fmus, cfg, dir, &o.animate);
     }

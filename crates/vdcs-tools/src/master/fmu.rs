@@ -133,6 +133,53 @@ impl Drop for Fmu {
     }
 }
 
+/// The prefix of the unpack folders of the process `pid` in the temp dir:
+/// a process removes its own on a signal (`remove_unpacked`), any process
+/// the ones of a process that no longer runs (`remove_stale_unpacked`).
+pub fn unpack_prefix(pid: u32) -> String {
+    format!("vdcs_master_{pid}_")
+}
+
+/// Remove this process's unpack folders (for a signal handler about to end
+/// the process: the FMUs' Drop will not run).
+pub fn remove_unpacked() {
+    let prefix = unpack_prefix(std::process::id());
+    for e in std::fs::read_dir(std::env::temp_dir())
+        .into_iter()
+        .flatten()
+        .flatten()
+    {
+        if e.file_name().to_string_lossy().starts_with(&prefix) {
+            let _ = std::fs::remove_dir_all(e.path());
+        }
+    }
+}
+
+/// Remove unpack folders left in the temp dir by processes of this master
+/// that were killed (their pid no longer runs).
+pub fn remove_stale_unpacked() {
+    for e in std::fs::read_dir(std::env::temp_dir())
+        .into_iter()
+        .flatten()
+        .flatten()
+    {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let Some(rest) = name.strip_prefix("vdcs_master_") else {
+            continue;
+        };
+        let Some(pid) = rest.split('_').next().and_then(|p| p.parse::<i32>().ok()) else {
+            continue;
+        };
+        // SAFETY: signal 0 only asks whether the process exists
+        let alive = pid > 0
+            && (unsafe { libc::kill(pid, 0) } == 0
+                || std::io::Error::last_os_error().raw_os_error() == Some(libc::EPERM));
+        if !alive && e.path().is_dir() {
+            let _ = std::fs::remove_dir_all(e.path());
+        }
+    }
+}
+
 /// A new, empty folder under the temp dir for one loaded FMU. create_dir is
 /// atomic, so FMUs loaded at the same time (threads, processes) never share
 /// one; no counter (global state) needed.
@@ -144,8 +191,8 @@ fn fresh_dir(stem: &str) -> Result<PathBuf, Error> {
         .unwrap_or(0);
     for attempt in 0..1000 {
         let d = base.join(format!(
-            "vdcs_master_{}_{nanos}_{attempt}_{stem}",
-            std::process::id()
+            "{}{nanos}_{attempt}_{stem}",
+            unpack_prefix(std::process::id())
         ));
         match std::fs::create_dir(&d) {
             Ok(()) => return Ok(d),
