@@ -470,3 +470,50 @@ fn mappings_that_cannot_do_what_they_say_are_refused_before_any_run() {
         assert!(!out.exists(), "case {i}: the output folder was made");
     }
 }
+
+/// Issue #22, finding 8: the console ends with a summary -- the checks
+/// counted as report.md counts them, the runs that ended at the time limit,
+/// and the page to open -- instead of a line per file.
+#[test]
+fn the_console_ends_with_a_summary_that_agrees_with_the_report() {
+    let d = common::scratch("hostile_study_summary");
+    let o = study(&d, &[SMALL, &["--t-max", "1.6"][..]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert!(
+        lines.iter().filter(|l| l.starts_with("wrote ")).count() <= 10,
+        "{stdout}"
+    );
+    assert!(lines.contains(&"summary: 1 runs, 0 failed"), "{stdout}");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("1 ended at the time limit (1.6 s)")
+                && l.contains("full abs 70 km/h")),
+        "{stdout}"
+    );
+    let report = std::fs::read_to_string(d.join("report.md")).unwrap();
+    let controlled = report
+        .lines()
+        .find(|l| l.starts_with("Table 2, controlled rows (ABS"))
+        .and_then(|l| l.rsplit(": ").next())
+        .and_then(|l| l.strip_suffix(" cells inside."))
+        .expect("the report counts the controlled cells");
+    assert!(
+        stdout.contains(&format!("Table 2 controlled cells {controlled}")),
+        "report: {controlled}; console: {stdout}"
+    );
+    assert_eq!(
+        *lines.last().unwrap(),
+        format!(
+            "  open {} (the report: {})",
+            d.join("index.html").display(),
+            d.join("report.md").display()
+        )
+    );
+    assert!(
+        stdout.contains(" s wall, ") && stdout.contains(" s CPU"),
+        "{stdout}"
+    );
+}

@@ -347,15 +347,9 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, dir: OutDir, start: Instant) -> Res
     );
     let out = study::run_study_in(fmus, cfg, dir, &|line| println!("{line}"))
         .map_err(|e| e.to_string())?;
-    let histories = out.written_to.join("histories");
-    for f in out.files.iter().filter(|f| !f.starts_with(&histories)) {
-        println!("wrote {}", f.display());
+    for line in study::summary::wrote_lines(&out.written_to, &out.files) {
+        println!("{line}");
     }
-    println!(
-        "wrote {} time histories under {}",
-        out.runs.len(),
-        histories.display()
-    );
     if let Some(earlier) = &out.kept_earlier {
         println!(
             "runs failed: the earlier study in {} is left as it was; this one is in {}",
@@ -363,7 +357,20 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, dir: OutDir, start: Instant) -> Res
             out.written_to.display()
         );
     }
-    println!("total time {:.1} s", start.elapsed().as_secs_f64());
+    println!(
+        "total time {:.1} s wall, {:.1} s CPU",
+        start.elapsed().as_secs_f64(),
+        study::summary::cpu_seconds()
+    );
+    let rows: Vec<study::table::Row> = out.runs.iter().map(study::table::Row::from_run).collect();
+    let t_max = match cfg.settings.end {
+        End::Rest(r) => Some(r.t_max),
+        End::At(_) => None,
+    };
+    for line in study::summary::lines(&rows, &out.runs, out.failures.len(), t_max, &out.written_to)
+    {
+        println!("{line}");
+    }
     if !out.failures.is_empty() {
         return Err(format!(
             "{} of {n} runs failed (listed in report.md)",

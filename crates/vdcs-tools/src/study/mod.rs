@@ -20,6 +20,7 @@ pub mod run;
 pub mod signals;
 pub mod solve;
 pub mod ssp;
+pub mod summary;
 pub mod table;
 
 pub use cases::{Case, Scenario};
