@@ -152,6 +152,8 @@ fn a_value_out_of_range_is_refused_before_the_folder_is_touched() {
         ("abs.enable=nan", "not a finite number"),
         ("abs.enable=2", "not a Boolean"),
         ("plant.scenario_unused=1", "has no variable"),
+        ("plant.v0=20", "the study sets v0 itself"),
+        ("wheel.mu=1", "components are plant, abs, suspension"),
         ("plant.max_crush=1", "not a parameter or an input"),
     ] {
         let mut args = SMALL.to_vec();
@@ -235,9 +237,12 @@ fn a_batch_engine_ended_by_sigterm_removes_its_unpacked_fmus() {
         3,
         "three FMUs unpacked"
     );
+    // stdin stays open: the engine is waiting for a request when the signal comes
+    let stdin = child.stdin.take();
     unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(128 + libc::SIGTERM));
+    let status = child.wait().unwrap();
+    drop(stdin);
+    assert_eq!(status.code(), Some(128 + libc::SIGTERM));
     assert_eq!(snapshot(&tmp), [], "unpacked FMUs left in the temp dir");
 }
 
@@ -516,4 +521,58 @@ fn the_console_ends_with_a_summary_that_agrees_with_the_report() {
         stdout.contains(" s wall, ") && stdout.contains(" s CPU"),
         "{stdout}"
     );
+}
+
+/// What held before issue #23 and must keep holding: 3,000 pipelined good
+/// and bad requests are answered in order, one answer each.
+#[test]
+fn three_thousand_pipelined_requests_are_answered_in_order() {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
+        .arg("--batch")
+        .arg("--fmus")
+        .arg(common::project_fmus())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let bad = [
+        "fly speed_kmh=70",
+        "run speed_kmh=70 colour=red",
+        "run speed_kmh=-1",
+        "run speed_kmh=70 step=0",
+        "solve speed_kmh=70 plant.mu_o=50",
+        "run speed_kmh=70 t_end=inf",
+    ];
+    let mut input = String::new();
+    for n in 1..=3000 {
+        if n % 100 == 0 {
+            input.push_str(&format!(
+                "solve scenario=full case=free_rolling speed_kmh={} id=good{n}\n",
+                20 + n / 100
+            ));
+        } else {
+            input.push_str(&format!("{} id=bad{n}\n", bad[n % bad.len()]));
+        }
+    }
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()).unwrap());
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let answers: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(answers.len(), 3000);
+    for (i, a) in answers.iter().enumerate() {
+        let n = i + 1;
+        let good = n % 100 == 0;
+        let id = if good {
+            format!("good{n}")
+        } else {
+            format!("bad{n}")
+        };
+        let head = format!("{{\"line\":{n},\"id\":\"{id}\",\"ok\":{good}");
+        assert!(a.starts_with(&head), "answer {n}: {a}");
+    }
 }
