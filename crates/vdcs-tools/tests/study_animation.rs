@@ -141,11 +141,13 @@ fn study_animate_writes_that_animation_alone() {
     };
     let o = study(&["--animate", "full,abs,25"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let written: Vec<_> = std::fs::read_dir(&out)
+    let mut written: Vec<_> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(written, ["animations"]);
+    written.sort();
+    // the animation, and the manifest that lets a later study replace it
+    assert_eq!(written, ["animations", "study-manifest.txt"]);
     let svg = std::fs::read_to_string(out.join("animations/full_abs_25kmh.svg")).unwrap();
     parse(&svg);
     let o = study(&["--animate", "full,abs"]);

@@ -20,6 +20,16 @@
 //! `ok`; a failed one has `error` instead of values, and the engine goes on
 //! with the next line. Floats are written in the shortest form that
 //! round-trips, so the sweep's table holds the very bits computed here.
+//!
+//! Hostile input (issue #23): every input line gets exactly one answer,
+//! which starts with its `line` number (1 = the first after the `ready`
+//! line) and the request's `id=` if it has one; an empty, non-UTF-8 or
+//! over-long (`MAX_REQUEST`) line is answered with an error, a last line
+//! without a newline (a request cut off) is answered and never run, a key
+//! given twice is refused, error texts are cut at `MAX_ERROR` bytes. The
+//! settings are checked against the plant's description
+//! (`run::check_settings`) and a request runs under a wall-time limit
+//! (`wall_s=`, default `WALL_S`).
 
 use super::cases::{Case, Scenario};
 use super::error::RunError;
