@@ -930,9 +930,49 @@ def write_parquet(csv_path, rows, cols):
     except ImportError:
         return None
     data = {c: [r.get(c) for r in rows] for c in cols}
-    out = os.path.splitext(csv_path)[0] + ".parquet"
-    pq.write_table(pa.table(data), out)
+    out = parquet_path(csv_path)
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", dir=os.path.dirname(os.path.abspath(out)))
+    os.close(fd)
+    try:
+        pq.write_table(pa.table(data), tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
     return out
+
+
+def parquet_path(csv_path: str) -> str:
+    """The Parquet copy of a results table: beside it, `.parquet` for its extension."""
+    return os.path.splitext(csv_path)[0] + ".parquet"
+
+
+def check_parquet_path(csv_path: str) -> None:
+    """Refuse a Parquet file beside the table (that the sweep would replace) that is not a regular
+    file or not a results table of ours; nothing to check without pyarrow (none is written)."""
+    path = parquet_path(csv_path)
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        return
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    import stat
+    ours = False
+    if stat.S_ISREG(st.st_mode):
+        try:
+            names = set(pq.read_schema(path).names)
+            ours = KEY in names and set(RESULT_COLUMNS) <= names
+        except Exception:  # not Parquet at all
+            ours = False
+    if not ours:
+        raise TableError("%s exists and is not the Parquet copy of a results table of vdcs_sweep (the sweep "
+                         "writes one beside %s): move it away or choose another --out"
+                         % (path, os.path.basename(csv_path)))
 
 
 # ---- progress ----
@@ -1174,6 +1214,7 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
     check_table_path(out)  # before any work: not a file of the user's, not a device
+    check_parquet_path(out)
     fs.remove_stale_unpacked()  # what killed sweeps left in the temp dir
     check_settings(settings, fmus_dir)
     job = Job(fmus_dir, engine, controller, binary)

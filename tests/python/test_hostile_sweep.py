@@ -183,3 +183,14 @@ def test_a_terminated_sweep_leaves_no_unpacked_fmus(fmus_dir, engine_bin, tmp_pa
     assert "Traceback" not in err, err
     assert sorted(os.listdir(tmp)) == [], "left in the temp dir"
     assert len(vs.read_table(str(out))[1]) >= 1  # the rows done are kept
+
+
+def test_a_users_parquet_file_beside_the_table_is_refused_and_kept(fmus_dir, tmp_path):
+    pytest.importorskip("pyarrow")
+    mine = tmp_path / "s.parquet"
+    mine.write_bytes(b"PAR1 my own data")
+    rc, err = sweep(fmus_dir, tmp_path / "s.csv")
+    assert rc != 0 and "is not the Parquet copy of a results table" in err, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert mine.read_bytes() == b"PAR1 my own data"
+    assert not (tmp_path / "s.csv").exists()
