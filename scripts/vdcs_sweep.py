@@ -197,7 +197,11 @@ def check_settings(settings: dict, fmus_dir: str) -> None:
     within 1/100 to 10 times its stepSize, the end after the impact and by 20 times its stopTime;
     and a wall-time limit that is not a positive number of seconds."""
     from fmpy import read_model_description
-    de = read_model_description(os.path.join(fmus_dir, fs.PLANT_FMU), validate=False).defaultExperiment
+    plant = os.path.join(fmus_dir, fs.PLANT_FMU)
+    try:
+        de = read_model_description(plant, validate=False).defaultExperiment
+    except Exception as e:  # missing, not a zip, no description: one line, not a traceback
+        raise ValueError("%s: not a readable FMU (%s: %s)" % (plant, type(e).__name__, e)) from None
     step0 = float(de.stepSize) if de is not None and de.stepSize else 1e-3
     stop0 = float(de.stopTime) if de is not None and de.stopTime else 3.5
     lo, hi = (step0 * f for f in _LIMITS["step_range_factors"])
@@ -270,7 +274,11 @@ class Described:
     class _Unit:
         def __init__(self, path):
             from fmpy import read_model_description
-            self.vars = {v.name: v for v in read_model_description(path, validate=False).modelVariables}
+            try:
+                md = read_model_description(path, validate=False)
+            except Exception as e:  # missing, not a zip, no description: one line, not a traceback
+                raise ValueError("%s: not a readable FMU (%s: %s)" % (path, type(e).__name__, e)) from None
+            self.vars = {v.name: v for v in md.modelVariables}
 
     def __init__(self, fmus_dir):
         self.units = {fs.PLANT: self._Unit(os.path.join(fmus_dir, fs.PLANT_FMU)),

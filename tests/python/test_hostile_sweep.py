@@ -194,3 +194,15 @@ def test_a_users_parquet_file_beside_the_table_is_refused_and_kept(fmus_dir, tmp
     assert len(err.strip().splitlines()) == 1, err
     assert mine.read_bytes() == b"PAR1 my own data"
     assert not (tmp_path / "s.csv").exists()
+
+
+def test_a_broken_fmu_folder_is_one_line(tmp_path):
+    import shutil
+    fmus = tmp_path / "fmus"
+    fmus.mkdir()
+    for name in ("CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"):
+        (fmus / name).write_bytes(b"not a zip")
+    rc, err = sweep(str(fmus), tmp_path / "s.csv", "--engine", "fmpy")
+    assert rc != 0 and "not a readable FMU" in err, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    shutil.rmtree(fmus)
