@@ -184,10 +184,12 @@ def best_feasible(study) -> Optional["optuna.trial.FrozenTrial"]:
 
 
 def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
-               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True):
+               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True,
+               stop: Optional[Callable[[], bool]] = None):
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
-    vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary)."""
+    vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says
+    whether an interrupt was seen (checked before and after every sweep of trials)."""
     import optuna
     from optuna.trial import TrialState
     log = log or (lambda s: print(s, file=sys.stderr))
@@ -197,13 +199,18 @@ def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, ba
     bar = _bar(max(todo, 0), progress)
     baseline_pts = problem.baseline_points()
     quiet = lambda s: None  # noqa: E731 -- the trial bar is the progress; the sweep's lines would flood it
+    def check():
+        if stop is not None and stop():
+            raise KeyboardInterrupt
     while len(complete(study)) < trials:
+        check()
         n = min(batch, trials - len(complete(study)))
         asked = [study.ask(dists) for _ in range(n)]
         per_trial = [problem.points(t.params) for t in asked]
         points = [p for pts in per_trial for p in pts]
         unique = {vs.point_key(p, sweep.get("settings") or vs.run_settings()): p for p in points + baseline_pts}
         rows = vs.run_sweep(list(unique.values()), fmus_dir, out, progress=False, log=quiet, **sweep)
+        check()
         by_key = {r[vs.KEY]: r for r in rows}
         settings = sweep.get("settings") or vs.run_settings()
         baseline = {(p[vs.SCENARIO], p[vs.SPEED]): by_key[vs.point_key(p, settings)] for p in baseline_pts}
@@ -351,10 +358,85 @@ def main(argv: Optional[list] = None) -> int:
     ap.add_argument("--best-json", help="write the best feasible trial here")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
+    a.stop = _Interrupt().install()
+    try:  # what a run needs, said before any work
+        import optuna  # noqa: F401
+    except ImportError:
+        raise SystemExit("optimize: needs optuna (pip install optuna)") from None
+    if a.plot:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise SystemExit("optimize: --plot needs matplotlib (pip install matplotlib), or leave --plot "
+                             "out") from None
     try:
+        check_storage(a.storage)
         return _run(a)
     except ValueError as e:
         raise SystemExit("optimize: %s" % e)
+    except KeyboardInterrupt:  # as the sweep: no traceback, the trials done are kept
+        print("optimize: interrupted; the trials done are in %s: run the same command again to go on"
+              % a.storage, file=sys.stderr)
+        return 130
+
+
+# Tables every Optuna RDB storage has.
+OPTUNA_TABLES = {"studies", "trials", "version_info"}
+
+
+def check_storage(storage: str) -> None:
+    """Refuse, before any work, a SQLite --storage that is not an Optuna study store: not a
+    regular file, not a SQLite database (a corrupt file), or a database with tables of another
+    application (Optuna would add its own to it). An absent or empty file is a new store; other
+    RDB URLs are left to Optuna."""
+    if "://" in storage and not storage.startswith("sqlite:///"):
+        return
+    path = storage[len("sqlite:///"):] if storage.startswith("sqlite:///") else storage
+    if not os.path.exists(path):
+        return
+    import sqlite3
+    import stat
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError("--storage %s is not a regular file" % path)
+    if os.path.getsize(path) == 0:
+        return
+    with open(path, "rb") as f:
+        if f.read(16) != b"SQLite format 3\x00":
+            raise ValueError("--storage %s is not a SQLite database: choose another --storage" % path)
+    try:
+        con = sqlite3.connect("file:%s?mode=ro" % os.path.abspath(path), uri=True)
+        try:
+            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        finally:
+            con.close()
+    except sqlite3.DatabaseError as e:
+        raise ValueError("--storage %s is not a readable SQLite database (%s): choose another --storage"
+                         % (path, e)) from None
+    if tables and not OPTUNA_TABLES <= tables:
+        raise ValueError("--storage %s holds tables of another application (%s), not an Optuna study "
+                         "store: choose another --storage" % (path, ", ".join(sorted(tables)[:5])))
+
+
+class _Interrupt:
+    """SIGINT and SIGTERM: raised as KeyboardInterrupt at once, and remembered, so that run_trials
+    raises it again before the next trial -- sqlite3 turns one that arrives inside a query into an
+    OperationalError, which the storage layer may retry and swallow."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def __call__(self, signum, frame):
+        self.seen = True
+        raise KeyboardInterrupt
+
+    def install(self) -> "Callable[[], bool]":
+        import signal
+        try:
+            signal.signal(signal.SIGINT, self)
+            signal.signal(signal.SIGTERM, self)
+        except ValueError:  # not the main thread: no handler
+            pass
+        return lambda: self.seen
 
 
 def _assignments(texts, flag):
@@ -369,7 +451,8 @@ def _assignments(texts, flag):
 
 def _run(a):
     space = [parse_param(p) for p in a.param]
-    problem = Problem(vs._values(a.scenarios), vs._values(a.cases), vs._values(a.speeds), space, a.objective,
+    problem = Problem(vs._values(a.scenarios, "--scenarios"), vs._values(a.cases, "--cases"),
+                      vs._values(a.speeds, "--speeds"), space, a.objective,
                       a.constraint, a.aggregate, _assignments(a.set, "--set"))
     controller = vs.Controller(a.controller_fmu, a.replaces, a.mapping) if a.controller_fmu else None
     out = a.out or os.path.splitext(a.storage.split("///")[-1])[0] + ".csv"
@@ -399,7 +482,8 @@ def _run(a):
              "settings": vs.run_settings(a.step), "controller": controller}
     t0 = time.perf_counter()
     try:
-        best = run_trials(study, problem, a.fmus, out, a.trials, batch, sweep, progress=not a.no_progress)
+        best = run_trials(study, problem, a.fmus, out, a.trials, batch, sweep, progress=not a.no_progress,
+                          stop=getattr(a, "stop", None))
     finally:
         if client is not None:
             client.close()

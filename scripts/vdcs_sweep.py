@@ -164,14 +164,60 @@ def latin_hypercube(ranges, n, seed=0, base=None):
 
 
 def point_key(point, settings):
-    """Identity of a point's result: its parameters and the run settings (not the FMUs)."""
-    text = json.dumps({"point": normalise(point), "settings": settings}, sort_keys=True)
+    """Identity of a point's result: its parameters and the run settings (not the FMUs, not the
+    wall-time limit, which does not change what a finished point computes)."""
+    kept = {k: v for k, v in settings.items() if k != WALL}
+    text = json.dumps({"point": normalise(point), "settings": kept}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def run_settings(step=fs.STEP, t_end=None, t_max=fs.REST_T_MAX, zero_first=False):
+# The per-point wall-time limit's key in the settings (`--point-timeout`).
+WALL = "wall_s"
+# The Rust engine's bounds on the settings (crates/vdcs-tools/src/study/run.rs check_settings) and its
+# default wall-time limit per point, from the study's rules.
+_LIMITS = dict({"step_range_factors": [1e-2, 10.0], "end_factor": 20.0, "wall_s": 300.0},
+               **study_rules.rules().get("limits", {}))
+POINT_TIMEOUT = float(_LIMITS["wall_s"])
+# How much longer than the point's limit the sweep waits for the Rust engine's answer before it
+# stops the engine (stuck inside one FMU step, where the engine cannot check its limit).
+ENGINE_GRACE = 30.0
+
+
+def run_settings(step: float = fs.STEP, t_end: Optional[float] = None, t_max: float = fs.REST_T_MAX,
+                 zero_first: bool = False, wall_s: float = POINT_TIMEOUT) -> dict:
+    """The run settings of a sweep: communication step, fixed end (or None: the rest rule with
+    `t_max`), zero first inputs, and the wall-time limit of one point [s]."""
     return {"step": float(step), "t_end": None if t_end is None else float(t_end), "t_max": float(t_max),
-            "zero_first": bool(zero_first)}
+            "zero_first": bool(zero_first), WALL: float(wall_s)}
+
+
+def check_settings(settings: dict, fmus_dir: str) -> None:
+    """Refuse, before any work, settings no point can finish with -- the Rust engine's own check
+    (crates/vdcs-tools/src/study/run.rs check_settings), from the plant's modelDescription: the step
+    within 1/100 to 10 times its stepSize, the end after the impact and by 20 times its stopTime;
+    and a wall-time limit that is not a positive number of seconds."""
+    from fmpy import read_model_description
+    plant = os.path.join(fmus_dir, fs.PLANT_FMU)
+    try:
+        de = read_model_description(plant, validate=False).defaultExperiment
+    except Exception as e:  # missing, not a zip, no description: one line, not a traceback
+        raise ValueError("%s: not a readable FMU (%s: %s)" % (plant, type(e).__name__, e)) from None
+    step0 = float(de.stepSize) if de is not None and de.stepSize else 1e-3
+    stop0 = float(de.stopTime) if de is not None and de.stopTime else 3.5
+    lo, hi = (step0 * f for f in _LIMITS["step_range_factors"])
+    end_max = stop0 * _LIMITS["end_factor"]
+    h = settings["step"]
+    if not (math.isfinite(h) and lo <= h <= hi):
+        raise ValueError("--step %r: the communication step must be within %r ... %r s (1/100 to 10 times "
+                         "the plant's step size)" % (h, lo, hi))
+    t, name = ((settings["t_end"], "--t-end") if settings["t_end"] is not None
+               else (settings["t_max"], "--t-max"))
+    if not (math.isfinite(t) and fs.T_IMPACT + h < t <= end_max):
+        raise ValueError("%s %r: the run must end after the impact at %r s and by %r s"
+                         % (name, t, fs.T_IMPACT, end_max))
+    w = settings.get(WALL, POINT_TIMEOUT)
+    if not (math.isfinite(w) and w > 0):
+        raise ValueError("--point-timeout %r: a wall-time limit > 0 s" % w)
 
 
 # ---- from a point to the FMU parameters ----
@@ -214,7 +260,10 @@ def overrides(study, point):
             raise ValueError("%r: %s has no parameter %r" % (name, comp, var))
         if (comp, var) in RESERVED:
             raise ValueError("%r is set by the study for every run (scenario, case, speed_kmh choose it)" % name)
-        out[comp + "." + var] = float(value)
+        x = float(value)
+        if not math.isfinite(x):
+            raise ValueError("%s=%r: not a finite number" % (name, value))
+        out[comp + "." + var] = x
     return sorted(out.items())
 
 
@@ -225,7 +274,11 @@ class Described:
     class _Unit:
         def __init__(self, path):
             from fmpy import read_model_description
-            self.vars = {v.name: v for v in read_model_description(path, validate=False).modelVariables}
+            try:
+                md = read_model_description(path, validate=False)
+            except Exception as e:  # missing, not a zip, no description: one line, not a traceback
+                raise ValueError("%s: not a readable FMU (%s: %s)" % (path, type(e).__name__, e)) from None
+            self.vars = {v.name: v for v in md.modelVariables}
 
     def __init__(self, fmus_dir):
         self.units = {fs.PLANT: self._Unit(os.path.join(fmus_dir, fs.PLANT_FMU)),
@@ -250,10 +303,12 @@ class Variant:
     """The study with a point's parameters added to every run it builds (the initial-speed
     solve's pre-impact runs too: friction or ABS changes move v0)."""
 
-    def __init__(self, study, params):
+    def __init__(self, study, params, wall_s=None):
         self.study, self.params = study, params
         self.units, self.replacement = study.units, study.replacement
         self.built = []
+        # the point's wall-time limit, checked at every communication point of its runs
+        self.deadline = None if wall_s is None else (time.monotonic() + wall_s, wall_s)
 
     def components(self, case):
         return self.study.components(case)
@@ -279,11 +334,18 @@ class Variant:
 class _System(fs.System):
     def __init__(self, *args):
         self.comps, self.freed = [], False
+        self.deadline = getattr(args[0], "deadline", None)
         try:
             super().__init__(*args)
         except Exception:
             self.free()
             raise
+
+    def step(self, t, h):
+        if self.deadline is not None and time.monotonic() >= self.deadline[0]:
+            raise TimeoutError("wall-time limit of %r s reached (at t = %r s of a co-simulation); the point "
+                               "was stopped" % (self.deadline[1], t))
+        super().step(t, h)
 
     def free(self):
         if self.freed:
@@ -340,6 +402,20 @@ class Controller:
             raise ValueError("mapping %s: no such file" % mapping)
         self.fmu, self.replaces, self.mapping = os.path.abspath(fmu), replaces, mapping
 
+    def is_pythonfmu(self) -> bool:
+        """Whether the FMU was made with pythonfmu: its library expects the Python interpreter's
+        symbols in the process that loads it (fmpy's has them, the Rust engine's has not)."""
+        import zipfile
+        try:
+            with zipfile.ZipFile(self.fmu) as z:
+                names = z.namelist()
+                if "resources/slavemodule.txt" in names:
+                    return True
+                libs = [n for n in names if n.startswith("binaries/") and n.endswith(".so")]
+                return any(b"PyGILState_Ensure" in z.read(n) for n in libs)
+        except (OSError, zipfile.BadZipFile):
+            return False
+
     def study_args(self) -> tuple:
         """fmpy_study.Study's arguments after the FMU folder."""
         return self.fmu, self.replaces, self.mapping
@@ -355,7 +431,7 @@ class FmpyEngine:
         self.label = "fmpy"
 
     def solve(self, point, params, settings):
-        variant = Variant(self.study, params)
+        variant = Variant(self.study, params, settings.get(WALL))
         try:
             v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
                                       settings["zero_first"])
@@ -364,7 +440,7 @@ class FmpyEngine:
         return {"v0": v0, "d0": d0, "solver_evaluations": n}
 
     def run(self, point, params, settings, given):
-        variant = Variant(self.study, params)
+        variant = Variant(self.study, params, settings.get(WALL))
         try:
             return fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
                           t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
@@ -429,7 +505,16 @@ class RustEngine:
             raise EngineError("the Rust engine did not start: %s" % ready.get("error", ready))
         self.pid = ready["pid"]
 
-    def _read(self):
+    def _read(self, timeout=None):
+        if timeout is not None:
+            import select
+            ready, _, _ = select.select([self.proc.stdout], [], [], timeout)
+            if not ready:  # the engine is stuck inside a step: stop it, the next point starts another
+                self.proc.kill()
+                self.proc.wait()
+                self.proc = None
+                raise EngineError("no answer within %r s (the point's wall-time limit and %r s): the "
+                                  "engine was stopped" % (timeout, ENGINE_GRACE))
         line = self.proc.stdout.readline()
         if not line:
             status = self.proc.wait()
@@ -437,7 +522,7 @@ class RustEngine:
             raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
         return json.loads(line)
 
-    def request(self, line: str) -> dict:
+    def request(self, line: str, timeout: Optional[float] = None) -> dict:
         if self.proc is None:
             self._start()
         try:
@@ -445,7 +530,7 @@ class RustEngine:
             self.proc.stdin.flush()
         except OSError:
             pass  # it died; _read says how
-        answer = self._read()
+        answer = self._read(timeout)
         if not answer.get("ok"):
             raise EngineError(answer.get("error", "no answer"))
         return answer
@@ -454,10 +539,17 @@ class RustEngine:
     def _head(op, point, params, settings):
         words = [op, "scenario=" + point[SCENARIO], "case=" + point[CASE], _token("speed_kmh", point[SPEED]),
                  _token("step", settings["step"]), "zero_first=%d" % bool(settings["zero_first"])]
+        if settings.get(WALL) is not None:
+            words.append(_token(WALL, settings[WALL]))
         return words + [_token(n, v) for n, v in params]
 
+    @staticmethod
+    def _timeout(settings):
+        w = settings.get(WALL)
+        return None if w is None else w + ENGINE_GRACE
+
     def solve(self, point, params, settings):
-        a = self.request(" ".join(self._head("solve", point, params, settings)))
+        a = self.request(" ".join(self._head("solve", point, params, settings)), self._timeout(settings))
         return {"v0": a["v0"], "d0": a["d0"], "solver_evaluations": a["solver_evaluations"]}
 
     def run(self, point, params, settings, given):
@@ -468,7 +560,7 @@ class RustEngine:
             words.append(_token("t_max", settings["t_max"]))
         if given:
             words += [_token("v0", given["v0"]), _token("d0", given["d0"])]
-        a = self.request(" ".join(words))
+        a = self.request(" ".join(words), self._timeout(settings))
         return {c: a[c] for c in RESULT_COLUMNS}
 
     def cpu_seconds(self):
@@ -707,53 +799,134 @@ def read_table(path):
     return header, rows
 
 
+class TableError(ValueError):
+    """An --out the sweep must not write: not a results table of ours, not a regular file, or
+    held by another sweep."""
+
+
+def _lock(fd: int, path: str) -> None:
+    """An exclusive lock on the open table (released when the sweep closes it): a second sweep
+    into the same file is refused instead of rewriting the first one's rows."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: no lock
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        raise TableError("%s is being written by another sweep: wait for it to end or choose "
+                         "another --out" % path) from None
+
+
+def check_table_path(path: str) -> None:
+    """Refuse, before any work, an --out that exists and is not a regular file (a device, a
+    folder, a symbolic link) or not a results table of ours (its first line is not a header
+    starting with `key` and holding the metric columns). An empty file is taken as a new table."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    import stat
+    if not stat.S_ISREG(st.st_mode):
+        what = "a symbolic link" if stat.S_ISLNK(st.st_mode) else "not a regular file"
+        raise TableError("%s is %s: --out must be a results table (a CSV file) of vdcs_sweep"
+                         % (path, what))
+    if st.st_size == 0:
+        return
+    with open(path, "rb") as f:
+        first = f.read(64 * 1024)
+    line, nl, _ = first.partition(b"\n")
+    try:
+        header = next(csv.reader([line.decode("utf-8").rstrip("\r")]))
+    except (UnicodeDecodeError, StopIteration, csv.Error):
+        header = []
+    if not nl or not header or header[0] != KEY or not set(RESULT_COLUMNS) <= set(header):
+        raise TableError("%s exists and is not a results table of vdcs_sweep (its first line is "
+                         "not our header): choose another --out" % path)
+
+
 class Table:
     """The results file, appended one row at a time (flushed: a killed sweep loses at most
-    the row being written)."""
+    the row being written). Refuses a file that is not ours (`check_table_path`) and holds an
+    exclusive lock on it until `close`, so two sweeps cannot share one --out."""
 
     def __init__(self, path, cols):
         self.path, self.cols = path, cols
+        check_table_path(path)
+        d = os.path.dirname(os.path.abspath(path))
+        os.makedirs(d, exist_ok=True)
+        self.f = self._open_locked(path)
         header, self.rows = read_table(path)
         if header is not None and header != cols:
             if not set(header) <= set(cols) <= set(header) | LATER_COLUMNS:
-                raise ValueError("%s holds another sweep (columns %s); choose another --out"
+                self.f.close()
+                raise TableError("%s holds another sweep (columns %s); choose another --out"
                                  % (path, ",".join(header)))
             self.cols = header
-        d = os.path.dirname(os.path.abspath(path))
-        os.makedirs(d, exist_ok=True)
+        data = self.f.read()
         if header is None:
-            with open(path, "w", newline="") as f:
-                csv.writer(f).writerow(self.cols)
-        else:  # drop a torn last line before appending after it
-            with open(path, "rb+") as f:
-                data = f.read()
-                if data and not data.endswith(b"\n"):
-                    f.truncate(data.rfind(b"\n") + 1)
-        self.f = open(path, "a", newline="")
-        self.w = csv.writer(self.f)
+            self.f.seek(0)
+            self.f.truncate()
+            buf = io.StringIO()
+            csv.writer(buf).writerow(self.cols)
+            self.f.write(buf.getvalue().encode())
+        elif data and not data.endswith(b"\n"):  # drop a torn last line before appending after it
+            self.f.truncate(data.rfind(b"\n") + 1)
+        self.f.seek(0, os.SEEK_END)
+        self.f.flush()
+        self.text = io.TextIOWrapper(self.f, encoding="utf-8", newline="", write_through=True)
+        self.w = csv.writer(self.text)
+
+    @staticmethod
+    def _open_locked(path):
+        """The table opened for update and locked; the lock is on the file the path names now
+        (retried if another sweep replaced it meanwhile)."""
+        for _ in range(10):
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+            try:
+                _lock(fd, path)
+                if os.stat(path).st_ino == os.fstat(fd).st_ino:
+                    return os.fdopen(fd, "rb+", buffering=0)
+            except BaseException:
+                os.close(fd)
+                raise
+            os.close(fd)
+        raise TableError("%s keeps being replaced by another process: choose another --out" % path)
 
     def append(self, row):
         self.w.writerow([_cell(row.get(c)) for c in self.cols])
-        self.f.flush()
+        self.text.flush()
         self.rows.append({c: _typed(c, _cell(row.get(c))) for c in self.cols})
 
     def close(self):
-        self.f.close()
+        """Close the file and release the lock."""
+        try:
+            self.text.close()
+        except ValueError:  # already closed
+            pass
 
     def finish(self, keys):
         """Rewrite the file with one row per point (the last one written), in `keys` order;
-        rows of other keys (an earlier sweep into the same file) follow."""
+        rows of other keys (an earlier sweep into the same file) follow. Written to a temporary
+        file beside it and moved over it while the lock is held."""
         last = {}
         for r in self.rows:
             last[r[KEY]] = r
         order = [k for k in keys if k in last] + [k for k in last if k not in set(keys)]
-        tmp = self.path + ".tmp"
-        with open(tmp, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(self.cols)
-            for k in order:
-                w.writerow([_cell(last[k].get(c)) for c in self.cols])
-        os.replace(tmp, self.path)
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(self.path) + ".",
+                                   dir=os.path.dirname(os.path.abspath(self.path)))
+        try:
+            with os.fdopen(fd, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(self.cols)
+                for k in order:
+                    w.writerow([_cell(last[k].get(c)) for c in self.cols])
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, self.path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
         return [last[k] for k in order]
 
 
@@ -765,9 +938,49 @@ def write_parquet(csv_path, rows, cols):
     except ImportError:
         return None
     data = {c: [r.get(c) for r in rows] for c in cols}
-    out = os.path.splitext(csv_path)[0] + ".parquet"
-    pq.write_table(pa.table(data), out)
+    out = parquet_path(csv_path)
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", dir=os.path.dirname(os.path.abspath(out)))
+    os.close(fd)
+    try:
+        pq.write_table(pa.table(data), tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
     return out
+
+
+def parquet_path(csv_path: str) -> str:
+    """The Parquet copy of a results table: beside it, `.parquet` for its extension."""
+    return os.path.splitext(csv_path)[0] + ".parquet"
+
+
+def check_parquet_path(csv_path: str) -> None:
+    """Refuse a Parquet file beside the table (that the sweep would replace) that is not a regular
+    file or not a results table of ours; nothing to check without pyarrow (none is written)."""
+    path = parquet_path(csv_path)
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        return
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    import stat
+    ours = False
+    if stat.S_ISREG(st.st_mode):
+        try:
+            names = set(pq.read_schema(path).names)
+            ours = KEY in names and set(RESULT_COLUMNS) <= names
+        except Exception:  # not Parquet at all
+            ours = False
+    if not ours:
+        raise TableError("%s exists and is not the Parquet copy of a results table of vdcs_sweep (the sweep "
+                         "writes one beside %s): move it away or choose another --out"
+                         % (path, os.path.basename(csv_path)))
 
 
 # ---- progress ----
@@ -1008,7 +1221,17 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
     "fmpy"; controller: a Controller (a user's FMU in place of one of ours)."""
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
+    check_table_path(out)  # before any work: not a file of the user's, not a device
+    check_parquet_path(out)
+    fs.remove_stale_unpacked()  # what killed sweeps left in the temp dir
+    check_settings(settings, fmus_dir)
     job = Job(fmus_dir, engine, controller, binary)
+    if (engine == "rust" and scheduler is None and controller is not None and controller.is_pythonfmu()
+            and "libpython" not in os.environ.get("LD_PRELOAD", "")):
+        raise ValueError("%s is a pythonfmu FMU: the Rust engine loads it only with the interpreter's "
+                         "library preloaded, LD_PRELOAD=$(python3 -c 'import sysconfig, os; print(os.path.join("
+                         "sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))') "
+                         "(docs/sweeps.md), or use --engine fmpy" % controller.fmu)
     if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
         raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
                          "--engine fmpy)" % job.binary)
@@ -1043,8 +1266,10 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
         raise
     bar.close()
     wall = time.perf_counter() - t0
-    table.close()
-    final = table.finish(keys)
+    try:
+        final = table.finish(keys)  # under the lock: no other sweep appends meanwhile
+    finally:
+        table.close()
     pq = write_parquet(out, final, table.cols)
     failed = sum(1 for r in final if r.get(ERROR))
     if todo:
@@ -1055,35 +1280,75 @@ def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None
 
 
 # ---- command line ----
-def _values(text):
-    return [x.strip() for x in text.split(",") if x.strip()]
+def _values(text, flag="--speeds"):
+    """The comma-separated values of an axis; refuses an empty list and a value given twice."""
+    vals = [x.strip() for x in text.split(",") if x.strip()]
+    if not vals:
+        raise SystemExit("%s %r: no values (the sweep would have no points)" % (flag, text))
+    seen = set()
+    for v in vals:
+        if v in seen:
+            raise SystemExit("%s %s: %s given twice (the sweep would run the same point twice)"
+                             % (flag, text, v))
+        seen.add(v)
+    return vals
+
+
+def _numbers(vals, flag):
+    """Floats of an axis's values, finite and each once; one clear line otherwise."""
+    out = []
+    for v in vals:
+        try:
+            x = float(v)
+        except ValueError:
+            raise SystemExit("%s: %r is not a number" % (flag, v)) from None
+        if not math.isfinite(x):
+            raise SystemExit("%s: %r is not a finite number" % (flag, v))
+        if x in out:
+            raise SystemExit("%s: %r given twice (the same point twice)" % (flag, v))
+        out.append(x)
+    return out
 
 
 def _assignment(text, flag):
     name, sep, value = text.partition("=")
     if not sep or not name.strip():
-        raise argparse.ArgumentTypeError("%s wants NAME=VALUES, not %r" % (flag, text))
+        raise SystemExit("%s wants NAME=VALUES, not %r" % (flag, text))
     return name.strip(), value.strip()
 
 
 def points_from_args(a):
-    axes = {SCENARIO: _values(a.scenarios), CASE: _values(a.cases)}
+    """The points of the command line: the grid of --scenarios x --cases x --speeds x --grid
+    axes, crossed with a Latin hypercube of --lhs ranges; --set values on every point. Refuses
+    with one line an empty axis, a value given twice, a non-number, --samples < 1, and --set of
+    an axis (scenario, case, speed_kmh: use --scenarios, --cases, --speeds)."""
+    axes = {SCENARIO: _values(a.scenarios, "--scenarios"), CASE: _values(a.cases, "--cases")}
     base = {}
     for text in a.set or []:
         name, value = _assignment(text, "--set")
-        base[name] = value
+        if name in (SCENARIO, CASE, SPEED):
+            flag = {SCENARIO: "--scenarios", CASE: "--cases", SPEED: "--speeds"}[name]
+            raise SystemExit("--set %s: %s is an axis of the sweep; give it with %s" % (text, name, flag))
+        if name in base:
+            raise SystemExit("--set %s: %s given twice" % (text, name))
+        base[name] = _numbers([value], "--set " + name)[0]
     lhs = {}
     for text in a.lhs or []:
         name, value = _assignment(text, "--lhs")
         lo, sep, hi = value.partition(":")
         if not sep:
             raise SystemExit("--lhs %s: a range LOW:HIGH" % text)
-        lhs[name] = (float(lo), float(hi))
+        lo, hi = _numbers([lo, hi], "--lhs " + name)
+        lhs[name] = (lo, hi)
+    if lhs and a.samples < 1:
+        raise SystemExit("--samples %d: at least 1 (the sweep would have no points)" % a.samples)
     if SPEED not in lhs:
-        axes[SPEED] = [float(x) for x in _values(a.speeds)]
+        axes[SPEED] = _numbers(_values(a.speeds, "--speeds"), "--speeds")
     for text in a.grid or []:
         name, value = _assignment(text, "--grid")
-        axes[name] = [float(x) for x in _values(value)]
+        if name in axes:
+            raise SystemExit("--grid %s: %s given twice" % (text, name))
+        axes[name] = _numbers(_values(value, "--grid " + name), "--grid " + name)
     for name in list(base) + list(lhs):
         if name in axes:
             raise SystemExit("%s given twice (grid and --set/--lhs)" % name)
@@ -1099,8 +1364,22 @@ def points_from_args(a):
     return out
 
 
+def _terminate_as_interrupt() -> None:
+    """SIGTERM (a killed job) ends the sweep as a Ctrl-C does: rows kept, engines and unpacked
+    FMUs cleaned up, status 130."""
+    import signal
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+    try:
+        signal.signal(signal.SIGTERM, stop)
+    except ValueError:  # not the main thread
+        pass
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else list(argv)
+    _terminate_as_interrupt()
     if argv[:1] == ["optimize"]:
         import vdcs_optimize
         return vdcs_optimize.main(argv[1:])
@@ -1133,6 +1412,9 @@ def main(argv=None):
     ap.add_argument("--step", type=float, default=fs.STEP, help="communication step [s]")
     ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
     ap.add_argument("--t-max", type=float, default=fs.REST_T_MAX)
+    ap.add_argument("--point-timeout", type=float, default=POINT_TIMEOUT, metavar="S",
+                    help="wall-time limit of one point [s] (default %g); its row says when it expired"
+                         % POINT_TIMEOUT)
     ap.add_argument("--retry-failed", action="store_true", help="rerun points whose row has an error")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--dry-run", action="store_true", help="list the points and exit")
@@ -1142,7 +1424,7 @@ def main(argv=None):
         for p in points:
             print(json.dumps(p))
         return 0
-    settings = run_settings(a.step, a.t_end, a.t_max)
+    settings = run_settings(a.step, a.t_end, a.t_max, wall_s=a.point_timeout)
     if a.mapping and not a.controller_fmu:
         raise SystemExit("--mapping goes with --controller-fmu")
     try:
@@ -1164,6 +1446,8 @@ def main(argv=None):
                          controller=controller, binary=a.engine_bin)
     except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
         return 130
+    except ValueError as e:  # a refused --out, point or setting: one line, no traceback
+        raise SystemExit("vdcs_sweep: %s" % e)
     finally:
         if client is not None:
             client.close()

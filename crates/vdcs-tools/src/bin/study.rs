@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 use vdcs_tools::master::{FirstInputs, Fmu, Mapping};
+use vdcs_tools::study::outdir::{self, OutDir};
 use vdcs_tools::study::{
     self, Case, End, FmuSet, Replacement, RestRule, Role, Scenario, Settings, StudyConfig,
 };
@@ -37,8 +38,21 @@ const USAGE: &str = "usage: study [options]
   --describe-json         print the study's rules (step, impact and rest rules, solver settings,
                           names, cases, columns) as JSON and exit (src/study/describe.rs)";
 
-fn parse_list<T>(s: &str, f: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, String> {
-    s.split(',').map(|x| f(x.trim())).collect()
+/// A comma-separated list; a value given twice is refused (it would run
+/// and write the same run twice).
+fn parse_list<T: PartialEq>(
+    s: &str,
+    f: impl Fn(&str) -> Result<T, String>,
+) -> Result<Vec<T>, String> {
+    let mut v: Vec<T> = Vec::new();
+    for x in s.split(',') {
+        let item = f(x.trim())?;
+        if v.contains(&item) {
+            return Err(format!("{s:?}: {:?} given twice", x.trim()));
+        }
+        v.push(item);
+    }
+    Ok(v)
 }
 
 /// `scenario,case,speed` of `--animate`.
@@ -63,13 +77,20 @@ fn parse_job(s: &str) -> Result<study::Job, String> {
     })
 }
 
-/// `--animate`: the selected runs and their animations only.
-fn animate_only(fmus: &FmuSet, cfg: &StudyConfig, jobs: &[study::Job]) -> Result<(), String> {
+/// `--animate`: the selected runs and their animations only, added to
+/// the output folder (staged, then moved in; the other files stay).
+fn animate_only(
+    fmus: &FmuSet,
+    cfg: &StudyConfig,
+    dir: OutDir,
+    jobs: &[study::Job],
+) -> Result<(), String> {
     let mut runs = Vec::new();
     for r in study::run_jobs(fmus, jobs, &cfg.settings, cfg.threads, &|l| println!("{l}")) {
         runs.push(r.map_err(|e| e.to_string())?);
     }
-    for f in study::animation::write_animations(&cfg.out.join("animations"), fmus, &runs)? {
+    let files = study::animation::write_animations(&dir.stage().join("animations"), fmus, &runs)?;
+    for f in dir.commit(&files, false).map_err(|e| e.to_string())? {
         println!("wrote {}", f.display());
     }
     Ok(())
@@ -91,8 +112,49 @@ fn parse_override(s: &str) -> Result<(String, f64), String> {
     Ok((name.to_string(), value))
 }
 
+/// Folders to remove when a signal ends the process: the staging folder
+/// of the study being written (the unpacked FMUs are found by their pid
+/// prefix). Owned by main and the signal thread, no global.
+type Leftovers = std::sync::Arc<std::sync::Mutex<Vec<PathBuf>>>;
+
+/// SIGINT, SIGTERM and SIGHUP are blocked in every thread and taken by one
+/// thread with sigwait: it removes this process's unpacked FMUs and the
+/// staging folder, then ends the process with 128 + the signal (130 for a
+/// Ctrl-C). Called before any other thread starts, so all inherit the mask.
+fn clean_up_on_signals(leftovers: Leftovers) {
+    // SAFETY: plain libc signal-set calls on a local set; no handler runs
+    // Rust code in signal context (the thread below waits synchronously).
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for s in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+            libc::sigaddset(&mut set, s);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        std::thread::spawn(move || loop {
+            let mut sig: libc::c_int = 0;
+            if libc::sigwait(&set, &mut sig) != 0 {
+                continue;
+            }
+            vdcs_tools::master::fmu::remove_unpacked();
+            if let Ok(dirs) = leftovers.lock() {
+                for d in dirs.iter() {
+                    let _ = std::fs::remove_dir_all(d);
+                }
+            }
+            eprintln!("study: stopped by signal {sig}; the earlier results are left as they were");
+            libc::_exit(128 + sig);
+        });
+    }
+}
+
 fn main() -> ExitCode {
-    match real_main() {
+    let leftovers = Leftovers::default();
+    clean_up_on_signals(leftovers.clone());
+    vdcs_tools::master::fmu::remove_stale_unpacked();
+    match real_main(&leftovers) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("study: {e}");
@@ -175,7 +237,10 @@ impl Command {
                 "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
                 "--speeds" => {
                     cfg.speeds_kmh = parse_list(&val()?, |s| {
-                        s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"))
+                        s.parse::<f64>()
+                            .ok()
+                            .filter(|v| v.is_finite() && *v > 0.0)
+                            .ok_or_else(|| format!("--speeds: {s:?} is not a speed > 0 in km/h"))
                     })?
                 }
                 "--step" => cfg.settings.step = num(val()?)?,
@@ -218,6 +283,9 @@ impl Options {
         if self.mapping.is_some() && self.controller.is_none() {
             return Err("--mapping goes with --controller-fmu".into());
         }
+        if !self.batch {
+            outdir::check_out_arg(&self.cfg.out).map_err(|e| e.to_string())?;
+        }
         Ok(())
     }
 }
@@ -240,19 +308,20 @@ fn load_fmus(o: &mut Options) -> Result<FmuSet, String> {
         let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
         let mapping = read_mapping(o.mapping.take())?;
         let role = o.role;
-        // stdout is the answers' channel in batch mode
         let using = format!(
             "using {} ({}) in place of our {}",
             path.display(),
             fmu.info.model_name,
             role.component()
         );
+        fmus.replacement = Some(Replacement { role, fmu, mapping });
+        fmus.check_replacement()?;
+        // stdout is the answers' channel in batch mode
         if o.batch {
             eprintln!("{using}");
         } else {
             println!("{using}");
         }
-        fmus.replacement = Some(Replacement { role, fmu, mapping });
     }
     Ok(fmus)
 }
@@ -268,7 +337,7 @@ fn serve_batch(fmus: &mut FmuSet, overrides: &[(String, f64)]) -> Result<(), Str
 }
 
 /// The whole study: every run, then the files and a summary on stdout.
-fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), String> {
+fn run_all(fmus: &FmuSet, cfg: &StudyConfig, dir: OutDir, start: Instant) -> Result<(), String> {
     let n = cfg.jobs().len();
     println!(
         "study: {n} runs, communication step {} ms, {} threads, output in {}",
@@ -276,20 +345,32 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), Strin
         cfg.threads,
         cfg.out.display()
     );
-    let out = study::run_study(fmus, cfg, &|line| println!("{line}")).map_err(|e| e.to_string())?;
-    for f in out
-        .files
-        .iter()
-        .filter(|f| !f.starts_with(cfg.out.join("histories")))
-    {
-        println!("wrote {}", f.display());
+    let out = study::run_study_in(fmus, cfg, dir, &|line| println!("{line}"))
+        .map_err(|e| e.to_string())?;
+    for line in study::summary::wrote_lines(&out.written_to, &out.files) {
+        println!("{line}");
+    }
+    if let Some(earlier) = &out.kept_earlier {
+        println!(
+            "runs failed: the earlier study in {} is left as it was; this one is in {}",
+            earlier.display(),
+            out.written_to.display()
+        );
     }
     println!(
-        "wrote {} time histories under {}",
-        n,
-        cfg.out.join("histories").display()
+        "total time {:.1} s wall, {:.1} s CPU",
+        start.elapsed().as_secs_f64(),
+        study::summary::cpu_seconds()
     );
-    println!("total time {:.1} s", start.elapsed().as_secs_f64());
+    let rows: Vec<study::table::Row> = out.runs.iter().map(study::table::Row::from_run).collect();
+    let t_max = match cfg.settings.end {
+        End::Rest(r) => Some(r.t_max),
+        End::At(_) => None,
+    };
+    for line in study::summary::lines(&rows, &out.runs, out.failures.len(), t_max, &out.written_to)
+    {
+        println!("{line}");
+    }
     if !out.failures.is_empty() {
         return Err(format!(
             "{} of {n} runs failed (listed in report.md)",
@@ -299,7 +380,7 @@ fn run_all(fmus: &FmuSet, cfg: &StudyConfig, start: Instant) -> Result<(), Strin
     Ok(())
 }
 
-fn real_main() -> Result<(), String> {
+fn real_main(leftovers: &Leftovers) -> Result<(), String> {
     let start = Instant::now();
     let mut o = match Command::parse(std::env::args().skip(1))? {
         Command::Help => {
@@ -313,17 +394,26 @@ fn real_main() -> Result<(), String> {
         Command::Run(o) => o,
     };
     let mut fmus = load_fmus(&mut o)?;
+    study::run::check_settings(
+        &o.cfg.settings,
+        &fmus.plant.info,
+        ["--step", "--t-end", "--t-max"],
+    )?;
     if o.batch {
         return serve_batch(&mut fmus, &o.overrides);
     }
     fmus.set_overrides(o.overrides)
         .map_err(|e| format!("--set {e}"))?;
     let cfg = &o.cfg;
-    std::fs::create_dir_all(&cfg.out).map_err(|e| format!("{}: {e}", cfg.out.display()))?;
-    if !o.animate.is_empty() {
-        return animate_only(&fmus, cfg, &o.animate);
+    // every option and value is checked: only now the output folder
+    let dir = OutDir::prepare(&cfg.out).map_err(|e| e.to_string())?;
+    if let Ok(mut l) = leftovers.lock() {
+        l.push(dir.stage().to_path_buf());
     }
-    run_all(&fmus, cfg, start)
+    if !o.animate.is_empty() {
+        return animate_only(&fmus, cfg, dir, &o.animate);
+    }
+    run_all(&fmus, cfg, dir, start)
 }
 
 #[cfg(test)]
@@ -409,5 +499,10 @@ mod tests {
         assert!(err(&["--frobnicate"]).starts_with("unknown option \"--frobnicate\"\n"));
         assert!(err(&["--animate", "full,abs"]).contains("expected SCENARIO,CASE,SPEED"));
         assert!(err(&["--set", "v0=3"]).contains("component.variable"));
+        assert!(err(&["--out", ""]).starts_with("--out is empty"));
+        assert!(err(&["--speeds", "70,70"]).contains("\"70\" given twice"));
+        assert!(err(&["--cases", "abs,abs"]).contains("given twice"));
+        assert!(err(&["--speeds", ""]).contains("not a speed"));
+        assert!(err(&["--speeds", "nan"]).contains("not a speed"));
     }
 }

@@ -72,6 +72,9 @@ pub struct Settings {
     pub step: f64,
     pub end: End,
     pub first_inputs: FirstInputs,
+    /// A wall-time limit on everything run with these settings (the batch
+    /// engine's per-point limit); None: no limit.
+    pub deadline: Option<Deadline>,
 }
 
 impl Default for Settings {
@@ -80,8 +83,108 @@ impl Default for Settings {
             step: 1e-3,
             end: End::Rest(RestRule::default()),
             first_inputs: FirstInputs::Outputs,
+            deadline: None,
         }
     }
+}
+
+/// A wall-time limit: checked at every communication point of every
+/// co-simulation of a run (the initial-speed solve included).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deadline {
+    pub at: std::time::Instant,
+    /// The limit it was set from [s], for the message.
+    pub limit_s: f64,
+}
+
+impl Deadline {
+    /// `limit_s` seconds from now.
+    pub fn after(limit_s: f64) -> Deadline {
+        let now = std::time::Instant::now();
+        let at = std::time::Duration::try_from_secs_f64(limit_s)
+            .ok()
+            .and_then(|d| now.checked_add(d))
+            .unwrap_or(now);
+        Deadline { at, limit_s }
+    }
+
+    fn check(deadline: Option<Deadline>, t: f64) -> Result<(), Error> {
+        match deadline {
+            Some(d) if std::time::Instant::now() >= d.at => Err(Error::new(format!(
+                "wall-time limit of {} s reached (at t = {t} s of a co-simulation); \
+                 the point was stopped",
+                num_text(d.limit_s)
+            ))),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The smallest and largest communication step, as multiples of the
+/// plant's DefaultExperiment stepSize (1 ms): a step far below what the
+/// plant resolves only multiplies the steps (1e-12 s would be 5e12 of them),
+/// one far above it skips the crash (it lasts 60-80 ms) and the
+/// controllers' 1 ms samples.
+pub const STEP_RANGE_FACTORS: (f64, f64) = (1e-2, 10.0);
+/// The latest end of a run (`--t-end`, `--t-max`), as a multiple of the
+/// plant's DefaultExperiment stopTime (3.5 s).
+pub const END_FACTOR: f64 = 20.0;
+
+/// A number as a user reads it: `1e-12` rather than `0.000000000001`.
+pub fn num_text(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && (x.abs() < 1e-4 || x.abs() >= 1e7) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// The bounds `check_settings` applies with `plant`'s description:
+/// (step min, step max, latest end) [s].
+pub fn settings_bounds(plant: &crate::master::ModelInfo) -> (f64, f64, f64) {
+    let step = plant.default_step.filter(|h| *h > 0.0).unwrap_or(1e-3);
+    let stop = plant.default_stop.filter(|t| *t > 0.0).unwrap_or(3.5);
+    (
+        step * STEP_RANGE_FACTORS.0,
+        step * STEP_RANGE_FACTORS.1,
+        stop * END_FACTOR,
+    )
+}
+
+/// Refuse settings no run can finish with: a step outside `settings_bounds`
+/// or not finite, an end time that is not finite, comes before the impact
+/// at T_IMPACT, or lies beyond the latest end. `names` are the step's and
+/// the two end times' names as the caller's user spells them
+/// (`--step`, `--t-end`, `--t-max` or `step`, `t_end`, `t_max`).
+pub fn check_settings(
+    settings: &Settings,
+    plant: &crate::master::ModelInfo,
+    names: [&str; 3],
+) -> Result<(), String> {
+    let (lo, hi, end_max) = settings_bounds(plant);
+    let h = settings.step;
+    if !(h.is_finite() && (lo..=hi).contains(&h)) {
+        return Err(format!(
+            "{} {}: the communication step must be within {} ... {} s \
+             (1/100 to 10 times the plant's step size of its modelDescription)",
+            names[0],
+            num_text(h),
+            num_text(lo),
+            num_text(hi)
+        ));
+    }
+    let (t, name) = match settings.end {
+        End::At(t) => (t, names[1]),
+        End::Rest(r) => (r.t_max, names[2]),
+    };
+    if !(t.is_finite() && t > T_IMPACT + h && t <= end_max) {
+        return Err(format!(
+            "{name} {}: the run must end after the impact at {T_IMPACT} s and by {end_max} s \
+             ({END_FACTOR} times the plant's stop time of its modelDescription)",
+            num_text(t)
+        ));
+    }
+    Ok(())
 }
 
 /// Which of our controllers a user's FMU replaces.
@@ -131,9 +234,11 @@ impl FmuSet {
     }
 
     /// Set `overrides` after checking that each names a parameter or
-    /// variable of one of our three FMUs (component.variable).
+    /// variable of one of our three FMUs (component.variable) and that its
+    /// value is one the variable can take (type, min/max: `check_value`),
+    /// so that a study bound to fail stops before it starts.
     pub fn set_overrides(&mut self, overrides: Vec<(String, f64)>) -> Result<(), OverrideError> {
-        for (name, _) in &overrides {
+        for (name, value) in &overrides {
             let (component, variable) = name.split_once('.').unwrap_or((name, ""));
             let fmu = match component {
                 sig::PLANT => &self.plant,
@@ -141,13 +246,13 @@ impl FmuSet {
                 sig::SUSPENSION => &self.suspension,
                 _ => return Err(OverrideError::UnknownComponent { name: name.clone() }),
             };
-            if fmu.info.variable(variable).is_none() {
+            let Some(var) = fmu.info.variable(variable) else {
                 return Err(OverrideError::UnknownVariable {
                     name: name.clone(),
                     model: fmu.info.model_name.clone(),
                     variable: variable.to_string(),
                 });
-            }
+            };
             if let Some(option) = set_by_the_study(component, variable) {
                 return Err(OverrideError::SetByTheStudy {
                     name: name.clone(),
@@ -155,8 +260,150 @@ impl FmuSet {
                     option,
                 });
             }
+            let settable = matches!(var.causality.as_str(), "parameter" | "input");
+            let checked = if settable {
+                var.check_value(*value)
+            } else {
+                Err(format!(
+                    "{variable} is {} {}, not a parameter or an input",
+                    if var.causality == "output" { "an" } else { "a" },
+                    var.causality
+                ))
+            };
+            if let Err(reason) = checked {
+                return Err(OverrideError::BadValue {
+                    name: name.clone(),
+                    value: *value,
+                    model: fmu.info.model_name.clone(),
+                    reason,
+                });
+            }
         }
         self.overrides = overrides;
+        Ok(())
+    }
+
+    /// The FMU a mapping's component names: the user's for the role it
+    /// replaces, else ours.
+    fn mapped_fmu(&self, component: &str) -> Option<&Arc<Fmu>> {
+        let user = self
+            .replacement
+            .as_ref()
+            .filter(|r| r.role.component() == component);
+        match (component, user) {
+            (_, Some(r)) => Some(&r.fmu),
+            (sig::PLANT, None) => Some(&self.plant),
+            (sig::ABS, None) => Some(&self.abs),
+            (sig::SUSPENSION, None) => Some(&self.suspension),
+            _ => None,
+        }
+    }
+
+    /// Refuse, before any run, a user's controller and mapping that cannot
+    /// do what they say: a connection naming an unknown component or
+    /// variable, or not from an output to an input; a `set` line on a
+    /// parameter the study sets itself or with a value the variable cannot
+    /// take; and a controller that drives none of the plant inputs the
+    /// controller it replaces drives (it would run the case uncontrolled
+    /// under our controller's name).
+    pub fn check_replacement(&self) -> Result<(), String> {
+        let Some(r) = &self.replacement else {
+            return Ok(());
+        };
+        let role = r.role.component();
+        let var = |port: &crate::master::Port| -> Result<(&Arc<Fmu>, &ScalarVariable), String> {
+            let fmu = self.mapped_fmu(&port.component).ok_or_else(|| {
+                format!(
+                    "mapping: {port}: unknown component {:?} (components: {}, {}, {})",
+                    port.component,
+                    sig::PLANT,
+                    sig::ABS,
+                    sig::SUSPENSION
+                )
+            })?;
+            let v = fmu.info.variable(&port.variable).ok_or_else(|| {
+                format!(
+                    "mapping: {port}: {} has no variable {:?}",
+                    fmu.info.model_name, port.variable
+                )
+            })?;
+            Ok((fmu, v))
+        };
+        for (from, to) in &r.mapping.connections {
+            let (_, f) = var(from)?;
+            let (_, t) = var(to)?;
+            if f.causality != "output" || t.causality != "input" {
+                return Err(format!(
+                    "mapping: {from} -> {to}: connects an output to an input \
+                     ({from} is {}, {to} is {})",
+                    f.causality, t.causality
+                ));
+            }
+        }
+        for (port, value) in &r.mapping.parameters {
+            let (fmu, v) = var(port)?;
+            if let Some(option) = set_by_the_study(&port.component, &port.variable) {
+                return Err(format!(
+                    "mapping: set {port}: the study sets {} itself on every run ({option})",
+                    port.variable
+                ));
+            }
+            if !matches!(v.causality.as_str(), "parameter" | "input") {
+                return Err(format!(
+                    "mapping: set {port}: {} is {}, not a parameter",
+                    port.variable, v.causality
+                ));
+            }
+            v.check_value(*value).map_err(|e| {
+                format!(
+                    "mapping: set {port} = {value}: {e} ({})",
+                    fmu.info.model_name
+                )
+            })?;
+        }
+        // the plant inputs our controller of this role drives (by equal names)
+        let ours = match r.role {
+            Role::Abs => &self.abs,
+            Role::Suspension => &self.suspension,
+        };
+        let plant_input = |name: &str| {
+            self.plant
+                .info
+                .variable(name)
+                .is_some_and(|v| v.causality == "input")
+        };
+        let replaced: Vec<&str> = ours
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .map(|v| v.name.as_str())
+            .collect();
+        let mapped: Vec<&str> = r
+            .mapping
+            .connections
+            .iter()
+            .filter(|(f, t)| f.component == role && t.component == sig::PLANT)
+            .map(|(_, t)| t.variable.as_str())
+            .collect();
+        let by_name = r
+            .fmu
+            .info
+            .variables
+            .iter()
+            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .map(|v| v.name.as_str());
+        let drives: Vec<&str> = mapped.iter().copied().chain(by_name).collect();
+        if !replaced.iter().any(|n| drives.contains(n)) {
+            return Err(format!(
+                "{} ({}) drives none of the plant inputs our {role} drives ({}): \
+                 connect its outputs to them in the mapping (`{role}.out -> plant.{}`)",
+                r.fmu.source.display(),
+                r.fmu.info.model_name,
+                replaced.join(", "),
+                replaced.first().copied().unwrap_or("input")
+            ));
+        }
         Ok(())
     }
 
@@ -331,6 +578,7 @@ pub fn pre_impact(spec: &RunSpec, v0: f64) -> Result<PreImpact, Error> {
     let h = spec.settings.step;
     let n = steps_to(T_IMPACT, h);
     for k in 0..n {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
     }
     let plant = sys.slave(sig::PLANT)?;
@@ -349,6 +597,7 @@ pub fn first_contact(spec: &RunSpec, v0: f64, d0: f64) -> Result<f64, RunError> 
     let limit = steps_to(2.0 * T_IMPACT, h);
     let var = spec.fmus.plant.variable(sig::IMPACT_TIME)?.clone();
     for k in 0..limit {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
         let t = sys.slave(sig::PLANT)?.get_as_f64(&var)?;
         if t >= 0.0 {
@@ -669,6 +918,7 @@ pub fn crash_run(spec: &RunSpec, solution: Solution) -> Result<RunResult, RunErr
     let mut k = 0u64;
     let mut came_to_rest = false;
     while k < n_max {
+        Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
         k += 1;
         recorder.record(&sys, k as f64 * h)?;
