@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{bd41ab2a-da50-3f4e-185f-784867b8a9ec}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{30971e02-05f3-d67b-a0ce-d41ba354f33d}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -487,6 +487,9 @@
     <ScalarVariable name="formulation" valueReference="4" description="Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
+    <ScalarVariable name="max_internal_steps" valueReference="5" description="Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2000000" min="1" max="2000000000"/>
+    </ScalarVariable>
     <ScalarVariable name="contact" valueReference="0" description="A rail carries force" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -557,7 +560,7 @@
       <Unknown index="130"/>
       <Unknown index="135"/>
       <Unknown index="136"/>
-      <Unknown index="142"/>
+      <Unknown index="143"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69"/>
@@ -624,7 +627,7 @@
       <Unknown index="130"/>
       <Unknown index="135"/>
       <Unknown index="136"/>
-      <Unknown index="142"/>
+      <Unknown index="143"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -465,6 +465,12 @@ fn formulation_rows() -> Vec<Row> {
             "Energy audit: initial kinetic and potential energy plus the active suspension's work, minus the kinetic, potential and dissipated energy now (near 0 for the rigid body; the paper's equations do not conserve it)",
             |s| s.o.energy_residual,
         ),
+        Row::integer_param(
+            "max_internal_steps",
+            "Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)",
+            |p| &mut p.max_internal_steps,
+        )
+        .range(1.0, 2.0e9),
         Row::output(
             "max_energy_residual",
             "1",
@@ -509,6 +515,29 @@ fn build() -> ModelDescription {
     }
 }
 
+/// Internal steps per simulated second above which initialization warns:
+/// 20 times what the default car's stiffest mode needs (about 900).
+const STIFF_STEPS_PER_SECOND: f64 = 2e4;
+
+/// Warn when the parameters make the plant so stiff that the explicit
+/// integrator needs more than `STIFF_STEPS_PER_SECOND` steps per simulated
+/// second (legal values such as m = 1e5 kg with Iyy = 1e-3 kg m^2 take
+/// minutes for seconds), naming the mode and the step budget.
+fn stiffness_warning(p: &VehicleParams, log: &mut dyn Log) {
+    let (rate, what) = p.stiffest_rate();
+    let per_second = rate / 3.0;
+    if per_second > STIFF_STEPS_PER_SECOND {
+        log.log(
+            LogLevel::Warning,
+            "logWarnings",
+            &format!(
+                "stiff parameters: {what} has a rate of {rate:.3e} 1/s, so the integrator needs about                  {per_second:.1e} internal steps per simulated second (a run will be slow);                  max_internal_steps = {} per communication step",
+                p.max_internal_steps
+            ),
+        );
+    }
+}
+
 /// Parameters of an FMU instance as physics parameters.
 pub fn params_from_values(values: &Values) -> Result<VehicleParams, String> {
     table().params(values, VehicleParams::default())
@@ -548,6 +577,7 @@ impl Model for CrashPlant {
                 plant.params().d0
             ),
         );
+        stiffness_warning(plant.params(), log);
         Ok(CrashPlant {
             plant,
             negative_brake_warnings: 0,
@@ -793,6 +823,52 @@ mod tests {
                 .filter(|(l, s)| *l == LogLevel::Warning && s.contains("calibrated"))
                 .collect();
             assert_eq!(w.len(), warned, "{kmh} km/h: {w:?}");
+        }
+    }
+
+    /// Legal but absurd inertias warn at initialization, naming the mode
+    /// and the step budget; the default car does not.
+    #[test]
+    fn stiff_parameters_are_warned_at_initialization() {
+        let md = CrashPlant::description();
+        for (stiff, warned) in [(false, 0), (true, 1)] {
+            let mut values = Values::from_start(md);
+            if stiff {
+                let vr = |name: &str| md.variable(name).unwrap().value_reference;
+                values.set_real(vr("m"), 1e5);
+                values.set_real(vr("Iyy"), 1e-3);
+            }
+            let mut log = Keep::default();
+            CrashPlant::initialize(&values, 0.0, &mut log).unwrap();
+            let w: Vec<_> = log
+                .0
+                .iter()
+                .filter(|(l, s)| *l == LogLevel::Warning && s.contains("max_internal_steps"))
+                .collect();
+            assert_eq!(w.len(), warned, "stiff {stiff}: {w:?}");
+        }
+    }
+
+    /// A step budget too small for one communication step is a Discard
+    /// at the time reached, naming the budget.
+    #[test]
+    fn the_step_budget_is_a_parameter() {
+        let md = CrashPlant::description();
+        let mut values = Values::from_start(md);
+        values.set_integer(
+            md.variable("max_internal_steps").unwrap().value_reference,
+            3,
+        );
+        let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
+        match m.do_step(&values, 0.0, 0.1, &mut NoLog) {
+            StepOutcome::Discard {
+                reached_time,
+                reason,
+            } => {
+                assert!(reached_time > 0.0 && reached_time < 0.1);
+                assert!(reason.contains("more than 3 internal steps"), "{reason}");
+            }
+            other => panic!("{other:?}"),
         }
     }
 

@@ -159,6 +159,9 @@ pub struct VehicleParams {
     pub d0: f64,
     /// Relative tolerance of the adaptive integrator.
     pub rtol: f64,
+    /// Most internal steps the integrator may take in one communication
+    /// step before the step is given up (fmi2Discard with the reason).
+    pub max_internal_steps: i32,
 }
 
 impl Default for VehicleParams {
@@ -232,6 +235,7 @@ impl Default for VehicleParams {
             v0: 70.0 / 3.6,
             d0: 1.5 * 70.0 / 3.6,
             rtol: 1.0e-6,
+            max_internal_steps: 2_000_000,
         }
     }
 }
@@ -283,6 +287,48 @@ impl VehicleParams {
         } else {
             None
         }
+    }
+
+    /// The fastest rate of the linearised plant [1/s] and what it is: the
+    /// explicit integrator needs about rate / 3 steps per simulated second
+    /// to stay stable, whatever its tolerance. From the stiffest spring on
+    /// the lightest inertia: heave, pitch and roll on the suspension, the
+    /// rails' first stages on the body, and a wheel's slip on its spin.
+    pub fn stiffest_rate(&self) -> (f64, &'static str) {
+        let l = self.l();
+        let (ku, kl) = (self.rail_upper.k[0], self.rail_lower.k[0]);
+        let fz_front = self.m * G * self.lr / (2.0 * l);
+        let slope = 2.0 * self.mu_o / self.lambda_o;
+        let rates = [
+            (
+                (2.0 * (self.ks_f + self.ks_r) / self.m).sqrt(),
+                "heave on the suspension",
+            ),
+            (
+                (2.0 * (self.ks_f * self.lf.powi(2) + self.ks_r * self.lr.powi(2)) / self.iyy)
+                    .sqrt(),
+                "pitch on the suspension (Iyy)",
+            ),
+            (
+                (2.0 * (self.ks_f + self.ks_r) * self.bi.max(self.bo).powi(2) / self.ixx).sqrt(),
+                "roll on the suspension (Ixx)",
+            ),
+            (
+                (2.0 * (ku + kl) / self.m).sqrt(),
+                "the rails' first stage on the mass",
+            ),
+            (
+                (2.0 * (ku * self.e1.powi(2) + kl * self.e2.powi(2)) / self.iyy).sqrt(),
+                "the rails' first stage on the pitch (Iyy)",
+            ),
+            (
+                self.rw.powi(2) * slope * fz_front / (self.iw * self.slip_v_eps),
+                "a front wheel's slip on its spin (Iw, slip_v_eps)",
+            ),
+        ];
+        rates
+            .into_iter()
+            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a })
     }
 
     /// Check every parameter; the reason names the first bad one.
@@ -379,6 +425,12 @@ impl VehicleParams {
         }
         if self.rtol > 1e-2 {
             return Err(format!("rtol = {} is too loose (max 1e-2)", self.rtol));
+        }
+        if self.max_internal_steps < 1 {
+            return Err(format!(
+                "max_internal_steps = {} must be >= 1",
+                self.max_internal_steps
+            ));
         }
         if self.offset_side != 1 && self.offset_side != -1 {
             return Err(format!(

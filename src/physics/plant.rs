@@ -114,6 +114,11 @@ pub struct Core {
     /// kinetic energy the residual is measured against [J].
     pub e0: f64,
     pub ke0: f64,
+    /// The start time: the integrator runs on the time since then, so that
+    /// a run started at 1e9 s resolves its events as one started at 0;
+    /// every time the core records is absolute.
+    #[serde(default)]
+    pub t_start: f64,
     #[serde(skip)]
     pub event_log: Vec<(f64, EventKind)>,
     #[serde(skip)]
@@ -149,7 +154,7 @@ impl Core {
 
     /// First contact at state `y`: it fixes the origin of the crush.
     fn start_contact(&mut self, t: f64, y: &State) {
-        self.max.impact_time = t;
+        self.max.impact_time = self.t_start + t;
         self.max.impact_speed = y[ix::VX];
         self.max.crush_origin = self.veh.front_crush(y);
     }
@@ -177,13 +182,13 @@ impl Core {
         }
         if y[ix::PITCH] > m.pitch {
             m.pitch = y[ix::PITCH];
-            m.t_pitch = t;
+            m.t_pitch = self.t_start + t;
         }
         m.pitch_up = m.pitch_up.max(-y[ix::PITCH]);
         m.pitch_acc_up = m.pitch_acc_up.max(-f[ix::PITCH_RATE]);
         if f[ix::PITCH_RATE] > m.pitch_acc {
             m.pitch_acc = f[ix::PITCH_RATE];
-            m.t_pitch_acc = t;
+            m.t_pitch_acc = self.t_start + t;
         }
         m.yaw = m.yaw.max(y[ix::YAW].abs());
         m.yaw_rate = m.yaw_rate.max(y[ix::YAW_RATE].abs());
@@ -213,7 +218,7 @@ impl Hybrid<N, N_SWITCH> for Core {
                 _ => {}
             }
             if self.keep_log {
-                self.event_log.push((t, *e));
+                self.event_log.push((self.t_start + t, *e));
             }
         }
     }
@@ -238,7 +243,7 @@ impl Hybrid<N, N_SWITCH> for Core {
         ) {
             if q > self.max.pitch {
                 self.max.pitch = q;
-                self.max.t_pitch = t0 + s * h;
+                self.max.t_pitch = self.t_start + t0 + s * h;
             }
             self.max.pitch_up = self.max.pitch_up.max(-q);
         }
@@ -284,7 +289,12 @@ pub struct StepError {
 pub struct Plant {
     pub core: Core,
     pub y: State,
+    /// Time now (absolute) and since the start: the integrator runs on
+    /// `tau`, accumulated step by step as for a start at 0, so a late start
+    /// resolves its events as an early one; `t` = t_start + tau.
     pub t: f64,
+    #[serde(default)]
+    pub tau: f64,
     /// Step-size guess carried between communication steps.
     pub h: f64,
     pub opts: OptionsSer,
@@ -317,11 +327,13 @@ impl Plant {
                 n_touchdown: 0,
                 e0,
                 ke0,
+                t_start: t0,
                 event_log: Vec::new(),
                 keep_log: false,
             },
             y,
             t: t0,
+            tau: 0.0,
             h: 1e-4,
             opts: OptionsSer { rtol, h_max: 5e-3 },
             stats: Stats::default(),
@@ -342,7 +354,7 @@ impl Plant {
                 if !plant.core.veh.mode.contact_started {
                     plant.core.veh.mode.contact_started = true;
                     let y = plant.y;
-                    plant.core.start_contact(t0, &y);
+                    plant.core.start_contact(0.0, &y);
                 }
                 // nothing moves sideways yet: the edge holds without an impulse
                 let veh = &plant.core.veh;
@@ -353,7 +365,7 @@ impl Plant {
         }
         let mut f = [0.0; N];
         plant.core.veh.deriv(&plant.y, &mut f);
-        plant.core.track(t0, &plant.y, &f);
+        plant.core.track(0.0, &plant.y, &f);
         Ok(plant)
     }
 
@@ -385,31 +397,41 @@ impl Plant {
         let opts = Options {
             rtol: self.opts.rtol,
             h_max: self.opts.h_max,
+            max_steps: self.core.veh.p.max_internal_steps as usize,
             ..Options::default()
         };
-        let t1 = self.t + h;
+        let t_start = self.core.t_start;
+        let tau = self.tau;
+        let tau1 = tau + h;
         let mut y = self.y;
         let mut hh = self.h;
         match integrator::integrate(
             &mut self.core,
-            self.t,
+            tau,
             &mut y,
-            t1,
+            tau1,
             &mut hh,
             &opts,
             &mut self.stats,
         ) {
             Ok(()) => {
                 self.y = y;
-                self.t = t1;
+                self.tau = tau1;
+                self.t = t_start + tau1;
                 self.h = hh;
                 Ok(())
             }
             Err((t, reason)) => {
                 if y.iter().all(|v| v.is_finite()) {
                     self.y = y;
-                    self.t = t;
+                    self.tau = t;
+                    self.t = t_start + t;
                 }
+                let reason = if reason.starts_with("more than") {
+                    format!("{reason} (the parameter max_internal_steps)")
+                } else {
+                    reason
+                };
                 Err(StepError {
                     reached_time: self.t,
                     reason,

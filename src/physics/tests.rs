@@ -1082,3 +1082,53 @@ fn a_front_wheel_reached_by_the_crush_has_no_lateral_force() {
         "the crush reaches the impacted front wheel at 85 km/h"
     );
 }
+
+/// A run started late (1e9 s) integrates on the time since its start: it
+/// gives the maxima of a run started at 0, with the impact time shifted by
+/// the start (a start time of 1e9 s once ended in "more than 2000000
+/// internal steps" at 1.573 s with no crash at all).
+#[test]
+fn a_late_start_runs_like_an_early_one() {
+    let v = 40.0 / 3.6;
+    let p = VehicleParams {
+        v0: v,
+        d0: 1.5 * v,
+        ..Default::default()
+    };
+    let run_from = |t0: f64| {
+        let mut plant = Plant::new(p.clone(), t0).unwrap();
+        for k in 0..3000 {
+            let t = t0 + k as f64 * 1e-3;
+            assert!((plant.t - t).abs() <= 1e-12 * t.abs().max(1.0), "{t}");
+            plant.step(Inputs::default(), 1e-3).unwrap();
+        }
+        *plant.maxima()
+    };
+    let (early, late) = (run_from(0.0), run_from(1e9));
+    assert!((late.impact_time - 1e9 - early.impact_time).abs() < 1e-6);
+    for (a, b) in [
+        (early.crush, late.crush),
+        (early.decel_g, late.decel_g),
+        (early.pitch, late.pitch),
+        (early.pitch_acc, late.pitch_acc),
+    ] {
+        assert!((a - b).abs() <= 1e-6 * a.abs(), "{a} vs {b}");
+    }
+    assert!(early.crush > 0.3);
+}
+
+/// The stiffest rate of the default car needs about a thousand internal
+/// steps per simulated second; a legal but absurd inertia pushes it far
+/// past the warning's threshold.
+#[test]
+fn the_stiffest_rate_flags_absurd_inertias() {
+    let (rate, _) = VehicleParams::default().stiffest_rate();
+    assert!(rate / 3.0 < 1e4, "default rate {rate}");
+    let p = VehicleParams {
+        m: 1e5,
+        iyy: 1e-3,
+        ..Default::default()
+    };
+    let (rate, what) = p.stiffest_rate();
+    assert!(rate / 3.0 > 2e4, "{rate} {what}");
+}
