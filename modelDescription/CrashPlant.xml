@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{30971e02-05f3-d67b-a0ce-d41ba354f33d}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{118e42b4-be51-69a6-baff-9a640ec4c2ba}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -487,7 +487,7 @@
     <ScalarVariable name="formulation" valueReference="4" description="Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_steps" valueReference="5" description="Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="internal_step_budget" valueReference="5" description="Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2000000" min="1" max="2000000000"/>
     </ScalarVariable>
     <ScalarVariable name="contact" valueReference="0" description="A rail carries force" causality="output" variability="discrete" initial="calculated">

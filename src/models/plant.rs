@@ -466,9 +466,9 @@ fn formulation_rows() -> Vec<Row> {
             |s| s.o.energy_residual,
         ),
         Row::integer_param(
-            "max_internal_steps",
+            "internal_step_budget",
             "Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)",
-            |p| &mut p.max_internal_steps,
+            |p| &mut p.internal_step_budget,
         )
         .range(1.0, 2.0e9),
         Row::output(
@@ -531,8 +531,8 @@ fn stiffness_warning(p: &VehicleParams, log: &mut dyn Log) {
             LogLevel::Warning,
             "logWarnings",
             &format!(
-                "stiff parameters: {what} has a rate of {rate:.3e} 1/s, so the integrator needs about                  {per_second:.1e} internal steps per simulated second (a run will be slow);                  max_internal_steps = {} per communication step",
-                p.max_internal_steps
+                "stiff parameters: {what} has a rate of {rate:.3e} 1/s, so the integrator needs about                  {per_second:.1e} internal steps per simulated second (a run will be slow);                  internal_step_budget = {} per communication step",
+                p.internal_step_budget
             ),
         );
     }
@@ -843,7 +843,7 @@ mod tests {
             let w: Vec<_> = log
                 .0
                 .iter()
-                .filter(|(l, s)| *l == LogLevel::Warning && s.contains("max_internal_steps"))
+                .filter(|(l, s)| *l == LogLevel::Warning && s.contains("internal_step_budget"))
                 .collect();
             assert_eq!(w.len(), warned, "stiff {stiff}: {w:?}");
         }
@@ -856,7 +856,7 @@ mod tests {
         let md = CrashPlant::description();
         let mut values = Values::from_start(md);
         values.set_integer(
-            md.variable("max_internal_steps").unwrap().value_reference,
+            md.variable("internal_step_budget").unwrap().value_reference,
             3,
         );
         let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();

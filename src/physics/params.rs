@@ -161,7 +161,7 @@ pub struct VehicleParams {
     pub rtol: f64,
     /// Most internal steps the integrator may take in one communication
     /// step before the step is given up (fmi2Discard with the reason).
-    pub max_internal_steps: i32,
+    pub internal_step_budget: i32,
 }
 
 impl Default for VehicleParams {
@@ -235,7 +235,7 @@ impl Default for VehicleParams {
             v0: 70.0 / 3.6,
             d0: 1.5 * 70.0 / 3.6,
             rtol: 1.0e-6,
-            max_internal_steps: 2_000_000,
+            internal_step_budget: 2_000_000,
         }
     }
 }
@@ -426,10 +426,10 @@ impl VehicleParams {
         if self.rtol > 1e-2 {
             return Err(format!("rtol = {} is too loose (max 1e-2)", self.rtol));
         }
-        if self.max_internal_steps < 1 {
+        if self.internal_step_budget < 1 {
             return Err(format!(
-                "max_internal_steps = {} must be >= 1",
-                self.max_internal_steps
+                "internal_step_budget = {} must be >= 1",
+                self.internal_step_budget
             ));
         }
         if self.offset_side != 1 && self.offset_side != -1 {

@@ -397,7 +397,7 @@ impl Plant {
         let opts = Options {
             rtol: self.opts.rtol,
             h_max: self.opts.h_max,
-            max_steps: self.core.veh.p.max_internal_steps as usize,
+            max_steps: self.core.veh.p.internal_step_budget as usize,
             ..Options::default()
         };
         let t_start = self.core.t_start;
@@ -428,7 +428,7 @@ impl Plant {
                     self.t = t_start + t;
                 }
                 let reason = if reason.starts_with("more than") {
-                    format!("{reason} (the parameter max_internal_steps)")
+                    format!("{reason} (the parameter internal_step_budget)")
                 } else {
                     reason
                 };
