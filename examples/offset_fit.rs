@@ -1,5 +1,5 @@
 //! Residuals of the free-rolling offset run against the paper's Table 3 row
-//! (crash-model.md section 10), driving the physics directly.
+//! (docs/paper-checks.md section 1), driving the physics directly.
 //!
 //! `cargo run --release --example offset_fit -- [name=value ...]` prints the
 //! 30 cells (model, paper, error against tolerance) for the defaults with
@@ -11,7 +11,7 @@
 use vdcs_crash::physics::scenario::{run_offset_free_rolling, TABLE3_OFFSET_FREE_ROLLING};
 use vdcs_crash::physics::VehicleParams;
 
-/// Quantity names and their tolerances (crash-model.md section 10).
+/// Quantity names and their tolerances (docs/paper-checks.md section 1).
 const CELLS: [(&str, f64); 6] = [
     ("crush m", 0.03),
     ("decel g", 0.03),

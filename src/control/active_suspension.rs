@@ -857,7 +857,7 @@ mod tests {
 
     #[test]
     fn target_schedule() {
-        // The schedule of crash-model.md section 9, -(v - 10) / 31 deg with
+        // The schedule of docs/paper-checks.md section 4, -(v - 10) / 31 deg with
         // v in km/h, expressed in the parameters; floored at
         // target_pitch_min.
         for (kmh, deg) in [

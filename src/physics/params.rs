@@ -1,7 +1,7 @@
 //! Every parameter of the crash plant, with its default and where it comes from.
 //!
 //! Published values are the paper's Table 1 (Elkady & Elmarakbi 2012). The
-//! unpublished ones start from /shared/model/crash-model.md sections 6 and 9
+//! unpublished ones start from docs/paper-checks.md section 4
 //! and were then calibrated against the free-rolling row of the paper's
 //! Table 2 (see docs/model.md, "Calibration"); the offset-only ones (the
 //! barrier-edge load path, the bumper hinge) against the free-rolling

@@ -73,7 +73,7 @@ pub const TABLE2_FREE_ROLLING: [(f64, f64, f64, f64, f64); 5] = [
 ];
 
 /// The paper's Table 3 free-rolling offset row (left side impacted), as in
-/// crash-model.md section 10: (speed km/h, impacted-side crush m, decel g,
+/// docs/paper-checks.md section 1: (speed km/h, impacted-side crush m, decel g,
 /// pitch deg, pitch acc deg/s^2, yaw deg, yaw acc deg/s^2).
 pub const TABLE3_OFFSET_FREE_ROLLING: [(f64, f64, f64, f64, f64, f64, f64); 5] = [
     (25.0, 0.2920, 14.0494, 3.4484, 639.98, 2.5547, 320.77),

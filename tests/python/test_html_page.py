@@ -107,18 +107,81 @@ def test_the_checker_sees_a_broken_image_and_a_console_error(tmp_path):
     assert any("boom" in p for p in found), found
 
 
-def test_every_image_and_animation_of_the_page_loads(fmus_dir, study_bin):
+@pytest.fixture(scope="module")
+def study_page(fmus_dir: str, study_bin: str) -> pathlib.Path:
+    """A default study's results folder under target/html-report (run once for this module)."""
     out = ROOT / "target" / "html-report"
     shutil.rmtree(out, ignore_errors=True)
     subprocess.run([study_bin, "--fmus", fmus_dir, "--out", str(out / "results"), "--threads", "1", "--no-ssp"],
                    check=True, stdout=subprocess.DEVNULL)
-    page = out / "results" / "index.html"
+    return out / "results"
+
+
+def test_every_image_and_animation_of_the_page_loads(study_page: pathlib.Path) -> None:
+    out = study_page.parent
+    page = study_page / "index.html"
     shot = out / "screenshot.png"
     broken, found, n = inspect(page, shot)
     assert not broken, f"did not load: {broken}"
     assert not found, found
-    runs = len(list((out / "results" / "animations").glob("*.svg")))
-    figures = len(list((out / "results" / "figures").glob("*.png")))
+    runs = len(list((study_page / "animations").glob("*.svg")))
+    figures = len(list((study_page / "figures").glob("*.png")))
     assert runs == 40 and n == runs + figures, (n, runs, figures)
     assert shot.stat().st_size > 10_000
     print(f"screenshot: {shot}")
+
+
+# The page's headings, and the tables of model / paper cells that need a
+# horizontal scroll bar, in a window 1400 px wide.
+LAYOUT = """
+(() => {
+  const headings = [...document.querySelectorAll('h1, h2, h3')].map(h => h.textContent);
+  const wide = [...document.querySelectorAll('table')]
+    .filter(t => t.querySelector('td.in, td.out, td.ref, td.free'))
+    .filter(t => t.scrollWidth > t.clientWidth + 1)
+    .map(t => (t.previousElementSibling || {}).textContent + ': ' + t.scrollWidth + ' > ' + t.clientWidth);
+  const first = document.querySelector('h2').textContent;
+  return {headings, wide, first};
+})()
+"""
+
+
+def normalized(text: str) -> str:
+    """A heading's text without markdown marks, case and runs of whitespace."""
+    return " ".join(text.replace("`", "").lower().split())
+
+
+def report_headings(report: pathlib.Path) -> list[str]:
+    """Every section heading (#, ##, ###) of report.md."""
+    return [normalized(line.lstrip("#")) for line in report.read_text().splitlines()
+            if line.startswith("#") and line.lstrip("#").startswith(" ")]
+
+
+def test_the_page_has_every_section_of_report_md_and_fits_1400_px(study_page: pathlib.Path) -> None:
+    """The page shows the whole study: each heading of report.md is a heading of index.html,
+    the page opens on the summary, and the model-against-paper tables need no scroll bar at 1400 px."""
+    exe = chromium()
+    if exe is None:
+        if os.environ.get("VDCS_REQUIRE_CHROMIUM"):
+            pytest.fail("chromium is required (VDCS_REQUIRE_CHROMIUM) but not installed")
+        pytest.skip("chromium not installed (apt-get install chromium)")
+    wanted = report_headings(study_page / "report.md")
+    assert "reduction by abs + under-pitch against free rolling (full frontal)" in wanted
+    assert "offset frontal impact, every case" in wanted
+    with tempfile.TemporaryDirectory(prefix="vdcs-chromium-", ignore_cleanup_errors=True) as profile:
+        b = Browser(exe, profile)
+        try:
+            b.open((study_page / "index.html").resolve().as_uri())
+            b.call("Emulation.setDeviceMetricsOverride",
+                   {"width": 1400, "height": 1000, "deviceScaleFactor": 1, "mobile": False})
+            b.settle(0.5)
+            r = b.call("Runtime.evaluate", {"expression": LAYOUT, "returnByValue": True})["result"]["value"]
+        finally:
+            b.close()
+    shown = {normalized(h) for h in r["headings"]}
+    missing = [h for h in wanted if h not in shown]
+    assert not missing, f"sections of report.md missing from index.html: {missing}"
+    assert normalized(r["first"]) == "summary", r["first"]
+    assert not r["wide"], f"tables wider than a 1400 px window: {r['wide']}"
+    html = (study_page / "index.html").read_text()
+    assert "maximum pitch acceleration within 10 %" in html, "the controlled pitch-acceleration check"

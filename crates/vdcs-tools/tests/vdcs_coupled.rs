@@ -2,7 +2,7 @@
 //! way a co-simulation master couples the FMUs: Jacobi, 1 ms communication
 //! step, the controllers' outputs held over each step.
 //!
-//! Checks the qualitative orderings of crash-model.md section 7 with the
+//! Checks the qualitative orderings of docs/paper-checks.md section 2 with the
 //! controllers' default parameters; `table` (ignored, run with
 //! `--ignored --nocapture`) prints the full-frontal Table 2 rows reached,
 //! against the paper.
@@ -440,7 +440,7 @@ fn table() {
     }
 }
 
-/// crash-model.md section 7: max pitch ABS > free rolling > anti-pitch >
+/// docs/paper-checks.md section 2: max pitch ABS > free rolling > anti-pitch >
 /// under-pitch at every speed and in both scenarios; max (nose-down) pitch
 /// acceleration highest with ABS and lowest with under-pitch. Heavy:
 /// release builds only.

@@ -387,6 +387,24 @@ fn side_outline(g: &Geometry) -> Vec<(f64, f64)> {
     ]
 }
 
+/// How far the body's outline reaches below the road at `p` [m] (0 when
+/// it stays above). The model, like the paper's, has no contact between
+/// body and ground: at a large nose-down pitch the drawn front end passes
+/// through the road, and the animation shows it as such.
+pub fn ground_penetration(g: &Geometry, p: &Pose) -> f64 {
+    let (s, c) = p.pitch.sin_cos();
+    side_outline(g)
+        .iter()
+        .map(|&(x, z)| g.h + p.z - x * s + z * c)
+        .fold(f64::INFINITY, f64::min)
+        .min(0.0)
+        .abs()
+}
+
+/// The legend of the region below the road (side view and docs/model.md).
+pub const NO_GROUND_CONTACT: &str =
+    "hatched: below the road. The model (like the paper's) has no body-ground contact: what is drawn there passes through the ground";
+
 fn path(points: &[(f64, f64)], flip: f64) -> String {
     let mut d = String::new();
     for (i, (x, z)) in points.iter().enumerate() {
@@ -569,8 +587,23 @@ fn side_view(out: &mut String, fr: &Frames, g: &Geometry) {
     if in_front {
         out.push_str(&barrier);
     }
+    // below the road, over the car: a body drawn there penetrates the
+    // ground, which the model does not prevent
+    let _ = write!(
+        out,
+        "<pattern id=\"below-road\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" patternTransform=\"rotate(45)\">\
+         <rect width=\"8\" height=\"8\" fill=\"#d73027\" fill-opacity=\"0.12\"/><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"#d73027\" stroke-width=\"2\" stroke-opacity=\"0.55\"/></pattern>\
+         <rect class=\"below-road\" x=\"-10000\" y=\"{}\" width=\"20000\" height=\"{}\" fill=\"url(#below-road)\"/>",
+        GROUND + 1.0,
+        SIDE_H - GROUND
+    );
     out.push_str("</g></g>");
-    let _ = write!(out, "<text x=\"8\" y=\"18\">side view from the right: upper rails red, lower blue (left ones dashed)</text></g>");
+    let _ = write!(
+        out,
+        "<text x=\"8\" y=\"18\">side view from the right: upper rails red, lower blue (left ones dashed)</text>\
+         <text x=\"8\" y=\"{}\" font-size=\"11\" fill=\"#a50f15\">{NO_GROUND_CONTACT}</text></g>",
+        SIDE_H - 6.0
+    );
 }
 
 fn top_view(out: &mut String, fr: &Frames, g: &Geometry, t_impact: f64) {
@@ -755,7 +788,8 @@ fn top_hinged_bumper(out: &mut String, fr: &Frames, g: &Geometry, hit: &ImpactFr
 
 /// Caption lines: one per frame, stacked, shown one at a time through a
 /// clip by a discrete translation.
-fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool, la: f64) {
+fn caption(out: &mut String, fr: &Frames, g: &Geometry, top: f64, t_impact: f64) {
+    let (offset, la) = (g.offset, g.la);
     let line_h = 20.0;
     let _ = write!(
         out,
@@ -786,9 +820,15 @@ fn caption(out: &mut String, fr: &Frames, top: f64, t_impact: f64, offset: bool,
         } else {
             String::new()
         };
+        let depth = ground_penetration(g, p);
+        let under = if depth > 0.005 {
+            format!(", body {depth:.2} m below the road (no ground contact in the model)")
+        } else {
+            String::new()
+        };
         let _ = write!(
             out,
-            "<text x=\"8\" y=\"{}\">t = {:.3} s{rel}{}: {} km/h, deformation {:.3} m, {} g, pitch {} deg{yaw}</text>",
+            "<text x=\"8\" y=\"{}\">t = {:.3} s{rel}{}: {} km/h, deformation {:.3} m, {} g, pitch {} deg{yaw}{under}</text>",
             f1(21.0 + i as f64 * line_h),
             p.t,
             if slow { format!(", slow motion {SLOW_MOTION}x") } else { String::new() },
@@ -843,7 +883,7 @@ pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
     if g.offset {
         top_view(&mut s, &fr, g, r.impact_time);
     }
-    caption(&mut s, &fr, SIDE_H + top_h, r.impact_time, g.offset, g.la);
+    caption(&mut s, &fr, g, SIDE_H + top_h, r.impact_time);
     let _ = writeln!(
         s,
         "<text x=\"8\" y=\"{}\" fill=\"#555\" font-size=\"11\">{} {} {} km/h; geometry from the plant [m]: lf {}, lr {}, lb {}, la {}, h {}, e1 {}, e2 {}, rw {}{}</text></svg>",
@@ -1033,5 +1073,45 @@ mod tests {
             ..g.clone()
         };
         assert_eq!(right.y_pivot(), -g.y_pivot());
+    }
+
+    #[test]
+    fn the_nose_below_the_road_is_drawn_and_said_as_such() {
+        let g = geometry(false);
+        let pose = |pitch_deg: f64| Pose {
+            t: 2.0,
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            pitch: pitch_deg / DEG,
+            yaw: 0.0,
+            bumper: 0.0,
+            rail: [0.0; 4],
+            lift: [0.0; 4],
+            speed: 0.0,
+            deformation: 0.8,
+            decel_g: 0.0,
+        };
+        assert_eq!(ground_penetration(&g, &pose(0.0)), 0.0);
+        let deep = ground_penetration(&g, &pose(20.0));
+        assert!(deep > 0.15, "{deep}");
+        let (level, pitched) = (pose(0.0), pose(20.0));
+        let fr = Frames {
+            poses: vec![&level, &pitched, &pitched],
+            dur: 2.0 * FRAME,
+        };
+        let mut side = String::new();
+        side_view(&mut side, &fr, &g);
+        assert!(side.contains("fill=\"url(#below-road)\""), "{side}");
+        assert!(side.contains("has no body-ground contact"), "{side}");
+        let mut cap = String::new();
+        caption(&mut cap, &fr, &g, 0.0, 1.5);
+        assert!(
+            cap.contains(&format!(
+                "body {deep:.2} m below the road (no ground contact in the model)"
+            )),
+            "{cap}"
+        );
+        assert_eq!(cap.matches("below the road").count(), 1, "{cap}");
     }
 }

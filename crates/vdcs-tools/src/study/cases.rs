@@ -93,6 +93,61 @@ impl Case {
     }
 }
 
+/// Which controllers ran: ours, or a user's FMU in place of our ABS or
+/// active suspension. Tables label each case by the controller that ran it
+/// and show the paper's values for a user's controller as a reference only
+/// (the paper's tolerances are for the paper's ABS, not for someone
+/// else's controller).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Who {
+    /// The model name of a user's FMU in place of our ABS.
+    pub abs: Option<String>,
+    /// The model name of a user's FMU in place of our active suspension.
+    pub suspension: Option<String>,
+}
+
+impl Who {
+    /// Our own three FMUs.
+    pub fn ours() -> Who {
+        Who::default()
+    }
+
+    /// The case's label: the paper's name with our controllers, the user
+    /// controller's name where it ran ("SlipBrake + anti-pitch").
+    pub fn label(&self, case: Case) -> String {
+        let brake = self.abs.as_deref().unwrap_or("ABS");
+        let susp = |mode: &str| match &self.suspension {
+            Some(name) => format!("{name} ({mode} mode)"),
+            None => mode.to_string(),
+        };
+        match case {
+            Case::FreeRolling => case.label().to_string(),
+            Case::Abs => brake.to_string(),
+            Case::AntiPitch => format!("{brake} + {}", susp("anti-pitch")),
+            Case::UnderPitch => format!("{brake} + {}", susp("under-pitch")),
+        }
+    }
+
+    /// Whether a user's controller ran in this case.
+    pub fn is_users(&self, case: Case) -> bool {
+        (self.abs.is_some() && case.uses_abs())
+            || (self.suspension.is_some() && case.suspension_mode().is_some())
+    }
+
+    /// The user's controllers as a phrase ("SlipBrake in place of the ABS"),
+    /// None for ours.
+    pub fn users(&self) -> Option<String> {
+        let mut v = Vec::new();
+        if let Some(a) = &self.abs {
+            v.push(format!("{a} in place of the ABS"));
+        }
+        if let Some(s) = &self.suspension {
+            v.push(format!("{s} in place of the active suspension"));
+        }
+        (!v.is_empty()).then(|| v.join(", "))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -111,5 +166,29 @@ mod tests {
         assert_eq!(Case::AntiPitch.suspension_mode(), Some(1));
         assert_eq!(Case::UnderPitch.suspension_mode(), Some(2));
         assert!(Case::UnderPitch.uses_abs());
+    }
+
+    #[test]
+    fn cases_are_labelled_by_the_controller_that_ran() {
+        let ours = Who::ours();
+        assert_eq!(ours.label(Case::UnderPitch), "ABS + under-pitch");
+        assert!(!Case::ALL.iter().any(|&c| ours.is_users(c)));
+        let brake = Who {
+            abs: Some("SlipBrake".into()),
+            suspension: None,
+        };
+        assert_eq!(brake.label(Case::Abs), "SlipBrake");
+        assert_eq!(brake.label(Case::AntiPitch), "SlipBrake + anti-pitch");
+        assert_eq!(brake.label(Case::FreeRolling), "free rolling");
+        assert!(brake.is_users(Case::UnderPitch) && !brake.is_users(Case::FreeRolling));
+        let susp = Who {
+            abs: None,
+            suspension: Some("MySusp".into()),
+        };
+        assert_eq!(
+            susp.label(Case::UnderPitch),
+            "ABS + MySusp (under-pitch mode)"
+        );
+        assert!(!susp.is_users(Case::Abs) && susp.is_users(Case::AntiPitch));
     }
 }

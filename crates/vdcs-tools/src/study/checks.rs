@@ -1,5 +1,5 @@
 //! The study's acceptance checks, evaluated on its rows: the qualitative
-//! orderings of crash-model.md sections 7 and 10 (both scenarios, every
+//! orderings of docs/paper-checks.md section 2 (both scenarios, every
 //! speed; the yaw rules in the offset), the Table 2 tolerances of the
 //! controllers' issue (crush and deceleration within 3 %, maximum pitch
 //! within 10 %) and the Table 3 tolerances of the offset free-rolling row
@@ -7,7 +7,7 @@
 //! acceleration 10 %). The report prints them and the FMU-level test
 //! asserts them, so both read the same rules.
 
-use super::cases::Case;
+use super::cases::{Case, Who};
 use super::paper::{Metric, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::table::Row;
 
@@ -35,7 +35,7 @@ pub const YAW_ACC_GROWTH_RULE: &str =
     "max yaw acceleration / speed rises from the previous speed (every case)";
 
 /// Speed from which the paper's free-rolling case has the highest yaw rate
-/// and yaw acceleration (crash-model.md section 10) [km/h].
+/// and yaw acceleration (docs/paper-checks.md section 2) [km/h].
 const FREE_ROLLING_YAW_FROM: f64 = 40.0;
 
 fn four(rows: &[Row], scenario: &str, speed: f64, metric: Metric) -> Option<[f64; 4]> {
@@ -88,7 +88,7 @@ pub fn orderings(rows: &[Row]) -> Vec<Ordering> {
     out
 }
 
-/// The offset's yaw rules of crash-model.md section 10 at every speed where
+/// The offset's yaw rules of docs/paper-checks.md section 2 at every speed where
 /// all four cases ran (the growth rules at every speed after the first).
 fn yaw_orderings(rows: &[Row], speeds: &[f64]) -> Vec<Ordering> {
     let mut out = Vec::new();
@@ -276,7 +276,7 @@ pub fn table3_misses(rows: &[Row]) -> (Vec<Miss>, usize) {
 
 /// One Table 2 check of the report: how many cells are inside, then the
 /// ones outside.
-fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
+fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize, who: &Who) {
     if checked == 0 {
         return;
     }
@@ -287,7 +287,7 @@ fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
     for m in misses {
         s.push_str(&format!(
             "- outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)\n",
-            m.case.label(),
+            who.label(m.case),
             m.title(),
             m.speed_kmh,
             m.model,
@@ -300,13 +300,96 @@ fn cells(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
     }
 }
 
-/// The checks as a markdown section of the report.
-pub fn markdown(rows: &[Row]) -> String {
+/// The controlled cases our own controllers ran (a user's controller's
+/// cases are shown against the paper as a reference, not judged).
+pub fn judged_controlled(who: &Who) -> Vec<Case> {
+    [Case::Abs, Case::AntiPitch, Case::UnderPitch]
+        .into_iter()
+        .filter(|&c| !who.is_users(c))
+        .collect()
+}
+
+/// The controlled rows' pitch-acceleration cells of `cases` that ran and
+/// miss 10 %, and how many were checked.
+pub fn pitch_acc_misses_of(rows: &[Row], cases: &[Case]) -> (Vec<Miss>, usize) {
+    misses_with(rows, cases, controlled_pitch_acc_tolerance)
+}
+
+/// Titles of the checks, shared by report.md, index.html and the summary.
+pub const FREE_TITLE: &str = "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %)";
+pub const CONTROLLED_TITLE: &str = "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %";
+pub const PITCH_ACC_TITLE: &str = "Table 2, controlled rows, maximum pitch acceleration within 10 % (not reached; docs/controllers.md section 7)";
+pub const TABLE3_TITLE: &str = "Table 3, offset free rolling (crush and deceleration within 3 %, maximum pitch, pitch acceleration, yaw and yaw acceleration within 10 %)";
+
+/// The sentence about a user's controller's rows: shown beside the
+/// paper's ABS (or suspension) as a reference, not judged.
+pub fn reference_note(who: &Who) -> Option<String> {
+    let users: Vec<String> = [Case::Abs, Case::AntiPitch, Case::UnderPitch]
+        .into_iter()
+        .filter(|&c| who.is_users(c))
+        .map(|c| who.label(c))
+        .collect();
+    if users.is_empty() {
+        return None;
+    }
+    Some(format!(
+        "Rows of a user's controller ({}; {}): shown beside the paper's values as a reference, \
+         not judged against the tolerances, which are for the paper's controllers.",
+        who.users().unwrap_or_default(),
+        users.join(", ")
+    ))
+}
+
+/// The study in a few lines, for the top of report.md and index.html: what
+/// was run, and how many cells and orderings hold.
+pub fn summary(rows: &[Row], runs: usize, failed: usize, who: &Who) -> Vec<String> {
+    let count = |scenario: &str| rows.iter().filter(|r| r.scenario == scenario).count();
+    let mut out = vec![format!(
+        "{runs} runs ({} full frontal, {} offset{}){}.",
+        count("full"),
+        count("offset"),
+        if failed > 0 {
+            format!(", {failed} failed")
+        } else {
+            String::new()
+        },
+        who.users()
+            .map(|u| format!("; controllers: {u}"))
+            .unwrap_or_default()
+    )];
     let ord = orderings(rows);
-    let controlled = [Case::Abs, Case::AntiPitch, Case::UnderPitch];
+    if !ord.is_empty() {
+        out.push(format!(
+            "The paper's orderings (docs/paper-checks.md section 2): {} of {} hold.",
+            ord.iter().filter(|o| o.holds).count(),
+            ord.len()
+        ));
+    }
+    let mut cell_line = |title: &str, (m, n): (Vec<Miss>, usize)| {
+        if n > 0 {
+            let short = title.split(" (").next().unwrap_or(title);
+            let short = short.split(", crush").next().unwrap_or(short);
+            out.push(format!("{short}: {} of {n} cells inside.", n - m.len()));
+        }
+    };
+    let controlled = judged_controlled(who);
+    cell_line(FREE_TITLE, table2_misses(rows, &[Case::FreeRolling]));
+    cell_line(CONTROLLED_TITLE, table2_misses(rows, &controlled));
+    cell_line(PITCH_ACC_TITLE, pitch_acc_misses_of(rows, &controlled));
+    cell_line(TABLE3_TITLE, table3_misses(rows));
+    if let Some(n) = reference_note(who) {
+        out.push(n);
+    }
+    out
+}
+
+/// The checks as a markdown section of the report.
+pub fn markdown(rows: &[Row], who: &Who) -> String {
+    let ord = orderings(rows);
+    let controlled = judged_controlled(who);
     let (free_misses, free_checked) = table2_misses(rows, &[Case::FreeRolling]);
     let (misses, checked) = table2_misses(rows, &controlled);
-    let (acc_misses, acc_checked) = table2_pitch_acc_misses(rows);
+    let (acc_misses, acc_checked) = pitch_acc_misses_of(rows, &controlled);
     let (offset_misses, offset_checked) = table3_misses(rows);
     if ord.is_empty() && checked == 0 && free_checked == 0 && offset_checked == 0 {
         return String::new();
@@ -315,7 +398,8 @@ pub fn markdown(rows: &[Row]) -> String {
     if !ord.is_empty() {
         let failed: Vec<&Ordering> = ord.iter().filter(|o| !o.holds).collect();
         s.push_str(&format!(
-            "Orderings of crash-model.md sections 7 and 10 (values: free rolling, ABS, anti-pitch, under-pitch; for the growth rules the values divided by the speed): {} of {} hold.\n\n",
+            "Orderings of docs/paper-checks.md section 2 (values: {}; for the growth rules the values divided by the speed): {} of {} hold.\n\n",
+            Case::ALL.map(|c| who.label(c)).join(", "),
             ord.len() - failed.len(),
             ord.len()
         ));
@@ -330,30 +414,13 @@ pub fn markdown(rows: &[Row]) -> String {
             s.push('\n');
         }
     }
-    cells(
-        &mut s,
-        "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %)",
-        &free_misses,
-        free_checked,
-    );
-    cells(
-        &mut s,
-        "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %",
-        &misses,
-        checked,
-    );
-    cells(
-        &mut s,
-        "Table 2, controlled rows, maximum pitch acceleration within 10 % (not reached; docs/controllers.md section 7)",
-        &acc_misses,
-        acc_checked,
-    );
-    cells(
-        &mut s,
-        "Table 3, offset free rolling (crush and deceleration within 3 %, maximum pitch, pitch acceleration, yaw and yaw acceleration within 10 %)",
-        &offset_misses,
-        offset_checked,
-    );
+    cells(&mut s, FREE_TITLE, &free_misses, free_checked, who);
+    cells(&mut s, CONTROLLED_TITLE, &misses, checked, who);
+    cells(&mut s, PITCH_ACC_TITLE, &acc_misses, acc_checked, who);
+    cells(&mut s, TABLE3_TITLE, &offset_misses, offset_checked, who);
+    if let Some(n) = reference_note(who) {
+        s.push_str(&format!("{n}\n\n"));
+    }
     s
 }
 
@@ -398,7 +465,7 @@ mod tests {
         assert_eq!(o[2].rule, PITCH_RULE);
         assert!(!o[2].holds && !o[3].holds);
         assert_eq!(o[3].values, [500.0, 700.0, 600.0, 550.0]);
-        let md = markdown(&rows);
+        let md = markdown(&rows, &Who::ours());
         assert!(md.contains("2 of 5 hold"), "{md}");
     }
 
@@ -487,7 +554,7 @@ mod tests {
         let metrics: Vec<Metric> = m.iter().map(|m| m.metric).collect();
         assert_eq!(metrics, [Metric::Deceleration, Metric::Yaw]);
         assert_eq!(m[1].title(), "max yaw (deg)");
-        assert!(markdown(&[]).is_empty());
+        assert!(markdown(&[], &Who::ours()).is_empty());
     }
 
     #[test]
@@ -536,5 +603,126 @@ mod tests {
         };
         assert!(table2_pitch_acc_misses(&[inside]).0.is_empty());
         assert_eq!(table2_pitch_acc_misses(&[fr]).1, 0);
+    }
+}
+
+#[cfg(test)]
+mod paper_checks_doc {
+    use super::*;
+    use std::path::{Path, PathBuf};
+
+    fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    }
+
+    /// The text with markdown emphasis removed and whitespace collapsed.
+    fn plain(s: &str) -> String {
+        s.replace("**", "")
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    #[test]
+    fn paper_checks_doc_states_the_rules_the_study_applies() {
+        let doc = std::fs::read_to_string(root().join("docs/paper-checks.md"))
+            .expect("docs/paper-checks.md is the project's statement of the checks");
+        let doc = plain(&doc);
+        for rule in [
+            PITCH_RULE,
+            PITCH_ACC_RULE,
+            YAW_RULE,
+            YAW_RATE_RULE,
+            YAW_ACC_RULE,
+            YAW_GROWTH_RULE,
+            YAW_RATE_GROWTH_RULE,
+            YAW_ACC_GROWTH_RULE,
+        ] {
+            assert!(
+                doc.contains(rule),
+                "docs/paper-checks.md does not state {rule:?}"
+            );
+        }
+        let table2: usize = TABLE2.len() * Case::ALL.len() * TABLE2_SPEEDS.len();
+        let table3: usize = TABLE3_FREE_ROLLING.len() * TABLE2_SPEEDS.len();
+        assert!(doc.contains(&format!(
+            "Table 2, full frontal, all four cases: {table2} cells"
+        )));
+        assert!(doc.contains(&format!("the free-rolling row only: {table3} cells")));
+        // the tolerance table, row by row, from the functions the checks use
+        let pct = |t: Option<f64>| t.map_or("-".to_string(), |t| format!("{:.0} %", 100.0 * t));
+        let free: Vec<String> = [
+            Metric::Crush,
+            Metric::Deceleration,
+            Metric::Pitch,
+            Metric::PitchAcc,
+        ]
+        .into_iter()
+        .map(|m| pct(tolerance(Case::FreeRolling, m)))
+        .collect();
+        assert!(doc.contains(&format!(
+            "| Table 2, free rolling | {} | - | - |",
+            free.join(" | ")
+        )));
+        let controlled = [
+            pct(tolerance(Case::Abs, Metric::Crush)),
+            pct(tolerance(Case::Abs, Metric::Deceleration)),
+            pct(tolerance(Case::Abs, Metric::Pitch)),
+            format!(
+                "{}, counted apart",
+                pct(controlled_pitch_acc_tolerance(Case::Abs, Metric::PitchAcc))
+            ),
+        ];
+        assert!(doc.contains(&format!(
+            "| Table 2, ABS, anti-pitch, under-pitch | {} | - | - |",
+            controlled.join(" | ")
+        )));
+        let offset: Vec<String> = TABLE3_FREE_ROLLING
+            .iter()
+            .map(|(m, _)| pct(Some(table3_tolerance(*m))))
+            .collect();
+        assert!(doc.contains(&format!(
+            "| Table 3, offset free rolling | {} |",
+            offset.join(" | ")
+        )));
+        assert_eq!(FREE_ROLLING_YAW_FROM, 40.0, "the doc says from 40 km/h");
+    }
+
+    fn texts(dir: &Path, out: &mut Vec<PathBuf>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            let name = e.file_name().to_string_lossy().to_string();
+            if p.is_dir() {
+                if !name.starts_with('.') && name != "target" && name != "fmus" && name != "results"
+                {
+                    texts(&p, out);
+                }
+            } else if [".md", ".rs", ".py", ".sh", ".toml"]
+                .iter()
+                .any(|x| name.ends_with(x))
+            {
+                out.push(p);
+            }
+        }
+    }
+
+    #[test]
+    fn nothing_cites_a_spec_outside_the_repository() {
+        let mut files = Vec::new();
+        texts(&root(), &mut files);
+        assert!(files.len() > 50, "{}", files.len());
+        let outside = ["crash-", "model.md"].concat();
+        let shared = ["/sha", "red/"].concat();
+        for f in files {
+            let t = std::fs::read_to_string(&f).unwrap_or_default();
+            assert!(
+                !t.contains(&outside) && !t.contains(&shared),
+                "{} cites a file that is not in the repository (cite docs/paper-checks.md)",
+                f.display()
+            );
+        }
     }
 }

@@ -3,11 +3,12 @@
 //! the impact conditions, every figure per impact speed and the animation
 //! of every run. Built from the same rows, runs and checks as report.md.
 
-use super::cases::{Case, Scenario};
+use super::cases::{Case, Scenario, Who};
 use super::checks::{self, Miss};
 use super::paper::{TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::report::{
-    impact_cells, off_speed, off_speed_text, relative_error, sig4, IMPACT_COLUMNS,
+    headline_rows, headline_title, impact_cells, off_speed, off_speed_text, offset_rows,
+    paper_value, relative_error, sig4, IMPACT_COLUMNS, OFFSET_COLUMNS, OFFSET_TABLE_TITLE,
 };
 use super::run::{RunResult, SPEED_REQUIRED};
 use super::table::Row;
@@ -23,6 +24,8 @@ pub struct Page<'a> {
     pub wall_time_s: f64,
     /// The free-rolling rows in both of the plant's formulations.
     pub formulations: Option<&'a super::formulations::Comparison>,
+    /// Which controllers ran (a user's FMU is labelled by its name).
+    pub who: &'a Who,
 }
 
 /// Text for HTML element content and attribute values.
@@ -41,9 +44,9 @@ pub fn escape(s: &str) -> String {
     o
 }
 
-const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1060px;padding:0 1em;color:#222;line-height:1.4}\
-table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.74em;display:block;overflow-x:auto;max-width:100%}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right;white-space:nowrap}\
-th:first-child,td:first-child{text-align:left}th{background:#eee}td.in{background:#d9f0d3}td.out{background:#f8c9c4}\
+const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1360px;padding:0 1em;color:#222;line-height:1.4}\
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.74em;display:block;overflow-x:auto;max-width:100%}th,td{border:1px solid #bbb;padding:.25em .5em;text-align:right}td span{white-space:nowrap}table.prov td{white-space:normal;word-break:break-all}th{white-space:nowrap}\
+th:first-child,td:first-child{text-align:left}th{background:#eee}td.in{background:#d9f0d3}td.out{background:#f8c9c4}td.ref{background:#deebf7}\
 td.free{background:#f4f4f4}td.none{color:#888}img{max-width:100%;border:1px solid #ddd;margin:.3em 0}\
 details{margin:.4em 0}summary{cursor:pointer;font-weight:bold}.legend span{padding:0 .5em;margin-right:.5em}\
 li.fail{color:#a50f15}.figs{display:grid;grid-template-columns:1fr 1fr;gap:.5em}\
@@ -55,21 +58,37 @@ fn row_of<'a>(rows: &'a [Row], scenario: &str, case: Case, speed: f64) -> Option
         .find(|r| r.scenario == scenario && r.case == case.name() && r.speed_kmh == speed)
 }
 
-/// A model-against-paper cell, coloured by its tolerance.
+/// A model-against-paper cell, coloured by its tolerance; the two halves
+/// ("model / paper" and "(error)") may wrap onto two lines, so that the
+/// tables fit the window.
 fn cell(model: Option<f64>, paper: f64, tolerance: Option<f64>) -> String {
     let Some(m) = model else {
-        return format!("<td class=\"none\">not run / {paper}</td>");
+        return format!("<td class=\"none\">not run / {}</td>", paper_value(paper));
     };
     let class = match tolerance {
         Some(t) if (m / paper - 1.0).abs() <= t => "in",
         Some(_) => "out",
         None => "free",
     };
+    cell_text(class, m, paper, "")
+}
+
+fn cell_text(class: &str, m: f64, paper: f64, note: &str) -> String {
     format!(
-        "<td class=\"{class}\">{} / {paper} ({})</td>",
+        "<td class=\"{class}\"><span>{} / {}</span> <span>({}{note})</span></td>",
         sig4(m),
+        paper_value(paper),
         relative_error(m, paper).replace(' ', "&nbsp;")
     )
+}
+
+/// A cell of a user's controller: the paper's value as a reference, not
+/// coloured by the paper's tolerance.
+fn reference_cell(model: Option<f64>, paper: f64) -> String {
+    match model {
+        Some(m) => cell_text("ref", m, paper, ", reference"),
+        None => cell(None, paper, None),
+    }
 }
 
 fn speed_header(first: &str) -> String {
@@ -81,14 +100,22 @@ fn speed_header(first: &str) -> String {
     s
 }
 
-fn table2(rows: &[Row]) -> String {
+fn table2(rows: &[Row], who: &Who) -> String {
     let mut s = String::from(
         "<h2>Full frontal impact against the paper's Table 2</h2>\
          <p class=\"legend\">Each cell: model / paper (relative error). \
          <span class=\"in\" style=\"background:#d9f0d3\">inside its tolerance</span>\
          <span style=\"background:#f8c9c4\">outside</span>\
-         <span style=\"background:#f4f4f4\">no tolerance</span> \
-         (deformation and deceleration 3 %, maximum pitch 10 %, pitch acceleration 10 % for free rolling).</p>",
+         <span style=\"background:#f4f4f4\">no tolerance</span>",
+    );
+    if who.users().is_some() {
+        s.push_str(
+            "<span style=\"background:#deebf7\">a user's controller: the paper's value as a reference, not judged</span>",
+        );
+    }
+    s.push_str(
+        " (deformation and deceleration 3 %, maximum pitch 10 %, pitch acceleration 10 % for free rolling; \
+         docs/paper-checks.md).</p>",
     );
     for (metric, paper) in TABLE2 {
         s.push_str(&format!(
@@ -97,10 +124,14 @@ fn table2(rows: &[Row]) -> String {
             speed_header("case")
         ));
         for (ci, case) in Case::ALL.into_iter().enumerate() {
-            s.push_str(&format!("<tr><td>{}</td>", escape(case.label())));
+            s.push_str(&format!("<tr><td>{}</td>", escape(&who.label(case))));
             for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
                 let m = row_of(rows, "full", case, v).map(|r| r.value(metric));
-                s.push_str(&cell(m, paper[ci][si], checks::tolerance(case, metric)));
+                if who.is_users(case) {
+                    s.push_str(&reference_cell(m, paper[ci][si]));
+                } else {
+                    s.push_str(&cell(m, paper[ci][si], checks::tolerance(case, metric)));
+                }
             }
             s.push_str("</tr>");
         }
@@ -118,7 +149,7 @@ fn offset_row(rows: &[Row]) -> String {
     }
     let mut s = String::from(
         "<h2>Offset frontal impact, free rolling, against the paper's Table 3</h2>\
-         <p>Left side impacted; the deformation is the impacted side's (crash-model.md section 10). \
+         <p>Left side impacted; the deformation is the impacted side's (docs/paper-checks.md section 1). \
          Tolerances: deformation and deceleration 3 %, the others 10 %.</p><table>",
     );
     s.push_str(&speed_header("metric"));
@@ -135,7 +166,7 @@ fn offset_row(rows: &[Row]) -> String {
     s
 }
 
-fn misses(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
+fn misses(s: &mut String, title: &str, misses: &[Miss], checked: usize, who: &Who) {
     if checked == 0 {
         return;
     }
@@ -151,7 +182,7 @@ fn misses(s: &mut String, title: &str, misses: &[Miss], checked: usize) {
     for m in misses {
         s.push_str(&format!(
             "<li class=\"fail\">outside: {} {}, {} km/h: {:.4} against {} ({:+.1} %)</li>",
-            escape(m.case.label()),
+            escape(&who.label(m.case)),
             escape(m.title()),
             m.speed_kmh,
             m.model,
@@ -179,14 +210,15 @@ fn ordering_items(s: &mut String, list: &[checks::Ordering]) {
     }
 }
 
-fn checks_section(rows: &[Row]) -> String {
+fn checks_section(rows: &[Row], who: &Who) -> String {
     let ord = checks::orderings(rows);
     let mut s = String::from("<h2>Checks</h2>");
     if !ord.is_empty() {
         let held = ord.iter().filter(|o| o.holds).count();
         s.push_str(&format!(
-            "<p>Orderings of crash-model.md section 7 (values: free rolling, ABS, anti-pitch, under-pitch): \
+            "<p>Orderings of <a href=\"../docs/paper-checks.md\">docs/paper-checks.md</a> section 2 (values: {}): \
              <b>{held} of {} hold</b>.</p>",
+            escape(&Case::ALL.map(|c| who.label(c)).join(", ")),
             ord.len()
         ));
         // the failing ones in view, all of them one click away
@@ -209,12 +241,77 @@ fn checks_section(rows: &[Row]) -> String {
             }
         }
     }
+    let controlled = checks::judged_controlled(who);
     let (m, n) = checks::table2_misses(rows, &[Case::FreeRolling]);
-    misses(&mut s, "Table 2, free rolling (crush and deceleration within 3 %, maximum pitch and pitch acceleration within 10 %)", &m, n);
-    let (m, n) = checks::table2_misses(rows, &[Case::Abs, Case::AntiPitch, Case::UnderPitch]);
-    misses(&mut s, "Table 2, controlled rows (ABS, anti-pitch, under-pitch), crush and deceleration within 3 %, maximum pitch within 10 %", &m, n);
+    misses(&mut s, checks::FREE_TITLE, &m, n, who);
+    let (m, n) = checks::table2_misses(rows, &controlled);
+    misses(&mut s, checks::CONTROLLED_TITLE, &m, n, who);
+    let (m, n) = checks::pitch_acc_misses_of(rows, &controlled);
+    misses(&mut s, checks::PITCH_ACC_TITLE, &m, n, who);
     let (m, n) = checks::table3_misses(rows);
-    misses(&mut s, "Table 3, offset free rolling (crush and deceleration within 3 %, maximum pitch, pitch acceleration, yaw and yaw acceleration within 10 %)", &m, n);
+    misses(&mut s, checks::TABLE3_TITLE, &m, n, who);
+    if let Some(note) = checks::reference_note(who) {
+        s.push_str(&format!("<p>{}</p>", escape(&note)));
+    }
+    s
+}
+
+/// "## Summary" of report.md: what was run, how many cells and orderings hold.
+fn summary_section(p: &Page) -> String {
+    let mut s = String::from("<h2>Summary</h2><ul class=\"summary\">");
+    for line in checks::summary(p.rows, p.runs.len(), p.failures.len(), p.who) {
+        s.push_str(&format!("<li>{}</li>", escape(&line)));
+    }
+    s.push_str("</ul><p>What is checked and why: <a href=\"../docs/paper-checks.md\">docs/paper-checks.md</a> \
+                (in the repository).</p>");
+    s
+}
+
+/// The paper's headline: the reduction by ABS + under-pitch against free
+/// rolling, model beside paper (as in report.md).
+fn headline_section(rows: &[Row], who: &Who) -> String {
+    let lines = headline_rows(rows);
+    if lines.is_empty() {
+        return String::new();
+    }
+    let mut s = format!(
+        "<h2>{}</h2><table><tr><th>speed (km/h)</th><th>max pitch: model</th><th>paper</th>\
+         <th>max pitch acc.: model</th><th>paper</th></tr>",
+        escape(&headline_title(who))
+    );
+    for l in lines {
+        s.push_str("<tr>");
+        for c in l {
+            s.push_str(&format!("<td>{}</td>", escape(&c)));
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</table>");
+    s
+}
+
+/// Every offset run's maxima (as in report.md).
+fn offset_every_case(rows: &[Row], who: &Who) -> String {
+    let lines = offset_rows(rows, who);
+    if lines.is_empty() {
+        return String::new();
+    }
+    let mut s = format!(
+        "<h2>{OFFSET_TABLE_TITLE}</h2><p>The paper's controlled offset rows are held out as the check of \
+         generalization (docs/paper-checks.md section 3): the orderings in the checks judge these rows.</p><table><tr>"
+    );
+    for c in OFFSET_COLUMNS {
+        s.push_str(&format!("<th>{}</th>", escape(c)));
+    }
+    s.push_str("</tr>");
+    for l in lines {
+        s.push_str("<tr>");
+        for c in l {
+            s.push_str(&format!("<td>{}</td>", escape(&c)));
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</table>");
     s
 }
 
@@ -320,7 +417,7 @@ fn figures_section(figures: &[String], runs: &[RunResult]) -> String {
 /// whose cells pick the one animation shown (radio buttons and CSS, no
 /// script; the hidden ones are lazy and not loaded); the ABS + under-pitch
 /// run at 70 km/h, else the first, shown to begin with.
-fn animations_section(animations: &[String]) -> String {
+fn animations_section(animations: &[String], who: &Who) -> String {
     if animations.is_empty() {
         return String::new();
     }
@@ -357,7 +454,7 @@ fn animations_section(animations: &[String]) -> String {
                 "#anim-{i}:checked~.panels .p-{i}{{display:block}}#anim-{i}:checked~table label[for=anim-{i}]{{background:#08519c;color:#fff}}"
             ));
         }
-        s.push_str(&pick_table(&of, scenario));
+        s.push_str(&pick_table(&of, scenario, who));
         s.push_str("<div class=\"panels\">");
         for (i, a) in &of {
             s.push_str(&format!(
@@ -371,7 +468,7 @@ fn animations_section(animations: &[String]) -> String {
 }
 
 /// Rows: cases; columns: speeds; a cell is the label of its run's button.
-fn pick_table(of: &[(usize, &String)], scenario: Scenario) -> String {
+fn pick_table(of: &[(usize, &String)], scenario: Scenario, who: &Who) -> String {
     let mut speeds: Vec<f64> = Vec::new();
     let mut cells: Vec<(Case, f64, usize)> = Vec::new();
     for (i, a) in of {
@@ -397,7 +494,7 @@ fn pick_table(of: &[(usize, &String)], scenario: Scenario) -> String {
         if !cells.iter().any(|c| c.0 == case) {
             continue;
         }
-        s.push_str(&format!("<tr><td>{}</td>", escape(case.label())));
+        s.push_str(&format!("<tr><td>{}</td>", escape(&who.label(case))));
         for v in &speeds {
             match cells.iter().find(|c| c.0 == case && c.1 == *v) {
                 Some((_, _, i)) => {
@@ -452,25 +549,83 @@ pub fn provenance_table(rows: &[(String, String)], foreign: &[String]) -> String
     s
 }
 
+/// The provenance as readable tables: how the study was made (date,
+/// command, commit, program, overrides), a user's controller with its
+/// mapping, and one row per FMU (role, model, GUID, sha256, file).
+pub fn provenance_html(p: &super::provenance::Provenance, foreign: &[String]) -> String {
+    let mut s = String::from("<table class=\"prov\"><tr><th>what</th><th>value</th></tr>");
+    let mut row = |k: &str, v: &str| {
+        s.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td></tr>",
+            escape(k),
+            escape(v)
+        ))
+    };
+    row("date (UTC)", &p.date_utc);
+    row("command", &p.command());
+    row("source commit", &p.commit);
+    row("program", &p.tool);
+    for (n, v) in &p.overrides {
+        row("--set", &format!("{n}={v}"));
+    }
+    if let Some(c) = &p.controller {
+        row(
+            "user's controller",
+            &format!(
+                "{} ({}) in place of our {}",
+                c.fmu.model_name,
+                c.fmu.path.display(),
+                c.replaces
+            ),
+        );
+        for line in &c.mapping {
+            row("its mapping", line);
+        }
+    }
+    s.push_str("</table><h3>FMUs</h3><table class=\"prov\"><tr><th>role</th><th>model</th><th>GUID</th><th>sha256 of the .fmu</th><th>file</th></tr>");
+    for f in &p.fmus {
+        s.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td><code>{}</code></td><td><code>{}</code></td><td><code>{}</code></td></tr>",
+            escape(&f.role),
+            escape(&f.model_name),
+            escape(&f.guid),
+            escape(&f.sha256),
+            escape(&f.path.display().to_string())
+        ));
+    }
+    s.push_str("</table><p>The same as <a href=\"provenance.csv\">provenance.csv</a>.</p>");
+    if !foreign.is_empty() {
+        s.push_str(&format!(
+            "<p>In the output folder but not written by this run: {}</p>",
+            escape(&foreign.join(", "))
+        ));
+    }
+    s
+}
+
 /// The page.
 pub fn page(p: &Page, provenance: Option<&str>) -> String {
     let mut s = format!(
         "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Study results: vdcs_crash</title>\
-         <style>{STYLE}</style></head><body><h1>Study results</h1>\
+         <style>{STYLE}</style></head><body><h1>{}</h1>\
          <p>{} runs, co-simulations of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
          communication step {} ms); the impact speed is the speed at first contact at t = 1.5 s after the VDCS \
          trigger. Wall time of the study: {:.1} s. The same results as <a href=\"report.md\">report.md</a>, \
          <a href=\"study.csv\">study.csv</a> and <a href=\"runs.csv\">runs.csv</a>.</p>",
+        super::report::TITLE,
         p.runs.len(),
         p.step * 1e3,
         p.wall_time_s
     );
-    // look before reading: the animations first
+    // what the study shows against the paper, then look before reading
+    s.push_str(&summary_section(p));
     s.push_str(&problems(p.failures, p.runs));
-    s.push_str(&animations_section(p.animations));
-    s.push_str(&table2(p.rows));
+    s.push_str(&animations_section(p.animations, p.who));
+    s.push_str(&table2(p.rows, p.who));
+    s.push_str(&headline_section(p.rows, p.who));
     s.push_str(&offset_row(p.rows));
-    s.push_str(&checks_section(p.rows));
+    s.push_str(&checks_section(p.rows, p.who));
+    s.push_str(&offset_every_case(p.rows, p.who));
     if let Some(c) = p.formulations {
         s.push_str(&formulations_section(c));
     }
@@ -496,8 +651,9 @@ fn formulations_section(c: &super::formulations::Comparison) -> String {
             continue;
         }
         s.push_str(&format!(
-            "<h3>{} free rolling: paper formulation {p_in} of {p_n} cells inside, rigid body {r_in} of {r_n}</h3>",
-            if scenario == Scenario::Full { "Full frontal" } else { "Offset" }
+            "<h3>{} free rolling ({}): paper formulation {p_in} of {p_n} cells inside, rigid body {r_in} of {r_n}</h3>",
+            if scenario == Scenario::Full { "Full frontal" } else { "Offset" },
+            if scenario == Scenario::Full { "Table 2" } else { "Table 3" }
         ));
         s.push_str("<table><tr><th>metric</th><th>km/h</th><th>the paper</th><th>paper formulation</th><th>rigid body</th></tr>");
         for m in Comparison::metrics(scenario) {
@@ -563,9 +719,10 @@ mod tests {
         assert!(cell(Some(2.0), 1.0, None).starts_with("<td class=\"free\">"));
         assert_eq!(
             cell(None, 0.25, Some(0.03)),
-            "<td class=\"none\">not run / 0.25</td>"
+            "<td class=\"none\">not run / 0.2500</td>"
         );
-        assert!(cell(Some(0.8481), 0.8397, Some(0.03)).contains("0.8481 / 0.8397 (+1.0&nbsp;%)"));
+        assert!(cell(Some(0.8481), 0.8397, Some(0.03))
+            .contains("<span>0.8481 / 0.8397</span> <span>(+1.0&nbsp;%)</span>"));
     }
 
     #[test]
@@ -613,12 +770,16 @@ mod tests {
             step: 1e-3,
             wall_time_s: 2.0,
             formulations: None,
+            who: &Who::ours(),
         };
         let html = page(&p, None);
-        assert!(html.contains("<td class=\"in\">0.8397 / 0.8397"), "{html}");
-        assert!(html.contains("<td class=\"out\">33.95 / 35.7414 (-5.0&nbsp;%)"));
-        assert!(html.contains("<td class=\"free\">9999 / 3275.938"));
-        assert!(html.contains("<td class=\"out\">127.7 / 106.3904 (+20.0&nbsp;%)"));
+        assert!(
+            html.contains("<td class=\"in\"><span>0.8397 / 0.8397"),
+            "{html}"
+        );
+        assert!(html.contains("<td class=\"out\"><span>33.95 / 35.74</span> <span>(-5.0&nbsp;%)"));
+        assert!(html.contains("<td class=\"free\"><span>9999 / 3276</span>"));
+        assert!(html.contains("<td class=\"out\"><span>127.7 / 106.4</span> <span>(+20.0&nbsp;%)"));
         assert!(html.contains("outside: ABS max deceleration (g), 70 km/h"));
         assert!(html.contains("<li class=\"fail\">offset abs 85 km/h: &lt;boom&gt;</li>"));
         assert!(html.contains("<h2>Provenance</h2><p>Not recorded"));

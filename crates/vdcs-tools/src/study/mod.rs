@@ -321,7 +321,8 @@ pub fn run_study(
         files.extend(write_ssps(fmus, cfg, &runs)?);
     }
     let wall_time_s = start.elapsed().as_secs_f64();
-    let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s);
+    let who = who_ran(fmus);
+    let mut report = report::markdown(&rows, &runs, &failed, cfg.settings.step, wall_time_s, &who);
     if let Some(c) = &comparison {
         report.push_str(&c.markdown());
     }
@@ -344,8 +345,9 @@ pub fn run_study(
         step: cfg.settings.step,
         wall_time_s,
         formulations: comparison.as_ref(),
+        who: &who,
     };
-    let provenance_table = html::provenance_table(&provenance.rows(), &foreign);
+    let provenance_table = html::provenance_html(&provenance, &foreign);
     write(
         "index.html",
         &html::page(&page, Some(&provenance_table)),
@@ -357,6 +359,19 @@ pub fn run_study(
         files,
         wall_time_s,
     })
+}
+
+/// Which controllers ran: a user's FMU is named by its model name.
+pub fn who_ran(fmus: &FmuSet) -> cases::Who {
+    let mut who = cases::Who::ours();
+    if let Some(r) = &fmus.replacement {
+        let name = Some(r.fmu.info.model_name.clone());
+        match r.role {
+            Role::Abs => who.abs = name,
+            Role::Suspension => who.suspension = name,
+        }
+    }
+    who
 }
 
 /// The end of report.md: where the FMUs and the outputs came from, and

@@ -1,5 +1,5 @@
 //! The paper's published numbers (Elkady & Elmarakbi 2012, Tables 2 and 3,
-//! copied from crash-model.md sections 8 and 10) and the metrics they are
+//! copied from docs/paper-checks.md section 1) and the metrics they are
 //! given for. Kept apart from the checks and the report so that both read
 //! the same figures without importing each other.
 

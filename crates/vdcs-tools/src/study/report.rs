@@ -2,7 +2,7 @@
 //! paper's Table 2 and the offset free-rolling row beside the paper's
 //! Table 3, with the relative error of every cell.
 
-use super::cases::Case;
+use super::cases::{Case, Who};
 use super::paper::{self, Metric, TABLE2, TABLE2_SPEEDS, TABLE3_FREE_ROLLING};
 use super::run::RunResult;
 use super::table::Row;
@@ -29,23 +29,28 @@ pub fn markdown(
     failures: &[String],
     step: f64,
     wall_time_s: f64,
+    who: &Who,
 ) -> String {
     let mut s = intro(step, wall_time_s);
-    s.push_str(&table2(rows));
-    s.push_str(&headline(rows));
+    s.push_str(&summary(rows, runs.len(), failures.len(), who));
+    s.push_str(&table2(rows, who));
+    s.push_str(&headline(rows, who));
     s.push_str(&table3(rows));
-    s.push_str(&super::checks::markdown(rows));
-    s.push_str(&offset_table(rows));
+    s.push_str(&super::checks::markdown(rows, who));
+    s.push_str(&offset_table(rows, who));
     s.push_str(&failed_runs(failures));
     s.push_str(&off_speed_runs(runs));
     s.push_str(&impact_conditions(runs));
     s
 }
 
+/// The title of report.md and index.html.
+pub const TITLE: &str = "Study results: the crash model against the paper's Tables 2 and 3";
+
 /// Title and how the numbers were made.
 fn intro(step: f64, wall_time_s: f64) -> String {
     let mut s = String::new();
-    s.push_str("# Study results: full frontal impact against the paper's Table 2\n\n");
+    s.push_str(&format!("# {TITLE}\n\n"));
     s.push_str(&format!(
         "Co-simulation of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
          communication step {} ms); the impact speed is the speed at first contact, the initial \
@@ -57,27 +62,49 @@ fn intro(step: f64, wall_time_s: f64) -> String {
     s
 }
 
-/// One table per metric of the paper's Table 2: model / paper (error).
-fn table2(rows: &[Row]) -> String {
+/// "## Summary": what was run and how many cells and orderings hold.
+fn summary(rows: &[Row], runs: usize, failed: usize, who: &Who) -> String {
+    let mut s = String::from("## Summary\n\n");
+    for line in super::checks::summary(rows, runs, failed, who) {
+        s.push_str(&format!("- {line}\n"));
+    }
+    s.push('\n');
+    s
+}
+
+/// A paper value as the tables print it: four significant digits, like
+/// the model's values (the paper prints 35.8 beside 1009.241).
+pub fn paper_value(p: f64) -> String {
+    sig4(p)
+}
+
+/// One table per metric of the paper's Table 2: model / paper (error);
+/// a user's controller's cells are against the paper's ABS as a reference.
+fn table2(rows: &[Row], who: &Who) -> String {
     let mut s = String::new();
     for (metric, paper) in TABLE2 {
         s.push_str(&format!("## {}\n\n", metric.title()));
         s.push_str(&speed_header("case"));
         for (ci, case) in Case::ALL.into_iter().enumerate() {
-            s.push_str(&format!("| {} |", case.label()));
+            s.push_str(&format!("| {} |", who.label(case)));
+            let reference = if who.is_users(case) {
+                ", the paper's as a reference"
+            } else {
+                ""
+            };
             for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
                 let p = paper[ci][si];
                 match find(rows, case, v) {
                     Some(r) => {
                         let m = r.value(metric);
                         s.push_str(&format!(
-                            " {} / {} ({}) |",
+                            " {} / {} ({}{reference}) |",
                             sig4(m),
-                            p,
+                            paper_value(p),
                             relative_error(m, p)
                         ))
                     }
-                    None => s.push_str(&format!(" not run / {p} |")),
+                    None => s.push_str(&format!(" not run / {} |", paper_value(p))),
                 }
             }
             s.push('\n');
@@ -201,13 +228,36 @@ pub fn impact_cells(r: &RunResult) -> [String; 9] {
 
 /// The paper's headline: how much ABS + under-pitch lowers maximum pitch
 /// and pitch acceleration against free rolling, model beside paper.
-fn headline(rows: &[Row]) -> String {
-    let mut s = String::from(
-        "## Reduction by ABS + under-pitch against free rolling (full frontal)\n\n\
+fn headline(rows: &[Row], who: &Who) -> String {
+    let lines = headline_rows(rows);
+    if lines.is_empty() {
+        return String::new();
+    }
+    let mut s = format!(
+        "## {}\n\n\
          | speed (km/h) | max pitch: model | paper | max pitch acc.: model | paper |\n\
          | --- | --- | --- | --- | --- |\n",
+        headline_title(who)
     );
-    let mut any = false;
+    for l in lines {
+        s.push_str(&format!("| {} |\n", l.join(" | ")));
+    }
+    s.push('\n');
+    s
+}
+
+/// The title of the headline table (report.md and index.html).
+pub fn headline_title(who: &Who) -> String {
+    format!(
+        "Reduction by {} against free rolling (full frontal)",
+        who.label(Case::UnderPitch)
+    )
+}
+
+/// The headline table's rows: speed, the model's and the paper's cut of
+/// the maximum pitch, then of the maximum pitch acceleration.
+pub fn headline_rows(rows: &[Row]) -> Vec<[String; 5]> {
+    let mut out = Vec::new();
     for (si, v) in TABLE2_SPEEDS.into_iter().enumerate() {
         let (Some(fr), Some(up)) = (
             find(rows, Case::FreeRolling, v),
@@ -215,26 +265,20 @@ fn headline(rows: &[Row]) -> String {
         ) else {
             continue;
         };
-        any = true;
         let cut = |m: f64, r: f64| format!("{:.0} %", (1.0 - m / r) * 100.0);
         let p = |metric: Metric, case: Case| paper::table2(metric, case, si).unwrap();
         let model = |metric: Metric| cut(up.value(metric), fr.value(metric));
         let published =
             |metric: Metric| cut(p(metric, Case::UnderPitch), p(metric, Case::FreeRolling));
-        s.push_str(&format!(
-            "| {v} | {} | {} | {} | {} |\n",
+        out.push([
+            format!("{v}"),
             model(Metric::Pitch),
             published(Metric::Pitch),
             model(Metric::PitchAcc),
             published(Metric::PitchAcc),
-        ));
+        ]);
     }
-    s.push('\n');
-    if any {
-        s
-    } else {
-        String::new()
-    }
+    out
 }
 
 /// The offset free-rolling row beside the paper's Table 3 (left side hit):
@@ -259,10 +303,10 @@ fn table3(rows: &[Row]) -> String {
                 Some(r) => s.push_str(&format!(
                     " {} / {} ({}) |",
                     sig4(r.value(metric)),
-                    p,
+                    paper_value(p),
                     relative_error(r.value(metric), p)
                 )),
-                None => s.push_str(&format!(" not run / {p} |")),
+                None => s.push_str(&format!(" not run / {} |", paper_value(p))),
             }
         }
         s.push('\n');
@@ -271,28 +315,52 @@ fn table3(rows: &[Row]) -> String {
     s
 }
 
-/// Every offset row (the controlled ones have no published values here).
-fn offset_table(rows: &[Row]) -> String {
-    let offset: Vec<&Row> = rows.iter().filter(|r| r.scenario == "offset").collect();
-    if offset.is_empty() {
+/// Title of the offset table of every case (report.md and index.html).
+pub const OFFSET_TABLE_TITLE: &str = "Offset frontal impact, every case";
+
+/// Columns of the offset table of every case.
+pub const OFFSET_COLUMNS: [&str; 9] = [
+    "case",
+    "speed (km/h)",
+    "deformation (m)",
+    "deceleration (g)",
+    "pitch (deg)",
+    "pitch acc. (deg/s^2)",
+    "yaw (deg)",
+    "yaw rate (deg/s)",
+    "yaw acc. (deg/s^2)",
+];
+
+/// The offset table's rows, in `OFFSET_COLUMNS` order (the controlled ones
+/// have no published values: the paper's controlled offset rows are held
+/// out, docs/paper-checks.md section 3).
+pub fn offset_rows(rows: &[Row], who: &Who) -> Vec<Vec<String>> {
+    rows.iter()
+        .filter(|r| r.scenario == "offset")
+        .map(|r| {
+            let label = Case::parse(r.case)
+                .map(|c| who.label(c))
+                .unwrap_or_else(|_| r.case.to_string());
+            let mut cells = vec![label, format!("{}", r.speed_kmh)];
+            cells.extend(r.values.iter().map(|&v| sig4(v)));
+            cells
+        })
+        .collect()
+}
+
+/// Every offset row.
+fn offset_table(rows: &[Row], who: &Who) -> String {
+    let lines = offset_rows(rows, who);
+    if lines.is_empty() {
         return String::new();
     }
-    let mut s = String::from(
-        "## Offset frontal impact, every case\n\n\
-         | case | speed (km/h) | deformation (m) | deceleration (g) | pitch (deg) | pitch acc. (deg/s^2) | yaw (deg) | yaw rate (deg/s) | yaw acc. (deg/s^2) |\n\
-         | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+    let mut s = format!(
+        "## {OFFSET_TABLE_TITLE}\n\n| {} |\n|{}\n",
+        OFFSET_COLUMNS.join(" | "),
+        " --- |".repeat(OFFSET_COLUMNS.len())
     );
-    for r in offset {
-        let label = Case::ALL
-            .iter()
-            .find(|c| c.name() == r.case)
-            .map(|c| c.label())
-            .unwrap_or(r.case);
-        s.push_str(&format!("| {label} | {} |", r.speed_kmh));
-        for v in r.values {
-            s.push_str(&format!(" {} |", sig4(v)));
-        }
-        s.push('\n');
+    for l in lines {
+        s.push_str(&format!("| {} |\n", l.join(" | ")));
     }
     s.push('\n');
     s
@@ -338,11 +406,11 @@ mod tests {
             ],
         }];
         let md = table3(&rows);
-        assert!(md.contains("| max deformation, impacted side (m) | not run / 0.292 | 0.5369 / 0.5264 (+2.0 %) |"), "{md}");
-        assert!(md.contains(" 13.03 / 16.2817 (-20.0 %) |"), "{md}");
+        assert!(md.contains("| max deformation, impacted side (m) | not run / 0.2920 | 0.5369 / 0.5264 (+2.0 %) |"), "{md}");
+        assert!(md.contains(" 13.03 / 16.28 (-20.0 %) |"), "{md}");
         assert!(
             md.contains(
-                "| max yaw acceleration (deg/s^2) | not run / 320.77 | 949.0 / 949.03 (+0.0 %) |"
+                "| max yaw acceleration (deg/s^2) | not run / 320.8 | 949.0 / 949.0 (+0.0 %) |"
             ),
             "{md}"
         );
@@ -379,11 +447,15 @@ mod tests {
             &["offset abs 85 km/h: boom".to_string()],
             1e-3,
             1.0,
+            &Who::ours(),
         );
         assert!(md.contains("| ABS | not run / 0.2306 |"), "{md}");
+        // the paper's values at four significant digits, like the model's
+        assert!(md.contains("| free rolling | not run / 0.2422 |"), "{md}");
         assert!(md.contains(" 0.8481 / 0.8397 (+1.0 %) |"), "{md}");
-        assert!(md.contains(" 18.49 / 20.5462 (-10.0 %) |"), "{md}");
-        assert!(md.contains(" 3276 / 3275.938 (+0.0 %) |"), "{md}");
+        assert!(md.contains(" 18.49 / 20.55 (-10.0 %) |"), "{md}");
+        assert!(md.contains(" 3276 / 3276 (+0.0 %) |"), "{md}");
+        assert!(md.contains("## Summary\n\n- "), "{md}");
         assert_eq!(md.matches("## max").count(), 4);
         // no offset free-rolling row ran: no Table 3 section
         assert!(!md.contains("Table 3"), "{md}");
@@ -391,5 +463,53 @@ mod tests {
             md.contains("## Failed runs\n\n- offset abs 85 km/h: boom\n"),
             "{md}"
         );
+    }
+
+    #[test]
+    fn a_users_controller_is_labelled_by_its_name_and_not_judged() {
+        let row = |case: Case, v: [f64; 4]| Row {
+            energy_residual: 0.0,
+            scenario: "full",
+            case: case.name(),
+            speed_kmh: 70.0,
+            values: [v[0], v[1], v[2], v[3], 0.0, 0.0, 0.0],
+        };
+        // far outside the paper's ABS tolerances
+        let rows = vec![
+            row(Case::FreeRolling, [0.8491, 36.0064, 12.8438, 2166.181]),
+            row(Case::Abs, [0.5, 20.0, 40.0, 9000.0]),
+        ];
+        let who = Who {
+            abs: Some("SlipBrake".into()),
+            suspension: None,
+        };
+        let md = markdown(&rows, &[], &[], 1e-3, 1.0, &who);
+        assert!(md.contains("| SlipBrake | not run / 0.2306 |"), "{md}");
+        assert!(
+            md.contains(" 0.5000 / 0.8397 (-40.5 %, the paper's as a reference) |"),
+            "{md}"
+        );
+        assert!(!md.contains("| ABS |"), "{md}");
+        assert!(!md.contains("outside: SlipBrake"), "{md}");
+        assert!(md.contains("SlipBrake in place of the ABS"), "{md}");
+        assert!(md.contains("not judged against the tolerances"), "{md}");
+        let page = crate::study::html::page(
+            &crate::study::html::Page {
+                rows: &rows,
+                runs: &[],
+                failures: &[],
+                figures: &[],
+                animations: &[],
+                step: 1e-3,
+                wall_time_s: 1.0,
+                formulations: None,
+                who: &who,
+            },
+            None,
+        );
+        assert!(page.contains("<tr><td>SlipBrake</td>"), "{page}");
+        assert!(page.contains("<td class=\"ref\"><span>0.5000 / 0.8397</span>"), "{page}");
+        assert!(!page.contains("<td>ABS</td>"), "{page}");
+        assert!(page.contains("<h2>Summary</h2>"), "{page}");
     }
 }
