@@ -68,3 +68,40 @@ def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
     for col, (var, factor) in MAXIMA.items():
         assert abs(last[var]) * factor == pytest.approx(float(study[0][col]), rel=1e-9), col
     assert float(study[0]["max_deformation_m"]) > 0.5
+
+
+# Every case's SSP file through scripts/ssp_fmpy.py, the call the README
+# gives: the file's own parameters applied, the master's cell reproduced.
+EVERY_CASE = {"free_rolling": {"plant"}, "abs": {"plant", "abs"},
+              "anti_pitch": {"plant", "abs", "suspension"}, "under_pitch": {"plant", "abs", "suspension"}}
+
+
+@pytest.mark.parametrize("case", sorted(EVERY_CASE))
+def test_the_readme_call_reproduces_every_cases_cell(tmp_path, fmus_dir, study_bin, case):
+    """ssp_fmpy.simulate on the SSP of a --zero-first-inputs study gives the study's maxima to 1e-9."""
+    import ssp_fmpy
+
+    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", case, "--speeds", "70",
+                             "--t-end", str(T_END), "--zero-first-inputs")
+    ssp = os.path.join(str(tmp_path), "ssp", case + ".ssp")
+    assert {c.name for c in read_ssd(ssp).system.elements} == EVERY_CASE[case]
+    values = {p.name: p.value for p in ssp_fmpy.parameter_set(ssp).parameters}
+    assert float(values["plant.v0"]) == float(runs[0]["v0_m_s"])
+    if case in ("anti_pitch", "under_pitch"):
+        assert values["suspension.mode"] == ("1" if case == "anti_pitch" else "2")
+    got = ssp_fmpy.maxima(ssp_fmpy.simulate(ssp, stop_time=T_END, step=STEP))
+    for col, v in got.items():
+        assert v == pytest.approx(float(study[0][col]), rel=1e-9), col
+
+
+def test_without_its_bindings_fmpy_never_reaches_the_barrier(tmp_path, fmus_dir, study_bin):
+    """What the README warns of: simulate_ssp alone ignores the parameters: the braked car keeps
+    the plant's default v0, d0 (free rolling's) and stops short of the barrier; the README's call does not."""
+    import ssp_fmpy
+
+    run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", "abs", "--speeds", "70",
+               "--t-end", str(T_END))
+    ssp = os.path.join(str(tmp_path), "ssp", "abs.ssp")
+    res = simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP)
+    assert res["plant.max_crush"][-1] == 0.0
+    assert ssp_fmpy.simulate(ssp, stop_time=T_END)["plant.max_crush"][-1] > 0.5
