@@ -56,6 +56,11 @@ pub struct Description {
     pub rest: RestRuleData,
     /// Degrees per radian, as the study converts.
     pub deg: f64,
+    /// The impact speeds of the paper's tables [km/h].
+    pub paper_speeds_kmh: Vec<f64>,
+    /// The paper's Table 2 (docs/paper-checks.md section 1): (study.csv
+    /// column, case name, one value per `paper_speeds_kmh`).
+    pub paper_table2: Vec<(String, String, Vec<f64>)>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -262,6 +267,19 @@ pub fn describe() -> Description {
         solver: solver(),
         rest: rest(),
         deg: sig::DEG,
+        paper_speeds_kmh: super::paper::TABLE2_SPEEDS.to_vec(),
+        paper_table2: super::paper::TABLE2
+            .iter()
+            .flat_map(|(metric, rows)| {
+                Case::ALL.iter().zip(rows).map(move |(c, v)| {
+                    (
+                        STUDY_COLUMNS[3 + metric.index()].to_string(),
+                        c.name().to_string(),
+                        v.to_vec(),
+                    )
+                })
+            })
+            .collect(),
     }
 }
 

@@ -508,7 +508,10 @@ mod tests {
             None,
         );
         assert!(page.contains("<tr><td>SlipBrake</td>"), "{page}");
-        assert!(page.contains("<td class=\"ref\"><span>0.5000 / 0.8397</span>"), "{page}");
+        assert!(
+            page.contains("<td class=\"ref\"><span>0.5000 / 0.8397</span>"),
+            "{page}"
+        );
         assert!(!page.contains("<td>ABS</td>"), "{page}");
         assert!(page.contains("<h2>Summary</h2>"), "{page}");
     }
