@@ -80,7 +80,7 @@ fn the_offset_animation_is_drawn_where_the_plant_crushed_the_rails() {
             );
         }
     }
-    let svg = animation::svg(&r, &g).unwrap();
+    let svg = animation::svg(&r, &g, r.case.label()).unwrap();
     let counts = parse(&svg);
     assert!(counts.len() > 20, "{} animations", counts.len());
     assert!(counts.iter().all(|&n| n == counts[0]), "{counts:?}");
@@ -108,7 +108,7 @@ fn a_parameter_override_changes_the_drawing() {
     .unwrap();
     let g = Geometry::of_run(&fmus, &r).unwrap();
     assert_eq!((g.lf, g.la, g.lr), (1.4, 1.0, 1.58));
-    let svg = animation::svg(&r, &g).unwrap();
+    let svg = animation::svg(&r, &g, r.case.label()).unwrap();
     assert!(
         svg.contains("lf 1.4, lr 1.58, lb 0.85, la 1,"),
         "{}",

@@ -543,6 +543,21 @@ fn the_outputs_carry_their_provenance_and_no_stale_file_of_an_earlier_run() {
     assert!(report.contains("`plant.mu_o=0.9`"));
     assert!(csv.contains("override,plant.mu_o=0.9\n"));
     assert!(report.contains("in place of our abs"));
+    // the case is labelled by the controller that ran, shown against the
+    // paper's ABS as a reference only (issue 22, finding 5)
+    let name = Fmu::load(&brake_fmu).unwrap().info.model_name.clone();
+    assert!(report.contains(&format!("| {name} |")), "{report}");
+    assert!(!report.contains("| ABS |"), "{report}");
+    assert!(report.contains("the paper's as a reference"), "{report}");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains(&format!("<tr><td>{name}</td>")), "{html}");
+    assert!(html.contains("<td class=\"ref\">"), "{html}");
+    assert!(!html.contains("<td>ABS</td>"), "{html}");
+    assert!(html.contains("<th>sha256 of the .fmu</th>"), "{html}");
+    assert!(
+        !html.contains("<code>abs;"),
+        "the FMU rows are a table, not key,value rows"
+    );
     assert!(report.contains("`abs.torque_front -> plant.brake_torque_fL`"));
     assert!(
         report.contains("not written by this run: brake, notes.txt"),

@@ -860,7 +860,8 @@ fn caption(out: &mut String, fr: &Frames, g: &Geometry, top: f64, t_impact: f64)
 }
 
 /// The animation of one run as an SVG document.
-pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
+/// `label` names the case by the controller that ran it (`cases::Who`).
+pub fn svg(r: &RunResult, g: &Geometry, label: &str) -> Result<String, String> {
     let all = poses(&r.history, g)?;
     let times = frame_times(r.impact_time, r.end_time.min(all[all.len() - 1].t));
     let fr = Frames {
@@ -876,7 +877,7 @@ pub fn svg(r: &RunResult, g: &Geometry) -> Result<String, String> {
          font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"13\">\
          <title>{} impact, {}, {} km/h</title><rect width=\"{WIDTH}\" height=\"{height}\" fill=\"#fff\"/>",
         r.scenario.name(),
-        r.case.label(),
+        super::html::escape(label),
         r.speed_kmh
     );
     side_view(&mut s, &fr, g);
@@ -932,7 +933,8 @@ pub fn write_animations(
             )
         };
         let g = Geometry::of_run(fmus, r).map_err(|e| format!("{}: {e}", what()))?;
-        let text = svg(r, &g).map_err(|e| format!("{}: {e}", what()))?;
+        let label = super::who_ran(fmus).label(r.case);
+        let text = svg(r, &g, &label).map_err(|e| format!("{}: {e}", what()))?;
         let p = dir.join(file_name(r));
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
         files.push(p);
