@@ -1931,12 +1931,83 @@ fn print_figures(fig: &Figures, secs: f64, seed: u64) {
     );
 }
 
+/// The packed models and their libraries, unpacked under target/test-fmus/<tag>.
+fn load_all(tag: &str) -> (Vec<Unpacked>, Vec<Model>, Vec<Lib>) {
+    let fmus = unpack_all(tag);
+    let models: Vec<Model> = fmus.iter().map(Model::new).collect();
+    let libs = load_libraries(&fmus, &models);
+    (fmus, models, libs)
+}
+
+/// The id of sequence `seq` of a run with `seed`.
+fn sequence_id(seed: u64, seq: u64) -> u64 {
+    seed.wrapping_mul(1_000_003).wrapping_add(seq)
+}
+
+/// The golden digest of the CI run (seed 1, 240 sequences), with the GUIDs
+/// of the models it was made with: tests/fixtures/fmi_fuzz_digest.txt.
+const GOLDEN_DIGEST: &str = "tests/fixtures/fmi_fuzz_digest.txt";
+
+/// The CI run's digest, and the GUIDs of the packed models it drew from, as
+/// the golden file holds them.
+fn digest_record(fig: &Figures, fmus: &[Unpacked]) -> String {
+    let mut s = String::from(
+        "# The digest of `cargo test --release --test fmi_fuzz` (seed 1, 240 sequences):\n\
+         # the number of random draws, the FNV-1a hash of every sequence's draws, and\n\
+         # the hash of the (function, status) of every checked call. It changes when\n\
+         # the harness makes other calls, when the FMUs answer a call with another\n\
+         # status, or when the packed models change (their variables are drawn).\n\
+         # A change on purpose: UPDATE_FUZZ_DIGEST=1 cargo test --release --test fmi_fuzz\n",
+    );
+    s += &format!(
+        "digest: {} random draws, draws {:016x}, statuses {:016x}\n",
+        fig.draws, fig.draw_digest, fig.status_digest
+    );
+    for u in fmus {
+        s += &format!("model: {} {}\n", u.identifier, u.guid);
+    }
+    s
+}
+
+/// Compare the CI run's digest with the golden file (or rewrite it with
+/// UPDATE_FUZZ_DIGEST=1); the message says whether the models changed.
+fn check_golden_digest(fig: &Figures, fmus: &[Unpacked]) {
+    let path = common::root().join(GOLDEN_DIGEST);
+    let now = digest_record(fig, fmus);
+    if std::env::var_os("UPDATE_FUZZ_DIGEST").is_some() {
+        std::fs::write(&path, &now).expect("golden digest written");
+    }
+    let golden = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (UPDATE_FUZZ_DIGEST=1 writes it)", path.display()));
+    if golden == now {
+        return;
+    }
+    let lines = |s: &str, key: &str| -> Vec<String> {
+        s.lines()
+            .filter(|l| l.starts_with(key))
+            .map(str::to_string)
+            .collect()
+    };
+    let why = if lines(&golden, "model:") != lines(&now, "model:") {
+        "the packed models changed (another GUID): if the harness did not change, \
+         regenerate the golden digest"
+    } else {
+        "the models are the ones it was made with: the harness makes other calls, or \
+         the FMUs answer with other statuses"
+    };
+    panic!(
+        "fuzz digest differs from {GOLDEN_DIGEST}: {why} \
+         (UPDATE_FUZZ_DIGEST=1 cargo test --release --test fmi_fuzz)\n\
+         golden:\n{}\nnow:\n{}",
+        lines(&golden, "").join("\n"),
+        lines(&now, "").join("\n")
+    );
+}
+
 #[test]
 fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
     let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
-    let fmus = unpack_all(&tag);
-    let models: Vec<Model> = fmus.iter().map(Model::new).collect();
-    let libs = load_libraries(&fmus, &models);
+    let (fmus, models, libs) = load_all(&tag);
 
     let sequences = env_usize("FMI_FUZZ_SEQUENCES", 240);
     let seed = env_usize("FMI_FUZZ_SEED", 1) as u64;
@@ -1946,7 +2017,7 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
     let mut fig = Figures::default();
     let started = Instant::now();
     for seq in 0..sequences as u64 {
-        let id = seed.wrapping_mul(1_000_003).wrapping_add(seq);
+        let id = sequence_id(seed, seq);
         if only.is_some_and(|o| o != id) {
             continue;
         }
@@ -1966,6 +2037,40 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         assert!(
             only.is_some() || fig.by_function.get(&f).copied().unwrap_or(0) > 0,
             "{f:?} was never called"
+        );
+    }
+    if (seed, sequences, only) == (1, 240, None) {
+        check_golden_digest(&fig, &fmus);
+    }
+}
+
+/// Sequences that long runs found failing, with the digest of the statuses
+/// of their calls once fixed: re-run on every `cargo test`. The digest
+/// proves the sequence still makes the calls that found the fault; when the
+/// harness or the conformance model changes, it fails, and the sequence
+/// must be replaced by an explicit replay of its calls (FMI_FUZZ_TRACE=1
+/// prints them) before the digest is updated.
+const REGRESSIONS: &[(u64, u64, &str)] = &[(
+    777_047_069,
+    0x3f64_88dc_262b_b1ca,
+    "seed 777: SetReal(n=3) in Init accepted, ExitInitializationMode fmi2Error, \
+     then GetReal in Error read y = -inf (docs/robustness.md, finding 7)",
+)];
+
+#[test]
+fn sequences_found_by_long_runs_pass_and_make_the_same_calls() {
+    let (_, models, libs) = load_all("fuzz-regressions");
+    for &(id, digest, what) in REGRESSIONS {
+        let mut fig = Figures::default();
+        run_sequence(id, &libs, &models, &mut fig);
+        println!(
+            "fuzz regression {id}: {} calls, statuses {:016x} ({what})",
+            fig.calls, fig.status_digest
+        );
+        assert_eq!(
+            fig.status_digest, digest,
+            "sequence {id} ({what}) no longer makes the calls that found it: replace it \
+             by an explicit replay (FMI_FUZZ_ONLY={id} FMI_FUZZ_TRACE=1 prints the calls)"
         );
     }
 }

@@ -984,8 +984,9 @@ mod tests {
             assert_eq!(set_real(c, &vr::GAIN, 1, &1e308), 0);
             // y = gain * x overflows once x > 1.8
             assert_eq!(do_step(c, 0.0, 1.0, 0), ERR);
-            let mut y = 0.0;
+            let mut y = f64::NAN;
             assert_eq!(get_real(c, &vr::Y, 1, &mut y), 0);
+            assert!(y.is_finite(), "y = {y} read in Error");
             assert_eq!(do_step(c, 1.0, 1.0, 0), ERR, "Error state");
             free_instance(c);
         }

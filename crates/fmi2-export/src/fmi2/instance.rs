@@ -203,6 +203,11 @@ pub struct Instance<M: Model> {
     computed: Vec<u32>,
     s: Saved<M>,
     strings_out: Vec<CString>,
+    /// Where the model writes its outputs first: they replace the
+    /// instance's values only once they are all finite (`publish`), so a
+    /// failed computation leaves the last published, finite values readable
+    /// (fmi2GetReal is allowed in Error).
+    scratch: Values,
 }
 
 fn type_slot(t: VarType) -> usize {
@@ -240,6 +245,7 @@ impl<M: Model> Instance<M> {
             computed,
             s: Saved::initial(md),
             strings_out: Vec::new(),
+            scratch: Values::from_start(md),
         }
     }
 
@@ -315,7 +321,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Bring outputs up to date after values were set.
     /// The snapshot inside an FMU state taken from an instance of this model.
     fn own_snapshot<'a>(&self, s: &'a FmuState) -> Result<&'a Saved<M>, String> {
         if s.guid != self.guid {
@@ -329,12 +334,39 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| "the FMU state has the wrong type".to_string())
     }
 
+    /// The outputs `model` computes from the current values, written to the
+    /// scratch copy and checked: published (swapped into the instance's
+    /// values) only when every computed Real is finite. On `Err` the
+    /// instance's values are those of before the call.
+    fn publish(&mut self, model: &M, when: &str) -> Result<(), String> {
+        self.scratch.copy_from(&self.s.values);
+        model.write_outputs(&mut self.scratch);
+        self.check_finite(&self.scratch, when)?;
+        std::mem::swap(&mut self.scratch, &mut self.s.values);
+        self.s.dirty = false;
+        Ok(())
+    }
+
+    /// Bring outputs up to date after values were set.
+    /// In Error the values are those published last, not recomputed: the
+    /// computation that failed would fail again.
     fn refresh(&mut self) -> Result<(), String> {
-        if !self.s.dirty {
+        if !self.s.dirty || self.s.state == State::Error {
             return Ok(());
         }
         match (&self.s.model, self.s.state) {
-            (Some(m), _) => m.write_outputs(&mut self.s.values),
+            (Some(m), _) => {
+                // as `publish` (a tunable parameter set since the last step
+                // may make an output overflow: the read fails, nothing is
+                // published)
+                self.scratch.copy_from(&self.s.values);
+                m.write_outputs(&mut self.scratch);
+                self.check_finite(
+                    &self.scratch,
+                    "outputs of the values set since the last step",
+                )?;
+                std::mem::swap(&mut self.scratch, &mut self.s.values);
+            }
             (None, State::InitializationMode) => {
                 // Tentative: what the outputs would be if initialization ended now.
                 let m = M::initialize(&self.s.values, self.s.start_time, &mut self.logger)
@@ -421,10 +453,15 @@ impl<M: Model> Instance<M> {
             .as_mut()
             .ok_or("no model state (not initialized)")?;
         let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
-        model.write_outputs(&mut self.s.values);
-        self.s.dirty = false;
-        let outcome = match self.check_finite(&self.s.values, "fmi2DoStep") {
-            Ok(()) => outcome,
+        self.scratch.copy_from(&self.s.values);
+        model.write_outputs(&mut self.scratch);
+        let outcome = match self.check_finite(&self.scratch, "fmi2DoStep") {
+            Ok(()) => {
+                std::mem::swap(&mut self.scratch, &mut self.s.values);
+                self.s.dirty = false;
+                outcome
+            }
+            // the outputs of before the step stay the readable values
             Err(e) => StepOutcome::Error(e),
         };
         match outcome {
@@ -509,13 +546,14 @@ impl<M: Model> Component for Instance<M> {
         self.logger.take_worst();
         match M::initialize(&self.s.values, self.s.start_time, &mut self.logger) {
             Ok(m) => {
-                m.write_outputs(&mut self.s.values);
-                if let Err(e) = self.check_finite(&self.s.values, "initialization") {
+                // A non-finite output is not published: the values read in
+                // Error are those set or computed before (fuzz seed 777,
+                // sequence 777047069 read y = -inf here).
+                if let Err(e) = self.publish(&m, "initialization") {
                     self.s.state = State::Error;
                     return Err(e);
                 }
                 self.s.model = Some(m);
-                self.s.dirty = false;
                 self.s.time = self.s.start_time;
                 self.s.last_successful_time = self.s.start_time;
                 self.s.state = State::StepComplete;
@@ -926,6 +964,45 @@ mod tests {
         let mut u = [0.0];
         i.get_real(&[vr::U], &mut u).unwrap();
         assert_eq!(u[0], 1.0);
+    }
+
+    /// Fuzz seed 777, sequence 777047069 (docs/robustness.md, finding 7):
+    /// SetReal in initialization mode accepted values from which the model
+    /// computes y = gain * x0 = -inf; fmi2ExitInitializationMode failed, but
+    /// had already written the outputs, and fmi2GetReal in Error read -inf.
+    #[test]
+    fn a_failed_initialization_publishes_no_non_finite_output() {
+        let mut i = instance();
+        i.enter_initialization_mode().unwrap();
+        i.set_real(&[vr::X0, vr::GAIN], &[-1e308, 1e10]).unwrap();
+        let e = i.exit_initialization_mode().unwrap_err();
+        assert!(e.contains("y = -inf"), "{e}");
+        assert_eq!(i.state(), State::Error);
+        let mut v = [f64::NAN; 6];
+        i.get_real(&[0, 1, 2, 3, 4, 5], &mut v).unwrap();
+        assert!(v.iter().all(|x| x.is_finite()), "{v:?}");
+        assert_eq!(v[vr::X0 as usize], -1e308, "what was set stays readable");
+    }
+
+    #[test]
+    fn a_failed_step_leaves_the_outputs_of_before_it() {
+        let mut i = initialized();
+        i.set_real(&[vr::U], &[1e6]).unwrap();
+        i.do_step(0.0, 0.1).unwrap();
+        let mut before = [0.0; 2];
+        i.get_real(&[vr::X, vr::Y], &mut before).unwrap();
+        i.set_real(&[vr::GAIN], &[1e308]).unwrap();
+        // y = gain * x overflows: refused when read, the values unchanged
+        let mut y = [0.0];
+        let e = i.get_real(&[vr::Y], &mut y).unwrap_err();
+        assert!(e.contains("y = inf"), "{e}");
+        assert_eq!(y[0], 0.0, "nothing written to the caller's array");
+        assert_eq!(i.state(), State::StepComplete);
+        assert!(i.do_step(0.1, 0.1).unwrap_err().contains("y = inf"));
+        assert_eq!(i.state(), State::Error);
+        let mut after = [0.0; 2];
+        i.get_real(&[vr::X, vr::Y], &mut after).unwrap();
+        assert_eq!(after, before, "the outputs of the last good step");
     }
 
     #[test]
