@@ -67,51 +67,85 @@ impl Inst {
     }
 }
 
+/// The plant's Real parameters with their start value and range.
+fn plant_parameters(p: &Inst) -> Vec<(String, f64, f64, f64)> {
+    p.md.variables_of(VarType::Real)
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| {
+            let (min, max) = (v.min, v.max);
+            assert!(
+                min.is_some() && max.is_some(),
+                "{} has no range in the XML",
+                v.name
+            );
+            let start = match v.start {
+                fmi2_export::description::Value::Real(x) => x,
+                _ => unreachable!("a Real"),
+            };
+            (v.name.clone(), start, min.unwrap(), max.unwrap())
+        })
+        .collect()
+}
+
+/// A legal value of the parameter near its start value but not equal to
+/// it: what the instance must hold after the refusals that follow it.
+fn mark(start: f64, min: f64, max: f64) -> f64 {
+    let d = 1e-3 * (max - min).min(start.abs().max(1.0));
+    let m = if start + d <= max { start + d } else { start - d };
+    assert!(m != start && (min..=max).contains(&m), "{start} {min} {max}");
+    m
+}
+
+/// Both values just outside [min, max], refused with a reason naming the
+/// parameter and the bound.
+fn refuse_both_sides(p: &Inst, name: &str, min: f64, max: f64, after_each: &dyn Fn()) {
+    for bad in [min - 1e-3 * min.abs().max(1e-9), max * 1.5 + 1.0] {
+        let errors = p.sink.errors();
+        assert_eq!(p.set(name, bad), ERROR, "{name} = {bad} accepted");
+        assert!(p.sink.errors() > errors, "{name}: no reason logged");
+        let e = p.sink.last_error();
+        assert!(
+            e.contains(name) && (e.contains("below its min") || e.contains("above its max")),
+            "{name}: {e}"
+        );
+        after_each();
+    }
+}
+
 #[test]
 fn every_plant_parameter_range_is_refused_at_set_real_and_the_old_value_kept() {
     let p = instance("CrashPlant", false);
-    let mut checked = 0;
-    for v in p.md.variables_of(VarType::Real) {
-        if v.causality != Causality::Parameter {
-            continue;
-        }
-        let (min, max) = (v.min, v.max);
-        assert!(
-            min.is_some() && max.is_some(),
-            "{} has no range in the XML",
-            v.name
-        );
-        let (min, max) = (min.unwrap(), max.unwrap());
-        let before = match v.start {
-            fmi2_export::description::Value::Real(x) => x,
-            _ => unreachable!("a Real"),
-        };
-        for bad in [min - 1e-3 * min.abs().max(1e-9), max * 1.5 + 1.0] {
-            let errors = p.sink.errors();
-            assert_eq!(p.set(&v.name, bad), ERROR, "{} = {bad} accepted", v.name);
-            assert!(p.sink.errors() > errors, "{}: no reason logged", v.name);
-            let e = p.sink.last_error();
-            assert!(
-                e.contains(&v.name) && (e.contains("below its min") || e.contains("above its max")),
-                "{}: {e}",
-                v.name
-            );
-        }
-        assert_eq!(p.set(&v.name, min), OK, "{} = min {min} refused", v.name);
-        assert_eq!(p.set(&v.name, max), OK, "{} = max {max} refused", v.name);
-        assert_eq!(p.set(&v.name, before), OK);
-        checked += 1;
+    let params = plant_parameters(&p);
+    assert!(params.len() >= 60, "only {} parameters", params.len());
+    // Instantiated (no fmi2GetReal before initialization mode): min and max
+    // accepted, then a mark of each parameter, then both refusals; the marks
+    // are read back below, so a refused value that was stored shows
+    for (name, start, min, max) in &params {
+        assert_eq!(p.set(name, *min), OK, "{name} = min {min} refused");
+        assert_eq!(p.set(name, *max), OK, "{name} = max {max} refused");
+        assert_eq!(p.set(name, mark(*start, *min, *max)), OK, "{name}");
+        refuse_both_sides(&p, name, *min, *max, &|| {});
     }
-    assert!(checked >= 60, "only {checked} parameters");
-    // the refused values left the start values in place, and the instance
-    // initializes with them
     p.enter(3.5);
-    for v in p.md.variables_of(VarType::Real) {
-        if let (Causality::Parameter, fmi2_export::description::Value::Real(x)) =
-            (v.causality, &v.start)
-        {
-            assert_eq!(p.get(&v.name), *x, "{}: a refused value was kept", v.name);
-        }
+    for (name, start, min, max) in &params {
+        assert_eq!(
+            p.get(name),
+            mark(*start, *min, *max),
+            "{name}: a value refused in Instantiated was kept"
+        );
+    }
+    // initialization mode: read back right after each refusal
+    for (name, start, min, max) in &params {
+        let m = mark(*start, *min, *max);
+        refuse_both_sides(&p, name, *min, *max, &|| {
+            assert_eq!(
+                p.get(name),
+                m,
+                "{name}: a value refused in initialization mode was kept"
+            );
+        });
+        assert_eq!(p.set(name, *start), OK);
+        assert_eq!(p.get(name), *start);
     }
     assert_eq!(p.exit(), OK, "{}", p.sink.last_error());
 }
