@@ -156,10 +156,12 @@ fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     finals
 }
 
-/// Run the C master on one FMU. For a freshly packed FMU its values must
-/// also equal the in-process run's (a shipped FMU may hold a library built
-/// with another profile: its XML must be current, its values are not compared).
-fn check(e: &ModelEntry, fmu: &Path, tag: &str, compare_values: bool) {
+/// Run the C master on one FMU: its XML must be what the code generates and
+/// its values, bit for bit, the in-process run's (Rust's floating point does
+/// not depend on the optimization level, so a shipped FMU built with another
+/// profile of the same code gives the same values; one built from older code
+/// does not, and must be repacked).
+fn check(e: &ModelEntry, fmu: &Path, tag: &str) {
     let dir = common::root()
         .join("target")
         .join("test-fmus")
@@ -174,27 +176,26 @@ fn check(e: &ModelEntry, fmu: &Path, tag: &str, compare_values: bool) {
         fmu.display()
     );
     let c = run_c_master(e, &dir);
-    if compare_values {
-        let rust = reference_run(e);
-        assert_eq!(
-            c, rust,
-            "{}: C master and in-process run differ",
-            e.identifier
-        );
-        println!(
-            "{}: C master passed, {} values identical to the in-process run",
-            fmu.display(),
-            c.len()
-        );
-    } else {
-        println!("{}: C master passed", fmu.display());
-    }
+    let rust = reference_run(e);
+    assert_eq!(
+        c,
+        rust,
+        "{}: C master and in-process run differ (a stale {}? \
+         cargo build --release && cargo run --release --bin package)",
+        e.identifier,
+        fmu.display()
+    );
+    println!(
+        "{}: C master passed, {} values identical to the in-process run",
+        fmu.display(),
+        c.len()
+    );
 }
 
 #[test]
 fn c_master_on_freshly_packed_fmus() {
     for (e, fmu) in common::pack_all("c-master") {
-        check(e, &fmu, "c-master", true);
+        check(e, &fmu, "c-master");
     }
 }
 
@@ -227,20 +228,19 @@ fn c_master_conformance_values_match_the_closed_form() {
 #[test]
 fn c_master_on_shipped_fmus() {
     let models = vdcs_crash::project_models();
-    if models.is_empty() {
-        println!("no project models registered yet: nothing in fmus/ to test");
-    }
+    assert!(models.len() >= 3, "the project's models are registered");
     for e in models {
         let fmu = common::root()
             .join("fmus")
             .join(format!("{}.fmu", e.identifier));
         if !fmu.is_file() {
-            println!(
-                "SKIP {}: not built (cargo run --release --bin package)",
-                fmu.display()
+            common::skip(
+                &format!("tests/c_master.rs on {}", fmu.display()),
+                "not built (cargo build --release && cargo run --release --bin package)",
+                "VDCS_REQUIRE_PROJECT_FMUS",
             );
             continue;
         }
-        check(e, &fmu, "shipped", false);
+        check(e, &fmu, "shipped");
     }
 }

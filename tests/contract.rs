@@ -91,8 +91,15 @@ fn plant_parameters(p: &Inst) -> Vec<(String, f64, f64, f64)> {
 /// it: what the instance must hold after the refusals that follow it.
 fn mark(start: f64, min: f64, max: f64) -> f64 {
     let d = 1e-3 * (max - min).min(start.abs().max(1.0));
-    let m = if start + d <= max { start + d } else { start - d };
-    assert!(m != start && (min..=max).contains(&m), "{start} {min} {max}");
+    let m = if start + d <= max {
+        start + d
+    } else {
+        start - d
+    };
+    assert!(
+        m != start && (min..=max).contains(&m),
+        "{start} {min} {max}"
+    );
     m
 }
 

@@ -4,8 +4,9 @@
 //! access. VALGRIND_CYCLES sets the number of cycles (default 50; the
 //! 1000-cycle figures are in docs/robustness.md, scripts/valgrind.sh).
 //!
-//! Without valgrind on the machine the test says SKIP, unless
-//! VDCS_REQUIRE_VALGRIND is set (.ci/run sets it and installs valgrind).
+//! Without valgrind on the machine the test says SKIP (and logs it, see
+//! common::skip), unless VDCS_REQUIRE_VALGRIND is set (scripts/test-all.sh
+//! sets it in CI; .ci/run installs valgrind).
 
 mod common;
 
@@ -15,11 +16,11 @@ use std::process::Command;
 #[test]
 fn instantiate_step_free_cycles_leak_nothing_under_memcheck() {
     if Command::new("valgrind").arg("--version").output().is_err() {
-        assert!(
-            std::env::var_os("VDCS_REQUIRE_VALGRIND").is_none(),
-            "valgrind is required (VDCS_REQUIRE_VALGRIND) but not installed"
+        common::skip(
+            "tests/valgrind.rs (memcheck of every FMU)",
+            "valgrind not installed",
+            "VDCS_REQUIRE_VALGRIND",
         );
-        println!("SKIP: valgrind not installed");
         return;
     }
     let cycles: usize = std::env::var("VALGRIND_CYCLES")

@@ -10,6 +10,28 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// A check that cannot run here: with the environment variable `require`
+/// set (scripts/test-all.sh sets every one in CI, VDCS_CI=1) it fails;
+/// otherwise it says SKIP with the reason, and appends the line to the file
+/// VDCS_SKIP_LOG names (scripts/test-all.sh prints them all at the end, so
+/// that no skip goes unseen behind cargo's captured output).
+pub fn skip(what: &str, reason: &str, require: &str) {
+    assert!(
+        std::env::var_os(require).is_none(),
+        "{what}: {reason}, and {require} requires it"
+    );
+    let line = format!("SKIP {what}: {reason} (set {require}=1 to make this a failure)");
+    println!("{line}");
+    if let Some(log) = std::env::var_os("VDCS_SKIP_LOG") {
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&log)
+            .unwrap_or_else(|e| panic!("VDCS_SKIP_LOG {}: {e}", Path::new(&log).display()));
+        writeln!(f, "cargo test: {line}").expect("skip log written");
+    }
+}
+
 /// The workspace's root folder, for the tests of the root package and of
 /// crates/vdcs-tools alike (both include this file).
 pub fn root() -> PathBuf {

@@ -4,7 +4,9 @@ The export layer's example FMUs (the conformance model and Dahlquist) are
 written by `cargo run --release --bin package -- --conformance target/conformance`
 (scripts/test-all.sh does it); the project FMUs are fmus/<id>.fmu for every
 modelDescription/<id>.xml. A missing example FMU is an error, a missing
-project FMU is skipped with a message.
+project FMU is skipped with a message (an error with VDCS_REQUIRE_PROJECT_FMUS,
+which scripts/test-all.sh sets in CI). Every skip is also written to the file
+VDCS_SKIP_LOG names.
 """
 
 import os
@@ -40,7 +42,20 @@ def require(path):
     if path in (CONFORMANCE_FMU, DAHLQUIST_FMU):
         pytest.fail(f"{path} missing: run scripts/test-all.sh "
                     "(or cargo run --release --bin package -- --conformance target/conformance)")
-    pytest.skip(f"{path} not built (cargo build --release && cargo run --release --bin package)")
+    reason = f"{path} not built (cargo build --release && cargo run --release --bin package)"
+    if os.environ.get("VDCS_REQUIRE_PROJECT_FMUS"):
+        pytest.fail(f"{reason}, and VDCS_REQUIRE_PROJECT_FMUS requires it")
+    pytest.skip(reason)
+
+
+def pytest_runtest_logreport(report):
+    """Every skipped test, with its reason, into the file VDCS_SKIP_LOG names
+    (scripts/test-all.sh prints them all at its end, and fails on any in CI)."""
+    log = os.environ.get("VDCS_SKIP_LOG")
+    if log and report.skipped:
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        with open(log, "a") as f:
+            f.write(f"pytest: SKIP {report.nodeid}: {reason}\n")
 
 
 @pytest.fixture
