@@ -457,6 +457,20 @@ fn reset_then_run_equals_a_fresh_instance() {
     println!("reset: 2 resets of the coupled system reproduce a fresh run bit for bit");
 }
 
+/// What a hostile case must end in, declared per case and asserted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Outcome {
+    /// Refused by the FMI call named (fmi2SetReal: a parameter's range;
+    /// fmi2ExitInitializationMode: the plant's own checks), with a reason
+    /// naming the setting; the raw physics refuses it too.
+    Refused {
+        call: &'static str,
+        naming: &'static str,
+    },
+    /// Runs to the stop time; `hit`: the car reaches the barrier.
+    Runs { hit: bool },
+}
+
 /// One hostile case on the plant alone: parameters, constant inputs.
 struct Case {
     name: &'static str,
@@ -465,9 +479,16 @@ struct Case {
     inputs: Vec<(&'static str, f64)>,
     stop: f64,
     h: f64,
-    /// Setting a parameter or initialization must be refused, with this in
-    /// the reason.
-    refused: Option<&'static str>,
+    expect: Outcome,
+    /// Also run on the raw physics (state and outputs checked every step):
+    /// chosen here, not by how long the FMU run took. The locked-wheel
+    /// cases cost seconds of CPU and run there with ROBUST_LONG=1 only.
+    raw_physics: bool,
+    /// A known excess over the geometric crush bound (the model
+    /// extrapolating its rails): the largest crush allowed [m]. The case
+    /// fails when its crush comes back inside the bound, so that the
+    /// exemption is removed.
+    crush_beyond_geometry: Option<f64>,
 }
 
 fn case(name: &'static str) -> Case {
@@ -478,7 +499,9 @@ fn case(name: &'static str) -> Case {
         inputs: vec![],
         stop: 3.5,
         h: 1e-3,
-        refused: None,
+        expect: Outcome::Runs { hit: true },
+        raw_physics: true,
+        crush_beyond_geometry: None,
     }
 }
 
@@ -494,7 +517,8 @@ fn run_case(f: &Fmus, c: &Case) -> CaseResult {
         // a value outside the parameter's range is refused by fmi2SetReal
         // already (modelDescription min/max), before initialization
         let s = p.set(n, *x);
-        if s == 3 && c.refused.is_some() {
+        if s == 3 {
+            // the logged reason starts with the call: "fmi2SetReal: ..."
             return Err(p.sink.last_error());
         }
         p.ok(n, s);
@@ -539,10 +563,11 @@ fn run_case(f: &Fmus, c: &Case) -> CaseResult {
     Ok((t, names.into_iter().zip(vals).collect()))
 }
 
-/// The same case on the pure-Rust physics, under the FMU mapping: the
-/// CrashPlant FMU writes 0 for a non-finite physics output, so the raw
-/// state and outputs are checked here. Returns the number of steps run.
-fn physics_case(c: &Case) -> usize {
+/// The same case on the pure-Rust physics, under the FMU mapping: the raw
+/// state and every output are checked finite after every step (the FMU
+/// checks only the outputs it maps). Ok(steps run), or the reason the
+/// parameters or the plant were refused, or why a step failed.
+fn physics_case(c: &Case) -> Result<usize, String> {
     use fmi2_export::fmi2::{Model, Values};
     use vdcs_crash::models::plant::{params_from_values, CrashPlant};
     let md = CrashPlant::description();
@@ -554,12 +579,8 @@ fn physics_case(c: &Case) -> usize {
     for (n, x) in &c.ints {
         values.set_integer(find(n), *x);
     }
-    let Ok(p) = params_from_values(&values) else {
-        return 0;
-    };
-    let Ok(mut plant) = vdcs_crash::physics::Plant::new(p, 0.0) else {
-        return 0;
-    };
+    let p = params_from_values(&values)?;
+    let mut plant = vdcs_crash::physics::Plant::new(p, 0.0)?;
     let mut u = vdcs_crash::physics::Inputs::default();
     for (n, x) in &c.inputs {
         let k = ["fR", "fL", "rR", "rL"]
@@ -574,9 +595,9 @@ fn physics_case(c: &Case) -> usize {
     }
     let n = (c.stop / c.h).round() as usize;
     for k in 0..n {
-        if plant.step(u, c.h).is_err() {
-            return k;
-        }
+        plant
+            .step(u, c.h)
+            .map_err(|e| format!("step {k} failed: {e:?}"))?;
         assert!(
             plant.y.iter().all(|x| x.is_finite()),
             "{}: physics state not finite at step {k}",
@@ -589,7 +610,7 @@ fn physics_case(c: &Case) -> usize {
             c.name
         );
     }
-    n
+    Ok(n)
 }
 
 /// The same constant input on all four corners.
@@ -616,6 +637,11 @@ fn speed_cases() -> Vec<Case> {
             let mut c = case(name);
             c.reals = vec![("v0", 200.0 / 3.6)];
             c.ints = vec![("scenario", scen)];
+            if scen == 1 {
+                // 4.01 m (2026-12): the offset rails extrapolated far past
+                // their curves, reported to the physics branch
+                c.crush_beyond_geometry = Some(4.2);
+            }
             c
         })
         .collect()
@@ -626,7 +652,10 @@ fn friction_cases() -> Vec<Case> {
     let mut cases = Vec::new();
     let mut c = case("zero friction");
     c.reals = vec![("mu_o", 0.0)];
-    c.refused = Some("mu_o");
+    c.expect = Outcome::Refused {
+        call: "fmi2SetReal",
+        naming: "mu_o",
+    };
     cases.push(c);
     let mut c = case("near-zero friction, full braking");
     c.reals = vec![("mu_o", 1e-4)];
@@ -640,6 +669,8 @@ fn friction_cases() -> Vec<Case> {
         });
         c.reals = vec![("mu_o", mu)];
         c.inputs = all_corners("brake_torque_", 1e4);
+        // 3 g and more stop the car in less than 7 m of the 29 m
+        c.expect = Outcome::Runs { hit: false };
         cases.push(c);
     }
     cases
@@ -650,6 +681,7 @@ fn input_cases() -> Vec<Case> {
     let mut cases = Vec::new();
     let mut c = case("brake torque 1e6 N.m from t = 0");
     c.inputs = all_corners("brake_torque_", 1e6);
+    c.raw_physics = long_form();
     cases.push(c);
     for fa in [2000.0, -2000.0, 1e5] {
         let mut c = case(match fa as i64 {
@@ -668,13 +700,20 @@ fn input_cases() -> Vec<Case> {
 fn long_cases() -> Vec<Case> {
     let mut c = long_case("barrier never reached, 100 s");
     c.reals = vec![("d0", 1e4)];
+    c.expect = Outcome::Runs { hit: false };
     let mut cases = vec![c];
-    let mut c = long_case("standing still, 100 s");
-    c.reals = vec![("v0", 0.0)];
-    cases.push(c);
-    let mut c = long_case("driving away, 100 s");
-    c.reals = vec![("v0", -10.0)];
-    cases.push(c);
+    for (name, v0) in [
+        ("standing still, 100 s", 0.0),
+        ("driving away, 100 s", -10.0),
+    ] {
+        let mut c = long_case(name);
+        c.reals = vec![("v0", v0)];
+        c.expect = Outcome::Refused {
+            call: "fmi2ExitInitializationMode",
+            naming: "v0",
+        };
+        cases.push(c);
+    }
     cases.push(long_case("default crash, stop time 100 s"));
     let mut c = long_case("200 km/h, braking 1e6, forces 1e5, long");
     c.reals = vec![("v0", 200.0 / 3.6)];
@@ -690,13 +729,15 @@ fn long_cases() -> Vec<Case> {
     // Wheels locked by 1e6 N.m cost the plant about 1 s of CPU per
     // simulated second (measured, docs/robustness.md): 3.5 s here, 100 s
     // with ROBUST_LONG=1
-    c.stop = if std::env::var("ROBUST_LONG").is_ok() {
-        100.0
-    } else {
-        3.5
-    };
+    c.stop = if long_form() { 100.0 } else { 3.5 };
+    c.raw_physics = long_form();
     cases.push(c);
     cases
+}
+
+/// ROBUST_LONG=1: the long form (docs/robustness.md).
+fn long_form() -> bool {
+    std::env::var_os("ROBUST_LONG").is_some()
 }
 
 fn hostile_cases() -> Vec<Case> {
@@ -715,36 +756,47 @@ fn setting(c: &Case, name: &str, default: f64) -> f64 {
         .map_or(default, |x| x.1)
 }
 
-/// Checks one case's outcome against what the case expects; returns its
+/// Checks one case's outcome against the outcome it declares; returns its
 /// report line.
 fn judge(c: &Case, r: &CaseResult, secs: f64) -> String {
-    match (r, c.refused) {
-        (Err(e), Some(word)) => {
+    match (r, c.expect) {
+        (Err(e), Outcome::Refused { call, naming }) => {
             assert!(
-                e.contains(word),
-                "{}: refused, but the reason does not name {word}: {e}",
+                e.starts_with(call) && e.contains(naming),
+                "{}: refused, but not by {call} with a reason naming {naming}: {e}",
                 c.name
             );
             format!("{} ({secs:.1} s CPU): refused: {e}", c.name)
         }
-        (Ok(_), Some(_)) => panic!("{}: should have been refused", c.name),
-        (Err(e), None) => {
-            // a clear error is acceptable: it names the culprit
-            let named = c.reals.iter().chain(&c.inputs).any(|(n, _)| e.contains(n));
-            assert!(
-                named,
-                "{}: the error names none of the case's settings: {e}",
-                c.name
-            );
-            format!("{} ({secs:.1} s CPU): clear error: {e}", c.name)
+        (Ok(_), Outcome::Refused { call, .. }) => {
+            panic!("{}: ran, but {call} should have refused it", c.name)
         }
-        (Ok((t, vals)), None) => judge_run(c, *t, vals, secs),
+        (Err(e), Outcome::Runs { .. }) => panic!("{}: should have run, but: {e}", c.name),
+        (Ok((t, vals)), Outcome::Runs { hit }) => judge_run(c, *t, vals, hit, secs),
+    }
+}
+
+/// The raw physics agrees with the FMU: it refuses what the FMU refused
+/// (naming the same setting), and runs every step of what the FMU ran.
+fn judge_physics(c: &Case, r: &Result<usize, String>) {
+    let n = (c.stop / c.h).round() as usize;
+    match (r, c.expect) {
+        (Err(e), Outcome::Refused { naming, .. }) => assert!(
+            e.contains(naming),
+            "{}: raw physics refused, naming no {naming}: {e}",
+            c.name
+        ),
+        (Ok(k), Outcome::Refused { .. }) => {
+            panic!("{}: raw physics ran {k} steps of a refused case", c.name)
+        }
+        (Err(e), Outcome::Runs { .. }) => panic!("{}: raw physics: {e}", c.name),
+        (Ok(k), Outcome::Runs { .. }) => assert_eq!(*k, n, "{}: raw physics steps", c.name),
     }
 }
 
 /// A run that went through: energy, speed, crush and deceleration within
 /// what physics allows, and the case's own expectations.
-fn judge_run(c: &Case, t: f64, vals: &[(String, f64)], secs: f64) -> String {
+fn judge_run(c: &Case, t: f64, vals: &[(String, f64)], expect_hit: bool, secs: f64) -> String {
     let d = vdcs_crash::physics::params::VehicleParams::default();
     let g = |n: &str| vals.iter().find(|(m, _)| m == n).unwrap().1;
     let v0 = setting(c, "v0", d.v0);
@@ -763,8 +815,16 @@ fn judge_run(c: &Case, t: f64, vals: &[(String, f64)], secs: f64) -> String {
         c.name,
         g("vehicle_speed")
     );
+    assert!(
+        (t - c.stop).abs() < 1e-9 * c.stop,
+        "{}: ran to {t}, not to {}",
+        c.name,
+        c.stop
+    );
     let hit = g("impact_time") >= 0.0;
+    assert_eq!(hit, expect_hit, "{}: reached the barrier", c.name);
     check_crush_and_braking(c, t, v0, hit, &g);
+    check_crush_bounds(c, absorbed, &g);
     check_expected_impact(c, v0, hit, absorbed, &g);
     format!(
         "{} ({secs:.1} s CPU): ran to t = {t:.1} s; impact {:.2} m/s, max crush {:.3} m (rail length la = {} m), max decel {:.1} g, max pitch {:.2} deg, rails {:.0} kJ of {:.0} kJ",
@@ -811,17 +871,60 @@ fn check_crush_and_braking(c: &Case, t: f64, v0: f64, hit: bool, g: &dyn Fn(&str
     }
 }
 
-/// What the case's name promises: no impact when the car never gets
-/// there, the set speed at the barrier when nothing brakes.
-fn check_expected_impact(c: &Case, v0: f64, hit: bool, absorbed: f64, g: &dyn Fn(&str) -> f64) {
-    if c.name.contains("never") || c.name.contains("still") || c.name.contains("away") {
-        assert!(!hit, "{}: hit the barrier", c.name);
-        assert_eq!(absorbed, 0.0);
+/// Geometric and energy bounds of the crush. Geometric: the front cannot
+/// crush past the rear axle (bumper face to front wheel `lb`, then `lf` +
+/// `lr` to the rear axle) -- a case known to exceed it declares its largest
+/// crush, and fails once back inside. Energy: the crush is counted while a
+/// rail is being crushed, so the rails absorbed at least the energy of the
+/// weaker of the two rail curves crushed that far.
+fn check_crush_bounds(c: &Case, absorbed: f64, g: &dyn Fn(&str) -> f64) {
+    let d = vdcs_crash::physics::params::VehicleParams::default();
+    let crush = g("max_crush");
+    let geometric = d.lb + d.lf + d.lr;
+    match c.crush_beyond_geometry {
+        None => assert!(
+            crush <= geometric,
+            "{}: crush {crush} m beyond the rear axle ({geometric} m behind the bumper)",
+            c.name
+        ),
+        Some(largest) => {
+            assert!(
+                crush > geometric,
+                "{}: crush {crush} m is inside the geometric bound {geometric} m again: \
+                 remove its crush_beyond_geometry",
+                c.name
+            );
+            assert!(
+                crush <= largest,
+                "{}: crush {crush} m beyond its known {largest} m",
+                c.name
+            );
+        }
     }
-    if c.name.contains("200 km/h") && !c.name.contains("braking") {
+    let weakest = d.rail_upper.energy(crush).min(d.rail_lower.energy(crush));
+    assert!(
+        weakest <= 1.02 * absorbed + 1.0,
+        "{}: a crush of {crush} m takes at least {weakest} J of one rail, the rails absorbed {absorbed} J",
+        c.name
+    );
+}
+
+/// What the case declares: no rail energy when the car never gets there,
+/// the set speed at the barrier when nothing brakes or pushes (the plant
+/// has no rolling resistance).
+fn check_expected_impact(c: &Case, v0: f64, hit: bool, absorbed: f64, g: &dyn Fn(&str) -> f64) {
+    if !hit {
+        assert_eq!(absorbed, 0.0, "{}: rail energy without an impact", c.name);
+        assert_eq!(g("max_crush"), 0.0, "{}: crush without an impact", c.name);
+    }
+    let braked = c
+        .inputs
+        .iter()
+        .any(|(n, x)| *x != 0.0 && (n.starts_with("brake") || n.starts_with("as_force")));
+    if hit && !braked {
         assert!(
-            hit && (g("impact_speed") - v0).abs() < 0.05 * v0,
-            "{}: impact at {}",
+            (g("impact_speed") - v0).abs() < 0.01 * v0,
+            "{}: impact at {} m/s, set {v0} m/s and nothing braking",
             c.name,
             g("impact_speed")
         );
@@ -838,13 +941,22 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
         let t0 = std::time::Instant::now();
         let r = run_case(&f, c);
         let secs = t0.elapsed().as_secs_f64();
-        // the expensive locked-wheel cases only in the long form
-        if secs < 2.0 || std::env::var("ROBUST_LONG").is_ok() {
-            physics_case(c);
+        report.push(judge(c, &r, secs));
+        if c.raw_physics {
+            judge_physics(c, &physics_case(c));
             physics_checked += 1;
         }
-        report.push(judge(c, &r, secs));
     }
+    // the selection is static: 13 of the 15 in CI, all with ROBUST_LONG=1
+    let expected = if long_form() {
+        cases.len()
+    } else {
+        cases.len() - 2
+    };
+    assert_eq!(
+        physics_checked, expected,
+        "cases checked on the raw physics"
+    );
     for r in &report {
         println!("hostile: {r}");
     }
