@@ -985,3 +985,38 @@ fn get_string_pointers_are_valid_c_strings() {
         assert_eq!(CStr::from_ptr(p), label.as_c_str());
     }
 }
+
+/// The asserted form of src/physics/tests.rs `bad_run_fails_without_nan`,
+/// which passes whether the run succeeds or fails (issue #28, item 7; the
+/// physics branch owns src/physics, so it lives here): a lower rail 1e12
+/// N/m stiff in its first stage makes the integrator work hard, and the
+/// run must still reach its end with every state finite, the car stopped
+/// by the barrier, and no more rail energy than the car had.
+#[test]
+fn an_absurdly_stiff_rail_runs_to_the_end_finite_and_bounded() {
+    use vdcs_crash::physics::params::VehicleParams;
+    let mut p = VehicleParams {
+        v0: 30.0,
+        d0: 0.05,
+        ..Default::default()
+    };
+    p.rail_lower.k[0] = 1e12;
+    let e0 = 0.5 * p.m * p.v0 * p.v0 + 4.0 * 0.5 * p.iw * (p.v0 / p.rw).powi(2);
+    let (t_end, h) = (0.2, 1e-3);
+    let plant = vdcs_crash::physics::scenario::run(p, h, t_end, |_, _| {
+        vdcs_crash::physics::Inputs::default()
+    })
+    .unwrap_or_else(|e| panic!("the stiff-rail run failed: {e}"));
+    assert!(plant.y.iter().all(|v| v.is_finite()), "{:?}", plant.y);
+    let o = plant.outputs();
+    let rails = plant.y[vdcs_crash::physics::vehicle::ix::E_RAIL];
+    println!(
+        "stiff rail: front crush {} m, speed {} m/s, rails {rails} J of {e0} J",
+        o.front_crush, o.vehicle_speed
+    );
+    assert!(o.front_crush > 0.0, "no crush: {o:?}");
+    assert!(
+        rails > 0.0 && rails <= 1.02 * e0,
+        "rails absorbed {rails} J of {e0} J"
+    );
+}
