@@ -736,6 +736,14 @@ class Table:
         self.w.writerow([_cell(row.get(c)) for c in self.cols])
         self.f.flush()
         self.rows.append({c: _typed(c, _cell(row.get(c))) for c in self.cols})
+        self.appended = getattr(self, "appended", 0) + 1
+        # For the interruption test (tests/python/test_sweep.py): stop for good, deterministically,
+        # once that many rows are on disk, and say so, so that the test kills the sweep there.
+        if os.environ.get("VDCS_SWEEP_PAUSE_AFTER_ROWS") == str(self.appended):
+            sys.stderr.write("sweep: paused after %d rows (VDCS_SWEEP_PAUSE_AFTER_ROWS)\n" % self.appended)
+            sys.stderr.flush()
+            while True:
+                time.sleep(3600)
 
     def close(self):
         self.f.close()

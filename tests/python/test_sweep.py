@@ -5,10 +5,10 @@ exactly, the engine and FMUs sent from the client."""
 import csv
 import math
 import os
+import shutil
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -136,16 +136,34 @@ def test_local_sweep_one_row_per_point_and_failures_recorded(local, study):
     assert rows[1]["max_deformation_m"] < rows[0]["max_deformation_m"]
     assert rows[1]["max_deceleration_g"] > rows[0]["max_deceleration_g"]
     assert rows[2]["max_yaw_deg"] > 0.0 and rows[0]["max_yaw_deg"] == 0.0
-    # The CSV is the same table, every digit kept; Parquet beside it when pyarrow is there.
+    # The CSV is the same table, every digit kept (Parquet: the next test).
     header, back = vs.read_table(out)
     assert header[:6] == ["key", "scenario", "case", "speed_kmh", "rail_scale", "CrashPlant.mu_o"]
     assert back == rows
-    try:
-        import pyarrow.parquet as pq
-    except ImportError:
-        return
-    t = pq.read_table(out[:-4] + ".parquet").to_pylist()
-    assert [r["max_pitch_deg"] for r in t] == [r["max_pitch_deg"] for r in rows]
+
+
+def test_the_parquet_beside_the_csv_is_the_same_table(local):
+    import pyarrow.parquet as pq  # scripts/test-all.sh installs pyarrow: CI runs this test, never skips it
+    out, rows, log = local
+    path = out[:-4] + ".parquet"
+    assert "and " + path in log[-1]
+    header, _ = vs.read_table(out)
+    t = pq.read_table(path)
+    assert t.column_names == header
+    back = t.to_pylist()
+    assert len(back) == len(rows) == 4
+    for a, b in zip(rows, back):
+        for c in header:
+            x, y = a[c], b[c]
+            assert x == y or (x in (None, "") and y in (None, "")), (a["key"], c, x, y)
+    # the failed point: its error kept, its metrics empty (null), not 0
+    assert back[3]["error"] and back[3]["max_pitch_deg"] is None
+
+
+def test_write_parquet_says_none_without_pyarrow(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyarrow", None)  # import pyarrow raises ImportError
+    assert vs.write_parquet(str(tmp_path / "s.csv"), [{"key": "a"}], ["key"]) is None
+    assert not (tmp_path / "s.parquet").exists()
 
 
 def test_the_rust_and_fmpy_engines_give_the_same_metrics(local, local_fmpy):
@@ -229,8 +247,10 @@ def test_points_differing_only_in_the_rails_share_the_solve(local):
     assert rows[0]["max_deformation_m"] != rows[1]["max_deformation_m"]
 
 
-def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
-    out, rows, _ = local
+def test_a_finished_sweep_computes_nothing_again(local, fmus_dir, tmp_path):
+    shared, rows, _ = local
+    out = str(tmp_path / "sweep.csv")  # its own copy: the module's CSV stays as the sweep wrote it
+    shutil.copyfile(shared, out)
     log = []
     again = vs.run_sweep(POINTS, fmus_dir, out, workers=2, progress=False, log=log.append)
     assert "4 already in" in log[0] and "0 to run" in log[0]
@@ -257,26 +277,30 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir):
     assert again[2]["max_yaw_deg"] == rows[2]["max_yaw_deg"]
 
 
-def test_an_interrupted_sweep_resumes(fmus_dir, tmp_path):
+def test_an_interrupted_sweep_resumes(fmus_dir, engine_bin, tmp_path):
     out = tmp_path / "s.csv"
-    # fmpy: slow enough to be killed between two points
     cmd = [sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress",
-           "--engine", "fmpy", "--cases", "free_rolling", "--speeds", "25,30,35,40"]
-    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+           "--cases", "free_rolling", "--speeds", "25,30,35,40"]
+    # The sweep stops for good once 2 rows are on disk and says so (a deterministic point, no
+    # polling race): it is killed there, its workers and engines with it (their own session).
+    env = dict(os.environ, VDCS_SWEEP_PAUSE_AFTER_ROWS="2")
+    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True, env=env, start_new_session=True)
     try:
-        deadline = time.time() + 300
-        while time.time() < deadline and p.poll() is None:
-            if out.exists() and len(out.read_text().splitlines()) >= 2:
+        said = []
+        for line in p.stderr:
+            said.append(line)
+            if "paused after 2 rows" in line:
                 break
-            time.sleep(0.05)
-        assert p.poll() is None, "the sweep ended before it could be interrupted"
-        p.send_signal(signal.SIGKILL)  # no chance to clean up
+        assert p.poll() is None, "the sweep ended without pausing: %s" % "".join(said)
+        os.killpg(p.pid, signal.SIGKILL)  # no chance to clean up
         p.wait()
     finally:
         if p.poll() is None:
-            p.kill()
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+        p.stderr.close()
     first = vs.read_table(str(out))[1]
-    assert 1 <= len(first) < 4
+    assert [x["speed_kmh"] for x in first] == [25.0, 30.0]
     # A torn last line, as a kill in the middle of a write leaves it, is dropped too.
     with open(out, "a") as f:
         f.write("deadbeef,full,free_rol")
