@@ -27,23 +27,27 @@ MAXIMA = {"max_deformation_m": ("plant.max_crush", 1.0), "max_deceleration_g": (
 CASES = {
     # case: (components, connections: ABS 4 wheel speeds + speed in, 4 torques
     # back; AS pitch, pitch rate, 4 deflections, speed in, 4 forces back)
+    "free_rolling": ({"plant"}, 0),
     "abs": ({"plant", "abs"}, 9),
     "anti_pitch": ({"plant", "abs", "suspension"}, 9 + 11),
+    "under_pitch": ({"plant", "abs", "suspension"}, 9 + 11),
 }
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
-def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
-    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", case, "--speeds", "70",
-                             "--t-end", str(T_END), "--zero-first-inputs")
+def read_back(tmp_path, fmus_dir, study_bin, case, components, n_connections, *args, scenario="full", speed="70",
+              resources=("CrashPlant.fmu",)):
+    """Run the master on one case with `args`, check the case's .ssp (its members, elements and
+    connections), run it in fmpy with the parameters it records, and require fmpy's maxima to be
+    the master's. Returns the recorded parameters by component.name."""
+    study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", scenario, "--cases", case,
+                             "--speeds", speed, "--t-end", str(T_END), "--zero-first-inputs", *args)
     ssp = os.path.join(str(tmp_path), "ssp", case + ".ssp")
-    components, n_connections = CASES[case]
     with zipfile.ZipFile(ssp) as z:
         names = set(z.namelist())
-    assert {"SystemStructure.ssd", "resources/CrashPlant.fmu", "resources/AbsController.fmu"} <= names
+    assert {"SystemStructure.ssd"} | {"resources/" + r for r in resources} == names
     ssd = read_ssd(ssp, validate=True)
     assert {c.name for c in ssd.system.elements} == components
-    assert len(ssd.system.connections) == n_connections
+    assert len(ssd.system.connections or []) == n_connections
 
     # The parameters written in the file, which fmpy would ignore, given to
     # it as a parameter set: this checks that the file records the run.
@@ -54,9 +58,7 @@ def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
             for ps in b.parameterValues:
                 written += [Parameter(name=c.name + "." + p.name, type=p.type, value=p.value) for p in ps.parameters]
     values = {p.name: p.value for p in written}
-    assert values["plant.scenario"] == "0"
-    if case == "anti_pitch":
-        assert values["suspension.mode"] == "1"
+    assert values["plant.scenario"] == {"full": "0", "offset": "1"}[scenario]
     assert float(values["plant.v0"]) == float(r["v0_m_s"])
     assert float(values["plant.d0"]) == float(r["d0_m"])
     params = ParameterSet(name="run", parameters=written)
@@ -67,4 +69,50 @@ def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
     last = res[-1]
     for col, (var, factor) in MAXIMA.items():
         assert abs(last[var]) * factor == pytest.approx(float(study[0][col]), rel=1e-9), col
-    assert float(study[0]["max_deformation_m"]) > 0.5
+    assert float(study[0]["max_deformation_m"]) > 0.2
+    return values, study[0]
+
+
+RESOURCES = {"free_rolling": ("CrashPlant.fmu",), "abs": ("CrashPlant.fmu", "AbsController.fmu"),
+             "anti_pitch": ("CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"),
+             "under_pitch": ("CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu")}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_ssp_runs_in_fmpy_like_the_master(tmp_path, fmus_dir, study_bin, case):
+    values, _ = read_back(tmp_path, fmus_dir, study_bin, case, *CASES[case], resources=RESOURCES[case])
+    mode = {"anti_pitch": "1", "under_pitch": "2"}.get(case)
+    assert values.get("suspension.mode") == mode
+    if mode:
+        assert float(values["suspension.impact_speed"]) == pytest.approx(70 / 3.6, rel=1e-15)
+
+
+def test_the_offset_ssp_records_the_offset_scenario(tmp_path, fmus_dir, study_bin):
+    _, row = read_back(tmp_path, fmus_dir, study_bin, "abs", *CASES["abs"], scenario="offset", speed="55",
+                       resources=RESOURCES["abs"])
+    assert row["scenario"] == "offset"
+
+
+def test_set_overrides_are_recorded_in_the_ssp(tmp_path, fmus_dir, study_bin):
+    values, row = read_back(tmp_path, fmus_dir, study_bin, "under_pitch", *CASES["under_pitch"],
+                            "--set", "plant.mu_o=0.75", "--set", "abs.slip_high=0.25",
+                            "--set", "suspension.target_pitch_gain=0.5", resources=RESOURCES["under_pitch"])
+    assert float(values["plant.mu_o"]) == 0.75
+    assert float(values["abs.slip_high"]) == 0.25
+    assert float(values["suspension.target_pitch_gain"]) == 0.5
+    # and they changed the run: the default study's row differs
+    plain, _ = run_master(study_bin, fmus_dir, tmp_path / "plain", "--no-ssp", "--scenarios", "full", "--cases",
+                          "under_pitch", "--speeds", "70", "--t-end", str(T_END), "--zero-first-inputs")
+    assert float(plain[0]["max_pitch_deg"]) != float(row["max_pitch_deg"])
+
+
+def test_a_user_controller_fmu_is_in_the_ssp_with_its_mapping(tmp_path, fmus_dir, study_bin):
+    from test_third_party import build_fmu
+    fmu = build_fmu(tmp_path)
+    mapping = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "third_party_brake.map")
+    values, _ = read_back(tmp_path / "out", fmus_dir, study_bin, "abs", {"plant", "abs"}, 1 + 4,
+                          "--controller-fmu", fmu, "--mapping", mapping, speed="55",
+                          resources=("CrashPlant.fmu", "ThirdPartyBrake.fmu"))
+    # the mapping's `set` lines are the controller's parameters
+    assert (float(values["abs.front_torque"]), float(values["abs.rear_torque"]), float(values["abs.tau"])) == \
+        (1500.0, 600.0, 0.02)

@@ -217,3 +217,132 @@ pub fn write_ssp(
     zip.finish().map_err(|x| e(&x))?;
     Ok(path)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(name: &str, causality: &str, kind: VarKind) -> ScalarVariable {
+        ScalarVariable {
+            name: name.to_string(),
+            value_reference: 0,
+            kind,
+            causality: causality.to_string(),
+            variability: "continuous".to_string(),
+            start: None,
+            unit: None,
+            description: None,
+        }
+    }
+
+    #[test]
+    fn text_is_escaped_for_attributes() {
+        assert_eq!(esc("a<b>&\"c\""), "a&lt;b&gt;&amp;&quot;c&quot;");
+        assert_eq!(esc("plain"), "plain");
+    }
+
+    #[test]
+    fn values_are_written_exactly_in_their_types() {
+        // Reals round-trip: every digit of the solved v0 and d0 is kept
+        for x in [33.845_012_345_678_9, 0.1, 1e-7, -2.5e300] {
+            let e = value_element(VarKind::Real, x);
+            let inner = e
+                .strip_prefix("<ssv:Real value=\"")
+                .and_then(|s| s.strip_suffix("\"/>"))
+                .unwrap();
+            assert_eq!(inner.parse::<f64>().unwrap(), x, "{e}");
+        }
+        assert_eq!(
+            value_element(VarKind::Integer, 2.0),
+            "<ssv:Integer value=\"2\"/>"
+        );
+        assert_eq!(
+            value_element(VarKind::Boolean, 1.0),
+            "<ssv:Boolean value=\"true\"/>"
+        );
+        assert_eq!(
+            value_element(VarKind::Boolean, 0.0),
+            "<ssv:Boolean value=\"false\"/>"
+        );
+        assert_eq!(value_element(VarKind::String, 1.0), "");
+        assert_eq!(type_element(VarKind::Integer), "<ssc:Integer/>");
+    }
+
+    #[test]
+    fn connectors_are_outputs_connected_inputs_and_set_parameters() {
+        let links = vec![(
+            Port::new("plant", "wheel_speed_fR"),
+            Port::new("abs", "wheel_speed_fR"),
+        )];
+        let mine = [("slip_high", 0.25)];
+        let kind = |v: &ScalarVariable| connector_kind("abs", v, &mine, &links);
+        assert_eq!(
+            kind(&var("brake_torque_fR", "output", VarKind::Real)),
+            Some("output")
+        );
+        assert_eq!(
+            kind(&var("wheel_speed_fR", "input", VarKind::Real)),
+            Some("input")
+        );
+        // an unconnected input would be driven with 0 by an SSP runner
+        assert_eq!(kind(&var("enable", "input", VarKind::Boolean)), None);
+        assert_eq!(
+            kind(&var("slip_high", "parameter", VarKind::Real)),
+            Some("parameter")
+        );
+        assert_eq!(kind(&var("slip_low", "parameter", VarKind::Real)), None);
+        assert_eq!(kind(&var("internal", "local", VarKind::Real)), None);
+        // the same input of another component is not this one's connection
+        assert_eq!(
+            connector_kind(
+                "plant",
+                &var("wheel_speed_fR", "input", VarKind::Real),
+                &mine,
+                &links
+            ),
+            None
+        );
+    }
+
+    #[test]
+    fn connections_list_every_link_and_nothing_without_links() {
+        let mut s = String::new();
+        connections(&mut s, &[]);
+        assert_eq!(s, "");
+        connections(
+            &mut s,
+            &[
+                (
+                    Port::new("plant", "pitch"),
+                    Port::new("suspension", "pitch"),
+                ),
+                (
+                    Port::new("abs", "brake_torque_fR"),
+                    Port::new("plant", "a&b"),
+                ),
+            ],
+        );
+        assert_eq!(
+            s,
+            "    <ssd:Connections>\n\
+             \x20     <ssd:Connection startElement=\"plant\" startConnector=\"pitch\" endElement=\"suspension\" endConnector=\"pitch\"/>\n\
+             \x20     <ssd:Connection startElement=\"abs\" startConnector=\"brake_torque_fR\" endElement=\"plant\" endConnector=\"a&amp;b\"/>\n\
+             \x20   </ssd:Connections>\n"
+        );
+    }
+
+    #[test]
+    fn the_header_names_the_case_and_the_master_step() {
+        let mut s = String::new();
+        let settings = Settings {
+            step: 5e-4,
+            ..Settings::default()
+        };
+        header(&mut s, Case::UnderPitch, &settings);
+        assert!(s.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
+        assert!(s.contains("version=\"1.0\" name=\"vdcs_crash_under_pitch\""));
+        assert!(s.contains(
+            "<ssd:System name=\"under_pitch\" description=\"Vehicle crash with VDCS: ABS + under-pitch; Jacobi coupling at 0.0005 s"
+        ));
+    }
+}
