@@ -1038,43 +1038,8 @@ mod tests {
         }
     }
 
-    /// A pitch-plane body on the passive suspension (Table 1 stiffness and
-    /// damping, two corners per axle) under a constant braking dive moment
-    /// from t = 0. Returns the (min, max) pitch over the last 0.5 s of
-    /// `seconds`, rad.
-    fn pitch_plane(params: AsParams, seconds: f64) -> (f64, f64) {
-        let (lf, lr, iyy) = (1.185, 1.58, 1490.0);
-        let (kf, kr, cf, cr) = (18250.0, 13750.0, 500.0, 425.0);
-        let mut c = ActiveSuspension::new(params).unwrap();
-        let (mut th, mut om) = (0.0, 0.0);
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        let h = 1e-3;
-        let steps = (seconds / h) as usize;
-        for i in 0..steps {
-            let (df, dr) = (lf * th, -lr * th);
-            let inputs = AsInputs {
-                pitch: th,
-                pitch_rate: om,
-                susp_defl: [df, df, dr, dr],
-                enable: true,
-            };
-            c.step(i as f64 * h, h, &inputs);
-            let f = c.forces();
-            let n = 100;
-            for _ in 0..n {
-                let susp = -2.0 * (kf * lf * th + cf * lf * lf * om)
-                    - 2.0 * (kr * lr * th + cr * lr * lr * om);
-                let act = -(f[0] + f[1]) * lf + (f[2] + f[3]) * lr;
-                om += h / n as f64 * (DIVE + susp + act) / iyy;
-                th += h / n as f64 * om;
-            }
-            if i as f64 * h >= seconds - 0.5 {
-                lo = lo.min(th);
-                hi = hi.max(th);
-            }
-        }
-        (lo, hi)
-    }
+    // `pitch_plane` and `DIVE`, shared with examples/as_scan_ranges.rs
+    include!("active_suspension_pitch_plane.rs");
 
     /// The pitch-plane body of `pitch_plane` under a Jacobi master with
     /// communication step `h` (the forces of the step's start held over
@@ -1130,9 +1095,6 @@ mod tests {
             }
         }
     }
-
-    /// m a h of 0.96 g ABS braking of the 1200 kg car, N m.
-    const DIVE: f64 = 1200.0 * 0.96 * 9.81 * 0.452;
 
     #[test]
     fn closed_loop_against_braking_dive() {
@@ -1192,36 +1154,6 @@ mod tests {
             hi.to_degrees(),
             p.target().to_degrees()
         );
-    }
-
-    /// Not a check: prints the closed-loop pitch for a grid of universe
-    /// ranges (run with --ignored --nocapture when retuning the defaults).
-    #[test]
-    #[ignore]
-    fn scan_ranges() {
-        for er in [0.25, 0.5, 0.75, 1.0] {
-            for rr in [5.0, 10.0, 15.0, 20.0, 30.0] {
-                let base = AsParams {
-                    pitch_error_range: f64::to_radians(er),
-                    pitch_rate_range: f64::to_radians(rr),
-                    ..AsParams::default()
-                };
-                let (alo, ahi) = pitch_plane(base, 2.0);
-                let up = AsParams {
-                    mode: Mode::UnderPitch,
-                    ..base
-                };
-                let (ulo, uhi) = pitch_plane(up, 2.0);
-                eprintln!(
-                    "err {er} rate {rr}: AP {:.3} .. {:.3}  UP {:.3} .. {:.3} (target {:.3}) deg",
-                    alo.to_degrees(),
-                    ahi.to_degrees(),
-                    ulo.to_degrees(),
-                    uhi.to_degrees(),
-                    up.target().to_degrees()
-                );
-            }
-        }
     }
 
     /// Under-pitch with an approach phase: 40 km/h, 0.05 s per m/s, so
