@@ -177,13 +177,22 @@ fn check(e: &ModelEntry, fmu: &Path, tag: &str) {
     );
     let c = run_c_master(e, &dir);
     let rust = reference_run(e);
-    assert_eq!(
-        c,
-        rust,
-        "{}: C master and in-process run differ (a stale {}? \
-         cargo build --release && cargo run --release --bin package)",
+    let mut keys: Vec<&String> = c.keys().chain(rust.keys()).collect();
+    keys.sort();
+    keys.dedup();
+    let differ: Vec<String> = keys
+        .into_iter()
+        .filter(|k| c.get(*k) != rust.get(*k))
+        .map(|k| format!("{k}: C master {:?}, in-process {:?}", c.get(k), rust.get(k)))
+        .collect();
+    assert!(
+        differ.is_empty(),
+        "{}: C master and in-process run differ in {} values (a stale {}? \
+         cargo build --release && cargo run --release --bin package):\n{}",
         e.identifier,
-        fmu.display()
+        differ.len(),
+        fmu.display(),
+        differ.join("\n")
     );
     println!(
         "{}: C master passed, {} values identical to the in-process run",
