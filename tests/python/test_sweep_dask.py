@@ -27,8 +27,11 @@ def metrics_equal(a, b, rel=0.0):
                 assert x[c] == y[c], (x["key"], c)
 
 
-def sweep_cli(fmus_dir, out, *args):
-    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), *ARGS, *args],
+def sweep_cli(fmus_dir, out, *args, points=ARGS):
+    """The sweep as a command, in a process of its own: a LocalCluster of an earlier test in this
+    process leaves pytest's vdcs_sweep module reloaded from that cluster's (deleted) upload folder,
+    so Dask sweeps from this process are not independent of the tests before them."""
+    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), *points, *args],
                        capture_output=True, text=True, cwd=str(out.parent))
     assert r.returncode == 0, r.stderr
     return r, vs.read_table(str(out))[1]
@@ -107,15 +110,16 @@ def test_the_fmpy_engine_on_dask_gives_the_rust_metrics(cluster, local_rows, fmu
 
 def test_a_user_controller_on_dask(cluster, fmus_dir, engine_bin, tmp_path):
     """The third-party C brake (tests/fixtures) in place of the ABS: its FMU and mapping are sent
-    to the worker with ours, and the results are the local processes'."""
+    to the worker with ours, and the results are the local processes', with either engine."""
     from test_third_party import build_fmu
-    ctl = vs.Controller(build_fmu(tmp_path), "abs", str(ROOT / "examples" / "third_party_brake.map"))
-    pts = [{"scenario": "full", "case": "abs", "speed_kmh": 55.0, "CrashPlant.mu_o": mu} for mu in (0.7, 0.9)]
-    local = vs.run_sweep(pts, fmus_dir, str(tmp_path / "l.csv"), workers=1, progress=False, controller=ctl,
-                         log=lambda s: None)
+    ctl = ["--controller-fmu", build_fmu(tmp_path), "--mapping", str(ROOT / "examples" / "third_party_brake.map")]
+    pts = ["--cases", "abs", "--speeds", "55", "--grid", "CrashPlant.mu_o=0.7,0.9", "--no-progress"]
+    _, local = sweep_cli(fmus_dir, tmp_path / "l.csv", "--workers", "1", *ctl, points=pts)
+    assert local[0]["v0"] > 55.0 / 3.6 + 2.0  # the C brake's fixed torques, not our ABS
+    assert local[0]["fmus"] != vs.bundle(fmus_dir)["digest"]  # the controller is part of the digest
     for engine in ("rust", "fmpy"):
-        remote = vs.run_sweep(pts, fmus_dir, str(tmp_path / (engine + ".csv")), scheduler=cluster, progress=False,
-                              controller=ctl, engine=engine, log=lambda s: None)
+        r, remote = sweep_cli(fmus_dir, tmp_path / (engine + ".csv"), "--scheduler", cluster, "--engine", engine,
+                              *ctl, points=pts)
+        assert "on Dask cluster %s" % cluster in r.stderr
         metrics_equal(local, remote, rel=1e-9 if engine == "fmpy" else 0.0)
-        assert remote[0]["fmus"] == local[0]["fmus"] != vs.bundle(fmus_dir)["digest"]
-        assert local[0]["v0"] > 55.0 / 3.6 + 2.0  # the C brake's fixed torques, not our ABS
+        assert remote[0]["fmus"] == local[0]["fmus"]
