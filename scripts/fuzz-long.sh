@@ -5,11 +5,12 @@
 # 777 failed at its 44 739th sequence before the layer's fix of finding 7
 # (docs/robustness.md). Figures: docs/robustness.md, section 1.
 #
-#   scripts/fuzz-long.sh [-j JOBS] [-t SECONDS] SEQUENCES SEED [SEED...]
+#   scripts/fuzz-long.sh [-j JOBS] [-t SECONDS] [-s] SEQUENCES SEED [SEED...]
 #
 # -j JOBS     seeds run at once (default: the number of cores)
 # -t SECONDS  bound on each seed's run (default 7200): a seed still running
 #             then is killed and counted as failed
+# -s          no run: the summary of the logs of an earlier run
 # Each seed's output goes to target/fuzz-long/seed-<SEED>.log; the summary
 # lists every seed's figures, the totals, and every failure with the
 # FMI_FUZZ_ONLY id that re-runs it. Exit status 1 when a seed failed.
@@ -18,16 +19,18 @@ cd "$(dirname "$0")/.."
 
 jobs="$(nproc)"
 limit=7200
-while getopts "j:t:" opt; do
+summary_only=
+while getopts "j:t:s" opt; do
     case "$opt" in
         j) jobs="$OPTARG" ;;
         t) limit="$OPTARG" ;;
-        *) sed -n '2,15p' "$0"; exit 2 ;;
+        s) summary_only=1 ;;
+        *) sed -n '2,16p' "$0"; exit 2 ;;
     esac
 done
 shift $((OPTIND - 1))
 if [ "$#" -lt 2 ]; then
-    sed -n '2,15p' "$0"
+    sed -n '2,16p' "$0"
     exit 2
 fi
 sequences="$1"
@@ -37,49 +40,58 @@ target="${CARGO_TARGET_DIR:-target}"
 out="$target/fuzz-long"
 mkdir -p "$out"
 
-# build once: the harness, the cdylib it loads and the example libraries
-cargo build --release --quiet
-cargo build --release --quiet --example fmi2_conformance --example dahlquist
-exe="$(cargo test --release --quiet --test fmi_fuzz --no-run --message-format=json 2>/dev/null |
-    python3 -c 'import json, sys
+if [ -z "$summary_only" ]; then
+    # build once: the harness, the cdylib it loads and the example libraries
+    cargo build --release --quiet
+    cargo build --release --quiet --example fmi2_conformance --example dahlquist
+    exe="$(cargo test --release --quiet --test fmi_fuzz --no-run --message-format=json 2>/dev/null |
+        python3 -c 'import json, sys
 for line in sys.stdin:
     m = json.loads(line)
     if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "fmi_fuzz":
         print(m["executable"])')"
-[ -x "$exe" ] || { echo "fuzz-long: no fmi_fuzz test executable" >&2; exit 2; }
+    [ -x "$exe" ] || { echo "fuzz-long: no fmi_fuzz test executable" >&2; exit 2; }
 
-one_seed() {
-    local seed="$1"
-    local log="$out/seed-$seed.log"
-    local t0 rc=0
-    t0="$(date +%s)"
-    # the conformance FMU panics on purpose (fault = 2): no backtraces
-    FMI_FUZZ_SEQUENCES="$sequences" FMI_FUZZ_SEED="$seed" FMI_FUZZ_TAG="fuzz-long-$seed" \
-        RUST_BACKTRACE=0 \
-        timeout "$limit" "$exe" --exact fuzzed_call_sequences_never_crash_and_follow_the_standard \
-        --nocapture >"$log" 2>&1 || rc=$?
-    if [ "$rc" -eq 124 ]; then
-        echo "fuzz-long: seed $seed: timed out after $limit s (-t)" >>"$log"
-    fi
-    echo "fuzz-long: seed $seed: exit $rc after $(( $(date +%s) - t0 )) s" >>"$log"
-}
-export -f one_seed
-export out sequences limit exe
+    one_seed() {
+        local seed="$1"
+        local log="$out/seed-$seed.log"
+        local t0 rc=0
+        t0="$(date +%s)"
+        # the conformance FMU panics on purpose (fault = 2): no backtraces
+        FMI_FUZZ_SEQUENCES="$sequences" FMI_FUZZ_SEED="$seed" FMI_FUZZ_TAG="fuzz-long-$seed" \
+            RUST_BACKTRACE=0 \
+            timeout "$limit" "$exe" --exact fuzzed_call_sequences_never_crash_and_follow_the_standard \
+            --nocapture >"$log" 2>&1 || rc=$?
+        if [ "$rc" -eq 124 ]; then
+            echo "fuzz-long: seed $seed: timed out after $limit s (-t)" >>"$log"
+        fi
+        echo "fuzz-long: seed $seed: exit $rc after $(( $(date +%s) - t0 )) s" >>"$log"
+    }
+    export -f one_seed
+    export out sequences limit exe
 
-started="$(date +%s)"
-printf '%s\n' "$@" | xargs -P "$jobs" -I{} bash -c 'one_seed {}'
-wall=$(( $(date +%s) - started ))
+    started="$(date +%s)"
+    printf '%s\n' "$@" | xargs -P "$jobs" -I{} bash -c 'one_seed {}'
+    wall=$(( $(date +%s) - started ))
+else
+    wall="(earlier run)"
+fi
 
 failed=0
 total_seq=0
 total_calls=0
-echo "== fuzz-long: $# seeds x $sequences sequences on $jobs cores, $wall s wall"
+if [ -n "$summary_only" ]; then
+    echo "== fuzz-long: $# seeds x $sequences sequences (the logs of an earlier run)"
+else
+    echo "== fuzz-long: $# seeds x $sequences sequences on $jobs cores, $wall s wall"
+fi
 for seed in "$@"; do
     log="$out/seed-$seed.log"
-    grep -E '^fuzz: ([0-9]+ sequences|[0-9]+ calls illegal|slowest|digest)' "$log" || true
+    # the final figures (the progress lines say "N sequences, M calls, T s")
+    grep -E '^fuzz: ([0-9]+ sequences, [0-9]+ calls in |[0-9]+ calls illegal|slowest|digest)' "$log" || true
     tail -n 1 "$log"
     if grep -q "^test result: ok" "$log"; then
-        line="$(grep -E '^fuzz: [0-9]+ sequences, [0-9]+ calls' "$log")"
+        line="$(grep -E '^fuzz: [0-9]+ sequences, [0-9]+ calls in ' "$log")"
         total_seq=$(( total_seq + $(echo "$line" | sed -E 's/^fuzz: ([0-9]+) sequences.*/\1/') ))
         total_calls=$(( total_calls + $(echo "$line" | sed -E 's/.*sequences, ([0-9]+) calls.*/\1/') ))
     else
@@ -89,5 +101,5 @@ for seed in "$@"; do
         grep -E "panicked at tests/" -A 2 "$log" | head -n 6 || true
     fi
 done
-echo "== fuzz-long: $total_seq sequences, $total_calls calls without a failure; $failed of $# seeds failed ($wall s wall, $jobs jobs)"
+echo "== fuzz-long: $total_seq sequences, $total_calls calls without a failure; $failed of $# seeds failed"
 [ "$failed" -eq 0 ]
