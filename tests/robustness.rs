@@ -638,9 +638,13 @@ fn speed_cases() -> Vec<Case> {
             c.reals = vec![("v0", 200.0 / 3.6)];
             c.ints = vec![("scenario", scen)];
             if scen == 1 {
-                // 4.01 m (2026-12): the offset rails extrapolated far past
-                // their curves, reported to the physics branch
-                c.crush_beyond_geometry = Some(4.2);
+                // 4.45 m in the paper formulation (4.01 m in the rigid
+                // body): at 200 km/h, 2.4 times the calibrated range, the
+                // offset rails run far past their curves on the last,
+                // extrapolated stage, and the model has no compartment or
+                // rear structure to stop the crush (the plant warns above
+                // 85 km/h)
+                c.crush_beyond_geometry = Some(4.6);
             }
             c
         })

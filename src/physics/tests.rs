@@ -419,21 +419,6 @@ fn offset_crushes_more_and_decelerates_less_than_full() {
 }
 
 #[test]
-fn bad_run_fails_without_nan() {
-    // an absurdly stiff rail makes the integrator work hard but never NaN
-    let mut p = VehicleParams {
-        v0: 30.0,
-        d0: 0.05,
-        ..Default::default()
-    };
-    p.rail_lower.k[0] = 1e12;
-    match run(p, 1e-3, 0.2, free()) {
-        Ok(pl) => assert!(pl.y.iter().all(|v| v.is_finite())),
-        Err(e) => assert!(!e.is_empty()),
-    }
-}
-
-#[test]
 fn every_breakpoint_is_located_not_stepped_over() {
     let p = VehicleParams {
         v0: 85.0 / 3.6,

@@ -232,6 +232,8 @@ mod tests {
             start: None,
             unit: None,
             description: None,
+            min: None,
+            max: None,
         }
     }
 
