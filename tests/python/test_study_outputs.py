@@ -116,7 +116,10 @@ def check_cell(text, cls, row, scenario, case, column):
     value, paper = float(row[column]), float(m["paper"])
     assert shown_at_4_digits(m["model"], value), (scenario, case, column, text, value)
     err = (value - paper) / paper * 100
-    assert float(m["err"]) == pytest.approx(0.0 if abs(err) < 0.05 else err, abs=0.05 + 1e-9), (text, err)
+    # the page's error is against the paper's exact value, the cell shows
+    # that value at 4 significant digits: up to 0.005 % of it apart
+    slack = 0.05 + 100 * 5e-4 * abs(value / paper)
+    assert float(m["err"]) == pytest.approx(0.0 if abs(err) < 0.05 else err, abs=slack), (text, err)
     tol = tolerance(scenario, case, column)
     want = "free" if tol is None else ("in" if abs(value / paper - 1) <= tol else "out")
     assert cls == want, (scenario, case, column, text, cls, want)
@@ -177,13 +180,16 @@ def test_the_pages_impact_conditions_are_runs_csv(real_study):
 
 # ---- a study with failing runs ----
 FAILING = ["--scenarios", "full,offset", "--cases", "free_rolling,under_pitch", "--speeds", RUN_SPEEDS,
-           "--set", "suspension.target_pitch_gain=-1"]
-REFUSAL = "target_pitch_gain = -1 is below its min 0"
+           "--set", "suspension.pitch_error_range=0"]
+# within the description's range (min 0), so the study starts; the FMU's
+# own check refuses it when a run instantiates the suspension
+REFUSAL = "pitch_error_range and pitch_rate_range must be"  # then "> 0" (escaped in HTML)
 
 
 @pytest.fixture(scope="module")
 def failing_study(study_bin, fmus_dir, tmp_path_factory):
-    """Under-pitch runs refuse the negative gain (the suspension FMU's range); free rolling has no
+    """Under-pitch runs fail: the suspension FMU refuses a zero fuzzy range at initialization (the
+    description's min is 0, so the study's check before any run lets it pass); free rolling has no
     suspension and runs."""
     out = tmp_path_factory.mktemp("failing")
     return study(study_bin, fmus_dir, out, *FAILING), out
@@ -224,7 +230,7 @@ def test_the_runs_that_did_not_fail_have_all_their_outputs(failing_study):
     assert sorted(os.listdir(out / "animations")) == sorted("%s_%s_%gkmh.svg" % k for k in ok)
     assert os.listdir(out / "ssp") == ["free_rolling.ssp"]  # no SSP of a case whose runs all failed
     prov = (out / "provenance.csv").read_text()
-    assert "suspension.target_pitch_gain" in prov
+    assert "suspension.pitch_error_range" in prov
     # the page's tables: the runs that failed are "not run"
     page = (out / "index.html").read_text()
     assert "<h2>Failed runs</h2>" in page
