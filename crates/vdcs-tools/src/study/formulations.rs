@@ -262,7 +262,7 @@ impl Comparison {
 }
 
 /// What the section compares and why, for report.md and index.html.
-pub const INTRO: &str = "The plant has two formulations (docs/model.md, \"Two formulations\"): \
+pub const INTRO: &str = "The plant has two formulations (docs/model.md, section 13): \
 the paper's equations [1]-[38] as printed, with only their misprints fixed (6 degrees of freedom, \
 the yaw about the point of impact with Table 1's Izz taken there, the brakes' pitch moment \
 (sum Fb)(z + h), the rail forces with their lateral components), which the study's tables use; \
