@@ -19,7 +19,7 @@ pub enum Scenario {
 }
 
 /// Which equations of motion the plant integrates (docs/model.md,
-/// "Two formulations"): the paper's equations [1]-[38] as printed (with
+/// section 13): the paper's equations [1]-[38] as printed (with
 /// only their misprints fixed), or the energy-consistent rigid body.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Formulation {
