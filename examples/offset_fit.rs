@@ -32,30 +32,19 @@ const FIT_RANGES: [(&str, f64, f64); 7] = [
     ("overlap_ai", 0.22, 0.42),
 ];
 
-/// Set one offset-relevant parameter by its FMU name.
+/// Set one parameter by its FMU name (`VehicleParams::set`), or the
+/// fit's one compound move, `overlap_ai`.
 fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
     match name {
-        "edge_k" => p.edge_k = x,
-        "edge_force_max" => p.edge_force_max = x,
-        "edge_depth" => p.edge_depth = x,
-        "edge_gap" => p.edge_gap = x,
-        "bumper_hinge_moment" => p.bumper_hinge_moment = x,
-        "bumper_max_rot" => p.bumper_max_rot = x,
-        "mu_lat" => p.mu_lat = x,
-        "Izz" => p.izz = x,
-        "Izzb" => p.izzb = x,
-        "ai" => p.ai = x,
         // impact point moved along the beam with the rails 1.0 m apart
         "overlap_ai" => {
             p.ai = x;
             p.ao = 1.0 - x;
             p.lo = 1.0 - x;
+            Ok(())
         }
-        "ao" => p.ao = x,
-        "lo" => p.lo = x,
-        _ => return Err(format!("unknown parameter {name}")),
+        _ => p.set(name, x),
     }
-    Ok(())
 }
 
 /// Model values of the six quantities at each of the five speeds, or the
@@ -168,15 +157,11 @@ fn to_unit(p: &VehicleParams) -> Vec<f64> {
         .collect()
 }
 
+/// A fitted parameter's value (`overlap_ai` is `ai`).
 fn get(p: &VehicleParams, name: &str) -> f64 {
     match name {
-        "edge_k" => p.edge_k,
-        "edge_force_max" => p.edge_force_max,
-        "edge_gap" => p.edge_gap,
-        "edge_depth" => p.edge_depth,
-        "mu_lat" => p.mu_lat,
         "overlap_ai" => p.ai,
-        _ => p.bumper_hinge_moment,
+        _ => p.get(name).expect("a parameter of FIT_RANGES"),
     }
 }
 

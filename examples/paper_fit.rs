@@ -13,17 +13,10 @@ use vdcs_crash::physics::scenario::{
 };
 use vdcs_crash::physics::{Formulation, VehicleParams};
 
-/// Set a parameter by its FMU name (the ones this calibration moves).
+/// Set a parameter by its FMU name: the compound moves of this calibration
+/// here, any plain parameter through `VehicleParams::set`.
 fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
     match name {
-        "e1" => p.e1 = x,
-        "e2" => p.e2 = x,
-        "bumper_hinge_moment" => p.bumper_hinge_moment = x,
-        "lo" => p.lo = x,
-        "mu_lat" => p.mu_lat = x,
-        "v_lat_eps" => p.v_lat_eps = x,
-        "ai" => p.ai = x,
-        "ao" => p.ao = x,
         // impact point moved along the beam, the rails 1.0 m apart
         "overlap_ai" => {
             p.ai = x;
@@ -49,21 +42,17 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
             *c.k.get_mut(j - 1).ok_or(format!("{n}: no such stage"))? *= x;
         }
         "lower_scale" => p.rail_lower.k.iter_mut().for_each(|k| *k *= x),
-        _ => return Err(format!("unknown parameter {name}")),
+        // a plain parameter, by its spec (`VehicleParams::set`)
+        _ => return p.set(name, x),
     }
     Ok(())
 }
 
 fn get(p: &VehicleParams, name: &str) -> f64 {
     match name {
-        "e1" => p.e1,
-        "e2" => p.e2,
-        "bumper_hinge_moment" => p.bumper_hinge_moment,
-        "lo" => p.lo,
-        "mu_lat" => p.mu_lat,
-        "v_lat_eps" => p.v_lat_eps,
         "overlap_ai" | "overlap_ai_lo" => p.ai,
-        _ => 1.0,
+        // a plain parameter by its spec; the scales and stages start at 1
+        _ => p.get(name).unwrap_or(1.0),
     }
 }
 

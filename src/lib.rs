@@ -14,6 +14,7 @@
 pub mod control;
 pub mod models;
 pub mod physics;
+pub mod spec;
 
 use fmi2_export::fmi2::ModelEntry;
 

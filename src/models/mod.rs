@@ -8,12 +8,73 @@ pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
+use crate::spec::{Field, ParamSpec};
 use fmi2_export::fmi2::{family, Row};
 
 /// One row per corner fR, fL, rR, rL (the order of every corner array of
 /// the physics and the controllers): `row(k, corner)`.
 fn per_corner<P, I, O>(row: impl Fn(usize, &'static str) -> Row<P, I, O>) -> Vec<Row<P, I, O>> {
     family(&crate::control::CORNERS, row)
+}
+
+/// The row of one parameter spec (src/spec.rs): its name, unit,
+/// description, range and field as declared beside the struct; the start
+/// value is the field in `P::default()`.
+fn spec_row<P: Default + 'static, I: 'static, O: 'static>(s: &ParamSpec<P>) -> Row<P, I, O> {
+    let r = match s.field {
+        Field::Real(_, field) => Row::param(s.name, s.unit, s.description, field),
+        Field::Integer(_, field) => Row::integer_param(s.name, s.description, field),
+    };
+    let r = match s.display_unit {
+        Some(u) => r.display_unit(u),
+        None => r,
+    };
+    match (s.min, s.max) {
+        (Some(min), Some(max)) => r.range(min, max),
+        (Some(min), None) => r.min(min),
+        (None, Some(max)) => r.max(max),
+        (None, None) => r,
+    }
+}
+
+/// The rows of a struct's specs, taken in spec order while a model's table
+/// is built: `through(name)` the specs up to and including `name`, `one`
+/// the next (which must be `name`), `rest` all that are left. The specs'
+/// order is their value-reference order within each type; the names here
+/// only place them among the model's other rows (and a mismatch panics
+/// when the table is built, i.e. in every test).
+pub(crate) struct SpecRows<P: 'static> {
+    specs: &'static [ParamSpec<P>],
+    next: usize,
+}
+
+impl<P: Default + 'static> SpecRows<P> {
+    pub(crate) fn new(specs: &'static [ParamSpec<P>]) -> Self {
+        SpecRows { specs, next: 0 }
+    }
+
+    pub(crate) fn through<I: 'static, O: 'static>(&mut self, name: &str) -> Vec<Row<P, I, O>> {
+        let end = self.specs[self.next..]
+            .iter()
+            .position(|s| s.name == name)
+            .unwrap_or_else(|| panic!("no spec {name} after the ones taken"))
+            + self.next
+            + 1;
+        let v = self.specs[self.next..end].iter().map(spec_row).collect();
+        self.next = end;
+        v
+    }
+
+    pub(crate) fn one<I: 'static, O: 'static>(&mut self, name: &str) -> Row<P, I, O> {
+        assert_eq!(self.specs.get(self.next).map(|s| s.name), Some(name));
+        self.through(name).pop().unwrap()
+    }
+
+    pub(crate) fn rest<I: 'static, O: 'static>(&mut self) -> Vec<Row<P, I, O>> {
+        let v = self.specs[self.next..].iter().map(spec_row).collect();
+        self.next = self.specs.len();
+        v
+    }
 }
 
 fmi2_export::fmi2_export!(

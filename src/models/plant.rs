@@ -6,9 +6,14 @@
 //! `params_from_values`, the inputs of a step and the outputs written after
 //! it are all generated from it, so a parameter cannot be exposed without
 //! being used or used without being exposed. Defaults are the calibrated
-//! defaults of `VehicleParams`.
+//! defaults of `VehicleParams`. A plain parameter's row comes from its spec
+//! line (`physics::params::SPECS`: name, unit, range, description, field);
+//! this file only places the specs among the other rows, and a spec line
+//! added at the end of `SPECS` is placed at the end of the table by
+//! `SpecRows::rest`.
 
-use crate::physics::params::{Formulation, Scenario, VehicleParams};
+use super::SpecRows;
+use crate::physics::params::{Formulation, Scenario, VehicleParams, SPECS};
 use crate::physics::plant::Outputs;
 use crate::physics::rail::RailCurve;
 use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
@@ -135,48 +140,10 @@ fn input_rows() -> Vec<Row> {
 }
 
 /// The Real parameters, the first in value-reference order: Table 1 of the
-/// paper, the calibration, the tyres and the rail curves.
-fn param_rows() -> Vec<Row> {
-    let mut v = vec![
-        Row::param("v0", "m/s", "Initial speed at t = 0 (the VDCS trigger)", |p| &mut p.v0).range(-100.0, 100.0),
-        Row::param("d0", "m", "Initial gap between bumper face and barrier at t = 0", |p| &mut p.d0).range(0.0, 1e5),
-        Row::param("m", "kg", "Vehicle mass (Table 1)", |p| &mut p.m).range(1.0, 1e5),
-        Row::param("Iyy", "kg.m2", "Pitch inertia about the CG (Table 1)", |p| &mut p.iyy).range(1e-3, 1e7),
-        Row::param("Ixx", "kg.m2", "Roll inertia about the CG (Table 1)", |p| &mut p.ixx).range(1e-3, 1e7),
-        Row::param("Izz", "kg.m2", "Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)", |p| &mut p.izz).range(1e-3, 1e7),
-        Row::param("Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)", |p| &mut p.izzb).range(1e-6, 1e5),
-        Row::param("ks_f", "N/m", "Suspension stiffness per front corner (Table 1)", |p| &mut p.ks_f).range(1.0, 1e9),
-        Row::param("ks_r", "N/m", "Suspension stiffness per rear corner (Table 1)", |p| &mut p.ks_r).range(1.0, 1e9),
-        Row::param("c_f", "N.s/m", "Suspension damping per front corner (Table 1)", |p| &mut p.c_f).range(0.0, 1e8),
-        Row::param("c_r", "N.s/m", "Suspension damping per rear corner (Table 1)", |p| &mut p.c_r).range(0.0, 1e8),
-        Row::param("lf", "m", "CG to front axle (Table 1)", |p| &mut p.lf).range(1e-3, 20.0),
-        Row::param("lr", "m", "CG to rear axle (Table 1)", |p| &mut p.lr).range(1e-3, 20.0),
-        Row::param("h", "m", "CG height above the ground (Table 1)", |p| &mut p.h).range(1e-3, 20.0),
-        Row::param("la", "m", "Rail length (Table 1; crush beyond it intrudes the compartment)", |p| &mut p.la).range(1e-3, 20.0),
-        Row::param("lb", "m", "Bumper face to front wheel centre (Table 1); braking of a front wheel ends at this crush", |p| &mut p.lb).range(1e-3, 20.0),
-        Row::param("bi", "m", "CG to the left wheels (Table 1)", |p| &mut p.bi).range(1e-3, 20.0),
-        Row::param("bo", "m", "CG to the right wheels (Table 1)", |p| &mut p.bo).range(1e-3, 20.0),
-        Row::param("e1", "m", "Height of the upper rails' force line above the CG (calibrated)", |p| &mut p.e1).range(0.0, 20.0),
-        Row::param("e2", "m", "Depth of the lower rails' force line below the CG (calibrated)", |p| &mut p.e2).range(0.0, 20.0),
-        Row::param("rail_x", "m", "Rail attachment (centre of rotation of the force line) ahead of the CG", |p| &mut p.rail_x).range(0.0, 20.0),
-        Row::param("rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads", |p| &mut p.rail_reload_gap).range(0.0, 1.0),
-        Row::param("mu_o", "1", "Peak tyre friction coefficient of the mu-slip curve", |p| &mut p.mu_o).range(1e-6, 10.0),
-        Row::param("lambda_o", "1", "Slip at the peak of the mu-slip curve", |p| &mut p.lambda_o).range(1e-6, 0.99),
-        Row::param("mu_lat", "1", "Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force", |p| &mut p.mu_lat).range(0.0, 10.0),
-        Row::param("v_lat_eps", "m/s", "Lateral sliding speed of the friction smoothing", |p| &mut p.v_lat_eps).range(1e-9, 100.0),
-        Row::param("rw", "m", "Wheel radius", |p| &mut p.rw).range(1e-3, 20.0),
-        Row::param("Iw", "kg.m2", "Wheel spin inertia", |p| &mut p.iw).range(1e-6, 1e5),
-        Row::param("slip_v_eps", "m/s", "Floor of the slip denominator (v -> 0 guard)", |p| &mut p.slip_v_eps).range(1e-9, 100.0),
-        Row::param("brake_omega_eps", "rad/s", "Wheel speed scale of the brake torque reversal smoothing", |p| &mut p.brake_omega_eps).range(1e-9, 1e3),
-        Row::param("susp_stop", "m", "Suspension compression at which the hard bump stop engages", |p| &mut p.susp_stop).range(1e-4, 10.0),
-        Row::param("k_stop", "N/m", "Bump stop stiffness", |p| &mut p.k_stop).range(0.0, 1e10),
-        Row::param("ai", "m", "Offset: impact point to the impacted rails' line", |p| &mut p.ai).range(1e-3, 20.0),
-        Row::param("ao", "m", "Offset: impact point to the outer rails' line", |p| &mut p.ao).range(1e-3, 20.0),
-        Row::param("lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part", |p| &mut p.lo).range(1e-3, 20.0),
-        Row::param("bumper_max_rot", "rad", "Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)", |p| &mut p.bumper_max_rot).display_unit("deg").range(1e-6, 1.57),
-        Row::param("bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge", |p| &mut p.bumper_hinge_moment).range(0.0, 1e8),
-        Row::param("rtol", "1", "Relative tolerance of the internal adaptive integrator", |p| &mut p.rtol).range(1e-14, 1e-2),
-    ];
+/// paper, the calibration, the tyres (their specs, `SPECS` from v0 through
+/// rtol) and the rail curves.
+fn param_rows(specs: &mut SpecRows<VehicleParams>) -> Vec<Row> {
+    let mut v = specs.through("rtol");
     v.extend(rail_rows(true));
     v.extend(rail_rows(false));
     v
@@ -381,7 +348,7 @@ fn stages_row(upper: bool) -> Row {
     .range(1.0, MAX_STAGES as f64)
 }
 
-fn discrete_rows() -> Vec<Row> {
+fn discrete_rows(specs: &mut SpecRows<VehicleParams>) -> Vec<Row> {
     vec![
         Row::integer_param_via(
             "scenario",
@@ -400,12 +367,7 @@ fn discrete_rows() -> Vec<Row> {
             },
         )
         .range(0.0, 1.0),
-        Row::integer_param(
-            "offset_side",
-            "Offset: impacted side, +1 left, -1 right",
-            |p| &mut p.offset_side,
-        )
-        .range(-1.0, 1.0),
+        specs.one("offset_side"),
         stages_row(true),
         stages_row(false),
         Row::boolean_output("contact", "A rail carries force", |s| s.o.contact),
@@ -417,8 +379,9 @@ fn discrete_rows() -> Vec<Row> {
 /// order: inputs, parameters, outputs, then the parameters appended after
 /// the outputs.
 fn rows() -> Vec<Row> {
+    let mut specs = SpecRows::new(SPECS);
     let mut v = input_rows();
-    v.extend(param_rows());
+    v.extend(param_rows(&mut specs));
     v.push(
         Row::output(
             "vehicle_speed",
@@ -434,20 +397,18 @@ fn rows() -> Vec<Row> {
     v.extend(suspension_output_rows());
     v.extend(summary_output_rows());
     // Real parameters added after the outputs: the offset scenario's
-    // barrier-edge load path.
-    v.extend([
-        Row::param("edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it", |p| &mut p.edge_k).range(0.0, 5.0e6),
-        Row::param("edge_force_max", "N", "Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)", |p| &mut p.edge_force_max).range(0.0, 3.0e5),
-        Row::param("edge_depth", "m", "Offset: depth of the barrier-edge load path's force line below the CG", |p| &mut p.edge_depth).range(-0.4, 0.4),
-        Row::param("edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge", |p| &mut p.edge_gap).range(0.0, 0.6),
-    ]);
-    v.extend(discrete_rows());
-    v.extend(formulation_rows());
+    // barrier-edge load path (SPECS edge_k through edge_gap).
+    v.extend(specs.through("edge_gap"));
+    v.extend(discrete_rows(&mut specs));
+    v.extend(formulation_rows(&mut specs));
+    // Parameters declared after these (new lines at the end of `SPECS`):
+    // each the next value reference of its type.
+    v.extend(specs.rest());
     v
 }
 
 /// Appended in #21: the choice of equations and the energy audit.
-fn formulation_rows() -> Vec<Row> {
+fn formulation_rows(specs: &mut SpecRows<VehicleParams>) -> Vec<Row> {
     vec![
         Row::integer_param_via(
             "formulation",
@@ -465,12 +426,7 @@ fn formulation_rows() -> Vec<Row> {
             "Energy audit: initial kinetic and potential energy plus the active suspension's work, minus the kinetic, potential and dissipated energy now (near 0 for the rigid body; the paper's equations do not conserve it)",
             |s| s.o.energy_residual,
         ),
-        Row::integer_param(
-            "internal_step_budget",
-            "Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)",
-            |p| &mut p.internal_step_budget,
-        )
-        .range(1.0, 2.0e9),
+        specs.one("internal_step_budget"),
         Row::output(
             "max_energy_residual",
             "1",

@@ -9,6 +9,8 @@
 //! The calibrated values are the defaults here.
 
 use super::rail::RailCurve;
+use crate::spec::{self, ParamSpec};
+use crate::{integer, real};
 use serde::{Deserialize, Serialize};
 
 /// Full frontal (whole front against a rigid wall) or offset frontal.
@@ -240,21 +242,63 @@ impl Default for VehicleParams {
     }
 }
 
-fn positive(name: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} = {x} must be finite and > 0"))
-    }
-}
-
-fn non_negative(name: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} = {x} must be finite and >= 0"))
-    }
-}
+/// Every plain parameter of `VehicleParams`, one line each: its FMU name,
+/// unit, description, range and field (src/spec.rs). The FMU's rows
+/// (src/models/plant.rs), `validate()`'s per-parameter checks and
+/// `VehicleParams::set`/`get` come from here. The order is the FMU's value
+/// reference order within each type (append only: a new parameter is a line
+/// at the end; see docs/fmi-layer.md, "Adding a parameter"). The rail curves,
+/// `scenario` and `formulation` are not single fields: their rows stay in
+/// plant.rs and their checks in `validate()`.
+pub static SPECS: &[ParamSpec<VehicleParams>] = &[
+    // --- Real, before the rails' rows: Table 1, calibration, tyres, run ---
+    real!(VehicleParams.v0, "v0", "m/s", "Initial speed at t = 0 (the VDCS trigger)").range(-100.0, 100.0),
+    real!(VehicleParams.d0, "d0", "m", "Initial gap between bumper face and barrier at t = 0").range(0.0, 1e5),
+    real!(VehicleParams.m, "m", "kg", "Vehicle mass (Table 1)").range(1.0, 1e5),
+    real!(VehicleParams.iyy, "Iyy", "kg.m2", "Pitch inertia about the CG (Table 1)").range(1e-3, 1e7),
+    real!(VehicleParams.ixx, "Ixx", "kg.m2", "Roll inertia about the CG (Table 1)").range(1e-3, 1e7),
+    real!(VehicleParams.izz, "Izz", "kg.m2", "Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)").range(1e-3, 1e7),
+    real!(VehicleParams.izzb, "Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)").range(1e-6, 1e5),
+    real!(VehicleParams.ks_f, "ks_f", "N/m", "Suspension stiffness per front corner (Table 1)").range(1.0, 1e9),
+    real!(VehicleParams.ks_r, "ks_r", "N/m", "Suspension stiffness per rear corner (Table 1)").range(1.0, 1e9),
+    real!(VehicleParams.c_f, "c_f", "N.s/m", "Suspension damping per front corner (Table 1)").range(0.0, 1e8),
+    real!(VehicleParams.c_r, "c_r", "N.s/m", "Suspension damping per rear corner (Table 1)").range(0.0, 1e8),
+    real!(VehicleParams.lf, "lf", "m", "CG to front axle (Table 1)").range(1e-3, 20.0),
+    real!(VehicleParams.lr, "lr", "m", "CG to rear axle (Table 1)").range(1e-3, 20.0),
+    real!(VehicleParams.h, "h", "m", "CG height above the ground (Table 1)").range(1e-3, 20.0),
+    real!(VehicleParams.la, "la", "m", "Rail length (Table 1; crush beyond it intrudes the compartment)").range(1e-3, 20.0),
+    real!(VehicleParams.lb, "lb", "m", "Bumper face to front wheel centre (Table 1); braking of a front wheel ends at this crush").range(1e-3, 20.0),
+    real!(VehicleParams.bi, "bi", "m", "CG to the left wheels (Table 1)").range(1e-3, 20.0),
+    real!(VehicleParams.bo, "bo", "m", "CG to the right wheels (Table 1)").range(1e-3, 20.0),
+    real!(VehicleParams.e1, "e1", "m", "Height of the upper rails' force line above the CG (calibrated)").range(0.0, 20.0),
+    real!(VehicleParams.e2, "e2", "m", "Depth of the lower rails' force line below the CG (calibrated)").range(0.0, 20.0),
+    real!(VehicleParams.rail_x, "rail_x", "m", "Rail attachment (centre of rotation of the force line) ahead of the CG").range(0.0, 20.0),
+    real!(VehicleParams.rail_reload_gap, "rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads").range(0.0, 1.0),
+    real!(VehicleParams.mu_o, "mu_o", "1", "Peak tyre friction coefficient of the mu-slip curve").range(1e-6, 10.0),
+    real!(VehicleParams.lambda_o, "lambda_o", "1", "Slip at the peak of the mu-slip curve").range(1e-6, 0.99),
+    real!(VehicleParams.mu_lat, "mu_lat", "1", "Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force").range(0.0, 10.0),
+    real!(VehicleParams.v_lat_eps, "v_lat_eps", "m/s", "Lateral sliding speed of the friction smoothing").range(1e-9, 100.0),
+    real!(VehicleParams.rw, "rw", "m", "Wheel radius").range(1e-3, 20.0),
+    real!(VehicleParams.iw, "Iw", "kg.m2", "Wheel spin inertia").range(1e-6, 1e5),
+    real!(VehicleParams.slip_v_eps, "slip_v_eps", "m/s", "Floor of the slip denominator (v -> 0 guard)").range(1e-9, 100.0),
+    real!(VehicleParams.brake_omega_eps, "brake_omega_eps", "rad/s", "Wheel speed scale of the brake torque reversal smoothing").range(1e-9, 1e3),
+    real!(VehicleParams.susp_stop, "susp_stop", "m", "Suspension compression at which the hard bump stop engages").range(1e-4, 10.0),
+    real!(VehicleParams.k_stop, "k_stop", "N/m", "Bump stop stiffness").range(0.0, 1e10),
+    real!(VehicleParams.ai, "ai", "m", "Offset: impact point to the impacted rails' line").range(1e-3, 20.0),
+    real!(VehicleParams.ao, "ao", "m", "Offset: impact point to the outer rails' line").range(1e-3, 20.0),
+    real!(VehicleParams.lo, "lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part").range(1e-3, 20.0),
+    real!(VehicleParams.bumper_max_rot, "bumper_max_rot", "rad", "Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)").display_unit("deg").range(1e-6, 1.57),
+    real!(VehicleParams.bumper_hinge_moment, "bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge").range(0.0, 1e8),
+    real!(VehicleParams.rtol, "rtol", "1", "Relative tolerance of the internal adaptive integrator").range(1e-14, 1e-2),
+    // --- Real, after the outputs: the offset barrier-edge load path ---
+    real!(VehicleParams.edge_k, "edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it").range(0.0, 5.0e6),
+    real!(VehicleParams.edge_force_max, "edge_force_max", "N", "Offset: force at which the barrier-edge load path collapses (flat beyond; no recoil)").range(0.0, 3.0e5),
+    real!(VehicleParams.edge_depth, "edge_depth", "m", "Offset: depth of the barrier-edge load path's force line below the CG").range(-0.4, 0.4),
+    real!(VehicleParams.edge_gap, "edge_gap", "m", "Offset: crush at the barrier edge's line before the edge load path meets the edge").range(0.0, 0.6),
+    // --- Integer ---
+    integer!(VehicleParams.offset_side, "offset_side", "Offset: impacted side, +1 left, -1 right").range(-1.0, 1.0),
+    integer!(VehicleParams.internal_step_budget, "internal_step_budget", "Most internal integrator steps in one communication step; beyond it the step is discarded with the time reached (raise it for stiff parameter sets, see the initialization warning)").range(1.0, 2.0e9),
+];
 
 impl VehicleParams {
     /// Wheelbase [m].
@@ -333,77 +377,30 @@ impl VehicleParams {
 
     /// Check every parameter; the reason names the first bad one.
     ///
-    /// The groups run in a fixed order (signs, single bounds, geometry,
-    /// rails, the approach) so that with several bad parameters the same one
-    /// is always reported first.
+    /// The groups run in a fixed order (each parameter against its spec's
+    /// range, in `SPECS` order; then the bounds that involve another
+    /// parameter, geometry, rails, the approach) so that with several bad
+    /// parameters the same one is always reported first.
     pub fn validate(&self) -> Result<(), String> {
-        for (n, x) in self.must_be_positive() {
-            positive(n, x)?;
-        }
-        for (n, x) in self.must_be_non_negative() {
-            non_negative(n, x)?;
-        }
+        spec::check_all(SPECS, self)?;
         self.check_bounds()?;
         self.check_geometry()?;
         self.check_rails()?;
         self.check_reaches_barrier()
     }
 
-    /// Masses, inertias, lengths, stiffnesses and tolerances: the model
-    /// divides by or scales with them, so zero makes it degenerate.
-    fn must_be_positive(&self) -> [(&'static str, f64); 27] {
-        [
-            ("m", self.m),
-            ("Iyy", self.iyy),
-            ("Ixx", self.ixx),
-            ("Izz", self.izz),
-            ("Izzb", self.izzb),
-            ("ks_f", self.ks_f),
-            ("ks_r", self.ks_r),
-            ("lf", self.lf),
-            ("lr", self.lr),
-            ("h", self.h),
-            ("la", self.la),
-            ("lb", self.lb),
-            ("bi", self.bi),
-            ("bo", self.bo),
-            ("mu_o", self.mu_o),
-            ("lambda_o", self.lambda_o),
-            ("rw", self.rw),
-            ("Iw", self.iw),
-            ("slip_v_eps", self.slip_v_eps),
-            ("brake_omega_eps", self.brake_omega_eps),
-            ("v_lat_eps", self.v_lat_eps),
-            ("susp_stop", self.susp_stop),
-            ("ai", self.ai),
-            ("ao", self.ao),
-            ("lo", self.lo),
-            ("bumper_max_rot", self.bumper_max_rot),
-            ("rtol", self.rtol),
-        ]
+    /// Set the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+        spec::set(SPECS, self, name, x)
     }
 
-    /// Parameters for which zero is legitimate (no damping, no friction, no
-    /// edge path, no run-up distance).
-    fn must_be_non_negative(&self) -> [(&'static str, f64); 13] {
-        [
-            ("c_f", self.c_f),
-            ("c_r", self.c_r),
-            ("e1", self.e1),
-            ("e2", self.e2),
-            ("rail_x", self.rail_x),
-            ("rail_reload_gap", self.rail_reload_gap),
-            ("mu_lat", self.mu_lat),
-            ("k_stop", self.k_stop),
-            ("bumper_hinge_moment", self.bumper_hinge_moment),
-            ("edge_k", self.edge_k),
-            ("edge_force_max", self.edge_force_max),
-            ("edge_gap", self.edge_gap),
-            ("d0", self.d0),
-        ]
+    /// The value of the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn get(&self, name: &str) -> Result<f64, String> {
+        spec::get(SPECS, self, name)
     }
 
-    /// Bounds on one parameter at a time beyond its sign.
+    /// Bounds beyond a parameter's own range: against another parameter, or
+    /// a set of values rather than an interval.
     fn check_bounds(&self) -> Result<(), String> {
         if !(self.edge_depth.is_finite() && self.edge_depth.abs() < self.h) {
             return Err(format!(
@@ -411,25 +408,10 @@ impl VehicleParams {
                 self.edge_depth, self.h
             ));
         }
-        if !self.v0.is_finite() {
-            return Err(format!("v0 = {} must be finite", self.v0));
-        }
         if self.rw >= self.h + 0.2 {
             return Err(format!(
                 "rw = {} m is implausible for a CG height h = {} m",
                 self.rw, self.h
-            ));
-        }
-        if self.lambda_o >= 1.0 {
-            return Err(format!("lambda_o = {} must be < 1", self.lambda_o));
-        }
-        if self.rtol > 1e-2 {
-            return Err(format!("rtol = {} is too loose (max 1e-2)", self.rtol));
-        }
-        if self.internal_step_budget < 1 {
-            return Err(format!(
-                "internal_step_budget = {} must be >= 1",
-                self.internal_step_budget
             ));
         }
         if self.offset_side != 1 && self.offset_side != -1 {
@@ -441,19 +423,14 @@ impl VehicleParams {
         Ok(())
     }
 
-    /// Where the barrier meets the front end, and how far the bumper turns.
+    /// Where the barrier meets the front end (how far the bumper may turn,
+    /// below pi/2, is its spec's range).
     fn check_geometry(&self) -> Result<(), String> {
         if self.scenario == Scenario::Offset && self.ai >= self.rail_half() {
             // the impact point must lie between the rails (ai < ao)
             return Err(format!(
                 "offset: ai = {} must be smaller than ao = {}",
                 self.ai, self.ao
-            ));
-        }
-        if self.bumper_max_rot >= std::f64::consts::FRAC_PI_2 {
-            return Err(format!(
-                "bumper_max_rot = {} must be below pi/2",
-                self.bumper_max_rot
             ));
         }
         Ok(())
@@ -560,6 +537,14 @@ mod tests {
             "c_f = -1 must be finite and >= 0"
         );
         p.c_f = 0.0;
+        // bumper_max_rot's bound is its spec's range (the FMU's max 1.57),
+        // checked with the other single-parameter ranges, before offset_side
+        // (a set of values, code); it was "must be below pi/2" after it.
+        assert_eq!(
+            p.validate().unwrap_err(),
+            "bumper_max_rot = 2 must be finite and <= 1.57"
+        );
+        p.bumper_max_rot = 0.5;
         assert_eq!(
             p.validate().unwrap_err(),
             "offset_side = 0 must be +1 (left) or -1 (right)"
@@ -567,14 +552,65 @@ mod tests {
         p.offset_side = 1;
         assert_eq!(
             p.validate().unwrap_err(),
-            "bumper_max_rot = 2 must be below pi/2"
-        );
-        p.bumper_max_rot = 0.5;
-        assert_eq!(
-            p.validate().unwrap_err(),
             "v0 = 0 m/s with d0 = 5 m: the car never reaches the barrier (no braking or drive can change that)"
         );
         p.v0 = 10.0;
         p.validate().unwrap();
+    }
+
+    /// The specs name each parameter once, their defaults lie in their
+    /// ranges, and set/get by name reach the field.
+    #[test]
+    fn specs_are_unique_and_reach_their_fields() {
+        let d = VehicleParams::default();
+        let mut seen = std::collections::HashSet::new();
+        for s in SPECS {
+            assert!(seen.insert(s.name), "{} declared twice", s.name);
+            s.check(&d).unwrap();
+        }
+        let mut p = VehicleParams::default();
+        p.set("edge_k", 123.0).unwrap();
+        assert_eq!(p.edge_k, 123.0);
+        assert_eq!(p.get("edge_k").unwrap(), 123.0);
+        p.set("internal_step_budget", 7.0).unwrap();
+        assert_eq!(p.internal_step_budget, 7);
+        assert!(p.set("internal_step_budget", 7.5).is_err());
+        assert_eq!(
+            p.set("no_such", 1.0).unwrap_err(),
+            "unknown parameter no_such"
+        );
+    }
+
+    /// A bound is the spec's range: what the FMU refuses, validate() refuses.
+    #[test]
+    fn validate_refuses_what_the_fmu_range_refuses() {
+        let e = VehicleParams {
+            m: 0.5,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e, "m = 0.5 must be finite and >= 1");
+        let e = VehicleParams {
+            rtol: 0.1,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e, "rtol = 0.1 must be finite and <= 0.01");
+        let e = VehicleParams {
+            internal_step_budget: 0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e, "internal_step_budget = 0 must be >= 1");
+        let e = VehicleParams {
+            v0: f64::INFINITY,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e, "v0 = inf must be finite and >= -100");
     }
 }

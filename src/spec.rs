@@ -1,0 +1,174 @@
+//! One declaration per parameter: the spec line beside a parameter struct.
+//!
+//! A `ParamSpec` gives a parameter's FMU name, unit, legal range,
+//! description and the field it lives in. From the specs of a struct come
+//!
+//! - the per-parameter checks of its `validate()` (`check_all`: finite and
+//!   inside [min, max], in spec order, with the name in the message);
+//! - the rows of its FMU's table (`src/models/spec_rows.rs`), hence the
+//!   variables of the modelDescription; the start value is the field's
+//!   value in the struct's `Default`, as before;
+//! - setting and reading a parameter by its FMU name (`set`, `get`), for the
+//!   fits and tests that move parameters by name.
+//!
+//! So a bound is written once: the FMU refuses a value outside it, and
+//! `validate()` refuses it when the struct is filled from Rust. Checks that
+//! involve several parameters (geometry, rail curves, reaching the barrier)
+//! stay code beside `validate()`.
+//!
+//! This module knows nothing of FMI; `src/models` turns specs into rows.
+
+/// Where a parameter lives in its struct `P`: a Real (`f64`) or an Integer
+/// (`i32`) field, read through `get` and written through `get_mut`.
+pub enum Field<P: 'static> {
+    Real(fn(&P) -> f64, fn(&mut P) -> &mut f64),
+    Integer(fn(&P) -> i32, fn(&mut P) -> &mut i32),
+}
+
+/// One parameter: written once, beside its struct (see the module docs).
+pub struct ParamSpec<P: 'static> {
+    /// The FMU name (also the name `set`/`get` and the messages use).
+    pub name: &'static str,
+    /// The unit (Real parameters; "" for Integers).
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// A display unit of the modelDescription (e.g. "deg" for an angle).
+    pub display_unit: Option<&'static str>,
+    pub field: Field<P>,
+}
+
+impl<P> ParamSpec<P> {
+    /// A spec with no range; `real!`/`integer!` build it.
+    pub const fn new(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        field: Field<P>,
+    ) -> Self {
+        ParamSpec {
+            name,
+            unit,
+            description,
+            min: None,
+            max: None,
+            display_unit: None,
+            field,
+        }
+    }
+
+    /// Legal range [min, max]: the FMU's min/max and `validate()`'s bound.
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub const fn display_unit(mut self, unit: &'static str) -> Self {
+        self.display_unit = Some(unit);
+        self
+    }
+
+    /// The value in `p` (an Integer as f64).
+    pub fn value(&self, p: &P) -> f64 {
+        match self.field {
+            Field::Real(get, _) => get(p),
+            Field::Integer(get, _) => get(p) as f64,
+        }
+    }
+
+    /// Store `x` in `p` (an Integer must be a whole number in i32).
+    pub fn store(&self, p: &mut P, x: f64) -> Result<(), String> {
+        match self.field {
+            Field::Real(_, get_mut) => *get_mut(p) = x,
+            Field::Integer(_, get_mut) => {
+                if x.fract() != 0.0 || !(i32::MIN as f64..=i32::MAX as f64).contains(&x) {
+                    return Err(format!("{} = {x} must be a whole number", self.name));
+                }
+                *get_mut(p) = x as i32;
+            }
+        }
+        Ok(())
+    }
+
+    /// The parameter's own check: a Real finite, both inside [min, max].
+    /// The messages are "`name` = `x` must be finite and >= `min`" (or
+    /// "<= `max`"); an Integer's drop "finite and".
+    pub fn check(&self, p: &P) -> Result<(), String> {
+        let (x, finite) = match self.field {
+            Field::Real(get, _) => (get(p), "finite and "),
+            Field::Integer(get, _) => (get(p) as f64, ""),
+        };
+        let name = self.name;
+        let shown = match self.field {
+            Field::Real(get, _) => format!("{}", get(p)),
+            Field::Integer(get, _) => format!("{}", get(p)),
+        };
+        match (self.min, self.max) {
+            (Some(min), _) if !(x.is_finite() && x >= min) => {
+                Err(format!("{name} = {shown} must be {finite}>= {min}"))
+            }
+            (_, Some(max)) if !(x.is_finite() && x <= max) => {
+                Err(format!("{name} = {shown} must be {finite}<= {max}"))
+            }
+            _ if !x.is_finite() => Err(format!("{name} = {shown} must be finite")),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Every spec's own check, in spec order; the first failure is returned.
+pub fn check_all<P>(specs: &[ParamSpec<P>], p: &P) -> Result<(), String> {
+    specs.iter().try_for_each(|s| s.check(p))
+}
+
+/// The spec named `name`, or why there is none.
+pub fn find<'a, P>(specs: &'a [ParamSpec<P>], name: &str) -> Result<&'a ParamSpec<P>, String> {
+    specs
+        .iter()
+        .find(|s| s.name == name)
+        .ok_or_else(|| format!("unknown parameter {name}"))
+}
+
+/// Set the parameter named `name` (its FMU name) in `p`.
+pub fn set<P>(specs: &[ParamSpec<P>], p: &mut P, name: &str, x: f64) -> Result<(), String> {
+    find(specs, name)?.store(p, x)
+}
+
+/// The value of the parameter named `name` (its FMU name) in `p`.
+pub fn get<P>(specs: &[ParamSpec<P>], p: &P, name: &str) -> Result<f64, String> {
+    Ok(find(specs, name)?.value(p))
+}
+
+/// A Real parameter's spec: `real!(Struct.field, "name", "unit", "description")`,
+/// then `.range(min, max)` / `.min(min)` / `.display_unit(u)`.
+#[macro_export]
+macro_rules! real {
+    ($t:ident . $f:ident, $name:expr, $unit:expr, $desc:expr) => {
+        $crate::spec::ParamSpec::<$t>::new(
+            $name,
+            $unit,
+            $desc,
+            $crate::spec::Field::Real(|p: &$t| p.$f, |p: &mut $t| &mut p.$f),
+        )
+    };
+}
+
+/// An Integer parameter's spec: `integer!(Struct.field, "name", "description")`.
+#[macro_export]
+macro_rules! integer {
+    ($t:ident . $f:ident, $name:expr, $desc:expr) => {
+        $crate::spec::ParamSpec::<$t>::new(
+            $name,
+            "",
+            $desc,
+            $crate::spec::Field::Integer(|p: &$t| p.$f, |p: &mut $t| &mut p.$f),
+        )
+    };
+}
