@@ -128,6 +128,11 @@ pub fn check_all<P>(specs: &[ParamSpec<P>], p: &P) -> Result<(), String> {
     specs.iter().try_for_each(|s| s.check(p))
 }
 
+/// Every Real parameter is finite (an Integer always is).
+pub fn all_finite<P>(specs: &[ParamSpec<P>], p: &P) -> bool {
+    specs.iter().all(|s| s.value(p).is_finite())
+}
+
 /// The spec named `name`, or why there is none.
 pub fn find<'a, P>(specs: &'a [ParamSpec<P>], name: &str) -> Result<&'a ParamSpec<P>, String> {
     specs

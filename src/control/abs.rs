@@ -26,6 +26,8 @@
 
 use super::lag_step;
 use super::sampling::{Sampled, Schedule};
+use crate::real;
+use crate::spec::{self, ParamSpec};
 use serde::{Deserialize, Serialize};
 
 /// The vehicle leaves the standstill hold only above this multiple of
@@ -83,24 +85,31 @@ impl Default for AbsParams {
     }
 }
 
+/// Every parameter of `AbsParams`, one line each: FMU name, unit,
+/// description, range and field (src/spec.rs). The AbsController rows
+/// (src/models/abs.rs), `validate()`'s finiteness and range checks and
+/// `AbsParams::set`/`get` come from here; the order is the FMU's value
+/// reference order (append only: a new parameter is a line at the end).
+pub static SPECS: &[ParamSpec<AbsParams>] = &[
+    real!(AbsParams.slip_low, "slip_low", "1", "Lower edge of the desired slip band: below it the brake torque builds up").range(0.0, 1.0),
+    real!(AbsParams.slip_high, "slip_high", "1", "Upper edge of the desired slip band: above it the brake torque is released").range(0.0, 1.0),
+    real!(AbsParams.wheel_radius, "wheel_radius", "m", "Rolling radius used to estimate the slip from the wheel spin").min(0.0),
+    real!(AbsParams.max_torque_front, "max_torque_front", "N.m", "Maximum brake torque of one front wheel").min(0.0),
+    real!(AbsParams.max_torque_rear, "max_torque_rear", "N.m", "Maximum brake torque of one rear wheel").min(0.0),
+    real!(AbsParams.torque_time_constant, "torque_time_constant", "s", "Time constant of the brake's first-order lag (0 = ideal brake)").min(0.0),
+    real!(AbsParams.slip_lead_time, "slip_lead_time", "s", "Look-ahead of the slip prediction the switching acts on (0 = switch on the measured slip)").min(0.0),
+    real!(AbsParams.activation_time, "activation_time", "s", "Time from which the ABS brakes (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)"),
+    real!(AbsParams.min_speed, "min_speed", "m/s", "Below this |vehicle_speed| the slip is not controlled and standstill_torque is held (left again above 1.5 x min_speed)").min(0.0),
+    real!(AbsParams.standstill_torque, "standstill_torque", "N.m", "Brake torque per wheel held near standstill (clipped to the axle maximum)").min(0.0),
+    // appended later (after the FMU's outputs of the first version)
+    real!(AbsParams.sample_period, "sample_period", "s", "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)").min(0.0),
+    real!(AbsParams.computation_delay, "computation_delay", "s", "From a sample to its command reaching the brakes (0 .. sample_period)").min(0.0),
+];
+
 impl AbsParams {
     /// Reject parameter sets the controller cannot work with.
     pub fn validate(&self) -> Result<(), String> {
-        let finite = [
-            self.slip_low,
-            self.slip_high,
-            self.wheel_radius,
-            self.max_torque_front,
-            self.max_torque_rear,
-            self.torque_time_constant,
-            self.slip_lead_time,
-            self.activation_time,
-            self.min_speed,
-            self.standstill_torque,
-            self.sample_period,
-            self.computation_delay,
-        ];
-        if finite.iter().any(|x| !x.is_finite()) {
+        if !spec::all_finite(SPECS, self) {
             return Err("ABS parameters must be finite".into());
         }
         if !(0.0 < self.slip_low && self.slip_low < self.slip_high && self.slip_high < 1.0) {
@@ -123,7 +132,19 @@ impl AbsParams {
             return Err("min_speed must be > 0 (it guards the slip division)".into());
         }
         Schedule::<[Phase; 4]>::new(self.sample_period, self.computation_delay)?;
-        Ok(())
+        // every spec's range (the ones above already hold what they cover;
+        // a new spec line is checked here without code)
+        spec::check_all(SPECS, self)
+    }
+
+    /// Set the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+        spec::set(SPECS, self, name, x)
+    }
+
+    /// The value of the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn get(&self, name: &str) -> Result<f64, String> {
+        spec::get(SPECS, self, name)
     }
 
     /// Maximum torque of corner `k` (0, 1 front; 2, 3 rear).

@@ -5,7 +5,8 @@
 //! slip estimates and phases for diagnosis. Signal names follow
 //! docs/interfaces.md, the parameters docs/controllers.md.
 
-use crate::control::abs::{Abs, AbsInputs, AbsParams, Phase};
+use super::SpecRows;
+use crate::control::abs::{Abs, AbsInputs, AbsParams, Phase, SPECS};
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
 use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
@@ -23,52 +24,14 @@ type Row = fmi2_export::fmi2::Row<AbsParams, AbsInputs, Abs>;
 /// (append only: see docs/fmi-layer.md). The XML lists parameters, inputs,
 /// then outputs.
 fn rows() -> Vec<Row> {
-    let mut v = vec![
-        Row::param("slip_low", "1", "Lower edge of the desired slip band: below it the brake torque builds up", |p| &mut p.slip_low)
-            .range(0.0, 1.0),
-        Row::param("slip_high", "1", "Upper edge of the desired slip band: above it the brake torque is released", |p| &mut p.slip_high)
-            .range(0.0, 1.0),
-        Row::param("wheel_radius", "m", "Rolling radius used to estimate the slip from the wheel spin", |p| &mut p.wheel_radius).min(0.0),
-        Row::param("max_torque_front", "N.m", "Maximum brake torque of one front wheel", |p| &mut p.max_torque_front).min(0.0),
-        Row::param("max_torque_rear", "N.m", "Maximum brake torque of one rear wheel", |p| &mut p.max_torque_rear).min(0.0),
-        Row::param("torque_time_constant", "s", "Time constant of the brake's first-order lag (0 = ideal brake)", |p| {
-            &mut p.torque_time_constant
-        })
-        .min(0.0),
-        Row::param(
-            "slip_lead_time",
-            "s",
-            "Look-ahead of the slip prediction the switching acts on (0 = switch on the measured slip)",
-            |p| &mut p.slip_lead_time,
-        )
-        .min(0.0),
-        Row::param(
-            "activation_time",
-            "s",
-            "Time from which the ABS brakes (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)",
-            |p| &mut p.activation_time,
-        ),
-        Row::param(
-            "min_speed",
-            "m/s",
-            "Below this |vehicle_speed| the slip is not controlled and standstill_torque is held (left again above 1.5 x min_speed)",
-            |p| &mut p.min_speed,
-        )
-        .min(0.0),
-        Row::param(
-            "standstill_torque",
-            "N.m",
-            "Brake torque per wheel held near standstill (clipped to the axle maximum)",
-            |p| &mut p.standstill_torque,
-        )
-        .min(0.0),
-        Row::input(
-            "vehicle_speed",
-            "m/s",
-            "Vehicle speed reference, forward positive (negative when the car rebounds)",
-            |u| &mut u.vehicle_speed,
-        ),
-    ];
+    let mut specs = SpecRows::new(SPECS);
+    let mut v = specs.through("standstill_torque");
+    v.push(Row::input(
+        "vehicle_speed",
+        "m/s",
+        "Vehicle speed reference, forward positive (negative when the car rebounds)",
+        |u| &mut u.vehicle_speed,
+    ));
     v.extend(super::per_corner(|k, c| {
         Row::input(
             format!("wheel_speed_{c}"),
@@ -96,22 +59,7 @@ fn rows() -> Vec<Row> {
         )
     }));
     // Real parameters appended later, listed with the others in the XML.
-    v.extend([
-        Row::param(
-            "sample_period",
-            "s",
-            "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)",
-            |p| &mut p.sample_period,
-        )
-        .min(0.0),
-        Row::param(
-            "computation_delay",
-            "s",
-            "From a sample to its command reaching the brakes (0 .. sample_period)",
-            |p| &mut p.computation_delay,
-        )
-        .min(0.0),
-    ]);
+    v.extend(specs.through("computation_delay"));
     v.extend(super::per_corner(|k, c| {
         Row::integer_output(
             format!("abs_phase_{c}"),
@@ -134,6 +82,8 @@ fn rows() -> Vec<Row> {
             |a| a.wheels[0].phase != Phase::Off,
         ),
     ]);
+    // Parameters declared after these (new lines at the end of `SPECS`).
+    v.extend(specs.rest());
     v
 }
 
