@@ -36,6 +36,14 @@ pub struct ParamSpec<P: 'static> {
     pub max: Option<f64>,
     /// A display unit of the modelDescription (e.g. "deg" for an angle).
     pub display_unit: Option<&'static str>,
+    /// A description that quotes the defaults: computed from
+    /// `P::default()` in place of `description`.
+    pub describe: Option<fn(&P) -> String>,
+    /// The FMU's start value when it is not the struct's default.
+    pub fmu_start: Option<f64>,
+    /// Show the FMU variable right after this one in the XML (a parameter
+    /// appended later, listed with the ones it belongs with).
+    pub xml_after: Option<&'static str>,
     pub field: Field<P>,
 }
 
@@ -54,6 +62,9 @@ impl<P> ParamSpec<P> {
             min: None,
             max: None,
             display_unit: None,
+            describe: None,
+            fmu_start: None,
+            xml_after: None,
             field,
         }
     }
@@ -73,6 +84,35 @@ impl<P> ParamSpec<P> {
     pub const fn display_unit(mut self, unit: &'static str) -> Self {
         self.display_unit = Some(unit);
         self
+    }
+
+    /// The description computed from the defaults `d` (see `describe`).
+    pub const fn describe_with(mut self, describe: fn(&P) -> String) -> Self {
+        self.describe = Some(describe);
+        self
+    }
+
+    pub const fn fmu_start(mut self, x: f64) -> Self {
+        self.fmu_start = Some(x);
+        self
+    }
+
+    pub const fn xml_after(mut self, name: &'static str) -> Self {
+        self.xml_after = Some(name);
+        self
+    }
+
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+
+    /// The description, computed from the defaults `d` where it quotes them.
+    pub fn description_for(&self, d: &P) -> String {
+        match self.describe {
+            Some(f) => f(d),
+            None => self.description.to_string(),
+        }
     }
 
     /// The value in `p` (an Integer as f64).

@@ -35,6 +35,8 @@
 use super::fuzzy::{Mamdani, Universe};
 use super::lag_step;
 use super::sampling::{Sampled, Schedule};
+use crate::spec::{self, ParamSpec};
+use crate::{integer, real};
 use serde::{Deserialize, Serialize};
 
 /// What the active suspension does.
@@ -225,6 +227,85 @@ fn first_broken(rules: &[(bool, &'static str)]) -> Result<(), String> {
     }
 }
 
+fn deg(x: f64) -> f64 {
+    x.to_degrees()
+}
+
+/// Every plain parameter of `AsParams`, one line each: FMU name, unit,
+/// description (some quote the defaults), range and field (src/spec.rs).
+/// The ActiveSuspension rows (src/models/active_suspension.rs),
+/// `validate()`'s finiteness and range checks and `AsParams::set`/`get` come
+/// from here. The order is the FMU's value reference order within each type
+/// (append only: a new parameter is a line at the end). `mode` and the rule
+/// table are not single fields: their rows stay in the model's file.
+pub static SPECS: &[ParamSpec<AsParams>] = &[
+    // --- the actuators and the fuzzy engine ---
+    real!(AsParams.force_max, "force_max", "N", "Force limit of each corner's actuator").min(0.0),
+    real!(AsParams.travel_limit, "travel_limit", "m", "Suspension travel limit from static equilibrium (both directions): no force pushes a corner beyond it").min(0.0),
+    real!(AsParams.travel_margin, "travel_margin", "m", "Band before the travel limit over which a force pushing further is faded out (avoids chatter at the limit)").min(0.0),
+    real!(AsParams.response_time, "response_time", "s", "Time constant of the actuators' first-order lag (0 = ideal actuator)").min(0.0),
+    real!(AsParams.activation_time, "activation_time", "s", "Time from which the active suspension acts (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)"),
+    real!(AsParams.pitch_error_range, "pitch_error_range", "rad", "")
+        .describe_with(|d| format!("Pitch error (pitch - target) at the peak of the outer fuzzy sets NB / PB (default {:.2} deg)", deg(d.pitch_error_range)))
+        .display_unit("deg")
+        .min(0.0),
+    real!(AsParams.pitch_rate_range, "pitch_rate_range", "rad/s", "")
+        .describe_with(|d| format!("Pitch rate at the peak of the outer fuzzy sets NB / PB (default {:.1} deg/s)", deg(d.pitch_rate_range)))
+        .display_unit("deg/s")
+        .min(0.0),
+    // --- the under-pitch target schedule and the expected impact speed ---
+    real!(AsParams.target_pitch, "target_pitch", "rad", "Under-pitch: target pitch at or below target_pitch_offset_speed (negative = nose up); with target_pitch_gain = 0 a fixed target").display_unit("deg"),
+    real!(AsParams.target_pitch_gain, "target_pitch_gain", "rad.s/m", "")
+        .describe_with(|d| format!("Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default {:.3} deg per m/s)", deg(d.target_pitch_gain)))
+        .min(0.0),
+    real!(AsParams.target_pitch_offset_speed, "target_pitch_offset_speed", "m/s", "")
+        .describe_with(|d| format!("Under-pitch: impact speed below which only target_pitch applies (default {:.0} km/h)", d.target_pitch_offset_speed * 3.6)),
+    real!(AsParams.target_pitch_min, "target_pitch_min", "rad", "Under-pitch: most nose-up target allowed").display_unit("deg").max(0.0),
+    // FMU start 0, not the controller's tuned 55 km/h: an FMU user who
+    // leaves it alone gets a target from the measured speed, not silently
+    // the target of another impact speed (the study sets it on every run).
+    real!(AsParams.impact_speed, "impact_speed", "m/s", "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 (default) = under-pitch schedules on the measured vehicle_speed instead (ratcheted nose-up), anti-pitch uses pitch_error_range")
+        .fmu_start(0.0)
+        .min(0.0),
+    // --- appended after the outputs ---
+    real!(AsParams.error_range_slope, "error_range_slope", "rad.s/m", "")
+        .describe_with(|d| format!("Anti-pitch with impact_speed > 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default {:.2} deg per m/s)", deg(d.error_range_slope)))
+        .min(0.0),
+    real!(AsParams.error_range_speed, "error_range_speed", "m/s", "Anti-pitch: impact speed from which pitch_error_range applies unchanged"),
+    real!(AsParams.impact_time, "impact_time", "s", "Expected time of the impact after the VDCS trigger (known to the driver-assistance system; the paper: 1.5 s); 0 = unknown, no crash window").min(0.0),
+    real!(AsParams.crash_lead, "crash_lead", "s", "Crash window: full nose-up demand from this long before impact_time (the actuator lag is then at full force when the rails load)").min(0.0),
+    real!(AsParams.crash_hold, "crash_hold", "s", "Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again").min(0.0),
+    real!(AsParams.target_pitch_knee_speed, "target_pitch_knee_speed", "m/s", "")
+        .describe_with(|d| format!("Under-pitch: knee of the target schedule (default {:.0} km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee", d.target_pitch_knee_speed * 3.6))
+        .min(0.0)
+        .xml_after("target_pitch_offset_speed"),
+    real!(AsParams.target_pitch_gain_high, "target_pitch_gain_high", "rad.s/m", "")
+        .describe_with(|d| format!("Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_knee_speed (default {:.2} deg per m/s)", deg(d.target_pitch_gain_high)))
+        .min(0.0)
+        .xml_after("target_pitch_knee_speed"),
+    real!(AsParams.sample_period, "sample_period", "s", "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)")
+        .min(0.0)
+        .xml_after("approach_rate"),
+    real!(AsParams.computation_delay, "computation_delay", "s", "From a sample to its command reaching the actuators (0 .. sample_period)")
+        .min(0.0)
+        .xml_after("sample_period"),
+    real!(AsParams.approach_speed, "approach_speed", "m/s", "")
+        .describe_with(|d| format!("Under-pitch with impact_speed and impact_time > 0: impact speed above which the approach phase is used (default {:.0} km/h)", d.approach_speed * 3.6))
+        .min(0.0),
+    real!(AsParams.approach_time_gain, "approach_time_gain", "s2/m", "Under-pitch: length of the approach phase before impact_time per m/s of impact speed above approach_speed; in the approach phase the target is approach_target").min(0.0),
+    real!(AsParams.approach_target, "approach_target", "rad", "Under-pitch: target in the approach phase, beyond what the actuators hold against braking (full nose-up demand, the fuzzy rate action still damping)")
+        .display_unit("deg")
+        .max(0.0),
+    real!(AsParams.approach_rate, "approach_rate", "rad/s", "Under-pitch: rate at which the target moves from the schedule's to approach_target in the approach phase (0: at once)")
+        .display_unit("deg/s")
+        .min(0.0),
+    real!(AsParams.approach_time_max, "approach_time_max", "s", "Under-pitch: longest approach phase")
+        .min(0.0)
+        .xml_after("approach_time_gain"),
+    // --- Integer, appended after the rules ---
+    integer!(AsParams.crash_modes, "crash_modes", "Modes that hold full nose-up moment in the crash window (bit set): 0 none, 1 anti-pitch, 2 under-pitch, 3 both").range(0.0, 3.0),
+];
+
 impl AsParams {
     /// Check every parameter; the reason names the first bad one.
     ///
@@ -233,7 +314,7 @@ impl AsParams {
     /// fuzzy ranges, the crash modes, the target and approach laws, the rule
     /// table, the sampling schedule.
     pub fn validate(&self) -> Result<(), String> {
-        if self.reals().iter().any(|x| !x.is_finite()) {
+        if !spec::all_finite(SPECS, self) {
             return Err("active suspension parameters must be finite".into());
         }
         first_broken(&self.actuator_and_range_rules())?;
@@ -241,39 +322,19 @@ impl AsParams {
         first_broken(&self.target_and_approach_rules())?;
         self.check_rule_table()?;
         Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
-        Ok(())
+        // every spec's range (the rules above already hold what they cover;
+        // a new spec line is checked here without code)
+        spec::check_all(SPECS, self)
     }
 
-    /// Every Real parameter, for the finiteness check.
-    fn reals(&self) -> [f64; 26] {
-        [
-            self.force_max,
-            self.travel_limit,
-            self.travel_margin,
-            self.response_time,
-            self.activation_time,
-            self.pitch_error_range,
-            self.pitch_rate_range,
-            self.error_range_slope,
-            self.error_range_speed,
-            self.target_pitch,
-            self.target_pitch_gain,
-            self.target_pitch_offset_speed,
-            self.target_pitch_min,
-            self.target_pitch_knee_speed,
-            self.target_pitch_gain_high,
-            self.approach_speed,
-            self.approach_time_gain,
-            self.approach_time_max,
-            self.approach_target,
-            self.approach_rate,
-            self.impact_speed,
-            self.impact_time,
-            self.crash_lead,
-            self.crash_hold,
-            self.sample_period,
-            self.computation_delay,
-        ]
+    /// Set the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+        spec::set(SPECS, self, name, x)
+    }
+
+    /// The value of the parameter with FMU name `name` (a line of `SPECS`).
+    pub fn get(&self, name: &str) -> Result<f64, String> {
+        spec::get(SPECS, self, name)
     }
 
     /// (broken, reason) for the actuator, the fuzzy input ranges and the

@@ -8,7 +8,8 @@
 //! parameter, and a second FMU would duplicate the interface and the
 //! engine's 25 rule parameters for no gain.
 
-use crate::control::active_suspension::{self as asc, AsInputs, AsParams, Mode, SET_NAMES};
+use super::SpecRows;
+use crate::control::active_suspension::{self as asc, AsInputs, AsParams, Mode, SET_NAMES, SPECS};
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
 use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
@@ -33,105 +34,15 @@ struct FmuInputs {
 
 type Row = fmi2_export::fmi2::Row<AsParams, FmuInputs, asc::ActiveSuspension>;
 
-fn deg(x: f64) -> f64 {
-    x.to_degrees()
-}
-
 /// The parameters of the actuators and the fuzzy engine, the first in
 /// value-reference order.
-fn engine_rows(d: &AsParams) -> Vec<Row> {
-    vec![
-        Row::param("force_max", "N", "Force limit of each corner's actuator", |p| &mut p.force_max).min(0.0),
-        Row::param(
-            "travel_limit",
-            "m",
-            "Suspension travel limit from static equilibrium (both directions): no force pushes a corner beyond it",
-            |p| &mut p.travel_limit,
-        )
-        .min(0.0),
-        Row::param(
-            "travel_margin",
-            "m",
-            "Band before the travel limit over which a force pushing further is faded out (avoids chatter at the limit)",
-            |p| &mut p.travel_margin,
-        )
-        .min(0.0),
-        Row::param(
-            "response_time",
-            "s",
-            "Time constant of the actuators' first-order lag (0 = ideal actuator)",
-            |p| &mut p.response_time,
-        )
-        .min(0.0),
-        Row::param(
-            "activation_time",
-            "s",
-            "Time from which the active suspension acts (t = 0 is the VDCS trigger, 1.5 s before the nominal impact)",
-            |p| &mut p.activation_time,
-        ),
-        Row::param(
-            "pitch_error_range",
-            "rad",
-            format!("Pitch error (pitch - target) at the peak of the outer fuzzy sets NB / PB (default {:.2} deg)", deg(d.pitch_error_range)),
-            |p| &mut p.pitch_error_range,
-        )
-        .display_unit("deg")
-        .min(0.0),
-        Row::param(
-            "pitch_rate_range",
-            "rad/s",
-            format!("Pitch rate at the peak of the outer fuzzy sets NB / PB (default {:.1} deg/s)", deg(d.pitch_rate_range)),
-            |p| &mut p.pitch_rate_range,
-        )
-        .display_unit("deg/s")
-        .min(0.0),
-    ]
+fn engine_rows(specs: &mut SpecRows<AsParams>) -> Vec<Row> {
+    specs.through("pitch_rate_range")
 }
 
 /// The under-pitch target schedule and the expected impact speed.
-fn schedule_rows(d: &AsParams) -> Vec<Row> {
-    vec![
-        Row::param(
-            "target_pitch",
-            "rad",
-            "Under-pitch: target pitch at or below target_pitch_offset_speed (negative = nose up); with target_pitch_gain = 0 a fixed target",
-            |p| &mut p.target_pitch,
-        )
-        .display_unit("deg"),
-        Row::param(
-            "target_pitch_gain",
-            "rad.s/m",
-            format!(
-                "Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_offset_speed (default {:.3} deg per m/s)",
-                deg(d.target_pitch_gain)
-            ),
-            |p| &mut p.target_pitch_gain,
-        )
-        .min(0.0),
-        Row::param(
-            "target_pitch_offset_speed",
-            "m/s",
-            format!(
-                "Under-pitch: impact speed below which only target_pitch applies (default {:.0} km/h)",
-                d.target_pitch_offset_speed * 3.6
-            ),
-            |p| &mut p.target_pitch_offset_speed,
-        ),
-        Row::param("target_pitch_min", "rad", "Under-pitch: most nose-up target allowed", |p| &mut p.target_pitch_min)
-            .display_unit("deg")
-            .max(0.0),
-        // Start 0, not the controller's tuned 55 km/h: an FMU user who leaves
-        // it alone gets a target from the measured speed, not silently the
-        // target of another impact speed (the study sets it on every run).
-        Row::param(
-            "impact_speed",
-            "m/s",
-            "Expected impact speed (known to the driver-assistance system that triggers the VDCS): under-pitch target and anti-pitch error range schedules; 0 (default) = under-pitch schedules on the measured vehicle_speed instead (ratcheted nose-up), anti-pitch uses pitch_error_range",
-            |p| &mut p.impact_speed,
-        )
-        .start(0.0)
-        .min(0.0),
-    ]
+fn schedule_rows(specs: &mut SpecRows<AsParams>) -> Vec<Row> {
+    specs.through("impact_speed")
 }
 
 /// Inputs and outputs.
@@ -189,125 +100,13 @@ fn signal_rows() -> Vec<Row> {
 /// Real parameters appended after the outputs (value references are
 /// append-only); `xml_after` lists them with the parameters they belong
 /// with.
-fn appended_rows(d: &AsParams) -> Vec<Row> {
-    vec![
-        Row::param(
-            "error_range_slope",
-            "rad.s/m",
-            format!(
-                "Anti-pitch with impact_speed > 0: extra pitch_error_range per m/s of impact speed below error_range_speed (default {:.2} deg per m/s)",
-                deg(d.error_range_slope)
-            ),
-            |p| &mut p.error_range_slope,
-        )
-        .min(0.0),
-        Row::param(
-            "error_range_speed",
-            "m/s",
-            "Anti-pitch: impact speed from which pitch_error_range applies unchanged",
-            |p| &mut p.error_range_speed,
-        ),
-        Row::param(
-            "impact_time",
-            "s",
-            "Expected time of the impact after the VDCS trigger (known to the driver-assistance system; the paper: 1.5 s); 0 = unknown, no crash window",
-            |p| &mut p.impact_time,
-        )
-        .min(0.0),
-        Row::param(
-            "crash_lead",
-            "s",
-            "Crash window: full nose-up demand from this long before impact_time (the actuator lag is then at full force when the rails load)",
-            |p| &mut p.crash_lead,
-        )
-        .min(0.0),
-        Row::param(
-            "crash_hold",
-            "s",
-            "Crash window: full nose-up demand until this long after impact_time, then the fuzzy engine again",
-            |p| &mut p.crash_hold,
-        )
-        .min(0.0),
-        Row::param(
-            "target_pitch_knee_speed",
-            "m/s",
-            format!(
-                "Under-pitch: knee of the target schedule (default {:.0} km/h): above it the target gets more nose-up by target_pitch_gain_high per m/s, beyond what the actuators can hold, so they work at full authority with the fuzzy rate action still damping; 0 = no knee",
-                d.target_pitch_knee_speed * 3.6
-            ),
-            |p| &mut p.target_pitch_knee_speed,
-        )
-        .min(0.0)
-        .xml_after("target_pitch_offset_speed"),
-        Row::param(
-            "target_pitch_gain_high",
-            "rad.s/m",
-            format!(
-                "Under-pitch: extra nose-up target per m/s of impact speed above target_pitch_knee_speed (default {:.2} deg per m/s)",
-                deg(d.target_pitch_gain_high)
-            ),
-            |p| &mut p.target_pitch_gain_high,
-        )
-        .min(0.0)
-        .xml_after("target_pitch_knee_speed"),
-        Row::param(
-            "sample_period",
-            "s",
-            "The ECU's sampling period, independent of the communication step: a step of any length runs the samples that fall inside it (inputs held over the step)",
-            |p| &mut p.sample_period,
-        )
-        .min(0.0)
-        .xml_after("approach_rate"),
-        Row::param(
-            "computation_delay",
-            "s",
-            "From a sample to its command reaching the actuators (0 .. sample_period)",
-            |p| &mut p.computation_delay,
-        )
-        .min(0.0)
-        .xml_after("sample_period"),
-        Row::param(
-            "approach_speed",
-            "m/s",
-            format!(
-                "Under-pitch with impact_speed and impact_time > 0: impact speed above which the approach phase is used (default {:.0} km/h)",
-                d.approach_speed * 3.6
-            ),
-            |p| &mut p.approach_speed,
-        )
-        .min(0.0),
-        Row::param(
-            "approach_time_gain",
-            "s2/m",
-            "Under-pitch: length of the approach phase before impact_time per m/s of impact speed above approach_speed; in the approach phase the target is approach_target",
-            |p| &mut p.approach_time_gain,
-        )
-        .min(0.0),
-        Row::param(
-            "approach_target",
-            "rad",
-            "Under-pitch: target in the approach phase, beyond what the actuators hold against braking (full nose-up demand, the fuzzy rate action still damping)",
-            |p| &mut p.approach_target,
-        )
-        .display_unit("deg")
-        .max(0.0),
-        Row::param(
-            "approach_rate",
-            "rad/s",
-            "Under-pitch: rate at which the target moves from the schedule's to approach_target in the approach phase (0: at once)",
-            |p| &mut p.approach_rate,
-        )
-        .display_unit("deg/s")
-        .min(0.0),
-        Row::param("approach_time_max", "s", "Under-pitch: longest approach phase", |p| &mut p.approach_time_max)
-            .min(0.0)
-            .xml_after("approach_time_gain"),
-    ]
+fn appended_rows(specs: &mut SpecRows<AsParams>) -> Vec<Row> {
+    specs.through("approach_time_max")
 }
 
 /// The Integer and Boolean variables: the mode, the fuzzy rule base
 /// (row-major: error set, rate set), the crash-window modes, the enable.
-fn discrete_rows() -> Vec<Row> {
+fn discrete_rows(specs: &mut SpecRows<AsParams>) -> Vec<Row> {
     let mut v = vec![Row::integer_param_via(
         "mode",
         "0 passive (no force), 1 anti-pitch (keep level), 2 under-pitch (nose-up target)",
@@ -332,12 +131,7 @@ fn discrete_rows() -> Vec<Row> {
     }
     v.extend([
         // Appended after the rules.
-        Row::integer_param(
-            "crash_modes",
-            "Modes that hold full nose-up moment in the crash window (bit set): 0 none, 1 anti-pitch, 2 under-pitch, 3 both",
-            |p| &mut p.crash_modes,
-        )
-        .range(0.0, 3.0),
+        specs.one("crash_modes"),
         Row::boolean_input(
             "enable",
             true,
@@ -351,12 +145,14 @@ fn discrete_rows() -> Vec<Row> {
 /// Every variable of the FMU, in value-reference order within each type
 /// (append only: see docs/fmi-layer.md).
 fn rows() -> Vec<Row> {
-    let d = AsParams::default();
-    let mut v = engine_rows(&d);
-    v.extend(schedule_rows(&d));
+    let mut specs = SpecRows::new(SPECS);
+    let mut v = engine_rows(&mut specs);
+    v.extend(schedule_rows(&mut specs));
     v.extend(signal_rows());
-    v.extend(appended_rows(&d));
-    v.extend(discrete_rows());
+    v.extend(appended_rows(&mut specs));
+    v.extend(discrete_rows(&mut specs));
+    // Parameters declared after these (new lines at the end of `SPECS`).
+    v.extend(specs.rest());
     v
 }
 

@@ -21,19 +21,26 @@ fn per_corner<P, I, O>(row: impl Fn(usize, &'static str) -> Row<P, I, O>) -> Vec
 /// description, range and field as declared beside the struct; the start
 /// value is the field in `P::default()`.
 fn spec_row<P: Default + 'static, I: 'static, O: 'static>(s: &ParamSpec<P>) -> Row<P, I, O> {
-    let r = match s.field {
-        Field::Real(_, field) => Row::param(s.name, s.unit, s.description, field),
-        Field::Integer(_, field) => Row::integer_param(s.name, s.description, field),
+    let description = s.description_for(&P::default());
+    let mut r = match s.field {
+        Field::Real(_, field) => Row::param(s.name, s.unit, description, field),
+        Field::Integer(_, field) => Row::integer_param(s.name, description, field),
     };
-    let r = match s.display_unit {
-        Some(u) => r.display_unit(u),
+    if let Some(u) = s.display_unit {
+        r = r.display_unit(u);
+    }
+    if let Some(x) = s.fmu_start {
+        r = r.start(x);
+    }
+    if let Some(min) = s.min {
+        r = r.min(min);
+    }
+    if let Some(max) = s.max {
+        r = r.max(max);
+    }
+    match s.xml_after {
+        Some(a) => r.xml_after(a),
         None => r,
-    };
-    match (s.min, s.max) {
-        (Some(min), Some(max)) => r.range(min, max),
-        (Some(min), None) => r.min(min),
-        (None, Some(max)) => r.max(max),
-        (None, None) => r,
     }
 }
 
