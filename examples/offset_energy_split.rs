@@ -3,7 +3,8 @@
 //! work and its kinetic energy), tyres, lateral catches and dampers, as a
 //! share of the initial kinetic energy, full frontal and offset, free rolling.
 //! `cargo run --release --example offset_energy_split [name=value ...]`
-//! (`Izzb`, `lo`, `bumper_hinge_moment`, `edge_force_max` override the defaults).
+//! (any plant parameter by its FMU name, e.g. `Izzb`, `lo`, `bumper_hinge_moment`,
+//! `edge_force_max`, overrides the defaults: `VehicleParams::set`).
 use vdcs_crash::physics::plant::Plant;
 use vdcs_crash::physics::vehicle::{ix, Inputs};
 use vdcs_crash::physics::{Scenario, VehicleParams};
@@ -23,13 +24,7 @@ fn override_params(p: &mut VehicleParams, args: &[String]) -> Result<(), String>
             .split_once('=')
             .ok_or(format!("{a}: expected name=value"))?;
         let x: f64 = v.parse().map_err(|e| format!("{a}: {e}"))?;
-        match n {
-            "Izzb" => p.izzb = x,
-            "lo" => p.lo = x,
-            "bumper_hinge_moment" => p.bumper_hinge_moment = x,
-            "edge_force_max" => p.edge_force_max = x,
-            _ => return Err(format!("unknown parameter {n}")),
-        }
+        p.set(n, x)?;
     }
     p.validate()
 }

@@ -14,7 +14,7 @@
 //! pitch moments, every millisecond from 20 ms before to 150 ms after the
 //! impact (docs/img/pitch_acc_70kmh.png is drawn from it by
 //! scripts/pitch_peak_figure.py). `--set` changes an active-suspension
-//! parameter (crash_lead, crash_hold, crash_modes) for both controlled cases.
+//! parameter by its FMU name (`AsParams::set`, e.g. crash_lead) for both controlled cases.
 //! `--no-brakes-after-contact` is a diagnostic, not a controller: the plant
 //! gets no brake torque from the first contact on (what the brakes' reaction
 //! costs at the peak, docs/controllers.md section 7).
@@ -49,12 +49,8 @@ fn params(mode: Mode, impact_speed: f64, sets: &[(String, f64)]) -> AsParams {
         ..AsParams::default()
     };
     for (name, value) in sets {
-        match name.as_str() {
-            "crash_lead" => p.crash_lead = *value,
-            "crash_hold" => p.crash_hold = *value,
-            "crash_modes" => p.crash_modes = *value as i32,
-            other => panic!("--set {other}: only crash_lead, crash_hold, crash_modes"),
-        }
+        p.set(name, *value)
+            .unwrap_or_else(|e| panic!("--set {name}: {e}"));
     }
     p
 }

@@ -54,7 +54,10 @@ pub fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
 }
 
 /// Exploration only (retuning the defaults): VDCS_AS="name=value,..."
-/// overrides active suspension parameters (angles in deg).
+/// overrides active suspension parameters by their FMU names
+/// (`AsParams::set`, SI units: rad, rad/s, m/s), e.g.
+/// `VDCS_AS=pitch_error_range=0.05,crash_lead=0.02`; `rEJ=v` sets the rule
+/// of error set E and rate set J (0..4).
 pub fn explore_overrides(p: &mut AsParams) {
     let Ok(spec) = std::env::var("VDCS_AS") else {
         return;
@@ -62,33 +65,17 @@ pub fn explore_overrides(p: &mut AsParams) {
     for kv in spec.split(',') {
         let (k, v) = kv.split_once('=').unwrap();
         let v: f64 = v.parse().unwrap();
-        match k {
-            "err" => p.pitch_error_range = v.to_radians(),
-            "rate" => p.pitch_rate_range = v.to_radians(),
-            "resp" => p.response_time = v,
-            "gain" => p.target_pitch_gain = v.to_radians(),
-            "off" => p.target_pitch_offset_speed = v / 3.6,
-            "t0" => p.target_pitch = v.to_radians(),
-            "tmin" => p.target_pitch_min = v.to_radians(),
-            "knee" => p.target_pitch_knee_speed = v / 3.6,
-            "ghigh" => p.target_pitch_gain_high = v.to_radians(),
-            "margin" => p.travel_margin = v,
-            "fmax" => p.force_max = v,
-            "lead" => p.crash_lead = v,
-            "hold" => p.crash_hold = v,
-            "cmodes" => p.crash_modes = v as i32,
-            "eslope" => p.error_range_slope = v.to_radians(),
-            "espeed" => p.error_range_speed = v / 3.6,
-            _ if k.len() == 3 && k.starts_with('r') => {
-                let b = k.as_bytes();
-                p.rules[(b[1] - b'0') as usize][(b[2] - b'0') as usize] = v as i32;
-            }
-            _ => panic!("unknown override {k}"),
+        let b = k.as_bytes();
+        if k.len() == 3 && b[0] == b'r' && b[1].is_ascii_digit() && b[2].is_ascii_digit() {
+            p.rules[(b[1] - b'0') as usize][(b[2] - b'0') as usize] = v as i32;
+        } else {
+            p.set(k, v).unwrap_or_else(|e| panic!("VDCS_AS: {e}"));
         }
     }
 }
 
-/// Exploration only: VDCS_ABS="name=value,..." overrides ABS parameters.
+/// Exploration only: VDCS_ABS="name=value,..." overrides ABS parameters by
+/// their FMU names (`AbsParams::set`), e.g. `VDCS_ABS=max_torque_front=2000`.
 pub fn explore_abs_overrides(p: &mut AbsParams) {
     let Ok(spec) = std::env::var("VDCS_ABS") else {
         return;
@@ -96,15 +83,7 @@ pub fn explore_abs_overrides(p: &mut AbsParams) {
     for kv in spec.split(',') {
         let (k, v) = kv.split_once('=').unwrap();
         let v: f64 = v.parse().unwrap();
-        match k {
-            "tf" => p.max_torque_front = v,
-            "tr" => p.max_torque_rear = v,
-            "tau" => p.torque_time_constant = v,
-            "lead" => p.slip_lead_time = v,
-            "vmin" => p.min_speed = v,
-            "hold" => p.standstill_torque = v,
-            _ => panic!("unknown override {k}"),
-        }
+        p.set(k, v).unwrap_or_else(|e| panic!("VDCS_ABS: {e}"));
     }
 }
 
