@@ -82,6 +82,14 @@ pub struct Variable {
     /// Legal range (Real and Integer); enforced when the value is set.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// For an output: the inputs (by name) its value reads directly, so
+    /// that it changes when one of them is set without a step. `None`
+    /// declares nothing (the ModelStructure's `dependencies` attribute is
+    /// left out: by the standard the output depends on every input);
+    /// `Some(vec![])`, an output computed from the model's state alone.
+    /// The model tables (`fmi2::table`) set it for every output row.
+    #[serde(default)]
+    pub dependencies: Option<Vec<String>>,
 }
 
 impl Variable {
@@ -128,6 +136,7 @@ impl Variable {
             description: String::new(),
             min: None,
             max: None,
+            dependencies: None,
         }
     }
 

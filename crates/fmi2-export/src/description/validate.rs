@@ -78,6 +78,19 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             }
         }
     }
+    for v in &md.variables {
+        let Some(deps) = &v.dependencies else {
+            continue;
+        };
+        if v.causality != Causality::Output {
+            p.push(format!("{}: dependencies declared on a non-output", v.name));
+        }
+        for d in deps {
+            if md.variable(d).is_none_or(|u| u.causality != Causality::Input) {
+                p.push(format!("{}: depends on {d}, which is not an input", v.name));
+            }
+        }
+    }
     for t in [
         VarType::Real,
         VarType::Integer,
@@ -125,5 +138,20 @@ mod tests {
         assert!(p.iter().any(|m| m.contains("furlong")), "{p:?}");
         assert!(p.iter().any(|m| m.contains("value references")), "{p:?}");
         assert!(p.iter().any(|m| m.contains("no description")), "{p:?}");
+    }
+
+    #[test]
+    fn dependencies_must_name_inputs_of_an_output() {
+        let mut md = Conformance::description().clone();
+        let out = md.variables.iter().position(|v| v.name == "x").unwrap();
+        md.variables[out].dependencies = Some(vec!["u".into()]);
+        assert_eq!(validate(&md), Vec::<String>::new());
+        md.variables[out].dependencies = Some(vec!["k".into(), "nope".into()]);
+        let p = validate(&md);
+        assert!(p.iter().any(|m| m.contains("depends on k")), "{p:?}");
+        assert!(p.iter().any(|m| m.contains("depends on nope")), "{p:?}");
+        let inp = md.variables.iter().position(|v| v.name == "u").unwrap();
+        md.variables[inp].dependencies = Some(vec![]);
+        assert!(validate(&md).iter().any(|m| m.contains("non-output")));
     }
 }

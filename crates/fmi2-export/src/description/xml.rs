@@ -241,6 +241,8 @@ struct Unknowns {
 struct Unknown {
     #[serde(rename = "@index")]
     index: usize,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
 }
 
 fn causality(c: Causality) -> &'static str {
@@ -318,13 +320,32 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
     sv
 }
 
-fn unknowns(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> Option<Unknowns> {
+/// The ScalarVariable indices (1-based, ascending, space separated) of
+/// the variables `keep` selects: a `dependencies` attribute.
+fn index_list(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> String {
+    md.variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| keep(v))
+        .map(|(i, _)| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn unknowns(
+    md: &ModelDescription,
+    keep: impl Fn(&Variable) -> bool,
+    dependencies: impl Fn(&Variable) -> Option<String>,
+) -> Option<Unknowns> {
     let unknowns: Vec<Unknown> = md
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| keep(v))
-        .map(|(i, _)| Unknown { index: i + 1 })
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: dependencies(v),
+        })
         .collect();
     (!unknowns.is_empty()).then_some(Unknowns { unknowns })
 }
@@ -420,17 +441,59 @@ fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
 
 /// Outputs, and as initial unknowns the outputs computed at initialization
 /// (approx or calculated) and the calculated parameters.
+///
+/// Dependencies, for a variable that declares them (`Variable::dependencies`,
+/// set by the model tables for every output):
+/// - in `<Outputs>` (Co-Simulation: the knowns at a communication point are
+///   the inputs), the inputs it reads directly; empty for an output computed
+///   from the model's state, which setting an input without a step does not
+///   change.
+/// - in `<InitialUnknowns>` (FMI 2.0 section 2.2.8: the knowns in
+///   Initialization Mode are the inputs, the variables with initial="exact"
+///   and the independent variable), those inputs and every non-constant
+///   variable with initial="exact": during initialization the layer computes
+///   the outputs from `Model::initialize`, which is given all of them (the
+///   parameters), so none is left out. Not narrowed per output.
+///
+/// A variable that declares nothing gets no attribute (it then depends on
+/// every known, the standard's default).
 fn model_structure(md: &ModelDescription) -> ModelStructure {
+    let direct = |v: &Variable, u: &Variable| {
+        u.causality == Causality::Input
+            && v.dependencies
+                .as_ref()
+                .is_some_and(|d| d.iter().any(|n| *n == u.name))
+    };
     ModelStructure {
-        outputs: unknowns(md, |v| v.causality == Causality::Output),
-        initial_unknowns: unknowns(md, |v| {
-            (v.causality == Causality::Output
-                && matches!(
-                    v.effective_initial(),
-                    Some(Initial::Approx | Initial::Calculated)
-                ))
-                || v.causality == Causality::CalculatedParameter
-        }),
+        outputs: unknowns(
+            md,
+            |v| v.causality == Causality::Output,
+            |v| {
+                v.dependencies
+                    .as_ref()
+                    .map(|_| index_list(md, |u| direct(v, u)))
+            },
+        ),
+        initial_unknowns: unknowns(
+            md,
+            |v| {
+                (v.causality == Causality::Output
+                    && matches!(
+                        v.effective_initial(),
+                        Some(Initial::Approx | Initial::Calculated)
+                    ))
+                    || v.causality == Causality::CalculatedParameter
+            },
+            |v| {
+                v.dependencies.as_ref().map(|_| {
+                    index_list(md, |u| {
+                        direct(v, u)
+                            || (u.effective_initial() == Some(Initial::Exact)
+                                && u.variability != Variability::Constant)
+                    })
+                })
+            },
+        ),
     }
 }
 
@@ -477,5 +540,49 @@ mod tests {
         assert!(xml.contains("<Category name=\"logStatusError\""));
         assert!(xml.contains("<String start=\"lag\"/>"));
         assert!(xml.contains("<Integer start=\"0\" min=\"0\" max=\"1000000000\"/>"));
+    }
+
+    /// Declared dependencies: the direct inputs in Outputs; those and the
+    /// initial="exact" variables in InitialUnknowns; indices ascending.
+    #[test]
+    fn declared_dependencies_are_written_as_indices() {
+        let mut md = Conformance::description().clone();
+        let idx = |md: &ModelDescription, n: &str| {
+            md.variables.iter().position(|v| v.name == n).unwrap() + 1
+        };
+        let x = idx(&md, "x");
+        let u = idx(&md, "u");
+        let exact: Vec<usize> = md
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.effective_initial() == Some(Initial::Exact)
+                    && v.variability != Variability::Constant
+            })
+            .map(|(i, _)| i + 1)
+            .collect();
+        md.variables[x - 1].dependencies = Some(vec![]);
+        let xml = generate(&md).xml;
+        assert!(
+            xml.contains(&format!("<Unknown index=\"{x}\" dependencies=\"\"/>")),
+            "{xml}"
+        );
+        let list = |mut v: Vec<usize>| {
+            v.sort_unstable();
+            v.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+        };
+        let init = format!(
+            "<Unknown index=\"{x}\" dependencies=\"{}\"/>",
+            list(exact.clone())
+        );
+        assert!(xml.contains(&init), "{xml}");
+        md.variables[x - 1].dependencies = Some(vec!["u".into()]);
+        let xml = generate(&md).xml;
+        assert!(xml.contains(&format!("<Unknown index=\"{x}\" dependencies=\"{u}\"/>")));
+        let mut with_u = exact;
+        with_u.push(u);
+        let init = format!("<Unknown index=\"{x}\" dependencies=\"{}\"/>", list(with_u));
+        assert!(xml.contains(&init), "{xml}");
     }
 }

@@ -49,7 +49,14 @@ fn default_of<P: Default, T: Copy>(get: impl Fn(&mut P) -> &mut T) -> T {
 }
 
 impl<P: Default + 'static, I: 'static, O: 'static> Row<P, I, O> {
-    fn new(var: Variable, bind: Bind<P, I, O>) -> Self {
+    fn new(mut var: Variable, bind: Bind<P, I, O>) -> Self {
+        if matches!(bind, Bind::Output(_)) {
+            // An output row's value is `get(&O)`, the model's output struct
+            // and nothing else: no input reaches it without a step
+            // (fmi2DoStep or initialization builds a new `O`). Declared as
+            // `dependencies=""` in the ModelStructure.
+            var.dependencies = Some(Vec::new());
+        }
         Row {
             var,
             bind,

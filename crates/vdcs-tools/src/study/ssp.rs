@@ -55,6 +55,7 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
     }
     s.push_str("    </ssd:Elements>\n");
     connections(&mut s, sys.connections());
+    openmodelica_annotation(&mut s, settings);
     s.push_str("  </ssd:System>\n");
     s.push_str(&format!(
         "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop_time:?}\"/>\n"
@@ -63,13 +64,43 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
     Ok(s)
 }
 
+/// The namespace of OpenModelica's vendor annotations, as OMSimulator
+/// writes it into its own SSD files.
+const OMS_NAMESPACE: &str = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+
+/// The vendor annotation OMSimulator needs on the root System (the System's
+/// last child, `ssd:Annotations`, as the SSP 1.0 schema places it): from
+/// SSP 1.0 on it reads the system's kind from `oms:SimulationInformation`
+/// in an `ssc:Annotation type="org.openmodelica"`, and without it cannot
+/// make the system at all. `oms:FixedStepMaster` makes it a co-simulation
+/// system (OMSimulator's "weakly coupled", `oms_system_wc`) stepped by its
+/// fixed-step master `oms-ma` at the study's communication step. The
+/// tolerances are the values OMSimulator itself writes (a fixed-step
+/// master does not use them). Other tools ignore the annotation; the
+/// schema accepts any content in an `ssc:Annotation`.
+fn openmodelica_annotation(s: &mut String, settings: &Settings) {
+    s.push_str("    <ssd:Annotations>\n");
+    s.push_str("      <ssc:Annotation type=\"org.openmodelica\">\n");
+    s.push_str("        <oms:Annotations>\n");
+    s.push_str("          <oms:SimulationInformation>\n");
+    s.push_str(&format!(
+        "            <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{:?}\" absoluteTolerance=\"0.0001\" relativeTolerance=\"0.0001\"/>\n",
+        settings.step
+    ));
+    s.push_str("          </oms:SimulationInformation>\n");
+    s.push_str("        </oms:Annotations>\n");
+    s.push_str("      </ssc:Annotation>\n");
+    s.push_str("    </ssd:Annotations>\n");
+}
+
 /// The XML declaration and the opening SystemStructureDescription and System.
 fn header(s: &mut String, case: Case, settings: &Settings) {
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str(&format!(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
          xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
-         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"vdcs_crash_{}\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+         xmlns:oms=\"{OMS_NAMESPACE}\" version=\"1.0\" name=\"vdcs_crash_{}\" \
          generationTool=\"vdcs_crash study\">\n",
         case.name()
     ));
@@ -346,5 +377,31 @@ mod tests {
         assert!(s.contains(
             "<ssd:System name=\"under_pitch\" description=\"Vehicle crash with VDCS: ABS + under-pitch; Jacobi coupling at 0.0005 s"
         ));
+        assert!(s.contains(&format!("xmlns:oms=\"{OMS_NAMESPACE}\"")));
+    }
+
+    #[test]
+    fn the_openmodelica_annotation_makes_a_fixed_step_co_simulation_system() {
+        let mut s = String::new();
+        let settings = Settings {
+            step: 1e-3,
+            ..Settings::default()
+        };
+        openmodelica_annotation(&mut s, &settings);
+        let lines: Vec<&str> = s.lines().map(str::trim).collect();
+        assert_eq!(
+            lines,
+            [
+                "<ssd:Annotations>",
+                "<ssc:Annotation type=\"org.openmodelica\">",
+                "<oms:Annotations>",
+                "<oms:SimulationInformation>",
+                "<oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.001\" absoluteTolerance=\"0.0001\" relativeTolerance=\"0.0001\"/>",
+                "</oms:SimulationInformation>",
+                "</oms:Annotations>",
+                "</ssc:Annotation>",
+                "</ssd:Annotations>",
+            ]
+        );
     }
 }
