@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{c34e6509-760a-2096-4341-07690787d203}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AbsController" guid="{4e45bf35-9614-9240-b444-095693218908}" description="Anti-lock braking controller: bang-bang wheel slip control in a slip band with a lagged brake actuator" author="vdcs_crash contributors" version="0.1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AbsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -130,34 +130,34 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="31"/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="31"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -86,7 +86,10 @@ pub fn validate(md: &ModelDescription) -> Vec<String> {
             p.push(format!("{}: dependencies declared on a non-output", v.name));
         }
         for d in deps {
-            if md.variable(d).is_none_or(|u| u.causality != Causality::Input) {
+            if md
+                .variable(d)
+                .is_none_or(|u| u.causality != Causality::Input)
+            {
                 p.push(format!("{}: depends on {d}, which is not an input", v.name));
             }
         }

@@ -570,7 +570,10 @@ mod tests {
         );
         let list = |mut v: Vec<usize>| {
             v.sort_unstable();
-            v.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+            v.iter()
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
         };
         let init = format!(
             "<Unknown index=\"{x}\" dependencies=\"{}\"/>",

@@ -66,7 +66,8 @@ pub fn ssd(fmus: &FmuSet, run: &RunResult, settings: &Settings) -> Result<String
 
 /// The namespace of OpenModelica's vendor annotations, as OMSimulator
 /// writes it into its own SSD files.
-const OMS_NAMESPACE: &str = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+const OMS_NAMESPACE: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// The vendor annotation OMSimulator needs on the root System (the System's
 /// last child, `ssd:Annotations`, as the SSP 1.0 schema places it): from
