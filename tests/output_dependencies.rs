@@ -243,8 +243,8 @@ fn movable_parameters<'a>(inst: &Inst, fmu: &'a Unpacked) -> (Vec<&'a Variable>,
     (ok, refused)
 }
 
-/// The FMUs whose tables declare their dependencies (the layer's
-/// conformance and Dahlquist models are written by hand and declare none).
+/// The project's FMUs (the layer's conformance model is written by hand
+/// and declares nothing; the Dahlquist example is not a crash FMU).
 const PROJECT_FMUS: [&str; 3] = ["CrashPlant", "AbsController", "ActiveSuspension"];
 
 #[test]
