@@ -95,7 +95,8 @@ def fmus_dir():
 @pytest.fixture(scope="session")
 def study_bin():
     cargo("build", "--release", "--quiet", "--bin", "study")
-    return str(ROOT / "target" / "release" / "study")
+    # where cargo put it: CARGO_TARGET_DIR when set, as for cargo itself
+    return str(pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "study")
 
 
 @pytest.fixture(scope="session")

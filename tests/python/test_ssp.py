@@ -8,7 +8,9 @@ parameters are passed as a parameter set, and the master is run with
 fixed end time. What remains is fmpy's accumulated time (time += step),
 which the FMUs see only as the communication point: they integrate over
 the step size, so the results agree to rounding (checked to 1e-9)."""
+import io
 import os
+import xml.etree.ElementTree as ET
 import zipfile
 
 import pytest
@@ -34,6 +36,42 @@ CASES = {
 }
 
 
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+      "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+      "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+
+
+def check_openmodelica_annotation(ssp):
+    """OMSimulator makes the root System a co-simulation system only from
+    OpenModelica's vendor annotation (issue #29): the System's Annotations
+    hold an ssc:Annotation type="org.openmodelica" whose
+    oms:SimulationInformation names its fixed-step master at the study's step."""
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    system = root.find("ssd:System", NS)
+    assert list(system)[-1].tag == "{%s}Annotations" % NS["ssd"], "Annotations is the System's last child"
+    annotations = system.findall("ssd:Annotations/ssc:Annotation", NS)
+    assert [a.get("type") for a in annotations] == ["org.openmodelica"]
+    masters = annotations[0].findall("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
+    assert len(masters) == 1
+    assert masters[0].get("description") == "oms-ma"
+    assert float(masters[0].get("stepSize")) == STEP
+
+
+def check_declared_dependencies(ssp, resources):
+    """Every output of the FMUs in the SSP declares its dependencies, all
+    empty: none reads an input without a step (tests/output_dependencies.rs
+    measures it through the C ABI). Read from the XML, since fmpy does not
+    tell an empty attribute from a missing one."""
+    with zipfile.ZipFile(ssp) as z:
+        for r in resources:
+            with zipfile.ZipFile(io.BytesIO(z.read("resources/" + r))) as fmu:
+                md = ET.fromstring(fmu.read("modelDescription.xml"))
+            outputs = md.findall("ModelStructure/Outputs/Unknown")
+            assert outputs, r
+            assert all(u.get("dependencies") == "" for u in outputs), r
+
+
 def read_back(tmp_path, fmus_dir, study_bin, case, components, n_connections, *args, scenario="full", speed="70",
               resources=("CrashPlant.fmu",)):
     """Run the master on one case with `args`, check the case's .ssp (its members, elements and
@@ -46,6 +84,8 @@ def read_back(tmp_path, fmus_dir, study_bin, case, components, n_connections, *a
         names = set(z.namelist())
     assert {"SystemStructure.ssd"} | {"resources/" + r for r in resources} == names
     ssd = read_ssd(ssp, validate=True)
+    check_openmodelica_annotation(ssp)
+    check_declared_dependencies(ssp, resources)
     assert {c.name for c in ssd.system.elements} == components
     assert len(ssd.system.connections or []) == n_connections
 
