@@ -202,7 +202,7 @@ fn measure(
     moved
 }
 
-fn of<'a>(fmu: &'a Unpacked, keep: impl Fn(&Variable) -> bool) -> Vec<&'a Variable> {
+fn of(fmu: &Unpacked, keep: impl Fn(&Variable) -> bool) -> Vec<&Variable> {
     fmu.entry
         .description
         .variables

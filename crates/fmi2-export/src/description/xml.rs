@@ -460,9 +460,7 @@ fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
 fn model_structure(md: &ModelDescription) -> ModelStructure {
     let direct = |v: &Variable, u: &Variable| {
         u.causality == Causality::Input
-            && v.dependencies
-                .as_ref()
-                .is_some_and(|d| d.iter().any(|n| *n == u.name))
+            && v.dependencies.as_ref().is_some_and(|d| d.contains(&u.name))
     };
     ModelStructure {
         outputs: unknowns(
