@@ -139,6 +139,43 @@ fn a_third_party_controller_replaces_our_abs_through_a_mapping() {
     assert!(r.solution.v0 > 55.0 / 3.6 + 2.0, "v0 = {}", r.solution.v0);
 }
 
+/// The study's 40 jobs, in its order (scenario, case, speed).
+fn every_job() -> Vec<Job> {
+    let mut jobs = Vec::new();
+    for scenario in Scenario::ALL {
+        for case in Case::ALL {
+            for speed_kmh in vdcs_tools::study::SPEEDS_KMH {
+                jobs.push(Job::new(scenario, case, speed_kmh));
+            }
+        }
+    }
+    jobs
+}
+
+/// The seven maxima of each of `jobs` run at communication step `step`.
+fn maxima_at(fmus: &FmuSet, jobs: &[Job], step: f64) -> Vec<[f64; 7]> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let s = Settings {
+        step,
+        ..Settings::default()
+    };
+    vdcs_tools::study::run_jobs(fmus, jobs, &s, threads, &|_| {})
+        .into_iter()
+        .map(|r| {
+            let m = r.expect("every run completes").maxima;
+            [
+                m.crush,
+                m.decel_g,
+                m.pitch,
+                m.pitch_acc,
+                m.yaw,
+                m.yaw_rate,
+                m.yaw_acc,
+            ]
+        })
+        .collect()
+}
+
 /// A cell of the paper's tables outside its tolerance: (scenario, case,
 /// metric, speed km/h, the largest relative error it may reach).
 type Cell = (&'static str, Case, Metric, f64, f64);
@@ -280,18 +317,11 @@ const RIGID_BODY_OUTSIDE: &[Cell] = &[
 /// The whole study (2 scenarios x 4 cases x 5 speeds) in one formulation
 /// through the packed FMUs and the master, as `scripts/study.sh` runs it.
 fn study_rows(formulation: i32) -> Vec<vdcs_tools::study::table::Row> {
-    use vdcs_tools::study::{table::Row, SPEEDS_KMH};
+    use vdcs_tools::study::table::Row;
     let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
     fmus.set_overrides(vec![("plant.formulation".to_string(), formulation as f64)])
         .unwrap();
-    let mut jobs = Vec::new();
-    for scenario in Scenario::ALL {
-        for case in Case::ALL {
-            for speed_kmh in SPEEDS_KMH {
-                jobs.push(Job::new(scenario, case, speed_kmh));
-            }
-        }
-    }
+    let jobs = every_job();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     vdcs_tools::study::run_jobs(&fmus, &jobs, &Settings::default(), threads, &|_| {})
         .into_iter()
@@ -618,28 +648,7 @@ fn maxima_do_not_depend_on_a_communication_step_dividing_the_sample_period() {
         case,
         speed_kmh,
     });
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let maxima = |step: f64| -> Vec<[f64; 7]> {
-        let s = Settings {
-            step,
-            ..Settings::default()
-        };
-        vdcs_tools::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
-            .into_iter()
-            .map(|r| {
-                let m = r.expect("every run completes").maxima;
-                [
-                    m.crush,
-                    m.decel_g,
-                    m.pitch,
-                    m.pitch_acc,
-                    m.yaw,
-                    m.yaw_rate,
-                    m.yaw_acc,
-                ]
-            })
-            .collect()
-    };
+    let maxima = |step: f64| maxima_at(&fmus, &jobs, step);
     let (fine, coarse) = (maxima(5e-4), maxima(1e-3));
     let names = [
         "crush",
@@ -682,38 +691,9 @@ const MAX_OVER_ONE_PERCENT: usize = 3;
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
 fn the_study_is_step_independent_at_half_and_one_millisecond() {
-    use vdcs_tools::study::SPEEDS_KMH;
     let fmus = FmuSet::load(&common::project_fmus()).unwrap();
-    let mut jobs = Vec::new();
-    for scenario in Scenario::ALL {
-        for case in Case::ALL {
-            for speed_kmh in SPEEDS_KMH {
-                jobs.push(Job::new(scenario, case, speed_kmh));
-            }
-        }
-    }
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let maxima = |step: f64| -> Vec<[f64; 7]> {
-        let s = Settings {
-            step,
-            ..Settings::default()
-        };
-        vdcs_tools::study::run_jobs(&fmus, &jobs, &s, threads, &|_| {})
-            .into_iter()
-            .map(|r| {
-                let m = r.expect("every run completes").maxima;
-                [
-                    m.crush,
-                    m.decel_g,
-                    m.pitch,
-                    m.pitch_acc,
-                    m.yaw,
-                    m.yaw_rate,
-                    m.yaw_acc,
-                ]
-            })
-            .collect()
-    };
+    let jobs = every_job();
+    let maxima = |step: f64| maxima_at(&fmus, &jobs, step);
     let reference = maxima(2.5e-4);
     let mut problems = Vec::new();
     for step in [5e-4, 1e-3] {
