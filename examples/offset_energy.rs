@@ -1,7 +1,7 @@
 //! Energy bookkeeping of an offset crash (diagnostic): kinetic + potential +
 //! rail work + tyre/damper/brake dissipation, with the bumper hinge off.
 use vdcs_crash::physics::plant::Plant;
-use vdcs_crash::physics::vehicle::{ix, Inputs};
+use vdcs_crash::physics::vehicle::Inputs;
 use vdcs_crash::physics::{Scenario, VehicleParams};
 
 fn main() {
@@ -32,13 +32,7 @@ fn main() {
             )
             .unwrap();
             let y = &pl.y;
-            let diss = y[ix::E_RAIL]
-                + y[ix::E_TYRE]
-                + y[ix::E_DAMP]
-                + y[ix::E_BRAKE]
-                + y[ix::E_STOP]
-                + y[ix::E_BUMPER]
-                + y[ix::E_LAT];
+            let diss = vdcs_crash::physics::plant::dissipated(y);
             let bal = pl.core.veh.mechanical_energy(y) + diss - e0;
             worst = worst.max(bal.abs());
             if i % 50 == 0 && i > 380 && v == 85.0 && std::env::var("TRACE").is_ok() {

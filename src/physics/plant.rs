@@ -132,14 +132,7 @@ impl Core {
     /// [J]. Near zero for the rigid body; for the paper's equations the
     /// work their simplifications create or lose.
     pub fn energy_residual(&self, y: &State) -> f64 {
-        let dissipated = y[ix::E_RAIL]
-            + y[ix::E_TYRE]
-            + y[ix::E_DAMP]
-            + y[ix::E_BRAKE]
-            + y[ix::E_STOP]
-            + y[ix::E_BUMPER]
-            + y[ix::E_LAT];
-        self.e0 + y[ix::E_INPUT] - self.veh.mechanical_energy(y) - dissipated
+        self.e0 + y[ix::E_INPUT] - self.veh.mechanical_energy(y) - dissipated(y)
     }
 
     /// Crush of the front end: how far the body has travelled into the
@@ -270,6 +263,19 @@ impl Hybrid<N, N_SWITCH> for Core {
     fn observe_point(&mut self, t: f64, y: &State, f: &State) {
         self.track(t, y, f);
     }
+}
+
+/// Energy dissipated so far [J]: the rails' work and the tyres', dampers',
+/// brakes', bump stops', bumper part's and lateral impulses' losses (the
+/// accumulators of the state).
+pub fn dissipated(y: &State) -> f64 {
+    y[ix::E_RAIL]
+        + y[ix::E_TYRE]
+        + y[ix::E_DAMP]
+        + y[ix::E_BRAKE]
+        + y[ix::E_STOP]
+        + y[ix::E_BUMPER]
+        + y[ix::E_LAT]
 }
 
 /// Kinetic energy of the body and the four wheels rolling at v0 [J].

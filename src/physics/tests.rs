@@ -19,14 +19,7 @@ fn free() -> impl FnMut(f64, &super::plant::Outputs) -> Inputs {
 }
 
 fn dissipated(p: &Plant) -> f64 {
-    let y = &p.y;
-    y[ix::E_RAIL]
-        + y[ix::E_TYRE]
-        + y[ix::E_DAMP]
-        + y[ix::E_BRAKE]
-        + y[ix::E_STOP]
-        + y[ix::E_BUMPER]
-        + y[ix::E_LAT]
+    super::plant::dissipated(&p.y)
 }
 
 #[test]
