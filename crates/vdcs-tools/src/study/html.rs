@@ -279,14 +279,21 @@ fn headline_section(rows: &[Row], who: &Who) -> String {
          <th>max pitch acc.: model</th><th>paper</th></tr>",
         escape(&headline_title(who))
     );
+    s.push_str(&text_rows(&lines));
+    s.push_str("</table>");
+    s
+}
+
+/// Table rows of plain text cells, escaped.
+fn text_rows<L: AsRef<[String]>>(lines: &[L]) -> String {
+    let mut s = String::new();
     for l in lines {
         s.push_str("<tr>");
-        for c in l {
-            s.push_str(&format!("<td>{}</td>", escape(&c)));
+        for c in l.as_ref() {
+            s.push_str(&format!("<td>{}</td>", escape(c)));
         }
         s.push_str("</tr>");
     }
-    s.push_str("</table>");
     s
 }
 
@@ -304,13 +311,7 @@ fn offset_every_case(rows: &[Row], who: &Who) -> String {
         s.push_str(&format!("<th>{}</th>", escape(c)));
     }
     s.push_str("</tr>");
-    for l in lines {
-        s.push_str("<tr>");
-        for c in l {
-            s.push_str(&format!("<td>{}</td>", escape(&c)));
-        }
-        s.push_str("</tr>");
-    }
+    s.push_str(&text_rows(&lines));
     s.push_str("</table>");
     s
 }
