@@ -348,10 +348,9 @@ fn the_batch_engine_refuses_endless_points_and_stops_one_at_its_wall_time_limit(
     assert!(a.starts_with("{\"ok\":true"), "{a}");
 }
 
-#[test]
-fn the_batch_protocol_answers_every_line_and_runs_only_whole_requests() {
-    use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
+/// The study's batch engine on the project's FMUs, stdin and stdout piped.
+fn batch_engine() -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_study"))
         .arg("--batch")
         .arg("--fmus")
         .arg(common::project_fmus())
@@ -359,7 +358,13 @@ fn the_batch_protocol_answers_every_line_and_runs_only_whole_requests() {
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::null())
         .spawn()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn the_batch_protocol_answers_every_line_and_runs_only_whole_requests() {
+    use std::io::Write;
+    let mut child = batch_engine();
     let head = "solve scenario=full case=free_rolling";
     let mut input = Vec::new();
     input.extend_from_slice(format!("{head} speed_kmh=70 id=first\n").as_bytes());
@@ -528,15 +533,7 @@ fn the_console_ends_with_a_summary_that_agrees_with_the_report() {
 #[test]
 fn three_thousand_pipelined_requests_are_answered_in_order() {
     use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_study"))
-        .arg("--batch")
-        .arg("--fmus")
-        .arg(common::project_fmus())
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = batch_engine();
     let bad = [
         "fly speed_kmh=70",
         "run speed_kmh=70 colour=red",
