@@ -5,6 +5,7 @@
 //! docs/model.md), an adaptive integrator with event location, and small
 //! drivers for whole runs.
 
+pub mod geometry;
 pub mod integrator;
 pub mod paper;
 pub mod params;

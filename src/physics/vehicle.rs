@@ -7,6 +7,7 @@
 //! +z), roll psi positive right side down (about +x). Wheels and corners are
 //! indexed fR, fL, rR, rL; rails uR, uL, lR, lL.
 
+use super::geometry;
 use super::params::{Formulation, Scenario, VehicleParams, G};
 use super::rail::{RailCurve, RailState};
 use super::tyre;
@@ -203,39 +204,32 @@ pub const CORNER_NAMES: [&str; 4] = ["fR", "fL", "rR", "rL"];
 
 impl Vehicle {
     pub fn new(p: VehicleParams) -> Self {
-        let l = p.l();
-        let wf = p.m * G * p.lr / (2.0 * l);
-        let wr = p.m * G * p.lf / (2.0 * l);
-        let half = p.rail_half();
-        let rail_y = [-half, half, -half, half];
-        let rail_z = [p.e1, p.e1, -p.e2, -p.e2];
+        let g = geometry::layout(&p);
         let side = p.offset_side as f64;
         let offset = p.scenario == Scenario::Offset;
         let mut rail_via_bumper = [false; 4];
-        let wheel_y = [-p.bo, p.bi, -p.bo, p.bi];
         let mut wheel_behind_barrier = [true; 2];
-        let y_pivot = if offset { side * (half - p.ai) } else { 0.0 };
         if offset {
             for i in 0..4 {
-                let imp = rail_y[i] * side > 0.0;
+                let imp = g.rail_y[i] * side > 0.0;
                 rail_via_bumper[i] = !imp;
             }
             for k in 0..2 {
-                wheel_behind_barrier[k] = wheel_y[k] * side > 0.0;
+                wheel_behind_barrier[k] = g.wheel_y[k] * side > 0.0;
             }
         }
         Vehicle {
             inputs: Inputs::default(),
             mode: Mode::default(),
-            w_static: [wf, wf, wr, wr],
-            wheel_x: [p.lf, p.lf, -p.lr, -p.lr],
-            wheel_y,
-            rail_y,
-            rail_z,
+            w_static: g.w_static,
+            wheel_x: g.wheel_x,
+            wheel_y: g.wheel_y,
+            rail_y: g.rail_y,
+            rail_z: g.rail_z,
             rail_via_bumper,
             wheel_behind_barrier,
-            y_pivot,
-            z_pivot: 0.5 * (p.e1 - p.e2),
+            y_pivot: if offset { g.edge_y } else { 0.0 },
+            z_pivot: g.z_pivot,
             edge_curve: if offset && p.formulation == Formulation::RigidBody {
                 p.edge_curve()
             } else {

@@ -13,7 +13,8 @@ use super::run::{FmuSet, History, RunResult};
 use super::signals::{self as sig, DEG};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
-use vdcs_crash::physics::params::G;
+use vdcs_crash::physics::geometry::{self, Layout};
+use vdcs_crash::physics::params::{self, VehicleParams};
 
 /// The plant's dimensions the drawing uses [m, kg, N/m]; read from the
 /// parameter values of the run, so a user's `--set plant.lf=...` shows.
@@ -33,12 +34,11 @@ pub struct Geometry {
     pub ai: f64,
     pub ao: f64,
     pub lo: f64,
-    pub m: f64,
-    pub ks_f: f64,
-    pub ks_r: f64,
     /// +1 left side impacted, -1 right (offset).
     pub side: f64,
     pub offset: bool,
+    /// The plant's own layout of wheels, rails and barrier edge.
+    pub layout: Layout,
 }
 
 /// Rear overhang behind the rear axle and roof height above the ground:
@@ -47,47 +47,34 @@ const REAR_OVERHANG: f64 = 0.75;
 const ROOF: f64 = 1.45;
 
 impl Geometry {
-    /// From a lookup of the plant's parameter values by FMU variable name.
+    /// From a lookup of the plant's parameter values by FMU variable name:
+    /// every parameter the plant declares is taken from it where it has
+    /// one, so the layout is the plant's own (`physics::geometry`).
     pub fn from_lookup(
         get: &dyn Fn(&str) -> Option<f64>,
         offset: bool,
     ) -> Result<Geometry, String> {
-        let v = |n: &str| -> Result<f64, String> {
-            match get(n) {
-                Some(x) if x.is_finite() => Ok(x),
-                Some(x) => Err(format!("plant parameter {n} = {x} is not finite")),
-                None => Err(format!(
-                    "the plant has no parameter {n:?} to draw the run with"
-                )),
+        let mut p = VehicleParams::default();
+        for spec in params::SPECS {
+            match get(spec.name) {
+                Some(x) if x.is_finite() => spec.store(&mut p, x)?,
+                Some(x) => {
+                    return Err(format!("plant parameter {} = {x} is not finite", spec.name))
+                }
+                None => {
+                    return Err(format!(
+                        "the plant has no parameter {:?} to draw the run with",
+                        spec.name
+                    ))
+                }
             }
-        };
-        let g = Geometry {
-            lf: v("lf")?,
-            lr: v("lr")?,
-            lb: v("lb")?,
-            la: v("la")?,
-            h: v("h")?,
-            e1: v("e1")?,
-            e2: v("e2")?,
-            rail_x: v("rail_x")?,
-            rw: v("rw")?,
-            bi: v("bi")?,
-            bo: v("bo")?,
-            ai: v("ai")?,
-            ao: v("ao")?,
-            lo: v("lo")?,
-            m: v("m")?,
-            ks_f: v("ks_f")?,
-            ks_r: v("ks_r")?,
-            side: if v("offset_side")? < 0.0 { -1.0 } else { 1.0 },
-            offset,
-        };
+        }
         for (n, x) in [
-            ("lf", g.lf),
-            ("lr", g.lr),
-            ("la", g.la),
-            ("h", g.h),
-            ("rw", g.rw),
+            ("lf", p.lf),
+            ("lr", p.lr),
+            ("la", p.la),
+            ("h", p.h),
+            ("rw", p.rw),
         ] {
             if x <= 0.0 {
                 return Err(format!(
@@ -95,7 +82,25 @@ impl Geometry {
                 ));
             }
         }
-        Ok(g)
+        Ok(Geometry {
+            lf: p.lf,
+            lr: p.lr,
+            lb: p.lb,
+            la: p.la,
+            h: p.h,
+            e1: p.e1,
+            e2: p.e2,
+            rail_x: p.rail_x,
+            rw: p.rw,
+            bi: p.bi,
+            bo: p.bo,
+            ai: p.ai,
+            ao: p.ao,
+            lo: p.lo,
+            side: if p.offset_side < 0 { -1.0 } else { 1.0 },
+            offset,
+            layout: geometry::layout(&p),
+        })
     }
 
     /// The values a run's plant had: the FMU's start values, then what the
@@ -132,26 +137,22 @@ impl Geometry {
 
     /// Lateral position of the barrier edge (the impact point) at t = 0.
     fn y_pivot(&self) -> f64 {
-        self.side * (0.5 * (self.ai + self.ao) - self.ai)
+        self.layout.edge_y
     }
 
     /// Body lateral positions of the rails uR, uL, lR, lL.
     fn rail_y(&self) -> [f64; 4] {
-        let half = 0.5 * (self.ai + self.ao);
-        [-half, half, -half, half]
+        self.layout.rail_y
     }
 
     fn rail_z(&self) -> [f64; 4] {
-        [self.e1, self.e1, -self.e2, -self.e2]
+        self.layout.rail_z
     }
 
     /// Suspension extension from static equilibrium at which the spring is
     /// free and a massless wheel leaves the ground [m], per corner.
     fn free_extension(&self) -> [f64; 4] {
-        let l = self.lf + self.lr;
-        let wf = self.m * G * self.lr / (2.0 * l) / self.ks_f;
-        let wr = self.m * G * self.lf / (2.0 * l) / self.ks_r;
-        [wf, wf, wr, wr]
+        self.layout.free_extension
     }
 }
 
@@ -948,29 +949,7 @@ mod tests {
 
     fn geometry(offset: bool) -> Geometry {
         let d = vdcs_crash::physics::params::VehicleParams::default();
-        let get = |n: &str| -> Option<f64> {
-            Some(match n {
-                "lf" => d.lf,
-                "lr" => d.lr,
-                "lb" => d.lb,
-                "la" => d.la,
-                "h" => d.h,
-                "e1" => d.e1,
-                "e2" => d.e2,
-                "rail_x" => d.rail_x,
-                "rw" => d.rw,
-                "bi" => d.bi,
-                "bo" => d.bo,
-                "ai" => d.ai,
-                "ao" => d.ao,
-                "lo" => d.lo,
-                "m" => d.m,
-                "ks_f" => d.ks_f,
-                "ks_r" => d.ks_r,
-                "offset_side" => 1.0,
-                _ => return None,
-            })
-        };
+        let get = |n: &str| -> Option<f64> { vdcs_crash::spec::get(params::SPECS, &d, n).ok() };
         Geometry::from_lookup(&get, offset).unwrap()
     }
 
@@ -1041,7 +1020,8 @@ mod tests {
         assert_eq!(last.rail[1], 0.0);
         // the unloaded rear wheel hangs at the free length of its spring
         let l = g.lf + g.lr;
-        let free = g.m * G * g.lf / (2.0 * l) / g.ks_r;
+        let d = VehicleParams::default();
+        let free = d.m * vdcs_crash::physics::G * g.lf / (2.0 * l) / d.ks_r;
         assert!((last.lift[2] - (0.5 - free)).abs() < 1e-12);
         assert_eq!(last.lift[0], 0.0);
     }
@@ -1070,10 +1050,16 @@ mod tests {
         assert_eq!(rear, -(g.lr + REAR_OVERHANG));
         // the edge lies ai inside the impacted (left) rails
         assert!((g.y_pivot() - (0.5 * (g.ai + g.ao) - g.ai)).abs() < 1e-12);
-        let right = Geometry {
-            side: -1.0,
-            ..g.clone()
-        };
+        let d = VehicleParams::default();
+        let right = Geometry::from_lookup(
+            &|n: &str| match n {
+                "offset_side" => Some(-1.0),
+                _ => vdcs_crash::spec::get(params::SPECS, &d, n).ok(),
+            },
+            true,
+        )
+        .unwrap();
+        assert_eq!(right.side, -1.0);
         assert_eq!(right.y_pivot(), -g.y_pivot());
     }
 
