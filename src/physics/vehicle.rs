@@ -207,17 +207,10 @@ impl Vehicle {
         let g = geometry::layout(&p);
         let side = p.offset_side as f64;
         let offset = p.scenario == Scenario::Offset;
-        let mut rail_via_bumper = [false; 4];
-        let mut wheel_behind_barrier = [true; 2];
-        if offset {
-            for i in 0..4 {
-                let imp = g.rail_y[i] * side > 0.0;
-                rail_via_bumper[i] = !imp;
-            }
-            for k in 0..2 {
-                wheel_behind_barrier[k] = g.wheel_y[k] * side > 0.0;
-            }
-        }
+        // Offset: the rails on the far side of the edge are loaded through
+        // the bumper part, and only the near front wheel can be reached.
+        let rail_via_bumper = g.rail_y.map(|y| offset && y * side <= 0.0);
+        let wheel_behind_barrier = [0, 1].map(|k| !offset || g.wheel_y[k] * side > 0.0);
         Vehicle {
             inputs: Inputs::default(),
             mode: Mode::default(),
