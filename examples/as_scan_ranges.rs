@@ -6,7 +6,7 @@
 //!
 //!   cargo run --release --example as_scan_ranges
 
-use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
+use vdcs_crash::control::active_suspension::{AsInputs, AsParams, Mode, PitchController};
 
 include!("../src/control/active_suspension_pitch_plane.rs");
 

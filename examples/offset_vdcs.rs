@@ -6,7 +6,7 @@
 //! secant method so that the car meets the barrier at the nominal speed).
 //! `cargo run --release --example offset_vdcs [full]`
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
-use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
+use vdcs_crash::control::active_suspension::{AsInputs, AsParams, Mode, PitchController};
 use vdcs_crash::physics::plant::{Maxima, Plant};
 use vdcs_crash::physics::vehicle::Inputs;
 use vdcs_crash::physics::{Scenario, VehicleParams};
@@ -44,7 +44,7 @@ fn run(
         Case::UnderPitch => Mode::UnderPitch,
         _ => Mode::Passive,
     };
-    let mut susp = ActiveSuspension::new(AsParams {
+    let mut susp = PitchController::new(AsParams {
         mode,
         impact_speed: v_imp,
         ..AsParams::default()

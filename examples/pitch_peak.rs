@@ -20,7 +20,7 @@
 //! costs at the peak, docs/controllers.md section 7).
 use std::io::Write;
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
-use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
+use vdcs_crash::control::active_suspension::{AsInputs, AsParams, Mode, PitchController};
 use vdcs_crash::physics::vehicle::Inputs;
 use vdcs_crash::physics::{Plant, Scenario, VehicleParams};
 
@@ -108,7 +108,7 @@ fn run(
         _ => Mode::Passive,
     };
     let mut abs = Abs::new(AbsParams::default()).unwrap();
-    let mut susp = ActiveSuspension::new(params(mode, kmh / 3.6, sets)).unwrap();
+    let mut susp = PitchController::new(params(mode, kmh / 3.6, sets)).unwrap();
     let mut rows = Vec::new();
     let mut impact = None;
     for i in 0..1800 {

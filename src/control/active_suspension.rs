@@ -524,7 +524,7 @@ pub struct AsInputs {
 
 /// Controller state (serialized by the FMI layer).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ActiveSuspension {
+pub struct PitchController {
     pub params: AsParams,
     pub engine: Mamdani,
     /// Actuator forces (lag states), N, positive pushes the body up.
@@ -558,11 +558,11 @@ pub struct Command {
 /// Which corners are front (true) or rear.
 const FRONT: [bool; 4] = [true, true, false, false];
 
-impl ActiveSuspension {
+impl PitchController {
     pub fn new(params: AsParams) -> Result<Self, String> {
         params.validate()?;
         let engine = params.engine()?;
-        Ok(ActiveSuspension {
+        Ok(PitchController {
             params,
             engine,
             force: [0.0; 4],
@@ -664,7 +664,7 @@ impl ActiveSuspension {
 
 /// The active suspension with the inputs held over one communication step.
 struct Ecu<'a> {
-    ctrl: &'a mut ActiveSuspension,
+    ctrl: &'a mut PitchController,
     inputs: &'a AsInputs,
 }
 
@@ -700,7 +700,7 @@ mod tests {
         }
     }
 
-    fn settle(c: &mut ActiveSuspension, inputs: &AsInputs, seconds: f64) {
+    fn settle(c: &mut PitchController, inputs: &AsInputs, seconds: f64) {
         let n = (seconds / 1e-3) as usize;
         for i in 0..n {
             c.step(i as f64 * 1e-3, 1e-3, inputs);
@@ -715,7 +715,7 @@ mod tests {
 
     #[test]
     fn anti_pitch_opposes_nose_down() {
-        let mut c = ActiveSuspension::new(AsParams::default()).unwrap();
+        let mut c = PitchController::new(AsParams::default()).unwrap();
         settle(
             &mut c,
             &AsInputs {
@@ -755,7 +755,7 @@ mod tests {
             mode: Mode::UnderPitch,
             ..AsParams::default()
         };
-        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut c = PitchController::new(p).unwrap();
         assert!(c.target < 0.0);
         settle(&mut c, &level(), 0.3);
         assert!(moment(c.forces()) < 0.0, "nose-up moment from level");
@@ -788,14 +788,14 @@ mod tests {
             susp_defl: [0.0; 4],
             enable: true,
         };
-        let mut c = ActiveSuspension::new(AsParams {
+        let mut c = PitchController::new(AsParams {
             mode: Mode::Passive,
             ..AsParams::default()
         })
         .unwrap();
         settle(&mut c, &crash, 0.2);
         assert_eq!(c.forces(), [0.0; 4]);
-        let mut c = ActiveSuspension::new(AsParams::default()).unwrap();
+        let mut c = PitchController::new(AsParams::default()).unwrap();
         settle(
             &mut c,
             &AsInputs {
@@ -805,7 +805,7 @@ mod tests {
             0.2,
         );
         assert_eq!(c.forces(), [0.0; 4]);
-        let mut c = ActiveSuspension::new(AsParams {
+        let mut c = PitchController::new(AsParams {
             activation_time: 1.0,
             ..AsParams::default()
         })
@@ -820,7 +820,7 @@ mod tests {
             force_max: 1500.0,
             ..AsParams::default()
         };
-        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut c = PitchController::new(p).unwrap();
         let mut peak: f64 = 0.0;
         for i in 0..4000 {
             let x = i as f64 * 0.002;
@@ -841,7 +841,7 @@ mod tests {
     #[test]
     fn respects_travel_limit() {
         let p = AsParams::default();
-        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut c = PitchController::new(p).unwrap();
         // Nose down: wants front up (extension) and rear down (compression).
         let nose_down = AsInputs {
             pitch: 3_f64.to_radians(),
@@ -872,7 +872,7 @@ mod tests {
         settle(&mut c, &compressed, 0.3);
         assert!(c.forces()[0] > 0.9 * p.force_max && c.forces()[2] == 0.0);
         // Half way into the margin, half the force.
-        let mut c = ActiveSuspension::new(AsParams {
+        let mut c = PitchController::new(AsParams {
             response_time: 0.0,
             ..p
         })
@@ -892,7 +892,7 @@ mod tests {
             response_time: 0.04,
             ..AsParams::default()
         };
-        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut c = PitchController::new(p).unwrap();
         let big = AsInputs {
             pitch: 10_f64.to_radians(),
             ..level()
@@ -1019,7 +1019,7 @@ mod tests {
         assert_eq!(range(Mode::AntiPitch, 0.0), base.pitch_error_range);
         // The same error asks for less moment in a milder crash.
         let demand = |kmh: f64| {
-            ActiveSuspension::new(AsParams {
+            PitchController::new(AsParams {
                 impact_speed: kmh / 3.6,
                 ..base
             })
@@ -1044,7 +1044,7 @@ mod tests {
     fn crash_window_holds_full_nose_up_around_the_impact() {
         let p = AsParams::default();
         assert!(p.crash_modes & 1 != 0 && p.crash_modes & 2 == 0);
-        let mut c = ActiveSuspension::new(p).unwrap();
+        let mut c = PitchController::new(p).unwrap();
         // Level and still: no demand before the window ...
         let before = ((p.impact_time - p.crash_lead) / 1e-3).round() as usize - 1;
         for i in 0..before {
@@ -1108,7 +1108,7 @@ mod tests {
     fn pitch_plane_jacobi(params: AsParams, h: f64, seconds: f64) -> (f64, f64) {
         let (lf, lr, iyy) = (1.185, 1.58, 1490.0);
         let (kf, kr, cf, cr) = (18250.0, 13750.0, 500.0, 425.0);
-        let mut c = ActiveSuspension::new(params).unwrap();
+        let mut c = PitchController::new(params).unwrap();
         let (mut th, mut om) = (0.0, 0.0);
         let dt = 1e-5;
         let per_step = (h / dt).round() as usize;
@@ -1219,8 +1219,8 @@ mod tests {
 
     /// Under-pitch with an approach phase: 40 km/h, 0.05 s per m/s, so
     /// 0.625 s before the impact at 85 km/h (by hand: 0.05 x (85 - 40) / 3.6).
-    fn approaching(kmh: f64, rate: f64) -> ActiveSuspension {
-        ActiveSuspension::new(AsParams {
+    fn approaching(kmh: f64, rate: f64) -> PitchController {
+        PitchController::new(AsParams {
             mode: Mode::UnderPitch,
             impact_speed: kmh / 3.6,
             approach_speed: 40.0 / 3.6,

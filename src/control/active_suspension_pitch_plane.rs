@@ -1,6 +1,6 @@
 // A pitch-plane test body for the active suspension, included (include!)
 // by the unit tests of src/control/active_suspension.rs and by
-// examples/as_scan_ranges.rs; the includer brings ActiveSuspension,
+// examples/as_scan_ranges.rs; the includer brings PitchController,
 // AsInputs and AsParams into scope. Not a module of the library.
 
 /// m a h of 0.96 g ABS braking of the 1200 kg car, N m.
@@ -13,7 +13,7 @@ const DIVE: f64 = 1200.0 * 0.96 * 9.81 * 0.452;
 fn pitch_plane(params: AsParams, seconds: f64) -> (f64, f64) {
     let (lf, lr, iyy) = (1.185, 1.58, 1490.0);
     let (kf, kr, cf, cr) = (18250.0, 13750.0, 500.0, 425.0);
-    let mut c = ActiveSuspension::new(params).unwrap();
+    let mut c = PitchController::new(params).unwrap();
     let (mut th, mut om) = (0.0, 0.0);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let h = 1e-3;

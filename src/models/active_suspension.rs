@@ -9,7 +9,9 @@
 //! engine's 25 rule parameters for no gain.
 
 use super::SpecRows;
-use crate::control::active_suspension::{self as asc, AsInputs, AsParams, Mode, SET_NAMES, SPECS};
+use crate::control::active_suspension::{
+    AsInputs, AsParams, Mode, PitchController, SET_NAMES, SPECS,
+};
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
 use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
@@ -18,7 +20,7 @@ use std::sync::OnceLock;
 /// The FMU's state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ActiveSuspension {
-    ctrl: asc::ActiveSuspension,
+    ctrl: PitchController,
     /// `impact_speed` = 0: schedule the under-pitch target on the measured
     /// speed instead (ratcheted, see `do_step`).
     measured_schedule: bool,
@@ -32,7 +34,7 @@ struct FmuInputs {
     vehicle_speed: f64,
 }
 
-type Row = fmi2_export::fmi2::Row<AsParams, FmuInputs, asc::ActiveSuspension>;
+type Row = fmi2_export::fmi2::Row<AsParams, FmuInputs, PitchController>;
 
 /// The parameters of the actuators and the fuzzy engine, the first in
 /// value-reference order.
@@ -159,8 +161,8 @@ fn rows() -> Vec<Row> {
 const UNITS: [&str; 9] = ["1", "m", "s", "N", "m/s", "rad", "rad/s", "rad.s/m", "s2/m"];
 const DISPLAY_UNITS: [&str; 3] = ["km/h", "deg", "deg/s"];
 
-fn table() -> &'static Table<AsParams, FmuInputs, asc::ActiveSuspension> {
-    static T: OnceLock<Table<AsParams, FmuInputs, asc::ActiveSuspension>> = OnceLock::new();
+fn table() -> &'static Table<AsParams, FmuInputs, PitchController> {
+    static T: OnceLock<Table<AsParams, FmuInputs, PitchController>> = OnceLock::new();
     T.get_or_init(|| Table::new(XmlOrder::ByCausality, rows()))
 }
 
@@ -229,7 +231,7 @@ impl Model for ActiveSuspension {
         let p = table().params(values, AsParams::default())?;
         let measured_schedule = p.impact_speed == 0.0;
         let m = ActiveSuspension {
-            ctrl: asc::ActiveSuspension::new(p)?,
+            ctrl: PitchController::new(p)?,
             measured_schedule,
         };
         log.log(LogLevel::Info, "logEvents", &m.setup_message());

@@ -8,7 +8,7 @@
 #![allow(dead_code)]
 
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
-use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
+use vdcs_crash::control::active_suspension::{AsInputs, AsParams, Mode, PitchController};
 use vdcs_crash::physics::plant::Outputs;
 use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
 use vdcs_tools::study::paper::{table2, Metric};
@@ -89,7 +89,7 @@ pub fn explore_abs_overrides(p: &mut AbsParams) {
 
 pub struct Controllers {
     pub abs: Option<Abs>,
-    pub susp: Option<ActiveSuspension>,
+    pub susp: Option<PitchController>,
     /// Time of the last controller step (for the exploration switch below).
     pub t: f64,
 }
@@ -119,7 +119,7 @@ impl Controllers {
                 ..AsParams::default()
             };
             explore_overrides(&mut p);
-            ActiveSuspension::new(p).unwrap()
+            PitchController::new(p).unwrap()
         });
         Controllers { abs, susp, t: 0.0 }
     }
