@@ -2,7 +2,7 @@
 //! values a caller can match on (a sweep retries a master failure but not
 //! an impact the solve could not place), with the messages users see.
 
-use super::run::{CONTACT_ITERATIONS, T_IMPACT};
+use super::rules::{CONTACT_ITERATIONS, T_IMPACT};
 use super::signals as sig;
 use super::solve::SolveError;
 use super::Job;

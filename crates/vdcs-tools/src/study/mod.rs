@@ -17,6 +17,7 @@ pub mod outdir;
 pub mod paper;
 pub mod provenance;
 pub mod report;
+pub mod rules;
 pub mod run;
 pub mod signals;
 pub mod solve;
