@@ -11,6 +11,7 @@ use super::geometry;
 use super::params::{Formulation, Scenario, VehicleParams, G};
 use super::rail::{RailCurve, RailState};
 use super::tyre;
+use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Number of continuous states.
@@ -349,25 +350,25 @@ impl Vehicle {
     }
 
     /// Crush, its rate and its yaw derivative for a structure whose root
-    /// sits on the body at (rail_x, yi, zi) and meets the barrier with the
-    /// front face (the rails, and the barrier-edge path at yi = y_pivot).
+    /// sits on the body at b = (rail_x, yi, zi) and meets the barrier with
+    /// the front face (the rails, and the barrier-edge path at yi = y_pivot).
+    ///
+    /// The root sits at `r = Rz(yaw) Ry(pitch) b` from the CG; the crush is
+    /// how far it has advanced along world x beyond first contact, regular
+    /// at any yaw, and `d(r.x)/d(yaw) = -r.y`. The rate is `r.x`'s time
+    /// derivative written out term by term (its sums in the order the
+    /// study's results were pinned with, which a matrix product would
+    /// change in the last bit).
     fn root_geometry(&self, y: &State, yi: f64, zi: f64, tr: &Trig) -> (f64, f64, f64) {
-        let p = &self.p;
-        let (st, ct) = (tr.sin_pitch, tr.cos_pitch);
+        let xa = self.p.rail_x;
+        let pitched = tr.pitch() * Vector3::new(xa, yi, zi);
+        let r = tr.yaw() * pitched;
         let (sp, cp) = (tr.sin_yaw, tr.cos_yaw);
-        let xa = p.rail_x;
-        let wth = y[ix::PITCH_RATE];
-        let wphi = y[ix::YAW_RATE];
-        // root position ahead of the CG along world x after pitch, then yaw
-        let a = xa * ct + zi * st;
-        let root_rel = a * cp - yi * sp;
-        let x_root = y[ix::X] + root_rel;
-        let v_root = y[ix::VX] + (-xa * st + zi * ct) * wth * cp - a * sp * wphi - yi * cp * wphi;
-        // crush = how far the root has advanced towards the barrier plane
-        // (normal to the face) beyond first contact; regular at any yaw
-        let d = (p.l_front() - xa) + x_root;
-        let d_dphi = -(a * sp + yi * cp);
-        (d, v_root, d_dphi)
+        let (wth, wphi) = (y[ix::PITCH_RATE], y[ix::YAW_RATE]);
+        // d(pitched.x)/dt = pitched.z * pitch rate
+        let v_root = y[ix::VX] + pitched.z * wth * cp - pitched.x * sp * wphi - yi * cp * wphi;
+        let d = (self.p.l_front() - xa) + (y[ix::X] + r.x);
+        (d, v_root, -r.y)
     }
 
     /// Height of the barrier-edge path's root relative to the CG [m].
@@ -1097,6 +1098,21 @@ pub(super) fn tanh(x: f64) -> f64 {
 }
 
 impl Trig {
+    /// The body's pitch, about its y axis and positive nose down, as a
+    /// rotation of body vectors: `Ry(pitch)`.
+    pub(super) fn pitch(&self) -> Rotation3<f64> {
+        let (s, c) = (self.sin_pitch, self.cos_pitch);
+        Rotation3::from_matrix_unchecked(Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c))
+    }
+
+    /// The yaw, about world z and positive nose left: `Rz(yaw)`. The rails'
+    /// roots are placed by pitch, then yaw; roll leaves their crush
+    /// unchanged to first order and is left out, as in the force directions.
+    pub(super) fn yaw(&self) -> Rotation3<f64> {
+        let (s, c) = (self.sin_yaw, self.cos_yaw);
+        Rotation3::from_matrix_unchecked(Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0))
+    }
+
     pub(super) fn of(y: &State) -> Self {
         let (sin_pitch, cos_pitch) = sin_cos(y[ix::PITCH]);
         let (sin_yaw, cos_yaw) = sin_cos(y[ix::YAW]);
