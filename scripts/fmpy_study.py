@@ -210,7 +210,7 @@ def put(slave, var, x):
 
 
 class System:
-    """The case's coupled FMUs; Jacobi steps like crates/vdcs-tools/src/master/coupling.rs."""
+    """The case's coupled FMUs; Jacobi steps like crates/fmi2-master/src/coupling.rs."""
 
     def __init__(self, study, scenario, case, speed_kmh, v0, d0):
         self.comps = []

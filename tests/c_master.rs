@@ -3,7 +3,7 @@
 //! fmus/*.fmu of the project models. The C master's final values must be
 //! bit-identical to the same run done in-process through the Rust API.
 
-mod common;
+use vdcs_test_fmus as common;
 
 use fmi2_export::description::{Causality, Value, VarType};
 use fmi2_export::fmi2::instance::InstanceArgs;

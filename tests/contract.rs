@@ -5,11 +5,12 @@
 //! categories that narrow what loggingOn enabled, and ActiveSuspension's
 //! start values and initialization message.
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::*;
+use common::unpack_all;
 use fmi2_export::description::{Causality, VarType};
-use fmi2_export::fmi2::import::{ERROR, OK};
+use fmi2_master::abi::*;
+use fmi2_master::import::{ERROR, OK};
 use std::ffi::{c_int, CString};
 
 /// The packed project FMUs, unpacked once per test binary.
@@ -35,8 +36,16 @@ fn instance(id: &str, logging_on: bool) -> Inst {
     Inst::with_logging(*api, u, id, logging_on)
 }
 
-/// The calls these tests make beyond common::fmi's.
-impl Inst {
+/// The calls these tests make beyond fmi2_master::abi's.
+trait Calls {
+    fn enter(&self, stop: f64);
+    fn exit(&self) -> c_int;
+    fn init(&self, stop: f64) -> c_int;
+    fn debug_logging(&self, on: bool, categories: &[&str]) -> c_int;
+    fn lines(&self) -> Vec<(c_int, String, String)>;
+}
+
+impl Calls for Inst {
     fn enter(&self, stop: f64) {
         let api = self.api;
         unsafe {

@@ -4,11 +4,12 @@
 //! the model's fixed 0.1 s solver step, bit for bit, and within that
 //! scheme's error bound x0 k^2 dt t / 2 of the analytic x0 exp(-k t).
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::{load, unpack_all, Inst, Unpacked};
+use common::unpack_all;
 use fmi2_export::dahlquist::{self, substeps, IDENTIFIER};
 use fmi2_export::fmi2::types::*;
+use fmi2_master::abi::{load, Inst, Unpacked};
 
 fn dahlquist() -> &'static Unpacked {
     static U: std::sync::OnceLock<Vec<Unpacked>> = std::sync::OnceLock::new();

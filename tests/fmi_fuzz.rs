@@ -23,13 +23,14 @@
 //! FMI_FUZZ_SEQUENCES (default 240), FMI_FUZZ_SEED (default 1) and
 //! FMI_FUZZ_ONLY (re-run one failing sequence).
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::*;
+use common::unpack_all;
 use fmi2_export::description::{Causality, ModelDescription, Value, VarType};
-use fmi2_export::fmi2::import::{DISCARD, ERROR, OK, WARNING};
 use fmi2_export::fmi2::instance::frame;
 use fmi2_export::fmi2::types::*;
+use fmi2_master::abi::*;
+use fmi2_master::import::{DISCARD, ERROR, OK, WARNING};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};

@@ -4,7 +4,7 @@
 //! 1 MB (docs/performance.md). Uses binutils' `nm` and `readelf`, which come
 //! with the C compiler the tests already need.
 
-mod common;
+use vdcs_test_fmus as common;
 
 use std::path::Path;
 use std::process::Command;

@@ -14,10 +14,11 @@
 //! The declarations are read from the modelDescription.xml inside the FMU,
 //! what a master reads, not from the Rust table.
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::*;
+use common::unpack_all;
 use fmi2_export::description::{Causality, Value, VarType, Variable};
+use fmi2_master::abi::*;
 use quick_xml::events::Event;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -89,7 +90,13 @@ enum Read {
     Bool(i32),
 }
 
-impl Inst {
+trait Access {
+    fn read(&self, v: &Variable) -> Read;
+    fn write(&self, v: &Variable, x: Read);
+    fn enter_init(&self);
+}
+
+impl Access for Inst {
     fn read(&self, v: &Variable) -> Read {
         let vr = v.value_reference;
         unsafe {
@@ -234,7 +241,7 @@ fn movable_parameters<'a>(inst: &Inst, fmu: &'a Unpacked) -> (Vec<&'a Variable>,
             }
         };
         inst.write(p, was);
-        if s == fmi2_export::fmi2::import::OK {
+        if s == fmi2_master::import::OK {
             ok.push(p);
         } else {
             refused += 1;

@@ -15,13 +15,14 @@
 //!   100 s: a physically sensible result or a clear error, never a NaN or an
 //!   infinite output.
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::*;
+use common::unpack_all;
 use fmi2_export::description::{Causality, VarType};
-use fmi2_export::fmi2::import::OK;
 use fmi2_export::fmi2::instance::{frame, unframe, STATE_MAGIC};
 use fmi2_export::fmi2::types::*;
+use fmi2_master::abi::*;
+use fmi2_master::import::OK;
 use std::ffi::{CStr, CString};
 use std::ptr::null_mut;
 
@@ -45,8 +46,20 @@ impl Fmus {
     }
 }
 
-/// The calls these tests make beyond common::fmi's.
-impl Inst {
+/// The calls these tests make beyond fmi2_master::abi's.
+trait Calls {
+    fn has(&self, name: &str) -> bool;
+    fn ok(&self, what: &str, s: Fmi2Status);
+    fn all_reals(&self) -> Vec<f64>;
+    fn setup(&self, stop: f64);
+    fn init(&self) -> Fmi2Status;
+    fn save(&self) -> (Fmi2FmuState, Vec<u8>);
+    fn restore(&self, st: Fmi2FmuState);
+    fn deserialize(&self, b: &[u8]) -> Result<Fmi2FmuState, String>;
+    fn free_state(&self, st: Fmi2FmuState);
+}
+
+impl Calls for Inst {
     fn has(&self, name: &str) -> bool {
         self.md.variable(name).is_some()
     }

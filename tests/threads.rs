@@ -2,12 +2,12 @@
 //! through the C ABI of a packed FMU (dlopen), from two copies of the
 //! library: there is no global mutable state to share or to corrupt.
 
-mod common;
+use vdcs_test_fmus as common;
 
-use common::fmi::{load, Functions};
 use fmi2_export::fmi2::test_model::vr;
 use fmi2_export::fmi2::types::*;
 use fmi2_export::packaging;
+use fmi2_master::abi::{load, Functions};
 use std::ffi::CString;
 
 /// Run the lag with rate k for n steps of h; final x.

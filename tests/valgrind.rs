@@ -8,7 +8,7 @@
 //! common::skip), unless VDCS_REQUIRE_VALGRIND is set (scripts/test-all.sh
 //! sets it in CI; .ci/run installs valgrind).
 
-mod common;
+use vdcs_test_fmus as common;
 
 use fmi2_export::description::VarType;
 use std::process::Command;
@@ -27,7 +27,7 @@ fn instantiate_step_free_cycles_leak_nothing_under_memcheck() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(50);
-    for u in common::fmi::unpack_all("valgrind") {
+    for u in common::unpack_all("valgrind") {
         let de = &u.entry.description.default_experiment;
         let nreal = u.entry.description.variables_of(VarType::Real).count();
         let steps = 20;

@@ -1,5 +1,5 @@
 //! The print-only exploration of the pure-Rust coupling (plant and
-//! controllers without FMI, crates/vdcs-tools/tests/coupled): what used to be
+//! controllers without FMI, `vdcs_tools::coupled`): what used to be
 //! two `#[ignore]` tests of tests/vdcs_coupled.rs.
 //!
 //!   cargo run --release -p vdcs-tools --example coupled_table            # the Table 2 rows reached
@@ -10,12 +10,9 @@
 //! case and speed as `Case:kmh`; VDCS_TRACE=1 prints its time history from
 //! VDCS_TRACE_FROM (s). VDCS_OFFSET set: the offset impact. VDCS_AS,
 //! VDCS_ABS, VDCS_AS_OFF_AFTER: the exploration overrides of the
-//! controllers (tests/coupled/mod.rs).
+//! controllers (src/coupled.rs).
 
-#[path = "../tests/coupled/mod.rs"]
-mod coupled;
-
-use coupled::*;
+use vdcs_tools::coupled::*;
 
 fn main() {
     match std::env::args().nth(1) {

@@ -3,9 +3,8 @@
 //! give bit for bit the run of `run::run`, with and without a parameter
 //! override; a bad request or a refused value is an answer, not the end.
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+// The helpers shared with the FMU library's tests (crates/test-fmus).
+use vdcs_test_fmus as common;
 
 use vdcs_tools::study::batch::{answer, serve};
 use vdcs_tools::study::run;

@@ -4,8 +4,7 @@
 //! the previous one intact. Each case is one small study (one run) or a
 //! refusal before any run.
 
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+use vdcs_test_fmus as common;
 
 use std::path::Path;
 use std::process::{Command, Output};

@@ -1,9 +1,8 @@
 //! The master on the project's own packed FMUs (built from the sources by
 //! the test), coupled with each other and with the C fixture FMU.
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+// The helpers shared with the FMU library's tests (crates/test-fmus).
+use vdcs_test_fmus as common;
 
 use vdcs_tools::master::{ffi, Error, Fmu, Port, Slave, System};
 

@@ -1,9 +1,8 @@
 //! The master against an FMU that has nothing of ours in it: a C fixture
 //! compiled and zipped by the test, loaded through dlopen.
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+// The helpers shared with the FMU library's tests (crates/test-fmus).
+use vdcs_test_fmus as common;
 
 use vdcs_tools::master::{ffi, Error, Fmu, Port, Slave, System};
 

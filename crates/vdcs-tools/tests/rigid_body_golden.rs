@@ -4,8 +4,7 @@
 //! study.csv and runs.csv that round produced (tests/fixtures, written by
 //! `study` on the commit before the formulation parameter existed).
 
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+use vdcs_test_fmus as common;
 
 use vdcs_tools::study::table::{runs_csv, study_csv, Row};
 use vdcs_tools::study::{run_jobs, Case, FmuSet, Job, Scenario, Settings, SPEEDS_KMH};

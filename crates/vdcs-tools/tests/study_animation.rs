@@ -2,9 +2,8 @@
 //! the plant ran with, consistent with the plant's own crush, valid SVG,
 //! and written alone by `study --animate`.
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+// The helpers shared with the FMU library's tests (crates/test-fmus).
+use vdcs_test_fmus as common;
 
 use quick_xml::events::Event;
 use vdcs_tools::study::animation::{self, Geometry};

@@ -1,9 +1,8 @@
 //! The study's runs through the master on the project's packed FMUs, and
 //! the same run with a third-party controller FMU in place of our ABS.
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+// The helpers shared with the FMU library's tests (crates/test-fmus).
+use vdcs_test_fmus as common;
 
 use vdcs_tools::master::{Fmu, Mapping};
 use vdcs_tools::study::paper::Metric;

@@ -7,10 +7,8 @@
 //! rows reached, against the paper; a time history of one run) is the
 //! example `cargo run --release -p vdcs-tools --example coupled_table`.
 
-mod coupled;
-
-use coupled::*;
 use vdcs_crash::physics::Scenario;
+use vdcs_tools::coupled::*;
 
 /// docs/paper-checks.md section 2: max pitch ABS > free rolling > anti-pitch >
 /// under-pitch at every speed and in both scenarios; max (nose-down) pitch

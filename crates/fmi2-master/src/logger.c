@@ -12,7 +12,7 @@
 typedef void (*vdcs_master_sink)(void *ctx, const char *instance, int status, const char *category,
                                  const char *message);
 
-/* Layout shared with `LogEnvironment` in src/master/ffi.rs. */
+/* Layout shared with `LogEnvironment` in src/ffi.rs. */
 typedef struct {
     vdcs_master_sink sink;
     void *ctx;

@@ -1,13 +1,11 @@
-//! The C side of the master: the standard's types and function table, from
-//! the FMI layer's importer (`fmi2::import`, which knows only the standard's
+//! The C side of the master: the standard's types, the function table of
+//! the importer (`crate::import`, which knows only the standard's
 //! header, not how our own exports are written: the master must load any
 //! FMU), and the master's own variadic logger.
 
 use libc::{c_char, c_int, c_void};
 
-pub use fmi2_export::fmi2::import::{
-    status_name, Functions, DISCARD, ERROR, FATAL, OK, PENDING, WARNING,
-};
+pub use crate::import::{status_name, Functions, DISCARD, ERROR, FATAL, OK, PENDING, WARNING};
 pub use fmi2_export::fmi2::types::{
     Fmi2Boolean as Boolean, Fmi2CallbackFunctions as CallbackFunctions,
     Fmi2CallbackLogger as Logger, Fmi2Component as Component, Fmi2Status as Status,
@@ -17,7 +15,7 @@ pub use fmi2_export::fmi2::types::{
 /// fmi2Type: the master only instantiates co-simulation slaves.
 pub const CO_SIMULATION: c_int = fmi2_export::fmi2::types::FMI2_CO_SIMULATION;
 
-/// What the C logger (src/master/logger.c) finds behind the component
+/// What the C logger (src/logger.c) finds behind the component
 /// environment: the finished message goes to `sink(ctx, ...)`.
 #[repr(C)]
 pub struct LogEnvironment {
@@ -26,7 +24,7 @@ pub struct LogEnvironment {
 }
 
 extern "C" {
-    /// The variadic logger compiled from src/master/logger.c.
+    /// The variadic logger compiled from src/logger.c.
     pub fn vdcs_master_logger(
         env: *mut c_void,
         instance: *const c_char,

@@ -1,8 +1,7 @@
-//! Shared by the integration tests: pack freshly built FMUs and unpack them.
-
-#![allow(dead_code)]
-
-pub mod fmi;
+//! The tests' helper, shared by the integration tests of the FMU library
+//! (tests/) and of crates/vdcs-tools: pack the freshly built project FMUs,
+//! unpack them, build the third-party fixture FMU. Driving an unpacked FMU
+//! through its C functions is `fmi2_master::abi`.
 
 use fmi2_export::fmi2::ModelEntry;
 use fmi2_export::packaging;
@@ -32,8 +31,7 @@ pub fn skip(what: &str, reason: &str, require: &str) {
     }
 }
 
-/// The workspace's root folder, for the tests of the root package and of
-/// crates/vdcs-tools alike (both include this file).
+/// The workspace's root folder (this crate is crates/test-fmus in it).
 pub fn root() -> PathBuf {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     manifest
@@ -220,12 +218,23 @@ pub fn build_third_party_fmu(dir: &Path, guid: Option<&str>) -> PathBuf {
     fmu
 }
 
-/// A fresh scratch folder under target/ for one test.
+/// A fresh scratch folder under target/tmp/ (where cargo points an
+/// integration test's CARGO_TARGET_TMPDIR) for one test.
 pub fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let d = target_dir().join("tmp").join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// The target folder of this test run: the test executable is
+/// target/<profile>/deps/<test>.
+fn target_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable");
+    exe.ancestors()
+        .nth(3)
+        .expect("test executable under target/<profile>/deps")
+        .to_path_buf()
 }
 
 /// The project's FMUs (CrashPlant, AbsController, ActiveSuspension, and the
@@ -245,4 +254,33 @@ pub fn project_fmus() -> PathBuf {
         }
     })
     .clone()
+}
+
+/// An unpacked FMU of `pack_all`, with the library's model entry.
+pub use fmi2_master::abi::Unpacked;
+
+/// Pack every exported model from the freshly built library and unpack it
+/// into target/test-fmus/<tag>-unpacked/<id>/.
+pub fn unpack_all(tag: &str) -> Vec<Unpacked> {
+    pack_all(tag)
+        .into_iter()
+        .map(|(e, fmu)| {
+            let dir = root()
+                .join("target")
+                .join("test-fmus")
+                .join(format!("{tag}-unpacked"))
+                .join(e.identifier);
+            unpack(&fmu, &dir);
+            let so = dir
+                .join("binaries/linux64")
+                .join(format!("{}.so", e.identifier));
+            Unpacked {
+                identifier: e.identifier,
+                guid: e.guid.clone(),
+                dir,
+                so,
+                entry: e,
+            }
+        })
+        .collect()
 }

@@ -2,12 +2,13 @@
 //! fmi2Functions.h, resolved by name from any FMU's shared library.
 //!
 //! It knows only the standard's header, not how this layer's exports are
-//! written, so the same table drives the project's FMUs, the conformance
-//! model and FMUs written in C (the master, the C-ABI tests). That the
-//! exports have exactly these types is checked by `fmi2_export!`, which
-//! builds one `Functions` from the functions it generates.
+//! written, so the same table drives FMUs written with `fmi2_export` and
+//! FMUs written in C (the master, the C-ABI tests). That the exports of
+//! `fmi2_export!` have exactly these types is checked at compile time by
+//! this crate's test tests/export_types.rs, which builds one `Functions`
+//! from the functions the macro generates.
 
-use super::types::*;
+use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::Path;
 

@@ -1,10 +1,12 @@
-//! The 34 functions of an FMU's shared library (the FMI layer's importer
-//! table), and a logger that counts what the FMU reports: what the C-ABI
-//! tests use to drive the FMUs exactly as a C master does.
+//! The 34 functions of an FMU's shared library (the importer's table)
+//! driven directly, and a logger that counts what the FMU reports: what the
+//! C-ABI tests of an FMU library use to drive it exactly as a C master does.
+//! Every helper here panics with the reason on a failure: they are for
+//! tests, where a panic is the report.
 
+use crate::import::dlopen;
+pub use crate::import::Functions;
 use fmi2_export::description::ModelDescription;
-use fmi2_export::fmi2::import::dlopen;
-pub use fmi2_export::fmi2::import::Functions;
 use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
@@ -130,32 +132,6 @@ impl Unpacked {
     pub fn resource_uri(&self) -> CString {
         CString::new(format!("file://{}/resources", self.dir.display())).unwrap()
     }
-}
-
-/// Pack every exported model from the freshly built library and unpack it
-/// into target/test-fmus/<tag>-unpacked/<id>/.
-pub fn unpack_all(tag: &str) -> Vec<Unpacked> {
-    super::pack_all(tag)
-        .into_iter()
-        .map(|(e, fmu)| {
-            let dir = super::root()
-                .join("target")
-                .join("test-fmus")
-                .join(format!("{tag}-unpacked"))
-                .join(e.identifier);
-            super::unpack(&fmu, &dir);
-            let so = dir
-                .join("binaries/linux64")
-                .join(format!("{}.so", e.identifier));
-            Unpacked {
-                identifier: e.identifier,
-                guid: e.guid.clone(),
-                dir,
-                so,
-                entry: e,
-            }
-        })
-        .collect()
 }
 
 /// One instance with its logger and its model's description (for lookups

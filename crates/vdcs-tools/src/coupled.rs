@@ -1,17 +1,16 @@
 //! The pure-Rust coupling of the plant with the controllers (no FMI), the
 //! way a co-simulation master couples the FMUs: Jacobi, 1 ms communication
-//! step, the controllers' outputs held over each step. Shared by the test
-//! tests/vdcs_coupled.rs and the example examples/coupled_table.rs (the
-//! print-only exploration entry points: the Table 2 rows reached, a time
-//! history of one run).
+//! step, the controllers' outputs held over each step: the reference the
+//! FMU study is compared with. Used by the test tests/vdcs_coupled.rs and
+//! the example examples/coupled_table.rs (the print-only exploration entry
+//! points: the Table 2 rows reached, a time history of one run; the
+//! `VDCS_*` environment variables read here are that exploration's knobs).
 
-#![allow(dead_code)]
-
+use crate::study::paper::{table2, Metric};
 use vdcs_crash::control::abs::{Abs, AbsInputs, AbsParams};
 use vdcs_crash::control::active_suspension::{ActiveSuspension, AsInputs, AsParams, Mode};
 use vdcs_crash::physics::plant::Outputs;
 use vdcs_crash::physics::{Inputs, Plant, Scenario, VehicleParams};
-use vdcs_tools::study::paper::{table2, Metric};
 
 pub const H: f64 = 1e-3;
 pub const PRE_IMPACT: f64 = 1.5;
@@ -37,10 +36,10 @@ pub const CASES: [Case; 4] = [
 /// case, per speed, (crush m, decel g, pitch deg, pitch acc deg/s^2).
 pub fn paper(case: Case) -> [(f64, f64, f64, f64); 5] {
     let case = match case {
-        Case::FreeRolling => vdcs_tools::study::Case::FreeRolling,
-        Case::Abs => vdcs_tools::study::Case::Abs,
-        Case::AntiPitch => vdcs_tools::study::Case::AntiPitch,
-        Case::UnderPitch => vdcs_tools::study::Case::UnderPitch,
+        Case::FreeRolling => crate::study::Case::FreeRolling,
+        Case::Abs => crate::study::Case::Abs,
+        Case::AntiPitch => crate::study::Case::AntiPitch,
+        Case::UnderPitch => crate::study::Case::UnderPitch,
     };
     let cell = |metric: Metric, speed: usize| table2(metric, case, speed).unwrap();
     std::array::from_fn(|k| {

@@ -1,0 +1,26 @@
+//! An FMI 2.0 Co-Simulation importer and master.
+//!
+//! It loads packed .fmu files the way any importer does (unzip, read
+//! modelDescription.xml, dlopen the binary, call the C functions), so a
+//! study run through it exercises exactly what users load, and it couples
+//! any FMI 2.0 CS FMU, not only ones written with `fmi2_export`.
+//!
+//! - [`import`]: the 34 functions of fmi2Functions.h resolved from a library;
+//! - [`fmu`]: an unpacked .fmu ([`Fmu`]) and its instances ([`Slave`]);
+//! - [`coupling`]: slaves connected output to input, stepped together;
+//! - [`description`]: what the master reads of modelDescription.xml;
+//! - [`abi`]: the C functions driven directly, as a C master does (the
+//!   C-ABI tests of FMU libraries use it: `load`, `LogSink`, `Inst`).
+
+pub mod abi;
+pub mod coupling;
+pub mod description;
+pub mod error;
+pub mod ffi;
+pub mod fmu;
+pub mod import;
+
+pub use coupling::{FirstInputs, Mapping, Port, System};
+pub use description::{ModelInfo, ScalarVariable, VarKind};
+pub use error::Error;
+pub use fmu::{Fmu, LogMessage, Slave};
