@@ -6,7 +6,7 @@
 //! depend on the order of the slaves, so another master (fmpy, an SSP
 //! runner) that steps them in a different order reproduces it exactly.
 
-use super::description::{ScalarVariable, VarKind};
+use super::description::{Causality, ScalarVariable, VarKind};
 use super::fmu::Slave;
 use super::Error;
 
@@ -178,13 +178,13 @@ impl System {
         let ti = self.index(&to.component)?;
         let fv = self.slaves[fi].fmu().variable(&from.variable)?.clone();
         let tv = self.slaves[ti].fmu().variable(&to.variable)?.clone();
-        if fv.causality != "output" {
+        if fv.causality != Causality::Output {
             return Err(Error::NotAnOutput {
                 port: from.to_string(),
                 causality: fv.causality,
             });
         }
-        if tv.causality != "input" {
+        if tv.causality != Causality::Input {
             return Err(Error::NotAnInput {
                 port: to.to_string(),
                 causality: tv.causality,
@@ -228,7 +228,7 @@ impl System {
                 .info
                 .variables
                 .iter()
-                .filter(|v| v.causality == "input")
+                .filter(|v| v.causality == Causality::Input)
                 .map(|v| v.name.clone())
                 .collect();
             for name in inputs {
@@ -243,7 +243,7 @@ impl System {
                                 .fmu()
                                 .info
                                 .variable(&name)
-                                .map(|v| v.causality == "output")
+                                .map(|v| v.causality == Causality::Output)
                                 .unwrap_or(false)
                     })
                     .collect();
@@ -279,7 +279,7 @@ impl System {
             .info
             .variables
             .iter()
-            .filter(|v| v.causality == "input")
+            .filter(|v| v.causality == Causality::Input)
             .filter(|v| {
                 !self
                     .connections

@@ -1,11 +1,14 @@
-//! The parts of a modelDescription.xml a co-simulation master needs.
+//! The parts of a modelDescription.xml a co-simulation master needs, read
+//! through the schema the exporter writes with
+//! (`fmi2_export::description::schema`): one set of types for both sides.
 //!
-//! Parsed with quick-xml's event reader rather than serde structs so that
-//! third-party descriptions with vendor annotations, extra elements or
-//! unusual attribute order load without a schema of our own.
+//! The schema skips what it does not name (vendor annotations, extra
+//! elements, TypeDefinitions), so third-party descriptions load; this
+//! module flattens its document into the master's view, one
+//! [`ScalarVariable`] per variable with its type element folded in.
 
-use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
+use fmi2_export::description::schema::{self, FmiModelDescription};
+pub use fmi2_export::description::schema::{Causality, Variability};
 use std::collections::HashMap;
 
 /// Type of a scalar variable as the master sees it (Enumeration is
@@ -23,10 +26,12 @@ pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
     pub kind: VarKind,
-    /// FMI 2.0 causality; "local" when absent.
-    pub causality: String,
-    /// FMI 2.0 variability; "continuous" when absent.
-    pub variability: String,
+    /// FMI 2.0 causality; `Local` when absent.
+    pub causality: Causality,
+    /// FMI 2.0 variability; `Continuous` when absent.
+    pub variability: Variability,
+    /// The start value as text (a Real as the shortest text that reads
+    /// back to the same bits, a Boolean as "true"/"false").
     pub start: Option<String>,
     pub unit: Option<String>,
     pub description: Option<String>,
@@ -84,208 +89,98 @@ pub struct ModelInfo {
     by_name: HashMap<String, usize>,
 }
 
-type Attrs = HashMap<String, String>;
-
-fn flag(attrs: &Attrs, key: &str) -> bool {
-    attrs.get(key).map(|s| s == "true").unwrap_or(false)
-}
-
-fn number(attrs: &Attrs, key: &str) -> Option<f64> {
-    attrs.get(key).and_then(|s| s.parse().ok())
-}
-
-/// The reader's state between events: variables are only those inside
-/// ModelVariables, so a vendor annotation's `<Real>` is not taken for one.
-struct Parser {
-    info: ModelInfo,
-    current: Option<ScalarVariable>,
-    in_model_variables: bool,
-}
-
-impl Parser {
-    fn new() -> Parser {
-        Parser {
-            info: ModelInfo {
-                fmi_version: String::new(),
-                model_name: String::new(),
-                guid: String::new(),
-                model_identifier: String::new(),
-                can_be_instantiated_only_once_per_process: false,
-                can_handle_variable_step: false,
-                default_start: None,
-                default_stop: None,
-                default_step: None,
-                variables: Vec::new(),
-                log_categories: Vec::new(),
-                by_name: HashMap::new(),
-            },
-            current: None,
-            in_model_variables: false,
-        }
-    }
-
-    fn start(&mut self, e: &BytesStart, empty: bool) -> Result<(), String> {
-        let attrs = attributes(e)?;
-        match e.name().as_ref() {
-            b"fmiModelDescription" => self.root(&attrs),
-            b"Category" => {
-                if let Some(n) = attrs.get("name") {
-                    self.info.log_categories.push(n.clone());
-                }
-            }
-            b"CoSimulation" => self.co_simulation(&attrs),
-            b"DefaultExperiment" => self.default_experiment(&attrs),
-            b"ModelVariables" => self.in_model_variables = !empty,
-            b"ScalarVariable" if self.in_model_variables => {
-                self.current = Some(scalar_variable(&attrs)?);
-                if empty {
-                    return Err("ScalarVariable without a type element".into());
-                }
-            }
-            tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
-                self.type_element(tag, &attrs)
-            }
-            _ => {}
-        }
-        Ok(())
-    }
-
-    fn end(&mut self, name: &[u8]) {
-        match name {
-            b"ScalarVariable" => {
-                if let Some(v) = self.current.take() {
-                    self.info.variables.push(v);
-                }
-            }
-            b"ModelVariables" => self.in_model_variables = false,
-            _ => {}
-        }
-    }
-
-    fn root(&mut self, attrs: &Attrs) {
-        let info = &mut self.info;
-        info.fmi_version = attrs.get("fmiVersion").cloned().unwrap_or_default();
-        info.model_name = attrs.get("modelName").cloned().unwrap_or_default();
-        info.guid = attrs.get("guid").cloned().unwrap_or_default();
-    }
-
-    fn co_simulation(&mut self, attrs: &Attrs) {
-        let info = &mut self.info;
-        info.model_identifier = attrs.get("modelIdentifier").cloned().unwrap_or_default();
-        info.can_be_instantiated_only_once_per_process =
-            flag(attrs, "canBeInstantiatedOnlyOncePerProcess");
-        info.can_handle_variable_step = flag(attrs, "canHandleVariableCommunicationStepSize");
-    }
-
-    fn default_experiment(&mut self, attrs: &Attrs) {
-        let info = &mut self.info;
-        info.default_start = number(attrs, "startTime");
-        info.default_stop = number(attrs, "stopTime");
-        info.default_step = number(attrs, "stepSize");
-    }
-
-    /// The type element inside a ScalarVariable: its kind, start and unit.
-    fn type_element(&mut self, tag: &[u8], attrs: &Attrs) {
-        if let Some(v) = self.current.as_mut() {
-            v.kind = match tag {
-                b"Real" => VarKind::Real,
-                b"Boolean" => VarKind::Boolean,
-                b"String" => VarKind::String,
-                _ => VarKind::Integer,
-            };
-            v.start = attrs.get("start").cloned();
-            v.unit = attrs.get("unit").cloned();
-            v.min = number(attrs, "min");
-            v.max = number(attrs, "max");
-        }
-    }
-
-    /// The checks that need the whole file, and the index by name.
-    fn finish(self) -> Result<ModelInfo, String> {
-        let mut info = self.info;
-        if info.fmi_version != "2.0" {
-            return Err(format!(
-                "fmiVersion is {:?}, this master loads FMI 2.0 only",
-                info.fmi_version
-            ));
-        }
-        if info.model_identifier.is_empty() {
-            return Err("no CoSimulation element: not an FMI 2.0 co-simulation FMU".into());
-        }
-        for (i, v) in info.variables.iter().enumerate() {
-            info.by_name.insert(v.name.clone(), i);
-        }
-        Ok(info)
-    }
-}
-
-/// A ScalarVariable's own attributes; kind, start and unit come from its
-/// type element.
-fn scalar_variable(attrs: &Attrs) -> Result<ScalarVariable, String> {
-    let name = attrs
-        .get("name")
-        .cloned()
-        .ok_or("ScalarVariable without name")?;
-    let vr = attrs
-        .get("valueReference")
-        .ok_or_else(|| format!("{name}: no valueReference"))?
-        .parse::<u32>()
-        .map_err(|e| format!("{name}: valueReference: {e}"))?;
+/// The master's variable of a schema ScalarVariable: its kind, start,
+/// unit and range from its one type element.
+fn scalar_variable(v: &schema::ScalarVariable) -> Result<ScalarVariable, String> {
+    let text = |x: Option<f64>| x.map(fmi2_export::description::fmt_real);
+    let real = |x: Option<schema::Double>| x.map(|d| d.0);
+    let int = |x: Option<i32>| x.map(f64::from);
+    let (kind, start, unit, min, max) = if let Some(t) = &v.real {
+        let start = text(real(t.start));
+        (
+            VarKind::Real,
+            start,
+            t.unit.clone(),
+            real(t.min),
+            real(t.max),
+        )
+    } else if let Some(t) = &v.integer {
+        let start = t.start.map(|x| x.to_string());
+        (VarKind::Integer, start, None, int(t.min), int(t.max))
+    } else if let Some(t) = &v.enumeration {
+        let start = t.start.map(|x| x.to_string());
+        (VarKind::Integer, start, None, int(t.min), int(t.max))
+    } else if let Some(t) = &v.boolean {
+        let start = t.start.map(|x| x.to_string());
+        (VarKind::Boolean, start, None, None, None)
+    } else if let Some(t) = &v.string {
+        (VarKind::String, t.start.clone(), None, None, None)
+    } else {
+        return Err(format!("{}: ScalarVariable without a type element", v.name));
+    };
     Ok(ScalarVariable {
-        name,
-        value_reference: vr,
-        kind: VarKind::Real,
-        causality: attrs
-            .get("causality")
-            .cloned()
-            .unwrap_or_else(|| "local".into()),
-        variability: attrs
-            .get("variability")
-            .cloned()
-            .unwrap_or_else(|| "continuous".into()),
-        start: None,
-        unit: None,
-        description: attrs.get("description").cloned(),
-        min: None,
-        max: None,
+        name: v.name.clone(),
+        value_reference: v.value_reference,
+        kind,
+        causality: v.causality,
+        variability: v.variability,
+        start,
+        unit,
+        description: v.description.clone(),
+        min,
+        max,
     })
 }
 
 impl ModelInfo {
+    /// Read a modelDescription.xml: FMI 2.0 with a CoSimulation element,
+    /// else the reason.
     pub fn parse(xml: &str) -> Result<ModelInfo, String> {
-        let mut reader = Reader::from_str(xml);
-        let mut p = Parser::new();
-        loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml: {e}"))?;
-            match event {
-                Event::Start(ref e) => p.start(e, false)?,
-                Event::Empty(ref e) => p.start(e, true)?,
-                Event::End(ref e) => p.end(e.name().as_ref()),
-                Event::Eof => break,
-                _ => {}
-            }
+        let version =
+            schema::fmi_version_of(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+        if version != "2.0" {
+            return Err(format!(
+                "fmiVersion is {version:?}, this master loads FMI 2.0 only"
+            ));
         }
-        p.finish()
+        let md =
+            FmiModelDescription::from_xml(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let Some(cs) = &md.co_simulation else {
+            return Err("no CoSimulation element: not an FMI 2.0 co-simulation FMU".into());
+        };
+        let variables = md
+            .scalar_variables()
+            .map(scalar_variable)
+            .collect::<Result<Vec<_>, _>>()?;
+        let by_name = variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.clone(), i))
+            .collect();
+        let de = md.default_experiment.clone().unwrap_or_default();
+        Ok(ModelInfo {
+            fmi_version: version,
+            model_name: md.model_name.clone(),
+            guid: md.guid.clone().unwrap_or_default(),
+            model_identifier: cs.model_identifier.clone(),
+            can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
+            can_handle_variable_step: cs.can_handle_variable_communication_step_size,
+            default_start: de.start_time.map(|d| d.0),
+            default_stop: de.stop_time.map(|d| d.0),
+            default_step: de.step_size.map(|d| d.0),
+            variables,
+            log_categories: md
+                .log_categories
+                .iter()
+                .flat_map(|l| l.categories.iter().map(|c| c.name.clone()))
+                .collect(),
+            by_name,
+        })
     }
 
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.by_name.get(name).map(|&i| &self.variables[i])
     }
-}
-
-fn attributes(e: &BytesStart) -> Result<Attrs, String> {
-    let mut map = HashMap::new();
-    for a in e.attributes() {
-        let a = a.map_err(|e| format!("modelDescription.xml attribute: {e}"))?;
-        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let value = a
-            .unescape_value()
-            .map_err(|e| format!("modelDescription.xml attribute {key}: {e}"))?;
-        map.insert(key, value.into_owned());
-    }
-    Ok(map)
 }
 
 #[cfg(test)]
@@ -321,8 +216,8 @@ mod tests {
         assert_eq!(m.variables.len(), 3, "vendor annotations are not variables");
         let x = m.variable("x & y").unwrap();
         assert_eq!(
-            (x.value_reference, x.kind, x.causality.as_str()),
-            (3, VarKind::Real, "output")
+            (x.value_reference, x.kind, x.causality),
+            (3, VarKind::Real, Causality::Output)
         );
         assert_eq!(x.unit.as_deref(), Some("m"));
         let mode = m.variable("mode").unwrap();
@@ -332,8 +227,8 @@ mod tests {
         );
         let on = m.variable("on").unwrap();
         assert_eq!(
-            (on.kind, on.causality.as_str(), on.variability.as_str()),
-            (VarKind::Boolean, "local", "continuous")
+            (on.kind, on.causality, on.variability),
+            (VarKind::Boolean, Causality::Local, Variability::Continuous)
         );
     }
 

@@ -4,6 +4,7 @@
 //! .fmu) without parsing a message. The Display texts are the messages the
 //! master has always printed: scripts and users read them.
 
+use super::description::Causality;
 use super::ffi;
 use std::path::PathBuf;
 
@@ -105,11 +106,11 @@ pub enum Error {
 
     /// The source of a connection is not an output.
     #[error("{port} is not an output (causality {causality})")]
-    NotAnOutput { port: String, causality: String },
+    NotAnOutput { port: String, causality: Causality },
 
     /// The destination of a connection is not an input.
     #[error("{port} is not an input (causality {causality})")]
-    NotAnInput { port: String, causality: String },
+    NotAnInput { port: String, causality: Causality },
 
     /// A connection between variables of different (or String) types.
     #[error("{from} ({from_kind:?}) cannot feed {to} ({to_kind:?})")]

@@ -21,6 +21,6 @@ pub mod fmu;
 pub mod import;
 
 pub use coupling::{FirstInputs, Mapping, Port, System};
-pub use description::{ModelInfo, ScalarVariable, VarKind};
+pub use description::{Causality, ModelInfo, ScalarVariable, VarKind, Variability};
 pub use error::Error;
 pub use fmu::{Fmu, LogMessage, Slave};

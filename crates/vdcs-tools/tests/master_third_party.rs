@@ -4,7 +4,7 @@
 // The helpers shared with the FMU library's tests (crates/test-fmus).
 use vdcs_test_fmus as common;
 
-use vdcs_tools::master::{ffi, Error, Fmu, Port, Slave, System};
+use vdcs_tools::master::{ffi, Causality, Error, Fmu, Port, Slave, System};
 
 #[test]
 fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {
@@ -56,7 +56,7 @@ fn connections_are_checked_against_the_description() {
         .unwrap_err();
     assert!(e.to_string().contains("not an output"), "{e}");
     assert!(
-        matches!(&e, Error::NotAnOutput { port, causality } if port == "a.v" && causality == "input"),
+        matches!(&e, Error::NotAnOutput { port, causality } if port == "a.v" && *causality == Causality::Input),
         "{e:?}"
     );
     let e = sys

@@ -4,15 +4,19 @@
 //! of truth: the runtime uses it to check value references, causality and
 //! variability, and the same table is written out as modelDescription.xml.
 //! The GUID is a hash of the generated XML (without the GUID attribute), so
-//! the XML and the binary can never disagree.
+//! the XML and the binary can never disagree. The XML itself is written
+//! through `schema`, the serde types of modelDescription.xml that an
+//! importer (the crate fmi2-master) reads with.
 
 pub mod log_categories;
+pub mod schema;
 mod table;
 pub mod units;
 pub mod validate;
 pub mod xml;
+pub use schema::fmt_real;
 pub use table::*;
-pub use xml::{fmt_real, generate, Generated};
+pub use xml::{generate, Generated};
 
 #[cfg(test)]
 mod tests {
@@ -27,6 +31,7 @@ mod tests {
             ("table.rs", include_str!("table.rs")),
             ("units.rs", include_str!("units.rs")),
             ("log_categories.rs", include_str!("log_categories.rs")),
+            ("schema.rs", include_str!("schema.rs")),
             ("validate.rs", include_str!("validate.rs")),
             ("xml.rs", include_str!("xml.rs")),
         ];

@@ -2,33 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// FMI 2.0 causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-}
-
-/// FMI 2.0 variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial` attribute.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+pub use super::schema::{Causality, Initial, Variability};
 
 /// The type of a scalar variable; value references are numbered per type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -1,26 +1,16 @@
-//! modelDescription.xml from the variable table (serde + quick-xml), and the
-//! GUID: a SHA-256 of the XML written with an empty GUID, so that any change
-//! of the interface (a variable, a unit, a start value, a capability flag)
-//! changes the GUID, and the binary, built from the same table, checks it.
+//! modelDescription.xml from the variable table, written through the
+//! serde types of `schema`, and the GUID: a SHA-256 of the XML written with
+//! an empty GUID, so that any change of the interface (a variable, a unit,
+//! a start value, a capability flag) changes the GUID, and the binary,
+//! built from the same table, checks it.
 
+use super::schema::{
+    self, BaseUnit, Category, CoSimulation, DisplayUnit, Double, FmiModelDescription,
+    LogCategories, ModelStructure, ModelVariable, ModelVariables, UnitDefinitions, Unknown,
+    Unknowns,
+};
 use super::{Causality, Initial, ModelDescription, Value, VarType, Variability, Variable};
-use serde::Serialize;
 use sha2::{Digest, Sha256};
-
-/// An f64 as xs:double accepts it: INF, -INF, NaN; the shortest
-/// representation that reads back to the same bits; exponent notation
-/// outside [1e-5, 1e16) so that 1e-300 does not become 300 digits.
-pub fn fmt_real(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".to_string()
-    } else if x.is_infinite() {
-        if x > 0.0 { "INF" } else { "-INF" }.to_string()
-    } else if x == 0.0 || (1e-5..1e16).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
 
 /// The XML and its GUID.
 pub struct Generated {
@@ -49,273 +39,66 @@ fn guid_of(xml: &str) -> String {
     )
 }
 
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Fmd<'a> {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'a str,
-    #[serde(rename = "@modelName")]
-    model_name: &'a str,
-    #[serde(rename = "@guid")]
-    guid: &'a str,
-    #[serde(rename = "@description")]
-    description: &'a str,
-    #[serde(rename = "@author")]
-    author: &'a str,
-    #[serde(rename = "@version")]
-    version: &'a str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'a str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: u32,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation<'a>,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
-    units: Option<UnitDefinitions>,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
-
-#[derive(Serialize)]
-struct CoSimulation<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'a str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: bool,
-    #[serde(rename = "@canInterpolateInputs")]
-    interpolate_inputs: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: u32,
-    #[serde(rename = "@canRunAsynchronuously")]
-    asynchronous: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    no_memory_functions: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    directional_derivative: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<UnitEl>,
-}
-
-#[derive(Serialize)]
-struct UnitEl {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
-    display: Vec<DisplayUnit>,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-    #[serde(rename = "@factor", skip_serializing_if = "Option::is_none")]
-    factor: Option<String>,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct DisplayUnit {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@factor")]
-    factor: String,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@description")]
-    description: String,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime")]
-    start: String,
-    #[serde(rename = "@stopTime")]
-    stop: String,
-    #[serde(rename = "@tolerance")]
-    tolerance: String,
-    #[serde(rename = "@stepSize")]
-    step: String,
-}
-
-#[derive(Serialize)]
-struct ModelVariables {
-    #[serde(rename = "ScalarVariable")]
-    variables: Vec<ScalarVariable>,
-}
-
-#[derive(Serialize)]
-struct ScalarVariable {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description", skip_serializing_if = "String::is_empty")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
-    real: Option<TypeEl>,
-    #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
-    integer: Option<TypeEl>,
-    #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none")]
-    boolean: Option<TypeEl>,
-    #[serde(rename = "String", skip_serializing_if = "Option::is_none")]
-    string: Option<TypeEl>,
-}
-
-/// The type element of a variable (attributes that do not apply stay None).
-#[derive(Serialize, Default)]
-struct TypeEl {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<String>,
-    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
-    display_unit: Option<String>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<String>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<String>,
-}
-
-#[derive(Serialize)]
-struct ModelStructure {
-    #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none")]
-    outputs: Option<Unknowns>,
-    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none")]
-    initial_unknowns: Option<Unknowns>,
-}
-
-#[derive(Serialize)]
-struct Unknowns {
-    #[serde(rename = "Unknown")]
-    unknowns: Vec<Unknown>,
-}
-
-#[derive(Serialize)]
-struct Unknown {
-    #[serde(rename = "@index")]
-    index: usize,
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
-fn scalar_variable(v: &Variable) -> ScalarVariable {
-    let start = v.has_start().then(|| match &v.start {
-        Value::Real(x) => fmt_real(*x),
-        Value::Integer(x) => x.to_string(),
-        Value::Boolean(x) => x.to_string(),
-        Value::String(x) => x.clone(),
-    });
-    let mut el = TypeEl {
-        start,
-        ..Default::default()
-    };
-    let mut sv = ScalarVariable {
+fn scalar_variable(v: &Variable) -> schema::ScalarVariable {
+    let mut sv = schema::ScalarVariable {
         name: v.name.clone(),
         value_reference: v.value_reference,
-        description: v.description.clone(),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
+        description: (!v.description.is_empty()).then(|| v.description.clone()),
+        causality: v.causality,
+        variability: v.variability,
         initial: if v.causality == Causality::Input {
             None
         } else {
-            v.initial.map(initial)
+            v.initial
         },
         real: None,
         integer: None,
         boolean: None,
         string: None,
+        enumeration: None,
     };
+    let start = v.has_start().then_some(&v.start);
     match v.var_type() {
         VarType::Real => {
-            el.unit = v.unit.clone();
-            el.display_unit = v.display_unit.clone();
-            el.min = v.min.map(fmt_real);
-            el.max = v.max.map(fmt_real);
-            sv.real = Some(el);
+            sv.real = Some(schema::RealType {
+                declared_type: None,
+                unit: v.unit.clone(),
+                display_unit: v.display_unit.clone(),
+                start: start.map(|s| match s {
+                    Value::Real(x) => Double(*x),
+                    _ => unreachable!("a Real's start is a Real"),
+                }),
+                min: v.min.map(Double),
+                max: v.max.map(Double),
+            })
         }
         VarType::Integer => {
-            // Integer bounds are integers in the XSD.
-            el.min = v.min.map(|x| (x as i64).to_string());
-            el.max = v.max.map(|x| (x as i64).to_string());
-            sv.integer = Some(el);
+            sv.integer = Some(schema::IntegerType {
+                declared_type: None,
+                start: start.map(|s| match s {
+                    Value::Integer(x) => *x,
+                    _ => unreachable!("an Integer's start is an Integer"),
+                }),
+                // Integer bounds are integers in the XSD.
+                min: v.min.map(|x| x as i32),
+                max: v.max.map(|x| x as i32),
+            })
         }
-        VarType::Boolean => sv.boolean = Some(el),
-        VarType::String => sv.string = Some(el),
+        VarType::Boolean => {
+            sv.boolean = Some(schema::BooleanType {
+                declared_type: None,
+                start: start.map(|s| matches!(s, Value::Boolean(true))),
+            })
+        }
+        VarType::String => {
+            sv.string = Some(schema::StringType {
+                declared_type: None,
+                start: start.map(|s| match s {
+                    Value::String(x) => x.clone(),
+                    _ => unreachable!("a String's start is a String"),
+                }),
+            })
+        }
     }
     sv
 }
@@ -350,53 +133,62 @@ fn unknowns(
     (!unknowns.is_empty()).then_some(Unknowns { unknowns })
 }
 
-fn to_xml(md: &ModelDescription, guid: &str) -> String {
-    let fmd = Fmd {
-        fmi_version: "2.0",
-        model_name: &md.model_name,
-        guid,
-        description: &md.description,
-        author: &md.author,
-        version: &md.version,
-        generation_tool: md.generation_tool.clone(),
-        naming: "flat",
-        event_indicators: 0,
-        co_simulation: co_simulation(md),
-        units: unit_definitions(md),
-        log_categories: LogCategories {
+/// The schema's document of a model's table.
+pub fn schema_of(md: &ModelDescription, guid: &str) -> FmiModelDescription {
+    FmiModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: md.model_name.clone(),
+        guid: Some(guid.into()),
+        description: Some(md.description.clone()),
+        author: Some(md.author.clone()),
+        version: Some(md.version.clone()),
+        copyright: None,
+        license: None,
+        generation_tool: Some(md.generation_tool.clone()),
+        variable_naming_convention: Some("flat".into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: Some(co_simulation(md)),
+        unit_definitions: unit_definitions(md),
+        log_categories: Some(LogCategories {
             categories: super::log_categories::categories(md)
                 .into_iter()
-                .map(|(name, description)| Category { name, description })
+                .map(|(name, description)| Category {
+                    name,
+                    description: Some(description),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(default_experiment(md)),
+        model_variables: ModelVariables {
+            variables: md
+                .variables
+                .iter()
+                .map(|v| ModelVariable::ScalarVariable(scalar_variable(v)))
                 .collect(),
         },
-        default_experiment: default_experiment(md),
-        model_variables: ModelVariables {
-            variables: md.variables.iter().map(scalar_variable).collect(),
-        },
         model_structure: model_structure(md),
-    };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    fmd.serialize(ser).expect("the description serializes");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    }
+}
+
+fn to_xml(md: &ModelDescription, guid: &str) -> String {
+    schema_of(md, guid).to_xml()
 }
 
 /// The capabilities the export layer implements for every model: variable
 /// steps, FMU state get/set and serialization, no directional derivatives.
-fn co_simulation(md: &ModelDescription) -> CoSimulation<'_> {
+fn co_simulation(md: &ModelDescription) -> CoSimulation {
     CoSimulation {
-        model_identifier: &md.model_identifier,
+        model_identifier: md.model_identifier.clone(),
         needs_execution_tool: false,
-        variable_step: true,
-        interpolate_inputs: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
         max_output_derivative_order: 0,
-        asynchronous: false,
-        once_per_process: false,
-        no_memory_functions: true,
-        get_set_state: true,
-        serialize_state: true,
-        directional_derivative: false,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
     }
 }
 
@@ -407,21 +199,23 @@ fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
         units: md
             .units
             .iter()
-            .map(|u| UnitEl {
+            .map(|u| schema::Unit {
                 name: u.name.clone(),
-                base: BaseUnit {
+                base_unit: Some(BaseUnit {
                     kg: u.kg,
                     m: u.m,
                     s: u.s,
                     rad: u.rad,
-                    factor: (u.factor != 1.0).then(|| fmt_real(u.factor)),
-                },
-                display: u
+                    factor: (u.factor != 1.0).then_some(Double(u.factor)),
+                    ..BaseUnit::default()
+                }),
+                display_units: u
                     .display_units
                     .iter()
                     .map(|(n, f)| DisplayUnit {
                         name: n.clone(),
-                        factor: fmt_real(*f),
+                        factor: Some(Double(*f)),
+                        offset: None,
                     })
                     .collect(),
             })
@@ -429,13 +223,13 @@ fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
     })
 }
 
-fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
+fn default_experiment(md: &ModelDescription) -> schema::DefaultExperiment {
     let de = &md.default_experiment;
-    DefaultExperiment {
-        start: fmt_real(de.start_time),
-        stop: fmt_real(de.stop_time),
-        tolerance: fmt_real(de.tolerance),
-        step: fmt_real(de.step_size),
+    schema::DefaultExperiment {
+        start_time: Some(Double(de.start_time)),
+        stop_time: Some(Double(de.stop_time)),
+        tolerance: Some(Double(de.tolerance)),
+        step_size: Some(Double(de.step_size)),
     }
 }
 
@@ -463,6 +257,7 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
             && v.dependencies.as_ref().is_some_and(|d| d.contains(&u.name))
     };
     ModelStructure {
+        derivatives: None,
         outputs: unknowns(
             md,
             |v| v.causality == Causality::Output,
@@ -500,20 +295,6 @@ mod tests {
     use super::*;
     use crate::fmi2::test_model::Conformance;
     use crate::fmi2::Model;
-
-    #[test]
-    fn reals_are_xsd_doubles_that_round_trip() {
-        assert_eq!(fmt_real(f64::INFINITY), "INF");
-        assert_eq!(fmt_real(f64::NEG_INFINITY), "-INF");
-        assert_eq!(fmt_real(f64::NAN), "NaN");
-        assert_eq!(fmt_real(1e-300), "1e-300");
-        assert_eq!(fmt_real(0.1), "0.1");
-        assert_eq!(fmt_real(1500.0), "1500");
-        assert_eq!(fmt_real(2.5e20), "2.5e20");
-        for x in [0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, -1.5e-7, 123456.789] {
-            assert_eq!(fmt_real(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
-        }
-    }
 
     #[test]
     fn guid_changes_with_the_interface() {

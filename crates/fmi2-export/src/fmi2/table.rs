@@ -325,6 +325,7 @@ fn causality_rank(c: Causality) -> u8 {
         Causality::Input => 2,
         Causality::Output => 3,
         Causality::Local => 4,
+        Causality::Independent => 5,
     }
 }
 

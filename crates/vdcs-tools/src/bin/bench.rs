@@ -6,7 +6,7 @@
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-use vdcs_tools::master::{Fmu, Slave};
+use vdcs_tools::master::{Causality, Fmu, Slave};
 use vdcs_tools::study::cases::{Case, Scenario};
 use vdcs_tools::study::run::{self, FmuSet, RunSpec, Settings};
 use vdcs_tools::study::Job;
@@ -158,25 +158,25 @@ fn err(e: vdcs_tools::master::Error) -> String {
 
 /// The plant's Real inputs, and the Real outputs some controller reads.
 fn plant_io(fmus: &FmuSet) -> (Vec<u32>, Vec<u32>) {
-    let real = |v: &&vdcs_tools::master::ScalarVariable, causality: &str| {
+    let real = |v: &&vdcs_tools::master::ScalarVariable, causality: Causality| {
         v.causality == causality && v.kind == vdcs_tools::master::VarKind::Real
     };
     let info = &fmus.plant.info;
     let inputs = info
         .variables
         .iter()
-        .filter(|v| real(v, "input"))
+        .filter(|v| real(v, Causality::Input))
         .map(|v| v.value_reference)
         .collect();
     let outputs = info
         .variables
         .iter()
-        .filter(|v| real(v, "output"))
+        .filter(|v| real(v, Causality::Output))
         .filter(|v| {
             [&fmus.abs, &fmus.suspension].iter().any(|c| {
                 c.info
                     .variable(&v.name)
-                    .is_some_and(|w| w.causality == "input")
+                    .is_some_and(|w| w.causality == Causality::Input)
             })
         })
         .map(|v| v.value_reference)
@@ -531,15 +531,15 @@ fn bench_controllers(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     ];
     for (label, fmu, params) in cases {
         let info = &fmu.info;
-        let real = |c: &str| -> Vec<(String, u32)> {
+        let real = |c: Causality| -> Vec<(String, u32)> {
             info.variables
                 .iter()
                 .filter(|v| v.causality == c && v.kind == vdcs_tools::master::VarKind::Real)
                 .map(|v| (v.name.clone(), v.value_reference))
                 .collect()
         };
-        let inputs = real("input");
-        let outputs: Vec<u32> = real("output").iter().map(|(_, r)| *r).collect();
+        let inputs = real(Causality::Input);
+        let outputs: Vec<u32> = real(Causality::Output).iter().map(|(_, r)| *r).collect();
         // Vehicle at 20 m/s, wheels at 20 % slip (inside the ABS band's
         // reach, it cycles), body pitched 1 deg nose down at 5 deg/s.
         let value = |name: &str| match name {

@@ -6,7 +6,9 @@ use super::error::{OverrideError, RunError};
 use super::signals as sig;
 use super::solve::{self, PreImpact, Solution};
 use super::Job;
-use crate::master::{Error, FirstInputs, Fmu, Mapping, ScalarVariable, Slave, System, VarKind};
+use crate::master::{
+    Causality, Error, FirstInputs, Fmu, Mapping, ScalarVariable, Slave, System, VarKind,
+};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -266,7 +268,11 @@ impl FmuSet {
             } else {
                 Err(format!(
                     "{variable} is {} {}, not a parameter or an input",
-                    if var.causality == "output" { "an" } else { "a" },
+                    if var.causality == Causality::Output {
+                        "an"
+                    } else {
+                        "a"
+                    },
                     var.causality
                 ))
             };
@@ -332,7 +338,7 @@ impl FmuSet {
         for (from, to) in &r.mapping.connections {
             let (_, f) = var(from)?;
             let (_, t) = var(to)?;
-            if f.causality != "output" || t.causality != "input" {
+            if f.causality != Causality::Output || t.causality != Causality::Input {
                 return Err(format!(
                     "mapping: {from} -> {to}: connects an output to an input \
                      ({from} is {}, {to} is {})",
@@ -370,13 +376,13 @@ impl FmuSet {
             self.plant
                 .info
                 .variable(name)
-                .is_some_and(|v| v.causality == "input")
+                .is_some_and(|v| v.causality == Causality::Input)
         };
         let replaced: Vec<&str> = ours
             .info
             .variables
             .iter()
-            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .filter(|v| v.causality == Causality::Output && plant_input(&v.name))
             .map(|v| v.name.as_str())
             .collect();
         let mapped: Vec<&str> = r
@@ -391,7 +397,7 @@ impl FmuSet {
             .info
             .variables
             .iter()
-            .filter(|v| v.causality == "output" && plant_input(&v.name))
+            .filter(|v| v.causality == Causality::Output && plant_input(&v.name))
             .map(|v| v.name.as_str());
         let drives: Vec<&str> = mapped.iter().copied().chain(by_name).collect();
         if !replaced.iter().any(|n| drives.contains(n)) {

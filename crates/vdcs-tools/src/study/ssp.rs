@@ -253,14 +253,15 @@ pub fn write_ssp(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::master::{Causality, Variability};
 
-    fn var(name: &str, causality: &str, kind: VarKind) -> ScalarVariable {
+    fn var(name: &str, causality: Causality, kind: VarKind) -> ScalarVariable {
         ScalarVariable {
             name: name.to_string(),
             value_reference: 0,
             kind,
-            causality: causality.to_string(),
-            variability: "continuous".to_string(),
+            causality,
+            variability: Variability::Continuous,
             start: None,
             unit: None,
             description: None,
@@ -311,26 +312,35 @@ mod tests {
         let mine = [("slip_high", 0.25)];
         let kind = |v: &ScalarVariable| connector_kind("abs", v, &mine, &links);
         assert_eq!(
-            kind(&var("brake_torque_fR", "output", VarKind::Real)),
+            kind(&var("brake_torque_fR", Causality::Output, VarKind::Real)),
             Some("output")
         );
         assert_eq!(
-            kind(&var("wheel_speed_fR", "input", VarKind::Real)),
+            kind(&var("wheel_speed_fR", Causality::Input, VarKind::Real)),
             Some("input")
         );
         // an unconnected input would be driven with 0 by an SSP runner
-        assert_eq!(kind(&var("enable", "input", VarKind::Boolean)), None);
         assert_eq!(
-            kind(&var("slip_high", "parameter", VarKind::Real)),
+            kind(&var("enable", Causality::Input, VarKind::Boolean)),
+            None
+        );
+        assert_eq!(
+            kind(&var("slip_high", Causality::Parameter, VarKind::Real)),
             Some("parameter")
         );
-        assert_eq!(kind(&var("slip_low", "parameter", VarKind::Real)), None);
-        assert_eq!(kind(&var("internal", "local", VarKind::Real)), None);
+        assert_eq!(
+            kind(&var("slip_low", Causality::Parameter, VarKind::Real)),
+            None
+        );
+        assert_eq!(
+            kind(&var("internal", Causality::Local, VarKind::Real)),
+            None
+        );
         // the same input of another component is not this one's connection
         assert_eq!(
             connector_kind(
                 "plant",
-                &var("wheel_speed_fR", "input", VarKind::Real),
+                &var("wheel_speed_fR", Causality::Input, VarKind::Real),
                 &mine,
                 &links
             ),
