@@ -26,7 +26,7 @@ fn override_params(p: &mut VehicleParams, args: &[String]) -> Result<(), String>
         let x: f64 = v.parse().map_err(|e| format!("{a}: {e}"))?;
         p.set(n, x)?;
     }
-    p.validate()
+    Ok(p.validate()?)
 }
 
 /// Energy accounts (J) and crush at the largest crush of the crash.

@@ -43,7 +43,7 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
             p.lo = 1.0 - x;
             Ok(())
         }
-        _ => p.set(name, x),
+        _ => p.set(name, x).map_err(Into::into),
     }
 }
 

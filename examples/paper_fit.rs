@@ -43,7 +43,7 @@ fn set(p: &mut VehicleParams, name: &str, x: f64) -> Result<(), String> {
         }
         "lower_scale" => p.rail_lower.k.iter_mut().for_each(|k| *k *= x),
         // a plain parameter, by its spec (`VehicleParams::set`)
-        _ => return p.set(name, x),
+        _ => return p.set(name, x).map_err(Into::into),
     }
     Ok(())
 }

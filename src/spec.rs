@@ -18,6 +18,72 @@
 //!
 //! This module knows nothing of FMI; `src/models` turns specs into rows.
 
+/// Why a parameter value, or a set of them, is refused. The messages are
+/// the ones the FMUs log and the study prints; the variants let a caller
+/// tell an unknown name from a bad value without reading them.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamError {
+    /// No parameter has this FMU name.
+    Unknown(String),
+    /// An Integer parameter given a value that is no whole number in i32.
+    NotWhole { name: &'static str, value: f64 },
+    /// A value outside the parameter's own range, or not finite.
+    OutOfRange {
+        name: &'static str,
+        /// The value as the message shows it (an Integer without a point).
+        shown: String,
+        limit: Limit,
+        /// A Real (whose message adds "finite and").
+        real: bool,
+    },
+    /// A rule between parameters, or one on a curve or rule table: a
+    /// message is all there is.
+    Rule(String),
+}
+
+/// The bound an `OutOfRange` value broke.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Limit {
+    AtLeast(f64),
+    AtMost(f64),
+    Finite,
+}
+
+impl std::fmt::Display for ParamError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamError::Unknown(name) => write!(f, "unknown parameter {name}"),
+            ParamError::NotWhole { name, value } => {
+                write!(f, "{name} = {value} must be a whole number")
+            }
+            ParamError::OutOfRange {
+                name,
+                shown,
+                limit,
+                real,
+            } => {
+                let finite = if *real { "finite and " } else { "" };
+                match limit {
+                    Limit::AtLeast(min) => write!(f, "{name} = {shown} must be {finite}>= {min}"),
+                    Limit::AtMost(max) => write!(f, "{name} = {shown} must be {finite}<= {max}"),
+                    Limit::Finite => write!(f, "{name} = {shown} must be finite"),
+                }
+            }
+            ParamError::Rule(message) => f.write_str(message),
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// For the callers whose errors are messages (the FMU's initialize, the
+/// tools' command lines): `?` turns the error into its message.
+impl From<ParamError> for String {
+    fn from(e: ParamError) -> String {
+        e.to_string()
+    }
+}
+
 /// Where a parameter lives in its struct `P`: a Real (`f64`) or an Integer
 /// (`i32`) field, read through `get` and written through `get_mut`.
 pub enum Field<P: 'static> {
@@ -124,12 +190,15 @@ impl<P> ParamSpec<P> {
     }
 
     /// Store `x` in `p` (an Integer must be a whole number in i32).
-    pub fn store(&self, p: &mut P, x: f64) -> Result<(), String> {
+    pub fn store(&self, p: &mut P, x: f64) -> Result<(), ParamError> {
         match self.field {
             Field::Real(_, get_mut) => *get_mut(p) = x,
             Field::Integer(_, get_mut) => {
                 if x.fract() != 0.0 || !(i32::MIN as f64..=i32::MAX as f64).contains(&x) {
-                    return Err(format!("{} = {x} must be a whole number", self.name));
+                    return Err(ParamError::NotWhole {
+                        name: self.name,
+                        value: x,
+                    });
                 }
                 *get_mut(p) = x as i32;
             }
@@ -140,31 +209,32 @@ impl<P> ParamSpec<P> {
     /// The parameter's own check: a Real finite, both inside [min, max].
     /// The messages are "`name` = `x` must be finite and >= `min`" (or
     /// "<= `max`"); an Integer's drop "finite and".
-    pub fn check(&self, p: &P) -> Result<(), String> {
-        let (x, finite) = match self.field {
-            Field::Real(get, _) => (get(p), "finite and "),
-            Field::Integer(get, _) => (get(p) as f64, ""),
+    pub fn check(&self, p: &P) -> Result<(), ParamError> {
+        let (x, real) = match self.field {
+            Field::Real(get, _) => (get(p), true),
+            Field::Integer(get, _) => (get(p) as f64, false),
         };
-        let name = self.name;
+        let limit = match (self.min, self.max) {
+            (Some(min), _) if !(x.is_finite() && x >= min) => Limit::AtLeast(min),
+            (_, Some(max)) if !(x.is_finite() && x <= max) => Limit::AtMost(max),
+            _ if !x.is_finite() => Limit::Finite,
+            _ => return Ok(()),
+        };
         let shown = match self.field {
             Field::Real(get, _) => format!("{}", get(p)),
             Field::Integer(get, _) => format!("{}", get(p)),
         };
-        match (self.min, self.max) {
-            (Some(min), _) if !(x.is_finite() && x >= min) => {
-                Err(format!("{name} = {shown} must be {finite}>= {min}"))
-            }
-            (_, Some(max)) if !(x.is_finite() && x <= max) => {
-                Err(format!("{name} = {shown} must be {finite}<= {max}"))
-            }
-            _ if !x.is_finite() => Err(format!("{name} = {shown} must be finite")),
-            _ => Ok(()),
-        }
+        Err(ParamError::OutOfRange {
+            name: self.name,
+            shown,
+            limit,
+            real,
+        })
     }
 }
 
 /// Every spec's own check, in spec order; the first failure is returned.
-pub fn check_all<P>(specs: &[ParamSpec<P>], p: &P) -> Result<(), String> {
+pub fn check_all<P>(specs: &[ParamSpec<P>], p: &P) -> Result<(), ParamError> {
     specs.iter().try_for_each(|s| s.check(p))
 }
 
@@ -174,20 +244,20 @@ pub fn all_finite<P>(specs: &[ParamSpec<P>], p: &P) -> bool {
 }
 
 /// The spec named `name`, or why there is none.
-pub fn find<'a, P>(specs: &'a [ParamSpec<P>], name: &str) -> Result<&'a ParamSpec<P>, String> {
+pub fn find<'a, P>(specs: &'a [ParamSpec<P>], name: &str) -> Result<&'a ParamSpec<P>, ParamError> {
     specs
         .iter()
         .find(|s| s.name == name)
-        .ok_or_else(|| format!("unknown parameter {name}"))
+        .ok_or_else(|| ParamError::Unknown(name.to_string()))
 }
 
 /// Set the parameter named `name` (its FMU name) in `p`.
-pub fn set<P>(specs: &[ParamSpec<P>], p: &mut P, name: &str, x: f64) -> Result<(), String> {
+pub fn set<P>(specs: &[ParamSpec<P>], p: &mut P, name: &str, x: f64) -> Result<(), ParamError> {
     find(specs, name)?.store(p, x)
 }
 
 /// The value of the parameter named `name` (its FMU name) in `p`.
-pub fn get<P>(specs: &[ParamSpec<P>], p: &P, name: &str) -> Result<f64, String> {
+pub fn get<P>(specs: &[ParamSpec<P>], p: &P, name: &str) -> Result<f64, ParamError> {
     Ok(find(specs, name)?.value(p))
 }
 

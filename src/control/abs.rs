@@ -27,7 +27,7 @@
 use super::lag_step;
 use super::sampling::{Sampled, Schedule};
 use crate::real;
-use crate::spec::{self, ParamSpec};
+use crate::spec::{self, ParamError, ParamSpec};
 use serde::{Deserialize, Serialize};
 
 /// The vehicle leaves the standstill hold only above this multiple of
@@ -108,7 +108,15 @@ pub static SPECS: &[ParamSpec<AbsParams>] = &[
 
 impl AbsParams {
     /// Reject parameter sets the controller cannot work with.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.cross_checks().map_err(ParamError::Rule)?;
+        // every spec's range (the rules already hold what they cover; a
+        // new spec line is checked here without code)
+        spec::check_all(SPECS, self)
+    }
+
+    /// The rules between parameters, in a fixed order.
+    fn cross_checks(&self) -> Result<(), String> {
         if !spec::all_finite(SPECS, self) {
             return Err("ABS parameters must be finite".into());
         }
@@ -132,18 +140,16 @@ impl AbsParams {
             return Err("min_speed must be > 0 (it guards the slip division)".into());
         }
         Schedule::<[Phase; 4]>::new(self.sample_period, self.computation_delay)?;
-        // every spec's range (the ones above already hold what they cover;
-        // a new spec line is checked here without code)
-        spec::check_all(SPECS, self)
+        Ok(())
     }
 
     /// Set the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), ParamError> {
         spec::set(SPECS, self, name, x)
     }
 
     /// The value of the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn get(&self, name: &str) -> Result<f64, String> {
+    pub fn get(&self, name: &str) -> Result<f64, ParamError> {
         spec::get(SPECS, self, name)
     }
 
@@ -224,7 +230,7 @@ pub struct Abs {
 }
 
 impl Abs {
-    pub fn new(params: AbsParams) -> Result<Self, String> {
+    pub fn new(params: AbsParams) -> Result<Self, ParamError> {
         params.validate()?;
         let wheel = WheelChannel {
             torque: 0.0,

@@ -35,7 +35,7 @@
 use super::fuzzy::{Mamdani, Universe};
 use super::lag_step;
 use super::sampling::{Sampled, Schedule};
-use crate::spec::{self, ParamSpec};
+use crate::spec::{self, ParamError, ParamSpec};
 use crate::{integer, real};
 use serde::{Deserialize, Serialize};
 
@@ -53,14 +53,14 @@ pub enum Mode {
 impl Mode {
     /// The FMU's Integer parameter `mode`: 0 passive, 1 anti-pitch,
     /// 2 under-pitch.
-    pub fn from_code(code: i32) -> Result<Mode, String> {
+    pub fn from_code(code: i32) -> Result<Mode, ParamError> {
         match code {
             0 => Ok(Mode::Passive),
             1 => Ok(Mode::AntiPitch),
             2 => Ok(Mode::UnderPitch),
-            _ => Err(format!(
+            _ => Err(ParamError::Rule(format!(
                 "mode must be 0 (passive), 1 (anti-pitch) or 2 (under-pitch), got {code}"
-            )),
+            ))),
         }
     }
     pub fn code(self) -> i32 {
@@ -313,7 +313,15 @@ impl AsParams {
     /// the same one is always reported first: finiteness, the actuator and
     /// fuzzy ranges, the crash modes, the target and approach laws, the rule
     /// table, the sampling schedule.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.cross_checks().map_err(ParamError::Rule)?;
+        // every spec's range (the rules already hold what they cover; a
+        // new spec line is checked here without code)
+        spec::check_all(SPECS, self)
+    }
+
+    /// The rules between parameters, in the order above.
+    fn cross_checks(&self) -> Result<(), String> {
         if !spec::all_finite(SPECS, self) {
             return Err("active suspension parameters must be finite".into());
         }
@@ -322,18 +330,16 @@ impl AsParams {
         first_broken(&self.target_and_approach_rules())?;
         self.check_rule_table()?;
         Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
-        // every spec's range (the rules above already hold what they cover;
-        // a new spec line is checked here without code)
-        spec::check_all(SPECS, self)
+        Ok(())
     }
 
     /// Set the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), ParamError> {
         spec::set(SPECS, self, name, x)
     }
 
     /// The value of the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn get(&self, name: &str) -> Result<f64, String> {
+    pub fn get(&self, name: &str) -> Result<f64, ParamError> {
         spec::get(SPECS, self, name)
     }
 
@@ -494,7 +500,7 @@ impl AsParams {
     }
 
     /// The fuzzy engine of these parameters, on normalised universes.
-    pub fn engine(&self) -> Result<Mamdani, String> {
+    pub fn engine(&self) -> Result<Mamdani, ParamError> {
         let rules = self
             .rules
             .iter()
@@ -559,7 +565,7 @@ pub struct Command {
 const FRONT: [bool; 4] = [true, true, false, false];
 
 impl PitchController {
-    pub fn new(params: AsParams) -> Result<Self, String> {
+    pub fn new(params: AsParams) -> Result<Self, ParamError> {
         params.validate()?;
         let engine = params.engine()?;
         Ok(PitchController {
@@ -1334,20 +1340,23 @@ mod tests {
             ..AsParams::default()
         };
         p.rules[0][0] = 5;
-        assert_eq!(p.validate().unwrap_err(), "force_max must be >= 0");
+        assert_eq!(
+            p.validate().unwrap_err().to_string(),
+            "force_max must be >= 0"
+        );
         p.force_max = 1000.0;
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "crash_modes must be 0 (none), 1 (anti-pitch), 2 (under-pitch) or 3 (both), got 7"
         );
         p.crash_modes = 1;
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "approach_target must be <= 0 (nose-up)"
         );
         p.approach_target = 0.0;
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "rule outputs must be -2 .. 2 (NB .. PB), got 5"
         );
         p.rules[0][0] = 0;

@@ -12,6 +12,7 @@
 //! earlier version summed it on an 801-point grid: 10 times the cost, and
 //! off by up to 1e-4 of the output range).
 
+use crate::spec::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// A membership function on one universe.
@@ -150,14 +151,14 @@ impl Mamdani {
         input2: Universe,
         output: Universe,
         rules: Vec<Vec<usize>>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, ParamError> {
         let m = Mamdani {
             input1,
             input2,
             output,
             rules,
         };
-        m.validate()?;
+        m.validate().map_err(ParamError::Rule)?;
         Ok(m)
     }
 

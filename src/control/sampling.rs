@@ -17,6 +17,7 @@
 //! states and the plant sees the same piecewise-constant inputs, changing at
 //! the same instants: the master's step drops out of the loop.
 
+use crate::spec::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Instants closer than this fraction of the period are the same instant
@@ -60,14 +61,16 @@ pub struct Schedule<C> {
 impl<C: Copy> Schedule<C> {
     /// A clock of `period` > 0 whose commands are written `delay` after
     /// their sample, 0 <= `delay` <= `period` (so at most one is pending).
-    pub fn new(period: f64, delay: f64) -> Result<Self, String> {
+    pub fn new(period: f64, delay: f64) -> Result<Self, ParamError> {
         if !(period.is_finite() && period > 0.0) {
-            return Err(format!("sample_period must be > 0 (got {period})"));
+            return Err(ParamError::Rule(format!(
+                "sample_period must be > 0 (got {period})"
+            )));
         }
         if !(delay.is_finite() && (0.0..=period).contains(&delay)) {
-            return Err(format!(
+            return Err(ParamError::Rule(format!(
                 "computation_delay must be in [0, sample_period = {period}] (got {delay})"
-            ));
+            )));
         }
         Ok(Schedule {
             period,

@@ -724,7 +724,7 @@ mod tests {
                 let mut values = Values::from_start(md);
                 values.set_real(v.value_reference, x);
                 let refused = params_from_values(&values)
-                    .and_then(|q| q.validate())
+                    .and_then(|q| q.validate().map_err(String::from))
                     .is_err();
                 if refused {
                     assert!(

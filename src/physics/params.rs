@@ -9,7 +9,7 @@
 //! The calibrated values are the defaults here.
 
 use super::rail::RailCurve;
-use crate::spec::{self, ParamSpec};
+use crate::spec::{self, ParamError, ParamSpec};
 use crate::{integer, real};
 use serde::{Deserialize, Serialize};
 
@@ -43,13 +43,13 @@ impl Formulation {
         }
     }
 
-    pub fn from_code(c: i32) -> Result<Self, String> {
+    pub fn from_code(c: i32) -> Result<Self, ParamError> {
         match c {
             1 => Ok(Formulation::Paper),
             2 => Ok(Formulation::RigidBody),
-            c => Err(format!(
+            c => Err(ParamError::Rule(format!(
                 "formulation = {c}: must be 1 (the paper's equations) or 2 (rigid body)"
-            )),
+            ))),
         }
     }
 }
@@ -381,21 +381,22 @@ impl VehicleParams {
     /// range, in `SPECS` order; then the bounds that involve another
     /// parameter, geometry, rails, the approach) so that with several bad
     /// parameters the same one is always reported first.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         spec::check_all(SPECS, self)?;
-        self.check_bounds()?;
-        self.check_geometry()?;
-        self.check_rails()?;
-        self.check_reaches_barrier()
+        self.check_bounds()
+            .and_then(|()| self.check_geometry())
+            .and_then(|()| self.check_rails())
+            .and_then(|()| self.check_reaches_barrier())
+            .map_err(ParamError::Rule)
     }
 
     /// Set the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn set(&mut self, name: &str, x: f64) -> Result<(), String> {
+    pub fn set(&mut self, name: &str, x: f64) -> Result<(), ParamError> {
         spec::set(SPECS, self, name, x)
     }
 
     /// The value of the parameter with FMU name `name` (a line of `SPECS`).
-    pub fn get(&self, name: &str) -> Result<f64, String> {
+    pub fn get(&self, name: &str) -> Result<f64, ParamError> {
         spec::get(SPECS, self, name)
     }
 
@@ -463,6 +464,36 @@ mod tests {
     use super::*;
 
     #[test]
+    fn refusals_say_what_kind_they_are() {
+        use crate::spec::Limit;
+        let mut p = VehicleParams::default();
+        assert_eq!(
+            p.set("no_such", 1.0),
+            Err(ParamError::Unknown("no_such".into()))
+        );
+        assert_eq!(
+            p.set("offset_side", 0.5),
+            Err(ParamError::NotWhole {
+                name: "offset_side",
+                value: 0.5
+            })
+        );
+        p.m = -1.0;
+        assert!(matches!(
+            p.validate(),
+            Err(ParamError::OutOfRange {
+                name: "m",
+                limit: Limit::AtLeast(_),
+                real: true,
+                ..
+            })
+        ));
+        p.m = VehicleParams::default().m;
+        p.offset_side = 0;
+        assert!(matches!(p.validate(), Err(ParamError::Rule(_))));
+    }
+
+    #[test]
     fn defaults_are_valid() {
         VehicleParams::default().validate().unwrap();
         let p = VehicleParams {
@@ -479,18 +510,20 @@ mod tests {
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("m = -1"), "{e}");
         let mut p = VehicleParams::default();
         p.rail_upper.d = vec![0.2, 0.1, 0.3];
-        assert!(p.validate().unwrap_err().contains("breakpoint"));
+        assert!(p.validate().unwrap_err().to_string().contains("breakpoint"));
         let e = VehicleParams {
             v0: 0.0,
             d0: 5.0,
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("never reaches"), "{e}");
         assert!(VehicleParams {
             offset_side: 0,
@@ -509,14 +542,16 @@ mod tests {
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("edge_k"), "{e}");
         let e = VehicleParams {
             edge_depth: 0.5,
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("edge_depth"), "{e}");
     }
 
@@ -533,7 +568,7 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "c_f = -1 must be finite and >= 0"
         );
         p.c_f = 0.0;
@@ -541,17 +576,17 @@ mod tests {
         // checked with the other single-parameter ranges, before offset_side
         // (a set of values, code); it was "must be below pi/2" after it.
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "bumper_max_rot = 2 must be finite and <= 1.57"
         );
         p.bumper_max_rot = 0.5;
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "offset_side = 0 must be +1 (left) or -1 (right)"
         );
         p.offset_side = 1;
         assert_eq!(
-            p.validate().unwrap_err(),
+            p.validate().unwrap_err().to_string(),
             "v0 = 0 m/s with d0 = 5 m: the car never reaches the barrier (no braking or drive can change that)"
         );
         p.v0 = 10.0;
@@ -576,7 +611,7 @@ mod tests {
         assert_eq!(p.internal_step_budget, 7);
         assert!(p.set("internal_step_budget", 7.5).is_err());
         assert_eq!(
-            p.set("no_such", 1.0).unwrap_err(),
+            p.set("no_such", 1.0).unwrap_err().to_string(),
             "unknown parameter no_such"
         );
     }
@@ -589,28 +624,32 @@ mod tests {
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert_eq!(e, "m = 0.5 must be finite and >= 1");
         let e = VehicleParams {
             rtol: 0.1,
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert_eq!(e, "rtol = 0.1 must be finite and <= 0.01");
         let e = VehicleParams {
             internal_step_budget: 0,
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert_eq!(e, "internal_step_budget = 0 must be >= 1");
         let e = VehicleParams {
             v0: f64::INFINITY,
             ..Default::default()
         }
         .validate()
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert_eq!(e, "v0 = inf must be finite and >= -100");
     }
 }

@@ -4,6 +4,7 @@
 use super::integrator::{self, Hybrid, Options, Stats};
 use super::params::{VehicleParams, G};
 use super::vehicle::{ix, EventKind, Inputs, State, Vehicle, N, N_SWITCH};
+use crate::spec::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Running maxima, updated at every internal step and at located events
@@ -317,7 +318,7 @@ pub struct OptionsSer {
 
 impl Plant {
     /// Validate the parameters and build the initial state at `t0`.
-    pub fn new(p: VehicleParams, t0: f64) -> Result<Self, String> {
+    pub fn new(p: VehicleParams, t0: f64) -> Result<Self, ParamError> {
         p.validate()?;
         let rtol = p.rtol;
         let veh = Vehicle::new(p);

@@ -13,6 +13,7 @@
 //! and continues on the plastic curve. Unloading from the elastic line is
 //! rigid too, so the elastic energy is never returned either.
 
+use crate::spec::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Piecewise-linear loading curve: stage `j` has stiffness `k[j]` and runs up
@@ -38,33 +39,35 @@ impl RailCurve {
         }
     }
 
-    pub fn validate(&self, name: &str) -> Result<(), String> {
+    pub fn validate(&self, name: &str) -> Result<(), ParamError> {
         if self.k.is_empty() {
-            return Err(format!("{name}: at least one stage is needed"));
+            return Err(ParamError::Rule(format!(
+                "{name}: at least one stage is needed"
+            )));
         }
         if self.k.len() != self.d.len() + 1 {
-            return Err(format!(
+            return Err(ParamError::Rule(format!(
                 "{name}: {} stiffnesses need {} breakpoints, got {}",
                 self.k.len(),
                 self.k.len() - 1,
                 self.d.len()
-            ));
+            )));
         }
         for (j, k) in self.k.iter().enumerate() {
             if !(k.is_finite() && *k >= 0.0) {
-                return Err(format!(
+                return Err(ParamError::Rule(format!(
                     "{name}: stage {} stiffness {k} must be finite and >= 0",
                     j + 1
-                ));
+                )));
             }
         }
         let mut prev = 0.0;
         for (j, d) in self.d.iter().enumerate() {
             if !(d.is_finite() && *d > prev) {
-                return Err(format!(
+                return Err(ParamError::Rule(format!(
                     "{name}: breakpoint {} ({d} m) must be finite and greater than the previous one ({prev} m)",
                     j + 1
-                ));
+                )));
             }
             prev = *d;
         }
