@@ -25,6 +25,21 @@ pub enum Field<P: 'static> {
     Integer(fn(&P) -> i32, fn(&mut P) -> &mut i32),
 }
 
+/// When a parameter can change the motion. `AfterContact`: the approach
+/// up to first contact (a rail carrying force) does not read it, so a run
+/// that differs only in such parameters is bit-identical up to contact and
+/// the study's initial-speed solve (whose pre-impact runs never reach the
+/// barrier) can be shared between them. Declared beside the parameter, with
+/// the reason in the comment there; tests/after_contact.rs checks it by
+/// running the physics with each such parameter moved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Acts {
+    /// From t = 0 (the default: claim nothing).
+    Always,
+    /// Only once the car touches the barrier.
+    AfterContact,
+}
+
 /// One parameter: written once, beside its struct (see the module docs).
 pub struct ParamSpec<P: 'static> {
     /// The FMU name (also the name `set`/`get` and the messages use).
@@ -44,6 +59,8 @@ pub struct ParamSpec<P: 'static> {
     /// Show the FMU variable right after this one in the XML (a parameter
     /// appended later, listed with the ones it belongs with).
     pub xml_after: Option<&'static str>,
+    /// When it acts (`Acts`); not part of the modelDescription.
+    pub acts: Acts,
     pub field: Field<P>,
 }
 
@@ -65,6 +82,7 @@ impl<P> ParamSpec<P> {
             describe: None,
             fmu_start: None,
             xml_after: None,
+            acts: Acts::Always,
             field,
         }
     }
@@ -99,6 +117,12 @@ impl<P> ParamSpec<P> {
 
     pub const fn xml_after(mut self, name: &'static str) -> Self {
         self.xml_after = Some(name);
+        self
+    }
+
+    /// Declare that the parameter acts only after first contact (`Acts`).
+    pub const fn after_contact(mut self) -> Self {
+        self.acts = Acts::AfterContact;
         self
     }
 
@@ -184,6 +208,11 @@ pub fn find<'a, P>(specs: &'a [ParamSpec<P>], name: &str) -> Result<&'a ParamSpe
 /// Set the parameter named `name` (its FMU name) in `p`.
 pub fn set<P>(specs: &[ParamSpec<P>], p: &mut P, name: &str, x: f64) -> Result<(), String> {
     find(specs, name)?.store(p, x)
+}
+
+/// When the parameter named `name` acts; `None` if no spec has that name.
+pub fn acts<P>(specs: &[ParamSpec<P>], name: &str) -> Option<Acts> {
+    specs.iter().find(|s| s.name == name).map(|s| s.acts)
 }
 
 /// The value of the parameter named `name` (its FMU name) in `p`.

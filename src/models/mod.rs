@@ -8,8 +8,9 @@ pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
-use crate::spec::{Field, ParamSpec};
-use fmi2_export::fmi2::{family, Row};
+use crate::spec::{self, Acts, Field, ParamSpec};
+use fmi2_export::description::Causality;
+use fmi2_export::fmi2::{family, Model, Row};
 
 /// One row per corner fR, fL, rR, rL (the order of every corner array of
 /// the physics and the controllers): `row(k, corner)`.
@@ -82,6 +83,46 @@ impl<P: Default + 'static> SpecRows<P> {
         self.next = self.specs.len();
         v
     }
+}
+
+/// A parameter of one of our FMUs and when it acts (spec::Acts): the list
+/// `study --describe-json` gives, so the Python sweeps name no FMU variable
+/// and no physics fact of their own.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamInfo {
+    /// The FMU's model identifier (CrashPlant, AbsController, ActiveSuspension).
+    pub fmu: String,
+    pub name: String,
+    /// The unit ("" for an Integer).
+    pub unit: String,
+    pub acts: Acts,
+}
+
+/// Every parameter of the three FMUs, each FMU's in the order of its
+/// modelDescription.
+pub fn parameters() -> Vec<ParamInfo> {
+    let mut v = parameters_of::<plant::CrashPlant>(plant::acts);
+    v.extend(parameters_of::<abs::AbsController>(|n| {
+        spec::acts(crate::control::abs::SPECS, n).unwrap_or(Acts::Always)
+    }));
+    v.extend(parameters_of::<active_suspension::ActiveSuspension>(|n| {
+        spec::acts(crate::control::active_suspension::SPECS, n).unwrap_or(Acts::Always)
+    }));
+    v
+}
+
+fn parameters_of<M: Model>(acts: impl Fn(&str) -> Acts) -> Vec<ParamInfo> {
+    let md = M::description();
+    md.variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| ParamInfo {
+            fmu: md.model_identifier.clone(),
+            name: v.name.clone(),
+            unit: v.unit.clone().unwrap_or_default(),
+            acts: acts(&v.name),
+        })
+        .collect()
 }
 
 fmi2_export::fmi2_export!(

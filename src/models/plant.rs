@@ -18,6 +18,7 @@ use crate::physics::plant::Outputs;
 use crate::physics::rail::RailCurve;
 use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
 use crate::physics::{Inputs, Plant};
+use crate::spec::Acts;
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
 use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
@@ -111,6 +112,22 @@ fn rail_rows(upper: bool) -> Vec<Row> {
         .range(1e-6, 100.0)
     });
     k.chain(d).collect()
+}
+
+/// When the CrashPlant's parameter `name` acts (spec::Acts): as its spec
+/// declares, and after contact for the rows of the rail curves
+/// (`rail_upper_*`, `rail_lower_*`: the stiffnesses, breakpoints and stage
+/// counts). A rail's force is read from its curve only while the rail is
+/// loading, and the switching function of its first load is its
+/// deformation alone (`Vehicle::rail_switching`, threshold 0 before any
+/// crush), whatever the curve. `scenario` and `formulation` act always.
+pub fn acts(name: &str) -> Acts {
+    let rail_curve = name.starts_with("rail_upper_") || name.starts_with("rail_lower_");
+    match crate::spec::acts(SPECS, name) {
+        Some(a) => a,
+        None if rail_curve => Acts::AfterContact,
+        None => Acts::Always,
+    }
 }
 
 /// The brake torques and the active suspension forces.

@@ -250,6 +250,16 @@ impl Default for VehicleParams {
 /// at the end; see docs/fmi-layer.md, "Adding a parameter"). The rail curves,
 /// `scenario` and `formulation` are not single fields: their rows stay in
 /// plant.rs and their checks in `validate()`.
+///
+/// `.after_contact()` (spec::Acts) marks a parameter the approach does not
+/// read: each such line says where the code reads it, behind what. Only the
+/// bumper part and an already crushed rail qualify; the geometry (lf, lb;
+/// e1, e2, rail_x place the rails' fronts, pitch included), the tyres and
+/// the barrier-edge load path do not (its first load can start the
+/// contact, and edge_k = 0 or edge_force_max = 0 removes its switching
+/// function). The rail curves (plant.rs rows) are after contact too: a
+/// rail's force is its curve at a deformation that is <= 0 until contact.
+/// tests/after_contact.rs moves each one and checks the approach bit for bit.
 pub static SPECS: &[ParamSpec<VehicleParams>] = &[
     // --- Real, before the rails' rows: Table 1, calibration, tyres, run ---
     real!(VehicleParams.v0, "v0", "m/s", "Initial speed at t = 0 (the VDCS trigger)").range(-100.0, 100.0),
@@ -258,7 +268,8 @@ pub static SPECS: &[ParamSpec<VehicleParams>] = &[
     real!(VehicleParams.iyy, "Iyy", "kg.m2", "Pitch inertia about the CG (Table 1)").range(1e-3, 1e7),
     real!(VehicleParams.ixx, "Ixx", "kg.m2", "Roll inertia about the CG (Table 1)").range(1e-3, 1e7),
     real!(VehicleParams.izz, "Izz", "kg.m2", "Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)").range(1e-3, 1e7),
-    real!(VehicleParams.izzb, "Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)").range(1e-6, 1e5),
+    // after contact: the bumper part turns only once contact has started (`bumper_acceleration`)
+    real!(VehicleParams.izzb, "Izzb", "kg.m2", "Yaw inertia of the rotating bumper part about the impact point (Table 1)").range(1e-6, 1e5).after_contact(),
     real!(VehicleParams.ks_f, "ks_f", "N/m", "Suspension stiffness per front corner (Table 1)").range(1.0, 1e9),
     real!(VehicleParams.ks_r, "ks_r", "N/m", "Suspension stiffness per rear corner (Table 1)").range(1.0, 1e9),
     real!(VehicleParams.c_f, "c_f", "N.s/m", "Suspension damping per front corner (Table 1)").range(0.0, 1e8),
@@ -273,7 +284,8 @@ pub static SPECS: &[ParamSpec<VehicleParams>] = &[
     real!(VehicleParams.e1, "e1", "m", "Height of the upper rails' force line above the CG (calibrated)").range(0.0, 20.0),
     real!(VehicleParams.e2, "e2", "m", "Depth of the lower rails' force line below the CG (calibrated)").range(0.0, 20.0),
     real!(VehicleParams.rail_x, "rail_x", "m", "Rail attachment (centre of rotation of the force line) ahead of the CG").range(0.0, 20.0),
-    real!(VehicleParams.rail_reload_gap, "rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads").range(0.0, 1.0),
+    // after contact: the reload threshold is dmax + gap only for a rail already crushed (dmax > 0)
+    real!(VehicleParams.rail_reload_gap, "rail_reload_gap", "m", "Extra deformation beyond the previous maximum before an unloaded rail reloads").range(0.0, 1.0).after_contact(),
     real!(VehicleParams.mu_o, "mu_o", "1", "Peak tyre friction coefficient of the mu-slip curve").range(1e-6, 10.0),
     real!(VehicleParams.lambda_o, "lambda_o", "1", "Slip at the peak of the mu-slip curve").range(1e-6, 0.99),
     real!(VehicleParams.mu_lat, "mu_lat", "1", "Lateral tyre friction coefficient (offset); the lateral force gets what the friction circle leaves after the longitudinal force").range(0.0, 10.0),
@@ -286,9 +298,12 @@ pub static SPECS: &[ParamSpec<VehicleParams>] = &[
     real!(VehicleParams.k_stop, "k_stop", "N/m", "Bump stop stiffness").range(0.0, 1e10),
     real!(VehicleParams.ai, "ai", "m", "Offset: impact point to the impacted rails' line").range(1e-3, 20.0),
     real!(VehicleParams.ao, "ao", "m", "Offset: impact point to the outer rails' line").range(1e-3, 20.0),
-    real!(VehicleParams.lo, "lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part").range(1e-3, 20.0),
-    real!(VehicleParams.bumper_max_rot, "bumper_max_rot", "rad", "Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)").display_unit("deg").range(1e-6, 1.57),
-    real!(VehicleParams.bumper_hinge_moment, "bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge").range(0.0, 1e8),
+    // after contact: multiplies the bumper part's rotation (0 until contact) and the outer rails' force
+    real!(VehicleParams.lo, "lo", "m", "Offset: arm of the outer rails' load on the rotating bumper part").range(1e-3, 20.0).after_contact(),
+    // after contact: its tear-off switching function is -1 until contact has started
+    real!(VehicleParams.bumper_max_rot, "bumper_max_rot", "rad", "Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)").display_unit("deg").range(1e-6, 1.57).after_contact(),
+    // after contact: the hinge acts in `bumper_acceleration`, only once contact has started
+    real!(VehicleParams.bumper_hinge_moment, "bumper_hinge_moment", "N.m", "Offset: plastic bending moment of the bumper beam at the barrier edge").range(0.0, 1e8).after_contact(),
     real!(VehicleParams.rtol, "rtol", "1", "Relative tolerance of the internal adaptive integrator").range(1e-14, 1e-2),
     // --- Real, after the outputs: the offset barrier-edge load path ---
     real!(VehicleParams.edge_k, "edge_k", "N/m", "Offset: stiffness of the load path on the barrier edge's line (bumper beam and cross member bearing on the edge, both levels); 0 removes it").range(0.0, 5.0e6),

@@ -15,6 +15,9 @@ use super::signals as sig;
 use super::solve;
 use super::table::{RUNS_COLUMNS, STUDY_COLUMNS};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use vdcs_crash::models;
+use vdcs_crash::spec::Acts;
 
 /// Bumped when a field changes meaning or goes away, so a script can refuse
 /// a description it does not understand.
@@ -65,7 +68,43 @@ pub struct Description {
     /// batch engine's default wall-time limit per point.
     #[serde(default)]
     pub limits: Limits,
+    /// Every parameter of our three FMUs, with when it acts and the
+    /// convenience families it belongs to (`families`).
+    #[serde(default)]
+    pub fmu_parameters: Vec<FmuParameter>,
+    /// The sweeps' convenience knobs, by name: what each one sets.
+    #[serde(default)]
+    pub families: BTreeMap<String, Family>,
 }
+
+/// A parameter of one of our FMUs (vdcs_crash::models::parameters).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FmuParameter {
+    /// The FMU's model identifier.
+    pub fmu: String,
+    pub name: String,
+    pub unit: String,
+    /// It acts only once the car touches the barrier (spec::Acts): runs
+    /// that differ only in such parameters share the approach, bit for bit.
+    pub after_contact: bool,
+    /// The families (`Description::families`) that set it.
+    pub families: Vec<String>,
+}
+
+/// A convenience knob of the sweeps: one number that sets several FMU
+/// parameters. `members` are "Fmu.name"; `roles` says which member plays
+/// which part of the rule in `description`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Family {
+    pub description: String,
+    pub members: Vec<String>,
+    pub roles: BTreeMap<String, Vec<String>>,
+}
+
+/// The knob that scales the rails' force-deformation curves.
+pub const RAIL_SCALE: &str = "rail_scale";
+/// The knob of a fixed under-pitch target.
+pub const UNDER_PITCH_TARGET: &str = "under_pitch_target_deg";
 
 /// `run::check_settings`: the communication step within
 /// `step_range_factors` times the plant's DefaultExperiment stepSize, the
@@ -260,9 +299,89 @@ fn cases() -> Vec<CaseRule> {
         .collect()
 }
 
+fn qualified(fmu: &str, names: &[&str]) -> Vec<String> {
+    names.iter().map(|n| format!("{fmu}.{n}")).collect()
+}
+
+/// The families: `rail_scale` multiplies every rail stiffness (the stages'
+/// breakpoints stay); `under_pitch_target_deg` fixes the under-pitch
+/// target (its speed schedule, knee and approach phase switched off).
+fn families(params: &[models::ParamInfo]) -> BTreeMap<String, Family> {
+    let plant = models::plant::IDENTIFIER;
+    let stiffness: Vec<String> = params
+        .iter()
+        .filter(|p| p.fmu == plant)
+        .filter(|p| p.name.starts_with("rail_upper_k") || p.name.starts_with("rail_lower_k"))
+        .map(|p| format!("{plant}.{}", p.name))
+        .collect();
+    let rails = Family {
+        description: "multiplies the stiffness of every stage of the upper and lower rail curves \
+                      (`scaled`, times their start values); the stage breakpoints stay"
+            .into(),
+        members: stiffness.clone(),
+        roles: BTreeMap::from([("scaled".to_string(), stiffness)]),
+    };
+    let suspension = "ActiveSuspension";
+    let target = qualified(suspension, &["target_pitch"]);
+    let zeroed = qualified(
+        suspension,
+        &[
+            "target_pitch_gain",
+            "target_pitch_gain_high",
+            "approach_time_gain",
+        ],
+    );
+    let floor = qualified(suspension, &["target_pitch_min"]);
+    let pitch = Family {
+        description:
+            "a fixed under-pitch target x degrees nose up: `target` = -x deg, `zeroed` = 0 \
+                      (no speed schedule, no knee, no approach phase), `floor` lowered to -x deg \
+                      if -x is below it"
+                .into(),
+        members: [target.clone(), zeroed.clone(), floor.clone()].concat(),
+        roles: BTreeMap::from([
+            ("target".to_string(), target),
+            ("zeroed".to_string(), zeroed),
+            ("floor".to_string(), floor),
+        ]),
+    };
+    BTreeMap::from([
+        (RAIL_SCALE.to_string(), rails),
+        (UNDER_PITCH_TARGET.to_string(), pitch),
+    ])
+}
+
+/// Every FMU parameter with when it acts and its families.
+fn fmu_parameters(
+    params: &[models::ParamInfo],
+    families: &BTreeMap<String, Family>,
+) -> Vec<FmuParameter> {
+    params
+        .iter()
+        .map(|p| {
+            let full = format!("{}.{}", p.fmu, p.name);
+            FmuParameter {
+                fmu: p.fmu.clone(),
+                name: p.name.clone(),
+                unit: p.unit.clone(),
+                after_contact: p.acts == Acts::AfterContact,
+                families: families
+                    .iter()
+                    .filter(|(_, f)| f.members.contains(&full))
+                    .map(|(n, _)| n.clone())
+                    .collect(),
+            }
+        })
+        .collect()
+}
+
 /// The study's rules as the Rust study applies them.
 pub fn describe() -> Description {
+    let params = models::parameters();
+    let families = families(&params);
     Description {
+        fmu_parameters: fmu_parameters(&params, &families),
+        families,
         format: FORMAT,
         components: roles(sig::PLANT, sig::ABS, sig::SUSPENSION),
         fmus: roles(sig::PLANT_FMU, sig::ABS_FMU, sig::SUSPENSION_FMU),
@@ -343,6 +462,62 @@ mod tests {
             back.cases[3].suspension_mode,
             Some(sig::AS_MODE_UNDER_PITCH)
         );
+    }
+
+    #[test]
+    fn every_family_member_is_a_parameter_of_its_fmu() {
+        let d = describe();
+        let names: Vec<String> = d
+            .fmu_parameters
+            .iter()
+            .map(|p| format!("{}.{}", p.fmu, p.name))
+            .collect();
+        for (name, f) in &d.families {
+            assert!(!f.members.is_empty(), "{name}");
+            for m in f.members.iter().chain(f.roles.values().flatten()) {
+                assert!(names.contains(m), "{name}: {m} is no FMU parameter");
+            }
+        }
+        assert_eq!(d.families[RAIL_SCALE].members.len(), 12);
+        let in_family = |n: &str| {
+            let p = d.fmu_parameters.iter().find(|p| p.name == n).unwrap();
+            p.families.clone()
+        };
+        assert_eq!(in_family("rail_lower_k3"), [RAIL_SCALE]);
+        assert_eq!(in_family("target_pitch_min"), [UNDER_PITCH_TARGET]);
+        assert!(in_family("mu_o").is_empty());
+    }
+
+    #[test]
+    fn the_rails_act_after_contact_and_the_approach_parameters_do_not() {
+        let d = describe();
+        let after = |n: &str| {
+            d.fmu_parameters
+                .iter()
+                .find(|p| p.name == n)
+                .unwrap()
+                .after_contact
+        };
+        for n in [
+            "rail_upper_k1",
+            "rail_lower_d2",
+            "rail_upper_stages",
+            "rail_reload_gap",
+        ] {
+            assert!(after(n), "{n}");
+        }
+        for n in [
+            "v0",
+            "d0",
+            "mu_o",
+            "lb",
+            "e1",
+            "edge_gap",
+            "scenario",
+            "force_max",
+        ] {
+            assert!(!after(n), "{n}");
+        }
     }
 
     #[test]
