@@ -7,7 +7,7 @@
 //! runner) that steps them in a different order reproduces it exactly.
 
 use super::description::{ScalarVariable, VarKind};
-use super::fmu::Slave;
+use super::fmu::{Slave, SlaveState};
 use super::Error;
 
 /// One end of a connection: `component.variable`.
@@ -350,12 +350,59 @@ impl System {
         Ok(())
     }
 
+    /// Whether every slave can save and restore its state
+    /// (canGetAndSetFMUstate in its modelDescription).
+    pub fn can_get_and_set_state(&self) -> bool {
+        self.slaves
+            .iter()
+            .all(|s| s.fmu().info.can_get_and_set_fmu_state)
+    }
+
+    /// The states of every slave at this communication point, to continue
+    /// from with `set_states` (the Jacobi loop keeps nothing else between
+    /// steps but the count of steps done, saved with them).
+    pub fn get_states(&mut self) -> Result<SystemState, Error> {
+        let mut states = Vec::with_capacity(self.slaves.len());
+        for s in &mut self.slaves {
+            states.push(s.get_state()?);
+        }
+        Ok(SystemState {
+            states,
+            steps_done: self.steps_done,
+        })
+    }
+
+    /// Go back to the communication point of `get_states`.
+    pub fn set_states(&mut self, saved: &SystemState) -> Result<(), Error> {
+        for (s, st) in self.slaves.iter_mut().zip(&saved.states) {
+            s.set_state(st)?;
+        }
+        self.steps_done = saved.steps_done;
+        Ok(())
+    }
+
+    /// Free states `get_states` saved (else freed with the slaves).
+    pub fn free_states(&mut self, saved: SystemState) -> Result<(), Error> {
+        for (s, st) in self.slaves.iter_mut().zip(saved.states) {
+            s.free_state(st)?;
+        }
+        Ok(())
+    }
+
     pub fn terminate(&mut self) -> Result<(), Error> {
         for s in &mut self.slaves {
             s.terminate()?;
         }
         Ok(())
     }
+}
+
+/// The saved states of a system's slaves (`System::get_states`); only that
+/// system can set them.
+#[derive(Debug)]
+pub struct SystemState {
+    states: Vec<SlaveState>,
+    steps_done: u64,
 }
 
 /// A user's coupling file: one connection per line, `from.var -> to.var`,

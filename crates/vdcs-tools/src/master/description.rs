@@ -75,6 +75,8 @@ pub struct ModelInfo {
     pub model_identifier: String,
     pub can_be_instantiated_only_once_per_process: bool,
     pub can_handle_variable_step: bool,
+    /// canGetAndSetFMUstate: fmi2GetFMUstate / fmi2SetFMUstate work.
+    pub can_get_and_set_fmu_state: bool,
     pub default_start: Option<f64>,
     pub default_stop: Option<f64>,
     pub default_step: Option<f64>,
@@ -112,6 +114,7 @@ impl Parser {
                 model_identifier: String::new(),
                 can_be_instantiated_only_once_per_process: false,
                 can_handle_variable_step: false,
+                can_get_and_set_fmu_state: false,
                 default_start: None,
                 default_stop: None,
                 default_step: None,
@@ -175,6 +178,7 @@ impl Parser {
         info.can_be_instantiated_only_once_per_process =
             flag(attrs, "canBeInstantiatedOnlyOncePerProcess");
         info.can_handle_variable_step = flag(attrs, "canHandleVariableCommunicationStepSize");
+        info.can_get_and_set_fmu_state = flag(attrs, "canGetAndSetFMUstate");
     }
 
     fn default_experiment(&mut self, attrs: &Attrs) {

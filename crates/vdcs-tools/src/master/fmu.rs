@@ -331,7 +331,20 @@ pub struct Slave {
     _callbacks: Box<CallbackFunctions>,
     _env: Box<LogEnvironment>,
     sink: Box<LogSink>,
+    /// FMU states saved by `get_state` and not yet freed: freed with the
+    /// instance.
+    states: Vec<*mut c_void>,
 }
+
+/// An FMU state one `Slave` saved (fmi2FMUstate); only that instance can
+/// set it, and frees it (`Slave::free_state`, or when dropped).
+#[derive(Debug)]
+pub struct SlaveState {
+    ptr: *mut c_void,
+}
+
+// A handle only: the FMU state itself is used through its instance.
+unsafe impl Send for SlaveState {}
 
 unsafe impl Send for Slave {}
 
@@ -387,6 +400,7 @@ impl Slave {
             _callbacks: callbacks,
             _env: env,
             sink,
+            states: Vec::new(),
         })
     }
 
@@ -482,6 +496,43 @@ impl Slave {
         self.check("fmi2SerializedFMUstateSize", s)?;
         self.check("fmi2FreeFMUstate", freed)?;
         Ok(size)
+    }
+
+    /// fmi2GetFMUstate: a copy of this instance's whole state now, to
+    /// continue from later with `set_state` (the study saves the approach
+    /// to the barrier once instead of simulating it again). Freed by
+    /// `free_state` or when the instance is dropped.
+    pub fn get_state(&mut self) -> Result<SlaveState, Error> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        let s = unsafe { (self.fmu.functions.get_fmu_state)(self.component, &mut state) };
+        self.check("fmi2GetFMUstate", s)?;
+        self.states.push(state);
+        Ok(SlaveState { ptr: state })
+    }
+
+    /// fmi2SetFMUstate: continue from a state `get_state` of this instance
+    /// returned (parameters, inputs, outputs and time included).
+    pub fn set_state(&mut self, state: &SlaveState) -> Result<(), Error> {
+        if !self.states.contains(&state.ptr) {
+            return Err(Error::new(format!(
+                "{}: an FMU state this instance did not save (or freed)",
+                self.name
+            )));
+        }
+        let s = unsafe { (self.fmu.functions.set_fmu_state)(self.component, state.ptr) };
+        self.check("fmi2SetFMUstate", s)?;
+        self.phase = Phase::Stepping;
+        Ok(())
+    }
+
+    /// fmi2FreeFMUstate of a state this instance saved.
+    pub fn free_state(&mut self, state: SlaveState) -> Result<(), Error> {
+        let Some(i) = self.states.iter().position(|p| *p == state.ptr) else {
+            return Ok(());
+        };
+        let mut ptr = self.states.swap_remove(i);
+        let s = unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut ptr) };
+        self.check("fmi2FreeFMUstate", s)
     }
 
     /// fmi2SetDebugLogging: `on` for the given categories (all when empty).
@@ -666,6 +717,9 @@ impl Slave {
 
 impl Drop for Slave {
     fn drop(&mut self) {
+        for mut ptr in std::mem::take(&mut self.states) {
+            unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut ptr) };
+        }
         if self.phase == Phase::Stepping {
             unsafe { (self.fmu.functions.terminate)(self.component) };
         }

@@ -11,7 +11,7 @@ pub mod error;
 pub mod ffi;
 pub mod fmu;
 
-pub use coupling::{FirstInputs, Mapping, Port, System};
+pub use coupling::{FirstInputs, Mapping, Port, System, SystemState};
 pub use description::{ModelInfo, ScalarVariable, VarKind};
 pub use error::Error;
-pub use fmu::{Fmu, LogMessage, Slave};
+pub use fmu::{Fmu, LogMessage, Slave, SlaveState};

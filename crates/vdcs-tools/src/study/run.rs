@@ -6,7 +6,9 @@ use super::error::{OverrideError, RunError};
 use super::signals as sig;
 use super::solve::{self, PreImpact, Solution};
 use super::Job;
-use crate::master::{Error, FirstInputs, Fmu, Mapping, ScalarVariable, Slave, System, VarKind};
+use crate::master::{
+    Error, FirstInputs, Fmu, Mapping, ScalarVariable, Slave, System, SystemState, VarKind,
+};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -407,6 +409,31 @@ impl FmuSet {
         Ok(())
     }
 
+    /// Whether the FMUs of `sys` can save and restore their states; if one
+    /// cannot (canGetAndSetFMUstate="false", e.g. a user's controller), the
+    /// runs that would continue from saved states run from t = 0 instead,
+    /// which the log says once per process.
+    pub fn states_usable(&self, sys: &System) -> bool {
+        static SAID: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+        if sys.can_get_and_set_state() {
+            return true;
+        }
+        if !SAID.swap(true, std::sync::atomic::Ordering::Relaxed) {
+            let which: Vec<String> = [&self.plant, &self.abs, &self.suspension]
+                .into_iter()
+                .chain(self.replacement.as_ref().map(|r| &r.fmu))
+                .filter(|f| !f.info.can_get_and_set_fmu_state)
+                .map(|f| f.source.display().to_string())
+                .collect();
+            eprintln!(
+                "note: {} cannot save its FMU state (canGetAndSetFMUstate is not \"true\"): \
+                 crash runs are simulated from t = 0 instead of continuing from a saved approach",
+                which.join(", ")
+            );
+        }
+        false
+    }
+
     /// Whether runs may go in parallel threads.
     pub fn allows_parallel_instances(&self) -> bool {
         let mut all = vec![&self.plant, &self.abs, &self.suspension];
@@ -592,24 +619,174 @@ pub fn pre_impact(spec: &RunSpec, v0: f64) -> Result<PreImpact, Error> {
 /// `impact_time`, located inside its steps), running no further than
 /// needed.
 pub fn first_contact(spec: &RunSpec, v0: f64, d0: f64) -> Result<f64, RunError> {
+    Ok(approach_checked(spec, v0, d0, Keep::Nothing)?.impact_time)
+}
+
+/// `approach` to first contact within 2 T_IMPACT, which must come.
+fn approach_checked(spec: &RunSpec, v0: f64, d0: f64, keep: Keep) -> Result<Approach, RunError> {
+    let limit = steps_to(2.0 * T_IMPACT, spec.settings.step);
+    let a = approach(spec, v0, d0, limit, keep)?;
+    if a.impact_time < 0.0 {
+        return Err(RunError::NoContact {
+            job: spec.job,
+            within: 2.0 * T_IMPACT,
+            d0,
+        });
+    }
+    Ok(a)
+}
+
+/// What an `approach` keeps besides the system just after the contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Keep {
+    Nothing,
+    /// The FMU states at the last communication point before the contact
+    /// (when every FMU can save its state), to run the crash from there
+    /// again later (`Approach::crash_again`).
+    States,
+}
+
+/// A run's co-simulation from t = 0 up to first contact: the system just
+/// after the communication step in which the plant saw the contact, the
+/// history recorded so far, and, if asked for, the FMU states at the last
+/// communication point before that step. The crash run continues from it
+/// (`finish`), so the approach the barrier placement has simulated is not
+/// simulated again; up to the contact a crash run is that very
+/// co-simulation, so the result is the same to the last bit.
+pub struct Approach {
+    sys: System,
+    recorder: Recorder,
+    /// The communication point the system is at (time k h).
+    k: u64,
+    /// The plant's impact_time there; < 0: no contact within the limit.
+    pub impact_time: f64,
+    /// States at point `saved_k` = k - 1, the last before the contact.
+    saved: Option<(SystemState, u64)>,
+    v0: f64,
+    d0: f64,
+}
+
+/// The plant's outputs the approach watches: impact_time, the gap to the
+/// barrier and the speed.
+struct Watch {
+    vrs: [u32; 3],
+    values: [f64; 3],
+}
+
+impl Watch {
+    fn new(plant: &Fmu) -> Result<Watch, Error> {
+        let vr = |n: &str| plant.variable(n).map(|v| v.value_reference);
+        Ok(Watch {
+            vrs: [vr(sig::IMPACT_TIME)?, vr(sig::DISTANCE)?, vr(sig::SPEED)?],
+            values: [0.0; 3],
+        })
+    }
+
+    /// Read the plant: (impact_time, gap, speed).
+    fn read(&mut self, sys: &System) -> Result<[f64; 3], Error> {
+        sys.slave(sig::PLANT)?
+            .get_real(&self.vrs, &mut self.values)?;
+        Ok(self.values)
+    }
+}
+
+/// Steps of margin for saving the states before the contact: the gap
+/// closes by about speed x step per step (a pitching body adds its nose's
+/// vertical travel, a few percent of that), so a gap below this many steps'
+/// travel may close within the next step.
+const SAVE_MARGIN_STEPS: f64 = 3.0;
+
+/// Co-simulate from t = 0 with the barrier at `d0` until the plant reports
+/// the first contact, or for `limit` steps, recording the crash run's
+/// history on the way (see `Approach`).
+pub fn approach(
+    spec: &RunSpec,
+    v0: f64,
+    d0: f64,
+    limit: u64,
+    keep: Keep,
+) -> Result<Approach, Error> {
     let mut sys = spec.start(v0, d0)?;
     let h = spec.settings.step;
-    let limit = steps_to(2.0 * T_IMPACT, h);
-    let var = spec.fmus.plant.variable(sig::IMPACT_TIME)?.clone();
-    for k in 0..limit {
+    let mut recorder = Recorder::new(&spec.fmus.plant);
+    let mut watch = Watch::new(&spec.fmus.plant)?;
+    let save = keep == Keep::States && spec.fmus.states_usable(&sys);
+    let mut saved: Option<(SystemState, u64)> = None;
+    recorder.record(&sys, 0.0)?;
+    let mut k = 0u64;
+    let mut impact_time = -1.0;
+    while k < limit {
+        if save {
+            let [_, gap, speed] = watch.read(&sys)?;
+            if gap <= SAVE_MARGIN_STEPS * speed.abs() * h {
+                if let Some((old, _)) = saved.take() {
+                    sys.free_states(old)?;
+                }
+                saved = Some((sys.get_states()?, k));
+            }
+        }
         Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
-        let t = sys.slave(sig::PLANT)?.get_as_f64(&var)?;
-        if t >= 0.0 {
-            sys.terminate()?;
-            return Ok(t);
+        k += 1;
+        recorder.record(&sys, k as f64 * h)?;
+        impact_time = watch.read(&sys)?[0];
+        if impact_time >= 0.0 {
+            break;
         }
     }
-    Err(RunError::NoContact {
-        job: spec.job,
-        within: 2.0 * T_IMPACT,
+    // Only the states of the point right before the contact step are of use.
+    if let Some((st, at)) = saved.take() {
+        if impact_time >= 0.0 && at + 1 == k {
+            saved = Some((st, at));
+        } else {
+            sys.free_states(st)?;
+        }
+    }
+    Ok(Approach {
+        sys,
+        recorder,
+        k,
+        impact_time,
+        saved,
+        v0,
         d0,
     })
+}
+
+impl Approach {
+    /// Whether it kept the states before the contact (`Keep::States`).
+    pub fn has_states(&self) -> bool {
+        self.saved.is_some()
+    }
+
+    /// The initial conditions it was run with.
+    pub fn initial(&self) -> (f64, f64) {
+        (self.v0, self.d0)
+    }
+
+    /// The crash run: continue from the contact until the car is at rest.
+    pub fn finish(mut self, spec: &RunSpec, solution: Solution) -> Result<RunResult, RunError> {
+        let r = continue_crash(spec, solution, &mut self.sys, self.recorder, self.k)?;
+        self.sys.terminate()?;
+        Ok(r)
+    }
+
+    /// The crash run again from the states saved before the contact (the
+    /// FMUs go back there; the approach stays usable for another run). None
+    /// when no states were kept.
+    pub fn crash_again(
+        &mut self,
+        spec: &RunSpec,
+        solution: Solution,
+    ) -> Option<Result<RunResult, RunError>> {
+        let (states, at) = self.saved.as_ref()?;
+        let at = *at;
+        if let Err(e) = self.sys.set_states(states) {
+            return Some(Err(e.into()));
+        }
+        let recorder = self.recorder.up_to(at);
+        Some(continue_crash(spec, solution, &mut self.sys, recorder, at))
+    }
 }
 
 /// Initial speed and barrier distance of a run: the speed at T_IMPACT is
@@ -628,12 +805,22 @@ pub fn solve_case(spec: &RunSpec) -> Result<Solution, RunError> {
 /// meets the tolerance; if not, the solver starts from scratch as without
 /// a hint (the hint's run is counted, nothing else of it is used).
 pub fn solve_case_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solution, RunError> {
+    Ok(solve_case_keeping(spec, hint, Keep::Nothing)?.0)
+}
+
+/// `solve_case_with_hint`, handing back the approach of the barrier
+/// placement whose first contact met the tolerance (a crash run continues
+/// from it), with what `keep` asks for.
+pub fn solve_case_keeping(
+    spec: &RunSpec,
+    hint: Option<f64>,
+    keep: Keep,
+) -> Result<(Solution, Approach), RunError> {
     let s = solve_speed_with_hint(spec, hint)?;
-    let (s, ()) = place_barrier(s, spec.job, |s, _| {
-        let t = first_contact(spec, s.v0, s.d0)?;
-        Ok((t, ()))
-    })?;
-    Ok(s)
+    place_barrier(s, spec.job, |s, _| {
+        let a = approach_checked(spec, s.v0, s.d0, keep)?;
+        Ok((a.impact_time, a))
+    })
 }
 
 /// Correct the barrier distance until first contact is at T_IMPACT.
@@ -819,6 +1006,23 @@ impl Recorder {
         }
     }
 
+    /// A copy holding the rows of communication points 0..=k only.
+    fn up_to(&self, k: u64) -> Recorder {
+        let mut history = History {
+            columns: self.history.columns.clone(),
+            rows: self.history.rows[..(k as usize + 1).min(self.history.rows.len())].to_vec(),
+            in_memory_only: self.history.in_memory_only,
+        };
+        history.rows.reserve(self.history.rows.capacity());
+        Recorder {
+            recorded: self.recorded.clone(),
+            real_cols: self.real_cols.clone(),
+            real_vrs: self.real_vrs.clone(),
+            real_values: self.real_values.clone(),
+            history,
+        }
+    }
+
     /// Append the row of time `t`.
     fn record(&mut self, sys: &System, t: f64) -> Result<(), Error> {
         let plant = sys.slave(sig::PLANT)?;
@@ -909,26 +1113,33 @@ fn end_rule(end: End, h: f64) -> (u64, Option<RestRule>) {
 
 /// The crash run: from the trigger until the car is at rest.
 pub fn crash_run(spec: &RunSpec, solution: Solution) -> Result<RunResult, RunError> {
-    let mut sys = spec.start(solution.v0, solution.d0)?;
+    let (n_max, _) = end_rule(spec.settings.end, spec.settings.step);
+    approach(spec, solution.v0, solution.d0, n_max, Keep::Nothing)?.finish(spec, solution)
+}
+
+/// The crash run from communication point `k` of `sys` (the history
+/// recorded up to there in `recorder`) until the car is at rest or the
+/// end: the rest rule is applied from point k on (before the contact it
+/// never counts a point, so the points of the approach need no check).
+fn continue_crash(
+    spec: &RunSpec,
+    solution: Solution,
+    sys: &mut System,
+    mut recorder: Recorder,
+    mut k: u64,
+) -> Result<RunResult, RunError> {
     let h = spec.settings.step;
-    let mut recorder = Recorder::new(&spec.fmus.plant);
     let (n_max, rule) = end_rule(spec.settings.end, h);
     let mut rest = RestDetector::new(&spec.fmus.plant, rule, h)?;
-    recorder.record(&sys, 0.0)?;
-    let mut k = 0u64;
-    let mut came_to_rest = false;
-    while k < n_max {
+    let mut came_to_rest = k > 0 && k <= n_max && rest.at_rest(sys)?;
+    while k < n_max && !came_to_rest {
         Deadline::check(spec.settings.deadline, k as f64 * h)?;
         sys.step(k as f64 * h, h)?;
         k += 1;
-        recorder.record(&sys, k as f64 * h)?;
-        if rest.at_rest(&sys)? {
-            came_to_rest = true;
-            break;
-        }
+        recorder.record(sys, k as f64 * h)?;
+        came_to_rest = rest.at_rest(sys)?;
     }
-    let (maxima, impact_time, impact_speed) = final_values(&sys)?;
-    sys.terminate()?;
+    let (maxima, impact_time, impact_speed) = final_values(sys)?;
     let Job {
         scenario,
         case,
@@ -972,28 +1183,15 @@ pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
 
 /// `run` with a hint for the initial speed (see `solve_case_with_hint`).
 pub fn run_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<RunResult, RunError> {
-    // As solve_case_with_hint, except that once the barrier distance has
-    // been corrected the crash run itself checks the contact time: up to
-    // the contact it is the same co-simulation as `first_contact`, so a
-    // separate check run would only repeat it.
-    let s = solve_speed_with_hint(spec, hint)?;
-    let (s, run) = place_barrier(s, spec.job, |s, i| {
-        if i == 0 {
-            let t = first_contact(spec, s.v0, s.d0)?;
-            return Ok((t, None));
-        }
-        let r = crash_run(spec, *s)?;
-        if r.impact_time < 0.0 {
-            return Err(RunError::NoContactInRun {
-                job: spec.job,
-                d0: s.d0,
-            });
-        }
-        Ok((r.impact_time, Some(r)))
-    })?;
-    let r = match run {
-        Some(r) => r,
-        None => crash_run(spec, s)?,
+    // As solve_case_with_hint, except that the crash run continues from the
+    // barrier placement's last approach (the one whose contact met the
+    // tolerance): up to the contact it is the same co-simulation.
+    let (s, a) = solve_case_keeping(spec, hint, Keep::Nothing)?;
+    let (n_max, _) = end_rule(spec.settings.end, spec.settings.step);
+    let r = if a.k <= n_max {
+        a.finish(spec, s)?
+    } else {
+        crash_run(spec, s)?
     };
     check_impact(&r)?;
     Ok(r)
