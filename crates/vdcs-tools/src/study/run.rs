@@ -662,6 +662,8 @@ pub struct Approach {
     pub impact_time: f64,
     /// States at point `saved_k` = k - 1, the last before the contact.
     saved: Option<(SystemState, u64)>,
+    /// The system has left point `k` (a `crash_again` ran).
+    moved: bool,
     v0: f64,
     d0: f64,
 }
@@ -748,6 +750,7 @@ pub fn approach(
         k,
         impact_time,
         saved,
+        moved: false,
         v0,
         d0,
     })
@@ -766,7 +769,12 @@ impl Approach {
 
     /// The crash run: continue from the contact until the car is at rest.
     pub fn finish(mut self, spec: &RunSpec, solution: Solution) -> Result<RunResult, RunError> {
-        let r = continue_crash(spec, solution, &mut self.sys, self.recorder, self.k)?;
+        let r = if self.moved {
+            self.crash_again(spec, solution)
+                .ok_or_else(|| Error::new("an approach without states ran twice"))??
+        } else {
+            continue_crash(spec, solution, &mut self.sys, self.recorder, self.k)?
+        };
         self.sys.terminate()?;
         Ok(r)
     }
@@ -781,6 +789,7 @@ impl Approach {
     ) -> Option<Result<RunResult, RunError>> {
         let (states, at) = self.saved.as_ref()?;
         let at = *at;
+        self.moved = true;
         if let Err(e) = self.sys.set_states(states) {
             return Some(Err(e.into()));
         }
