@@ -107,3 +107,44 @@ fn the_engine_goes_on_after_bad_requests_and_refused_values() {
     assert_eq!(field(lines[4], "ok"), "true", "{}", lines[4]);
     assert!((num(lines[4], "v0") - 40.0 / 3.6).abs() < 1e-2);
 }
+
+/// The engine's memory (`serve`, `answer_with`): a `solve` of a point that
+/// differs from an earlier one only in after-contact parameters (the rail
+/// curves) is the earlier solve, and a `run` of the solved point continues
+/// from the solve's saved approach; every answer is the one a fresh engine
+/// gives, to the bit.
+#[test]
+fn remembered_solves_and_approaches_answer_as_a_fresh_engine() {
+    use vdcs_tools::study::batch::{answer_with, Memory};
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let head = "scenario=full case=anti_pitch speed_kmh=40";
+    let soft = "plant.rail_upper_k1=1.5e5 plant.rail_lower_k1=2.5e5";
+    let mut memory = Memory::default();
+    let fresh = |fmus: &mut FmuSet, line: &str| answer(fmus, line);
+    let solved = answer_with(&mut fmus, &mut memory, &format!("solve {head}"));
+    assert_eq!(solved, fresh(&mut fmus, &format!("solve {head}")));
+    let (v0, d0) = (field(&solved, "v0"), field(&solved, "d0"));
+    let given = format!("v0={v0} d0={d0} evaluations=3");
+    // the solved point, continued from the remembered approach, twice
+    for _ in 0..2 {
+        let line = format!("run {head} {given}");
+        let got = answer_with(&mut fmus, &mut memory, &line);
+        assert_eq!(got, fresh(&mut fmus, &line));
+        assert!(num(&got, "max_deformation_m") > 0.1, "{got}");
+    }
+    // softer rails: the same solve, a different crash
+    let line = format!("solve {head} {soft}");
+    let shared = answer_with(&mut fmus, &mut memory, &line);
+    assert_eq!(shared, fresh(&mut fmus, &line));
+    assert_eq!(field(&shared, "v0"), v0);
+    let line = format!("run {head} {given} {soft}");
+    let got = answer_with(&mut fmus, &mut memory, &line);
+    assert_eq!(got, fresh(&mut fmus, &line));
+    let stiff = answer_with(&mut fmus, &mut memory, &format!("run {head} {given}"));
+    assert!(num(&got, "max_deformation_m") > num(&stiff, "max_deformation_m"));
+    // a parameter that acts before contact is a solve of its own
+    let line = format!("solve {head} plant.mu_o=0.6");
+    let other = answer_with(&mut fmus, &mut memory, &line);
+    assert_eq!(other, fresh(&mut fmus, &line));
+    assert_ne!(field(&other, "v0"), v0);
+}

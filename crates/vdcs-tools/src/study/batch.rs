@@ -33,7 +33,7 @@
 
 use super::cases::{Case, Scenario};
 use super::error::RunError;
-use super::run::{self, Deadline, End, FmuSet, RestRule, RunSpec, Settings};
+use super::run::{self, Approach, Deadline, End, FmuSet, Keep, RestRule, RunSpec, Settings};
 use super::solve::Solution;
 use super::table::{Row, STUDY_COLUMNS};
 use super::Job;
@@ -232,9 +232,94 @@ fn solution_json(s: &Solution) -> Json {
         .num("speed", s.speed)
 }
 
+/// What the engine keeps between requests: the initial-speed solves by
+/// what they depend on (the point without its after-contact parameters,
+/// as the plant declares them: `study --describe-json`), so that points
+/// differing only in those share one solve; and the approach of the last
+/// solve with its FMU states, from which a `run` of the same point with the
+/// solved `v0`/`d0` continues instead of simulating the approach again.
+/// Either way the answer is the one computed from scratch, to the bit.
+#[derive(Default)]
+pub struct Memory {
+    solves: Vec<(String, Solution)>,
+    approach: Option<(String, Approach)>,
+}
+
+/// Solves kept by a `Memory` (the oldest go first).
+const KEPT_SOLVES: usize = 256;
+
+impl Memory {
+    fn solved(&self, key: &str) -> Option<Solution> {
+        self.solves.iter().find(|(k, _)| k == key).map(|(_, s)| *s)
+    }
+
+    fn remember(&mut self, key: String, s: Solution) {
+        if self.solves.len() >= KEPT_SOLVES {
+            self.solves.remove(0);
+        }
+        self.solves.push((key, s));
+    }
+}
+
+/// Whether `component.variable` acts only after contact: a parameter the
+/// FMU library flags so (spec::Acts), of an FMU with that library's model
+/// identifier.
+fn after_contact(fmus: &FmuSet, name: &str) -> bool {
+    static FLAGGED: std::sync::OnceLock<Vec<(String, String)>> = std::sync::OnceLock::new();
+    let flagged = FLAGGED.get_or_init(|| {
+        vdcs_crash::models::parameters()
+            .into_iter()
+            .filter(|p| p.acts == vdcs_crash::spec::Acts::AfterContact)
+            .map(|p| (p.fmu, p.name))
+            .collect()
+    });
+    let Some((component, variable)) = name.split_once('.') else {
+        return false;
+    };
+    let fmu = match component {
+        super::signals::PLANT => &fmus.plant,
+        super::signals::ABS => &fmus.abs,
+        super::signals::SUSPENSION => &fmus.suspension,
+        _ => return false,
+    };
+    let replaced = fmus
+        .replacement
+        .as_ref()
+        .is_some_and(|r| r.role.component() == component);
+    !replaced
+        && flagged
+            .iter()
+            .any(|(f, v)| *f == fmu.info.model_identifier && v == variable)
+}
+
+/// What the runs of a request depend on up to first contact (`approach`
+/// false: everything but the end of the run), as text.
+fn point_key(fmus: &FmuSet, r: &Request, approach_only: bool) -> String {
+    let overrides: Vec<String> = r
+        .overrides
+        .iter()
+        .filter(|(n, _)| !(approach_only && after_contact(fmus, n)))
+        .map(|(n, x)| format!("{n}={:x}", x.to_bits()))
+        .collect();
+    format!(
+        "{:?} {:?} {:x} {:x} {:?} {}",
+        r.scenario,
+        r.case,
+        r.speed_kmh.to_bits(),
+        r.settings.step.to_bits(),
+        r.settings.first_inputs,
+        overrides.join(" ")
+    )
+}
+
 /// The answer to one request (never a panic: a run that panics is a
-/// failed request).
+/// failed request), remembering nothing.
 pub fn answer(fmus: &mut FmuSet, line: &str) -> String {
+    answer_with(fmus, &mut Memory::default(), line)
+}
+
+/// The answer to one request, with what earlier ones left in `memory`.
+pub fn answer_with(fmus: &mut FmuSet, memory: &mut Memory, line: &str) -> String {
     let mut r = match Request::parse(line) {
         Ok(r) => r,
         Err(e) => return error_json(&e),
@@ -247,28 +332,72 @@ pub fn answer(fmus: &mut FmuSet, line: &str) -> String {
         return error_json(&e.to_string());
     }
     let fmus = &*fmus;
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| execute(fmus, &r)));
+    let result =
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| execute(fmus, memory, &r)));
     match result {
         Ok(Ok(json)) => json,
         Ok(Err(e)) => error_json(&e.to_string()),
-        Err(_) => error_json("the engine panicked on this request"),
+        Err(_) => {
+            // whatever the panic left half done is not reused
+            *memory = Memory::default();
+            error_json("the engine panicked on this request")
+        }
     }
 }
 
-fn execute(fmus: &FmuSet, r: &Request) -> Result<String, RunError> {
+/// The solve of request `r`: remembered, or computed (and remembered, with
+/// its approach).
+fn solve(fmus: &FmuSet, memory: &mut Memory, r: &Request) -> Result<Solution, RunError> {
+    let shared = point_key(fmus, r, true);
+    if let Some(s) = memory.solved(&shared) {
+        return Ok(s);
+    }
     let spec = RunSpec::new(fmus, Job::new(r.scenario, r.case, r.speed_kmh), &r.settings);
+    memory.approach = None;
+    let (s, a) = run::solve_case_keeping(&spec, None, Keep::States)?;
+    memory.remember(shared, s);
+    if a.has_states() {
+        memory.approach = Some((point_key(fmus, r, false), a));
+    }
+    Ok(s)
+}
+
+/// The crash run of `r` from the initial conditions `s`: continued from the
+/// remembered approach when it is this point's with these conditions.
+fn crash(
+    fmus: &FmuSet,
+    memory: &mut Memory,
+    r: &Request,
+    s: Solution,
+) -> Result<run::RunResult, RunError> {
+    let spec = RunSpec::new(fmus, Job::new(r.scenario, r.case, r.speed_kmh), &r.settings);
+    let key = point_key(fmus, r, false);
+    let same = |a: &Approach| {
+        let (v0, d0) = a.initial();
+        (v0.to_bits(), d0.to_bits()) == (s.v0.to_bits(), s.d0.to_bits())
+    };
+    let restored = match &mut memory.approach {
+        Some((k, a)) if *k == key && same(a) => a.crash_again(&spec, s),
+        _ => None,
+    };
+    let run = match restored {
+        Some(r) => r?,
+        None => run::crash_run(&spec, s)?,
+    };
+    run::check_impact(&run)?;
+    Ok(run)
+}
+
+fn execute(fmus: &FmuSet, memory: &mut Memory, r: &Request) -> Result<String, RunError> {
     if r.op == Op::Solve {
-        let s = run::solve_case(&spec)?;
+        let s = solve(fmus, memory, r)?;
         return Ok(solution_json(&s).end());
     }
-    let run = match r.given {
-        Some(s) => {
-            let run = run::crash_run(&spec, s)?;
-            run::check_impact(&run)?;
-            run
-        }
-        None => run::run(&spec)?,
+    let s = match r.given {
+        Some(s) => s,
+        None => solve(fmus, memory, r)?,
     };
+    let run = crash(fmus, memory, r, s)?;
     let row = Row::from_run(&run);
     let mut json = solution_json(&run.solution);
     for (name, value) in STUDY_COLUMNS[3..].iter().zip(row.values) {
@@ -360,7 +489,7 @@ fn request_id(line: &str) -> Option<&str> {
 /// The answer to input line `n` (1 = the first line after `ready`): every
 /// line gets one, with `line` and the request's `id`; only a complete,
 /// newline-terminated UTF-8 request is executed.
-fn answer_line(fmus: &mut FmuSet, n: usize, line: &Line) -> String {
+fn answer_line(fmus: &mut FmuSet, memory: &mut Memory, n: usize, line: &Line) -> String {
     let (body, id) = match line {
         Line::Complete(bytes) => match std::str::from_utf8(bytes) {
             Err(e) => (
@@ -375,7 +504,10 @@ fn answer_line(fmus: &mut FmuSet, n: usize, line: &Line) -> String {
                 if text.trim().is_empty() {
                     (error_json(&format!("request line {n} is empty")), None)
                 } else {
-                    (answer(fmus, text), request_id(text).map(str::to_string))
+                    (
+                        answer_with(fmus, memory, text),
+                        request_id(text).map(str::to_string),
+                    )
                 }
             }
         },
@@ -418,12 +550,13 @@ pub fn serve(
     writeln!(output, "{ready}")?;
     output.flush()?;
     let mut input = input;
+    let mut memory = Memory::default();
     for n in 1.. {
         let line = read_line(&mut input)?;
         if line == Line::Eof {
             break;
         }
-        writeln!(output, "{}", answer_line(fmus, n, &line))?;
+        writeln!(output, "{}", answer_line(fmus, &mut memory, n, &line))?;
         output.flush()?;
     }
     Ok(())
