@@ -5,9 +5,7 @@
 //! contact), the first inputs zeroed, and a controller that cannot save its
 //! state (then there is nothing to restore and the run starts at t = 0).
 
-// The helpers shared with the FMU library's tests (tests/common).
-#[path = "../../../tests/common/mod.rs"]
-mod common;
+use vdcs_test_fmus as common;
 
 use vdcs_tools::master::{FirstInputs, Fmu, Mapping};
 use vdcs_tools::study::run::{self, Keep, RunResult, T_IMPACT};
