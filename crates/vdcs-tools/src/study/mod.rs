@@ -166,26 +166,26 @@ impl<'a> JobQueue<'a> {
     }
 }
 
-/// The initial speeds solved so far, as (case, speed, v0): a hint for the
+/// The initial speeds solved so far, as (case, speed, hint): a hint for the
 /// same case and speed in the other scenario (see `solve_case_with_hint`).
 #[derive(Default)]
-struct Hints(Mutex<Vec<(Case, f64, f64)>>);
+struct Hints(Mutex<Vec<(Case, f64, run::Hint)>>);
 
 impl Hints {
-    fn get(&self, job: &Job) -> Option<f64> {
+    fn get(&self, job: &Job) -> Option<run::Hint> {
         self.0
             .lock()
             .expect("a worker panicked")
             .iter()
             .find(|(c, v, _)| *c == job.case && *v == job.speed_kmh)
-            .map(|(_, _, v0)| *v0)
+            .map(|(_, _, h)| *h)
     }
 
-    fn add(&self, job: &Job, v0: f64) {
+    fn add(&self, job: &Job, hint: run::Hint) {
         self.0
             .lock()
             .expect("a worker panicked")
-            .push((job.case, job.speed_kmh, v0));
+            .push((job.case, job.speed_kmh, hint));
     }
 }
 
@@ -242,7 +242,7 @@ pub fn run_jobs(
                     let t0 = Instant::now();
                     let r = run::run_with_hint(&RunSpec::new(fmus, *job, settings), hints.get(job));
                     if let Ok(r) = &r {
-                        hints.add(job, r.solution.v0);
+                        hints.add(job, run::Hint::of(&r.solution));
                     }
                     let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                     progress(&progress_line(

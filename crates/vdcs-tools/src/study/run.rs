@@ -813,7 +813,7 @@ pub fn solve_case(spec: &RunSpec) -> Result<Solution, RunError> {
 /// plays no part, so one pre-impact run at the hint normally shows it
 /// meets the tolerance; if not, the solver starts from scratch as without
 /// a hint (the hint's run is counted, nothing else of it is used).
-pub fn solve_case_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solution, RunError> {
+pub fn solve_case_with_hint(spec: &RunSpec, hint: Option<Hint>) -> Result<Solution, RunError> {
     Ok(solve_case_keeping(spec, hint, Keep::Nothing)?.0)
 }
 
@@ -822,7 +822,7 @@ pub fn solve_case_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solutio
 /// from it), with what `keep` asks for.
 pub fn solve_case_keeping(
     spec: &RunSpec,
-    hint: Option<f64>,
+    hint: Option<Hint>,
     keep: Keep,
 ) -> Result<(Solution, Approach), RunError> {
     let s = solve_speed_with_hint(spec, hint)?;
@@ -853,17 +853,40 @@ fn place_barrier<T>(
     Err(RunError::ContactNotPlaced { job })
 }
 
+/// What another scenario's solve of the same case and speed found: its
+/// initial speed and the speed at T_IMPACT it accepted there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hint {
+    pub v0: f64,
+    pub speed: f64,
+}
+
+impl Hint {
+    pub fn of(s: &Solution) -> Hint {
+        Hint {
+            v0: s.v0,
+            speed: s.speed,
+        }
+    }
+}
+
 /// The initial-speed part of `solve_case_with_hint` (d0 = travelled distance).
-pub fn solve_speed_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<Solution, RunError> {
+/// The hint is taken when its pre-impact run meets the tolerance, or gives
+/// the very speed (to the bit) the other scenario's solve accepted there:
+/// then this scenario's response is that one's, and so would be its solve
+/// (where the ABS staircase leaves no initial speed within the tolerance,
+/// that solve ends in the 200-run scan, which would only be repeated).
+pub fn solve_speed_with_hint(spec: &RunSpec, hint: Option<Hint>) -> Result<Solution, RunError> {
     let v_nominal = spec.job.speed_kmh / 3.6;
     let mut hinted = None;
     let mut spent = 0;
-    if let Some(v0) = hint {
-        let p = pre_impact(spec, v0)?;
+    if let Some(h) = hint {
+        let p = pre_impact(spec, h.v0)?;
         spent = 1;
-        if (p.speed - v_nominal).abs() < SPEED_TOLERANCE {
+        let same = p.speed.to_bits() == h.speed.to_bits();
+        if (p.speed - v_nominal).abs() < SPEED_TOLERANCE || same {
             hinted = Some(Solution {
-                v0,
+                v0: h.v0,
                 d0: p.travelled,
                 speed: p.speed,
                 evaluations: 1,
@@ -1191,7 +1214,7 @@ pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
 }
 
 /// `run` with a hint for the initial speed (see `solve_case_with_hint`).
-pub fn run_with_hint(spec: &RunSpec, hint: Option<f64>) -> Result<RunResult, RunError> {
+pub fn run_with_hint(spec: &RunSpec, hint: Option<Hint>) -> Result<RunResult, RunError> {
     // As solve_case_with_hint, except that the crash run continues from the
     // barrier placement's last approach (the one whose contact met the
     // tolerance): up to the contact it is the same co-simulation.
