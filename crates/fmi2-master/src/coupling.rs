@@ -389,6 +389,33 @@ impl System {
         Ok(())
     }
 
+    /// `step`, adding the wall time [ns] of the exchange to `exchange_ns`
+    /// and of each slave's fmi2DoStep to `slave_ns` (in slave order): where
+    /// a communication step's time goes, for benchmarks.
+    pub fn step_timed(
+        &mut self,
+        t: f64,
+        h: f64,
+        exchange_ns: &mut u64,
+        slave_ns: &mut [u64],
+    ) -> Result<(), Error> {
+        let t0 = std::time::Instant::now();
+        self.exchange()?;
+        *exchange_ns += t0.elapsed().as_nanos() as u64;
+        for (s, ns) in self.slaves.iter_mut().zip(slave_ns.iter_mut()) {
+            let t1 = std::time::Instant::now();
+            s.do_step(t, h)?;
+            *ns += t1.elapsed().as_nanos() as u64;
+        }
+        self.steps_done += 1;
+        Ok(())
+    }
+
+    /// The component names, in slave order.
+    pub fn slave_names(&self) -> Vec<&str> {
+        self.slaves.iter().map(|s| s.name()).collect()
+    }
+
     pub fn terminate(&mut self) -> Result<(), Error> {
         for s in &mut self.slaves {
             s.terminate()?;

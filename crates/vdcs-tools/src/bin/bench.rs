@@ -422,7 +422,10 @@ fn bench_coupled(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     Ok(())
 }
 
-/// The full 40-run study through the master (no files written).
+/// The full 40-run study through the master (no files written): wall and
+/// CPU time on 1 and all threads, solver co-simulations per case, then one
+/// profiled run on 1 thread for where the time goes (`study::profile`) and
+/// the limit: the plant's own doStep time for the steps of the crash runs.
 fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!("== the study's 40 runs (solve + crash run each) through the project's master, no output files");
     let settings = Settings::default();
@@ -446,23 +449,105 @@ fn bench_study(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     if cores > 1 {
         threads.push(cores);
     }
+    let mut cpu_1 = 0.0;
     for t in threads {
-        let t0 = Instant::now();
+        let (t0, c0) = (Instant::now(), process_cpu_s());
         let r = vdcs_tools::study::run_jobs(fmus, &jobs, &settings, t, &|_| {});
-        let wall = t0.elapsed();
+        let (wall, cpu) = (t0.elapsed(), process_cpu_s() - c0);
+        if t == 1 {
+            cpu_1 = cpu;
+        }
         let failed = r.iter().filter(|r| r.is_err()).count();
+        let per_case: Vec<String> = Case::ALL
+            .iter()
+            .map(|c| {
+                let n: usize = r
+                    .iter()
+                    .filter_map(|r| r.as_ref().ok())
+                    .filter(|r| r.case == *c)
+                    .map(|r| r.solution.evaluations)
+                    .sum();
+                format!("{} {n}", c.name())
+            })
+            .collect();
         let evaluations: usize = r
             .iter()
             .filter_map(|r| r.as_ref().ok())
             .map(|r| r.solution.evaluations)
             .sum();
         println!(
-            "study {} runs on {t} thread(s): {:.2} s wall ({failed} failed, {evaluations} solver co-simulations)",
+            "study {} runs on {t} thread(s): {:.2} s wall, {cpu:.2} s CPU ({failed} failed, {evaluations} solver co-simulations: {})",
             jobs.len(),
-            wall.as_secs_f64()
+            wall.as_secs_f64(),
+            per_case.join(", ")
         );
     }
+    study_breakdown(fmus, &jobs, &settings, cpu_1)
+}
+
+/// One profiled run of the study's jobs on 1 thread: CPU time per phase and
+/// per component, and the ratio of the unprofiled study (`cpu`) to the
+/// limit.
+fn study_breakdown(
+    fmus: &FmuSet,
+    jobs: &[Job],
+    settings: &Settings,
+    cpu: f64,
+) -> Result<(), String> {
+    use vdcs_tools::study::profile::{self, Phase, PHASES};
+    profile::start();
+    let r = vdcs_tools::study::run_jobs(fmus, jobs, settings, 1, &|_| {});
+    let t = profile::stop();
+    if let Some(Err(e)) = r.iter().find(|r| r.is_err()) {
+        return Err(e.to_string());
+    }
+    let phases: Vec<String> = PHASES
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            format!(
+                "{name} {:.3} s ({} steps)",
+                t.cpu[i] as f64 * 1e-9,
+                t.steps[i]
+            )
+        })
+        .collect();
+    let total: f64 = t.cpu.iter().sum::<u64>() as f64 * 1e-9;
+    println!(
+        "study phases (profiled, 1 thread, thread CPU): {}; total {total:.3} s",
+        phases.join(", ")
+    );
+    let all = [
+        Phase::Setup,
+        Phase::Solve,
+        Phase::Approach,
+        Phase::Crash,
+        Phase::PostCrash,
+    ];
+    let plant = t.as_cpu_s(&t.plant, &all);
+    let controllers = t.as_cpu_s(&t.controllers, &all);
+    let coupling = t.as_cpu_s(&t.coupling, &all);
+    println!(
+        "study components (CPU s by wall-time share): plant doStep {plant:.3}, controllers' doStep {controllers:.3}, coupling exchange {coupling:.3}, master (setup, recording, rules, solver) {:.3}",
+        total - plant - controllers - coupling
+    );
+    let needed = [Phase::Approach, Phase::Crash, Phase::PostCrash];
+    let limit = t.as_cpu_s(&t.plant, &needed);
+    let steps: u64 = needed.iter().map(|&p| t.steps[p as usize]).sum();
+    println!(
+        "study limit (the plant's doStep over the {steps} steps of the crash runs, approach included): {limit:.3} s; study {cpu:.2} s CPU (unprofiled, 1 thread) / limit = {:.2}",
+        cpu / limit
+    );
     Ok(())
+}
+
+/// CPU time of this process (all threads), user + system [s].
+fn process_cpu_s() -> f64 {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: a valid rusage pointer.
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
+    let tv = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    tv(u.ru_utime) + tv(u.ru_stime)
 }
 
 /// Bytes the process has allocated with malloc (the FMUs' Rust code

@@ -15,6 +15,7 @@ pub mod formulations;
 pub mod html;
 pub mod outdir;
 pub mod paper;
+pub mod profile;
 pub mod provenance;
 pub mod report;
 pub mod run;

@@ -3,6 +3,7 @@
 
 use super::cases::{Case, Scenario};
 use super::error::{OverrideError, RunError};
+use super::profile::{self, Meter, Phase};
 use super::signals as sig;
 use super::solve::{self, PreImpact, Solution};
 use super::Job;
@@ -591,6 +592,7 @@ impl<'a> RunSpec<'a> {
             case,
             speed_kmh,
         } = self.job;
+        let _meter = Meter::new(Phase::Setup);
         let mut sys = self.fmus.build(scenario, case, speed_kmh, v0, d0)?;
         sys.set_first_inputs(self.settings.first_inputs);
         sys.initialize(0.0, None)?;
@@ -604,9 +606,10 @@ pub fn pre_impact(spec: &RunSpec, v0: f64) -> Result<PreImpact, Error> {
     let mut sys = spec.start(v0, FAR_AWAY)?;
     let h = spec.settings.step;
     let n = steps_to(T_IMPACT, h);
+    let mut meter = Meter::new(Phase::Solve);
     for k in 0..n {
         Deadline::check(spec.settings.deadline, k as f64 * h)?;
-        sys.step(k as f64 * h, h)?;
+        profile::step(&mut meter, &mut sys, k as f64 * h, h)?;
     }
     let plant = sys.slave(sig::PLANT)?;
     let speed = plant.get_by_name(sig::SPEED)?;
@@ -717,6 +720,7 @@ pub fn approach(
     recorder.record(&sys, 0.0)?;
     let mut k = 0u64;
     let mut impact_time = -1.0;
+    let mut meter = Meter::new(Phase::Approach);
     while k < limit {
         if save {
             let [_, gap, speed] = watch.read(&sys)?;
@@ -728,7 +732,7 @@ pub fn approach(
             }
         }
         Deadline::check(spec.settings.deadline, k as f64 * h)?;
-        sys.step(k as f64 * h, h)?;
+        profile::step(&mut meter, &mut sys, k as f64 * h, h)?;
         k += 1;
         recorder.record(&sys, k as f64 * h)?;
         impact_time = watch.read(&sys)?[0];
@@ -1164,12 +1168,19 @@ fn continue_crash(
     let (n_max, rule) = end_rule(spec.settings.end, h);
     let mut rest = RestDetector::new(&spec.fmus.plant, rule, h)?;
     let mut came_to_rest = k > 0 && k <= n_max && rest.at_rest(sys)?;
+    let mut meter = Meter::new(Phase::Approach);
     while k < n_max && !came_to_rest {
         Deadline::check(spec.settings.deadline, k as f64 * h)?;
-        sys.step(k as f64 * h, h)?;
+        profile::step(&mut meter, sys, k as f64 * h, h)?;
         k += 1;
         recorder.record(sys, k as f64 * h)?;
         came_to_rest = rest.at_rest(sys)?;
+        if let Some(m) = &mut meter {
+            let phase = phase_of(sys)?;
+            if phase != m.phase() {
+                m.switch(phase);
+            }
+        }
     }
     let (maxima, impact_time, impact_speed) = final_values(sys)?;
     let Job {
@@ -1188,6 +1199,19 @@ fn continue_crash(
         end_time: k as f64 * h,
         came_to_rest,
         history: recorder.history,
+    })
+}
+
+/// The phase of a crash run at the communication point `sys` is at (for
+/// `profile`): before the contact, while a rail carries force, after.
+fn phase_of(sys: &System) -> Result<Phase, Error> {
+    let p = sys.slave(sig::PLANT)?;
+    Ok(if p.get_by_name(sig::IMPACT_TIME)? < 0.0 {
+        Phase::Approach
+    } else if p.get_by_name(sig::CONTACT)? >= 0.5 {
+        Phase::Crash
+    } else {
+        Phase::PostCrash
     })
 }
 
