@@ -4,7 +4,11 @@
 # of scripts/vdcs_sweep.py on one local process each, ROUNDS times interleaved; prints wall and
 # CPU time, points per second per core (points / CPU seconds: the machine may be shared) and the
 # ratios, and checks that all of them gave the same metrics (to 1e-9; says whether bit for bit).
-# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with fmpy)
+# Then a sweep of 40 crash-only variants (rail_scale x 10 at 25, 40, 55, 70 km/h, full frontal,
+# under-pitch: parameters that act only after contact) through the Rust engine, points per CPU s.
+# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with fmpy;
+# VDCS_BENCH_BIN: another study binary for the crash-only sweep, e.g. a build of main, run
+# alternating with this one)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROUNDS="${1:-1}"
@@ -81,5 +85,25 @@ for k, a in rust.items():
         exact &= a[c] == float(study[k][c])
 print("same metrics (study binary, rust, fmpy; %d points): largest relative difference %.1e, bit for bit: %s"
       % (len(rust), worst, exact))
-sys.exit(0 if worst <= 1e-9 and len(rust) == N else 1)
+ok = worst <= 1e-9 and len(rust) == N
+# Crash-only variants: the points of one speed share the initial-speed solve.
+CRASH_ONLY = ["--scenarios", "full", "--cases", "under_pitch", "--speeds", "25,40,55,70",
+              "--grid", "rail_scale=0.7,0.8,0.9,1.0,1.1,1.2,1.3,1.4,1.5,1.6"]
+bins = {"this build": "target/release/study"}
+if os.environ.get("VDCS_BENCH_BIN"):
+    bins["VDCS_BENCH_BIN"] = os.environ["VDCS_BENCH_BIN"]
+crash = {name: [] for name in bins}
+for r in range(1, rounds + 1):
+    for i, (name, binary) in enumerate(bins.items()):
+        d = os.path.join(out, "crash_only_%d_%d" % (i, r))
+        subprocess.run(["rm", "-rf", d])
+        os.makedirs(d)
+        _, cpu = timed([sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--engine-bin", binary,
+                        "--workers", "1", "--no-progress", "--out", os.path.join(d, "sweep.csv")] + CRASH_ONLY)
+        crash[name].append(cpu)
+        print("round %d crash-only sweep, %-14s %6.2f s CPU  %6.2f points/s/core" % (r, name, cpu, 40 / cpu))
+for name, ts in crash.items():
+    print("crash-only sweep (40 points), %-14s best %6.2f s CPU, %6.2f points per CPU second"
+          % (name, min(ts), 40 / min(ts)))
+sys.exit(0 if ok else 1)
 PYEOF
