@@ -30,6 +30,13 @@
 //! settings are checked against the plant's description
 //! (`run::check_settings`) and a request runs under a wall-time limit
 //! (`wall_s=`, default `WALL_S`).
+//!
+//! `serve` keeps a `Memory` between requests: solves by the point without
+//! its after-contact parameters (a `solve` or `run` of a point that differs
+//! from a solved one only in those is answered from it), and the approach
+//! of the last solve with its FMU states, from which a `run` of the same
+//! point with the solved `v0`/`d0` continues. Answers are those of a fresh
+//! engine to the bit (tests/batch.rs).
 
 use super::cases::{Case, Scenario};
 use super::error::RunError;

@@ -29,9 +29,6 @@ pub enum RunError {
     /// The barrier correction did not converge on first contact at T_IMPACT.
     #[error("{job}: first contact not placed at {t} s in {n} iterations", t = T_IMPACT, n = CONTACT_ITERATIONS)]
     ContactNotPlaced { job: Job },
-    /// A crash run during the barrier correction saw no contact at all.
-    #[error("{job}: no contact with d0 = {d0} m")]
-    NoContactInRun { job: Job, d0: f64 },
     /// The crash run's impact speed, as the plant saw it, is beyond
     /// SPEED_USABLE of the nominal one (`off` [m/s], NaN without impact).
     #[error("{job}: impact speed {impact_speed} m/s is {off:e} m/s off the nominal")]
@@ -53,7 +50,6 @@ impl RunError {
             RunError::InitialSpeed { job, .. }
             | RunError::NoContact { job, .. }
             | RunError::ContactNotPlaced { job }
-            | RunError::NoContactInRun { job, .. }
             | RunError::ImpactSpeedOff { job, .. }
             | RunError::ContactTimeOff { job, .. } => Some(*job),
         }
