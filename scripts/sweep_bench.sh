@@ -16,12 +16,15 @@ OUT="${2:-results/sweep_bench}"
 PY="${VDCS_PYTHON:-python3}"
 mkdir -p "$OUT"
 cargo build --release --quiet
+# the study binary of this build (cargo's target folder may be elsewhere)
+export SWEEP_BENCH_STUDY="${CARGO_TARGET_DIR:-target}/release/study"
 [ -f fmus/CrashPlant.fmu ] || cargo run --release --quiet --bin package
 "$PY" - "$ROUNDS" "$OUT" <<'PYEOF'
 import os, resource, subprocess, sys, time
 sys.path.insert(0, "scripts")
 import vdcs_sweep as vs
 rounds, out = int(sys.argv[1]), sys.argv[2]
+STUDY = os.environ["SWEEP_BENCH_STUDY"]
 # The study's 40 points (both scenarios, the four cases, 25-85 km/h), no parameter changed, so
 # that the study binary runs exactly the same co-simulations.
 AXES = ["--scenarios", "full,offset", "--cases", "free_rolling,abs,anti_pitch,under_pitch",
@@ -37,9 +40,10 @@ def timed(cmd):
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 configs = {
-    "study binary": lambda d: ["target/release/study", "--out", d, "--threads", "1", "--no-figures", "--no-ssp"]
+    "study binary": lambda d: [STUDY, "--out", d, "--threads", "1", "--no-figures", "--no-ssp"]
                               + AXES,
-    "rust engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--workers", "1",
+    "rust engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--engine-bin", STUDY,
+                              "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
     "fmpy engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "fmpy", "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
@@ -89,7 +93,7 @@ ok = worst <= 1e-9 and len(rust) == N
 # Crash-only variants: the points of one speed share the initial-speed solve.
 CRASH_ONLY = ["--scenarios", "full", "--cases", "under_pitch", "--speeds", "25,40,55,70",
               "--grid", "rail_scale=0.7,0.8,0.9,1.0,1.1,1.2,1.3,1.4,1.5,1.6"]
-bins = {"this build": "target/release/study"}
+bins = {"this build": STUDY}
 if os.environ.get("VDCS_BENCH_BIN"):
     bins["VDCS_BENCH_BIN"] = os.environ["VDCS_BENCH_BIN"]
 crash = {name: [] for name in bins}
