@@ -80,6 +80,8 @@ pub struct ModelInfo {
     pub model_identifier: String,
     pub can_be_instantiated_only_once_per_process: bool,
     pub can_handle_variable_step: bool,
+    /// canGetAndSetFMUstate: fmi2GetFMUstate / fmi2SetFMUstate work.
+    pub can_get_and_set_fmu_state: bool,
     pub default_start: Option<f64>,
     pub default_stop: Option<f64>,
     pub default_step: Option<f64>,
@@ -165,6 +167,7 @@ impl ModelInfo {
             model_identifier: cs.model_identifier.clone(),
             can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
             can_handle_variable_step: cs.can_handle_variable_communication_step_size,
+            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
             default_start: de.start_time.map(|d| d.0),
             default_stop: de.stop_time.map(|d| d.0),
             default_step: de.step_size.map(|d| d.0),

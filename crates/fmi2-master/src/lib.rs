@@ -20,7 +20,7 @@ pub mod ffi;
 pub mod fmu;
 pub mod import;
 
-pub use coupling::{FirstInputs, Mapping, Port, System};
+pub use coupling::{FirstInputs, Mapping, Port, System, SystemState};
 pub use description::{Causality, ModelInfo, ScalarVariable, VarKind, Variability};
 pub use error::Error;
-pub use fmu::{Fmu, LogMessage, Slave};
+pub use fmu::{Fmu, LogMessage, Slave, SlaveState};
