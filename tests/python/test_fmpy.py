@@ -1,8 +1,6 @@
 """fmpy round trip: validation, simulation with the default experiment, and a
 hand-written FMU2Slave master on the conformance FMU of the FMI layer."""
 
-import ctypes
-import math
 import pathlib
 import shutil
 import subprocess
@@ -10,13 +8,8 @@ import sys
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
     fmi2Discard,
     fmi2Error,
     fmi2LastSuccessfulTime,
@@ -26,6 +19,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from conftest import all_fmu_params, require
+from vdcs_crash.testing.fmi_master import Master
 
 
 @pytest.mark.parametrize("path", all_fmu_params())
@@ -60,78 +54,6 @@ def test_simulation_matches_the_closed_form(conformance_fmu):
     assert np.array_equal(r["y"], 2.0 * r["x"])
     assert r["step_count"][-1] == 200
 
-
-# fmpy's addLoggerProxy keeps the Python logger it wraps in ONE process-wide
-# global of fmpy/logging/*.so, also used by every later FMU2Slave that runs with
-# fmpy's default callbacks. If the logger were garbage-collected with its Master,
-# the next message logged through the default callbacks (in any later test) would
-# jump to a freed ctypes thunk and crash the process. Keep them alive.
-_LOGGERS_KEPT_ALIVE = []
-
-
-class Master:
-    """A hand-written master around fmpy's FMU2Slave."""
-
-    def __init__(self, fmu, guid=None, logging_on=False):
-        self.md = read_model_description(fmu)
-        self.dir = extract(fmu)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
-        self.slave = FMU2Slave(guid=guid or self.md.guid, unzipDirectory=self.dir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="py")
-        self.callbacks = self._callbacks()
-        self.logging_on = logging_on
-
-    def _callbacks(self):
-        def log(env, name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(ctypes.CDLL(None).calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(ctypes.CDLL(None).free)
-        from fmpy.logging import addLoggerProxy  # formats with vsnprintf, as a C master does
-        addLoggerProxy(ctypes.byref(cb))
-        _LOGGERS_KEPT_ALIVE.append((cb, cb.logger, log))
-        return cb
-
-    def start(self, stop=2.0, **params):
-        s = self.slave
-        s.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
-        s.setupExperiment(startTime=0.0, stopTime=stop)
-        self.set(**params)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-
-    def set(self, **values):
-        for name, x in values.items():
-            vr = [self.vr[name]]
-            if isinstance(x, bool):
-                self.slave.setBoolean(vr, [x])
-            elif isinstance(x, int):
-                self.slave.setInteger(vr, [x])
-            elif isinstance(x, str):
-                self.slave.setString(vr, [x])
-            else:
-                self.slave.setReal(vr, [x])
-
-    def real(self, name):
-        return self.slave.getReal([self.vr[name]])[0]
-
-    def run(self, t, n, h, u=None):
-        xs = []
-        for i in range(n):
-            if u is not None:
-                self.set(u=math.sin(t))
-            self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            t += h
-            xs.append(self.real("x"))
-        return t, xs
-
-    def close(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
 
 
 def test_fmu_state_get_set_serialize_and_reset(conformance_fmu):

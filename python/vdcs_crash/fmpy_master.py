@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The study's coupled runs from Python, with fmpy's FMU2Slave.
 
 For users who work in Python: runs any scenario, VDCS case and impact speed
@@ -9,12 +8,12 @@ connections (equal names, or a mapping file), parameters, initial-speed
 solver, Jacobi coupling at the same communication points t = k*h, and the
 same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
 
-    python scripts/fmpy_study.py --scenario full --case abs --speed 70
-    python scripts/fmpy_study.py --scenario offset --case under_pitch --speed 55 --json out.json
-    python scripts/fmpy_study.py --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
+    vdcs-fmpy-study --scenario full --case abs --speed 70
+    vdcs-fmpy-study --scenario offset --case under_pitch --speed 55 --json out.json
+    vdcs-fmpy-study --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
 
 Names of the FMU variables and the study's constants: read from the Rust study
-(`study --describe-json`, scripts/study_rules.py), never restated here.
+(`study --describe-json`, vdcs_crash.rules), never restated here.
 """
 
 import argparse
@@ -27,10 +26,11 @@ import sys
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from study_rules import rules
+from . import locate
+from .rules import rules
 
 # Every name and constant of the study comes from the Rust study itself
-# (`study --describe-json`, crates/vdcs-tools/src/study/describe.rs; scripts/study_rules.py).
+# (`study --describe-json`, crates/vdcs-tools/src/study/describe.rs; vdcs_crash.rules).
 _R = rules()
 
 # ---- the interface as the study sees it (crates/vdcs-tools/src/study/signals.rs) ----
@@ -424,9 +424,8 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
 
 
 def main(argv=None):
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--fmus", default=os.path.join(here, "..", "fmus"))
+    ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/)")
     ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
     ap.add_argument("--case", choices=list(CASES), default="abs")
     ap.add_argument("--speed", type=float, default=70.0, help="nominal impact speed [km/h]")
@@ -441,7 +440,7 @@ def main(argv=None):
     ap.add_argument("--mapping")
     ap.add_argument("--json", help="write the result here as JSON")
     a = ap.parse_args(argv)
-    study = Study(a.fmus, a.controller_fmu, a.replaces, a.mapping)
+    study = Study(locate.fmus_dir(a.fmus), a.controller_fmu, a.replaces, a.mapping)
     try:
         r = run(study, a.scenario, a.case, a.speed, a.step, a.t_end, a.t_max, a.zero_first_inputs, a.v0, a.d0)
     finally:

@@ -1,13 +1,12 @@
-#!/usr/bin/env python3
 """Tune VDCS parameters against an objective with Optuna, on the sweep's engines and clusters.
 
-`python scripts/vdcs_sweep.py optimize ...` (or this file): every trial is a set of parameter
+`vdcs-optimize ...` (or `vdcs-sweep optimize ...`): every trial is a set of parameter
 values (any sweep key: Component.variable, rail_scale, under_pitch_target_deg), run at every
-scenario x case x speed given, as one sweep (scripts/vdcs_sweep.py: the same engines, local
+scenario x case x speed given, as one sweep (vdcs_crash.sweep: the same engines, local
 processes or a Dask cluster, the same results table). The objective and the constraints are
 expressions of a point's metrics, aggregated over the points of a trial:
 
-    python scripts/vdcs_sweep.py optimize --storage results/opt.db --out results/opt.csv \\
+    vdcs-optimize --storage results/opt.db --out results/opt.csv \\
         --scenarios full,offset --cases under_pitch --speeds 55,70,85 \\
         --param ActiveSuspension.target_pitch_gain=0:0.01 \\
         --objective "max_pitch_deg + 0.1 * max_yaw_deg" \\
@@ -30,14 +29,15 @@ import math
 import os
 import sys
 import time
-from typing import Callable, Optional
+from typing import TYPE_CHECKING, Callable, Optional
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-if HERE not in sys.path:
-    sys.path.insert(0, HERE)
+from . import extras, figures, locate
 
-import fmpy_study as fs  # noqa: E402
-import vdcs_sweep as vs  # noqa: E402
+if TYPE_CHECKING:
+    import optuna
+from . import fmpy_master as fs
+from . import sweep as vs
+from .sweep.cli import _values
 
 FREE = "free_rolling_"
 FUNCTIONS = {"abs": abs, "max": max, "min": min, "sqrt": math.sqrt, "exp": math.exp, "log": math.log}
@@ -293,38 +293,15 @@ def study_flags(fmus_dir: str, params: dict, controller: Optional[vs.Controller]
 
 
 def convergence_plot(study, path: str, title: str = "") -> str:
-    """Objective of every complete trial (crosses: infeasible) and the best feasible so far."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    trials = complete(study)
-    feasible = [all(c <= 0.0 for c in t.user_attrs.get("constraints", [])) for t in trials]
-    best, line = math.inf, []
-    for t, ok in zip(trials, feasible):
-        if ok:
-            best = min(best, t.value)
-        line.append(best if math.isfinite(best) else float("nan"))
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
-    ax.plot([t.number for t, ok in zip(trials, feasible) if ok], [t.value for t, ok in zip(trials, feasible) if ok],
-            "o", ms=4, color="tab:blue", label="trial (feasible)")
-    ax.plot([t.number for t, ok in zip(trials, feasible) if not ok],
-            [t.value for t, ok in zip(trials, feasible) if not ok], "x", ms=5, color="tab:red",
-            label="trial (constraint violated)")
-    ax.step([t.number for t in trials], line, where="post", color="k", label="best feasible so far")
-    ax.set_xlabel("trial")
-    ax.set_ylabel("objective")
-    ax.set_title(title, fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    """Objective of every complete trial (crosses: infeasible) and the best feasible so far
+    (vdcs_crash.figures.convergence; needs the [plot] extra)."""
+    return figures.convergence(complete(study), path, title)
 
 
 def main(argv: Optional[list] = None) -> int:
-    ap = argparse.ArgumentParser(prog="vdcs_sweep.py optimize", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--fmus", default=vs.DEFAULT_FMUS, help="folder of the three .fmu files")
+    ap = argparse.ArgumentParser(prog="vdcs-optimize", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/)"
+                    % locate.FMUS_ENV)
     ap.add_argument("--storage", default="optimize.db", help="Optuna storage: a SQLite file or an RDB URL")
     ap.add_argument("--study-name", default="vdcs")
     ap.add_argument("--out", help="the points' results table (CSV; default: the storage's name .csv)")
@@ -346,7 +323,7 @@ def main(argv: Optional[list] = None) -> int:
     ap.add_argument("--startup-trials", type=int, default=10, help="random trials before TPE")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--engine", choices=vs.ENGINES, default=vs.DEFAULT_ENGINE)
-    ap.add_argument("--engine-bin")
+    ap.add_argument("--engine-bin", help="the study binary of the rust engine (default $%s)" % locate.STUDY_BIN_ENV)
     ap.add_argument("--workers", type=int, help="local processes (default: all cores)")
     ap.add_argument("--scheduler", help="Dask scheduler address")
     ap.add_argument("--local-cluster", type=int, metavar="N")
@@ -360,16 +337,13 @@ def main(argv: Optional[list] = None) -> int:
     a = ap.parse_args(argv)
     a.stop = _Interrupt().install()
     try:  # what a run needs, said before any work
-        import optuna  # noqa: F401
-    except ImportError:
-        raise SystemExit("optimize: needs optuna (pip install optuna)") from None
-    if a.plot:
-        try:
-            import matplotlib  # noqa: F401
-        except ImportError:
-            raise SystemExit("optimize: --plot needs matplotlib (pip install matplotlib), or leave --plot "
-                             "out") from None
+        extras.need("optuna", "optimize", "optimize")
+        if a.plot:
+            extras.need("matplotlib", "plot", "optimize --plot")
+    except extras.MissingExtra as e:
+        raise SystemExit(str(e)) from None
     try:
+        a.fmus = locate.fmus_dir(a.fmus)
         check_storage(a.storage)
         return _run(a)
     except ValueError as e:
@@ -451,8 +425,8 @@ def _assignments(texts, flag):
 
 def _run(a):
     space = [parse_param(p) for p in a.param]
-    problem = Problem(vs._values(a.scenarios, "--scenarios"), vs._values(a.cases, "--cases"),
-                      vs._values(a.speeds, "--speeds"), space, a.objective,
+    problem = Problem(_values(a.scenarios, "--scenarios"), _values(a.cases, "--cases"),
+                      _values(a.speeds, "--speeds"), space, a.objective,
                       a.constraint, a.aggregate, _assignments(a.set, "--set"))
     controller = vs.Controller(a.controller_fmu, a.replaces, a.mapping) if a.controller_fmu else None
     out = a.out or os.path.splitext(a.storage.split("///")[-1])[0] + ".csv"
@@ -469,14 +443,15 @@ def _run(a):
     scheduler = a.scheduler
     if a.local_cluster and a.scheduler:
         raise ValueError("--scheduler or --local-cluster, not both")
+    if a.local_cluster or a.scheduler:
+        distributed = extras.need("distributed", "dask", "optimize on a Dask cluster")
     if a.local_cluster:
-        from distributed import Client, LocalCluster
+        Client, LocalCluster = distributed.Client, distributed.LocalCluster
         cluster = LocalCluster(n_workers=a.local_cluster, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         scheduler = client = Client(cluster)
     elif a.scheduler:  # one client for all trials: the code, FMUs and engine are sent once
-        from distributed import Client
-        scheduler = client = Client(a.scheduler)
+        scheduler = client = distributed.Client(a.scheduler)
     batch = a.batch or (a.local_cluster or a.workers or (1 if scheduler else vs.default_workers()))
     sweep = {"engine": a.engine, "binary": a.engine_bin, "workers": a.workers, "scheduler": scheduler,
              "settings": vs.run_settings(a.step), "controller": controller}
@@ -514,5 +489,5 @@ def _run(a):
 
 
 if __name__ == "__main__":
-    import vdcs_optimize
-    sys.exit(vdcs_optimize.main())
+    from vdcs_crash.optimize import main as _main
+    sys.exit(_main())
