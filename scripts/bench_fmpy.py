@@ -22,9 +22,9 @@ import time
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-import fmpy_study as study
+from vdcs_crash import fmpy_master as study
 
-# The study's communication step and names (via `study --describe-json`, scripts/study_rules.py).
+# The study's communication step and names (via `study --describe-json`, vdcs_crash.rules).
 STEP = study.STEP
 UNDER_PITCH_MODE = study.CASES["under_pitch"][1]
 

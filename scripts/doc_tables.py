@@ -24,7 +24,7 @@ import csv
 import pathlib
 import sys
 
-from study_rules import rules
+from vdcs_crash.rules import rules
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DOCS = {"summary": ROOT / "README.md", "controlled": ROOT / "docs" / "controllers.md",

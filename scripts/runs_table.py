@@ -16,7 +16,7 @@ import csv
 import pathlib
 import sys
 
-from study_rules import rules
+from vdcs_crash.rules import rules
 
 # The columns of runs.csv this table reads (crates/vdcs-tools/src/study/table.rs, via `study --describe-json`).
 SCENARIO, CASE, SPEED, V0, D0 = rules()["runs_columns"][:5]

@@ -14,7 +14,7 @@ what this module does about it:
   (v0 and d0 solved for that convention) are reproduced to 1e-9; those of
   the default study are not (its under-pitch cell at 70 km/h moves by a few
   per cent, the ABS having started one step late). For the default study's
-  own cells from Python use scripts/fmpy_study.py.
+  own cells from Python use vdcs_crash.fmpy_master (vdcs-fmpy-study).
 - It runs a fixed time (no rest rule): give a `stop_time` after the maxima
   (the maxima are running maxima kept by the plant, so any later end gives
   the same), as the study's `--t-end` does.

@@ -15,7 +15,7 @@ import argparse
 import csv
 from pathlib import Path
 
-from study_rules import rules
+from vdcs_crash.rules import rules
 
 # The metric columns of study.csv (crates/vdcs-tools/src/study/table.rs, via `study --describe-json`).
 MAXIMA = list(rules()["metric_columns"])

@@ -18,7 +18,7 @@ import pathlib
 import sys
 import tempfile
 
-from headless_chromium import Browser, chromium
+from vdcs_crash.testing.headless_chromium import Browser, chromium
 
 FREEZE = """
 (() => {

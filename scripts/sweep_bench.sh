@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Sweep engines side by side (docs/sweeps.md, docs/performance.md): the same points through the
 # study binary (one run per point, as `study --threads 1`), the Rust engine and the fmpy engine
-# of scripts/vdcs_sweep.py on one local process each, ROUNDS times interleaved; prints wall and
+# of vdcs-sweep (the vdcs_crash package, `pip install -e python`) on one local process each, ROUNDS times interleaved; prints wall and
 # CPU time, points per second per core (points / CPU seconds: the machine may be shared) and the
 # ratios, and checks that all of them gave the same metrics (to 1e-9; says whether bit for bit).
-# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with fmpy)
+# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with vdcs_crash installed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROUNDS="${1:-1}"
@@ -15,8 +15,8 @@ cargo build --release --quiet
 [ -f fmus/CrashPlant.fmu ] || cargo run --release --quiet --bin package
 "$PY" - "$ROUNDS" "$OUT" <<'PYEOF'
 import os, resource, subprocess, sys, time
-sys.path.insert(0, "scripts")
-import vdcs_sweep as vs
+from vdcs_crash import sweep as vs
+SWEEP = os.path.join(os.path.dirname(sys.executable), "vdcs-sweep")
 rounds, out = int(sys.argv[1]), sys.argv[2]
 # The study's 40 points (both scenarios, the four cases, 25-85 km/h), no parameter changed, so
 # that the study binary runs exactly the same co-simulations.
@@ -35,9 +35,9 @@ def timed(cmd):
 configs = {
     "study binary": lambda d: ["target/release/study", "--out", d, "--threads", "1", "--no-figures", "--no-ssp"]
                               + AXES,
-    "rust engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--workers", "1",
+    "rust engine": lambda d: [SWEEP, "--engine", "rust", "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
-    "fmpy engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "fmpy", "--workers", "1",
+    "fmpy engine": lambda d: [SWEEP, "--engine", "fmpy", "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
 }
 times = {name: [] for name in configs}

@@ -14,10 +14,9 @@ import argparse
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
+from vdcs_crash import sweep as vs
 
-import vdcs_sweep as vs  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 TARGETS_DEG = [0.0, 1.0, 2.0, 3.0, 4.0]
 RAIL_SCALES = [0.8, 1.0, 1.25]

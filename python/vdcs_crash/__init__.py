@@ -1,7 +1,7 @@
 """vdcs_crash: the Python side of the VDCS crash co-simulation (Elkady & Elmarakbi 2012).
 
 The notebook API (`vdcs_crash.api`, re-exported here): `run_case`, `grid`, `run_sweep`,
-`load_sweep`, `optimize`, `load_study`. The modules, one concern each:
+`load_sweep`, `run_optimization`, `load_study`. The modules, one concern each:
 
 - `rules`: the study's rules, read from `study --describe-json`;
 - `fmpy_master`: the study's master in Python with fmpy (the oracle of the Rust master);
@@ -14,8 +14,8 @@ The notebook API (`vdcs_crash.api`, re-exported here): `run_case`, `grid`, `run_
 Command lines: `vdcs-sweep`, `vdcs-optimize`, `vdcs-fmpy-study` (vdcs_crash.cli).
 """
 
-from .api import StudyResults, grid, load_study, load_sweep, optimize, run_case, run_sweep
+from .api import StudyResults, grid, load_study, load_sweep, run_case, run_optimization, run_sweep
 
 __version__ = "0.1.0"
 
-__all__ = ["StudyResults", "grid", "load_study", "load_sweep", "optimize", "run_case", "run_sweep"]
+__all__ = ["StudyResults", "grid", "load_study", "load_sweep", "run_case", "run_optimization", "run_sweep"]

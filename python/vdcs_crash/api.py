@@ -5,7 +5,7 @@ pandas DataFrames.
     row = vc.run_case("full", "abs", 55.0, {"CrashPlant.mu_o": 0.8})
     df = vc.run_sweep(vc.grid({"case": ["under_pitch"], "speed_kmh": [55, 70],
                                "rail_scale": [0.9, 1.1]}), "sweep.csv")
-    best = vc.optimize({"ActiveSuspension.target_pitch_gain": (0.0, 0.01)}, "max_pitch_deg",
+    best = vc.run_optimization({"ActiveSuspension.target_pitch_gain": (0.0, 0.01)}, "max_pitch_deg",
                        storage="opt.db", trials=10)
     study = vc.load_study("results")          # study.csv, runs.csv of `study --out results`
 
@@ -110,7 +110,7 @@ def load_study(folder: str) -> StudyResults:
     return StudyResults(study=pandas.read_csv(paths[0]), runs=pandas.read_csv(paths[1]))
 
 
-def optimize(space: Mapping[str, tuple[float, float]], objective: str, *, storage: str,
+def run_optimization(space: Mapping[str, tuple[float, float]], objective: str, *, storage: str,
              out: str | None = None, scenarios: Sequence[str] = ("full",), cases: Sequence[str] = ("under_pitch",),
              speeds: Sequence[float] = (70.0,), constraints: Sequence[str] = (), aggregate: str = "mean",
              trials: int = 20, fixed: Point | None = None, seed: int = 0, fmus: str | None = None,

@@ -33,8 +33,8 @@ def sweep(argv: Sequence[str] | None = None) -> int:
 def optimize(argv: Sequence[str] | None = None) -> int:
     """`vdcs-optimize`: Optuna over sweeps (vdcs_crash.optimize)."""
     def main(args: list[str]) -> int:
-        from . import optimize as opt
-        code: int = opt.main(args)
+        from .optimize import main as optimize_main
+        code: int = optimize_main(args)
         return code
     return _guarded(main, argv)
 
@@ -42,7 +42,7 @@ def optimize(argv: Sequence[str] | None = None) -> int:
 def fmpy_study(argv: Sequence[str] | None = None) -> int:
     """`vdcs-fmpy-study`: one run of the study with fmpy (vdcs_crash.fmpy_master)."""
     def main(args: list[str]) -> int:
-        from . import fmpy_master
-        code: int = fmpy_master.main(args)
+        from .fmpy_master import main as fmpy_main
+        code: int = fmpy_main(args)
         return code
     return _guarded(main, argv)

@@ -423,7 +423,7 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
     return out
 
 
-def main(argv=None):
+def main(argv: "list[str] | None" = None) -> int:
     ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/)")
     ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")

@@ -183,9 +183,9 @@ def best_feasible(study) -> Optional["optuna.trial.FrozenTrial"]:
     return min(ok, key=lambda t: (t.value, t.number)) if ok else None
 
 
-def run_trials(study, problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
+def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
                sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True,
-               stop: Optional[Callable[[], bool]] = None):
+               stop: Optional[Callable[[], bool]] = None) -> "Optional[optuna.trial.FrozenTrial]":
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
     vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says

@@ -71,10 +71,26 @@ def dahlquist_fmu():
 # ---- the study's fixtures (test_fmpy_study.py, test_ssp.py, test_third_party.py) ----
 # Its FMUs are packed into target/pytest-fmus (not fmus/) so these tests
 # never run on a stale build; set VDCS_FMUS to use a folder of built FMUs.
+# The Python code under test is the installed package vdcs_crash
+# (`pip install -e python[test]`, scripts/test-all.sh); its command lines are
+# the console scripts beside this interpreter.
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 
-sys.path.insert(0, str(ROOT / "scripts"))
+BIN = pathlib.Path(sys.executable).parent
+SWEEP = str(BIN / "vdcs-sweep")
+OPTIMIZE = str(BIN / "vdcs-optimize")
+FMPY_STUDY = str(BIN / "vdcs-fmpy-study")
+
+
+def script(name):
+    """The documentation tool scripts/NAME.py as a module (loaded from its file: the scripts
+    are not a package and nothing is put on sys.path)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / (name + ".py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def cargo(*args):

@@ -12,7 +12,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 
-from test_fmpy import Master
+from vdcs_crash.testing.fmi_master import Master
 
 SOLVER_STEP = 0.1  # src/dahlquist.rs of crates/fmi2-export
 

@@ -9,9 +9,9 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, script
 
-import doc_tables  # noqa: E402  (scripts/ is on the path, conftest.py)
+doc_tables = script("doc_tables")
 
 
 @pytest.fixture(scope="module")

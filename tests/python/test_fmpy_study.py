@@ -1,9 +1,9 @@
-"""scripts/fmpy_study.py (fmpy's FMU2Slave) against the study's own master:
+"""vdcs_crash.fmpy_master (fmpy's FMU2Slave) against the study's own master:
 same step, same coupling, same solver and rest rule -> the same maxima to a
 relative 1e-9, one case per scenario."""
 import pytest
 
-import fmpy_study
+from vdcs_crash import fmpy_master as fmpy_study
 from conftest import run_master
 
 COLUMNS = fmpy_study.STUDY_COLUMNS

@@ -5,12 +5,11 @@ from __future__ import annotations
 import csv
 import pathlib
 import subprocess
-import sys
 
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from conftest import ROOT, run_master
+from conftest import SWEEP, run_master
 
 METRICS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "max_pitch_acc_deg_s2",
            "max_yaw_deg", "max_yaw_rate_deg_s", "max_yaw_acc_deg_s2"]
@@ -49,7 +48,7 @@ def test_the_sweep_and_the_study_select_the_rigid_body_alike(study_bin: str, fmu
                           "--scenarios", "offset", "--cases", "free_rolling", "--speeds", "40",
                           "--set", "plant.formulation=2")
     out = tmp_path / "sweep.csv"
-    subprocess.run([sys.executable, str(ROOT / "scripts" / "vdcs_sweep.py"), "--out", str(out),
+    subprocess.run([SWEEP, "--out", str(out),
                     "--fmus", fmus_dir, "--engine-bin", engine_bin, "--scenarios", "offset",
                     "--cases", "free_rolling", "--speeds", "40", "--grid", "CrashPlant.formulation=1,2",
                     "--workers", "1", "--no-progress"], check=True, capture_output=True)

@@ -9,21 +9,18 @@ import pathlib
 import signal
 import sqlite3
 import subprocess
-import sys
 import time
 
-import pytest
 
-from conftest import ROOT
+from conftest import SWEEP
 
-SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
 PROBLEM = ["--cases", "free_rolling", "--speeds", "70", "--param", "CrashPlant.mu_o=0.6:1.0",
            "--objective", "max_pitch_deg", "--workers", "1", "--no-progress"]
 
 
 def optimize(fmus_dir: str, tmp: pathlib.Path, *args: str, env: dict | None = None,
              ) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, SCRIPT, "optimize", "--fmus", fmus_dir, "--out", str(tmp / "o.csv"),
+    return subprocess.run([SWEEP, "optimize", "--fmus", fmus_dir, "--out", str(tmp / "o.csv"),
                            *PROBLEM, *args], capture_output=True, text=True, timeout=300, env=env)
 
 
@@ -63,16 +60,16 @@ def _without(tmp: pathlib.Path, module: str) -> dict:
 
 def test_a_missing_optuna_or_matplotlib_is_one_line_before_any_work(fmus_dir, tmp_path):
     r = optimize(fmus_dir, tmp_path, "--storage", str(tmp_path / "a.db"), env=_without(tmp_path, "optuna"))
-    one_line(r, "optimize: needs optuna")
+    one_line(r, "optimize needs the [optimize] extra: pip install vdcs-crash[optimize]")
     r = optimize(fmus_dir, tmp_path, "--storage", str(tmp_path / "b.db"), "--plot", str(tmp_path / "p.png"),
                  env=_without(tmp_path, "matplotlib"))
-    one_line(r, "--plot needs matplotlib")
+    one_line(r, "optimize --plot needs the [plot] extra: pip install vdcs-crash[plot]")
     assert not (tmp_path / "b.db").exists() and not (tmp_path / "o.csv").exists()
 
 
 def test_ctrl_c_ends_optimize_with_130_and_no_traceback(fmus_dir, tmp_path):
     storage = tmp_path / "c.db"
-    p = subprocess.Popen([sys.executable, SCRIPT, "optimize", "--fmus", fmus_dir, "--out", str(tmp_path / "o.csv"),
+    p = subprocess.Popen([SWEEP, "optimize", "--fmus", fmus_dir, "--out", str(tmp_path / "o.csv"),
                           "--storage", str(storage), "--trials", "100000", *PROBLEM],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
@@ -94,10 +91,10 @@ def test_ctrl_c_ends_optimize_with_130_and_no_traceback(fmus_dir, tmp_path):
 
 
 def test_a_pythonfmu_controller_without_the_preload_is_one_line(fmus_dir, engine_bin, tmp_path):
-    from test_pythonfmu import build_fmu
-    fmu = build_fmu(tmp_path)
+    from vdcs_crash.testing.fixtures import pythonfmu_brake
+    fmu = pythonfmu_brake(tmp_path)
     env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
-    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(tmp_path / "s.csv"),
+    r = subprocess.run([SWEEP, "--fmus", fmus_dir, "--out", str(tmp_path / "s.csv"),
                         "--cases", "abs", "--speeds", "55", "--workers", "2", "--no-progress",
                         "--controller-fmu", str(fmu), "--replaces", "abs"],
                        capture_output=True, text=True, timeout=300, env=env)

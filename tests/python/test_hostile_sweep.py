@@ -8,16 +8,15 @@ import sys
 
 import pytest
 
-import vdcs_sweep as vs
-from conftest import ROOT
+from vdcs_crash import sweep as vs
+from conftest import SWEEP
 
-SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
 ONE = ["--cases", "free_rolling", "--speeds", "70", "--workers", "1", "--no-progress"]
 
 
 def sweep(fmus_dir, out, *args):
     """The sweep's command line in a subprocess: (return code, stderr)."""
-    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), *ONE, *args],
+    r = subprocess.run([SWEEP, "--fmus", fmus_dir, "--out", str(out), *ONE, *args],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
     return r.returncode, r.stderr
 
@@ -54,9 +53,9 @@ def test_a_second_sweep_into_a_locked_table_is_refused(fmus_dir, tmp_path):
     # another process holds the table, as a running sweep does
     holder = subprocess.Popen(
         [sys.executable, "-c",
-         "import sys; sys.path.insert(0, %r); import vdcs_sweep as vs; t = vs.Table(%r, %r); "
+         "import sys; from vdcs_crash import sweep as vs; t = vs.Table(%r, %r); "
          "t.append({'key': 'k1', 'scenario': 'full'}); print('locked', flush=True); sys.stdin.read()"
-         % (str(ROOT / "scripts"), str(out), cols)],
+         % (str(out), cols)],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
         assert holder.stdout.readline().strip() == "locked"
@@ -128,11 +127,11 @@ def test_an_engine_that_never_answers_is_stopped(fmus_dir, tmp_path, monkeypatch
     fake.write_text("#!%s\nimport json, sys\nprint(json.dumps({'ok': True, 'ready': True, 'pid': 1}), "
                     "flush=True)\nsys.stdin.read()\n" % sys.executable)
     fake.chmod(0o755)
-    monkeypatch.setattr(vs, "ENGINE_GRACE", 0.0)
+    monkeypatch.setattr(vs.engines, "ENGINE_GRACE", 0.0)
     rows = vs.run_sweep([{"case": "free_rolling", "speed_kmh": 70}], fmus_dir, str(tmp_path / "s.csv"),
                         workers=1, progress=False, log=lambda s: None, binary=str(fake),
                         settings=vs.run_settings(wall_s=0.5))
-    vs._close_kept()
+    vs.run._close_kept()
     assert "no answer within 0.5 s" in rows[0]["error"] and "engine was stopped" in rows[0]["error"], rows
 
 
@@ -164,7 +163,7 @@ def test_a_terminated_sweep_leaves_no_unpacked_fmus(fmus_dir, engine_bin, tmp_pa
     (tmp / "vdcs_fmpy_999999999_stale").mkdir()  # a killed process's: removed by the next
     out = tmp_path / "s.csv"
     env = dict(os.environ, TMPDIR=str(tmp))
-    p = subprocess.Popen([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--no-progress",
+    p = subprocess.Popen([SWEEP, "--fmus", fmus_dir, "--out", str(out), "--no-progress",
                           "--engine", engine, "--workers", workers, "--cases", "free_rolling",
                           "--speeds", ",".join(str(v) for v in range(25, 86))],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)

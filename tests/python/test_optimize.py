@@ -1,18 +1,16 @@
-"""scripts/vdcs_optimize.py (`vdcs_sweep.py optimize`): expressions are checked before anything
+"""vdcs_crash.optimize (`vdcs-sweep optimize`, `vdcs-optimize`): expressions are checked before anything
 runs, a few Optuna trials with the Rust engine improve on the first one (a level under-pitch
 target) within the deformation constraint, and a second run resumes the storage without
 computing a point twice; a trial a killed run left running is queued again."""
 import json
 import subprocess
-import sys
 
 import pytest
 
-import vdcs_optimize as vo
-import vdcs_sweep as vs
-from conftest import ROOT
+from vdcs_crash import optimize as vo
+from vdcs_crash import sweep as vs
+from conftest import SWEEP
 
-SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
 
 
 def test_expressions_know_the_metrics_and_nothing_else():
@@ -44,7 +42,7 @@ def test_the_score_aggregates_points_and_needs_every_point(fmus_dir):
 
 
 def optimize(tmp_path, trials, fmus_dir):
-    cmd = [sys.executable, SCRIPT, "optimize", "--fmus", fmus_dir, "--storage", str(tmp_path / "o.db"),
+    cmd = [SWEEP, "optimize", "--fmus", fmus_dir, "--storage", str(tmp_path / "o.db"),
            "--scenarios", "full", "--cases", "under_pitch", "--speeds", "70",
            "--param", "under_pitch_target_deg=0:5", "--start", "under_pitch_target_deg=0",
            "--objective", "max_pitch_deg", "--constraint", "max_deformation_m - free_rolling_max_deformation_m",

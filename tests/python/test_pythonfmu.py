@@ -7,28 +7,10 @@ from __future__ import annotations
 
 import os
 import pathlib
-import shutil
 import subprocess
-import sys
-import sysconfig
 
-from conftest import ROOT
-
-FIXTURE = ROOT / "tests" / "fixtures" / "pythonfmu_brake.py"
-
-
-def libpython() -> str:
-    """The running interpreter's shared library, as docs/study.md finds it."""
-    return os.path.join(sysconfig.get_config_var("LIBDIR"), sysconfig.get_config_var("INSTSONAME"))
-
-
-def build_fmu(tmp: pathlib.Path) -> pathlib.Path:
-    """ConstantBrake.fmu from the fixture (the slave class names the FMU)."""
-    script = tmp / "ConstantBrake.py"
-    shutil.copy(FIXTURE, script)
-    subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", str(script), "-d", str(tmp)],
-                   check=True, capture_output=True)
-    return tmp / "ConstantBrake.fmu"
+from vdcs_crash.testing.fixtures import libpython
+from vdcs_crash.testing.fixtures import pythonfmu_brake as build_fmu
 
 
 def study(study_bin: str, fmus_dir: str, fmu: pathlib.Path, out: pathlib.Path,

@@ -4,12 +4,10 @@ scripts/runs_table.py makes from the runs.csv of a fresh default study."""
 from __future__ import annotations
 
 import pathlib
-import sys
 
-from conftest import ROOT, run_master
+from conftest import ROOT, run_master, script
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import runs_table  # noqa: E402
+runs_table = script("runs_table")
 
 
 def test_study_md_holds_the_table_of_a_fresh_default_study(study_bin: str, fmus_dir: str,

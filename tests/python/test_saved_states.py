@@ -19,7 +19,7 @@ import os
 import pytest
 
 from conftest import ROOT
-from test_fmpy import Master
+from vdcs_crash.testing.fmi_master import Master
 
 FIXTURES = ROOT / "tests" / "fixtures" / "states"
 H = 1e-3

@@ -10,6 +10,7 @@ which the FMUs see only as the communication point: they integrate over
 the step size, so the results agree to rounding (checked to 1e-9)."""
 import io
 import os
+import pathlib
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -147,8 +148,8 @@ def test_set_overrides_are_recorded_in_the_ssp(tmp_path, fmus_dir, study_bin):
 
 
 def test_a_user_controller_fmu_is_in_the_ssp_with_its_mapping(tmp_path, fmus_dir, study_bin):
-    from test_third_party import build_fmu
-    fmu = build_fmu(tmp_path)
+    from vdcs_crash.testing.fixtures import third_party_brake
+    fmu = third_party_brake(tmp_path, pathlib.Path(__file__).parents[1] / "fixtures")
     mapping = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "third_party_brake.map")
     values, _ = read_back(tmp_path / "out", fmus_dir, study_bin, "abs", {"plant", "abs"}, 1 + 4,
                           "--controller-fmu", fmu, "--mapping", mapping, speed="55",

@@ -1,6 +1,7 @@
-"""The scripts take the study's rules from the Rust study (`study --describe-json`),
-not from constants of their own: with a study binary that describes other rules,
-every script's values change with it.
+"""The package and the scripts take the study's rules from the Rust study
+(`study --describe-json`), not from constants of their own: with a study binary
+that describes other rules, every value changes with it -- the FMU parameters
+that act after contact and the sweeps' families too.
 """
 
 from __future__ import annotations
@@ -33,6 +34,13 @@ def changed(rules: dict) -> dict:
     r["rest"] = {k: v * 1.5 for k, v in r["rest"].items()}
     r["components"] = {k: "my_" + v for k, v in r["components"].items()}
     r["fmus"] = {k: "My" + v for k, v in r["fmus"].items()}
+    ids = {f[2:-4]: "My" + f[2:-4] for f in r["fmus"].values()}  # MyCrashPlant.fmu: CrashPlant -> MyCrashPlant
+    r["fmu_parameters"] = [dict(p, fmu=ids[p["fmu"]], after_contact=not p["after_contact"])
+                           for p in r["fmu_parameters"]]
+    r["families"] = {n: dict(f, members=[ids[m.split(".")[0]] + "." + m.split(".")[1] + "_f" for m in f["members"]],
+                             roles={k: [ids[m.split(".")[0]] + "." + m.split(".")[1] + "_f" for m in v]
+                                    for k, v in f["roles"].items()})
+                     for n, f in r["families"].items()}
     r["signals"] = {k: v + "_x" for k, v in r["signals"].items()}
     r["parameters"] = {k: v + "_p" for k, v in r["parameters"].items()}
     r["maxima"] = [m + "_m" for m in r["maxima"]]
@@ -46,9 +54,17 @@ def changed(rules: dict) -> dict:
 
 
 PROBE = r"""
-import json, sys
-sys.path.insert(0, sys.argv[1])
-import fmpy_study as fs, step_convergence as sc, runs_table as rt, vdcs_sweep as vs
+import importlib.util, json, sys
+from vdcs_crash import fmpy_master as fs, rules
+from vdcs_crash import sweep as vs
+
+def script(name):
+    spec = importlib.util.spec_from_file_location(name, sys.argv[1] + "/" + name + ".py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+sc, rt = script("step_convergence"), script("runs_table")
 print(json.dumps({
     "step": fs.STEP, "t_impact": fs.T_IMPACT, "speed_tolerance": fs.SPEED_TOLERANCE,
     "speed_required": fs.SPEED_REQUIRED, "speed_usable": fs.SPEED_USABLE,
@@ -65,6 +81,8 @@ print(json.dumps({
     "runs_table": [rt.SCENARIO, rt.CASE, rt.SPEED, rt.V0, rt.D0],
     "cases": fs.CASES, "scenarios": fs.SCENARIOS, "yaw": fs.YAW_REPORTED, "deg": fs.DEG,
     "sweep_step": vs.run_settings()["step"], "sweep_t_max": vs.run_settings()["t_max"],
+    "after_contact": sorted(vs.points.AFTER_CONTACT),
+    "rail_scale": [c + "." + v for c, v in vs.points._role(vs.RAIL_SCALE, "scaled")],
 }))
 """
 
@@ -95,7 +113,16 @@ def expected(r: dict) -> dict:
         "scenarios": {s["name"]: s["plant_code"] for s in r["scenarios"]},
         "yaw": {s["name"]: s["yaw_reported"] for s in r["scenarios"]}, "deg": r["deg"],
         "sweep_step": r["step"], "sweep_t_max": r["rest"]["t_max"],
+        "after_contact": sorted(_component(r, p["fmu"]) + "." + p["name"] for p in r["fmu_parameters"]
+                                if p["after_contact"]),
+        "rail_scale": [_component(r, m.split(".")[0]) + "." + m.split(".")[1]
+                       for m in r["families"]["rail_scale"]["roles"]["scaled"]],
     }
+
+
+def _component(r: dict, fmu: str) -> str:
+    """The component name of the FMU with model identifier `fmu` in the rules `r`."""
+    return next(r["components"][k] for k, f in r["fmus"].items() if f == fmu + ".fmu")
 
 
 def test_the_scripts_hold_the_rules_the_study_binary_describes(study_bin):
@@ -121,6 +148,6 @@ def test_a_description_of_another_format_is_refused(study_bin, tmp_path):
     fake.write_text("#!/bin/sh\necho '%s'\n" % json.dumps(other))
     fake.chmod(0o755)
     env = dict(os.environ, VDCS_STUDY_BIN=str(fake))
-    done = subprocess.run([sys.executable, "-c", "import sys; sys.path.insert(0, sys.argv[1]); import fmpy_study",
-                           str(SCRIPTS)], capture_output=True, text=True, env=env)
+    done = subprocess.run([sys.executable, "-c", "import vdcs_crash.fmpy_master"],
+                          capture_output=True, text=True, env=env)
     assert done.returncode != 0 and "format 999" in done.stderr, done.stderr

@@ -1,4 +1,4 @@
-"""scripts/vdcs_sweep.py: points, parameter mapping, the local process pool, resume after an
+"""vdcs_crash.sweep (`vdcs-sweep`): points, parameter mapping, the local process pool, resume after an
 interruption, the Rust and fmpy engines giving the same metrics, one engine process per worker,
 a user's controller FMU, and the same points on a Dask LocalCluster giving the same metrics
 exactly, the engine and FMUs sent from the client."""
@@ -12,12 +12,12 @@ import sys
 
 import pytest
 
-import fmpy_study as fs
-import study_rules
-import vdcs_sweep as vs
-from conftest import ROOT
+from vdcs_crash import fmpy_master as fs
+from vdcs_crash import rules as study_rules
+from vdcs_crash import sweep as vs
+from vdcs_crash.sweep import cli
+from conftest import ROOT, SWEEP
 
-SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
 
 # Cheap but real points: the under-pitch case (all three FMUs) at the default rails and with
 # stiffer rails, an offset ABS point with another tyre friction, and a point that must fail
@@ -222,8 +222,8 @@ def test_a_missing_engine_binary_is_refused_before_anything_runs(fmus_dir, tmp_p
 
 def test_a_user_controller_in_place_of_the_abs(fmus_dir, engine_bin, tmp_path):
     """The third-party C brake of tests/fixtures through its mapping, in both engines."""
-    from test_third_party import build_fmu
-    ctl = vs.Controller(build_fmu(tmp_path), "abs", str(ROOT / "examples" / "third_party_brake.map"))
+    from vdcs_crash.testing.fixtures import third_party_brake
+    ctl = vs.Controller(third_party_brake(tmp_path, ROOT / "tests" / "fixtures"), "abs", str(ROOT / "examples" / "third_party_brake.map"))
     pts = [{"scenario": "full", "case": "abs", "speed_kmh": 55.0, "CrashPlant.mu_o": mu} for mu in (0.7, 0.9)]
     rust = vs.run_sweep(pts, fmus_dir, str(tmp_path / "r.csv"), workers=1, progress=False, controller=ctl,
                         log=lambda s: None)
@@ -270,7 +270,7 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir, tmp_path):
         w = csv.writer(f)
         w.writerow(header)
         for r in table:
-            w.writerow([vs._cell(r[c]) for c in header])
+            w.writerow([vs.table._cell(r[c]) for c in header])
     log = []
     again = vs.run_sweep(POINTS, fmus_dir, out, workers=1, progress=False, log=log.append)
     assert "1 rows of" in log[0] and "3 already in" in log[1] and "1 to run" in log[1]
@@ -280,7 +280,7 @@ def test_a_finished_sweep_computes_nothing_again(local, fmus_dir, tmp_path):
 
 def test_an_interrupted_sweep_resumes(fmus_dir, engine_bin, tmp_path):
     out = tmp_path / "s.csv"
-    cmd = [sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress",
+    cmd = [SWEEP, "--fmus", fmus_dir, "--out", str(out), "--workers", "1", "--no-progress",
            "--cases", "free_rolling", "--speeds", "25,30,35,40"]
     # The sweep stops for good once 2 rows are on disk and says so (a deterministic point, no
     # polling race): it is killed there, its workers and engines with it (their own session).
@@ -322,19 +322,19 @@ def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
         remote = vs.run_sweep(POINTS, fmus_dir, str(tmp_path / "d.csv"), scheduler=client, progress=False)
 
         def origin():
-            engines = [e.cmd[0] for e in sys.modules["vdcs_sweep"]._CACHE.engines.values()]
-            return [sys.modules["vdcs_sweep"].__file__, sys.modules["fmpy_study"].__file__] + engines
+            workers = sys.modules["vdcs_crash.sweep.workers"]
+            engines = [e.cmd[0] for e in workers._CACHE.engines.values()]
+            return [workers.__file__, sys.modules["vdcs_crash.fmpy_master"].__file__] + engines
 
         files = client.run(origin)
 
         def rules_origin():
-            m = sys.modules["study_rules"]
-            beside = os.path.join(os.path.dirname(m.__file__), m.FILE_NAME)
-            return m.__file__, os.path.isfile(beside), m.rules()
+            m = sys.modules["vdcs_crash.rules"]
+            return m.__file__, m._bundled() is not None, m.rules()
 
         rules = client.run(rules_origin)
-    # The study's rules came to the workers as an uploaded file beside the uploaded module:
-    # they have no study binary of their own to ask.
+    # The study's rules came to the workers inside the uploaded package (its zip): they have no
+    # study binary of their own to ask.
     for path, beside, got in rules.values():
         assert not path.startswith(str(ROOT)) and beside, path
         assert got == study_rules.rules()
@@ -355,17 +355,17 @@ def test_dask_local_cluster_gives_the_same_metrics(local, fmus_dir, tmp_path):
 
 
 def test_command_line_grid_and_lhs(fmus_dir, tmp_path, capsys):
-    assert vs.main(["--dry-run", "--scenarios", "full,offset", "--grid", "rail_scale=0.8,1.2",
+    assert cli.main(["--dry-run", "--scenarios", "full,offset", "--grid", "rail_scale=0.8,1.2",
                     "--set", "CrashPlant.mu_o=0.9"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 4 and all('"CrashPlant.mu_o": 0.9' in x for x in lines)
-    assert vs.main(["--dry-run", "--cases", "abs", "--lhs", "speed_kmh=25:85", "--lhs", "CrashPlant.mu_o=0.5:1",
+    assert cli.main(["--dry-run", "--cases", "abs", "--lhs", "speed_kmh=25:85", "--lhs", "CrashPlant.mu_o=0.5:1",
                     "--samples", "5", "--scenarios", "full,offset"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 10
     # The failing point makes the command's status 1; its row is still written.
     out = tmp_path / "c.csv"
-    assert vs.main(["--fmus", fmus_dir, "--out", str(out), "--workers", "2", "--no-progress", "--cases",
+    assert cli.main(["--fmus", fmus_dir, "--out", str(out), "--workers", "2", "--no-progress", "--cases",
                     "under_pitch", "--grid", "ActiveSuspension.target_pitch_gain=-1"]) == 1
     with open(out) as f:
         (row,) = list(csv.DictReader(f))

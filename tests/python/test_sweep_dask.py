@@ -1,18 +1,16 @@
-"""scripts/vdcs_sweep.py on Dask beyond a LocalCluster handed in by a test (issue #28, gap 4):
+"""vdcs_crash.sweep on Dask beyond a LocalCluster handed in by a test (issue #28, gap 4):
 `--scheduler ADDRESS` on the command line, to a scheduler and a worker started as separate
 processes on localhost (the `dask scheduler` and `dask worker` programs); `--local-cluster N` on
 the command line; a user's controller FMU on Dask; the fmpy engine on Dask. Each against the same
 points run in local processes."""
-import os
 import subprocess
 import sys
 
 import pytest
 
-import vdcs_sweep as vs
-from conftest import ROOT
+from vdcs_crash import sweep as vs
+from conftest import ROOT, SWEEP
 
-SCRIPT = str(ROOT / "scripts" / "vdcs_sweep.py")
 ARGS = ["--cases", "abs,under_pitch", "--speeds", "40", "--grid", "CrashPlant.mu_o=0.8,0.9", "--no-progress"]
 
 
@@ -29,9 +27,9 @@ def metrics_equal(a, b, rel=0.0):
 
 def sweep_cli(fmus_dir, out, *args, points=ARGS):
     """The sweep as a command, in a process of its own: a LocalCluster of an earlier test in this
-    process leaves pytest's vdcs_sweep module reloaded from that cluster's (deleted) upload folder,
+    process leaves pytest's vdcs_crash package reloaded from that cluster's (deleted) upload,
     so Dask sweeps from this process are not independent of the tests before them."""
-    r = subprocess.run([sys.executable, SCRIPT, "--fmus", fmus_dir, "--out", str(out), *points, *args],
+    r = subprocess.run([SWEEP, "--fmus", fmus_dir, "--out", str(out), *points, *args],
                        capture_output=True, text=True, cwd=str(out.parent))
     assert r.returncode == 0, r.stderr
     return r, vs.read_table(str(out))[1]
@@ -111,8 +109,8 @@ def test_the_fmpy_engine_on_dask_gives_the_rust_metrics(cluster, local_rows, fmu
 def test_a_user_controller_on_dask(cluster, fmus_dir, engine_bin, tmp_path):
     """The third-party C brake (tests/fixtures) in place of the ABS: its FMU and mapping are sent
     to the worker with ours, and the results are the local processes', with either engine."""
-    from test_third_party import build_fmu
-    ctl = ["--controller-fmu", build_fmu(tmp_path), "--mapping", str(ROOT / "examples" / "third_party_brake.map")]
+    from vdcs_crash.testing.fixtures import third_party_brake
+    ctl = ["--controller-fmu", third_party_brake(tmp_path, ROOT / "tests" / "fixtures"), "--mapping", str(ROOT / "examples" / "third_party_brake.map")]
     pts = ["--cases", "abs", "--speeds", "55", "--grid", "CrashPlant.mu_o=0.7,0.9", "--no-progress"]
     _, local = sweep_cli(fmus_dir, tmp_path / "l.csv", "--workers", "1", *ctl, points=pts)
     assert local[0]["v0"] > 55.0 / 3.6 + 2.0  # the C brake's fixed torques, not our ABS

@@ -1,31 +1,18 @@
 """A third-party controller (the plain C FMU tests/fixtures/ThirdPartyBrake.c,
 with its own variable names) in place of our ABS, coupled through
-examples/third_party_brake.map: the Rust master and scripts/fmpy_study.py
+examples/third_party_brake.map: the Rust master and vdcs_crash.fmpy_master
 give the same maxima."""
 import os
-import subprocess
-import zipfile
 
 import pytest
 
-import fmpy_study
 from conftest import ROOT, run_master
-
-
-def build_fmu(tmp_path):
-    fixtures = os.path.join(str(ROOT), "tests", "fixtures")
-    so = os.path.join(str(tmp_path), "ThirdPartyBrake.so")
-    subprocess.run([os.environ.get("CC", "cc"), "-shared", "-fPIC", "-O2", "-o", so,
-                    os.path.join(fixtures, "ThirdPartyBrake.c"), "-lm"], check=True)
-    fmu = os.path.join(str(tmp_path), "ThirdPartyBrake.fmu")
-    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
-        z.write(os.path.join(fixtures, "ThirdPartyBrake.xml"), "modelDescription.xml")
-        z.write(so, "binaries/linux64/ThirdPartyBrake.so")
-    return fmu
+from vdcs_crash import fmpy_master as fmpy_study
+from vdcs_crash.testing.fixtures import third_party_brake
 
 
 def test_both_masters_couple_a_third_party_controller(tmp_path, fmus_dir, study_bin):
-    fmu = build_fmu(tmp_path)
+    fmu = third_party_brake(tmp_path, ROOT / "tests" / "fixtures")
     mapping = os.path.join(str(ROOT), "examples", "third_party_brake.map")
     out = tmp_path / "out"
     study, runs = run_master(study_bin, fmus_dir, out, "--no-ssp", "--scenarios", "full", "--cases", "abs",

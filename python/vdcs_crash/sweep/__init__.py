@@ -40,7 +40,8 @@ does.
 
 Local runs use every core (a process pool, one engine per process); given a
 Dask scheduler address the points run on that cluster's workers: this
-package, with the study's rules inside (study_rules.json), is uploaded to them as a zip, the .fmu files and the Rust engine's binary are
+package, with the study's rules inside (study_rules.json), is uploaded to
+them as a zip, the .fmu files and the Rust engine's binary are
 scattered to them once as bytes (each worker process
 writes them into its own temp dir, by digest, and starts its engine there).
 Nothing relies on the repository being present on the workers, but they
@@ -76,14 +77,55 @@ Python:
 `table` (the results file), `progress`, `cli` (the command line).
 """
 
-from .engines import (DEFAULT_ENGINE, ENGINES, Controller, EngineError, FmpyEngine, RustEngine, engine_bin,
-                      evaluate, make_engine, solve_point)
-from .points import (CASE, COMPONENTS, CONVENIENCE, DEFAULT_POINT, POINT_TIMEOUT, RAIL_SCALE, SCENARIO, SPEED,
-                     UNDER_PITCH_TARGET, WALL, Described, check_point, check_settings, grid, latin_hypercube,
-                     normalise, overrides, point_key, run_settings, solve_key)
+from .engines import (
+                      DEFAULT_ENGINE,
+                      ENGINES,
+                      Controller,
+                      EngineError,
+                      FmpyEngine,
+                      RustEngine,
+                      engine_bin,
+                      evaluate,
+                      make_engine,
+                      solve_point,
+)
+from .points import (
+                      CASE,
+                      COMPONENTS,
+                      CONVENIENCE,
+                      DEFAULT_POINT,
+                      POINT_TIMEOUT,
+                      RAIL_SCALE,
+                      SCENARIO,
+                      SPEED,
+                      UNDER_PITCH_TARGET,
+                      WALL,
+                      Described,
+                      check_point,
+                      check_settings,
+                      grid,
+                      latin_hypercube,
+                      normalise,
+                      overrides,
+                      point_key,
+                      run_settings,
+                      solve_key,
+)
 from .run import Job, default_workers, prepare, run_sweep
-from .table import (ERROR, INFO_COLUMNS, KEY, RESULT_COLUMNS, Table, TableError, check_parquet_path,
-                    check_table_path, columns, parquet_path, read_table, write_parquet)
+from .table import (
+                      ERROR,
+                      INFO_COLUMNS,
+                      KEY,
+                      RESULT_COLUMNS,
+                      Table,
+                      TableError,
+                      check_parquet_path,
+                      check_table_path,
+                      columns,
+                      parquet_path,
+                      read_table,
+                      write_parquet,
+)
 from .workers import bundle, fmus_digest
 
 __all__ = ["CASE", "COMPONENTS", "CONVENIENCE", "DEFAULT_ENGINE", "DEFAULT_POINT", "ENGINES", "ERROR",

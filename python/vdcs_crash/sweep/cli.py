@@ -6,9 +6,10 @@ import argparse
 import json
 import math
 import sys
+from typing import Optional
 
-from .. import fmpy_master as fs
 from .. import extras, locate
+from .. import fmpy_master as fs
 from .engines import DEFAULT_ENGINE, ENGINES, Controller
 from .points import CASE, POINT_TIMEOUT, SCENARIO, SPEED, grid, latin_hypercube, normalise, run_settings
 from .run import run_sweep
@@ -114,7 +115,7 @@ def _terminate_as_interrupt() -> None:
         pass
 
 
-def main(argv=None):
+def main(argv: Optional[list] = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     _terminate_as_interrupt()
     ap = argparse.ArgumentParser(prog="vdcs-sweep", description=_DESCRIPTION,
@@ -178,8 +179,8 @@ def main(argv=None):
                                dashboard_address=None)
         scheduler = client = Client(cluster)
     try:
-        rows = run_sweep(points, locate.fmus_dir(a.fmus), a.out, workers=a.workers, scheduler=scheduler, settings=settings,
-                         retry_failed=a.retry_failed, progress=not a.no_progress, engine=a.engine,
+        rows = run_sweep(points, locate.fmus_dir(a.fmus), a.out, workers=a.workers, scheduler=scheduler,
+                         settings=settings, retry_failed=a.retry_failed, progress=not a.no_progress, engine=a.engine,
                          controller=controller, binary=a.engine_bin)
     except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
         return 130

@@ -11,8 +11,9 @@ from typing import Optional
 
 from .. import fmpy_master as fs
 from .. import locate
-from .points import CASE, ENGINE_GRACE, SCENARIO, SPEED, WALL, normalise, point_key
+from .points import CASE, SCENARIO, SPEED, WALL, normalise, point_key
 from .table import ERROR, KEY, RESULT_COLUMNS
+
 
 class Variant:
     """The study with a point's parameters added to every run it builds (the initial-speed
@@ -73,6 +74,10 @@ class _System(fs.System):
                 except Exception:  # an instance in the error state refuses terminate; free it anyway
                     pass
 # ---- engines: what runs a point ----
+# How much longer than the point's limit the sweep waits for the Rust engine's answer before it
+# stops the engine (stuck inside one FMU step, where the engine cannot check its limit).
+ENGINE_GRACE = 30.0
+
 ENGINES = ("rust", "fmpy")
 DEFAULT_ENGINE = "rust"
 

@@ -7,7 +7,7 @@ import itertools
 import json
 import math
 import os
-from typing import Optional
+from typing import Any, Optional
 
 from .. import fmpy_master as fs
 from .. import rules as study_rules
@@ -36,14 +36,14 @@ def _normal(key, value):
     return float(value)
 
 
-def normalise(point):
+def normalise(point: dict) -> dict:
     """A point with the defaults filled in and its values in canonical types."""
     p = dict(DEFAULT_POINT)
     p.update(point)
     return {k: _normal(k, v) for k, v in p.items()}
 
 
-def grid(axes, base=None):
+def grid(axes: dict, base: Optional[dict] = None) -> list:
     """Cartesian product of `axes` {name: [values]} (first axis slowest), on top of `base`."""
     names = list(axes)
     out = []
@@ -54,7 +54,7 @@ def grid(axes, base=None):
     return out
 
 
-def latin_hypercube(ranges, n, seed=0, base=None):
+def latin_hypercube(ranges: dict, n: int, seed: int = 0, base: Optional[dict] = None) -> list:
     """n points, Latin hypercube over `ranges` {name: (low, high)}: each range is cut into n
     equal strata and every stratum of every parameter holds exactly one point (uniform
     within it); the pairing between parameters is a random permutation (numpy, `seed`)."""
@@ -89,9 +89,6 @@ WALL = "wall_s"
 _LIMITS = dict({"step_range_factors": [1e-2, 10.0], "end_factor": 20.0, "wall_s": 300.0},
                **study_rules.rules().get("limits", {}))
 POINT_TIMEOUT = float(_LIMITS["wall_s"])
-# How much longer than the point's limit the sweep waits for the Rust engine's answer before it
-# stops the engine (stuck inside one FMU step, where the engine cannot check its limit).
-ENGINE_GRACE = 30.0
 
 
 def run_settings(step: float = fs.STEP, t_end: Optional[float] = None, t_max: float = fs.REST_T_MAX,
@@ -170,7 +167,7 @@ def _under_pitch_target(study, deg: float) -> dict:
     return out
 
 
-def overrides(study, point):
+def overrides(study: Any, point: dict) -> list:
     """The point's FMU parameters as [(component.variable, value)]; raises ValueError for a name
     that is no parameter of our FMUs (checked against their modelDescription)."""
     out = {}
@@ -211,7 +208,7 @@ class Described:
                 raise ValueError("%s: not a readable FMU (%s: %s)" % (path, type(e).__name__, e)) from None
             self.vars = {v.name: v for v in md.modelVariables}
 
-    def __init__(self, fmus_dir):
+    def __init__(self, fmus_dir: str) -> None:
         self.units = {fs.PLANT: self._Unit(os.path.join(fmus_dir, fs.PLANT_FMU)),
                       fs.ABS: self._Unit(os.path.join(fmus_dir, fs.ABS_FMU)),
                       fs.SUSPENSION: self._Unit(os.path.join(fmus_dir, fs.SUSPENSION_FMU))}
@@ -220,7 +217,7 @@ class Described:
         pass
 
 
-def check_point(study, point):
+def check_point(study: Any, point: dict) -> None:
     if point[SCENARIO] not in fs.SCENARIOS:
         raise ValueError("scenario %r: one of %s" % (point[SCENARIO], ", ".join(fs.SCENARIOS)))
     if point[CASE] not in fs.CASES:

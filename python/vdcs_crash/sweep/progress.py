@@ -7,6 +7,7 @@ import time
 
 from .table import ERROR
 
+
 # ---- progress ----
 class Progress:
     """Points done, points per second and the time left: tqdm's bar when it is installed, else a

@@ -7,20 +7,20 @@ import os
 import sys
 import tempfile
 import time
-from typing import Optional
+from typing import Any, Callable, Optional
 
-from .. import fmpy_master as fs
 from .. import extras
+from .. import fmpy_master as fs
 from .. import rules as study_rules
 from .engines import DEFAULT_ENGINE, ENGINES, Controller, _error, engine_bin, evaluate, make_engine, solve_point
-from .points import (Described, check_point, check_settings, normalise, overrides, point_key, run_settings,
-                     solve_key)
+from .points import Described, check_point, check_settings, normalise, overrides, point_key, run_settings, solve_key
 from .progress import Progress
 from .table import ERROR, KEY, Table, check_parquet_path, check_table_path, columns, write_parquet
-from .workers import bundle, engine_bundle, local_point, local_solve, remote_point, remote_solve, _local_init
+from .workers import _local_init, bundle, engine_bundle, local_point, local_solve, remote_point, remote_solve
+
 
 # ---- running ----
-def default_workers():
+def default_workers() -> int:
     try:
         return len(os.sched_getaffinity(0))
     except AttributeError:
@@ -227,8 +227,10 @@ def _rows(groups, settings, job, workers, scheduler):
     return _processes(groups, settings, job, n)
 
 
-def run_sweep(points, fmus_dir, out, workers=None, scheduler=None, settings=None, retry_failed=False,
-              progress=True, log=None, engine=DEFAULT_ENGINE, controller=None, binary=None):
+def run_sweep(points: list, fmus_dir: str, out: str, workers: Optional[int] = None, scheduler: Any = None,
+              settings: Optional[dict] = None, retry_failed: bool = False, progress: bool = True,
+              log: Optional[Callable[[str], None]] = None, engine: str = DEFAULT_ENGINE,
+              controller: Optional[Controller] = None, binary: Optional[str] = None) -> list:
     """Run every point not yet in `out` and return the table (one typed dict per point, in the
     points' order). workers: local processes (default: every core; 1 = in this process);
     scheduler: a Dask scheduler address or distributed.Client (then `workers` is ignored);

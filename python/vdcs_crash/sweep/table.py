@@ -53,7 +53,7 @@ def _typed(col, text):
         return text
 
 
-def read_table(path):
+def read_table(path: str) -> tuple:
     """(header, rows as typed dicts) of a results file; a torn last line (a sweep killed while
     writing it) is dropped."""
     if not os.path.exists(path):
