@@ -3,11 +3,15 @@
 # packs the FMUs, runs every Rust test and the fmpy round-trip tests; fails
 # on unformatted code or a clippy warning.
 #
-# Python: a venv at $VDCS_VENV (default .venv in the repository) with fmpy,
-# pytest, lxml, numpy, dask distributed (the sweep test's LocalCluster), tqdm
-# (the sweeps' progress bar), optuna (vdcs_sweep.py optimize), pythonfmu
-# (a third-party controller FMU made with it) and pyarrow (the sweeps'
-# Parquet output) from PyPI, created on first use.
+# Python: a venv at $VDCS_VENV (default .venv in the repository) with the
+# package python/ (vdcs_crash, editable) and its [test] extra -- fmpy, numpy,
+# pandas, tqdm, distributed, optuna, matplotlib, pytest, lxml, pythonfmu,
+# pyarrow, ruff, mypy -- at the versions of python/constraints.txt, created
+# on first use and reinstalled when the venv's vdcs_crash is another
+# checkout's. Then ruff and mypy --strict on the package's public modules,
+# and its wheel: built, installed into a fresh venv (dependencies from a
+# wheelhouse in target/ once filled, so offline after the first run) and
+# run from a folder outside the repository.
 #
 # Skips: a check that cannot run on this machine (no valgrind, no chromium,
 # no fmus/*.fmu) says SKIP with its reason; every skip of cargo test and
@@ -41,10 +45,18 @@ if [ ! -x "$VENV/bin/python" ]; then
     echo "== creating the Python venv $VENV"
     python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest, lxml, numpy, distributed, tqdm, optuna, pythonfmu, pyarrow" 2>/dev/null; then
-    echo "== installing fmpy pytest lxml numpy distributed tqdm optuna pythonfmu pyarrow into $VENV"
-    "$VENV/bin/pip" install --quiet --upgrade pip
-    "$VENV/bin/pip" install --quiet fmpy pytest lxml numpy distributed tqdm optuna pythonfmu pyarrow
+CONSTRAINTS="$PWD/python/constraints.txt"
+# the venv's vdcs_crash must be this checkout's (editable), with every test dependency
+if ! "$VENV/bin/python" - "$PWD/python/vdcs_crash" <<'PYEOF' 2>/dev/null || [ ! -x "$VENV/bin/vdcs-sweep" ]; then
+import os, sys
+import fmpy, lxml, numpy, pandas, pytest, distributed, tqdm, optuna, pythonfmu, pyarrow, matplotlib, mypy, ruff
+import vdcs_crash
+assert os.path.dirname(os.path.abspath(vdcs_crash.__file__)) == sys.argv[1], vdcs_crash.__file__
+PYEOF
+    echo "== installing python/ (vdcs_crash, editable) with its [test] extra into $VENV (python/constraints.txt)"
+    # the build backend first, pinned: the editable install then needs no download of its own
+    "$VENV/bin/pip" install --quiet -c "$CONSTRAINTS" setuptools
+    "$VENV/bin/pip" install --quiet --no-build-isolation -c "$CONSTRAINTS" -e "python[test]"
 fi
 
 echo "== cargo fmt --check and cargo clippy -D warnings (the code stays clean)"
@@ -82,6 +94,15 @@ if [ "$rc" -ne 0 ]; then
     exit "$rc"
 fi
 report_skips
+
+echo "== ruff and mypy --strict on the Python package's public modules"
+"$VENV/bin/ruff" check python/vdcs_crash
+(cd python && "$VENV/bin/mypy" --strict vdcs_crash/__init__.py vdcs_crash/api.py vdcs_crash/cli.py \
+    vdcs_crash/extras.py vdcs_crash/locate.py vdcs_crash/rules.py)
+
+echo "== the wheel: built, installed into a fresh venv, a sweep run from a folder outside the repository"
+scripts/wheel-check.sh "$VENV"
+
 echo "== benchmarks, quick mode (checks they run; no timing is asserted)"
 cargo run --release --quiet --bin bench -- --quick
 "$VENV/bin/python" scripts/bench_fmpy.py --quick --trivial target/conformance/Fmi2Conformance.fmu

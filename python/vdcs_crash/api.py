@@ -47,11 +47,12 @@ def run_case(scenario: str = "full", case: str = "abs", speed_kmh: float = 70.0,
     from .sweep import engines, points
     point = points.normalise(dict(params or {}, scenario=scenario, case=case, speed_kmh=speed_kmh))
     folder = locate.fmus_dir(fmus)
+    binary = engines.engine_bin(engine_bin) if engine == "rust" else None  # said before any work
     described = points.Described(folder)
     points.check_point(described, point)
     settings = points.run_settings() if step is None else points.run_settings(step)
     points.check_settings(settings, folder)
-    engine_ = engines.make_engine(engine, folder, None, engine_bin)
+    engine_ = engines.make_engine(engine, folder, None, binary)
     try:
         row: dict[str, Any] = engines.evaluate(engine_, point, points.overrides(described, point), settings)
     finally:

@@ -1,0 +1,457 @@
+"""The study's coupled runs from Python, with fmpy's FMU2Slave.
+
+For users who work in Python: runs any scenario, VDCS case and impact speed
+of the study (README) with the packed FMUs in fmus/, and prints the same
+maxima as the study's own master (crates/vdcs-tools/src/study, `cargo run --bin study`). It
+repeats that master's algorithm step for step -- the same components,
+connections (equal names, or a mapping file), parameters, initial-speed
+solver, Jacobi coupling at the same communication points t = k*h, and the
+same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
+
+    vdcs-fmpy-study --scenario full --case abs --speed 70
+    vdcs-fmpy-study --scenario offset --case under_pitch --speed 55 --json out.json
+    vdcs-fmpy-study --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
+
+Names of the FMU variables and the study's constants: read from the Rust study
+(`study --describe-json`, vdcs_crash.rules), never restated here.
+"""
+
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from . import locate
+from .rules import rules
+
+# Every name and constant of the study comes from the Rust study itself
+# (`study --describe-json`, crates/vdcs-tools/src/study/describe.rs; vdcs_crash.rules).
+_R = rules()
+
+# ---- the interface as the study sees it (crates/vdcs-tools/src/study/signals.rs) ----
+PLANT, ABS, SUSPENSION = (_R["components"][k] for k in ("plant", "abs", "suspension"))
+PLANT_FMU, ABS_FMU, SUSPENSION_FMU = (_R["fmus"][k] for k in ("plant", "abs", "suspension"))
+P_SCENARIO, P_V0, P_D0 = (_R["parameters"][k] for k in ("scenario", "v0", "d0"))
+AS_MODE, AS_IMPACT_SPEED = _R["parameters"]["suspension_mode"], _R["parameters"]["suspension_impact_speed"]
+SPEED, DISTANCE, CONTACT = (_R["signals"][k] for k in ("speed", "distance", "contact"))
+PITCH_RATE, YAW_RATE, DECEL_G = (_R["signals"][k] for k in ("pitch_rate", "yaw_rate", "decel_g"))
+IMPACT_TIME, IMPACT_SPEED = _R["signals"]["impact_time"], _R["signals"]["impact_speed"]
+MAXIMA = list(_R["maxima"])
+DEG = _R["deg"]
+
+SCENARIOS = {s["name"]: s["plant_code"] for s in _R["scenarios"]}
+YAW_REPORTED = {s["name"]: s["yaw_reported"] for s in _R["scenarios"]}  # else the yaw maxima are 0
+CASES = {c["name"]: (c["uses_abs"], c["suspension_mode"]) for c in _R["cases"]}  # (uses ABS, mode or None)
+STUDY_COLUMNS = list(_R["metric_columns"])
+
+# ---- the study's constants (crates/vdcs-tools/src/study/run.rs, solve.rs) ----
+STEP = _R["step"]
+T_IMPACT = _R["impact"]["t_impact"]
+SPEED_TOLERANCE = _R["impact"]["speed_tolerance"]
+SPEED_REQUIRED = _R["impact"]["speed_required"]
+SPEED_USABLE = _R["impact"]["speed_usable"]  # kept, and reported, when nothing closer exists
+CONTACT_TIME_TOLERANCE = _R["impact"]["contact_time_tolerance"]
+CONTACT_ITERATIONS = _R["impact"]["contact_iterations"]
+FAR_AWAY = _R["impact"]["far_away"]
+IMPACT_TIME_CHECK = _R["impact"]["impact_time_check"]
+MAX_EVALUATIONS = _R["solver"]["max_evaluations"]
+BRACKET_COLLAPSED = _R["solver"]["bracket_collapsed"]
+SCAN_STEP = _R["solver"]["scan_step"]
+SCAN_POINTS = _R["solver"]["scan_points"]
+SLOPE_LOW, SLOPE_HIGH = _R["solver"]["slope_range"]
+REST_RATE_LIMIT = _R["rest"]["rate_limit"]
+REST_DECEL_LIMIT = _R["rest"]["decel_limit"]
+REST_HOLD = _R["rest"]["hold"]
+REST_T_MAX = _R["rest"]["t_max"]
+
+
+def steps_to(t, h):
+    """Number of steps to t; Rust's f64::round (half away from zero) for t >= 0."""
+    return int(math.floor(t / h + 0.5))
+
+
+# Unpack folders are named after the process (vdcs_fmpy_<pid>_...): a process killed before it
+# could remove its own leaves them to the next one (remove_stale_unpacked).
+UNPACK_PREFIX = "vdcs_fmpy_"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_stale_unpacked() -> None:
+    """Remove the unpack folders of processes that no longer run (ours only: by their prefix)."""
+    import tempfile
+    base = tempfile.gettempdir()
+    for name in os.listdir(base):
+        if not name.startswith(UNPACK_PREFIX):
+            continue
+        pid = name[len(UNPACK_PREFIX):].split("_", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(os.path.join(base, name), ignore_errors=True)
+
+
+class Unit:
+    """One FMU: unpacked once (into a folder named after this process), its variables by name."""
+
+    def __init__(self, path):
+        import tempfile
+        self.path = path
+        self.md = read_model_description(path, validate=False)
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix="%s%d_" % (UNPACK_PREFIX, os.getpid())))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+
+    def close(self):
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+def read_mapping(path):
+    """Lines `from.var -> to.var` and `set comp.var = value`; # comments."""
+    conns, params = [], []
+    with open(path) as f:
+        for n, raw in enumerate(f, 1):
+            line = raw.split("#")[0].strip()
+            if not line:
+                continue
+            if line.startswith("set "):
+                lhs, rhs = line[4:].split("=", 1)
+                rhs = rhs.strip()
+                value = 1.0 if rhs == "true" else 0.0 if rhs == "false" else float(rhs)
+                params.append((lhs.strip(), value))
+            elif "->" in line:
+                a, b = line.split("->", 1)
+                conns.append((tuple(a.strip().split(".", 1)), tuple(b.strip().split(".", 1))))
+            else:
+                raise ValueError("mapping line %d: %r" % (n, line))
+    return conns, params
+
+
+class Study:
+    def __init__(self, fmus_dir, controller_fmu=None, replaces="abs", mapping=None):
+        remove_stale_unpacked()
+        self.units = {
+            PLANT: Unit(os.path.join(fmus_dir, PLANT_FMU)),
+            ABS: Unit(os.path.join(fmus_dir, ABS_FMU)),
+            SUSPENSION: Unit(os.path.join(fmus_dir, SUSPENSION_FMU)),
+        }
+        self.replacement = None
+        if controller_fmu is not None:
+            conns, params = read_mapping(mapping) if mapping else ([], [])
+            self.replacement = (replaces, Unit(controller_fmu), conns, params)
+
+    def close(self):
+        for u in self.units.values():
+            u.close()
+        if self.replacement:
+            self.replacement[1].close()
+
+    def components(self, case):
+        uses_abs, mode = CASES[case]
+        names = [PLANT] + ([ABS] if uses_abs else []) + ([SUSPENSION] if mode is not None else [])
+        out = []
+        for n in names:
+            if self.replacement and self.replacement[0] == n:
+                out.append((n, self.replacement[1]))
+            else:
+                out.append((n, self.units[n]))
+        return out
+
+    def parameters(self, scenario, case, speed_kmh, v0, d0):
+        p = [(PLANT + "." + P_SCENARIO, float(SCENARIOS[scenario])), (PLANT + "." + P_V0, v0), (PLANT + "." + P_D0, d0)]
+        _, mode = CASES[case]
+        replaced = self.replacement[0] if self.replacement else None
+        if mode is not None and replaced != SUSPENSION:
+            p.append((SUSPENSION + "." + AS_MODE, float(mode)))
+            if AS_IMPACT_SPEED in self.units[SUSPENSION].vars:
+                p.append((SUSPENSION + "." + AS_IMPACT_SPEED, speed_kmh / 3.6))
+        if self.replacement:
+            present = any(n == self.replacement[0] for n, _ in self.components(case))
+            for name, value in self.replacement[3]:
+                if present or name.split(".", 1)[0] == PLANT:
+                    p.append((name, value))
+        return p
+
+    def build(self, scenario, case, speed_kmh, v0, d0):
+        return System(self, scenario, case, speed_kmh, v0, d0)
+
+
+def get(slave, var):
+    vr = [var.valueReference]
+    if var.type == "Real":
+        return slave.getReal(vr)[0]
+    if var.type in ("Integer", "Enumeration"):
+        return float(slave.getInteger(vr)[0])
+    if var.type == "Boolean":
+        return 1.0 if slave.getBoolean(vr)[0] else 0.0
+    raise TypeError(var.name)
+
+
+def put(slave, var, x):
+    vr = [var.valueReference]
+    if var.type == "Real":
+        slave.setReal(vr, [x])
+    elif var.type in ("Integer", "Enumeration"):
+        slave.setInteger(vr, [int(x)])
+    elif var.type == "Boolean":
+        slave.setBoolean(vr, [x != 0.0])
+    else:
+        raise TypeError(var.name)
+
+
+class System:
+    """The case's coupled FMUs; Jacobi steps like crates/vdcs-tools/src/master/coupling.rs."""
+
+    def __init__(self, study, scenario, case, speed_kmh, v0, d0):
+        self.comps = []
+        for name, unit in study.components(case):
+            s = FMU2Slave(guid=unit.md.guid, unzipDirectory=unit.unzipdir,
+                          modelIdentifier=unit.md.coSimulation.modelIdentifier, instanceName=name)
+            s.instantiate()
+            self.comps.append((name, unit, s))
+        self.by_name = {n: (u, s) for n, u, s in self.comps}
+        self.conns = []
+        fed = set()
+
+        def connect(a, b):
+            (ac, av), (bc, bv) = a, b
+            fu, tu = self.by_name[ac][0], self.by_name[bc][0]
+            f, t = fu.vars[av], tu.vars[bv]
+            if f.causality != "output" or t.causality != "input" or (bc, bv) in fed:
+                raise ValueError("bad connection %s.%s -> %s.%s" % (ac, av, bc, bv))
+            fed.add((bc, bv))
+            self.conns.append((self.by_name[ac][1], f, self.by_name[bc][1], t))
+
+        if study.replacement:
+            for a, b in study.replacement[2]:
+                if a[0] in self.by_name and b[0] in self.by_name:
+                    connect(a, b)
+        for tn, tu, _ in self.comps:
+            for v in tu.md.modelVariables:
+                if v.causality != "input" or (tn, v.name) in fed:
+                    continue
+                src = [fn for fn, fu, _ in self.comps if fn != tn and v.name in fu.vars
+                       and fu.vars[v.name].causality == "output"]
+                if len(src) > 1:
+                    raise ValueError("%s.%s: output of several components %s" % (tn, v.name, src))
+                if src:
+                    connect((src[0], v.name), (tn, v.name))
+        for name, value in study.parameters(scenario, case, speed_kmh, v0, d0):
+            c, v = name.split(".", 1)
+            unit, slave = self.by_name[c]
+            put(slave, unit.vars[v], value)
+        self.steps_done = 0
+        self.zero_first = False
+
+    def initialize(self):
+        for _, _, s in self.comps:
+            s.setupExperiment(startTime=0.0)
+        for _, _, s in self.comps:
+            s.enterInitializationMode()
+        for _, _, s in self.comps:
+            s.exitInitializationMode()
+
+    def step(self, t, h):
+        zero = self.steps_done == 0 and self.zero_first
+        values = [0.0 if zero else get(fs, fv) for fs, fv, _, _ in self.conns]
+        for (_, _, ts, tv), x in zip(self.conns, values):
+            put(ts, tv, x)
+        for _, _, s in self.comps:
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.steps_done += 1
+
+    def plant(self, name):
+        unit, slave = self.by_name[PLANT]
+        return get(slave, unit.vars[name])
+
+    def free(self):
+        for _, _, s in self.comps:
+            s.terminate()
+            s.freeInstance()
+
+
+def pre_impact(study, scenario, case, speed_kmh, v0, h, zero_first):
+    sys_ = study.build(scenario, case, speed_kmh, v0, FAR_AWAY)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    for k in range(steps_to(T_IMPACT, h)):
+        sys_.step(k * h, h)
+    speed, travelled = sys_.plant(SPEED), FAR_AWAY - sys_.plant(DISTANCE)
+    sys_.free()
+    return speed, travelled
+
+
+def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
+    """Time of first contact with the barrier at d0 (the plant's impact_time)."""
+    sys_ = study.build(scenario, case, speed_kmh, v0, d0)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    try:
+        for k in range(steps_to(2.0 * T_IMPACT, h)):
+            sys_.step(k * h, h)
+            t = sys_.plant(IMPACT_TIME)
+            if t >= 0.0:
+                return t
+    finally:
+        sys_.free()
+    raise RuntimeError("no contact within %r s with d0 = %r m" % (2.0 * T_IMPACT, d0))
+
+
+def solve_case(study, scenario, case, speed_kmh, h, zero_first):
+    """Initial speed, then the barrier placed for first contact at T_IMPACT (crates/vdcs-tools/src/study/run.rs)."""
+    v0, d0, speed, evaluations = solve_initial_speed(
+        speed_kmh / 3.6, SPEED_TOLERANCE, SPEED_USABLE,
+        lambda x: pre_impact(study, scenario, case, speed_kmh, x, h, zero_first))
+    for _ in range(CONTACT_ITERATIONS):
+        t = first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first)
+        late = t - T_IMPACT
+        if abs(late) < CONTACT_TIME_TOLERANCE:
+            return v0, d0, evaluations
+        d0 -= speed * late
+        evaluations += 1
+    raise RuntimeError("first contact not placed at %r s" % T_IMPACT)
+
+
+def solve_initial_speed(v_nominal, tolerance, acceptable, f):
+    """The solver of crates/vdcs-tools/src/study/solve.rs, operation for operation."""
+    x = v_nominal
+    speed, travelled = f(x)
+    r = speed - v_nominal
+    evaluations = 1
+    lo = hi = prev = None
+    while True:
+        if abs(r) < tolerance:
+            return x, travelled, speed, evaluations
+        if r < 0.0:
+            lo = (x, r)
+        else:
+            hi = (x, r)
+        collapsed = lo is not None and hi is not None and abs(hi[0] - lo[0]) < BRACKET_COLLAPSED
+        if collapsed or evaluations >= MAX_EVALUATIONS:
+            return scan(v_nominal, tolerance, acceptable, (x, travelled, speed, evaluations), f)
+        slope = 1.0
+        if prev is not None:
+            xp, rp = prev
+            try:
+                s = (r - rp) / (x - xp)
+            except ZeroDivisionError:
+                s = math.nan
+            if math.isfinite(s) and SLOPE_LOW <= s <= SLOPE_HIGH:
+                slope = s
+        nxt = x - r / slope
+        if lo is not None and hi is not None:
+            a, b = (lo[0], hi[0]) if lo[0] < hi[0] else (hi[0], lo[0])
+            if not (a < nxt < b):
+                nxt = 0.5 * (lo[0] + hi[0])
+        prev = (x, r)
+        x = nxt
+        speed, travelled = f(x)
+        r = speed - v_nominal
+        evaluations += 1
+
+
+def scan(v_nominal, tolerance, acceptable, centre, f):
+    """The solver's last resort (crates/vdcs-tools/src/study/solve.rs): centre +- k * SCAN_STEP."""
+    best = centre  # (v0, d0, speed, evaluations)
+    evaluations = centre[3]
+    for k in range(1, SCAN_POINTS + 1):
+        for sign in (1.0, -1.0):
+            x = centre[0] + sign * float(k) * SCAN_STEP
+            speed, travelled = f(x)
+            evaluations += 1
+            r = speed - v_nominal
+            if abs(r) < abs(best[2] - v_nominal):
+                best = (x, travelled, speed, evaluations)
+            if abs(r) < tolerance:
+                return best
+    best = (best[0], best[1], best[2], evaluations)
+    if abs(best[2] - v_nominal) < acceptable:
+        return best
+    raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best[0], best[2] - v_nominal))
+
+
+def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
+    """Solve (unless v0 and d0 are given) and run one case; returns a dict."""
+    evaluations = 0
+    if v0 is None or d0 is None:
+        v0, d0, evaluations = solve_case(study, scenario, case, speed_kmh, h, zero_first)
+    sys_ = study.build(scenario, case, speed_kmh, v0, d0)
+    sys_.zero_first = zero_first
+    sys_.initialize()
+    n_max = steps_to(t_end if t_end is not None else t_max, h)
+    hold = steps_to(REST_HOLD, h)
+    quiet, k, rest = 0, 0, False
+    while k < n_max:
+        sys_.step(k * h, h)
+        k += 1
+        if t_end is None:
+            after = sys_.plant(IMPACT_TIME) >= 0.0 and sys_.plant(CONTACT) < 0.5
+            still = (abs(sys_.plant(PITCH_RATE)) < REST_RATE_LIMIT and abs(sys_.plant(YAW_RATE)) < REST_RATE_LIMIT
+                     and abs(sys_.plant(DECEL_G)) < REST_DECEL_LIMIT)
+            quiet = quiet + 1 if (after and still) else 0
+            if quiet >= hold:
+                rest = True
+                break
+    m = [sys_.plant(n) for n in MAXIMA]
+    yaw = YAW_REPORTED[scenario]
+    values = [abs(m[0]), abs(m[1]), abs(m[2]) * DEG, abs(m[3]) * DEG] + \
+             [abs(x) * DEG if yaw else 0.0 for x in m[4:]]
+    out = {
+        "scenario": scenario, "case": case, "speed_kmh": speed_kmh, "v0": v0, "d0": d0,
+        "solver_evaluations": evaluations, "impact_time": sys_.plant(IMPACT_TIME),
+        "impact_speed": sys_.plant(IMPACT_SPEED), "end_time": k * h, "came_to_rest": rest,
+    }
+    out.update(dict(zip(STUDY_COLUMNS, values)))
+    sys_.free()
+    # As the master (crates/vdcs-tools/src/study/run.rs check_impact): the run must show the
+    # impact the solve aimed at.
+    dv = out["impact_speed"] - speed_kmh / 3.6
+    if not abs(dv) < SPEED_USABLE:
+        raise RuntimeError("impact speed %r m/s is %r m/s off the nominal" % (out["impact_speed"], dv))
+    if not abs(out["impact_time"] - T_IMPACT) < IMPACT_TIME_CHECK:
+        raise RuntimeError("first contact at %r s, not %r s" % (out["impact_time"], T_IMPACT))
+    return out
+
+
+def main(argv: "list[str] | None" = None) -> int:
+    ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/)")
+    ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
+    ap.add_argument("--case", choices=list(CASES), default="abs")
+    ap.add_argument("--speed", type=float, default=70.0, help="nominal impact speed [km/h]")
+    ap.add_argument("--step", type=float, default=STEP, help="communication step [s]")
+    ap.add_argument("--t-end", type=float, help="fixed end time instead of the rest rule")
+    ap.add_argument("--t-max", type=float, default=REST_T_MAX)
+    ap.add_argument("--zero-first-inputs", action="store_true")
+    ap.add_argument("--v0", type=float, help="initial speed [m/s] (with --d0: skip the solve)")
+    ap.add_argument("--d0", type=float, help="initial distance to the barrier [m]")
+    ap.add_argument("--controller-fmu")
+    ap.add_argument("--replaces", choices=[ABS, SUSPENSION], default=ABS)
+    ap.add_argument("--mapping")
+    ap.add_argument("--json", help="write the result here as JSON")
+    a = ap.parse_args(argv)
+    study = Study(locate.fmus_dir(a.fmus), a.controller_fmu, a.replaces, a.mapping)
+    try:
+        r = run(study, a.scenario, a.case, a.speed, a.step, a.t_end, a.t_max, a.zero_first_inputs, a.v0, a.d0)
+    finally:
+        study.close()
+    for key, value in r.items():
+        print("%-22s %r" % (key, value))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(r, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

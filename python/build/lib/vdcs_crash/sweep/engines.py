@@ -1,0 +1,332 @@
+"""The engines that run a point: the Rust master (`study --batch`) or fmpy's FMU2Slave in Python."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import socket
+import time
+from typing import Optional
+
+from .. import fmpy_master as fs
+from .. import locate
+from .points import CASE, SCENARIO, SPEED, WALL, normalise, point_key
+from .table import ERROR, KEY, RESULT_COLUMNS
+
+
+class Variant:
+    """The study with a point's parameters added to every run it builds (the initial-speed
+    solve's pre-impact runs too: friction or ABS changes move v0)."""
+
+    def __init__(self, study, params, wall_s=None):
+        self.study, self.params = study, params
+        self.units, self.replacement = study.units, study.replacement
+        self.built = []
+        # the point's wall-time limit, checked at every communication point of its runs
+        self.deadline = None if wall_s is None else (time.monotonic() + wall_s, wall_s)
+
+    def components(self, case):
+        return self.study.components(case)
+
+    def parameters(self, scenario, case, speed_kmh, v0, d0):
+        present = {n for n, _ in self.components(case)}
+        extra = [(n, v) for n, v in self.params if n.split(".", 1)[0] in present]
+        return self.study.parameters(scenario, case, speed_kmh, v0, d0) + extra
+
+    def build(self, scenario, case, speed_kmh, v0, d0):
+        sys_ = _System(self, scenario, case, speed_kmh, v0, d0)
+        self.built.append(sys_)
+        return sys_
+
+    def cleanup(self):
+        """Free the instances of runs that stopped on an error (fmpy_study frees only the runs
+        that end normally): a worker that sees many failing points must not pile them up."""
+        for sys_ in self.built:
+            sys_.free()
+        self.built = []
+
+
+class _System(fs.System):
+    def __init__(self, *args):
+        self.comps, self.freed = [], False
+        self.deadline = getattr(args[0], "deadline", None)
+        try:
+            super().__init__(*args)
+        except Exception:
+            self.free()
+            raise
+
+    def step(self, t, h):
+        if self.deadline is not None and time.monotonic() >= self.deadline[0]:
+            raise TimeoutError("wall-time limit of %r s reached (at t = %r s of a co-simulation); the point "
+                               "was stopped" % (self.deadline[1], t))
+        super().step(t, h)
+
+    def free(self):
+        if self.freed:
+            return
+        self.freed = True
+        for _, _, s in self.comps:
+            for call in (s.terminate, s.freeInstance):
+                try:
+                    call()
+                except Exception:  # an instance in the error state refuses terminate; free it anyway
+                    pass
+# ---- engines: what runs a point ----
+# How much longer than the point's limit the sweep waits for the Rust engine's answer before it
+# stops the engine (stuck inside one FMU step, where the engine cannot check its limit).
+ENGINE_GRACE = 30.0
+
+ENGINES = ("rust", "fmpy")
+DEFAULT_ENGINE = "rust"
+
+
+def engine_bin(binary: Optional[str] = None) -> str:
+    """The study binary whose `--batch` mode is the Rust engine (crates/vdcs-tools/src/study/batch.rs):
+    `binary`, else VDCS_STUDY_BIN, else the checkout's build (vdcs_crash.locate)."""
+    return locate.study_bin(binary)
+
+
+class EngineError(RuntimeError):
+    """A point the engine answered with an error, or an engine process that died."""
+
+
+class Controller:
+    """A user's controller FMU in place of one of ours (as the study's --controller-fmu,
+    --replaces, --mapping)."""
+
+    def __init__(self, fmu: str, replaces: str = "abs", mapping: Optional[str] = None) -> None:
+        if replaces not in (fs.ABS, fs.SUSPENSION):
+            raise ValueError("replaces %r: %s or %s" % (replaces, fs.ABS, fs.SUSPENSION))
+        if not os.path.isfile(fmu):
+            raise ValueError("controller FMU %s: no such file" % fmu)
+        if mapping is not None and not os.path.isfile(mapping):
+            raise ValueError("mapping %s: no such file" % mapping)
+        self.fmu, self.replaces, self.mapping = os.path.abspath(fmu), replaces, mapping
+
+    def is_pythonfmu(self) -> bool:
+        """Whether the FMU was made with pythonfmu: its library expects the Python interpreter's
+        symbols in the process that loads it (fmpy's has them, the Rust engine's has not)."""
+        import zipfile
+        try:
+            with zipfile.ZipFile(self.fmu) as z:
+                names = z.namelist()
+                if "resources/slavemodule.txt" in names:
+                    return True
+                libs = [n for n in names if n.startswith("binaries/") and n.endswith(".so")]
+                return any(b"PyGILState_Ensure" in z.read(n) for n in libs)
+        except (OSError, zipfile.BadZipFile):
+            return False
+
+    def study_args(self) -> tuple:
+        """fmpy_study.Study's arguments after the FMU folder."""
+        return self.fmu, self.replaces, self.mapping
+
+
+class FmpyEngine:
+    """Points through fmpy's FMU2Slave in this Python process (scripts/fmpy_study.py)."""
+
+    name = "fmpy"
+
+    def __init__(self, fmus_dir: str, controller: Optional[Controller] = None) -> None:
+        self.study = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
+        self.label = "fmpy"
+
+    def solve(self, point, params, settings):
+        variant = Variant(self.study, params, settings.get(WALL))
+        try:
+            v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
+                                      settings["zero_first"])
+        finally:
+            variant.cleanup()
+        return {"v0": v0, "d0": d0, "solver_evaluations": n}
+
+    def run(self, point, params, settings, given):
+        variant = Variant(self.study, params, settings.get(WALL))
+        try:
+            return fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
+                          t_end=settings["t_end"], t_max=settings["t_max"], zero_first=settings["zero_first"],
+                          **given)
+        finally:
+            variant.cleanup()
+
+    def cpu_seconds(self):
+        return 0.0  # the runs are this process's own CPU time
+
+    def close(self):
+        self.study.close()
+
+
+def _proc_cpu(pid: int) -> float:
+    """CPU seconds (user + system) of a child process so far, from /proc; 0 where there is none."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _token(name, value):
+    if re.search(r"[\s=]", name):
+        raise ValueError("parameter name %r: no spaces or '=' in the Rust engine's requests" % name)
+    return "%s=%r" % (name, float(value))
+
+
+class RustEngine:
+    """Points through the project's Rust master: one `study --batch` process, started once and
+    fed one point per request line (crates/vdcs-tools/src/study/batch.rs); it loads (unpacks) the FMUs once.
+    A process that dies (a crashing FMU) fails its point and is started again for the next."""
+
+    name = "rust"
+
+    def __init__(self, binary: str, fmus_dir: str, controller: Optional[Controller] = None) -> None:
+        if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
+            raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
+                             "--engine fmpy)" % binary)
+        self.cmd = [binary, "--batch", "--fmus", fmus_dir]
+        if controller is not None:
+            self.cmd += ["--controller-fmu", controller.fmu, "--replaces", controller.replaces]
+            if controller.mapping:
+                self.cmd += ["--mapping", controller.mapping]
+        self.proc = None
+        self.pid = None
+        self._start()
+
+    @property
+    def label(self):
+        return "rust:%d" % self.pid
+
+    def _start(self):
+        import subprocess
+        # stderr stays the worker's: the FMUs' log messages (why a value was refused) go there.
+        self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                                     bufsize=1)
+        ready = self._read()
+        if not ready.get("ready"):
+            raise EngineError("the Rust engine did not start: %s" % ready.get("error", ready))
+        self.pid = ready["pid"]
+
+    def _read(self, timeout=None):
+        if timeout is not None:
+            import select
+            ready, _, _ = select.select([self.proc.stdout], [], [], timeout)
+            if not ready:  # the engine is stuck inside a step: stop it, the next point starts another
+                self.proc.kill()
+                self.proc.wait()
+                self.proc = None
+                raise EngineError("no answer within %r s (the point's wall-time limit and %r s): the "
+                                  "engine was stopped" % (timeout, ENGINE_GRACE))
+        line = self.proc.stdout.readline()
+        if not line:
+            status = self.proc.wait()
+            self.proc = None
+            raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
+        return json.loads(line)
+
+    def request(self, line: str, timeout: Optional[float] = None) -> dict:
+        if self.proc is None:
+            self._start()
+        try:
+            self.proc.stdin.write(line + "\n")
+            self.proc.stdin.flush()
+        except OSError:
+            pass  # it died; _read says how
+        answer = self._read(timeout)
+        if not answer.get("ok"):
+            raise EngineError(answer.get("error", "no answer"))
+        return answer
+
+    @staticmethod
+    def _head(op, point, params, settings):
+        words = [op, "scenario=" + point[SCENARIO], "case=" + point[CASE], _token("speed_kmh", point[SPEED]),
+                 _token("step", settings["step"]), "zero_first=%d" % bool(settings["zero_first"])]
+        if settings.get(WALL) is not None:
+            words.append(_token(WALL, settings[WALL]))
+        return words + [_token(n, v) for n, v in params]
+
+    @staticmethod
+    def _timeout(settings):
+        w = settings.get(WALL)
+        return None if w is None else w + ENGINE_GRACE
+
+    def solve(self, point, params, settings):
+        a = self.request(" ".join(self._head("solve", point, params, settings)), self._timeout(settings))
+        return {"v0": a["v0"], "d0": a["d0"], "solver_evaluations": a["solver_evaluations"]}
+
+    def run(self, point, params, settings, given):
+        words = self._head("run", point, params, settings)
+        if settings["t_end"] is not None:
+            words.append(_token("t_end", settings["t_end"]))
+        else:
+            words.append(_token("t_max", settings["t_max"]))
+        if given:
+            words += [_token("v0", given["v0"]), _token("d0", given["d0"])]
+        a = self.request(" ".join(words), self._timeout(settings))
+        return {c: a[c] for c in RESULT_COLUMNS}
+
+    def cpu_seconds(self):
+        return _proc_cpu(self.pid) if self.proc is not None else 0.0
+
+    def close(self):
+        if self.proc is not None:
+            self.proc.stdin.close()
+            self.proc.wait()
+            self.proc.stdout.close()
+            self.proc = None
+
+
+def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = None, binary: Optional[str] = None):
+    if engine == "rust":
+        return RustEngine(engine_bin(binary), fmus_dir, controller)
+    if engine == "fmpy":
+        return FmpyEngine(fmus_dir, controller)
+    raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
+
+
+def _error(e):
+    return "%s: %s" % (type(e).__name__, e)
+
+
+def solve_point(engine, point: dict, params: list, settings: dict) -> dict:
+    """The initial conditions of a point: {v0, d0, solver_evaluations, error, seconds}."""
+    point = normalise(point)
+    t0 = time.perf_counter()
+    try:
+        out = engine.solve(point, params, settings)
+        out.update({ERROR: "", "seconds": time.perf_counter() - t0})
+        return out
+    except Exception as e:
+        return {ERROR: _error(e)}
+
+
+def evaluate(engine, point: dict, params: list, settings: dict, solution: Optional[dict] = None) -> dict:
+    """One point: its row (parameters, metrics, error). Never raises for a failing run.
+    `params`: overrides(point); `solution`: the point's initial conditions from solve_point
+    (else solved here)."""
+    point = normalise(point)
+    row = dict(point)
+    row[KEY] = point_key(point, settings)
+    t0, c0, e0 = time.perf_counter(), time.process_time(), engine.cpu_seconds()
+    try:
+        if solution is not None and solution[ERROR]:
+            raise RuntimeError("initial-speed solve: " + solution[ERROR])
+        given = {} if solution is None else {"v0": solution["v0"], "d0": solution["d0"]}
+        r = engine.run(point, params, settings, given)
+        if solution is not None:
+            r["solver_evaluations"] = solution["solver_evaluations"]
+            row["solve_seconds"] = solution["seconds"]  # shared by the points of its group
+        row.update({c: r[c] for c in RESULT_COLUMNS})
+        row[ERROR] = ""
+    except Exception as e:  # the point's failure goes into its row, the sweep goes on
+        row[ERROR] = _error(e)
+    # The crash run's wall and CPU time (the solve is timed apart: it may serve several points);
+    # the CPU time includes the engine process's.
+    row["seconds"] = time.perf_counter() - t0
+    row["cpu_seconds"] = time.process_time() - c0 + engine.cpu_seconds() - e0
+    row["worker"] = "%s:%d" % (socket.gethostname(), os.getpid())
+    row["engine"] = engine.label
+    return row
+
+

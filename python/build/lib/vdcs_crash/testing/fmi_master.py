@@ -1,0 +1,90 @@
+"""A hand-written master around fmpy's FMU2Slave for one FMU (the conformance and Dahlquist
+FMUs of the export layer, a project FMU's saved states): instantiate with our own callbacks,
+set values by name, step, read Reals."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import shutil
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+
+# fmpy's addLoggerProxy keeps the Python logger it wraps in ONE process-wide
+# global of fmpy/logging/*.so, also used by every later FMU2Slave that runs with
+# fmpy's default callbacks. If the logger were garbage-collected with its Master,
+# the next message logged through the default callbacks (in any later test) would
+# jump to a freed ctypes thunk and crash the process. Keep them alive.
+_LOGGERS_KEPT_ALIVE = []
+
+
+class Master:
+    """A hand-written master around fmpy's FMU2Slave."""
+
+    def __init__(self, fmu, guid=None, logging_on=False):
+        self.md = read_model_description(fmu)
+        self.dir = extract(fmu)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self.slave = FMU2Slave(guid=guid or self.md.guid, unzipDirectory=self.dir,
+                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="py")
+        self.callbacks = self._callbacks()
+        self.logging_on = logging_on
+
+    def _callbacks(self):
+        def log(env, name, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(ctypes.CDLL(None).calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(ctypes.CDLL(None).free)
+        from fmpy.logging import addLoggerProxy  # formats with vsnprintf, as a C master does
+        addLoggerProxy(ctypes.byref(cb))
+        _LOGGERS_KEPT_ALIVE.append((cb, cb.logger, log))
+        return cb
+
+    def start(self, stop=2.0, **params):
+        s = self.slave
+        s.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
+        s.setupExperiment(startTime=0.0, stopTime=stop)
+        self.set(**params)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+
+    def set(self, **values):
+        for name, x in values.items():
+            vr = [self.vr[name]]
+            if isinstance(x, bool):
+                self.slave.setBoolean(vr, [x])
+            elif isinstance(x, int):
+                self.slave.setInteger(vr, [x])
+            elif isinstance(x, str):
+                self.slave.setString(vr, [x])
+            else:
+                self.slave.setReal(vr, [x])
+
+    def real(self, name):
+        return self.slave.getReal([self.vr[name]])[0]
+
+    def run(self, t, n, h, u=None):
+        xs = []
+        for i in range(n):
+            if u is not None:
+                self.set(u=math.sin(t))
+            self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+            xs.append(self.real("x"))
+        return t, xs
+
+    def close(self):
+        self.slave.terminate()
+        self.slave.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
