@@ -160,7 +160,7 @@ def test_a_user_controller_fmu_is_in_the_ssp_with_its_mapping(tmp_path, fmus_dir
 
 
 
-# Every case's SSP file through scripts/ssp_fmpy.py, the call the README
+# Every case's SSP file through vdcs_crash.ssp, the call the README
 # gives: the file's own parameters applied, the master's cell reproduced.
 EVERY_CASE = {"free_rolling": {"plant"}, "abs": {"plant", "abs"},
               "anti_pitch": {"plant", "abs", "suspension"}, "under_pitch": {"plant", "abs", "suspension"}}
@@ -169,7 +169,7 @@ EVERY_CASE = {"free_rolling": {"plant"}, "abs": {"plant", "abs"},
 @pytest.mark.parametrize("case", sorted(EVERY_CASE))
 def test_the_readme_call_reproduces_every_cases_cell(tmp_path, fmus_dir, study_bin, case):
     """ssp_fmpy.simulate on the SSP of a --zero-first-inputs study gives the study's maxima to 1e-9."""
-    import ssp_fmpy
+    from vdcs_crash import ssp as ssp_fmpy
 
     study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", case, "--speeds", "70",
                              "--t-end", str(T_END), "--zero-first-inputs")
@@ -187,7 +187,7 @@ def test_the_readme_call_reproduces_every_cases_cell(tmp_path, fmus_dir, study_b
 def test_without_its_bindings_fmpy_never_reaches_the_barrier(tmp_path, fmus_dir, study_bin):
     """What the README warns of: simulate_ssp alone ignores the parameters: the braked car keeps
     the plant's default v0, d0 (free rolling's) and stops short of the barrier; the README's call does not."""
-    import ssp_fmpy
+    from vdcs_crash import ssp as ssp_fmpy
 
     run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", "abs", "--speeds", "70",
                "--t-end", str(T_END))

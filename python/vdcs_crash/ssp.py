@@ -19,7 +19,7 @@ what this module does about it:
   (the maxima are running maxima kept by the plant, so any later end gives
   the same), as the study's `--t-end` does.
 
-    python scripts/ssp_fmpy.py results/ssp/under_pitch.ssp --stop-time 3.0
+    python -m vdcs_crash.ssp results/ssp/under_pitch.ssp --stop-time 3.0
 
 tests/python/test_ssp.py runs every case's SSP through `simulate` and
 compares with the study's master.
