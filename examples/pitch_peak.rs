@@ -13,7 +13,7 @@
 //! impact, the pitch acceleration, the upper and lower rails' forces and the
 //! pitch moments, every millisecond from 20 ms before to 150 ms after the
 //! impact (docs/img/pitch_acc_70kmh.png is drawn from it by
-//! scripts/pitch_peak_figure.py). `--set` changes an active-suspension
+//! python -m vdcs_crash.figures). `--set` changes an active-suspension
 //! parameter by its FMU name (`AsParams::set`, e.g. crash_lead) for both controlled cases.
 //! `--no-brakes-after-contact` is a diagnostic, not a controller: the plant
 //! gets no brake torque from the first contact on (what the brakes' reaction

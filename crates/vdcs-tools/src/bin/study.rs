@@ -34,7 +34,7 @@ const USAGE: &str = "usage: study [options]
                           OUT/animations/<scenario>_<case>_<speed>kmh.svg (repeatable),
                           e.g. --animate full,under_pitch,70
   --batch                 serve runs for sweeps instead: one request a line on stdin, one JSON
-                          answer a line on stdout (src/study/batch.rs; scripts/vdcs_sweep.py)
+                          answer a line on stdout (src/study/batch.rs; vdcs-sweep)
   --describe-json         print the study's rules (step, impact and rest rules, solver settings,
                           names, cases, columns) as JSON and exit (src/study/describe.rs)";
 

@@ -3,7 +3,7 @@
 //!
 //! A sweep point costs tens of milliseconds in this master; starting a
 //! process and unpacking three FMUs costs about as much again, so the
-//! sweep (scripts/vdcs_sweep.py) keeps one engine per worker process and
+//! sweep (vdcs_crash.sweep, python/) keeps one engine per worker process and
 //! feeds it points. A request is an operation and `key=value` tokens
 //! separated by spaces; a key with a dot is a parameter override
 //! (`plant.mu_o=0.9`, set last on every run of the point, as `--set`):

@@ -1,7 +1,8 @@
 //! The study's rules as data, for `study --describe-json`: the Python
-//! scripts (scripts/study_rules.py) read the step, the impact and rest
+//! package (python/vdcs_crash/rules.py) reads the step, the impact and rest
 //! rules, the solver's settings, the names of the components, parameters
-//! and signals, the cases and the columns of study.csv from here, so the
+//! and signals, the cases, the columns of study.csv, every FMU parameter
+//! with when it acts, and the sweeps' parameter families from here, so the
 //! two masters cannot drift apart by a restated constant.
 //!
 //! Every value is taken from the constant the Rust study itself uses; the

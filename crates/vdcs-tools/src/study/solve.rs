@@ -21,7 +21,7 @@
 //! +-1e-2 m/s; its step, 1e-4 m/s, is below the width of the pieces
 //! between the sawtooth's micro-steps (a few 1e-4 m/s of v0).
 //!
-//! scripts/fmpy_study.py repeats this algorithm operation by operation so
+//! python/vdcs_crash/fmpy_master.py repeats this algorithm operation by operation so
 //! both masters find the same v0 to the last bit.
 
 /// Result of the pre-impact phase for one trial initial speed.
