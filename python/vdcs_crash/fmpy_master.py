@@ -108,6 +108,8 @@ class Unit:
     def __init__(self, path):
         import tempfile
         self.path = path
+        if not os.path.isfile(path):  # one line naming what to give, not fmpy's traceback
+            raise locate.NotFound("%s: no such FMU (give --fmus DIR or set %s=DIR)" % (path, locate.FMUS_ENV))
         self.md = read_model_description(path, validate=False)
         self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix="%s%d_" % (UNPACK_PREFIX, os.getpid())))
         self.vars = {v.name: v for v in self.md.modelVariables}

@@ -370,3 +370,12 @@ def test_command_line_grid_and_lhs(fmus_dir, tmp_path, capsys):
     with open(out) as f:
         (row,) = list(csv.DictReader(f))
     assert row["error"]
+
+
+def test_the_old_script_path_is_the_console_script(tmp_path):
+    """scripts/vdcs_sweep.py is a thin wrapper of `vdcs-sweep`: the same points for the same options."""
+    args = ["--dry-run", "--scenarios", "full,offset", "--grid", "rail_scale=0.8,1.2"]
+    old = subprocess.run([sys.executable, str(ROOT / "scripts" / "vdcs_sweep.py"), *args], capture_output=True,
+                         text=True, check=True, cwd=str(tmp_path))
+    new = subprocess.run([SWEEP, *args], capture_output=True, text=True, check=True, cwd=str(tmp_path))
+    assert old.stdout == new.stdout and len(old.stdout.splitlines()) == 4
