@@ -188,7 +188,7 @@ def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str,
                stop: Optional[Callable[[], bool]] = None) -> "Optional[optuna.trial.FrozenTrial]":
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
-    vdcs_sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says
+    vdcs_crash.sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says
     whether an interrupt was seen (checked before and after every sweep of trials)."""
     import optuna
     from optuna.trial import TrialState

@@ -40,7 +40,7 @@ class Variant:
         return sys_
 
     def cleanup(self):
-        """Free the instances of runs that stopped on an error (fmpy_study frees only the runs
+        """Free the instances of runs that stopped on an error (fmpy_master frees only the runs
         that end normally): a worker that sees many failing points must not pile them up."""
         for sys_ in self.built:
             sys_.free()
@@ -120,12 +120,12 @@ class Controller:
             return False
 
     def study_args(self) -> tuple:
-        """fmpy_study.Study's arguments after the FMU folder."""
+        """fmpy_master.Study's arguments after the FMU folder."""
         return self.fmu, self.replaces, self.mapping
 
 
 class FmpyEngine:
-    """Points through fmpy's FMU2Slave in this Python process (scripts/fmpy_study.py)."""
+    """Points through fmpy's FMU2Slave in this Python process (vdcs_crash.fmpy_master)."""
 
     name = "fmpy"
 

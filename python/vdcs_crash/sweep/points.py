@@ -197,7 +197,7 @@ def overrides(study: Any, point: dict) -> list:
 
 class Described:
     """Our three FMUs' modelDescriptions, read without unpacking the FMUs: all that checking
-    points and mapping them onto parameters needs (`units[component].vars`, as fmpy_study's)."""
+    points and mapping them onto parameters needs (`units[component].vars`, as fmpy_master's)."""
 
     class _Unit:
         def __init__(self, path):
