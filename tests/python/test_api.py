@@ -100,3 +100,14 @@ def test_a_missing_extra_is_one_line_naming_it(tmp_path: pathlib.Path) -> None:
     assert r.stdout.startswith("MissingExtra optimize needs the [optimize] extra: pip install vdcs-crash[optimize]"), \
         r.stdout + r.stderr
     assert issubclass(extras.MissingExtra, ImportError)
+
+
+def test_a_cluster_without_the_dask_extra_is_one_line(tmp_path: pathlib.Path) -> None:
+    shadow = tmp_path / "no-distributed"
+    shadow.mkdir()
+    (shadow / "distributed.py").write_text("raise ImportError('no module named distributed')\n")
+    r = subprocess.run([SWEEP, "--local-cluster", "1", "--out", str(tmp_path / "s.csv"), "--no-progress"],
+                       capture_output=True, text=True, cwd=str(tmp_path), env=dict(os.environ, PYTHONPATH=str(shadow)))
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert r.stderr.startswith("--local-cluster needs the [dask] extra: pip install vdcs-crash[dask]"), r.stderr
+    assert not (tmp_path / "s.csv").exists()
