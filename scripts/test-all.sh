@@ -98,7 +98,9 @@ report_skips
 echo "== ruff and mypy --strict on the Python package's public modules"
 "$VENV/bin/ruff" check python/vdcs_crash
 (cd python && "$VENV/bin/mypy" --strict vdcs_crash/__init__.py vdcs_crash/api.py vdcs_crash/cli.py \
-    vdcs_crash/extras.py vdcs_crash/locate.py vdcs_crash/rules.py)
+    vdcs_crash/extras.py vdcs_crash/locate.py vdcs_crash/rules.py vdcs_crash/sweep/__init__.py \
+    vdcs_crash/sweep/points.py vdcs_crash/sweep/table.py vdcs_crash/sweep/progress.py vdcs_crash/figures.py \
+    vdcs_crash/testing/__init__.py vdcs_crash/testing/fixtures.py)
 
 echo "== the wheel: built, installed into a fresh venv, a sweep run from a folder outside the repository"
 scripts/wheel-check.sh "$VENV"

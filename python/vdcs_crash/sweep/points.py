@@ -12,6 +12,9 @@ from typing import Any, Optional
 from .. import fmpy_master as fs
 from .. import rules as study_rules
 
+# A point: its scenario, case, speed_kmh and parameters by name.
+Point = dict[str, Any]
+
 # ---- points ----
 SCENARIO, CASE, SPEED = "scenario", "case", "speed_kmh"
 # The convenience knobs: one number that sets several FMU parameters. Their members (which FMU
@@ -29,21 +32,21 @@ RESERVED = {(fs.PLANT, fs.P_SCENARIO), (fs.PLANT, fs.P_V0), (fs.PLANT, fs.P_D0),
             (fs.SUSPENSION, fs.AS_MODE), (fs.SUSPENSION, fs.AS_IMPACT_SPEED)}
 
 
-def _normal(key, value):
+def _normal(key: str, value: Any) -> Any:
     """Numbers as floats (70 and 70.0 are the same point), names as strings."""
     if key in (SCENARIO, CASE):
         return str(value)
     return float(value)
 
 
-def normalise(point: dict) -> dict:
+def normalise(point: Point) -> Point:
     """A point with the defaults filled in and its values in canonical types."""
     p = dict(DEFAULT_POINT)
     p.update(point)
     return {k: _normal(k, v) for k, v in p.items()}
 
 
-def grid(axes: dict, base: Optional[dict] = None) -> list:
+def grid(axes: dict[str, Any], base: Optional[Point] = None) -> list[Point]:
     """Cartesian product of `axes` {name: [values]} (first axis slowest), on top of `base`."""
     names = list(axes)
     out = []
@@ -54,7 +57,7 @@ def grid(axes: dict, base: Optional[dict] = None) -> list:
     return out
 
 
-def latin_hypercube(ranges: dict, n: int, seed: int = 0, base: Optional[dict] = None) -> list:
+def latin_hypercube(ranges: dict[str, Any], n: int, seed: int = 0, base: Optional[Point] = None) -> list[Point]:
     """n points, Latin hypercube over `ranges` {name: (low, high)}: each range is cut into n
     equal strata and every stratum of every parameter holds exactly one point (uniform
     within it); the pairing between parameters is a random permutation (numpy, `seed`)."""
@@ -74,7 +77,7 @@ def latin_hypercube(ranges: dict, n: int, seed: int = 0, base: Optional[dict] = 
     return out
 
 
-def point_key(point, settings):
+def point_key(point: Point, settings: dict[str, Any]) -> str:
     """Identity of a point's result: its parameters and the run settings (not the FMUs, not the
     wall-time limit, which does not change what a finished point computes)."""
     kept = {k: v for k, v in settings.items() if k != WALL}
@@ -92,14 +95,14 @@ POINT_TIMEOUT = float(_LIMITS["wall_s"])
 
 
 def run_settings(step: float = fs.STEP, t_end: Optional[float] = None, t_max: float = fs.REST_T_MAX,
-                 zero_first: bool = False, wall_s: float = POINT_TIMEOUT) -> dict:
+                 zero_first: bool = False, wall_s: float = POINT_TIMEOUT) -> dict[str, Any]:
     """The run settings of a sweep: communication step, fixed end (or None: the rest rule with
     `t_max`), zero first inputs, and the wall-time limit of one point [s]."""
     return {"step": float(step), "t_end": None if t_end is None else float(t_end), "t_max": float(t_max),
             "zero_first": bool(zero_first), WALL: float(wall_s)}
 
 
-def check_settings(settings: dict, fmus_dir: str) -> None:
+def check_settings(settings: dict[str, Any], fmus_dir: str) -> None:
     """Refuse, before any work, settings no point can finish with -- the Rust engine's own check
     (crates/vdcs-tools/src/study/run.rs check_settings), from the plant's modelDescription: the step
     within 1/100 to 10 times its stepSize, the end after the impact and by 20 times its stopTime;
@@ -129,7 +132,7 @@ def check_settings(settings: dict, fmus_dir: str) -> None:
 
 
 # ---- from a point to the FMU parameters ----
-def _role(family: str, role: str) -> list:
+def _role(family: str, role: str) -> list[tuple[str, str]]:
     """The members of a family's role as (component, variable), from the study's rules."""
     out = []
     for member in study_rules.families()[family]["roles"].get(role, []):
@@ -138,7 +141,7 @@ def _role(family: str, role: str) -> list:
     return out
 
 
-def _rail_scale(study, s: float) -> dict:
+def _rail_scale(study: Any, s: float) -> dict[str, float]:
     """`rail_scale`: the family's `scaled` members (the rail stiffnesses) times their start values."""
     if not s > 0.0:
         raise ValueError("rail_scale must be > 0, not %r" % s)
@@ -152,7 +155,7 @@ def _rail_scale(study, s: float) -> dict:
     return out
 
 
-def _under_pitch_target(study, deg: float) -> dict:
+def _under_pitch_target(study: Any, deg: float) -> dict[str, float]:
     """`under_pitch_target_deg`: `target` = -deg (radians), `zeroed` = 0 where the FMU has them, and
     `floor` lowered to the target when the target is below it."""
     target = -math.radians(deg)
@@ -167,7 +170,7 @@ def _under_pitch_target(study, deg: float) -> dict:
     return out
 
 
-def overrides(study: Any, point: dict) -> list:
+def overrides(study: Any, point: Point) -> list[tuple[str, float]]:
     """The point's FMU parameters as [(component.variable, value)]; raises ValueError for a name
     that is no parameter of our FMUs (checked against their modelDescription)."""
     out = {}
@@ -200,7 +203,7 @@ class Described:
     points and mapping them onto parameters needs (`units[component].vars`, as fmpy_master's)."""
 
     class _Unit:
-        def __init__(self, path):
+        def __init__(self, path: str) -> None:
             from fmpy import read_model_description
             try:
                 md = read_model_description(path, validate=False)
@@ -213,11 +216,11 @@ class Described:
                       fs.ABS: self._Unit(os.path.join(fmus_dir, fs.ABS_FMU)),
                       fs.SUSPENSION: self._Unit(os.path.join(fmus_dir, fs.SUSPENSION_FMU))}
 
-    def close(self):
+    def close(self) -> None:
         pass
 
 
-def check_point(study: Any, point: dict) -> None:
+def check_point(study: Any, point: Point) -> None:
     if point[SCENARIO] not in fs.SCENARIOS:
         raise ValueError("scenario %r: one of %s" % (point[SCENARIO], ", ".join(fs.SCENARIOS)))
     if point[CASE] not in fs.CASES:
@@ -238,7 +241,7 @@ AFTER_CONTACT = frozenset(COMPONENTS[f] + "." + v for f, _, v in
                           (n.partition(".") for n in study_rules.after_contact()))
 
 
-def solve_key(point, params, settings):
+def solve_key(point: Point, params: list[tuple[str, float]], settings: dict[str, Any]) -> str:
     """What the initial-speed solve of a point depends on."""
     shared = [(n, v) for n, v in params if n not in AFTER_CONTACT]
     return json.dumps([point[SCENARIO], point[CASE], point[SPEED], shared, settings["step"],

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 import time
+from typing import Any
 
 from .table import ERROR
 
@@ -13,7 +14,7 @@ class Progress:
     """Points done, points per second and the time left: tqdm's bar when it is installed, else a
     one-line counter. It counts rows as they come back, so it is the same on a cluster."""
 
-    def __init__(self, total, enabled=True):
+    def __init__(self, total: int, enabled: bool = True) -> None:
         self.total, self.n, self.failed, self.t0 = total, 0, 0, time.perf_counter()
         self.bar = None
         self.enabled = enabled
@@ -24,7 +25,7 @@ class Progress:
             except ImportError:
                 pass
 
-    def update(self, row):
+    def update(self, row: dict[str, Any]) -> None:
         self.n += 1
         self.failed += bool(row.get(ERROR))
         if not self.enabled:
@@ -41,7 +42,7 @@ class Progress:
                              % (self.n, self.total, rate, left, self.failed) + end)
             sys.stderr.flush()
 
-    def close(self):
+    def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
 

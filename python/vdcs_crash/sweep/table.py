@@ -8,6 +8,7 @@ import os
 import sys
 import tempfile
 import time
+from typing import Any, Optional
 
 from .. import fmpy_master as fs
 from .points import CASE, SCENARIO
@@ -21,7 +22,7 @@ INFO_COLUMNS = [ERROR, "seconds", "cpu_seconds", "solve_seconds", "worker", "fmu
 LATER_COLUMNS = {"engine"}
 
 # ---- the results file ----
-def columns(points):
+def columns(points: list[dict[str, Any]]) -> list[str]:
     params = []
     for p in points:
         for k in p:
@@ -30,7 +31,7 @@ def columns(points):
     return [KEY] + params + RESULT_COLUMNS + INFO_COLUMNS
 
 
-def _cell(x):
+def _cell(x: Any) -> str:
     if x is None:
         return ""
     if isinstance(x, float):
@@ -38,7 +39,7 @@ def _cell(x):
     return str(x)
 
 
-def _typed(col, text):
+def _typed(col: str, text: str) -> Any:
     if col in (KEY, ERROR, SCENARIO, CASE, "worker", "fmus", "engine"):
         return text
     if text == "":
@@ -53,7 +54,7 @@ def _typed(col, text):
         return text
 
 
-def read_table(path: str) -> tuple:
+def read_table(path: str) -> tuple[Optional[list[str]], list[dict[str, Any]]]:
     """(header, rows as typed dicts) of a results file; a torn last line (a sweep killed while
     writing it) is dropped."""
     if not os.path.exists(path):
@@ -122,7 +123,7 @@ class Table:
     the row being written). Refuses a file that is not ours (`check_table_path`) and holds an
     exclusive lock on it until `close`, so two sweeps cannot share one --out."""
 
-    def __init__(self, path, cols):
+    def __init__(self, path: str, cols: list[str]) -> None:
         self.path, self.cols = path, cols
         check_table_path(path)
         d = os.path.dirname(os.path.abspath(path))
@@ -150,7 +151,7 @@ class Table:
         self.w = csv.writer(self.text)
 
     @staticmethod
-    def _open_locked(path):
+    def _open_locked(path: str) -> Any:
         """The table opened for update and locked; the lock is on the file the path names now
         (retried if another sweep replaced it meanwhile)."""
         for _ in range(10):
@@ -165,7 +166,7 @@ class Table:
             os.close(fd)
         raise TableError("%s keeps being replaced by another process: choose another --out" % path)
 
-    def append(self, row):
+    def append(self, row: dict[str, Any]) -> None:
         self.w.writerow([_cell(row.get(c)) for c in self.cols])
         self.text.flush()
         self.rows.append({c: _typed(c, _cell(row.get(c))) for c in self.cols})
@@ -178,14 +179,14 @@ class Table:
             while True:
                 time.sleep(3600)
 
-    def close(self):
+    def close(self) -> None:
         """Close the file and release the lock."""
         try:
             self.text.close()
         except ValueError:  # already closed
             pass
 
-    def finish(self, keys):
+    def finish(self, keys: list[str]) -> list[dict[str, Any]]:
         """Rewrite the file with one row per point (the last one written), in `keys` order;
         rows of other keys (an earlier sweep into the same file) follow. Written to a temporary
         file beside it and moved over it while the lock is held."""
@@ -210,7 +211,7 @@ class Table:
         return [last[k] for k in order]
 
 
-def write_parquet(csv_path, rows, cols):
+def write_parquet(csv_path: str, rows: list[dict[str, Any]], cols: list[str]) -> Optional[str]:
     """Parquet beside the CSV when pyarrow is installed; returns its path or None."""
     try:
         import pyarrow as pa
