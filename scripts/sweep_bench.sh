@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Sweep engines side by side (docs/sweeps.md, docs/performance.md): the same points through the
 # study binary (one run per point, as `study --threads 1`), the Rust engine and the fmpy engine
-# of scripts/vdcs_sweep.py on one local process each, ROUNDS times interleaved; prints wall and
+# of vdcs-sweep (the vdcs_crash package, `pip install -e python`) on one local process each, ROUNDS times interleaved; prints wall and
 # CPU time, points per second per core (points / CPU seconds: the machine may be shared) and the
 # ratios, and checks that all of them gave the same metrics (to 1e-9; says whether bit for bit).
 # Then a sweep of 40 crash-only variants (rail_scale x 10 at 25, 40, 55, 70 km/h, full frontal,
 # under-pitch: parameters that act only after contact) through the Rust engine, points per CPU s.
-# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with fmpy;
-# VDCS_BENCH_BIN: another study binary for the crash-only sweep, e.g. a build of main, run
-# alternating with this one)
+# Usage: scripts/sweep_bench.sh [ROUNDS] [OUTDIR]   (VDCS_PYTHON: the Python with vdcs_crash
+# installed; VDCS_BENCH_BIN: another study binary for the crash-only sweep, e.g. a build of
+# main, run alternating with this one)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROUNDS="${1:-1}"
@@ -21,8 +21,8 @@ export SWEEP_BENCH_STUDY="${CARGO_TARGET_DIR:-target}/release/study"
 [ -f fmus/CrashPlant.fmu ] || cargo run --release --quiet --bin package
 "$PY" - "$ROUNDS" "$OUT" <<'PYEOF'
 import os, resource, subprocess, sys, time
-sys.path.insert(0, "scripts")
-import vdcs_sweep as vs
+from vdcs_crash import sweep as vs
+SWEEP = os.path.join(os.path.dirname(sys.executable), "vdcs-sweep")
 rounds, out = int(sys.argv[1]), sys.argv[2]
 STUDY = os.environ["SWEEP_BENCH_STUDY"]
 # The study's 40 points (both scenarios, the four cases, 25-85 km/h), no parameter changed, so
@@ -42,10 +42,9 @@ def timed(cmd):
 configs = {
     "study binary": lambda d: [STUDY, "--out", d, "--threads", "1", "--no-figures", "--no-ssp"]
                               + AXES,
-    "rust engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--engine-bin", STUDY,
-                              "--workers", "1",
+    "rust engine": lambda d: [SWEEP, "--engine", "rust", "--engine-bin", STUDY, "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
-    "fmpy engine": lambda d: [sys.executable, "scripts/vdcs_sweep.py", "--engine", "fmpy", "--workers", "1",
+    "fmpy engine": lambda d: [SWEEP, "--engine", "fmpy", "--workers", "1",
                               "--no-progress", "--out", os.path.join(d, "sweep.csv")] + AXES,
 }
 times = {name: [] for name in configs}
@@ -102,7 +101,7 @@ for r in range(1, rounds + 1):
         d = os.path.join(out, "crash_only_%d_%d" % (i, r))
         subprocess.run(["rm", "-rf", d])
         os.makedirs(d)
-        _, cpu = timed([sys.executable, "scripts/vdcs_sweep.py", "--engine", "rust", "--engine-bin", binary,
+        _, cpu = timed([SWEEP, "--engine", "rust", "--engine-bin", binary,
                         "--workers", "1", "--no-progress", "--out", os.path.join(d, "sweep.csv")] + CRASH_ONLY)
         crash[name].append(cpu)
         print("round %d crash-only sweep, %-14s %6.2f s CPU  %6.2f points/s/core" % (r, name, cpu, 40 / cpu))

@@ -10,6 +10,7 @@ which the FMUs see only as the communication point: they integrate over
 the step size, so the results agree to rounding (checked to 1e-9)."""
 import io
 import os
+import pathlib
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -147,8 +148,8 @@ def test_set_overrides_are_recorded_in_the_ssp(tmp_path, fmus_dir, study_bin):
 
 
 def test_a_user_controller_fmu_is_in_the_ssp_with_its_mapping(tmp_path, fmus_dir, study_bin):
-    from test_third_party import build_fmu
-    fmu = build_fmu(tmp_path)
+    from vdcs_crash.testing.fixtures import third_party_brake
+    fmu = third_party_brake(tmp_path, pathlib.Path(__file__).parents[1] / "fixtures")
     mapping = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "third_party_brake.map")
     values, _ = read_back(tmp_path / "out", fmus_dir, study_bin, "abs", {"plant", "abs"}, 1 + 4,
                           "--controller-fmu", fmu, "--mapping", mapping, speed="55",
@@ -159,7 +160,7 @@ def test_a_user_controller_fmu_is_in_the_ssp_with_its_mapping(tmp_path, fmus_dir
 
 
 
-# Every case's SSP file through scripts/ssp_fmpy.py, the call the README
+# Every case's SSP file through vdcs_crash.ssp, the call the README
 # gives: the file's own parameters applied, the master's cell reproduced.
 EVERY_CASE = {"free_rolling": {"plant"}, "abs": {"plant", "abs"},
               "anti_pitch": {"plant", "abs", "suspension"}, "under_pitch": {"plant", "abs", "suspension"}}
@@ -168,7 +169,7 @@ EVERY_CASE = {"free_rolling": {"plant"}, "abs": {"plant", "abs"},
 @pytest.mark.parametrize("case", sorted(EVERY_CASE))
 def test_the_readme_call_reproduces_every_cases_cell(tmp_path, fmus_dir, study_bin, case):
     """ssp_fmpy.simulate on the SSP of a --zero-first-inputs study gives the study's maxima to 1e-9."""
-    import ssp_fmpy
+    from vdcs_crash import ssp as ssp_fmpy
 
     study, runs = run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", case, "--speeds", "70",
                              "--t-end", str(T_END), "--zero-first-inputs")
@@ -186,7 +187,7 @@ def test_the_readme_call_reproduces_every_cases_cell(tmp_path, fmus_dir, study_b
 def test_without_its_bindings_fmpy_never_reaches_the_barrier(tmp_path, fmus_dir, study_bin):
     """What the README warns of: simulate_ssp alone ignores the parameters: the braked car keeps
     the plant's default v0, d0 (free rolling's) and stops short of the barrier; the README's call does not."""
-    import ssp_fmpy
+    from vdcs_crash import ssp as ssp_fmpy
 
     run_master(study_bin, fmus_dir, tmp_path, "--scenarios", "full", "--cases", "abs", "--speeds", "70",
                "--t-end", str(T_END))
