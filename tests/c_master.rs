@@ -1,4 +1,4 @@
-//! Runs the C master (tests/c_master/c_master.c, compiled by build.rs) on
+//! Runs the C master (crates/fmi2-export/tests/c_master/c_master.c, compiled by `common::c_master_exe`) on
 //! every FMU: freshly packed ones of every exported model, and the shipped
 //! fmus/*.fmu of the project models. The C master's final values must be
 //! bit-identical to the same run done in-process through the Rust API.
@@ -103,7 +103,7 @@ fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
 /// `reference_run`'s.
 fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     let de = &e.description.default_experiment;
-    let mut cmd = Command::new(env!("C_MASTER_EXE"));
+    let mut cmd = Command::new(common::c_master_exe());
     cmd.arg(dir).arg(e.identifier).arg(&e.guid);
     for x in [de.start_time, de.stop_time, de.step_size] {
         cmd.arg(format!("{x:e}"));

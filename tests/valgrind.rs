@@ -1,5 +1,5 @@
-//! valgrind memcheck on the C cycler (tests/c_master/c_cycles.c, built by
-//! build.rs): instantiate/step/state/reset/free cycles of every packed FMU
+//! valgrind memcheck on the C cycler (crates/fmi2-export/tests/c_master/
+//! c_cycles.c, compiled by `common::c_cycles_exe`): instantiate/step/state/reset/free cycles of every packed FMU
 //! must leak nothing (definitely or indirectly lost) and make no invalid
 //! access. VALGRIND_CYCLES sets the number of cycles (default 50; the
 //! 1000-cycle figures are in docs/robustness.md, scripts/valgrind.sh).
@@ -40,7 +40,7 @@ fn instantiate_step_free_cycles_leak_nothing_under_memcheck() {
                 "--errors-for-leak-kinds=definite,indirect",
                 "--error-exitcode=99",
             ])
-            .arg(env!("C_CYCLES_EXE"))
+            .arg(common::c_cycles_exe())
             .arg(&u.dir)
             .arg(u.identifier)
             .arg(&u.guid)

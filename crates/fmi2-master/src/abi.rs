@@ -10,6 +10,7 @@ use fmi2_export::description::ModelDescription;
 use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -216,4 +217,45 @@ impl Drop for Inst {
     fn drop(&mut self) {
         unsafe { (self.api.free_instance)(self.c) }
     }
+}
+
+/// Compile one C master program (a single C99 file that includes the
+/// standard's headers from `include`, such as fmi2-export's
+/// tests/c_master/c_master.c) into the executable `out`, with the system C
+/// compiler ($CC, else `cc`), panicking with the compiler's messages on
+/// failure. `debug` adds -g (for valgrind's stack traces). The tests that
+/// run a C master build it themselves, so no build of an FMU library
+/// compiles a test program.
+pub fn compile_c_master(source: &Path, include: &Path, out: &Path, debug: bool) -> PathBuf {
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    }
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let mut cmd = Command::new(&cc);
+    cmd.args([
+        "-std=c99",
+        "-D_POSIX_C_SOURCE=200809L",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-O1",
+    ])
+    .arg(format!("-I{}", include.display()));
+    if debug {
+        cmd.arg("-g");
+    }
+    let done = cmd
+        .arg(source)
+        .arg("-o")
+        .arg(out)
+        .args(["-ldl", "-lm"])
+        .output()
+        .unwrap_or_else(|e| panic!("running the C compiler {cc:?}: {e}"));
+    assert!(
+        done.status.success(),
+        "compiling {} failed:\n{}",
+        source.display(),
+        String::from_utf8_lossy(&done.stderr)
+    );
+    out.to_path_buf()
 }

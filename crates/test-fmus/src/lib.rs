@@ -237,6 +237,37 @@ fn target_dir() -> PathBuf {
         .to_path_buf()
 }
 
+/// The C master of the FMI layer's tests
+/// (crates/fmi2-export/tests/c_master/c_master.c), compiled once per test
+/// binary: the C-ABI tests run it on the project's FMUs too.
+pub fn c_master_exe() -> PathBuf {
+    static EXE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    EXE.get_or_init(|| c_program("c_master", false)).clone()
+}
+
+/// The instantiate/step/free cycler run under valgrind
+/// (crates/fmi2-export/tests/c_master/c_cycles.c), with debug info.
+pub fn c_cycles_exe() -> PathBuf {
+    static EXE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    EXE.get_or_init(|| c_program("c_cycles", true)).clone()
+}
+
+fn c_program(name: &str, debug: bool) -> PathBuf {
+    let dir = root().join("crates/fmi2-export/tests/c_master");
+    let exe = std::env::current_exe().expect("test executable");
+    let tag = exe.file_name().expect("a file").to_string_lossy();
+    let out = target_dir()
+        .join("tmp")
+        .join(format!("{tag}-{name}"))
+        .join(name);
+    fmi2_master::abi::compile_c_master(
+        &dir.join(format!("{name}.c")),
+        &dir.join("include"),
+        &out,
+        debug,
+    )
+}
+
 /// The project's FMUs (CrashPlant, AbsController, ActiveSuspension, and the
 /// conformance model) packed once per test binary by `pack_all`, or the
 /// folder named by $VDCS_FMUS.
