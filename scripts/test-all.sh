@@ -66,6 +66,9 @@ cargo run --release --bin package -- --conformance target/conformance
 echo "== cargo test --release"
 cargo test --release
 
+echo "== cargo test --release in crates/fmi2-export (the FMI layer stands alone)"
+(cd crates/fmi2-export && cargo test --release)
+
 echo "== pytest tests/python (-rs: every skip with its reason)"
 set +e
 "$VENV/bin/python" -m pytest -q -rs tests/python

@@ -22,28 +22,9 @@ use fmi2_export::fmi2::ModelEntry;
 /// into each FMU as binaries/linux64/<modelIdentifier>.so.
 pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
 
-/// The project's FMUs: every model this library exports (the export
-/// layer's conformance model is not one of them).
+/// The project's FMUs: every model this library exports, each with a
+/// golden modelDescription/<id>.xml. (The export layer's example models
+/// are the layer's own: crates/fmi2-export/tests/modelDescription.)
 pub fn project_models() -> Vec<&'static ModelEntry> {
     models::registry().iter().collect()
-}
-
-/// Every model with a golden modelDescription/<id>.xml: the project's and
-/// the export layer's conformance model.
-pub fn described_models() -> Vec<&'static ModelEntry> {
-    let mut v = project_models();
-    v.push(fmi2_export::fmi2::test_model::entry());
-    v
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn conformance_model_is_not_a_project_fmu() {
-        assert!(project_models()
-            .iter()
-            .all(|e| e.identifier != fmi2_export::fmi2::test_model::IDENTIFIER));
-    }
 }

@@ -12,9 +12,9 @@ use std::path::PathBuf;
 fn repository_descriptions_match_the_code() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     if std::env::var_os("UPDATE_MODEL_DESCRIPTIONS").is_some() {
-        packaging::write_descriptions(&dir, &vdcs_crash::described_models()).unwrap();
+        packaging::write_descriptions(&dir, &vdcs_crash::project_models()).unwrap();
     }
-    let problems = packaging::check_descriptions(&dir, &vdcs_crash::described_models());
+    let problems = packaging::check_descriptions(&dir, &vdcs_crash::project_models());
     assert!(
         problems.is_empty(),
         "{}\nregenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test model_descriptions",
@@ -24,7 +24,7 @@ fn repository_descriptions_match_the_code() {
 
 #[test]
 fn every_model_table_follows_the_standard() {
-    for e in vdcs_crash::described_models() {
+    for e in vdcs_crash::project_models() {
         let p = validate(e.description);
         assert!(p.is_empty(), "{}:\n{}", e.identifier, p.join("\n"));
     }
@@ -32,7 +32,7 @@ fn every_model_table_follows_the_standard() {
 
 #[test]
 fn guids_differ_between_models_and_are_in_the_xml() {
-    let reg = vdcs_crash::described_models();
+    let reg = vdcs_crash::project_models();
     for (i, a) in reg.iter().enumerate() {
         assert!(a.xml.contains(&format!("guid=\"{}\"", a.guid)));
         assert!(a

@@ -429,9 +429,9 @@ trait Guid {
 }
 impl Guid for Inst {
     fn md_guid(&self) -> String {
-        vdcs_crash::described_models()
+        vdcs_test_fmus::packed_models()
             .into_iter()
-            .chain([fmi2_export::dahlquist::entry()])
+            .map(|(e, _)| e)
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()
             .guid

@@ -52,7 +52,7 @@ def test_packed_description_matches_the_xsd(schema, fmu):
 def test_the_validator_rejects_a_broken_description(schema):
     """The check can fail: a variable without causality's legal value and an
     unknown attribute are schema errors."""
-    xml = (ROOT / "modelDescription" / "Fmi2Conformance.xml").read_bytes()
+    xml = (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "Fmi2Conformance.xml").read_bytes()
     broken = xml.replace(b'causality="output"', b'causality="sideways"', 1)
     assert broken != xml
     assert not schema.validate(etree.fromstring(broken))

@@ -259,3 +259,80 @@ pub fn compile_c_master(source: &Path, include: &Path, out: &Path, debug: bool) 
     );
     out.to_path_buf()
 }
+
+/// The 34 functions of fmi2Functions.h a Co-Simulation FMU defines.
+const FMI2_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+fn tool(name: &str, args: &[&str], lib: &Path) -> String {
+    let out = Command::new(name)
+        .args(args)
+        .arg(lib)
+        .output()
+        .unwrap_or_else(|e| panic!("running {name} (binutils): {e}"));
+    assert!(
+        out.status.success(),
+        "{name} {args:?} {}: {}",
+        lib.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The defined dynamic symbols of `lib`, sorted.
+fn exported(lib: &Path) -> Vec<String> {
+    let mut v: Vec<String> = tool("nm", &["-D", "--defined-only"], lib)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Assert that `lib` is what an FMU's library must be: the 34 functions
+/// of fmi2Functions.h its only exported symbols, and no debug info.
+pub fn assert_fmu_library(lib: &Path) {
+    let mut expected: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(exported(lib), expected, "{}", lib.display());
+    let sections = tool("readelf", &["-S", "-W"], lib);
+    assert!(
+        !sections.contains(".debug_"),
+        "{} carries debug info:\n{sections}",
+        lib.display()
+    );
+}

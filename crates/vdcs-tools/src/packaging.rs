@@ -1,12 +1,12 @@
-//! The project's packaging: which FMUs (the models of `vdcs_crash` and the
-//! export layer's conformance model) and where (fmus/, modelDescription/ and
+//! The project's packaging: which FMUs (the models of `vdcs_crash`; the
+//! export layer's example models only on request, `--conformance`) and where (fmus/, modelDescription/ and
 //! target/ of the workspace). The .fmu writer itself is
 //! `fmi2_export::packaging`.
 
 pub use fmi2_export::packaging::{
     conformance_library, conformance_model, documentation_html, write_fmu, CONFORMANCE_LIBRARY_FILE,
 };
-pub use vdcs_crash::{described_models, project_models, LIBRARY_FILE};
+pub use vdcs_crash::{project_models, LIBRARY_FILE};
 
 use std::path::{Path, PathBuf};
 
@@ -32,10 +32,10 @@ pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
 
 /// Compare modelDescription/ in `dir` with the code, for every described model.
 pub fn check_descriptions(dir: &Path) -> Vec<String> {
-    fmi2_export::packaging::check_descriptions(dir, &described_models())
+    fmi2_export::packaging::check_descriptions(dir, &project_models())
 }
 
 /// Rewrite modelDescription/ in `dir` from the code.
 pub fn write_descriptions(dir: &Path) -> Result<(), String> {
-    fmi2_export::packaging::write_descriptions(dir, &described_models())
+    fmi2_export::packaging::write_descriptions(dir, &project_models())
 }

@@ -27,7 +27,7 @@ pub fn entry() -> &'static super::ModelEntry {
 
 /// Value references (dense per type), numbered by hand: this model is not
 /// written with the `Row` table (src/fmi2/table.rs) that every other model
-/// uses, on purpose. Its golden modelDescription/Fmi2Conformance.xml must not
+/// uses, on purpose. Its golden tests/modelDescription/Fmi2Conformance.xml must not
 /// change, and the table cannot express it: `label` is a String parameter
 /// (the table has no String rows), `gain` and `fault` are tunable parameters
 /// read from `Values` during steps (the table's parameters are read once, at
@@ -107,7 +107,7 @@ fn build() -> ModelDescription {
         author: "vdcs_crash developers".to_string(),
         version: "1.0".to_string(),
         // The layer was written inside the vdcs_crash crate; the golden
-        // modelDescription/Fmi2Conformance.xml (and so its GUID) names it.
+        // tests/modelDescription/Fmi2Conformance.xml (and so its GUID) names it.
         generation_tool: "vdcs_crash 0.1.0".to_string(),
         variables,
         units: vec![Unit::new("1", 0, 0, 0, 0), Unit::new("1/s", 0, 0, -1, 0)],

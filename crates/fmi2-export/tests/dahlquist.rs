@@ -4,16 +4,15 @@
 //! the model's fixed 0.1 s solver step, bit for bit, and within that
 //! scheme's error bound x0 k^2 dt t / 2 of the analytic x0 exp(-k t).
 
-use vdcs_test_fmus as common;
+mod common;
 
-use common::unpack_all;
 use fmi2_export::dahlquist::{self, substeps, IDENTIFIER};
 use fmi2_export::fmi2::types::*;
 use fmi2_master::abi::{load, Inst, Unpacked};
 
 fn dahlquist() -> &'static Unpacked {
     static U: std::sync::OnceLock<Vec<Unpacked>> = std::sync::OnceLock::new();
-    U.get_or_init(|| unpack_all("dahlquist"))
+    U.get_or_init(|| common::unpack_examples("dahlquist"))
         .iter()
         .find(|u| u.identifier == IDENTIFIER)
         .expect("Dahlquist is packed with the layer's examples")

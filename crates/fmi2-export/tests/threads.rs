@@ -2,7 +2,7 @@
 //! through the C ABI of a packed FMU (dlopen), from two copies of the
 //! library: there is no global mutable state to share or to corrupt.
 
-use vdcs_test_fmus as common;
+mod common;
 
 use fmi2_export::fmi2::test_model::vr;
 use fmi2_export::fmi2::types::*;
@@ -50,14 +50,11 @@ fn run(api: Functions, guid: &str, k: f64, n: usize, h: f64) -> f64 {
 #[test]
 fn instances_step_concurrently_on_threads() {
     let e = packaging::conformance_model();
-    let (_, fmu) = common::pack_all("threads")
+    let (_, fmu) = common::pack_examples("threads")
         .into_iter()
         .find(|(x, _)| x.identifier == e.identifier)
         .unwrap();
-    let base = common::root()
-        .join("target")
-        .join("test-fmus")
-        .join("threads-unpacked");
+    let base = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("threads-unpacked");
     let a = common::unpack(&fmu, &base.join("a"));
     let b = common::unpack(&fmu, &base.join("b"));
     let so = |d: &std::path::Path| {

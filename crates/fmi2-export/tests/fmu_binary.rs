@@ -1,0 +1,22 @@
+//! What an FMU's shared library built with this layer holds: the 34 FMI
+//! 2.0 functions as its only exported symbols and no debug info (the
+//! release profile strips it, the workspace's Cargo.toml), which is what
+//! keeps a packed .fmu small. Checked here on the layer's example libraries
+//! (the FMU library's own check is the workspace's tests/fmu_binary.rs);
+//! the check itself is `fmi2_master::abi::assert_fmu_library`, with
+//! binutils' `nm` and `readelf`, which come with the C compiler the tests
+//! already need.
+
+mod common;
+
+use fmi2_master::abi::assert_fmu_library;
+
+#[test]
+fn the_conformance_library_exports_only_fmi2_and_has_no_debug_info() {
+    assert_fmu_library(&common::example_library("fmi2_conformance"));
+}
+
+#[test]
+fn the_dahlquist_library_exports_only_fmi2_and_has_no_debug_info() {
+    assert_fmu_library(&common::example_library("dahlquist"));
+}
