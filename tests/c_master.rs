@@ -5,12 +5,11 @@
 
 use vdcs_test_fmus as common;
 
+use fmi2_example_models::conformance::{self as test_model, vr};
 use fmi2_export::description::{Causality, Value, VarType};
 use fmi2_export::fmi2::instance::InstanceArgs;
 use fmi2_export::fmi2::logging::Logger;
-use fmi2_export::fmi2::test_model::{self, vr};
 use fmi2_export::fmi2::ModelEntry;
-use fmi2_export::packaging;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -210,7 +209,7 @@ fn c_master_on_freshly_packed_fmus() {
 
 #[test]
 fn c_master_conformance_values_match_the_closed_form() {
-    let e = packaging::conformance_model();
+    let e = test_model::entry();
     let fmu = common::pack_all("c-master-closed-form")
         .into_iter()
         .find(|(x, _)| x.identifier == e.identifier)

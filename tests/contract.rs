@@ -255,8 +255,7 @@ fn active_suspension_starts_on_the_measured_speed_and_says_so() {
 /// none of its code is in it (it has a library of its own).
 #[test]
 fn the_shipped_library_holds_no_test_model() {
-    use fmi2_export::packaging;
-    let conformance = packaging::conformance_model();
+    let conformance = fmi2_example_models::conformance::entry();
     let lib = common::release_library();
     let bytes = std::fs::read(&lib).unwrap();
     let marker = b"Fault injection for conformance tests";
@@ -301,7 +300,10 @@ fn the_shipped_library_holds_no_test_model() {
         let e = sink.last_error();
         assert!(e.contains("none of this binary's models"), "{e}");
         assert!(!e.contains(conformance.identifier), "{}: {e}", u.identifier);
-        assert!(!e.contains(fmi2_export::dahlquist::IDENTIFIER), "{e}");
+        assert!(
+            !e.contains(fmi2_example_models::dahlquist::IDENTIFIER),
+            "{e}"
+        );
         for m in vdcs_crash::project_models() {
             assert!(e.contains(m.identifier), "{e}");
         }

@@ -991,7 +991,7 @@ fn corner(prefix: &str, k: &str) -> &'static str {
 fn get_string_pointers_are_valid_c_strings() {
     // the conformance model has the only String variable
     let f = Fmus::load("robust-strings");
-    let k = f.index(fmi2_export::fmi2::test_model::IDENTIFIER);
+    let k = f.index(fmi2_example_models::conformance::IDENTIFIER);
     let i = Inst::new(f.apis[k], &f.units[k], "s");
     let label = CString::new("100% %s %n").unwrap();
     unsafe {

@@ -14,7 +14,7 @@ from fmpy.fmi1 import FMICallException
 
 from test_fmpy import Master
 
-SOLVER_STEP = 0.1  # src/dahlquist.rs of crates/fmi2-export
+SOLVER_STEP = 0.1  # examples/models/src/dahlquist.rs of crates/fmi2-export
 
 
 @pytest.mark.parametrize("k,x0", [(1.0, 1.0), (0.5, 2.0), (4.0, -3.0)])

@@ -5,4 +5,4 @@
 //! `cargo build --release -p fmi2-export --example fmi2_conformance`; packed by
 //! `cargo run --release --bin package -- --conformance DIR`.
 
-fmi2_export::fmi2_export!(fmi2_export::fmi2::test_model::Conformance);
+fmi2_export::fmi2_export!(fmi2_example_models::conformance::Conformance);

@@ -6,9 +6,15 @@
 //! 34 `fmi2*` C functions for the listed models; [`packaging`] (feature
 //! `packaging`) writes the .fmu archive from that library and the same table.
 //! Nothing in here knows which model it exports: see README.md. Two example
-//! models prove it: the conformance model (`fmi2::test_model`) and the
-//! Reference-FMUs' [`dahlquist`] test equation.
-pub mod dahlquist;
+//! models prove it, outside this library (examples/models): the conformance
+//! model and the Reference-FMUs' Dahlquist test equation.
+
+// The conformance model (examples/models/src/conformance.rs) names this
+// crate `fmi2_export`, as any model crate does; the unit tests compile it
+// into their test build (`fmi2::test_model`), so the name must resolve here.
+#[cfg(test)]
+extern crate self as fmi2_export;
+
 pub mod description;
 pub mod fmi2;
 #[cfg(feature = "packaging")]

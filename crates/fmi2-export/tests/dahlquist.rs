@@ -6,7 +6,7 @@
 
 mod common;
 
-use fmi2_export::dahlquist::{self, substeps, IDENTIFIER};
+use fmi2_example_models::dahlquist::{self, substeps, IDENTIFIER};
 use fmi2_export::fmi2::types::*;
 use fmi2_master::abi::{load, Inst, Unpacked};
 

@@ -11,7 +11,7 @@ use fmi2_export::packaging;
 use std::path::PathBuf;
 
 fn examples() -> Vec<&'static ModelEntry> {
-    packaging::example_models()
+    fmi2_example_models::example_models()
         .iter()
         .map(|(e, _)| *e)
         .collect()

@@ -4,9 +4,8 @@
 
 mod common;
 
-use fmi2_export::fmi2::test_model::vr;
+use fmi2_example_models::conformance::{self, vr};
 use fmi2_export::fmi2::types::*;
-use fmi2_export::packaging;
 use fmi2_master::abi::{load, Functions};
 use std::ffi::CString;
 
@@ -49,7 +48,7 @@ fn run(api: Functions, guid: &str, k: f64, n: usize, h: f64) -> f64 {
 
 #[test]
 fn instances_step_concurrently_on_threads() {
-    let e = packaging::conformance_model();
+    let e = conformance::entry();
     let (_, fmu) = common::pack_examples("threads")
         .into_iter()
         .find(|(x, _)| x.identifier == e.identifier)

@@ -96,7 +96,7 @@ pub fn packed_models() -> Vec<(&'static ModelEntry, PathBuf)> {
         .into_iter()
         .map(|e| (e, lib.clone()))
         .collect();
-    for (e, example) in packaging::example_models() {
+    for (e, example) in fmi2_example_models::example_models() {
         v.push((e, example_library(example)));
     }
     v

@@ -3,9 +3,7 @@
 //! target/ of the workspace). The .fmu writer itself is
 //! `fmi2_export::packaging`.
 
-pub use fmi2_export::packaging::{
-    conformance_library, conformance_model, documentation_html, write_fmu, CONFORMANCE_LIBRARY_FILE,
-};
+pub use fmi2_export::packaging::{documentation_html, write_fmu};
 pub use vdcs_crash::{project_models, LIBRARY_FILE};
 
 use std::path::{Path, PathBuf};

@@ -5,28 +5,9 @@
 //! copied under each model's name) and documentation/index.html.
 
 use crate::description::{fmt_real, Value};
-use crate::fmi2::{test_model, ModelEntry};
+use crate::fmi2::ModelEntry;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-
-/// The file cargo gives the conformance model's own library
-/// (examples/fmi2_conformance.rs), under target/<profile>/examples/.
-pub const CONFORMANCE_LIBRARY_FILE: &str = "libfmi2_conformance.so";
-
-/// The conformance model's entry: the same table and GUID as the model
-/// exported by the conformance library.
-pub fn conformance_model() -> &'static ModelEntry {
-    test_model::entry()
-}
-
-/// The layer's example models with the example (under examples/) whose
-/// cdylib exports each: the conformance model and Dahlquist.
-pub fn example_models() -> [(&'static ModelEntry, &'static str); 2] {
-    [
-        (conformance_model(), "fmi2_conformance"),
-        (crate::dahlquist::entry(), "dahlquist"),
-    ]
-}
 
 /// Where cargo writes the release build of the example library `name`.
 pub fn example_library(project_root: &Path, name: &str) -> PathBuf {
@@ -34,13 +15,6 @@ pub fn example_library(project_root: &Path, name: &str) -> PathBuf {
         .join("release")
         .join("examples")
         .join(format!("lib{name}.so"))
-}
-
-/// Where cargo writes the release build of the conformance library.
-pub fn conformance_library(project_root: &Path) -> PathBuf {
-    release_library(project_root, CONFORMANCE_LIBRARY_FILE)
-        .with_file_name("examples")
-        .join(CONFORMANCE_LIBRARY_FILE)
 }
 
 /// The target folder of the workspace at `project_root` ($CARGO_TARGET_DIR
@@ -231,7 +205,7 @@ mod tests {
         let fake_lib = dir.join("lib.so");
         std::fs::write(&fake_lib, vec![7u8; 5000]).unwrap();
         let out = dir.join("X.fmu");
-        let e = conformance_model();
+        let e = crate::fmi2::test_model::entry();
         write_fmu(e, &fake_lib, &out).unwrap();
         let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
         let names: Vec<String> = zip.file_names().map(|s| s.to_string()).collect();
@@ -256,7 +230,7 @@ mod tests {
 
     #[test]
     fn documentation_lists_every_variable_with_unit() {
-        let e = conformance_model();
+        let e = crate::fmi2::test_model::entry();
         let html = documentation_html(e);
         for v in &e.description.variables {
             assert!(

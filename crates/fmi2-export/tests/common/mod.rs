@@ -82,7 +82,7 @@ pub fn pack_examples(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join("fmi2-export-fmus")
         .join(tag);
-    packaging::example_models()
+    fmi2_example_models::example_models()
         .into_iter()
         .map(|(e, example)| {
             let path = dir.join(format!("{}.fmu", e.identifier));

@@ -75,7 +75,7 @@ fn run() -> Result<(), String> {
         println!("wrote {} (GUID {})", path.display(), e.guid);
     }
     if let Some(dir) = conformance {
-        for (e, example) in fmi2_export::packaging::example_models() {
+        for (e, example) in fmi2_example_models::example_models() {
             let path = dir.join(format!("{}.fmu", e.identifier));
             let lib = fmi2_export::packaging::example_library(&root, example);
             if !lib.is_file() {

@@ -16,8 +16,8 @@
 //! calculated, not settable), `der(x)` is an output rather than a local, the
 //! variables have units, and there is no `time` variable.
 
-use crate::description::{units, DefaultExperiment, ModelDescription};
-use crate::fmi2::{Log, Model, ModelEntry, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
+use fmi2_export::fmi2::{Log, Model, ModelEntry, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -52,7 +52,7 @@ impl Default for Params {
 #[derive(Debug, Default)]
 pub struct Inputs;
 
-type Row = crate::fmi2::Row<Params, Inputs, Dahlquist>;
+type Row = fmi2_export::fmi2::Row<Params, Inputs, Dahlquist>;
 
 /// Every variable, in value-reference order (the position within its type;
 /// append only). The XML lists them in this order too.
@@ -91,8 +91,7 @@ fn build() -> ModelDescription {
         description: "This model implements the Dahlquist test equation".to_string(),
         author: "fmi2-export developers".to_string(),
         version: "1.0".to_string(),
-        generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"))
-            .to_string(),
+        generation_tool: concat!("fmi2-export ", env!("CARGO_PKG_VERSION")).to_string(),
         variables: table().variables(),
         units: units::pick(&UNITS, &[]),
         default_experiment: DefaultExperiment {
@@ -163,9 +162,9 @@ impl Model for Dahlquist {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::description::validate::validate;
-    use crate::description::Value;
-    use crate::fmi2::NoLog;
+    use fmi2_export::description::validate::validate;
+    use fmi2_export::description::Value;
+    use fmi2_export::fmi2::NoLog;
 
     fn at(name: &str) -> u32 {
         vr(name).unwrap_or_else(|| panic!("{name}"))

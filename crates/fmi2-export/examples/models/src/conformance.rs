@@ -10,8 +10,8 @@
 //! should never show on purpose: a step limit after which it discards, and a
 //! tunable `fault` switch that makes `do_step` fail or panic.
 
-use super::{Log, LogLevel, Model, StepOutcome, Values};
-use crate::description::{DefaultExperiment, ModelDescription, Unit, Variable};
+use fmi2_export::description::{DefaultExperiment, ModelDescription, Unit, Variable};
+use fmi2_export::fmi2::{Log, LogLevel, Model, ModelEntry, StepOutcome, Values};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -20,13 +20,13 @@ pub const IDENTIFIER: &str = "Fmi2Conformance";
 /// The model's entry: the same table and GUID as the model exported by the
 /// conformance library (examples/fmi2_conformance.rs), for packers and tests
 /// that are not that library.
-pub fn entry() -> &'static super::ModelEntry {
-    static E: OnceLock<super::ModelEntry> = OnceLock::new();
-    E.get_or_init(super::ModelEntry::of::<Conformance>)
+pub fn entry() -> &'static ModelEntry {
+    static E: OnceLock<ModelEntry> = OnceLock::new();
+    E.get_or_init(ModelEntry::of::<Conformance>)
 }
 
 /// Value references (dense per type), numbered by hand: this model is not
-/// written with the `Row` table (src/fmi2/table.rs) that every other model
+/// written with the `Row` table (fmi2-export's src/fmi2/table.rs) that every other model
 /// uses, on purpose. Its golden tests/modelDescription/Fmi2Conformance.xml must not
 /// change, and the table cannot express it: `label` is a String parameter
 /// (the table has no String rows), `gain` and `fault` are tunable parameters
@@ -128,7 +128,7 @@ fn build() -> ModelDescription {
 
 fn string_parameter(name: &str, vr: u32, start: &str, description: &str) -> Variable {
     let mut v = Variable::integer_parameter(name, vr, 0, description);
-    v.start = crate::description::Value::String(start.to_string());
+    v.start = fmi2_export::description::Value::String(start.to_string());
     v
 }
 
@@ -194,7 +194,7 @@ impl Model for Conformance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::logging::Logger;
+    use fmi2_export::fmi2::logging::Logger;
 
     #[test]
     fn step_matches_closed_form() {
@@ -223,10 +223,10 @@ mod tests {
     fn value_references_are_dense_per_type() {
         let md = Conformance::description();
         for t in [
-            crate::description::VarType::Real,
-            crate::description::VarType::Integer,
-            crate::description::VarType::Boolean,
-            crate::description::VarType::String,
+            fmi2_export::description::VarType::Real,
+            fmi2_export::description::VarType::Integer,
+            fmi2_export::description::VarType::Boolean,
+            fmi2_export::description::VarType::String,
         ] {
             let mut vrs: Vec<u32> = md.variables_of(t).map(|v| v.value_reference).collect();
             vrs.sort();
