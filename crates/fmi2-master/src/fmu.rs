@@ -77,7 +77,7 @@ impl Fmu {
                 unsafe { libc::dlclose(handle) };
                 return Err(Error::MissingFunction {
                     library: lib,
-                    reason: e,
+                    reason: e.to_string(),
                 });
             }
         };

@@ -10,7 +10,7 @@
 
 use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The values of `fmi2Status` as the plain ints a library returns: an FMU
 /// written in C may return any int, so an importer compares ints rather
@@ -28,6 +28,20 @@ pub fn status_name(s: Fmi2Status) -> &'static str {
     Status::from_c(s).map_or("unknown fmi2Status", Status::name)
 }
 
+/// Why a library could not be imported.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ImportError {
+    /// The path cannot be passed to dlopen.
+    #[error("{}: library path holds NUL", .0.display())]
+    NulInPath(PathBuf),
+    /// dlopen refused the library; `why` is dlerror's text.
+    #[error("dlopen {}: {why}", .path.display())]
+    Dlopen { path: PathBuf, why: String },
+    /// The library lacks one of the 34 functions (named as in the header).
+    #[error("symbol {0} not found")]
+    MissingSymbol(&'static str),
+}
+
 /// dlopen a library with RTLD_NOW | RTLD_LOCAL: every symbol is resolved
 /// now, and each FMU's symbols stay private, so two FMUs that export the
 /// same fmi2 names (all of them do) never mix.
@@ -35,9 +49,9 @@ pub fn status_name(s: Fmi2Status) -> &'static str {
 /// # Safety
 /// Loading a library runs its initialisers: `path` must be a library the
 /// caller trusts to be loaded into this process.
-pub unsafe fn dlopen(path: &Path) -> Result<*mut c_void, String> {
+pub unsafe fn dlopen(path: &Path) -> Result<*mut c_void, ImportError> {
     let c_path = CString::new(path.to_string_lossy().as_bytes())
-        .map_err(|_| format!("{}: library path holds NUL", path.display()))?;
+        .map_err(|_| ImportError::NulInPath(path.to_path_buf()))?;
     let handle = libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
     if handle.is_null() {
         let e = libc::dlerror();
@@ -46,7 +60,10 @@ pub unsafe fn dlopen(path: &Path) -> Result<*mut c_void, String> {
         } else {
             CStr::from_ptr(e).to_string_lossy().into_owned()
         };
-        return Err(format!("dlopen {}: {why}", path.display()));
+        return Err(ImportError::Dlopen {
+            path: path.to_path_buf(),
+            why,
+        });
     }
     Ok(handle)
 }
@@ -66,13 +83,13 @@ macro_rules! fmi2_functions {
             /// # Safety
             /// `handle` must be a live handle returned by dlopen, of a
             /// library whose fmi2 symbols have the standard's types.
-            pub unsafe fn load(handle: *mut c_void) -> Result<Functions, String> {
+            pub unsafe fn load(handle: *mut c_void) -> Result<Functions, ImportError> {
                 Ok(Functions {
                     $($field: {
                         let name = concat!($symbol, "\0");
                         let p = libc::dlsym(handle, name.as_ptr() as *const c_char);
                         if p.is_null() {
-                            return Err(format!("symbol {} not found", $symbol));
+                            return Err(ImportError::MissingSymbol($symbol));
                         }
                         std::mem::transmute::<*mut c_void, $ty>(p)
                     },)*
@@ -142,7 +159,15 @@ mod tests {
     #[test]
     fn a_library_that_is_not_there_is_a_clear_error() {
         let e = unsafe { dlopen(Path::new("/nonexistent/libnothing.so")) }.unwrap_err();
-        assert!(e.starts_with("dlopen /nonexistent/libnothing.so: "), "{e}");
+        assert!(
+            matches!(&e, ImportError::Dlopen { path, .. } if path == Path::new("/nonexistent/libnothing.so")),
+            "{e:?}"
+        );
+        assert!(
+            e.to_string()
+                .starts_with("dlopen /nonexistent/libnothing.so: "),
+            "{e}"
+        );
     }
 
     #[test]
@@ -150,6 +175,7 @@ mod tests {
         // the C library is loaded in every process and exports no fmi2 name
         let libc_so = unsafe { dlopen(Path::new("libc.so.6")) }.expect("libc.so.6");
         let e = unsafe { Functions::load(libc_so) }.err().expect("refused");
-        assert_eq!(e, "symbol fmi2GetTypesPlatform not found");
+        assert_eq!(e, ImportError::MissingSymbol("fmi2GetTypesPlatform"));
+        assert_eq!(e.to_string(), "symbol fmi2GetTypesPlatform not found");
     }
 }
