@@ -1,16 +1,15 @@
-//! Runs the C master (tests/c_master/c_master.c, compiled by build.rs) on
+//! Runs the C master (crates/fmi2-export/tests/c_master/c_master.c, compiled by `common::c_master_exe`) on
 //! every FMU: freshly packed ones of every exported model, and the shipped
 //! fmus/*.fmu of the project models. The C master's final values must be
 //! bit-identical to the same run done in-process through the Rust API.
 
 use vdcs_test_fmus as common;
 
+use fmi2_example_models::conformance::{self as test_model, vr};
 use fmi2_export::description::{Causality, Value, VarType};
 use fmi2_export::fmi2::instance::InstanceArgs;
 use fmi2_export::fmi2::logging::Logger;
-use fmi2_export::fmi2::test_model::{self, vr};
 use fmi2_export::fmi2::ModelEntry;
-use fmi2_export::packaging;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -103,7 +102,7 @@ fn reference_run(e: &ModelEntry) -> HashMap<String, String> {
 /// `reference_run`'s.
 fn run_c_master(e: &ModelEntry, dir: &Path) -> HashMap<String, String> {
     let de = &e.description.default_experiment;
-    let mut cmd = Command::new(env!("C_MASTER_EXE"));
+    let mut cmd = Command::new(common::c_master_exe());
     cmd.arg(dir).arg(e.identifier).arg(&e.guid);
     for x in [de.start_time, de.stop_time, de.step_size] {
         cmd.arg(format!("{x:e}"));
@@ -210,7 +209,7 @@ fn c_master_on_freshly_packed_fmus() {
 
 #[test]
 fn c_master_conformance_values_match_the_closed_form() {
-    let e = packaging::conformance_model();
+    let e = test_model::entry();
     let fmu = common::pack_all("c-master-closed-form")
         .into_iter()
         .find(|(x, _)| x.identifier == e.identifier)

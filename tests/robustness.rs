@@ -429,9 +429,9 @@ trait Guid {
 }
 impl Guid for Inst {
     fn md_guid(&self) -> String {
-        vdcs_crash::described_models()
+        vdcs_test_fmus::packed_models()
             .into_iter()
-            .chain([fmi2_export::dahlquist::entry()])
+            .map(|(e, _)| e)
             .find(|e| e.identifier == self.md.model_identifier)
             .unwrap()
             .guid
@@ -991,7 +991,7 @@ fn corner(prefix: &str, k: &str) -> &'static str {
 fn get_string_pointers_are_valid_c_strings() {
     // the conformance model has the only String variable
     let f = Fmus::load("robust-strings");
-    let k = f.index(fmi2_export::fmi2::test_model::IDENTIFIER);
+    let k = f.index(fmi2_example_models::conformance::IDENTIFIER);
     let i = Inst::new(f.apis[k], &f.units[k], "s");
     let label = CString::new("100% %s %n").unwrap();
     unsafe {

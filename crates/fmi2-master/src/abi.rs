@@ -10,6 +10,7 @@ use fmi2_export::description::ModelDescription;
 use fmi2_export::fmi2::types::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -216,4 +217,122 @@ impl Drop for Inst {
     fn drop(&mut self) {
         unsafe { (self.api.free_instance)(self.c) }
     }
+}
+
+/// Compile one C master program (a single C99 file that includes the
+/// standard's headers from `include`, such as fmi2-export's
+/// tests/c_master/c_master.c) into the executable `out`, with the system C
+/// compiler ($CC, else `cc`), panicking with the compiler's messages on
+/// failure. `debug` adds -g (for valgrind's stack traces). The tests that
+/// run a C master build it themselves, so no build of an FMU library
+/// compiles a test program.
+pub fn compile_c_master(source: &Path, include: &Path, out: &Path, debug: bool) -> PathBuf {
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    }
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let mut cmd = Command::new(&cc);
+    cmd.args([
+        "-std=c99",
+        "-D_POSIX_C_SOURCE=200809L",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-O1",
+    ])
+    .arg(format!("-I{}", include.display()));
+    if debug {
+        cmd.arg("-g");
+    }
+    let done = cmd
+        .arg(source)
+        .arg("-o")
+        .arg(out)
+        .args(["-ldl", "-lm"])
+        .output()
+        .unwrap_or_else(|e| panic!("running the C compiler {cc:?}: {e}"));
+    assert!(
+        done.status.success(),
+        "compiling {} failed:\n{}",
+        source.display(),
+        String::from_utf8_lossy(&done.stderr)
+    );
+    out.to_path_buf()
+}
+
+/// The 34 functions of fmi2Functions.h a Co-Simulation FMU defines.
+const FMI2_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+fn tool(name: &str, args: &[&str], lib: &Path) -> String {
+    let out = Command::new(name)
+        .args(args)
+        .arg(lib)
+        .output()
+        .unwrap_or_else(|e| panic!("running {name} (binutils): {e}"));
+    assert!(
+        out.status.success(),
+        "{name} {args:?} {}: {}",
+        lib.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The defined dynamic symbols of `lib`, sorted.
+fn exported(lib: &Path) -> Vec<String> {
+    let mut v: Vec<String> = tool("nm", &["-D", "--defined-only"], lib)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Assert that `lib` is what an FMU's library must be: the 34 functions
+/// of fmi2Functions.h its only exported symbols, and no debug info.
+pub fn assert_fmu_library(lib: &Path) {
+    let mut expected: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(exported(lib), expected, "{}", lib.display());
+    let sections = tool("readelf", &["-S", "-W"], lib);
+    assert!(
+        !sections.contains(".debug_"),
+        "{} carries debug info:\n{sections}",
+        lib.display()
+    );
 }
