@@ -28,6 +28,19 @@ pub fn project_models() -> Vec<&'static ModelEntry> {
     models::registry().iter().collect()
 }
 
+/// The project's FMUs as FMI 3.0 (the same models as `project_models`).
+pub fn project_models3() -> Vec<&'static fmi2_export::fmi3::ModelEntry> {
+    models::registry3().iter().collect()
+}
+
+/// Every model with a golden modelDescription/fmi3/<id>.xml: the project's
+/// and the export layer's conformance model, as FMI 3.0.
+pub fn described_models3() -> Vec<&'static fmi2_export::fmi3::ModelEntry> {
+    let mut v = project_models3();
+    v.push(fmi2_export::fmi2::test_model::entry3());
+    v
+}
+
 /// Every model with a golden modelDescription/<id>.xml: the project's and
 /// the export layer's conformance model.
 pub fn described_models() -> Vec<&'static ModelEntry> {

@@ -1,7 +1,8 @@
 //! The models this library exports as FMUs, one file each.
 //!
 //! Every model listed in `fmi2_export!` can be instantiated through the C ABI
-//! (selected by GUID). The conformance model of the FMI layer is not listed:
+//! (selected by GUID), and, listed in `fmi3_export!`, as FMI 3.0 (selected
+//! by instantiation token). The conformance model of the FMI layer is not listed:
 //! it is exported by a library of its own (crates/fmi2-export/examples/fmi2_conformance.rs), so
 //! that the FMUs users get hold only the project's models.
 pub mod abs;
@@ -85,6 +86,14 @@ impl<P: Default + 'static> SpecRows<P> {
 }
 
 fmi2_export::fmi2_export!(
+    plant::CrashPlant,
+    abs::AbsController,
+    active_suspension::ActiveSuspension,
+);
+
+// The same models as FMI 3.0 (fmi3* symbols of the same library, so the
+// library is packed into either version's FMU).
+fmi2_export::fmi3_export!(
     plant::CrashPlant,
     abs::AbsController,
     active_suspension::ActiveSuspension,

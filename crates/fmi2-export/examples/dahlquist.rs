@@ -4,3 +4,6 @@
 //! target/release/examples/libdahlquist.so.
 
 fmi2_export::fmi2_export!(fmi2_export::dahlquist::Dahlquist);
+
+// The same model as FMI 3.0, from the same library.
+fmi2_export::fmi3_export!(fmi2_export::dahlquist::Dahlquist);

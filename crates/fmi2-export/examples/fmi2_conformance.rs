@@ -6,3 +6,6 @@
 //! `cargo run --release --bin package -- --conformance DIR`.
 
 fmi2_export::fmi2_export!(fmi2_export::fmi2::test_model::Conformance);
+
+// The same model as FMI 3.0, from the same library.
+fmi2_export::fmi3_export!(fmi2_export::fmi2::test_model::Conformance);

@@ -84,6 +84,12 @@ pub fn entry() -> &'static ModelEntry {
     E.get_or_init(ModelEntry::of::<Dahlquist>)
 }
 
+/// The model's FMI 3.0 entry (table, XML, instantiation token).
+pub fn entry3() -> &'static crate::fmi3::ModelEntry {
+    static E: OnceLock<crate::fmi3::ModelEntry> = OnceLock::new();
+    E.get_or_init(crate::fmi3::ModelEntry::of::<Dahlquist>)
+}
+
 fn build() -> ModelDescription {
     ModelDescription {
         model_name: IDENTIFIER.to_string(),

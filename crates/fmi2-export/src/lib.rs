@@ -11,6 +11,7 @@
 pub mod dahlquist;
 pub mod description;
 pub mod fmi2;
+pub mod fmi3;
 #[cfg(feature = "packaging")]
 pub mod packaging;
 

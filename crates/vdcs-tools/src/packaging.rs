@@ -4,9 +4,12 @@
 //! `fmi2_export::packaging`.
 
 pub use fmi2_export::packaging::{
-    conformance_library, conformance_model, documentation_html, write_fmu, CONFORMANCE_LIBRARY_FILE,
+    conformance_library, conformance_model, documentation_html, write_fmu, write_fmu3,
+    CONFORMANCE_LIBRARY_FILE,
 };
-pub use vdcs_crash::{described_models, project_models, LIBRARY_FILE};
+pub use vdcs_crash::{
+    described_models, described_models3, project_models, project_models3, LIBRARY_FILE,
+};
 
 use std::path::{Path, PathBuf};
 
@@ -30,12 +33,23 @@ pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
     fmi2_export::packaging::find_release_library(project_root, LIBRARY_FILE)
 }
 
-/// Compare modelDescription/ in `dir` with the code, for every described model.
+/// Where the FMI 3.0 FMUs and descriptions go under the FMI 2.0 ones'
+/// folder (fmus/fmi3/, modelDescription/fmi3/).
+pub const FMI3_SUBDIR: &str = "fmi3";
+
+/// Compare modelDescription/ in `dir` with the code, for every described
+/// model, in both versions (the 3.0 ones in `dir`/fmi3/).
 pub fn check_descriptions(dir: &Path) -> Vec<String> {
-    fmi2_export::packaging::check_descriptions(dir, &described_models())
+    let mut p = fmi2_export::packaging::check_descriptions(dir, &described_models());
+    p.extend(fmi2_export::packaging::check_descriptions3(
+        &dir.join(FMI3_SUBDIR),
+        &described_models3(),
+    ));
+    p
 }
 
-/// Rewrite modelDescription/ in `dir` from the code.
+/// Rewrite modelDescription/ in `dir` from the code (both versions).
 pub fn write_descriptions(dir: &Path) -> Result<(), String> {
-    fmi2_export::packaging::write_descriptions(dir, &described_models())
+    fmi2_export::packaging::write_descriptions(dir, &described_models())?;
+    fmi2_export::packaging::write_descriptions3(&dir.join(FMI3_SUBDIR), &described_models3())
 }

@@ -11,6 +11,7 @@ mod table;
 pub mod units;
 pub mod validate;
 pub mod xml;
+pub mod xml3;
 pub use table::*;
 pub use xml::{fmt_real, generate, Generated};
 
@@ -29,6 +30,7 @@ mod tests {
             ("log_categories.rs", include_str!("log_categories.rs")),
             ("validate.rs", include_str!("validate.rs")),
             ("xml.rs", include_str!("xml.rs")),
+            ("xml3.rs", include_str!("xml3.rs")),
         ];
         for (file, text) in sources {
             let code = text.split("#[cfg(test)]").next().unwrap_or(text);

@@ -36,7 +36,7 @@ pub fn generate(md: &ModelDescription) -> Generated {
     }
 }
 
-fn guid_of(xml: &str) -> String {
+pub(super) fn guid_of(xml: &str) -> String {
     let h = Sha256::digest(xml.as_bytes());
     let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!(
@@ -111,7 +111,7 @@ struct CoSimulation<'a> {
 }
 
 #[derive(Serialize)]
-struct UnitDefinitions {
+pub(super) struct UnitDefinitions {
     #[serde(rename = "Unit")]
     units: Vec<UnitEl>,
 }
@@ -153,7 +153,7 @@ struct DisplayUnit {
 }
 
 #[derive(Serialize)]
-struct LogCategories {
+pub(super) struct LogCategories {
     #[serde(rename = "Category")]
     categories: Vec<Category>,
 }
@@ -167,7 +167,7 @@ struct Category {
 }
 
 #[derive(Serialize)]
-struct DefaultExperiment {
+pub(super) struct DefaultExperiment {
     #[serde(rename = "@startTime")]
     start: String,
     #[serde(rename = "@stopTime")]
@@ -245,7 +245,7 @@ struct Unknown {
     dependencies: Option<String>,
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(super) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -255,7 +255,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(super) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -265,7 +265,7 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn initial(i: Initial) -> &'static str {
+pub(super) fn initial(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -363,12 +363,7 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
         event_indicators: 0,
         co_simulation: co_simulation(md),
         units: unit_definitions(md),
-        log_categories: LogCategories {
-            categories: super::log_categories::categories(md)
-                .into_iter()
-                .map(|(name, description)| Category { name, description })
-                .collect(),
-        },
+        log_categories: log_categories(md, "fmi2"),
         default_experiment: default_experiment(md),
         model_variables: ModelVariables {
             variables: md.variables.iter().map(scalar_variable).collect(),
@@ -380,6 +375,39 @@ fn to_xml(md: &ModelDescription, guid: &str) -> String {
     ser.indent(' ', 2);
     fmd.serialize(ser).expect("the description serializes");
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// The log categories of a model; `prefix` names the version's functions
+/// and statuses in the descriptions ("fmi2", "fmi3"). FMI 3.0 reports
+/// errors only under enabled categories (`fmi2::logging`), so its
+/// descriptions do not promise they are always reported.
+pub(super) fn log_categories(md: &ModelDescription, prefix: &str) -> LogCategories {
+    LogCategories {
+        categories: super::log_categories::categories(md)
+            .into_iter()
+            .map(|(name, description)| Category {
+                name,
+                description: if prefix == "fmi2" {
+                    description
+                } else {
+                    description
+                        .replace(" (always reported, whatever the settings)", "")
+                        .replace("fmi2", prefix)
+                },
+            })
+            .collect(),
+    }
+}
+
+/// An initial unknown: an output computed at initialization (approx or
+/// calculated) or a calculated parameter.
+pub(super) fn is_initial_unknown(v: &Variable) -> bool {
+    (v.causality == Causality::Output
+        && matches!(
+            v.effective_initial(),
+            Some(Initial::Approx | Initial::Calculated)
+        ))
+        || v.causality == Causality::CalculatedParameter
 }
 
 /// The capabilities the export layer implements for every model: variable
@@ -402,7 +430,7 @@ fn co_simulation(md: &ModelDescription) -> CoSimulation<'_> {
 
 /// The units in SI base exponents; a factor only where it is not 1, and
 /// no element at all for a model without units.
-fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
+pub(super) fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
     (!md.units.is_empty()).then(|| UnitDefinitions {
         units: md
             .units
@@ -429,7 +457,7 @@ fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
     })
 }
 
-fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
+pub(super) fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
     let de = &md.default_experiment;
     DefaultExperiment {
         start: fmt_real(de.start_time),
@@ -472,26 +500,15 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
                     .map(|_| index_list(md, |u| direct(v, u)))
             },
         ),
-        initial_unknowns: unknowns(
-            md,
-            |v| {
-                (v.causality == Causality::Output
-                    && matches!(
-                        v.effective_initial(),
-                        Some(Initial::Approx | Initial::Calculated)
-                    ))
-                    || v.causality == Causality::CalculatedParameter
-            },
-            |v| {
-                v.dependencies.as_ref().map(|_| {
-                    index_list(md, |u| {
-                        direct(v, u)
-                            || (u.effective_initial() == Some(Initial::Exact)
-                                && u.variability != Variability::Constant)
-                    })
+        initial_unknowns: unknowns(md, is_initial_unknown, |v| {
+            v.dependencies.as_ref().map(|_| {
+                index_list(md, |u| {
+                    direct(v, u)
+                        || (u.effective_initial() == Some(Initial::Exact)
+                            && u.variability != Variability::Constant)
                 })
-            },
-        ),
+            })
+        }),
     }
 }
 

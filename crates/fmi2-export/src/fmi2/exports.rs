@@ -53,7 +53,7 @@ unsafe fn handle<'a>(c: Fmi2Component) -> Option<&'a mut Handle> {
     Some(&mut *h)
 }
 
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
@@ -61,12 +61,12 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Last line of defence: whatever happens inside, nothing unwinds into C.
-fn guard<T>(on_panic: T, f: impl FnOnce() -> T) -> T {
+pub(crate) fn guard<T>(on_panic: T, f: impl FnOnce() -> T) -> T {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(on_panic)
 }
 
 /// A slice from a C array; NULL is fine for an empty array.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
@@ -76,7 +76,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -86,11 +90,11 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     }
 }
 
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
+pub(crate) unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
     p.as_mut().ok_or_else(|| format!("{what} is NULL"))
 }
 
-unsafe fn string(p: *const c_char) -> Option<String> {
+pub(crate) unsafe fn string(p: *const c_char) -> Option<String> {
     (!p.is_null()).then(|| CStr::from_ptr(p).to_string_lossy().into_owned())
 }
 
@@ -448,17 +452,17 @@ pub unsafe fn set_string(
 
 /// An fmi2FMUstate is a thin pointer to this; tagged like `Handle`.
 #[repr(C)]
-struct StateBox {
-    tag: u64,
-    state: FmuState,
+pub(crate) struct StateBox {
+    pub(crate) tag: u64,
+    pub(crate) state: FmuState,
 }
 
 /// "VDCSSTAT": the tag of a live FMU state.
 const STATE_TAG: u64 = u64::from_be_bytes(*b"VDCSSTAT");
-const FREED_STATE_TAG: u64 = u64::from_be_bytes(*b"freedSta");
+pub(crate) const FREED_STATE_TAG: u64 = u64::from_be_bytes(*b"freedSta");
 
 /// The state behind a non-NULL fmi2FMUstate, if it is one of ours.
-unsafe fn state_box<'a>(s: Fmi2FmuState) -> Result<&'a mut StateBox, String> {
+pub(crate) unsafe fn state_box<'a>(s: Fmi2FmuState) -> Result<&'a mut StateBox, String> {
     if s.is_null() {
         return Err("FMUstate is NULL".to_string());
     }
@@ -473,14 +477,14 @@ unsafe fn state_box<'a>(s: Fmi2FmuState) -> Result<&'a mut StateBox, String> {
     Ok(&mut *b)
 }
 
-unsafe fn fmu_state<'a>(s: Fmi2FmuState) -> Result<&'a FmuState, String> {
+pub(crate) unsafe fn fmu_state<'a>(s: Fmi2FmuState) -> Result<&'a FmuState, String> {
     state_box(s).map(|b| &b.state)
 }
 
 /// Store a state where the master asked: over the one it passed, or new.
 /// The slot is checked before the state is computed (`make`), so that a
 /// refused call changes nothing.
-unsafe fn put_state(
+pub(crate) unsafe fn put_state(
     slot: &mut Fmi2FmuState,
     make: impl FnOnce() -> Result<FmuState, String>,
 ) -> Result<(), String> {

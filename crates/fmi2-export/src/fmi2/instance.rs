@@ -156,6 +156,8 @@ pub trait Component {
     fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String>;
     fn last_successful_time(&self) -> f64;
     fn terminated(&self) -> bool;
+    /// The instance's time (the independent variable FMI 3.0 lets a master read).
+    fn time(&self) -> f64;
 }
 
 /// Everything an FMU state holds.
@@ -715,6 +717,9 @@ impl<M: Model> Component for Instance<M> {
     }
     fn terminated(&self) -> bool {
         self.s.terminated
+    }
+    fn time(&self) -> f64 {
+        self.s.time
     }
 }
 

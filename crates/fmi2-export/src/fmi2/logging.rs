@@ -4,7 +4,9 @@
 //! - every model declares the layer's standard categories (`LAYER_CATEGORIES`)
 //!   followed by its own;
 //! - messages with status fmi2Error or fmi2Fatal are always forwarded: the
-//!   standard requires a failing call to say why, whatever the debug settings;
+//!   standard requires a failing call to say why, whatever the debug settings
+//!   (FMI 3.0 forbids that: its logger is only called for enabled categories,
+//!   errors included);
 //! - every other message is forwarded only when debug logging is on and its
 //!   category is enabled (or `logAll` is);
 //! - the logger is always called with the format "%s" and the message as its
@@ -27,9 +29,18 @@ pub fn status_category(status: Status) -> &'static str {
     }
 }
 
+/// The master's logger, of either version: FMI 2.0's C-variadic one (with
+/// the instance name and a format) or FMI 3.0's (environment, status,
+/// category, message). The category policy is the same for both.
+#[derive(Clone, Copy)]
+pub enum Callback {
+    Fmi2(Fmi2CallbackLogger),
+    Fmi3(crate::fmi3::types::Fmi3LogMessageCallback),
+}
+
 /// One instance's connection to the master's logger.
 pub struct Logger {
-    callback: Option<Fmi2CallbackLogger>,
+    callback: Option<Callback>,
     env: Fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
@@ -46,6 +57,23 @@ pub struct Logger {
 impl Logger {
     pub fn new(
         callback: Option<Fmi2CallbackLogger>,
+        env: Fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+        md: &ModelDescription,
+    ) -> Self {
+        Logger::with_callback(
+            callback.map(Callback::Fmi2),
+            env,
+            instance_name,
+            logging_on,
+            md,
+        )
+    }
+
+    /// A logger calling either version's callback.
+    pub fn with_callback(
+        callback: Option<Callback>,
         env: Fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
@@ -120,7 +148,11 @@ impl Logger {
         if self.callback.is_none() {
             return false;
         }
-        if status >= Status::Error {
+        // FMI 2.0: a failing call says why, whatever the settings. FMI 3.0
+        // (section 2.3.1): the callback "must only be called for log
+        // categories that were enabled", errors included (a master that
+        // wants only them enables logStatusError).
+        if status >= Status::Error && matches!(self.callback, Some(Callback::Fmi2(_))) {
             return true;
         }
         self.logging_on && (self.is_enabled(category) || self.is_enabled(LOG_ALL))
@@ -145,16 +177,22 @@ impl Logger {
         let category = to_cstring(category);
         let message = to_cstring(message);
         // SAFETY: the master gave us this logger and its environment at
-        // instantiation; the format "%s" takes exactly the one C string passed.
+        // instantiation; the format "%s" takes exactly the one C string
+        // passed; fmi3 statuses are fmi2's without fmi2Pending.
         unsafe {
-            callback(
-                self.env,
-                self.instance_name.as_ptr(),
-                status.into(),
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            )
+            match callback {
+                Callback::Fmi2(cb) => cb(
+                    self.env,
+                    self.instance_name.as_ptr(),
+                    status.into(),
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                ),
+                Callback::Fmi3(cb) => {
+                    cb(self.env, status.into(), category.as_ptr(), message.as_ptr())
+                }
+            }
         }
     }
 

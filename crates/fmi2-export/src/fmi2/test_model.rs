@@ -25,6 +25,12 @@ pub fn entry() -> &'static super::ModelEntry {
     E.get_or_init(super::ModelEntry::of::<Conformance>)
 }
 
+/// The model's FMI 3.0 entry (the conformance library exports both).
+pub fn entry3() -> &'static crate::fmi3::ModelEntry {
+    static E: OnceLock<crate::fmi3::ModelEntry> = OnceLock::new();
+    E.get_or_init(crate::fmi3::ModelEntry::of::<Conformance>)
+}
+
 /// Value references (dense per type), numbered by hand: this model is not
 /// written with the `Row` table (src/fmi2/table.rs) that every other model
 /// uses, on purpose. Its golden modelDescription/Fmi2Conformance.xml must not

@@ -1,11 +1,15 @@
 //! Builds .fmu archives from the shared library and the models' tables.
 //!
 //! An FMU is a zip (deflate, forward slashes) holding modelDescription.xml,
-//! binaries/linux64/<modelIdentifier>.so (the one library of the crate,
-//! copied under each model's name) and documentation/index.html.
+//! the one library of the crate, copied under each model's name, and
+//! documentation/index.html. FMI 2.0 puts the library at
+//! binaries/linux64/<modelIdentifier>.so, FMI 3.0 at
+//! binaries/x86_64-linux/<modelIdentifier>.so (its platform tuple); the
+//! library is the same file, exporting both versions' functions.
 
-use crate::description::{fmt_real, Value};
+use crate::description::{fmt_real, xml3, ModelDescription, Value, Variable};
 use crate::fmi2::{test_model, ModelEntry};
+use crate::fmi3::ModelEntry as ModelEntry3;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -25,6 +29,14 @@ pub fn example_models() -> [(&'static ModelEntry, &'static str); 2] {
     [
         (conformance_model(), "fmi2_conformance"),
         (crate::dahlquist::entry(), "dahlquist"),
+    ]
+}
+
+/// The same example models as FMI 3.0 (the same libraries export both).
+pub fn example_models3() -> [(&'static ModelEntry3, &'static str); 2] {
+    [
+        (test_model::entry3(), "fmi2_conformance"),
+        (crate::dahlquist::entry3(), "dahlquist"),
     ]
 }
 
@@ -70,8 +82,27 @@ pub fn find_release_library(project_root: &Path, file: &str) -> Result<PathBuf, 
     }
 }
 
-/// Write one FMU.
+/// Write one FMU (FMI 2.0).
 pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), String> {
+    let doc = documentation_html(entry);
+    let lib = format!("binaries/linux64/{}.so", entry.identifier);
+    write_archive(&entry.xml, &lib, &doc, library, out)
+}
+
+/// Write one FMI 3.0 FMU of the same library.
+pub fn write_fmu3(entry: &ModelEntry3, library: &Path, out: &Path) -> Result<(), String> {
+    let doc = documentation_html3(entry);
+    let lib = format!("binaries/x86_64-linux/{}.so", entry.identifier);
+    write_archive(&entry.xml, &lib, &doc, library, out)
+}
+
+fn write_archive(
+    xml: &str,
+    library_name: &str,
+    doc: &str,
+    library: &Path,
+    out: &Path,
+) -> Result<(), String> {
     let so =
         std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
     if let Some(dir) = out.parent() {
@@ -84,14 +115,13 @@ pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), S
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let doc = documentation_html(entry);
-    let files: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".to_string(), entry.xml.as_bytes()),
-        (format!("binaries/linux64/{}.so", entry.identifier), &so),
-        ("documentation/index.html".to_string(), doc.as_bytes()),
+    let files: [(&str, &[u8]); 3] = [
+        ("modelDescription.xml", xml.as_bytes()),
+        (library_name, &so),
+        ("documentation/index.html", doc.as_bytes()),
     ];
     for (name, data) in files {
-        zip.start_file(name.as_str(), opts)
+        zip.start_file(name, opts)
             .map_err(|e| format!("{}: {e}", out.display()))?;
         zip.write_all(data)
             .map_err(|e| format!("{}: {e}", out.display()))?;
@@ -120,7 +150,29 @@ fn value_text(v: &Value) -> String {
 /// documentation/index.html: what the model is and every variable with its
 /// unit and meaning.
 pub fn documentation_html(entry: &ModelEntry) -> String {
-    let md = entry.description;
+    documentation(
+        entry.description,
+        &format!("FMI 2.0 Co-Simulation, model identifier <code>{{id}}</code>, version {{version}}, GUID <code>{}</code>.", entry.guid),
+        |v| v.value_reference,
+    )
+}
+
+/// The FMI 3.0 FMU's documentation: the same page with the 3.0 value
+/// references and the instantiation token.
+pub fn documentation_html3(entry: &ModelEntry3) -> String {
+    documentation(
+        entry.description,
+        &format!("FMI 3.0 Co-Simulation, model identifier <code>{{id}}</code>, version {{version}}, instantiation token <code>{}</code> (the independent variable <code>{}</code> has value reference {}).",
+            entry.instantiation_token, xml3::TIME_NAME, xml3::TIME_VALUE_REFERENCE),
+        |v| xml3::value_reference(v.var_type(), v.value_reference),
+    )
+}
+
+fn documentation(
+    md: &ModelDescription,
+    version_line: &str,
+    vr: impl Fn(&Variable) -> u32,
+) -> String {
     let mut rows = String::new();
     for v in &md.variables {
         let start = if v.has_start() {
@@ -140,7 +192,7 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
             "<tr><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),
             v.var_type(),
-            v.value_reference,
+            vr(v),
             v.causality,
             v.variability,
             escape(&start),
@@ -150,11 +202,14 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
         ));
     }
     let de = &md.default_experiment;
+    let version_line = version_line
+        .replace("{id}", &escape(&md.model_identifier))
+        .replace("{version}", &escape(&md.version));
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title>\n\
          <style>body{{font-family:sans-serif}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px}}</style>\n\
          </head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n{extra}\n\
-         <p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>\n\
+         <p>{version_line}</p>\n\
          <p>Default experiment: {start} s to {stop} s, communication step {step} s.</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>name</th><th>type</th><th>value reference</th><th>causality</th>\
          <th>variability</th><th>start</th><th>unit</th><th>range</th><th>meaning</th></tr>\n{rows}</table>\n\
@@ -163,8 +218,6 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
         name = escape(&md.model_name),
         desc = escape(&md.description),
         extra = md.documentation_html,
-        version = escape(&md.version),
-        guid = entry.guid,
         start = fmt_real(de.start_time),
         stop = fmt_real(de.stop_time),
         step = fmt_real(de.step_size),
@@ -175,11 +228,48 @@ pub fn documentation_html(entry: &ModelEntry) -> String {
 /// Compare the XML in `dir` (modelDescription/<modelIdentifier>.xml) with
 /// what the code generates for `registry`; each difference is one message.
 pub fn check_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Vec<String> {
+    let pairs: Vec<(&str, &str)> = registry
+        .iter()
+        .map(|e| (e.identifier, e.xml.as_str()))
+        .collect();
+    check_xml_files(dir, &pairs)
+}
+
+/// The same for the FMI 3.0 descriptions (modelDescription/fmi3/).
+pub fn check_descriptions3(dir: &Path, registry: &[&ModelEntry3]) -> Vec<String> {
+    let pairs: Vec<(&str, &str)> = registry
+        .iter()
+        .map(|e| (e.identifier, e.xml.as_str()))
+        .collect();
+    check_xml_files(dir, &pairs)
+}
+
+/// Rewrite modelDescription/*.xml of `registry` from the code (and remove
+/// stale ones).
+pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), String> {
+    let pairs: Vec<(&str, &str)> = registry
+        .iter()
+        .map(|e| (e.identifier, e.xml.as_str()))
+        .collect();
+    write_xml_files(dir, &pairs)
+}
+
+/// The same for the FMI 3.0 descriptions.
+pub fn write_descriptions3(dir: &Path, registry: &[&ModelEntry3]) -> Result<(), String> {
+    let pairs: Vec<(&str, &str)> = registry
+        .iter()
+        .map(|e| (e.identifier, e.xml.as_str()))
+        .collect();
+    write_xml_files(dir, &pairs)
+}
+
+/// `dir`/<identifier>.xml against (identifier, xml) pairs.
+fn check_xml_files(dir: &Path, models: &[(&str, &str)]) -> Vec<String> {
     let mut problems = Vec::new();
-    for e in registry {
-        let path = dir.join(format!("{}.xml", e.identifier));
+    for (id, xml) in models {
+        let path = dir.join(format!("{id}.xml"));
         match std::fs::read_to_string(&path) {
-            Ok(s) if s == e.xml => {}
+            Ok(s) if s == *xml => {}
             Ok(_) => problems.push(format!(
                 "{} differs from the generated description",
                 path.display()
@@ -191,7 +281,7 @@ pub fn check_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Vec<String> {
         for f in rd.flatten() {
             let name = f.file_name().to_string_lossy().into_owned();
             if let Some(id) = name.strip_suffix(".xml") {
-                if !registry.iter().any(|e| e.identifier == id) {
+                if !models.iter().any(|(m, _)| *m == id) {
                     problems.push(format!("{} is no exported model", f.path().display()));
                 }
             }
@@ -200,21 +290,19 @@ pub fn check_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Vec<String> {
     problems
 }
 
-/// Rewrite modelDescription/*.xml of `registry` from the code (and remove
-/// stale ones).
-pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), String> {
+fn write_xml_files(dir: &Path, models: &[(&str, &str)]) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     for f in std::fs::read_dir(dir).map_err(|e| e.to_string())?.flatten() {
         let name = f.file_name().to_string_lossy().into_owned();
         if let Some(id) = name.strip_suffix(".xml") {
-            if !registry.iter().any(|e| e.identifier == id) {
+            if !models.iter().any(|(m, _)| *m == id) {
                 std::fs::remove_file(f.path()).map_err(|e| e.to_string())?;
             }
         }
     }
-    for e in registry {
-        let path = dir.join(format!("{}.xml", e.identifier));
-        std::fs::write(&path, &e.xml).map_err(|err| format!("{}: {err}", path.display()))?;
+    for (id, xml) in models {
+        let path = dir.join(format!("{id}.xml"));
+        std::fs::write(&path, xml).map_err(|err| format!("{}: {err}", path.display()))?;
     }
     Ok(())
 }
@@ -251,6 +339,41 @@ mod tests {
         drop(f);
         let so = zip.by_name("binaries/linux64/Fmi2Conformance.so").unwrap();
         assert!(so.compressed_size() < so.size());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn fmi3_layout_puts_the_library_under_its_platform_tuple() {
+        let dir = std::env::temp_dir().join(format!("vdcs-pack3-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fake_lib = dir.join("lib.so");
+        std::fs::write(&fake_lib, vec![7u8; 100]).unwrap();
+        let out = dir.join("fmi3").join("X.fmu");
+        let e = test_model::entry3();
+        write_fmu3(e, &fake_lib, &out).unwrap();
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+        let names: Vec<String> = zip.file_names().map(|s| s.to_string()).collect();
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                "binaries/x86_64-linux/Fmi2Conformance.so",
+                "documentation/index.html"
+            ]
+        );
+        let mut md = String::new();
+        zip.by_name("modelDescription.xml")
+            .unwrap()
+            .read_to_string(&mut md)
+            .unwrap();
+        assert_eq!(md, e.xml);
+        assert!(md.contains("fmiVersion=\"3.0\""));
+        let mut doc = String::new();
+        zip.by_name("documentation/index.html")
+            .unwrap()
+            .read_to_string(&mut doc)
+            .unwrap();
+        assert!(doc.contains(&e.instantiation_token) && doc.contains("FMI 3.0"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

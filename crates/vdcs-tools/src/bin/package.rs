@@ -1,5 +1,6 @@
 //! `cargo run --release --bin package [-- OPTIONS]`: writes fmus/NAME.fmu
-//! for every project model from target/release/libvdcs_crash.so.
+//! (FMI 2.0) and fmus/fmi3/NAME.fmu (FMI 3.0) for every project model from
+//! target/release/libvdcs_crash.so (one library, exporting both versions).
 //!
 //! The binary cannot build the library it packs: run `cargo build --release`
 //! first (scripts/study.sh and scripts/test-all.sh do).
@@ -8,7 +9,7 @@
 //!   --out DIR                 where to write the FMUs (default: fmus)
 //!   --lib PATH                library to pack (default: target/release/libvdcs_crash.so)
 //!   --conformance DIR         also write the export layer's example FMUs
-//!                             (Fmi2Conformance, Dahlquist) to DIR
+//!                             (Fmi2Conformance, Dahlquist) to DIR and DIR/fmi3
 //!   --update-descriptions     rewrite modelDescription/*.xml from the code
 //!   --check-descriptions      fail if modelDescription/*.xml differ from the code
 
@@ -74,6 +75,17 @@ fn run() -> Result<(), String> {
         packaging::write_fmu(e, &lib, &path)?;
         println!("wrote {} (GUID {})", path.display(), e.guid);
     }
+    for e in packaging::project_models3() {
+        let path = out
+            .join(packaging::FMI3_SUBDIR)
+            .join(format!("{}.fmu", e.identifier));
+        packaging::write_fmu3(e, &lib, &path)?;
+        println!(
+            "wrote {} (FMI 3.0, instantiationToken {})",
+            path.display(),
+            e.instantiation_token
+        );
+    }
     if let Some(dir) = conformance {
         for (e, example) in fmi2_export::packaging::example_models() {
             let path = dir.join(format!("{}.fmu", e.identifier));
@@ -86,6 +98,18 @@ fn run() -> Result<(), String> {
             }
             packaging::write_fmu(e, &lib, &path)?;
             println!("wrote {} (GUID {})", path.display(), e.guid);
+        }
+        for (e, example) in fmi2_export::packaging::example_models3() {
+            let path = dir
+                .join(packaging::FMI3_SUBDIR)
+                .join(format!("{}.fmu", e.identifier));
+            let lib = fmi2_export::packaging::example_library(&root, example);
+            packaging::write_fmu3(e, &lib, &path)?;
+            println!(
+                "wrote {} (FMI 3.0, instantiationToken {})",
+                path.display(),
+                e.instantiation_token
+            );
         }
     }
     Ok(())
