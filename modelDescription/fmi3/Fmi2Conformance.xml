@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Fmi2Conformance" instantiationToken="{59621549-488a-6cea-05ce-48af0b92123c}" description="Conformance model of the FMI 2.0 layer: first-order lag x' = -k x + u" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Fmi2Conformance" instantiationToken="{4e6b3b52-8fa9-7b7d-5cd0-2328507af1fd}" description="Conformance model of the FMI 2.0 layer: first-order lag x' = -k x + u" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Fmi2Conformance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -20,7 +20,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="2" tolerance="1e-6" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="4000000" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="4000000" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="x" valueReference="0" description="State of the lag" causality="output" variability="continuous" initial="calculated" unit="1"/>
     <Float64 name="u" valueReference="1" description="Input, held constant over a step" causality="input" variability="continuous" unit="1" min="-1000000" max="1000000" start="1"/>
     <Float64 name="k" valueReference="2" description="Rate constant" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="1e-6" max="1000000" start="2"/>

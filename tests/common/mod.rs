@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod fmi;
+pub mod fmi3;
 
 use fmi2_export::fmi2::ModelEntry;
 use fmi2_export::packaging;

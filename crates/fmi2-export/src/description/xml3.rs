@@ -230,14 +230,18 @@ fn vr3(v: &Variable) -> u32 {
     value_reference(v.var_type(), v.value_reference)
 }
 
-fn time_variable() -> Var {
+/// The independent variable. Its unit is "s" where the model defines that
+/// unit; otherwise left out, which the standard reads as seconds (a unit
+/// attribute must name a defined unit).
+fn time_variable(md: &ModelDescription) -> Var {
+    let has_seconds = md.units.iter().any(|u| u.name == "s");
     Var::Float64(Attrs {
         name: TIME_NAME.to_string(),
         value_reference: TIME_VALUE_REFERENCE,
         description: "Simulation time".to_string(),
         causality: "independent",
         variability: "continuous",
-        unit: Some("s".to_string()),
+        unit: has_seconds.then(|| "s".to_string()),
         ..Default::default()
     })
 }
@@ -349,7 +353,7 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
 }
 
 fn to_xml(md: &ModelDescription, token: &str) -> String {
-    let mut variables = vec![time_variable()];
+    let mut variables = vec![time_variable(md)];
     variables.extend(md.variables.iter().map(variable));
     let fmd = Fmd {
         fmi_version: "3.0",
@@ -422,7 +426,7 @@ mod tests {
         assert!(x3.contains("fmiVersion=\"3.0\""));
         assert!(!x3.contains("guid=") && !x3.contains("ScalarVariable"));
         assert!(x3.contains(
-            "<Float64 name=\"time\" valueReference=\"4000000\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+            "<Float64 name=\"time\" valueReference=\"4000000\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\"/>"
         ), "{x3}");
         assert!(x3.contains("<Start value=\"lag\"/>"), "{x3}");
         assert!(x3.contains("canGetAndSetFMUState=\"true\""));

@@ -707,7 +707,7 @@ macro_rules! fmi3_export {
             #[no_mangle] pub unsafe extern "C" fn fmi3SetShiftDecimal(c: I, _vr: Vr, _n: usize, _s: *const f64) -> S { x::unsupported(c, Call::Clock("SetShiftDecimal"), "clocks (this FMU has none)") }
             #[no_mangle] pub unsafe extern "C" fn fmi3SetShiftFraction(c: I, _vr: Vr, _n: usize, _cnt: *const u64, _res: *const u64) -> S { x::unsupported(c, Call::Clock("SetShiftFraction"), "clocks (this FMU has none)") }
             #[no_mangle] pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: I) -> S { x::unsupported(c, Call::EvaluateDiscreteStates, "providesEvaluateDiscreteStates = false") }
-            #[no_mangle] pub unsafe extern "C" fn fmi3UpdateDiscreteStates(c: I, _a: *mut Fmi3Boolean, _b: *mut Fmi3Boolean, _c: *mut Fmi3Boolean, _d: *mut Fmi3Boolean, _e: *mut Fmi3Boolean, _t: *mut f64) -> S { x::unsupported(c, Call::UpdateDiscreteStates, "Event Mode (hasEventMode = false)") }
+            #[no_mangle] pub unsafe extern "C" fn fmi3UpdateDiscreteStates(c: I, _need_update: *mut Fmi3Boolean, _terminate: *mut Fmi3Boolean, _nominals_changed: *mut Fmi3Boolean, _values_changed: *mut Fmi3Boolean, _next_defined: *mut Fmi3Boolean, _next_time: *mut f64) -> S { x::unsupported(c, Call::UpdateDiscreteStates, "Event Mode (hasEventMode = false)") }
 
             #[no_mangle] pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: I) -> S { x::unsupported(c, Call::ModelExchange("EnterContinuousTimeMode"), "Model Exchange") }
             #[no_mangle] pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: I, _no_set: B, _enter: *mut Fmi3Boolean, _term: *mut Fmi3Boolean) -> S { x::unsupported(c, Call::ModelExchange("CompletedIntegratorStep"), "Model Exchange") }

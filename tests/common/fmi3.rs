@@ -1,0 +1,51 @@
+//! FMI 3.0 counterparts of the packing helpers: every model packed as an
+//! FMI 3.0 FMU from the same library as its FMI 2.0 one.
+
+use fmi2_export::fmi3::ModelEntry;
+use fmi2_export::packaging;
+use std::path::PathBuf;
+
+/// The project's models and the export layer's examples, as FMI 3.0, each
+/// with its FMI 2.0 entry (the same table) and the library exporting both.
+pub fn packed_models3() -> Vec<(
+    &'static ModelEntry,
+    &'static fmi2_export::fmi2::ModelEntry,
+    PathBuf,
+)> {
+    let two = super::packed_models();
+    let mut threes: Vec<&'static ModelEntry> = vdcs_crash::project_models3();
+    threes.extend(packaging::example_models3().into_iter().map(|(e, _)| e));
+    threes
+        .into_iter()
+        .map(|e3| {
+            let (e2, so) = two
+                .iter()
+                .find(|(e2, _)| e2.identifier == e3.identifier)
+                .expect("every FMI 3.0 model is exported as FMI 2.0 too");
+            (e3, *e2, so.clone())
+        })
+        .collect()
+}
+
+/// Pack every FMI 3.0 model into target/test-fmus/<tag>/fmi3/.
+pub fn pack_all3(
+    tag: &str,
+) -> Vec<(
+    &'static ModelEntry,
+    &'static fmi2_export::fmi2::ModelEntry,
+    PathBuf,
+)> {
+    let dir = super::root()
+        .join("target")
+        .join("test-fmus")
+        .join(tag)
+        .join("fmi3");
+    packed_models3()
+        .into_iter()
+        .map(|(e3, e2, so)| {
+            let path = dir.join(format!("{}.fmu", e3.identifier));
+            packaging::write_fmu3(e3, &so, &path).expect("packing works");
+            (e3, e2, path)
+        })
+        .collect()
+}
