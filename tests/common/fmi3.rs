@@ -49,3 +49,118 @@ pub fn pack_all3(
         })
         .collect()
 }
+
+/// The fmi3 functions the C-ABI tests call, resolved by name from an
+/// FMU's library with the header's types (the test's own table: the
+/// importer of FMI 3.0 belongs to the master).
+pub mod api {
+    use fmi2_export::fmi3::types::*;
+    use std::ffi::{c_char, c_int, CStr, CString};
+    use std::path::Path;
+    use std::sync::Mutex;
+
+    type I = Fmi3Instance;
+    type S = Fmi3Status;
+    type Vr = *const Fmi3ValueReference;
+
+    macro_rules! table {
+        ($($field:ident : $name:literal : $ty:ty),+ $(,)?) => {
+            /// Function pointers of one loaded library.
+            #[derive(Clone, Copy)]
+            pub struct Api { $(pub $field: $ty),+ }
+            impl Api {
+                /// # Safety
+                /// `so` must be an FMI 3.0 library.
+                pub unsafe fn load(so: &Path) -> Api {
+                    let path = CString::new(so.to_str().unwrap()).unwrap();
+                    let lib = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
+                    assert!(!lib.is_null(), "dlopen {}", so.display());
+                    Api { $($field: {
+                        let p = libc::dlsym(lib, concat!($name, "\0").as_ptr() as *const c_char);
+                        assert!(!p.is_null(), "{} has no {}", so.display(), $name);
+                        std::mem::transmute::<*mut std::ffi::c_void, $ty>(p)
+                    }),+ }
+                }
+            }
+        };
+    }
+
+    table! {
+        instantiate: "fmi3InstantiateCoSimulation": unsafe extern "C" fn(Fmi3String, Fmi3String, Fmi3String, u8, u8, u8, u8, Vr, usize, Fmi3InstanceEnvironment, Option<Fmi3LogMessageCallback>, Option<Fmi3IntermediateUpdateCallback>) -> I,
+        free_instance: "fmi3FreeInstance": unsafe extern "C" fn(I),
+        set_debug_logging: "fmi3SetDebugLogging": unsafe extern "C" fn(I, u8, usize, *const Fmi3String) -> S,
+        enter_init: "fmi3EnterInitializationMode": unsafe extern "C" fn(I, u8, f64, f64, u8, f64) -> S,
+        exit_init: "fmi3ExitInitializationMode": unsafe extern "C" fn(I) -> S,
+        terminate: "fmi3Terminate": unsafe extern "C" fn(I) -> S,
+        reset: "fmi3Reset": unsafe extern "C" fn(I) -> S,
+        get_float64: "fmi3GetFloat64": unsafe extern "C" fn(I, Vr, usize, *mut f64, usize) -> S,
+        set_float64: "fmi3SetFloat64": unsafe extern "C" fn(I, Vr, usize, *const f64, usize) -> S,
+        get_int32: "fmi3GetInt32": unsafe extern "C" fn(I, Vr, usize, *mut i32, usize) -> S,
+        set_int32: "fmi3SetInt32": unsafe extern "C" fn(I, Vr, usize, *const i32, usize) -> S,
+        get_boolean: "fmi3GetBoolean": unsafe extern "C" fn(I, Vr, usize, *mut u8, usize) -> S,
+        set_boolean: "fmi3SetBoolean": unsafe extern "C" fn(I, Vr, usize, *const u8, usize) -> S,
+        get_string: "fmi3GetString": unsafe extern "C" fn(I, Vr, usize, *mut Fmi3String, usize) -> S,
+        set_string: "fmi3SetString": unsafe extern "C" fn(I, Vr, usize, *const Fmi3String, usize) -> S,
+        get_state: "fmi3GetFMUState": unsafe extern "C" fn(I, *mut Fmi3FmuState) -> S,
+        set_state: "fmi3SetFMUState": unsafe extern "C" fn(I, Fmi3FmuState) -> S,
+        free_state: "fmi3FreeFMUState": unsafe extern "C" fn(I, *mut Fmi3FmuState) -> S,
+        state_size: "fmi3SerializedFMUStateSize": unsafe extern "C" fn(I, Fmi3FmuState, *mut usize) -> S,
+        serialize: "fmi3SerializeFMUState": unsafe extern "C" fn(I, Fmi3FmuState, *mut u8, usize) -> S,
+        deserialize: "fmi3DeserializeFMUState": unsafe extern "C" fn(I, *const u8, usize, *mut Fmi3FmuState) -> S,
+        do_step: "fmi3DoStep": unsafe extern "C" fn(I, f64, f64, u8, *mut bool, *mut bool, *mut bool, *mut f64) -> S,
+        enter_event_mode: "fmi3EnterEventMode": unsafe extern "C" fn(I) -> S,
+        get_uint64: "fmi3GetUInt64": unsafe extern "C" fn(I, Vr, usize, *mut u64, usize) -> S,
+        fmi2_instantiate: "fmi2Instantiate": unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2_export::fmi2::types::Fmi2CallbackFunctions, c_int, c_int) -> *mut std::ffi::c_void,
+        fmi2_free_instance: "fmi2FreeInstance": unsafe extern "C" fn(*mut std::ffi::c_void),
+        fmi2_enter_init: "fmi2EnterInitializationMode": unsafe extern "C" fn(*mut std::ffi::c_void) -> c_int,
+    }
+
+    /// What an instance's logMessage received: (status, category, message).
+    #[derive(Default)]
+    pub struct Sink {
+        pub lines: Mutex<Vec<(c_int, String, String)>>,
+    }
+
+    impl Sink {
+        pub fn errors(&self) -> usize {
+            self.lines
+                .lock()
+                .unwrap()
+                .iter()
+                .filter(|l| l.0 >= 3)
+                .count()
+        }
+        pub fn count(&self) -> usize {
+            self.lines.lock().unwrap().len()
+        }
+        pub fn last(&self) -> String {
+            self.lines
+                .lock()
+                .unwrap()
+                .last()
+                .map(|l| l.2.clone())
+                .unwrap_or_default()
+        }
+    }
+
+    /// fmi3LogMessageCallback into the `Sink` the environment points to.
+    pub unsafe extern "C" fn log_message(
+        env: Fmi3InstanceEnvironment,
+        status: Fmi3Status,
+        category: Fmi3String,
+        message: Fmi3String,
+    ) {
+        let sink = &*(env as *const Sink);
+        let text = |p: *const c_char| {
+            if p.is_null() {
+                String::new()
+            } else {
+                CStr::from_ptr(p).to_string_lossy().into_owned()
+            }
+        };
+        sink.lines
+            .lock()
+            .unwrap()
+            .push((status, text(category), text(message)));
+    }
+}

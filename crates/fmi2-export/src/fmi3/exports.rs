@@ -605,9 +605,13 @@ pub unsafe fn do_step(
             let terminate = out(o.terminate_simulation, "terminateSimulation")?;
             let early = out(o.early_return, "earlyReturn")?;
             let last = out(o.last_successful_time, "lastSuccessfulTime")?;
-            let result = inst.do_step(t, h);
+            // Written before the step too, so that they hold the time before
+            // it when the step fails (a panic included).
             *event = false;
             *early = false;
+            *terminate = inst.terminate_requested();
+            *last = inst.last_successful_time();
+            let result = inst.do_step(t, h);
             *terminate = inst.terminate_requested();
             *last = inst.last_successful_time();
             result
