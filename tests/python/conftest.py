@@ -34,12 +34,21 @@ def all_fmu_params():
     return params
 
 
+def all_fmu3_params():
+    """The same FMUs packed as FMI 3.0: the examples in target/conformance/fmi3/,
+    the project's in fmus/fmi3/ (`cargo run --release --bin package` writes both)."""
+    params = [pytest.param(CONFORMANCE_FMU.parent / "fmi3" / f"{i}.fmu", id=f"fmi3-{i}")
+              for i in (CONFORMANCE_ID, DAHLQUIST_ID)]
+    params += [pytest.param(ROOT / "fmus" / "fmi3" / f"{i}.fmu", id=f"fmi3-{i}") for i in project_ids()]
+    return params
+
+
 def require(path):
     """Fail for an example FMU of the export layer, skip for a project FMU not built yet."""
     path = pathlib.Path(path)
     if path.is_file():
         return str(path)
-    if path in (CONFORMANCE_FMU, DAHLQUIST_FMU):
+    if path in (CONFORMANCE_FMU, DAHLQUIST_FMU) or path.parent == CONFORMANCE_FMU.parent / "fmi3":
         pytest.fail(f"{path} missing: run scripts/test-all.sh "
                     "(or cargo run --release --bin package -- --conformance target/conformance)")
     reason = f"{path} not built (cargo build --release && cargo run --release --bin package)"

@@ -31,10 +31,20 @@ def snippets() -> list[tuple[str, str]]:
 
 def test_the_quick_start_has_the_plant_alone_and_the_coupling() -> None:
     codes = [c for c, _ in snippets()]
-    assert len(codes) == 2
+    assert len(codes) == 3
     assert "simulate_fmu" in codes[0] and all(p in codes[0] for p in ('"v0"', '"d0"', '"scenario"'))
     assert all(f"{n}" in codes[1] for n in ("CrashPlant", "AbsController", "ActiveSuspension"))
     assert len(codes[1].strip().splitlines()) <= 40
+
+
+def test_the_fmi3_coupling_prints_what_the_fmi2_one_prints() -> None:
+    """The third snippet is the coupling through fmus/fmi3/ with FMU3Slave, and
+    the README promises it the FMI 2.0 coupling's output (the run checks it)."""
+    (code2, out2), (code3, out3) = snippets()[1:]
+    assert "FMU3Slave" in code3 and "fmus/fmi3/" in code3 and "FMU2Slave" not in code3
+    assert out3 == out2
+    v0d0 = re.compile(r"^v0, d0 = .*$", re.M)
+    assert v0d0.search(code3).group(0) == v0d0.search(code2).group(0)
 
 
 def test_every_snippet_prints_what_the_readme_says(fmus_dir: str, tmp_path: pathlib.Path) -> None:
