@@ -4,6 +4,9 @@
 //! line per figure. `--quick` runs every benchmark with few repetitions
 //! (CI: checks they work; no figure is asserted). WHAT: `plant`, `layer`,
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
+#[path = "bench/fmi3.rs"]
+mod fmi3;
+
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use vdcs_tools::master::{Fmu, Slave};
@@ -270,6 +273,62 @@ fn plant_abi_whole(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, Str
     Ok(t)
 }
 
+/// `plant_abi_whole` through the FMI 3.0 FMU of the plant (fmus/fmi3/):
+/// the same library, the same per-step set / doStep / get, fmi3 functions.
+fn plant3_abi_whole(
+    fmus: &FmuSet,
+    p3: &fmi3::Plant3,
+    scenario: i32,
+    h: f64,
+) -> Result<Duration, String> {
+    use fmi2_export::description::VarType;
+    let (inputs, outputs) = plant_io(fmus);
+    let info = &fmus.plant.info;
+    let vr = |n: &str| {
+        info.variable(n)
+            .map(|v| v.value_reference)
+            .ok_or(format!("no {n}"))
+    };
+    let scenario_vr =
+        fmi2_export::description::xml3::value_reference(VarType::Integer, vr("scenario")?);
+    let n = run::steps_to(T_END, h);
+    // Float64 value references are the FMI 2.0 Real ones.
+    let s = p3.instance(
+        &[(vr("v0")?, V0), (vr("d0")?, 1.5 * V0)],
+        &[(scenario_vr, scenario)],
+    )?;
+    let u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    let t0 = cpu_now();
+    for k in 0..n {
+        s.set(&inputs, &u)?;
+        s.step(k as f64 * h, h)?;
+        s.get(&outputs, &mut y)?;
+    }
+    let t = cpu_now() - t0;
+    std::hint::black_box(&y);
+    Ok(t)
+}
+
+/// The plant's FMI 3.0 FMU beside `fmus.plant` (DIR/fmi3/CrashPlant.fmu).
+fn load_plant3(fmus: &FmuSet) -> Result<fmi3::Plant3, String> {
+    let src = &fmus.plant.source;
+    let name = src.file_name().ok_or("no FMU file name")?;
+    let fmu = src
+        .parent()
+        .unwrap_or(std::path::Path::new("."))
+        .join("fmi3")
+        .join(name);
+    if !fmu.is_file() {
+        return Err(format!(
+            "{} not found: `cargo run --release --bin package` writes the FMI 3.0 FMUs",
+            fmu.display()
+        ));
+    }
+    let dir = std::env::temp_dir().join(format!("vdcs-bench-fmi3-{}", std::process::id()));
+    fmi3::Plant3::load(&fmu, &dir)
+}
+
 /// The direct counterpart of `plant_abi_whole`.
 fn plant_direct_whole(scenario: i32, h: f64) -> Result<Duration, String> {
     use vdcs_crash::physics::{plant::Plant, vehicle::Inputs};
@@ -344,9 +403,10 @@ fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
 /// the physics directly, interleaved so both see the same machine load.
 fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     println!(
-        "== FMI layer overhead: the plant run through the C ABI / direct Rust calls (h = 1 ms)"
+        "== FMI layer overhead: the plant run through the C ABI (FMI 2.0, and FMI 3.0 from fmus/fmi3/) / direct Rust calls (h = 1 ms)"
     );
     let rounds = if cfg.quick { 1 } else { 30 };
+    let plant3 = load_plant3(fmus)?;
     for scenario in [0, 1] {
         // Fastest of several rounds for each: the least disturbed by other
         // processes on the machine.
@@ -361,10 +421,12 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             }
         };
         let (mut abi_whole, mut direct_whole) = (Duration::MAX, Duration::MAX);
+        let mut abi3_whole = Duration::MAX;
         for _ in 0..rounds {
             faster(&mut abi, plant_abi(fmus, scenario, 1e-3, 1)?);
             faster(&mut direct, plant_direct(scenario, 1e-3, 1)?);
             abi_whole = abi_whole.min(plant_abi_whole(fmus, scenario, 1e-3)?);
+            abi3_whole = abi3_whole.min(plant3_abi_whole(fmus, &plant3, scenario, 1e-3)?);
             direct_whole = direct_whole.min(plant_direct_whole(scenario, 1e-3)?);
         }
         let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
@@ -385,6 +447,14 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             abi_whole.as_secs_f64() * 1e6 / steps,
             direct_whole.as_secs_f64() * 1e6 / steps,
             abi_whole.as_secs_f64() / direct_whole.as_secs_f64()
+        );
+        println!(
+            "layer {:<6} whole run, one clock read: FMI 3.0 C ABI {:7.2} us/step, direct {:7.2} us/step, ratio {:.3} (FMI 3.0 / FMI 2.0 {:.3})",
+            scenario_name(scenario),
+            abi3_whole.as_secs_f64() * 1e6 / steps,
+            direct_whole.as_secs_f64() * 1e6 / steps,
+            abi3_whole.as_secs_f64() / direct_whole.as_secs_f64(),
+            abi3_whole.as_secs_f64() / abi_whole.as_secs_f64()
         );
     }
     Ok(())
