@@ -11,30 +11,39 @@ use std::ptr::{null, null_mut};
 type I = *mut c_void;
 type S = i32;
 
+type InstantiateFn = unsafe extern "C" fn(
+    *const c_char,
+    *const c_char,
+    *const c_char,
+    bool,
+    bool,
+    bool,
+    bool,
+    *const u32,
+    usize,
+    *mut c_void,
+    *const c_void,
+    *const c_void,
+) -> I;
+type FreeFn = unsafe extern "C" fn(I);
+type EnterInitFn = unsafe extern "C" fn(I, bool, f64, f64, bool, f64) -> S;
+type ExitInitFn = unsafe extern "C" fn(I) -> S;
+type SetFloat64Fn = unsafe extern "C" fn(I, *const u32, usize, *const f64, usize) -> S;
+type SetInt32Fn = unsafe extern "C" fn(I, *const u32, usize, *const i32, usize) -> S;
+type GetFloat64Fn = unsafe extern "C" fn(I, *const u32, usize, *mut f64, usize) -> S;
+type DoStepFn =
+    unsafe extern "C" fn(I, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> S;
+
 /// The fmi3 functions of one loaded library that the benchmark calls.
 pub struct Plant3 {
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        bool,
-        bool,
-        bool,
-        bool,
-        *const u32,
-        usize,
-        *mut c_void,
-        *const c_void,
-        *const c_void,
-    ) -> I,
-    free_instance: unsafe extern "C" fn(I),
-    enter_init: unsafe extern "C" fn(I, bool, f64, f64, bool, f64) -> S,
-    exit_init: unsafe extern "C" fn(I) -> S,
-    set_float64: unsafe extern "C" fn(I, *const u32, usize, *const f64, usize) -> S,
-    set_int32: unsafe extern "C" fn(I, *const u32, usize, *const i32, usize) -> S,
-    get_float64: unsafe extern "C" fn(I, *const u32, usize, *mut f64, usize) -> S,
-    do_step:
-        unsafe extern "C" fn(I, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> S,
+    instantiate: InstantiateFn,
+    free_instance: FreeFn,
+    enter_init: EnterInitFn,
+    exit_init: ExitInitFn,
+    set_float64: SetFloat64Fn,
+    set_int32: SetInt32Fn,
+    get_float64: GetFloat64Fn,
+    do_step: DoStepFn,
     token: CString,
 }
 
@@ -92,20 +101,24 @@ impl Plant3 {
                 }
             };
             Ok(Plant3 {
-                instantiate: std::mem::transmute::<*mut c_void, _>(sym(
+                instantiate: std::mem::transmute::<*mut c_void, InstantiateFn>(sym(
                     "fmi3InstantiateCoSimulation",
                 )?),
-                free_instance: std::mem::transmute::<*mut c_void, _>(sym("fmi3FreeInstance")?),
-                enter_init: std::mem::transmute::<*mut c_void, _>(sym(
+                free_instance: std::mem::transmute::<*mut c_void, FreeFn>(sym("fmi3FreeInstance")?),
+                enter_init: std::mem::transmute::<*mut c_void, EnterInitFn>(sym(
                     "fmi3EnterInitializationMode",
                 )?),
-                exit_init: std::mem::transmute::<*mut c_void, _>(sym(
+                exit_init: std::mem::transmute::<*mut c_void, ExitInitFn>(sym(
                     "fmi3ExitInitializationMode",
                 )?),
-                set_float64: std::mem::transmute::<*mut c_void, _>(sym("fmi3SetFloat64")?),
-                set_int32: std::mem::transmute::<*mut c_void, _>(sym("fmi3SetInt32")?),
-                get_float64: std::mem::transmute::<*mut c_void, _>(sym("fmi3GetFloat64")?),
-                do_step: std::mem::transmute::<*mut c_void, _>(sym("fmi3DoStep")?),
+                set_float64: std::mem::transmute::<*mut c_void, SetFloat64Fn>(sym(
+                    "fmi3SetFloat64",
+                )?),
+                set_int32: std::mem::transmute::<*mut c_void, SetInt32Fn>(sym("fmi3SetInt32")?),
+                get_float64: std::mem::transmute::<*mut c_void, GetFloat64Fn>(sym(
+                    "fmi3GetFloat64",
+                )?),
+                do_step: std::mem::transmute::<*mut c_void, DoStepFn>(sym("fmi3DoStep")?),
                 token,
             })
         }
