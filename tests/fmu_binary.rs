@@ -1,5 +1,7 @@
-//! What the FMUs' shared library holds: the 34 FMI 2.0 functions as its
-//! only exported symbols and no debug info (the release profile strips it
+//! What the FMUs' shared library holds: the 34 FMI 2.0 functions and the
+//! 75 FMI 3.0 functions of the standard's fmi3Functions.h (the library is
+//! packed into both versions' FMUs) as its only exported symbols, and no
+//! debug info (the release profile strips it
 //! from this package, Cargo.toml), which is what keeps a packed .fmu under
 //! 1 MB (docs/performance.md). Uses binutils' `nm` and `readelf`, which come
 //! with the C compiler the tests already need.
@@ -72,8 +74,27 @@ fn exported(lib: &Path) -> Vec<String> {
     v
 }
 
+/// Every function fmi3Functions.h declares (`FMI3_Export fmi3XTYPE fmi3X;`),
+/// read from the standard's header vendored in tests/c_master3/include.
+fn fmi3_functions() -> Vec<String> {
+    let header = common::root().join("tests/c_master3/include/fmi3Functions.h");
+    let text = std::fs::read_to_string(&header).expect("the vendored fmi3Functions.h");
+    let names: Vec<String> = text
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
+        .filter_map(|rest| {
+            let mut it = rest.split_whitespace();
+            let (ty, name) = (it.next()?, it.next()?.trim_end_matches(';'));
+            (ty.ends_with("TYPE") && name.starts_with("fmi3")).then(|| name.to_string())
+        })
+        .collect();
+    assert_eq!(names.len(), 75, "{}", header.display());
+    names
+}
+
 fn assert_fmu_library(lib: &Path) {
     let mut expected: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    expected.extend(fmi3_functions());
     expected.sort();
     assert_eq!(exported(lib), expected, "{}", lib.display());
     let sections = tool("readelf", &["-S", "-W"], lib);
@@ -85,16 +106,16 @@ fn assert_fmu_library(lib: &Path) {
 }
 
 #[test]
-fn the_project_library_exports_only_fmi2_and_has_no_debug_info() {
+fn the_project_library_exports_only_fmi2_and_fmi3_and_has_no_debug_info() {
     assert_fmu_library(&common::release_library());
 }
 
 #[test]
-fn the_conformance_library_exports_only_fmi2_and_has_no_debug_info() {
+fn the_conformance_library_exports_only_fmi2_and_fmi3_and_has_no_debug_info() {
     assert_fmu_library(&common::conformance_library());
 }
 
 #[test]
-fn the_dahlquist_library_exports_only_fmi2_and_has_no_debug_info() {
+fn the_dahlquist_library_exports_only_fmi2_and_fmi3_and_has_no_debug_info() {
     assert_fmu_library(&common::example_library("dahlquist"));
 }

@@ -326,7 +326,10 @@ fn load_plant3(fmus: &FmuSet) -> Result<fmi3::Plant3, String> {
         ));
     }
     let dir = std::env::temp_dir().join(format!("vdcs-bench-fmi3-{}", std::process::id()));
-    fmi3::Plant3::load(&fmu, &dir)
+    let plant = fmi3::Plant3::load(&fmu, &dir);
+    // The library stays mapped once loaded: nothing is left in the temp dir.
+    let _ = std::fs::remove_dir_all(&dir);
+    plant
 }
 
 /// The direct counterpart of `plant_abi_whole`.
