@@ -289,3 +289,77 @@ fn c_master3_on_shipped_fmus() {
         check(e3, e2, &fmu, "shipped3");
     }
 }
+
+/// valgrind memcheck on the FMI 3.0 C master's whole sequence (instantiate,
+/// refusals, steps, get/set of every type, FMU states, serialize, reset,
+/// free) on every FMI 3.0 FMU: no invalid access, nothing definitely or
+/// indirectly lost. Without valgrind: SKIP (a failure with
+/// VDCS_REQUIRE_VALGRIND, as tests/valgrind.rs).
+#[test]
+fn c_master3_under_memcheck_leaks_nothing() {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        common::skip(
+            "tests/c_master3.rs (memcheck of every FMI 3.0 FMU)",
+            "valgrind not installed",
+            "VDCS_REQUIRE_VALGRIND",
+        );
+        return;
+    }
+    for (e3, e2, fmu) in common::fmi3::pack_all3("c-master3-memcheck") {
+        let dir = common::root()
+            .join("target/test-fmus/c-master3-memcheck-unpacked")
+            .join(e3.identifier);
+        common::unpack(&fmu, &dir);
+        let de = &e3.description.default_experiment;
+        let mut cmd = Command::new("valgrind");
+        cmd.args([
+            "--tool=memcheck",
+            "--leak-check=full",
+            "--show-leak-kinds=definite,indirect",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--error-exitcode=99",
+        ])
+        .arg(c_master3())
+        .arg(&dir)
+        .arg(e3.identifier)
+        .arg(&e3.instantiation_token)
+        // the library's once-built tables stay reachable (see c_master3.c)
+        .env("C_MASTER3_KEEP_LOADED", "1");
+        // a short experiment: 20 steps of the model's own step size
+        let stop = de.start_time + 20.0 * de.step_size;
+        for x in [de.start_time, stop, de.step_size] {
+            cmd.arg(format!("{x:e}"));
+        }
+        for t in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            cmd.arg(count(e2, t).to_string());
+        }
+        for b in [
+            xml3::INT32_BASE,
+            xml3::BOOLEAN_BASE,
+            xml3::STRING_BASE,
+            xml3::TIME_VALUE_REFERENCE,
+        ] {
+            cmd.arg(b.to_string());
+        }
+        let out = cmd.output().expect("valgrind runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let summary: Vec<&str> = stderr
+            .lines()
+            .filter(|l| l.contains("ERROR SUMMARY") || l.contains("definitely lost"))
+            .collect();
+        assert!(
+            out.status.success() && stdout.contains("\nPASS\n"),
+            "{} under memcheck ({}):\n{stdout}\n{}",
+            e3.identifier,
+            out.status,
+            stderr.lines().rev().take(30).collect::<Vec<_>>().join("\n")
+        );
+        println!("{}: {}", e3.identifier, summary.join(" | "));
+    }
+}

@@ -554,3 +554,42 @@ fn serialized_states_restore_bit_for_bit_in_every_model() {
         }
     }
 }
+
+/// Four FMI 3.0 instances of the plant stepping on four threads give, bit
+/// for bit, what one instance gives alone (the library has no global
+/// mutable state; every instance owns its own).
+#[test]
+fn instances_on_four_threads_give_the_bits_of_one_alone() {
+    let (e, _, _) = unpacked()
+        .iter()
+        .find(|(e, _, _)| e.identifier == "CrashPlant")
+        .expect("the plant is packed");
+    let md = e.description;
+    let h = md.default_experiment.step_size;
+    let reals: Vec<u32> = md
+        .variables_of(VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let run = || -> Vec<u64> {
+        let i = Inst::new(e.identifier, false);
+        i.init(None);
+        let mut out = Vec::new();
+        for k in 0..300 {
+            assert_eq!(i.step(k as f64 * h, h).0, OK);
+        }
+        let mut v = vec![0.0; reals.len()];
+        let s = unsafe {
+            (i.api.get_float64)(i.c, reals.as_ptr(), reals.len(), v.as_mut_ptr(), v.len())
+        };
+        assert_eq!(s, OK);
+        out.extend(v.iter().map(|x| x.to_bits()));
+        out
+    };
+    let alone = run();
+    std::thread::scope(|s| {
+        let threads: Vec<_> = (0..4).map(|_| s.spawn(&run)).collect();
+        for t in threads {
+            assert_eq!(t.join().unwrap(), alone, "a thread's run differs");
+        }
+    });
+}

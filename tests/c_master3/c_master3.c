@@ -12,7 +12,12 @@
  * The Float64 variables have value references 0..NFLOAT64-1, the Int32
  * ones INT32_BASE.., and so on (what the FMU's modelDescription.xml says).
  * Prints "final <type> VR VALUE" lines (Float64 with 17 digits) and "PASS";
- * exits non-zero at the first failed check, printing "FAIL: why". */
+ * exits non-zero at the first failed check, printing "FAIL: why".
+ *
+ * With C_MASTER3_KEEP_LOADED set the library is not dlclose'd at the end
+ * (as tests/c_master/c_cycles.c without "dlclose"): the model tables it
+ * builds once stay reachable, so under valgrind every "lost" block is a
+ * leak of the calls, not the unloaded library's statics. */
 
 #include <dlfcn.h>
 #include <math.h>
@@ -318,7 +323,7 @@ int main(int argc, char **argv) {
     FreeInstance(NULL);
     free(bytes); free(rv); free(iv); free(bv); free(sv); free(r); free(iw); free(bw); free(sw);
     free(first); free(trace); free(again);
-    dlclose(lib);
+    if (!getenv("C_MASTER3_KEEP_LOADED")) dlclose(lib);
     printf("messages %d errors %d\n", n_messages, n_errors);
     printf("PASS\n");
     return 0;
