@@ -587,7 +587,7 @@ fn instances_on_four_threads_give_the_bits_of_one_alone() {
     };
     let alone = run();
     std::thread::scope(|s| {
-        let threads: Vec<_> = (0..4).map(|_| s.spawn(&run)).collect();
+        let threads: Vec<_> = (0..4).map(|_| s.spawn(run)).collect();
         for t in threads {
             assert_eq!(t.join().unwrap(), alone, "a thread's run differs");
         }
