@@ -60,7 +60,7 @@ cargo build --release
 echo "== cargo build --release --example fmi2_conformance --example dahlquist (the export layer's example models, in libraries of their own)"
 cargo build --release --example fmi2_conformance --example dahlquist
 
-echo "== packing fmus/*.fmu and the export layer's example FMUs (target/conformance)"
+echo "== packing fmus/*.fmu, fmus/fmi3/*.fmu (FMI 3.0) and the export layer's example FMUs (target/conformance, target/conformance/fmi3)"
 cargo run --release --bin package -- --conformance target/conformance
 
 echo "== cargo test --release"

@@ -1,10 +1,12 @@
-//! FMI 2.0 Co-Simulation export layer for models written in Rust.
+//! FMI 2.0 and FMI 3.0 Co-Simulation export layer for models written in Rust.
 //!
 //! A model implements [`fmi2::Model`] (parameters in, one communication step,
 //! outputs out) and describes its variables in a [`description`] table; the
 //! [`fmi2_export!`] macro, invoked once in a cdylib, defines the standard's
-//! 34 `fmi2*` C functions for the listed models; [`packaging`] (feature
-//! `packaging`) writes the .fmu archive from that library and the same table.
+//! 34 `fmi2*` C functions for the listed models, and [`fmi3_export!`] beside
+//! it the 75 `fmi3*` functions of FMI 3.0 for the same models ([`fmi3`]);
+//! [`packaging`] (feature `packaging`) writes the .fmu archive of either
+//! version from that library and the same table.
 //! Nothing in here knows which model it exports: see README.md. Two example
 //! models prove it: the conformance model (`fmi2::test_model`) and the
 //! Reference-FMUs' [`dahlquist`] test equation.
