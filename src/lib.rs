@@ -28,3 +28,8 @@ pub const LIBRARY_FILE: &str = "libvdcs_crash.so";
 pub fn project_models() -> Vec<&'static ModelEntry> {
     models::registry().iter().collect()
 }
+
+/// The project's FMUs as FMI 3.0 (the same models as `project_models`).
+pub fn project_models3() -> Vec<&'static fmi2_export::fmi3::ModelEntry> {
+    models::registry3().iter().collect()
+}

@@ -324,9 +324,11 @@ fn exported(lib: &Path) -> Vec<String> {
 }
 
 /// Assert that `lib` is what an FMU's library must be: the 34 functions
-/// of fmi2Functions.h its only exported symbols, and no debug info.
-pub fn assert_fmu_library(lib: &Path) {
+/// of fmi2Functions.h and the names in `also` (a library that exports FMI
+/// 3.0 too: `fmi3_functions`) its only exported symbols, and no debug info.
+pub fn assert_fmu_library(lib: &Path, also: &[String]) {
     let mut expected: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    expected.extend(also.iter().cloned());
     expected.sort();
     assert_eq!(exported(lib), expected, "{}", lib.display());
     let sections = tool("readelf", &["-S", "-W"], lib);
@@ -335,4 +337,19 @@ pub fn assert_fmu_library(lib: &Path) {
         "{} carries debug info:\n{sections}",
         lib.display()
     );
+}
+
+/// Every function an fmi3Functions.h declares (`FMI3_Export fmi3XTYPE
+/// fmi3X;`), read from the standard's header at `header`.
+pub fn fmi3_functions(header: &Path) -> Vec<String> {
+    let text =
+        std::fs::read_to_string(header).unwrap_or_else(|e| panic!("{}: {e}", header.display()));
+    text.lines()
+        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
+        .filter_map(|rest| {
+            let mut it = rest.split_whitespace();
+            let (ty, name) = (it.next()?, it.next()?.trim_end_matches(';'));
+            (ty.ends_with("TYPE") && name.starts_with("fmi3")).then(|| name.to_string())
+        })
+        .collect()
 }

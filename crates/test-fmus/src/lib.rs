@@ -3,6 +3,8 @@
 //! unpack them, build the third-party fixture FMU. Driving an unpacked FMU
 //! through its C functions is `fmi2_master::abi`.
 
+pub mod fmi3;
+
 use fmi2_export::fmi2::ModelEntry;
 use fmi2_export::packaging;
 use std::io::Write;

@@ -15,6 +15,7 @@ pub mod units;
 pub mod validate;
 pub mod xml;
 pub use schema::fmt_real;
+pub mod xml3;
 pub use table::*;
 pub use xml::{generate, Generated};
 
@@ -34,6 +35,7 @@ mod tests {
             ("schema.rs", include_str!("schema.rs")),
             ("validate.rs", include_str!("validate.rs")),
             ("xml.rs", include_str!("xml.rs")),
+            ("xml3.rs", include_str!("xml3.rs")),
         ];
         for (file, text) in sources {
             let code = text.split("#[cfg(test)]").next().unwrap_or(text);

@@ -19,3 +19,11 @@ pub fn example_models() -> [(&'static ModelEntry, &'static str); 2] {
         (dahlquist::entry(), "dahlquist"),
     ]
 }
+
+/// The same example models as FMI 3.0 (the same libraries export both).
+pub fn example_models3() -> [(&'static fmi2_export::fmi3::ModelEntry, &'static str); 2] {
+    [
+        (conformance::entry3(), "fmi2_conformance"),
+        (dahlquist::entry3(), "dahlquist"),
+    ]
+}
