@@ -399,7 +399,9 @@ fn to_xml(md: &ModelDescription, token: &str) -> String {
 /// writer before the 2.0 side moved to `schema`: the 3.0 descriptions are
 /// pinned byte for byte by their goldens with these.
 mod shared {
-    use super::super::{fmt_real, Causality, Initial, ModelDescription, Variability, Variable};
+    use crate::description::{
+        fmt_real, Causality, Initial, ModelDescription, Variability, Variable,
+    };
     use serde::Serialize;
     use sha2::{Digest, Sha256};
 
