@@ -49,7 +49,12 @@ def fmi2_twin(fmu3: str) -> str:
     return require(p.parent.parent / p.name)
 
 
-@pytest.mark.parametrize("xml", sorted((ROOT / "modelDescription" / "fmi3").glob("*.xml")), ids=lambda p: p.stem)
+# The project's FMI 3.0 goldens and the layer's (its example models).
+FMI3_GOLDENS = sorted((ROOT / "modelDescription" / "fmi3").glob("*.xml")) + sorted(
+    (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "fmi3").glob("*.xml"))
+
+
+@pytest.mark.parametrize("xml", FMI3_GOLDENS, ids=lambda p: p.stem)
 def test_committed_fmi3_description_matches_the_xsd(schema: etree.XMLSchema, xml: pathlib.Path) -> None:
     doc = check(schema, xml.read_bytes(), xml.name)
     assert doc.get("fmiVersion") == "3.0"
@@ -63,7 +68,7 @@ def test_committed_fmi3_description_matches_the_xsd(schema: etree.XMLSchema, xml
 
 def test_the_fmi3_validator_rejects_a_broken_description(schema: etree.XMLSchema) -> None:
     """The check can fail: an illegal causality and a 2.0 element are errors in 3.0."""
-    xml = (ROOT / "modelDescription" / "fmi3" / "Fmi2Conformance.xml").read_bytes()
+    xml = (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "fmi3" / "Fmi2Conformance.xml").read_bytes()
     broken = xml.replace(b'causality="output"', b'causality="sideways"', 1)
     assert broken != xml and not schema.validate(etree.fromstring(broken))
     broken = xml.replace(b"<Float64 ", b"<Real ", 1)
