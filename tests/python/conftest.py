@@ -1,54 +1,27 @@
-"""Where the FMUs under test are.
+"""The pytest hooks and fixtures of tests/python. The helpers the tests share (where the checkout
+and the FMUs are, `require`, `run_master`, the console scripts) are in the package,
+vdcs_crash.testing.checkout: the tests import them from there, never from this file. Every skip is
+also written to the file VDCS_SKIP_LOG names.
 
-The export layer's example FMUs (the conformance model and Dahlquist) are
-written by `cargo run --release --bin package -- --conformance target/conformance`
-(scripts/test-all.sh does it); the project FMUs are fmus/<id>.fmu for every
-modelDescription/<id>.xml. A missing example FMU is an error, a missing
-project FMU is skipped with a message (an error with VDCS_REQUIRE_PROJECT_FMUS,
-which scripts/test-all.sh sets in CI). Every skip is also written to the file
-VDCS_SKIP_LOG names.
+The study's FMUs are packed into target/pytest-fmus (not fmus/) so the tests using `fmus_dir`
+never run on a stale build; set VDCS_FMUS to use a folder of built FMUs.
 """
+
+from __future__ import annotations
 
 import os
 import pathlib
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-CONFORMANCE_ID = "Fmi2Conformance"
-CONFORMANCE_FMU = pathlib.Path(
-    os.environ.get("VDCS_CONFORMANCE_FMU", ROOT / "target" / "conformance" / f"{CONFORMANCE_ID}.fmu")
-)
+from vdcs_crash.testing.checkout import CONFORMANCE_FMU, DAHLQUIST_FMU, ROOT, cargo, require, study_bin_path
 
-DAHLQUIST_ID = "Dahlquist"
-DAHLQUIST_FMU = CONFORMANCE_FMU.with_name(f"{DAHLQUIST_ID}.fmu")
+if ROOT != pathlib.Path(__file__).resolve().parents[2]:
+    raise RuntimeError(f"vdcs_crash is installed from {ROOT}, not from this checkout: run "
+                       "`pip install -e python[test]` here (scripts/test-all.sh does it)")
 
 
-def project_ids():
-    return sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml") if p.stem != CONFORMANCE_ID)
-
-
-def all_fmu_params():
-    params = [pytest.param(CONFORMANCE_FMU, id=CONFORMANCE_ID), pytest.param(DAHLQUIST_FMU, id=DAHLQUIST_ID)]
-    params += [pytest.param(ROOT / "fmus" / f"{i}.fmu", id=i) for i in project_ids()]
-    return params
-
-
-def require(path):
-    """Fail for an example FMU of the export layer, skip for a project FMU not built yet."""
-    path = pathlib.Path(path)
-    if path.is_file():
-        return str(path)
-    if path in (CONFORMANCE_FMU, DAHLQUIST_FMU):
-        pytest.fail(f"{path} missing: run scripts/test-all.sh "
-                    "(or cargo run --release --bin package -- --conformance target/conformance)")
-    reason = f"{path} not built (cargo build --release && cargo run --release --bin package)"
-    if os.environ.get("VDCS_REQUIRE_PROJECT_FMUS"):
-        pytest.fail(f"{reason}, and VDCS_REQUIRE_PROJECT_FMUS requires it")
-    pytest.skip(reason)
-
-
-def pytest_runtest_logreport(report):
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
     """Every skipped test, with its reason, into the file VDCS_SKIP_LOG names
     (scripts/test-all.sh prints them all at its end, and fails on any in CI)."""
     log = os.environ.get("VDCS_SKIP_LOG")
@@ -59,46 +32,17 @@ def pytest_runtest_logreport(report):
 
 
 @pytest.fixture
-def conformance_fmu():
+def conformance_fmu() -> str:
     return require(CONFORMANCE_FMU)
 
 
 @pytest.fixture
-def dahlquist_fmu():
+def dahlquist_fmu() -> str:
     return require(DAHLQUIST_FMU)
 
 
-# ---- the study's fixtures (test_fmpy_study.py, test_ssp.py, test_third_party.py) ----
-# Its FMUs are packed into target/pytest-fmus (not fmus/) so these tests
-# never run on a stale build; set VDCS_FMUS to use a folder of built FMUs.
-# The Python code under test is the installed package vdcs_crash
-# (`pip install -e python[test]`, scripts/test-all.sh); its command lines are
-# the console scripts beside this interpreter.
-import subprocess  # noqa: E402
-import sys  # noqa: E402
-
-BIN = pathlib.Path(sys.executable).parent
-SWEEP = str(BIN / "vdcs-sweep")
-OPTIMIZE = str(BIN / "vdcs-optimize")
-FMPY_STUDY = str(BIN / "vdcs-fmpy-study")
-
-
-def script(name):
-    """The documentation tool scripts/NAME.py as a module (loaded from its file: the scripts
-    are not a package and nothing is put on sys.path)."""
-    import importlib.util
-    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / (name + ".py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-def cargo(*args):
-    subprocess.run(["cargo", *args], cwd=str(ROOT), check=True)
-
-
 @pytest.fixture(scope="session")
-def fmus_dir():
+def fmus_dir() -> str:
     given = os.environ.get("VDCS_FMUS")
     if given:
         return given
@@ -109,24 +53,12 @@ def fmus_dir():
 
 
 @pytest.fixture(scope="session")
-def study_bin():
+def study_bin() -> str:
     cargo("build", "--release", "--quiet", "--bin", "study")
-    # where cargo put it: CARGO_TARGET_DIR when set, as for cargo itself
-    return str(pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "study")
+    return study_bin_path()
 
 
 @pytest.fixture(scope="session")
-def engine_bin(study_bin):
+def engine_bin(study_bin: str) -> str:
     """The Rust engine of the sweeps: the study binary of this checkout, built now."""
     return study_bin
-
-
-def run_master(study_bin, fmus_dir, out_dir, *args):
-    """Run the Rust master; returns (study.csv rows, runs.csv rows) as dicts."""
-    import csv
-    subprocess.run([study_bin, "--fmus", fmus_dir, "--out", str(out_dir), "--no-figures", *args], check=True)
-    with open(os.path.join(str(out_dir), "study.csv")) as f:
-        study = list(csv.DictReader(f))
-    with open(os.path.join(str(out_dir), "runs.csv")) as f:
-        runs = list(csv.DictReader(f))
-    return study, runs

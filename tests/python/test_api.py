@@ -13,7 +13,7 @@ import sys
 import pytest
 
 import vdcs_crash as vc
-from conftest import ROOT, SWEEP, run_master
+from vdcs_crash.testing.checkout import ROOT, SWEEP, run_master
 from vdcs_crash import extras, locate
 
 

@@ -9,7 +9,7 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT, script
+from vdcs_crash.testing.checkout import ROOT, script
 
 doc_tables = script("doc_tables")
 

@@ -18,7 +18,7 @@ from fmpy.fmi2 import (
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import all_fmu_params, require
+from vdcs_crash.testing.checkout import all_fmu_params, require
 from vdcs_crash.testing.fmi_master import Master
 
 

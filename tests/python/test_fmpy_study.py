@@ -4,7 +4,7 @@ relative 1e-9, one case per scenario."""
 import pytest
 
 from vdcs_crash import fmpy_master as fmpy_study
-from conftest import run_master
+from vdcs_crash.testing.checkout import run_master
 
 COLUMNS = fmpy_study.STUDY_COLUMNS
 

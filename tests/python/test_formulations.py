@@ -9,7 +9,7 @@ import subprocess
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
-from conftest import SWEEP, run_master
+from vdcs_crash.testing.checkout import SWEEP, run_master
 
 METRICS = ["max_deformation_m", "max_deceleration_g", "max_pitch_deg", "max_pitch_acc_deg_s2",
            "max_yaw_deg", "max_yaw_rate_deg_s", "max_yaw_acc_deg_s2"]

@@ -12,7 +12,7 @@ import subprocess
 import time
 
 
-from conftest import SWEEP
+from vdcs_crash.testing.checkout import SWEEP
 
 PROBLEM = ["--cases", "free_rolling", "--speeds", "70", "--param", "CrashPlant.mu_o=0.6:1.0",
            "--objective", "max_pitch_deg", "--workers", "1", "--no-progress"]

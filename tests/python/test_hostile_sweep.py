@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from vdcs_crash import sweep as vs
-from conftest import SWEEP
+from vdcs_crash.testing.checkout import SWEEP
 
 ONE = ["--cases", "free_rolling", "--speeds", "70", "--workers", "1", "--no-progress"]
 

@@ -23,7 +23,7 @@ import tempfile
 
 import pytest
 
-from conftest import ROOT
+from vdcs_crash.testing.checkout import ROOT
 from vdcs_crash.testing.headless_chromium import Browser, chromium, problems
 
 # Loads the images of the sections open as the page opens (lazy ones too).

@@ -9,7 +9,7 @@ import pytest
 
 from vdcs_crash import optimize as vo
 from vdcs_crash import sweep as vs
-from conftest import SWEEP
+from vdcs_crash.testing.checkout import SWEEP
 
 
 

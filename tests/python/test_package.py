@@ -1,13 +1,14 @@
 """The Python package's shape (issue #26): no import cycles between its modules (counting the
 imports inside functions too), no `sys.path` changes in the package, the tests or the scripts, and
-no test module importing another test module."""
+no test module importing another test module or conftest.py (the shared helpers are in
+vdcs_crash.testing.checkout)."""
 
 from __future__ import annotations
 
 import ast
 import pathlib
 
-from conftest import ROOT
+from vdcs_crash.testing.checkout import ROOT
 
 PACKAGE = ROOT / "python" / "vdcs_crash"
 
@@ -63,7 +64,8 @@ def test_the_package_has_no_import_cycle() -> None:
 def test_no_sys_path_changes_and_no_test_imports_another() -> None:
     files = list(PACKAGE.rglob("*.py")) + list((ROOT / "tests" / "python").glob("*.py")) \
         + list((ROOT / "scripts").glob("*.py"))
-    tests = {p.stem for p in (ROOT / "tests" / "python").glob("test_*.py")}
+    # conftest.py is pytest's, loaded by it: importing it as a module makes a second copy
+    tests = {p.stem for p in (ROOT / "tests" / "python").glob("test_*.py")} | {"conftest"}
     for path in files:
         for node in ast.walk(ast.parse(path.read_text())):
             if (isinstance(node, ast.Attribute) and node.attr in ("insert", "append", "extend")

@@ -10,7 +10,7 @@ import re
 import subprocess
 import sys
 
-from conftest import ROOT
+from vdcs_crash.testing.checkout import ROOT
 
 SECTION = "## Quick start with fmpy"
 

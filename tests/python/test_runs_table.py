@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pathlib
 
-from conftest import ROOT, run_master, script
+from vdcs_crash.testing.checkout import ROOT, run_master, script
 
 runs_table = script("runs_table")
 

@@ -18,7 +18,7 @@ import os
 
 import pytest
 
-from conftest import ROOT
+from vdcs_crash.testing.checkout import ROOT
 from vdcs_crash.testing.fmi_master import Master
 
 FIXTURES = ROOT / "tests" / "fixtures" / "states"

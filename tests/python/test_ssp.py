@@ -18,7 +18,7 @@ import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
-from conftest import run_master
+from vdcs_crash.testing.checkout import run_master
 
 T_END = 1.8
 STEP = 1e-3

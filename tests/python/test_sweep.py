@@ -16,7 +16,7 @@ from vdcs_crash import fmpy_master as fs
 from vdcs_crash import rules as study_rules
 from vdcs_crash import sweep as vs
 from vdcs_crash.sweep import cli
-from conftest import ROOT, SWEEP
+from vdcs_crash.testing.checkout import ROOT, SWEEP
 
 
 # Cheap but real points: the under-pitch case (all three FMUs) at the default rails and with

@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from vdcs_crash import sweep as vs
-from conftest import ROOT, SWEEP
+from vdcs_crash.testing.checkout import ROOT, SWEEP
 
 ARGS = ["--cases", "abs,under_pitch", "--speeds", "40", "--grid", "CrashPlant.mu_o=0.8,0.9", "--no-progress"]
 

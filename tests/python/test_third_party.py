@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from conftest import ROOT, run_master
+from vdcs_crash.testing.checkout import ROOT, run_master
 from vdcs_crash import fmpy_master as fmpy_study
 from vdcs_crash.testing.fixtures import third_party_brake
 

@@ -15,7 +15,7 @@ import fmpy
 import pytest
 from lxml import etree
 
-from conftest import ROOT, all_fmu_params, require
+from vdcs_crash.testing.checkout import ROOT, all_fmu_params, require
 
 SCHEMA_DIR = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi2"
 
