@@ -16,12 +16,15 @@ Names of the FMU variables and the study's constants: read from the Rust study
 (`study --describe-json`, vdcs_crash.rules), never restated here.
 """
 
+from __future__ import annotations
+
 import argparse
 import json
 import math
 import os
 import shutil
 import sys
+from typing import Any, Callable, Optional, Protocol
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
@@ -70,7 +73,7 @@ REST_HOLD = _R["rest"]["hold"]
 REST_T_MAX = _R["rest"]["t_max"]
 
 
-def steps_to(t, h):
+def steps_to(t: float, h: float) -> int:
     """Number of steps to t; Rust's f64::round (half away from zero) for t >= 0."""
     return int(math.floor(t / h + 0.5))
 
@@ -105,22 +108,29 @@ def remove_stale_unpacked() -> None:
 class Unit:
     """One FMU: unpacked once (into a folder named after this process), its variables by name."""
 
-    def __init__(self, path):
+    def __init__(self, path: str) -> None:
         import tempfile
         self.path = path
         if not os.path.isfile(path):  # one line naming what to give, not fmpy's traceback
             raise locate.NotFound("%s: no such FMU (give --fmus DIR or set %s=DIR)" % (path, locate.FMUS_ENV))
         self.md = read_model_description(path, validate=False)
         self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix="%s%d_" % (UNPACK_PREFIX, os.getpid())))
-        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.vars: dict[str, Any] = {v.name: v for v in self.md.modelVariables}
 
-    def close(self):
+    def close(self) -> None:
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
-def read_mapping(path):
+# A connection of a mapping file: (component, variable) -> (component, variable).
+Connection = tuple[tuple[str, ...], tuple[str, ...]]
+# A user's controller in place of one of ours: (which it replaces, its FMU, its connections, its parameters).
+Replacement = tuple[str, Unit, list[Connection], list[tuple[str, float]]]
+
+
+def read_mapping(path: str) -> tuple[list[Connection], list[tuple[str, float]]]:
     """Lines `from.var -> to.var` and `set comp.var = value`; # comments."""
-    conns, params = [], []
+    conns: list[Connection] = []
+    params: list[tuple[str, float]] = []
     with open(path) as f:
         for n, raw in enumerate(f, 1):
             line = raw.split("#")[0].strip()
@@ -139,29 +149,44 @@ def read_mapping(path):
     return conns, params
 
 
+class StudyLike(Protocol):
+    """What the runs below need of a study: a Study, or the sweep's Variant of one."""
+
+    units: dict[str, Unit]
+    replacement: Optional[Replacement]
+
+    def components(self, case: str) -> list[tuple[str, Unit]]: ...
+
+    def parameters(self, scenario: str, case: str, speed_kmh: float, v0: float,
+                   d0: float) -> list[tuple[str, float]]: ...
+
+    def build(self, scenario: str, case: str, speed_kmh: float, v0: float, d0: float) -> System: ...
+
+
 class Study:
-    def __init__(self, fmus_dir, controller_fmu=None, replaces="abs", mapping=None):
+    def __init__(self, fmus_dir: str, controller_fmu: Optional[str] = None, replaces: str = "abs",
+                 mapping: Optional[str] = None) -> None:
         remove_stale_unpacked()
         self.units = {
             PLANT: Unit(os.path.join(fmus_dir, PLANT_FMU)),
             ABS: Unit(os.path.join(fmus_dir, ABS_FMU)),
             SUSPENSION: Unit(os.path.join(fmus_dir, SUSPENSION_FMU)),
         }
-        self.replacement = None
+        self.replacement: Optional[Replacement] = None
         if controller_fmu is not None:
             conns, params = read_mapping(mapping) if mapping else ([], [])
             self.replacement = (replaces, Unit(controller_fmu), conns, params)
 
-    def close(self):
+    def close(self) -> None:
         for u in self.units.values():
             u.close()
         if self.replacement:
             self.replacement[1].close()
 
-    def components(self, case):
+    def components(self, case: str) -> list[tuple[str, Unit]]:
         uses_abs, mode = CASES[case]
         names = [PLANT] + ([ABS] if uses_abs else []) + ([SUSPENSION] if mode is not None else [])
-        out = []
+        out: list[tuple[str, Unit]] = []
         for n in names:
             if self.replacement and self.replacement[0] == n:
                 out.append((n, self.replacement[1]))
@@ -169,8 +194,10 @@ class Study:
                 out.append((n, self.units[n]))
         return out
 
-    def parameters(self, scenario, case, speed_kmh, v0, d0):
-        p = [(PLANT + "." + P_SCENARIO, float(SCENARIOS[scenario])), (PLANT + "." + P_V0, v0), (PLANT + "." + P_D0, d0)]
+    def parameters(self, scenario: str, case: str, speed_kmh: float, v0: float,
+                   d0: float) -> list[tuple[str, float]]:
+        p: list[tuple[str, float]] = [(PLANT + "." + P_SCENARIO, float(SCENARIOS[scenario])), (PLANT + "." + P_V0, v0),
+                                      (PLANT + "." + P_D0, d0)]
         _, mode = CASES[case]
         replaced = self.replacement[0] if self.replacement else None
         if mode is not None and replaced != SUSPENSION:
@@ -184,14 +211,15 @@ class Study:
                     p.append((name, value))
         return p
 
-    def build(self, scenario, case, speed_kmh, v0, d0):
+    def build(self, scenario: str, case: str, speed_kmh: float, v0: float, d0: float) -> System:
         return System(self, scenario, case, speed_kmh, v0, d0)
 
 
-def get(slave, var):
+def get(slave: Any, var: Any) -> float:
+    """The value of `var` (an fmpy ScalarVariable) as a float, whatever its type."""
     vr = [var.valueReference]
     if var.type == "Real":
-        return slave.getReal(vr)[0]
+        return float(slave.getReal(vr)[0])
     if var.type in ("Integer", "Enumeration"):
         return float(slave.getInteger(vr)[0])
     if var.type == "Boolean":
@@ -199,7 +227,8 @@ def get(slave, var):
     raise TypeError(var.name)
 
 
-def put(slave, var, x):
+def put(slave: Any, var: Any, x: float) -> None:
+    """Set `var` (an fmpy ScalarVariable) from a float, converted to its type."""
     vr = [var.valueReference]
     if var.type == "Real":
         slave.setReal(vr, [x])
@@ -214,18 +243,19 @@ def put(slave, var, x):
 class System:
     """The case's coupled FMUs; Jacobi steps like crates/fmi2-master/src/coupling.rs."""
 
-    def __init__(self, study, scenario, case, speed_kmh, v0, d0):
-        self.comps = []
+    def __init__(self, study: StudyLike, scenario: str, case: str, speed_kmh: float, v0: float,
+                 d0: float) -> None:
+        self.comps: list[tuple[str, Unit, Any]] = []
         for name, unit in study.components(case):
             s = FMU2Slave(guid=unit.md.guid, unzipDirectory=unit.unzipdir,
                           modelIdentifier=unit.md.coSimulation.modelIdentifier, instanceName=name)
             s.instantiate()
             self.comps.append((name, unit, s))
         self.by_name = {n: (u, s) for n, u, s in self.comps}
-        self.conns = []
-        fed = set()
+        self.conns: list[tuple[Any, Any, Any, Any]] = []
+        fed: set[tuple[str, str]] = set()
 
-        def connect(a, b):
+        def connect(a: tuple[str, ...], b: tuple[str, ...]) -> None:
             (ac, av), (bc, bv) = a, b
             fu, tu = self.by_name[ac][0], self.by_name[bc][0]
             f, t = fu.vars[av], tu.vars[bv]
@@ -255,7 +285,7 @@ class System:
         self.steps_done = 0
         self.zero_first = False
 
-    def initialize(self):
+    def initialize(self) -> None:
         for _, _, s in self.comps:
             s.setupExperiment(startTime=0.0)
         for _, _, s in self.comps:
@@ -263,7 +293,7 @@ class System:
         for _, _, s in self.comps:
             s.exitInitializationMode()
 
-    def step(self, t, h):
+    def step(self, t: float, h: float) -> None:
         zero = self.steps_done == 0 and self.zero_first
         values = [0.0 if zero else get(fs, fv) for fs, fv, _, _ in self.conns]
         for (_, _, ts, tv), x in zip(self.conns, values):
@@ -272,17 +302,18 @@ class System:
             s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         self.steps_done += 1
 
-    def plant(self, name):
+    def plant(self, name: str) -> float:
         unit, slave = self.by_name[PLANT]
         return get(slave, unit.vars[name])
 
-    def free(self):
+    def free(self) -> None:
         for _, _, s in self.comps:
             s.terminate()
             s.freeInstance()
 
 
-def pre_impact(study, scenario, case, speed_kmh, v0, h, zero_first):
+def pre_impact(study: StudyLike, scenario: str, case: str, speed_kmh: float, v0: float, h: float,
+               zero_first: bool) -> tuple[float, float]:
     sys_ = study.build(scenario, case, speed_kmh, v0, FAR_AWAY)
     sys_.zero_first = zero_first
     sys_.initialize()
@@ -293,7 +324,8 @@ def pre_impact(study, scenario, case, speed_kmh, v0, h, zero_first):
     return speed, travelled
 
 
-def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
+def first_contact(study: StudyLike, scenario: str, case: str, speed_kmh: float, v0: float, d0: float, h: float,
+                  zero_first: bool) -> float:
     """Time of first contact with the barrier at d0 (the plant's impact_time)."""
     sys_ = study.build(scenario, case, speed_kmh, v0, d0)
     sys_.zero_first = zero_first
@@ -309,7 +341,8 @@ def first_contact(study, scenario, case, speed_kmh, v0, d0, h, zero_first):
     raise RuntimeError("no contact within %r s with d0 = %r m" % (2.0 * T_IMPACT, d0))
 
 
-def solve_case(study, scenario, case, speed_kmh, h, zero_first):
+def solve_case(study: StudyLike, scenario: str, case: str, speed_kmh: float, h: float,
+               zero_first: bool) -> tuple[float, float, int]:
     """Initial speed, then the barrier placed for first contact at T_IMPACT (crates/vdcs-tools/src/study/run.rs)."""
     v0, d0, speed, evaluations = solve_initial_speed(
         speed_kmh / 3.6, SPEED_TOLERANCE, SPEED_USABLE,
@@ -324,13 +357,21 @@ def solve_case(study, scenario, case, speed_kmh, h, zero_first):
     raise RuntimeError("first contact not placed at %r s" % T_IMPACT)
 
 
-def solve_initial_speed(v_nominal, tolerance, acceptable, f):
+# The pre-impact run of an initial speed: (speed at the impact time, distance travelled).
+PreImpact = Callable[[float], tuple[float, float]]
+# A solver's answer: (v0, d0, speed, evaluations).
+Solution = tuple[float, float, float, int]
+
+
+def solve_initial_speed(v_nominal: float, tolerance: float, acceptable: float, f: PreImpact) -> Solution:
     """The solver of crates/vdcs-tools/src/study/solve.rs, operation for operation."""
     x = v_nominal
     speed, travelled = f(x)
     r = speed - v_nominal
     evaluations = 1
-    lo = hi = prev = None
+    lo: Optional[tuple[float, float]] = None
+    hi: Optional[tuple[float, float]] = None
+    prev: Optional[tuple[float, float]] = None
     while True:
         if abs(r) < tolerance:
             return x, travelled, speed, evaluations
@@ -362,7 +403,7 @@ def solve_initial_speed(v_nominal, tolerance, acceptable, f):
         evaluations += 1
 
 
-def scan(v_nominal, tolerance, acceptable, centre, f):
+def scan(v_nominal: float, tolerance: float, acceptable: float, centre: Solution, f: PreImpact) -> Solution:
     """The solver's last resort (crates/vdcs-tools/src/study/solve.rs): centre +- k * SCAN_STEP."""
     best = centre  # (v0, d0, speed, evaluations)
     evaluations = centre[3]
@@ -382,7 +423,9 @@ def scan(v_nominal, tolerance, acceptable, centre, f):
     raise RuntimeError("initial speed not found (closest: v0 = %r, speed error %r)" % (best[0], best[2] - v_nominal))
 
 
-def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, zero_first=False, v0=None, d0=None):
+def run(study: StudyLike, scenario: str, case: str, speed_kmh: float, h: float = STEP, t_end: Optional[float] = None,
+        t_max: float = REST_T_MAX, zero_first: bool = False, v0: Optional[float] = None,
+        d0: Optional[float] = None) -> dict[str, Any]:
     """Solve (unless v0 and d0 are given) and run one case; returns a dict."""
     evaluations = 0
     if v0 is None or d0 is None:
@@ -408,7 +451,7 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
     yaw = YAW_REPORTED[scenario]
     values = [abs(m[0]), abs(m[1]), abs(m[2]) * DEG, abs(m[3]) * DEG] + \
              [abs(x) * DEG if yaw else 0.0 for x in m[4:]]
-    out = {
+    out: dict[str, Any] = {
         "scenario": scenario, "case": case, "speed_kmh": speed_kmh, "v0": v0, "d0": d0,
         "solver_evaluations": evaluations, "impact_time": sys_.plant(IMPACT_TIME),
         "impact_speed": sys_.plant(IMPACT_SPEED), "end_time": k * h, "came_to_rest": rest,
@@ -425,8 +468,8 @@ def run(study, scenario, case, speed_kmh, h=STEP, t_end=None, t_max=REST_T_MAX, 
     return out
 
 
-def main(argv: "list[str] | None" = None) -> int:
-    ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=__doc__.split("\n\n")[0])
+def main(argv: Optional[list[str]] = None) -> int:
+    ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=(__doc__ or "").split("\n\n")[0])
     ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/)")
     ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
     ap.add_argument("--case", choices=list(CASES), default="abs")

@@ -60,7 +60,8 @@ def simulate(ssp: str, stop_time: float, step: float = 1e-3) -> np.ndarray:
     Stops half a step early, since fmpy loops while its accumulated time is
     below stop_time. Raises RuntimeError when the car never reached the
     barrier (no crush by the end)."""
-    res = simulate_ssp(ssp, stop_time=stop_time - step / 2, step_size=step, parameter_set=parameter_set(ssp))
+    res: np.ndarray = simulate_ssp(ssp, stop_time=stop_time - step / 2, step_size=step,
+                                   parameter_set=parameter_set(ssp))
     if not res["plant.max_crush"][-1] > 0.0:
         raise RuntimeError(f"{ssp}: the car did not reach the barrier by t = {stop_time} s")
     return res

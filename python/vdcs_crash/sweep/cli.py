@@ -6,24 +6,24 @@ import argparse
 import json
 import math
 import sys
-from typing import Optional
+from typing import Any, Optional
 
 from .. import extras, locate
 from .. import fmpy_master as fs
 from .engines import DEFAULT_ENGINE, ENGINES, Controller
-from .points import CASE, POINT_TIMEOUT, SCENARIO, SPEED, grid, latin_hypercube, normalise, run_settings
+from .points import CASE, POINT_TIMEOUT, SCENARIO, SPEED, Point, grid, latin_hypercube, normalise, run_settings
 from .run import run_sweep
 from .table import ERROR
 
 _DESCRIPTION = "Parameter sweeps of the coupled crash co-simulation, on all local cores or a Dask cluster."
 
 # ---- command line ----
-def _values(text, flag="--speeds"):
+def _values(text: str, flag: str = "--speeds") -> list[str]:
     """The comma-separated values of an axis; refuses an empty list and a value given twice."""
     vals = [x.strip() for x in text.split(",") if x.strip()]
     if not vals:
         raise SystemExit("%s %r: no values (the sweep would have no points)" % (flag, text))
-    seen = set()
+    seen: set[str] = set()
     for v in vals:
         if v in seen:
             raise SystemExit("%s %s: %s given twice (the sweep would run the same point twice)"
@@ -32,9 +32,9 @@ def _values(text, flag="--speeds"):
     return vals
 
 
-def _numbers(vals, flag):
+def _numbers(vals: list[str], flag: str) -> list[float]:
     """Floats of an axis's values, finite and each once; one clear line otherwise."""
-    out = []
+    out: list[float] = []
     for v in vals:
         try:
             x = float(v)
@@ -48,20 +48,20 @@ def _numbers(vals, flag):
     return out
 
 
-def _assignment(text, flag):
+def _assignment(text: str, flag: str) -> tuple[str, str]:
     name, sep, value = text.partition("=")
     if not sep or not name.strip():
         raise SystemExit("%s wants NAME=VALUES, not %r" % (flag, text))
     return name.strip(), value.strip()
 
 
-def points_from_args(a):
+def points_from_args(a: argparse.Namespace) -> list[Point]:
     """The points of the command line: the grid of --scenarios x --cases x --speeds x --grid
     axes, crossed with a Latin hypercube of --lhs ranges; --set values on every point. Refuses
     with one line an empty axis, a value given twice, a non-number, --samples < 1, and --set of
     an axis (scenario, case, speed_kmh: use --scenarios, --cases, --speeds)."""
-    axes = {SCENARIO: _values(a.scenarios, "--scenarios"), CASE: _values(a.cases, "--cases")}
-    base = {}
+    axes: dict[str, Any] = {SCENARIO: _values(a.scenarios, "--scenarios"), CASE: _values(a.cases, "--cases")}
+    base: Point = {}
     for text in a.set or []:
         name, value = _assignment(text, "--set")
         if name in (SCENARIO, CASE, SPEED):
@@ -70,14 +70,14 @@ def points_from_args(a):
         if name in base:
             raise SystemExit("--set %s: %s given twice" % (text, name))
         base[name] = _numbers([value], "--set " + name)[0]
-    lhs = {}
+    lhs: dict[str, tuple[float, float]] = {}
     for text in a.lhs or []:
         name, value = _assignment(text, "--lhs")
         lo, sep, hi = value.partition(":")
         if not sep:
             raise SystemExit("--lhs %s: a range LOW:HIGH" % text)
-        lo, hi = _numbers([lo, hi], "--lhs " + name)
-        lhs[name] = (lo, hi)
+        low, high = _numbers([lo, hi], "--lhs " + name)
+        lhs[name] = (low, high)
     if lhs and a.samples < 1:
         raise SystemExit("--samples %d: at least 1 (the sweep would have no points)" % a.samples)
     if SPEED not in lhs:
@@ -93,7 +93,7 @@ def points_from_args(a):
     if not lhs:
         return grid(axes, base)
     samples = latin_hypercube(lhs, a.samples, a.seed)
-    out = []
+    out: list[Point] = []
     for g in grid(axes, base):
         for s in samples:
             p = dict(g)
@@ -107,7 +107,7 @@ def _terminate_as_interrupt() -> None:
     FMUs cleaned up, status 130."""
     import signal
 
-    def stop(signum, frame):
+    def stop(signum: int, frame: object) -> None:
         raise KeyboardInterrupt
     try:
         signal.signal(signal.SIGTERM, stop)
@@ -115,7 +115,7 @@ def _terminate_as_interrupt() -> None:
         pass
 
 
-def main(argv: Optional[list] = None) -> int:
+def main(argv: Optional[list[str]] = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     _terminate_as_interrupt()
     ap = argparse.ArgumentParser(prog="vdcs-sweep", description=_DESCRIPTION,
@@ -170,7 +170,8 @@ def main(argv: Optional[list] = None) -> int:
         raise SystemExit(str(e))
     if a.scheduler and a.local_cluster:
         raise SystemExit("--scheduler or --local-cluster, not both")
-    cluster = client = None
+    cluster: Any = None
+    client: Any = None
     scheduler = a.scheduler
     if a.local_cluster:
         distributed = extras.need("distributed", "dask", "--local-cluster")

@@ -7,6 +7,7 @@ from __future__ import annotations
 import ctypes
 import math
 import shutil
+from typing import Any
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
@@ -22,24 +23,24 @@ from fmpy.fmi2 import (
 # fmpy's default callbacks. If the logger were garbage-collected with its Master,
 # the next message logged through the default callbacks (in any later test) would
 # jump to a freed ctypes thunk and crash the process. Keep them alive.
-_LOGGERS_KEPT_ALIVE = []
+_LOGGERS_KEPT_ALIVE: list[tuple[Any, ...]] = []
 
 
 class Master:
     """A hand-written master around fmpy's FMU2Slave."""
 
-    def __init__(self, fmu, guid=None, logging_on=False):
+    def __init__(self, fmu: str, guid: str | None = None, logging_on: bool = False) -> None:
         self.md = read_model_description(fmu)
         self.dir = extract(fmu)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
+        self.messages: list[tuple[int, str, str]] = []
         self.slave = FMU2Slave(guid=guid or self.md.guid, unzipDirectory=self.dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="py")
         self.callbacks = self._callbacks()
         self.logging_on = logging_on
 
-    def _callbacks(self):
-        def log(env, name, status, category, message):
+    def _callbacks(self) -> Any:
+        def log(env: Any, name: bytes, status: int, category: bytes, message: bytes) -> None:
             self.messages.append((status, category.decode(), message.decode()))
 
         cb = fmi2CallbackFunctions()
@@ -51,7 +52,7 @@ class Master:
         _LOGGERS_KEPT_ALIVE.append((cb, cb.logger, log))
         return cb
 
-    def start(self, stop=2.0, **params):
+    def start(self, stop: float = 2.0, **params: bool | int | float | str) -> None:
         s = self.slave
         s.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
         s.setupExperiment(startTime=0.0, stopTime=stop)
@@ -59,7 +60,7 @@ class Master:
         s.enterInitializationMode()
         s.exitInitializationMode()
 
-    def set(self, **values):
+    def set(self, **values: bool | int | float | str) -> None:
         for name, x in values.items():
             vr = [self.vr[name]]
             if isinstance(x, bool):
@@ -71,10 +72,10 @@ class Master:
             else:
                 self.slave.setReal(vr, [x])
 
-    def real(self, name):
-        return self.slave.getReal([self.vr[name]])[0]
+    def real(self, name: str) -> float:
+        return float(self.slave.getReal([self.vr[name]])[0])
 
-    def run(self, t, n, h, u=None):
+    def run(self, t: float, n: int, h: float, u: bool | None = None) -> tuple[float, list[float]]:
         xs = []
         for i in range(n):
             if u is not None:
@@ -84,7 +85,7 @@ class Master:
             xs.append(self.real("x"))
         return t, xs
 
-    def close(self):
+    def close(self) -> None:
         self.slave.terminate()
         self.slave.freeInstance()
         shutil.rmtree(self.dir, ignore_errors=True)

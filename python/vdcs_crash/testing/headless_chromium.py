@@ -13,6 +13,8 @@ import select
 import shutil
 import subprocess
 import time
+from collections.abc import Iterator
+from typing import Any
 
 FLAGS = [
     "--headless",
@@ -64,7 +66,7 @@ class Browser:
             os.close(fd)
         self._buf = b""
         self._id = 0
-        self.events: list[dict] = []
+        self.events: list[dict[str, Any]] = []
         self.session: str | None = None
 
     def _read(self, timeout: float) -> None:
@@ -77,19 +79,21 @@ class Browser:
             raise RuntimeError("chromium closed the DevTools pipe")
         self._buf += chunk
 
-    def _messages(self, timeout: float):
+    def _messages(self, timeout: float) -> Iterator[dict[str, Any]]:
         """Messages as they arrive, until `timeout` seconds have passed."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             while b"\0" in self._buf:
                 raw, self._buf = self._buf.split(b"\0", 1)
-                yield json.loads(raw)
+                message: dict[str, Any] = json.loads(raw)
+                yield message
             self._read(max(0.0, min(0.2, end - time.monotonic())))
 
-    def call(self, method: str, params: dict | None = None, timeout: float = 60.0, session: bool = True) -> dict:
+    def call(self, method: str, params: dict[str, Any] | None = None, timeout: float = 60.0,
+             session: bool = True) -> dict[str, Any]:
         """Send a command and return its result; events are kept."""
         self._id += 1
-        msg = {"id": self._id, "method": method, "params": params or {}}
+        msg: dict[str, Any] = {"id": self._id, "method": method, "params": params or {}}
         if session and self.session:
             msg["sessionId"] = self.session
         os.write(self._send, json.dumps(msg).encode() + b"\0")
@@ -97,11 +101,12 @@ class Browser:
             if m.get("id") == self._id:
                 if "error" in m:
                     raise RuntimeError(f"{method}: {m['error']}")
-                return m["result"]
+                result: dict[str, Any] = m["result"]
+                return result
             self.events.append(m)
         raise TimeoutError(f"{method}: no answer in {timeout} s")
 
-    def wait_event(self, method: str, timeout: float = 60.0) -> dict:
+    def wait_event(self, method: str, timeout: float = 60.0) -> dict[str, Any]:
         """The first event `method` seen or arriving within `timeout` seconds."""
         for e in self.events:
             if e.get("method") == method:
@@ -156,7 +161,7 @@ class Browser:
         os.close(self._recv)
 
 
-def problems(events: list[dict]) -> list[str]:
+def problems(events: list[dict[str, Any]]) -> list[str]:
     """Console errors, uncaught exceptions and failed requests."""
     out = []
     for e in events:
