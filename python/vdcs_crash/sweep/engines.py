@@ -6,40 +6,46 @@ import json
 import os
 import re
 import socket
+import subprocess
 import time
-from typing import Optional
+from typing import IO, Any, Optional, Union
 
 from .. import fmpy_master as fs
 from .. import locate
-from .points import CASE, SCENARIO, SPEED, WALL, normalise, point_key
+from .points import CASE, SCENARIO, SPEED, WALL, Point, normalise, point_key
 from .table import ERROR, KEY, RESULT_COLUMNS
+
+# A point's parameter overrides (points.overrides) and its run settings (points.run_settings).
+Params = list[tuple[str, float]]
+Settings = dict[str, Any]
 
 
 class Variant:
     """The study with a point's parameters added to every run it builds (the initial-speed
     solve's pre-impact runs too: friction or ABS changes move v0)."""
 
-    def __init__(self, study, params, wall_s=None):
+    def __init__(self, study: fs.Study, params: Params, wall_s: Optional[float] = None) -> None:
         self.study, self.params = study, params
         self.units, self.replacement = study.units, study.replacement
-        self.built = []
+        self.built: list[_System] = []
         # the point's wall-time limit, checked at every communication point of its runs
-        self.deadline = None if wall_s is None else (time.monotonic() + wall_s, wall_s)
+        self.deadline: Optional[tuple[float, float]] = None if wall_s is None else (time.monotonic() + wall_s, wall_s)
 
-    def components(self, case):
+    def components(self, case: str) -> list[tuple[str, fs.Unit]]:
         return self.study.components(case)
 
-    def parameters(self, scenario, case, speed_kmh, v0, d0):
+    def parameters(self, scenario: str, case: str, speed_kmh: float, v0: float,
+                   d0: float) -> list[tuple[str, float]]:
         present = {n for n, _ in self.components(case)}
         extra = [(n, v) for n, v in self.params if n.split(".", 1)[0] in present]
         return self.study.parameters(scenario, case, speed_kmh, v0, d0) + extra
 
-    def build(self, scenario, case, speed_kmh, v0, d0):
+    def build(self, scenario: str, case: str, speed_kmh: float, v0: float, d0: float) -> _System:
         sys_ = _System(self, scenario, case, speed_kmh, v0, d0)
         self.built.append(sys_)
         return sys_
 
-    def cleanup(self):
+    def cleanup(self) -> None:
         """Free the instances of runs that stopped on an error (fmpy_master frees only the runs
         that end normally): a worker that sees many failing points must not pile them up."""
         for sys_ in self.built:
@@ -48,22 +54,25 @@ class Variant:
 
 
 class _System(fs.System):
-    def __init__(self, *args):
+    """A coupled run that checks its study's wall-time limit at every step and can be freed after
+    an error."""
+
+    def __init__(self, *args: Any) -> None:
         self.comps, self.freed = [], False
-        self.deadline = getattr(args[0], "deadline", None)
+        self.deadline: Optional[tuple[float, float]] = getattr(args[0], "deadline", None)
         try:
             super().__init__(*args)
         except Exception:
             self.free()
             raise
 
-    def step(self, t, h):
+    def step(self, t: float, h: float) -> None:
         if self.deadline is not None and time.monotonic() >= self.deadline[0]:
             raise TimeoutError("wall-time limit of %r s reached (at t = %r s of a co-simulation); the point "
                                "was stopped" % (self.deadline[1], t))
         super().step(t, h)
 
-    def free(self):
+    def free(self) -> None:
         if self.freed:
             return
         self.freed = True
@@ -119,7 +128,7 @@ class Controller:
         except (OSError, zipfile.BadZipFile):
             return False
 
-    def study_args(self) -> tuple:
+    def study_args(self) -> tuple[str, str, Optional[str]]:
         """fmpy_master.Study's arguments after the FMU folder."""
         return self.fmu, self.replaces, self.mapping
 
@@ -133,7 +142,7 @@ class FmpyEngine:
         self.study = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
         self.label = "fmpy"
 
-    def solve(self, point, params, settings):
+    def solve(self, point: Point, params: Params, settings: Settings) -> dict[str, Any]:
         variant = Variant(self.study, params, settings.get(WALL))
         try:
             v0, d0, n = fs.solve_case(variant, point[SCENARIO], point[CASE], point[SPEED], settings["step"],
@@ -142,7 +151,7 @@ class FmpyEngine:
             variant.cleanup()
         return {"v0": v0, "d0": d0, "solver_evaluations": n}
 
-    def run(self, point, params, settings, given):
+    def run(self, point: Point, params: Params, settings: Settings, given: dict[str, float]) -> dict[str, Any]:
         variant = Variant(self.study, params, settings.get(WALL))
         try:
             return fs.run(variant, point[SCENARIO], point[CASE], point[SPEED], h=settings["step"],
@@ -151,10 +160,10 @@ class FmpyEngine:
         finally:
             variant.cleanup()
 
-    def cpu_seconds(self):
+    def cpu_seconds(self) -> float:
         return 0.0  # the runs are this process's own CPU time
 
-    def close(self):
+    def close(self) -> None:
         self.study.close()
 
 
@@ -168,7 +177,8 @@ def _proc_cpu(pid: int) -> float:
         return 0.0
 
 
-def _token(name, value):
+def _token(name: str, value: float) -> str:
+    """`name=value` of a request line (the value as Python's repr of the float)."""
     if re.search(r"[\s=]", name):
         raise ValueError("parameter name %r: no spaces or '=' in the Rust engine's requests" % name)
     return "%s=%r" % (name, float(value))
@@ -190,16 +200,15 @@ class RustEngine:
             self.cmd += ["--controller-fmu", controller.fmu, "--replaces", controller.replaces]
             if controller.mapping:
                 self.cmd += ["--mapping", controller.mapping]
-        self.proc = None
-        self.pid = None
+        self.proc: Optional[subprocess.Popen[str]] = None
+        self.pid: int  # set by _start, which raises when the engine does not start
         self._start()
 
     @property
-    def label(self):
+    def label(self) -> str:
         return "rust:%d" % self.pid
 
-    def _start(self):
-        import subprocess
+    def _start(self) -> None:
         # stderr stays the worker's: the FMUs' log messages (why a value was refused) go there.
         self.proc = subprocess.Popen(self.cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
                                      bufsize=1)
@@ -208,29 +217,39 @@ class RustEngine:
             raise EngineError("the Rust engine did not start: %s" % ready.get("error", ready))
         self.pid = ready["pid"]
 
-    def _read(self, timeout=None):
+    def _running(self) -> tuple[subprocess.Popen[str], IO[str], IO[str]]:
+        """The engine process with its pipes (stdin, stdout), which _start made."""
+        proc = self.proc
+        if proc is None or proc.stdin is None or proc.stdout is None:
+            raise EngineError("the Rust engine (%s) is not running" % " ".join(self.cmd))
+        return proc, proc.stdin, proc.stdout
+
+    def _read(self, timeout: Optional[float] = None) -> dict[str, Any]:
+        proc, _, stdout = self._running()
         if timeout is not None:
             import select
-            ready, _, _ = select.select([self.proc.stdout], [], [], timeout)
+            ready, _, _ = select.select([stdout], [], [], timeout)
             if not ready:  # the engine is stuck inside a step: stop it, the next point starts another
-                self.proc.kill()
-                self.proc.wait()
+                proc.kill()
+                proc.wait()
                 self.proc = None
                 raise EngineError("no answer within %r s (the point's wall-time limit and %r s): the "
                                   "engine was stopped" % (timeout, ENGINE_GRACE))
-        line = self.proc.stdout.readline()
+        line = stdout.readline()
         if not line:
-            status = self.proc.wait()
+            status = proc.wait()
             self.proc = None
             raise EngineError("the Rust engine (%s) ended with status %s" % (" ".join(self.cmd), status))
-        return json.loads(line)
+        answer: dict[str, Any] = json.loads(line)
+        return answer
 
-    def request(self, line: str, timeout: Optional[float] = None) -> dict:
+    def request(self, line: str, timeout: Optional[float] = None) -> dict[str, Any]:
         if self.proc is None:
             self._start()
+        _, stdin, _ = self._running()
         try:
-            self.proc.stdin.write(line + "\n")
-            self.proc.stdin.flush()
+            stdin.write(line + "\n")
+            stdin.flush()
         except OSError:
             pass  # it died; _read says how
         answer = self._read(timeout)
@@ -239,7 +258,7 @@ class RustEngine:
         return answer
 
     @staticmethod
-    def _head(op, point, params, settings):
+    def _head(op: str, point: Point, params: Params, settings: Settings) -> list[str]:
         words = [op, "scenario=" + point[SCENARIO], "case=" + point[CASE], _token("speed_kmh", point[SPEED]),
                  _token("step", settings["step"]), "zero_first=%d" % bool(settings["zero_first"])]
         if settings.get(WALL) is not None:
@@ -247,15 +266,15 @@ class RustEngine:
         return words + [_token(n, v) for n, v in params]
 
     @staticmethod
-    def _timeout(settings):
-        w = settings.get(WALL)
+    def _timeout(settings: Settings) -> Optional[float]:
+        w: Optional[float] = settings.get(WALL)
         return None if w is None else w + ENGINE_GRACE
 
-    def solve(self, point, params, settings):
+    def solve(self, point: Point, params: Params, settings: Settings) -> dict[str, Any]:
         a = self.request(" ".join(self._head("solve", point, params, settings)), self._timeout(settings))
         return {"v0": a["v0"], "d0": a["d0"], "solver_evaluations": a["solver_evaluations"]}
 
-    def run(self, point, params, settings, given):
+    def run(self, point: Point, params: Params, settings: Settings, given: dict[str, float]) -> dict[str, Any]:
         words = self._head("run", point, params, settings)
         if settings["t_end"] is not None:
             words.append(_token("t_end", settings["t_end"]))
@@ -266,18 +285,24 @@ class RustEngine:
         a = self.request(" ".join(words), self._timeout(settings))
         return {c: a[c] for c in RESULT_COLUMNS}
 
-    def cpu_seconds(self):
+    def cpu_seconds(self) -> float:
         return _proc_cpu(self.pid) if self.proc is not None else 0.0
 
-    def close(self):
+    def close(self) -> None:
         if self.proc is not None:
-            self.proc.stdin.close()
-            self.proc.wait()
-            self.proc.stdout.close()
+            proc, stdin, stdout = self._running()
+            stdin.close()
+            proc.wait()
+            stdout.close()
             self.proc = None
 
 
-def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = None, binary: Optional[str] = None):
+# What runs a point: either engine (they answer the same calls).
+Engine = Union[FmpyEngine, RustEngine]
+
+
+def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = None,
+                binary: Optional[str] = None) -> Engine:
     if engine == "rust":
         return RustEngine(engine_bin(binary), fmus_dir, controller)
     if engine == "fmpy":
@@ -285,11 +310,11 @@ def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = N
     raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
 
 
-def _error(e):
+def _error(e: BaseException) -> str:
     return "%s: %s" % (type(e).__name__, e)
 
 
-def solve_point(engine, point: dict, params: list, settings: dict) -> dict:
+def solve_point(engine: Engine, point: Point, params: Params, settings: Settings) -> dict[str, Any]:
     """The initial conditions of a point: {v0, d0, solver_evaluations, error, seconds}."""
     point = normalise(point)
     t0 = time.perf_counter()
@@ -301,7 +326,8 @@ def solve_point(engine, point: dict, params: list, settings: dict) -> dict:
         return {ERROR: _error(e)}
 
 
-def evaluate(engine, point: dict, params: list, settings: dict, solution: Optional[dict] = None) -> dict:
+def evaluate(engine: Engine, point: Point, params: Params, settings: Settings,
+             solution: Optional[dict[str, Any]] = None) -> dict[str, Any]:
     """One point: its row (parameters, metrics, error). Never raises for a failing run.
     `params`: overrides(point); `solution`: the point's initial conditions from solve_point
     (else solved here)."""
