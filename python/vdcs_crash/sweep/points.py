@@ -7,6 +7,7 @@ import itertools
 import json
 import math
 import os
+from collections.abc import Mapping
 from typing import Any, Optional
 
 from .. import fmpy_master as fs
@@ -39,9 +40,9 @@ def _normal(key: str, value: Any) -> Any:
     return float(value)
 
 
-def normalise(point: Point) -> Point:
+def normalise(point: Mapping[str, Any]) -> Point:
     """A point with the defaults filled in and its values in canonical types."""
-    p = dict(DEFAULT_POINT)
+    p: Point = dict(DEFAULT_POINT)
     p.update(point)
     return {k: _normal(k, v) for k, v in p.items()}
 

@@ -7,16 +7,45 @@ import os
 import sys
 import tempfile
 import time
+from collections.abc import Iterator, Mapping, Sequence
 from typing import Any, Callable, Optional
 
 from .. import extras
 from .. import fmpy_master as fs
 from .. import rules as study_rules
-from .engines import DEFAULT_ENGINE, ENGINES, Controller, _error, engine_bin, evaluate, make_engine, solve_point
-from .points import Described, check_point, check_settings, normalise, overrides, point_key, run_settings, solve_key
+from .engines import (
+    DEFAULT_ENGINE,
+    ENGINES,
+    Controller,
+    Engine,
+    Params,
+    Settings,
+    _error,
+    engine_bin,
+    evaluate,
+    make_engine,
+    solve_point,
+)
+from .points import (
+    Described,
+    Point,
+    check_point,
+    check_settings,
+    normalise,
+    overrides,
+    point_key,
+    run_settings,
+    solve_key,
+)
 from .progress import Progress
 from .table import ERROR, KEY, Table, check_parquet_path, check_table_path, columns, write_parquet
 from .workers import _local_init, bundle, engine_bundle, local_point, local_solve, remote_point, remote_solve
+
+# A row of the table: a point, its metrics and its error.
+Row = dict[str, Any]
+# The points that share one initial-speed solve: (the point solved, its parameters), then every
+# point of the group with its parameters.
+Group = tuple[tuple[Point, Params], list[tuple[Point, Params]]]
 
 
 # ---- running ----
@@ -39,10 +68,10 @@ class Job:
         self.fmus = bundle(fmus_dir, controller)
         self.digest = self.fmus["digest"]
 
-    def make(self):
+    def make(self) -> Engine:
         return make_engine(self.engine, self.fmus_dir, self.controller, self.binary)
 
-    def key(self):
+    def key(self) -> tuple[Any, ...]:
         """What an engine kept from an earlier sweep must match to serve this one."""
         ctl = self.controller.study_args() if self.controller else None
         return (self.engine, os.path.abspath(self.fmus_dir), self.digest, ctl, self.binary)
@@ -50,30 +79,30 @@ class Job:
 
 # Engines and process pools of this process, kept from one sweep to the next (a series of sweeps,
 # as optimize runs them, starts them once); closed at exit.
-_KEPT: dict = {}
+_KEPT: dict[tuple[Any, ...], tuple[Any, Callable[[Any], Any]]] = {}
 
 
-def _kept(key, make, close):
+def _kept(key: tuple[Any, ...], make: Callable[[], Any], close: Callable[[Any], Any]) -> Any:
     if key not in _KEPT:
         _KEPT[key] = (make(), close)
     return _KEPT[key][0]
 
 
-def _drop(key):
+def _drop(key: tuple[Any, ...]) -> None:
     if key in _KEPT:
         obj, close = _KEPT.pop(key)
         close(obj)
 
 
 @atexit.register
-def _close_kept():
+def _close_kept() -> None:
     for key in list(_KEPT):
         _drop(key)
 
 
-def _inline(groups, settings, job):
+def _inline(groups: list[Group], settings: Settings, job: Job) -> Iterator[Row]:
     key = ("inline",) + job.key()
-    engine = _kept(key, job.make, lambda e: e.close())
+    engine: Engine = _kept(key, job.make, lambda e: e.close())
     try:
         for (rep, rep_params), pts in groups:
             sol = solve_point(engine, rep, rep_params, settings)
@@ -86,17 +115,18 @@ def _inline(groups, settings, job):
         raise
 
 
-def _processes(groups, settings, job, workers):
+def _processes(groups: list[Group], settings: Settings, job: Job, workers: int) -> Iterator[Row]:
     import concurrent.futures as cf
     import multiprocessing as mp
     # spawn: no fork of a process that may hold threads (tqdm's monitor, a Dask client).
     key = ("pool", workers) + job.key()
-    ex = _kept(key, lambda: cf.ProcessPoolExecutor(
+    ex: cf.ProcessPoolExecutor = _kept(key, lambda: cf.ProcessPoolExecutor(
         max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_local_init,
         initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest)),
         lambda ex: ex.shutdown(wait=True, cancel_futures=True))
     ok = False
-    pending = {ex.submit(local_solve, rep, rep_params, settings): (None, pts) for (rep, rep_params), pts in groups}
+    pending: dict[cf.Future[Row], tuple[Optional[Point], Optional[list[tuple[Point, Params]]]]] = {
+        ex.submit(local_solve, rep, rep_params, settings): (None, pts) for (rep, rep_params), pts in groups}
     try:
         while pending:
             done, _ = cf.wait(pending, return_when=cf.FIRST_COMPLETED)
@@ -107,7 +137,7 @@ def _processes(groups, settings, job, workers):
                         sol = fut.result()
                     except Exception as e:  # a worker process died
                         sol = {ERROR: _error(e)}
-                    for p, params in pts:
+                    for p, params in pts or ():
                         pending[ex.submit(local_point, p, params, settings, sol)] = (p, None)
                 else:
                     try:
@@ -120,13 +150,14 @@ def _processes(groups, settings, job, workers):
             _drop(key)
 
 
-def _dask(groups, settings, job, scheduler):
+def _dask(groups: list[Group], settings: Settings, job: Job, scheduler: Any) -> Iterator[Row]:
     distributed = extras.need("distributed", "dask", "a sweep on a Dask cluster")
     Client, as_completed = distributed.Client, distributed.as_completed
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
     try:
         fmus, binary = _send(client, job)
-        futures, points = [], {}
+        futures: list[Any] = []
+        points: dict[Any, Point] = {}
         for (rep, rep_params), pts in groups:
             # The cluster's own dependency tracking: a point's run waits for its group's solve.
             sol = client.submit(remote_solve, rep, rep_params, settings, job.engine, fmus, binary, pure=False)
@@ -150,7 +181,7 @@ def _dask(groups, settings, job, scheduler):
 
 # What this client already sent to a cluster: (client id, digests) -> the scattered futures.
 # Kept alive here so that a series of sweeps on one client (optimize) sends them once.
-_SENT: dict = {}
+_SENT: dict[tuple[Any, ...], tuple[Any, Any]] = {}
 
 
 def package_zip(folder: str) -> str:
@@ -170,7 +201,7 @@ def package_zip(folder: str) -> str:
     return path
 
 
-def _send(client, job):
+def _send(client: Any, job: Job) -> tuple[Any, Any]:
     """The workers import this package from its uploaded zip, not from a repository or an install;
     they get the FMUs and the engine's binary as scattered bytes (unpacked once per worker process,
     by digest). The zip goes to the workers only (a worker plugin: later workers get it too), not to
@@ -187,38 +218,40 @@ def _send(client, job):
     return _SENT[key]
 
 
-def _failed(point, settings, e):
+def _failed(point: Point, settings: Settings, e: BaseException) -> Row:
     row = dict(normalise(point))
     row[KEY] = point_key(point, settings)
     row[ERROR] = _error(e)
     return row
 
 
-def prepare(points: list, job: Job, settings: dict) -> tuple:
+def prepare(points: Sequence[Mapping[str, Any]], job: Job,
+            settings: Settings) -> tuple[list[Point], list[Params], list[str]]:
     """The points normalised, each with its FMU parameters (checked against the FMUs'
     modelDescription before anything runs), and their keys."""
-    points = [normalise(p) for p in points]
+    normal = [normalise(p) for p in points]
     study = Described(job.fmus_dir)
     try:
-        for p in points:
+        for p in normal:
             check_point(study, p)
-        params = [overrides(study, p) for p in points]
+        params = [overrides(study, p) for p in normal]
     finally:
         study.close()
-    keys = [point_key(p, settings) for p in points]
+    keys = [point_key(p, settings) for p in normal]
     if len(set(keys)) != len(keys):
         raise ValueError("the sweep holds the same point twice")
-    return points, params, keys
+    return normal, params, keys
 
 
-def _where(scheduler, workers):
+def _where(scheduler: Any, workers: Optional[int]) -> str:
     if scheduler is not None:
         return "Dask cluster %s" % getattr(getattr(scheduler, "scheduler", None), "address", scheduler)
     n = workers or default_workers()
     return "%d local process%s" % (n, "" if n == 1 else "es")
 
 
-def _rows(groups, settings, job, workers, scheduler):
+def _rows(groups: list[Group], settings: Settings, job: Job, workers: Optional[int],
+          scheduler: Any) -> Iterator[Row]:
     if scheduler is not None:
         return _dask(groups, settings, job, scheduler)
     if (workers or default_workers()) == 1:
@@ -227,10 +260,11 @@ def _rows(groups, settings, job, workers, scheduler):
     return _processes(groups, settings, job, n)
 
 
-def run_sweep(points: list, fmus_dir: str, out: str, workers: Optional[int] = None, scheduler: Any = None,
-              settings: Optional[dict] = None, retry_failed: bool = False, progress: bool = True,
+def run_sweep(points: Sequence[Mapping[str, Any]], fmus_dir: str, out: str, workers: Optional[int] = None,
+              scheduler: Any = None,
+              settings: Optional[Settings] = None, retry_failed: bool = False, progress: bool = True,
               log: Optional[Callable[[str], None]] = None, engine: str = DEFAULT_ENGINE,
-              controller: Optional[Controller] = None, binary: Optional[str] = None) -> list:
+              controller: Optional[Controller] = None, binary: Optional[str] = None) -> list[Row]:
     """Run every point not yet in `out` and return the table (one typed dict per point, in the
     points' order). workers: local processes (default: every core; 1 = in this process);
     scheduler: a Dask scheduler address or distributed.Client (then `workers` is ignored);
@@ -249,25 +283,25 @@ def run_sweep(points: list, fmus_dir: str, out: str, workers: Optional[int] = No
                          "library preloaded, LD_PRELOAD=$(python3 -c 'import sysconfig, os; print(os.path.join("
                          "sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))') "
                          "(docs/sweeps.md), or use --engine fmpy" % controller.fmu)
-    if engine == "rust" and not os.path.isfile(job.binary):  # an error before anything runs
+    if engine == "rust" and not os.path.isfile(job.binary or ""):  # an error before anything runs
         raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
                          "--engine fmpy)" % job.binary)
-    points, params, keys = prepare(points, job, settings)
-    table = Table(out, columns(points))
+    normal, params, keys = prepare(points, job, settings)
+    table = Table(out, columns(normal))
     # A row counts only if it was computed with these very FMU files: after a rebuild with other
     # physics the points run again (and their new rows replace the old ones).
     done = {r[KEY] for r in table.rows if r.get("fmus") == job.digest and (not retry_failed or not r.get(ERROR))}
     stale = len({r[KEY] for r in table.rows if r.get("fmus") != job.digest} & set(keys))
     if stale:
         log("sweep: %d rows of %s were computed with other FMUs; those points run again" % (stale, out))
-    groups = {}
-    for p, ps, k in zip(points, params, keys):
+    by_solve: dict[str, Group] = {}
+    for p, ps, k in zip(normal, params, keys):
         if k not in done:
-            groups.setdefault(solve_key(p, ps, settings), ((p, ps), []))[1].append((p, ps))
-    groups = list(groups.values())
+            by_solve.setdefault(solve_key(p, ps, settings), ((p, ps), []))[1].append((p, ps))
+    groups = list(by_solve.values())
     todo = sum(len(pts) for _, pts in groups)
     log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s, %s engine"
-        % (len(points), len(points) - todo, out, todo, len(groups), _where(scheduler, workers), engine))
+        % (len(normal), len(normal) - todo, out, todo, len(groups), _where(scheduler, workers), engine))
     bar = Progress(todo, progress)
     t0 = time.perf_counter()
     try:
