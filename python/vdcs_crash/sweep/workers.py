@@ -7,22 +7,23 @@ import hashlib
 import os
 import shutil
 import tempfile
-from typing import Optional
+from typing import Any, Optional
 
 from .. import fmpy_master as fs
-from .engines import Controller, engine_bin, evaluate, make_engine, solve_point
+from .engines import Controller, Engine, Params, Settings, engine_bin, evaluate, make_engine, solve_point
+from .points import Point
 
 # ---- what a worker gets: the FMUs and the engine, as bytes named by their digest ----
 FMU_NAMES = (fs.PLANT_FMU, fs.ABS_FMU, fs.SUSPENSION_FMU)
 CONTROLLER_FMU, MAPPING_FILE = "controller.fmu", "controller.map"
 
 
-def _read(path):
+def _read(path: str) -> bytes:
     with open(path, "rb") as f:
         return f.read()
 
 
-def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict:
+def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict[str, Any]:
     """The three .fmu files (and a user's controller FMU with its mapping) as bytes, with a
     digest naming them: what a remote worker gets, and what the table's `fmus` column says."""
     blobs = {name: _read(os.path.join(fmus_dir, name)) for name in FMU_NAMES}
@@ -35,7 +36,8 @@ def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict:
     return {"digest": fmus_digest(blobs, replaces), "files": blobs, "replaces": replaces}
 
 
-def fmus_digest(blobs, replaces=None):
+def fmus_digest(blobs: dict[str, bytes], replaces: Optional[str] = None) -> str:
+    """16 hex digits of SHA-256 over the files' names and contents (and what a controller replaces)."""
     h = hashlib.sha256()
     for name in sorted(blobs):
         h.update(name.encode() + b"\0" + hashlib.sha256(blobs[name]).digest())
@@ -44,7 +46,7 @@ def fmus_digest(blobs, replaces=None):
     return h.hexdigest()[:16]
 
 
-def engine_bundle(engine: str, binary: Optional[str] = None) -> Optional[dict]:
+def engine_bundle(engine: str, binary: Optional[str] = None) -> Optional[dict[str, Any]]:
     """The Rust engine's binary as bytes with its digest (None for fmpy: the workers have it)."""
     if engine != "rust":
         return None
@@ -61,12 +63,12 @@ class _Cache:
     and an engine process started, once per worker process, not once per point. Lives in the
     worker process only (a task's state is its arguments)."""
 
-    def __init__(self):
-        self.engines = {}
-        self.dirs = []
+    def __init__(self) -> None:
+        self.engines: dict[tuple[str, str, Optional[str]], Engine] = {}
+        self.dirs: list[str] = []
         atexit.register(self.close)
 
-    def _folder(self, digest, files):
+    def _folder(self, digest: str, files: dict[str, bytes]) -> str:
         d = tempfile.mkdtemp(prefix="vdcs_sweep_%s_" % digest)
         self.dirs.append(d)
         for name, data in files.items():
@@ -74,7 +76,7 @@ class _Cache:
                 f.write(data)
         return d
 
-    def get(self, engine, fmus, binary=None):
+    def get(self, engine: str, fmus: dict[str, Any], binary: Optional[dict[str, Any]] = None) -> Engine:
         key = (engine, fmus["digest"], binary["digest"] if binary else None)
         e = self.engines.get(key)
         if e is None:
@@ -91,7 +93,7 @@ class _Cache:
             e = self.engines[key] = make_engine(engine, d, controller, path)
         return e
 
-    def close(self):
+    def close(self) -> None:
         for e in self.engines.values():
             e.close()
         for d in self.dirs:
@@ -102,32 +104,37 @@ class _Cache:
 _CACHE = _Cache()
 
 
-def remote_solve(point, params, settings, engine, fmus, binary):
+def remote_solve(point: Point, params: Params, settings: Settings, engine: str, fmus: dict[str, Any],
+                 binary: Optional[dict[str, Any]]) -> dict[str, Any]:
     """A Dask task: `fmus` and `binary` are the scattered bundles."""
     return solve_point(_CACHE.get(engine, fmus, binary), point, params, settings)
 
 
-def remote_point(point, params, settings, engine, fmus, binary, solution=None):
+def remote_point(point: Point, params: Params, settings: Settings, engine: str, fmus: dict[str, Any],
+                 binary: Optional[dict[str, Any]], solution: Optional[dict[str, Any]] = None) -> dict[str, Any]:
     """A Dask task: `fmus`, `binary` the scattered bundles, `solution` the result of remote_solve."""
     row = evaluate(_CACHE.get(engine, fmus, binary), point, params, settings, solution)
     row["fmus"] = fmus["digest"]
     return row
 
 
-_LOCAL = {}
+# The engine of a local pool's worker process, and the digest of its FMUs (set by _local_init).
+_LOCAL: dict[str, Any] = {}
 
 
-def _local_init(engine, fmus_dir, controller, binary, digest):
+def _local_init(engine: str, fmus_dir: str, controller: Optional[Controller], binary: Optional[str],
+                digest: str) -> None:
     _LOCAL["engine"] = make_engine(engine, fmus_dir, controller, binary)
     _LOCAL["digest"] = digest
     atexit.register(_LOCAL["engine"].close)
 
 
-def local_solve(point, params, settings):
+def local_solve(point: Point, params: Params, settings: Settings) -> dict[str, Any]:
     return solve_point(_LOCAL["engine"], point, params, settings)
 
 
-def local_point(point, params, settings, solution=None):
+def local_point(point: Point, params: Params, settings: Settings,
+                solution: Optional[dict[str, Any]] = None) -> dict[str, Any]:
     row = evaluate(_LOCAL["engine"], point, params, settings, solution)
     row["fmus"] = _LOCAL["digest"]
     return row
