@@ -8,7 +8,7 @@
 # pandas, tqdm, distributed, optuna, matplotlib, pytest, lxml, pythonfmu,
 # pyarrow, ruff, mypy -- at the versions of python/constraints.txt, created
 # on first use and reinstalled when the venv's vdcs_crash is another
-# checkout's. Then ruff and mypy --strict on the package's public modules,
+# checkout's. Then ruff and mypy --strict on every module of the package,
 # and its wheel: built, installed into a fresh venv (dependencies from a
 # wheelhouse in target/ once filled, so offline after the first run) and
 # run from a folder outside the repository.
@@ -95,12 +95,9 @@ if [ "$rc" -ne 0 ]; then
 fi
 report_skips
 
-echo "== ruff and mypy --strict on the Python package's public modules"
+echo "== ruff and mypy --strict on every module of the Python package"
 "$VENV/bin/ruff" check python/vdcs_crash
-(cd python && "$VENV/bin/mypy" --strict vdcs_crash/__init__.py vdcs_crash/api.py vdcs_crash/cli.py \
-    vdcs_crash/extras.py vdcs_crash/locate.py vdcs_crash/rules.py vdcs_crash/sweep/__init__.py \
-    vdcs_crash/sweep/points.py vdcs_crash/sweep/table.py vdcs_crash/sweep/progress.py vdcs_crash/figures.py \
-    vdcs_crash/testing/__init__.py vdcs_crash/testing/fixtures.py)
+(cd python && "$VENV/bin/mypy" --strict vdcs_crash)
 
 echo "== the wheel: built, installed into a fresh venv, a sweep run from a folder outside the repository"
 scripts/wheel-check.sh "$VENV"

@@ -22,6 +22,8 @@ the trials a killed run left unfinished (their finished points are read from the
 computes no point twice.
 """
 
+from __future__ import annotations
+
 import argparse
 import ast
 import json
@@ -29,7 +31,8 @@ import math
 import os
 import sys
 import time
-from typing import TYPE_CHECKING, Callable, Optional
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, Callable, Optional, cast
 
 from . import extras, figures, locate
 
@@ -47,7 +50,7 @@ NUMERIC = [c for c in vs.RESULT_COLUMNS if c != "came_to_rest"]
 class Expression:
     """An arithmetic expression of a point's metrics, checked when given, not when first used."""
 
-    def __init__(self, text: str, names: list) -> None:
+    def __init__(self, text: str, names: list[str]) -> None:
         self.text = text
         try:
             tree = ast.parse(text, mode="eval")
@@ -65,11 +68,11 @@ class Expression:
         self.code = compile(tree, "<%s>" % text, "eval")
         self.names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
 
-    def __call__(self, values: dict) -> float:
+    def __call__(self, values: dict[str, float]) -> float:
         return float(eval(self.code, {"__builtins__": {}}, dict(FUNCTIONS, **values)))
 
 
-def parse_param(text: str) -> tuple:
+def parse_param(text: str) -> tuple[str, float, float, bool]:
     """NAME=LOW:HIGH or NAME=LOW:HIGH:log -> (name, low, high, log)."""
     name, sep, rng = text.partition("=")
     parts = rng.split(":")
@@ -86,8 +89,9 @@ def parse_param(text: str) -> tuple:
 class Problem:
     """What a trial runs and how it is scored."""
 
-    def __init__(self, scenarios: list, cases: list, speeds: list, space: list, objective: str,
-                 constraints: tuple = (), aggregate: str = "mean", fixed: Optional[dict] = None) -> None:
+    def __init__(self, scenarios: Sequence[str], cases: Sequence[str], speeds: Sequence[float | str],
+                 space: Sequence[tuple[str, float, float, bool]], objective: str, constraints: Sequence[str] = (),
+                 aggregate: str = "mean", fixed: Optional[dict[str, Any]] = None) -> None:
         if aggregate not in ("mean", "max"):
             raise ValueError("aggregate %r: mean or max" % aggregate)
         if not space:
@@ -99,21 +103,23 @@ class Problem:
         self.constraints = [Expression(c, names) for c in constraints]
         self.needs_baseline = any(n.startswith(FREE) for e in [self.objective] + self.constraints for n in e.names)
 
-    def points(self, params: dict) -> list:
+    def points(self, params: dict[str, Any]) -> list[dict[str, Any]]:
         base = dict(self.fixed, **params)
         return vs.grid({vs.SCENARIO: self.scenarios, vs.CASE: self.cases, vs.SPEED: self.speeds}, base)
 
-    def baseline_points(self) -> list:
+    def baseline_points(self) -> list[dict[str, Any]]:
         if not self.needs_baseline:
             return []
         return vs.grid({vs.SCENARIO: self.scenarios, vs.SPEED: self.speeds}, dict(self.fixed, case="free_rolling"))
 
-    def score(self, rows: list, baseline: dict) -> tuple:
+    def score(self, rows: list[dict[str, Any]], baseline: dict[tuple[str, float], dict[str, Any]]
+              ) -> tuple[Optional[float], Optional[list[float]], str]:
         """(objective, [constraints], error) of one trial's rows."""
         failed = [r for r in rows if r[vs.ERROR]]
         if failed:
             return None, None, "%d of %d points failed, e.g. %s" % (len(failed), len(rows), failed[0][vs.ERROR])
-        values, cons = [], [[] for _ in self.constraints]
+        values: list[float] = []
+        cons: list[list[float]] = [[] for _ in self.constraints]
         for r in rows:
             names = {c: float(r[c]) for c in NUMERIC}
             names[vs.SPEED] = r[vs.SPEED]
@@ -125,12 +131,14 @@ class Problem:
             values.append(self.objective(names))
             for out, c in zip(cons, self.constraints):
                 out.append(c(names))
-        agg = max if self.aggregate == "max" else (lambda v: sum(v) / len(v))
+        agg: Callable[[list[float]], float] = max if self.aggregate == "max" else (lambda v: sum(v) / len(v))
         return agg(values), [max(c) for c in cons], ""
 
 
-def _constraints(trial):
-    return trial.user_attrs.get("constraints", [])
+def _constraints(trial: optuna.trial.FrozenTrial) -> Sequence[float]:
+    """The constraints a trial saved (older Optuna asks the sampler's constraints_func)."""
+    cons: Sequence[float] = trial.user_attrs.get("constraints", [])
+    return cons
 
 
 def _NEW_CONSTRAINTS() -> bool:
@@ -138,7 +146,7 @@ def _NEW_CONSTRAINTS() -> bool:
     return hasattr(optuna.trial.Trial, "set_constraint")
 
 
-def open_study(storage: str, name: str, seed: int, startup: int = 10) -> "optuna.Study":
+def open_study(storage: str, name: str, seed: int, startup: int = 10) -> optuna.Study:
     """The Optuna study in its SQLite file, created or continued. Trials a killed run left
     RUNNING are marked failed and queued again with the same parameters."""
     import optuna
@@ -152,7 +160,7 @@ def open_study(storage: str, name: str, seed: int, startup: int = 10) -> "optuna
     probe = optuna.load_study(study_name=name, storage=url) if _exists(url, name) else None
     done = len(probe.trials) if probe else 0
     # Optuna 5 reads the constraints a trial sets itself; older ones ask a function for them.
-    old = {} if _NEW_CONSTRAINTS() else {"constraints_func": _constraints}
+    old: dict[str, Any] = {} if _NEW_CONSTRAINTS() else {"constraints_func": _constraints}
     sampler = optuna.samplers.TPESampler(seed=seed + done, n_startup_trials=startup, **old)
     rdb = optuna.storages.RDBStorage(url)
     study = optuna.create_study(study_name=name, storage=rdb, direction="minimize", sampler=sampler,
@@ -163,7 +171,7 @@ def open_study(storage: str, name: str, seed: int, startup: int = 10) -> "optuna
     return study
 
 
-def _exists(url, name):
+def _exists(url: str, name: str) -> bool:
     import optuna
     try:
         return any(s.study_name == name for s in optuna.get_all_study_summaries(storage=url))
@@ -171,21 +179,22 @@ def _exists(url, name):
         return False
 
 
-def complete(study) -> list:
+def complete(study: optuna.Study) -> list[optuna.trial.FrozenTrial]:
     from optuna.trial import TrialState
     return [t for t in study.get_trials(deepcopy=False) if t.state == TrialState.COMPLETE]
 
 
-def best_feasible(study) -> Optional["optuna.trial.FrozenTrial"]:
+def best_feasible(study: optuna.Study) -> Optional[optuna.trial.FrozenTrial]:
     """The complete trial of least objective whose constraints are all <= 0 (Optuna's own
     best_trial ignores the constraints)."""
     ok = [t for t in complete(study) if all(c <= 0.0 for c in t.user_attrs.get("constraints", []))]
     return min(ok, key=lambda t: (t.value, t.number)) if ok else None
 
 
-def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
-               sweep: Optional[dict] = None, log: Optional[Callable[[str], None]] = None, progress: bool = True,
-               stop: Optional[Callable[[], bool]] = None) -> "Optional[optuna.trial.FrozenTrial]":
+def run_trials(study: optuna.Study, problem: Problem, fmus_dir: str, out: str, trials: int, batch: int = 1,
+               sweep: Optional[dict[str, Any]] = None, log: Optional[Callable[[str], None]] = None,
+               progress: bool = True,
+               stop: Optional[Callable[[], bool]] = None) -> Optional[optuna.trial.FrozenTrial]:
     """Run trials until `study` has `trials` complete ones, `batch` trials per sweep (their
     points run in parallel on the sweep's workers or cluster). sweep: keyword arguments of
     vdcs_crash.sweep.run_sweep (engine, workers, scheduler, settings, controller, binary); stop: says
@@ -194,12 +203,14 @@ def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str,
     from optuna.trial import TrialState
     log = log or (lambda s: print(s, file=sys.stderr))
     sweep = dict(sweep or {})
-    dists = {n: optuna.distributions.FloatDistribution(lo, hi, log=lg) for n, lo, hi, lg in problem.space}
+    dists: dict[str, optuna.distributions.BaseDistribution] = {
+        n: optuna.distributions.FloatDistribution(lo, hi, log=lg) for n, lo, hi, lg in problem.space}
     todo = trials - len(complete(study))
     bar = _bar(max(todo, 0), progress)
     baseline_pts = problem.baseline_points()
-    quiet = lambda s: None  # noqa: E731 -- the trial bar is the progress; the sweep's lines would flood it
-    def check():
+    quiet: Callable[[str], None] = lambda s: None  # the trial bar is the progress; the sweep's lines would flood it
+
+    def check() -> None:
         if stop is not None and stop():
             raise KeyboardInterrupt
     while len(complete(study)) < trials:
@@ -223,13 +234,13 @@ def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str,
             else:
                 t.set_user_attr("constraints", cons)
                 if _NEW_CONSTRAINTS():
-                    for i, c in enumerate(cons):
+                    for i, c in enumerate(cons or []):
                         t.set_constraint(problem.constraints[i].text or str(i), c)
                 study.tell(t, value)
             bar.update(1)
             best = best_feasible(study)
             if best is not None:
-                bar.set_postfix(best=round(best.value, 4), refresh=False)
+                bar.set_postfix(best=round(cast(float, best.value), 4), refresh=False)
     bar.close()
     return best_feasible(study)
 
@@ -237,10 +248,10 @@ def run_trials(study: "optuna.Study", problem: Problem, fmus_dir: str, out: str,
 class _Counter:
     """A one-line counter when tqdm is missing (or no bar is wanted)."""
 
-    def __init__(self, total, enabled):
+    def __init__(self, total: int, enabled: bool) -> None:
         self.total, self.n, self.enabled, self.t0 = total, 0, enabled, time.perf_counter()
 
-    def update(self, k):
+    def update(self, k: int) -> None:
         self.n += k
         if self.enabled:
             rate = self.n / max(time.perf_counter() - self.t0, 1e-9)
@@ -248,15 +259,16 @@ class _Counter:
             sys.stderr.write("\r%d/%d trials, %.2f trials/s, %.0f s left" % (self.n, self.total, rate, eta))
             sys.stderr.flush()
 
-    def set_postfix(self, **kw):
+    def set_postfix(self, **kw: Any) -> None:
         pass
 
-    def close(self):
+    def close(self) -> None:
         if self.enabled and self.n:
             sys.stderr.write("\n")
 
 
-def _bar(total, enabled):
+def _bar(total: int, enabled: bool) -> Any:
+    """A tqdm bar of trials, else a _Counter (same update, set_postfix, close)."""
     if enabled:
         try:
             from tqdm import tqdm
@@ -266,14 +278,14 @@ def _bar(total, enabled):
     return _Counter(total, enabled)
 
 
-def defaults(fmus_dir: str, names: list) -> dict:
+def defaults(fmus_dir: str, names: list[str]) -> dict[str, float]:
     """The FMUs' start values of Component.variable parameters."""
     s = fs.Study(fmus_dir)
     try:
-        out = {}
+        out: dict[str, float] = {}
         for name in names:
             comp, _, var = name.partition(".")
-            unit = s.units.get(vs.COMPONENTS.get(comp))
+            unit = s.units.get(vs.COMPONENTS.get(comp, ""))  # "" names no component
             v = unit.vars.get(var) if unit else None
             if v is None or v.start is None:
                 raise ValueError("%s: no start value (only Component.variable parameters have one)" % name)
@@ -283,7 +295,7 @@ def defaults(fmus_dir: str, names: list) -> dict:
         s.close()
 
 
-def study_flags(fmus_dir: str, params: dict, controller: Optional[vs.Controller] = None) -> list:
+def study_flags(fmus_dir: str, params: dict[str, Any], controller: Optional[vs.Controller] = None) -> list[str]:
     """The `--set comp.var=value` flags that give the study binary these parameters."""
     s = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
     try:
@@ -292,14 +304,14 @@ def study_flags(fmus_dir: str, params: dict, controller: Optional[vs.Controller]
         s.close()
 
 
-def convergence_plot(study, path: str, title: str = "") -> str:
+def convergence_plot(study: optuna.Study, path: str, title: str = "") -> str:
     """Objective of every complete trial (crosses: infeasible) and the best feasible so far
     (vdcs_crash.figures.convergence; needs the [plot] extra)."""
     return figures.convergence(complete(study), path, title)
 
 
-def main(argv: Optional[list] = None) -> int:
-    ap = argparse.ArgumentParser(prog="vdcs-optimize", description=__doc__.split("\n\n")[0])
+def main(argv: Optional[list[str]] = None) -> int:
+    ap = argparse.ArgumentParser(prog="vdcs-optimize", description=(__doc__ or "").split("\n\n")[0])
     ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/)"
                     % locate.FMUS_ENV)
     ap.add_argument("--storage", default="optimize.db", help="Optuna storage: a SQLite file or an RDB URL")
@@ -399,11 +411,11 @@ class _Interrupt:
     def __init__(self) -> None:
         self.seen = False
 
-    def __call__(self, signum, frame):
+    def __call__(self, signum: int, frame: object) -> None:
         self.seen = True
         raise KeyboardInterrupt
 
-    def install(self) -> "Callable[[], bool]":
+    def install(self) -> Callable[[], bool]:
         import signal
         try:
             signal.signal(signal.SIGINT, self)
@@ -413,8 +425,9 @@ class _Interrupt:
         return lambda: self.seen
 
 
-def _assignments(texts, flag):
-    out = {}
+def _assignments(texts: Optional[list[str]], flag: str) -> dict[str, float]:
+    """NAME=VALUE flags as {name: float}."""
+    out: dict[str, float] = {}
     for text in texts or []:
         name, sep, value = text.partition("=")
         if not sep:
@@ -423,7 +436,8 @@ def _assignments(texts, flag):
     return out
 
 
-def _run(a):
+def _run(a: argparse.Namespace) -> int:
+    """The optimization of the parsed command line: its trials, then the best feasible one reported."""
     space = [parse_param(p) for p in a.param]
     problem = Problem(_values(a.scenarios, "--scenarios"), _values(a.cases, "--cases"),
                       _values(a.speeds, "--speeds"), space, a.objective,
@@ -439,7 +453,8 @@ def _run(a):
         if missing:
             raise ValueError("--start gives no value for %s" % ", ".join(missing))
         study.enqueue_trial(start)
-    cluster = client = None
+    cluster: Any = None
+    client: Any = None
     scheduler = a.scheduler
     if a.local_cluster and a.scheduler:
         raise ValueError("--scheduler or --local-cluster, not both")
@@ -470,8 +485,8 @@ def _run(a):
         print("no feasible trial yet")
         return 1
     first = complete(study)[0]
-    print("first trial %d: objective %.6g" % (first.number, first.value))
-    print("best feasible trial %d: objective %.6g, constraints %s" % (best.number, best.value,
+    print("first trial %d: objective %.6g" % (first.number, cast(float, first.value)))
+    print("best feasible trial %d: objective %.6g, constraints %s" % (best.number, cast(float, best.value),
                                                                       best.user_attrs.get("constraints")))
     for n, v in best.params.items():
         print("  %s = %r" % (n, v))
