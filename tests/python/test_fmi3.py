@@ -23,7 +23,7 @@ from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 from lxml import etree
 
-from conftest import ROOT, all_fmu3_params, require
+from vdcs_crash.testing.checkout import ROOT, all_fmu3_params, require
 
 SCHEMA = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 
