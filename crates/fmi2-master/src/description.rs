@@ -88,7 +88,7 @@ pub struct ModelInfo {
     pub variables: Vec<ScalarVariable>,
     /// Names of the LogCategories the FMU declares.
     pub log_categories: Vec<String>,
-    by_name: HashMap<String, usize>,
+    pub(crate) by_name: HashMap<String, usize>,
 }
 
 /// The master's variable of a schema ScalarVariable: its kind, start,
@@ -154,31 +154,58 @@ impl ModelInfo {
             .scalar_variables()
             .map(scalar_variable)
             .collect::<Result<Vec<_>, _>>()?;
-        let by_name = variables
+        let de = md.default_experiment.clone().unwrap_or_default();
+        Ok(ModelInfo::from_parts(
+            ModelInfo {
+                fmi_version: version,
+                model_name: md.model_name.clone(),
+                guid: md.guid.clone().unwrap_or_default(),
+                model_identifier: cs.model_identifier.clone(),
+                can_be_instantiated_only_once_per_process: cs
+                    .can_be_instantiated_only_once_per_process,
+                can_handle_variable_step: cs.can_handle_variable_communication_step_size,
+                can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
+                default_start: de.start_time.map(|d| d.0),
+                default_stop: de.stop_time.map(|d| d.0),
+                default_step: de.step_size.map(|d| d.0),
+                variables: Vec::new(),
+                log_categories: md
+                    .log_categories
+                    .iter()
+                    .flat_map(|l| l.categories.iter().map(|c| c.name.clone()))
+                    .collect(),
+                by_name: HashMap::new(),
+            },
+            variables,
+        ))
+    }
+
+    /// `info` with its variables and their index by name.
+    pub(crate) fn from_parts(mut info: ModelInfo, variables: Vec<ScalarVariable>) -> ModelInfo {
+        info.by_name = variables
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
-        let de = md.default_experiment.clone().unwrap_or_default();
-        Ok(ModelInfo {
-            fmi_version: version,
-            model_name: md.model_name.clone(),
-            guid: md.guid.clone().unwrap_or_default(),
-            model_identifier: cs.model_identifier.clone(),
-            can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
-            can_handle_variable_step: cs.can_handle_variable_communication_step_size,
-            can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
-            default_start: de.start_time.map(|d| d.0),
-            default_stop: de.stop_time.map(|d| d.0),
-            default_step: de.step_size.map(|d| d.0),
-            variables,
-            log_categories: md
-                .log_categories
-                .iter()
-                .flat_map(|l| l.categories.iter().map(|c| c.name.clone()))
-                .collect(),
-            by_name,
-        })
+        info.variables = variables;
+        info
+    }
+
+    /// Read a modelDescription.xml of either version: FMI 2.0 through
+    /// [`ModelInfo::parse`], FMI 3.0 through [`ModelInfo::parse3`].
+    pub fn parse_any(xml: &str) -> Result<ModelInfo, String> {
+        let version =
+            schema::fmi_version_of(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+        if version.starts_with("3.") {
+            ModelInfo::parse3(xml)
+        } else {
+            ModelInfo::parse(xml)
+        }
+    }
+
+    /// Whether this is an FMI 3.0 description (else FMI 2.0).
+    pub fn is_fmi3(&self) -> bool {
+        self.fmi_version.starts_with("3.")
     }
 
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {

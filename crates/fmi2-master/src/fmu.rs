@@ -3,11 +3,21 @@
 
 use super::description::{ModelInfo, ScalarVariable, VarKind};
 use super::ffi::{self, CallbackFunctions, Component, Functions, LogEnvironment};
+use super::import3::Functions3;
 use super::Error;
 use libc::{c_char, c_int, c_void};
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
+
+/// The function table of a loaded library, of the FMI version its
+/// modelDescription.xml declares: each FMU knows its own version, so one
+/// system can couple FMI 2.0 and FMI 3.0 slaves.
+#[derive(Clone, Copy)]
+enum Api {
+    V2(Functions),
+    V3(Functions3),
+}
 
 /// A loaded FMU: unpacked to a private folder (removed on drop), its
 /// description parsed and its shared library opened. Shared by all the
@@ -17,7 +27,7 @@ pub struct Fmu {
     pub source: PathBuf,
     unpack_dir: PathBuf,
     handle: *mut c_void,
-    functions: Functions,
+    api: Api,
 }
 
 // The library handle and function pointers are process-wide and immutable
@@ -26,7 +36,9 @@ unsafe impl Send for Fmu {}
 unsafe impl Sync for Fmu {}
 
 impl Fmu {
-    /// Unpack `path` and open binaries/linux64/<modelIdentifier>.so.
+    /// Unpack `path` and open its library: binaries/linux64/ for FMI 2.0,
+    /// binaries/x86_64-linux/ for FMI 3.0 (the version its
+    /// modelDescription.xml declares).
     pub fn load(path: &Path) -> Result<Arc<Fmu>, Error> {
         let load = |e: &dyn std::fmt::Display| Error::Load {
             path: path.to_path_buf(),
@@ -48,10 +60,15 @@ impl Fmu {
         };
         let xml = std::fs::read_to_string(unpack_dir.join("modelDescription.xml"))
             .map_err(|e| description(format!("modelDescription.xml: {e}")))?;
-        let info = ModelInfo::parse(&xml).map_err(description)?;
+        let info = ModelInfo::parse_any(&xml).map_err(description)?;
+        let platform = if info.is_fmi3() {
+            platform_tuple()
+        } else {
+            platform_folder()
+        };
         let lib = unpack_dir
             .join("binaries")
-            .join(platform_folder())
+            .join(platform)
             .join(format!("{}.so", info.model_identifier));
         if !lib.exists() {
             return Err(Error::MissingBinary {
@@ -71,7 +88,12 @@ impl Fmu {
                 reason: dlerror(),
             });
         }
-        let functions = match unsafe { Functions::load(handle) } {
+        let loaded = if info.is_fmi3() {
+            unsafe { Functions3::load(handle) }.map(Api::V3)
+        } else {
+            unsafe { Functions::load(handle) }.map(Api::V2)
+        };
+        let api = match loaded {
             Ok(f) => f,
             Err(e) => {
                 unsafe { libc::dlclose(handle) };
@@ -81,10 +103,18 @@ impl Fmu {
                 });
             }
         };
-        let version = unsafe { CStr::from_ptr((functions.get_version)()) }
-            .to_string_lossy()
-            .into_owned();
-        if version != "2.0" {
+        let (version, expected) = match api {
+            Api::V2(f) => (unsafe { (f.get_version)() }, "2.0"),
+            Api::V3(f) => (unsafe { (f.get_version)() }, "3.0"),
+        };
+        let version = if version.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(version) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        if version != expected {
             unsafe { libc::dlclose(handle) };
             return Err(Error::Version {
                 library: lib,
@@ -97,8 +127,19 @@ impl Fmu {
             source: path.to_path_buf(),
             unpack_dir,
             handle,
-            functions,
+            api,
         }))
+    }
+
+    /// Whether this FMU is FMI 3.0 (else FMI 2.0).
+    pub fn is_fmi3(&self) -> bool {
+        matches!(self.api, Api::V3(_))
+    }
+
+    /// FMI 3.0's resourcePath: the resources folder as a file system path
+    /// ending in '/', where FMI 2.0 passes a URI.
+    pub fn resource_path(&self) -> String {
+        format!("{}/", self.unpack_dir.join("resources").display())
     }
 
     /// `file:///...` URI of the resources folder, as fmpy passes it.
@@ -232,6 +273,19 @@ fn platform_folder() -> &'static str {
     }
 }
 
+/// FMI 3.0's platform tuple of this machine (binaries/<tuple>/).
+fn platform_tuple() -> &'static str {
+    if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+        "x86_64-linux"
+    } else if cfg!(all(target_os = "linux", target_arch = "aarch64")) {
+        "aarch64-linux"
+    } else if cfg!(target_os = "macos") {
+        "x86_64-darwin"
+    } else {
+        "x86_64-windows"
+    }
+}
+
 fn dlerror() -> String {
     let p = unsafe { libc::dlerror() };
     if p.is_null() {
@@ -259,6 +313,61 @@ const KEPT_MESSAGES: usize = 64;
 struct LogSink {
     messages: Mutex<Vec<LogMessage>>,
     echo: bool,
+    /// The instance's name: FMI 3.0's logMessage does not pass it.
+    instance: String,
+}
+
+impl LogSink {
+    /// Keep `m` (dropping the oldest beyond KEPT_MESSAGES), echoing
+    /// warnings and worse.
+    fn record(&self, m: LogMessage) {
+        if self.echo && m.status >= ffi::WARNING {
+            eprintln!(
+                "[{}] {} {}: {}",
+                m.instance,
+                ffi::status_name(m.status),
+                m.category,
+                m.message
+            );
+        }
+        if let Ok(mut v) = self.messages.lock() {
+            if v.len() >= KEPT_MESSAGES {
+                v.remove(0);
+            }
+            v.push(m);
+        }
+    }
+}
+
+/// C text, empty for NULL.
+///
+/// # Safety
+/// `p` must be NULL or a NUL-terminated string.
+unsafe fn c_text(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
+/// fmi3LogMessageCallback: `env` is the instance's `LogSink`.
+unsafe extern "C" fn log_message3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // Called from C: must not unwind.
+    let _ = std::panic::catch_unwind(|| {
+        let sink = &*(env as *const LogSink);
+        sink.record(LogMessage {
+            instance: sink.instance.clone(),
+            status,
+            category: c_text(category),
+            message: c_text(message),
+        });
+    });
 }
 
 unsafe extern "C" fn log_sink(
@@ -271,34 +380,12 @@ unsafe extern "C" fn log_sink(
     // Called from C: must not unwind.
     let _ = std::panic::catch_unwind(|| {
         let sink = &*(ctx as *const LogSink);
-        let text = |p: *const c_char| {
-            if p.is_null() {
-                String::new()
-            } else {
-                CStr::from_ptr(p).to_string_lossy().into_owned()
-            }
-        };
-        let m = LogMessage {
-            instance: text(instance),
+        sink.record(LogMessage {
+            instance: c_text(instance),
             status,
-            category: text(category),
-            message: text(message),
-        };
-        if sink.echo && status >= ffi::WARNING {
-            eprintln!(
-                "[{}] {} {}: {}",
-                m.instance,
-                ffi::status_name(status),
-                m.category,
-                m.message
-            );
-        }
-        if let Ok(mut v) = sink.messages.lock() {
-            if v.len() >= KEPT_MESSAGES {
-                v.remove(0);
-            }
-            v.push(m);
-        }
+            category: c_text(category),
+            message: c_text(message),
+        });
     });
 }
 
@@ -334,6 +421,9 @@ pub struct Slave {
     /// FMU states saved by `get_state` and not yet freed: freed with the
     /// instance.
     states: Vec<*mut c_void>,
+    /// FMI 3.0: start and stop time from `setup_experiment`, passed to
+    /// fmi3EnterInitializationMode (3.0 has no fmi3SetupExperiment).
+    experiment: (f64, Option<f64>),
 }
 
 /// An FMU state one `Slave` saved (fmi2FMUstate); only that instance can
@@ -357,6 +447,7 @@ impl Slave {
         let sink = Box::new(LogSink {
             messages: Mutex::new(Vec::new()),
             echo: true,
+            instance: instance_name.to_string(),
         });
         let env = Box::new(LogEnvironment {
             sink: log_sink,
@@ -372,17 +463,40 @@ impl Slave {
         let nul = |what: &'static str| move |_| Error::Nul { what };
         let c_name = CString::new(instance_name).map_err(nul("instance name"))?;
         let c_guid = CString::new(fmu.info.guid.as_str()).map_err(nul("GUID"))?;
-        let c_uri = CString::new(fmu.resource_uri()).map_err(nul("resource URI"))?;
-        let component = unsafe {
-            (fmu.functions.instantiate)(
-                c_name.as_ptr(),
-                ffi::CO_SIMULATION,
-                c_guid.as_ptr(),
-                c_uri.as_ptr(),
-                &*callbacks,
-                0,
-                logging_on as c_int,
-            )
+        let component = match fmu.api {
+            Api::V2(f) => {
+                let c_uri = CString::new(fmu.resource_uri()).map_err(nul("resource URI"))?;
+                unsafe {
+                    (f.instantiate)(
+                        c_name.as_ptr(),
+                        ffi::CO_SIMULATION,
+                        c_guid.as_ptr(),
+                        c_uri.as_ptr(),
+                        &*callbacks,
+                        0,
+                        logging_on as c_int,
+                    )
+                }
+            }
+            Api::V3(f) => {
+                let c_path = CString::new(fmu.resource_path()).map_err(nul("resource path"))?;
+                unsafe {
+                    (f.instantiate_co_simulation)(
+                        c_name.as_ptr(),
+                        c_guid.as_ptr(),
+                        c_path.as_ptr(),
+                        0,
+                        logging_on as u8,
+                        0,
+                        0,
+                        std::ptr::null(),
+                        0,
+                        &*sink as *const LogSink as *mut c_void,
+                        Some(log_message3),
+                        None,
+                    )
+                }
+            }
         };
         if component.is_null() {
             let log = sink.messages.lock().map(|v| v.clone()).unwrap_or_default();
@@ -401,6 +515,7 @@ impl Slave {
             _env: env,
             sink,
             states: Vec::new(),
+            experiment: (0.0, None),
         })
     }
 
@@ -440,9 +555,19 @@ impl Slave {
         log[first..].iter().map(|m| m.message.clone()).collect()
     }
 
+    /// FMI 2.0: fmi2SetupExperiment (no tolerance). FMI 3.0 has no such
+    /// call: start and stop are kept and passed to
+    /// fmi3EnterInitializationMode, with the same "no tolerance".
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        let f = match self.fmu.api {
+            Api::V2(f) => f,
+            Api::V3(_) => {
+                self.experiment = (start, stop);
+                return Ok(());
+            }
+        };
         let s = unsafe {
-            (self.fmu.functions.setup_experiment)(
+            (f.setup_experiment)(
                 self.component,
                 0,
                 0.0,
@@ -455,21 +580,73 @@ impl Slave {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        let s = unsafe { (self.fmu.functions.enter_initialization_mode)(self.component) };
-        self.check("fmi2EnterInitializationMode", s)?;
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2EnterInitializationMode", unsafe {
+                (f.enter_initialization_mode)(self.component)
+            }),
+            Api::V3(f) => {
+                let (start, stop) = self.experiment;
+                let s = unsafe {
+                    (f.enter_initialization_mode)(
+                        self.component,
+                        0,
+                        0.0,
+                        start,
+                        stop.is_some() as u8,
+                        stop.unwrap_or(0.0),
+                    )
+                };
+                ("fmi3EnterInitializationMode", s)
+            }
+        };
+        self.check(call, s)?;
         self.phase = Phase::Initialization;
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        let s = unsafe { (self.fmu.functions.exit_initialization_mode)(self.component) };
-        self.check("fmi2ExitInitializationMode", s)?;
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2ExitInitializationMode", unsafe {
+                (f.exit_initialization_mode)(self.component)
+            }),
+            Api::V3(f) => ("fmi3ExitInitializationMode", unsafe {
+                (f.exit_initialization_mode)(self.component)
+            }),
+        };
+        self.check(call, s)?;
         self.phase = Phase::Stepping;
         Ok(())
     }
 
+    /// One communication step from `t` over `h`. FMI 3.0's out-arguments:
+    /// a step that asks for event handling, ends the simulation or
+    /// returns early is refused as a failed step (the master couples
+    /// event-free co-simulation slaves at fixed steps).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
-        let s = unsafe { (self.fmu.functions.do_step)(self.component, t, h, 1) };
+        let s = match self.fmu.api {
+            Api::V2(f) => unsafe { (f.do_step)(self.component, t, h, 1) },
+            Api::V3(f) => {
+                let (mut event, mut terminate, mut early) = (false, false, false);
+                let mut last = t;
+                let s = unsafe {
+                    (f.do_step)(
+                        self.component,
+                        t,
+                        h,
+                        1,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    )
+                };
+                if (s == ffi::OK || s == ffi::WARNING) && (event || terminate || early) {
+                    ffi::DISCARD
+                } else {
+                    s
+                }
+            }
+        };
         if s == ffi::OK || s == ffi::WARNING {
             return Ok(());
         }
@@ -482,35 +659,64 @@ impl Slave {
         })
     }
 
-    /// Bytes of this instance's state serialized now (fmi2GetFMUstate +
-    /// fmi2SerializedFMUstateSize), for sizing snapshots.
-    pub fn serialized_state_size(&mut self) -> Result<usize, Error> {
+    /// Get an FMU state (fmi2GetFMUstate / fmi3GetFMUState) not yet
+    /// recorded in `states`.
+    fn raw_get_state(&mut self) -> Result<*mut c_void, Error> {
         let mut state: *mut c_void = std::ptr::null_mut();
-        let s = unsafe { (self.fmu.functions.get_fmu_state)(self.component, &mut state) };
-        self.check("fmi2GetFMUstate", s)?;
-        let mut size: libc::size_t = 0;
-        let s = unsafe {
-            (self.fmu.functions.serialized_fmu_state_size)(self.component, state, &mut size)
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2GetFMUstate", unsafe {
+                (f.get_fmu_state)(self.component, &mut state)
+            }),
+            Api::V3(f) => ("fmi3GetFMUState", unsafe {
+                (f.get_fmu_state)(self.component, &mut state)
+            }),
         };
-        let freed = unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut state) };
-        self.check("fmi2SerializedFMUstateSize", s)?;
-        self.check("fmi2FreeFMUstate", freed)?;
+        self.check(call, s)?;
+        Ok(state)
+    }
+
+    /// Free an FMU state (fmi2FreeFMUstate / fmi3FreeFMUState).
+    fn raw_free_state(&self, mut state: *mut c_void) -> (&'static str, ffi::Status) {
+        match self.fmu.api {
+            Api::V2(f) => ("fmi2FreeFMUstate", unsafe {
+                (f.free_fmu_state)(self.component, &mut state)
+            }),
+            Api::V3(f) => ("fmi3FreeFMUState", unsafe {
+                (f.free_fmu_state)(self.component, &mut state)
+            }),
+        }
+    }
+
+    /// Bytes of this instance's state serialized now (GetFMUstate +
+    /// SerializedFMUstateSize), for sizing snapshots.
+    pub fn serialized_state_size(&mut self) -> Result<usize, Error> {
+        let state = self.raw_get_state()?;
+        let mut size: libc::size_t = 0;
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2SerializedFMUstateSize", unsafe {
+                (f.serialized_fmu_state_size)(self.component, state, &mut size)
+            }),
+            Api::V3(f) => ("fmi3SerializedFMUStateSize", unsafe {
+                (f.serialized_fmu_state_size)(self.component, state, &mut size)
+            }),
+        };
+        let (free_call, freed) = self.raw_free_state(state);
+        self.check(call, s)?;
+        self.check(free_call, freed)?;
         Ok(size)
     }
 
-    /// fmi2GetFMUstate: a copy of this instance's whole state now, to
+    /// GetFMUstate: a copy of this instance's whole state now, to
     /// continue from later with `set_state` (the study saves the approach
     /// to the barrier once instead of simulating it again). Freed by
     /// `free_state` or when the instance is dropped.
     pub fn get_state(&mut self) -> Result<SlaveState, Error> {
-        let mut state: *mut c_void = std::ptr::null_mut();
-        let s = unsafe { (self.fmu.functions.get_fmu_state)(self.component, &mut state) };
-        self.check("fmi2GetFMUstate", s)?;
+        let state = self.raw_get_state()?;
         self.states.push(state);
         Ok(SlaveState { ptr: state })
     }
 
-    /// fmi2SetFMUstate: continue from a state `get_state` of this instance
+    /// SetFMUstate: continue from a state `get_state` of this instance
     /// returned (parameters, inputs, outputs and time included).
     pub fn set_state(&mut self, state: &SlaveState) -> Result<(), Error> {
         if !self.states.contains(&state.ptr) {
@@ -519,38 +725,45 @@ impl Slave {
                 self.name
             )));
         }
-        let s = unsafe { (self.fmu.functions.set_fmu_state)(self.component, state.ptr) };
-        self.check("fmi2SetFMUstate", s)?;
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2SetFMUstate", unsafe {
+                (f.set_fmu_state)(self.component, state.ptr)
+            }),
+            Api::V3(f) => ("fmi3SetFMUState", unsafe {
+                (f.set_fmu_state)(self.component, state.ptr)
+            }),
+        };
+        self.check(call, s)?;
         self.phase = Phase::Stepping;
         Ok(())
     }
 
-    /// fmi2FreeFMUstate of a state this instance saved.
+    /// FreeFMUstate of a state this instance saved.
     pub fn free_state(&mut self, state: SlaveState) -> Result<(), Error> {
         let Some(i) = self.states.iter().position(|p| *p == state.ptr) else {
             return Ok(());
         };
-        let mut ptr = self.states.swap_remove(i);
-        let s = unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut ptr) };
-        self.check("fmi2FreeFMUstate", s)
+        let ptr = self.states.swap_remove(i);
+        let (call, s) = self.raw_free_state(ptr);
+        self.check(call, s)
     }
 
-    /// fmi2SetDebugLogging: `on` for the given categories (all when empty).
+    /// SetDebugLogging: `on` for the given categories (all when empty).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Error> {
         let c: Vec<CString> = categories
             .iter()
             .map(|s| CString::new(*s).map_err(|_| Error::Nul { what: "category" }))
             .collect::<Result<_, _>>()?;
         let ptrs: Vec<*const std::os::raw::c_char> = c.iter().map(|s| s.as_ptr()).collect();
-        let s = unsafe {
-            (self.fmu.functions.set_debug_logging)(
-                self.component,
-                on as c_int,
-                ptrs.len(),
-                ptrs.as_ptr(),
-            )
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2SetDebugLogging", unsafe {
+                (f.set_debug_logging)(self.component, on as c_int, ptrs.len(), ptrs.as_ptr())
+            }),
+            Api::V3(f) => ("fmi3SetDebugLogging", unsafe {
+                (f.set_debug_logging)(self.component, on as u8, ptrs.len(), ptrs.as_ptr())
+            }),
         };
-        self.check("fmi2SetDebugLogging", s)
+        self.check(call, s)
     }
 
     /// Log every declared category except the per-call trace (`logCalls`,
@@ -578,76 +791,110 @@ impl Slave {
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
-        let s = unsafe { (self.fmu.functions.terminate)(self.component) };
+        let (call, s) = self.raw_terminate();
         self.phase = Phase::Terminated;
-        self.check("fmi2Terminate", s)
+        self.check(call, s)
     }
 
+    fn raw_terminate(&self) -> (&'static str, ffi::Status) {
+        match self.fmu.api {
+            Api::V2(f) => ("fmi2Terminate", unsafe { (f.terminate)(self.component) }),
+            Api::V3(f) => ("fmi3Terminate", unsafe { (f.terminate)(self.component) }),
+        }
+    }
+
+    /// GetReal / GetFloat64 (FMI 3.0's nValues: one value per reference).
     pub fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), out.len());
-        let s = unsafe {
-            (self.fmu.functions.get_real)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        let (c, n, o) = (self.component, vrs.len(), out.as_mut_ptr());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2GetReal", unsafe {
+                (f.get_real)(c, vrs.as_ptr(), n, o)
+            }),
+            Api::V3(f) => ("fmi3GetFloat64", unsafe {
+                (f.get_float64)(c, vrs.as_ptr(), n, o, n)
+            }),
         };
-        self.check("fmi2GetReal", s)
+        self.check(call, s)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
-        let s = unsafe {
-            (self.fmu.functions.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        let (c, n, v) = (self.component, vrs.len(), values.as_ptr());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2SetReal", unsafe {
+                (f.set_real)(c, vrs.as_ptr(), n, v)
+            }),
+            Api::V3(f) => ("fmi3SetFloat64", unsafe {
+                (f.set_float64)(c, vrs.as_ptr(), n, v, n)
+            }),
         };
-        self.check("fmi2SetReal", s)
+        self.check(call, s)
     }
 
     pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), Error> {
         assert_eq!(vrs.len(), out.len());
-        let s = unsafe {
-            (self.fmu.functions.get_integer)(
-                self.component,
-                vrs.as_ptr(),
-                vrs.len(),
-                out.as_mut_ptr(),
-            )
+        let (c, n, o) = (self.component, vrs.len(), out.as_mut_ptr());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2GetInteger", unsafe {
+                (f.get_integer)(c, vrs.as_ptr(), n, o)
+            }),
+            Api::V3(f) => ("fmi3GetInt32", unsafe {
+                (f.get_int32)(c, vrs.as_ptr(), n, o, n)
+            }),
         };
-        self.check("fmi2GetInteger", s)
+        self.check(call, s)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
-        let s = unsafe {
-            (self.fmu.functions.set_integer)(
-                self.component,
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
+        let (c, n, v) = (self.component, vrs.len(), values.as_ptr());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2SetInteger", unsafe {
+                (f.set_integer)(c, vrs.as_ptr(), n, v)
+            }),
+            Api::V3(f) => ("fmi3SetInt32", unsafe {
+                (f.set_int32)(c, vrs.as_ptr(), n, v, n)
+            }),
         };
-        self.check("fmi2SetInteger", s)
+        self.check(call, s)
     }
 
+    /// GetBoolean: FMI 2.0's are ints, FMI 3.0's C99 bools.
     pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Result<(), Error> {
-        let mut raw = vec![0 as c_int; vrs.len()];
-        let s = unsafe {
-            (self.fmu.functions.get_boolean)(
-                self.component,
-                vrs.as_ptr(),
-                vrs.len(),
-                raw.as_mut_ptr(),
-            )
+        assert_eq!(vrs.len(), out.len());
+        let (c, n) = (self.component, vrs.len());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => {
+                let mut raw = vec![0 as c_int; n];
+                let s = unsafe { (f.get_boolean)(c, vrs.as_ptr(), n, raw.as_mut_ptr()) };
+                for (o, r) in out.iter_mut().zip(raw) {
+                    *o = r != 0;
+                }
+                ("fmi2GetBoolean", s)
+            }
+            Api::V3(f) => ("fmi3GetBoolean", unsafe {
+                (f.get_boolean)(c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+            }),
         };
-        self.check("fmi2GetBoolean", s)?;
-        for (o, r) in out.iter_mut().zip(raw) {
-            *o = r != 0;
-        }
-        Ok(())
+        self.check(call, s)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
-        let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
-        let s = unsafe {
-            (self.fmu.functions.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), raw.as_ptr())
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.component, vrs.len());
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => {
+                let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
+                ("fmi2SetBoolean", unsafe {
+                    (f.set_boolean)(c, vrs.as_ptr(), n, raw.as_ptr())
+                })
+            }
+            Api::V3(f) => ("fmi3SetBoolean", unsafe {
+                (f.set_boolean)(c, vrs.as_ptr(), n, values.as_ptr(), n)
+            }),
         };
-        self.check("fmi2SetBoolean", s)
+        self.check(call, s)
     }
 
     /// Read one variable of any numeric type as f64 (Booleans as 0/1).
@@ -717,12 +964,15 @@ impl Slave {
 
 impl Drop for Slave {
     fn drop(&mut self) {
-        for mut ptr in std::mem::take(&mut self.states) {
-            unsafe { (self.fmu.functions.free_fmu_state)(self.component, &mut ptr) };
+        for ptr in std::mem::take(&mut self.states) {
+            self.raw_free_state(ptr);
         }
         if self.phase == Phase::Stepping {
-            unsafe { (self.fmu.functions.terminate)(self.component) };
+            self.raw_terminate();
         }
-        unsafe { (self.fmu.functions.free_instance)(self.component) };
+        match self.fmu.api {
+            Api::V2(f) => unsafe { (f.free_instance)(self.component) },
+            Api::V3(f) => unsafe { (f.free_instance)(self.component) },
+        }
     }
 }

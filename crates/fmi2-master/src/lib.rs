@@ -15,10 +15,12 @@
 pub mod abi;
 pub mod coupling;
 pub mod description;
+pub mod description3;
 pub mod error;
 pub mod ffi;
 pub mod fmu;
 pub mod import;
+pub mod import3;
 
 pub use coupling::{FirstInputs, Mapping, Port, System, SystemState};
 pub use description::{Causality, ModelInfo, ScalarVariable, VarKind, Variability};

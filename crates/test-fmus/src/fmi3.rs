@@ -172,3 +172,23 @@ pub mod api {
             .push((status, text(category), text(message)));
     }
 }
+
+/// The project's FMI 3.0 FMUs: $VDCS_FMUS/fmi3 (where `package` writes
+/// them beside the FMI 2.0 ones) when $VDCS_FMUS is set, else packed once
+/// per test binary by `pack_all3` into target/test-fmus/study/fmi3/,
+/// beside `project_fmus()`'s FMI 2.0 ones.
+pub fn project_fmus3() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| match std::env::var_os("VDCS_FMUS") {
+        Some(d) => PathBuf::from(d).join("fmi3"),
+        None => {
+            let packed = pack_all3("study");
+            packed[0]
+                .2
+                .parent()
+                .expect("packed into a folder")
+                .to_path_buf()
+        }
+    })
+    .clone()
+}

@@ -9,11 +9,15 @@ use std::time::Instant;
 use vdcs_tools::master::{FirstInputs, Fmu, Mapping};
 use vdcs_tools::study::outdir::{self, OutDir};
 use vdcs_tools::study::{
-    self, Case, End, FmuSet, Replacement, RestRule, Role, Scenario, Settings, StudyConfig,
+    self, Case, End, FmiVersion, FmuSet, Replacement, RestRule, Role, Scenario, Settings,
+    StudyConfig,
 };
 
 const USAGE: &str = "usage: study [options]
-  --fmus DIR              folder with CrashPlant.fmu, AbsController.fmu, ActiveSuspension.fmu (default fmus)
+  --fmus DIR              folder with CrashPlant.fmu, AbsController.fmu, ActiveSuspension.fmu
+                          (default fmus, with --fmi 3 fmus/fmi3)
+  --fmi 2|3               run our FMUs through FMI 2.0 (default) or FMI 3.0; FMUs of the
+                          other version in the folder are refused
   --out DIR               output folder (default results)
   --scenarios LIST        comma-separated: full,offset (default both)
   --cases LIST            free_rolling,abs,anti_pitch,under_pitch (default all)
@@ -172,7 +176,9 @@ enum Command {
 
 /// The study's options once the command line is read and checked.
 struct Options {
-    fmus_dir: PathBuf,
+    /// `--fmus`; when absent, the folder of `fmi`'s FMUs under fmus/.
+    fmus_dir: Option<PathBuf>,
+    fmi: FmiVersion,
     cfg: StudyConfig,
     controller: Option<PathBuf>,
     mapping: Option<PathBuf>,
@@ -212,7 +218,8 @@ impl Command {
     /// once, so an error in a later option is not reported.
     fn parse(mut args: impl Iterator<Item = String>) -> Result<Command, String> {
         let mut o = Options {
-            fmus_dir: PathBuf::from("fmus"),
+            fmus_dir: None,
+            fmi: FmiVersion::V2,
             cfg: default_config(),
             controller: None,
             mapping: None,
@@ -231,7 +238,8 @@ impl Command {
             let num = |s: String| s.parse::<f64>().map_err(|e| format!("{s:?}: {e}"));
             let cfg = &mut o.cfg;
             match a.as_str() {
-                "--fmus" => o.fmus_dir = PathBuf::from(val()?),
+                "--fmus" => o.fmus_dir = Some(PathBuf::from(val()?)),
+                "--fmi" => o.fmi = FmiVersion::parse(&val()?)?,
                 "--out" => cfg.out = PathBuf::from(val()?),
                 "--scenarios" => cfg.scenarios = parse_list(&val()?, Scenario::parse)?,
                 "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
@@ -270,6 +278,13 @@ impl Command {
 }
 
 impl Options {
+    /// The folder of our three FMUs: `--fmus`, else `--fmi`'s default.
+    fn fmus_dir(&self) -> PathBuf {
+        self.fmus_dir
+            .clone()
+            .unwrap_or_else(|| self.fmi.default_dir(std::path::Path::new("fmus")))
+    }
+
     /// The checks that need every option read, and the end rule they make.
     fn finish(&mut self, t_end: Option<f64>, rest: RestRule) -> Result<(), String> {
         let step = self.cfg.settings.step;
@@ -302,8 +317,8 @@ fn read_mapping(mapping: Option<PathBuf>) -> Result<Mapping, String> {
 
 /// The packed FMUs, with the user's controller in place of ours when asked.
 fn load_fmus(o: &mut Options) -> Result<FmuSet, String> {
-    let mut fmus =
-        FmuSet::load(&o.fmus_dir).map_err(|e| format!("{e} (build them with scripts/study.sh)"))?;
+    let mut fmus = FmuSet::load_version(&o.fmus_dir(), o.fmi)
+        .map_err(|e| format!("{e} (build them with scripts/study.sh)"))?;
     if let Some(path) = o.controller.take() {
         let fmu = Fmu::load(&path).map_err(|e| e.to_string())?;
         let mapping = read_mapping(o.mapping.take())?;
@@ -435,11 +450,27 @@ mod tests {
     #[test]
     fn defaults_are_the_whole_study_ending_at_rest() {
         let o = options(&[]);
-        assert_eq!(o.fmus_dir, PathBuf::from("fmus"));
+        assert_eq!(o.fmus_dir(), PathBuf::from("fmus"));
+        assert_eq!(o.fmi, FmiVersion::V2);
         assert_eq!(o.cfg.out, PathBuf::from("results"));
         assert_eq!(o.cfg.jobs().len(), 40);
         assert!(matches!(o.cfg.settings.end, End::Rest(_)));
         assert!(!o.batch && o.animate.is_empty() && o.overrides.is_empty());
+    }
+
+    #[test]
+    fn fmi_3_reads_fmus_fmi3_unless_a_folder_is_given() {
+        let o = options(&["--fmi", "3"]);
+        assert_eq!(
+            (o.fmi, o.fmus_dir()),
+            (FmiVersion::V3, PathBuf::from("fmus/fmi3"))
+        );
+        let o = options(&["--fmus", "mine", "--fmi", "3"]);
+        assert_eq!(o.fmus_dir(), PathBuf::from("mine"));
+        let Err(e) = parse(&["--fmi", "4"]) else {
+            panic!("--fmi 4 accepted")
+        };
+        assert!(e.contains("2 or 3"), "{e}");
     }
 
     #[test]

@@ -28,7 +28,7 @@ pub mod table;
 
 pub use cases::{Case, Scenario};
 pub use error::{OverrideError, RunError};
-pub use run::{End, FmuSet, Replacement, RestRule, Role, RunResult, RunSpec, Settings};
+pub use run::{End, FmiVersion, FmuSet, Replacement, RestRule, Role, RunResult, RunSpec, Settings};
 
 use crate::master::Error;
 use std::path::{Path, PathBuf};

@@ -209,7 +209,44 @@ pub struct FmuSet {
     pub overrides: Vec<(String, f64)>,
 }
 
+/// The FMI version a study runs its own three FMUs in (`study --fmi`):
+/// the same models, tables and results, through fmi2* or fmi3* calls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FmiVersion {
+    #[default]
+    V2,
+    V3,
+}
+
+impl FmiVersion {
+    /// `--fmi`'s value: "2" or "3".
+    pub fn parse(s: &str) -> Result<FmiVersion, String> {
+        match s {
+            "2" | "2.0" => Ok(FmiVersion::V2),
+            "3" | "3.0" => Ok(FmiVersion::V3),
+            other => Err(format!("--fmi {other:?}: 2 or 3")),
+        }
+    }
+
+    /// The standard's name, as modelDescription.xml spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "2.0",
+            FmiVersion::V3 => "3.0",
+        }
+    }
+
+    /// Where `package` writes this version's FMUs, under the FMI 2.0 folder.
+    pub fn default_dir(self, fmi2_dir: &Path) -> std::path::PathBuf {
+        match self {
+            FmiVersion::V2 => fmi2_dir.to_path_buf(),
+            FmiVersion::V3 => fmi2_dir.join("fmi3"),
+        }
+    }
+}
+
 impl FmuSet {
+    /// Our three FMUs from `dir`, each of whatever FMI version it is.
     pub fn load(dir: &Path) -> Result<FmuSet, Error> {
         Ok(FmuSet {
             plant: Fmu::load(&dir.join(sig::PLANT_FMU))?,
@@ -218,6 +255,23 @@ impl FmuSet {
             replacement: None,
             overrides: Vec::new(),
         })
+    }
+
+    /// `load`, refusing any of the three that is not FMI `version`: a
+    /// study asked to run through FMI 3.0 must not silently run 2.0.
+    pub fn load_version(dir: &Path, version: FmiVersion) -> Result<FmuSet, Error> {
+        let set = FmuSet::load(dir)?;
+        for fmu in [&set.plant, &set.abs, &set.suspension] {
+            if fmu.is_fmi3() != (version == FmiVersion::V3) {
+                return Err(Error::new(format!(
+                    "{} is an FMI {} FMU, not FMI {} (FMI 2.0 FMUs are in fmus/, FMI 3.0 ones in fmus/fmi3/)",
+                    fmu.source.display(),
+                    fmu.info.fmi_version,
+                    version.name()
+                )));
+            }
+        }
+        Ok(set)
     }
 
     /// Set `overrides` after checking that each names a parameter or
