@@ -40,8 +40,9 @@ pub enum Error {
     #[error("{}: {reason}", .library.display())]
     MissingFunction { library: PathBuf, reason: String },
 
-    /// fmi2GetVersion did not return "2.0".
-    #[error("{}: fmi2GetVersion returned {version:?}", .library.display())]
+    /// fmi2GetVersion did not return "2.0" (fmi3GetVersion "3.0" for an
+    /// FMI 3.0 FMU).
+    #[error("{}: GetVersion returned {version:?}, not the version its modelDescription.xml declares", .library.display())]
     Version { library: PathBuf, version: String },
 
     /// A string handed to C holds a NUL byte (`what` names it).

@@ -1,4 +1,4 @@
-//! An FMI 2.0 Co-Simulation importer and master.
+//! An FMI 2.0 (and FMI 3.0) Co-Simulation importer and master.
 //!
 //! It loads packed .fmu files the way any importer does (unzip, read
 //! modelDescription.xml, dlopen the binary, call the C functions), so a
@@ -6,6 +6,11 @@
 //! any FMI 2.0 CS FMU, not only ones written with `fmi2_export`.
 //!
 //! - [`import`]: the 34 functions of fmi2Functions.h resolved from a library;
+//! - [`import3`], [`description3`]: the same for FMI 3.0 Co-Simulation
+//!   FMUs (the fmi3 functions the master calls; a 3.0 modelDescription.xml
+//!   read into the same [`ModelInfo`]). Each [`Fmu`] knows its version and
+//!   its [`Slave`]s call fmi2* or fmi3* behind the same methods, so one
+//!   [`System`] couples FMUs of both versions;
 //! - [`fmu`]: an unpacked .fmu ([`Fmu`]) and its instances ([`Slave`]);
 //! - [`coupling`]: slaves connected output to input, stepped together;
 //! - [`description`]: what the master reads of modelDescription.xml;

@@ -27,7 +27,7 @@ const USAGE: &str = "usage: study [options]
   --t-end T               end every run at T s instead of when the car is at rest
   --t-max T               time limit of the at-rest rule (default 6.5 s)
   --zero-first-inputs     inputs are 0 during the first step, as fmpy's SSP runner does
-  --controller-fmu PATH   a user's FMI 2.0 CS FMU in place of one of our controllers
+  --controller-fmu PATH   a user's FMI 2.0 or 3.0 CS FMU in place of one of our controllers
   --replaces abs|suspension   which one it replaces (default abs)
   --mapping FILE          its coupling: lines `from.var -> to.var` and `set comp.var = value`
                           (components: plant, abs, suspension); unmapped inputs couple by equal names
