@@ -59,7 +59,7 @@ pub enum Error {
 
     /// A call other than fmi2DoStep returned fmi2Discard or worse;
     /// `messages` are the instance's last (up to 3) log messages.
-    #[error("{instance}: {call} returned {}: {}", ffi::status_name(*.status), .messages.join("; "))]
+    #[error("{instance}: {call} returned {}: {}", status_name_of(call, *.status), .messages.join("; "))]
     Status {
         instance: String,
         call: &'static str,
@@ -67,10 +67,14 @@ pub enum Error {
         messages: Vec<String>,
     },
 
-    /// fmi2DoStep from `time` over `step` returned fmi2Discard or worse.
-    #[error("{instance}: fmi2DoStep(t = {time}, h = {step}) returned {}: {}", ffi::status_name(*.status), .messages.join("; "))]
+    /// DoStep (`call`: fmi2DoStep or fmi3DoStep) from `time` over `step`
+    /// returned Discard or worse (FMI 3.0: or asked for an event, early
+    /// return or the end of the simulation, which this master does not
+    /// handle).
+    #[error("{instance}: {call}(t = {time}, h = {step}) returned {}: {}", status_name_of(call, *.status), .messages.join("; "))]
     Step {
         instance: String,
+        call: &'static str,
         time: f64,
         step: f64,
         status: ffi::Status,
@@ -159,6 +163,16 @@ pub enum Error {
     Other(String),
 }
 
+/// The standard's name of `status` as the version of `call` (fmi2... or
+/// fmi3...) spells it.
+fn status_name_of(call: &str, status: ffi::Status) -> &'static str {
+    if call.starts_with("fmi3") {
+        crate::import3::status_name(status)
+    } else {
+        ffi::status_name(status)
+    }
+}
+
 impl Error {
     /// An `Other` error: for callers on top of the master whose failures
     /// are not the master's.
@@ -183,9 +197,36 @@ mod tests {
     }
 
     #[test]
+    fn fmi3_calls_name_fmi3_statuses() {
+        let e = Error::Step {
+            instance: "abs".into(),
+            call: "fmi3DoStep",
+            time: 0.25,
+            step: 0.001,
+            status: ffi::ERROR,
+            messages: vec!["why".into()],
+        };
+        assert_eq!(
+            e.to_string(),
+            "abs: fmi3DoStep(t = 0.25, h = 0.001) returned fmi3Error: why"
+        );
+        let e = Error::Status {
+            instance: "plant".into(),
+            call: "fmi3SetFloat64",
+            status: ffi::DISCARD,
+            messages: vec![],
+        };
+        assert_eq!(
+            e.to_string(),
+            "plant: fmi3SetFloat64 returned fmi3Discard: "
+        );
+    }
+
+    #[test]
     fn step_names_time_and_step_as_before() {
         let e = Error::Step {
             instance: "abs".into(),
+            call: "fmi2DoStep",
             time: 0.25,
             step: 0.001,
             status: ffi::DISCARD,

@@ -315,6 +315,8 @@ struct LogSink {
     echo: bool,
     /// The instance's name: FMI 3.0's logMessage does not pass it.
     instance: String,
+    /// Whether statuses are fmi3Status (named so when echoed).
+    fmi3: bool,
 }
 
 impl LogSink {
@@ -325,7 +327,11 @@ impl LogSink {
             eprintln!(
                 "[{}] {} {}: {}",
                 m.instance,
-                ffi::status_name(m.status),
+                if self.fmi3 {
+                    crate::import3::status_name(m.status)
+                } else {
+                    ffi::status_name(m.status)
+                },
                 m.category,
                 m.message
             );
@@ -448,6 +454,7 @@ impl Slave {
             messages: Mutex::new(Vec::new()),
             echo: true,
             instance: instance_name.to_string(),
+            fmi3: fmu.is_fmi3(),
         });
         let env = Box::new(LogEnvironment {
             sink: log_sink,
@@ -623,8 +630,10 @@ impl Slave {
     /// returns early is refused as a failed step (the master couples
     /// event-free co-simulation slaves at fixed steps).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
-        let s = match self.fmu.api {
-            Api::V2(f) => unsafe { (f.do_step)(self.component, t, h, 1) },
+        let (call, s) = match self.fmu.api {
+            Api::V2(f) => ("fmi2DoStep", unsafe {
+                (f.do_step)(self.component, t, h, 1)
+            }),
             Api::V3(f) => {
                 let (mut event, mut terminate, mut early) = (false, false, false);
                 let mut last = t;
@@ -641,9 +650,9 @@ impl Slave {
                     )
                 };
                 if (s == ffi::OK || s == ffi::WARNING) && (event || terminate || early) {
-                    ffi::DISCARD
+                    ("fmi3DoStep", ffi::DISCARD)
                 } else {
-                    s
+                    ("fmi3DoStep", s)
                 }
             }
         };
@@ -652,6 +661,7 @@ impl Slave {
         }
         Err(Error::Step {
             instance: self.name.clone(),
+            call,
             time: t,
             step: h,
             status: s,
