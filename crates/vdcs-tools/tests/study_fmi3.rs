@@ -78,6 +78,15 @@ fn the_whole_study_through_fmi3_equals_the_fmi2_one_bit_for_bit() {
     );
     assert_eq!(h2.len(), 40, "one history per run");
     assert!(h2 == h3, "the histories differ");
+    // The reports differ only where they say which version ran (and in
+    // provenance: the FMUs' tokens, digests and paths, the wall time).
+    for (dir, master) in [(&two, "FMI 2.0 master"), (&three, "FMI 3.0 master")] {
+        let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+        assert!(
+            report.contains(&format!("the project's {master}")),
+            "{master}"
+        );
+    }
 }
 
 #[test]

@@ -104,12 +104,24 @@ pub struct Who {
     pub abs: Option<String>,
     /// The model name of a user's FMU in place of our active suspension.
     pub suspension: Option<String>,
+    /// Whether our FMUs ran through FMI 3.0 (`study --fmi 3`).
+    pub fmi3: bool,
 }
 
 impl Who {
     /// Our own three FMUs.
     pub fn ours() -> Who {
         Who::default()
+    }
+
+    /// The master's name in the reports: "FMI 2.0 master" or "FMI 3.0
+    /// master", the version our FMUs ran through.
+    pub fn master(&self) -> &'static str {
+        if self.fmi3 {
+            "FMI 3.0 master"
+        } else {
+            "FMI 2.0 master"
+        }
     }
 
     /// The case's label: the paper's name with our controllers, the user
@@ -176,6 +188,7 @@ mod tests {
         let brake = Who {
             abs: Some("SlipBrake".into()),
             suspension: None,
+            fmi3: false,
         };
         assert_eq!(brake.label(Case::Abs), "SlipBrake");
         assert_eq!(brake.label(Case::AntiPitch), "SlipBrake + anti-pitch");
@@ -184,6 +197,7 @@ mod tests {
         let susp = Who {
             abs: None,
             suspension: Some("MySusp".into()),
+            fmi3: false,
         };
         assert_eq!(
             susp.label(Case::UnderPitch),

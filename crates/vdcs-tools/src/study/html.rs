@@ -609,12 +609,13 @@ pub fn page(p: &Page, provenance: Option<&str>) -> String {
     let mut s = format!(
         "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Study results: vdcs_crash</title>\
          <style>{STYLE}</style></head><body><h1>{}</h1>\
-         <p>{} runs, co-simulations of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
+         <p>{} runs, co-simulations of the packed FMUs by the project's {} (Jacobi coupling, \
          communication step {} ms); the impact speed is the speed at first contact at t = 1.5 s after the VDCS \
          trigger. Wall time of the study: {:.1} s. The same results as <a href=\"report.md\">report.md</a>, \
          <a href=\"study.csv\">study.csv</a> and <a href=\"runs.csv\">runs.csv</a>.</p>",
         super::report::TITLE,
         p.runs.len(),
+        p.who.master(),
         p.step * 1e3,
         p.wall_time_s
     );

@@ -421,6 +421,7 @@ pub fn failed_folder(out: &Path) -> PathBuf {
 /// Which controllers ran: a user's FMU is named by its model name.
 pub fn who_ran(fmus: &FmuSet) -> cases::Who {
     let mut who = cases::Who::ours();
+    who.fmi3 = fmus.plant.is_fmi3();
     if let Some(r) = &fmus.replacement {
         let name = Some(r.fmu.info.model_name.clone());
         match r.role {

@@ -31,7 +31,7 @@ pub fn markdown(
     wall_time_s: f64,
     who: &Who,
 ) -> String {
-    let mut s = intro(step, wall_time_s);
+    let mut s = intro(step, wall_time_s, who);
     s.push_str(&summary(rows, runs.len(), failures.len(), who));
     s.push_str(&table2(rows, who));
     s.push_str(&headline(rows, who));
@@ -48,14 +48,15 @@ pub fn markdown(
 pub const TITLE: &str = "Study results: the crash model against the paper's Tables 2 and 3";
 
 /// Title and how the numbers were made.
-fn intro(step: f64, wall_time_s: f64) -> String {
+fn intro(step: f64, wall_time_s: f64, who: &Who) -> String {
     let mut s = String::new();
     s.push_str(&format!("# {TITLE}\n\n"));
     s.push_str(&format!(
-        "Co-simulation of the packed FMUs by the project's FMI 2.0 master (Jacobi coupling, \
+        "Co-simulation of the packed FMUs by the project's {} (Jacobi coupling, \
          communication step {} ms); the impact speed is the speed at first contact, the initial \
          speed solved so that it is met at t = 1.5 s after the VDCS trigger. Each cell: \
          model / paper (relative error). Wall time of the study: {:.1} s.\n\n",
+        who.master(),
         step * 1e3,
         wall_time_s
     ));
@@ -482,6 +483,7 @@ mod tests {
         let who = Who {
             abs: Some("SlipBrake".into()),
             suspension: None,
+            fmi3: false,
         };
         let md = markdown(&rows, &[], &[], 1e-3, 1.0, &who);
         assert!(md.contains("| SlipBrake | not run / 0.2306 |"), "{md}");
