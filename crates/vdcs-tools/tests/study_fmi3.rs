@@ -148,3 +148,34 @@ fn an_fmi3_controller_couples_with_fmi2_fmus_and_the_other_way_round() {
         assert_eq!(r.solution, reference.solution, "{what}");
     }
 }
+
+/// The answers of the study binary's batch mode (the sweeps' Rust engine)
+/// to `request`, our FMUs in `dir` run through `fmi`; the `ready` line
+/// (which holds the pid) left out.
+fn batch_answers(dir: &Path, fmi: &str, request: &str) -> String {
+    use std::io::Write;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_study"))
+        .args(["--batch", "--fmi", fmi, "--fmus"])
+        .arg(dir)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("the study binary runs");
+    let mut stdin = child.stdin.take().unwrap();
+    stdin.write_all(request.as_bytes()).unwrap();
+    drop(stdin);
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "study --batch --fmi {fmi}");
+    let text = String::from_utf8(out.stdout).unwrap();
+    text.lines().skip(1).collect::<Vec<_>>().join("\n")
+}
+
+#[test]
+fn the_sweeps_rust_engine_answers_the_same_through_fmi3() {
+    let request =
+        "run scenario=offset case=under_pitch speed_kmh=70 step=0.001 t_max=6.5 plant.mu_o=0.9\n";
+    let two = batch_answers(&common::project_fmus(), "2", request);
+    let three = batch_answers(&common::fmi3::project_fmus3(), "3", request);
+    assert!(two.contains("\"ok\":true"), "{two}");
+    assert_eq!(two, three);
+}
