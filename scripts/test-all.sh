@@ -45,6 +45,8 @@ if [ ! -x "$VENV/bin/python" ]; then
     echo "== creating the Python venv $VENV"
     python3 -m venv "$VENV"
 fi
+# absolute: later steps run the venv's tools from other folders (python/)
+VENV="$(cd "$VENV" && pwd)"
 CONSTRAINTS="$PWD/python/constraints.txt"
 # the venv's vdcs_crash must be this checkout's (editable), with every test dependency
 if ! "$VENV/bin/python" - "$PWD/python/vdcs_crash" <<'PYEOF' 2>/dev/null || [ ! -x "$VENV/bin/vdcs-sweep" ]; then
