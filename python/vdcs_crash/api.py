@@ -11,8 +11,10 @@ pandas DataFrames.
 
 The FMUs and the study binary are found as on the command lines (vdcs_crash.locate): the
 `fmus` and `engine_bin` arguments, else VDCS_FMUS and VDCS_STUDY_BIN, else the checkout the
-package was installed from. Parameter names and values are those of the sweeps
-(docs/sweeps.md): `Component.variable`, `rail_scale`, `under_pitch_target_deg`.
+package was installed from. `fmi=3` runs the FMI 3.0 FMUs (the same models, the same metrics
+bit for bit): the `fmi3/` subfolder of that FMU folder unless `fmus` names one. Parameter
+names and values are those of the sweeps (docs/sweeps.md): `Component.variable`,
+`rail_scale`, `under_pitch_target_deg`.
 """
 
 from __future__ import annotations
@@ -39,20 +41,24 @@ def grid(axes: Mapping[str, Sequence[Any]], base: Point | None = None) -> list[d
 
 def run_case(scenario: str = "full", case: str = "abs", speed_kmh: float = 70.0,
              params: Point | None = None, *, fmus: str | None = None, engine: str = "rust",
-             engine_bin: str | None = None, step: float | None = None) -> dict[str, Any]:
+             engine_bin: str | None = None, step: float | None = None, fmi: int = 2) -> dict[str, Any]:
     """One run of the study: `case` in `scenario` at the nominal impact speed `speed_kmh`, with
-    `params` changed, on the `engine` ("rust": the study binary; "fmpy": fmpy in this process).
-    Returns the sweep table's row: the parameters, the metrics of study.csv, v0, d0, the impact
-    time and speed. Raises RuntimeError with the engine's reason when the run fails."""
+    `params` changed, on the `engine` ("rust": the study binary; "fmpy": fmpy in this process),
+    through FMI `fmi` (2 or 3). Returns the sweep table's row: the parameters, the metrics of
+    study.csv, v0, d0, the impact time and speed. Raises RuntimeError with the engine's reason
+    when the run fails."""
+    from . import fmpy_master as fs
     from .sweep import engines, points
     point = points.normalise(dict(params or {}, scenario=scenario, case=case, speed_kmh=speed_kmh))
-    folder = locate.fmus_dir(fmus)
+    fmi = fs.fmi_version(fmi)
+    folder = locate.fmus_dir(fmus, fmi)
     binary = engines.engine_bin(engine_bin) if engine == "rust" else None  # said before any work
+    fs.check_fmi(fs.study_fmus(folder), fmi)
     described = points.Described(folder)
     points.check_point(described, point)
     settings = points.run_settings() if step is None else points.run_settings(step)
     points.check_settings(settings, folder)
-    engine_ = engines.make_engine(engine, folder, None, binary)
+    engine_ = engines.make_engine(engine, folder, None, binary, fmi)
     try:
         row: dict[str, Any] = engines.evaluate(engine_, point, points.overrides(described, point), settings)
     finally:
@@ -70,14 +76,17 @@ def _frame(rows: Sequence[Mapping[str, Any]], columns: Sequence[str] | None = No
 
 def run_sweep(points: Sequence[Point], out: str, *, fmus: str | None = None, engine: str = "rust",
               engine_bin: str | None = None, workers: int | None = None, scheduler: Any = None,
-              progress: bool = True) -> pd.DataFrame:
+              progress: bool = True, fmi: int = 2) -> pd.DataFrame:
     """Run the `points` (e.g. from `grid`) into the results table `out` (CSV, resumable: the
     points already there are not run again) and return the table as a DataFrame, one row per
     point in the points' order. workers: local processes (default all cores, 1 = this process);
-    scheduler: a Dask scheduler address or distributed.Client (the [dask] extra)."""
+    scheduler: a Dask scheduler address or distributed.Client (the [dask] extra); fmi: 2 or 3,
+    the FMI version of our FMUs the engine runs."""
+    from . import fmpy_master as fs
     from .sweep import run, table
-    rows = run.run_sweep(list(points), locate.fmus_dir(fmus), out, workers=workers, scheduler=scheduler,
-                         progress=progress, engine=engine, binary=engine_bin)
+    fmi = fs.fmi_version(fmi)
+    rows = run.run_sweep(list(points), locate.fmus_dir(fmus, fmi), out, workers=workers, scheduler=scheduler,
+                         progress=progress, engine=engine, binary=engine_bin, fmi=fmi)
     header, _ = table.read_table(out)
     return _frame(rows, header)
 
@@ -116,23 +125,28 @@ def run_optimization(space: Mapping[str, tuple[float, float]], objective: str, *
              speeds: Sequence[float] = (70.0,), constraints: Sequence[str] = (), aggregate: str = "mean",
              trials: int = 20, fixed: Point | None = None, seed: int = 0, fmus: str | None = None,
              engine: str = "rust", engine_bin: str | None = None, workers: int | None = None,
-             progress: bool = True) -> dict[str, Any]:
+             progress: bool = True, fmi: int = 2) -> dict[str, Any]:
     """Tune the parameters of `space` {name: (low, high)} with Optuna (the [optimize] extra) to
     minimise `objective` (an expression of a point's metrics, as `vdcs-optimize --objective`)
     subject to `constraints` (each <= 0), over scenarios x cases x speeds, until `storage`
     (a SQLite file; resumable) holds `trials` complete trials. Returns the best feasible trial:
-    {"trial", "objective", "params", "constraints"}; raises RuntimeError when none is feasible."""
+    {"trial", "objective", "params", "constraints"}; raises RuntimeError when none is feasible.
+    fmi: 2 or 3, the FMI version of our FMUs the trials run."""
     extras.need("optuna", "optimize", "optimize")
+    from . import fmpy_master as fs
     from . import optimize as opt
     from .sweep import run
     problem = opt.Problem(list(scenarios), list(cases), [float(s) for s in speeds],
                           [(n, float(lo), float(hi), False) for n, (lo, hi) in space.items()], objective,
                           tuple(constraints), aggregate, dict(fixed or {}))
+    fmi = fs.fmi_version(fmi)
+    folder = locate.fmus_dir(fmus, fmi)
+    fs.check_fmi(fs.study_fmus(folder), fmi)  # before the storage is opened
     study = opt.open_study(storage, "vdcs", seed)
     table = out or os.path.splitext(storage)[0] + ".csv"
     batch = workers or run.default_workers()
-    best = opt.run_trials(study, problem, locate.fmus_dir(fmus), table, trials, batch,
-                          {"engine": engine, "binary": engine_bin, "workers": workers}, progress=progress)
+    best = opt.run_trials(study, problem, folder, table, trials, batch,
+                          {"engine": engine, "binary": engine_bin, "workers": workers, "fmi": fmi}, progress=progress)
     if best is None:
         raise RuntimeError("no feasible trial in %s" % storage)
     return {"trial": best.number, "objective": best.value, "params": dict(best.params),

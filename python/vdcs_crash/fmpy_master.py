@@ -1,7 +1,8 @@
-"""The study's coupled runs from Python, with fmpy's FMU2Slave.
+"""The study's coupled runs from Python, with fmpy's FMU2Slave (or FMU3Slave).
 
 For users who work in Python: runs any scenario, VDCS case and impact speed
-of the study (README) with the packed FMUs in fmus/, and prints the same
+of the study (README) with the packed FMUs in fmus/ (FMI 2.0) or fmus/fmi3/
+(FMI 3.0, `--fmi 3`, as the study's own `--fmi 3`), and prints the same
 maxima as the study's own master (crates/vdcs-tools/src/study, `cargo run --bin study`). It
 repeats that master's algorithm step for step -- the same components,
 connections (equal names, or a mapping file), parameters, initial-speed
@@ -11,6 +12,7 @@ same rest rule -- so the two agree to rounding (tests/python checks 1e-9).
     vdcs-fmpy-study --scenario full --case abs --speed 70
     vdcs-fmpy-study --scenario offset --case under_pitch --speed 55 --json out.json
     vdcs-fmpy-study --case abs --speed 40 --controller-fmu my.fmu --mapping my.map
+    vdcs-fmpy-study --fmi 3 --case abs --speed 70
 
 Names of the FMU variables and the study's constants: read from the Rust study
 (`study --describe-json`, vdcs_crash.rules), never restated here.
@@ -28,6 +30,7 @@ from typing import Any, Callable, Optional, Protocol
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 from . import locate
 from .rules import rules
@@ -105,6 +108,48 @@ def remove_stale_unpacked() -> None:
             shutil.rmtree(os.path.join(base, name), ignore_errors=True)
 
 
+# The FMI versions of our FMUs: `package` writes the FMI 2.0 ones into fmus/, the FMI 3.0 ones
+# (the same models) into fmus/fmi3/ -- as the study's `--fmi 2|3` (crates/vdcs-tools/src/study/run.rs
+# FmiVersion).
+FMI_VERSIONS = (2, 3)
+
+
+def fmi_version(value: Any) -> int:
+    """An `--fmi` value (2, 3, "2", "3.0", ...) as 2 or 3; ValueError with one line otherwise."""
+    text = str(value).strip()
+    for v in FMI_VERSIONS:
+        if text in (str(v), "%d.0" % v):
+            return v
+    raise ValueError("--fmi %r: 2 or 3 (the FMI version of our FMUs: FMI 2.0 in fmus/, FMI 3.0 in fmus/fmi3/)"
+                     % value)
+
+
+def fmi_of(description_version: str) -> int:
+    """The major FMI version of a modelDescription's fmiVersion ("2.0" -> 2, "3.0" -> 3)."""
+    major = description_version.split(".", 1)[0]
+    return int(major) if major.isdigit() else 0
+
+
+def check_fmi(paths: list[str], fmi: int) -> None:
+    """Refuse, before any work, FMUs that are not of FMI version `fmi`: a run asked for through
+    FMI 3.0 must not silently run 2.0 (the study binary's own check, FmuSet::load_version)."""
+    for path in paths:
+        if not os.path.isfile(path):
+            raise locate.NotFound("%s: no such FMU (give --fmus DIR or set %s=DIR)" % (path, locate.FMUS_ENV))
+        try:
+            version = read_model_description(path, validate=False).fmiVersion
+        except Exception as e:  # not a zip, no description: one line, not a traceback
+            raise ValueError("%s: not a readable FMU (%s: %s)" % (path, type(e).__name__, e)) from None
+        if fmi_of(version) != fmi:
+            raise ValueError("%s is an FMI %s FMU, not FMI %d.0 (FMI 2.0 FMUs are in fmus/, FMI 3.0 ones in "
+                             "fmus/fmi3/; --fmi says which)" % (path, version, fmi))
+
+
+def study_fmus(fmus_dir: str) -> list[str]:
+    """The paths of our three FMUs in a folder."""
+    return [os.path.join(fmus_dir, f) for f in (PLANT_FMU, ABS_FMU, SUSPENSION_FMU)]
+
+
 class Unit:
     """One FMU: unpacked once (into a folder named after this process), its variables by name."""
 
@@ -114,8 +159,18 @@ class Unit:
         if not os.path.isfile(path):  # one line naming what to give, not fmpy's traceback
             raise locate.NotFound("%s: no such FMU (give --fmus DIR or set %s=DIR)" % (path, locate.FMUS_ENV))
         self.md = read_model_description(path, validate=False)
+        # FMI 3.0 has other calls (no setupExperiment, typed getters); the models are the same.
+        self.fmi3 = fmi_of(self.md.fmiVersion) == 3
         self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix="%s%d_" % (UNPACK_PREFIX, os.getpid())))
         self.vars: dict[str, Any] = {v.name: v for v in self.md.modelVariables}
+
+    def slave(self, instance: str) -> Any:
+        """A new fmpy slave of this FMU (FMU2Slave or FMU3Slave by its version), instantiated."""
+        kind = FMU3Slave if self.fmi3 else FMU2Slave
+        s = kind(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                 modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance)
+        s.instantiate()
+        return s
 
     def close(self) -> None:
         shutil.rmtree(self.unzipdir, ignore_errors=True)
@@ -164,9 +219,14 @@ class StudyLike(Protocol):
 
 
 class Study:
+    """Our three FMUs of `fmus_dir` (each checked to be of FMI version `fmi` when given), and a
+    user's controller FMU (of either version) in place of one of our controllers."""
+
     def __init__(self, fmus_dir: str, controller_fmu: Optional[str] = None, replaces: str = "abs",
-                 mapping: Optional[str] = None) -> None:
+                 mapping: Optional[str] = None, fmi: Optional[int] = None) -> None:
         remove_stale_unpacked()
+        if fmi is not None:
+            check_fmi(study_fmus(fmus_dir), fmi)
         self.units = {
             PLANT: Unit(os.path.join(fmus_dir, PLANT_FMU)),
             ABS: Unit(os.path.join(fmus_dir, ABS_FMU)),
@@ -215,29 +275,36 @@ class Study:
         return System(self, scenario, case, speed_kmh, v0, d0)
 
 
+# fmpy's get<Call>/set<Call> of each variable type, by FMI version; FMI 3.0 enumerations are Int64.
+_CALLS_FMI2 = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+_CALLS_FMI3 = dict({t: t for t in ("Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
+                                   "Int64", "UInt64", "Boolean")}, Enumeration="Int64")
+_FLOAT_CALLS = ("Real", "Float32", "Float64")
+
+
+def _call(slave: Any, var: Any) -> str:
+    """The fmpy call suffix that gets or sets `var` on `slave` (FMU2Slave or FMU3Slave)."""
+    calls = _CALLS_FMI3 if isinstance(slave, FMU3Slave) else _CALLS_FMI2
+    try:
+        return calls[var.type]
+    except KeyError:
+        raise TypeError("%s: a %s variable cannot be coupled or set from a number" % (var.name, var.type)) from None
+
+
 def get(slave: Any, var: Any) -> float:
-    """The value of `var` (an fmpy ScalarVariable) as a float, whatever its type."""
-    vr = [var.valueReference]
-    if var.type == "Real":
-        return float(slave.getReal(vr)[0])
-    if var.type in ("Integer", "Enumeration"):
-        return float(slave.getInteger(vr)[0])
-    if var.type == "Boolean":
-        return 1.0 if slave.getBoolean(vr)[0] else 0.0
-    raise TypeError(var.name)
+    """The value of `var` (an fmpy model variable) as a float, whatever its type."""
+    call = _call(slave, var)
+    x = getattr(slave, "get" + call)([var.valueReference])[0]
+    if call == "Boolean":
+        return 1.0 if x else 0.0
+    return float(x)
 
 
 def put(slave: Any, var: Any, x: float) -> None:
-    """Set `var` (an fmpy ScalarVariable) from a float, converted to its type."""
-    vr = [var.valueReference]
-    if var.type == "Real":
-        slave.setReal(vr, [x])
-    elif var.type in ("Integer", "Enumeration"):
-        slave.setInteger(vr, [int(x)])
-    elif var.type == "Boolean":
-        slave.setBoolean(vr, [x != 0.0])
-    else:
-        raise TypeError(var.name)
+    """Set `var` (an fmpy model variable) from a float, converted to its type."""
+    call = _call(slave, var)
+    value: Any = x if call in _FLOAT_CALLS else (x != 0.0) if call == "Boolean" else int(x)
+    getattr(slave, "set" + call)([var.valueReference], [value])
 
 
 class System:
@@ -247,10 +314,7 @@ class System:
                  d0: float) -> None:
         self.comps: list[tuple[str, Unit, Any]] = []
         for name, unit in study.components(case):
-            s = FMU2Slave(guid=unit.md.guid, unzipDirectory=unit.unzipdir,
-                          modelIdentifier=unit.md.coSimulation.modelIdentifier, instanceName=name)
-            s.instantiate()
-            self.comps.append((name, unit, s))
+            self.comps.append((name, unit, unit.slave(name)))
         self.by_name = {n: (u, s) for n, u, s in self.comps}
         self.conns: list[tuple[Any, Any, Any, Any]] = []
         fed: set[tuple[str, str]] = set()
@@ -286,10 +350,16 @@ class System:
         self.zero_first = False
 
     def initialize(self) -> None:
-        for _, _, s in self.comps:
-            s.setupExperiment(startTime=0.0)
-        for _, _, s in self.comps:
-            s.enterInitializationMode()
+        """Start at t = 0 without a stop time (FMI 3.0 has no setupExperiment: its
+        enterInitializationMode takes the start time)."""
+        for _, u, s in self.comps:
+            if not u.fmi3:
+                s.setupExperiment(startTime=0.0)
+        for _, u, s in self.comps:
+            if u.fmi3:
+                s.enterInitializationMode(startTime=0.0)
+            else:
+                s.enterInitializationMode()
         for _, _, s in self.comps:
             s.exitInitializationMode()
 
@@ -298,8 +368,12 @@ class System:
         values = [0.0 if zero else get(fs, fv) for fs, fv, _, _ in self.conns]
         for (_, _, ts, tv), x in zip(self.conns, values):
             put(ts, tv, x)
-        for _, _, s in self.comps:
-            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        for name, u, s in self.comps:
+            done = s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            if u.fmi3 and any(done[:3]):  # as the Rust master: a fixed-step master has no events
+                raise RuntimeError("%s: fmi3DoStep at t = %r s asked for an event, the end of the simulation or "
+                                   "returned early (eventEncountered, terminateSimulation, earlyReturn = %s)"
+                                   % (name, t, list(done[:3])))
         self.steps_done += 1
 
     def plant(self, name: str) -> float:
@@ -470,7 +544,9 @@ def run(study: StudyLike, scenario: str, case: str, speed_kmh: float, h: float =
 
 def main(argv: Optional[list[str]] = None) -> int:
     ap = argparse.ArgumentParser(prog="vdcs-fmpy-study", description=(__doc__ or "").split("\n\n")[0])
-    ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/)")
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $VDCS_FMUS, or the checkout's fmus/; "
+                    "with --fmi 3 their fmi3/ subfolder)")
+    ap.add_argument("--fmi", default="2", help="FMI version of our FMUs: 2 (default) or 3")
     ap.add_argument("--scenario", choices=list(SCENARIOS), default="full")
     ap.add_argument("--case", choices=list(CASES), default="abs")
     ap.add_argument("--speed", type=float, default=70.0, help="nominal impact speed [km/h]")
@@ -485,7 +561,11 @@ def main(argv: Optional[list[str]] = None) -> int:
     ap.add_argument("--mapping")
     ap.add_argument("--json", help="write the result here as JSON")
     a = ap.parse_args(argv)
-    study = Study(locate.fmus_dir(a.fmus), a.controller_fmu, a.replaces, a.mapping)
+    try:
+        fmi = fmi_version(a.fmi)
+        study = Study(locate.fmus_dir(a.fmus, fmi), a.controller_fmu, a.replaces, a.mapping, fmi)
+    except ValueError as e:  # a bad --fmi, FMUs of the other version: one line, before any run
+        raise SystemExit("vdcs-fmpy-study: %s" % e) from None
     try:
         r = run(study, a.scenario, a.case, a.speed, a.step, a.t_end, a.t_max, a.zero_first_inputs, a.v0, a.d0)
     finally:

@@ -11,6 +11,11 @@ and the ``study`` binary are found, in this order, from
    (``$CARGO_TARGET_DIR/release/study`` when that is set);
 4. for the binary only: ``study`` on ``PATH``.
 
+The FMI 3.0 FMUs (``--fmi 3``) are where ``package`` writes them, in the
+``fmi3/`` subfolder of the FMI 2.0 folder: of ``VDCS_FMUS`` or of the
+checkout's ``fmus/``, as the study binary's ``--fmi 3`` reads ``fmus/fmi3``.
+An explicit folder is taken as it is, for either version.
+
 When none holds, :class:`NotFound` says in one line what to give. Nothing
 here looks at the current directory: a sweep run from any folder finds the
 same files.
@@ -23,6 +28,8 @@ import shutil
 
 FMUS_ENV = "VDCS_FMUS"
 STUDY_BIN_ENV = "VDCS_STUDY_BIN"
+# The subfolder of the FMI 2.0 folder that `package` writes the FMI 3.0 FMUs into.
+FMI3_SUBDIR = "fmi3"
 
 
 class NotFound(ValueError):
@@ -38,16 +45,17 @@ def checkout() -> str | None:
     return None
 
 
-def fmus_dir(explicit: str | None = None) -> str:
-    """The folder of the three .fmu files (see the module docs for the order)."""
+def fmus_dir(explicit: str | None = None, fmi: int = 2) -> str:
+    """The folder of the three .fmu files of FMI version `fmi` (see the module docs for the order)."""
     if explicit:
         return explicit
+    sub = (FMI3_SUBDIR,) if fmi == 3 else ()
     env = os.environ.get(FMUS_ENV)
     if env:
-        return env
+        return os.path.join(env, *sub)
     root = checkout()
     if root is not None:
-        return os.path.join(root, "fmus")
+        return os.path.join(root, "fmus", *sub)
     raise NotFound("no FMU folder: give --fmus DIR (or set %s=DIR) with CrashPlant.fmu, AbsController.fmu "
                    "and ActiveSuspension.fmu (`cargo run --release --bin package` packs them into fmus/)"
                    % FMUS_ENV)

@@ -312,8 +312,9 @@ def convergence_plot(study: optuna.Study, path: str, title: str = "") -> str:
 
 def main(argv: Optional[list[str]] = None) -> int:
     ap = argparse.ArgumentParser(prog="vdcs-optimize", description=(__doc__ or "").split("\n\n")[0])
-    ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/)"
-                    % locate.FMUS_ENV)
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/; "
+                    "with --fmi 3 their fmi3/ subfolder)" % locate.FMUS_ENV)
+    ap.add_argument("--fmi", default="2", metavar="2|3", help="run our FMUs through FMI 2.0 (default) or 3.0")
     ap.add_argument("--storage", default="optimize.db", help="Optuna storage: a SQLite file or an RDB URL")
     ap.add_argument("--study-name", default="vdcs")
     ap.add_argument("--out", help="the points' results table (CSV; default: the storage's name .csv)")
@@ -355,7 +356,9 @@ def main(argv: Optional[list[str]] = None) -> int:
     except extras.MissingExtra as e:
         raise SystemExit(str(e)) from None
     try:
-        a.fmus = locate.fmus_dir(a.fmus)
+        a.fmi = fs.fmi_version(a.fmi)
+        a.fmus = locate.fmus_dir(a.fmus, a.fmi)
+        fs.check_fmi(fs.study_fmus(a.fmus), a.fmi)
         check_storage(a.storage)
         return _run(a)
     except ValueError as e:
@@ -469,7 +472,7 @@ def _run(a: argparse.Namespace) -> int:
         scheduler = client = distributed.Client(a.scheduler)
     batch = a.batch or (a.local_cluster or a.workers or (1 if scheduler else vs.default_workers()))
     sweep = {"engine": a.engine, "binary": a.engine_bin, "workers": a.workers, "scheduler": scheduler,
-             "settings": vs.run_settings(a.step), "controller": controller}
+             "settings": vs.run_settings(a.step), "controller": controller, "fmi": a.fmi}
     t0 = time.perf_counter()
     try:
         best = run_trials(study, problem, a.fmus, out, a.trials, batch, sweep, progress=not a.no_progress,
@@ -491,7 +494,8 @@ def _run(a: argparse.Namespace) -> int:
     for n, v in best.params.items():
         print("  %s = %r" % (n, v))
     flags = study_flags(a.fmus, best.params, controller)
-    print("the study with these parameters: cargo run --release --bin study -- " + " ".join(flags))
+    fmi_flag = ["--fmi %d" % a.fmi] if a.fmi != 2 else []
+    print("the study with these parameters: cargo run --release --bin study -- " + " ".join(fmi_flag + flags))
     if a.best_json:
         with open(a.best_json, "w") as f:
             json.dump({"trial": best.number, "objective": best.value, "params": best.params,

@@ -122,8 +122,11 @@ def main(argv: Optional[list[str]] = None) -> int:
                                  epilog="Point keys: scenario, case, speed_kmh, Component.variable "
                                         "(CrashPlant, AbsController, ActiveSuspension), rail_scale, "
                                         "under_pitch_target_deg. Details: docs/sweeps.md")
-    ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/)"
-                    % locate.FMUS_ENV)
+    ap.add_argument("--fmus", help="folder of the three .fmu files (default $%s, or the checkout's fmus/; "
+                    "with --fmi 3 their fmi3/ subfolder)" % locate.FMUS_ENV)
+    ap.add_argument("--fmi", default="2", metavar="2|3",
+                    help="run our FMUs through FMI 2.0 (default) or FMI 3.0 (the FMUs `package` writes into "
+                         "fmus/fmi3/); FMUs of the other version are refused")
     ap.add_argument("--out", default="sweep.csv", help="results table (CSV; .parquet beside it with pyarrow)")
     ap.add_argument("--scenarios", default="full", help="comma-separated: full,offset (default full)")
     ap.add_argument("--cases", default="under_pitch", help="free_rolling,abs,anti_pitch,under_pitch")
@@ -142,7 +145,7 @@ def main(argv: Optional[list[str]] = None) -> int:
                     help="rust: the study binary's batch mode (default); fmpy: fmpy in Python")
     ap.add_argument("--engine-bin", help="the study binary of the rust engine (default $%s, or the "
                     "checkout's target/release/study)" % locate.STUDY_BIN_ENV)
-    ap.add_argument("--controller-fmu", help="a user's FMI 2.0 CS FMU in place of one of our controllers")
+    ap.add_argument("--controller-fmu", help="a user's FMI 2.0 or 3.0 CS FMU in place of one of our controllers")
     ap.add_argument("--replaces", choices=[fs.ABS, fs.SUSPENSION], default=fs.ABS,
                     help="which controller it replaces (default abs)")
     ap.add_argument("--mapping", help="its coupling: lines `from.var -> to.var`, `set comp.var = value`")
@@ -156,6 +159,10 @@ def main(argv: Optional[list[str]] = None) -> int:
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--dry-run", action="store_true", help="list the points and exit")
     a = ap.parse_args(argv)
+    try:
+        fmi = fs.fmi_version(a.fmi)
+    except ValueError as e:
+        raise SystemExit("vdcs-sweep: %s" % e) from None
     points = points_from_args(a)
     if a.dry_run:
         for p in points:
@@ -180,9 +187,9 @@ def main(argv: Optional[list[str]] = None) -> int:
                                dashboard_address=None)
         scheduler = client = Client(cluster)
     try:
-        rows = run_sweep(points, locate.fmus_dir(a.fmus), a.out, workers=a.workers, scheduler=scheduler,
+        rows = run_sweep(points, locate.fmus_dir(a.fmus, fmi), a.out, workers=a.workers, scheduler=scheduler,
                          settings=settings, retry_failed=a.retry_failed, progress=not a.no_progress, engine=a.engine,
-                         controller=controller, binary=a.engine_bin)
+                         controller=controller, binary=a.engine_bin, fmi=fmi)
     except KeyboardInterrupt:  # run_sweep said how to resume; no traceback for a Ctrl-C
         return 130
     except ValueError as e:  # a refused --out, point or setting: one line, no traceback

@@ -1,4 +1,5 @@
-"""The engines that run a point: the Rust master (`study --batch`) or fmpy's FMU2Slave in Python."""
+"""The engines that run a point: the Rust master (`study --batch`) or fmpy's FMU2Slave (FMU3Slave for
+FMI 3.0 FMUs) in Python."""
 
 from __future__ import annotations
 
@@ -134,12 +135,14 @@ class Controller:
 
 
 class FmpyEngine:
-    """Points through fmpy's FMU2Slave in this Python process (vdcs_crash.fmpy_master)."""
+    """Points through fmpy's FMU2Slave (FMI 2.0) or FMU3Slave (FMI 3.0, `fmi` = 3) in this Python
+    process (vdcs_crash.fmpy_master)."""
 
     name = "fmpy"
 
-    def __init__(self, fmus_dir: str, controller: Optional[Controller] = None) -> None:
-        self.study = fs.Study(fmus_dir, *(controller.study_args() if controller else ()))
+    def __init__(self, fmus_dir: str, controller: Optional[Controller] = None, fmi: int = 2) -> None:
+        fmu, replaces, mapping = controller.study_args() if controller else (None, fs.ABS, None)
+        self.study = fs.Study(fmus_dir, fmu, replaces, mapping, fmi=fmi)
         self.label = "fmpy"
 
     def solve(self, point: Point, params: Params, settings: Settings) -> dict[str, Any]:
@@ -191,11 +194,12 @@ class RustEngine:
 
     name = "rust"
 
-    def __init__(self, binary: str, fmus_dir: str, controller: Optional[Controller] = None) -> None:
+    def __init__(self, binary: str, fmus_dir: str, controller: Optional[Controller] = None, fmi: int = 2) -> None:
         if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
             raise ValueError("Rust engine %s not found: build it with `cargo build --release` (or use "
                              "--engine fmpy)" % binary)
-        self.cmd = [binary, "--batch", "--fmus", fmus_dir]
+        # --fmi: the engine runs our FMUs through that version's calls and refuses the other's
+        self.cmd = [binary, "--batch", "--fmus", fmus_dir, "--fmi", str(fmi)]
         if controller is not None:
             self.cmd += ["--controller-fmu", controller.fmu, "--replaces", controller.replaces]
             if controller.mapping:
@@ -302,11 +306,12 @@ Engine = Union[FmpyEngine, RustEngine]
 
 
 def make_engine(engine: str, fmus_dir: str, controller: Optional[Controller] = None,
-                binary: Optional[str] = None) -> Engine:
+                binary: Optional[str] = None, fmi: int = 2) -> Engine:
+    """An engine on our FMUs of FMI version `fmi` in `fmus_dir` (and a user's controller)."""
     if engine == "rust":
-        return RustEngine(engine_bin(binary), fmus_dir, controller)
+        return RustEngine(engine_bin(binary), fmus_dir, controller, fmi)
     if engine == "fmpy":
-        return FmpyEngine(fmus_dir, controller)
+        return FmpyEngine(fmus_dir, controller, fmi)
     raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
 
 

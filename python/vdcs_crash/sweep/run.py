@@ -57,24 +57,25 @@ def default_workers() -> int:
 
 
 class Job:
-    """How and where the points run: the engine, the FMUs (and a user's controller), the binary."""
+    """How and where the points run: the engine, the FMUs (and a user's controller), their FMI
+    version, the binary."""
 
     def __init__(self, fmus_dir: str, engine: str = DEFAULT_ENGINE, controller: Optional[Controller] = None,
-                 binary: Optional[str] = None) -> None:
+                 binary: Optional[str] = None, fmi: int = 2) -> None:
         if engine not in ENGINES:
             raise ValueError("engine %r: one of %s" % (engine, ", ".join(ENGINES)))
-        self.fmus_dir, self.engine, self.controller = fmus_dir, engine, controller
+        self.fmus_dir, self.engine, self.controller, self.fmi = fmus_dir, engine, controller, fmi
         self.binary = engine_bin(binary) if engine == "rust" else None
-        self.fmus = bundle(fmus_dir, controller)
+        self.fmus = bundle(fmus_dir, controller, fmi)
         self.digest = self.fmus["digest"]
 
     def make(self) -> Engine:
-        return make_engine(self.engine, self.fmus_dir, self.controller, self.binary)
+        return make_engine(self.engine, self.fmus_dir, self.controller, self.binary, self.fmi)
 
     def key(self) -> tuple[Any, ...]:
         """What an engine kept from an earlier sweep must match to serve this one."""
         ctl = self.controller.study_args() if self.controller else None
-        return (self.engine, os.path.abspath(self.fmus_dir), self.digest, ctl, self.binary)
+        return (self.engine, os.path.abspath(self.fmus_dir), self.digest, ctl, self.binary, self.fmi)
 
 
 # Engines and process pools of this process, kept from one sweep to the next (a series of sweeps,
@@ -122,7 +123,7 @@ def _processes(groups: list[Group], settings: Settings, job: Job, workers: int) 
     key = ("pool", workers) + job.key()
     ex: cf.ProcessPoolExecutor = _kept(key, lambda: cf.ProcessPoolExecutor(
         max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_local_init,
-        initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest)),
+        initargs=(job.engine, job.fmus_dir, job.controller, job.binary, job.digest, job.fmi)),
         lambda ex: ex.shutdown(wait=True, cancel_futures=True))
     ok = False
     pending: dict[cf.Future[Row], tuple[Optional[Point], Optional[list[tuple[Point, Params]]]]] = {
@@ -264,19 +265,22 @@ def run_sweep(points: Sequence[Mapping[str, Any]], fmus_dir: str, out: str, work
               scheduler: Any = None,
               settings: Optional[Settings] = None, retry_failed: bool = False, progress: bool = True,
               log: Optional[Callable[[str], None]] = None, engine: str = DEFAULT_ENGINE,
-              controller: Optional[Controller] = None, binary: Optional[str] = None) -> list[Row]:
+              controller: Optional[Controller] = None, binary: Optional[str] = None, fmi: int = 2) -> list[Row]:
     """Run every point not yet in `out` and return the table (one typed dict per point, in the
     points' order). workers: local processes (default: every core; 1 = in this process);
     scheduler: a Dask scheduler address or distributed.Client (then `workers` is ignored);
     engine: "rust" (the study binary's batch mode, `binary`, default target/release/study) or
-    "fmpy"; controller: a Controller (a user's FMU in place of one of ours)."""
+    "fmpy"; controller: a Controller (a user's FMU in place of one of ours); fmi: the FMI
+    version of our FMUs in `fmus_dir`, 2 or 3 (FMUs of the other version are refused)."""
     log = log or (lambda s: print(s, file=sys.stderr))
     settings = settings or run_settings()
+    fmi = fs.fmi_version(fmi)
     check_table_path(out)  # before any work: not a file of the user's, not a device
     check_parquet_path(out)
     fs.remove_stale_unpacked()  # what killed sweeps left in the temp dir
+    fs.check_fmi(fs.study_fmus(fmus_dir), fmi)
     check_settings(settings, fmus_dir)
-    job = Job(fmus_dir, engine, controller, binary)
+    job = Job(fmus_dir, engine, controller, binary, fmi)
     if (engine == "rust" and scheduler is None and controller is not None and controller.is_pythonfmu()
             and "libpython" not in os.environ.get("LD_PRELOAD", "")):
         raise ValueError("%s is a pythonfmu FMU: the Rust engine loads it only with the interpreter's "
@@ -300,8 +304,8 @@ def run_sweep(points: Sequence[Mapping[str, Any]], fmus_dir: str, out: str, work
             by_solve.setdefault(solve_key(p, ps, settings), ((p, ps), []))[1].append((p, ps))
     groups = list(by_solve.values())
     todo = sum(len(pts) for _, pts in groups)
-    log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s, %s engine"
-        % (len(normal), len(normal) - todo, out, todo, len(groups), _where(scheduler, workers), engine))
+    log("sweep: %d points, %d already in %s, %d to run (%d initial-speed solves) on %s, %s engine, FMI %d.0"
+        % (len(normal), len(normal) - todo, out, todo, len(groups), _where(scheduler, workers), engine, fmi))
     bar = Progress(todo, progress)
     t0 = time.perf_counter()
     try:

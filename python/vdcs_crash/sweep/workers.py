@@ -23,9 +23,10 @@ def _read(path: str) -> bytes:
         return f.read()
 
 
-def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict[str, Any]:
+def bundle(fmus_dir: str, controller: Optional[Controller] = None, fmi: int = 2) -> dict[str, Any]:
     """The three .fmu files (and a user's controller FMU with its mapping) as bytes, with a
-    digest naming them: what a remote worker gets, and what the table's `fmus` column says."""
+    digest naming them: what a remote worker gets, and what the table's `fmus` column says; and
+    their FMI version `fmi` (the files differ between the versions, so the digest does too)."""
     blobs = {name: _read(os.path.join(fmus_dir, name)) for name in FMU_NAMES}
     replaces = None
     if controller is not None:
@@ -33,7 +34,7 @@ def bundle(fmus_dir: str, controller: Optional[Controller] = None) -> dict[str, 
         if controller.mapping:
             blobs[MAPPING_FILE] = _read(controller.mapping)
         replaces = controller.replaces
-    return {"digest": fmus_digest(blobs, replaces), "files": blobs, "replaces": replaces}
+    return {"digest": fmus_digest(blobs, replaces), "files": blobs, "replaces": replaces, "fmi": fmi}
 
 
 def fmus_digest(blobs: dict[str, bytes], replaces: Optional[str] = None) -> str:
@@ -90,7 +91,7 @@ class _Cache:
             if binary is not None:
                 path = os.path.join(self._folder(binary["digest"], {"study": binary["data"]}), "study")
                 os.chmod(path, 0o755)
-            e = self.engines[key] = make_engine(engine, d, controller, path)
+            e = self.engines[key] = make_engine(engine, d, controller, path, fmus.get("fmi", 2))
         return e
 
     def close(self) -> None:
@@ -123,8 +124,8 @@ _LOCAL: dict[str, Any] = {}
 
 
 def _local_init(engine: str, fmus_dir: str, controller: Optional[Controller], binary: Optional[str],
-                digest: str) -> None:
-    _LOCAL["engine"] = make_engine(engine, fmus_dir, controller, binary)
+                digest: str, fmi: int = 2) -> None:
+    _LOCAL["engine"] = make_engine(engine, fmus_dir, controller, binary, fmi)
     _LOCAL["digest"] = digest
     atexit.register(_LOCAL["engine"].close)
 
