@@ -53,6 +53,15 @@ def fmus_dir() -> str:
 
 
 @pytest.fixture(scope="session")
+def fmus3_dir(fmus_dir: str) -> str:
+    """The same FMUs packed as FMI 3.0: `package` writes them into the fmi3/ subfolder."""
+    folder = os.path.join(fmus_dir, "fmi3")
+    for name in ("CrashPlant.fmu", "AbsController.fmu", "ActiveSuspension.fmu"):
+        require(os.path.join(folder, name))
+    return folder
+
+
+@pytest.fixture(scope="session")
 def study_bin() -> str:
     cargo("build", "--release", "--quiet", "--bin", "study")
     return study_bin_path()

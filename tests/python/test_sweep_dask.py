@@ -121,3 +121,15 @@ def test_a_user_controller_on_dask(cluster, fmus_dir, engine_bin, tmp_path):
         assert "on Dask cluster %s" % cluster in r.stderr
         metrics_equal(local, remote, rel=1e-9 if engine == "fmpy" else 0.0)
         assert remote[0]["fmus"] == local[0]["fmus"]
+
+
+def test_fmi3_on_dask_gives_the_fmi2_metrics_bit_for_bit(cluster, local_rows, fmus_dir, tmp_path):
+    """`--fmi 3` on a cluster: the FMI 3.0 FMUs are what the worker gets (their digest), it runs
+    them through FMI 3.0 on either engine, and the metrics are the FMI 2.0 local ones exactly."""
+    fmus3 = fmus_dir + "/fmi3"
+    for engine in ("rust", "fmpy"):
+        r, rows = sweep_cli(fmus3, tmp_path / (engine + ".csv"), "--fmi", "3", "--scheduler", cluster,
+                            "--engine", engine)
+        assert "%s engine, FMI 3.0" % engine in r.stderr
+        metrics_equal(local_rows, rows)
+        assert {x["fmus"] for x in rows} == {vs.bundle(fmus3)["digest"]}
