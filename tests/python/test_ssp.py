@@ -195,3 +195,92 @@ def test_without_its_bindings_fmpy_never_reaches_the_barrier(tmp_path, fmus_dir,
     res = simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP)
     assert res["plant.max_crush"][-1] == 0.0
     assert ssp_fmpy.simulate(ssp, stop_time=T_END)["plant.max_crush"][-1] > 0.5
+
+
+# ---- the SSP files of a study through FMI 3.0 (`study --fmi 3`, issue #25) ----
+def study_ssp(study_bin, fmus, out, case, *args, speed="70"):
+    """A --zero-first-inputs study of one case (fixed end) and its .ssp: (study rows, path)."""
+    study, _ = run_master(study_bin, fmus, out, "--scenarios", "full", "--cases", case, "--speeds", speed,
+                          "--t-end", str(T_END), "--zero-first-inputs", *args)
+    return study, os.path.join(str(out), "ssp", case + ".ssp")
+
+
+def members(ssp):
+    """The .ssd's bytes and the FMU files in resources/ by name."""
+    with zipfile.ZipFile(ssp) as z:
+        return z.read("SystemStructure.ssd"), {n: z.read(n) for n in z.namelist() if n.endswith(".fmu")}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_an_fmi3_study_writes_the_ssp_with_its_fmi3_fmus_and_fmpy_runs_it(tmp_path, fmus_dir, fmus3_dir,
+                                                                         study_bin, case):
+    """The --fmi 3 file: the FMI 2.0 file's .ssd byte for byte (SSP 1.0's connector and parameter
+    types are not FMI's, the components name the same resources/<id>.fmu), the FMI 3.0 FMUs
+    inside; fmpy reads and validates it, and vdcs_crash.ssp.simulate runs it (fmpy's loop, with
+    FMU3Slave) to the FMI 2.0 file's results under fmpy's own runner, bit for bit."""
+    from vdcs_crash import ssp as ssp_fmpy
+
+    study2, ssp2 = study_ssp(study_bin, fmus_dir, tmp_path / "2", case)
+    study3, ssp3 = study_ssp(study_bin, fmus3_dir, tmp_path / "3", case, "--fmi", "3")
+    assert study3 == study2
+    (ssd2, fmus2), (ssd3, fmus3) = members(ssp2), members(ssp3)
+    assert ssd3 == ssd2
+    assert sorted(fmus3) == sorted(fmus2) == ["resources/" + r for r in sorted(RESOURCES[case])]
+    for name, data in fmus3.items():
+        assert data == pathlib.Path(fmus3_dir, os.path.basename(name)).read_bytes(), name
+    assert set(ssp_fmpy.fmi_versions(ssp3).values()) == {"3.0"}
+    ssd = read_ssd(ssp3, validate=True)
+    assert {c.name for c in ssd.system.elements} == CASES[case][0]
+    check_openmodelica_annotation(ssp3)
+    for data in fmus3.values():  # FMI 3.0's ModelStructure: Output elements, all without dependencies
+        with zipfile.ZipFile(io.BytesIO(data)) as fmu:
+            outputs = ET.fromstring(fmu.read("modelDescription.xml")).findall("ModelStructure/Output")
+        assert outputs and all(u.get("dependencies") == "" for u in outputs)
+
+    fmpy2 = simulate_ssp(ssp2, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=ssp_fmpy.parameter_set(ssp2))
+    got3 = ssp_fmpy.simulate(ssp3, stop_time=T_END, step=STEP)
+    assert got3.dtype == fmpy2.dtype and got3.tobytes() == fmpy2.tobytes()
+    for col, v in ssp_fmpy.maxima(got3).items():
+        assert v == pytest.approx(float(study3[0][col]), rel=1e-9), col
+
+
+def test_run_ssp_is_fmpys_runner_bit_for_bit(tmp_path, fmus_dir, study_bin):
+    """vdcs_crash.ssp.run_ssp on an FMI 2.0 file: fmpy's simulate_ssp's array, every bit (the
+    loop that runs the FMI 3.0 files is fmpy's)."""
+    from vdcs_crash import ssp as ssp_fmpy
+
+    _, ssp = study_ssp(study_bin, fmus_dir, tmp_path, "under_pitch", "--set", "plant.mu_o=0.75")
+    params = ssp_fmpy.parameter_set(ssp)
+    want = simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=params)
+    got = ssp_fmpy.run_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=params)
+    assert got.dtype == want.dtype and got.tobytes() == want.tobytes()
+    assert want["plant.max_crush"][-1] > 0.5
+
+
+def test_fmpys_own_runner_cannot_load_the_fmi3_fmus(tmp_path, fmus3_dir, study_bin):
+    """Why vdcs_crash.ssp runs the --fmi 3 files itself: fmpy 0.3's simulate_ssp loads every
+    FMU as FMI 2.0 (FMU2Slave), which looks for binaries/linux64/, not FMI 3.0's
+    binaries/x86_64-linux/. Should fmpy learn FMI 3.0 here, this fails and run_ssp can go."""
+    from vdcs_crash import ssp as ssp_fmpy
+
+    _, ssp = study_ssp(study_bin, fmus3_dir, tmp_path, "abs", "--fmi", "3")
+    with pytest.raises(Exception, match="Cannot find shared library"):
+        simulate_ssp(ssp, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=ssp_fmpy.parameter_set(ssp))
+
+
+def test_a_user_fmi2_controller_beside_our_fmi3_plant_in_one_ssp(tmp_path, fmus_dir, fmus3_dir, study_bin):
+    """--fmi 3 with a user's FMI 2.0 controller (the third-party C brake): the file holds both
+    versions, simulate runs each through its own slave, and the results are the FMI 2.0 study's
+    file under fmpy's runner, bit for bit."""
+    from vdcs_crash import ssp as ssp_fmpy
+    from vdcs_crash.testing.fixtures import third_party_brake
+
+    fmu = third_party_brake(tmp_path, pathlib.Path(__file__).parents[1] / "fixtures")
+    mapping = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "third_party_brake.map")
+    ctl = ("--controller-fmu", fmu, "--mapping", mapping)
+    _, ssp2 = study_ssp(study_bin, fmus_dir, tmp_path / "2", "abs", *ctl, speed="55")
+    _, ssp3 = study_ssp(study_bin, fmus3_dir, tmp_path / "3", "abs", "--fmi", "3", *ctl, speed="55")
+    assert ssp_fmpy.fmi_versions(ssp3) == {"resources/CrashPlant.fmu": "3.0", "resources/ThirdPartyBrake.fmu": "2.0"}
+    want = simulate_ssp(ssp2, stop_time=T_END - STEP / 2, step_size=STEP, parameter_set=ssp_fmpy.parameter_set(ssp2))
+    got = ssp_fmpy.simulate(ssp3, stop_time=T_END, step=STEP)
+    assert got.tobytes() == want.tobytes() and got["plant.max_crush"][-1] > 0.2
