@@ -134,11 +134,9 @@ def check_fmi(paths: list[str], fmi: int) -> None:
     """Refuse, before any work, FMUs that are not of FMI version `fmi`: a run asked for through
     FMI 3.0 must not silently run 2.0 (the study binary's own check, FmuSet::load_version)."""
     for path in paths:
-        if not os.path.isfile(path):
-            raise locate.NotFound("%s: no such FMU (give --fmus DIR or set %s=DIR)" % (path, locate.FMUS_ENV))
         try:
             version = read_model_description(path, validate=False).fmiVersion
-        except Exception as e:  # not a zip, no description: one line, not a traceback
+        except Exception as e:  # missing, not a zip, no description: one line, not a traceback
             raise ValueError("%s: not a readable FMU (%s: %s)" % (path, type(e).__name__, e)) from None
         if fmi_of(version) != fmi:
             raise ValueError("%s is an FMI %s FMU, not FMI %d.0 (FMI 2.0 FMUs are in fmus/, FMI 3.0 ones in "
