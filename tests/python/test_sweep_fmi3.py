@@ -11,7 +11,7 @@ import pytest
 
 import vdcs_crash as vc
 from vdcs_crash import sweep as vs
-from vdcs_crash.testing.checkout import ROOT, SWEEP
+from vdcs_crash.testing.checkout import FMPY_STUDY, ROOT, SWEEP
 
 # A few cheap but real points: all three FMUs (two sharing one initial-speed solve), another
 # scenario and friction with the ABS only, and a point the suspension refuses (its error row).
@@ -165,3 +165,19 @@ def test_the_api_refuses_a_bad_or_contradictory_fmi(fmus_dir, fmus3_dir, tmp_pat
     with pytest.raises(ValueError, match=r"is an FMI 3.0 FMU, not FMI 2.0"):
         vc.run_case("full", "abs", 55.0, fmus=fmus3_dir, engine="fmpy")
     assert not out.exists()
+
+
+def test_vdcs_fmpy_study_through_fmi3_prints_the_fmi2_result(fmus_dir, fmus3_dir, tmp_path):
+    """`vdcs-fmpy-study --fmi 3` (FMU3Slave) writes the FMI 2.0 run's JSON, every digit; a bad
+    --fmi and the other version's FMUs are one line."""
+    out = {}
+    for d, v in ((fmus_dir, "2"), (fmus3_dir, "3")):
+        r = subprocess.run([FMPY_STUDY, "--fmus", d, "--fmi", v, "--case", "abs", "--speed", "55", "--t-end", "1.8",
+                            "--json", str(tmp_path / (v + ".json"))], capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        out[v] = (tmp_path / (v + ".json")).read_text()
+    assert out["3"] == out["2"] and '"max_pitch_deg"' in out["2"]
+    for args, says in [(["--fmus", fmus_dir, "--fmi", "4"], "--fmi '4': 2 or 3"),
+                       (["--fmus", fmus_dir, "--fmi", "3"], "is an FMI 2.0 FMU, not FMI 3.0")]:
+        r = subprocess.run([FMPY_STUDY, *args], capture_output=True, text=True, timeout=120)
+        assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1 and says in r.stderr, r.stderr

@@ -6,7 +6,9 @@ t = 1.5 s, run until the car is at rest) with some FMU parameters changed,
 by one of two engines with the same metrics: `rust` (default), the
 project's master in the study binary's batch mode (`study --batch`,
 crates/vdcs-tools/src/study/batch.rs), one process kept per worker; or `fmpy`, fmpy's
-FMU2Slave in Python (vdcs_crash.fmpy_master). Points come from a grid, a Latin hypercube
+FMU2Slave in Python (vdcs_crash.fmpy_master). Either runs our FMI 2.0 FMUs or, with
+fmi=3 (`--fmi 3`), the FMI 3.0 ones of fmus/fmi3/ (`study --batch --fmi 3`, fmpy's
+FMU3Slave), to the same table bit for bit. Points come from a grid, a Latin hypercube
 sample, or any list of dicts:
 
     {"scenario": "offset", "case": "under_pitch", "speed_kmh": 70.0,
