@@ -181,3 +181,21 @@ def test_vdcs_fmpy_study_through_fmi3_prints_the_fmi2_result(fmus_dir, fmus3_dir
                        (["--fmus", fmus_dir, "--fmi", "3"], "is an FMI 2.0 FMU, not FMI 3.0")]:
         r = subprocess.run([FMPY_STUDY, *args], capture_output=True, text=True, timeout=120)
         assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1 and says in r.stderr, r.stderr
+
+
+def test_optimize_through_fmi3_finds_the_fmi2_trials(fmus_dir, fmus3_dir, engine_bin, tmp_path):
+    """`vdcs-sweep optimize --fmi 3`: the same seeded trials as through FMI 2.0, the same
+    objective values and points table, and the study command it prints says --fmi 3."""
+    runs = {}
+    for d, v in ((fmus_dir, "2"), (fmus3_dir, "3")):
+        r = subprocess.run([SWEEP, "optimize", "--fmus", d, "--fmi", v, "--storage", str(tmp_path / (v + ".db")),
+                            "--cases", "under_pitch", "--speeds", "55", "--param", "under_pitch_target_deg=0:5",
+                            "--objective", "max_pitch_deg", "--trials", "3", "--startup-trials", "3", "--workers", "1",
+                            "--seed", "3", "--no-progress", "--best-json", str(tmp_path / (v + ".json"))],
+                           capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr
+        runs[v] = r.stdout
+    assert (tmp_path / "3.json").read_text() == (tmp_path / "2.json").read_text()
+    assert table(tmp_path / "3.csv") == table(tmp_path / "2.csv")
+    assert "cargo run --release --bin study -- --fmi 3 --set " in runs["3"]
+    assert "-- --set " in runs["2"] and "--fmi" not in runs["2"]
