@@ -289,20 +289,35 @@ def _call(slave: Any, var: Any) -> str:
         raise TypeError("%s: a %s variable cannot be coupled or set from a number" % (var.name, var.type)) from None
 
 
+def reader(slave: Any, var: Any) -> Callable[[], float]:
+    """A function reading `var` (an fmpy model variable) from `slave` as a float, whatever its
+    type: the type's call chosen once, not at every read of the coupling's loop."""
+    call = _call(slave, var)
+    f, vr = getattr(slave, "get" + call), [var.valueReference]
+    if call == "Boolean":
+        return lambda: 1.0 if f(vr)[0] else 0.0
+    return lambda: float(f(vr)[0])
+
+
+def writer(slave: Any, var: Any) -> Callable[[float], None]:
+    """A function setting `var` on `slave` from a float, converted to its type."""
+    call = _call(slave, var)
+    f, vr = getattr(slave, "set" + call), [var.valueReference]
+    if call in _FLOAT_CALLS:
+        return lambda x: f(vr, [x])
+    if call == "Boolean":
+        return lambda x: f(vr, [x != 0.0])
+    return lambda x: f(vr, [int(x)])
+
+
 def get(slave: Any, var: Any) -> float:
     """The value of `var` (an fmpy model variable) as a float, whatever its type."""
-    call = _call(slave, var)
-    x = getattr(slave, "get" + call)([var.valueReference])[0]
-    if call == "Boolean":
-        return 1.0 if x else 0.0
-    return float(x)
+    return reader(slave, var)()
 
 
 def put(slave: Any, var: Any, x: float) -> None:
     """Set `var` (an fmpy model variable) from a float, converted to its type."""
-    call = _call(slave, var)
-    value: Any = x if call in _FLOAT_CALLS else (x != 0.0) if call == "Boolean" else int(x)
-    getattr(slave, "set" + call)([var.valueReference], [value])
+    writer(slave, var)(x)
 
 
 class System:
@@ -314,7 +329,8 @@ class System:
         for name, unit in study.components(case):
             self.comps.append((name, unit, unit.slave(name)))
         self.by_name = {n: (u, s) for n, u, s in self.comps}
-        self.conns: list[tuple[Any, Any, Any, Any]] = []
+        # (read the output, set the input) of every connection
+        self.conns: list[tuple[Callable[[], float], Callable[[float], None]]] = []
         fed: set[tuple[str, str]] = set()
 
         def connect(a: tuple[str, ...], b: tuple[str, ...]) -> None:
@@ -324,7 +340,7 @@ class System:
             if f.causality != "output" or t.causality != "input" or (bc, bv) in fed:
                 raise ValueError("bad connection %s.%s -> %s.%s" % (ac, av, bc, bv))
             fed.add((bc, bv))
-            self.conns.append((self.by_name[ac][1], f, self.by_name[bc][1], t))
+            self.conns.append((reader(self.by_name[ac][1], f), writer(self.by_name[bc][1], t)))
 
         if study.replacement:
             for a, b in study.replacement[2]:
@@ -346,6 +362,7 @@ class System:
             put(slave, unit.vars[v], value)
         self.steps_done = 0
         self.zero_first = False
+        self.plant_readers: dict[str, Callable[[], float]] = {}
 
     def initialize(self) -> None:
         """Start at t = 0 without a stop time (FMI 3.0 has no setupExperiment: its
@@ -363,9 +380,9 @@ class System:
 
     def step(self, t: float, h: float) -> None:
         zero = self.steps_done == 0 and self.zero_first
-        values = [0.0 if zero else get(fs, fv) for fs, fv, _, _ in self.conns]
-        for (_, _, ts, tv), x in zip(self.conns, values):
-            put(ts, tv, x)
+        values = [0.0 if zero else read() for read, _ in self.conns]
+        for (_, write), x in zip(self.conns, values):
+            write(x)
         for name, u, s in self.comps:
             done = s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             if u.fmi3 and any(done[:3]):  # as the Rust master: a fixed-step master has no events
@@ -375,8 +392,13 @@ class System:
         self.steps_done += 1
 
     def plant(self, name: str) -> float:
-        unit, slave = self.by_name[PLANT]
-        return get(slave, unit.vars[name])
+        """An output of the plant now (its reader made at the first call: the rest rule reads
+        five at every step)."""
+        read = self.plant_readers.get(name)
+        if read is None:
+            unit, slave = self.by_name[PLANT]
+            read = self.plant_readers[name] = reader(slave, unit.vars[name])
+        return read()
 
     def free(self) -> None:
         for _, _, s in self.comps:
