@@ -201,7 +201,9 @@ def overrides(study: Any, point: Point) -> list[tuple[str, float]]:
 
 class Described:
     """Our three FMUs' modelDescriptions, read without unpacking the FMUs: all that checking
-    points and mapping them onto parameters needs (`units[component].vars`, as fmpy_master's)."""
+    points and mapping them onto parameters needs (`units[component].vars`, as fmpy_master's).
+    fmpy reads FMI 2.0 (ScalarVariable) and FMI 3.0 (Float64, Int32, Boolean ...) descriptions
+    into the same variables: name, causality, start; the FMI 3.0 FMUs' are the FMI 2.0 ones'."""
 
     class _Unit:
         def __init__(self, path: str) -> None:
