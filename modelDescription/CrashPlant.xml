@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{d45305c6-d8f8-4050-f21a-55ed18126c5e}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CrashPlant" guid="{32366a14-1eb5-7a58-20b2-cec087d93402}" description="6-DOF vehicle crash plant (Elkady &amp; Elmarakbi 2012): rails, suspension, tyres, full and offset frontal impact" author="vdcs_crash developers" version="1.0" generationTool="vdcs_crash 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CrashPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -106,7 +106,7 @@
     <ScalarVariable name="Izz" valueReference="13" description="Yaw inertia (Table 1): about the point of impact in the paper formulation (as the paper defines it), about the CG in the rigid body (whose edge constraint adds m d^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1750" min="0.001" max="10000000"/>
     </ScalarVariable>
-    <ScalarVariable name="Izzb" valueReference="14" description="Yaw inertia of the rotating bumper part about the impact point (Table 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Izzb" valueReference="14" description="Yaw inertia of the rotating bumper part about the impact point (Table 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="40" min="1e-6" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="ks_f" valueReference="15" description="Suspension stiffness per front corner (Table 1)" causality="parameter" variability="fixed" initial="exact">
@@ -151,7 +151,7 @@
     <ScalarVariable name="rail_x" valueReference="28" description="Rail attachment (centre of rotation of the force line) ahead of the CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.185" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_reload_gap" valueReference="29" description="Extra deformation beyond the previous maximum before an unloaded rail reloads" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_reload_gap" valueReference="29" description="Extra deformation beyond the previous maximum before an unloaded rail reloads" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.001" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="mu_o" valueReference="30" description="Peak tyre friction coefficient of the mu-slip curve" causality="parameter" variability="fixed" initial="exact">
@@ -190,82 +190,82 @@
     <ScalarVariable name="ao" valueReference="41" description="Offset: impact point to the outer rails' line" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.61" min="0.001" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="lo" valueReference="42" description="Offset: arm of the outer rails' load on the rotating bumper part" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lo" valueReference="42" description="Offset: arm of the outer rails' load on the rotating bumper part" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.51" min="0.001" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bumper_max_rot" valueReference="43" description="Offset: rotation of the bumper part relative to the body at which it tears off (the outer rails lose their load path)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.2" min="1e-6" max="1.57"/>
     </ScalarVariable>
-    <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bumper_hinge_moment" valueReference="44" description="Offset: plastic bending moment of the bumper beam at the barrier edge" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" start="11400" min="0" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="rtol" valueReference="45" description="Relative tolerance of the internal adaptive integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6" min="1e-14" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k1" valueReference="46" description="Stiffness of stage 1 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k1" valueReference="46" description="Stiffness of stage 1 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="283800" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k2" valueReference="47" description="Stiffness of stage 2 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k2" valueReference="47" description="Stiffness of stage 2 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="135500" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k3" valueReference="48" description="Stiffness of stage 3 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k3" valueReference="48" description="Stiffness of stage 3 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 3)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="99600" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k4" valueReference="49" description="Stiffness of stage 4 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k4" valueReference="49" description="Stiffness of stage 4 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 4)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k5" valueReference="50" description="Stiffness of stage 5 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k5" valueReference="50" description="Stiffness of stage 5 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 5)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_k6" valueReference="51" description="Stiffness of stage 6 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_k6" valueReference="51" description="Stiffness of stage 6 of ONE upper rail (uR/uL or lR/lL) force-deformation curve (used if rail_upper_stages &gt;= 6)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="63200" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_d1" valueReference="52" description="Deformation at the end of stage 1 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_d1" valueReference="52" description="Deformation at the end of stage 1 of one upper rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0611" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_d2" valueReference="53" description="Deformation at the end of stage 2 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_d2" valueReference="53" description="Deformation at the end of stage 2 of one upper rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.2013" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_d3" valueReference="54" description="Deformation at the end of stage 3 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_d3" valueReference="54" description="Deformation at the end of stage 3 of one upper rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.7812" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_d4" valueReference="55" description="Deformation at the end of stage 4 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_d4" valueReference="55" description="Deformation at the end of stage 4 of one upper rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1.2812000000000001" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_d5" valueReference="56" description="Deformation at the end of stage 5 of one upper rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_d5" valueReference="56" description="Deformation at the end of stage 5 of one upper rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1.7812000000000001" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k1" valueReference="57" description="Stiffness of stage 1 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k1" valueReference="57" description="Stiffness of stage 1 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="499800" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k2" valueReference="58" description="Stiffness of stage 2 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k2" valueReference="58" description="Stiffness of stage 2 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="178600" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k3" valueReference="59" description="Stiffness of stage 3 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k3" valueReference="59" description="Stiffness of stage 3 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 3)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="55300" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k4" valueReference="60" description="Stiffness of stage 4 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k4" valueReference="60" description="Stiffness of stage 4 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 4)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k5" valueReference="61" description="Stiffness of stage 5 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k5" valueReference="61" description="Stiffness of stage 5 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 5)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_k6" valueReference="62" description="Stiffness of stage 6 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_k6" valueReference="62" description="Stiffness of stage 6 of ONE lower rail (uR/uL or lR/lL) force-deformation curve (used if rail_lower_stages &gt;= 6)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="19700" min="0" max="10000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_d1" valueReference="63" description="Deformation at the end of stage 1 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_d1" valueReference="63" description="Deformation at the end of stage 1 of one lower rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0463" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_d2" valueReference="64" description="Deformation at the end of stage 2 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_d2" valueReference="64" description="Deformation at the end of stage 2 of one lower rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.4619" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_d3" valueReference="65" description="Deformation at the end of stage 3 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_d3" valueReference="65" description="Deformation at the end of stage 3 of one lower rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.6995" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_d4" valueReference="66" description="Deformation at the end of stage 4 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_d4" valueReference="66" description="Deformation at the end of stage 4 of one lower rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1.1995" min="1e-6" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_d5" valueReference="67" description="Deformation at the end of stage 5 of one lower rail (strictly increasing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_d5" valueReference="67" description="Deformation at the end of stage 5 of one lower rail (strictly increasing)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1.6995" min="1e-6" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle_speed" valueReference="68" description="Longitudinal speed of the body, forward positive" causality="output" variability="continuous" initial="calculated">
@@ -478,10 +478,10 @@
     <ScalarVariable name="offset_side" valueReference="1" description="Offset: impacted side, +1 left, -1 right" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_upper_stages" valueReference="2" description="Number of stages of the upper rail curves" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_upper_stages" valueReference="2" description="Number of stages of the upper rail curves" causality="parameter" variability="tunable" initial="exact">
       <Integer start="4" min="1" max="6"/>
     </ScalarVariable>
-    <ScalarVariable name="rail_lower_stages" valueReference="3" description="Number of stages of the lower rail curves" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rail_lower_stages" valueReference="3" description="Number of stages of the lower rail curves" causality="parameter" variability="tunable" initial="exact">
       <Integer start="4" min="1" max="6"/>
     </ScalarVariable>
     <ScalarVariable name="formulation" valueReference="4" description="Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)" causality="parameter" variability="fixed" initial="exact">

@@ -19,7 +19,7 @@ use crate::physics::rail::RailCurve;
 use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
 use crate::physics::{Inputs, Plant};
 use crate::spec::Acts;
-use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
+use fmi2_export::description::{units, DefaultExperiment, ModelDescription, VarType, Variability};
 use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
@@ -421,7 +421,40 @@ fn rows() -> Vec<Row> {
     // Parameters declared after these (new lines at the end of `SPECS`):
     // each the next value reference of its type.
     v.extend(specs.rest());
-    v
+    v.into_iter().map(tunable_if_after_contact).collect()
+}
+
+/// A parameter that acts only after contact is tunable: a sweep may
+/// restore the FMU states saved before the contact and set it there
+/// (`CrashPlant::retune_if_set` takes it up at the next step).
+fn tunable_if_after_contact(r: Row) -> Row {
+    if acts(r.name()) == Acts::AfterContact {
+        r.tunable()
+    } else {
+        r
+    }
+}
+
+/// The tunable parameters (type, value reference), in table order.
+fn tunables() -> &'static [(VarType, u32)] {
+    static TUNABLE: OnceLock<Vec<(VarType, u32)>> = OnceLock::new();
+    TUNABLE.get_or_init(|| {
+        CrashPlant::description()
+            .variables
+            .iter()
+            .filter(|v| v.variability == Variability::Tunable)
+            .map(|v| (v.var_type(), v.value_reference))
+            .collect()
+    })
+}
+
+/// The tunable parameters' values, as bits (in table order): what
+/// `CrashPlant::retune_if_set` compares between steps.
+fn tunable_bits(values: &Values) -> impl Iterator<Item = u64> + '_ {
+    tunables().iter().map(|&(t, vr)| match t {
+        VarType::Integer => values.integer(vr) as u64,
+        _ => values.real(vr).to_bits(),
+    })
 }
 
 /// Appended in #21: the choice of equations and the energy audit.
@@ -523,6 +556,22 @@ pub struct CrashPlant {
     events_logged: usize,
     /// The impact speed has been compared with the calibrated range.
     impact_checked: bool,
+    /// `tunable_bits` when the plant last took its parameters.
+    tuned: Vec<u64>,
+}
+
+impl CrashPlant {
+    /// Take the tunable parameters the master set since the last step
+    /// (refused after the first contact: `Plant::retune`).
+    fn retune_if_set(&mut self, values: &Values) -> Result<(), String> {
+        if tunable_bits(values).eq(self.tuned.iter().copied()) {
+            return Ok(());
+        }
+        let p = params_from_values(values)?;
+        self.plant.retune(p).map_err(|e| e.to_string())?;
+        self.tuned = tunable_bits(values).collect();
+        Ok(())
+    }
 }
 
 /// Highest impact speed of the calibration (the paper's Table 2), km/h.
@@ -556,6 +605,7 @@ impl Model for CrashPlant {
             negative_brake_warnings: 0,
             events_logged: 0,
             impact_checked: false,
+            tuned: tunable_bits(values).collect(),
         })
     }
 
@@ -571,6 +621,9 @@ impl Model for CrashPlant {
     }
 
     fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
+        if let Err(e) = self.retune_if_set(values) {
+            return StepOutcome::Error(e);
+        }
         let mut u = table().inputs(values, Inputs::default());
         for (k, corner) in CORNER_NAMES.iter().enumerate() {
             let tb = u.brake_torque[k];

@@ -380,6 +380,30 @@ impl Plant {
         &self.core.veh.p
     }
 
+    /// Take new parameter values before the first contact (the master set
+    /// a tunable parameter between steps). Only parameters that act after
+    /// contact are tunable, so the state reached so far is the one a run
+    /// started with `p` would have reached: the vehicle is rebuilt from `p`
+    /// (its curves and layout) and keeps its state, mode and inputs. After
+    /// the contact a change would rewrite the crash half-way: refused.
+    pub fn retune(&mut self, p: VehicleParams) -> Result<(), ParamError> {
+        if p == self.core.veh.p {
+            return Ok(());
+        }
+        p.validate()?;
+        if self.core.veh.mode.contact_started {
+            return Err(ParamError::Rule(format!(
+                "the rail and crash parameters cannot change after the first contact (t = {})",
+                self.core.max.impact_time
+            )));
+        }
+        let mut veh = Vehicle::new(p);
+        veh.mode = self.core.veh.mode.clone();
+        veh.inputs = self.core.veh.inputs;
+        self.core.veh = veh;
+        Ok(())
+    }
+
     pub fn maxima(&self) -> &Maxima {
         &self.core.max
     }

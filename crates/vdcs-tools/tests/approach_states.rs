@@ -54,7 +54,7 @@ fn check_job(fmus: &FmuSet, job: Job, settings: &Settings) -> RunResult {
     );
     let expected = bits(&from_zero);
     for round in 0..2 {
-        let again = a.crash_again(&spec, s).unwrap().unwrap();
+        let again = a.crash_again(&spec, s, &[]).unwrap().unwrap();
         assert!(
             bits(&again) == expected,
             "{job}: restored run {round} differs from the run from t = 0"
@@ -142,6 +142,85 @@ fn a_sweep_of_crash_only_parameters_continues_bit_for_bit() {
     );
 }
 
+/// One approach for every variant of the rails: the plant's after-contact
+/// parameters are tunable, so a variant restores the states saved before
+/// the contact of another variant's approach, sets its own rails there and
+/// crashes exactly as when run with them from t = 0, whichever variant ran
+/// before it (and back to the start values when it overrides nothing).
+#[test]
+fn one_approach_serves_every_rail_variant_bit_for_bit() {
+    let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
+    let settings = Settings::default();
+    let stiffnesses = rail_stiffnesses(&fmus);
+    let stages = start_of(&fmus, "rail_upper_stages");
+    let job = Job::new(Scenario::Offset, Case::UnderPitch, 40.0);
+    let variant = |scale: f64| -> Vec<(String, f64)> {
+        if scale == 1.0 {
+            return Vec::new();
+        }
+        stiffnesses
+            .iter()
+            .map(|(n, k)| (n.clone(), k * scale))
+            .chain([("plant.rail_upper_stages".to_string(), stages - 1.0)])
+            .collect()
+    };
+    fmus.set_overrides(variant(1.0)).unwrap();
+    let spec = RunSpec::new(&fmus, job, &settings);
+    let (s, mut a) = run::solve_case_keeping(&spec, None, Keep::States).unwrap();
+    let mut crushes = Vec::new();
+    let mut held = variant(1.0);
+    for scale in [0.7, 1.2, 1.0, 0.7] {
+        let wanted = variant(scale);
+        let mut reference = FmuSet::load(&common::project_fmus()).unwrap();
+        reference.set_overrides(wanted.clone()).unwrap();
+        let from_zero = run::crash_run(&RunSpec::new(&reference, job, &settings), s).unwrap();
+        let changes = retune(&stiffnesses, stages, &held, &wanted);
+        let again = a.crash_again(&spec, s, &changes).unwrap().unwrap();
+        assert!(
+            bits(&again) == bits(&from_zero),
+            "scale {scale}: the retuned run differs from the run from t = 0"
+        );
+        held = wanted;
+        crushes.push(again.maxima.crush);
+    }
+    assert!(crushes[0] > crushes[2] && crushes[2] > crushes[1], "{crushes:?}");
+}
+
+/// The rail stiffnesses of the plant with their start values.
+fn rail_stiffnesses(fmus: &FmuSet) -> Vec<(String, f64)> {
+    fmus.plant
+        .info
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("rail_upper_k") || v.name.starts_with("rail_lower_k"))
+        .map(|v| (format!("plant.{}", v.name), start_of(fmus, &v.name)))
+        .collect()
+}
+
+fn start_of(fmus: &FmuSet, name: &str) -> f64 {
+    let v = fmus.plant.info.variable(name).unwrap();
+    v.start.as_deref().unwrap().parse().unwrap()
+}
+
+/// What to set to go from the overrides `held` to `wanted` (the start
+/// values where `wanted` has none).
+fn retune(
+    stiffnesses: &[(String, f64)],
+    stages: f64,
+    held: &[(String, f64)],
+    wanted: &[(String, f64)],
+) -> Vec<(String, f64)> {
+    if !wanted.is_empty() {
+        return wanted.to_vec();
+    }
+    if held.is_empty() {
+        return Vec::new();
+    }
+    let mut back = stiffnesses.to_vec();
+    back.push(("plant.rail_upper_stages".to_string(), stages));
+    back
+}
+
 /// A controller FMU that cannot save its state (canGetAndSetFMUstate not
 /// "true"): the approach keeps nothing to restore, the crash run goes on
 /// from the approach or from t = 0, the same either way.
@@ -168,7 +247,7 @@ fn a_controller_without_states_runs_from_the_start() {
     let spec = RunSpec::new(&fmus, Job::new(Scenario::Full, Case::Abs, 55.0), &settings);
     let (s, mut a) = run::solve_case_keeping(&spec, None, Keep::States).unwrap();
     assert!(!a.has_states());
-    assert!(a.crash_again(&spec, s).is_none());
+    assert!(a.crash_again(&spec, s, &[]).is_none());
     let from_zero = run::crash_run(&spec, s).unwrap();
     let continued = a.finish(&spec, s).unwrap();
     assert!(bits(&continued) == bits(&from_zero));

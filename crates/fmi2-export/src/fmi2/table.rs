@@ -251,6 +251,13 @@ impl<P, I, O> Row<P, I, O> {
         self.var = self.var.display_unit(unit);
         self
     }
+    /// A parameter the master may set again between steps (FMI
+    /// variability `tunable`); the model reads it from `Values` at its
+    /// next step.
+    pub fn tunable(mut self) -> Self {
+        self.var = self.var.tunable();
+        self
+    }
     /// A start value other than the struct's default (Real rows).
     pub fn start(mut self, x: f64) -> Self {
         self.var.start = Value::Real(x);

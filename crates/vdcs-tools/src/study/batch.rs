@@ -249,7 +249,16 @@ fn solution_json(s: &Solution) -> Json {
 #[derive(Default)]
 pub struct Memory {
     solves: Vec<(String, Solution)>,
-    approach: Option<(String, Approach)>,
+    approach: Option<Kept>,
+}
+
+/// The approach of a solve with its FMU states: for the point whose
+/// approach-only key is `key`, run with the after-contact overrides
+/// `tuned` (a run of another value of those continues from it, retuned).
+struct Kept {
+    key: String,
+    tuned: Vec<(String, f64)>,
+    approach: Approach,
 }
 
 /// Solves kept by a `Memory` (the oldest go first).
@@ -362,11 +371,59 @@ fn solve(fmus: &FmuSet, memory: &mut Memory, r: &Request) -> Result<Solution, Ru
     let spec = RunSpec::new(fmus, Job::new(r.scenario, r.case, r.speed_kmh), &r.settings);
     memory.approach = None;
     let (s, a) = run::solve_case_keeping(&spec, None, Keep::States)?;
-    memory.remember(shared, s);
+    memory.remember(shared.clone(), s);
     if a.has_states() {
-        memory.approach = Some((point_key(fmus, r, false), a));
+        memory.approach = Some(Kept {
+            key: shared,
+            tuned: after_contact_overrides(fmus, r),
+            approach: a,
+        });
     }
     Ok(s)
+}
+
+/// The overrides of `r` that act only after contact.
+fn after_contact_overrides(fmus: &FmuSet, r: &Request) -> Vec<(String, f64)> {
+    r.overrides
+        .iter()
+        .filter(|(n, _)| after_contact(fmus, n))
+        .cloned()
+        .collect()
+}
+
+/// The after-contact parameters to set on an approach run with `kept` for
+/// a run with `wanted`: each that differs, to its wanted value or, if
+/// `wanted` does not override it, back to its start value. None if a start
+/// value is unknown (the run then starts from t = 0).
+fn retuning(
+    fmus: &FmuSet,
+    kept: &[(String, f64)],
+    wanted: &[(String, f64)],
+) -> Option<Vec<(String, f64)>> {
+    let value_in = |list: &[(String, f64)], name: &str| {
+        list.iter().rev().find(|(n, _)| n == name).map(|(_, x)| *x)
+    };
+    let mut names: Vec<&String> = wanted.iter().chain(kept).map(|(n, _)| n).collect();
+    names.dedup();
+    let mut changes = Vec::new();
+    for name in names {
+        if changes.iter().any(|(n, _): &(String, f64)| n == name) {
+            continue;
+        }
+        let start = || start_value(fmus, name);
+        let now = value_in(kept, name).or_else(start)?;
+        let then = value_in(wanted, name).or_else(start)?;
+        if now.to_bits() != then.to_bits() {
+            changes.push((name.clone(), then));
+        }
+    }
+    Some(changes)
+}
+
+/// The start value of the plant parameter `plant.variable`.
+fn start_value(fmus: &FmuSet, name: &str) -> Option<f64> {
+    let (_, variable) = name.split_once('.')?;
+    fmus.plant.info.variable(variable)?.start.as_deref()?.parse().ok()
 }
 
 /// The crash run of `r` from the initial conditions `s`: continued from the
@@ -378,17 +435,34 @@ fn crash(
     s: Solution,
 ) -> Result<run::RunResult, RunError> {
     let spec = RunSpec::new(fmus, Job::new(r.scenario, r.case, r.speed_kmh), &r.settings);
-    let key = point_key(fmus, r, false);
+    let key = point_key(fmus, r, true);
     let same = |a: &Approach| {
         let (v0, d0) = a.initial();
         (v0.to_bits(), d0.to_bits()) == (s.v0.to_bits(), s.d0.to_bits())
     };
     let restored = match &mut memory.approach {
-        Some((k, a)) if *k == key && same(a) => a.crash_again(&spec, s),
+        Some(k) if k.key == key && same(&k.approach) => {
+            let wanted = after_contact_overrides(fmus, r);
+            match retuning(fmus, &k.tuned, &wanted) {
+                Some(changes) => {
+                    let run = k.approach.crash_again(&spec, s, &changes);
+                    // the states saved before the contact still hold the
+                    // kept values; the FMUs now hold the wanted ones
+                    k.tuned = wanted;
+                    run
+                }
+                None => None,
+            }
+        }
         _ => None,
     };
     let run = match restored {
-        Some(r) => r?,
+        Some(Ok(r)) => r,
+        Some(Err(e)) => {
+            // what a failed continuation left in the FMUs is not reused
+            memory.approach = None;
+            return Err(e);
+        }
         None => run::crash_run(&spec, s)?,
     };
     run::check_impact(&run)?;

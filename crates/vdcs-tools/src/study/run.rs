@@ -816,7 +816,7 @@ impl Approach {
     /// The crash run: continue from the contact until the car is at rest.
     pub fn finish(mut self, spec: &RunSpec, solution: Solution) -> Result<RunResult, RunError> {
         let r = if self.moved {
-            self.crash_again(spec, solution)
+            self.crash_again(spec, solution, &[])
                 .ok_or_else(|| Error::new("an approach without states ran twice"))??
         } else {
             continue_crash(spec, solution, &mut self.sys, self.recorder, self.k)?
@@ -826,18 +826,31 @@ impl Approach {
     }
 
     /// The crash run again from the states saved before the contact (the
-    /// FMUs go back there; the approach stays usable for another run). None
-    /// when no states were kept.
+    /// FMUs go back there; the approach stays usable for another run), with
+    /// the plant's tunable parameters in `retune` (`plant.name`, value) set
+    /// there: they act only after contact, so the run is the one started
+    /// with them from t = 0. None when no states were kept.
     pub fn crash_again(
         &mut self,
         spec: &RunSpec,
         solution: Solution,
+        retune: &[(String, f64)],
     ) -> Option<Result<RunResult, RunError>> {
         let (states, at) = self.saved.as_ref()?;
         let at = *at;
         self.moved = true;
         if let Err(e) = self.sys.set_states(states) {
             return Some(Err(e.into()));
+        }
+        for (name, x) in retune {
+            let (component, variable) = name.split_once('.').unwrap_or((sig::PLANT, name));
+            let set = self
+                .sys
+                .slave_mut(component)
+                .and_then(|p| p.set_by_name(variable, *x));
+            if let Err(e) = set {
+                return Some(Err(e.into()));
+            }
         }
         let recorder = self.recorder.up_to(at);
         Some(continue_crash(spec, solution, &mut self.sys, recorder, at))
