@@ -556,7 +556,9 @@ pub struct CrashPlant {
     events_logged: usize,
     /// The impact speed has been compared with the calibrated range.
     impact_checked: bool,
-    /// `tunable_bits` when the plant last took its parameters.
+    /// `tunable_bits` when the plant last took its parameters (empty in a
+    /// state saved before they were tunable: compared, then filled).
+    #[serde(default)]
     tuned: Vec<u64>,
 }
 
@@ -753,6 +755,36 @@ mod tests {
             }
             assert!(!v.description.is_empty());
         }
+    }
+
+    /// Exactly the after-contact parameters are tunable; one set before
+    /// the contact is taken at the next step, one set after it fails that
+    /// step with the reason (and the plant keeps its rails).
+    #[test]
+    fn after_contact_parameters_are_tunable_until_the_contact() {
+        let md = CrashPlant::description();
+        for v in &md.variables {
+            let tunable = v.variability == Variability::Tunable;
+            assert_eq!(tunable, acts(&v.name) == Acts::AfterContact, "{}", v.name);
+        }
+        let mut values = Values::from_start(md);
+        values.set_real(vr("d0"), 0.05);
+        let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
+        let k1 = m.plant.params().rail_upper.k[0];
+        values.set_real(vr("rail_upper_k1"), 0.5 * k1);
+        assert_eq!(m.do_step(&values, 0.0, 1e-3, &mut NoLog), StepOutcome::Ok);
+        assert_eq!(m.plant.params().rail_upper.k[0], 0.5 * k1);
+        let mut t = 1e-3;
+        while m.plant.maxima().impact_time < 0.0 {
+            assert_eq!(m.do_step(&values, t, 1e-3, &mut NoLog), StepOutcome::Ok);
+            t += 1e-3;
+        }
+        values.set_real(vr("rail_upper_k1"), k1);
+        match m.do_step(&values, t, 1e-3, &mut NoLog) {
+            StepOutcome::Error(e) => assert!(e.contains("after the first contact"), "{e}"),
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(m.plant.params().rail_upper.k[0], 0.5 * k1);
     }
 
     #[test]

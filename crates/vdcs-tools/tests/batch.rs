@@ -109,9 +109,10 @@ fn the_engine_goes_on_after_bad_requests_and_refused_values() {
 
 /// The engine's memory (`serve`, `answer_with`): a `solve` of a point that
 /// differs from an earlier one only in after-contact parameters (the rail
-/// curves) is the earlier solve, and a `run` of the solved point continues
-/// from the solve's saved approach; every answer is the one a fresh engine
-/// gives, to the bit.
+/// curves) is the earlier solve, and a `run` of the solved point, whatever
+/// its rails, continues from the solve's saved approach (the rails set
+/// there, they are tunable); every answer is the one a fresh engine gives,
+/// to the bit.
 #[test]
 fn remembered_solves_and_approaches_answer_as_a_fresh_engine() {
     use vdcs_tools::study::batch::{answer_with, Memory};
@@ -139,7 +140,10 @@ fn remembered_solves_and_approaches_answer_as_a_fresh_engine() {
     let line = format!("run {head} {given} {soft}");
     let got = answer_with(&mut fmus, &mut memory, &line);
     assert_eq!(got, fresh(&mut fmus, &line));
-    let stiff = answer_with(&mut fmus, &mut memory, &format!("run {head} {given}"));
+    // and back to the start values of the rails
+    let line = format!("run {head} {given}");
+    let stiff = answer_with(&mut fmus, &mut memory, &line);
+    assert_eq!(stiff, fresh(&mut fmus, &line));
     assert!(num(&got, "max_deformation_m") > num(&stiff, "max_deformation_m"));
     // a parameter that acts before contact is a solve of its own
     let line = format!("solve {head} plant.mu_o=0.6");
