@@ -4,7 +4,6 @@
 //! line per figure. `--quick` runs every benchmark with few repetitions
 //! (CI: checks they work; no figure is asserted). WHAT: `plant`, `layer`,
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
-#[path = "bench/fmi3.rs"]
 mod fmi3;
 
 use std::path::PathBuf;
