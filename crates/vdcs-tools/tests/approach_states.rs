@@ -183,7 +183,10 @@ fn one_approach_serves_every_rail_variant_bit_for_bit() {
         held = wanted;
         crushes.push(again.maxima.crush);
     }
-    assert!(crushes[0] > crushes[2] && crushes[2] > crushes[1], "{crushes:?}");
+    assert!(
+        crushes[0] > crushes[2] && crushes[2] > crushes[1],
+        "{crushes:?}"
+    );
 }
 
 /// The rail stiffnesses of the plant with their start values.
