@@ -403,13 +403,14 @@ fn retuning(
     let value_in = |list: &[(String, f64)], name: &str| {
         list.iter().rev().find(|(n, _)| n == name).map(|(_, x)| *x)
     };
-    let mut names: Vec<&String> = wanted.iter().chain(kept).map(|(n, _)| n).collect();
-    names.dedup();
+    let mut names: Vec<&String> = Vec::new();
+    for (n, _) in wanted.iter().chain(kept) {
+        if !names.contains(&n) {
+            names.push(n);
+        }
+    }
     let mut changes = Vec::new();
     for name in names {
-        if changes.iter().any(|(n, _): &(String, f64)| n == name) {
-            continue;
-        }
         let start = || start_value(fmus, name);
         let now = value_in(kept, name).or_else(start)?;
         let then = value_in(wanted, name).or_else(start)?;
