@@ -11,27 +11,20 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// A check that cannot run here: with the environment variable `require`
-/// set (scripts/test-all.sh sets every one in CI, VDCS_CI=1) it fails;
-/// otherwise it says SKIP with the reason, and appends the line to the file
-/// VDCS_SKIP_LOG names (scripts/test-all.sh prints them all at the end, so
-/// that no skip goes unseen behind cargo's captured output).
-pub fn skip(what: &str, reason: &str, require: &str) {
-    assert!(
-        std::env::var_os(require).is_none(),
-        "{what}: {reason}, and {require} requires it"
-    );
-    let line = format!("SKIP {what}: {reason} (set {require}=1 to make this a failure)");
-    println!("{line}");
-    if let Some(log) = std::env::var_os("VDCS_SKIP_LOG") {
-        let mut f = std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&log)
-            .unwrap_or_else(|e| panic!("VDCS_SKIP_LOG {}: {e}", Path::new(&log).display()));
-        writeln!(f, "cargo test: {line}").expect("skip log written");
-    }
-}
+/// A check that cannot run here: SKIP with its reason, or a failure when
+/// the environment variable `require` is set (the layer's harness).
+pub use fmi2_export_testing::skip;
+
+/// Unzip an FMU into a fresh folder (no `unzip` needed on the machine).
+pub use fmi2_export_testing::unpack;
+
+/// The layer's C test programs, compiled once per test binary: the C-ABI
+/// tests run them on the project's FMUs too.
+pub use fmi2_export_testing::{c_cycles_exe, c_master_exe, scratch};
+
+/// The library of the export layer's example `name` of this test run's
+/// profile, built when stale (one helper, the layer's, for both crates).
+pub use fmi2_export_testing::example_library;
 
 /// The workspace's root folder (this crate is crates/test-fmus in it).
 pub fn root() -> PathBuf {
@@ -45,9 +38,6 @@ pub fn root() -> PathBuf {
 
 /// The sources compiled into the FMU library: its own and the export layer's.
 const LIBRARY_SOURCES: &[&str] = &["src", "crates/fmi2-export/src"];
-
-/// The sources of the export layer's example libraries.
-const EXAMPLE_SOURCES: &[&str] = &["crates/fmi2-export/src", "crates/fmi2-export/examples"];
 
 /// The library to pack, refused when missing or older than the sources.
 ///
@@ -76,17 +66,6 @@ pub fn release_library() -> PathBuf {
         );
     }
     lib
-}
-
-fn visit(dir: &Path, f: &mut dyn FnMut(&Path)) {
-    for e in std::fs::read_dir(dir).expect("readable src/").flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            visit(&p, f);
-        } else {
-            f(&p);
-        }
-    }
 }
 
 /// Every model the integration tests pack: the project's models and the
@@ -122,47 +101,11 @@ pub fn conformance_library() -> PathBuf {
     example_library("fmi2_conformance")
 }
 
-/// The library of the export layer's example `name`
-/// (crates/fmi2-export/examples/<name>.rs) of this test run's profile.
-/// `cargo test` builds it with the other examples; a run of selected test
-/// targets does not, so it is built here then.
-pub fn example_library(name: &str) -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable");
-    // target/<profile>/deps/<test> -> target/<profile>/examples/
-    let profile_dir = exe
-        .parent()
-        .and_then(|d| d.parent())
-        .expect("test executable under target/<profile>/deps");
-    let lib = profile_dir.join("examples").join(format!("lib{name}.so"));
-    let fresh = |lib: &Path| {
-        std::fs::metadata(lib)
-            .and_then(|m| m.modified())
-            .is_ok_and(|built| newest_source(EXAMPLE_SOURCES).is_none_or(|(t, _)| t <= built))
-    };
-    static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
-    if !fresh(&lib) {
-        let mut cmd = Command::new(env!("CARGO"));
-        cmd.args(["build", "--quiet", "-p", "fmi2-export", "--example", name])
-            .current_dir(root());
-        if profile_dir.file_name().is_some_and(|n| n == "release") {
-            cmd.arg("--release");
-        }
-        let status = cmd.status().expect("running cargo");
-        assert!(
-            status.success() && fresh(&lib),
-            "cargo build -p fmi2-export --example {name} did not make {}",
-            lib.display()
-        );
-    }
-    lib
-}
-
 /// The most recently modified file under the given folders of the crate.
 fn newest_source(dirs: &[&str]) -> Option<(std::time::SystemTime, PathBuf)> {
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
     for d in dirs {
-        visit(&root().join(d), &mut |p| {
+        fmi2_export_testing::visit(&root().join(d), &mut |p| {
             let t = std::fs::metadata(p)
                 .and_then(|m| m.modified())
                 .expect("source mtime");
@@ -172,15 +115,6 @@ fn newest_source(dirs: &[&str]) -> Option<(std::time::SystemTime, PathBuf)> {
         });
     }
     newest
-}
-
-/// Unzip an FMU into a fresh folder (no `unzip` needed on the machine).
-pub fn unpack(fmu: &Path, into: &Path) -> PathBuf {
-    let _ = std::fs::remove_dir_all(into);
-    std::fs::create_dir_all(into).unwrap();
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
-    zip.extract(into).unwrap();
-    into.to_path_buf()
 }
 
 /// Compile the C fixture FMU tests/fixtures/ThirdPartyBrake.c with the
@@ -218,56 +152,6 @@ pub fn build_third_party_fmu(dir: &Path, guid: Option<&str>) -> PathBuf {
     zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
     zip.finish().unwrap();
     fmu
-}
-
-/// A fresh scratch folder under target/tmp/ (where cargo points an
-/// integration test's CARGO_TARGET_TMPDIR) for one test.
-pub fn scratch(name: &str) -> PathBuf {
-    let d = target_dir().join("tmp").join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// The target folder of this test run: the test executable is
-/// target/<profile>/deps/<test>.
-fn target_dir() -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable");
-    exe.ancestors()
-        .nth(3)
-        .expect("test executable under target/<profile>/deps")
-        .to_path_buf()
-}
-
-/// The C master of the FMI layer's tests
-/// (crates/fmi2-export/tests/c_master/c_master.c), compiled once per test
-/// binary: the C-ABI tests run it on the project's FMUs too.
-pub fn c_master_exe() -> PathBuf {
-    static EXE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    EXE.get_or_init(|| c_program("c_master", false)).clone()
-}
-
-/// The instantiate/step/free cycler run under valgrind
-/// (crates/fmi2-export/tests/c_master/c_cycles.c), with debug info.
-pub fn c_cycles_exe() -> PathBuf {
-    static EXE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    EXE.get_or_init(|| c_program("c_cycles", true)).clone()
-}
-
-fn c_program(name: &str, debug: bool) -> PathBuf {
-    let dir = root().join("crates/fmi2-export/tests/c_master");
-    let exe = std::env::current_exe().expect("test executable");
-    let tag = exe.file_name().expect("a file").to_string_lossy();
-    let out = target_dir()
-        .join("tmp")
-        .join(format!("{tag}-{name}"))
-        .join(name);
-    fmi2_master::abi::compile_c_master(
-        &dir.join(format!("{name}.c")),
-        &dir.join("include"),
-        &out,
-        debug,
-    )
 }
 
 /// The project's FMUs (CrashPlant, AbsController, ActiveSuspension, and the
