@@ -4,7 +4,7 @@
 //! the model's fixed 0.1 s solver step, bit for bit, and within that
 //! scheme's error bound x0 k^2 dt t / 2 of the analytic x0 exp(-k t).
 
-mod common;
+use fmi2_export_testing as common;
 
 use fmi2_example_models::dahlquist::{self, substeps, IDENTIFIER};
 use fmi2_export::fmi2::types::*;

@@ -7,7 +7,7 @@
 //! binutils' `nm` and `readelf`, which come with the C compiler the tests
 //! already need.
 
-mod common;
+use fmi2_export_testing as common;
 
 use fmi2_master::abi::{assert_fmu_library, fmi3_functions};
 

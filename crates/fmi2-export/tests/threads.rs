@@ -2,7 +2,7 @@
 //! through the C ABI of a packed FMU (dlopen), from two copies of the
 //! library: there is no global mutable state to share or to corrupt.
 
-mod common;
+use fmi2_export_testing as common;
 
 use fmi2_example_models::conformance::{self, vr};
 use fmi2_export::fmi2::types::*;

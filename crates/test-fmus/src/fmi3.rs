@@ -31,6 +31,47 @@ pub fn packed_models3() -> Vec<(
         .collect()
 }
 
+/// The project's models as FMI 3.0, each with its FMI 2.0 entry and the
+/// freshly built library.
+pub fn project_models3() -> Vec<(
+    &'static ModelEntry,
+    &'static fmi2_export::fmi2::ModelEntry,
+    PathBuf,
+)> {
+    let lib = super::release_library();
+    vdcs_crash::project_models3()
+        .into_iter()
+        .map(|e3| {
+            let e2 = vdcs_crash::project_models()
+                .into_iter()
+                .find(|e2| e2.identifier == e3.identifier)
+                .expect("every FMI 3.0 model is exported as FMI 2.0 too");
+            (e3, e2, lib.clone())
+        })
+        .collect()
+}
+
+/// Pack the project's FMI 3.0 models into target/test-fmus/<tag>/fmi3/.
+pub fn pack_project3(
+    tag: &str,
+) -> Vec<(
+    &'static ModelEntry,
+    &'static fmi2_export::fmi2::ModelEntry,
+    PathBuf,
+)> {
+    let dir = super::root().join("target/test-fmus").join(tag).join("fmi3");
+    fmi2_export_testing::pack3(project_models3(), &dir)
+}
+
+/// Pack and unpack the project's FMI 3.0 models into
+/// target/test-fmus/<tag>-unpacked3/<id>/.
+pub fn unpack_project3(tag: &str) -> Vec<api::Unpacked3> {
+    let dir = super::root()
+        .join("target/test-fmus")
+        .join(format!("{tag}-unpacked3"));
+    api::unpack3(pack_project3(tag), &dir)
+}
+
 /// Pack every FMI 3.0 model into target/test-fmus/<tag>/fmi3/.
 pub fn pack_all3(
     tag: &str,

@@ -83,17 +83,37 @@ pub fn packed_models() -> Vec<(&'static ModelEntry, PathBuf)> {
     v
 }
 
+/// The project's own models (CrashPlant, AbsController, ActiveSuspension),
+/// each with the freshly built library: the FMUs the workspace's C-ABI
+/// tests are about (the layer's example models have tests of their own, in
+/// crates/fmi2-export/tests).
+pub fn project_models() -> Vec<(&'static ModelEntry, PathBuf)> {
+    let lib = release_library();
+    vdcs_crash::project_models()
+        .into_iter()
+        .map(|e| (e, lib.clone()))
+        .collect()
+}
+
+/// The folder target/test-fmus/<tag>.
+fn test_fmus(tag: &str) -> PathBuf {
+    root().join("target").join("test-fmus").join(tag)
+}
+
 /// Pack every model of `packed_models` into target/test-fmus/<tag>/.
 pub fn pack_all(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
-    let dir = root().join("target").join("test-fmus").join(tag);
-    packed_models()
-        .into_iter()
-        .map(|(e, so)| {
-            let path = dir.join(format!("{}.fmu", e.identifier));
-            packaging::write_fmu(e, &so, &path).expect("packing works");
-            (e, path)
-        })
-        .collect()
+    fmi2_export_testing::pack(packed_models(), &test_fmus(tag))
+}
+
+/// Pack the project's models into target/test-fmus/<tag>/.
+pub fn pack_project(tag: &str) -> Vec<(&'static ModelEntry, PathBuf)> {
+    fmi2_export_testing::pack(project_models(), &test_fmus(tag))
+}
+
+/// Pack and unpack the project's models into
+/// target/test-fmus/<tag>-unpacked/<id>/.
+pub fn unpack_project(tag: &str) -> Vec<Unpacked> {
+    fmi2_export_testing::unpack_into(pack_project(tag), &test_fmus(&format!("{tag}-unpacked")))
 }
 
 /// The conformance model's library of this test run's profile.
@@ -176,28 +196,8 @@ pub fn project_fmus() -> PathBuf {
 /// An unpacked FMU of `pack_all`, with the library's model entry.
 pub use fmi2_master::abi::Unpacked;
 
-/// Pack every exported model from the freshly built library and unpack it
-/// into target/test-fmus/<tag>-unpacked/<id>/.
+/// Pack every model of `packed_models` and unpack it into
+/// target/test-fmus/<tag>-unpacked/<id>/.
 pub fn unpack_all(tag: &str) -> Vec<Unpacked> {
-    pack_all(tag)
-        .into_iter()
-        .map(|(e, fmu)| {
-            let dir = root()
-                .join("target")
-                .join("test-fmus")
-                .join(format!("{tag}-unpacked"))
-                .join(e.identifier);
-            unpack(&fmu, &dir);
-            let so = dir
-                .join("binaries/linux64")
-                .join(format!("{}.so", e.identifier));
-            Unpacked {
-                identifier: e.identifier,
-                guid: e.guid.clone(),
-                dir,
-                so,
-                entry: e,
-            }
-        })
-        .collect()
+    fmi2_export_testing::unpack_into(pack_all(tag), &test_fmus(&format!("{tag}-unpacked")))
 }
