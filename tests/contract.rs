@@ -7,7 +7,7 @@
 
 use vdcs_test_fmus as common;
 
-use common::unpack_all;
+use common::unpack_project;
 use fmi2_export::description::{Causality, VarType};
 use fmi2_master::abi::*;
 use fmi2_master::import::{ERROR, OK};
@@ -17,7 +17,7 @@ use std::ffi::{c_int, CString};
 fn fmus() -> &'static Vec<(Unpacked, Functions)> {
     static F: std::sync::OnceLock<Vec<(Unpacked, Functions)>> = std::sync::OnceLock::new();
     F.get_or_init(|| {
-        unpack_all("contract")
+        unpack_project("contract")
             .into_iter()
             .map(|u| {
                 let api = unsafe { load(&u.so) };
@@ -271,12 +271,7 @@ fn the_shipped_library_holds_no_test_model() {
         .all(|e| e.identifier != conformance.identifier));
     let dahlquist = b"Dahlquist test equation";
     assert!(!bytes.windows(dahlquist.len()).any(|w| w == dahlquist));
-    let project = |id: &str| {
-        vdcs_crash::project_models()
-            .iter()
-            .any(|e| e.identifier == id)
-    };
-    for (u, api) in fmus().iter().filter(|(u, _)| project(u.identifier)) {
+    for (u, api) in fmus() {
         let sink = Box::<LogSink>::default();
         let cb = callbacks(&sink);
         let g = CString::new(conformance.guid.as_str()).unwrap();

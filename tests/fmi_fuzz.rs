@@ -1,4 +1,4 @@
-//! Call-sequence fuzzing of every FMU through its C ABI (dlopen of the
+//! Call-sequence fuzzing of every project FMU through its C ABI (dlopen of the
 //! packed .so, the 34 functions resolved by name), with a deterministic PRNG:
 //! random sequences of FMI calls in random states with random arguments --
 //! NULL pointers, fake and foreign instance handles, NaN and infinities,
@@ -7,8 +7,8 @@
 //! serialized state.
 //!
 //! The oracle is independent of the layer's code: the calling-sequence table
-//! of the FMI 2.0 standard (section 4.2.4, Co-Simulation) is written out
-//! below. Checked on every call:
+//! of the FMI 2.0 standard (section 4.2.4, Co-Simulation), written out in
+//! the fuzzer. Checked on every call:
 //! - the status is one the standard allows for that function (no
 //!   fmi2Pending, fmi2Discard only from fmi2DoStep, never fmi2Fatal);
 //! - a call the table forbids in the current state, and a call with an
@@ -19,40 +19,36 @@
 //! - nothing crashes or hangs (AddressSanitizer checks out-of-bounds access
 //!   in the long run: scripts/fuzz-asan.sh).
 //!
-//!
 //! The engine and its oracle are the FMI layer's
-//! (fmi2_export_testing::fuzz2); this test runs them on the project's FMUs,
-//! FMI_FUZZ_SEQUENCES, FMI_FUZZ_SEED, FMI_FUZZ_ONLY as there.
+//! (fmi2_export_testing::fuzz2); this test runs them on the project's FMUs
+//! (the layer's example FMUs: crates/fmi2-export/tests/fmi_fuzz.rs, which
+//! also replays the sequence of the finding 7 of docs/robustness.md).
+//! FMI_FUZZ_SEQUENCES, FMI_FUZZ_SEED, FMI_FUZZ_ONLY, FMI_FUZZ_TRACE as
+//! there.
 
 use vdcs_test_fmus as common;
 
-use common::unpack_all;
+use common::unpack_project;
 use fmi2_export_testing::fuzz2::{self, Lib, Model};
 use fmi2_master::abi::{load, Unpacked};
 
 /// One library per packed FMU, plus the cdylib itself (not named after a
 /// model): every project model in one library, so instances and states of
-/// different models meet (the export layer's example models have libraries
-/// of their own).
+/// different models meet.
 fn load_libraries(fmus: &[Unpacked]) -> Vec<Lib> {
     let mut libs = fuzz2::libraries(fmus);
     let all = common::release_library();
     libs.push(Lib {
         api: unsafe { load(&all) },
-        models: (0..fmus.len())
-            .filter(|&k| {
-                vdcs_crash::project_models()
-                    .iter()
-                    .any(|e| e.identifier == fmus[k].identifier)
-            })
-            .collect(),
+        models: (0..fmus.len()).collect(),
     });
     libs
 }
 
-/// The packed models and their libraries, unpacked under target/test-fmus/<tag>.
+/// The packed project models and their libraries, unpacked under
+/// target/test-fmus/<tag>-unpacked.
 fn load_all(tag: &str) -> (Vec<Unpacked>, Vec<Model>, Vec<Lib>) {
-    let fmus = unpack_all(tag);
+    let fmus = unpack_project(tag);
     let models: Vec<Model> = fmus.iter().map(Model::new).collect();
     let libs = load_libraries(&fmus);
     (fmus, models, libs)
@@ -72,19 +68,4 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
         &golden,
         "cargo test --release --test fmi_fuzz",
     );
-}
-
-/// Sequences that long runs found failing, with the digest of the statuses
-/// of their calls once fixed: re-run on every `cargo test`.
-const REGRESSIONS: &[(u64, u64, &str)] = &[(
-    777_047_069,
-    0x3f64_88dc_262b_b1ca,
-    "seed 777: SetReal(n=3) in Init accepted, ExitInitializationMode fmi2Error, \
-     then GetReal in Error read y = -inf (docs/robustness.md, finding 7)",
-)];
-
-#[test]
-fn sequences_found_by_long_runs_pass_and_make_the_same_calls() {
-    let (_, models, libs) = load_all("fuzz-regressions");
-    fuzz2::regressions(&libs, &models, REGRESSIONS);
 }

@@ -17,13 +17,12 @@
 
 use vdcs_test_fmus as common;
 
-use common::unpack_all;
+use common::unpack_project;
 use fmi2_export::description::{Causality, VarType};
 use fmi2_export::fmi2::instance::{frame, unframe, STATE_MAGIC};
 use fmi2_export::fmi2::types::*;
 use fmi2_master::abi::*;
 use fmi2_master::import::OK;
-use std::ffi::{CStr, CString};
 use std::ptr::null_mut;
 
 struct Fmus {
@@ -33,7 +32,7 @@ struct Fmus {
 
 impl Fmus {
     fn load(tag: &str) -> Fmus {
-        let units = unpack_all(tag);
+        let units = unpack_project(tag);
         let apis = units.iter().map(|u| unsafe { load(&u.so) }).collect();
         Fmus { units, apis }
     }
@@ -429,7 +428,7 @@ trait Guid {
 }
 impl Guid for Inst {
     fn md_guid(&self) -> String {
-        vdcs_test_fmus::packed_models()
+        vdcs_test_fmus::project_models()
             .into_iter()
             .map(|(e, _)| e)
             .find(|e| e.identifier == self.md.model_identifier)
@@ -985,22 +984,6 @@ fn hostile_but_legal_physics_is_sensible_or_a_clear_error() {
 
 fn corner(prefix: &str, k: &str) -> &'static str {
     Box::leak(format!("{prefix}{k}").into_boxed_str())
-}
-
-#[test]
-fn get_string_pointers_are_valid_c_strings() {
-    // the conformance model has the only String variable
-    let f = Fmus::load("robust-strings");
-    let k = f.index(fmi2_example_models::conformance::IDENTIFIER);
-    let i = Inst::new(f.apis[k], &f.units[k], "s");
-    let label = CString::new("100% %s %n").unwrap();
-    unsafe {
-        assert_eq!((i.api.set_string)(i.c, &0, 1, &label.as_ptr()), OK);
-        assert_eq!((i.api.enter_initialization_mode)(i.c), OK);
-        let mut p = std::ptr::null();
-        assert_eq!((i.api.get_string)(i.c, &0, 1, &mut p), OK);
-        assert_eq!(CStr::from_ptr(p), label.as_c_str());
-    }
 }
 
 /// The asserted form of src/physics/tests.rs `bad_run_fails_without_nan`,
