@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # THE test command of the project (README, .ci/run): builds the library,
-# packs the FMUs, runs every Rust test and the fmpy round-trip tests; fails
+# packs the FMUs, runs every Rust test (the FMI layer's from its own folder
+# too) and the fmpy round-trip tests (the project's, tests/python, and the
+# FMI layer's, crates/fmi2-export/tests/python); fails
 # on unformatted code or a clippy warning.
 #
 # Python: a venv at $VDCS_VENV (default .venv in the repository) with the
@@ -83,9 +85,9 @@ cargo test --release
 echo "== cargo test --release in crates/fmi2-export (the FMI layer stands alone)"
 (cd crates/fmi2-export && cargo test --release)
 
-echo "== pytest tests/python (-rs: every skip with its reason)"
+echo "== pytest tests/python and crates/fmi2-export/tests/python (the FMI layer's, on its example FMUs; -rs: every skip with its reason)"
 set +e
-"$VENV/bin/python" -m pytest -q -rs tests/python
+"$VENV/bin/python" -m pytest -q -rs tests/python crates/fmi2-export/tests/python
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

@@ -14,7 +14,7 @@ import pathlib
 
 import pytest
 
-from vdcs_crash.testing.checkout import CONFORMANCE_FMU, DAHLQUIST_FMU, ROOT, cargo, require, study_bin_path
+from vdcs_crash.testing.checkout import ROOT, cargo, study_bin_path
 
 if ROOT != pathlib.Path(__file__).resolve().parents[2]:
     raise RuntimeError(f"vdcs_crash is installed from {ROOT}, not from this checkout: run "
@@ -29,16 +29,6 @@ def pytest_runtest_logreport(report: pytest.TestReport) -> None:
         reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
         with open(log, "a") as f:
             f.write(f"pytest: SKIP {report.nodeid}: {reason}\n")
-
-
-@pytest.fixture
-def conformance_fmu() -> str:
-    return require(CONFORMANCE_FMU)
-
-
-@pytest.fixture
-def dahlquist_fmu() -> str:
-    return require(DAHLQUIST_FMU)
 
 
 @pytest.fixture(scope="session")

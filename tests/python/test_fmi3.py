@@ -1,11 +1,12 @@
-"""The FMI 3.0 FMUs in fmpy: the same models as the FMI 2.0 ones, packed
-from the same library and the same tables (fmus/fmi3/, target/conformance/fmi3/).
+"""The project's FMI 3.0 FMUs in fmpy: the same models as the FMI 2.0 ones, packed
+from the same library and the same tables (fmus/fmi3/). The layer's example
+models as FMI 3.0 (and FMU3Slave on its conformance model):
+crates/fmi2-export/tests/python/test_fmi3_examples.py.
 
 Checked: `fmpy validate` finds no problem; every description conforms to the
 standard's FMI 3.0 XSD (the files fmpy ships in fmpy/schema/fmi3/, copied from
 the standard); fmpy.simulate_fmu runs each FMU and its results equal, bit
-for bit, those of the FMI 2.0 FMU of the same model; FMU3Slave gets and sets
-every type, and the values a master reads do not depend on the version.
+for bit, those of the FMI 2.0 FMU of the same model.
 """
 
 from __future__ import annotations
@@ -18,8 +19,7 @@ import zipfile
 import fmpy
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi3 import FMU3Slave
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 from lxml import etree
 
@@ -49,9 +49,8 @@ def fmi2_twin(fmu3: str) -> str:
     return require(p.parent.parent / p.name)
 
 
-# The project's FMI 3.0 goldens and the layer's (its example models).
-FMI3_GOLDENS = sorted((ROOT / "modelDescription" / "fmi3").glob("*.xml")) + sorted(
-    (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "fmi3").glob("*.xml"))
+# The project's FMI 3.0 goldens (the layer's examples': crates/fmi2-export/tests/python).
+FMI3_GOLDENS = sorted((ROOT / "modelDescription" / "fmi3").glob("*.xml"))
 
 
 @pytest.mark.parametrize("xml", FMI3_GOLDENS, ids=lambda p: p.stem)
@@ -64,15 +63,6 @@ def test_committed_fmi3_description_matches_the_xsd(schema: etree.XMLSchema, xml
     assert cs.get("hasEventMode") == "false"
     independent = [v for v in doc.find("ModelVariables") if v.get("causality") == "independent"]
     assert [(v.tag, v.get("name")) for v in independent] == [("Float64", "time")]
-
-
-def test_the_fmi3_validator_rejects_a_broken_description(schema: etree.XMLSchema) -> None:
-    """The check can fail: an illegal causality and a 2.0 element are errors in 3.0."""
-    xml = (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "fmi3" / "Fmi2Conformance.xml").read_bytes()
-    broken = xml.replace(b'causality="output"', b'causality="sideways"', 1)
-    assert broken != xml and not schema.validate(etree.fromstring(broken))
-    broken = xml.replace(b"<Float64 ", b"<Real ", 1)
-    assert broken != xml and not schema.validate(etree.fromstring(broken))
 
 
 @pytest.mark.parametrize("path", all_fmu3_params())
@@ -105,67 +95,3 @@ def test_simulate_fmu_gives_the_fmi2_results_bit_for_bit(path: pathlib.Path) -> 
     for name in common:
         a, b = np.asarray(r2[name], dtype=float), np.asarray(r3[name], dtype=float)
         assert a.shape == b.shape and np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
-
-
-def conformance3() -> tuple[FMU3Slave, dict]:
-    """An instantiated FMU3Slave of the conformance model, and its variables."""
-    fmu = require(all_fmu3_params()[0].values[0])
-    md = read_model_description(fmu)
-    slave = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="t3")
-    slave.instantiate()
-    return slave, {v.name: v for v in md.modelVariables}
-
-
-def test_fmu3slave_gets_and_sets_every_type() -> None:
-    s, v = conformance3()
-    s.setFloat64([v["k"].valueReference], [3.0])
-    s.setInt32([v["step_limit"].valueReference], [0])
-    s.setBoolean([v["hold"].valueReference], [False])
-    s.setString([v["label"].valueReference], ["50% lag"])
-    s.enterInitializationMode(startTime=0.0, stopTime=1.0)
-    s.exitInitializationMode()
-    for k in range(10):
-        event, terminate, early, last = s.doStep(currentCommunicationPoint=k * 0.1, communicationStepSize=0.1)
-        assert (event, terminate, early) == (False, False, False)
-        assert last == pytest.approx((k + 1) * 0.1)
-    assert s.getFloat64([v["time"].valueReference]) == [pytest.approx(1.0)]
-    assert s.getInt32([v["step_count"].valueReference]) == [10]
-    assert s.getString([v["label"].valueReference]) == ["50% lag"]
-    assert s.getBoolean([v["positive"].valueReference]) in ([True], [False])
-    state = s.getFMUState()
-    blob = s.serializeFMUState(state)
-    x = s.getFloat64([v["x"].valueReference])
-    s.freeFMUState(state)
-    s.terminate()
-    s.reset()
-    s.enterInitializationMode(startTime=0.0)
-    s.exitInitializationMode()
-    restored = s.deserializeFMUState(blob)
-    s.setFMUState(restored)
-    s.freeFMUState(restored)
-    assert s.getFloat64([v["x"].valueReference]) == x
-    s.terminate()
-    s.freeInstance()
-
-
-def test_refused_calls_raise_and_say_why() -> None:
-    messages: list[str] = []
-
-    def log(env, status, category, message) -> None:
-        messages.append(message.decode())
-
-    fmu = require(all_fmu3_params()[0].values[0])
-    md = read_model_description(fmu)
-    s = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu),
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="t3")
-    s.instantiate(loggingOn=True, logMessage=log)
-    s.setDebugLogging(True, ["logStatusError"])
-    v = {x.name: x for x in md.modelVariables}
-    with pytest.raises(Exception):
-        s.setFloat64([v["time"].valueReference], [1.0])
-    assert "independent variable" in messages[-1]
-    with pytest.raises(Exception):
-        s.setFloat64([v["u"].valueReference], [float("nan")])
-    assert "not a finite number" in messages[-1]
-    s.freeInstance()

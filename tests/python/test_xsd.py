@@ -3,9 +3,10 @@ FMI 2.0 XML schema (the XSD files fmpy ships in fmpy/schema/fmi2/), with
 lxml's schema validator -- a second opinion besides `fmpy validate`, which
 checks the model-level rules but parses with its own code.
 
-Checked: the committed modelDescription/<id>.xml of every model (what the
-code generates, see tests/model_descriptions.rs) and the XML inside every
-packed FMU (target/conformance and fmus/).
+Checked: the committed modelDescription/<id>.xml of every project model
+(what the code generates, see tests/model_descriptions.rs) and the XML
+inside every packed project FMU (fmus/). The layer's example models, and
+that the validator can fail: crates/fmi2-export/tests/python/test_xsd_examples.py.
 """
 
 import pathlib
@@ -47,14 +48,3 @@ def test_packed_description_matches_the_xsd(schema, fmu):
     path = require(fmu)
     with zipfile.ZipFile(path) as z:
         check(schema, z.read("modelDescription.xml"), f"{path}:modelDescription.xml")
-
-
-def test_the_validator_rejects_a_broken_description(schema):
-    """The check can fail: a variable without causality's legal value and an
-    unknown attribute are schema errors."""
-    xml = (ROOT / "crates" / "fmi2-export" / "tests" / "modelDescription" / "Fmi2Conformance.xml").read_bytes()
-    broken = xml.replace(b'causality="output"', b'causality="sideways"', 1)
-    assert broken != xml
-    assert not schema.validate(etree.fromstring(broken))
-    broken = xml.replace(b"<ModelVariables>", b'<ModelVariables bogus="1">', 1)
-    assert not schema.validate(etree.fromstring(broken))

@@ -6,11 +6,11 @@ The package must be this checkout's editable install (`pip install -e python[tes
 scripts/test-all.sh makes sure of it): `ROOT` is the checkout holding it. tests/python/conftest.py
 keeps the pytest hooks and fixtures, built on these functions.
 
-Where the FMUs under test are: the export layer's example FMUs (the conformance model and
-Dahlquist) are written by `cargo run --release --bin package -- --conformance target/conformance`;
-the project FMUs are fmus/<id>.fmu for every modelDescription/<id>.xml. A missing example FMU is an
-error, a missing project FMU is skipped with a message (an error with VDCS_REQUIRE_PROJECT_FMUS,
-which scripts/test-all.sh sets in CI).
+Where the FMUs under test are: the project FMUs are fmus/<id>.fmu (fmus/fmi3/<id>.fmu as FMI 3.0)
+for every modelDescription/<id>.xml. A missing project FMU is skipped with a message (an error with
+VDCS_REQUIRE_PROJECT_FMUS, which scripts/test-all.sh sets in CI). The export layer's example FMUs
+(the conformance model and Dahlquist) have tests of their own, crates/fmi2-export/tests/python,
+which pack them themselves.
 """
 
 from __future__ import annotations
@@ -39,12 +39,6 @@ def _root() -> pathlib.Path:
 
 
 ROOT = _root()
-CONFORMANCE_ID = "Fmi2Conformance"
-CONFORMANCE_FMU = pathlib.Path(
-    os.environ.get("VDCS_CONFORMANCE_FMU", ROOT / "target" / "conformance" / f"{CONFORMANCE_ID}.fmu")
-)
-DAHLQUIST_ID = "Dahlquist"
-DAHLQUIST_FMU = CONFORMANCE_FMU.with_name(f"{DAHLQUIST_ID}.fmu")
 
 # The Python code under test is the installed package; its command lines are the console scripts
 # beside this interpreter.
@@ -55,34 +49,26 @@ FMPY_STUDY = str(BIN / "vdcs-fmpy-study")
 
 
 def project_ids() -> list[str]:
-    """The project FMUs' ids: every modelDescription/<id>.xml but the conformance model's."""
-    return sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml") if p.stem != CONFORMANCE_ID)
+    """The project FMUs' ids: every modelDescription/<id>.xml."""
+    return sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
 
 
 def all_fmu_params() -> list[Any]:
-    """Every FMU under test as a pytest parameter named by its id."""
-    params = [pytest.param(CONFORMANCE_FMU, id=CONFORMANCE_ID), pytest.param(DAHLQUIST_FMU, id=DAHLQUIST_ID)]
-    params += [pytest.param(ROOT / "fmus" / f"{i}.fmu", id=i) for i in project_ids()]
-    return params
+    """Every project FMU as a pytest parameter named by its id."""
+    return [pytest.param(ROOT / "fmus" / f"{i}.fmu", id=i) for i in project_ids()]
 
 
 def all_fmu3_params() -> list[Any]:
-    """The same FMUs packed as FMI 3.0: the examples in target/conformance/fmi3/,
-    the project's in fmus/fmi3/ (`cargo run --release --bin package` writes both)."""
-    params = [pytest.param(CONFORMANCE_FMU.parent / "fmi3" / f"{i}.fmu", id=f"fmi3-{i}")
-              for i in (CONFORMANCE_ID, DAHLQUIST_ID)]
-    params += [pytest.param(ROOT / "fmus" / "fmi3" / f"{i}.fmu", id=f"fmi3-{i}") for i in project_ids()]
-    return params
+    """The same FMUs packed as FMI 3.0, in fmus/fmi3/ (`cargo run --release --bin package`
+    writes both)."""
+    return [pytest.param(ROOT / "fmus" / "fmi3" / f"{i}.fmu", id=f"fmi3-{i}") for i in project_ids()]
 
 
 def require(path: str | os.PathLike[str]) -> str:
-    """Fail for an example FMU of the export layer, skip for a project FMU not built yet."""
+    """The path of a project FMU, skipped (with the reason) when it is not built yet."""
     path = pathlib.Path(path)
     if path.is_file():
         return str(path)
-    if path in (CONFORMANCE_FMU, DAHLQUIST_FMU) or path.parent == CONFORMANCE_FMU.parent / "fmi3":
-        pytest.fail(f"{path} missing: run scripts/test-all.sh "
-                    "(or cargo run --release --bin package -- --conformance target/conformance)")
     reason = f"{path} not built (cargo build --release && cargo run --release --bin package)"
     if os.environ.get("VDCS_REQUIRE_PROJECT_FMUS"):
         pytest.fail(f"{reason}, and VDCS_REQUIRE_PROJECT_FMUS requires it")

@@ -1,6 +1,7 @@
-"""A hand-written master around fmpy's FMU2Slave for one FMU (the conformance and Dahlquist
-FMUs of the export layer, a project FMU's saved states): instantiate with our own callbacks,
-set values by name, step, read Reals."""
+"""A hand-written master around fmpy's FMU2Slave for one project FMU (tests/python's saved
+states): instantiate with our own callbacks, set values by name, step, read Reals. The FMI layer's
+tests of its example FMUs have their own copy (crates/fmi2-export/tests/python/fmu_master.py): they
+do not depend on this package."""
 
 from __future__ import annotations
 

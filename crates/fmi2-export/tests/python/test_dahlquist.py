@@ -3,7 +3,7 @@ test equation der(x) = -k x, through fmpy: simulate_fmu against the analytic
 solution x0 exp(-k t) within the error bound of the model's forward Euler
 solver (x0 k^2 dt t / 2 at its fixed step dt = 0.1 s), and a hand-written
 FMU2Slave master for FMU state, serialization and refusals. Validation and
-the default experiment run on it with every FMU (test_fmpy.py)."""
+the default experiment run on it with every example FMU (test_fmpy_examples.py)."""
 
 import shutil
 
@@ -12,9 +12,9 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 
-from vdcs_crash.testing.fmi_master import Master
+from fmu_master import Master
 
-SOLVER_STEP = 0.1  # examples/models/src/dahlquist.rs of crates/fmi2-export
+SOLVER_STEP = 0.1  # examples/models/src/dahlquist.rs
 
 
 @pytest.mark.parametrize("k,x0", [(1.0, 1.0), (0.5, 2.0), (4.0, -3.0)])
