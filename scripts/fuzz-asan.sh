@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long run of the call-sequence fuzzer (tests/fmi_fuzz.rs) under
+# Long run of the call-sequence fuzzer on the project's FMUs (tests/fmi_fuzz.rs) under
 # AddressSanitizer + LeakSanitizer: the harness and the library it dlopens
 # (packed into every FMU) are built by nightly rustc with
 # -Zsanitizer=address, in their own target dir. Figures: docs/robustness.md.
@@ -14,11 +14,9 @@ export FMI_FUZZ_TAG=fuzz-asan
 # libraries it dlopens resolve their __asan_* symbols against it
 export RUSTFLAGS="-Zsanitizer=address -Clink-arg=-rdynamic"
 export CARGO_TARGET_DIR=target/asan
-# the conformance FMU panics on purpose (fault = 2): no backtraces to symbolize
+# no backtraces to symbolize for a panic the layer catches
 export RUST_BACKTRACE=0
 # abort at the first report; leaks are reported when the process exits
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 # --target keeps the sanitizer out of build scripts and proc macros
-# the conformance model's own library (crates/fmi2-export/examples/fmi2_conformance.rs), built alike
-cargo +nightly build --release --target x86_64-unknown-linux-gnu --example fmi2_conformance
-cargo +nightly test --release --target x86_64-unknown-linux-gnu --test fmi_fuzz -- --nocapture
+cargo +nightly test --release --target x86_64-unknown-linux-gnu -p vdcs_crash --test fmi_fuzz -- --nocapture

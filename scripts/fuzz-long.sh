@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Long runs of the call-sequence fuzzer (tests/fmi_fuzz.rs, release build,
-# no sanitizer): SEQUENCES sequences for each SEED, the seeds run in parallel
+# Long runs of the call-sequence fuzzer on the project's FMUs (tests/fmi_fuzz.rs,
+# the FMI layer's fuzzer; release build, no sanitizer; the layer's own run on
+# its example FMUs is crates/fmi2-export/tests/fmi_fuzz.rs, with the same
+# FMI_FUZZ_* variables): SEQUENCES sequences for each SEED, the seeds run in parallel
 # on JOBS cores. Finds what the CI-sized run (240 sequences) cannot: seed
 # 777 failed at its 44 739th sequence before the layer's fix of finding 7
-# (docs/robustness.md). Figures: docs/robustness.md, section 1.
+# (docs/robustness.md; the conformance model was then in this run). Figures:
+# docs/robustness.md, section 1.
 #
 #   scripts/fuzz-long.sh [-j JOBS] [-t SECONDS] [-s] SEQUENCES SEED [SEED...]
 #
@@ -41,10 +44,9 @@ out="$target/fuzz-long"
 mkdir -p "$out"
 
 if [ -z "$summary_only" ]; then
-    # build once: the harness, the cdylib it loads and the example libraries
+    # build once: the harness and the cdylib it loads
     cargo build --release --quiet
-    cargo build --release --quiet --example fmi2_conformance --example dahlquist
-    exe="$(cargo test --release --quiet --test fmi_fuzz --no-run --message-format=json 2>/dev/null |
+    exe="$(cargo test --release --quiet -p vdcs_crash --test fmi_fuzz --no-run --message-format=json 2>/dev/null |
         python3 -c 'import json, sys
 for line in sys.stdin:
     m = json.loads(line)
@@ -57,7 +59,7 @@ for line in sys.stdin:
         local log="$out/seed-$seed.log"
         local t0 rc=0
         t0="$(date +%s)"
-        # the conformance FMU panics on purpose (fault = 2): no backtraces
+        # no backtraces to symbolize for a panic the layer catches
         FMI_FUZZ_SEQUENCES="$sequences" FMI_FUZZ_SEED="$seed" FMI_FUZZ_TAG="fuzz-long-$seed" \
             RUST_BACKTRACE=0 \
             timeout "$limit" "$exe" --exact fuzzed_call_sequences_never_crash_and_follow_the_standard \

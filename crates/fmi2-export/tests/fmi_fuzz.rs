@@ -7,7 +7,8 @@
 //! states of the other model meet in every sequence of two libraries.
 //!
 //! FMI_FUZZ_SEQUENCES (default 240), FMI_FUZZ_SEED (default 1),
-//! FMI_FUZZ_ONLY (re-run one sequence), FMI_FUZZ_TRACE=1 (print the calls).
+//! FMI_FUZZ_ONLY (re-run one sequence), FMI_FUZZ_TRACE=1 (print the calls),
+//! FMI_FUZZ_TAG (the folder the FMUs are unpacked into, for runs at once).
 //! The default run's digest is tests/fixtures/fmi_fuzz_digest.txt.
 
 use fmi2_export_testing::fuzz2::{self, Model};
@@ -15,7 +16,8 @@ use std::path::Path;
 
 #[test]
 fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
-    let fmus = fmi2_export_testing::unpack_examples("fuzz");
+    let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
+    let fmus = fmi2_export_testing::unpack_examples(&tag);
     let models: Vec<Model> = fmus.iter().map(Model::new).collect();
     let libs = fuzz2::libraries(&fmus);
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fmi_fuzz_digest.txt");
