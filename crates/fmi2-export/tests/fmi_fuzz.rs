@@ -3,15 +3,17 @@
 //! (fmi2_export_testing::fuzz2): random sequences of FMI 2.0 calls in
 //! random states with random arguments, checked against the calling-
 //! sequence table of the standard written out independently of the layer.
-//! Each example has a library of its own, so instances, handles and FMU
-//! states of the other model meet in every sequence of two libraries.
+//! Each example has a library of its own, and examples/all_examples.rs
+//! exports both: there instances and FMU states of different models meet
+//! in one library.
 //!
 //! FMI_FUZZ_SEQUENCES (default 240), FMI_FUZZ_SEED (default 1),
 //! FMI_FUZZ_ONLY (re-run one sequence), FMI_FUZZ_TRACE=1 (print the calls),
 //! FMI_FUZZ_TAG (the folder the FMUs are unpacked into, for runs at once).
 //! The default run's digest is tests/fixtures/fmi_fuzz_digest.txt.
 
-use fmi2_export_testing::fuzz2::{self, Model};
+use fmi2_export_testing::fuzz2::{self, Lib, Model};
+use fmi2_master::abi::load;
 use std::path::Path;
 
 #[test]
@@ -19,7 +21,12 @@ fn fuzzed_call_sequences_never_crash_and_follow_the_standard() {
     let tag = std::env::var("FMI_FUZZ_TAG").unwrap_or_else(|_| "fuzz".to_string());
     let fmus = fmi2_export_testing::unpack_examples(&tag);
     let models: Vec<Model> = fmus.iter().map(Model::new).collect();
-    let libs = fuzz2::libraries(&fmus);
+    let mut libs = fuzz2::libraries(&fmus);
+    let both = fmi2_export_testing::example_library("all_examples");
+    libs.push(Lib {
+        api: unsafe { load(&both) },
+        models: (0..fmus.len()).collect(),
+    });
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fmi_fuzz_digest.txt");
     fuzz2::fuzz(
         &fmus,

@@ -39,9 +39,10 @@ pub fn layer_dir() -> PathBuf {
         .to_path_buf()
 }
 
-/// The sources compiled into the example libraries: the layer's and its
-/// examples' (examples/*.rs and the example models' crate under it).
-const EXAMPLE_SOURCES: &[&str] = &["src", "examples"];
+/// The sources compiled into every example library: the layer's and the
+/// example models' crate (examples/models); each example adds its own
+/// examples/<name>.rs.
+const EXAMPLE_SOURCES: &[&str] = &["src", "examples/models"];
 
 /// A check that cannot run here: with the environment variable `require`
 /// set (a CI run sets every one) it fails; otherwise it says SKIP with the
@@ -105,7 +106,7 @@ pub fn example_library(name: &str) -> PathBuf {
     let fresh = |lib: &Path| {
         std::fs::metadata(lib)
             .and_then(|m| m.modified())
-            .is_ok_and(|built| newest_source().is_none_or(|(t, _)| t <= built))
+            .is_ok_and(|built| newest_source(name).is_none_or(|(t, _)| t <= built))
     };
     static BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _one_at_a_time = BUILD.lock().unwrap_or_else(|e| e.into_inner());
@@ -126,10 +127,11 @@ pub fn example_library(name: &str) -> PathBuf {
     lib
 }
 
-/// The most recently modified file of the example libraries' sources.
-fn newest_source() -> Option<(std::time::SystemTime, PathBuf)> {
+/// The most recently modified file of the sources of the example `name`.
+fn newest_source(name: &str) -> Option<(std::time::SystemTime, PathBuf)> {
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    for d in EXAMPLE_SOURCES {
+    let own = format!("examples/{name}.rs");
+    for d in EXAMPLE_SOURCES.iter().copied().chain([own.as_str()]) {
         visit(&layer_dir().join(d), &mut |p| {
             let t = std::fs::metadata(p)
                 .and_then(|m| m.modified())
@@ -142,8 +144,12 @@ fn newest_source() -> Option<(std::time::SystemTime, PathBuf)> {
     newest
 }
 
-/// Every file under `dir`, depth first.
+/// Every file under `dir` (or `dir` itself when it is a file), depth
+/// first.
 pub fn visit(dir: &Path, f: &mut dyn FnMut(&Path)) {
+    if dir.is_file() {
+        return f(dir);
+    }
     let entries = std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
     for e in entries.flatten() {
         let p = e.path();
