@@ -2,7 +2,7 @@
 //! 2.0 one (`xml.rs`), and its instantiation token: a SHA-256 of the XML
 //! written with an empty token, as the 2.0 GUID is.
 //!
-//! What differs from 2.0 (docs/fmi-layer.md, "One table, two versions"):
+//! What differs from 2.0 (docs/guide.md, "One table, two versions"):
 //! - one element per type, no ScalarVariable wrapper: Real becomes
 //!   `<Float64>`, Integer `<Int32>`, Boolean and String keep their names;
 //!   unit, min, max and start are attributes of that element (a String's

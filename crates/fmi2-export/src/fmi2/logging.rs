@@ -1,6 +1,6 @@
 //! Forwarding of messages to the master's logger, filtered by log category.
 //!
-//! Policy (see docs/fmi-layer.md):
+//! Policy (see docs/guide.md, "Log categories"):
 //! - every model declares the layer's standard categories (`LAYER_CATEGORIES`)
 //!   followed by its own;
 //! - messages with status fmi2Error or fmi2Fatal are always forwarded: the
