@@ -23,7 +23,9 @@ fn serialized_states_restore_bit_for_bit_in_every_model() {
     let all = unpacked();
     assert!(all.len() >= 3, "the three project models");
     for u in all {
-        let other = all.iter().find(|o| o.entry.identifier != u.entry.identifier);
+        let other = all
+            .iter()
+            .find(|o| o.entry.identifier != u.entry.identifier);
         serialized_states_restore_bit_for_bit(u, other);
     }
 }

@@ -10,8 +10,8 @@ use fmi2_export::description::xml3::{value_reference, TIME_VALUE_REFERENCE};
 use fmi2_export::description::VarType;
 use fmi2_export::fmi3::types::*;
 use fmi2_export_testing::fmi3::{
-    log_message, Sink,
-    serialized_states_restore_bit_for_bit, unpack3, Inst, Unpacked3, DISCARD, ERROR, OK,
+    log_message, serialized_states_restore_bit_for_bit, unpack3, Inst, Sink, Unpacked3, DISCARD,
+    ERROR, OK,
 };
 use std::ffi::{c_void, CString};
 use std::ptr::{null, null_mut};
@@ -21,7 +21,10 @@ fn unpacked() -> &'static [Unpacked3] {
     static U: std::sync::OnceLock<Vec<Unpacked3>> = std::sync::OnceLock::new();
     U.get_or_init(|| {
         let packed = fmi2_export_testing::pack_examples3("fmi3-contract");
-        unpack3(packed, &fmi2_export_testing::scratch("fmi3-contract-unpacked"))
+        unpack3(
+            packed,
+            &fmi2_export_testing::scratch("fmi3-contract-unpacked"),
+        )
     })
 }
 
@@ -361,7 +364,9 @@ fn logging_follows_the_3_0_rules() {
 fn serialized_states_restore_bit_for_bit_in_every_example() {
     let all = unpacked();
     for u in all {
-        let other = all.iter().find(|o| o.entry.identifier != u.entry.identifier);
+        let other = all
+            .iter()
+            .find(|o| o.entry.identifier != u.entry.identifier);
         serialized_states_restore_bit_for_bit(u, other);
     }
 }

@@ -59,7 +59,10 @@ pub fn pack_project3(
     &'static fmi2_export::fmi2::ModelEntry,
     PathBuf,
 )> {
-    let dir = super::root().join("target/test-fmus").join(tag).join("fmi3");
+    let dir = super::root()
+        .join("target/test-fmus")
+        .join(tag)
+        .join("fmi3");
     fmi2_export_testing::pack3(project_models3(), &dir)
 }
 

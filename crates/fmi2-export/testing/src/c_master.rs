@@ -50,7 +50,10 @@ pub fn first_real(e: &ModelEntry, c: Causality) -> Option<u32> {
 /// The C master's run (the default experiment after `settings`) done
 /// in-process, every value at the end keyed by `key(type, value
 /// reference)`; Reals as their bits in hex.
-pub fn reference_run(e: &ModelEntry, key: &dyn Fn(VarType, u32) -> String) -> HashMap<String, String> {
+pub fn reference_run(
+    e: &ModelEntry,
+    key: &dyn Fn(VarType, u32) -> String,
+) -> HashMap<String, String> {
     let md = e.description;
     let mut c = e.instantiate(InstanceArgs {
         resource_dir: PathBuf::new(),

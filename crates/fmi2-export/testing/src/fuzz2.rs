@@ -1839,7 +1839,6 @@ impl Fuzz<'_> {
     }
 }
 
-
 /// An environment variable as a number, else `default`.
 pub fn env_usize(name: &str, default: usize) -> usize {
     std::env::var(name)
@@ -1915,7 +1914,6 @@ pub fn print_figures(fig: &Figures, secs: f64, seed: u64) {
 pub fn sequence_id(seed: u64, seq: u64) -> u64 {
     seed.wrapping_mul(1_000_003).wrapping_add(seq)
 }
-
 
 /// The CI run's digest, and the GUIDs of the packed models it drew from, as
 /// the golden file holds them; `command` is the test's (said in the

@@ -72,7 +72,9 @@ pub fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("the running executable");
     let dir = exe.parent().expect("an executable in a folder");
     if dir.file_name().is_some_and(|n| n == "deps") {
-        dir.parent().expect("deps/ in target/<profile>").to_path_buf()
+        dir.parent()
+            .expect("deps/ in target/<profile>")
+            .to_path_buf()
     } else {
         dir.to_path_buf()
     }
@@ -267,7 +269,10 @@ pub fn unpack_into(packed: Vec<(&'static ModelEntry, PathBuf)>, dir: &Path) -> V
 /// Pack and unpack every example model into
 /// target/tmp/fmi2-export-fmus/<tag>-unpacked/<id>/.
 pub fn unpack_examples(tag: &str) -> Vec<Unpacked> {
-    unpack_into(pack_examples(tag), &examples_dir(&format!("{tag}-unpacked")))
+    unpack_into(
+        pack_examples(tag),
+        &examples_dir(&format!("{tag}-unpacked")),
+    )
 }
 
 /// The layer's C test programs (tests/c_master/*.c, tests/c_master3/*.c),
