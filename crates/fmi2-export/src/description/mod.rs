@@ -6,10 +6,12 @@
 //! The GUID is a hash of the generated XML (without the GUID attribute), so
 //! the XML and the binary can never disagree. The XML itself is written
 //! through `schema`, the serde types of modelDescription.xml that an
-//! importer (the crate fmi2-master) reads with.
+//! importer (the crate fmi2-master) reads with, and the FMI 3.0 one through
+//! `schema3`, which shares its common elements.
 
 pub mod log_categories;
 pub mod schema;
+pub mod schema3;
 mod table;
 pub mod units;
 pub mod validate;
@@ -33,6 +35,7 @@ mod tests {
             ("units.rs", include_str!("units.rs")),
             ("log_categories.rs", include_str!("log_categories.rs")),
             ("schema.rs", include_str!("schema.rs")),
+            ("schema3.rs", include_str!("schema3.rs")),
             ("validate.rs", include_str!("validate.rs")),
             ("xml.rs", include_str!("xml.rs")),
             ("xml3.rs", include_str!("xml3.rs")),

@@ -12,13 +12,11 @@
 //! description reads; elements and attributes not listed here (vendor
 //! annotations, TypeDefinitions, ModelExchange) are skipped when reading.
 //!
-//! Ready for FMI 3.0 (not implemented here): `fmi_version` says which
-//! standard a document is; `guid` is optional because 3.0 names it
-//! `instantiationToken` (a 3.0 field to add beside it); `ModelVariables`
-//! holds a list of [`ModelVariable`] elements in document order, so 3.0's
-//! `Float64`, `Int32`, `Boolean`, ... elements are variants to add to that
-//! enum next to FMI 2.0's `ScalarVariable`; [`Causality`] already carries
-//! `independent` (also FMI 2.0) and 3.0 adds `structuralParameter`.
+//! FMI 3.0 is `schema3`: its own root, CoSimulation, typed variables and
+//! ModelStructure (3.0 spells them otherwise), with this module's
+//! elements where the versions agree (units, log categories, the default
+//! experiment, causality, variability, initial, `Double`). `fmi_version`
+//! (read first by [`fmi_version_of`]) says which of the two a document is.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 

@@ -26,7 +26,9 @@ pub fn generate(md: &ModelDescription) -> Generated {
     }
 }
 
-fn guid_of(xml: &str) -> String {
+/// The first 128 bits of the SHA-256 of `xml`, as a GUID (the 3.0
+/// instantiation token is made the same way).
+pub(super) fn guid_of(xml: &str) -> String {
     let h = Sha256::digest(xml.as_bytes());
     let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!(
@@ -194,7 +196,7 @@ fn co_simulation(md: &ModelDescription) -> CoSimulation {
 
 /// The units in SI base exponents; a factor only where it is not 1, and
 /// no element at all for a model without units.
-fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
+pub(super) fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
     (!md.units.is_empty()).then(|| UnitDefinitions {
         units: md
             .units
@@ -223,7 +225,8 @@ fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
     })
 }
 
-fn default_experiment(md: &ModelDescription) -> schema::DefaultExperiment {
+/// `<DefaultExperiment>`, every attribute given (2.0 and 3.0 alike).
+pub(super) fn default_experiment(md: &ModelDescription) -> schema::DefaultExperiment {
     let de = &md.default_experiment;
     schema::DefaultExperiment {
         start_time: Some(Double(de.start_time)),

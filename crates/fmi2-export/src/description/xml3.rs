@@ -1,6 +1,8 @@
 //! modelDescription.xml of FMI 3.0 from the same variable table as the FMI
 //! 2.0 one (`xml.rs`), and its instantiation token: a SHA-256 of the XML
-//! written with an empty token, as the 2.0 GUID is.
+//! written with an empty token, as the 2.0 GUID is. It is written through
+//! the typed schema of 3.0 (`schema3`, whose common elements are
+//! `schema`'s, built by the same functions as the 2.0 ones).
 //!
 //! What differs from 2.0 (docs/guide.md, "One table, two versions"):
 //! - one element per type, no ScalarVariable wrapper: Real becomes
@@ -19,8 +21,13 @@
 //! causality, variability and initial are those of 2.0, so a master, an SSP
 //! file or a user's mapping switches versions without renaming.
 
+use super::schema::{Category, Double, LogCategories};
+use super::schema3::{
+    Boolean3, CoSimulation3, Float64, FmiModelDescription3, Int32, ModelStructure3, ModelVariable3,
+    ModelVariables3, String3, StringStart, Unknown3,
+};
+use super::xml::{default_experiment, guid_of, unit_definitions};
 use super::{Causality, Initial, ModelDescription, Value, VarType, Variability, Variable};
-use serde::Serialize;
 
 /// The FMI 3.0 value reference of a variable: the 2.0 one plus the base of
 /// its type. Float64 keeps the 2.0 number (the bulk of every model), the
@@ -83,147 +90,11 @@ pub struct Generated3 {
 }
 
 pub fn generate(md: &ModelDescription) -> Generated3 {
-    let token = shared::guid_of(&to_xml(md, ""));
+    let token = guid_of(&to_xml(md, ""));
     Generated3 {
         xml: to_xml(md, &token),
         instantiation_token: token,
     }
-}
-
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct Fmd<'a> {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'a str,
-    #[serde(rename = "@modelName")]
-    model_name: &'a str,
-    #[serde(rename = "@instantiationToken")]
-    token: &'a str,
-    #[serde(rename = "@description")]
-    description: &'a str,
-    #[serde(rename = "@author")]
-    author: &'a str,
-    #[serde(rename = "@version")]
-    version: &'a str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'a str,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'a str,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation<'a>,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
-    units: Option<shared::UnitDefinitions>,
-    #[serde(rename = "LogCategories")]
-    log_categories: shared::LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: shared::DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
-
-/// The capabilities of the 3.0 layer (src/fmi3): variable steps, FMU state
-/// get/set and serialization; no event mode, no early return, no
-/// intermediate update, no derivatives of any kind.
-#[derive(Serialize)]
-struct CoSimulation<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'a str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once_per_process: bool,
-    #[serde(rename = "@canGetAndSetFMUState")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUState")]
-    serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivatives")]
-    directional: bool,
-    #[serde(rename = "@providesAdjointDerivatives")]
-    adjoint: bool,
-    #[serde(rename = "@providesPerElementDependencies")]
-    per_element: bool,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: u32,
-    #[serde(rename = "@providesIntermediateUpdate")]
-    intermediate_update: bool,
-    #[serde(rename = "@mightReturnEarlyFromDoStep")]
-    early_return: bool,
-    #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
-    early_after_update: bool,
-    #[serde(rename = "@hasEventMode")]
-    event_mode: bool,
-    #[serde(rename = "@providesEvaluateDiscreteStates")]
-    evaluate_discrete_states: bool,
-}
-
-#[derive(Serialize)]
-struct ModelVariables {
-    #[serde(rename = "$value")]
-    variables: Vec<Var>,
-}
-
-/// One variable: the element name is the type.
-#[derive(Serialize)]
-enum Var {
-    Float64(Attrs),
-    Int32(Attrs),
-    Boolean(Attrs),
-    String(Attrs),
-}
-
-#[derive(Serialize, Default)]
-struct Attrs {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description", skip_serializing_if = "String::is_empty")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<String>,
-    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
-    display_unit: Option<String>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<String>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<String>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-    /// A String's start value (3.0 writes it as a child element).
-    #[serde(rename = "Start", skip_serializing_if = "Option::is_none")]
-    string_start: Option<StringStart>,
-}
-
-#[derive(Serialize)]
-struct StringStart {
-    #[serde(rename = "@value")]
-    value: String,
-}
-
-#[derive(Serialize)]
-struct ModelStructure {
-    #[serde(rename = "Output")]
-    outputs: Vec<Unknown>,
-    #[serde(rename = "InitialUnknown")]
-    initial_unknowns: Vec<Unknown>,
-}
-
-#[derive(Serialize)]
-struct Unknown {
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
 }
 
 fn vr3(v: &Variable) -> u32 {
@@ -233,71 +104,89 @@ fn vr3(v: &Variable) -> u32 {
 /// The independent variable. Its unit is "s" where the model defines that
 /// unit; otherwise left out, which the standard reads as seconds (a unit
 /// attribute must name a defined unit).
-fn time_variable(md: &ModelDescription) -> Var {
+fn time_variable(md: &ModelDescription) -> ModelVariable3 {
     let has_seconds = md.units.iter().any(|u| u.name == "s");
-    Var::Float64(Attrs {
+    ModelVariable3::Float64(Float64 {
         name: TIME_NAME.to_string(),
         value_reference: TIME_VALUE_REFERENCE,
-        description: "Simulation time".to_string(),
-        causality: "independent",
-        variability: "continuous",
+        description: Some("Simulation time".to_string()),
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
         unit: has_seconds.then(|| "s".to_string()),
-        ..Default::default()
+        ..Float64::default()
     })
 }
 
-fn variable(v: &Variable) -> Var {
-    let mut a = Attrs {
-        name: v.name.clone(),
-        value_reference: vr3(v),
-        description: v.description.clone(),
-        causality: shared::causality(v.causality),
-        variability: shared::variability(v.variability),
-        initial: if v.causality == Causality::Input {
-            None
-        } else {
-            v.initial.map(shared::initial)
-        },
-        ..Default::default()
+/// One table variable as its typed 3.0 element: the attributes of 2.0
+/// (inputs without `initial`, as in 2.0), the 3.0 value reference.
+fn variable(v: &Variable) -> ModelVariable3 {
+    let name = v.name.clone();
+    let value_reference = vr3(v);
+    let description = (!v.description.is_empty()).then(|| v.description.clone());
+    let (causality, variability) = (v.causality, v.variability);
+    let initial = if v.causality == Causality::Input {
+        None
+    } else {
+        v.initial
     };
     let start = v.has_start().then_some(&v.start);
     match v.var_type() {
-        VarType::Real => {
-            a.unit = v.unit.clone();
-            a.display_unit = v.display_unit.clone();
-            a.min = v.min.map(super::fmt_real);
-            a.max = v.max.map(super::fmt_real);
-            a.start = start.map(|s| match s {
-                Value::Real(x) => super::fmt_real(*x),
+        VarType::Real => ModelVariable3::Float64(Float64 {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            unit: v.unit.clone(),
+            display_unit: v.display_unit.clone(),
+            min: v.min.map(Double),
+            max: v.max.map(Double),
+            start: start.map(|s| match s {
+                Value::Real(x) => Double(*x),
                 other => unreachable!("a Real variable with start {other:?}"),
-            });
-            Var::Float64(a)
-        }
-        VarType::Integer => {
-            a.min = v.min.map(|x| (x as i64).to_string());
-            a.max = v.max.map(|x| (x as i64).to_string());
-            a.start = start.map(|s| match s {
-                Value::Integer(x) => x.to_string(),
+            }),
+        }),
+        VarType::Integer => ModelVariable3::Int32(Int32 {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            min: v.min.map(|x| x as i32),
+            max: v.max.map(|x| x as i32),
+            start: start.map(|s| match s {
+                Value::Integer(x) => *x,
                 other => unreachable!("an Integer variable with start {other:?}"),
-            });
-            Var::Int32(a)
-        }
-        VarType::Boolean => {
-            a.start = start.map(|s| match s {
-                Value::Boolean(x) => x.to_string(),
+            }),
+        }),
+        VarType::Boolean => ModelVariable3::Boolean(Boolean3 {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            start: start.map(|s| match s {
+                Value::Boolean(x) => *x,
                 other => unreachable!("a Boolean variable with start {other:?}"),
-            });
-            Var::Boolean(a)
-        }
-        VarType::String => {
-            a.string_start = start.map(|s| StringStart {
+            }),
+        }),
+        VarType::String => ModelVariable3::String(String3 {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            start: start.map(|s| StringStart {
                 value: match s {
                     Value::String(x) => x.clone(),
                     other => unreachable!("a String variable with start {other:?}"),
                 },
-            });
-            Var::String(a)
-        }
+            }),
+        }),
     }
 }
 
@@ -314,7 +203,7 @@ fn reference_list(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> St
 
 /// The same unknowns and dependencies as the 2.0 ModelStructure
 /// (`xml::model_structure` explains them), by value reference.
-fn model_structure(md: &ModelDescription) -> ModelStructure {
+fn model_structure(md: &ModelDescription) -> ModelStructure3 {
     let direct = |v: &Variable, u: &Variable| {
         u.causality == Causality::Input
             && v.dependencies.as_ref().is_some_and(|d| d.contains(&u.name))
@@ -323,7 +212,7 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
         .variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
-        .map(|v| Unknown {
+        .map(|v| Unknown3 {
             value_reference: vr3(v),
             dependencies: v
                 .dependencies
@@ -334,8 +223,8 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
     let initial_unknowns = md
         .variables
         .iter()
-        .filter(|v| shared::is_initial_unknown(v))
-        .map(|v| Unknown {
+        .filter(|v| is_initial_unknown(v))
+        .map(|v| Unknown3 {
             value_reference: vr3(v),
             dependencies: v.dependencies.as_ref().map(|_| {
                 reference_list(md, |u| {
@@ -346,246 +235,80 @@ fn model_structure(md: &ModelDescription) -> ModelStructure {
             }),
         })
         .collect();
-    ModelStructure {
+    ModelStructure3 {
         outputs,
         initial_unknowns,
     }
 }
 
-fn to_xml(md: &ModelDescription, token: &str) -> String {
+/// The schema's 3.0 document of a model's table.
+pub fn schema_of(md: &ModelDescription, token: &str) -> FmiModelDescription3 {
     let mut variables = vec![time_variable(md)];
     variables.extend(md.variables.iter().map(variable));
-    let fmd = Fmd {
-        fmi_version: "3.0",
-        model_name: &md.model_name,
-        token,
-        description: &md.description,
-        author: &md.author,
-        version: &md.version,
-        generation_tool: &md.generation_tool,
-        naming: "flat",
-        co_simulation: CoSimulation {
-            model_identifier: &md.model_identifier,
-            needs_execution_tool: false,
-            once_per_process: false,
-            get_set_state: true,
-            serialize_state: true,
-            directional: false,
-            adjoint: false,
-            per_element: false,
-            variable_step: true,
-            max_output_derivative_order: 0,
-            intermediate_update: false,
-            early_return: false,
-            early_after_update: false,
-            event_mode: false,
-            evaluate_discrete_states: false,
-        },
-        units: shared::unit_definitions(md),
-        log_categories: shared::log_categories(md, "fmi3"),
-        default_experiment: shared::default_experiment(md),
-        model_variables: ModelVariables { variables },
+    FmiModelDescription3 {
+        fmi_version: "3.0".into(),
+        model_name: md.model_name.clone(),
+        instantiation_token: token.into(),
+        description: Some(md.description.clone()),
+        author: Some(md.author.clone()),
+        version: Some(md.version.clone()),
+        generation_tool: Some(md.generation_tool.clone()),
+        variable_naming_convention: Some("flat".into()),
+        co_simulation: Some(co_simulation(md)),
+        unit_definitions: unit_definitions(md),
+        log_categories: Some(log_categories(md)),
+        default_experiment: Some(default_experiment(md)),
+        model_variables: ModelVariables3 { variables },
         model_structure: model_structure(md),
-    };
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    fmd.serialize(ser).expect("the description serializes");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    }
 }
 
-/// The elements FMI 3.0 writes as FMI 2.0 did (units, log categories, the
-/// default experiment, the attribute spellings), in the serde types of the
-/// writer before the 2.0 side moved to `schema`: the 3.0 descriptions are
-/// pinned byte for byte by their goldens with these.
-mod shared {
-    use crate::description::{
-        fmt_real, Causality, Initial, ModelDescription, Variability, Variable,
-    };
-    use serde::Serialize;
-    use sha2::{Digest, Sha256};
-
-    pub(super) fn guid_of(xml: &str) -> String {
-        let h = Sha256::digest(xml.as_bytes());
-        let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-        format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &hex[0..8],
-            &hex[8..12],
-            &hex[12..16],
-            &hex[16..20],
-            &hex[20..32]
-        )
+/// The capabilities of the 3.0 layer (src/fmi3): variable steps, FMU state
+/// get/set and serialization; no event mode, no early return, no
+/// intermediate update, no derivatives of any kind.
+fn co_simulation(md: &ModelDescription) -> CoSimulation3 {
+    CoSimulation3 {
+        model_identifier: md.model_identifier.clone(),
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        can_handle_variable_communication_step_size: true,
+        ..CoSimulation3::default()
     }
+}
 
-    #[derive(Serialize)]
-    pub(super) struct UnitDefinitions {
-        #[serde(rename = "Unit")]
-        units: Vec<UnitEl>,
-    }
+fn to_xml(md: &ModelDescription, token: &str) -> String {
+    schema_of(md, token).to_xml()
+}
 
-    #[derive(Serialize)]
-    struct UnitEl {
-        #[serde(rename = "@name")]
-        name: String,
-        #[serde(rename = "BaseUnit")]
-        base: BaseUnit,
-        #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
-        display: Vec<DisplayUnit>,
+/// The log categories of a model as 2.0 declares them, with the 3.0 names of
+/// the functions and statuses in their descriptions. FMI 3.0 reports errors
+/// only under enabled categories (`fmi2::logging`), so its descriptions do
+/// not promise they are always reported.
+fn log_categories(md: &ModelDescription) -> LogCategories {
+    LogCategories {
+        categories: super::log_categories::categories(md)
+            .into_iter()
+            .map(|(name, description)| Category {
+                name,
+                description: Some(
+                    description
+                        .replace(" (always reported, whatever the settings)", "")
+                        .replace("fmi2", "fmi3"),
+                ),
+            })
+            .collect(),
     }
+}
 
-    #[derive(Serialize)]
-    struct BaseUnit {
-        #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-        kg: i32,
-        #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-        m: i32,
-        #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-        s: i32,
-        #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-        rad: i32,
-        #[serde(rename = "@factor", skip_serializing_if = "Option::is_none")]
-        factor: Option<String>,
-    }
-
-    fn is_zero(x: &i32) -> bool {
-        *x == 0
-    }
-
-    #[derive(Serialize)]
-    struct DisplayUnit {
-        #[serde(rename = "@name")]
-        name: String,
-        #[serde(rename = "@factor")]
-        factor: String,
-    }
-
-    #[derive(Serialize)]
-    pub(super) struct LogCategories {
-        #[serde(rename = "Category")]
-        categories: Vec<Category>,
-    }
-
-    #[derive(Serialize)]
-    struct Category {
-        #[serde(rename = "@name")]
-        name: String,
-        #[serde(rename = "@description")]
-        description: String,
-    }
-
-    #[derive(Serialize)]
-    pub(super) struct DefaultExperiment {
-        #[serde(rename = "@startTime")]
-        start: String,
-        #[serde(rename = "@stopTime")]
-        stop: String,
-        #[serde(rename = "@tolerance")]
-        tolerance: String,
-        #[serde(rename = "@stepSize")]
-        step: String,
-    }
-
-    pub(super) fn causality(c: Causality) -> &'static str {
-        match c {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
-
-    pub(super) fn variability(v: Variability) -> &'static str {
-        match v {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-
-    pub(super) fn initial(i: Initial) -> &'static str {
-        match i {
-            Initial::Exact => "exact",
-            Initial::Approx => "approx",
-            Initial::Calculated => "calculated",
-        }
-    }
-
-    /// The log categories of a model; `prefix` names the version's functions
-    /// and statuses in the descriptions ("fmi2", "fmi3"). FMI 3.0 reports
-    /// errors only under enabled categories (`fmi2::logging`), so its
-    /// descriptions do not promise they are always reported.
-    pub(super) fn log_categories(md: &ModelDescription, prefix: &str) -> LogCategories {
-        LogCategories {
-            categories: crate::description::log_categories::categories(md)
-                .into_iter()
-                .map(|(name, description)| Category {
-                    name,
-                    description: if prefix == "fmi2" {
-                        description
-                    } else {
-                        description
-                            .replace(" (always reported, whatever the settings)", "")
-                            .replace("fmi2", prefix)
-                    },
-                })
-                .collect(),
-        }
-    }
-
-    /// An initial unknown: an output computed at initialization (approx or
-    /// calculated) or a calculated parameter.
-    pub(super) fn is_initial_unknown(v: &Variable) -> bool {
-        (v.causality == Causality::Output
-            && matches!(
-                v.effective_initial(),
-                Some(Initial::Approx | Initial::Calculated)
-            ))
-            || v.causality == Causality::CalculatedParameter
-    }
-
-    /// The units in SI base exponents; a factor only where it is not 1, and
-    /// no element at all for a model without units.
-    pub(super) fn unit_definitions(md: &ModelDescription) -> Option<UnitDefinitions> {
-        (!md.units.is_empty()).then(|| UnitDefinitions {
-            units: md
-                .units
-                .iter()
-                .map(|u| UnitEl {
-                    name: u.name.clone(),
-                    base: BaseUnit {
-                        kg: u.kg,
-                        m: u.m,
-                        s: u.s,
-                        rad: u.rad,
-                        factor: (u.factor != 1.0).then(|| fmt_real(u.factor)),
-                    },
-                    display: u
-                        .display_units
-                        .iter()
-                        .map(|(n, f)| DisplayUnit {
-                            name: n.clone(),
-                            factor: fmt_real(*f),
-                        })
-                        .collect(),
-                })
-                .collect(),
-        })
-    }
-
-    pub(super) fn default_experiment(md: &ModelDescription) -> DefaultExperiment {
-        let de = &md.default_experiment;
-        DefaultExperiment {
-            start: fmt_real(de.start_time),
-            stop: fmt_real(de.stop_time),
-            tolerance: fmt_real(de.tolerance),
-            step: fmt_real(de.step_size),
-        }
-    }
+/// An initial unknown: an output computed at initialization (approx or
+/// calculated) or a calculated parameter.
+fn is_initial_unknown(v: &Variable) -> bool {
+    (v.causality == Causality::Output
+        && matches!(
+            v.effective_initial(),
+            Some(Initial::Approx | Initial::Calculated)
+        ))
+        || v.causality == Causality::CalculatedParameter
 }
 
 #[cfg(test)]
@@ -652,5 +375,18 @@ mod tests {
             generate(&changed).instantiation_token,
             g.instantiation_token
         );
+    }
+
+    /// What the writer writes, the schema reads back unchanged: one set of
+    /// 3.0 types for both directions, as for 2.0.
+    #[test]
+    fn the_written_document_reads_back_equal() {
+        let md = Conformance::description();
+        let doc = schema_of(md, &generate(md).instantiation_token);
+        let xml = doc.to_xml();
+        assert_eq!(xml, generate(md).xml);
+        let read = super::super::schema3::FmiModelDescription3::from_xml(&xml).unwrap();
+        assert_eq!(read, doc, "{xml}");
+        assert_eq!(read.model_variables.variables.len(), md.variables.len() + 1);
     }
 }
