@@ -14,7 +14,7 @@ import pathlib
 
 import pytest
 
-from vdcs_crash.testing.checkout import ROOT, cargo, study_bin_path
+from vdcs_crash.testing.checkout import ROOT, cargo, require, study_bin_path
 
 if ROOT != pathlib.Path(__file__).resolve().parents[2]:
     raise RuntimeError(f"vdcs_crash is installed from {ROOT}, not from this checkout: run "
