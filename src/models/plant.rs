@@ -20,7 +20,7 @@ use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
 use crate::physics::{Inputs, Plant};
 use crate::spec::Acts;
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::fmi2::{Log, LogLevel, Model, OutputWriter, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -461,7 +461,66 @@ const DISPLAY_UNITS: [&str; 4] = ["km/h", "deg", "deg/s", "deg/s2"];
 
 fn table() -> &'static Table<VehicleParams, Inputs, Snapshot> {
     static T: OnceLock<Table<VehicleParams, Inputs, Snapshot>> = OnceLock::new();
-    T.get_or_init(|| Table::new(XmlOrder::ByReference, rows()))
+    T.get_or_init(|| Table::new(XmlOrder::ByReference, rows()).with_writer(write_snapshot))
+}
+
+/// The 65 outputs in table order, one plain function: the rows above
+/// declare each output and the value it is bound to, and this writes the
+/// same values without one boxed closure per row after every step (0.16 us
+/// of the plant's 3 us step through the C ABI, `bench layer`). A new
+/// output row needs its value here too, at the same place; the test
+/// `the_writer_is_the_rows` compares the two over a full and an offset
+/// crash (`Table::check_writer`).
+fn write_snapshot(s: &Snapshot, w: &mut OutputWriter) {
+    let (o, m) = (&s.o, &s.o.max);
+    w.real(o.vehicle_speed);
+    for family in [
+        &o.wheel_speed,
+        &o.slip,
+        &o.tyre_load,
+        &o.tyre_force,
+        &o.rail_crush,
+        &o.rail_force,
+    ] {
+        w.reals(family);
+    }
+    w.reals(&[
+        o.front_crush,
+        o.intrusion,
+        o.accel_x,
+        o.decel_g,
+        o.pitch,
+        o.pitch_rate,
+        o.pitch_acc,
+        o.yaw,
+        o.yaw_rate,
+        o.yaw_acc,
+        o.roll,
+        o.roll_rate,
+        o.bumper_rot,
+        o.z,
+    ]);
+    w.reals(&o.susp_defl);
+    w.reals(&o.susp_defl_rate);
+    w.reals(&[
+        o.distance,
+        m.crush,
+        m.decel_g,
+        m.pitch,
+        m.pitch_up,
+        m.pitch_acc,
+        m.pitch_acc_up,
+        m.yaw,
+        m.yaw_rate,
+        m.yaw_acc,
+        m.impact_time,
+        m.impact_speed,
+        s.energy_rails,
+        o.cg_x,
+        o.lateral_speed,
+    ]);
+    w.boolean(o.contact);
+    w.reals(&[o.energy_residual, m.energy_residual]);
 }
 
 fn build() -> ModelDescription {
@@ -530,6 +589,15 @@ pub struct CrashPlant {
 /// (1.09 m at 85 km/h, full frontal) on their last, extrapolated stage.
 pub const CALIBRATED_IMPACT_KMH: f64 = 85.0;
 
+impl CrashPlant {
+    fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            o: self.plant.outputs(),
+            energy_rails: self.plant.y[crate::physics::vehicle::ix::E_RAIL],
+        }
+    }
+}
+
 impl Model for CrashPlant {
     fn description() -> &'static ModelDescription {
         static MD: OnceLock<ModelDescription> = OnceLock::new();
@@ -560,14 +628,10 @@ impl Model for CrashPlant {
     }
 
     fn write_outputs(&self, values: &mut Values) {
-        let s = Snapshot {
-            o: self.plant.outputs(),
-            energy_rails: self.plant.y[crate::physics::vehicle::ix::E_RAIL],
-        };
         // Written as computed: a non-finite value (a plant bug) is caught by
         // the layer's check after every computation, which fails the call
         // with the variable's name instead of handing it over.
-        table().write_outputs(&s, values);
+        table().write_outputs(&self.snapshot(), values);
     }
 
     fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
@@ -842,6 +906,62 @@ mod tests {
                 assert!(reason.contains("more than 3 internal steps"), "{reason}");
             }
             other => panic!("{other:?}"),
+        }
+    }
+
+    /// The outputs every 10 ms of a full frontal crash at 70 km/h and an
+    /// offset one at 110 km/h (the offset's yaw, roll and bumper
+    /// rotation; an intrusion), each as the Snapshot the writer is given.
+    fn crash_snapshots() -> Vec<Snapshot> {
+        let md = CrashPlant::description();
+        let mut out = Vec::new();
+        for (scenario, kmh) in [(0, 70.0), (1, 110.0)] {
+            let mut values = Values::from_start(md);
+            let v = kmh / 3.6;
+            values.set_integer(vr("scenario"), scenario);
+            values.set_real(vr("v0"), v);
+            values.set_real(vr("d0"), 0.02 * v);
+            values.set_real(vr("brake_torque_fR"), 300.0);
+            values.set_real(vr("as_force_rL"), 500.0);
+            let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
+            for k in 0..1000 {
+                if k % 10 == 0 {
+                    out.push(m.snapshot());
+                }
+                let t = k as f64 * 1e-3;
+                assert_eq!(m.do_step(&values, t, 1e-3, &mut NoLog), StepOutcome::Ok);
+            }
+        }
+        out
+    }
+
+    /// `write_snapshot` writes what the rows are bound to, in their slots:
+    /// over crash states in which every two Real outputs differ at least
+    /// once (so a swapped pair would be seen).
+    #[test]
+    fn the_writer_is_the_rows() {
+        let md = CrashPlant::description();
+        let outputs: Vec<_> = md
+            .variables_of(fmi2_export::description::VarType::Real)
+            .filter(|v| v.causality == fmi2_export::description::Causality::Output)
+            .collect();
+        let mut seen: Vec<Vec<u64>> = vec![Vec::new(); outputs.len()];
+        for s in crash_snapshots() {
+            assert_eq!(table().check_writer(&s), Vec::<String>::new());
+            let mut values = Values::from_start(md);
+            table().write_outputs(&s, &mut values);
+            for (i, v) in outputs.iter().enumerate() {
+                seen[i].push(values.real(v.value_reference).to_bits());
+            }
+        }
+        for i in 0..outputs.len() {
+            for j in 0..i {
+                assert_ne!(
+                    seen[i], seen[j],
+                    "{} and {} are equal in every sample",
+                    outputs[i].name, outputs[j].name
+                );
+            }
         }
     }
 

@@ -8,6 +8,7 @@
 //! computation (initialization, a step, a panic) puts it in the Error state.
 
 use super::logging::Logger;
+use super::slots::{self, Computed, SetRule};
 use super::state::State;
 use super::types::{Fmi2Boolean, Fmi2String, Status};
 use super::{Model, StepOutcome, Values};
@@ -200,16 +201,17 @@ pub struct Instance<M: Model> {
     resource_dir: PathBuf,
     /// Per type, value reference -> index in `md.variables`.
     index: [Vec<usize>; 4],
-    /// Reals the model computes (not set by the master): checked to be
-    /// finite after every computation.
-    computed: Vec<u32>,
+    /// Per type, value reference -> what fmi2Set* checks (`check_settable`
+    /// and the range, gathered once).
+    rules: [Vec<SetRule>; 4],
+    /// The slots the model computes (not set by the master): its Reals are
+    /// checked to be finite after every computation, and a computation
+    /// that fails the check is taken back (`publish`), so that a failed
+    /// computation leaves the last published, finite values readable
+    /// (fmi2GetReal is allowed in Error).
+    computed: Computed,
     s: Saved<M>,
     strings_out: Vec<CString>,
-    /// Where the model writes its outputs first: they replace the
-    /// instance's values only once they are all finite (`publish`), so a
-    /// failed computation leaves the last published, finite values readable
-    /// (fmi2GetReal is allowed in Error).
-    scratch: Values,
 }
 
 fn type_slot(t: VarType) -> usize {
@@ -233,22 +235,24 @@ impl<M: Model> Instance<M> {
             }
             slot[vr] = i;
         }
-        let computed = md
-            .variables_of(VarType::Real)
-            .filter(|v| !matches!(v.causality, Causality::Input | Causality::Parameter))
-            .map(|v| v.value_reference)
-            .collect();
         Instance {
             md,
             guid,
             logger: args.logger,
             resource_dir: args.resource_dir,
             index,
-            computed,
+            rules: slots::set_rules(md, settable_in),
+            computed: Computed::new(md),
             s: Saved::initial(md),
             strings_out: Vec::new(),
-            scratch: Values::from_start(md),
         }
+    }
+
+    /// Every value reference names a variable of type `t`.
+    fn all_known(&self, t: VarType, vr: &[u32]) -> bool {
+        let index = &self.index[type_slot(t)];
+        vr.iter()
+            .all(|&r| index.get(r as usize).is_some_and(|&i| i != usize::MAX))
     }
 
     fn variable(&self, t: VarType, vr: u32) -> Result<&'static Variable, String> {
@@ -266,24 +270,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// The standard's rules for what may be set in which state (FMI 2.0,
-    /// section 4.2.4 and the state machine of section 4.2.5).
+    /// `settable_in` of the current state, worded.
     fn check_settable(&self, v: &Variable) -> Result<(), String> {
         let st = self.s.state;
-        let ok = v.variability != Variability::Constant
-            && match st {
-                State::Instantiated => v.has_start(),
-                State::InitializationMode => {
-                    v.causality == Causality::Input || v.effective_initial() == Some(Initial::Exact)
-                }
-                State::StepComplete => {
-                    v.causality == Causality::Input
-                        || (v.causality == Causality::Parameter
-                            && v.variability == Variability::Tunable)
-                }
-                _ => false,
-            };
-        if ok {
+        if settable_in(v, st) {
             Ok(())
         } else {
             Err(format!(
@@ -307,20 +297,8 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// A NaN or an infinity a model computed never reaches the master as a
-    /// value: the computation fails with the variable's name instead.
     fn check_finite(&self, values: &Values, when: &str) -> Result<(), String> {
-        match self.computed.iter().find(|&&r| !values.real(r).is_finite()) {
-            None => Ok(()),
-            Some(&r) => Err(format!(
-                "{when}: the model computed {} = {} (not a finite number)",
-                self.md
-                    .variables_of(VarType::Real)
-                    .find(|v| v.value_reference == r)
-                    .map_or("?", |v| v.name.as_str()),
-                values.real(r)
-            )),
-        }
+        check_finite(self.md, &self.computed, values, when)
     }
 
     /// The snapshot inside an FMU state taken from an instance of this model.
@@ -336,15 +314,15 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| "the FMU state has the wrong type".to_string())
     }
 
-    /// The outputs `model` computes from the current values, written to the
-    /// scratch copy and checked: published (swapped into the instance's
-    /// values) only when every computed Real is finite. On `Err` the
-    /// instance's values are those of before the call.
+    /// The outputs `model` computes from the current values, written over
+    /// them and checked: kept only when every computed Real is finite. On
+    /// `Err` the instance's values are those of before the call (the
+    /// computed slots are saved first and put back; the others the model
+    /// does not write).
     fn publish(&mut self, model: &M, when: &str) -> Result<(), String> {
-        self.scratch.copy_from(&self.s.values);
-        model.write_outputs(&mut self.scratch);
-        self.check_finite(&self.scratch, when)?;
-        std::mem::swap(&mut self.scratch, &mut self.s.values);
+        publish(self.md, &mut self.computed, &mut self.s.values, when, |v| {
+            model.write_outputs(v)
+        })?;
         self.s.dirty = false;
         Ok(())
     }
@@ -361,13 +339,13 @@ impl<M: Model> Instance<M> {
                 // as `publish` (a tunable parameter set since the last step
                 // may make an output overflow: the read fails, nothing is
                 // published)
-                self.scratch.copy_from(&self.s.values);
-                m.write_outputs(&mut self.scratch);
-                self.check_finite(
-                    &self.scratch,
+                publish(
+                    self.md,
+                    &mut self.computed,
+                    &mut self.s.values,
                     "outputs of the values set since the last step",
+                    |v| m.write_outputs(v),
                 )?;
-                std::mem::swap(&mut self.scratch, &mut self.s.values);
             }
             (None, State::InitializationMode) => {
                 // Tentative: what the outputs would be if initialization ended now.
@@ -394,8 +372,10 @@ impl<M: Model> Instance<M> {
         read: impl Fn(&Values, usize) -> T,
     ) -> Result<Status, String> {
         Self::check_lengths(vr, out.len())?;
-        for &r in vr {
-            self.variable(t, r)?;
+        if !self.all_known(t, vr) {
+            for &r in vr {
+                self.variable(t, r)?;
+            }
         }
         self.refresh()?;
         for (o, &r) in out.iter_mut().zip(vr) {
@@ -404,20 +384,32 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Check every value first, then store them all: a refused call changes nothing.
+    /// Check every value first, then store them all: a refused call changes
+    /// nothing. `admits` is the compact form of the checks (settable now, and
+    /// `check`) that lets a value through without a word; only when it
+    /// refuses one are the variables read to word the refusal.
     fn set<T: Clone>(
         &mut self,
         t: VarType,
         vr: &[u32],
         v: &[T],
+        admits: impl Fn(&SetRule, State, &T) -> bool,
         check: impl Fn(&Variable, &T) -> Result<(), String>,
         store: impl Fn(&mut Values, usize, T),
     ) -> Result<Status, String> {
         Self::check_lengths(vr, v.len())?;
-        for (&r, x) in vr.iter().zip(v) {
-            let var = self.variable(t, r)?;
-            self.check_settable(var)?;
-            check(var, x)?;
+        let (rules, st) = (&self.rules[type_slot(t)], self.s.state);
+        let admitted = vr.iter().zip(v).all(|(&r, x)| {
+            rules
+                .get(r as usize)
+                .is_some_and(|rule| admits(rule, st, x))
+        });
+        if !admitted {
+            for (&r, x) in vr.iter().zip(v) {
+                let var = self.variable(t, r)?;
+                self.check_settable(var)?;
+                check(var, x)?;
+            }
         }
         for (&r, x) in vr.iter().zip(v) {
             store(&mut self.s.values, r as usize, x.clone());
@@ -455,11 +447,15 @@ impl<M: Model> Instance<M> {
             .as_mut()
             .ok_or("no model state (not initialized)")?;
         let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
-        self.scratch.copy_from(&self.s.values);
-        model.write_outputs(&mut self.scratch);
-        let outcome = match self.check_finite(&self.scratch, "fmi2DoStep") {
+        let published = publish(
+            self.md,
+            &mut self.computed,
+            &mut self.s.values,
+            "fmi2DoStep",
+            |v| model.write_outputs(v),
+        );
+        let outcome = match published {
             Ok(()) => {
-                std::mem::swap(&mut self.scratch, &mut self.s.values);
                 self.s.dirty = false;
                 outcome
             }
@@ -492,6 +488,61 @@ impl<M: Model> Instance<M> {
             }
         }
     }
+}
+
+/// The standard's rules for what may be set in which state (FMI 2.0,
+/// section 4.2.4 and the state machine of section 4.2.5).
+fn settable_in(v: &Variable, st: State) -> bool {
+    v.variability != Variability::Constant
+        && match st {
+            State::Instantiated => v.has_start(),
+            State::InitializationMode => {
+                v.causality == Causality::Input || v.effective_initial() == Some(Initial::Exact)
+            }
+            State::StepComplete => {
+                v.causality == Causality::Input
+                    || (v.causality == Causality::Parameter
+                        && v.variability == Variability::Tunable)
+            }
+            _ => false,
+        }
+}
+
+/// A NaN or an infinity a model computed never reaches the master as a
+/// value: the computation fails with the variable's name instead.
+fn check_finite(
+    md: &ModelDescription,
+    computed: &Computed,
+    values: &Values,
+    when: &str,
+) -> Result<(), String> {
+    match computed.first_not_finite(values) {
+        None => Ok(()),
+        Some(r) => Err(format!(
+            "{when}: the model computed {} = {} (not a finite number)",
+            md.variables_of(VarType::Real)
+                .find(|v| v.value_reference == r)
+                .map_or("?", |v| v.name.as_str()),
+            values.real(r)
+        )),
+    }
+}
+
+/// The outputs `write` (a model's `write_outputs`) computes, written over
+/// `values` and kept only when every computed Real is finite; else the
+/// computed slots are put back as they were and the call fails. The
+/// model writes only computed slots, so that is all `values` held
+/// before: no copy of the parameters and inputs per step.
+fn publish(
+    md: &ModelDescription,
+    computed: &mut Computed,
+    values: &mut Values,
+    when: &str,
+    write: impl FnOnce(&mut Values),
+) -> Result<(), String> {
+    computed.save(values);
+    write(values);
+    check_finite(md, computed, values, when).inspect_err(|_| computed.restore(values))
 }
 
 impl<M: Model> Component for Instance<M> {
@@ -611,6 +662,7 @@ impl<M: Model> Component for Instance<M> {
             VarType::Real,
             vr,
             v,
+            |rule, st, &x| rule.admits_real(st, x),
             |var, &x| {
                 if !x.is_finite() {
                     return Err(format!("{} = {x} refused: not a finite number", var.name));
@@ -625,6 +677,7 @@ impl<M: Model> Component for Instance<M> {
             VarType::Integer,
             vr,
             v,
+            |rule, st, &x| rule.admits_integer(st, x),
             |var, &x| Self::check_range(var, x as f64),
             |vals, i, x| vals.integers[i] = x,
         )
@@ -634,6 +687,7 @@ impl<M: Model> Component for Instance<M> {
             VarType::Boolean,
             vr,
             v,
+            |rule, st, _| rule.settable(st),
             |_, _| Ok(()),
             |vals, i, x| vals.booleans[i] = x != 0,
         )
@@ -643,6 +697,7 @@ impl<M: Model> Component for Instance<M> {
             VarType::String,
             vr,
             v,
+            |rule, st, _| rule.settable(st),
             |_, _| Ok(()),
             |vals, i, x| vals.strings[i] = x,
         )

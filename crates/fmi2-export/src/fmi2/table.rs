@@ -18,6 +18,7 @@
 //! (`Row::xml_after`) moved right after it, which is how a variable
 //! appended later is shown beside the ones it belongs with.
 
+use super::slots::Runs;
 use super::Values;
 use crate::description::{Causality, Value, VarType, Variable};
 
@@ -26,6 +27,10 @@ use crate::description::{Causality, Value, VarType, Variable};
 type SetParam<P> = Box<dyn Fn(&mut P, &Values, u32) -> Result<(), String> + Send + Sync>;
 type ReadInput<I> = Box<dyn Fn(&mut I, &Values, u32) + Send + Sync>;
 type WriteOutput<O> = Box<dyn Fn(&O, &mut Values, u32) + Send + Sync>;
+
+/// A model's outputs written in one plain function, in table order
+/// (`Table::with_writer`).
+pub type Writer<O> = fn(&O, &mut OutputWriter);
 
 /// What a row is bound to.
 enum Bind<P, I, O> {
@@ -294,12 +299,155 @@ struct Placed {
     xml_after: Option<String>,
 }
 
+/// The output slots of each type: Real, Integer, Boolean.
+#[derive(Debug, Default)]
+struct OutputSlots {
+    reals: Runs,
+    integers: Runs,
+    booleans: Runs,
+}
+
+/// The slots of one type an `OutputWriter` has still to fill: the rest of
+/// the current run, the values after it and the runs after it.
+struct Cursor<'a, T> {
+    run: std::slice::IterMut<'a, T>,
+    rest: &'a mut [T],
+    /// The value reference of `rest[0]`.
+    rest_at: usize,
+    runs: std::slice::Iter<'a, (usize, usize)>,
+    written: usize,
+}
+
+impl<'a, T> Cursor<'a, T> {
+    fn new(values: &'a mut [T], runs: &'a Runs) -> Self {
+        Cursor {
+            run: [].iter_mut(),
+            rest: values,
+            rest_at: 0,
+            runs: runs.0.iter(),
+            written: 0,
+        }
+    }
+
+    /// The next slot gets `x`.
+    #[inline]
+    fn put(&mut self, x: T) {
+        self.written += 1;
+        match self.run.next() {
+            Some(slot) => *slot = x,
+            None => self.put_in_next_run(x),
+        }
+    }
+
+    /// The next `xs.len()` slots get `xs`: what fits in the current run in
+    /// one copy, the rest one by one.
+    #[inline]
+    fn put_all(&mut self, xs: &[T])
+    where
+        T: Copy,
+    {
+        let run = std::mem::take(&mut self.run).into_slice();
+        let n = run.len().min(xs.len());
+        let (now, later) = run.split_at_mut(n);
+        now.copy_from_slice(&xs[..n]);
+        self.run = later.iter_mut();
+        self.written += n;
+        for &x in &xs[n..] {
+            self.put(x);
+        }
+    }
+
+    /// The first slot of the next run gets `x`; past the last run (or past
+    /// the end of the values, which are then not this table's) it is
+    /// dropped, and `written` tells.
+    #[cold]
+    fn put_in_next_run(&mut self, x: T) {
+        for &(first, n) in self.runs.by_ref() {
+            let rest = std::mem::take(&mut self.rest);
+            let Some((_, from)) = rest.split_at_mut_checked(first - self.rest_at) else {
+                return;
+            };
+            let Some((run, after)) = from.split_at_mut_checked(n) else {
+                return;
+            };
+            self.rest = after;
+            self.rest_at = first + n;
+            self.run = run.iter_mut();
+            if let Some(slot) = self.run.next() {
+                *slot = x;
+                return;
+            }
+        }
+    }
+}
+
+/// Where a model's `Writer` puts its outputs: each call fills the next
+/// output slot of its type in table order (the k-th `real` is the k-th
+/// Real output row), so the writer names no value reference and no
+/// variable. `Table::check_writer` compares it with the rows' own closures.
+///
+/// The slots are walked as runs of consecutive value references, so that
+/// `reals(&[...])` is one copy. A value past the last slot of its type is dropped and
+/// counted (`check_writer` reports it): a writer never panics inside an
+/// FMI call.
+pub struct OutputWriter<'a> {
+    reals: Cursor<'a, f64>,
+    integers: Cursor<'a, i32>,
+    booleans: Cursor<'a, bool>,
+}
+
+impl<'a> OutputWriter<'a> {
+    fn new(values: &'a mut Values, slots: &'a OutputSlots) -> Self {
+        OutputWriter {
+            reals: Cursor::new(&mut values.reals, &slots.reals),
+            integers: Cursor::new(&mut values.integers, &slots.integers),
+            booleans: Cursor::new(&mut values.booleans, &slots.booleans),
+        }
+    }
+
+    /// The next Real output.
+    #[inline]
+    pub fn real(&mut self, x: f64) {
+        self.reals.put(x);
+    }
+
+    /// The next `xs.len()` Real outputs (a family: the four corners), in
+    /// one copy where their slots are consecutive.
+    #[inline]
+    pub fn reals(&mut self, xs: &[f64]) {
+        self.reals.put_all(xs);
+    }
+
+    /// The next Integer output.
+    #[inline]
+    pub fn integer(&mut self, x: i32) {
+        self.integers.put(x);
+    }
+
+    /// The next Boolean output.
+    #[inline]
+    pub fn boolean(&mut self, x: bool) {
+        self.booleans.put(x);
+    }
+
+    /// Values written of each type: Real, Integer, Boolean.
+    fn written(&self) -> [usize; 3] {
+        [
+            self.reals.written,
+            self.integers.written,
+            self.booleans.written,
+        ]
+    }
+}
+
 /// The rows of one model with their value references.
 ///
 /// The bindings are kept apart from the variables, one compact list per
 /// kind: `write_outputs` runs after every step and `inputs` before it, and
 /// walking the whole table of Variables there cost the plant 20 % more per
-/// step through the C ABI (`bench layer`).
+/// step through the C ABI (`bench layer`). A model with many outputs may
+/// also give one plain `Writer` for them (`with_writer`): one boxed closure
+/// per output row cost the plant's 65 outputs 0.16 us of a 3 us step.
 pub struct Table<P, I, O> {
     /// The variables in table order, each with its `xml_after` anchor.
     rows: Vec<Placed>,
@@ -307,6 +455,8 @@ pub struct Table<P, I, O> {
     params: Vec<(u32, SetParam<P>)>,
     inputs: Vec<(u32, ReadInput<I>)>,
     outputs: Vec<(u32, WriteOutput<O>)>,
+    slots: OutputSlots,
+    writer: Option<Writer<O>>,
 }
 
 fn type_rank(t: VarType) -> u8 {
@@ -338,6 +488,8 @@ impl<P, I, O> Table<P, I, O> {
             params: Vec::new(),
             inputs: Vec::new(),
             outputs: Vec::new(),
+            slots: OutputSlots::default(),
+            writer: None,
         };
         let mut next = [0u32; 4];
         for mut r in rows {
@@ -348,7 +500,16 @@ impl<P, I, O> Table<P, I, O> {
             match r.bind {
                 Bind::Param(f) => table.params.push((vr, f)),
                 Bind::Input(f) => table.inputs.push((vr, f)),
-                Bind::Output(f) => table.outputs.push((vr, f)),
+                Bind::Output(f) => {
+                    match r.var.var_type() {
+                        VarType::Real => table.slots.reals.push(vr),
+                        VarType::Integer => table.slots.integers.push(vr),
+                        VarType::Boolean => table.slots.booleans.push(vr),
+                        // No row constructor makes a String output.
+                        VarType::String => {}
+                    }
+                    table.outputs.push((vr, f))
+                }
             }
             table.rows.push(Placed {
                 var: r.var,
@@ -477,10 +638,120 @@ impl<P, I, O> Table<P, I, O> {
         base
     }
 
-    /// Every output computed from `o`, written to `values`.
+    /// The table with `writer` writing the outputs in place of the rows'
+    /// closures: every output in table order, one call per value (see
+    /// `OutputWriter`). The rows stay the declaration (name, unit,
+    /// description and the value each is bound to); the model's tests must
+    /// assert that `check_writer` finds nothing.
+    pub fn with_writer(mut self, writer: Writer<O>) -> Self {
+        self.writer = Some(writer);
+        self
+    }
+
+    /// Every output computed from `o`, written to `values`: by the writer
+    /// if the table has one, else row by row.
     pub fn write_outputs(&self, o: &O, values: &mut Values) {
+        match self.writer {
+            Some(write) => {
+                let mut w = OutputWriter::new(values, &self.slots);
+                write(o, &mut w);
+                debug_assert!(
+                    self.writer_complete(&w),
+                    "{}",
+                    self.writer_count_problem(&w)
+                );
+            }
+            None => self.write_rows(o, values),
+        }
+    }
+
+    fn write_rows(&self, o: &O, values: &mut Values) {
         for (vr, write) in &self.outputs {
             write(o, values, *vr);
+        }
+    }
+
+    /// Output rows of each type: Real, Integer, Boolean.
+    fn slot_counts(&self) -> [usize; 3] {
+        let s = &self.slots;
+        [s.reals.len(), s.integers.len(), s.booleans.len()]
+    }
+
+    /// The writer filled every output slot once.
+    fn writer_complete(&self, w: &OutputWriter) -> bool {
+        w.written() == self.slot_counts()
+    }
+
+    fn writer_count_problem(&self, w: &OutputWriter) -> String {
+        format!(
+            "the writer wrote {:?} Real, Integer, Boolean outputs; the table has {:?}",
+            w.written(),
+            self.slot_counts()
+        )
+    }
+
+    /// Where the table's writer and its rows disagree about the outputs of
+    /// `o`: a count of values of a type other than the table's output rows
+    /// of that type, or an output whose value the writer gives other than
+    /// its row's closure (compared bit for bit). Empty when they agree, or
+    /// when there is no writer. An `o` whose outputs have distinct values
+    /// is what tells a swapped pair apart.
+    pub fn check_writer(&self, o: &O) -> Vec<String> {
+        let Some(write) = self.writer else {
+            return Vec::new();
+        };
+        let mut by_rows = self.blank_values();
+        self.write_rows(o, &mut by_rows);
+        let mut by_writer = self.blank_values();
+        let mut w = OutputWriter::new(&mut by_writer, &self.slots);
+        write(o, &mut w);
+        let mut p = Vec::new();
+        if !self.writer_complete(&w) {
+            p.push(self.writer_count_problem(&w));
+        }
+        for r in &self.rows {
+            let (v, vr) = (&r.var, r.var.value_reference as usize);
+            if v.causality != Causality::Output {
+                continue;
+            }
+            let (rows, writer) = match v.var_type() {
+                VarType::Real => (
+                    Value::Real(by_rows.reals[vr]),
+                    Value::Real(by_writer.reals[vr]),
+                ),
+                VarType::Integer => (
+                    Value::Integer(by_rows.integers[vr]),
+                    Value::Integer(by_writer.integers[vr]),
+                ),
+                VarType::Boolean => (
+                    Value::Boolean(by_rows.booleans[vr]),
+                    Value::Boolean(by_writer.booleans[vr]),
+                ),
+                VarType::String => continue,
+            };
+            let same = match (&rows, &writer) {
+                (Value::Real(a), Value::Real(b)) => a.to_bits() == b.to_bits(),
+                _ => rows == writer,
+            };
+            if !same {
+                p.push(format!(
+                    "{}: the writer gives {writer:?}, the row {rows:?}",
+                    v.name
+                ));
+            }
+        }
+        p
+    }
+
+    /// Values with a slot for every row: NaN, i32::MIN and false, which
+    /// an output that is never written keeps.
+    fn blank_values(&self) -> Values {
+        let count = |t: VarType| self.rows.iter().filter(|r| r.var.var_type() == t).count();
+        Values {
+            reals: vec![f64::NAN; count(VarType::Real)],
+            integers: vec![i32::MIN; count(VarType::Integer)],
+            booleans: vec![false; count(VarType::Boolean)],
+            strings: vec![String::new(); count(VarType::String)],
         }
     }
 }
@@ -543,6 +814,82 @@ mod tests {
         // Appended after the outputs, shown with the parameters.
         v.push(R::param("lag", "s", "a lag", |p| &mut p.lag).xml_after("gain"));
         v
+    }
+
+    /// The outputs of `rows()` in table order.
+    fn writer(o: &O, w: &mut OutputWriter) {
+        w.reals(&o.y);
+        w.integer(o.n);
+        w.boolean(o.on);
+    }
+
+    fn sample() -> O {
+        O {
+            y: [4.0, 3.0, 2.0, 1.0],
+            n: 7,
+            on: true,
+        }
+    }
+
+    #[test]
+    fn a_writer_fills_the_output_rows_slots_as_the_rows_do() {
+        let plain = Table::new(XmlOrder::ByCausality, rows());
+        let t = Table::new(XmlOrder::ByCausality, rows()).with_writer(writer);
+        assert_eq!(t.check_writer(&sample()), Vec::<String>::new());
+        assert_eq!(plain.check_writer(&sample()), Vec::<String>::new());
+        let md = description(&t);
+        let (mut a, mut b) = (Values::from_start(&md), Values::from_start(&md));
+        plain.write_outputs(&sample(), &mut a);
+        t.write_outputs(&sample(), &mut b);
+        assert_eq!(a, b);
+        assert_ne!(a, Values::from_start(&md));
+    }
+
+    /// Outputs in two runs of value references (one appended after the
+    /// parameter `lag`): one `reals` call fills both.
+    #[test]
+    fn a_writer_call_may_span_runs_of_references() {
+        let mut v = rows();
+        v.push(R::output("z", "m", "appended", |o| 10.0 * o.y[0]));
+        let t = Table::new(XmlOrder::ByCausality, v).with_writer(|o, w| {
+            w.reals(&[o.y[0], o.y[1], o.y[2], o.y[3], 10.0 * o.y[0]]);
+            w.integer(o.n);
+            w.boolean(o.on);
+        });
+        assert_eq!(t.vr("z"), Some(10));
+        assert_eq!(t.check_writer(&sample()), Vec::<String>::new());
+        let mut values = Values::from_start(&description(&t));
+        t.write_outputs(&sample(), &mut values);
+        assert_eq!(values.reals[5..11], [4.0, 3.0, 2.0, 1.0, 0.0, 40.0]);
+    }
+
+    #[test]
+    fn check_writer_names_a_swapped_missing_or_extra_output() {
+        let swapped = Table::new(XmlOrder::ByCausality, rows()).with_writer(|o, w| {
+            w.reals(&[o.y[0], o.y[2], o.y[1], o.y[3]]);
+            w.integer(o.n);
+            w.boolean(o.on);
+        });
+        assert_eq!(
+            swapped.check_writer(&sample()),
+            vec![
+                "y_fL: the writer gives Real(2.0), the row Real(3.0)",
+                "y_rR: the writer gives Real(3.0), the row Real(2.0)",
+            ]
+        );
+        let short = Table::new(XmlOrder::ByCausality, rows()).with_writer(|o, w| {
+            w.reals(&o.y[..3]);
+            w.integer(o.n);
+            w.boolean(o.on);
+            w.boolean(o.on);
+        });
+        let p = short.check_writer(&sample());
+        assert_eq!(
+            p[0],
+            "the writer wrote [3, 1, 2] Real, Integer, Boolean outputs; the table has [4, 1, 1]"
+        );
+        assert_eq!(p[1], "y_rL: the writer gives Real(NaN), the row Real(1.0)");
+        assert_eq!(p.len(), 2);
     }
 
     fn names(t: &Table<P, I, O>) -> Vec<String> {
