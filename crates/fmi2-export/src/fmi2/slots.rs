@@ -125,9 +125,9 @@ impl Computed {
     pub(crate) fn first_not_finite(&self, values: &Values) -> Option<u32> {
         self.reals.0.iter().find_map(|&(first, n)| {
             let run = &values.reals[first..first + n];
-            // The whole run at once (vectorized); the position only when
-            // there is one to report.
-            if run.iter().all(|x| x.is_finite()) {
+            // The whole run at once (a fold without early exit is
+            // vectorized); the position only when there is one to report.
+            if run.iter().fold(true, |ok, x| ok & x.is_finite()) {
                 None
             } else {
                 run.iter()

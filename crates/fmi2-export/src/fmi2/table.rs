@@ -339,21 +339,23 @@ impl<'a, T> Cursor<'a, T> {
         }
     }
 
-    /// The next `xs.len()` slots get `xs`: what fits in the current run in
-    /// one copy, the rest one by one.
+    /// The next `N` slots get `xs`: in one copy of known length when the
+    /// current run holds them all, else one by one.
     #[inline]
-    fn put_all(&mut self, xs: &[T])
+    fn put_all<const N: usize>(&mut self, xs: &[T; N])
     where
         T: Copy,
     {
         let run = std::mem::take(&mut self.run).into_slice();
-        let n = run.len().min(xs.len());
-        let (now, later) = run.split_at_mut(n);
-        now.copy_from_slice(&xs[..n]);
-        self.run = later.iter_mut();
-        self.written += n;
-        for &x in &xs[n..] {
-            self.put(x);
+        if run.len() < N {
+            self.run = run.iter_mut();
+            for &x in xs {
+                self.put(x);
+            }
+        } else if let Some((now, later)) = run.split_first_chunk_mut::<N>() {
+            *now = *xs;
+            self.run = later.iter_mut();
+            self.written += N;
         }
     }
 
@@ -387,7 +389,8 @@ impl<'a, T> Cursor<'a, T> {
 /// variable. `Table::check_writer` compares it with the rows' own closures.
 ///
 /// The slots are walked as runs of consecutive value references, so that
-/// `reals(&[...])` is one copy. A value past the last slot of its type is dropped and
+/// `reals(&[...])` is one copy of known length (no call per value or per
+/// family). A value past the last slot of its type is dropped and
 /// counted (`check_writer` reports it): a writer never panics inside an
 /// FMI call.
 pub struct OutputWriter<'a> {
@@ -411,10 +414,10 @@ impl<'a> OutputWriter<'a> {
         self.reals.put(x);
     }
 
-    /// The next `xs.len()` Real outputs (a family: the four corners), in
-    /// one copy where their slots are consecutive.
+    /// The next `N` Real outputs (a family: the four corners), in one copy
+    /// where their slots are consecutive.
     #[inline]
-    pub fn reals(&mut self, xs: &[f64]) {
+    pub fn reals<const N: usize>(&mut self, xs: &[f64; N]) {
         self.reals.put_all(xs);
     }
 
@@ -878,7 +881,7 @@ mod tests {
             ]
         );
         let short = Table::new(XmlOrder::ByCausality, rows()).with_writer(|o, w| {
-            w.reals(&o.y[..3]);
+            w.reals(&[o.y[0], o.y[1], o.y[2]]);
             w.integer(o.n);
             w.boolean(o.on);
             w.boolean(o.on);
