@@ -6,7 +6,9 @@
 //! and the GUID), the parameter struct built from `Values`, the input struct
 //! read from `Values`, and the outputs written back. A new variable is one
 //! row, so a variable cannot be exposed without being used, or used under a
-//! hand-typed value reference that points at another one.
+//! hand-typed value reference that points at another one. (A model may
+//! add one plain writer for its outputs, `Table::with_writer`, for speed;
+//! `Table::check_writer` holds it to the rows.)
 //!
 //! Value references are the position of a row among the rows of its type
 //! (Real, Integer, Boolean, String), counted from 0: the table is in
