@@ -19,9 +19,12 @@ use crate::description::{Causality, ModelDescription, VarType, Variable};
 pub(crate) struct Runs(pub(crate) Vec<(usize, usize)>);
 
 impl Runs {
-    /// Appends `vr`, which must be larger than every reference before it.
+    /// Appends `vr`, which must be larger than every reference before it
+    /// (an output writer walks the runs in order: the table's output rows
+    /// of a type have increasing references, being numbered in order).
     pub(crate) fn push(&mut self, vr: u32) {
         let vr = vr as usize;
+        debug_assert!(self.0.last().is_none_or(|&(first, n)| vr >= first + n));
         match self.0.last_mut() {
             Some((first, n)) if *first + *n == vr => *n += 1,
             _ => self.0.push((vr, 1)),

@@ -368,7 +368,10 @@ impl<'a, T> Cursor<'a, T> {
     fn put_in_next_run(&mut self, x: T) {
         for &(first, n) in self.runs.by_ref() {
             let rest = std::mem::take(&mut self.rest);
-            let Some((_, from)) = rest.split_at_mut_checked(first - self.rest_at) else {
+            let Some((_, from)) = first
+                .checked_sub(self.rest_at)
+                .and_then(|skip| rest.split_at_mut_checked(skip))
+            else {
                 return;
             };
             let Some((run, after)) = from.split_at_mut_checked(n) else {
