@@ -76,6 +76,18 @@ impl std::fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+impl ParamError {
+    /// The one parameter refused, when a single parameter is (not for a
+    /// rule between several).
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            ParamError::Unknown(name) => Some(name),
+            ParamError::NotWhole { name, .. } | ParamError::OutOfRange { name, .. } => Some(name),
+            ParamError::Rule(_) => None,
+        }
+    }
+}
+
 /// For the callers whose errors are messages (the FMU's initialize, the
 /// tools' command lines): `?` turns the error into its message.
 impl From<ParamError> for String {

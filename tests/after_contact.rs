@@ -11,7 +11,7 @@
 //! meets the barrier).
 
 use fmi2_export::description::{Causality, Value};
-use fmi2_export::fmi2::{Model, Values};
+use fmi2_export::fmi2::{Model, ModelError, Values};
 use vdcs_crash::models::{self, plant};
 use vdcs_crash::physics::{Formulation, Inputs, Plant, Scenario, VehicleParams};
 use vdcs_crash::spec::Acts;
@@ -20,7 +20,7 @@ const H: f64 = 1e-3;
 
 /// The CrashPlant's parameters with `name` set to `x`, through its FMU
 /// table (the rail curves' rows are not fields of `VehicleParams`).
-fn with_value(name: &str, x: f64) -> Result<VehicleParams, String> {
+fn with_value(name: &str, x: f64) -> Result<VehicleParams, ModelError> {
     let md = plant::CrashPlant::description();
     let var = md
         .variables

@@ -592,7 +592,7 @@ fn physics_case(c: &Case) -> Result<usize, String> {
     for (n, x) in &c.ints {
         values.set_integer(find(n), *x);
     }
-    let p = params_from_values(&values)?;
+    let p = params_from_values(&values).map_err(|e| e.to_string())?;
     let mut plant = vdcs_crash::physics::Plant::new(p, 0.0)?;
     let mut u = vdcs_crash::physics::Inputs::default();
     for (n, x) in &c.inputs {

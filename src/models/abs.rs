@@ -8,7 +8,7 @@
 use super::SpecRows;
 use crate::control::abs::{Abs, AbsInputs, AbsParams, Phase, SPECS};
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::fmi2::{Log, LogLevel, Model, ModelError, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -124,7 +124,11 @@ impl Model for AbsController {
         MD.get_or_init(build_description)
     }
 
-    fn initialize(values: &Values, _start_time: f64, _log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(
+        values: &Values,
+        _start_time: f64,
+        _log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
         Ok(AbsController {
             abs: Abs::new(table().params(values, AbsParams::default())?)?,
         })

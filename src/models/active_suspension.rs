@@ -13,7 +13,7 @@ use crate::control::active_suspension::{
     AsInputs, AsParams, Mode, PitchController, SET_NAMES, SPECS,
 };
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::fmi2::{Log, LogLevel, Model, ModelError, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -113,10 +113,7 @@ fn discrete_rows(specs: &mut SpecRows<AsParams>) -> Vec<Row> {
         "mode",
         "0 passive (no force), 1 anti-pitch (keep level), 2 under-pitch (nose-up target)",
         |p| p.mode.code(),
-        |p, code| {
-            p.mode = Mode::from_code(code)?;
-            Ok(())
-        },
+        |p, code| Mode::from_code(code).map(|m| p.mode = m),
     )
     .range(0.0, 2.0)];
     for (i, e) in SET_NAMES.iter().enumerate() {
@@ -227,7 +224,11 @@ impl Model for ActiveSuspension {
         MD.get_or_init(build_description)
     }
 
-    fn initialize(values: &Values, _start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(
+        values: &Values,
+        _start_time: f64,
+        log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
         let p = table().params(values, AsParams::default())?;
         let measured_schedule = p.impact_speed == 0.0;
         let m = ActiveSuspension {

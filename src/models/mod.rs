@@ -9,9 +9,21 @@ pub mod abs;
 pub mod active_suspension;
 pub mod plant;
 
-use crate::spec::{self, Acts, Field, ParamSpec};
+use crate::spec::{self, Acts, Field, ParamError, ParamSpec};
 use fmi2_export::description::Causality;
-use fmi2_export::fmi2::{family, Model, Row};
+use fmi2_export::fmi2::{family, Model, ModelError, Row};
+
+/// A refused parameter as the FMI layer reports it: one parameter by its
+/// name, a rule between several as the parameters refused together. The
+/// `ParamError` is the source (its message is the one logged).
+impl From<ParamError> for ModelError {
+    fn from(e: ParamError) -> ModelError {
+        match e.name() {
+            Some(name) => ModelError::parameter(name.to_string(), e),
+            None => ModelError::parameters(e),
+        }
+    }
+}
 
 /// One row per corner fR, fL, rR, rL (the order of every corner array of
 /// the physics and the controllers): `row(k, corner)`.

@@ -20,7 +20,7 @@ use crate::physics::vehicle::{CORNER_NAMES, RAIL_NAMES};
 use crate::physics::{Inputs, Plant};
 use crate::spec::Acts;
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, LogLevel, Model, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::fmi2::{Log, LogLevel, Model, ModelError, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -431,10 +431,7 @@ fn formulation_rows(specs: &mut SpecRows<VehicleParams>) -> Vec<Row> {
             "formulation",
             "Equations of motion: 1 = the paper's eqs. [1]-[38] as printed (6 DOF, yaw about the point of impact with Izz there, brake moment (sum Fb)(z + h); the default), 2 = rigid body (Newton-Euler about the CG, lateral translation, unilateral constraint at the barrier edge; closes its energy balance)",
             |p| p.formulation.code(),
-            |p, c| {
-                p.formulation = Formulation::from_code(c)?;
-                Ok(())
-            },
+            |p, c| Formulation::from_code(c).map(|f| p.formulation = f),
         )
         .range(1.0, 2.0),
         Row::output(
@@ -512,7 +509,7 @@ fn stiffness_warning(p: &VehicleParams, log: &mut dyn Log) {
 }
 
 /// Parameters of an FMU instance as physics parameters.
-pub fn params_from_values(values: &Values) -> Result<VehicleParams, String> {
+pub fn params_from_values(values: &Values) -> Result<VehicleParams, ModelError> {
     table().params(values, VehicleParams::default())
 }
 
@@ -536,7 +533,7 @@ impl Model for CrashPlant {
         MD.get_or_init(build)
     }
 
-    fn initialize(values: &Values, start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(values: &Values, start_time: f64, log: &mut dyn Log) -> Result<Self, ModelError> {
         let p = params_from_values(values)?;
         let plant = Plant::new(p, start_time)?;
         log.log(
@@ -635,6 +632,7 @@ impl Model for CrashPlant {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spec::ParamError;
     use fmi2_export::fmi2::NoLog;
 
     fn vr(name: &str) -> u32 {
@@ -665,16 +663,20 @@ mod tests {
         assert_eq!(p.rail_upper.d, vec![0.25]);
         assert_eq!(p.rail_lower, VehicleParams::default().rail_lower);
         values.set_integer(vr("rail_lower_stages"), 0);
+        let e = params_from_values(&values).unwrap_err();
         assert_eq!(
-            params_from_values(&values).unwrap_err(),
+            e.to_string(),
             format!("rail_lower_stages = 0: must be 1..{MAX_STAGES}")
         );
+        assert_eq!(e.parameter_name(), Some("rail_lower_stages"));
         values.set_integer(vr("rail_lower_stages"), 1);
         values.set_integer(vr("scenario"), 2);
+        let e = params_from_values(&values).unwrap_err();
         assert_eq!(
-            params_from_values(&values).unwrap_err(),
+            e.to_string(),
             "scenario = 2: must be 0 (full) or 1 (offset)"
         );
+        assert_eq!(e.parameter_name(), Some("scenario"));
     }
 
     #[test]
@@ -716,13 +718,21 @@ mod tests {
         let vr_m = md.variable("m").unwrap().value_reference;
         values.set_real(vr_m, -5.0);
         let e = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err();
-        assert!(e.contains("m = -5"), "{e}");
+        assert!(e.to_string().contains("m = -5"), "{e}");
+        // One parameter refused, named, with the physics' own error inside.
+        assert_eq!(e.parameter_name(), Some("m"));
+        let inner = std::error::Error::source(&e).and_then(|s| s.downcast_ref::<ParamError>());
+        assert!(
+            matches!(inner, Some(ParamError::OutOfRange { name: "m", .. })),
+            "{inner:?}"
+        );
         let mut values = Values::from_start(md);
         let vr_d = md.variable("rail_upper_d2").unwrap().value_reference;
         values.set_real(vr_d, 0.01);
-        assert!(CrashPlant::initialize(&values, 0.0, &mut NoLog)
-            .unwrap_err()
-            .contains("breakpoint"));
+        let e = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap_err();
+        assert!(e.to_string().contains("breakpoint"), "{e}");
+        // A rule of the curve: no one parameter to name.
+        assert!(matches!(e, ModelError::Parameters(_)), "{e:?}");
     }
 
     /// Every value -1 or 0 that the physics refuses for a parameter alone is
@@ -741,7 +751,7 @@ mod tests {
                 let mut values = Values::from_start(md);
                 values.set_real(v.value_reference, x);
                 let refused = params_from_values(&values)
-                    .and_then(|q| q.validate().map_err(String::from))
+                    .and_then(|q| q.validate().map_err(ModelError::from))
                     .is_err();
                 if refused {
                     assert!(

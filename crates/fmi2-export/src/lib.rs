@@ -23,6 +23,8 @@ pub mod fmi3;
 #[cfg(feature = "packaging")]
 pub mod packaging;
 
+pub use fmi2::ModelError;
+
 /// The README's Rust blocks, compiled and run as doc tests, so that the
 /// model it shows newcomers keeps building against this crate.
 #[cfg(doctest)]

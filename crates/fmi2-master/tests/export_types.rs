@@ -7,7 +7,7 @@
 //! depend on its importer.
 
 use fmi2_export::description::{DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, Model, StepOutcome, Values};
+use fmi2_export::fmi2::{Log, Model, ModelError, StepOutcome, Values};
 use fmi2_master::import::Functions;
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
@@ -38,7 +38,7 @@ impl Model for Still {
             documentation_html: String::new(),
         })
     }
-    fn initialize(_: &Values, _: f64, _: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(_: &Values, _: f64, _: &mut dyn Log) -> Result<Self, ModelError> {
         Ok(Still)
     }
     fn write_outputs(&self, _: &mut Values) {}

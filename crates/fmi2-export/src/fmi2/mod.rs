@@ -10,6 +10,7 @@
 //!   side, the importer's table of them, is the crate fmi2-master);
 //! - `test_model` (unit tests only): the conformance model of
 //!   examples/models, compiled into the test build, not into the library.
+pub mod error;
 pub mod exports;
 pub mod instance;
 pub mod logging;
@@ -21,6 +22,7 @@ pub mod table;
 #[path = "../../examples/models/src/conformance.rs"]
 pub mod test_model;
 pub mod types;
+pub use error::{BoxError, ModelError};
 pub use model::{Log, LogLevel, Model, NoLog, StepOutcome, Values};
 pub use registry::ModelEntry;
 pub use table::{family, Row, Table, XmlOrder};

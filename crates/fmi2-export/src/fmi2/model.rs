@@ -5,6 +5,7 @@
 //! initialized state, advances it over one communication step, and writes its
 //! outputs. It never sees an FMI type.
 
+use super::ModelError;
 use crate::description::{ModelDescription, Value, VarType};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
@@ -124,9 +125,9 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Called at fmi2ExitInitializationMode (and, tentatively, when a master
     /// reads outputs during initialization mode): check every parameter and
-    /// build the initial state. `Err` carries the reason, logged with
-    /// fmi2Error.
-    fn initialize(values: &Values, start_time: f64, log: &mut dyn Log) -> Result<Self, String>;
+    /// build the initial state. `Err` says which parameter, or which rule
+    /// between them, is refused; its Display is logged with fmi2Error.
+    fn initialize(values: &Values, start_time: f64, log: &mut dyn Log) -> Result<Self, ModelError>;
 
     /// Write outputs (and calculated parameters) of the current state.
     fn write_outputs(&self, values: &mut Values);

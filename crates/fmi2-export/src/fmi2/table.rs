@@ -18,12 +18,13 @@
 //! (`Row::xml_after`) moved right after it, which is how a variable
 //! appended later is shown beside the ones it belongs with.
 
-use super::Values;
+use super::{BoxError, ModelError, Values};
 use crate::description::{Causality, Value, VarType, Variable};
 
 /// Writes a parameter read from `Values` into the parameter struct; `Err`
-/// carries the message `initialize` fails with.
-type SetParam<P> = Box<dyn Fn(&mut P, &Values, u32) -> Result<(), String> + Send + Sync>;
+/// is the model's reason for refusing the value (`Table::params` adds the
+/// row's name).
+type SetParam<P> = Box<dyn Fn(&mut P, &Values, u32) -> Result<(), BoxError> + Send + Sync>;
 type ReadInput<I> = Box<dyn Fn(&mut I, &Values, u32) + Send + Sync>;
 type WriteOutput<O> = Box<dyn Fn(&O, &mut Values, u32) + Send + Sync>;
 
@@ -130,8 +131,9 @@ impl<P: Default + 'static, I: 'static, O: 'static> Row<P, I, O> {
     }
 
     /// An Integer parameter that is decoded (an enum, a count that shapes
-    /// other fields): `set` may refuse the value with a message.
-    pub fn integer_param_via<G, S>(
+    /// other fields): `set` may refuse the value with the model's own error
+    /// (or a message: a `String` is one).
+    pub fn integer_param_via<G, S, E>(
         name: impl Into<String>,
         description: impl Into<String>,
         get: G,
@@ -139,13 +141,16 @@ impl<P: Default + 'static, I: 'static, O: 'static> Row<P, I, O> {
     ) -> Self
     where
         G: Fn(&P) -> i32,
-        S: Fn(&mut P, i32) -> Result<(), String> + Send + Sync + 'static,
+        S: Fn(&mut P, i32) -> Result<(), E> + Send + Sync + 'static,
+        E: Into<BoxError>,
     {
         let start = get(&P::default());
         let var = Variable::integer_parameter(&name.into(), 0, start, &description.into());
         Row::new(
             var,
-            Bind::Param(Box::new(move |p, v, vr| set(p, v.integer(vr)))),
+            Bind::Param(Box::new(move |p, v, vr| {
+                set(p, v.integer(vr)).map_err(Into::into)
+            })),
         )
     }
 
@@ -304,7 +309,8 @@ pub struct Table<P, I, O> {
     /// The variables in table order, each with its `xml_after` anchor.
     rows: Vec<Placed>,
     order: XmlOrder,
-    params: Vec<(u32, SetParam<P>)>,
+    /// (index in `rows`, value reference, setter).
+    params: Vec<(usize, u32, SetParam<P>)>,
     inputs: Vec<(u32, ReadInput<I>)>,
     outputs: Vec<(u32, WriteOutput<O>)>,
 }
@@ -346,7 +352,7 @@ impl<P, I, O> Table<P, I, O> {
             *n += 1;
             let vr = r.var.value_reference;
             match r.bind {
-                Bind::Param(f) => table.params.push((vr, f)),
+                Bind::Param(f) => table.params.push((table.rows.len(), vr, f)),
                 Bind::Input(f) => table.inputs.push((vr, f)),
                 Bind::Output(f) => table.outputs.push((vr, f)),
             }
@@ -461,10 +467,12 @@ impl<P, I, O> Table<P, I, O> {
 
     /// The parameters in `values` written over `base`, row by row in table
     /// order (a row may build on fields set by the rows before it); the
-    /// first refused value fails the whole.
-    pub fn params(&self, values: &Values, mut base: P) -> Result<P, String> {
-        for (vr, set) in &self.params {
-            set(&mut base, values, *vr)?;
+    /// first refused value fails the whole, as `ModelError::Parameter`
+    /// with the row's name.
+    pub fn params(&self, values: &Values, mut base: P) -> Result<P, ModelError> {
+        for (row, vr, set) in &self.params {
+            set(&mut base, values, *vr)
+                .map_err(|e| ModelError::parameter(self.rows[*row].var.name.clone(), e))?;
         }
         Ok(base)
     }
@@ -632,8 +640,9 @@ mod tests {
         let mut values = Values::from_start(&md);
         // Start values are the struct's defaults, or the row's.
         assert_eq!(md.variable("on").unwrap().start, Value::Boolean(true));
-        let d = t.params(&values, P::default());
-        assert_eq!(d, Err("count = 0: must be >= 1".to_string()));
+        let e = t.params(&values, P::default()).unwrap_err();
+        assert_eq!(e.to_string(), "count = 0: must be >= 1");
+        assert_eq!(e.parameter_name(), Some("count"));
         values.set_real(t.vr("gain").unwrap(), 2.5);
         values.set_real(t.vr("lag").unwrap(), 0.125);
         values.set_integer(t.vr("count").unwrap(), 3);

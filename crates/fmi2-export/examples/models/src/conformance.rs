@@ -11,7 +11,7 @@
 //! tunable `fault` switch that makes `do_step` fail or panic.
 
 use fmi2_export::description::{DefaultExperiment, ModelDescription, Unit, Variable};
-use fmi2_export::fmi2::{Log, LogLevel, Model, ModelEntry, StepOutcome, Values};
+use fmi2_export::fmi2::{Log, LogLevel, Model, ModelEntry, ModelError, StepOutcome, Values};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -144,10 +144,17 @@ impl Model for Conformance {
         MD.get_or_init(build)
     }
 
-    fn initialize(values: &Values, _start_time: f64, log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(
+        values: &Values,
+        _start_time: f64,
+        log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
         let k = values.real(vr::K);
         if k <= 0.0 {
-            return Err(format!("k must be > 0, got {k}"));
+            return Err(ModelError::parameter(
+                "k",
+                format!("k must be > 0, got {k}"),
+            ));
         }
         log.log(
             LogLevel::Info,

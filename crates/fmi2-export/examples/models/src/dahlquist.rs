@@ -17,7 +17,7 @@
 //! variables have units, and there is no `time` variable.
 
 use fmi2_export::description::{units, DefaultExperiment, ModelDescription};
-use fmi2_export::fmi2::{Log, Model, ModelEntry, StepOutcome, Table, Values, XmlOrder};
+use fmi2_export::fmi2::{Log, Model, ModelEntry, ModelError, StepOutcome, Table, Values, XmlOrder};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -142,14 +142,21 @@ impl Model for Dahlquist {
         MD.get_or_init(build)
     }
 
-    fn initialize(values: &Values, _start_time: f64, _log: &mut dyn Log) -> Result<Self, String> {
+    fn initialize(
+        values: &Values,
+        _start_time: f64,
+        _log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
         let p = table().params(values, Params::default())?;
         let k = p.k;
         // Beyond k dt = 1 forward Euler at the fixed step oscillates or
         // diverges; the table's range says the same, this guards Rust callers.
         if k.is_nan() || k < 0.0 || k * SOLVER_STEP > 1.0 {
-            return Err(format!(
-                "k = {k} 1/s: 0 <= k * {SOLVER_STEP} s <= 1 is needed by the fixed-step solver"
+            return Err(ModelError::parameter(
+                "k",
+                format!(
+                    "k = {k} 1/s: 0 <= k * {SOLVER_STEP} s <= 1 is needed by the fixed-step solver"
+                ),
             ));
         }
         Ok(Dahlquist { x: p.x0, k })
@@ -241,7 +248,8 @@ mod tests {
         let mut values = Values::from_start(md);
         values.set_real(at("k"), 20.0);
         let e = Dahlquist::initialize(&values, 0.0, &mut NoLog).unwrap_err();
-        assert!(e.contains("k = 20"), "{e}");
+        assert!(e.to_string().contains("k = 20"), "{e}");
+        assert_eq!(e.parameter_name(), Some("k"));
     }
 
     #[test]
