@@ -3,7 +3,7 @@
 //! target/ of the workspace). The .fmu writer itself is
 //! `fmi2_export::packaging`.
 
-pub use fmi2_export::packaging::{documentation_html, write_fmu, write_fmu3};
+pub use fmi2_export::packaging::{documentation_html, write_fmu, write_fmu3, PackError};
 pub use vdcs_crash::{project_models, project_models3, LIBRARY_FILE};
 
 use std::path::{Path, PathBuf};
@@ -23,8 +23,8 @@ pub fn release_library(project_root: &Path) -> PathBuf {
     fmi2_export::packaging::release_library(project_root, LIBRARY_FILE)
 }
 
-/// The FMU library, or an error saying how to get it.
-pub fn find_release_library(project_root: &Path) -> Result<PathBuf, String> {
+/// The FMU library, or `PackError::NotBuilt` saying how to get it.
+pub fn find_release_library(project_root: &Path) -> Result<PathBuf, PackError> {
     fmi2_export::packaging::find_release_library(project_root, LIBRARY_FILE)
 }
 
@@ -44,7 +44,7 @@ pub fn check_descriptions(dir: &Path) -> Vec<String> {
 }
 
 /// Rewrite modelDescription/ in `dir` from the code (both versions).
-pub fn write_descriptions(dir: &Path) -> Result<(), String> {
+pub fn write_descriptions(dir: &Path) -> Result<(), PackError> {
     fmi2_export::packaging::write_descriptions(dir, &project_models())?;
     fmi2_export::packaging::write_descriptions3(&dir.join(FMI3_SUBDIR), &project_models3())
 }

@@ -13,6 +13,9 @@ use crate::fmi3::ModelEntry as ModelEntry3;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+mod error;
+pub use error::PackError;
+
 /// Where cargo writes the release build of the example library `name`.
 pub fn example_library(project_root: &Path, name: &str) -> PathBuf {
     target_dir(project_root)
@@ -35,28 +38,28 @@ pub fn release_library(project_root: &Path, file: &str) -> PathBuf {
     target_dir(project_root).join("release").join(file)
 }
 
-/// The release library `file`, or an error saying how to get it.
-pub fn find_release_library(project_root: &Path, file: &str) -> Result<PathBuf, String> {
+/// The release library `file`, or `NotBuilt` saying how to get it.
+pub fn find_release_library(project_root: &Path, file: &str) -> Result<PathBuf, PackError> {
     let lib = release_library(project_root, file);
     if lib.is_file() {
         Ok(lib)
     } else {
-        Err(format!(
-            "{} not found: run `cargo build --release` first",
-            lib.display()
-        ))
+        Err(PackError::NotBuilt {
+            library: lib,
+            build: "cargo build --release".into(),
+        })
     }
 }
 
 /// Write one FMU (FMI 2.0).
-pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), String> {
+pub fn write_fmu(entry: &ModelEntry, library: &Path, out: &Path) -> Result<(), PackError> {
     let doc = documentation_html(entry);
     let lib = format!("binaries/linux64/{}.so", entry.identifier);
     write_archive(&entry.xml, &lib, &doc, library, out)
 }
 
 /// Write one FMI 3.0 FMU of the same library.
-pub fn write_fmu3(entry: &ModelEntry3, library: &Path, out: &Path) -> Result<(), String> {
+pub fn write_fmu3(entry: &ModelEntry3, library: &Path, out: &Path) -> Result<(), PackError> {
     let doc = documentation_html3(entry);
     let lib = format!("binaries/x86_64-linux/{}.so", entry.identifier);
     write_archive(&entry.xml, &lib, &doc, library, out)
@@ -68,15 +71,23 @@ fn write_archive(
     doc: &str,
     library: &Path,
     out: &Path,
-) -> Result<(), String> {
-    let so =
-        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+) -> Result<(), PackError> {
+    let so = std::fs::read(library).map_err(|source| PackError::Read {
+        path: library.to_path_buf(),
+        source,
+    })?;
+    let create = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| PackError::Create { path, source }
+    };
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(create(dir))?;
     }
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let file = std::fs::File::create(out).map_err(create(out))?;
+    let zip_error = |source| PackError::Zip {
+        path: out.to_path_buf(),
+        source,
+    };
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -87,13 +98,13 @@ fn write_archive(
         ("documentation/index.html", doc.as_bytes()),
     ];
     for (name, data) in files {
-        zip.start_file(name, opts)
-            .map_err(|e| format!("{}: {e}", out.display()))?;
-        zip.write_all(data)
-            .map_err(|e| format!("{}: {e}", out.display()))?;
+        zip.start_file(name, opts).map_err(zip_error)?;
+        zip.write_all(data).map_err(|source| PackError::Write {
+            path: out.to_path_buf(),
+            source,
+        })?;
     }
-    zip.finish()
-        .map_err(|e| format!("{}: {e}", out.display()))?;
+    zip.finish().map_err(zip_error)?;
     Ok(())
 }
 
@@ -212,7 +223,7 @@ pub fn check_descriptions3(dir: &Path, registry: &[&ModelEntry3]) -> Vec<String>
 
 /// Rewrite modelDescription/*.xml of `registry` from the code (and remove
 /// stale ones).
-pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), String> {
+pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), PackError> {
     let pairs: Vec<(&str, &str)> = registry
         .iter()
         .map(|e| (e.identifier, e.xml.as_str()))
@@ -221,7 +232,7 @@ pub fn write_descriptions(dir: &Path, registry: &[&ModelEntry]) -> Result<(), St
 }
 
 /// The same for the FMI 3.0 descriptions.
-pub fn write_descriptions3(dir: &Path, registry: &[&ModelEntry3]) -> Result<(), String> {
+pub fn write_descriptions3(dir: &Path, registry: &[&ModelEntry3]) -> Result<(), PackError> {
     let pairs: Vec<(&str, &str)> = registry
         .iter()
         .map(|e| (e.identifier, e.xml.as_str()))
@@ -256,19 +267,23 @@ fn check_xml_files(dir: &Path, models: &[(&str, &str)]) -> Vec<String> {
     problems
 }
 
-fn write_xml_files(dir: &Path, models: &[(&str, &str)]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for f in std::fs::read_dir(dir).map_err(|e| e.to_string())?.flatten() {
+fn write_xml_files(dir: &Path, models: &[(&str, &str)]) -> Result<(), PackError> {
+    let failed = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| PackError::Write { path, source }
+    };
+    std::fs::create_dir_all(dir).map_err(failed(dir))?;
+    for f in std::fs::read_dir(dir).map_err(failed(dir))?.flatten() {
         let name = f.file_name().to_string_lossy().into_owned();
         if let Some(id) = name.strip_suffix(".xml") {
             if !models.iter().any(|(m, _)| *m == id) {
-                std::fs::remove_file(f.path()).map_err(|e| e.to_string())?;
+                std::fs::remove_file(f.path()).map_err(failed(&f.path()))?;
             }
         }
     }
     for (id, xml) in models {
         let path = dir.join(format!("{id}.xml"));
-        std::fs::write(&path, xml).map_err(|err| format!("{}: {err}", path.display()))?;
+        std::fs::write(&path, xml).map_err(failed(&path))?;
     }
     Ok(())
 }

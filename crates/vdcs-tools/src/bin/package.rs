@@ -13,9 +13,10 @@
 //!   --update-descriptions     rewrite modelDescription/*.xml from the code
 //!   --check-descriptions      fail if modelDescription/*.xml differ from the code
 
+use std::error::Error;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use vdcs_tools::packaging;
+use vdcs_tools::packaging::{self, PackError};
 
 fn main() -> ExitCode {
     match run() {
@@ -27,7 +28,9 @@ fn main() -> ExitCode {
     }
 }
 
-fn run() -> Result<(), String> {
+/// The command; its error, typed (`PackError`) or a message of the
+/// command line's own, is printed as it displays.
+fn run() -> Result<(), Box<dyn Error>> {
     let root = packaging::workspace_root();
     let mut out = root.join("fmus");
     let mut lib = None;
@@ -53,12 +56,14 @@ fn run() -> Result<(), String> {
                 return Err(format!(
                     "{}\nrun `cargo run --release --bin package -- --update-descriptions`",
                     problems.join("\n")
-                ));
+                )
+                .into());
             }
             other => {
                 return Err(format!(
                     "unknown argument {other} (see crates/vdcs-tools/src/bin/package.rs)"
-                ))
+                )
+                .into())
             }
         }
     }
@@ -91,10 +96,11 @@ fn run() -> Result<(), String> {
             let path = dir.join(format!("{}.fmu", e.identifier));
             let lib = fmi2_export::packaging::example_library(&root, example);
             if !lib.is_file() {
-                return Err(format!(
-                    "{} not found: run `cargo build --release -p fmi2-export --example {example}` first",
-                    lib.display()
-                ));
+                return Err(PackError::NotBuilt {
+                    library: lib,
+                    build: format!("cargo build --release -p fmi2-export --example {example}"),
+                }
+                .into());
             }
             packaging::write_fmu(e, &lib, &path)?;
             println!("wrote {} (GUID {})", path.display(), e.guid);
