@@ -162,6 +162,8 @@ pub fn get_version() -> *const c_char {
 
 /// Parse the resource location URI: `file:///path`, `file:/path` or
 /// `file://localhost/path`, percent-encoded. The folder need not exist.
+/// `Err` is the message fmi2Instantiate logs (a message is all a master
+/// gets from it).
 pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
     use std::os::unix::ffi::OsStringExt;
     let rest = uri

@@ -47,6 +47,7 @@ pub fn frame(payload: &[u8]) -> Vec<u8> {
 /// The payload of bytes `frame` wrote, or why they are not: no header or
 /// another magic, another format version, another length, another checksum
 /// (checked in that order, before a byte of the payload is decoded).
+/// The reason is a message: fmi2DeSerializeFMUstate logs it and fails.
 pub fn unframe(bytes: &[u8]) -> Result<&[u8], String> {
     if bytes.len() < STATE_HEADER_LEN || bytes[..8] != STATE_MAGIC {
         return Err(format!(
@@ -119,6 +120,12 @@ impl std::fmt::Debug for FmuState {
 }
 
 /// The interface the exports see.
+///
+/// Every `Err` here is a `String` on purpose: it is the reason the export
+/// logs with fmi2Error (fmi3Error) before returning that status, and a
+/// master receives nothing else through the C ABI, so a message is all
+/// there is. Initialization's reason comes typed from the model
+/// (`ModelError`) and is logged as it displays.
 pub trait Component {
     fn guid(&self) -> &str;
     fn state(&self) -> State;

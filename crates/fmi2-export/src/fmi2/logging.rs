@@ -115,7 +115,7 @@ impl Logger {
     /// standard: "only debug messages according to the categories"), even
     /// after loggingOn = true at instantiation enabled all; with categories
     /// and not `on`, those are switched off and the others kept. `Err` names
-    /// an undeclared category.
+    /// an undeclared category, as the message fmi2SetDebugLogging logs.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if let Some(bad) = categories.iter().find(|c| !self.names.contains(c)) {
             return Err(format!(

@@ -50,7 +50,8 @@ impl ModelEntry {
 /// as binaries/linux64/<modelIdentifier>.so: when its file name names one of
 /// the models, only that model's GUID is accepted (an FMU of one model must
 /// not silently run another); under its build name (libvdcs_crash.so) any
-/// exported model is.
+/// exported model is. `Err` is the message fmi2Instantiate logs before
+/// returning NULL (all a master gets).
 pub fn select<'a>(
     registry: &'a [ModelEntry],
     guid: &str,

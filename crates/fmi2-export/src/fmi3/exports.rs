@@ -116,7 +116,8 @@ pub fn get_version() -> *const std::ffi::c_char {
 }
 
 /// The resources folder from fmi3's resourcePath: a native absolute path
-/// (3.0 passes no URI), NULL when the master has none to give.
+/// (3.0 passes no URI), NULL when the master has none to give. `Err` is
+/// the message the instantiation logs.
 pub fn parse_resource_path(path: Option<&str>) -> Result<PathBuf, String> {
     match path {
         None => Ok(PathBuf::new()),

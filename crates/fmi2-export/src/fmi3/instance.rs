@@ -16,6 +16,9 @@ use crate::fmi2::instance::{Component, FmuState};
 use crate::fmi2::logging::Logger;
 use crate::fmi2::types::{Fmi2String, Status};
 
+/// One FMI 3.0 instance. Its calls' `Err` is, as the core's
+/// (`fmi2::instance::Component`), the message the export logs with
+/// fmi3Error: a message is all a master receives.
 pub struct Instance {
     core: Box<dyn Component>,
     /// Per type (Real, Integer, Boolean, String), which 2.0 value

@@ -52,7 +52,8 @@ impl ModelEntry {
 }
 
 /// The model to instantiate for a token; a library named after one model
-/// accepts only that model's token (see `fmi2::registry::select`).
+/// accepts only that model's token (see `fmi2::registry::select`); `Err`
+/// is the message fmi3InstantiateCoSimulation logs.
 pub fn select<'a>(
     registry: &'a [ModelEntry],
     token: &str,
