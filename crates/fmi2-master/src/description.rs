@@ -11,6 +11,53 @@ use fmi2_export::description::schema::{self, FmiModelDescription};
 pub use fmi2_export::description::schema::{Causality, Variability};
 use std::collections::HashMap;
 
+/// Why a modelDescription.xml cannot be loaded: a file that is not one
+/// (or not readable), a version this reader does not load, an FMU without
+/// co-simulation, or a part the master needs that is missing or invalid.
+/// A caller can tell a description of the other version (try the other
+/// reader) or a Model Exchange-only FMU from a broken file.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DescriptionError {
+    /// The file is unreadable, no well-formed XML, or not of the schema:
+    /// the reader's message.
+    #[error("modelDescription.xml: {0}")]
+    Unreadable(String),
+    /// `ModelInfo::parse` was given another fmiVersion than 2.0.
+    #[error("fmiVersion is {found:?}, this master loads FMI 2.0 only")]
+    NotFmi2 { found: String },
+    /// `ModelInfo::parse3` was given another fmiVersion than 3.x.
+    #[error("fmiVersion is {found:?}, not an FMI 3.0 description")]
+    NotFmi3 { found: String },
+    /// No CoSimulation element (e.g. a Model Exchange-only FMU);
+    /// `version` is the reader's ("2.0" or "3.0").
+    #[error("no CoSimulation element: not an FMI {version} co-simulation FMU")]
+    NotCoSimulation { version: &'static str },
+    /// A variable or an attribute the master needs is missing or not
+    /// valid (a variable without a type element, a number that is none):
+    /// the message names it.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Why a value is not one a variable can take (`ScalarVariable::check_value`):
+/// its kind (a caller may round, or refuse) or its range (a caller may
+/// clamp). The Display is one phrase, e.g. "2.5 is not an Integer".
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum ValueError {
+    #[error("{0} is not a finite number")]
+    NotFinite(f64),
+    #[error("is a String, not a number")]
+    StringVariable,
+    #[error("{0} is not a Boolean (0 or 1)")]
+    NotBoolean(f64),
+    #[error("{0} is not an Integer")]
+    NotInteger(f64),
+    #[error("{x} is below its min {min}")]
+    BelowMin { x: f64, min: f64 },
+    #[error("{x} is above its max {max}")]
+    AboveMax { x: f64, max: f64 },
+}
+
 /// Type of a scalar variable as the master sees it (Enumeration is
 /// exchanged as Integer, as the standard prescribes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -43,29 +90,27 @@ pub struct ScalarVariable {
 impl ScalarVariable {
     /// Whether `x` is a value this variable can take, as its type and its
     /// `min`/`max` say: finite; Integers (and Enumerations) whole numbers in
-    /// the 32-bit range; Booleans 0 or 1; none for Strings. The reason, as
-    /// one phrase, when not.
-    pub fn check_value(&self, x: f64) -> Result<(), String> {
+    /// the 32-bit range; Booleans 0 or 1; none for Strings. The first rule
+    /// broken, in that order, when not.
+    pub fn check_value(&self, x: f64) -> Result<(), ValueError> {
         if !x.is_finite() {
-            return Err(format!("{x} is not a finite number"));
+            return Err(ValueError::NotFinite(x));
         }
         match self.kind {
-            VarKind::String => return Err("is a String, not a number".into()),
-            VarKind::Boolean if x != 0.0 && x != 1.0 => {
-                return Err(format!("{x} is not a Boolean (0 or 1)"))
-            }
+            VarKind::String => return Err(ValueError::StringVariable),
+            VarKind::Boolean if x != 0.0 && x != 1.0 => return Err(ValueError::NotBoolean(x)),
             VarKind::Integer
                 if x.fract() != 0.0 || x < f64::from(i32::MIN) || x > f64::from(i32::MAX) =>
             {
-                return Err(format!("{x} is not an Integer"))
+                return Err(ValueError::NotInteger(x))
             }
             _ => {}
         }
         if let Some(min) = self.min.filter(|m| x < *m) {
-            return Err(format!("{x} is below its min {min}"));
+            return Err(ValueError::BelowMin { x, min });
         }
         if let Some(max) = self.max.filter(|m| x > *m) {
-            return Err(format!("{x} is above its max {max}"));
+            return Err(ValueError::AboveMax { x, max });
         }
         Ok(())
     }
@@ -93,7 +138,7 @@ pub struct ModelInfo {
 
 /// The master's variable of a schema ScalarVariable: its kind, start,
 /// unit and range from its one type element.
-fn scalar_variable(v: &schema::ScalarVariable) -> Result<ScalarVariable, String> {
+fn scalar_variable(v: &schema::ScalarVariable) -> Result<ScalarVariable, DescriptionError> {
     let text = |x: Option<f64>| x.map(fmi2_export::description::fmt_real);
     let real = |x: Option<schema::Double>| x.map(|d| d.0);
     let int = |x: Option<i32>| x.map(f64::from);
@@ -118,7 +163,10 @@ fn scalar_variable(v: &schema::ScalarVariable) -> Result<ScalarVariable, String>
     } else if let Some(t) = &v.string {
         (VarKind::String, t.start.clone(), None, None, None)
     } else {
-        return Err(format!("{}: ScalarVariable without a type element", v.name));
+        return Err(DescriptionError::Invalid(format!(
+            "{}: ScalarVariable without a type element",
+            v.name
+        )));
     };
     Ok(ScalarVariable {
         name: v.name.clone(),
@@ -137,18 +185,15 @@ fn scalar_variable(v: &schema::ScalarVariable) -> Result<ScalarVariable, String>
 impl ModelInfo {
     /// Read a modelDescription.xml: FMI 2.0 with a CoSimulation element,
     /// else the reason.
-    pub fn parse(xml: &str) -> Result<ModelInfo, String> {
-        let version =
-            schema::fmi_version_of(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    pub fn parse(xml: &str) -> Result<ModelInfo, DescriptionError> {
+        let unreadable = |e: quick_xml::DeError| DescriptionError::Unreadable(e.to_string());
+        let version = schema::fmi_version_of(xml).map_err(unreadable)?;
         if version != "2.0" {
-            return Err(format!(
-                "fmiVersion is {version:?}, this master loads FMI 2.0 only"
-            ));
+            return Err(DescriptionError::NotFmi2 { found: version });
         }
-        let md =
-            FmiModelDescription::from_xml(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let md = FmiModelDescription::from_xml(xml).map_err(unreadable)?;
         let Some(cs) = &md.co_simulation else {
-            return Err("no CoSimulation element: not an FMI 2.0 co-simulation FMU".into());
+            return Err(DescriptionError::NotCoSimulation { version: "2.0" });
         };
         let variables = md
             .scalar_variables()
@@ -193,9 +238,9 @@ impl ModelInfo {
 
     /// Read a modelDescription.xml of either version: FMI 2.0 through
     /// [`ModelInfo::parse`], FMI 3.0 through [`ModelInfo::parse3`].
-    pub fn parse_any(xml: &str) -> Result<ModelInfo, String> {
+    pub fn parse_any(xml: &str) -> Result<ModelInfo, DescriptionError> {
         let version =
-            schema::fmi_version_of(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+            schema::fmi_version_of(xml).map_err(|e| DescriptionError::Unreadable(e.to_string()))?;
         if version.starts_with("3.") {
             ModelInfo::parse3(xml)
         } else {
@@ -271,6 +316,11 @@ mod tests {
             "<CoSimulation modelIdentifier=\"Mid\" canBeInstantiatedOnlyOncePerProcess=\"true\"/>",
             "<ModelExchange modelIdentifier=\"Mid\"/>",
         );
-        assert!(ModelInfo::parse(&me).unwrap_err().contains("co-simulation"));
+        let e = ModelInfo::parse(&me).unwrap_err();
+        assert_eq!(e, DescriptionError::NotCoSimulation { version: "2.0" });
+        assert_eq!(
+            e.to_string(),
+            "no CoSimulation element: not an FMI 2.0 co-simulation FMU"
+        );
     }
 }

@@ -9,7 +9,9 @@
 //! skipped), so third-party 3.0 descriptions load as long as the
 //! variables the master exchanges have the four types it exchanges.
 
-use crate::description::{Causality, ModelInfo, ScalarVariable, VarKind, Variability};
+use crate::description::{
+    Causality, DescriptionError, ModelInfo, ScalarVariable, VarKind, Variability,
+};
 use quick_xml::events::{BytesStart, Event};
 use std::collections::HashMap;
 
@@ -178,25 +180,23 @@ impl ModelInfo {
     /// Read an FMI 3.0 modelDescription.xml with a CoSimulation element,
     /// else the reason. `fmi_version` is "3.0"; `guid` holds the
     /// instantiationToken (what fmi3InstantiateCoSimulation is passed).
-    pub fn parse3(xml: &str) -> Result<ModelInfo, String> {
-        let parts = read_parts(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    pub fn parse3(xml: &str) -> Result<ModelInfo, DescriptionError> {
+        let parts = read_parts(xml).map_err(DescriptionError::Unreadable)?;
         let root = parts
             .root
-            .ok_or("modelDescription.xml: no fmiModelDescription element")?;
+            .ok_or_else(|| DescriptionError::Unreadable("no fmiModelDescription element".into()))?;
         let version = root.get("fmiVersion").cloned().unwrap_or_default();
         if !version.starts_with("3.") {
-            return Err(format!(
-                "fmiVersion is {version:?}, not an FMI 3.0 description"
-            ));
+            return Err(DescriptionError::NotFmi3 { found: version });
         }
         let cs = parts
             .co_simulation
-            .ok_or("no CoSimulation element: not an FMI 3.0 co-simulation FMU")?;
-        let model_identifier = cs
-            .get("modelIdentifier")
-            .cloned()
-            .ok_or("CoSimulation without modelIdentifier")?;
+            .ok_or(DescriptionError::NotCoSimulation { version: "3.0" })?;
+        let model_identifier = cs.get("modelIdentifier").cloned().ok_or_else(|| {
+            DescriptionError::Invalid("CoSimulation without modelIdentifier".into())
+        })?;
         let de = &parts.default_experiment;
+        let number = |key| number(de, key).map_err(DescriptionError::Invalid);
         Ok(ModelInfo::from_parts(
             ModelInfo {
                 fmi_version: version,
@@ -209,9 +209,9 @@ impl ModelInfo {
                 ),
                 can_handle_variable_step: flag(&cs, "canHandleVariableCommunicationStepSize"),
                 can_get_and_set_fmu_state: flag(&cs, "canGetAndSetFMUState"),
-                default_start: number(de, "startTime")?,
-                default_stop: number(de, "stopTime")?,
-                default_step: number(de, "stepSize")?,
+                default_start: number("startTime")?,
+                default_stop: number("stopTime")?,
+                default_step: number("stepSize")?,
                 variables: Vec::new(),
                 log_categories: parts.log_categories,
                 by_name: HashMap::new(),
@@ -272,12 +272,17 @@ mod tests {
     #[test]
     fn refuses_fmi2_and_model_exchange_only() {
         let two = XML.replace("fmiVersion=\"3.0\"", "fmiVersion=\"2.0\"");
-        assert!(ModelInfo::parse3(&two)
-            .unwrap_err()
-            .contains("not an FMI 3.0"));
+        let e = ModelInfo::parse3(&two).unwrap_err();
+        assert_eq!(
+            e,
+            DescriptionError::NotFmi3 {
+                found: "2.0".into()
+            }
+        );
+        assert!(e.to_string().contains("not an FMI 3.0"), "{e}");
         let me = XML.replace("<CoSimulation ", "<ModelExchange ");
-        assert!(ModelInfo::parse3(&me)
-            .unwrap_err()
-            .contains("co-simulation"));
+        let e = ModelInfo::parse3(&me).unwrap_err();
+        assert_eq!(e, DescriptionError::NotCoSimulation { version: "3.0" });
+        assert!(e.to_string().contains("co-simulation"), "{e}");
     }
 }

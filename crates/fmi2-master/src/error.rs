@@ -4,7 +4,7 @@
 //! .fmu) without parsing a message. The Display texts are the messages the
 //! master has always printed: scripts and users read them.
 
-use super::description::Causality;
+use super::description::{Causality, DescriptionError};
 use super::ffi;
 use std::path::PathBuf;
 
@@ -24,9 +24,13 @@ pub enum Error {
     #[error("no free folder for unpacking {stem} in {}", .dir.display())]
     NoUnpackFolder { stem: String, dir: PathBuf },
 
-    /// modelDescription.xml is missing or not a valid FMI 2.0 description.
+    /// modelDescription.xml is missing or not a description the master
+    /// loads (`reason` says which way).
     #[error("{}: {reason}", .path.display())]
-    Description { path: PathBuf, reason: String },
+    Description {
+        path: PathBuf,
+        reason: DescriptionError,
+    },
 
     /// The archive has no shared library for this platform.
     #[error("{}: no {}", .path.display(), .library.display())]

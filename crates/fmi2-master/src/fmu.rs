@@ -1,7 +1,7 @@
 //! Loading a packed .fmu (unzip, modelDescription.xml, dlopen) and driving
 //! one co-simulation instance of it through the C functions.
 
-use super::description::{ModelInfo, ScalarVariable, VarKind};
+use super::description::{DescriptionError, ModelInfo, ScalarVariable, VarKind};
 use super::ffi::{self, CallbackFunctions, Component, Functions, LogEnvironment};
 use super::import3::Functions3;
 use super::Error;
@@ -54,12 +54,12 @@ impl Fmu {
             path: path.to_path_buf(),
             reason: e.to_string(),
         })?;
-        let description = |reason: String| Error::Description {
+        let description = |reason: DescriptionError| Error::Description {
             path: path.to_path_buf(),
             reason,
         };
         let xml = std::fs::read_to_string(unpack_dir.join("modelDescription.xml"))
-            .map_err(|e| description(format!("modelDescription.xml: {e}")))?;
+            .map_err(|e| description(DescriptionError::Unreadable(e.to_string())))?;
         let info = ModelInfo::parse_any(&xml).map_err(description)?;
         let platform = if info.is_fmi3() {
             platform_tuple()

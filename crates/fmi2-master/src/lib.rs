@@ -28,6 +28,8 @@ pub mod import;
 pub mod import3;
 
 pub use coupling::{FirstInputs, Mapping, Port, System, SystemState};
-pub use description::{Causality, ModelInfo, ScalarVariable, VarKind, Variability};
+pub use description::{
+    Causality, DescriptionError, ModelInfo, ScalarVariable, ValueError, VarKind, Variability,
+};
 pub use error::Error;
 pub use fmu::{Fmu, LogMessage, Slave, SlaveState};

@@ -4,7 +4,7 @@
 // The helpers shared with the FMU library's tests (crates/test-fmus).
 use vdcs_test_fmus as common;
 
-use vdcs_tools::master::{ffi, Causality, Error, Fmu, Port, Slave, System};
+use vdcs_tools::master::{ffi, Causality, DescriptionError, Error, Fmu, Port, Slave, System};
 
 #[test]
 fn couples_two_instances_of_a_c_fmu_with_jacobi_delay() {
@@ -172,7 +172,13 @@ fn loading_rejects_what_is_not_an_fmu() {
         .err()
         .expect("an empty zip must be refused");
     assert!(
-        matches!(&e, Error::Description { reason, .. } if reason.starts_with("modelDescription.xml: ")),
+        matches!(
+            &e,
+            Error::Description {
+                reason: DescriptionError::Unreadable(_),
+                ..
+            }
+        ),
         "{e:?}"
     );
 }

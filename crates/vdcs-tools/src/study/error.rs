@@ -7,6 +7,7 @@ use super::signals as sig;
 use super::solve::SolveError;
 use super::Job;
 use crate::master;
+use crate::master::{Causality, ValueError};
 
 /// A run that failed: its FMUs, the solve for its impact conditions, or
 /// the impact check of its crash run.
@@ -86,7 +87,20 @@ pub enum OverrideError {
         name: String,
         value: f64,
         model: String,
-        reason: String,
+        reason: ValueError,
+    },
+    /// A variable that is neither a parameter nor an input (an output, a
+    /// local ...): nothing the master may set.
+    #[error(
+        "{name}={value}: {variable} is {article} {causality}, not a parameter or an input ({model})",
+        article = if *.causality == Causality::Output { "an" } else { "a" }
+    )]
+    NotSettable {
+        name: String,
+        value: f64,
+        model: String,
+        variable: String,
+        causality: Causality,
     },
 }
 
@@ -178,6 +192,27 @@ mod tests {
             e.to_string(),
             "plant.v0: the study sets v0 itself on every run (solved from --speeds); \
              an override would break what it solves for"
+        );
+        let e = OverrideError::BadValue {
+            name: "abs.mode".into(),
+            value: 2.5,
+            model: "AbsController".into(),
+            reason: ValueError::NotInteger(2.5),
+        };
+        assert_eq!(
+            e.to_string(),
+            "abs.mode=2.5: 2.5 is not an Integer (AbsController)"
+        );
+        let e = OverrideError::NotSettable {
+            name: "plant.pitch".into(),
+            value: 1.0,
+            model: "CrashPlant".into(),
+            variable: "pitch".into(),
+            causality: Causality::Output,
+        };
+        assert_eq!(
+            e.to_string(),
+            "plant.pitch=1: pitch is an output, not a parameter or an input (CrashPlant)"
         );
     }
 }

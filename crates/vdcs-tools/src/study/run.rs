@@ -301,21 +301,16 @@ impl FmuSet {
                     option,
                 });
             }
-            let settable = matches!(var.causality.as_str(), "parameter" | "input");
-            let checked = if settable {
-                var.check_value(*value)
-            } else {
-                Err(format!(
-                    "{variable} is {} {}, not a parameter or an input",
-                    if var.causality == Causality::Output {
-                        "an"
-                    } else {
-                        "a"
-                    },
-                    var.causality
-                ))
-            };
-            if let Err(reason) = checked {
+            if !matches!(var.causality.as_str(), "parameter" | "input") {
+                return Err(OverrideError::NotSettable {
+                    name: name.clone(),
+                    value: *value,
+                    model: fmu.info.model_name.clone(),
+                    variable: variable.to_string(),
+                    causality: var.causality,
+                });
+            }
+            if let Err(reason) = var.check_value(*value) {
                 return Err(OverrideError::BadValue {
                     name: name.clone(),
                     value: *value,
