@@ -4,6 +4,10 @@
 //! line per figure. `--quick` runs every benchmark with few repetitions
 //! (CI: checks they work; no figure is asserted). WHAT: `plant`, `layer`,
 //! `coupled`, `study`, `memory`, `scan` (default: all but `scan`).
+//!
+//! Every function here fails with a `String`: a benchmark that cannot run
+//! prints why after "bench: " and exits 1, and nothing else is done with
+//! the error (the library's typed errors become that line as they display).
 #[path = "bench/fmi3.rs"]
 mod fmi3;
 
@@ -90,7 +94,7 @@ fn machine() -> String {
 
 /// v(1.5 s; v0) over a range of v0: `scan CASE KMH FROM TO N` (v0 in m/s).
 fn scan(fmus: &FmuSet, a: &[String]) -> Result<(), String> {
-    let case = Case::parse(a.first().map_or("abs", |s| s))?;
+    let case = Case::parse(a.first().map_or("abs", |s| s)).map_err(|e| e.to_string())?;
     let num = |i: usize, d: f64| {
         a.get(i)
             .map_or(Ok(d), |s| s.parse::<f64>().map_err(|e| e.to_string()))

@@ -42,15 +42,20 @@ const USAGE: &str = "usage: study [options]
   --describe-json         print the study's rules (step, impact and rest rules, solver settings,
                           names, cases, columns) as JSON and exit (src/study/describe.rs)";
 
+// The command line's functions return `Result<_, String>`: the error is
+// the line printed after "study: " before the exit status 1, and nothing
+// else is done with it. The library's typed errors (study::error,
+// run::SettingsError, master::Error) become that line as they display.
+
 /// A comma-separated list; a value given twice is refused (it would run
 /// and write the same run twice).
-fn parse_list<T: PartialEq>(
+fn parse_list<T: PartialEq, E: std::fmt::Display>(
     s: &str,
-    f: impl Fn(&str) -> Result<T, String>,
+    f: impl Fn(&str) -> Result<T, E>,
 ) -> Result<Vec<T>, String> {
     let mut v: Vec<T> = Vec::new();
     for x in s.split(',') {
-        let item = f(x.trim())?;
+        let item = f(x.trim()).map_err(|e| e.to_string())?;
         if v.contains(&item) {
             return Err(format!("{s:?}: {:?} given twice", x.trim()));
         }
@@ -75,8 +80,8 @@ fn parse_job(s: &str) -> Result<study::Job, String> {
             format!("--animate {s:?}: the speed {speed:?} is not a positive number of km/h")
         })?;
     Ok(study::Job {
-        scenario: Scenario::parse(scenario)?,
-        case: Case::parse(case)?,
+        scenario: Scenario::parse(scenario).map_err(|e| e.to_string())?,
+        case: Case::parse(case).map_err(|e| e.to_string())?,
         speed_kmh,
     })
 }
@@ -239,7 +244,7 @@ impl Command {
             let cfg = &mut o.cfg;
             match a.as_str() {
                 "--fmus" => o.fmus_dir = Some(PathBuf::from(val()?)),
-                "--fmi" => o.fmi = FmiVersion::parse(&val()?)?,
+                "--fmi" => o.fmi = FmiVersion::parse(&val()?).map_err(|e| e.to_string())?,
                 "--out" => cfg.out = PathBuf::from(val()?),
                 "--scenarios" => cfg.scenarios = parse_list(&val()?, Scenario::parse)?,
                 "--cases" => cfg.cases = parse_list(&val()?, Case::parse)?,
@@ -413,7 +418,8 @@ fn real_main(leftovers: &Leftovers) -> Result<(), String> {
         &o.cfg.settings,
         &fmus.plant.info,
         ["--step", "--t-end", "--t-max"],
-    )?;
+    )
+    .map_err(|e| e.to_string())?;
     if o.batch {
         return serve_batch(&mut fmus, &o.overrides);
     }

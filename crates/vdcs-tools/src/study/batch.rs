@@ -81,6 +81,9 @@ fn number(key: &str, value: &str) -> Result<f64, String> {
 }
 
 impl Request {
+    /// One request line, or why not. The reason is a `String`: it is all
+    /// the answer's `error` field carries back to the client, and no
+    /// caller does anything with a malformed line but say so.
     pub fn parse(line: &str) -> Result<Request, String> {
         let mut tokens = line.split_whitespace();
         let op = match tokens.next() {
@@ -113,8 +116,8 @@ impl Request {
             }
             match key {
                 "id" => {} // echoed by `serve`
-                "scenario" => r.scenario = Scenario::parse(value)?,
-                "case" => r.case = Case::parse(value)?,
+                "scenario" => r.scenario = Scenario::parse(value).map_err(|e| e.to_string())?,
+                "case" => r.case = Case::parse(value).map_err(|e| e.to_string())?,
                 "speed_kmh" => r.speed_kmh = number(key, value)?,
                 "step" => r.settings.step = number(key, value)?,
                 "t_max" => rest.t_max = number(key, value)?,
@@ -332,7 +335,7 @@ pub fn answer_with(fmus: &mut FmuSet, memory: &mut Memory, line: &str) -> String
         Err(e) => return error_json(&e),
     };
     if let Err(e) = run::check_settings(&r.settings, &fmus.plant.info, ["step", "t_end", "t_max"]) {
-        return error_json(&e);
+        return error_json(&e.to_string());
     }
     r.settings.deadline = Some(Deadline::after(r.wall_s));
     if let Err(e) = fmus.set_overrides(r.overrides.clone()) {

@@ -1,5 +1,6 @@
 //! The scenarios and VDCS cases of the study and what each needs.
 
+use super::error::UnknownName;
 use super::signals;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -26,11 +27,11 @@ impl Scenario {
         }
     }
 
-    pub fn parse(s: &str) -> Result<Scenario, String> {
+    pub fn parse(s: &str) -> Result<Scenario, UnknownName> {
         Scenario::ALL
             .into_iter()
             .find(|c| c.name() == s)
-            .ok_or_else(|| format!("unknown scenario {s:?} (full, offset)"))
+            .ok_or_else(|| UnknownName::Scenario(s.to_string()))
     }
 }
 
@@ -69,13 +70,11 @@ impl Case {
         }
     }
 
-    pub fn parse(s: &str) -> Result<Case, String> {
+    pub fn parse(s: &str) -> Result<Case, UnknownName> {
         Case::ALL
             .into_iter()
             .find(|c| c.name() == s)
-            .ok_or_else(|| {
-                format!("unknown case {s:?} (free_rolling, abs, anti_pitch, under_pitch)")
-            })
+            .ok_or_else(|| UnknownName::Case(s.to_string()))
     }
 
     /// Both active-suspension cases run together with the ABS.

@@ -57,6 +57,19 @@ impl RunError {
     }
 }
 
+/// A name the study does not know for one of its choices (a scenario, a
+/// case, an FMI version), with the names it knows in the message.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum UnknownName {
+    #[error("unknown scenario {0:?} (full, offset)")]
+    Scenario(String),
+    #[error("unknown case {0:?} (free_rolling, abs, anti_pitch, under_pitch)")]
+    Case(String),
+    /// `--fmi`'s value.
+    #[error("--fmi {0:?}: 2 or 3")]
+    FmiVersion(String),
+}
+
 /// A parameter override (`--set`, a sweep's `component.variable=value`)
 /// refused before any run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -2,7 +2,7 @@
 //! FMUs, the pre-impact solve, the crash run and its stop rule.
 
 use super::cases::{Case, Scenario};
-use super::error::{OverrideError, RunError};
+use super::error::{OverrideError, RunError, UnknownName};
 use super::profile::{self, Meter, Phase};
 use super::signals as sig;
 use super::solve::{self, PreImpact, Solution};
@@ -138,6 +138,37 @@ pub fn settings_bounds(plant: &crate::master::ModelInfo) -> (f64, f64, f64) {
     )
 }
 
+/// Run settings no run can finish with (`run::check_settings`); `option`
+/// is the setting's name as the caller's user spells it (`--step`,
+/// `step`), and the message gives the bounds, so a caller may clamp.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SettingsError {
+    /// The communication step is not finite or outside `lo ..= hi`.
+    #[error(
+        "{option} {}: the communication step must be within {} ... {} s \
+         (1/100 to 10 times the plant's step size of its modelDescription)",
+        num_text(*.step), num_text(*.lo), num_text(*.hi)
+    )]
+    Step {
+        option: String,
+        step: f64,
+        lo: f64,
+        hi: f64,
+    },
+    /// The end time is not finite, not after the impact (plus one step),
+    /// or beyond `latest`.
+    #[error(
+        "{option} {}: the run must end after the impact at {T_IMPACT} s and by {latest} s \
+         ({END_FACTOR} times the plant's stop time of its modelDescription)",
+        num_text(*.end)
+    )]
+    End {
+        option: String,
+        end: f64,
+        latest: f64,
+    },
+}
+
 /// Refuse settings no run can finish with: a step outside `settings_bounds`
 /// or not finite, an end time that is not finite, comes before the impact
 /// at T_IMPACT, or lies beyond the latest end. `names` are the step's and
@@ -147,29 +178,27 @@ pub fn check_settings(
     settings: &Settings,
     plant: &crate::master::ModelInfo,
     names: [&str; 3],
-) -> Result<(), String> {
+) -> Result<(), SettingsError> {
     let (lo, hi, end_max) = settings_bounds(plant);
     let h = settings.step;
     if !(h.is_finite() && (lo..=hi).contains(&h)) {
-        return Err(format!(
-            "{} {}: the communication step must be within {} ... {} s \
-             (1/100 to 10 times the plant's step size of its modelDescription)",
-            names[0],
-            num_text(h),
-            num_text(lo),
-            num_text(hi)
-        ));
+        return Err(SettingsError::Step {
+            option: names[0].to_string(),
+            step: h,
+            lo,
+            hi,
+        });
     }
     let (t, name) = match settings.end {
         End::At(t) => (t, names[1]),
         End::Rest(r) => (r.t_max, names[2]),
     };
     if !(t.is_finite() && t > T_IMPACT + h && t <= end_max) {
-        return Err(format!(
-            "{name} {}: the run must end after the impact at {T_IMPACT} s and by {end_max} s \
-             ({END_FACTOR} times the plant's stop time of its modelDescription)",
-            num_text(t)
-        ));
+        return Err(SettingsError::End {
+            option: name.to_string(),
+            end: t,
+            latest: end_max,
+        });
     }
     Ok(())
 }
@@ -220,11 +249,11 @@ pub enum FmiVersion {
 
 impl FmiVersion {
     /// `--fmi`'s value: "2" or "3".
-    pub fn parse(s: &str) -> Result<FmiVersion, String> {
+    pub fn parse(s: &str) -> Result<FmiVersion, UnknownName> {
         match s {
             "2" | "2.0" => Ok(FmiVersion::V2),
             "3" | "3.0" => Ok(FmiVersion::V3),
-            other => Err(format!("--fmi {other:?}: 2 or 3")),
+            other => Err(UnknownName::FmiVersion(other.to_string())),
         }
     }
 

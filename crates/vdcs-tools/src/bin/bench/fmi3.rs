@@ -2,7 +2,8 @@
 //! its fmi3 C functions for `bench layer`: the same run and the same calls
 //! per step as the FMI 2.0 measurement (set the coupled inputs, doStep, get
 //! the outputs), so the two layers' costs are measured side by side.
-//! The bench's own loader of the few functions it calls.
+//! The bench's own loader of the few functions it calls; its errors are
+//! the message `bench` prints (see bench.rs).
 
 use std::ffi::{c_char, c_void, CString};
 use std::path::{Path, PathBuf};
