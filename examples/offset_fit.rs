@@ -53,7 +53,7 @@ fn model_row(p: &VehicleParams) -> Result<Vec<[f64; 6]>, String> {
     TABLE3_OFFSET_FREE_ROLLING
         .iter()
         .map(|row| {
-            let m = run_offset_free_rolling(p, row.0, 1, 1e-3)?;
+            let m = run_offset_free_rolling(p, row.0, 1, 1e-3).map_err(|e| e.to_string())?;
             Ok([
                 m.crush,
                 m.decel_g,

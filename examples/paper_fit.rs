@@ -113,7 +113,7 @@ fn cells(p: &VehicleParams, only: &str) -> Result<Vec<(String, f64, f64, f64)>, 
     let full = TABLE2_FREE_ROLLING.iter().filter(|_| only != "offset");
     let offset = TABLE3_OFFSET_FREE_ROLLING.iter().filter(|_| only != "full");
     for r in full {
-        let m = run_free_rolling(p, r.0, 1e-3)?;
+        let m = run_free_rolling(p, r.0, 1e-3).map_err(|e| e.to_string())?;
         let v = r.0;
         out.push((format!("full {v} crush"), m.crush, r.1, 0.03));
         out.push((format!("full {v} decel"), m.decel_g, r.2, 0.03));
@@ -126,7 +126,7 @@ fn cells(p: &VehicleParams, only: &str) -> Result<Vec<(String, f64, f64, f64)>, 
         ));
     }
     for r in offset {
-        let m = run_offset_free_rolling(p, r.0, 1, 1e-3)?;
+        let m = run_offset_free_rolling(p, r.0, 1, 1e-3).map_err(|e| e.to_string())?;
         let v = r.0;
         out.push((format!("offset {v} crush"), m.crush, r.1, 0.03));
         out.push((format!("offset {v} decel"), m.decel_g, r.2, 0.03));

@@ -87,7 +87,8 @@ impl<C: Copy> Schedule<C> {
     }
 
     /// Reject a communication step that would run more than
-    /// `MAX_SAMPLES_PER_STEP` samples.
+    /// `MAX_SAMPLES_PER_STEP` samples. The reason is a message: the
+    /// controllers' FMUs fail the step with it (`StepOutcome::Error`).
     pub fn check_step(&self, h: f64) -> Result<(), String> {
         if h / self.period > MAX_SAMPLES_PER_STEP {
             return Err(format!(

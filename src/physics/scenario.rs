@@ -1,8 +1,35 @@
 //! Whole runs without any FMI machinery (tests, calibration, quick studies).
 
 use super::params::{Scenario, VehicleParams};
-use super::plant::{Maxima, Plant};
+use super::plant::{Maxima, Plant, StepError};
 use super::vehicle::Inputs;
+use crate::spec::ParamError;
+
+/// Why a whole run failed: parameters the plant refuses before it starts,
+/// or a step it could not complete (at the time it reached).
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunError {
+    Params(ParamError),
+    Step(StepError),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Params(e) => e.fmt(f),
+            RunError::Step(e) => write!(f, "t = {}: {}", e.reached_time, e.reason),
+        }
+    }
+}
+
+impl std::error::Error for RunError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RunError::Params(e) => Some(e),
+            RunError::Step(_) => None,
+        }
+    }
+}
 
 /// Time between the VDCS trigger (t = 0) and the impact in free rolling [s].
 pub const PRE_IMPACT: f64 = 1.5;
@@ -12,18 +39,21 @@ pub const POST_IMPACT: f64 = 2.0;
 
 /// Run a plant with inputs from `control(t, outputs)` to `t_end` at the given
 /// communication step. Returns the plant at the end.
-pub fn run<F>(p: VehicleParams, comm_step: f64, t_end: f64, mut control: F) -> Result<Plant, String>
+pub fn run<F>(
+    p: VehicleParams,
+    comm_step: f64,
+    t_end: f64,
+    mut control: F,
+) -> Result<Plant, RunError>
 where
     F: FnMut(f64, &super::plant::Outputs) -> Inputs,
 {
-    let mut plant = Plant::new(p, 0.0)?;
+    let mut plant = Plant::new(p, 0.0).map_err(RunError::Params)?;
     let n = (t_end / comm_step).round() as usize;
     for i in 0..n {
         let t = i as f64 * comm_step;
         let u = control(t, &plant.outputs());
-        plant
-            .step(u, comm_step)
-            .map_err(|e| format!("t = {}: {}", e.reached_time, e.reason))?;
+        plant.step(u, comm_step).map_err(RunError::Step)?;
     }
     Ok(plant)
 }
@@ -35,7 +65,7 @@ pub fn run_free_rolling(
     p: &VehicleParams,
     impact_speed_kmh: f64,
     comm_step: f64,
-) -> Result<Maxima, String> {
+) -> Result<Maxima, RunError> {
     let v = impact_speed_kmh / 3.6;
     let p = VehicleParams {
         v0: v,
@@ -54,7 +84,7 @@ pub fn run_offset_free_rolling(
     impact_speed_kmh: f64,
     side: i32,
     comm_step: f64,
-) -> Result<Maxima, String> {
+) -> Result<Maxima, RunError> {
     let p = VehicleParams {
         scenario: Scenario::Offset,
         offset_side: side,

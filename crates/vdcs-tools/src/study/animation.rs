@@ -49,7 +49,8 @@ const ROOF: f64 = 1.45;
 impl Geometry {
     /// From a lookup of the plant's parameter values by FMU variable name:
     /// every parameter the plant declares is taken from it where it has
-    /// one, so the layout is the plant's own (`physics::geometry`).
+    /// one, so the layout is the plant's own (`physics::geometry`). The
+    /// reason a run cannot be drawn is a message (the study prints it).
     pub fn from_lookup(
         get: &dyn Fn(&str) -> Option<f64>,
         offset: bool,

@@ -3,6 +3,10 @@
 //! Text needs a TrueType font: plotters' own font loading would pull in
 //! fontconfig and freetype, so a font file is read and registered instead
 //! (DejaVu Sans, Debian package fonts-dejavu-core, or $VDCS_FONT).
+//!
+//! A figure that cannot be drawn fails with a message (`String`): no font,
+//! or plotters' error with the file's path; the study prints it and the
+//! user installs the font or passes `--no-figures`.
 
 use super::cases::{Case, Scenario};
 use super::run::RunResult;

@@ -374,7 +374,9 @@ impl FmuSet {
     /// parameter the study sets itself or with a value the variable cannot
     /// take; and a controller that drives none of the plant inputs the
     /// controller it replaces drives (it would run the case uncontrolled
-    /// under our controller's name).
+    /// under our controller's name). The reason is a message naming the
+    /// mapping line's port and what to change: the study prints it and
+    /// stops, and no caller does anything else with it.
     pub fn check_replacement(&self) -> Result<(), String> {
         let Some(r) = &self.replacement else {
             return Ok(());
