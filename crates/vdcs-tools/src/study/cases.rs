@@ -171,7 +171,11 @@ mod tests {
         for s in Scenario::ALL {
             assert_eq!(Scenario::parse(s.name()).unwrap(), s);
         }
-        assert!(Case::parse("ABS").is_err());
+        assert_eq!(Case::parse("ABS"), Err(UnknownName::Case("ABS".into())));
+        assert_eq!(
+            Scenario::parse("side").unwrap_err().to_string(),
+            "unknown scenario \"side\" (full, offset)"
+        );
         assert!(!Case::FreeRolling.uses_abs() && Case::FreeRolling.suspension_mode().is_none());
         assert!(Case::Abs.uses_abs() && Case::Abs.suspension_mode().is_none());
         assert_eq!(Case::AntiPitch.suspension_mode(), Some(1));
