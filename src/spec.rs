@@ -76,6 +76,14 @@ impl std::fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+/// For the callers whose errors are messages (the examples' and the
+/// tools' command lines): `?` turns the error into its message.
+impl From<ParamError> for String {
+    fn from(e: ParamError) -> String {
+        e.to_string()
+    }
+}
+
 impl ParamError {
     /// The one parameter refused, when a single parameter is (not for a
     /// rule between several).
@@ -85,14 +93,6 @@ impl ParamError {
             ParamError::NotWhole { name, .. } | ParamError::OutOfRange { name, .. } => Some(name),
             ParamError::Rule(_) => None,
         }
-    }
-}
-
-/// For the callers whose errors are messages (the FMU's initialize, the
-/// tools' command lines): `?` turns the error into its message.
-impl From<ParamError> for String {
-    fn from(e: ParamError) -> String {
-        e.to_string()
     }
 }
 

@@ -110,12 +110,14 @@ impl AbsParams {
     /// Reject parameter sets the controller cannot work with.
     pub fn validate(&self) -> Result<(), ParamError> {
         self.cross_checks().map_err(ParamError::Rule)?;
+        Schedule::<[Phase; 4]>::new(self.sample_period, self.computation_delay)?;
         // every spec's range (the rules already hold what they cover; a
         // new spec line is checked here without code)
         spec::check_all(SPECS, self)
     }
 
-    /// The rules between parameters, in a fixed order.
+    /// The rules between parameters, in a fixed order (the sampling
+    /// schedule's, with its own error, after them in `validate`).
     fn cross_checks(&self) -> Result<(), String> {
         if !spec::all_finite(SPECS, self) {
             return Err("ABS parameters must be finite".into());
@@ -139,7 +141,6 @@ impl AbsParams {
         if self.min_speed <= 0.0 {
             return Err("min_speed must be > 0 (it guards the slip division)".into());
         }
-        Schedule::<[Phase; 4]>::new(self.sample_period, self.computation_delay)?;
         Ok(())
     }
 

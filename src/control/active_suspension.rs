@@ -315,12 +315,14 @@ impl AsParams {
     /// table, the sampling schedule.
     pub fn validate(&self) -> Result<(), ParamError> {
         self.cross_checks().map_err(ParamError::Rule)?;
+        Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
         // every spec's range (the rules already hold what they cover; a
         // new spec line is checked here without code)
         spec::check_all(SPECS, self)
     }
 
-    /// The rules between parameters, in the order above.
+    /// The rules between parameters, in the order above (the sampling
+    /// schedule's, with its own error, after them in `validate`).
     fn cross_checks(&self) -> Result<(), String> {
         if !spec::all_finite(SPECS, self) {
             return Err("active suspension parameters must be finite".into());
@@ -329,7 +331,6 @@ impl AsParams {
         self.check_crash_modes()?;
         first_broken(&self.target_and_approach_rules())?;
         self.check_rule_table()?;
-        Schedule::<Command>::new(self.sample_period, self.computation_delay)?;
         Ok(())
     }
 

@@ -400,9 +400,9 @@ impl VehicleParams {
         spec::check_all(SPECS, self)?;
         self.check_bounds()
             .and_then(|()| self.check_geometry())
-            .and_then(|()| self.check_rails())
-            .and_then(|()| self.check_reaches_barrier())
-            .map_err(ParamError::Rule)
+            .map_err(ParamError::Rule)?;
+        self.check_rails()?;
+        self.check_reaches_barrier().map_err(ParamError::Rule)
     }
 
     /// Set the parameter with FMU name `name` (a line of `SPECS`).
@@ -453,11 +453,13 @@ impl VehicleParams {
     }
 
     /// Each rail curve on its own, then together: a crash needs some force.
-    fn check_rails(&self) -> Result<(), String> {
+    fn check_rails(&self) -> Result<(), ParamError> {
         self.rail_upper.validate("upper rail curve")?;
         self.rail_lower.validate("lower rail curve")?;
         if self.rail_upper.force(1.0) + self.rail_lower.force(1.0) <= 0.0 {
-            return Err("the rails carry no force at all (all stiffnesses zero)".into());
+            return Err(ParamError::Rule(
+                "the rails carry no force at all (all stiffnesses zero)".into(),
+            ));
         }
         Ok(())
     }
