@@ -7,6 +7,7 @@ use super::signals as sig;
 use super::solve::SolveError;
 use super::Job;
 use crate::master;
+use crate::master::{Causality, ValueError};
 
 /// A run that failed: its FMUs, the solve for its impact conditions, or
 /// the impact check of its crash run.
@@ -56,6 +57,19 @@ impl RunError {
     }
 }
 
+/// A name the study does not know for one of its choices (a scenario, a
+/// case, an FMI version), with the names it knows in the message.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum UnknownName {
+    #[error("unknown scenario {0:?} (full, offset)")]
+    Scenario(String),
+    #[error("unknown case {0:?} (free_rolling, abs, anti_pitch, under_pitch)")]
+    Case(String),
+    /// `--fmi`'s value.
+    #[error("--fmi {0:?}: 2 or 3")]
+    FmiVersion(String),
+}
+
 /// A parameter override (`--set`, a sweep's `component.variable=value`)
 /// refused before any run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -86,7 +100,20 @@ pub enum OverrideError {
         name: String,
         value: f64,
         model: String,
-        reason: String,
+        reason: ValueError,
+    },
+    /// A variable that is neither a parameter nor an input (an output, a
+    /// local ...): nothing the master may set.
+    #[error(
+        "{name}={value}: {variable} is {article} {causality}, not a parameter or an input ({model})",
+        article = if *.causality == Causality::Output { "an" } else { "a" }
+    )]
+    NotSettable {
+        name: String,
+        value: f64,
+        model: String,
+        variable: String,
+        causality: Causality,
     },
 }
 
@@ -178,6 +205,27 @@ mod tests {
             e.to_string(),
             "plant.v0: the study sets v0 itself on every run (solved from --speeds); \
              an override would break what it solves for"
+        );
+        let e = OverrideError::BadValue {
+            name: "abs.mode".into(),
+            value: 2.5,
+            model: "AbsController".into(),
+            reason: ValueError::NotInteger(2.5),
+        };
+        assert_eq!(
+            e.to_string(),
+            "abs.mode=2.5: 2.5 is not an Integer (AbsController)"
+        );
+        let e = OverrideError::NotSettable {
+            name: "plant.pitch".into(),
+            value: 1.0,
+            model: "CrashPlant".into(),
+            variable: "pitch".into(),
+            causality: Causality::Output,
+        };
+        assert_eq!(
+            e.to_string(),
+            "plant.pitch=1: pitch is an output, not a parameter or an input (CrashPlant)"
         );
     }
 }
