@@ -46,14 +46,6 @@ impl Values {
         }
         v
     }
-    /// Become a copy of `other`, reusing this one's allocations (no
-    /// allocation per step when the sizes agree, as they do within a model).
-    pub fn copy_from(&mut self, other: &Values) {
-        self.reals.clone_from(&other.reals);
-        self.integers.clone_from(&other.integers);
-        self.booleans.clone_from(&other.booleans);
-        self.strings.clone_from(&other.strings);
-    }
     pub fn real(&self, vr: u32) -> f64 {
         self.reals[vr as usize]
     }
