@@ -88,6 +88,12 @@ pub struct ScalarVariable {
 }
 
 impl ScalarVariable {
+    /// The start value as a number (Real, Integer, Enumeration), as a
+    /// master sets it: None without a start or for a Boolean or String.
+    pub fn start_number(&self) -> Option<f64> {
+        self.start.as_deref()?.trim().parse().ok()
+    }
+
     /// Whether `x` is a value this variable can take, as its type and its
     /// `min`/`max` say: finite; Integers (and Enumerations) whole numbers in
     /// the 32-bit range; Booleans 0 or 1; none for Strings. The first rule

@@ -105,17 +105,7 @@ fn zero_first_inputs_and_a_fixed_end_continue_bit_for_bit() {
 fn a_sweep_of_crash_only_parameters_continues_bit_for_bit() {
     let mut fmus = FmuSet::load(&common::project_fmus()).unwrap();
     let settings = Settings::default();
-    let stiffnesses: Vec<_> = fmus
-        .plant
-        .info
-        .variables
-        .iter()
-        .filter(|v| v.name.starts_with("rail_upper_k") || v.name.starts_with("rail_lower_k"))
-        .map(|v| {
-            let k: f64 = v.start.as_deref().unwrap().parse().unwrap();
-            (format!("plant.{}", v.name), k)
-        })
-        .collect();
+    let stiffnesses = rail_stiffnesses(&fmus);
     assert!(!stiffnesses.is_empty());
     let job = Job::new(Scenario::Full, Case::Abs, 55.0);
     let mut solutions = Vec::new();
@@ -201,8 +191,12 @@ fn rail_stiffnesses(fmus: &FmuSet) -> Vec<(String, f64)> {
 }
 
 fn start_of(fmus: &FmuSet, name: &str) -> f64 {
-    let v = fmus.plant.info.variable(name).unwrap();
-    v.start.as_deref().unwrap().parse().unwrap()
+    fmus.plant
+        .info
+        .variable(name)
+        .unwrap()
+        .start_number()
+        .unwrap()
 }
 
 /// What to set to go from the overrides `held` to `wanted` (the start

@@ -427,13 +427,7 @@ fn retuning(
 /// The start value of the plant parameter `plant.variable`.
 fn start_value(fmus: &FmuSet, name: &str) -> Option<f64> {
     let (_, variable) = name.split_once('.')?;
-    fmus.plant
-        .info
-        .variable(variable)?
-        .start
-        .as_deref()?
-        .parse()
-        .ok()
+    fmus.plant.info.variable(variable)?.start_number()
 }
 
 /// The crash run of `r` from the initial conditions `s`: continued from the

@@ -44,7 +44,7 @@ pub fn used(fmus: &FmuSet) -> Option<i32> {
     let set = fmus.overrides.iter().find(|(n, _)| *n == key);
     match set {
         Some((_, v)) => Some(*v as i32),
-        None => var.start.as_deref()?.trim().parse().ok(),
+        None => var.start_number().map(|x| x as i32),
     }
 }
 
