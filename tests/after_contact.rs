@@ -127,3 +127,52 @@ fn an_approach_parameter_moves_the_approach() {
         );
     }
 }
+
+/// Through the C ABI (the packed CrashPlant.fmu): a rail parameter set
+/// between steps before the contact is taken at the next fmi2DoStep (the
+/// crush differs from the default run's), the same value set again after
+/// the contact changes nothing, and another value set after it fails that
+/// fmi2DoStep with the reason in the log; the rail's values stay readable.
+#[test]
+fn a_tunable_set_reaches_the_plant_at_the_next_step_and_is_refused_after_contact() {
+    use fmi2_master::fmu::{Fmu, Slave};
+    let fmu = Fmu::load(&vdcs_test_fmus::project_fmus().join("CrashPlant.fmu")).unwrap();
+    let run = |k1: Option<f64>| {
+        let mut s = Slave::instantiate(&fmu, "plant", true).unwrap();
+        s.set_by_name("d0", 0.05).unwrap();
+        s.setup_experiment(0.0, None).unwrap();
+        s.enter_initialization_mode().unwrap();
+        s.exit_initialization_mode().unwrap();
+        s.do_step(0.0, H).unwrap();
+        if let Some(k1) = k1 {
+            s.set_by_name("rail_upper_k1", k1).unwrap();
+        }
+        let mut t = H;
+        while s.get_by_name("impact_time").unwrap() < 0.0 {
+            s.do_step(t, H).unwrap();
+            t += H;
+        }
+        for _ in 0..20 {
+            s.do_step(t, H).unwrap();
+            t += H;
+        }
+        (s, t)
+    };
+    let (default, _) = run(None);
+    let k1 = default.get_by_name("rail_upper_k1").unwrap();
+    let (mut s, t) = run(Some(0.5 * k1));
+    assert_ne!(
+        s.get_by_name("front_crush").unwrap().to_bits(),
+        default.get_by_name("front_crush").unwrap().to_bits(),
+        "the set before contact did not reach the plant"
+    );
+    s.set_by_name("rail_upper_k1", 0.5 * k1).unwrap();
+    s.do_step(t, H).unwrap();
+    s.set_by_name("rail_upper_k1", k1).unwrap();
+    let e = s.do_step(t + H, H).unwrap_err().to_string();
+    let logged: Vec<String> = s.messages().into_iter().map(|m| m.message).collect();
+    assert!(
+        logged.iter().any(|m| m.contains("after the first contact")),
+        "{e}: {logged:?}"
+    );
+}

@@ -622,7 +622,9 @@ pub struct CrashPlant {
 
 impl CrashPlant {
     /// Take the tunable parameters the master set since the last step
-    /// (refused after the first contact: `Plant::retune`).
+    /// (refused after the first contact: `Plant::retune`); nothing when
+    /// their bits are those the plant took last (the layer asks after any
+    /// set of one, and after a restored FMU state).
     fn retune_if_set(&mut self, values: &Values) -> Result<(), String> {
         if tunable_bits(values).eq(self.tuned.iter().copied()) {
             return Ok(());
@@ -685,10 +687,11 @@ impl Model for CrashPlant {
         table().write_outputs(&self.snapshot(), values);
     }
 
+    fn parameters_changed(&mut self, values: &Values) -> Result<(), String> {
+        self.retune_if_set(values)
+    }
+
     fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
-        if let Err(e) = self.retune_if_set(values) {
-            return StepOutcome::Error(e);
-        }
         let mut u = table().inputs(values, Inputs::default());
         for (k, corner) in CORNER_NAMES.iter().enumerate() {
             let tb = u.brake_torque[k];
@@ -715,9 +718,10 @@ impl Model for CrashPlant {
         }
         self.plant.core.keep_log = true;
         let r = self.plant.step(u, h);
+        let wanted = log.wants(LogLevel::Info, "logEvents");
         for (t, e) in self.plant.core.event_log.drain(..) {
             self.events_logged += 1;
-            if self.events_logged <= 200 {
+            if wanted && self.events_logged <= 200 {
                 log.log(LogLevel::Info, "logEvents", &format!("t = {t:.9} s: {e:?}"));
             }
         }
@@ -826,8 +830,9 @@ mod tests {
     }
 
     /// Exactly the after-contact parameters are tunable; one set before
-    /// the contact is taken at the next step, one set after it fails that
-    /// step with the reason (and the plant keeps its rails).
+    /// the contact is taken when the layer passes it on (before the next
+    /// step), one set after it is refused with the reason (and the plant
+    /// keeps its rails); unchanged values are no change, even after it.
     #[test]
     fn after_contact_parameters_are_tunable_until_the_contact() {
         let md = CrashPlant::description();
@@ -840,6 +845,7 @@ mod tests {
         let mut m = CrashPlant::initialize(&values, 0.0, &mut NoLog).unwrap();
         let k1 = m.plant.params().rail_upper.k[0];
         values.set_real(vr("rail_upper_k1"), 0.5 * k1);
+        assert_eq!(m.parameters_changed(&values), Ok(()));
         assert_eq!(m.do_step(&values, 0.0, 1e-3, &mut NoLog), StepOutcome::Ok);
         assert_eq!(m.plant.params().rail_upper.k[0], 0.5 * k1);
         let mut t = 1e-3;
@@ -847,11 +853,10 @@ mod tests {
             assert_eq!(m.do_step(&values, t, 1e-3, &mut NoLog), StepOutcome::Ok);
             t += 1e-3;
         }
+        assert_eq!(m.parameters_changed(&values), Ok(()));
         values.set_real(vr("rail_upper_k1"), k1);
-        match m.do_step(&values, t, 1e-3, &mut NoLog) {
-            StepOutcome::Error(e) => assert!(e.contains("after the first contact"), "{e}"),
-            other => panic!("{other:?}"),
-        }
+        let e = m.parameters_changed(&values).unwrap_err();
+        assert!(e.contains("after the first contact"), "{e}");
         assert_eq!(m.plant.params().rail_upper.k[0], 0.5 * k1);
     }
 

@@ -219,6 +219,11 @@ pub struct Instance<M: Model> {
     computed: Computed,
     s: Saved<M>,
     strings_out: Vec<CString>,
+    /// A tunable parameter may have changed since the model took its
+    /// parameters (`Model::parameters_changed` before the next step). Not
+    /// in `Saved`, so that an FMU state's bytes stay as they were: a
+    /// restored state raises it instead.
+    retune: bool,
 }
 
 fn type_slot(t: VarType) -> usize {
@@ -252,6 +257,7 @@ impl<M: Model> Instance<M> {
             computed: Computed::new(md),
             s: Saved::initial(md),
             strings_out: Vec::new(),
+            retune: false,
         }
     }
 
@@ -406,10 +412,12 @@ impl<M: Model> Instance<M> {
     ) -> Result<Status, String> {
         Self::check_lengths(vr, v.len())?;
         let (rules, st) = (&self.rules[type_slot(t)], self.s.state);
+        let mut tuned = false;
         let admitted = vr.iter().zip(v).all(|(&r, x)| {
-            rules
-                .get(r as usize)
-                .is_some_and(|rule| admits(rule, st, x))
+            rules.get(r as usize).is_some_and(|rule| {
+                tuned |= rule.tunable;
+                admits(rule, st, x)
+            })
         });
         if !admitted {
             for (&r, x) in vr.iter().zip(v) {
@@ -424,6 +432,8 @@ impl<M: Model> Instance<M> {
         if !vr.is_empty() {
             self.s.dirty = true;
         }
+        // Before initialization the model is built from the values anyway.
+        self.retune |= tuned && self.s.model.is_some();
         Ok(Status::Ok)
     }
 
@@ -453,6 +463,12 @@ impl<M: Model> Instance<M> {
             .model
             .as_mut()
             .ok_or("no model state (not initialized)")?;
+        if std::mem::take(&mut self.retune) {
+            if let Err(e) = model.parameters_changed(&self.s.values) {
+                self.s.state = State::Error;
+                return Err(format!("step from t = {t} failed: {e}"));
+            }
+        }
         let outcome = model.do_step(&self.s.values, self.s.time, h, &mut self.logger);
         let published = publish(
             self.md,
@@ -633,6 +649,7 @@ impl<M: Model> Component for Instance<M> {
 
     fn reset(&mut self) -> Result<Status, String> {
         self.s = Saved::initial(self.md);
+        self.retune = false;
         self.strings_out.clear();
         Ok(Status::Ok)
     }
@@ -720,6 +737,7 @@ impl<M: Model> Component for Instance<M> {
     fn set_fmu_state(&mut self, s: &FmuState) -> Result<Status, String> {
         let saved = self.own_snapshot(s)?;
         self.s = saved.clone();
+        self.retune = self.s.model.is_some();
         Ok(Status::Ok)
     }
 

@@ -219,14 +219,21 @@ impl Logger {
     }
 }
 
+fn status_of(level: LogLevel) -> Status {
+    match level {
+        LogLevel::Info => Status::Ok,
+        LogLevel::Warning => Status::Warning,
+        LogLevel::Error => Status::Error,
+    }
+}
+
 impl Log for Logger {
     fn log(&mut self, level: LogLevel, category: &str, message: &str) {
-        let status = match level {
-            LogLevel::Info => Status::Ok,
-            LogLevel::Warning => Status::Warning,
-            LogLevel::Error => Status::Error,
-        };
-        Logger::log(self, status, category, message);
+        Logger::log(self, status_of(level), category, message);
+    }
+
+    fn wants(&self, level: LogLevel, category: &str) -> bool {
+        Logger::wants(self, status_of(level), category)
     }
 }
 

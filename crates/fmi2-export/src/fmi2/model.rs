@@ -85,6 +85,14 @@ pub enum LogLevel {
 /// logger under the given category if that category is enabled.
 pub trait Log {
     fn log(&mut self, level: LogLevel, category: &str, message: &str);
+
+    /// Whether `log` would pass a message on: a model asks before it
+    /// formats one it sends often (an event at every switching), so that a
+    /// master with logging off pays nothing for it.
+    fn wants(&self, level: LogLevel, category: &str) -> bool {
+        let _ = (level, category);
+        true
+    }
 }
 
 /// A `Log` that drops every message: for running a model from Rust without
@@ -93,6 +101,9 @@ pub struct NoLog;
 
 impl Log for NoLog {
     fn log(&mut self, _: LogLevel, _: &str, _: &str) {}
+    fn wants(&self, _: LogLevel, _: &str) -> bool {
+        false
+    }
 }
 
 /// Result of one communication step.
@@ -128,4 +139,18 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// constant over the step) from `values`. The layer calls
     /// `write_outputs` afterwards.
     fn do_step(&mut self, values: &Values, time: f64, h: f64, log: &mut dyn Log) -> StepOutcome;
+
+    /// Called before `do_step` when a tunable parameter may have changed
+    /// since the model last took its parameters: one was set after
+    /// initialization, or an FMU state was restored (its values may hold a
+    /// set that no step took yet). So a model that keeps its parameters in
+    /// its own state compares them here, once, rather than at every step;
+    /// it may find nothing changed. `Err` fails the step with fmi2Error
+    /// (a message is all a step's failure carries, as in `StepOutcome`).
+    /// The default does nothing: right for a model that has no tunable
+    /// parameter or reads them from `values` in every step.
+    fn parameters_changed(&mut self, values: &Values) -> Result<(), String> {
+        let _ = values;
+        Ok(())
+    }
 }

@@ -11,7 +11,7 @@
 
 use super::state::State;
 use super::Values;
-use crate::description::{Causality, ModelDescription, VarType, Variable};
+use crate::description::{Causality, ModelDescription, VarType, Variability, Variable};
 
 /// Runs of consecutive value references, `(first, count)`, in increasing
 /// order.
@@ -149,12 +149,16 @@ pub(crate) struct SetRule {
     pub(crate) states: u32,
     pub(crate) min: f64,
     pub(crate) max: f64,
+    /// A tunable parameter: a set of it after initialization reaches the
+    /// model through `Model::parameters_changed`.
+    pub(crate) tunable: bool,
 }
 
 const NO_VARIABLE: SetRule = SetRule {
     states: 0,
     min: f64::NEG_INFINITY,
     max: f64::INFINITY,
+    tunable: false,
 };
 
 /// `SetRule`s by type slot (Real, Integer, Boolean, String) and value
@@ -196,6 +200,8 @@ pub(crate) fn set_rules(
                 states,
                 min: v.min.unwrap_or(f64::NEG_INFINITY),
                 max: v.max.unwrap_or(f64::INFINITY),
+                tunable: v.causality == Causality::Parameter
+                    && v.variability == Variability::Tunable,
             };
         }
     }
