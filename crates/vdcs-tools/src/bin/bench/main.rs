@@ -405,6 +405,53 @@ fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     Ok(())
 }
 
+/// Thread CPU time per call of `f`, called `n` times in a row: the cost
+/// of a call with everything it touches in the cache.
+fn ns_per_call(n: u32, mut f: impl FnMut() -> Result<(), String>) -> Result<f64, String> {
+    let t0 = cpu_now();
+    for _ in 0..n {
+        f()?;
+    }
+    Ok((cpu_now() - t0).as_secs_f64() * 1e9 / f64::from(n))
+}
+
+/// The parts of the layer's cost per step, each called in a tight loop (a
+/// lower bound: in a run the model's step evicts what they touch): the
+/// inputs' fmi2SetReal, the coupled outputs' fmi2GetReal, and the table's
+/// writer (the model's `write_outputs` less the `Plant::outputs` the
+/// direct path computes too).
+fn layer_parts(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
+    use fmi2_export::fmi2::{Model, NoLog, Values};
+    use vdcs_crash::models::plant::CrashPlant;
+    let n = if cfg.quick { 10_000 } else { 1_000_000 };
+    let (inputs, outputs) = plant_io(fmus);
+    let mut s = plant_slave(fmus, 0)?;
+    let u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    s.do_step(0.0, 1e-3).map_err(err)?;
+    let set = ns_per_call(n, || s.set_real(&inputs, &u).map_err(err))?;
+    let get = ns_per_call(n, || s.get_real(&outputs, &mut y).map_err(err))?;
+    let mut values = Values::from_start(CrashPlant::description());
+    let model = CrashPlant::initialize(&values, 0.0, &mut NoLog).map_err(|e| e.to_string())?;
+    let write = ns_per_call(n, || {
+        model.write_outputs(std::hint::black_box(&mut values));
+        Ok(())
+    })?;
+    let plant = vdcs_crash::physics::plant::Plant::new(plant_params(0), 0.0)?;
+    let outputs_only = ns_per_call(n, || {
+        std::hint::black_box(plant.outputs());
+        Ok(())
+    })?;
+    println!(
+        "layer parts, each in a tight loop: fmi2SetReal of {} inputs {set:.1} ns, fmi2GetReal of {} outputs {get:.1} ns, \
+         the table's writer {:.1} ns (write_outputs {write:.1} ns less Plant::outputs {outputs_only:.1} ns)",
+        inputs.len(),
+        outputs.len(),
+        write - outputs_only
+    );
+    Ok(())
+}
+
 /// The FMI layer's overhead: the plant run through the C ABI vs calling
 /// the physics directly, interleaved so both see the same machine load.
 fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
@@ -463,7 +510,7 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             abi3_whole.as_secs_f64() / abi_whole.as_secs_f64()
         );
     }
-    Ok(())
+    layer_parts(fmus, cfg)
 }
 
 /// A whole coupled run (plant + ABS + active suspension, under-pitch) per
