@@ -1097,4 +1097,79 @@ mod tests {
         assert!(i.do_step(0.0, 0.1).unwrap_err().contains("injected"));
         assert_eq!(i.state(), State::Error);
     }
+
+    use crate::fmi2::{Log, ModelError};
+
+    /// The conformance model, counting `parameters_changed` and refusing a
+    /// negative gain there (as a model that cannot take a value late).
+    #[derive(Clone, Serialize, Deserialize)]
+    struct Counting {
+        inner: Conformance,
+        changed: u32,
+    }
+
+    impl Model for Counting {
+        fn description() -> &'static ModelDescription {
+            Conformance::description()
+        }
+        fn initialize(values: &Values, t: f64, log: &mut dyn Log) -> Result<Self, ModelError> {
+            let inner = Conformance::initialize(values, t, log)?;
+            Ok(Counting { inner, changed: 0 })
+        }
+        fn write_outputs(&self, values: &mut Values) {
+            self.inner.write_outputs(values)
+        }
+        fn do_step(&mut self, v: &Values, t: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
+            self.inner.do_step(v, t, h, log)
+        }
+        fn parameters_changed(&mut self, values: &Values) -> Result<(), String> {
+            self.changed += 1;
+            if values.real(vr::GAIN) < 0.0 {
+                return Err("a negative gain cannot be taken now".into());
+            }
+            Ok(())
+        }
+    }
+
+    /// The hook runs once before the step after a tunable set (not after
+    /// an input's, not at a step without one, not before initialization)
+    /// and after a restored FMU state; its `Err` fails that step.
+    #[test]
+    fn parameters_changed_runs_only_after_a_tunable_set_or_a_restore() {
+        let md = Counting::description();
+        let mut i = Instance::<Counting>::new(
+            "guid".into(),
+            InstanceArgs {
+                resource_dir: PathBuf::new(),
+                logger: Logger::silent(md),
+            },
+        );
+        let changed = |i: &Instance<Counting>| i.s.model.as_ref().unwrap().changed;
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.set_real(&[vr::GAIN], &[2.0]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let step = |i: &mut Instance<Counting>| {
+            let t = i.time();
+            i.do_step(t, 0.1)
+        };
+        step(&mut i).unwrap();
+        i.set_real(&[vr::U], &[1.0]).unwrap();
+        step(&mut i).unwrap();
+        assert_eq!(changed(&i), 0);
+        i.set_real(&[vr::U, vr::GAIN], &[1.0, 3.0]).unwrap();
+        assert_eq!(changed(&i), 0, "taken at the step, not at the set");
+        step(&mut i).unwrap();
+        step(&mut i).unwrap();
+        assert_eq!(changed(&i), 1);
+        let saved = i.get_fmu_state();
+        step(&mut i).unwrap();
+        i.set_fmu_state(&saved).unwrap();
+        step(&mut i).unwrap();
+        assert_eq!(changed(&i), 2, "a restored state is asked again");
+        i.set_real(&[vr::GAIN], &[-1.0]).unwrap();
+        let e = step(&mut i).unwrap_err();
+        assert!(e.contains("a negative gain cannot be taken now"), "{e}");
+        assert_eq!(i.state(), State::Error);
+    }
 }
