@@ -30,6 +30,12 @@ export VDCS_SKIP_LOG="$PWD/target/skips.log"
 if [ "${VDCS_CI:-}" = 1 ]; then
     export VDCS_REQUIRE_VALGRIND=1 VDCS_REQUIRE_CHROMIUM=1 VDCS_REQUIRE_PROJECT_FMUS=1
 fi
+# The FMI layer's test harness (crates/fmi2-export/testing, which the root
+# tests use too) names its switches after the layer, not this project.
+export FMI2_EXPORT_SKIP_LOG="$VDCS_SKIP_LOG"
+if [ -n "${VDCS_REQUIRE_VALGRIND:-}" ]; then
+    export FMI2_EXPORT_REQUIRE_VALGRIND=1
+fi
 # every skip with its reason; in CI, any skip is a failure
 report_skips() {
     if [ -s "$VDCS_SKIP_LOG" ]; then

@@ -50,7 +50,7 @@ fn c_master3_on_shipped_fmus() {
 /// refusals, steps, get/set of every type, FMU states, serialize, reset,
 /// free) on every project FMI 3.0 FMU: no invalid access, nothing definitely
 /// or indirectly lost. Without valgrind: SKIP (a failure with
-/// VDCS_REQUIRE_VALGRIND, as tests/valgrind.rs).
+/// FMI2_EXPORT_REQUIRE_VALGRIND, as tests/valgrind.rs).
 #[test]
 fn c_master3_under_memcheck_leaks_nothing() {
     if !memcheck::valgrind_here("tests/c_master3.rs (memcheck of every FMI 3.0 FMU)") {

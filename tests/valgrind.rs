@@ -7,8 +7,9 @@
 //! example FMUs: crates/fmi2-export/tests/valgrind.rs.
 //!
 //! Without valgrind on the machine the test says SKIP (and logs it, see
-//! common::skip), unless VDCS_REQUIRE_VALGRIND is set (scripts/test-all.sh
-//! sets it in CI; .ci/run installs valgrind).
+//! common::skip), unless FMI2_EXPORT_REQUIRE_VALGRIND is set (the layer's
+//! harness names its switches after the layer; scripts/test-all.sh sets it
+//! from VDCS_REQUIRE_VALGRIND, which CI sets; .ci/run installs valgrind).
 
 use vdcs_test_fmus as common;
 

@@ -18,7 +18,7 @@ fn c_master3_on_the_example_fmus_matches_the_fmi2_run() {
 
 /// valgrind memcheck on the FMI 3.0 C master's whole sequence on every
 /// example FMU: no invalid access, nothing definitely or indirectly lost.
-/// Without valgrind: SKIP (a failure with VDCS_REQUIRE_VALGRIND).
+/// Without valgrind: SKIP (a failure with FMI2_EXPORT_REQUIRE_VALGRIND).
 #[test]
 fn c_master3_under_memcheck_leaks_nothing() {
     if !memcheck::valgrind_here("crates/fmi2-export/tests/c_master3.rs (memcheck)") {

@@ -4,7 +4,7 @@
 //! VALGRIND_CYCLES sets the number of cycles (default 50).
 //!
 //! Without valgrind on the machine the test says SKIP (and logs it to
-//! VDCS_SKIP_LOG), unless VDCS_REQUIRE_VALGRIND is set.
+//! FMI2_EXPORT_SKIP_LOG), unless FMI2_EXPORT_REQUIRE_VALGRIND is set.
 
 use fmi2_export_testing::memcheck;
 

@@ -46,7 +46,7 @@ const EXAMPLE_SOURCES: &[&str] = &["src", "examples/models"];
 
 /// A check that cannot run here: with the environment variable `require`
 /// set (a CI run sets every one) it fails; otherwise it says SKIP with the
-/// reason, and appends the line to the file VDCS_SKIP_LOG names when set
+/// reason, and appends the line to the file FMI2_EXPORT_SKIP_LOG names when set
 /// (a test script can then print every skip, which cargo's captured output
 /// would hide).
 pub fn skip(what: &str, reason: &str, require: &str) {
@@ -56,12 +56,12 @@ pub fn skip(what: &str, reason: &str, require: &str) {
     );
     let line = format!("SKIP {what}: {reason} (set {require}=1 to make this a failure)");
     println!("{line}");
-    if let Some(log) = std::env::var_os("VDCS_SKIP_LOG") {
+    if let Some(log) = std::env::var_os("FMI2_EXPORT_SKIP_LOG") {
         let mut f = std::fs::OpenOptions::new()
             .create(true)
             .append(true)
             .open(&log)
-            .unwrap_or_else(|e| panic!("VDCS_SKIP_LOG {}: {e}", Path::new(&log).display()));
+            .unwrap_or_else(|e| panic!("FMI2_EXPORT_SKIP_LOG {}: {e}", Path::new(&log).display()));
         writeln!(f, "cargo test: {line}").expect("skip log written");
     }
 }

@@ -2,7 +2,7 @@
 //! state / reset / free cycler (tests/c_master/c_cycles.c) and the FMI 3.0
 //! C master's whole sequence must leak nothing (definitely or indirectly
 //! lost) and make no invalid access. Without valgrind on the machine:
-//! [`valgrind_here`] says SKIP (a failure with VDCS_REQUIRE_VALGRIND set).
+//! [`valgrind_here`] says SKIP (a failure with FMI2_EXPORT_REQUIRE_VALGRIND set).
 
 use fmi2_export::description::VarType;
 use fmi2_export::fmi2::ModelEntry as ModelEntry2;
@@ -24,7 +24,11 @@ const MEMCHECK: [&str; 5] = [
 pub fn valgrind_here(what: &str) -> bool {
     let here = Command::new("valgrind").arg("--version").output().is_ok();
     if !here {
-        crate::skip(what, "valgrind not installed", "VDCS_REQUIRE_VALGRIND");
+        crate::skip(
+            what,
+            "valgrind not installed",
+            "FMI2_EXPORT_REQUIRE_VALGRIND",
+        );
     }
     here
 }
