@@ -276,6 +276,22 @@ fn plant_abi_whole(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, Str
     Ok(t)
 }
 
+/// `plant_abi_whole` with fmi2DoStep alone per step (no set, no get): how
+/// much of the layer's cost is the step's own path (the instance's checks,
+/// the model's input read and the output publish) rather than the values'
+/// traffic.
+fn plant_abi_step_only(fmus: &FmuSet, scenario: i32, h: f64) -> Result<Duration, String> {
+    let mut s = plant_slave(fmus, scenario)?;
+    let n = run::steps_to(T_END, h);
+    let t0 = cpu_now();
+    for k in 0..n {
+        s.do_step(k as f64 * h, h).map_err(err)?;
+    }
+    let t = cpu_now() - t0;
+    s.terminate().map_err(err)?;
+    Ok(t)
+}
+
 /// `plant_abi_whole` through the FMI 3.0 FMU of the plant (fmus/fmi3/):
 /// the same library, the same per-step set / doStep / get, fmi3 functions.
 fn plant3_abi_whole(
@@ -474,12 +490,13 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             }
         };
         let (mut abi_whole, mut direct_whole) = (Duration::MAX, Duration::MAX);
-        let mut abi3_whole = Duration::MAX;
+        let (mut abi3_whole, mut step_only) = (Duration::MAX, Duration::MAX);
         for _ in 0..rounds {
             faster(&mut abi, plant_abi(fmus, scenario, 1e-3, 1)?);
             faster(&mut direct, plant_direct(scenario, 1e-3, 1)?);
             abi_whole = abi_whole.min(plant_abi_whole(fmus, scenario, 1e-3)?);
             abi3_whole = abi3_whole.min(plant3_abi_whole(fmus, &plant3, scenario, 1e-3)?);
+            step_only = step_only.min(plant_abi_step_only(fmus, scenario, 1e-3)?);
             direct_whole = direct_whole.min(plant_direct_whole(scenario, 1e-3)?);
         }
         let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
@@ -500,6 +517,12 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             abi_whole.as_secs_f64() * 1e6 / steps,
             direct_whole.as_secs_f64() * 1e6 / steps,
             abi_whole.as_secs_f64() / direct_whole.as_secs_f64()
+        );
+        println!(
+            "layer {:<6} whole run, one clock read: fmi2DoStep alone (no set, no get) {:7.2} us/step, ratio {:.3}",
+            scenario_name(scenario),
+            step_only.as_secs_f64() * 1e6 / steps,
+            step_only.as_secs_f64() / direct_whole.as_secs_f64()
         );
         println!(
             "layer {:<6} whole run, one clock read: FMI 3.0 C ABI {:7.2} us/step, direct {:7.2} us/step, ratio {:.3} (FMI 3.0 / FMI 2.0 {:.3})",
