@@ -15,11 +15,16 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 
 import pytest
 
 from vdcs_crash.testing.checkout import ROOT
-from vdcs_crash.testing.fmi_master import Master
+
+# The FMI layer's hand-written fmpy master (its own tests' helper; the
+# project builds on the layer, never the other way round).
+sys.path.insert(0, str(ROOT / "crates" / "fmi2-export" / "tests" / "python"))
+from fmu_master import Master  # noqa: E402
 
 FIXTURES = ROOT / "tests" / "fixtures" / "states"
 H = 1e-3

@@ -1,7 +1,8 @@
-"""A hand-written master around fmpy's FMU2Slave for one of the layer's example FMUs:
-instantiate with our own callbacks (every logged message kept), set values by name, step, read
-Reals. The layer's tests import it from this folder (pytest puts a test's folder on sys.path):
-they need nothing of the project the layer lives in."""
+"""A hand-written master around fmpy's FMU2Slave for one FMU: instantiate with our own
+callbacks (every logged message kept), set values by name, step, read Reals. The layer's tests
+import it from this folder (pytest puts a test's folder on sys.path): they need nothing of the
+project the layer lives in. The project's saved-state tests (tests/python/test_saved_states.py)
+use it too: the dependency runs from the project to the layer, not back."""
 
 from __future__ import annotations
 
