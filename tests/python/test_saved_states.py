@@ -24,7 +24,7 @@ from vdcs_crash.testing.checkout import ROOT
 # The FMI layer's hand-written fmpy master (its own tests' helper; the
 # project builds on the layer, never the other way round).
 sys.path.insert(0, str(ROOT / "crates" / "fmi2-export" / "tests" / "python"))
-from fmu_master import Master  # noqa: E402
+from fmu_master import Master
 
 FIXTURES = ROOT / "tests" / "fixtures" / "states"
 H = 1e-3
