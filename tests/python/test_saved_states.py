@@ -13,18 +13,29 @@ the GUID fails here. After a deliberate change, refresh the fixtures:
 """
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
-import sys
+from types import ModuleType
 
 import pytest
 
 from vdcs_crash.testing.checkout import ROOT
 
-# The FMI layer's hand-written fmpy master (its own tests' helper; the
-# project builds on the layer, never the other way round).
-sys.path.insert(0, str(ROOT / "crates" / "fmi2-export" / "tests" / "python"))
-from fmu_master import Master
+
+def _layer_helper(name: str) -> ModuleType:
+    """A helper module of the FMI layer's own tests (crates/fmi2-export/tests/python), loaded
+    from its file: the project builds on the layer, never the other way round, and the layer's
+    tests are not a package this one could import."""
+    path = ROOT / "crates" / "fmi2-export" / "tests" / "python" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"fmi2_export_tests_{name}", path)
+    assert spec is not None and spec.loader is not None, path
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+Master = _layer_helper("fmu_master").Master
 
 FIXTURES = ROOT / "tests" / "fixtures" / "states"
 H = 1e-3
