@@ -421,6 +421,21 @@ fn bench_plant(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
     Ok(())
 }
 
+/// Median and quartiles of per-round ratios: how far one figure of
+/// `bench layer` can be trusted on a machine that others share (the
+/// fastest-of-all ratio above takes each path's luckiest round).
+fn spread(ratios: &mut [f64]) -> String {
+    ratios.sort_by(f64::total_cmp);
+    let at = |q: f64| ratios[((ratios.len() - 1) as f64 * q).round() as usize];
+    format!(
+        "median {:.3} (quartiles {:.3}-{:.3}, {} rounds)",
+        at(0.5),
+        at(0.25),
+        at(0.75),
+        ratios.len()
+    )
+}
+
 /// Thread CPU time per call of `f`, called `n` times in a row: the cost
 /// of a call with everything it touches in the cache.
 fn ns_per_call(n: u32, mut f: impl FnMut() -> Result<(), String>) -> Result<f64, String> {
@@ -491,13 +506,17 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
         };
         let (mut abi_whole, mut direct_whole) = (Duration::MAX, Duration::MAX);
         let (mut abi3_whole, mut step_only) = (Duration::MAX, Duration::MAX);
+        let mut paired = Vec::new();
         for _ in 0..rounds {
             faster(&mut abi, plant_abi(fmus, scenario, 1e-3, 1)?);
             faster(&mut direct, plant_direct(scenario, 1e-3, 1)?);
-            abi_whole = abi_whole.min(plant_abi_whole(fmus, scenario, 1e-3)?);
+            let a = plant_abi_whole(fmus, scenario, 1e-3)?;
+            abi_whole = abi_whole.min(a);
             abi3_whole = abi3_whole.min(plant3_abi_whole(fmus, &plant3, scenario, 1e-3)?);
             step_only = step_only.min(plant_abi_step_only(fmus, scenario, 1e-3)?);
-            direct_whole = direct_whole.min(plant_direct_whole(scenario, 1e-3)?);
+            let d = plant_direct_whole(scenario, 1e-3)?;
+            direct_whole = direct_whole.min(d);
+            paired.push(a.as_secs_f64() / d.as_secs_f64());
         }
         let ratio = |i: usize| abi.us_per_step(i) / direct.us_per_step(i);
         println!(
@@ -517,6 +536,11 @@ fn bench_layer(fmus: &FmuSet, cfg: &Cfg) -> Result<(), String> {
             abi_whole.as_secs_f64() * 1e6 / steps,
             direct_whole.as_secs_f64() * 1e6 / steps,
             abi_whole.as_secs_f64() / direct_whole.as_secs_f64()
+        );
+        println!(
+            "layer {:<6} whole run, one clock read: the ratio of each round's pair, {}",
+            scenario_name(scenario),
+            spread(&mut paired)
         );
         println!(
             "layer {:<6} whole run, one clock read: fmi2DoStep alone (no set, no get) {:7.2} us/step, ratio {:.3}",
