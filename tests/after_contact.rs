@@ -132,7 +132,8 @@ fn an_approach_parameter_moves_the_approach() {
 /// between steps before the contact is taken at the next fmi2DoStep (the
 /// crush differs from the default run's), the same value set again after
 /// the contact changes nothing, and another value set after it fails that
-/// fmi2DoStep with the reason in the log; the rail's values stay readable.
+/// fmi2DoStep with the reason in the log; the outputs of before that step
+/// stay readable.
 #[test]
 fn a_tunable_set_reaches_the_plant_at_the_next_step_and_is_refused_after_contact() {
     use fmi2_master::fmu::{Fmu, Slave};
@@ -169,10 +170,16 @@ fn a_tunable_set_reaches_the_plant_at_the_next_step_and_is_refused_after_contact
     s.set_by_name("rail_upper_k1", 0.5 * k1).unwrap();
     s.do_step(t, H).unwrap();
     s.set_by_name("rail_upper_k1", k1).unwrap();
+    let crush = s.get_by_name("front_crush").unwrap();
     let e = s.do_step(t + H, H).unwrap_err().to_string();
     let logged: Vec<String> = s.messages().into_iter().map(|m| m.message).collect();
     assert!(
         logged.iter().any(|m| m.contains("after the first contact")),
         "{e}: {logged:?}"
+    );
+    // The refused step published nothing: the last outputs stay readable.
+    assert_eq!(
+        s.get_by_name("front_crush").unwrap().to_bits(),
+        crush.to_bits()
     );
 }
